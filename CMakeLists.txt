@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(phigs VERSION 0.1.0
+        DESCRIPTION "PHIGS (ISO 9592) structure store, traversal and VTK workstation"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(PHIGS_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(PHIGS_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(PHIGS_BUILD_EXAMPLES "Build the C++ example programs" ON)
+option(PHIGS_WITH_VTK "Build the VTK workstation (phigs::vtk)" ON)
+option(PHIGS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(PHIGS_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+include(GNUInstallDirs)
+find_package(glm REQUIRED)
+
+# Warnings for our own targets only (never for users of the installed package).
+add_library(phigs_warnings INTERFACE)
+target_compile_options(phigs_warnings INTERFACE
+  $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
+
+# One folder = one target; dependencies point one way:
+#   core <- traversal <- {script, vtk} <- cli
+add_subdirectory(phigs/core)
+add_subdirectory(phigs/traversal)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/phigs/script/CMakeLists.txt)
+  add_subdirectory(phigs/script)
+endif()
+if(PHIGS_WITH_VTK AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/phigs/vtk/CMakeLists.txt)
+  add_subdirectory(phigs/vtk)
+endif()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/phigs/cli/CMakeLists.txt)
+  add_subdirectory(phigs/cli)
+endif()
+
+if(PHIGS_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+
+if(PHIGS_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+# Install and export so that find_package(phigs) works for users.
+include(CMakePackageConfigHelpers)
+install(EXPORT phigsTargets NAMESPACE phigs:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/phigs)
+configure_package_config_file(cmake/phigsConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/phigsConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/phigs)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/phigsConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/phigsConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/phigsConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/phigs)

@@ -1,0 +1,94 @@
+#pragma once
+/// \file ISO 9592 error numbers, their texts, and the error report type.
+#include <string>
+#include <string_view>
+
+namespace phigs {
+
+/// ISO 9592-1 error numbers (values are the standard's numbers). Negative values are
+/// implementation-defined, as the standard allows. A function that fails with an error is
+/// ignored: it changes nothing except reporting the error ("Ignoring function, ...").
+enum class ErrorCode : int {
+  None = 0,
+  // State errors
+  RequiresPhigsClosed = 1,
+  RequiresPhigsOpen = 2,
+  RequiresWorkstationOpen = 3,
+  RequiresAllClosed = 4,
+  RequiresStructureOpen = 5,
+  RequiresStructureClosed = 6,
+  RequiresArchiveOpen = 7,
+  // Workstations
+  WorkstationTypeInvalid = 52,
+  WorkstationIdentifierInUse = 53,
+  WorkstationNotOpen = 54,
+  WorkstationCannotOpen = 55,
+  WorkstationCategoryMI = 57,
+  WorkstationNoOutput = 59,
+  TooManyWorkstations = 63,
+  WorkstationIdentifierInvalid = 65,
+  // Output attributes
+  BundleIndexInvalid = 100,
+  RepresentationNotDefined = 101,
+  LinetypeNotAvailable = 104,
+  MarkerTypeNotAvailable = 105,
+  ColourIndexInvalid = 113,
+  ViewIndexInvalid = 114,
+  ViewIndexNotSettable = 115,
+  ColourOutOfRange = 118,
+  // Transformations and viewing
+  ViewTableFull = 150,
+  WindowInvalid = 151,
+  ViewportInvalid = 152,
+  ViewClippingLimitsInvalid = 153,
+  ViewClippingLimitsOutsideNpc = 154,
+  ProjectionViewportOutsideNpc = 155,
+  WorkstationWindowOutsideNpc = 156,
+  WorkstationViewportOutsideDisplay = 157,
+  FrontEqualsBackPlane = 158,
+  ViewPlaneNormalZero = 159,
+  ViewUpVectorZero = 160,
+  ViewUpParallelToNormal = 161,
+  ProjectionReferencePointBetweenPlanes = 162,
+  ProjectionReferencePointOnViewPlane = 163,
+  BackPlaneInFrontOfFrontPlane = 164,
+  // Structures
+  IgnoringNonexistentStructures = 200,  ///< warning
+  StructureDoesNotExist = 201,
+  ElementDoesNotExist = 202,
+  StartPathNotFound = 203,
+  SearchCeilingOutOfRange = 204,
+  LabelNotFound = 205,
+  LabelsNotFound = 206,
+  PathDepthInvalid = 207,
+  DisplayPriorityOutOfRange = 208,
+  // Archives
+  ArchiveCannotOpen = 400,
+  TooManyArchives = 401,
+  ArchiveIdentifierInUse = 402,
+  NotAnArchive = 403,
+  ArchiveNotOpen = 404,
+  ArchiveConflictAbandon = 405,
+  ArchiveFull = 406,           ///< warning
+  ArchiveMissingStructures = 407,  ///< warning
+  ArchiveMissingCreatedEmpty = 408, ///< warning
+  // System
+  StorageOverflow = 900,
+  StartIndexOutOfRange = 2201,
+  EnumerationOutOfRange = 2202,
+  // Implementation-defined (negative, as ISO 9592 reserves them)
+  NetworkWouldBeCyclic = -100,   ///< an EXECUTE would make the structure network cyclic
+  PointAtInfinity = -101,        ///< TRANSFORM POINT: homogeneous w is 0
+  ValueNotFinite = -102,         ///< a matrix or coordinate is NaN or infinite
+};
+
+/// The ISO text for an error number, starting "Ignoring function, ..." where the standard does.
+std::string_view errorText(ErrorCode code) noexcept;
+
+/// True for the numbers the standard classes as warnings: the function was executed.
+bool isWarning(ErrorCode code) noexcept;
+
+/// "205: Ignoring function, the label does not exist ..." — number and text.
+std::string describe(ErrorCode code);
+
+} // namespace phigs

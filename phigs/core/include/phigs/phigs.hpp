@@ -1,0 +1,199 @@
+#pragma once
+/// \file `Phigs`: an open PHIGS session — the PHIGS state list (open structure, element
+/// pointer, edit mode, error handling), the central structure store and the open workstations.
+///
+/// Every PHIGS function is a member named after it. Functions return the ISO error number
+/// (ErrorCode::None on success) and also report it to the error handler, as ERROR HANDLING
+/// does; a function that fails changes nothing. Inquiries never call the handler: they return
+/// their error indicator in the result, like the C binding's `error_ind`.
+#include <phigs/element.hpp>
+#include <phigs/error.hpp>
+#include <phigs/structure_store.hpp>
+#include <phigs/workstation.hpp>
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace phigs {
+
+enum class EditMode : int { Insert = 0, Replace = 1 };
+enum class StructureStatus : int { NonExistent = 0, Empty = 1, NotEmpty = 2 };
+/// DELETE STRUCTURE NETWORK reference handling (PFLAG_DEL 0, PFLAG_KEEP 1).
+enum class ReferenceFlag : int { Delete = 0, Keep = 1 };
+enum class SearchDirection : int { Backward = 0, Forward = 1 };
+enum class ErrorHandlingMode : int { Off = 0, On = 1 };
+
+/// INQUIRE ... results: the error indicator and the value (meaningful only without error).
+template <class T>
+struct Inquiry {
+  ErrorCode error = ErrorCode::None;
+  T value{};
+  explicit operator bool() const noexcept { return error == ErrorCode::None; }
+};
+
+/// ELEMENT SEARCH result: found element number, or nullopt for status FAILURE.
+using SearchResult = std::optional<int>;
+
+class Phigs {
+ public:
+  /// Receives every error a non-inquiry function raises: number and PHIGS function name.
+  using ErrorHandler = std::function<void(ErrorCode, std::string_view function)>;
+  /// Creates the device of a workstation type at OPEN WORKSTATION.
+  using WorkstationFactory =
+      std::function<std::unique_ptr<Workstation>(WorkstationId, const std::string& connection)>;
+  static constexpr int maxOpenWorkstations = 16;
+
+  /// OPEN PHIGS: an empty store, edit mode INSERT, error handling ON, errors logged to stderr.
+  Phigs();
+  /// CLOSE PHIGS: closes any open workstations (with their implicit update).
+  ~Phigs();
+  Phigs(const Phigs&) = delete;
+  Phigs& operator=(const Phigs&) = delete;
+
+  // ---- Error handling
+  /// Replaces the error handler (the default one writes ERROR LOGGING lines to stderr).
+  void setErrorHandler(ErrorHandler handler);
+  void setErrorHandlingMode(ErrorHandlingMode mode);
+  ErrorHandlingMode errorHandlingMode() const noexcept { return errorMode_; }
+
+  // ---- Structure editing
+  ErrorCode openStructure(StructureId id);
+  ErrorCode closeStructure();
+  ErrorCode setEditMode(EditMode mode);
+  ErrorCode setElementPointer(int elementNumber);
+  ErrorCode offsetElementPointer(int offset);
+  ErrorCode setElementPointerAtLabel(int label);
+  ErrorCode deleteElement();
+  ErrorCode deleteElementRange(int first, int second);
+  ErrorCode deleteElementsBetweenLabels(int label1, int label2);
+  ErrorCode emptyStructure(StructureId id);
+  ErrorCode deleteStructure(StructureId id);
+  ErrorCode deleteStructureNetwork(StructureId id, ReferenceFlag flag);
+  ErrorCode deleteAllStructures();
+  ErrorCode copyAllElementsFromStructure(StructureId id);
+  ErrorCode changeStructureIdentifier(StructureId original, StructureId result);
+  ErrorCode changeStructureReferences(StructureId original, StructureId result);
+  ErrorCode changeStructureIdentifierAndReferences(StructureId original, StructureId result);
+
+  /// Creates an element at the element pointer by the edit-mode rule (the one place it lives):
+  /// INSERT, or EP = 0 → inserted after EP, EP advances onto it; REPLACE → element EP replaced.
+  ErrorCode addElement(Element element);
+
+  // Element-creating functions by their PHIGS names (all go through addElement).
+  ErrorCode setLocalTransformation3(const Matrix4& m, ComposeType type, std::string name = {});
+  ErrorCode setLocalTransformation(const Matrix3& m, ComposeType type, std::string name = {});
+  ErrorCode setGlobalTransformation3(const Matrix4& m, std::string name = {});
+  ErrorCode setGlobalTransformation(const Matrix3& m, std::string name = {});
+  ErrorCode executeStructure(StructureId id);
+  ErrorCode label(int label);
+  ErrorCode applicationData(std::string data);
+  ErrorCode polyline3(std::vector<Point3> points);
+  ErrorCode polyline(std::vector<Point2> points);
+  ErrorCode polymarker3(std::vector<Point3> points);
+  ErrorCode polymarker(std::vector<Point2> points);
+  ErrorCode fillArea3(std::vector<Point3> points);
+  ErrorCode fillArea(std::vector<Point2> points);
+  ErrorCode fillAreaSet3(std::vector<std::vector<Point3>> sets);
+  ErrorCode fillAreaSet(std::vector<std::vector<Point2>> sets);
+  ErrorCode text3(const Point3& position, const std::array<Vector3, 2>& directions, std::string text);
+  ErrorCode text(const Point2& position, std::string text);
+  ErrorCode setPolylineColourIndex(int index);
+  ErrorCode setLinetype(int linetype);
+  ErrorCode setLinewidthScaleFactor(double factor);
+  ErrorCode setPolymarkerColourIndex(int index);
+  ErrorCode setMarkerType(int markerType);
+  ErrorCode setMarkerSizeScaleFactor(double factor);
+  ErrorCode setInteriorColourIndex(int index);
+  ErrorCode setInteriorStyle(InteriorStyle style);
+  ErrorCode setEdgeColourIndex(int index);
+  ErrorCode setEdgeFlag(EdgeFlag flag);
+  ErrorCode setEdgetype(int edgetype);
+  ErrorCode setEdgewidthScaleFactor(double factor);
+  ErrorCode setTextColourIndex(int index);
+  ErrorCode setCharacterHeight(double height);
+  ErrorCode setCharacterUpVector(const Vector2& up);
+  ErrorCode setTextPath(TextPath path);
+  ErrorCode addNamesToSet(std::vector<int> names);
+  ErrorCode removeNamesFromSet(std::vector<int> names);
+  ErrorCode setPickIdentifier(int pickIdentifier);
+  ErrorCode setViewIndex(int viewIndex);
+
+  // ---- Structure inquiries (never call the error handler)
+  /// INQUIRE OPEN STRUCTURE: the open structure, or nullopt (status NONE).
+  std::optional<StructureId> inquireOpenStructure() const noexcept { return open_; }
+  EditMode inquireEditMode() const noexcept { return editMode_; }
+  Inquiry<int> inquireElementPointer() const;
+  /// INQUIRE CURRENT ELEMENT TYPE: NIL at EP = 0.
+  Inquiry<ElementType> inquireCurrentElementType() const;
+  /// INQUIRE CURRENT ELEMENT CONTENT: nullopt (NIL, no content) at EP = 0.
+  Inquiry<std::optional<Element>> inquireCurrentElementContent() const;
+  Inquiry<ElementType> inquireElementType(StructureId id, int elementNumber) const;
+  Inquiry<std::optional<Element>> inquireElementContent(StructureId id, int elementNumber) const;
+  StructureStatus inquireStructureStatus(StructureId id) const;
+  std::vector<StructureId> inquireStructureIdentifiers() const { return store_.identifiers(); }
+  Inquiry<std::vector<Path>> inquirePathsToAncestors(StructureId id, PathOrder order, int depth) const;
+  Inquiry<std::vector<Path>> inquirePathsToDescendants(StructureId id, PathOrder order, int depth) const;
+  /// ELEMENT SEARCH: from `start` (clamped, inclusive) in `direction`, the first element whose
+  /// type is in `include` and not in `exclude` (ElementType::All / Nil as in ISO).
+  Inquiry<SearchResult> elementSearch(StructureId id, int start, SearchDirection direction,
+                                      const std::vector<ElementType>& include,
+                                      const std::vector<ElementType>& exclude) const;
+
+  // ---- Workstations
+  /// Makes a workstation type available to OPEN WORKSTATION.
+  void registerWorkstationType(std::string type, WorkstationFactory factory);
+  std::vector<std::string> workstationTypes() const;
+  ErrorCode openWorkstation(WorkstationId id, const std::string& type, const std::string& connection = {});
+  ErrorCode closeWorkstation(WorkstationId id);
+  /// The open workstation, or nullptr.
+  Workstation* workstation(WorkstationId id) const;
+  std::vector<WorkstationId> inquireOpenWorkstations() const;
+  ErrorCode postStructure(WorkstationId ws, StructureId id, double priority);
+  ErrorCode unpostStructure(WorkstationId ws, StructureId id);
+  ErrorCode unpostAllStructures(WorkstationId ws);
+  ErrorCode updateWorkstation(WorkstationId ws);
+  ErrorCode redrawAllStructures(WorkstationId ws);
+  ErrorCode setDisplayUpdateState(WorkstationId ws, DeferralMode mode);
+  ErrorCode setColourRepresentation(WorkstationId ws, int index, const Colour& colour);
+  ErrorCode setViewRepresentation3(WorkstationId ws, int index, const ViewRepresentation3& view);
+  ErrorCode setWorkstationWindow3(WorkstationId ws, const Limit3& window);
+  ErrorCode setWorkstationViewport3(WorkstationId ws, const Limit3& viewport);
+  ErrorCode setInvisibilityFilter(WorkstationId ws, const Filter& filter);
+  ErrorCode setHighlightingFilter(WorkstationId ws, const Filter& filter);
+  ErrorCode setPickFilter(WorkstationId ws, const Filter& filter);
+  Inquiry<std::vector<PostedStructure>> inquirePostedStructures(WorkstationId ws) const;
+  Inquiry<std::vector<WorkstationId>> inquireSetOfWorkstationsToWhichPosted(StructureId id) const;
+  /// INQUIRE COLOUR REPRESENTATION (REALIZED): undefined indices give index 1's colour.
+  Inquiry<Colour> inquireColourRepresentation(WorkstationId ws, int index) const;
+
+  /// Read access to the central structure store (for traversal and archiving).
+  const StructureStore& store() const noexcept { return store_; }
+
+ private:
+  ErrorCode report(ErrorCode code, std::string_view function) const;
+  int openSize() const;
+  /// Position (1-based) of the first LABEL `label` after element `after`, or 0.
+  int findLabel(int label, int after) const;
+  void removeStructure(StructureId id);
+  void unpostEverywhere(StructureId id);
+  void movePostings(StructureId from, StructureId to);
+  void changed(StructureId id);
+  void postingsChanged(Workstation& ws);
+  Workstation* openWorkstationOrNull(WorkstationId id) const;
+
+  StructureStore store_;
+  std::optional<StructureId> open_;
+  int elementPointer_ = 0;
+  EditMode editMode_ = EditMode::Insert;
+  ErrorHandlingMode errorMode_ = ErrorHandlingMode::On;
+  ErrorHandler handler_;
+  std::map<std::string, WorkstationFactory> factories_;
+  std::map<WorkstationId, std::unique_ptr<Workstation>> workstations_;
+};
+
+} // namespace phigs

@@ -1,0 +1,101 @@
+#pragma once
+/// \file The workstation state list (postings, colour and view tables, filters) and the hooks
+/// a workstation *device* (trace, VTK, ...) implements. The core owns the state; devices live
+/// in other targets and are created through factories registered with `Phigs`.
+#include <phigs/matrix.hpp>
+#include <phigs/name_set.hpp>
+#include <phigs/types.hpp>
+
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace phigs {
+
+class Phigs;
+
+/// A colour in the RGB model, components in [0, 1].
+struct Colour {
+  double red = 0, green = 0, blue = 0;
+  bool operator==(const Colour&) const = default;
+};
+
+/// Pview_rep3: a view table entry.
+struct ViewRepresentation3 {
+  Matrix4 orientation{1.0};
+  Matrix4 mapping{1.0};
+  Limit3 clipLimits{};
+  bool xyClip = true, backClip = true, frontClip = true;
+  bool operator==(const ViewRepresentation3&) const = default;
+};
+
+/// One entry of a workstation's posted list.
+struct PostedStructure {
+  StructureId structure{};
+  double priority = 0.0;
+  std::uint64_t sequence = 0;  ///< posting order, breaks priority ties (later = higher)
+  bool operator==(const PostedStructure&) const = default;
+};
+
+/// Deferral mode of SET DISPLAY UPDATE STATE.
+enum class DeferralMode : int { Asap = 0, Bnig = 1, Bnil = 2, Asti = 3, Wait = 4 };
+
+/// A workstation: its state list and the device hooks. Subclasses draw or record.
+class Workstation {
+ public:
+  Workstation(WorkstationId id, std::string type);
+  virtual ~Workstation();
+  Workstation(const Workstation&) = delete;
+  Workstation& operator=(const Workstation&) = delete;
+
+  WorkstationId id() const noexcept { return id_; }
+  const std::string& type() const noexcept { return type_; }
+
+  /// Posted structures in traversal order: ascending priority, ties in posting order.
+  const std::vector<PostedStructure>& postedStructures() const noexcept { return posted_; }
+  bool isPosted(StructureId id) const noexcept;
+
+  /// The colour actually used for an index: undefined indices use index 1 (ISO).
+  Colour realizedColour(int index) const;
+  const std::map<int, Colour>& colourTable() const noexcept { return colours_; }
+  /// The view used for an index: undefined indices use view 0 (ISO).
+  const ViewRepresentation3& view(int index) const;
+  const std::map<int, ViewRepresentation3>& viewTable() const noexcept { return views_; }
+
+  const Limit3& window() const noexcept { return window_; }
+  const Limit3& viewport() const noexcept { return viewport_; }
+  const Filter& invisibilityFilter() const noexcept { return invisibility_; }
+  const Filter& highlightingFilter() const noexcept { return highlighting_; }
+  const Filter& pickFilter() const noexcept { return pick_; }
+  DeferralMode deferralMode() const noexcept { return deferral_; }
+
+  // ---- Device hooks (called by Phigs; defaults do nothing)
+  /// A structure's content changed (any structure: the device decides if it is visible).
+  virtual void structureChanged(StructureId) {}
+  /// The posted list changed.
+  virtual void postingsChanged() {}
+  /// A colour/view table entry, window, viewport or filter changed.
+  virtual void representationChanged() {}
+  /// UPDATE WORKSTATION: bring the display up to date.
+  virtual void update(const Phigs&) {}
+  /// REDRAW ALL STRUCTURES: clear and retraverse everything.
+  virtual void redraw(const Phigs& phigs) { update(phigs); }
+  /// CLOSE WORKSTATION: an implicit update; the device releases its resources.
+  virtual void close(const Phigs& phigs) { update(phigs); }
+
+ private:
+  friend class Phigs;
+  WorkstationId id_;
+  std::string type_;
+  std::vector<PostedStructure> posted_;
+  std::uint64_t nextSequence_ = 0;
+  std::map<int, Colour> colours_;
+  std::map<int, ViewRepresentation3> views_;
+  Limit3 window_{};
+  Limit3 viewport_{};
+  Filter invisibility_, highlighting_, pick_;
+  DeferralMode deferral_ = DeferralMode::Asap;
+};
+
+} // namespace phigs

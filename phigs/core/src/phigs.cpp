@@ -1,0 +1,697 @@
+#include <phigs/phigs.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <limits>
+#include <set>
+#include <unordered_set>
+
+namespace phigs {
+
+namespace {
+int clampInt(long long value, long long low, long long high) {
+  return static_cast<int>(std::clamp(value, low, high));
+}
+} // namespace
+
+Phigs::Phigs() {
+  handler_ = [](ErrorCode code, std::string_view function) {
+    // ERROR LOGGING: function name and error text, to the error file (stderr).
+    std::cerr << "PHIGS error " << static_cast<int>(code) << " in " << function << ": "
+              << errorText(code) << '\n';
+  };
+}
+
+Phigs::~Phigs() {
+  // CLOSE PHIGS closes what is open; workstations get their implicit update.
+  for (auto& [id, ws] : workstations_) ws->close(*this);
+}
+
+void Phigs::setErrorHandler(ErrorHandler handler) { handler_ = std::move(handler); }
+void Phigs::setErrorHandlingMode(ErrorHandlingMode mode) { errorMode_ = mode; }
+
+ErrorCode Phigs::report(ErrorCode code, std::string_view function) const {
+  if (code != ErrorCode::None && errorMode_ == ErrorHandlingMode::On && handler_)
+    handler_(code, function);
+  return code;
+}
+
+int Phigs::openSize() const { return static_cast<int>(store_.find(*open_)->size()); }
+
+void Phigs::changed(StructureId id) {
+  for (auto& [wsId, ws] : workstations_) ws->structureChanged(id);
+}
+
+void Phigs::postingsChanged(Workstation& ws) { ws.postingsChanged(); }
+
+int Phigs::findLabel(int label, int after) const {
+  const auto& elements = store_.find(*open_)->elements();
+  for (std::size_t i = static_cast<std::size_t>(after); i < elements.size(); ++i) {
+    const auto* l = std::get_if<Label>(&elements[i]);
+    if (l && l->label == label) return static_cast<int>(i) + 1;
+  }
+  return 0;
+}
+
+// ---------------------------------------------------------------- structure editing
+
+ErrorCode Phigs::openStructure(StructureId id) {
+  if (open_) return report(ErrorCode::RequiresStructureClosed, "OPEN STRUCTURE");
+  store_.create(id);
+  open_ = id;
+  elementPointer_ = openSize();  // EP at the last element, so INSERT appends
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::closeStructure() {
+  if (!open_) return report(ErrorCode::RequiresStructureOpen, "CLOSE STRUCTURE");
+  open_.reset();
+  elementPointer_ = 0;
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::setEditMode(EditMode mode) {
+  if (mode != EditMode::Insert && mode != EditMode::Replace)
+    return report(ErrorCode::EnumerationOutOfRange, "SET EDIT MODE");
+  editMode_ = mode;
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::setElementPointer(int n) {
+  if (!open_) return report(ErrorCode::RequiresStructureOpen, "SET ELEMENT POINTER");
+  elementPointer_ = clampInt(n, 0, openSize());
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::offsetElementPointer(int offset) {
+  if (!open_) return report(ErrorCode::RequiresStructureOpen, "OFFSET ELEMENT POINTER");
+  elementPointer_ = clampInt(static_cast<long long>(elementPointer_) + offset, 0, openSize());
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::setElementPointerAtLabel(int label) {
+  constexpr std::string_view fn = "SET ELEMENT POINTER AT LABEL";
+  if (!open_) return report(ErrorCode::RequiresStructureOpen, fn);
+  const int found = findLabel(label, elementPointer_);
+  if (found == 0) return report(ErrorCode::LabelNotFound, fn);
+  elementPointer_ = found;
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::deleteElement() {
+  if (!open_) return report(ErrorCode::RequiresStructureOpen, "DELETE ELEMENT");
+  if (elementPointer_ == 0) return ErrorCode::None;
+  const auto at = static_cast<std::size_t>(elementPointer_ - 1);
+  store_.erase(*open_, at, at + 1);
+  --elementPointer_;
+  changed(*open_);
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::deleteElementRange(int first, int second) {
+  if (!open_) return report(ErrorCode::RequiresStructureOpen, "DELETE ELEMENT RANGE");
+  const int n = openSize();
+  const int low = std::max(std::min(first, second), 1);
+  const int high = std::min(std::max(first, second), n);
+  if (n == 0 || high < 1) return ErrorCode::None;  // nothing deleted: EP unchanged
+  const int from = std::min(low, n);
+  store_.erase(*open_, static_cast<std::size_t>(from - 1), static_cast<std::size_t>(high));
+  elementPointer_ = from - 1;
+  changed(*open_);
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::deleteElementsBetweenLabels(int label1, int label2) {
+  constexpr std::string_view fn = "DELETE ELEMENTS BETWEEN LABELS";
+  if (!open_) return report(ErrorCode::RequiresStructureOpen, fn);
+  const int first = findLabel(label1, elementPointer_);
+  const int second = first ? findLabel(label2, first) : 0;
+  if (first == 0 || second == 0) return report(ErrorCode::LabelsNotFound, fn);
+  if (second > first + 1) {
+    store_.erase(*open_, static_cast<std::size_t>(first), static_cast<std::size_t>(second - 1));
+    changed(*open_);
+  }
+  elementPointer_ = first;
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::emptyStructure(StructureId id) {
+  store_.create(id);
+  if (!store_.find(id)->empty()) {
+    store_.take(id);
+    changed(id);
+  }
+  if (open_ == id) elementPointer_ = 0;
+  return ErrorCode::None;
+}
+
+void Phigs::unpostEverywhere(StructureId id) {
+  for (auto& [wsId, ws] : workstations_) {
+    auto& posted = ws->posted_;
+    const auto before = posted.size();
+    std::erase_if(posted, [id](const PostedStructure& p) { return p.structure == id; });
+    if (posted.size() != before) postingsChanged(*ws);
+  }
+}
+
+void Phigs::removeStructure(StructureId id) {
+  if (!store_.exists(id)) return;
+  const auto removed = store_.removeReferencesTo(id);
+  for (const auto& [parent, numbers] : removed) {
+    if (open_ == parent) {
+      // Deletions at or before EP shift it so it keeps designating the same element (or the
+      // one preceding a deleted element at EP).
+      const auto atOrBefore = std::upper_bound(numbers.begin(), numbers.end(), elementPointer_) -
+                              numbers.begin();
+      elementPointer_ -= static_cast<int>(atOrBefore);
+    }
+    changed(parent);
+  }
+  unpostEverywhere(id);
+  store_.take(id);
+  if (open_ == id) {
+    // As if CLOSE, DELETE, OPEN: it exists again, open, empty, unreferenced, unposted.
+    elementPointer_ = 0;
+  } else {
+    store_.remove(id);
+  }
+  changed(id);
+}
+
+ErrorCode Phigs::deleteStructure(StructureId id) {
+  removeStructure(id);
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::deleteStructureNetwork(StructureId root, ReferenceFlag flag) {
+  if (flag != ReferenceFlag::Delete && flag != ReferenceFlag::Keep)
+    return report(ErrorCode::EnumerationOutOfRange, "DELETE STRUCTURE NETWORK");
+  if (!store_.exists(root)) return ErrorCode::None;
+  const std::vector<StructureId> network = store_.network(root);
+  std::unordered_set<StructureId> doomed(network.begin(), network.end());
+  if (flag == ReferenceFlag::Keep) {
+    // A descendant survives if anything outside the doomed set executes it; survivors keep
+    // their sub-networks. Iterate to the fixpoint (each pass can only free more structures).
+    bool again = true;
+    while (again) {
+      again = false;
+      for (StructureId s : network) {
+        if (s == root || !doomed.contains(s)) continue;
+        for (StructureId parent : store_.parents(s)) {
+          if (!doomed.contains(parent)) {
+            doomed.erase(s);
+            again = true;
+            break;
+          }
+        }
+      }
+    }
+  }
+  for (StructureId s : network)
+    if (doomed.contains(s)) removeStructure(s);
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::deleteAllStructures() {
+  for (auto& [wsId, ws] : workstations_) {
+    if (!ws->posted_.empty()) {
+      ws->posted_.clear();
+      postingsChanged(*ws);
+    }
+  }
+  const std::vector<StructureId> ids = store_.identifiers();
+  store_.clear();
+  if (open_) {
+    store_.create(*open_);
+    elementPointer_ = 0;
+  }
+  for (StructureId id : ids) changed(id);
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::copyAllElementsFromStructure(StructureId id) {
+  constexpr std::string_view fn = "COPY ALL ELEMENTS FROM STRUCTURE";
+  if (!open_) return report(ErrorCode::RequiresStructureOpen, fn);
+  const Structure* source = store_.find(id);
+  if (!source || source->empty()) return ErrorCode::None;
+  std::vector<Element> copies = source->elements();  // snapshot: copying into itself is fine
+  std::vector<StructureId> targets;
+  for (const Element& e : copies)
+    if (const StructureId* t = executedStructure(e)) targets.push_back(*t);
+  if (!targets.empty() && store_.wouldCreateCycle(*open_, targets))
+    return report(ErrorCode::NetworkWouldBeCyclic, fn);
+  const int count = static_cast<int>(copies.size());
+  store_.insert(*open_, static_cast<std::size_t>(elementPointer_), std::move(copies));
+  elementPointer_ += count;  // regardless of edit mode: inserted after EP, EP on the last copy
+  changed(*open_);
+  return ErrorCode::None;
+}
+
+void Phigs::movePostings(StructureId from, StructureId to) {
+  for (auto& [wsId, ws] : workstations_) {
+    auto& posted = ws->posted_;
+    const auto it = std::find_if(posted.begin(), posted.end(),
+                                 [from](const PostedStructure& p) { return p.structure == from; });
+    if (it == posted.end()) continue;
+    const bool targetPosted = ws->isPosted(to);
+    if (targetPosted) {
+      posted.erase(it);  // the result keeps its own priority
+    } else {
+      it->structure = to;  // the result takes over the original's priority and place
+    }
+    postingsChanged(*ws);
+  }
+}
+
+ErrorCode Phigs::changeStructureIdentifier(StructureId original, StructureId result) {
+  if (original == result) {
+    store_.create(result);
+    return ErrorCode::None;
+  }
+  const Structure* orig = store_.find(original);
+  if (orig && store_.wouldCreateCycle(result, store_.children(original)))
+    return report(ErrorCode::NetworkWouldBeCyclic, "CHANGE STRUCTURE IDENTIFIER");
+  std::vector<Element> contents = orig ? store_.take(original) : std::vector<Element>{};
+  store_.create(result);
+  store_.assign(result, std::move(contents));
+  if (orig) {
+    bool posted = false;
+    for (auto& [wsId, ws] : workstations_) posted = posted || ws->isPosted(original);
+    if (open_ == original) {
+      elementPointer_ = 0;
+    } else if (!store_.isReferenced(original) && !posted) {
+      store_.remove(original);
+    }
+    changed(original);
+  }
+  if (open_ == result) elementPointer_ = openSize();
+  changed(result);
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::changeStructureReferences(StructureId original, StructureId result) {
+  if (original == result) return ErrorCode::None;
+  if (store_.isReferenced(original)) {
+    for (StructureId parent : store_.parents(original))
+      if (store_.wouldCreateCycle(parent, {result}))
+        return report(ErrorCode::NetworkWouldBeCyclic, "CHANGE STRUCTURE REFERENCES");
+    const std::vector<StructureId> parents = store_.parents(original);
+    store_.redirectReferences(original, result);
+    for (StructureId parent : parents) changed(parent);
+  }
+  bool posted = false;
+  for (auto& [wsId, ws] : workstations_) posted = posted || ws->isPosted(original);
+  if (posted) {
+    store_.create(result);
+    movePostings(original, result);
+  }
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::changeStructureIdentifierAndReferences(StructureId original, StructureId result) {
+  if (original == result) {
+    store_.create(result);
+    return ErrorCode::None;
+  }
+  constexpr std::string_view fn = "CHANGE STRUCTURE IDENTIFIER AND REFERENCES";
+  const Structure* orig = store_.find(original);
+  if (orig && store_.wouldCreateCycle(result, store_.children(original)))
+    return report(ErrorCode::NetworkWouldBeCyclic, fn);
+  if (orig && store_.isReferenced(original)) {
+    for (StructureId parent : store_.parents(original))
+      if (parent != result && store_.wouldCreateCycle(parent, {result}))
+        return report(ErrorCode::NetworkWouldBeCyclic, fn);
+  }
+  std::vector<Element> contents = orig ? store_.take(original) : std::vector<Element>{};
+  store_.create(result);
+  store_.assign(result, std::move(contents));
+  if (orig) {
+    const std::vector<StructureId> parents = store_.parents(original);
+    store_.redirectReferences(original, result);
+    for (StructureId parent : parents) changed(parent);
+    movePostings(original, result);
+    if (open_ == original)
+      elementPointer_ = 0;
+    else
+      store_.remove(original);
+    changed(original);
+  }
+  if (open_ == result) elementPointer_ = openSize();
+  changed(result);
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::addElement(Element element) {
+  const std::string_view fn = functionName(typeOf(element));
+  if (!open_) return report(ErrorCode::RequiresStructureOpen, fn);
+  if (const ErrorCode invalid = validate(element); invalid != ErrorCode::None)
+    return report(invalid, fn);
+  if (const StructureId* target = executedStructure(element))
+    if (store_.wouldCreateCycle(*open_, {*target}))
+      return report(ErrorCode::NetworkWouldBeCyclic, fn);
+  if (editMode_ == EditMode::Insert || elementPointer_ == 0) {
+    store_.insert(*open_, static_cast<std::size_t>(elementPointer_), std::move(element));
+    ++elementPointer_;
+  } else {
+    store_.replace(*open_, static_cast<std::size_t>(elementPointer_ - 1), std::move(element));
+  }
+  changed(*open_);
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::setLocalTransformation3(const Matrix4& m, ComposeType t, std::string name) {
+  return addElement(SetLocalTransformation3{m, t, std::move(name)});
+}
+ErrorCode Phigs::setLocalTransformation(const Matrix3& m, ComposeType t, std::string name) {
+  return addElement(SetLocalTransformation{m, t, std::move(name)});
+}
+ErrorCode Phigs::setGlobalTransformation3(const Matrix4& m, std::string name) {
+  return addElement(SetGlobalTransformation3{m, std::move(name)});
+}
+ErrorCode Phigs::setGlobalTransformation(const Matrix3& m, std::string name) {
+  return addElement(SetGlobalTransformation{m, std::move(name)});
+}
+ErrorCode Phigs::executeStructure(StructureId id) { return addElement(ExecuteStructure{id}); }
+ErrorCode Phigs::label(int l) { return addElement(Label{l}); }
+ErrorCode Phigs::applicationData(std::string data) { return addElement(ApplicationData{std::move(data)}); }
+ErrorCode Phigs::polyline3(std::vector<Point3> p) { return addElement(Polyline3{std::move(p)}); }
+ErrorCode Phigs::polyline(std::vector<Point2> p) { return addElement(Polyline{std::move(p)}); }
+ErrorCode Phigs::polymarker3(std::vector<Point3> p) { return addElement(Polymarker3{std::move(p)}); }
+ErrorCode Phigs::polymarker(std::vector<Point2> p) { return addElement(Polymarker{std::move(p)}); }
+ErrorCode Phigs::fillArea3(std::vector<Point3> p) { return addElement(FillArea3{std::move(p)}); }
+ErrorCode Phigs::fillArea(std::vector<Point2> p) { return addElement(FillArea{std::move(p)}); }
+ErrorCode Phigs::fillAreaSet3(std::vector<std::vector<Point3>> s) { return addElement(FillAreaSet3{std::move(s)}); }
+ErrorCode Phigs::fillAreaSet(std::vector<std::vector<Point2>> s) { return addElement(FillAreaSet{std::move(s)}); }
+ErrorCode Phigs::text3(const Point3& p, const std::array<Vector3, 2>& d, std::string t) {
+  return addElement(Text3{p, d, std::move(t)});
+}
+ErrorCode Phigs::text(const Point2& p, std::string t) { return addElement(Text{p, std::move(t)}); }
+ErrorCode Phigs::setPolylineColourIndex(int i) { return addElement(SetPolylineColourIndex{i}); }
+ErrorCode Phigs::setLinetype(int t) { return addElement(SetLinetype{t}); }
+ErrorCode Phigs::setLinewidthScaleFactor(double f) { return addElement(SetLinewidthScaleFactor{f}); }
+ErrorCode Phigs::setPolymarkerColourIndex(int i) { return addElement(SetPolymarkerColourIndex{i}); }
+ErrorCode Phigs::setMarkerType(int t) { return addElement(SetMarkerType{t}); }
+ErrorCode Phigs::setMarkerSizeScaleFactor(double f) { return addElement(SetMarkerSizeScaleFactor{f}); }
+ErrorCode Phigs::setInteriorColourIndex(int i) { return addElement(SetInteriorColourIndex{i}); }
+ErrorCode Phigs::setInteriorStyle(InteriorStyle s) { return addElement(SetInteriorStyle{s}); }
+ErrorCode Phigs::setEdgeColourIndex(int i) { return addElement(SetEdgeColourIndex{i}); }
+ErrorCode Phigs::setEdgeFlag(EdgeFlag f) { return addElement(SetEdgeFlag{f}); }
+ErrorCode Phigs::setEdgetype(int t) { return addElement(SetEdgetype{t}); }
+ErrorCode Phigs::setEdgewidthScaleFactor(double f) { return addElement(SetEdgewidthScaleFactor{f}); }
+ErrorCode Phigs::setTextColourIndex(int i) { return addElement(SetTextColourIndex{i}); }
+ErrorCode Phigs::setCharacterHeight(double h) { return addElement(SetCharacterHeight{h}); }
+ErrorCode Phigs::setCharacterUpVector(const Vector2& u) { return addElement(SetCharacterUpVector{u}); }
+ErrorCode Phigs::setTextPath(TextPath p) { return addElement(SetTextPath{p}); }
+ErrorCode Phigs::addNamesToSet(std::vector<int> n) { return addElement(AddNamesToSet{std::move(n)}); }
+ErrorCode Phigs::removeNamesFromSet(std::vector<int> n) { return addElement(RemoveNamesFromSet{std::move(n)}); }
+ErrorCode Phigs::setPickIdentifier(int p) { return addElement(SetPickIdentifier{p}); }
+ErrorCode Phigs::setViewIndex(int v) { return addElement(SetViewIndex{v}); }
+
+// ---------------------------------------------------------------- inquiries
+
+Inquiry<int> Phigs::inquireElementPointer() const {
+  if (!open_) return {ErrorCode::RequiresStructureOpen, 0};
+  return {ErrorCode::None, elementPointer_};
+}
+
+Inquiry<ElementType> Phigs::inquireCurrentElementType() const {
+  if (!open_) return {ErrorCode::RequiresStructureOpen, ElementType::Nil};
+  return inquireElementType(*open_, elementPointer_);
+}
+
+Inquiry<std::optional<Element>> Phigs::inquireCurrentElementContent() const {
+  if (!open_) return {ErrorCode::RequiresStructureOpen, std::nullopt};
+  return inquireElementContent(*open_, elementPointer_);
+}
+
+Inquiry<ElementType> Phigs::inquireElementType(StructureId id, int n) const {
+  const auto content = inquireElementContent(id, n);
+  if (!content) return {content.error, ElementType::Nil};
+  return {ErrorCode::None, content.value ? typeOf(*content.value) : ElementType::Nil};
+}
+
+Inquiry<std::optional<Element>> Phigs::inquireElementContent(StructureId id, int n) const {
+  const Structure* s = store_.find(id);
+  if (!s) return {ErrorCode::StructureDoesNotExist, std::nullopt};
+  if (n < 0 || n > static_cast<int>(s->size())) return {ErrorCode::ElementDoesNotExist, std::nullopt};
+  if (n == 0) return {ErrorCode::None, std::nullopt};
+  return {ErrorCode::None, s->elements()[static_cast<std::size_t>(n - 1)]};
+}
+
+StructureStatus Phigs::inquireStructureStatus(StructureId id) const {
+  const Structure* s = store_.find(id);
+  if (!s) return StructureStatus::NonExistent;
+  return s->empty() ? StructureStatus::Empty : StructureStatus::NotEmpty;
+}
+
+Inquiry<std::vector<Path>> Phigs::inquirePathsToAncestors(StructureId id, PathOrder order,
+                                                          int depth) const {
+  if (!store_.exists(id)) return {ErrorCode::StructureDoesNotExist, {}};
+  if (depth < 0) return {ErrorCode::PathDepthInvalid, {}};
+  return {ErrorCode::None, store_.pathsToAncestors(id, order, depth)};
+}
+
+Inquiry<std::vector<Path>> Phigs::inquirePathsToDescendants(StructureId id, PathOrder order,
+                                                            int depth) const {
+  if (!store_.exists(id)) return {ErrorCode::StructureDoesNotExist, {}};
+  if (depth < 0) return {ErrorCode::PathDepthInvalid, {}};
+  return {ErrorCode::None, store_.pathsToDescendants(id, order, depth)};
+}
+
+Inquiry<SearchResult> Phigs::elementSearch(StructureId id, int start, SearchDirection direction,
+                                           const std::vector<ElementType>& include,
+                                           const std::vector<ElementType>& exclude) const {
+  const Structure* s = store_.find(id);
+  if (!s) return {ErrorCode::StructureDoesNotExist, std::nullopt};
+  const int n = static_cast<int>(s->size());
+  auto listed = [](const std::vector<ElementType>& list, ElementType type) {
+    return std::any_of(list.begin(), list.end(),
+                       [type](ElementType t) { return t == ElementType::All || t == type; });
+  };
+  const int step = direction == SearchDirection::Forward ? 1 : -1;
+  for (int i = std::clamp(start, 0, n); i >= 0 && i <= n; i += step) {
+    const ElementType type =
+        i == 0 ? ElementType::Nil : typeOf(s->elements()[static_cast<std::size_t>(i - 1)]);
+    if (listed(include, type) && !listed(exclude, type)) return {ErrorCode::None, i};
+  }
+  return {ErrorCode::None, std::nullopt};
+}
+
+// ---------------------------------------------------------------- workstations
+
+void Phigs::registerWorkstationType(std::string type, WorkstationFactory factory) {
+  factories_[std::move(type)] = std::move(factory);
+}
+
+std::vector<std::string> Phigs::workstationTypes() const {
+  std::vector<std::string> types;
+  for (const auto& [name, f] : factories_) types.push_back(name);
+  return types;
+}
+
+Workstation* Phigs::openWorkstationOrNull(WorkstationId id) const {
+  const auto it = workstations_.find(id);
+  return it == workstations_.end() ? nullptr : it->second.get();
+}
+
+Workstation* Phigs::workstation(WorkstationId id) const { return openWorkstationOrNull(id); }
+
+std::vector<WorkstationId> Phigs::inquireOpenWorkstations() const {
+  std::vector<WorkstationId> ids;
+  for (const auto& [id, ws] : workstations_) ids.push_back(id);
+  return ids;
+}
+
+ErrorCode Phigs::openWorkstation(WorkstationId id, const std::string& type,
+                                 const std::string& connection) {
+  constexpr std::string_view fn = "OPEN WORKSTATION";
+  if (toInt(id) < 0) return report(ErrorCode::WorkstationIdentifierInvalid, fn);
+  if (workstations_.contains(id)) return report(ErrorCode::WorkstationIdentifierInUse, fn);
+  const auto factory = factories_.find(type);
+  if (factory == factories_.end()) return report(ErrorCode::WorkstationTypeInvalid, fn);
+  if (static_cast<int>(workstations_.size()) >= maxOpenWorkstations)
+    return report(ErrorCode::TooManyWorkstations, fn);
+  std::unique_ptr<Workstation> ws;
+  try {
+    ws = factory->second(id, connection);
+  } catch (const std::exception&) {
+    ws.reset();
+  }
+  if (!ws) return report(ErrorCode::WorkstationCannotOpen, fn);
+  workstations_.emplace(id, std::move(ws));
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::closeWorkstation(WorkstationId id) {
+  const auto it = workstations_.find(id);
+  if (it == workstations_.end()) return report(ErrorCode::WorkstationNotOpen, "CLOSE WORKSTATION");
+  it->second->close(*this);
+  workstations_.erase(it);
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::postStructure(WorkstationId wsId, StructureId id, double priority) {
+  constexpr std::string_view fn = "POST STRUCTURE";
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return report(ErrorCode::WorkstationNotOpen, fn);
+  if (!(priority >= 0.0 && priority <= 1.0)) return report(ErrorCode::DisplayPriorityOutOfRange, fn);
+  store_.create(id);
+  auto& posted = ws->posted_;
+  std::erase_if(posted, [id](const PostedStructure& p) { return p.structure == id; });
+  const PostedStructure entry{id, priority, ws->nextSequence_++};
+  // Ascending priority; among equals the later posting goes last (is "higher").
+  const auto at = std::upper_bound(posted.begin(), posted.end(), entry,
+                                   [](const PostedStructure& a, const PostedStructure& b) {
+                                     return a.priority < b.priority;
+                                   });
+  posted.insert(at, entry);
+  postingsChanged(*ws);
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::unpostStructure(WorkstationId wsId, StructureId id) {
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return report(ErrorCode::WorkstationNotOpen, "UNPOST STRUCTURE");
+  if (std::erase_if(ws->posted_, [id](const PostedStructure& p) { return p.structure == id; }))
+    postingsChanged(*ws);
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::unpostAllStructures(WorkstationId wsId) {
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return report(ErrorCode::WorkstationNotOpen, "UNPOST ALL STRUCTURES");
+  if (!ws->posted_.empty()) {
+    ws->posted_.clear();
+    postingsChanged(*ws);
+  }
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::updateWorkstation(WorkstationId wsId) {
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return report(ErrorCode::WorkstationNotOpen, "UPDATE WORKSTATION");
+  ws->update(*this);
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::redrawAllStructures(WorkstationId wsId) {
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return report(ErrorCode::WorkstationNotOpen, "REDRAW ALL STRUCTURES");
+  ws->redraw(*this);
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::setDisplayUpdateState(WorkstationId wsId, DeferralMode mode) {
+  constexpr std::string_view fn = "SET DISPLAY UPDATE STATE";
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return report(ErrorCode::WorkstationNotOpen, fn);
+  const int v = static_cast<int>(mode);
+  if (v < 0 || v > 4) return report(ErrorCode::EnumerationOutOfRange, fn);
+  ws->deferral_ = mode;
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::setColourRepresentation(WorkstationId wsId, int index, const Colour& c) {
+  constexpr std::string_view fn = "SET COLOUR REPRESENTATION";
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return report(ErrorCode::WorkstationNotOpen, fn);
+  if (index < 0) return report(ErrorCode::ColourIndexInvalid, fn);
+  auto inUnit = [](double v) { return v >= 0.0 && v <= 1.0; };
+  if (!inUnit(c.red) || !inUnit(c.green) || !inUnit(c.blue)) return report(ErrorCode::ColourOutOfRange, fn);
+  ws->colours_[index] = c;
+  ws->representationChanged();
+  return ErrorCode::None;
+}
+
+namespace {
+bool validLimits(const Limit3& l) {
+  return l.xmin < l.xmax && l.ymin < l.ymax && l.zmin <= l.zmax;
+}
+bool withinUnitCube(const Limit3& l) {
+  return l.xmin >= 0 && l.xmax <= 1 && l.ymin >= 0 && l.ymax <= 1 && l.zmin >= 0 && l.zmax <= 1;
+}
+} // namespace
+
+ErrorCode Phigs::setViewRepresentation3(WorkstationId wsId, int index, const ViewRepresentation3& v) {
+  constexpr std::string_view fn = "SET VIEW REPRESENTATION 3";
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return report(ErrorCode::WorkstationNotOpen, fn);
+  if (index < 1) return report(ErrorCode::ViewIndexNotSettable, fn);
+  if (index >= 64 && !ws->views_.contains(index)) return report(ErrorCode::ViewTableFull, fn);
+  if (!validLimits(v.clipLimits)) return report(ErrorCode::ViewClippingLimitsInvalid, fn);
+  if (!withinUnitCube(v.clipLimits)) return report(ErrorCode::ViewClippingLimitsOutsideNpc, fn);
+  if (!isFinite(v.orientation) || !isFinite(v.mapping)) return report(ErrorCode::ValueNotFinite, fn);
+  ws->views_[index] = v;
+  ws->representationChanged();
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::setWorkstationWindow3(WorkstationId wsId, const Limit3& window) {
+  constexpr std::string_view fn = "SET WORKSTATION WINDOW 3";
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return report(ErrorCode::WorkstationNotOpen, fn);
+  if (!validLimits(window)) return report(ErrorCode::WindowInvalid, fn);
+  if (!withinUnitCube(window)) return report(ErrorCode::WorkstationWindowOutsideNpc, fn);
+  ws->window_ = window;
+  ws->representationChanged();
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::setWorkstationViewport3(WorkstationId wsId, const Limit3& viewport) {
+  constexpr std::string_view fn = "SET WORKSTATION VIEWPORT 3";
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return report(ErrorCode::WorkstationNotOpen, fn);
+  if (!validLimits(viewport)) return report(ErrorCode::ViewportInvalid, fn);
+  // Device coordinates are normalised to the display surface: [0,1] in x, y and z.
+  if (!withinUnitCube(viewport)) return report(ErrorCode::WorkstationViewportOutsideDisplay, fn);
+  ws->viewport_ = viewport;
+  ws->representationChanged();
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::setInvisibilityFilter(WorkstationId wsId, const Filter& f) {
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return report(ErrorCode::WorkstationNotOpen, "SET INVISIBILITY FILTER");
+  ws->invisibility_ = f;
+  ws->representationChanged();
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::setHighlightingFilter(WorkstationId wsId, const Filter& f) {
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return report(ErrorCode::WorkstationNotOpen, "SET HIGHLIGHTING FILTER");
+  ws->highlighting_ = f;
+  ws->representationChanged();
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::setPickFilter(WorkstationId wsId, const Filter& f) {
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return report(ErrorCode::WorkstationNotOpen, "SET PICK FILTER");
+  ws->pick_ = f;
+  return ErrorCode::None;
+}
+
+Inquiry<std::vector<PostedStructure>> Phigs::inquirePostedStructures(WorkstationId wsId) const {
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return {ErrorCode::WorkstationNotOpen, {}};
+  return {ErrorCode::None, ws->posted_};
+}
+
+Inquiry<std::vector<WorkstationId>> Phigs::inquireSetOfWorkstationsToWhichPosted(StructureId id) const {
+  if (!store_.exists(id)) return {ErrorCode::StructureDoesNotExist, {}};
+  std::vector<WorkstationId> out;
+  for (const auto& [wsId, ws] : workstations_)
+    if (ws->isPosted(id)) out.push_back(wsId);
+  return {ErrorCode::None, out};
+}
+
+Inquiry<Colour> Phigs::inquireColourRepresentation(WorkstationId wsId, int index) const {
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return {ErrorCode::WorkstationNotOpen, {}};
+  if (index < 0) return {ErrorCode::ColourIndexInvalid, {}};
+  return {ErrorCode::None, ws->realizedColour(index)};
+}
+
+} // namespace phigs

@@ -1,0 +1,319 @@
+#include <phigs/structure_store.hpp>
+
+#include <algorithm>
+#include <cassert>
+#include <set>
+#include <unordered_set>
+
+namespace phigs {
+
+const Structure* StructureStore::find(StructureId id) const {
+  const auto it = nodes_.find(id);
+  return it == nodes_.end() ? nullptr : &it->second;
+}
+
+std::vector<StructureId> StructureStore::identifiers() const {
+  std::vector<StructureId> ids;
+  ids.reserve(nodes_.size());
+  for (const auto& [id, node] : nodes_) ids.push_back(id);
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+Structure& StructureStore::node(StructureId id) { return nodes_[id]; }
+
+void StructureStore::create(StructureId id) { nodes_.try_emplace(id); }
+
+void StructureStore::addReference(StructureId parent, StructureId child) {
+  node(child);  // EXECUTE of a missing structure creates it empty
+  ++nodes_[parent].children_[child];
+  ++nodes_[child].parents_[parent];
+}
+
+void StructureStore::dropReference(StructureId parent, StructureId child) {
+  auto decrement = [](Structure::Counts& counts, StructureId key) {
+    const auto it = counts.find(key);
+    assert(it != counts.end());
+    if (--it->second == 0) counts.erase(it);
+  };
+  decrement(nodes_.at(parent).children_, child);
+  decrement(nodes_.at(child).parents_, parent);
+}
+
+void StructureStore::referenceAll(StructureId parent, const Element& e) {
+  if (const StructureId* child = executedStructure(e)) addReference(parent, *child);
+}
+
+void StructureStore::unreferenceAll(StructureId parent, const Element& e) {
+  if (const StructureId* child = executedStructure(e)) dropReference(parent, *child);
+}
+
+void StructureStore::insert(StructureId id, std::size_t position, Element element) {
+  node(id);
+  referenceAll(id, element);
+  auto& elements = nodes_.at(id).elements_;
+  elements.insert(elements.begin() + static_cast<std::ptrdiff_t>(position), std::move(element));
+}
+
+void StructureStore::insert(StructureId id, std::size_t position, std::vector<Element> added) {
+  node(id);
+  for (const Element& e : added) referenceAll(id, e);
+  auto& elements = nodes_.at(id).elements_;
+  elements.insert(elements.begin() + static_cast<std::ptrdiff_t>(position),
+                  std::make_move_iterator(added.begin()), std::make_move_iterator(added.end()));
+}
+
+void StructureStore::replace(StructureId id, std::size_t position, Element element) {
+  Structure& s = nodes_.at(id);
+  referenceAll(id, element);  // first: the new target may equal the old one
+  unreferenceAll(id, s.elements_[position]);
+  nodes_.at(id).elements_[position] = std::move(element);
+}
+
+void StructureStore::erase(StructureId id, std::size_t first, std::size_t last) {
+  Structure& s = nodes_.at(id);
+  for (std::size_t i = first; i < last; ++i) unreferenceAll(id, s.elements_[i]);
+  s.elements_.erase(s.elements_.begin() + static_cast<std::ptrdiff_t>(first),
+                    s.elements_.begin() + static_cast<std::ptrdiff_t>(last));
+}
+
+void StructureStore::assign(StructureId id, std::vector<Element> elements) {
+  node(id);
+  for (const Element& e : elements) referenceAll(id, e);
+  Structure& s = nodes_.at(id);
+  for (const Element& e : s.elements_) unreferenceAll(id, e);
+  s.elements_ = std::move(elements);
+}
+
+std::vector<Element> StructureStore::take(StructureId id) {
+  Structure& s = nodes_.at(id);
+  for (const Element& e : s.elements_) unreferenceAll(id, e);
+  std::vector<Element> out = std::move(s.elements_);
+  s.elements_.clear();
+  return out;
+}
+
+void StructureStore::remove(StructureId id) {
+  const auto it = nodes_.find(id);
+  if (it == nodes_.end()) return;
+  assert(it->second.parents_.empty());
+  for (const auto& [child, count] : it->second.children_)
+    if (child != id) nodes_.at(child).parents_.erase(id);
+  nodes_.erase(it);
+}
+
+std::vector<std::pair<StructureId, std::vector<int>>> StructureStore::removeReferencesTo(
+    StructureId child) {
+  std::vector<std::pair<StructureId, std::vector<int>>> removed;
+  const auto it = nodes_.find(child);
+  if (it == nodes_.end()) return removed;
+  std::vector<StructureId> parentIds;
+  for (const auto& [parent, count] : it->second.parents_) parentIds.push_back(parent);
+  std::sort(parentIds.begin(), parentIds.end());
+  for (StructureId parent : parentIds) {
+    auto& elements = nodes_.at(parent).elements_;
+    std::vector<int> numbers;
+    // One stable compaction pass: linear in the parent's size, whatever the number of hits.
+    std::size_t out = 0;
+    for (std::size_t in = 0; in < elements.size(); ++in) {
+      const StructureId* target = executedStructure(elements[in]);
+      if (target && *target == child) {
+        numbers.push_back(static_cast<int>(in) + 1);
+        continue;
+      }
+      if (out != in) elements[out] = std::move(elements[in]);
+      ++out;
+    }
+    elements.resize(out);
+    nodes_.at(parent).children_.erase(child);
+    removed.emplace_back(parent, std::move(numbers));
+  }
+  nodes_.at(child).parents_.clear();
+  return removed;
+}
+
+void StructureStore::redirectReferences(StructureId from, StructureId to) {
+  if (from == to || !isReferenced(from)) return;
+  node(to);
+  std::vector<StructureId> parentIds = parents(from);
+  for (StructureId parent : parentIds) {
+    for (Element& e : nodes_.at(parent).elements_) {
+      auto* exec = std::get_if<ExecuteStructure>(&e);
+      if (exec && exec->structure == from) {
+        dropReference(parent, from);
+        addReference(parent, to);
+        exec->structure = to;
+      }
+    }
+  }
+}
+
+bool StructureStore::isReferenced(StructureId id) const {
+  const Structure* s = find(id);
+  return s && !s->parents_.empty();
+}
+
+namespace {
+std::vector<StructureId> sortedKeys(const std::unordered_map<StructureId, std::uint32_t>& m) {
+  std::vector<StructureId> keys;
+  keys.reserve(m.size());
+  for (const auto& [k, v] : m) keys.push_back(k);
+  std::sort(keys.begin(), keys.end());
+  return keys;
+}
+} // namespace
+
+std::vector<StructureId> StructureStore::parents(StructureId id) const {
+  const Structure* s = find(id);
+  return s ? sortedKeys(s->parents_) : std::vector<StructureId>{};
+}
+
+std::vector<StructureId> StructureStore::children(StructureId id) const {
+  const Structure* s = find(id);
+  return s ? sortedKeys(s->children_) : std::vector<StructureId>{};
+}
+
+std::vector<StructureId> StructureStore::network(StructureId id) const {
+  std::vector<StructureId> order;
+  if (!exists(id)) return order;
+  std::unordered_set<StructureId> seen{id};
+  std::vector<StructureId> stack{id};
+  while (!stack.empty()) {
+    const StructureId current = stack.back();
+    stack.pop_back();
+    order.push_back(current);
+    for (const Element& e : nodes_.at(current).elements_)
+      if (const StructureId* child = executedStructure(e))
+        if (seen.insert(*child).second) stack.push_back(*child);
+  }
+  return order;
+}
+
+bool StructureStore::wouldCreateCycle(StructureId parent,
+                                      const std::vector<StructureId>& newChildren) const {
+  for (StructureId child : newChildren)
+    if (child == parent) return true;
+  // Cheap exits that make both build orders (top-down and bottom-up) O(1) per EXECUTE.
+  const Structure* p = find(parent);
+  if (!p || p->parents_.empty()) {
+    // parent has no ancestors: a cycle needs parent reachable from a child, i.e. a path
+    // child → … → parent, whose last step makes parent referenced. None exists.
+    return false;
+  }
+  std::unordered_set<StructureId> seen;
+  std::vector<StructureId> stack;
+  for (StructureId child : newChildren)
+    if (seen.insert(child).second) stack.push_back(child);
+  while (!stack.empty()) {
+    const StructureId current = stack.back();
+    stack.pop_back();
+    if (current == parent) return true;
+    const Structure* s = find(current);
+    if (!s) continue;
+    for (const auto& [next, count] : s->children_)
+      if (seen.insert(next).second) stack.push_back(next);
+  }
+  return false;
+}
+
+namespace {
+
+/// Truncates each path to `depth` pairs at the chosen end and removes duplicates, keeping the
+/// first occurrence's position.
+std::vector<Path> truncateAndDeduplicate(std::vector<Path> paths, PathOrder order, int depth) {
+  if (depth > 0) {
+    const auto d = static_cast<std::size_t>(depth);
+    for (Path& path : paths) {
+      if (path.size() <= d) continue;
+      if (order == PathOrder::TopFirst)
+        path.resize(d);
+      else
+        path.erase(path.begin(), path.end() - static_cast<std::ptrdiff_t>(d));
+    }
+  }
+  std::set<Path> seen;
+  std::vector<Path> unique;
+  for (Path& path : paths)
+    if (seen.insert(path).second) unique.push_back(std::move(path));
+  return unique;
+}
+
+} // namespace
+
+std::vector<Path> StructureStore::pathsToDescendants(StructureId id, PathOrder order,
+                                                     int depth) const {
+  std::vector<Path> paths;
+  if (!exists(id)) return paths;
+  // Iterative depth-first walk: each frame is (structure, next element index).
+  struct Frame { StructureId structure; std::size_t next; bool hadChild; };
+  std::vector<Frame> stack{{id, 0, false}};
+  Path prefix;
+  while (!stack.empty()) {
+    Frame& top = stack.back();
+    const auto& elements = nodes_.at(top.structure).elements_;
+    bool descended = false;
+    while (top.next < elements.size()) {
+      const std::size_t index = top.next++;
+      if (const StructureId* child = executedStructure(elements[index])) {
+        top.hadChild = true;
+        prefix.push_back({top.structure, static_cast<int>(index) + 1});
+        stack.push_back({*child, 0, false});
+        descended = true;
+        break;
+      }
+    }
+    if (descended) continue;
+    if (!top.hadChild) {
+      Path path = prefix;
+      path.push_back({top.structure, 0});
+      paths.push_back(std::move(path));
+    }
+    stack.pop_back();
+    if (!prefix.empty() && !stack.empty()) prefix.pop_back();
+  }
+  return truncateAndDeduplicate(std::move(paths), order, depth);
+}
+
+std::vector<Path> StructureStore::pathsToAncestors(StructureId id, PathOrder order,
+                                                   int depth) const {
+  std::vector<Path> paths;
+  if (!exists(id)) return paths;
+  // Walk upwards. Each frame lists the (parent, element number) references to its structure;
+  // `suffix` holds the pairs below the current frame, bottom last.
+  struct Frame { std::vector<ElementReference> references; std::size_t next; };
+  auto referencesTo = [this](StructureId s) {
+    std::vector<ElementReference> refs;
+    for (StructureId parent : parents(s)) {
+      const auto& elements = nodes_.at(parent).elements_;
+      for (std::size_t i = 0; i < elements.size(); ++i) {
+        const StructureId* target = executedStructure(elements[i]);
+        if (target && *target == s) refs.push_back({parent, static_cast<int>(i) + 1});
+      }
+    }
+    return refs;
+  };
+  std::vector<ElementReference> suffix{{id, 0}};  // reversed: bottom first
+  std::vector<Frame> stack;
+  stack.push_back({referencesTo(id), 0});
+  if (stack.back().references.empty()) return {Path{{id, 0}}};
+  while (!stack.empty()) {
+    Frame& top = stack.back();
+    if (top.next == top.references.size()) {
+      stack.pop_back();
+      suffix.pop_back();
+      continue;
+    }
+    const ElementReference ref = top.references[top.next++];
+    suffix.push_back(ref);
+    auto above = referencesTo(ref.structure);
+    if (above.empty()) {
+      paths.emplace_back(suffix.rbegin(), suffix.rend());
+      suffix.pop_back();
+    } else {
+      stack.push_back({std::move(above), 0});
+    }
+  }
+  return truncateAndDeduplicate(std::move(paths), order, depth);
+}
+
+} // namespace phigs

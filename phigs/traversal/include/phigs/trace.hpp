@@ -1,0 +1,84 @@
+#pragma once
+/// \file Traversal traces: one row per traversal step with L, G and C, numeric and symbolic;
+/// the trace workstation; and the table / JSON / CSV formats.
+#include <phigs/phigs.hpp>
+#include <phigs/symbolic_matrix.hpp>
+#include <phigs/traverser.hpp>
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace phigs {
+
+/// One traversal step.
+struct TraceRow {
+  std::string op;     ///< post, local, global, execute, return, or the element's trace name
+  std::string label;  ///< post(4), local(L41,REPLACE), global(G41), execute(6), return(6->4)
+  StructureId structure{};  ///< the structure the step happened in (the parent, for return)
+  int element = 0;          ///< element number (of the EXECUTE element, for return; 0 for post)
+  int depth = 0;
+  Matrix4 local{1.0}, global{1.0}, composite{1.0};
+  SymbolicMatrix symbolicLocal, symbolicGlobal, symbolicComposite;
+};
+
+/// Observer that records a trace. Symbolic matrices follow the same compose rule as the
+/// numeric ones; an anonymous matrix is named after its element, e.g. `M4.2`.
+class TraceRecorder : public TraversalObserver {
+ public:
+  const std::vector<TraceRow>& rows() const noexcept { return rows_; }
+  std::vector<TraceRow> take() { return std::move(rows_); }
+  void clear() { rows_.clear(); }
+
+  void beginPosted(StructureId root, const TraversalState& state) override;
+  void element(const TraversalContext& at, const Element& e, const TraversalState& state) override;
+  void primitive(const TraversalContext& at, const Element& e, const TraversalState& state) override;
+  void execute(const TraversalContext& at, StructureId child, const TraversalState& state) override;
+  void returned(const TraversalContext& at, StructureId child, const TraversalState& state) override;
+
+ private:
+  struct Symbolic { SymbolicMatrix local, global, composite; };
+  void add(std::string op, std::string label, const TraversalContext& at, const TraversalState& s);
+  std::vector<TraceRow> rows_;
+  Symbolic current_;
+  std::vector<Symbolic> saved_;
+};
+
+/// Traces one posted structure.
+std::vector<TraceRow> traceStructure(const StructureStore& store, StructureId root);
+/// Traces everything posted on a workstation, in priority order.
+std::vector<TraceRow> traceWorkstation(const StructureStore& store, const Workstation& ws);
+
+/// The "trace" workstation type: UPDATE WORKSTATION (and CLOSE) traverses what is posted and
+/// keeps the trace of that traversal.
+class TraceWorkstation : public Workstation {
+ public:
+  explicit TraceWorkstation(WorkstationId id) : Workstation(id, "trace") {}
+  void update(const Phigs& phigs) override;
+  const std::vector<TraceRow>& lastTrace() const noexcept { return trace_; }
+  int updates() const noexcept { return updates_; }
+
+ private:
+  std::vector<TraceRow> trace_;
+  int updates_ = 0;
+};
+
+/// Registers the "trace" workstation type with a PHIGS session.
+void registerTraceWorkstation(Phigs& phigs);
+
+/// The short name a trace uses for an element type: "polyline3", "marker_type", "label", ...
+std::string traceName(ElementType type);
+
+enum class MatrixMode { Numeric, Symbolic };
+
+/// The textbook layout: Operation | Local | Global | Composite, one line per row.
+void writeTable(std::ostream& out, const std::vector<TraceRow>& rows, MatrixMode mode);
+/// {"rows": [{"op", "label", "structure", "element", "depth", "local", "global", "composite"}]}
+/// with matrices as 16 numbers, row-major (numeric) or strings (symbolic).
+void writeJson(std::ostream& out, const std::vector<TraceRow>& rows, MatrixMode mode);
+/// One header line, then op,label,structure,element,depth,local,global,composite.
+void writeCsv(std::ostream& out, const std::vector<TraceRow>& rows, MatrixMode mode);
+/// A matrix printed row-major: "[1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1]" (6 significant digits).
+std::string formatMatrix(const Matrix4& m);
+
+} // namespace phigs

@@ -1,0 +1,171 @@
+#include <phigs/trace.hpp>
+
+#include <phigs/compose.hpp>
+
+#include <cctype>
+#include <sstream>
+#include <type_traits>
+
+namespace phigs {
+
+namespace {
+
+std::string matrixName(const std::string& name, const TraversalContext& at) {
+  if (!name.empty()) return name;
+  return "M" + std::to_string(toInt(at.structure)) + "." + std::to_string(at.element);
+}
+
+std::string number(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+/// The text inside a row label's parentheses for elements other than transformations.
+std::string arguments(const Element& element) {
+  return std::visit(
+      [](const auto& e) -> std::string {
+        using T = std::decay_t<decltype(e)>;
+        if constexpr (requires { e.points; }) {
+          return std::to_string(e.points.size()) + " points";
+        } else if constexpr (requires { e.sets; }) {
+          return std::to_string(e.sets.size()) + " sets";
+        } else if constexpr (requires { e.text; }) {
+          return "\"" + e.text + "\"";
+        } else if constexpr (std::is_same_v<T, Label>) {
+          return std::to_string(e.label);
+        } else if constexpr (std::is_same_v<T, ApplicationData>) {
+          return std::to_string(e.data.size()) + " bytes";
+        } else if constexpr (requires { e.index; }) {
+          return std::to_string(e.index);
+        } else if constexpr (requires { e.factor; }) {
+          return number(e.factor);
+        } else if constexpr (std::is_same_v<T, SetLinetype>) {
+          return std::to_string(e.linetype);
+        } else if constexpr (std::is_same_v<T, SetMarkerType>) {
+          return std::to_string(e.markerType);
+        } else if constexpr (std::is_same_v<T, SetEdgetype>) {
+          return std::to_string(e.edgetype);
+        } else if constexpr (std::is_same_v<T, SetInteriorStyle>) {
+          return std::string(toString(e.style));
+        } else if constexpr (std::is_same_v<T, SetEdgeFlag>) {
+          return std::string(toString(e.flag));
+        } else if constexpr (std::is_same_v<T, SetTextPath>) {
+          return std::string(toString(e.path));
+        } else if constexpr (std::is_same_v<T, SetCharacterHeight>) {
+          return number(e.height);
+        } else if constexpr (std::is_same_v<T, SetCharacterUpVector>) {
+          return number(e.up.x) + "," + number(e.up.y);
+        } else if constexpr (requires { e.names; }) {
+          std::string out;
+          for (int n : e.names) out += (out.empty() ? "" : ",") + std::to_string(n);
+          return out;
+        } else if constexpr (std::is_same_v<T, SetPickIdentifier>) {
+          return std::to_string(e.pickIdentifier);
+        } else if constexpr (std::is_same_v<T, SetViewIndex>) {
+          return std::to_string(e.viewIndex);
+        } else {
+          return {};
+        }
+      },
+      element);
+}
+
+} // namespace
+
+std::string traceName(ElementType type) {
+  std::string name(functionName(type));
+  if (name.rfind("SET ", 0) == 0) name.erase(0, 4);
+  if (name.size() > 2 && name.compare(name.size() - 2, 2, " 3") == 0)
+    name.erase(name.size() - 2, 1);  // "POLYLINE 3" → "POLYLINE3"
+  for (char& c : name) c = c == ' ' ? '_' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return name;
+}
+
+void TraceRecorder::add(std::string op, std::string label, const TraversalContext& at,
+                        const TraversalState& s) {
+  rows_.push_back(TraceRow{std::move(op), std::move(label), at.structure, at.element, at.depth,
+                           s.local, s.global, s.composite, current_.local, current_.global,
+                           current_.composite});
+}
+
+void TraceRecorder::beginPosted(StructureId root, const TraversalState& state) {
+  current_ = Symbolic{};
+  saved_.clear();
+  const TraversalContext at{root, 0, 0, {}};
+  add("post", "post(" + std::to_string(toInt(root)) + ")", at, state);
+}
+
+void TraceRecorder::element(const TraversalContext& at, const Element& element,
+                            const TraversalState& state) {
+  Symbolic& c = current_;
+  std::visit(
+      [&](const auto& e) {
+        using T = std::decay_t<decltype(e)>;
+        if constexpr (std::is_same_v<T, SetLocalTransformation3> ||
+                      std::is_same_v<T, SetLocalTransformation>) {
+          const std::string name = matrixName(e.name, at);
+          c.local = composeLocalTransformation(c.local, SymbolicMatrix(name), e.compose);
+          c.composite = c.global * c.local;
+          add("local", "local(" + name + "," + std::string(toString(e.compose)) + ")", at, state);
+        } else if constexpr (std::is_same_v<T, SetGlobalTransformation3> ||
+                             std::is_same_v<T, SetGlobalTransformation>) {
+          const std::string name = matrixName(e.name, at);
+          c.global = SymbolicMatrix(name);
+          c.composite = c.global * c.local;
+          add("global", "global(" + name + ")", at, state);
+        } else {
+          const std::string op = traceName(typeOf(element));
+          add(op, op + "(" + arguments(element) + ")", at, state);
+        }
+      },
+      element);
+}
+
+void TraceRecorder::primitive(const TraversalContext& at, const Element& element,
+                              const TraversalState& state) {
+  const std::string op = traceName(typeOf(element));
+  add(op, op + "(" + arguments(element) + ")", at, state);
+}
+
+void TraceRecorder::execute(const TraversalContext& at, StructureId child,
+                            const TraversalState& state) {
+  saved_.push_back(current_);
+  current_.global = current_.composite;
+  current_.local = SymbolicMatrix{};
+  add("execute", "execute(" + std::to_string(toInt(child)) + ")", at, state);
+}
+
+void TraceRecorder::returned(const TraversalContext& at, StructureId child,
+                             const TraversalState& state) {
+  current_ = saved_.back();
+  saved_.pop_back();
+  add("return",
+      "return(" + std::to_string(toInt(child)) + "->" + std::to_string(toInt(at.structure)) + ")",
+      at, state);
+}
+
+std::vector<TraceRow> traceStructure(const StructureStore& store, StructureId root) {
+  TraceRecorder recorder;
+  Traverser(store).traverse(root, recorder);
+  return recorder.take();
+}
+
+std::vector<TraceRow> traceWorkstation(const StructureStore& store, const Workstation& ws) {
+  TraceRecorder recorder;
+  Traverser(store).traversePosted(ws, recorder);
+  return recorder.take();
+}
+
+void TraceWorkstation::update(const Phigs& phigs) {
+  trace_ = traceWorkstation(phigs.store(), *this);
+  ++updates_;
+}
+
+void registerTraceWorkstation(Phigs& phigs) {
+  phigs.registerWorkstationType("trace", [](WorkstationId id, const std::string&) {
+    return std::make_unique<TraceWorkstation>(id);
+  });
+}
+
+} // namespace phigs
