@@ -12,7 +12,7 @@ endfunction()
 
 add_subdirectory(core)
 add_subdirectory(traversal)
-foreach(module script vtk cli bench)
+foreach(module script cli golden fuzz vtk hardening bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     add_subdirectory(${module})
   endif()

@@ -20,6 +20,7 @@ std::string_view errorText(ErrorCode code) noexcept {
     case ErrorCode::WorkstationCannotOpen: return "Ignoring function, the specified workstation cannot be opened";
     case ErrorCode::WorkstationCategoryMI: return "Ignoring function, the specified workstation is of category MI";
     case ErrorCode::WorkstationNoOutput: return "Ignoring function, the specified workstation does not have output capability";
+    case ErrorCode::WorkstationNotOutin: return "Ignoring function, the specified workstation is not of category OUTIN";
     case ErrorCode::TooManyWorkstations: return "Ignoring function, opening this workstation would exceed the maximum number of simultaneously open workstations";
     case ErrorCode::WorkstationIdentifierInvalid: return "Ignoring function, the specified workstation identifier is invalid";
     case ErrorCode::BundleIndexInvalid: return "Ignoring function, the bundle index value is less than one";

@@ -687,6 +687,13 @@ Inquiry<std::vector<WorkstationId>> Phigs::inquireSetOfWorkstationsToWhichPosted
   return {ErrorCode::None, out};
 }
 
+Inquiry<std::optional<PickPath>> Phigs::pick(WorkstationId wsId, double x, double y) const {
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return {ErrorCode::WorkstationNotOpen, std::nullopt};
+  if (!ws->hasPickDevice()) return {ErrorCode::WorkstationNotOutin, std::nullopt};
+  return {ErrorCode::None, ws->pick(*this, x, y)};
+}
+
 Inquiry<Colour> Phigs::inquireColourRepresentation(WorkstationId wsId, int index) const {
   Workstation* ws = openWorkstationOrNull(wsId);
   if (!ws) return {ErrorCode::WorkstationNotOpen, {}};

@@ -25,6 +25,7 @@ enum class ErrorCode : int {
   WorkstationCannotOpen = 55,
   WorkstationCategoryMI = 57,
   WorkstationNoOutput = 59,
+  WorkstationNotOutin = 60,
   TooManyWorkstations = 63,
   WorkstationIdentifierInvalid = 65,
   // Output attributes

@@ -168,6 +168,9 @@ class Phigs {
   ErrorCode setPickFilter(WorkstationId ws, const Filter& filter);
   Inquiry<std::vector<PostedStructure>> inquirePostedStructures(WorkstationId ws) const;
   Inquiry<std::vector<WorkstationId>> inquireSetOfWorkstationsToWhichPosted(StructureId id) const;
+  /// PICK (scriptable REQUEST PICK at a device position): error 54 if the workstation is not
+  /// open, 60 if it has no pick device; nullopt value = status NONE (nothing picked).
+  Inquiry<std::optional<PickPath>> pick(WorkstationId ws, double x, double y) const;
   /// INQUIRE COLOUR REPRESENTATION (REALIZED): undefined indices give index 1's colour.
   Inquiry<Colour> inquireColourRepresentation(WorkstationId ws, int index) const;
 

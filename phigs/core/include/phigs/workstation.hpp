@@ -8,6 +8,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,17 @@ struct PostedStructure {
   std::uint64_t sequence = 0;  ///< posting order, breaks priority ties (later = higher)
   bool operator==(const PostedStructure&) const = default;
 };
+
+/// One level of a pick path: the structure, the pick identifier current there, and the element
+/// number (of the EXECUTE element on upper levels, of the picked primitive at the bottom).
+struct PickPathItem {
+  StructureId structure{};
+  int pickIdentifier = 0;
+  int element = 0;
+  bool operator==(const PickPathItem&) const = default;
+};
+/// A pick path, root (the posted structure) first.
+using PickPath = std::vector<PickPathItem>;
 
 /// Deferral mode of SET DISPLAY UPDATE STATE.
 enum class DeferralMode : int { Asap = 0, Bnig = 1, Bnil = 2, Asti = 3, Wait = 4 };
@@ -83,6 +95,11 @@ class Workstation {
   virtual void redraw(const Phigs& phigs) { update(phigs); }
   /// CLOSE WORKSTATION: an implicit update; the device releases its resources.
   virtual void close(const Phigs& phigs) { update(phigs); }
+  /// True for devices with a pick input device (category OUTIN).
+  virtual bool hasPickDevice() const { return false; }
+  /// Picks at a device position (x, y in [0,1], origin lower left): the path of the frontmost
+  /// pickable primitive there (honouring the pick filter), or nullopt if nothing is hit.
+  virtual std::optional<PickPath> pick(const Phigs&, double /*x*/, double /*y*/) { return std::nullopt; }
 
  private:
   friend class Phigs;
