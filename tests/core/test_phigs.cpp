@@ -1,2 +1,1023 @@
+// The PHIGS editing model and error semantics (after NIST PVT 02.x / 05.03 / 09.x and
+// ../shared/reference/phigs-semantics.md §10.2). Every error path asserts the ISO number and
+// that nothing changed.
+#include <phigs/phigs.hpp>
+
 #include <gtest/gtest.h>
-TEST(Placeholder, Compiles) { SUCCEED(); }
+
+#include <map>
+
+using namespace phigs;
+
+namespace {
+
+StructureId S(int id) { return StructureId{id}; }
+constexpr WorkstationId WS{1};
+
+/// Everything a PHIGS function could change.
+struct Snapshot {
+  std::map<StructureId, std::vector<Element>> structures;
+  std::optional<StructureId> open;
+  int elementPointer = -1;
+  EditMode editMode{};
+  std::map<WorkstationId, std::vector<PostedStructure>> posted;
+  bool operator==(const Snapshot&) const = default;
+};
+
+Snapshot snapshot(const Phigs& ph) {
+  Snapshot s;
+  for (StructureId id : ph.inquireStructureIdentifiers())
+    s.structures[id] = ph.store().find(id)->elements();
+  s.open = ph.inquireOpenStructure();
+  s.elementPointer = ph.inquireElementPointer().value;
+  s.editMode = ph.inquireEditMode();
+  for (WorkstationId ws : ph.inquireOpenWorkstations()) s.posted[ws] = ph.inquirePostedStructures(ws).value;
+  return s;
+}
+
+/// A session whose errors are recorded instead of logged.
+struct Session {
+  Phigs ph;
+  std::vector<std::pair<ErrorCode, std::string>> errors;
+  Session() {
+    ph.setErrorHandler([this](ErrorCode c, std::string_view f) { errors.emplace_back(c, std::string(f)); });
+    ph.registerWorkstationType("test", [](WorkstationId id, const std::string&) {
+      return std::make_unique<Workstation>(id, "test");
+    });
+  }
+  /// Asserts that `call` fails with `code`, reports it once for `function`, and changes nothing.
+  template <class F>
+  void expectIgnored(F call, ErrorCode code, const std::string& function) {
+    const Snapshot before = snapshot(ph);
+    errors.clear();
+    EXPECT_EQ(call(), code);
+    ASSERT_EQ(errors.size(), 1u);
+    EXPECT_EQ(errors[0].first, code);
+    EXPECT_EQ(errors[0].second, function);
+    EXPECT_EQ(snapshot(ph), before) << "an ignored function changed state";
+  }
+  int ep() const { return ph.inquireElementPointer().value; }
+  std::vector<int> labels(StructureId id) const {
+    std::vector<int> out;
+    for (const Element& e : ph.store().find(id)->elements()) {
+      const auto* l = std::get_if<Label>(&e);
+      out.push_back(l ? l->label : -1);
+    }
+    return out;
+  }
+  void labelStructure(StructureId id, std::vector<int> labels) {
+    ph.openStructure(id);
+    for (int l : labels) ph.label(l);
+  }
+};
+
+} // namespace
+
+// ---------------------------------------------------------------- open / close (PVT 02.02.01)
+
+TEST(OpenStructure, CreatesAMissingStructureWithTheElementPointerAtZero) {
+  Session s;
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(5)), StructureStatus::NonExistent);
+  EXPECT_EQ(s.ph.openStructure(S(5)), ErrorCode::None);
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(5)), StructureStatus::Empty);
+  EXPECT_EQ(s.ph.inquireOpenStructure(), S(5));
+  EXPECT_EQ(s.ep(), 0);
+}
+
+TEST(OpenStructure, ReopeningPutsTheElementPointerAtTheLastElement) {
+  Session s;
+  s.labelStructure(S(5), {1, 2, 3});
+  s.ph.setElementPointer(1);
+  s.ph.closeStructure();
+  s.ph.openStructure(S(5));
+  EXPECT_EQ(s.ep(), 3);
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(5)), StructureStatus::NotEmpty);
+}
+
+TEST(OpenStructure, WhileAnotherIsOpenIsIgnoredWithError6) {
+  Session s;
+  s.labelStructure(S(1), {1, 2});
+  s.ph.setElementPointer(1);
+  s.expectIgnored([&] { return s.ph.openStructure(S(2)); }, ErrorCode::RequiresStructureClosed, "OPEN STRUCTURE");
+  EXPECT_FALSE(s.ph.store().exists(S(2)));
+}
+
+TEST(CloseStructure, WithNoneOpenIsIgnoredWithError5) {
+  Session s;
+  s.expectIgnored([&] { return s.ph.closeStructure(); }, ErrorCode::RequiresStructureOpen, "CLOSE STRUCTURE");
+  s.ph.openStructure(S(1));
+  EXPECT_EQ(s.ph.closeStructure(), ErrorCode::None);
+  EXPECT_EQ(s.ph.inquireOpenStructure(), std::nullopt);
+  EXPECT_EQ(s.ph.inquireElementPointer().error, ErrorCode::RequiresStructureOpen);
+}
+
+TEST(ElementCreation, WithNoStructureOpenIsIgnoredWithError5NamingTheFunction) {
+  Session s;
+  s.expectIgnored([&] { return s.ph.label(3); }, ErrorCode::RequiresStructureOpen, "LABEL");
+  s.expectIgnored([&] { return s.ph.executeStructure(S(3)); }, ErrorCode::RequiresStructureOpen, "EXECUTE STRUCTURE");
+  s.expectIgnored([&] { return s.ph.setLocalTransformation3(Matrix4(1.0), ComposeType::Replace); },
+                  ErrorCode::RequiresStructureOpen, "SET LOCAL TRANSFORMATION 3");
+  s.expectIgnored([&] { return s.ph.polyline3({}); }, ErrorCode::RequiresStructureOpen, "POLYLINE 3");
+  EXPECT_FALSE(s.ph.store().exists(S(3)));  // the EXECUTE did not create its target
+}
+
+TEST(ElementPointerFunctions, WithNoStructureOpenAreIgnoredWithError5) {
+  Session s;
+  s.expectIgnored([&] { return s.ph.setElementPointer(1); }, ErrorCode::RequiresStructureOpen, "SET ELEMENT POINTER");
+  s.expectIgnored([&] { return s.ph.offsetElementPointer(1); }, ErrorCode::RequiresStructureOpen, "OFFSET ELEMENT POINTER");
+  s.expectIgnored([&] { return s.ph.setElementPointerAtLabel(1); }, ErrorCode::RequiresStructureOpen,
+                  "SET ELEMENT POINTER AT LABEL");
+  s.expectIgnored([&] { return s.ph.deleteElement(); }, ErrorCode::RequiresStructureOpen, "DELETE ELEMENT");
+  s.expectIgnored([&] { return s.ph.deleteElementRange(1, 2); }, ErrorCode::RequiresStructureOpen, "DELETE ELEMENT RANGE");
+  s.expectIgnored([&] { return s.ph.deleteElementsBetweenLabels(1, 2); }, ErrorCode::RequiresStructureOpen,
+                  "DELETE ELEMENTS BETWEEN LABELS");
+  s.expectIgnored([&] { return s.ph.copyAllElementsFromStructure(S(1)); }, ErrorCode::RequiresStructureOpen,
+                  "COPY ALL ELEMENTS FROM STRUCTURE");
+  EXPECT_EQ(s.ph.inquireCurrentElementType().error, ErrorCode::RequiresStructureOpen);
+  EXPECT_EQ(s.ph.inquireCurrentElementContent().error, ErrorCode::RequiresStructureOpen);
+}
+
+// ---------------------------------------------------------------- edit mode (PVT 02.02.03)
+
+TEST(EditMode, DefaultsToInsertAndPersistsAcrossOpenAndClose) {
+  Session s;
+  EXPECT_EQ(s.ph.inquireEditMode(), EditMode::Insert);
+  s.ph.setEditMode(EditMode::Replace);
+  s.ph.openStructure(S(1));
+  s.ph.closeStructure();
+  EXPECT_EQ(s.ph.inquireEditMode(), EditMode::Replace);
+}
+
+TEST(EditMode, OutOfRangeValueIsIgnoredWithError2202) {
+  Session s;
+  s.expectIgnored([&] { return s.ph.setEditMode(static_cast<EditMode>(7)); }, ErrorCode::EnumerationOutOfRange,
+                  "SET EDIT MODE");
+  EXPECT_EQ(s.ph.inquireEditMode(), EditMode::Insert);
+}
+
+TEST(EditMode, InsertPutsTheNewElementAfterThePointerAndMovesOntoIt) {
+  Session s;
+  s.labelStructure(S(35), {11, 12, 13, 14, 15});
+  s.ph.setElementPointer(2);
+  s.ph.label(14);
+  EXPECT_EQ(s.labels(S(35)), (std::vector<int>{11, 12, 14, 13, 14, 15}));
+  EXPECT_EQ(s.ep(), 3);
+  s.ph.setElementPointer(0);
+  s.ph.label(10);
+  EXPECT_EQ(s.labels(S(35)).front(), 10);
+  EXPECT_EQ(s.ep(), 1);
+}
+
+TEST(EditMode, ReplaceOverwritesTheElementAtThePointer) {
+  Session s;
+  s.labelStructure(S(35), {11, 12, 13});
+  s.ph.setEditMode(EditMode::Replace);
+  s.ph.setElementPointer(2);
+  s.ph.label(99);
+  EXPECT_EQ(s.labels(S(35)), (std::vector<int>{11, 99, 13}));
+  EXPECT_EQ(s.ep(), 2);
+}
+
+TEST(EditMode, ReplaceAtPointerZeroInsertsBeforeTheFirstElement) {
+  Session s;
+  s.labelStructure(S(35), {11, 12});
+  s.ph.setEditMode(EditMode::Replace);
+  s.ph.setElementPointer(0);
+  s.ph.label(98);
+  EXPECT_EQ(s.labels(S(35)), (std::vector<int>{98, 11, 12}));
+  EXPECT_EQ(s.ep(), 1);
+}
+
+TEST(EditMode, ReplacingAnExecuteUpdatesReferences) {
+  Session s;
+  s.ph.openStructure(S(1));
+  s.ph.executeStructure(S(2));
+  s.ph.setEditMode(EditMode::Replace);
+  s.ph.executeStructure(S(3));
+  EXPECT_FALSE(s.ph.store().isReferenced(S(2)));
+  EXPECT_TRUE(s.ph.store().isReferenced(S(3)));
+}
+
+// ---------------------------------------------------------------- element pointer
+
+TEST(ElementPointer, SetAndOffsetClampToTheStructure) {
+  Session s;
+  s.labelStructure(S(35), {11, 12, 13, 14, 15});
+  s.ph.setElementPointer(10);
+  EXPECT_EQ(s.ep(), 5);
+  s.ph.setElementPointer(-3);
+  EXPECT_EQ(s.ep(), 0);
+  s.ph.offsetElementPointer(100);
+  EXPECT_EQ(s.ep(), 5);
+  s.ph.offsetElementPointer(-100);
+  EXPECT_EQ(s.ep(), 0);
+  s.ph.offsetElementPointer(2);
+  EXPECT_EQ(s.ep(), 2);
+  s.ph.offsetElementPointer(std::numeric_limits<int>::max());
+  EXPECT_EQ(s.ep(), 5);
+  s.ph.setElementPointer(5);
+  s.ph.offsetElementPointer(std::numeric_limits<int>::min());
+  EXPECT_EQ(s.ep(), 0);
+}
+
+TEST(ElementPointer, PvtSequenceOfSetLabelAndOffset) {
+  Session s;
+  s.labelStructure(S(35), {11, 12, 13, 14, 15});
+  s.ph.setElementPointer(2);
+  EXPECT_EQ(s.ep(), 2);
+  s.ph.setElementPointerAtLabel(15);
+  EXPECT_EQ(s.ep(), 5);
+  s.ph.offsetElementPointer(-3);
+  EXPECT_EQ(s.ep(), 2);
+}
+
+TEST(ElementPointerAtLabel, SearchesForwardFromTheElementAfterThePointer) {
+  Session s;
+  s.labelStructure(S(1), {7, 8, 7, 9});
+  s.ph.setElementPointer(0);
+  s.ph.setElementPointerAtLabel(7);
+  EXPECT_EQ(s.ep(), 1);
+  s.ph.setElementPointerAtLabel(7);  // the current element is not examined
+  EXPECT_EQ(s.ep(), 3);
+}
+
+TEST(ElementPointerAtLabel, MissingLabelIsIgnoredWithError205) {
+  Session s;
+  s.labelStructure(S(1), {7, 8, 7, 9});
+  s.ph.setElementPointer(3);
+  s.expectIgnored([&] { return s.ph.setElementPointerAtLabel(7); }, ErrorCode::LabelNotFound,
+                  "SET ELEMENT POINTER AT LABEL");  // no wrap-around
+  s.expectIgnored([&] { return s.ph.setElementPointerAtLabel(42); }, ErrorCode::LabelNotFound,
+                  "SET ELEMENT POINTER AT LABEL");
+  EXPECT_EQ(s.ep(), 3);
+}
+
+// ---------------------------------------------------------------- deleting (PVT 02.02.04)
+
+TEST(DeleteElement, DeletesAtThePointerAndMovesItBack) {
+  Session s;
+  s.labelStructure(S(100), {1, 2, 4, 3, 4, 6, 5, 6, 8, 7, 8, 10, 9, 10});
+  s.ph.setElementPointer(0);
+  EXPECT_EQ(s.ph.deleteElement(), ErrorCode::None);
+  EXPECT_EQ(s.labels(S(100)).size(), 14u);
+  EXPECT_EQ(s.ep(), 0);
+  s.ph.setElementPointer(1);
+  s.ph.deleteElement();
+  EXPECT_EQ(s.labels(S(100)), (std::vector<int>{2, 4, 3, 4, 6, 5, 6, 8, 7, 8, 10, 9, 10}));
+  EXPECT_EQ(s.ep(), 0);
+  s.ph.setElementPointer(3);
+  s.ph.deleteElement();
+  EXPECT_EQ(s.labels(S(100)), (std::vector<int>{2, 4, 4, 6, 5, 6, 8, 7, 8, 10, 9, 10}));
+  EXPECT_EQ(s.ep(), 2);
+}
+
+TEST(DeleteElementRange, PvtSequenceInReplaceMode) {
+  Session s;
+  s.labelStructure(S(100), {1, 2, 4, 3, 4, 6, 5, 6, 8, 7, 8, 10, 9, 10, 2, 1, 2, 4});
+  s.ph.setEditMode(EditMode::Replace);
+  s.ph.setElementPointer(9);
+  s.ph.deleteElement();
+  EXPECT_EQ(s.labels(S(100)), (std::vector<int>{1, 2, 4, 3, 4, 6, 5, 6, 7, 8, 10, 9, 10, 2, 1, 2, 4}));
+  EXPECT_EQ(s.ep(), 8);
+  s.ph.deleteElementRange(2, 6);
+  EXPECT_EQ(s.labels(S(100)), (std::vector<int>{1, 5, 6, 7, 8, 10, 9, 10, 2, 1, 2, 4}));
+  EXPECT_EQ(s.ep(), 1);
+}
+
+TEST(DeleteElementRange, AcceptsBoundsInEitherOrder) {
+  Session s;
+  s.labelStructure(S(1), {1, 2, 3, 4, 5, 6, 7});
+  s.ph.deleteElementRange(6, 2);
+  EXPECT_EQ(s.labels(S(1)), (std::vector<int>{1, 7}));
+  EXPECT_EQ(s.ep(), 1);
+}
+
+TEST(DeleteElementRange, ClampsBoundsToTheStructure) {
+  Session s;
+  s.labelStructure(S(1), {1, 2, 3, 4, 5});
+  s.ph.setElementPointer(3);
+  s.ph.deleteElementRange(-5, 0);  // nothing deleted: pointer unchanged
+  EXPECT_EQ(s.labels(S(1)).size(), 5u);
+  EXPECT_EQ(s.ep(), 3);
+  s.ph.deleteElementRange(0, 2);
+  EXPECT_EQ(s.labels(S(1)), (std::vector<int>{3, 4, 5}));
+  EXPECT_EQ(s.ep(), 0);
+  s.ph.deleteElementRange(8, 12);  // both clamp to N: the last element goes
+  EXPECT_EQ(s.labels(S(1)), (std::vector<int>{3, 4}));
+  EXPECT_EQ(s.ep(), 2);
+}
+
+TEST(DeleteElementRange, OnAnEmptyStructureDoesNothing) {
+  Session s;
+  s.ph.openStructure(S(1));
+  EXPECT_EQ(s.ph.deleteElementRange(1, 3), ErrorCode::None);
+  EXPECT_EQ(s.ep(), 0);
+}
+
+TEST(DeleteElementsBetweenLabels, DeletesStrictlyBetweenAndLeavesThePointerOnTheFirstLabel) {
+  Session s;
+  s.labelStructure(S(1), {1, 5, 6, 7, 8, 10, 9, 10, 2, 1, 2, 4});
+  s.ph.setElementPointer(0);
+  s.ph.deleteElementsBetweenLabels(5, 10);
+  EXPECT_EQ(s.labels(S(1)), (std::vector<int>{1, 5, 10, 9, 10, 2, 1, 2, 4}));
+  EXPECT_EQ(s.ep(), 2);
+}
+
+TEST(DeleteElementsBetweenLabels, MissingSecondLabelIsIgnoredWithError206) {
+  Session s;
+  s.labelStructure(S(1), {1, 5, 10, 9, 10, 2, 1, 2, 4});
+  s.ph.setElementPointer(0);
+  s.expectIgnored([&] { return s.ph.deleteElementsBetweenLabels(2, 10); }, ErrorCode::LabelsNotFound,
+                  "DELETE ELEMENTS BETWEEN LABELS");
+  s.expectIgnored([&] { return s.ph.deleteElementsBetweenLabels(42, 10); }, ErrorCode::LabelsNotFound,
+                  "DELETE ELEMENTS BETWEEN LABELS");
+}
+
+TEST(DeleteElementsBetweenLabels, AdjacentLabelsDeleteNothingButMoveThePointer) {
+  Session s;
+  s.labelStructure(S(1), {1, 2, 3});
+  s.ph.setElementPointer(0);
+  s.ph.deleteElementsBetweenLabels(1, 2);
+  EXPECT_EQ(s.labels(S(1)), (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(s.ep(), 1);
+}
+
+TEST(DeleteElementsBetweenLabels, TheSameLabelTwiceFindsTheNextOccurrence) {
+  Session s;
+  s.labelStructure(S(1), {7, 1, 2, 7, 3});
+  s.ph.setElementPointer(0);
+  s.ph.deleteElementsBetweenLabels(7, 7);
+  EXPECT_EQ(s.labels(S(1)), (std::vector<int>{7, 7, 3}));
+}
+
+TEST(EmptyStructure, RemovesElementsButKeepsReferencesAndExistence) {
+  Session s;
+  s.ph.openStructure(S(1));
+  s.ph.executeStructure(S(2));
+  s.ph.closeStructure();
+  s.labelStructure(S(2), {1, 2});
+  s.ph.emptyStructure(S(2));
+  EXPECT_EQ(s.ep(), 0);
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(2)), StructureStatus::Empty);
+  EXPECT_TRUE(s.ph.store().isReferenced(S(2)));
+  s.ph.closeStructure();
+  s.ph.emptyStructure(S(777));
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(777)), StructureStatus::Empty);
+}
+
+// ---------------------------------------------------------------- implicit creation
+
+TEST(ImplicitCreation, ExecutePostAndChangeIdentifierCreateStructures) {
+  Session s;
+  s.ph.openStructure(S(1));
+  s.ph.executeStructure(S(50));
+  s.ph.closeStructure();
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(50)), StructureStatus::Empty);
+  s.ph.openWorkstation(WS, "test");
+  s.ph.postStructure(WS, S(51), 0.5);
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(51)), StructureStatus::Empty);
+  s.ph.changeStructureIdentifier(S(60), S(61));
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(61)), StructureStatus::Empty);
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(60)), StructureStatus::NonExistent);
+}
+
+// ---------------------------------------------------------------- delete structure (PVT 02.01.02)
+
+TEST(DeleteStructure, RemovesItAndEveryExecuteThatReferencesIt) {
+  Session s;
+  s.ph.openStructure(S(100));
+  s.ph.executeStructure(S(105));
+  s.ph.executeStructure(S(110));
+  s.ph.closeStructure();
+  s.ph.deleteStructure(S(105));
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(105)), StructureStatus::NonExistent);
+  EXPECT_EQ(s.ph.store().find(S(100))->elements(), std::vector<Element>{ExecuteStructure{S(110)}});
+  const Snapshot before = snapshot(s.ph);
+  EXPECT_EQ(s.ph.deleteStructure(S(25)), ErrorCode::None);  // nonexistent: no effect, no error
+  EXPECT_EQ(snapshot(s.ph), before);
+}
+
+TEST(DeleteStructure, AdjustsThePointerOfTheOpenParent) {
+  for (int pointer : {1, 2}) {
+    Session s;
+    s.ph.openStructure(S(100));
+    s.ph.executeStructure(S(105));
+    s.ph.executeStructure(S(110));
+    s.ph.setElementPointer(pointer);
+    s.ph.deleteStructure(S(105));
+    EXPECT_EQ(s.ep(), pointer - 1) << "EP was " << pointer;
+    if (pointer == 2) {
+      EXPECT_EQ(s.ph.inquireCurrentElementContent().value, Element{ExecuteStructure{S(110)}});
+    }
+  }
+}
+
+TEST(DeleteStructure, OfTheOpenStructureLeavesItOpenEmptyUnreferencedAndUnposted) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  s.ph.openStructure(S(1));
+  s.ph.executeStructure(S(2));
+  s.ph.closeStructure();
+  s.ph.postStructure(WS, S(2), 0.5);
+  s.labelStructure(S(2), {1, 2});
+  s.ph.deleteStructure(S(2));
+  EXPECT_EQ(s.ph.inquireOpenStructure(), S(2));
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(2)), StructureStatus::Empty);
+  EXPECT_EQ(s.ep(), 0);
+  EXPECT_FALSE(s.ph.store().isReferenced(S(2)));
+  EXPECT_TRUE(s.ph.inquirePostedStructures(WS).value.empty());
+}
+
+TEST(DeleteStructureNetwork, KeepSparesStructuresReferencedFromOutside) {
+  Session s;
+  s.ph.openStructure(S(1));  // A = [EXEC B, EXEC C]
+  s.ph.executeStructure(S(2));
+  s.ph.executeStructure(S(3));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(2));  // B = [EXEC D]
+  s.ph.executeStructure(S(4));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(5));  // E = [EXEC C]
+  s.ph.executeStructure(S(3));
+  s.ph.closeStructure();
+  s.ph.deleteStructureNetwork(S(1), ReferenceFlag::Keep);
+  EXPECT_EQ(s.ph.inquireStructureIdentifiers(), (std::vector<StructureId>{S(3), S(5)}));
+  EXPECT_EQ(s.ph.store().find(S(5))->elements(), std::vector<Element>{ExecuteStructure{S(3)}});
+}
+
+TEST(DeleteStructureNetwork, DeleteRemovesEveryDescendantAndItsReferences) {
+  Session s;
+  s.ph.openStructure(S(1));
+  s.ph.executeStructure(S(2));
+  s.ph.executeStructure(S(3));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(2));
+  s.ph.executeStructure(S(4));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(5));
+  s.ph.executeStructure(S(3));
+  s.ph.closeStructure();
+  s.ph.deleteStructureNetwork(S(1), ReferenceFlag::Delete);
+  EXPECT_EQ(s.ph.inquireStructureIdentifiers(), std::vector<StructureId>{S(5)});
+  EXPECT_TRUE(s.ph.store().find(S(5))->empty());
+}
+
+TEST(DeleteStructureNetwork, KeptStructuresKeepTheirSubNetworks) {
+  Session s;
+  s.ph.openStructure(S(1));  // 1 → 2 → 3, and 9 → 2 from outside
+  s.ph.executeStructure(S(2));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(2));
+  s.ph.executeStructure(S(3));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(9));
+  s.ph.executeStructure(S(2));
+  s.ph.closeStructure();
+  s.ph.deleteStructureNetwork(S(1), ReferenceFlag::Keep);
+  EXPECT_EQ(s.ph.inquireStructureIdentifiers(), (std::vector<StructureId>{S(2), S(3), S(9)}));
+}
+
+TEST(DeleteStructureNetwork, BadFlagIsIgnoredWithError2202) {
+  Session s;
+  s.labelStructure(S(1), {1});
+  s.ph.closeStructure();
+  s.expectIgnored([&] { return s.ph.deleteStructureNetwork(S(1), static_cast<ReferenceFlag>(4)); },
+                  ErrorCode::EnumerationOutOfRange, "DELETE STRUCTURE NETWORK");
+}
+
+TEST(DeleteAllStructures, EmptiesTheStoreAndPostingsButKeepsTheOpenStructureOpen) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  s.ph.postStructure(WS, S(3), 0.2);
+  s.labelStructure(S(1), {1, 2});
+  s.ph.deleteAllStructures();
+  EXPECT_EQ(s.ph.inquireStructureIdentifiers(), std::vector<StructureId>{S(1)});
+  EXPECT_EQ(s.ph.inquireOpenStructure(), S(1));
+  EXPECT_EQ(s.ep(), 0);
+  EXPECT_TRUE(s.ph.inquirePostedStructures(WS).value.empty());
+}
+
+// ---------------------------------------------------------------- copy
+
+TEST(CopyAllElements, InsertsAfterThePointerRegardlessOfEditMode) {
+  Session s;
+  s.labelStructure(S(2), {7, 8});
+  s.ph.closeStructure();
+  s.labelStructure(S(1), {1, 2, 3});
+  s.ph.setEditMode(EditMode::Replace);
+  s.ph.setElementPointer(1);
+  s.ph.copyAllElementsFromStructure(S(2));
+  EXPECT_EQ(s.labels(S(1)), (std::vector<int>{1, 7, 8, 2, 3}));
+  EXPECT_EQ(s.ep(), 3);
+}
+
+TEST(CopyAllElements, IntoItselfCopiesASnapshot) {
+  Session s;
+  s.labelStructure(S(1), {1, 2});
+  s.ph.copyAllElementsFromStructure(S(1));
+  EXPECT_EQ(s.labels(S(1)), (std::vector<int>{1, 2, 1, 2}));
+  EXPECT_EQ(s.ep(), 4);
+}
+
+TEST(CopyAllElements, FromAMissingOrEmptyStructureDoesNothing) {
+  Session s;
+  s.labelStructure(S(1), {1});
+  const Snapshot before = snapshot(s.ph);
+  EXPECT_EQ(s.ph.copyAllElementsFromStructure(S(42)), ErrorCode::None);
+  EXPECT_EQ(snapshot(s.ph), before);
+}
+
+TEST(CopyAllElements, CopiedExecutesAddReferences) {
+  Session s;
+  s.ph.openStructure(S(2));
+  s.ph.executeStructure(S(3));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(1));
+  s.ph.copyAllElementsFromStructure(S(2));
+  EXPECT_EQ(s.ph.store().parents(S(3)), (std::vector<StructureId>{S(1), S(2)}));
+}
+
+// ---------------------------------------------------------------- cycles (implementation-defined -100)
+
+TEST(Cycles, ExecuteThatWouldCloseACycleIsIgnored) {
+  Session s;
+  s.ph.openStructure(S(1));
+  s.ph.executeStructure(S(2));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(2));
+  s.ph.executeStructure(S(3));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(3));
+  s.expectIgnored([&] { return s.ph.executeStructure(S(1)); }, ErrorCode::NetworkWouldBeCyclic, "EXECUTE STRUCTURE");
+  s.expectIgnored([&] { return s.ph.executeStructure(S(3)); }, ErrorCode::NetworkWouldBeCyclic, "EXECUTE STRUCTURE");
+  EXPECT_EQ(s.ph.executeStructure(S(4)), ErrorCode::None);
+}
+
+TEST(Cycles, CopyThatWouldCloseACycleIsIgnored) {
+  Session s;
+  s.ph.openStructure(S(1));
+  s.ph.executeStructure(S(2));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(2));
+  s.expectIgnored([&] { return s.ph.copyAllElementsFromStructure(S(1)); }, ErrorCode::NetworkWouldBeCyclic,
+                  "COPY ALL ELEMENTS FROM STRUCTURE");
+}
+
+TEST(Cycles, ChangeReferencesThatWouldCloseACycleIsIgnored) {
+  Session s;
+  s.ph.openStructure(S(1));  // 1 → 2, 3 → 1
+  s.ph.executeStructure(S(2));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(3));
+  s.ph.executeStructure(S(1));
+  s.ph.closeStructure();
+  // Redirecting 1's reference to 2 onto 3 would make 1 → 3 → 1.
+  s.expectIgnored([&] { return s.ph.changeStructureReferences(S(2), S(3)); }, ErrorCode::NetworkWouldBeCyclic,
+                  "CHANGE STRUCTURE REFERENCES");
+}
+
+TEST(Cycles, ChangeIdentifierThatWouldCloseACycleIsIgnored) {
+  Session s;
+  s.ph.openStructure(S(1));  // 1 → 2; giving 2's contents (→ 3) to 3 would make 3 execute itself
+  s.ph.executeStructure(S(2));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(2));
+  s.ph.executeStructure(S(3));
+  s.ph.closeStructure();
+  s.expectIgnored([&] { return s.ph.changeStructureIdentifier(S(2), S(3)); }, ErrorCode::NetworkWouldBeCyclic,
+                  "CHANGE STRUCTURE IDENTIFIER");
+  s.expectIgnored([&] { return s.ph.changeStructureIdentifierAndReferences(S(2), S(3)); },
+                  ErrorCode::NetworkWouldBeCyclic, "CHANGE STRUCTURE IDENTIFIER AND REFERENCES");
+}
+
+// ---------------------------------------------------------------- change identifier / references
+
+TEST(ChangeStructureIdentifier, MovesTheContentsOfAnUnreferencedStructure) {
+  Session s;
+  s.labelStructure(S(1), {1, 2});
+  s.ph.closeStructure();
+  s.ph.changeStructureIdentifier(S(1), S(2));
+  EXPECT_EQ(s.labels(S(2)), (std::vector<int>{1, 2}));
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(1)), StructureStatus::NonExistent);
+}
+
+TEST(ChangeStructureIdentifier, LeavesAReferencedOriginalEmptyAndReferencesUnredirected) {
+  Session s;
+  s.labelStructure(S(1), {1, 2});
+  s.ph.closeStructure();
+  s.ph.openStructure(S(9));
+  s.ph.executeStructure(S(1));
+  s.ph.closeStructure();
+  s.ph.changeStructureIdentifier(S(1), S(2));
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(1)), StructureStatus::Empty);
+  EXPECT_EQ(s.ph.store().find(S(9))->elements(), std::vector<Element>{ExecuteStructure{S(1)}});
+  EXPECT_EQ(s.labels(S(2)), (std::vector<int>{1, 2}));
+}
+
+TEST(ChangeStructureIdentifier, MissingOriginalEmptiesAPostedResultThatStaysPosted) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  s.labelStructure(S(2), {5});
+  s.ph.closeStructure();
+  s.ph.postStructure(WS, S(2), 0.4);
+  s.ph.changeStructureIdentifier(S(1), S(2));
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(2)), StructureStatus::Empty);
+  EXPECT_EQ(s.ph.inquirePostedStructures(WS).value.size(), 1u);
+}
+
+TEST(ChangeStructureIdentifier, OfTheOpenStructureLeavesItOpenAndEmpty) {
+  Session s;
+  s.labelStructure(S(1), {1, 2});
+  s.ph.changeStructureIdentifier(S(1), S(2));
+  EXPECT_EQ(s.ph.inquireOpenStructure(), S(1));
+  EXPECT_EQ(s.ep(), 0);
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(1)), StructureStatus::Empty);
+}
+
+TEST(ChangeStructureIdentifier, IntoTheOpenStructurePutsThePointerAtItsEnd) {
+  Session s;
+  s.labelStructure(S(1), {1, 2, 3});
+  s.ph.closeStructure();
+  s.labelStructure(S(2), {9});
+  s.ph.setElementPointer(0);
+  s.ph.changeStructureIdentifier(S(1), S(2));
+  EXPECT_EQ(s.labels(S(2)), (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(s.ep(), 3);
+}
+
+TEST(ChangeStructureReferences, RedirectsExecutesAndLeavesBothContents) {
+  Session s;
+  s.labelStructure(S(1), {1});
+  s.ph.closeStructure();
+  s.ph.openStructure(S(10));
+  s.ph.executeStructure(S(1));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(11));
+  s.ph.executeStructure(S(2));
+  s.ph.closeStructure();
+  s.ph.changeStructureReferences(S(1), S(2));
+  EXPECT_EQ(s.ph.store().find(S(10))->elements(), std::vector<Element>{ExecuteStructure{S(2)}});
+  EXPECT_EQ(s.ph.store().find(S(11))->elements(), std::vector<Element>{ExecuteStructure{S(2)}});
+  EXPECT_EQ(s.labels(S(1)), std::vector<int>{1});
+}
+
+TEST(ChangeStructureReferences, UnreferencedOriginalChangesNothingInTheStore) {
+  Session s;
+  s.labelStructure(S(1), {1});
+  s.ph.closeStructure();
+  const Snapshot before = snapshot(s.ph);
+  s.ph.changeStructureReferences(S(1), S(2));
+  EXPECT_EQ(snapshot(s.ph), before);
+}
+
+TEST(ChangeStructureReferences, MovesPostingsWithTheOriginalsPriorityUnlessResultIsPosted) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  s.ph.postStructure(WS, S(1), 0.3);
+  s.ph.changeStructureReferences(S(1), S(2));
+  ASSERT_EQ(s.ph.inquirePostedStructures(WS).value.size(), 1u);
+  EXPECT_EQ(s.ph.inquirePostedStructures(WS).value[0].structure, S(2));
+  EXPECT_EQ(s.ph.inquirePostedStructures(WS).value[0].priority, 0.3);
+  s.ph.postStructure(WS, S(3), 0.1);
+  s.ph.postStructure(WS, S(4), 0.7);
+  s.ph.changeStructureReferences(S(3), S(4));
+  const auto posted = s.ph.inquirePostedStructures(WS).value;
+  ASSERT_EQ(posted.size(), 2u);
+  EXPECT_EQ(posted[1].structure, S(4));
+  EXPECT_EQ(posted[1].priority, 0.7);
+}
+
+TEST(ChangeStructureIdentifierAndReferences, RedirectsAndMovesContentsThenRemovesTheOriginal) {
+  Session s;
+  s.labelStructure(S(1), {1, 2});
+  s.ph.closeStructure();
+  s.ph.openStructure(S(10));
+  s.ph.executeStructure(S(1));
+  s.ph.closeStructure();
+  s.ph.changeStructureIdentifierAndReferences(S(1), S(2));
+  EXPECT_EQ(s.ph.store().find(S(10))->elements(), std::vector<Element>{ExecuteStructure{S(2)}});
+  EXPECT_EQ(s.labels(S(2)), (std::vector<int>{1, 2}));
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(1)), StructureStatus::NonExistent);
+}
+
+TEST(ChangeStructureIdentifierAndReferences, OfTheOpenStructureLeavesItOpenAndEmpty) {
+  Session s;
+  s.labelStructure(S(1), {1, 2});
+  s.ph.changeStructureIdentifierAndReferences(S(1), S(2));
+  EXPECT_EQ(s.ph.inquireOpenStructure(), S(1));
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(1)), StructureStatus::Empty);
+  EXPECT_EQ(s.ep(), 0);
+}
+
+TEST(ChangeStructureIdentifier, SameIdentifierChangesNothing) {
+  Session s;
+  s.labelStructure(S(1), {1});
+  s.ph.closeStructure();
+  const Snapshot before = snapshot(s.ph);
+  s.ph.changeStructureIdentifier(S(1), S(1));
+  s.ph.changeStructureReferences(S(1), S(1));
+  s.ph.changeStructureIdentifierAndReferences(S(1), S(1));
+  EXPECT_EQ(snapshot(s.ph), before);
+}
+
+// ---------------------------------------------------------------- inquiries
+
+TEST(Inquiry, ElementTypeAndContentByStructureAndNumber) {
+  Session s;
+  s.ph.openStructure(S(1));
+  s.ph.label(46);
+  EXPECT_EQ(s.ph.inquireCurrentElementType().value, ElementType::Label);
+  EXPECT_EQ(s.ph.inquireCurrentElementContent().value, Element{Label{46}});
+  EXPECT_EQ(s.ph.inquireElementType(S(1), 2).error, ErrorCode::ElementDoesNotExist);
+  EXPECT_EQ(s.ph.inquireElementType(S(1), -1).error, ErrorCode::ElementDoesNotExist);
+  EXPECT_EQ(s.ph.inquireElementType(S(1), 0).value, ElementType::Nil);
+  EXPECT_EQ(s.ph.inquireElementContent(S(1), 0).value, std::nullopt);
+  EXPECT_EQ(s.ph.inquireElementType(S(99), 1).error, ErrorCode::StructureDoesNotExist);
+  s.ph.setElementPointer(0);
+  EXPECT_EQ(s.ph.inquireCurrentElementType().value, ElementType::Nil);
+}
+
+TEST(Inquiry, TransformationElementsReturnMatrixAndComposeTypeExactly) {
+  Session s;
+  const Matrix4 m = translate3({1, 2, 3}) * rotateX(0.25);
+  s.ph.openStructure(S(1));
+  s.ph.setLocalTransformation3(m, ComposeType::Preconcatenate);
+  const Matrix3 m2 = translate({4, 5});
+  s.ph.setLocalTransformation(m2, ComposeType::Postconcatenate);
+  const auto first = std::get<SetLocalTransformation3>(*s.ph.inquireElementContent(S(1), 1).value);
+  EXPECT_EQ(first.matrix, m);
+  EXPECT_EQ(first.compose, ComposeType::Preconcatenate);
+  const auto second = std::get<SetLocalTransformation>(*s.ph.inquireElementContent(S(1), 2).value);
+  EXPECT_EQ(second.matrix, m2);
+  EXPECT_EQ(second.compose, ComposeType::Postconcatenate);
+}
+
+TEST(Inquiry, InquiriesNeverCallTheErrorHandler) {
+  Session s;
+  s.errors.clear();
+  (void)s.ph.inquireElementPointer();
+  (void)s.ph.inquireElementType(S(9), 1);
+  (void)s.ph.inquirePathsToAncestors(S(9), PathOrder::TopFirst, 0);
+  (void)s.ph.inquirePostedStructures(WS);
+  EXPECT_TRUE(s.errors.empty());
+}
+
+TEST(Inquiry, PathsToAncestorsAndDescendantsFollowPvtNetwork) {
+  Session s;
+  s.ph.openStructure(S(1));  // 1 = [EXEC 2, LABEL, EXEC 3]
+  s.ph.executeStructure(S(2));
+  s.ph.label(0);
+  s.ph.executeStructure(S(3));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(2));  // 2 = [LABEL, EXEC 4]
+  s.ph.label(0);
+  s.ph.executeStructure(S(4));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(3));  // 3 = [EXEC 4]
+  s.ph.executeStructure(S(4));
+  s.ph.closeStructure();
+  const std::vector<Path> full{{{S(1), 1}, {S(2), 2}, {S(4), 0}}, {{S(1), 3}, {S(3), 1}, {S(4), 0}}};
+  EXPECT_EQ(s.ph.inquirePathsToDescendants(S(1), PathOrder::TopFirst, 0).value, full);
+  EXPECT_EQ(s.ph.inquirePathsToAncestors(S(4), PathOrder::TopFirst, 0).value, full);
+  EXPECT_EQ(s.ph.inquirePathsToAncestors(S(4), PathOrder::BottomFirst, 1).value, (std::vector<Path>{{{S(4), 0}}}));
+  EXPECT_EQ(s.ph.inquirePathsToAncestors(S(4), PathOrder::BottomFirst, 2).value,
+            (std::vector<Path>{{{S(2), 2}, {S(4), 0}}, {{S(3), 1}, {S(4), 0}}}));
+  EXPECT_EQ(s.ph.inquirePathsToDescendants(S(1), PathOrder::TopFirst, 1).value,
+            (std::vector<Path>{{{S(1), 1}}, {{S(1), 3}}}));
+  EXPECT_EQ(s.ph.inquirePathsToAncestors(S(1), PathOrder::TopFirst, 0).value, (std::vector<Path>{{{S(1), 0}}}));
+  EXPECT_EQ(s.ph.inquirePathsToDescendants(S(4), PathOrder::TopFirst, 0).value, (std::vector<Path>{{{S(4), 0}}}));
+  EXPECT_EQ(s.ph.inquirePathsToAncestors(S(4), PathOrder::TopFirst, -1).error, ErrorCode::PathDepthInvalid);
+  EXPECT_EQ(s.ph.inquirePathsToDescendants(S(99), PathOrder::TopFirst, 0).error, ErrorCode::StructureDoesNotExist);
+}
+
+TEST(Inquiry, ElementSearchFollowsPvtChecks) {
+  Session s;
+  s.ph.openStructure(S(1));  // [LABEL, POLYLINE, LABEL, EXEC]
+  s.ph.label(1);
+  s.ph.polyline({{0, 0}, {1, 1}});
+  s.ph.label(2);
+  s.ph.executeStructure(S(2));
+  const int ep = s.ep();
+  using T = ElementType;
+  auto search = [&](int start, SearchDirection d, std::vector<T> in, std::vector<T> ex = {}) {
+    return s.ph.elementSearch(S(1), start, d, in, ex).value;
+  };
+  EXPECT_EQ(search(0, SearchDirection::Forward, {T::All}), 0);
+  EXPECT_EQ(search(0, SearchDirection::Forward, {T::Label}), 1);
+  EXPECT_EQ(search(1, SearchDirection::Forward, {T::Label}), 1);
+  EXPECT_EQ(search(2, SearchDirection::Forward, {T::Label}), 3);
+  EXPECT_EQ(search(99, SearchDirection::Backward, {T::Label}), 3);
+  EXPECT_EQ(search(0, SearchDirection::Forward, {T::All}, {T::All}), std::nullopt);
+  EXPECT_EQ(search(3, SearchDirection::Backward, {T::Nil}), 0);
+  EXPECT_EQ(search(0, SearchDirection::Forward, {}), std::nullopt);
+  EXPECT_EQ(search(0, SearchDirection::Forward, {T::All}, {T::Nil, T::Label}), 2);
+  EXPECT_EQ(s.ep(), ep);
+  EXPECT_EQ(s.ph.elementSearch(S(9), 0, SearchDirection::Forward, {T::All}, {}).error, ErrorCode::StructureDoesNotExist);
+}
+
+// ---------------------------------------------------------------- element validation at creation
+
+TEST(ElementCreation, InvalidArgumentsAreIgnoredWithTheirIsoNumbers) {
+  Session s;
+  s.ph.openStructure(S(1));
+  s.expectIgnored([&] { return s.ph.setPolylineColourIndex(-1); }, ErrorCode::ColourIndexInvalid,
+                  "SET POLYLINE COLOUR INDEX");
+  s.expectIgnored([&] { return s.ph.setViewIndex(-2); }, ErrorCode::ViewIndexInvalid, "SET VIEW INDEX");
+  s.expectIgnored([&] { return s.ph.setLocalTransformation3(Matrix4(1.0), static_cast<ComposeType>(9)); },
+                  ErrorCode::EnumerationOutOfRange, "SET LOCAL TRANSFORMATION 3");
+  s.expectIgnored([&] { return s.ph.polyline3({{0, 0, std::nan("")}}); }, ErrorCode::ValueNotFinite, "POLYLINE 3");
+}
+
+TEST(ErrorHandling, ModeOffStillIgnoresTheFunctionButCallsNoHandler) {
+  Session s;
+  s.ph.setErrorHandlingMode(ErrorHandlingMode::Off);
+  EXPECT_EQ(s.ph.closeStructure(), ErrorCode::RequiresStructureOpen);
+  EXPECT_TRUE(s.errors.empty());
+  s.ph.setErrorHandlingMode(ErrorHandlingMode::On);
+  s.ph.closeStructure();
+  EXPECT_EQ(s.errors.size(), 1u);
+}
+
+TEST(ErrorText, EveryIsoNumberHasItsText) {
+  EXPECT_EQ(errorText(ErrorCode::LabelNotFound),
+            "Ignoring function, the label does not exist in the open structure between the element pointer and the end of the structure");
+  EXPECT_EQ(describe(ErrorCode::RequiresStructureOpen), "5: Ignoring function, function requires state (PHOP, *, STOP, *)");
+  EXPECT_TRUE(isWarning(ErrorCode::ArchiveMissingCreatedEmpty));
+  EXPECT_FALSE(isWarning(ErrorCode::LabelNotFound));
+}
+
+// ---------------------------------------------------------------- workstations and posting (PVT 05.03)
+
+TEST(Posting, OrdersByPriorityWithLaterPostingsWinningTies) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  s.ph.postStructure(WS, S(10), 0.5);
+  s.ph.postStructure(WS, S(20), 0.5);
+  s.ph.postStructure(WS, S(30), 0.1);
+  auto order = [&] {
+    std::vector<int> ids;
+    for (const auto& p : s.ph.inquirePostedStructures(WS).value) ids.push_back(toInt(p.structure));
+    return ids;
+  };
+  EXPECT_EQ(order(), (std::vector<int>{30, 10, 20}));
+  s.ph.postStructure(WS, S(10), 0.9);
+  EXPECT_EQ(order(), (std::vector<int>{30, 20, 10}));
+  EXPECT_EQ(s.ph.unpostStructure(WS, S(99)), ErrorCode::None);
+  EXPECT_EQ(s.ph.inquireSetOfWorkstationsToWhichPosted(S(20)).value, std::vector<WorkstationId>{WS});
+  s.ph.unpostAllStructures(WS);
+  EXPECT_TRUE(order().empty());
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(20)), StructureStatus::Empty);  // CSS unaffected
+}
+
+TEST(Posting, PriorityOutsideZeroToOneIsIgnoredWithError208) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  s.expectIgnored([&] { return s.ph.postStructure(WS, S(1), 1.5); }, ErrorCode::DisplayPriorityOutOfRange,
+                  "POST STRUCTURE");
+  s.expectIgnored([&] { return s.ph.postStructure(WS, S(1), std::nan("")); }, ErrorCode::DisplayPriorityOutOfRange,
+                  "POST STRUCTURE");
+  EXPECT_FALSE(s.ph.store().exists(S(1)));
+}
+
+TEST(Workstation, FunctionsOnAClosedWorkstationAreIgnoredWithError54) {
+  Session s;
+  const WorkstationId none{7};
+  s.expectIgnored([&] { return s.ph.postStructure(none, S(1), 0.5); }, ErrorCode::WorkstationNotOpen, "POST STRUCTURE");
+  s.expectIgnored([&] { return s.ph.unpostStructure(none, S(1)); }, ErrorCode::WorkstationNotOpen, "UNPOST STRUCTURE");
+  s.expectIgnored([&] { return s.ph.unpostAllStructures(none); }, ErrorCode::WorkstationNotOpen, "UNPOST ALL STRUCTURES");
+  s.expectIgnored([&] { return s.ph.updateWorkstation(none); }, ErrorCode::WorkstationNotOpen, "UPDATE WORKSTATION");
+  s.expectIgnored([&] { return s.ph.redrawAllStructures(none); }, ErrorCode::WorkstationNotOpen, "REDRAW ALL STRUCTURES");
+  s.expectIgnored([&] { return s.ph.closeWorkstation(none); }, ErrorCode::WorkstationNotOpen, "CLOSE WORKSTATION");
+  s.expectIgnored([&] { return s.ph.setColourRepresentation(none, 2, {}); }, ErrorCode::WorkstationNotOpen,
+                  "SET COLOUR REPRESENTATION");
+  EXPECT_EQ(s.ph.inquirePostedStructures(none).error, ErrorCode::WorkstationNotOpen);
+  EXPECT_EQ(s.ph.pick(none, 0.5, 0.5).error, ErrorCode::WorkstationNotOpen);
+}
+
+TEST(Workstation, OpenReportsUnknownTypeIdInUseInvalidIdAndTooMany) {
+  Session s;
+  s.expectIgnored([&] { return s.ph.openWorkstation(WS, "no-such-type"); }, ErrorCode::WorkstationTypeInvalid,
+                  "OPEN WORKSTATION");
+  ASSERT_EQ(s.ph.openWorkstation(WS, "test"), ErrorCode::None);
+  s.expectIgnored([&] { return s.ph.openWorkstation(WS, "test"); }, ErrorCode::WorkstationIdentifierInUse,
+                  "OPEN WORKSTATION");
+  s.expectIgnored([&] { return s.ph.openWorkstation(WorkstationId{-1}, "test"); },
+                  ErrorCode::WorkstationIdentifierInvalid, "OPEN WORKSTATION");
+  for (int id = 2; id <= Phigs::maxOpenWorkstations; ++id)
+    ASSERT_EQ(s.ph.openWorkstation(WorkstationId{id}, "test"), ErrorCode::None);
+  s.expectIgnored([&] { return s.ph.openWorkstation(WorkstationId{100}, "test"); }, ErrorCode::TooManyWorkstations,
+                  "OPEN WORKSTATION");
+}
+
+TEST(Workstation, ADeviceThatCannotOpenReportsError55) {
+  Session s;
+  s.ph.registerWorkstationType("broken", [](WorkstationId, const std::string&) -> std::unique_ptr<Workstation> {
+    throw std::runtime_error("no device");
+  });
+  s.expectIgnored([&] { return s.ph.openWorkstation(WS, "broken"); }, ErrorCode::WorkstationCannotOpen,
+                  "OPEN WORKSTATION");
+}
+
+TEST(Workstation, WithoutAPickDeviceReportsError60) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  EXPECT_EQ(s.ph.pick(WS, 0.5, 0.5).error, ErrorCode::WorkstationNotOutin);
+}
+
+TEST(ColourTable, PredefinesDistinctIndicesZeroAndOneAndRealizesUndefinedAsOne) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  const Colour background = s.ph.inquireColourRepresentation(WS, 0).value;
+  const Colour foreground = s.ph.inquireColourRepresentation(WS, 1).value;
+  EXPECT_NE(background, foreground);
+  EXPECT_EQ(s.ph.inquireColourRepresentation(WS, 37).value, foreground);
+  s.ph.setColourRepresentation(WS, 37, {1, 0, 0});
+  EXPECT_EQ(s.ph.inquireColourRepresentation(WS, 37).value, (Colour{1, 0, 0}));
+}
+
+TEST(ColourTable, InvalidIndexOrComponentIsIgnored) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  s.expectIgnored([&] { return s.ph.setColourRepresentation(WS, -1, {1, 0, 0}); }, ErrorCode::ColourIndexInvalid,
+                  "SET COLOUR REPRESENTATION");
+  s.expectIgnored([&] { return s.ph.setColourRepresentation(WS, 2, {1.5, 0, 0}); }, ErrorCode::ColourOutOfRange,
+                  "SET COLOUR REPRESENTATION");
+  EXPECT_EQ(s.ph.inquireColourRepresentation(WS, 2).value, s.ph.inquireColourRepresentation(WS, 1).value);
+}
+
+TEST(ViewTable, IndexZeroIsFixedAndClipLimitsAreChecked) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  ViewRepresentation3 v;
+  s.expectIgnored([&] { return s.ph.setViewRepresentation3(WS, 0, v); }, ErrorCode::ViewIndexNotSettable,
+                  "SET VIEW REPRESENTATION 3");
+  v.clipLimits.xmin = 0.8;
+  v.clipLimits.xmax = 0.2;
+  s.expectIgnored([&] { return s.ph.setViewRepresentation3(WS, 1, v); }, ErrorCode::ViewClippingLimitsInvalid,
+                  "SET VIEW REPRESENTATION 3");
+  v.clipLimits = {0, 2, 0, 1, 0, 1};
+  s.expectIgnored([&] { return s.ph.setViewRepresentation3(WS, 1, v); }, ErrorCode::ViewClippingLimitsOutsideNpc,
+                  "SET VIEW REPRESENTATION 3");
+  v.clipLimits = {};
+  v.orientation = rotateZ(0.5);
+  EXPECT_EQ(s.ph.setViewRepresentation3(WS, 1, v), ErrorCode::None);
+  EXPECT_EQ(s.ph.workstation(WS)->view(1), v);
+  EXPECT_EQ(s.ph.workstation(WS)->view(5), ViewRepresentation3{});  // undefined → view 0
+}
+
+TEST(WorkstationTransformation, WindowAndViewportAreCheckedAgainstNpcAndDisplay) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  s.expectIgnored([&] { return s.ph.setWorkstationWindow3(WS, {0.5, 0.5, 0, 1, 0, 1}); }, ErrorCode::WindowInvalid,
+                  "SET WORKSTATION WINDOW 3");
+  s.expectIgnored([&] { return s.ph.setWorkstationWindow3(WS, {0, 1.5, 0, 1, 0, 1}); },
+                  ErrorCode::WorkstationWindowOutsideNpc, "SET WORKSTATION WINDOW 3");
+  s.expectIgnored([&] { return s.ph.setWorkstationViewport3(WS, {0, 1, 1, 0, 0, 1}); }, ErrorCode::ViewportInvalid,
+                  "SET WORKSTATION VIEWPORT 3");
+  s.expectIgnored([&] { return s.ph.setWorkstationViewport3(WS, {-1, 1, 0, 1, 0, 1}); },
+                  ErrorCode::WorkstationViewportOutsideDisplay, "SET WORKSTATION VIEWPORT 3");
+  EXPECT_EQ(s.ph.setWorkstationWindow3(WS, {0, 0.5, 0, 0.5, 0, 1}), ErrorCode::None);
+  EXPECT_EQ(s.ph.workstation(WS)->window().xmax, 0.5);
+}
+
+TEST(Filters, EligibilityNeedsInclusionAndNoExclusion) {
+  Filter f;
+  const NameSet names = NameSet::of({1, 2});
+  EXPECT_FALSE(f.eligible(names));  // empty inclusion selects nothing
+  f.inclusion = NameSet::of({2});
+  EXPECT_TRUE(f.eligible(names));
+  f.exclusion = NameSet::of({1});
+  EXPECT_FALSE(f.eligible(names));
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  s.ph.setInvisibilityFilter(WS, f);
+  s.ph.setHighlightingFilter(WS, f);
+  s.ph.setPickFilter(WS, f);
+  EXPECT_EQ(s.ph.workstation(WS)->pickFilter(), f);
+  EXPECT_EQ(s.ph.workstation(WS)->invisibilityFilter(), f);
+}
+
+TEST(Workstation, DevicesHearAboutEditsOfStructures) {
+  struct Recording : Workstation {
+    using Workstation::Workstation;
+    std::vector<StructureId> changedStructures;
+    int postingChanges = 0;
+    void structureChanged(StructureId id) override { changedStructures.push_back(id); }
+    void postingsChanged() override { ++postingChanges; }
+  };
+  Phigs ph;
+  Recording* device = nullptr;
+  ph.registerWorkstationType("rec", [&](WorkstationId id, const std::string&) {
+    auto ws = std::make_unique<Recording>(id, "rec");
+    device = ws.get();
+    return ws;
+  });
+  ph.openWorkstation(WS, "rec");
+  ph.openStructure(S(1));
+  ph.label(1);
+  ph.closeStructure();
+  ph.postStructure(WS, S(1), 0.5);
+  ASSERT_NE(device, nullptr);
+  EXPECT_EQ(device->changedStructures, std::vector<StructureId>{S(1)});
+  EXPECT_EQ(device->postingChanges, 1);
+}
