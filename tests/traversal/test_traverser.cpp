@@ -1,8 +1,264 @@
-#include <phigs/traverser.hpp>
+// The traversal state list: inheritance into EXECUTE, exact restore on return, binding of
+// attributes by primitives, pick paths, posting order and deep networks.
 #include <phigs/phigs.hpp>
+#include <phigs/trace.hpp>
+#include <phigs/traverser.hpp>
 
 #include <gtest/gtest.h>
 
 using namespace phigs;
 
-TEST(Traverser, PlaceholderCompiles) { SUCCEED(); }
+namespace {
+
+StructureId S(int id) { return StructureId{id}; }
+
+/// Records what each primitive bound, and every execute/return.
+struct Recorder : TraversalObserver {
+  struct Bound {
+    StructureId structure;
+    int element;
+    TraversalState state;
+    std::vector<PathLevel> path;
+  };
+  std::vector<Bound> primitives;
+  std::vector<std::string> events;
+  int maxDepth = 0;
+  void beginPosted(StructureId root, const TraversalState&) override {
+    events.push_back("post " + std::to_string(toInt(root)));
+  }
+  void endPosted(StructureId root) override { events.push_back("end " + std::to_string(toInt(root))); }
+  void primitive(const TraversalContext& at, const Element&, const TraversalState& s) override {
+    primitives.push_back({at.structure, at.element, s, {at.path.begin(), at.path.end()}});
+    maxDepth = std::max(maxDepth, at.depth);
+  }
+  void execute(const TraversalContext& at, StructureId child, const TraversalState&) override {
+    events.push_back("execute " + std::to_string(toInt(child)) + " at " + std::to_string(at.element));
+  }
+  void returned(const TraversalContext& at, StructureId child, const TraversalState&) override {
+    events.push_back("return " + std::to_string(toInt(child)) + " to " + std::to_string(toInt(at.structure)));
+  }
+};
+
+Recorder traverse(const Phigs& ph, StructureId root) {
+  Recorder r;
+  Traverser(ph.store()).traverse(root, r);
+  return r;
+}
+
+const std::vector<Point3> kPoint{{0, 0, 0}};
+
+} // namespace
+
+TEST(Traverser, ChildInheritsParentCompositeAsGlobalAndStartsWithIdentityLocal) {
+  // PVT 06.01.02 P10: parent L = T1, child REPLACE L = T2 → child composite T1·T2.
+  const Matrix4 t1 = translate3({1, 0, 0}), t2 = scale3({2, 2, 2});
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setLocalTransformation3(t1, ComposeType::Replace);
+  ph.executeStructure(S(2));
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  ph.openStructure(S(2));
+  ph.polymarker3(kPoint);
+  ph.setLocalTransformation3(t2, ComposeType::Replace);
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  ASSERT_EQ(r.primitives.size(), 3u);
+  EXPECT_EQ(r.primitives[0].state.global, t1);
+  EXPECT_EQ(r.primitives[0].state.local, Matrix4(1.0));
+  EXPECT_EQ(r.primitives[1].state.composite, t1 * t2);
+  EXPECT_EQ(r.primitives[2].state.local, t1);  // restored after return
+  EXPECT_EQ(r.primitives[2].state.composite, t1);
+}
+
+TEST(Traverser, GlobalTransformationInAChildDiscardsTheInheritedPlacementOnlyThere) {
+  const Matrix4 t1 = translate3({1, 0, 0}), tg = rotateZ(0.5), t2 = scale3({3, 3, 3});
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setLocalTransformation3(t1, ComposeType::Replace);
+  ph.executeStructure(S(2));
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  ph.openStructure(S(2));
+  ph.setLocalTransformation3(t2, ComposeType::Replace);
+  ph.setGlobalTransformation3(tg);
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  ASSERT_EQ(r.primitives.size(), 2u);
+  EXPECT_EQ(r.primitives[0].state.composite, tg * t2);
+  EXPECT_EQ(r.primitives[1].state.global, Matrix4(1.0));
+  EXPECT_EQ(r.primitives[1].state.composite, t1);
+}
+
+TEST(Traverser, ComposeTypesFollowIsoInsideAStructure) {
+  const Matrix4 a = translate3({1, 2, 3}), b = rotateX(0.2), c = scale3({1, 2, 1}), g = rotateY(0.1);
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setLocalTransformation3(a, ComposeType::Replace);
+  ph.setLocalTransformation3(b, ComposeType::Postconcatenate);
+  ph.setLocalTransformation3(c, ComposeType::Preconcatenate);
+  ph.setGlobalTransformation3(g);
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  ASSERT_EQ(r.primitives.size(), 1u);
+  EXPECT_EQ(r.primitives[0].state.local, b * a * c);
+  EXPECT_EQ(r.primitives[0].state.composite, g * (b * a * c));
+}
+
+TEST(Traverser, TwoDimensionalTransformationsAreEmbeddedIn3D) {
+  const Matrix3 t = translate({2, 3}), g = rotate(0.3);
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setLocalTransformation(t, ComposeType::Replace);
+  ph.setGlobalTransformation(g);
+  ph.polymarker({{0, 0}});
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  EXPECT_EQ(r.primitives[0].state.local, translate3({2, 3, 0}));
+  EXPECT_EQ(r.primitives[0].state.global, expand2D(g));
+}
+
+TEST(Traverser, AttributesSetInAChildAreRestoredOnReturn) {
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setPolylineColourIndex(2);
+  ph.addNamesToSet({1, 2});
+  ph.setPickIdentifier(7);
+  ph.executeStructure(S(2));
+  ph.polyline3({{0, 0, 0}, {1, 0, 0}});
+  ph.closeStructure();
+  ph.openStructure(S(2));
+  ph.polyline3({{0, 0, 0}, {1, 0, 0}});  // inherits
+  ph.setPolylineColourIndex(5);
+  ph.setLinetype(2);
+  ph.setLinewidthScaleFactor(3);
+  ph.setInteriorStyle(InteriorStyle::Solid);
+  ph.setEdgeFlag(EdgeFlag::On);
+  ph.setCharacterUpVector({1, 0});
+  ph.setTextPath(TextPath::Up);
+  ph.setCharacterHeight(0.5);
+  ph.setMarkerType(4);
+  ph.setMarkerSizeScaleFactor(2);
+  ph.setPolymarkerColourIndex(3);
+  ph.setInteriorColourIndex(4);
+  ph.setEdgeColourIndex(6);
+  ph.setEdgetype(3);
+  ph.setEdgewidthScaleFactor(2.5);
+  ph.setTextColourIndex(8);
+  ph.addNamesToSet({3});
+  ph.removeNamesFromSet({1});
+  ph.setPickIdentifier(9);
+  ph.setViewIndex(2);
+  ph.polyline3({{0, 0, 0}, {1, 0, 0}});
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  ASSERT_EQ(r.primitives.size(), 3u);
+  const TraversalState& inherited = r.primitives[0].state;
+  EXPECT_EQ(inherited.polylineColourIndex, 2);
+  EXPECT_EQ(inherited.nameSet, NameSet::of({1, 2}));
+  EXPECT_EQ(inherited.pickIdentifier, 7);
+  const TraversalState& changed = r.primitives[1].state;
+  EXPECT_EQ(changed.polylineColourIndex, 5);
+  EXPECT_EQ(changed.linetype, 2);
+  EXPECT_EQ(changed.interiorStyle, InteriorStyle::Solid);
+  EXPECT_EQ(changed.textPath, TextPath::Up);
+  EXPECT_EQ(changed.nameSet, NameSet::of({2, 3}));
+  EXPECT_EQ(changed.viewIndex, 2);
+  // After return every entry is exactly the parent's again.
+  EXPECT_EQ(r.primitives[2].state, inherited);
+}
+
+TEST(Traverser, PostedRootsStartFromTheInitialStateList) {
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setPolylineColourIndex(4);
+  ph.setLocalTransformation3(translate3({1, 1, 1}), ComposeType::Replace);
+  ph.closeStructure();
+  ph.openStructure(S(2));
+  ph.polyline3({{0, 0, 0}, {1, 0, 0}});
+  ph.closeStructure();
+  ph.registerWorkstationType("test", [](WorkstationId id, const std::string&) {
+    return std::make_unique<Workstation>(id, "test");
+  });
+  ph.openWorkstation(WorkstationId{1}, "test");
+  ph.postStructure(WorkstationId{1}, S(1), 0.1);
+  ph.postStructure(WorkstationId{1}, S(2), 0.2);
+  Recorder r;
+  Traverser(ph.store()).traversePosted(*ph.workstation(WorkstationId{1}), r);
+  ASSERT_EQ(r.primitives.size(), 1u);
+  EXPECT_EQ(r.primitives[0].state, TraversalState{});
+  EXPECT_EQ(r.events, (std::vector<std::string>{"post 1", "end 1", "post 2", "end 2"}));
+}
+
+TEST(Traverser, InitialStateHasTheIsoDefaults) {
+  const TraversalState s;
+  EXPECT_EQ(s.markerType, 3);
+  EXPECT_EQ(s.interiorStyle, InteriorStyle::Hollow);
+  EXPECT_EQ(s.edgeFlag, EdgeFlag::Off);
+  EXPECT_EQ(s.characterHeight, 0.01);
+  EXPECT_EQ(s.characterUpVector, Vector2(0, 1));
+  EXPECT_EQ(s.polylineColourIndex, 1);
+  EXPECT_TRUE(s.nameSet.empty());
+  EXPECT_EQ(s.composite, Matrix4(1.0));
+}
+
+TEST(Traverser, PathsGiveStructureElementAndPickIdentifierPerLevel) {
+  // A shared leaf executed twice: each instance has its own path.
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setPickIdentifier(10);
+  ph.executeStructure(S(2));
+  ph.setPickIdentifier(11);
+  ph.executeStructure(S(2));
+  ph.closeStructure();
+  ph.openStructure(S(2));
+  ph.label(0);
+  ph.setPickIdentifier(20);
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  ASSERT_EQ(r.primitives.size(), 2u);
+  EXPECT_EQ(r.primitives[0].path, (std::vector<PathLevel>{{S(1), 2, 10}, {S(2), 3, 20}}));
+  EXPECT_EQ(r.primitives[1].path, (std::vector<PathLevel>{{S(1), 4, 11}, {S(2), 3, 20}}));
+  EXPECT_EQ(r.events, (std::vector<std::string>{"post 1", "execute 2 at 2", "return 2 to 1", "execute 2 at 4",
+                                                "return 2 to 1", "end 1"}));
+}
+
+TEST(Traverser, DeepChainsTraverseWithoutStackOverflow) {
+  constexpr int depth = 20000;
+  Phigs ph;
+  for (int i = 0; i < depth; ++i) {
+    ph.openStructure(S(i));
+    ph.setLocalTransformation3(translate3({1, 0, 0}), ComposeType::Preconcatenate);
+    ph.executeStructure(S(i + 1));
+    ph.closeStructure();
+  }
+  ph.openStructure(S(depth));
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(0));
+  ASSERT_EQ(r.primitives.size(), 1u);
+  EXPECT_EQ(r.maxDepth, depth);
+  EXPECT_EQ(entry(r.primitives[0].state.composite, 0, 3), depth);
+}
+
+TEST(Traverser, EditsShowUpOnTheNextTraversal) {
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setLocalTransformation3(translate3({1, 0, 0}), ComposeType::Replace);
+  ph.polymarker3(kPoint);
+  EXPECT_EQ(traverse(ph, S(1)).primitives[0].state.composite, translate3({1, 0, 0}));
+  ph.setEditMode(EditMode::Replace);
+  ph.setElementPointer(1);
+  ph.setLocalTransformation3(translate3({5, 0, 0}), ComposeType::Replace);
+  EXPECT_EQ(traverse(ph, S(1)).primitives[0].state.composite, translate3({5, 0, 0}));
+}
+
+TEST(Traverser, MissingRootTraversesNothing) {
+  Phigs ph;
+  const Recorder r = traverse(ph, S(42));
+  EXPECT_TRUE(r.events.empty());
+}
