@@ -15,7 +15,7 @@ enum class Traverser::Field : std::uint8_t {
 
 void Traverser::log(Field f, int i, double a, double b) {
   // The root's changes never need undoing: nothing is restored after the posted structure.
-  if (frames_.size() > 1) undo_.push_back(Undo{f, i, a, b});
+  if (depth_ > 0) undo_.push_back(Undo{f, i, a, b});
 }
 
 void Traverser::undoTo(std::size_t mark) {
@@ -48,21 +48,36 @@ void Traverser::undoTo(std::size_t mark) {
   }
 }
 
-void Traverser::apply(const Element& element) {
+bool Traverser::apply(const Element& element, Frame& frame) {
   TraversalState& s = state_;
-  std::visit(
-      [&](const auto& e) {
+  // The parent's C equals the child's G until the child sets G: save it then, not at EXECUTE.
+  auto saveComposite = [&] {
+    if (depth_ > 0 && !frame.compositeSaved) {
+      frame.savedComposite = s.global;
+      frame.compositeSaved = true;
+    }
+  };
+  return std::visit(
+      [&](const auto& e) -> bool {
         using T = std::decay_t<decltype(e)>;
-        if constexpr (std::is_same_v<T, SetLocalTransformation3>) {
+        if constexpr (std::is_same_v<T, Polyline3> || std::is_same_v<T, Polyline> ||
+                      std::is_same_v<T, Polymarker3> || std::is_same_v<T, Polymarker> ||
+                      std::is_same_v<T, FillArea3> || std::is_same_v<T, FillArea> ||
+                      std::is_same_v<T, FillAreaSet3> || std::is_same_v<T, FillAreaSet> ||
+                      std::is_same_v<T, Text3> || std::is_same_v<T, Text>) {
+          return true;  // output primitives bind the state but do not change it
+        } else if constexpr (std::is_same_v<T, SetLocalTransformation3>) {
           s.local = composeLocalTransformation(s.local, e.matrix, e.compose);
           s.composite = s.global * s.local;
         } else if constexpr (std::is_same_v<T, SetLocalTransformation>) {
           s.local = composeLocalTransformation(s.local, expand2D(e.matrix), e.compose);
           s.composite = s.global * s.local;
         } else if constexpr (std::is_same_v<T, SetGlobalTransformation3>) {
+          saveComposite();
           s.global = e.matrix;
           s.composite = s.global * s.local;
         } else if constexpr (std::is_same_v<T, SetGlobalTransformation>) {
+          saveComposite();
           s.global = expand2D(e.matrix);
           s.composite = s.global * s.local;
         } else if constexpr (std::is_same_v<T, SetPolylineColourIndex>) {
@@ -126,71 +141,100 @@ void Traverser::apply(const Element& element) {
           log(Field::ViewIndex, s.viewIndex);
           s.viewIndex = e.viewIndex;
         }
-        // LABEL, APPLICATION DATA and primitives do not change the state list.
+        // LABEL and APPLICATION DATA do not change the state list (EXECUTE never gets here).
+        return false;
       },
       element);
+}
+
+const Structure* Traverser::findStructure(StructureId id) {
+  const auto key = static_cast<std::uint32_t>(toInt(id));
+  CachedStructure& slot = cache_[(key * 2654435761u) >> 24];  // Fibonacci hash to 8 bits
+  if (slot.structure && slot.id == id) return slot.structure;
+  const Structure* found = store_.find(id);
+  slot = CachedStructure{id, found};
+  return found;
 }
 
 void Traverser::traverse(StructureId root, TraversalObserver& observer) {
   const Structure* rootStructure = store_.find(root);
   if (!rootStructure) return;
   state_ = TraversalState{};
-  frames_.clear();
-  levels_.clear();
+  cache_.assign(cacheSize, CachedStructure{StructureId{}, nullptr});
   undo_.clear();
+  depth_ = 0;
+  if (frames_.empty()) {
+    frames_.emplace_back();
+    levels_.emplace_back();
+  }
+  auto enter = [this](Frame& f, const Structure& s, StructureId id) {
+    f.begin = f.next = s.elements().data();
+    f.end = f.begin + s.size();
+    f.id = id;
+    f.compositeSaved = false;
+    f.undoMark = undo_.size();
+  };
+  auto path = [this](std::size_t depth) {
+    return std::span<const PathLevel>(levels_.data(), depth + 1);
+  };
   observer.beginPosted(root, state_);
-  frames_.push_back(Frame{rootStructure, root, 0, 0, Matrix4(1.0), Matrix4(1.0), Matrix4(1.0)});
-  levels_.push_back(PathLevel{root, 0, 0});
+  enter(frames_[0], *rootStructure, root);
+  levels_[0] = PathLevel{root, 0, 0};
 
-  while (!frames_.empty()) {
-    Frame& frame = frames_.back();
-    const int depth = static_cast<int>(frames_.size()) - 1;
-    if (frame.next == frame.structure->size()) {
-      if (depth == 0) break;
+  for (;;) {
+    Frame* frame = &frames_[depth_];
+    if (frame->next == frame->end) {
+      if (depth_ == 0) break;
       // Return: restore exactly what the EXECUTE saved, and undo the child's attributes.
-      undoTo(frame.undoMark);
-      state_.local = frame.savedLocal;
-      state_.global = frame.savedGlobal;
-      state_.composite = frame.savedComposite;
-      const StructureId child = frame.id;
-      frames_.pop_back();
-      levels_.pop_back();
-      const Frame& parent = frames_.back();
-      levels_.back().pickIdentifier = state_.pickIdentifier;
-      const TraversalContext at{parent.id, static_cast<int>(parent.next), depth - 1, levels_};
+      if (undo_.size() > frame->undoMark) undoTo(frame->undoMark);
+      state_.composite = frame->compositeSaved ? frame->savedComposite : state_.global;
+      state_.global = frame->savedGlobal;
+      state_.local = frame->savedLocal;
+      const StructureId child = frame->id;
+      --depth_;
+      PathLevel& level = levels_[depth_];
+      level.pickIdentifier = state_.pickIdentifier;
+      const TraversalContext at{frames_[depth_].id, level.element, static_cast<int>(depth_),
+                                path(depth_)};
       observer.returned(at, child, state_);
       continue;
     }
-    const Element& element = frame.structure->elements()[frame.next++];
-    const int number = static_cast<int>(frame.next);
-    levels_.back().element = number;
+    const Element& element = *frame->next++;
+    const int number = static_cast<int>(frame->next - frame->begin);
+    levels_[depth_].element = number;
 
-    if (const StructureId* childId = executedStructure(element)) {
-      const Structure* child = store_.find(*childId);
+    if (const auto* execute = std::get_if<ExecuteStructure>(&element)) {
+      const Structure* child = findStructure(execute->structure);
       if (!child) continue;  // cannot happen: the store creates EXECUTE targets
-      levels_.back().pickIdentifier = state_.pickIdentifier;
-      const StructureId parentId = frame.id;
-      frames_.push_back(Frame{child, *childId, 0, undo_.size(), state_.local, state_.global,
-                              state_.composite});
+      levels_[depth_].pickIdentifier = state_.pickIdentifier;
+      const StructureId parentId = frame->id;
+      const std::size_t parentDepth = depth_++;
+      if (depth_ == frames_.size()) {  // deepest level so far: the only time frames grow
+        frames_.emplace_back();
+        levels_.emplace_back();
+      }
+      Frame& f = frames_[depth_];
+      enter(f, *child, execute->structure);
+      f.savedLocal = state_.local;
+      f.savedGlobal = state_.global;
       // The child inherits everything; G ← C, L ← I (so C is unchanged).
       state_.global = state_.composite;
       state_.local = Matrix4(1.0);
-      const TraversalContext at{parentId, number, depth, std::span(levels_)};
-      observer.execute(at, *childId, state_);
-      levels_.push_back(PathLevel{*childId, 0, state_.pickIdentifier});
+      const TraversalContext at{parentId, number, static_cast<int>(parentDepth), path(parentDepth)};
+      observer.execute(at, execute->structure, state_);
+      levels_[depth_] = PathLevel{execute->structure, 0, state_.pickIdentifier};
       continue;
     }
 
-    apply(element);
-    const TraversalContext at{frame.id, number, depth, levels_};
-    if (isOutputPrimitive(typeOf(element))) {
-      levels_.back().pickIdentifier = state_.pickIdentifier;
+    const bool primitive = apply(element, *frame);
+    const TraversalContext at{frame->id, number, static_cast<int>(depth_), path(depth_)};
+    if (primitive) {
+      levels_[depth_].pickIdentifier = state_.pickIdentifier;
       observer.primitive(at, element, state_);
     } else {
       observer.element(at, element, state_);
     }
   }
-  frames_.clear();
   observer.endPosted(root);
 }
 

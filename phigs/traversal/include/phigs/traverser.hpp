@@ -65,22 +65,38 @@ class Traverser {
     int integer;
     double first, second;
   };
+  /// One executing structure. Frames are reused across EXECUTEs (never reallocated per call)
+  /// and save only what the child can change: L and G always, C only once the child sets G
+  /// (until then the parent's C is the child's G).
   struct Frame {
-    const Structure* structure;
+    const Element* begin;
+    const Element* next;
+    const Element* end;
     StructureId id;
-    std::size_t next;
+    bool compositeSaved;
     std::size_t undoMark;
     Matrix4 savedLocal, savedGlobal, savedComposite;
   };
-  void apply(const Element& e);
+  /// Applies a non-EXECUTE element to the state; true if it is an output primitive.
+  bool apply(const Element& e, Frame& frame);
+  const Structure* findStructure(StructureId id);
   void log(Field f, int i, double a = 0, double b = 0);
   void undoTo(std::size_t mark);
 
   const StructureStore& store_;
   TraversalState state_;
-  std::vector<Frame> frames_;
+  /// Direct-mapped cache of EXECUTE targets, valid for one traversal (the store cannot change
+  /// during it): keeps the hash-map lookup out of the per-EXECUTE cost.
+  struct CachedStructure {
+    StructureId id;
+    const Structure* structure;
+  };
+  static constexpr std::size_t cacheSize = 256;
+  std::vector<CachedStructure> cache_;
+  std::vector<Frame> frames_;  ///< grows to the deepest level reached; [0, depth] in use
   std::vector<PathLevel> levels_;
   std::vector<Undo> undo_;
+  std::size_t depth_ = 0;  ///< index of the executing frame (0 = the posted root)
 };
 
 } // namespace phigs
