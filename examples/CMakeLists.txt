@@ -1,0 +1,24 @@
+# C++ programs using the library. Built in-tree, and also standalone against an installed
+# phigs (`cmake -S examples -B out -DCMAKE_PREFIX_PATH=<prefix>`), which CI does to prove that
+# find_package(phigs) works.
+cmake_minimum_required(VERSION 3.25)
+if(NOT TARGET phigs::traversal)
+  project(phigs_examples LANGUAGES CXX)
+  set(CMAKE_CXX_STANDARD 20)
+  find_package(phigs REQUIRED)
+  enable_testing()
+endif()
+
+add_executable(example_19_1 example_19_1.cpp)
+target_link_libraries(example_19_1 PRIVATE phigs::traversal)
+
+add_executable(editing_tour editing_tour.cpp)
+target_link_libraries(editing_tour PRIVATE phigs::traversal)
+
+# The examples are documentation that runs: their output is checked.
+add_test(NAME example.19_1.prints_the_textbook_table COMMAND example_19_1)
+set_tests_properties(example.19_1.prints_the_textbook_table PROPERTIES
+  PASS_REGULAR_EXPRESSION "return\\(7->4\\) +\\| L42\\*L41 +\\| G41 +\\| G41\\*L42\\*L41")
+add_test(NAME example.editing_tour.runs COMMAND editing_tour)
+set_tests_properties(example.editing_tour.runs PROPERTIES
+  PASS_REGULAR_EXPRESSION "hand at x=1\\.70711 y=0\\.707107")
