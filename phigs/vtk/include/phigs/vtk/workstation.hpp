@@ -1,0 +1,123 @@
+#pragma once
+/// \file The VTK workstations: `vtk-offscreen` (a hardcopy workstation: UPDATE WORKSTATION and
+/// CLOSE WORKSTATION write the PNG named by the connection string) and `vtk-window` (an X window
+/// with a trackball camera). Both draw posted networks as batched, pre-transformed polydata and
+/// pick on the CPU. This header includes no VTK header: VTK is a private dependency.
+#include <phigs/phigs.hpp>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phigs::vtk {
+
+/// Workstation type names as OPEN WORKSTATION takes them.
+inline constexpr const char* offscreenType = "vtk-offscreen";
+inline constexpr const char* windowType = "vtk-window";
+
+/// Size of the display surface in pixels (the workstation viewport is normalised to it).
+struct Options {
+  int width = 600;
+  int height = 600;
+};
+
+/// How a workstation reaches OpenGL.
+enum class Mode { Offscreen, Window };
+
+/// True when an X display can be opened (DISPLAY set and the server answers). VTK 9.1 aborts
+/// the process when it tries to open a window without one, so this is checked first.
+bool displayAvailable();
+/// Why no window can be opened ("DISPLAY is not set", ...); empty when a display is available.
+std::string displayUnavailableReason();
+
+/// Registers `vtk-offscreen` and `vtk-window` with `phigs`. The connection string of an
+/// offscreen workstation is the PNG path, optionally followed by `@WxH` ("out.png@800x600");
+/// an empty path renders without writing. OPEN WORKSTATION of `vtk-window` fails with error 55
+/// when there is no display.
+void registerWorkstationTypes(Phigs& phigs, Options options = {});
+
+/// An RGB image, rows bottom-up (pixel (0, 0) is the lower-left corner, as in DC).
+struct Image {
+  int width = 0, height = 0;
+  std::vector<std::uint8_t> rgb;  ///< width*height*3 bytes
+  /// The colour at pixel (x, y), origin lower left.
+  std::array<std::uint8_t, 3> at(int x, int y) const {
+    const auto i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                    static_cast<std::size_t>(x)) * 3;
+    return {rgb[i], rgb[i + 1], rgb[i + 2]};
+  }
+};
+
+/// What the last UPDATE did (retained mode made visible; the tests and the benchmark read it).
+struct UpdateStats {
+  int retraversedRoots = 0;     ///< posted networks traversed again
+  int uploadedChunks = 0;       ///< polydata chunks replaced (re-uploaded to the GPU)
+  int keptChunks = 0;           ///< chunks whose data did not change
+  std::size_t primitives = 0;   ///< primitive instances drawn (all posted networks)
+};
+
+/// A VTK workstation. Geometry lives in device pixels: every primitive is transformed on the
+/// CPU by DC ← workstation transformation · view mapping · view orientation · C, so the VTK
+/// camera only shows the display surface (or rotates it, in the window).
+class VtkWorkstation : public Workstation {
+ public:
+  /// Opens the device; throws std::runtime_error if no OpenGL context can be created.
+  VtkWorkstation(WorkstationId id, const Phigs& phigs, Mode mode, std::string connection,
+                 Options options);
+  ~VtkWorkstation() override;
+
+  void structureChanged(StructureId id) override;
+  void postingsChanged() override;
+  void representationChanged() override;
+  /// Brings the picture up to date (re-traversing only changed networks), renders, and for an
+  /// offscreen workstation with a path writes the PNG.
+  void update(const Phigs& phigs) override;
+  /// Re-traverses everything, then as update.
+  void redraw(const Phigs& phigs) override;
+  void close(const Phigs& phigs) override;
+  bool hasPickDevice() const override { return true; }
+  /// CPU pick through the current camera: the frontmost eligible primitive within a few
+  /// pixels of (x, y); higher priority networks first, then nearest depth, then latest drawn.
+  std::optional<PickPath> pick(const Phigs& phigs, double x, double y) override;
+
+  Mode mode() const noexcept;
+  int width() const noexcept;
+  int height() const noexcept;
+  /// The PNG path from the connection string (empty: do not write).
+  const std::string& outputPath() const noexcept;
+  /// The last device error (a PNG that could not be written); empty when none.
+  const std::string& lastError() const noexcept;
+  /// Reads back the current frame (renders first if anything is pending).
+  Image capture();
+  /// Renders once without re-traversal (for benchmarks: a steady frame).
+  void renderFrame();
+  const UpdateStats& lastUpdate() const noexcept;
+
+  /// The camera showing the display surface exactly (the default view: the unit NPC cube).
+  void resetCamera();
+  /// "Fit all": a camera framing everything drawn.
+  void fitAll();
+  /// Zooms the camera by `factor` (> 1 magnifies); markers keep their size on screen.
+  void zoomCamera(double factor);
+  /// Rotates the camera about the view up vector (azimuth) and the right vector (elevation).
+  void rotateCamera(double azimuthDegrees, double elevationDegrees);
+
+  /// The interactive loop of a `vtk-window`: runs until the window is closed or `tick` returns
+  /// false. `tick` is called every `tickMilliseconds` (a program may edit and update in it);
+  /// pending changes are shown after each tick. Keys: `a` fit all, `h` home (default view),
+  /// `p` pick under the mouse (reported to `onPick`), `q` quit.
+  void interact(const std::function<bool()>& tick, int tickMilliseconds,
+                const std::function<void(const std::optional<PickPath>&)>& onPick);
+  /// Ends a running interact() (from a tick or a callback).
+  void stopInteraction();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace phigs::vtk

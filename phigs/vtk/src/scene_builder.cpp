@@ -1,0 +1,539 @@
+#include "scene_builder.hpp"
+
+#include <vtkCellArray.h>
+#include <vtkIdList.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkContourTriangulator.h>
+#include <vtkTriangleFilter.h>
+#include <vtkVectorText.h>
+
+#include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <numbers>
+#include <span>
+#include <type_traits>
+
+namespace phigs::vtk::detail {
+
+namespace {
+
+/// Nominal sizes in device pixels (PHIGS leaves them to the workstation).
+constexpr double nominalMarkerSize = 9.0;
+constexpr double dotHalfSize = 1.5;
+/// Lines are lifted this far towards the viewer so that edges and markers drawn on a fill
+/// area at the same depth stay visible (the fill is not "later" in a z-buffer).
+constexpr float lineLift = 0.05f;
+
+/// On/off lengths in pixels of PHIGS linetypes 2 (dashed), 3 (dotted), 4 (dash-dotted).
+std::span<const double> dashPattern(int linetype) {
+  static constexpr std::array<double, 2> dashed{12.0, 6.0};
+  static constexpr std::array<double, 2> dotted{2.0, 4.0};
+  static constexpr std::array<double, 4> dashDot{12.0, 4.0, 2.0, 4.0};
+  switch (linetype) {
+    case 2: return dashed;
+    case 3: return dotted;
+    case 4: return dashDot;
+    default: return {};
+  }
+}
+
+std::uint8_t toByte(double c) {
+  return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0, 1.0) * 255.0));
+}
+
+/// Shoelace area of a 2D contour (positive = counter-clockwise).
+double signedArea(const std::vector<Point2>& c) {
+  double a = 0;
+  for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++) a += c[j].x * c[i].y - c[i].x * c[j].y;
+  return a / 2;
+}
+
+bool inside(const Point2& p, const std::vector<Point2>& c) {
+  bool in = false;
+  for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++) {
+    if ((c[i].y > p.y) != (c[j].y > p.y) &&
+        p.x < (c[j].x - c[i].x) * (p.y - c[i].y) / (c[j].y - c[i].y) + c[i].x)
+      in = !in;
+  }
+  return in;
+}
+
+} // namespace
+
+Matrix4 deviceTransform(const Workstation& ws, int width, int height) {
+  const Limit3& w = ws.window();
+  const Limit3& v = ws.viewport();
+  const double vx0 = v.xmin * width, vx1 = v.xmax * width;
+  const double vy0 = v.ymin * height, vy1 = v.ymax * height;
+  // ISO: the same factor in x and y (the smaller ratio), window at the viewport's lower left.
+  const double s = std::min((vx1 - vx0) / (w.xmax - w.xmin), (vy1 - vy0) / (w.ymax - w.ymin));
+  Matrix4 m(1.0);
+  entry(m, 0, 0) = s;
+  entry(m, 0, 3) = vx0 - s * w.xmin;
+  entry(m, 1, 1) = s;
+  entry(m, 1, 3) = vy0 - s * w.ymin;
+  entry(m, 2, 2) = s;
+  entry(m, 2, 3) = -s * w.zmin;
+  return m;
+}
+
+ClipBox clipBox(const Workstation& ws, int view, int width, int height) {
+  const Limit3& w = ws.window();
+  const ViewRepresentation3& v = ws.view(view);
+  Limit3 box = w;
+  if (v.xyClip) {
+    box.xmin = std::max(box.xmin, v.clipLimits.xmin);
+    box.xmax = std::min(box.xmax, v.clipLimits.xmax);
+    box.ymin = std::max(box.ymin, v.clipLimits.ymin);
+    box.ymax = std::min(box.ymax, v.clipLimits.ymax);
+  }
+  if (v.backClip) box.zmin = std::max(box.zmin, v.clipLimits.zmin);
+  if (v.frontClip) box.zmax = std::min(box.zmax, v.clipLimits.zmax);
+  const Matrix4 d = deviceTransform(ws, width, height);
+  const double s = entry(d, 0, 0);
+  const double margin = 1e-3 * s;  // primitives lying exactly on a limit (z = 0) stay
+  ClipBox out{};
+  const double lo[3] = {box.xmin, box.ymin, box.zmin}, hi[3] = {box.xmax, box.ymax, box.zmax};
+  for (int i = 0; i < 3; ++i) {
+    out.min[i] = entry(d, i, i) * lo[i] + entry(d, i, 3) - margin;
+    out.max[i] = entry(d, i, i) * hi[i] + entry(d, i, 3) + margin;
+  }
+  return out;
+}
+
+// ---- GeometryCache
+
+const GeometryCache::Triangulation& GeometryCache::triangulate(
+    const void* element, const std::vector<std::vector<Point3>>& sets) {
+  std::vector<Point3> flat;
+  for (const auto& s : sets) flat.insert(flat.end(), s.begin(), s.end());
+  if (const auto it = triangulations_.find(element); it != triangulations_.end() && it->second.points == flat)
+    return it->second;
+
+  Triangulation t;
+  t.points = flat;
+  // The plane of the area: Newell's normal over all contours; project along its major axis.
+  Vector3 normal(0.0);
+  for (const auto& s : sets)
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const Point3& a = s[i];
+      const Point3& b = s[(i + 1) % s.size()];
+      normal += Vector3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+    }
+  const Vector3 n = glm::abs(normal);
+  if (n.x + n.y + n.z > 1e-300) {
+    const int axis = n.x >= n.y && n.x >= n.z ? 0 : (n.y >= n.z ? 1 : 2);
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    std::vector<std::vector<Point2>> contours;
+    for (const auto& s : sets) {
+      std::vector<Point2> c;
+      for (const Point3& p : s) c.emplace_back(p[u], p[v]);
+      contours.push_back(std::move(c));
+    }
+    vtkNew<vtkPoints> points;
+    for (const auto& c : contours)
+      for (const Point2& p : c) points->InsertNextPoint(p.x, p.y, 0.0);
+    vtkNew<vtkCellArray> triangles;
+    if (contours.size() == 1) {
+      vtkNew<vtkIdList> ids;
+      for (vtkIdType i = 0; i < static_cast<vtkIdType>(contours[0].size()); ++i) ids->InsertNextId(i);
+      vtkContourTriangulator::TriangulatePolygon(ids, points, triangles);
+    } else {
+      // Even-odd rule: a contour inside an odd number of others is a hole. The triangulator
+      // tells holes by winding, so wind outer contours counter-clockwise and holes clockwise.
+      vtkNew<vtkPolyData> data;
+      vtkNew<vtkCellArray> lines;
+      vtkIdType base = 0;
+      for (std::size_t i = 0; i < contours.size(); ++i) {
+        const auto& c = contours[i];
+        const auto size = static_cast<vtkIdType>(c.size());
+        if (size >= 3) {
+          int depth = 0;
+          for (std::size_t j = 0; j < contours.size(); ++j)
+            if (j != i && contours[j].size() >= 3 && inside(c[0], contours[j])) ++depth;
+          const bool wantCcw = depth % 2 == 0;
+          const bool ccw = signedArea(c) > 0;
+          for (vtkIdType k = 0; k < size; ++k) {
+            vtkIdType a = base + k, b = base + (k + 1) % size;
+            if (wantCcw != ccw) std::swap(a, b);
+            const vtkIdType seg[2] = {a, b};
+            lines->InsertNextCell(2, seg);
+          }
+        }
+        base += size;
+      }
+      data->SetPoints(points);
+      data->SetLines(lines);
+      const double up[3] = {0, 0, 1};
+      vtkContourTriangulator::TriangulateContours(data, 0, lines->GetNumberOfCells(), triangles, up);
+    }
+    const vtkIdType* ids = nullptr;
+    vtkIdType count = 0;
+    for (triangles->InitTraversal(); triangles->GetNextCell(count, ids);)
+      if (count == 3)
+        for (int k = 0; k < 3; ++k) t.triangles.push_back(static_cast<std::int32_t>(ids[k]));
+  }
+  auto [it, inserted] = triangulations_.insert_or_assign(element, std::move(t));
+  return it->second;
+}
+
+const GeometryCache::Glyph& GeometryCache::glyph(char c) {
+  if (const auto it = glyphs_.find(c); it != glyphs_.end()) return it->second;
+  Glyph g;
+  if (c != ' ') {
+    vtkNew<vtkVectorText> text;
+    text->SetText(std::string(1, c).c_str());
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputConnection(text->GetOutputPort());
+    triangles->Update();
+    vtkPolyData* out = triangles->GetOutput();
+    double xmax = 0.0;
+    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i) {
+      double p[3];
+      out->GetPoint(i, p);
+      g.points.emplace_back(p[0], p[1]);
+      xmax = std::max(xmax, p[0]);
+    }
+    const vtkIdType* ids = nullptr;
+    vtkIdType count = 0;
+    vtkCellArray* polys = out->GetPolys();
+    for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
+      if (count == 3)
+        for (int k = 0; k < 3; ++k) g.triangles.push_back(static_cast<std::int32_t>(ids[k]));
+    if (!g.points.empty()) g.advance = xmax + 0.15;
+  }
+  return glyphs_.emplace(c, std::move(g)).first->second;
+}
+
+// ---- SceneBuilder
+
+SceneBuilder::SceneBuilder(const DeviceSetup& setup, GeometryCache& cache)
+    : setup_(setup), cache_(cache),
+      device_(deviceTransform(*setup.workstation, setup.width, setup.height)) {}
+
+RootScene SceneBuilder::build(const StructureStore& store, StructureId root) {
+  scene_ = RootScene{};
+  lastNameSet_ = 0;
+  visited_.assign(1, root);
+  Traverser(store).traverse(root, *this);
+  std::sort(visited_.begin(), visited_.end());
+  visited_.erase(std::unique(visited_.begin(), visited_.end()), visited_.end());
+  scene_.visited = std::move(visited_);
+  visited_.clear();
+  return std::move(scene_);
+}
+
+void SceneBuilder::execute(const TraversalContext&, StructureId child, const TraversalState&) {
+  visited_.push_back(child);
+}
+
+const Matrix4& SceneBuilder::viewDevice(int view) {
+  auto it = viewDevice_.find(view);
+  if (it == viewDevice_.end()) {
+    const ViewRepresentation3& v = setup_.workstation->view(view);
+    // p_NPC = Map · Ori · C · p, then the workstation transformation to device pixels.
+    it = viewDevice_.emplace(view, device_ * v.mapping * v.orientation).first;
+  }
+  return it->second;
+}
+
+bool SceneBuilder::project(const Matrix4& m, const Point3& p, Projected& out) const {
+  const glm::dvec4 r = m * glm::dvec4(p, 1.0);
+  if (!(r.w > 1e-12)) return false;  // behind the projection reference point
+  out = {static_cast<float>(r.x / r.w), static_cast<float>(r.y / r.w), static_cast<float>(r.z / r.w)};
+  return true;
+}
+
+std::int32_t SceneBuilder::addRecord(const TraversalContext& at, const TraversalState& state) {
+  PrimitiveRecord r;
+  r.pathBegin = static_cast<std::uint32_t>(scene_.paths.size());
+  r.pathSize = static_cast<std::uint32_t>(at.path.size());
+  for (const PathLevel& level : at.path)
+    scene_.paths.push_back(PickPathItem{level.structure, level.pickIdentifier, level.element});
+  // Name sets change rarely along a traversal: intern them, checking the last one first.
+  auto& sets = scene_.nameSets;
+  if (lastNameSet_ >= sets.size() || !(sets[lastNameSet_] == state.nameSet)) {
+    const auto it = std::find(sets.begin(), sets.end(), state.nameSet);
+    lastNameSet_ = static_cast<std::size_t>(it - sets.begin());
+    if (it == sets.end()) sets.push_back(state.nameSet);
+  }
+  r.nameSet = static_cast<std::uint32_t>(lastNameSet_);
+  r.structure = at.structure;
+  r.element = at.element;
+  r.pickIdentifier = state.pickIdentifier;
+  scene_.records.push_back(r);
+  return static_cast<std::int32_t>(scene_.records.size() - 1);
+}
+
+Chunk& SceneBuilder::chunkFor(const BatchKey& key, std::int32_t record) {
+  auto& chunks = scene_.batches[key];
+  if (chunks.empty() ||
+      (chunks.back().distinctRecords >= static_cast<int>(setup_.chunkRecords) &&
+       chunks.back().records.back() != record))
+    chunks.emplace_back();
+  return chunks.back();
+}
+
+void SceneBuilder::addCell(Chunk& c, const Projected* pts, std::size_t n, bool closed,
+                           const Colour& colour, std::int32_t record) {
+  const auto base = static_cast<std::int64_t>(c.points.size() / 3);
+  for (std::size_t i = 0; i < n; ++i) {
+    c.points.push_back(pts[i].x);
+    c.points.push_back(pts[i].y);
+    c.points.push_back(pts[i].z);
+    c.connectivity.push_back(base + static_cast<std::int64_t>(i));
+  }
+  if (closed) c.connectivity.push_back(base);
+  c.offsets.push_back(static_cast<std::int64_t>(c.connectivity.size()));
+  c.colours.push_back(toByte(colour.red));
+  c.colours.push_back(toByte(colour.green));
+  c.colours.push_back(toByte(colour.blue));
+  if (c.records.empty() || c.records.back() != record) ++c.distinctRecords;
+  c.records.push_back(record);
+}
+
+void SceneBuilder::addPolyline(const BatchKey& key, std::int32_t record,
+                               const std::vector<Projected>& input, int linetype, bool closed,
+                               const Colour& colour) {
+  if (input.size() < 2) return;
+  std::vector<Projected> pts = input;
+  for (auto& p : pts) p.z += lineLift;
+  Chunk& c = chunkFor(key, record);
+  const std::span<const double> pattern = dashPattern(linetype);
+  if (pattern.empty()) {
+    addCell(c, pts.data(), pts.size(), closed && pts.size() > 2, colour, record);
+    return;
+  }
+  // Dashes are cut in device pixels along the drawn line (the pattern runs on across
+  // vertices), so they look the same whatever the transformation; the zoom divides them.
+  scene_.screenSized = true;
+  if (closed) pts.push_back(pts.front());
+  std::size_t index = 0;
+  double remaining = pattern[0] * setup_.screenScale;
+  bool on = true;
+  std::vector<Projected> run{pts[0]};
+  for (std::size_t i = 1; i < pts.size(); ++i) {
+    const Projected a = pts[i - 1], b = pts[i];
+    const double length = std::hypot(double(b.x) - a.x, double(b.y) - a.y);
+    double at = 0;
+    while (length - at > remaining) {
+      at += remaining;
+      const auto t = static_cast<float>(at / length);
+      const Projected q{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
+      if (on) {
+        run.push_back(q);
+        addCell(c, run.data(), run.size(), false, colour, record);
+        run.clear();
+      } else {
+        run.assign(1, q);
+      }
+      on = !on;
+      index = (index + 1) % pattern.size();
+      remaining = pattern[index] * setup_.screenScale;
+    }
+    remaining -= length - at;
+    if (on) run.push_back(b);
+  }
+  if (on && run.size() >= 2) addCell(c, run.data(), run.size(), false, colour, record);
+}
+
+void SceneBuilder::addTriangles(const BatchKey& key, std::int32_t record,
+                                const std::vector<Projected>& pts,
+                                const std::vector<std::int32_t>& triangles, const Colour& colour) {
+  if (triangles.empty()) return;
+  Chunk& c = chunkFor(key, record);
+  const auto base = static_cast<std::int64_t>(c.points.size() / 3);
+  for (const Projected& p : pts) {
+    c.points.push_back(p.x);
+    c.points.push_back(p.y);
+    c.points.push_back(p.z);
+  }
+  const std::uint8_t rgb[3] = {toByte(colour.red), toByte(colour.green), toByte(colour.blue)};
+  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+    for (int k = 0; k < 3; ++k) c.connectivity.push_back(base + triangles[t + static_cast<std::size_t>(k)]);
+    c.offsets.push_back(static_cast<std::int64_t>(c.connectivity.size()));
+    c.colours.insert(c.colours.end(), rgb, rgb + 3);
+    if (c.records.empty() || c.records.back() != record) ++c.distinctRecords;
+    c.records.push_back(record);
+  }
+}
+
+void SceneBuilder::addMarkers(std::int32_t record, const Matrix4& m, const std::vector<Point3>& points,
+                              const TraversalState& s, const Colour& colour) {
+  scene_.screenSized = true;
+  int type = s.markerType;
+  if (type < 1 || type > 5) type = 3;  // ISO: an unavailable marker type is drawn as type 3
+  const double h = nominalMarkerSize * std::max(s.markerSizeScaleFactor, 0.0) * setup_.screenScale / 2;
+  const BatchKey lines{BatchKind::Lines, 1.0f, s.viewIndex};
+  const BatchKey fills{BatchKind::Triangles, 1.0f, s.viewIndex};
+  for (const Point3& p : points) {
+    Projected c{};
+    if (!project(m, p, c)) continue;
+    const auto fx = [&](double dx) { return static_cast<float>(c.x + dx); };
+    const auto fy = [&](double dy) { return static_cast<float>(c.y + dy); };
+    const float z = c.z + lineLift;
+    auto segment = [&](double x0, double y0, double x1, double y1) {
+      const Projected seg[2] = {{fx(x0), fy(y0), z}, {fx(x1), fy(y1), z}};
+      addCell(chunkFor(lines, record), seg, 2, false, colour, record);
+    };
+    switch (type) {
+      case 1: {  // the smallest displayable dot: a fixed square, whatever the scale factor
+        const double d = dotHalfSize * setup_.screenScale;
+        const std::vector<Projected> quad{{fx(-d), fy(-d), z}, {fx(d), fy(-d), z}, {fx(d), fy(d), z}, {fx(-d), fy(d), z}};
+        addTriangles(fills, record, quad, {0, 1, 2, 0, 2, 3}, colour);
+        break;
+      }
+      case 2: segment(-h, 0, h, 0); segment(0, -h, 0, h); break;
+      case 3: {
+        segment(-h, 0, h, 0);
+        segment(0, -h, 0, h);
+        const double d = h * std::numbers::sqrt2 / 2;
+        segment(-d, -d, d, d);
+        segment(-d, d, d, -d);
+        break;
+      }
+      case 4: {
+        std::vector<Projected> circle;
+        for (int k = 0; k < 24; ++k) {
+          const double a = 2 * std::numbers::pi * k / 24;
+          circle.push_back({fx(h * std::cos(a)), fy(h * std::sin(a)), z});
+        }
+        addCell(chunkFor(lines, record), circle.data(), circle.size(), true, colour, record);
+        break;
+      }
+      default: segment(-h, -h, h, h); segment(-h, h, h, -h); break;
+    }
+  }
+}
+
+void SceneBuilder::addFill(std::int32_t record, const Element& e, const Matrix4& m,
+                           const std::vector<std::vector<Point3>>& sets, const TraversalState& s,
+                           bool highlight) {
+  const Workstation& ws = *setup_.workstation;
+  std::vector<std::vector<Projected>> projected;
+  for (const auto& set : sets) {
+    std::vector<Projected> pts(set.size());
+    for (std::size_t i = 0; i < set.size(); ++i)
+      if (!project(m, set[i], pts[i])) return;
+    projected.push_back(std::move(pts));
+  }
+  const Colour interior = highlight ? setup_.highlight : ws.realizedColour(s.interiorColourIndex);
+  switch (s.interiorStyle) {
+    case InteriorStyle::Empty: break;
+    case InteriorStyle::Hollow:  // the boundary, in the interior colour
+      for (const auto& pts : projected)
+        addPolyline({BatchKind::Lines, 1.0f, s.viewIndex}, record, pts, 1, true, interior);
+      break;
+    default: {  // SOLID; PATTERN and HATCH are drawn solid by this workstation
+      const auto& tri = cache_.triangulate(&e, sets);
+      std::vector<Projected> flat;
+      for (const auto& pts : projected) flat.insert(flat.end(), pts.begin(), pts.end());
+      addTriangles({BatchKind::Triangles, 1.0f, s.viewIndex}, record, flat, tri.triangles, interior);
+    }
+  }
+  if (s.edgeFlag == EdgeFlag::On) {
+    const Colour edge = highlight ? setup_.highlight : ws.realizedColour(s.edgeColourIndex);
+    const auto width = static_cast<float>(std::max(1.0, s.edgewidthScaleFactor));
+    for (const auto& pts : projected)
+      addPolyline({BatchKind::Lines, width, s.viewIndex}, record, pts, s.edgetype, true, edge);
+  }
+}
+
+void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& position,
+                           const Vector3& d1, const Vector3& d2, const std::string& text,
+                           const TraversalState& s, const Colour& colour) {
+  // The text plane: e1 along the first direction vector, e2 its orthogonal part of the second.
+  const double l1 = glm::length(d1);
+  if (l1 < 1e-300) return;
+  const Vector3 e1 = d1 / l1;
+  Vector3 e2 = d2 - glm::dot(d2, e1) * e1;
+  if (glm::length(e2) < 1e-300) return;
+  e2 = glm::normalize(e2);
+  Vector2 up = s.characterUpVector;
+  up = glm::length(up) > 1e-300 ? glm::normalize(up) : Vector2(0, 1);
+  const Vector2 base(up.y, -up.x);
+  const double height = s.characterHeight;
+  const BatchKey key{BatchKind::Triangles, 1.0f, s.viewIndex};
+  Vector2 pen(0.0);
+  std::vector<Projected> pts;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const auto& g = cache_.glyph(text[i]);
+    if (i > 0) {
+      switch (s.textPath) {
+        case TextPath::Left: pen.x -= g.advance; break;
+        case TextPath::Up: pen.y += 1.3; break;
+        case TextPath::Down: pen.y -= 1.3; break;
+        case TextPath::Right: break;
+      }
+    }
+    pts.resize(g.points.size());
+    bool ok = true;
+    for (std::size_t k = 0; k < g.points.size() && ok; ++k) {
+      const Vector2 q = ((pen.x + g.points[k].x) * base + (pen.y + g.points[k].y) * up) * height;
+      ok = project(m, position + q.x * e1 + q.y * e2, pts[k]);
+    }
+    if (ok) addTriangles(key, record, pts, g.triangles, colour);
+    if (s.textPath == TextPath::Right) pen.x += g.advance;
+  }
+}
+
+void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const TraversalState& s) {
+  const Workstation& ws = *setup_.workstation;
+  if (ws.invisibilityFilter().eligible(s.nameSet)) return;  // invisible: not drawn, not pickable
+  const bool highlight = ws.highlightingFilter().eligible(s.nameSet);
+  const Matrix4 m = viewDevice(s.viewIndex) * s.composite;
+  const std::int32_t record = addRecord(at, s);
+  const auto colourOf = [&](int index) { return highlight ? setup_.highlight : ws.realizedColour(index); };
+  const auto polyline = [&](const std::vector<Point3>& points) {
+    std::vector<Projected> pts(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i)
+      if (!project(m, points[i], pts[i])) return;
+    const auto width = static_cast<float>(std::max(1.0, s.linewidthScaleFactor));
+    addPolyline({BatchKind::Lines, width, s.viewIndex}, record, pts, s.linetype, false,
+                colourOf(s.polylineColourIndex));
+  };
+  const auto lift = [](const auto& points2) {
+    std::vector<Point3> out;
+    out.reserve(points2.size());
+    for (const Point2& p : points2) out.emplace_back(p.x, p.y, 0.0);
+    return out;
+  };
+  std::visit(
+      [&](const auto& p) {
+        using T = std::decay_t<decltype(p)>;
+        if constexpr (std::is_same_v<T, Polyline3>) {
+          polyline(p.points);
+        } else if constexpr (std::is_same_v<T, Polyline>) {
+          polyline(lift(p.points));
+        } else if constexpr (std::is_same_v<T, Polymarker3>) {
+          addMarkers(record, m, p.points, s, colourOf(s.polymarkerColourIndex));
+        } else if constexpr (std::is_same_v<T, Polymarker>) {
+          addMarkers(record, m, lift(p.points), s, colourOf(s.polymarkerColourIndex));
+        } else if constexpr (std::is_same_v<T, FillArea3>) {
+          addFill(record, e, m, {p.points}, s, highlight);
+        } else if constexpr (std::is_same_v<T, FillArea>) {
+          addFill(record, e, m, {lift(p.points)}, s, highlight);
+        } else if constexpr (std::is_same_v<T, FillAreaSet3>) {
+          addFill(record, e, m, p.sets, s, highlight);
+        } else if constexpr (std::is_same_v<T, FillAreaSet>) {
+          std::vector<std::vector<Point3>> sets;
+          for (const auto& set : p.sets) sets.push_back(lift(set));
+          addFill(record, e, m, sets, s, highlight);
+        } else if constexpr (std::is_same_v<T, Text3>) {
+          addText(record, m, p.position, p.directions[0], p.directions[1], p.text, s,
+                  colourOf(s.textColourIndex));
+        } else if constexpr (std::is_same_v<T, Text>) {
+          addText(record, m, Point3(p.position, 0.0), Vector3(1, 0, 0), Vector3(0, 1, 0), p.text, s,
+                  colourOf(s.textColourIndex));
+        }
+      },
+      e);
+}
+
+} // namespace phigs::vtk::detail

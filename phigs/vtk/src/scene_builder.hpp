@@ -1,0 +1,147 @@
+#pragma once
+// Private to phigs::vtk: turns the traversal of one posted network into CPU-side batches of
+// pre-transformed geometry (device pixels), split into fixed-size chunks so that an edit
+// re-uploads only the chunks whose data changed.
+#include <phigs/traverser.hpp>
+#include <phigs/workstation.hpp>
+
+#include <compare>
+#include <cstdint>
+#include <map>
+#include <unordered_map>
+#include <vector>
+
+namespace phigs::vtk::detail {
+
+/// Lines (polylines, edges, markers, hollow boundaries) or triangles (fills, text, dots).
+enum class BatchKind : std::uint8_t { Lines = 0, Triangles = 1 };
+
+/// What shares one VTK actor: the kind, the line width (GL state) and the view (clip box).
+struct BatchKey {
+  BatchKind kind = BatchKind::Lines;
+  float width = 1.0f;
+  int view = 0;
+  auto operator<=>(const BatchKey&) const = default;
+};
+
+/// One polydata's worth of geometry: points in device pixels, cells as offsets/connectivity,
+/// and per cell its RGB colour and primitive record.
+struct Chunk {
+  std::vector<float> points;  // x, y, z
+  std::vector<std::int64_t> offsets{0};
+  std::vector<std::int64_t> connectivity;
+  std::vector<std::uint8_t> colours;  // r, g, b per cell
+  std::vector<std::int32_t> records;  // per cell
+  int distinctRecords = 0;
+  bool operator==(const Chunk&) const = default;
+  std::size_t cells() const noexcept { return records.size(); }
+};
+
+/// A drawn primitive instance: where its pick path lives and which name set it carried.
+struct PrimitiveRecord {
+  std::uint32_t pathBegin = 0;
+  std::uint32_t pathSize = 0;
+  std::uint32_t nameSet = 0;
+  StructureId structure{};
+  int element = 0;
+  int pickIdentifier = 0;
+};
+
+/// Everything one posted network draws.
+struct RootScene {
+  std::map<BatchKey, std::vector<Chunk>> batches;
+  std::vector<PrimitiveRecord> records;
+  std::vector<PickPathItem> paths;
+  std::vector<NameSet> nameSets;
+  std::vector<StructureId> visited;  ///< sorted: the structures of the network
+  bool screenSized = false;          ///< has markers or dashes (depend on the camera zoom)
+};
+
+/// An axis-aligned clip box in device pixels.
+struct ClipBox {
+  double min[3], max[3];
+};
+
+/// What the builder needs to know about the device.
+struct DeviceSetup {
+  const Workstation* workstation = nullptr;
+  int width = 600, height = 600;
+  /// 1 / camera zoom: screen-sized things (markers, dash lengths) are divided by the zoom.
+  double screenScale = 1.0;
+  std::size_t chunkRecords = 2048;
+  Colour highlight{1.0, 0.55, 0.0};
+};
+
+/// NPC → device pixels: the workstation transformation (uniform x/y scale, window to the lower
+/// left of the viewport; z scaled by the same factor so that rotating keeps shapes).
+Matrix4 deviceTransform(const Workstation& ws, int width, int height);
+/// The clip box of a view in device pixels: its clip limits (where its indicators clip)
+/// intersected with the workstation window.
+ClipBox clipBox(const Workstation& ws, int view, int width, int height);
+
+/// Tessellations and glyphs shared by all traversals of a workstation.
+class GeometryCache {
+ public:
+  struct Triangulation {
+    std::vector<Point3> points;       // the element's points, flattened (validates the entry)
+    std::vector<std::int32_t> triangles;  // indices into points
+  };
+  struct Glyph {
+    std::vector<Point2> points;
+    std::vector<std::int32_t> triangles;
+    double advance = 0.6;
+  };
+  /// The triangles of a (possibly concave, possibly holed) planar area; cached per element.
+  const Triangulation& triangulate(const void* element, const std::vector<std::vector<Point3>>& sets);
+  /// A character of the stroke font, about one unit high.
+  const Glyph& glyph(char c);
+  /// Forgets tessellations (their elements may have been edited or freed).
+  void clearTessellations() { triangulations_.clear(); }
+
+ private:
+  std::unordered_map<const void*, Triangulation> triangulations_;
+  std::unordered_map<char, Glyph> glyphs_;
+};
+
+/// The traversal observer that fills a RootScene.
+class SceneBuilder : public TraversalObserver {
+ public:
+  SceneBuilder(const DeviceSetup& setup, GeometryCache& cache);
+  /// Traverses `root` and returns what it draws.
+  RootScene build(const StructureStore& store, StructureId root);
+
+  void execute(const TraversalContext& at, StructureId child, const TraversalState& state) override;
+  void primitive(const TraversalContext& at, const Element& e, const TraversalState& state) override;
+
+ private:
+  struct Projected {
+    float x, y, z;
+  };
+  const Matrix4& viewDevice(int view);
+  bool project(const Matrix4& m, const Point3& p, Projected& out) const;
+  std::int32_t addRecord(const TraversalContext& at, const TraversalState& state);
+  Chunk& chunkFor(const BatchKey& key, std::int32_t record);
+  void addPolyline(const BatchKey& key, std::int32_t record, const std::vector<Projected>& pts,
+                   int linetype, bool closed, const Colour& colour);
+  void addCell(Chunk& c, const Projected* pts, std::size_t n, bool closed, const Colour& colour,
+               std::int32_t record);
+  void addTriangles(const BatchKey& key, std::int32_t record, const std::vector<Projected>& pts,
+                    const std::vector<std::int32_t>& triangles, const Colour& colour);
+  void addMarkers(std::int32_t record, const Matrix4& m, const std::vector<Point3>& points,
+                  const TraversalState& s, const Colour& colour);
+  void addFill(std::int32_t record, const Element& e, const Matrix4& m,
+               const std::vector<std::vector<Point3>>& sets, const TraversalState& s, bool highlight);
+  void addText(std::int32_t record, const Matrix4& m, const Point3& position, const Vector3& d1,
+               const Vector3& d2, const std::string& text, const TraversalState& s,
+               const Colour& colour);
+
+  DeviceSetup setup_;
+  GeometryCache& cache_;
+  Matrix4 device_{1.0};
+  std::map<int, Matrix4> viewDevice_;
+  RootScene scene_;
+  std::vector<StructureId> visited_;
+  std::size_t lastNameSet_ = 0;
+};
+
+} // namespace phigs::vtk::detail

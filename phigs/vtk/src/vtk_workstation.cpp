@@ -1,0 +1,649 @@
+#include <phigs/vtk/workstation.hpp>
+
+#include "render_window.hpp"
+#include "scene_builder.hpp"
+
+#include <vtkActor.h>
+#include <vtkCallbackCommand.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkFloatArray.h>
+#include <vtkIdTypeArray.h>
+#include <vtkImageData.h>
+#include <vtkIntArray.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkMath.h>
+#include <vtkMatrix4x4.h>
+#include <vtkNew.h>
+#include <vtkPNGWriter.h>
+#include <vtkPlane.h>
+#include <vtkPlaneCollection.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <limits>
+#include <stdexcept>
+
+namespace phigs::vtk {
+
+using detail::BatchKey;
+using detail::BatchKind;
+using detail::Chunk;
+using detail::RootScene;
+
+bool displayAvailable() { return detail::displayProblem().empty(); }
+std::string displayUnavailableReason() { return detail::displayProblem(); }
+
+namespace {
+
+/// "out.png@800x600" → path and size; a suffix that is not WxH belongs to the path.
+std::pair<std::string, Options> parseConnection(const std::string& connection, Options options) {
+  const auto at = connection.rfind('@');
+  if (at == std::string::npos) return {connection, options};
+  const std::string size = connection.substr(at + 1);
+  const auto x = size.find('x');
+  const auto digits = [](const std::string& s) {
+    return !s.empty() && s.size() < 6 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  if (x == std::string::npos || !digits(size.substr(0, x)) || !digits(size.substr(x + 1)))
+    return {connection, options};
+  options.width = std::stoi(size.substr(0, x));
+  options.height = std::stoi(size.substr(x + 1));
+  return {connection.substr(0, at), options};
+}
+
+template <class Array, class T>
+vtkSmartPointer<Array> makeArray(const std::vector<T>& values, int components, const char* name) {
+  auto array = vtkSmartPointer<Array>::New();
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / static_cast<std::size_t>(components)));
+  if (!values.empty()) std::memcpy(array->GetPointer(0), values.data(), values.size() * sizeof(T));
+  if (name) array->SetName(name);
+  return array;
+}
+
+/// The polydata of one chunk: points, cells, and the cell arrays that map every cell back to
+/// its primitive: colour (the scalars), record (→ pick path), structure, element, pick id.
+vtkSmartPointer<vtkPolyData> toPolyData(const Chunk& chunk, BatchKind kind, const RootScene& scene) {
+  static_assert(sizeof(vtkIdType) == sizeof(std::int64_t));
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetData(makeArray<vtkFloatArray>(chunk.points, 3, nullptr));
+  poly->SetPoints(points);
+  vtkNew<vtkCellArray> cells;
+  cells->SetData(makeArray<vtkIdTypeArray>(chunk.offsets, 1, nullptr),
+                 makeArray<vtkIdTypeArray>(chunk.connectivity, 1, nullptr));
+  if (kind == BatchKind::Lines) poly->SetLines(cells);
+  else poly->SetPolys(cells);
+  vtkCellData* data = poly->GetCellData();
+  data->SetScalars(makeArray<vtkUnsignedCharArray>(chunk.colours, 3, "colour"));
+  data->AddArray(makeArray<vtkIntArray>(chunk.records, 1, "record"));
+  std::vector<int> structure(chunk.cells()), element(chunk.cells()), pickId(chunk.cells());
+  for (std::size_t i = 0; i < chunk.cells(); ++i) {
+    const auto& r = scene.records[static_cast<std::size_t>(chunk.records[i])];
+    structure[i] = toInt(r.structure);
+    element[i] = r.element;
+    pickId[i] = r.pickIdentifier;
+  }
+  data->AddArray(makeArray<vtkIntArray>(structure, 1, "structure"));
+  data->AddArray(makeArray<vtkIntArray>(element, 1, "element"));
+  data->AddArray(makeArray<vtkIntArray>(pickId, 1, "pickid"));
+  return poly;
+}
+
+struct RootView {
+  RootScene scene;
+  bool dirty = true;
+  vtkSmartPointer<vtkRenderer> renderer;
+  std::map<BatchKey, std::vector<vtkSmartPointer<vtkActor>>> actors;
+};
+
+} // namespace
+
+struct VtkWorkstation::Impl {
+  VtkWorkstation& self;
+  const Phigs& phigs;
+  Mode mode;
+  std::string path;
+  Options options;
+  std::string backend;
+  std::string error;
+  vtkSmartPointer<vtkRenderWindow> window;
+  vtkSmartPointer<vtkRenderer> base;  // layer 0: the background; networks draw in layers above
+  vtkSmartPointer<vtkCamera> camera;
+  vtkSmartPointer<vtkRenderWindowInteractor> interactor;
+  std::map<StructureId, RootView> roots;
+  detail::GeometryCache cache;
+  UpdateStats stats;
+  bool layoutDirty = true;
+  bool replaceAll = true;   // representation changed: rebuild and re-upload everything
+  bool needsRender = true;
+  bool released = false;
+  double builtScreenScale = 1.0;
+  std::function<bool()> tick;
+  std::function<void(const std::optional<PickPath>&)> onPick;
+
+  Impl(VtkWorkstation& ws, const Phigs& p, Mode m, std::string output, Options o)
+      : self(ws), phigs(p), mode(m), path(std::move(output)), options(o) {
+    if (options.width < 1 || options.height < 1 || options.width > 8192 || options.height > 8192)
+      throw std::runtime_error("workstation size out of range");
+    if (mode == Mode::Offscreen) {
+      window = detail::createOffscreenWindow(options.width, options.height, backend);
+    } else {
+      window = detail::createOnscreenWindow(options.width, options.height,
+                                            "PHIGS workstation " + std::to_string(toInt(ws.id())));
+      backend = "glx";
+    }
+    camera = vtkSmartPointer<vtkCamera>::New();
+    base = vtkSmartPointer<vtkRenderer>::New();
+    base->SetActiveCamera(camera);
+    base->SetLayer(0);
+    window->AddRenderer(base);
+    resetCamera();
+  }
+
+  ~Impl() { release(); }
+
+  void release() {
+    if (released) return;
+    released = true;
+    if (interactor) interactor->TerminateApp();
+    window->Finalize();
+  }
+
+  double deviceScale() const {
+    return entry(detail::deviceTransform(self, options.width, options.height), 0, 0);
+  }
+  double defaultParallelScale() const { return options.height / 2.0; }
+
+  void resetCamera() {
+    // Looking down −z at the display surface: x right, y up, one world unit = one pixel.
+    const Matrix4 d = detail::deviceTransform(self, options.width, options.height);
+    const double zc = entry(d, 2, 2) * 0.5 + entry(d, 2, 3);
+    const double w = options.width, h = options.height;
+    camera->SetParallelProjection(1);
+    camera->SetFocalPoint(w / 2, h / 2, zc);
+    camera->SetPosition(w / 2, h / 2, zc + 4 * (w + h));
+    camera->SetViewUp(0, 1, 0);
+    camera->SetParallelScale(defaultParallelScale());
+    needsRender = true;
+  }
+
+  bool drawnBounds(double bounds[6]) {
+    vtkMath::UninitializeBounds(bounds);
+    bool any = false;
+    for (auto& [id, view] : roots) {
+      double b[6];
+      view.renderer->ComputeVisiblePropBounds(b);
+      if (!vtkMath::AreBoundsInitialized(b)) continue;
+      for (int i = 0; i < 3; ++i) {
+        bounds[2 * i] = any ? std::min(bounds[2 * i], b[2 * i]) : b[2 * i];
+        bounds[2 * i + 1] = any ? std::max(bounds[2 * i + 1], b[2 * i + 1]) : b[2 * i + 1];
+      }
+      any = true;
+    }
+    return any;
+  }
+
+  void fitAll() {
+    sync();
+    double b[6];
+    if (!drawnBounds(b)) return resetCamera();
+    double focal[3] = {(b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2};
+    double position[3], direction[3];
+    camera->GetPosition(position);
+    camera->GetDirectionOfProjection(direction);
+    const double radius = std::max(1.0, std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
+                                                  (b[5] - b[4]) * (b[5] - b[4])) / 2);
+    const double distance = 4 * (options.width + options.height) + radius;
+    camera->SetFocalPoint(focal);
+    camera->SetPosition(focal[0] - direction[0] * distance, focal[1] - direction[1] * distance,
+                        focal[2] - direction[2] * distance);
+    const double aspect = double(options.width) / options.height;
+    camera->SetParallelScale(radius * std::max(1.0, 1.0 / aspect) * 1.05);
+    needsRender = true;
+  }
+
+  /// Near and far planes that hold everything drawn and the NPC cube, whatever the camera.
+  void updateClippingRange() {
+    double b[6];
+    const Matrix4 d = detail::deviceTransform(self, options.width, options.height);
+    double cube[6] = {entry(d, 0, 3), entry(d, 0, 0) + entry(d, 0, 3), entry(d, 1, 3),
+                      entry(d, 1, 1) + entry(d, 1, 3), entry(d, 2, 3), entry(d, 2, 2) + entry(d, 2, 3)};
+    if (drawnBounds(b))
+      for (int i = 0; i < 3; ++i) {
+        cube[2 * i] = std::min(cube[2 * i], b[2 * i]);
+        cube[2 * i + 1] = std::max(cube[2 * i + 1], b[2 * i + 1]);
+      }
+    double centre[3] = {(cube[0] + cube[1]) / 2, (cube[2] + cube[3]) / 2, (cube[4] + cube[5]) / 2};
+    const double radius = std::sqrt((cube[1] - cube[0]) * (cube[1] - cube[0]) + (cube[3] - cube[2]) * (cube[3] - cube[2]) +
+                                    (cube[5] - cube[4]) * (cube[5] - cube[4])) / 2 + 1;
+    double position[3], direction[3];
+    camera->GetPosition(position);
+    camera->GetDirectionOfProjection(direction);
+    double along = 0;
+    for (int i = 0; i < 3; ++i) along += (centre[i] - position[i]) * direction[i];
+    if (along - radius < 1) {  // keep the eye outside the scene
+      const double shift = radius + 1 - along;
+      camera->SetPosition(position[0] - direction[0] * shift, position[1] - direction[1] * shift,
+                          position[2] - direction[2] * shift);
+      along += shift;
+    }
+    camera->SetClippingRange(along - radius, along + radius);
+  }
+
+  double screenScale() const { return camera->GetParallelScale() / defaultParallelScale(); }
+
+  void applyScene(RootView& view, RootScene scene) {
+    std::map<int, detail::ClipBox> boxes;
+    for (auto& [key, chunks] : scene.batches) {
+      auto& actors = view.actors[key];
+      const auto old = view.scene.batches.find(key);
+      for (std::size_t i = 0; i < chunks.size(); ++i) {
+        if (i < actors.size() && old != view.scene.batches.end() && i < old->second.size() &&
+            old->second[i] == chunks[i]) {
+          ++stats.keptChunks;
+          continue;
+        }
+        if (i >= actors.size()) {
+          auto actor = vtkSmartPointer<vtkActor>::New();
+          vtkNew<vtkPolyDataMapper> mapper;
+          mapper->SetScalarModeToUseCellData();
+          mapper->SetColorModeToDirectScalars();
+          mapper->ScalarVisibilityOn();
+          actor->SetMapper(mapper);
+          actor->GetProperty()->LightingOff();
+          actor->GetProperty()->SetLineWidth(key.width);
+          actor->PickableOff();
+          view.renderer->AddActor(actor);
+          actors.push_back(actor);
+        }
+        auto poly = toPolyData(chunks[i], key.kind, scene);
+        auto* mapper = vtkPolyDataMapper::SafeDownCast(actors[i]->GetMapper());
+        mapper->SetInputData(poly);
+        // Clip to the view's clip limits and the workstation window, only where needed.
+        mapper->RemoveAllClippingPlanes();
+        auto box = boxes.find(key.view);
+        if (box == boxes.end())
+          box = boxes.emplace(key.view, detail::clipBox(self, key.view, options.width, options.height)).first;
+        double b[6];
+        poly->GetBounds(b);
+        for (int axis = 0; axis < 3; ++axis) {
+          if (b[2 * axis] < box->second.min[axis]) {
+            vtkNew<vtkPlane> plane;
+            double origin[3] = {0, 0, 0}, normal[3] = {0, 0, 0};
+            origin[axis] = box->second.min[axis];
+            normal[axis] = 1;
+            plane->SetOrigin(origin);
+            plane->SetNormal(normal);
+            mapper->AddClippingPlane(plane);
+          }
+          if (b[2 * axis + 1] > box->second.max[axis]) {
+            vtkNew<vtkPlane> plane;
+            double origin[3] = {0, 0, 0}, normal[3] = {0, 0, 0};
+            origin[axis] = box->second.max[axis];
+            normal[axis] = -1;
+            plane->SetOrigin(origin);
+            plane->SetNormal(normal);
+            mapper->AddClippingPlane(plane);
+          }
+        }
+        ++stats.uploadedChunks;
+      }
+      for (std::size_t i = chunks.size(); i < actors.size(); ++i) view.renderer->RemoveActor(actors[i]);
+      actors.resize(std::min(actors.size(), chunks.size()));
+    }
+    for (auto it = view.actors.begin(); it != view.actors.end();) {
+      if (scene.batches.contains(it->first)) {
+        ++it;
+        continue;
+      }
+      for (auto& actor : it->second) view.renderer->RemoveActor(actor);
+      it = view.actors.erase(it);
+    }
+    view.scene = std::move(scene);
+  }
+
+  /// Brings the VTK scene up to date with the posted networks (no rendering).
+  void sync() {
+    const auto& posted = self.postedStructures();
+    if (layoutDirty) {
+      for (auto it = roots.begin(); it != roots.end();) {
+        if (self.isPosted(it->first)) {
+          ++it;
+          continue;
+        }
+        window->RemoveRenderer(it->second.renderer);
+        it = roots.erase(it);
+      }
+      for (const PostedStructure& p : posted) {
+        if (roots.contains(p.structure)) continue;
+        RootView view;
+        view.renderer = vtkSmartPointer<vtkRenderer>::New();
+        view.renderer->SetActiveCamera(camera);
+        view.renderer->InteractiveOff();
+        view.renderer->SetLayer(1);
+        window->AddRenderer(view.renderer);
+        roots.emplace(p.structure, std::move(view));
+      }
+      // Priority decides overlap: each posted network is a layer (its own depth buffer),
+      // drawn in ascending priority, ties in posting order.
+      window->SetNumberOfLayers(static_cast<int>(posted.size()) + 1);
+      int layer = 1;
+      for (const PostedStructure& p : posted) {
+        auto& renderer = roots.at(p.structure).renderer;
+        renderer->SetLayer(layer++);
+        renderer->SetPreserveColorBuffer(1);
+        renderer->SetPreserveDepthBuffer(0);
+      }
+      layoutDirty = false;
+      needsRender = true;
+    }
+    const double scale = screenScale();
+    if (std::abs(scale / builtScreenScale - 1) > 1e-3) {
+      for (auto& [id, view] : roots)
+        if (view.scene.screenSized) view.dirty = true;
+      builtScreenScale = scale;
+    }
+    const Colour background = self.realizedColour(0);
+    base->SetBackground(background.red, background.green, background.blue);
+    stats = UpdateStats{};
+    detail::DeviceSetup setup;
+    setup.workstation = &self;
+    setup.width = options.width;
+    setup.height = options.height;
+    setup.screenScale = builtScreenScale;
+    for (auto& [id, view] : roots) {
+      if (replaceAll) {
+        view.dirty = true;
+        view.scene = RootScene{};
+      }
+      if (view.dirty) {
+        detail::SceneBuilder builder(setup, cache);
+        applyScene(view, builder.build(phigs.store(), id));
+        view.dirty = false;
+        ++stats.retraversedRoots;
+        needsRender = true;
+      }
+      stats.primitives += view.scene.records.size();
+    }
+    replaceAll = false;
+  }
+
+  void render() {
+    sync();
+    updateClippingRange();
+    window->Render();
+    needsRender = false;
+  }
+
+  Image capture() {
+    if (needsRender || pending()) render();
+    Image image;
+    image.width = options.width;
+    image.height = options.height;
+    vtkNew<vtkUnsignedCharArray> pixels;
+    window->GetPixelData(0, 0, options.width - 1, options.height - 1, 0, pixels, 0);
+    image.rgb.assign(pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
+    return image;
+  }
+
+  bool pending() const {
+    if (layoutDirty || replaceAll) return true;
+    return std::any_of(roots.begin(), roots.end(), [](const auto& r) { return r.second.dirty; });
+  }
+
+  void writePng() {
+    error.clear();
+    const Image image = capture();
+    {
+      std::ofstream probe(path, std::ios::binary);
+      if (!probe) {
+        error = "cannot write PNG \"" + path + "\"";
+        return;
+      }
+    }
+    vtkNew<vtkImageData> data;
+    data->SetDimensions(image.width, image.height, 1);
+    data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+    std::memcpy(data->GetScalarPointer(), image.rgb.data(), image.rgb.size());
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetFileName(path.c_str());
+    writer->SetInputData(data);
+    writer->Write();
+    if (writer->GetErrorCode() != 0) error = "cannot write PNG \"" + path + "\"";
+  }
+
+  std::optional<PickPath> pick(double x, double y) {
+    const Filter& filter = self.pickFilter();
+    if (filter.inclusion.empty()) return std::nullopt;  // ISO: nothing is pickable yet
+    sync();
+    updateClippingRange();
+    const double w = options.width, h = options.height;
+    const double px = x * w, py = y * h;
+    vtkMatrix4x4* p = camera->GetCompositeProjectionTransformMatrix(w / h, -1, 1);
+    double m[4][4];
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) m[i][j] = p->GetElement(i, j);
+    struct Screen { double x, y, depth; };
+    std::vector<Screen> screen;
+    const auto& posted = self.postedStructures();
+    for (auto root = posted.rbegin(); root != posted.rend(); ++root) {
+      const RootView& view = roots.at(root->structure);
+      const RootScene& scene = view.scene;
+      std::vector<char> eligible(scene.nameSets.size());
+      for (std::size_t i = 0; i < eligible.size(); ++i) eligible[i] = filter.eligible(scene.nameSets[i]);
+      double bestDepth = std::numeric_limits<double>::infinity();
+      std::int32_t best = -1;
+      const auto consider = [&](double depth, std::int32_t record) {
+        if (depth < bestDepth - 1e-9 || (depth <= bestDepth + 1e-9 && record > best)) {
+          bestDepth = depth;
+          best = record;
+        }
+      };
+      for (const auto& [key, chunks] : scene.batches) {
+        const double tolerance = key.kind == BatchKind::Lines ? std::max(3.0, key.width / 2.0 + 1.5) : 1.0;
+        for (const Chunk& chunk : chunks) {
+          screen.resize(chunk.points.size() / 3);
+          for (std::size_t i = 0; i < screen.size(); ++i) {
+            const double v[3] = {chunk.points[3 * i], chunk.points[3 * i + 1], chunk.points[3 * i + 2]};
+            double r[4];
+            for (int k = 0; k < 4; ++k) r[k] = m[k][0] * v[0] + m[k][1] * v[1] + m[k][2] * v[2] + m[k][3];
+            screen[i] = {(r[0] / r[3] + 1) / 2 * w, (r[1] / r[3] + 1) / 2 * h, r[2] / r[3]};
+          }
+          for (std::size_t c = 0; c < chunk.cells(); ++c) {
+            const std::int32_t record = chunk.records[c];
+            if (!eligible[scene.records[static_cast<std::size_t>(record)].nameSet]) continue;
+            const auto first = static_cast<std::size_t>(chunk.offsets[c]);
+            const auto last = static_cast<std::size_t>(chunk.offsets[c + 1]);
+            if (key.kind == BatchKind::Lines) {
+              for (std::size_t k = first; k + 1 < last; ++k) {
+                const Screen& a = screen[static_cast<std::size_t>(chunk.connectivity[k])];
+                const Screen& b = screen[static_cast<std::size_t>(chunk.connectivity[k + 1])];
+                const double dx = b.x - a.x, dy = b.y - a.y, len2 = dx * dx + dy * dy;
+                const double t = len2 > 0 ? std::clamp(((px - a.x) * dx + (py - a.y) * dy) / len2, 0.0, 1.0) : 0.0;
+                const double ex = a.x + t * dx - px, ey = a.y + t * dy - py;
+                if (ex * ex + ey * ey <= tolerance * tolerance) consider(a.depth + t * (b.depth - a.depth), record);
+              }
+            } else if (last - first == 3) {
+              const Screen& a = screen[static_cast<std::size_t>(chunk.connectivity[first])];
+              const Screen& b = screen[static_cast<std::size_t>(chunk.connectivity[first + 1])];
+              const Screen& d = screen[static_cast<std::size_t>(chunk.connectivity[first + 2])];
+              const double area = (b.x - a.x) * (d.y - a.y) - (d.x - a.x) * (b.y - a.y);
+              if (std::abs(area) < 1e-12) continue;
+              const double l1 = ((b.x - px) * (d.y - py) - (d.x - px) * (b.y - py)) / area;
+              const double l2 = ((d.x - px) * (a.y - py) - (a.x - px) * (d.y - py)) / area;
+              const double l3 = 1 - l1 - l2;
+              // Inside, or within the tolerance of an edge (thin glyph strokes stay pickable).
+              const double slack = tolerance / std::sqrt(std::abs(area));
+              if (l1 >= -slack && l2 >= -slack && l3 >= -slack)
+                consider(l1 * a.depth + l2 * b.depth + l3 * d.depth, record);
+            }
+          }
+        }
+      }
+      if (best >= 0) {
+        const auto& r = scene.records[static_cast<std::size_t>(best)];
+        return PickPath(scene.paths.begin() + r.pathBegin, scene.paths.begin() + r.pathBegin + r.pathSize);
+      }
+    }
+    return std::nullopt;
+  }
+};
+
+VtkWorkstation::VtkWorkstation(WorkstationId id, const Phigs& phigs, Mode mode, std::string connection,
+                               Options options)
+    : Workstation(id, mode == Mode::Offscreen ? offscreenType : windowType) {
+  auto [path, size] = parseConnection(connection, options);
+  impl_ = std::make_unique<Impl>(*this, phigs, mode, path, size);
+}
+
+VtkWorkstation::~VtkWorkstation() = default;
+
+void VtkWorkstation::structureChanged(StructureId id) {
+  impl_->cache.clearTessellations();
+  for (auto& [root, view] : impl_->roots)
+    if (std::binary_search(view.scene.visited.begin(), view.scene.visited.end(), id)) view.dirty = true;
+}
+
+void VtkWorkstation::postingsChanged() { impl_->layoutDirty = true; }
+
+void VtkWorkstation::representationChanged() {
+  impl_->replaceAll = true;
+  impl_->resetCamera();  // the workstation transformation may have changed
+}
+
+void VtkWorkstation::update(const Phigs&) {
+  if (impl_->released) return;
+  impl_->render();
+  if (impl_->mode == Mode::Offscreen && !impl_->path.empty()) impl_->writePng();
+}
+
+void VtkWorkstation::redraw(const Phigs& phigs) {
+  impl_->replaceAll = true;
+  update(phigs);
+}
+
+void VtkWorkstation::close(const Phigs& phigs) {
+  update(phigs);
+  impl_->release();
+}
+
+std::optional<PickPath> VtkWorkstation::pick(const Phigs&, double x, double y) {
+  if (impl_->released) return std::nullopt;
+  return impl_->pick(x, y);
+}
+
+Mode VtkWorkstation::mode() const noexcept { return impl_->mode; }
+int VtkWorkstation::width() const noexcept { return impl_->options.width; }
+int VtkWorkstation::height() const noexcept { return impl_->options.height; }
+const std::string& VtkWorkstation::outputPath() const noexcept { return impl_->path; }
+const std::string& VtkWorkstation::lastError() const noexcept { return impl_->error; }
+const UpdateStats& VtkWorkstation::lastUpdate() const noexcept { return impl_->stats; }
+Image VtkWorkstation::capture() { return impl_->capture(); }
+void VtkWorkstation::renderFrame() { impl_->render(); }
+void VtkWorkstation::resetCamera() { impl_->resetCamera(); }
+void VtkWorkstation::fitAll() { impl_->fitAll(); }
+void VtkWorkstation::zoomCamera(double factor) {
+  if (factor > 0) impl_->camera->Zoom(factor);
+  impl_->needsRender = true;
+}
+void VtkWorkstation::rotateCamera(double azimuthDegrees, double elevationDegrees) {
+  impl_->camera->Azimuth(azimuthDegrees);
+  impl_->camera->Elevation(elevationDegrees);
+  impl_->camera->OrthogonalizeViewUp();
+  impl_->needsRender = true;
+}
+
+void VtkWorkstation::interact(const std::function<bool()>& tick, int tickMilliseconds,
+                              const std::function<void(const std::optional<PickPath>&)>& onPick) {
+  Impl& impl = *impl_;
+  if (impl.mode != Mode::Window || impl.released) return;
+  impl.tick = tick;
+  impl.onPick = onPick;
+  impl.interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
+  impl.interactor->SetRenderWindow(impl.window);
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  impl.interactor->SetInteractorStyle(style);
+  impl.interactor->Initialize();
+
+  vtkNew<vtkCallbackCommand> timer;
+  timer->SetClientData(&impl);
+  timer->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    auto& self = *static_cast<Impl*>(client);
+    if (self.tick && !self.tick()) {
+      self.interactor->TerminateApp();
+      return;
+    }
+    if (self.needsRender || self.pending()) self.render();  // ASAP: show edits after each tick
+  });
+  impl.interactor->AddObserver(vtkCommand::TimerEvent, timer);
+
+  vtkNew<vtkCallbackCommand> keys;
+  keys->SetClientData(&impl);
+  keys->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    auto& self = *static_cast<Impl*>(client);
+    const char key = self.interactor->GetKeyCode();
+    if (key == 'a') self.fitAll();
+    if (key == 'h') self.resetCamera();
+    if (key == 'q' || key == 'e') self.interactor->TerminateApp();
+    if (key == 'p') {
+      const int* at = self.interactor->GetEventPosition();
+      const auto path = self.pick((at[0] + 0.5) / self.options.width, (at[1] + 0.5) / self.options.height);
+      if (self.onPick) self.onPick(path);
+    }
+    if (self.needsRender) self.render();
+  });
+  // Before the trackball style, which would otherwise act on the same keys; its other key
+  // bindings (wireframe, stereo, fly-to) do not apply to a PHIGS picture, so all are consumed.
+  keys->SetAbortFlagOnExecute(1);
+  impl.interactor->AddObserver(vtkCommand::CharEvent, keys, 1.0f);
+
+  vtkNew<vtkCallbackCommand> cameraMoved;
+  cameraMoved->SetClientData(&impl);
+  cameraMoved->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+    auto& self = *static_cast<Impl*>(client);
+    // Zooming changes the screen scale: markers and dashes are rebuilt to keep their size.
+    if (self.pending() || std::abs(self.screenScale() / self.builtScreenScale - 1) > 1e-3) self.render();
+  });
+  style->AddObserver(vtkCommand::EndInteractionEvent, cameraMoved);
+  impl.interactor->AddObserver(vtkCommand::MouseWheelForwardEvent, cameraMoved, -1.0f);
+  impl.interactor->AddObserver(vtkCommand::MouseWheelBackwardEvent, cameraMoved, -1.0f);
+
+  impl.render();
+  const int timerId = impl.interactor->CreateRepeatingTimer(static_cast<unsigned long>(std::max(1, tickMilliseconds)));
+  impl.interactor->Start();
+  if (impl.interactor) impl.interactor->DestroyTimer(timerId);
+  impl.interactor->RemoveAllObservers();
+  impl.interactor = nullptr;
+}
+
+void VtkWorkstation::stopInteraction() {
+  if (impl_->interactor) impl_->interactor->TerminateApp();
+}
+
+void registerWorkstationTypes(Phigs& phigs, Options options) {
+  const Phigs* session = &phigs;
+  phigs.registerWorkstationType(offscreenType, [session, options](WorkstationId id, const std::string& connection)
+                                                   -> std::unique_ptr<Workstation> {
+    return std::make_unique<VtkWorkstation>(id, *session, Mode::Offscreen, connection, options);
+  });
+  phigs.registerWorkstationType(windowType, [session, options](WorkstationId id, const std::string& connection)
+                                                -> std::unique_ptr<Workstation> {
+    if (!displayAvailable()) return nullptr;  // OPEN WORKSTATION reports 55; VTK would abort
+    return std::make_unique<VtkWorkstation>(id, *session, Mode::Window, connection, options);
+  });
+}
+
+} // namespace phigs::vtk
