@@ -1,0 +1,35 @@
+// `phigs archive FILE... -o OUT.phs`: ARCHIVE STRUCTURES as a structure program.
+#include <phigs/cli/script_session.hpp>
+#include <phigs/script/archive.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <memory>
+
+namespace phigs::cli {
+
+void registerArchiveCommand(CommandRegistry& registry) {
+  struct Options {
+    std::vector<std::string> files;
+    std::string output;
+  };
+  auto o = std::make_shared<Options>();
+  Streams& io = registry.io();
+  CLI::App& sub = registry.add("archive", "Run programs, then write the structure store as a program that rebuilds it exactly", [o, &io] {
+    script::ScriptOptions options;
+    options.symbolic = true;  // archive what the program built, symbols included (as identity)
+    ScriptSession session(io, options);
+    for (const std::string& file : o->files) session.runFile(file);
+    if (o->output == "-") {
+      script::writeArchive(io.out, session.phigs());
+      return static_cast<int>(exitSuccess);
+    }
+    const std::string failure = script::writeArchiveFile(o->output, session.phigs());
+    if (!failure.empty()) throw CommandError(exitIoError, failure);
+    return static_cast<int>(exitSuccess);
+  });
+  sub.add_option("files", o->files, "Structure programs (*.phs), run in order; '-' is standard input")->required();
+  sub.add_option("-o,--output", o->output, "Archive file to write atomically ('-' = standard output)")->required();
+}
+
+} // namespace phigs::cli

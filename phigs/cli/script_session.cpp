@@ -1,0 +1,94 @@
+#include <phigs/cli/script_session.hpp>
+
+#include <phigs/script/parser.hpp>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <istream>
+#include <ostream>
+
+namespace phigs::cli {
+
+TraceFormat parseTraceFormat(const std::string& name) {
+  if (name == "table") return TraceFormat::Table;
+  if (name == "json") return TraceFormat::Json;
+  if (name == "csv") return TraceFormat::Csv;
+  throw CommandError(exitUsage, "unknown trace format '" + name + "' (expected table, json or csv)");
+}
+
+TraceFormat formatOfFile(const std::string& path) {
+  const std::string extension = std::filesystem::path(path).extension().string();
+  if (extension == ".json") return TraceFormat::Json;
+  if (extension == ".csv") return TraceFormat::Csv;
+  return TraceFormat::Table;
+}
+
+ScriptSession::ScriptSession(Streams& io, script::ScriptOptions options, script::ScriptHooks hooks)
+    : io_(io), interpreter_(phigs_, std::move(options), std::move(hooks), io.out, io.err) {
+  registerTraceWorkstation(phigs_);
+}
+
+namespace {
+
+[[noreturn]] void tooLarge(const std::string& name) {
+  const std::string message = "program is larger than the limit of " +
+                              std::to_string(script::maxSourceBytes >> 20) + " MiB";
+  throw script::ScriptError(script::ErrorKind::Syntax, name, 1, 1, message,
+                            name + ":1:1: error: " + message + "\n");
+}
+
+} // namespace
+
+std::string readSource(const std::string& path, std::istream& standardInput) {
+  std::string text;
+  std::istream* in = &standardInput;
+  std::ifstream file;
+  if (path != "-") {
+    std::error_code error;
+    if (std::filesystem::is_directory(path, error)) throw CommandError(exitIoError, "cannot read '" + path + "': it is a directory");
+    const auto size = std::filesystem::file_size(path, error);
+    if (!error && size > script::maxSourceBytes) tooLarge(path);
+    file.open(path, std::ios::binary);
+    if (!file) throw CommandError(exitIoError, "cannot read '" + path + "': " + std::strerror(errno));
+    in = &file;
+  }
+  char buffer[1 << 16];
+  while (*in) {
+    in->read(buffer, sizeof buffer);
+    text.append(buffer, static_cast<std::size_t>(in->gcount()));
+    if (text.size() > script::maxSourceBytes) tooLarge(path == "-" ? "<stdin>" : path);
+  }
+  if (in->bad()) throw CommandError(exitIoError, "cannot read '" + path + "'");
+  return text;
+}
+
+void ScriptSession::runFile(const std::string& path) {
+  runText(path == "-" ? "<stdin>" : path, readSource(path, io_.in));
+}
+
+void ScriptSession::runText(const std::string& name, std::string text) {
+  sources_.push_back(std::make_unique<script::SourceFile>(script::SourceFile{name, std::move(text)}));
+  const script::Program program = script::parse(*sources_.back());
+  interpreter_.run(program);
+}
+
+std::vector<TraceRow> ScriptSession::trace(WorkstationId ws) const {
+  const Workstation* workstation = phigs_.workstation(ws);
+  if (!workstation)
+    throw CommandError(exitScriptError, "workstation " + std::to_string(toInt(ws)) +
+                                            " is not open after the program ran: nothing to trace "
+                                            "(POST STRUCTURE (id) opens workstation 1)");
+  return traceWorkstation(phigs_.store(), *workstation);
+}
+
+void writeTrace(std::ostream& out, const std::vector<TraceRow>& rows, MatrixMode mode, TraceFormat format) {
+  switch (format) {
+    case TraceFormat::Table: writeTable(out, rows, mode); break;
+    case TraceFormat::Json: writeJson(out, rows, mode); break;
+    case TraceFormat::Csv: writeCsv(out, rows, mode); break;
+  }
+}
+
+} // namespace phigs::cli

@@ -1,0 +1,41 @@
+#pragma once
+// Options shared by `phigs trace` and `phigs check` (private to the cli).
+#include <phigs/cli/script_session.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <ostream>
+#include <sstream>
+
+namespace phigs::cli {
+
+struct TraceOptions {
+  std::string file;
+  bool symbolic = false;
+  bool strict = false;
+  std::string format;  ///< empty: table (trace) or the golden file's extension (check)
+  int workstation = 1;
+
+  void addTo(CLI::App& sub) {
+    sub.add_option("file", file, "Structure program (*.phs); '-' is standard input")->required();
+    sub.add_flag("--symbolic", symbolic, "Symbolic matrices (G41*L41); undefined names are symbols");
+    sub.add_flag("--strict", strict, "Stop at the first PHIGS error (exit code 4)");
+    sub.add_option("--format", format, "table | json | csv")->check(CLI::IsMember({"table", "json", "csv"}));
+    sub.add_option("--workstation", workstation, "Workstation whose posted structures are traced")->capture_default_str();
+  }
+
+  /// Runs the program and returns its trace in `format`.
+  std::string traceText(Streams& io, TraceFormat traceFormat) const {
+    script::ScriptOptions options;
+    options.symbolic = symbolic;
+    options.strict = strict;
+    ScriptSession session(io, options);
+    session.runFile(file);
+    std::ostringstream text;
+    writeTrace(text, session.trace(WorkstationId{workstation}), symbolic ? MatrixMode::Symbolic : MatrixMode::Numeric,
+               traceFormat);
+    return text.str();
+  }
+};
+
+} // namespace phigs::cli

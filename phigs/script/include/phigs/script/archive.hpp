@@ -1,0 +1,32 @@
+#pragma once
+/// \file ARCHIVE STRUCTURES as a structure program: the store (and the workstations' postings
+/// and tables) written so that running the text rebuilds them exactly.
+#include <phigs/phigs.hpp>
+
+#include <iosfwd>
+#include <string>
+
+namespace phigs::script {
+
+/// The shortest decimal text that reads back as exactly `v` (at most 17 significant digits;
+/// -0 stays "-0"). Every number an archive writes goes through here.
+std::string exactNumber(double v);
+
+/// A string literal that the lexer reads back as `text` (quotes, backslashes and control
+/// characters escaped).
+std::string quoted(const std::string& text);
+
+/// The statement that creates `element`, with matrices written inline as [16 numbers] and
+/// the matrix name, if any, as a trailing comment ("... // L41"). Used by INQUIRE ... CONTENT.
+std::string describeElement(const Element& element);
+
+/// Writes the program: every structure in ascending identifier order (named matrices as
+/// MATRIX definitions just before the element that uses them), then every open workstation
+/// with its non-default tables and its postings in traversal order.
+void writeArchive(std::ostream& out, const Phigs& phigs);
+
+/// writeArchive into a file atomically: a temporary file in the same directory is written,
+/// flushed and renamed over `path`. Returns an empty string or the reason it failed.
+std::string writeArchiveFile(const std::string& path, const Phigs& phigs);
+
+} // namespace phigs::script

@@ -1,0 +1,134 @@
+#pragma once
+/// \file The structure program interpreter: runs a Program against a PHIGS session.
+///
+/// The host (a `phigs` subcommand, a test, the VTK viewer) owns the `Phigs` session, registers
+/// the workstation types it offers, and chooses how the program talks to it: the workstation
+/// type `POST STRUCTURE (id)` opens implicitly, whether undefined matrices are symbols, and
+/// hooks for SLEEP and UPDATE WORKSTATION (an animation loop redraws there).
+#include <phigs/phigs.hpp>
+#include <phigs/script/ast.hpp>
+
+#include <cstdint>
+#include <functional>
+#include <iosfwd>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace phigs::script {
+
+/// How the interpreter treats the program.
+struct ScriptOptions {
+  /// Undefined matrix names are symbols (identity value + the name) instead of errors.
+  bool symbolic = false;
+  /// A PHIGS error raised by a statement stops the run (ScriptError of kind Phigs).
+  bool strict = false;
+  /// The type of workstation 1 when `POST STRUCTURE (id)` finds it closed, and of
+  /// `OPEN WORKSTATION (id)` without a type.
+  std::string defaultWorkstationType = "trace";
+  /// Upper bound on FOR loop iterations in one run, so that no program runs forever.
+  std::uint64_t maxLoopIterations = 10'000'000;
+};
+
+/// Callbacks into the host; empty functions are no-ops.
+struct ScriptHooks {
+  /// SLEEP (ms): an animating host waits and processes its events here.
+  std::function<void(double milliseconds)> sleep;
+  /// Called after UPDATE WORKSTATION (ws) succeeded.
+  std::function<void(WorkstationId)> workstationUpdated;
+};
+
+/// A matrix value: 4×4 (3D) or 3×3 (2D); a symbol is an undefined name (identity, any size).
+struct MatrixValue {
+  bool twoD = false;
+  bool symbol = false;
+  Matrix4 matrix3D{1.0};
+  Matrix3 matrix2D{1.0};
+};
+
+/// Executes programs statement by statement. PHIGS errors raised by a statement are printed
+/// as "file:line:col: error N in FUNCTION: ISO text" to the diagnostics stream and the run
+/// continues (or stops, with `strict`). Inquiries print their results to the output stream.
+class Interpreter {
+ public:
+  /// Installs an error handler on `phigs` for the interpreter's lifetime.
+  Interpreter(Phigs& phigs, ScriptOptions options, ScriptHooks hooks, std::ostream& out,
+              std::ostream& diagnostics);
+  ~Interpreter();
+  Interpreter(const Interpreter&) = delete;
+  Interpreter& operator=(const Interpreter&) = delete;
+
+  /// Checks every statement name and argument count, then runs the program. Throws
+  /// ScriptError on a semantic error or (strict) a PHIGS error. Matrices and variables persist
+  /// across calls, so several files can run in one session.
+  void run(const Program& program);
+
+  /// PHIGS errors (not warnings) reported so far.
+  int phigsErrorCount() const noexcept { return phigsErrors_; }
+  /// The named matrices defined so far.
+  const std::map<std::string, MatrixValue>& matrices() const noexcept { return matrices_; }
+  Phigs& phigs() noexcept { return phigs_; }
+  const ScriptOptions& options() const noexcept { return options_; }
+  std::ostream& out() noexcept { return out_; }
+
+  // ---- Argument evaluation, used by the statement table (statements.cpp)
+  /// Evaluates a numeric expression (loop variables, + - * /, PI); must be finite.
+  double number(const Expr& e) const;
+  /// An angle in radians: degrees unless written with `rad`.
+  double angle(const Expr& e) const;
+  /// An integer argument in the int range.
+  int integer(const Expr& e) const;
+  /// A point/vector: a tuple of `n` numbers.
+  std::vector<double> tuple(const Expr& e, std::size_t n) const;
+  Point3 point3(const Expr& e) const;
+  Point2 point2(const Expr& e) const;
+  /// A list of points: a tuple of point tuples, or a single point tuple.
+  std::vector<Point3> points3(const Expr& e) const;
+  std::vector<Point2> points2(const Expr& e) const;
+  /// A list of integers: a tuple of integers, the empty tuple, or one integer.
+  std::vector<int> integers(const Expr& e) const;
+  /// A string argument.
+  const std::string& string(const Expr& e) const;
+  /// A keyword argument: upper-case name, checked against `allowed`; returns its index.
+  int keyword(const Expr& e, const std::vector<std::vector<std::string>>& allowed,
+              const std::string& what) const;
+  /// Evaluates a matrix expression.
+  MatrixValue matrix(const Expr& e) const;
+  Matrix4 matrix3D(const Expr& e) const;
+  Matrix3 matrix2D(const Expr& e) const;
+  /// The name an element created from `e` carries: the matrix name if `e` is a bare name.
+  std::string matrixName(const Expr& e) const;
+
+  /// Raises a PHIGS error for the current statement from a utility that failed (e.g. a view
+  /// matrix evaluation); the statement is abandoned.
+  [[noreturn]] void utilityFailed(ErrorCode code, const std::string& function) const;
+  /// Reports a PHIGS error of the current statement (as the session's error handler does).
+  void reportPhigsError(ErrorCode code, std::string_view function);
+  /// The hooks given by the host.
+  const ScriptHooks& hooks() const noexcept { return hooks_; }
+
+ private:
+  struct Abandon {};  ///< thrown by utilityFailed: the statement is ignored, as PHIGS does
+  void check(const std::vector<Statement>& statements) const;
+  void execute(const std::vector<Statement>& statements);
+  void executeOne(const Statement& s);
+  void loop(const Statement& s);
+  void call(const Statement& s);
+  double variable(const Expr& e) const;
+
+  Phigs& phigs_;
+  ScriptOptions options_;
+  ScriptHooks hooks_;
+  std::ostream& out_;
+  std::ostream& diagnostics_;
+  std::map<std::string, MatrixValue> matrices_;
+  std::map<std::string, double> variables_;
+  const Statement* current_ = nullptr;
+  std::uint64_t iterations_ = 0;
+  int phigsErrors_ = 0;
+  std::optional<ScriptError> strictFailure_;  ///< raised after the failing statement returns
+};
+
+} // namespace phigs::script

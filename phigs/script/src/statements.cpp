@@ -1,0 +1,521 @@
+// The statement table: one entry per PHIGS function, in the order of phigs.hpp.
+#include <phigs/script/statements.hpp>
+
+#include <phigs/script/archive.hpp>
+#include <phigs/trace.hpp>
+
+#include <cctype>
+#include <cstdint>
+#include <ostream>
+
+namespace phigs::script {
+
+namespace {
+
+using Args = std::vector<Expr>;
+constexpr std::size_t many = SIZE_MAX;
+
+StructureId structureId(const Interpreter& in, const Expr& e) { return StructureId{in.integer(e)}; }
+WorkstationId workstationId(const Interpreter& in, const Expr& e) { return WorkstationId{in.integer(e)}; }
+
+ComposeType composeType(const Interpreter& in, const Expr& e) {
+  static const std::vector<std::vector<std::string>> words = {
+      {"REPLACE", "REP"}, {"PRECONCATENATE", "PRE"}, {"POSTCONCATENATE", "POST"}};
+  static constexpr ComposeType types[] = {ComposeType::Replace, ComposeType::Preconcatenate,
+                                          ComposeType::Postconcatenate};
+  return types[in.keyword(e, words, "compose type")];
+}
+
+Limit3 limit(const Interpreter& in, const Expr& e) {
+  const auto v = in.tuple(e, 6);
+  return Limit3{v[0], v[1], v[2], v[3], v[4], v[5]};
+}
+
+Filter filter(const Interpreter& in, const Expr& inclusion, const Expr& exclusion) {
+  return Filter{NameSet::of(in.integers(inclusion)), NameSet::of(in.integers(exclusion))};
+}
+
+bool clip(const Interpreter& in, const Expr& e) {
+  return in.keyword(e, {{"CLIP"}, {"NOCLIP"}}, "clipping indicator") == 0;
+}
+
+std::string lower(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+/// Element types by their trace names (polyline3, execute_structure, ...), plus all and nil.
+std::vector<ElementType> elementTypes(const Expr& e) {
+  std::vector<ElementType> out;
+  const std::vector<Expr> single{e};
+  const std::vector<Expr>& items = e.kind == Expr::Kind::Tuple ? e.items : single;
+  for (const Expr& item : items) {
+    if (item.kind != Expr::Kind::Name)
+      throw ScriptError(item.where, "expected an element type name such as polyline3, label, all");
+    const std::string name = lower(item.text);
+    bool found = false;
+    for (int t = 0; t < elementTypeCount && !found; ++t) {
+      const auto type = static_cast<ElementType>(t);
+      const std::string candidate = t == 0 ? "all" : t == 1 ? "nil" : traceName(type);
+      if (candidate == name) {
+        out.push_back(type);
+        found = true;
+      }
+    }
+    if (!found) throw ScriptError(item.where, "unknown element type '" + item.text + "' (use trace names: polyline3, execute_structure, local_transformation3, label, all, nil, ...)");
+  }
+  return out;
+}
+
+void inquiryFailed(Interpreter& in, ErrorCode code, const char* function) { in.reportPhigsError(code, function); }
+
+std::string pathText(const Path& path) {
+  std::string out;
+  for (const ElementReference& r : path)
+    out += (out.empty() ? "" : " ") + std::string("(") + std::to_string(toInt(r.structure)) + ", " +
+           std::to_string(r.element) + ")";
+  return out;
+}
+
+PathOrder pathOrder(const Interpreter& in, const Expr& e) {
+  return in.keyword(e, {{"TOP_FIRST", "TOPFIRST", "TOP"}, {"BOTTOM_FIRST", "BOTTOMFIRST", "BOTTOM"}},
+                    "path order") == 0
+             ? PathOrder::TopFirst
+             : PathOrder::BottomFirst;
+}
+
+const char* editModeName(EditMode m) { return m == EditMode::Insert ? "INSERT" : "REPLACE"; }
+
+void printPaths(Interpreter& in, const char* title, StructureId id, const Inquiry<std::vector<Path>>& r) {
+  in.out() << title << " " << toInt(id) << ": " << r.value.size() << (r.value.size() == 1 ? " path\n" : " paths\n");
+  for (const Path& p : r.value) in.out() << "  " << pathText(p) << '\n';
+}
+
+using Table = std::map<std::string, StatementInfo>;
+
+Table makeTable() {
+  Table t;
+  auto add = [&t](std::string name, std::size_t min, std::size_t max, std::string parameters,
+                  StatementInfo::Handler run) {
+    t.emplace(std::move(name), StatementInfo{min, max, std::move(parameters), run});
+  };
+
+  // ---- Error handling
+  add("SET ERROR HANDLING MODE", 1, 1, "ON | OFF", [](Interpreter& in, const Args& a) {
+    in.phigs().setErrorHandlingMode(in.keyword(a[0], {{"OFF"}, {"ON"}}, "error handling mode") == 0
+                                        ? ErrorHandlingMode::Off : ErrorHandlingMode::On);
+  });
+
+  // ---- Structure editing
+  add("OPEN STRUCTURE", 1, 1, "structure", [](Interpreter& in, const Args& a) { in.phigs().openStructure(structureId(in, a[0])); });
+  add("CLOSE STRUCTURE", 0, 0, "", [](Interpreter& in, const Args&) { in.phigs().closeStructure(); });
+  add("SET EDIT MODE", 1, 1, "INSERT | REPLACE", [](Interpreter& in, const Args& a) {
+    in.phigs().setEditMode(in.keyword(a[0], {{"INSERT"}, {"REPLACE"}}, "edit mode") == 0 ? EditMode::Insert : EditMode::Replace);
+  });
+  add("SET ELEMENT POINTER", 1, 1, "element number", [](Interpreter& in, const Args& a) { in.phigs().setElementPointer(in.integer(a[0])); });
+  add("OFFSET ELEMENT POINTER", 1, 1, "offset", [](Interpreter& in, const Args& a) { in.phigs().offsetElementPointer(in.integer(a[0])); });
+  add("SET ELEMENT POINTER AT LABEL", 1, 1, "label", [](Interpreter& in, const Args& a) { in.phigs().setElementPointerAtLabel(in.integer(a[0])); });
+  add("DELETE ELEMENT", 0, 0, "", [](Interpreter& in, const Args&) { in.phigs().deleteElement(); });
+  add("DELETE ELEMENT RANGE", 2, 2, "element number, element number", [](Interpreter& in, const Args& a) {
+    in.phigs().deleteElementRange(in.integer(a[0]), in.integer(a[1]));
+  });
+  add("DELETE ELEMENTS BETWEEN LABELS", 2, 2, "label, label", [](Interpreter& in, const Args& a) {
+    in.phigs().deleteElementsBetweenLabels(in.integer(a[0]), in.integer(a[1]));
+  });
+  add("EMPTY STRUCTURE", 1, 1, "structure", [](Interpreter& in, const Args& a) { in.phigs().emptyStructure(structureId(in, a[0])); });
+  add("DELETE STRUCTURE", 1, 1, "structure", [](Interpreter& in, const Args& a) { in.phigs().deleteStructure(structureId(in, a[0])); });
+  add("DELETE STRUCTURE NETWORK", 2, 2, "structure, DELETE | KEEP", [](Interpreter& in, const Args& a) {
+    const int flag = in.keyword(a[1], {{"DELETE"}, {"KEEP"}}, "reference flag");
+    in.phigs().deleteStructureNetwork(structureId(in, a[0]), flag == 0 ? ReferenceFlag::Delete : ReferenceFlag::Keep);
+  });
+  add("DELETE ALL STRUCTURES", 0, 0, "", [](Interpreter& in, const Args&) { in.phigs().deleteAllStructures(); });
+  add("COPY ALL ELEMENTS FROM STRUCTURE", 1, 1, "structure", [](Interpreter& in, const Args& a) {
+    in.phigs().copyAllElementsFromStructure(structureId(in, a[0]));
+  });
+  add("CHANGE STRUCTURE IDENTIFIER", 2, 2, "original structure, resulting structure", [](Interpreter& in, const Args& a) {
+    in.phigs().changeStructureIdentifier(structureId(in, a[0]), structureId(in, a[1]));
+  });
+  add("CHANGE STRUCTURE REFERENCES", 2, 2, "original structure, resulting structure", [](Interpreter& in, const Args& a) {
+    in.phigs().changeStructureReferences(structureId(in, a[0]), structureId(in, a[1]));
+  });
+  add("CHANGE STRUCTURE IDENTIFIER AND REFERENCES", 2, 2, "original structure, resulting structure", [](Interpreter& in, const Args& a) {
+    in.phigs().changeStructureIdentifierAndReferences(structureId(in, a[0]), structureId(in, a[1]));
+  });
+
+  // ---- Transformation and structure elements
+  add("SET LOCAL TRANSFORMATION 3", 2, 2, "matrix, compose type", [](Interpreter& in, const Args& a) {
+    in.phigs().setLocalTransformation3(in.matrix3D(a[0]), composeType(in, a[1]), in.matrixName(a[0]));
+  });
+  add("SET LOCAL TRANSFORMATION", 2, 2, "3x3 matrix, compose type", [](Interpreter& in, const Args& a) {
+    in.phigs().setLocalTransformation(in.matrix2D(a[0]), composeType(in, a[1]), in.matrixName(a[0]));
+  });
+  add("SET GLOBAL TRANSFORMATION 3", 1, 1, "matrix", [](Interpreter& in, const Args& a) {
+    in.phigs().setGlobalTransformation3(in.matrix3D(a[0]), in.matrixName(a[0]));
+  });
+  add("SET GLOBAL TRANSFORMATION", 1, 1, "3x3 matrix", [](Interpreter& in, const Args& a) {
+    in.phigs().setGlobalTransformation(in.matrix2D(a[0]), in.matrixName(a[0]));
+  });
+  add("EXECUTE STRUCTURE", 1, 1, "structure", [](Interpreter& in, const Args& a) { in.phigs().executeStructure(structureId(in, a[0])); });
+  add("LABEL", 1, 1, "label", [](Interpreter& in, const Args& a) { in.phigs().label(in.integer(a[0])); });
+  add("APPLICATION DATA", 1, 1, "\"data\"", [](Interpreter& in, const Args& a) { in.phigs().applicationData(in.string(a[0])); });
+
+  // ---- Output primitives
+  add("POLYLINE 3", 1, 1, "((x, y, z), ...)", [](Interpreter& in, const Args& a) { in.phigs().polyline3(in.points3(a[0])); });
+  add("POLYLINE", 1, 1, "((x, y), ...)", [](Interpreter& in, const Args& a) { in.phigs().polyline(in.points2(a[0])); });
+  add("POLYMARKER 3", 1, 1, "((x, y, z), ...)", [](Interpreter& in, const Args& a) { in.phigs().polymarker3(in.points3(a[0])); });
+  add("POLYMARKER", 1, 1, "((x, y), ...)", [](Interpreter& in, const Args& a) { in.phigs().polymarker(in.points2(a[0])); });
+  add("FILL AREA 3", 1, 1, "((x, y, z), ...)", [](Interpreter& in, const Args& a) { in.phigs().fillArea3(in.points3(a[0])); });
+  add("FILL AREA", 1, 1, "((x, y), ...)", [](Interpreter& in, const Args& a) { in.phigs().fillArea(in.points2(a[0])); });
+  add("FILL AREA SET 3", 0, many, "((x, y, z), ...), ...", [](Interpreter& in, const Args& a) {
+    std::vector<std::vector<Point3>> sets;
+    for (const Expr& e : a) sets.push_back(in.points3(e));
+    in.phigs().fillAreaSet3(std::move(sets));
+  });
+  add("FILL AREA SET", 0, many, "((x, y), ...), ...", [](Interpreter& in, const Args& a) {
+    std::vector<std::vector<Point2>> sets;
+    for (const Expr& e : a) sets.push_back(in.points2(e));
+    in.phigs().fillAreaSet(std::move(sets));
+  });
+  add("TEXT 3", 3, 3, "(x, y, z), ((dx1, dy1, dz1), (dx2, dy2, dz2)), \"text\"", [](Interpreter& in, const Args& a) {
+    if (a[1].kind != Expr::Kind::Tuple || a[1].items.size() != 2)
+      throw ScriptError(a[1].where, "expected two text direction vectors ((dx1, dy1, dz1), (dx2, dy2, dz2))");
+    const std::array<Vector3, 2> directions{in.point3(a[1].items[0]), in.point3(a[1].items[1])};
+    in.phigs().text3(in.point3(a[0]), directions, in.string(a[2]));
+  });
+  add("TEXT", 2, 2, "(x, y), \"text\"", [](Interpreter& in, const Args& a) { in.phigs().text(in.point2(a[0]), in.string(a[1])); });
+
+  // ---- Attributes
+  add("SET POLYLINE COLOUR INDEX", 1, 1, "colour index", [](Interpreter& in, const Args& a) { in.phigs().setPolylineColourIndex(in.integer(a[0])); });
+  add("SET LINETYPE", 1, 1, "linetype", [](Interpreter& in, const Args& a) { in.phigs().setLinetype(in.integer(a[0])); });
+  add("SET LINEWIDTH SCALE FACTOR", 1, 1, "factor", [](Interpreter& in, const Args& a) { in.phigs().setLinewidthScaleFactor(in.number(a[0])); });
+  add("SET POLYMARKER COLOUR INDEX", 1, 1, "colour index", [](Interpreter& in, const Args& a) { in.phigs().setPolymarkerColourIndex(in.integer(a[0])); });
+  add("SET MARKER TYPE", 1, 1, "marker type", [](Interpreter& in, const Args& a) { in.phigs().setMarkerType(in.integer(a[0])); });
+  add("SET MARKER SIZE SCALE FACTOR", 1, 1, "factor", [](Interpreter& in, const Args& a) { in.phigs().setMarkerSizeScaleFactor(in.number(a[0])); });
+  add("SET INTERIOR COLOUR INDEX", 1, 1, "colour index", [](Interpreter& in, const Args& a) { in.phigs().setInteriorColourIndex(in.integer(a[0])); });
+  add("SET INTERIOR STYLE", 1, 1, "HOLLOW | SOLID | PATTERN | HATCH | EMPTY", [](Interpreter& in, const Args& a) {
+    const int style = in.keyword(a[0], {{"HOLLOW"}, {"SOLID"}, {"PATTERN"}, {"HATCH"}, {"EMPTY"}}, "interior style");
+    in.phigs().setInteriorStyle(static_cast<InteriorStyle>(style));
+  });
+  add("SET EDGE COLOUR INDEX", 1, 1, "colour index", [](Interpreter& in, const Args& a) { in.phigs().setEdgeColourIndex(in.integer(a[0])); });
+  add("SET EDGE FLAG", 1, 1, "ON | OFF", [](Interpreter& in, const Args& a) {
+    in.phigs().setEdgeFlag(in.keyword(a[0], {{"OFF"}, {"ON"}}, "edge flag") == 0 ? EdgeFlag::Off : EdgeFlag::On);
+  });
+  add("SET EDGETYPE", 1, 1, "edgetype", [](Interpreter& in, const Args& a) { in.phigs().setEdgetype(in.integer(a[0])); });
+  add("SET EDGEWIDTH SCALE FACTOR", 1, 1, "factor", [](Interpreter& in, const Args& a) { in.phigs().setEdgewidthScaleFactor(in.number(a[0])); });
+  add("SET TEXT COLOUR INDEX", 1, 1, "colour index", [](Interpreter& in, const Args& a) { in.phigs().setTextColourIndex(in.integer(a[0])); });
+  add("SET CHARACTER HEIGHT", 1, 1, "height", [](Interpreter& in, const Args& a) { in.phigs().setCharacterHeight(in.number(a[0])); });
+  add("SET CHARACTER UP VECTOR", 1, 1, "(x, y)", [](Interpreter& in, const Args& a) { in.phigs().setCharacterUpVector(in.point2(a[0])); });
+  add("SET TEXT PATH", 1, 1, "RIGHT | LEFT | UP | DOWN", [](Interpreter& in, const Args& a) {
+    in.phigs().setTextPath(static_cast<TextPath>(in.keyword(a[0], {{"RIGHT"}, {"LEFT"}, {"UP"}, {"DOWN"}}, "text path")));
+  });
+  add("ADD NAMES TO SET", 1, 1, "(name, ...)", [](Interpreter& in, const Args& a) { in.phigs().addNamesToSet(in.integers(a[0])); });
+  add("REMOVE NAMES FROM SET", 1, 1, "(name, ...)", [](Interpreter& in, const Args& a) { in.phigs().removeNamesFromSet(in.integers(a[0])); });
+  add("SET PICK IDENTIFIER", 1, 1, "pick identifier", [](Interpreter& in, const Args& a) { in.phigs().setPickIdentifier(in.integer(a[0])); });
+  add("SET VIEW INDEX", 1, 1, "view index", [](Interpreter& in, const Args& a) { in.phigs().setViewIndex(in.integer(a[0])); });
+
+  // ---- Structure inquiries: results go to the output stream
+  add("INQUIRE OPEN STRUCTURE", 0, 0, "", [](Interpreter& in, const Args&) {
+    const auto open = in.phigs().inquireOpenStructure();
+    in.out() << "OPEN STRUCTURE: " << (open ? std::to_string(toInt(*open)) : std::string("NONE")) << '\n';
+  });
+  add("INQUIRE EDIT MODE", 0, 0, "", [](Interpreter& in, const Args&) {
+    in.out() << "EDIT MODE: " << editModeName(in.phigs().inquireEditMode()) << '\n';
+  });
+  add("INQUIRE ELEMENT POINTER", 0, 0, "", [](Interpreter& in, const Args&) {
+    const auto r = in.phigs().inquireElementPointer();
+    if (!r) return inquiryFailed(in, r.error, "INQUIRE ELEMENT POINTER");
+    in.out() << "ELEMENT POINTER: " << r.value << '\n';
+  });
+  add("INQUIRE CURRENT ELEMENT TYPE", 0, 0, "", [](Interpreter& in, const Args&) {
+    const auto r = in.phigs().inquireCurrentElementType();
+    if (!r) return inquiryFailed(in, r.error, "INQUIRE CURRENT ELEMENT TYPE");
+    in.out() << "CURRENT ELEMENT TYPE: " << functionName(r.value) << '\n';
+  });
+  add("INQUIRE CURRENT ELEMENT CONTENT", 0, 0, "", [](Interpreter& in, const Args&) {
+    const auto r = in.phigs().inquireCurrentElementContent();
+    if (!r) return inquiryFailed(in, r.error, "INQUIRE CURRENT ELEMENT CONTENT");
+    in.out() << "CURRENT ELEMENT CONTENT: " << (r.value ? describeElement(*r.value) : std::string("NIL")) << '\n';
+  });
+  add("INQUIRE ELEMENT TYPE", 2, 2, "structure, element number", [](Interpreter& in, const Args& a) {
+    const auto r = in.phigs().inquireElementType(structureId(in, a[0]), in.integer(a[1]));
+    if (!r) return inquiryFailed(in, r.error, "INQUIRE ELEMENT TYPE");
+    in.out() << "ELEMENT TYPE " << in.integer(a[0]) << " " << in.integer(a[1]) << ": " << functionName(r.value) << '\n';
+  });
+  add("INQUIRE ELEMENT CONTENT", 2, 2, "structure, element number", [](Interpreter& in, const Args& a) {
+    const auto r = in.phigs().inquireElementContent(structureId(in, a[0]), in.integer(a[1]));
+    if (!r) return inquiryFailed(in, r.error, "INQUIRE ELEMENT CONTENT");
+    in.out() << "ELEMENT CONTENT " << in.integer(a[0]) << " " << in.integer(a[1]) << ": "
+             << (r.value ? describeElement(*r.value) : std::string("NIL")) << '\n';
+  });
+  add("INQUIRE STRUCTURE STATUS", 1, 1, "structure", [](Interpreter& in, const Args& a) {
+    static constexpr const char* names[] = {"NON-EXISTENT", "EMPTY", "NOT EMPTY"};
+    in.out() << "STRUCTURE STATUS " << in.integer(a[0]) << ": "
+             << names[static_cast<int>(in.phigs().inquireStructureStatus(structureId(in, a[0])))] << '\n';
+  });
+  add("INQUIRE STRUCTURE IDENTIFIERS", 0, 0, "", [](Interpreter& in, const Args&) {
+    in.out() << "STRUCTURE IDENTIFIERS:";
+    for (StructureId id : in.phigs().inquireStructureIdentifiers()) in.out() << ' ' << toInt(id);
+    in.out() << '\n';
+  });
+  add("INQUIRE PATHS TO ANCESTORS", 3, 3, "structure, TOP_FIRST | BOTTOM_FIRST, depth", [](Interpreter& in, const Args& a) {
+    const auto r = in.phigs().inquirePathsToAncestors(structureId(in, a[0]), pathOrder(in, a[1]), in.integer(a[2]));
+    if (!r) return inquiryFailed(in, r.error, "INQUIRE PATHS TO ANCESTORS");
+    printPaths(in, "PATHS TO ANCESTORS", structureId(in, a[0]), r);
+  });
+  add("INQUIRE PATHS TO DESCENDANTS", 3, 3, "structure, TOP_FIRST | BOTTOM_FIRST, depth", [](Interpreter& in, const Args& a) {
+    const auto r = in.phigs().inquirePathsToDescendants(structureId(in, a[0]), pathOrder(in, a[1]), in.integer(a[2]));
+    if (!r) return inquiryFailed(in, r.error, "INQUIRE PATHS TO DESCENDANTS");
+    printPaths(in, "PATHS TO DESCENDANTS", structureId(in, a[0]), r);
+  });
+  add("ELEMENT SEARCH", 5, 5, "structure, start element, FORWARD | BACKWARD, (included types), (excluded types)",
+      [](Interpreter& in, const Args& a) {
+        const auto direction = in.keyword(a[2], {{"BACKWARD"}, {"FORWARD"}}, "search direction") == 0
+                                   ? SearchDirection::Backward : SearchDirection::Forward;
+        const auto r = in.phigs().elementSearch(structureId(in, a[0]), in.integer(a[1]), direction,
+                                                elementTypes(a[3]), elementTypes(a[4]));
+        if (!r) return inquiryFailed(in, r.error, "ELEMENT SEARCH");
+        in.out() << "ELEMENT SEARCH: " << (r.value ? "SUCCESS " + std::to_string(*r.value) : std::string("FAILURE")) << '\n';
+      });
+
+  // ---- Workstations
+  add("OPEN WORKSTATION", 1, 3, "workstation, \"type\", \"connection\"", [](Interpreter& in, const Args& a) {
+    const std::string type = a.size() > 1 ? in.string(a[1]) : in.options().defaultWorkstationType;
+    in.phigs().openWorkstation(workstationId(in, a[0]), type, a.size() > 2 ? in.string(a[2]) : std::string());
+  });
+  add("CLOSE WORKSTATION", 1, 1, "workstation", [](Interpreter& in, const Args& a) { in.phigs().closeWorkstation(workstationId(in, a[0])); });
+  add("POST STRUCTURE", 1, 3, "[workstation,] structure [, priority]", [](Interpreter& in, const Args& a) {
+    if (a.size() == 2) throw ScriptError(a[1].where, "POST STRUCTURE takes (structure) or (workstation, structure, priority)");
+    if (a.size() == 1) {
+      // The textbook's one-argument form: workstation 1 (opened if needed), priority 0.5.
+      const WorkstationId ws{1};
+      if (!in.phigs().workstation(ws) && in.phigs().openWorkstation(ws, in.options().defaultWorkstationType) != ErrorCode::None) return;
+      in.phigs().postStructure(ws, structureId(in, a[0]), 0.5);
+      return;
+    }
+    in.phigs().postStructure(workstationId(in, a[0]), structureId(in, a[1]), in.number(a[2]));
+  });
+  add("UNPOST STRUCTURE", 2, 2, "workstation, structure", [](Interpreter& in, const Args& a) {
+    in.phigs().unpostStructure(workstationId(in, a[0]), structureId(in, a[1]));
+  });
+  add("UNPOST ALL STRUCTURES", 1, 1, "workstation", [](Interpreter& in, const Args& a) { in.phigs().unpostAllStructures(workstationId(in, a[0])); });
+  add("UPDATE WORKSTATION", 1, 1, "workstation", [](Interpreter& in, const Args& a) {
+    const WorkstationId ws = workstationId(in, a[0]);
+    if (in.phigs().updateWorkstation(ws) == ErrorCode::None && in.hooks().workstationUpdated) in.hooks().workstationUpdated(ws);
+  });
+  add("REDRAW ALL STRUCTURES", 1, 1, "workstation", [](Interpreter& in, const Args& a) {
+    const WorkstationId ws = workstationId(in, a[0]);
+    if (in.phigs().redrawAllStructures(ws) == ErrorCode::None && in.hooks().workstationUpdated) in.hooks().workstationUpdated(ws);
+  });
+  add("SET DISPLAY UPDATE STATE", 2, 2, "workstation, ASAP | BNIG | BNIL | ASTI | WAIT", [](Interpreter& in, const Args& a) {
+    const int mode = in.keyword(a[1], {{"ASAP"}, {"BNIG"}, {"BNIL"}, {"ASTI"}, {"WAIT"}}, "deferral mode");
+    in.phigs().setDisplayUpdateState(workstationId(in, a[0]), static_cast<DeferralMode>(mode));
+  });
+  add("SET COLOUR REPRESENTATION", 3, 3, "workstation, colour index, (red, green, blue)", [](Interpreter& in, const Args& a) {
+    const auto c = in.tuple(a[2], 3);
+    in.phigs().setColourRepresentation(workstationId(in, a[0]), in.integer(a[1]), Colour{c[0], c[1], c[2]});
+  });
+  add("SET VIEW REPRESENTATION 3", 3, 8,
+      "workstation, view index, orientation matrix [, mapping matrix, (clip limits), xy clip, back clip, front clip]",
+      [](Interpreter& in, const Args& a) {
+        if (a.size() != 3 && a.size() != 5 && a.size() != 8)
+          throw ScriptError(a.back().where, "SET VIEW REPRESENTATION 3 takes 3, 5 or 8 arguments");
+        ViewRepresentation3 view;
+        view.orientation = in.matrix3D(a[2]);
+        if (a.size() >= 5) {
+          view.mapping = in.matrix3D(a[3]);
+          view.clipLimits = limit(in, a[4]);
+        }
+        if (a.size() == 8) {
+          view.xyClip = clip(in, a[5]);
+          view.backClip = clip(in, a[6]);
+          view.frontClip = clip(in, a[7]);
+        }
+        in.phigs().setViewRepresentation3(workstationId(in, a[0]), in.integer(a[1]), view);
+      });
+  add("SET WORKSTATION WINDOW 3", 2, 2, "workstation, (xmin, xmax, ymin, ymax, zmin, zmax)", [](Interpreter& in, const Args& a) {
+    in.phigs().setWorkstationWindow3(workstationId(in, a[0]), limit(in, a[1]));
+  });
+  add("SET WORKSTATION VIEWPORT 3", 2, 2, "workstation, (xmin, xmax, ymin, ymax, zmin, zmax)", [](Interpreter& in, const Args& a) {
+    in.phigs().setWorkstationViewport3(workstationId(in, a[0]), limit(in, a[1]));
+  });
+  add("SET INVISIBILITY FILTER", 3, 3, "workstation, (inclusion names), (exclusion names)", [](Interpreter& in, const Args& a) {
+    in.phigs().setInvisibilityFilter(workstationId(in, a[0]), filter(in, a[1], a[2]));
+  });
+  add("SET HIGHLIGHTING FILTER", 3, 3, "workstation, (inclusion names), (exclusion names)", [](Interpreter& in, const Args& a) {
+    in.phigs().setHighlightingFilter(workstationId(in, a[0]), filter(in, a[1], a[2]));
+  });
+  add("SET PICK FILTER", 3, 3, "workstation, (inclusion names), (exclusion names)", [](Interpreter& in, const Args& a) {
+    in.phigs().setPickFilter(workstationId(in, a[0]), filter(in, a[1], a[2]));
+  });
+  add("INQUIRE OPEN WORKSTATIONS", 0, 0, "", [](Interpreter& in, const Args&) {
+    in.out() << "OPEN WORKSTATIONS:";
+    for (WorkstationId ws : in.phigs().inquireOpenWorkstations()) in.out() << ' ' << toInt(ws);
+    in.out() << '\n';
+  });
+  add("INQUIRE WORKSTATION TYPES", 0, 0, "", [](Interpreter& in, const Args&) {
+    in.out() << "WORKSTATION TYPES:";
+    for (const std::string& type : in.phigs().workstationTypes()) in.out() << ' ' << type;
+    in.out() << '\n';
+  });
+  add("INQUIRE POSTED STRUCTURES", 1, 1, "workstation", [](Interpreter& in, const Args& a) {
+    const auto r = in.phigs().inquirePostedStructures(workstationId(in, a[0]));
+    if (!r) return inquiryFailed(in, r.error, "INQUIRE POSTED STRUCTURES");
+    in.out() << "POSTED STRUCTURES " << in.integer(a[0]) << ":";
+    for (const PostedStructure& p : r.value) in.out() << ' ' << toInt(p.structure) << " (" << exactNumber(p.priority) << ")";
+    in.out() << '\n';
+  });
+  add("INQUIRE SET OF WORKSTATIONS TO WHICH POSTED", 1, 1, "structure", [](Interpreter& in, const Args& a) {
+    const auto r = in.phigs().inquireSetOfWorkstationsToWhichPosted(structureId(in, a[0]));
+    if (!r) return inquiryFailed(in, r.error, "INQUIRE SET OF WORKSTATIONS TO WHICH POSTED");
+    in.out() << "WORKSTATIONS TO WHICH " << in.integer(a[0]) << " IS POSTED:";
+    for (WorkstationId ws : r.value) in.out() << ' ' << toInt(ws);
+    in.out() << '\n';
+  });
+  add("INQUIRE COLOUR REPRESENTATION", 2, 2, "workstation, colour index", [](Interpreter& in, const Args& a) {
+    const auto r = in.phigs().inquireColourRepresentation(workstationId(in, a[0]), in.integer(a[1]));
+    if (!r) return inquiryFailed(in, r.error, "INQUIRE COLOUR REPRESENTATION");
+    in.out() << "COLOUR REPRESENTATION " << in.integer(a[0]) << " " << in.integer(a[1]) << ": "
+             << exactNumber(r.value.red) << ' ' << exactNumber(r.value.green) << ' ' << exactNumber(r.value.blue) << '\n';
+  });
+  add("PICK", 3, 3, "workstation, x, y", [](Interpreter& in, const Args& a) {
+    const auto r = in.phigs().pick(workstationId(in, a[0]), in.number(a[1]), in.number(a[2]));
+    if (!r) return inquiryFailed(in, r.error, "PICK");
+    in.out() << "PICK:";
+    if (!r.value) in.out() << " NONE";
+    else
+      for (const PickPathItem& item : *r.value)
+        in.out() << " (" << toInt(item.structure) << ", " << item.pickIdentifier << ", " << item.element << ")";
+    in.out() << '\n';
+  });
+
+  // ---- Utilities that print (the matrix utilities are matrix functions, see below)
+  add("TRANSFORM POINT 3", 2, 2, "(x, y, z), matrix", [](Interpreter& in, const Args& a) {
+    const auto r = transformPoint3(in.point3(a[0]), in.matrix3D(a[1]));
+    if (!r) return inquiryFailed(in, r.error, "TRANSFORM POINT 3");
+    in.out() << "TRANSFORM POINT 3: " << exactNumber(r.value.x) << ' ' << exactNumber(r.value.y) << ' ' << exactNumber(r.value.z) << '\n';
+  });
+  add("TRANSFORM POINT", 2, 2, "(x, y), 3x3 matrix", [](Interpreter& in, const Args& a) {
+    const auto r = transformPoint(in.point2(a[0]), in.matrix2D(a[1]));
+    if (!r) return inquiryFailed(in, r.error, "TRANSFORM POINT");
+    in.out() << "TRANSFORM POINT: " << exactNumber(r.value.x) << ' ' << exactNumber(r.value.y) << '\n';
+  });
+  add("PRINT MATRIX", 1, 1, "matrix", [](Interpreter& in, const Args& a) {
+    const MatrixValue m = in.matrix(a[0]);
+    const std::string name = in.matrixName(a[0]);
+    in.out() << "MATRIX" << (name.empty() ? "" : " " + name) << (m.symbol ? " (symbol)" : "") << ": [";
+    if (m.twoD) {
+      const RowMajor3 v = toRowMajor(m.matrix2D);
+      for (std::size_t i = 0; i < 9; ++i) in.out() << (i ? (i % 3 ? " " : "; ") : "") << exactNumber(v[i]);
+    } else {
+      const RowMajor4 v = toRowMajor(m.matrix3D);
+      for (std::size_t i = 0; i < 16; ++i) in.out() << (i ? (i % 4 ? " " : "; ") : "") << exactNumber(v[i]);
+    }
+    in.out() << "]\n";
+  });
+  add("SLEEP", 1, 1, "milliseconds", [](Interpreter& in, const Args& a) {
+    const double ms = in.number(a[0]);
+    if (ms < 0) throw ScriptError(a[0].where, "SLEEP needs a duration of at least 0 milliseconds");
+    if (in.hooks().sleep) in.hooks().sleep(ms);
+  });
+  return t;
+}
+
+// ------------------------------------------------------------------------ matrix functions
+
+MatrixValue of(const Matrix4& m) {
+  MatrixValue v;
+  v.matrix3D = m;
+  return v;
+}
+MatrixValue of(const Matrix3& m) {
+  MatrixValue v;
+  v.twoD = true;
+  v.matrix2D = m;
+  return v;
+}
+Vector3 vector3(const Interpreter& in, const Args& a, std::size_t first) {
+  return {in.number(a[first]), in.number(a[first + 1]), in.number(a[first + 2])};
+}
+
+using FunctionTable = std::map<std::string, MatrixFunctionInfo>;
+
+FunctionTable makeFunctions() {
+  FunctionTable t;
+  auto add = [&t](std::string name, std::size_t n, std::string parameters, MatrixFunctionInfo::Handler f) {
+    t.emplace(std::move(name), MatrixFunctionInfo{n, std::move(parameters), f});
+  };
+  add("IDENTITY 3", 0, "", [](const Interpreter&, const Args&) { return of(Matrix4(1.0)); });
+  add("IDENTITY", 0, "", [](const Interpreter&, const Args&) { return of(Matrix3(1.0)); });
+  add("TRANSLATE 3", 3, "dx, dy, dz", [](const Interpreter& in, const Args& a) { return of(translate3(vector3(in, a, 0))); });
+  add("SCALE 3", 3, "sx, sy, sz", [](const Interpreter& in, const Args& a) { return of(scale3(vector3(in, a, 0))); });
+  add("ROTATE X", 1, "angle", [](const Interpreter& in, const Args& a) { return of(rotateX(in.angle(a[0]))); });
+  add("ROTATE Y", 1, "angle", [](const Interpreter& in, const Args& a) { return of(rotateY(in.angle(a[0]))); });
+  add("ROTATE Z", 1, "angle", [](const Interpreter& in, const Args& a) { return of(rotateZ(in.angle(a[0]))); });
+  add("COMPOSE MATRIX 3", 2, "matrix a, matrix b", [](const Interpreter& in, const Args& a) {
+    return of(composeMatrix3(in.matrix3D(a[0]), in.matrix3D(a[1])));
+  });
+  add("BUILD TRANSFORMATION MATRIX 3", 6, "(fixed point), (shift), x angle, y angle, z angle, (scale)",
+      [](const Interpreter& in, const Args& a) {
+        return of(buildTransformationMatrix3(in.point3(a[0]), in.point3(a[1]), in.angle(a[2]), in.angle(a[3]),
+                                             in.angle(a[4]), in.point3(a[5])));
+      });
+  add("COMPOSE TRANSFORMATION MATRIX 3", 7, "matrix, (fixed point), (shift), x angle, y angle, z angle, (scale)",
+      [](const Interpreter& in, const Args& a) {
+        return of(composeTransformationMatrix3(in.matrix3D(a[0]), in.point3(a[1]), in.point3(a[2]), in.angle(a[3]),
+                                               in.angle(a[4]), in.angle(a[5]), in.point3(a[6])));
+      });
+  add("TRANSLATE", 2, "dx, dy", [](const Interpreter& in, const Args& a) { return of(translate({in.number(a[0]), in.number(a[1])})); });
+  add("SCALE", 2, "sx, sy", [](const Interpreter& in, const Args& a) { return of(scale({in.number(a[0]), in.number(a[1])})); });
+  add("ROTATE", 1, "angle", [](const Interpreter& in, const Args& a) { return of(rotate(in.angle(a[0]))); });
+  add("COMPOSE MATRIX", 2, "3x3 matrix a, 3x3 matrix b", [](const Interpreter& in, const Args& a) {
+    return of(composeMatrix(in.matrix2D(a[0]), in.matrix2D(a[1])));
+  });
+  add("BUILD TRANSFORMATION MATRIX", 4, "(fixed point), (shift), angle, (scale)", [](const Interpreter& in, const Args& a) {
+    return of(buildTransformationMatrix(in.point2(a[0]), in.point2(a[1]), in.angle(a[2]), in.point2(a[3])));
+  });
+  add("COMPOSE TRANSFORMATION MATRIX", 5, "3x3 matrix, (fixed point), (shift), angle, (scale)", [](const Interpreter& in, const Args& a) {
+    return of(composeTransformationMatrix(in.matrix2D(a[0]), in.point2(a[1]), in.point2(a[2]), in.angle(a[3]), in.point2(a[4])));
+  });
+  add("EVALUATE VIEW ORIENTATION MATRIX 3", 3, "(view reference point), (view plane normal), (view up vector)",
+      [](const Interpreter& in, const Args& a) {
+        const auto r = evaluateViewOrientationMatrix3(in.point3(a[0]), in.point3(a[1]), in.point3(a[2]));
+        if (!r) in.utilityFailed(r.error, "EVALUATE VIEW ORIENTATION MATRIX 3");
+        return of(r.value);
+      });
+  add("EVALUATE VIEW MAPPING MATRIX 3", 7,
+      "(umin, umax, vmin, vmax), (projection viewport), PARALLEL | PERSPECTIVE, (projection reference point), "
+      "view plane distance, back plane distance, front plane distance",
+      [](const Interpreter& in, const Args& a) {
+        ViewMapping3 m;
+        const auto window = in.tuple(a[0], 4);
+        m.umin = window[0];
+        m.umax = window[1];
+        m.vmin = window[2];
+        m.vmax = window[3];
+        m.projectionViewport = limit(in, a[1]);
+        m.projection = in.keyword(a[2], {{"PARALLEL"}, {"PERSPECTIVE"}}, "projection type") == 0
+                           ? ProjectionType::Parallel : ProjectionType::Perspective;
+        m.projectionReferencePoint = in.point3(a[3]);
+        m.viewPlaneDistance = in.number(a[4]);
+        m.backPlaneDistance = in.number(a[5]);
+        m.frontPlaneDistance = in.number(a[6]);
+        const auto r = evaluateViewMappingMatrix3(m);
+        if (!r) in.utilityFailed(r.error, "EVALUATE VIEW MAPPING MATRIX 3");
+        return of(r.value);
+      });
+  return t;
+}
+
+} // namespace
+
+const std::map<std::string, StatementInfo>& statementTable() {
+  static const Table table = makeTable();
+  return table;
+}
+
+const std::map<std::string, MatrixFunctionInfo>& matrixFunctionTable() {
+  static const FunctionTable table = makeFunctions();
+  return table;
+}
+
+} // namespace phigs::script
