@@ -29,7 +29,9 @@ struct TraceOptions {
     script::ScriptOptions options;
     options.symbolic = symbolic;
     options.strict = strict;
-    ScriptSession session(io, options);
+    // The trace owns standard output; what the program prints (inquiries) goes to stderr.
+    Streams programIo{io.in, io.err, io.err};
+    ScriptSession session(programIo, options);
     session.runFile(file);
     std::ostringstream text;
     writeTrace(text, session.trace(WorkstationId{workstation}), symbolic ? MatrixMode::Symbolic : MatrixMode::Numeric,
