@@ -1021,3 +1021,91 @@ TEST(Workstation, DevicesHearAboutEditsOfStructures) {
   EXPECT_EQ(device->changedStructures, std::vector<StructureId>{S(1)});
   EXPECT_EQ(device->postingChanges, 1);
 }
+
+// ---------------------------------------------------------------- retrieval and conflict resolution (PVT 03.05)
+
+namespace {
+ArchivedStructures sampleArchive() {
+  return {{S(1), {Label{11}, ExecuteStructure{S(2)}}}, {S(2), {Label{22}}}};
+}
+} // namespace
+
+TEST(ConflictResolution, DefaultsAreArchivalUpdateAndRetrievalAbandon) {
+  Session s;
+  EXPECT_EQ(s.ph.inquireConflictResolution(),
+            std::make_pair(ConflictResolution::Update, ConflictResolution::Abandon));
+  s.expectIgnored([&] { return s.ph.setConflictResolution(ConflictResolution::Maintain, static_cast<ConflictResolution>(3)); },
+                  ErrorCode::EnumerationOutOfRange, "SET CONFLICT RESOLUTION");
+}
+
+TEST(RetrieveStructures, IntoAnEmptyStoreCopiesStructuresAndReferences) {
+  Session s;
+  EXPECT_EQ(s.ph.retrieveAllStructures(sampleArchive()), ErrorCode::None);
+  EXPECT_EQ(s.ph.store().find(S(1))->elements(), sampleArchive().at(S(1)));
+  EXPECT_EQ(s.ph.store().parents(S(2)), std::vector<StructureId>{S(1)});
+}
+
+TEST(RetrieveStructures, ConflictWithAbandonIsIgnoredWithError405) {
+  Session s;
+  s.labelStructure(S(2), {99});
+  s.ph.closeStructure();
+  s.expectIgnored([&] { return s.ph.retrieveAllStructures(sampleArchive()); }, ErrorCode::ArchiveConflictAbandon,
+                  "RETRIEVE STRUCTURES");
+  EXPECT_FALSE(s.ph.store().exists(S(1)));  // the whole list was abandoned
+}
+
+TEST(RetrieveStructures, ConflictWithMaintainKeepsTheStoreCopy) {
+  Session s;
+  s.labelStructure(S(2), {99});
+  s.ph.closeStructure();
+  s.ph.setConflictResolution(ConflictResolution::Update, ConflictResolution::Maintain);
+  EXPECT_EQ(s.ph.retrieveAllStructures(sampleArchive()), ErrorCode::None);
+  EXPECT_EQ(s.labels(S(2)), std::vector<int>{99});
+  EXPECT_EQ(s.ph.store().find(S(1))->elements(), sampleArchive().at(S(1)));
+}
+
+TEST(RetrieveStructures, ConflictWithUpdateRefillsKeepingReferencesAndPostings) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  s.ph.openStructure(S(9));
+  s.ph.executeStructure(S(2));
+  s.ph.closeStructure();
+  s.labelStructure(S(2), {99});
+  s.ph.closeStructure();
+  s.ph.postStructure(WS, S(2), 0.4);
+  s.ph.setConflictResolution(ConflictResolution::Update, ConflictResolution::Update);
+  EXPECT_EQ(s.ph.retrieveStructures(sampleArchive(), {S(2)}), ErrorCode::None);
+  EXPECT_EQ(s.labels(S(2)), std::vector<int>{22});
+  EXPECT_EQ(s.ph.store().parents(S(2)), std::vector<StructureId>{S(9)});
+  EXPECT_TRUE(s.ph.workstation(WS)->isPosted(S(2)));
+  EXPECT_FALSE(s.ph.store().exists(S(1)));  // not requested
+}
+
+TEST(RetrieveStructures, MissingIdentifiersWarnWith408AndAreCreatedEmpty) {
+  Session s;
+  s.errors.clear();
+  EXPECT_EQ(s.ph.retrieveStructures(sampleArchive(), {S(2), S(7)}), ErrorCode::ArchiveMissingCreatedEmpty);
+  ASSERT_EQ(s.errors.size(), 1u);
+  EXPECT_EQ(s.errors[0].first, ErrorCode::ArchiveMissingCreatedEmpty);
+  EXPECT_EQ(s.ph.inquireStructureStatus(S(7)), StructureStatus::Empty);
+  EXPECT_EQ(s.labels(S(2)), std::vector<int>{22});  // the rest was retrieved (a warning)
+}
+
+TEST(RetrieveStructures, ThatWouldCloseACycleIsIgnored) {
+  Session s;
+  s.ph.openStructure(S(2));  // the store has 2 → 1; the archive has 1 → 2
+  s.ph.executeStructure(S(1));
+  s.ph.closeStructure();
+  s.ph.setConflictResolution(ConflictResolution::Update, ConflictResolution::Update);
+  s.expectIgnored([&] { return s.ph.retrieveStructures(sampleArchive(), {S(1)}); }, ErrorCode::NetworkWouldBeCyclic,
+                  "RETRIEVE STRUCTURES");
+}
+
+TEST(RetrieveStructures, KeepsTheOpenStructureOpenWithItsPointerClamped) {
+  Session s;
+  s.labelStructure(S(2), {1, 2, 3, 4});
+  s.ph.setConflictResolution(ConflictResolution::Update, ConflictResolution::Update);
+  s.ph.retrieveStructures(sampleArchive(), {S(2)});
+  EXPECT_EQ(s.ph.inquireOpenStructure(), S(2));
+  EXPECT_EQ(s.ep(), 1);
+}

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <limits>
 #include <set>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace phigs {
@@ -407,6 +408,104 @@ ErrorCode Phigs::addNamesToSet(std::vector<int> n) { return addElement(AddNamesT
 ErrorCode Phigs::removeNamesFromSet(std::vector<int> n) { return addElement(RemoveNamesFromSet{std::move(n)}); }
 ErrorCode Phigs::setPickIdentifier(int p) { return addElement(SetPickIdentifier{p}); }
 ErrorCode Phigs::setViewIndex(int v) { return addElement(SetViewIndex{v}); }
+
+// ---------------------------------------------------------------- archives
+
+ErrorCode Phigs::setConflictResolution(ConflictResolution archival, ConflictResolution retrieval) {
+  auto valid = [](ConflictResolution r) {
+    return r == ConflictResolution::Maintain || r == ConflictResolution::Abandon ||
+           r == ConflictResolution::Update;
+  };
+  if (!valid(archival) || !valid(retrieval))
+    return report(ErrorCode::EnumerationOutOfRange, "SET CONFLICT RESOLUTION");
+  archivalResolution_ = archival;
+  retrievalResolution_ = retrieval;
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::retrieveAllStructures(const ArchivedStructures& archive) {
+  std::vector<StructureId> all;
+  all.reserve(archive.size());
+  for (const auto& [id, elements] : archive) all.push_back(id);
+  return retrieveStructures(archive, all);
+}
+
+ErrorCode Phigs::retrieveStructures(const ArchivedStructures& archive,
+                                    const std::vector<StructureId>& requested) {
+  constexpr std::string_view fn = "RETRIEVE STRUCTURES";
+  // Decide everything first; change nothing until the whole retrieval is known to succeed.
+  std::vector<StructureId> writes;  // structures whose content the archive replaces
+  std::vector<StructureId> missing;
+  std::unordered_set<StructureId> seen;
+  for (StructureId id : requested) {
+    if (!seen.insert(id).second) continue;
+    const bool inArchive = archive.contains(id);
+    const bool conflict = store_.exists(id);
+    if (conflict && retrievalResolution_ == ConflictResolution::Abandon)
+      return report(ErrorCode::ArchiveConflictAbandon, fn);
+    if (conflict && retrievalResolution_ == ConflictResolution::Maintain) continue;
+    if (inArchive)
+      writes.push_back(id);
+    else
+      missing.push_back(id);
+  }
+  // The network after retrieval must be acyclic: written structures take their archived
+  // children, every other structure keeps its own. Colour-marking DFS from the written ones.
+  std::unordered_set<StructureId> written(writes.begin(), writes.end());
+  auto childrenAfter = [&](StructureId s) {
+    std::vector<StructureId> out;
+    if (written.contains(s)) {
+      for (const Element& e : archive.at(s))
+        if (const StructureId* t = executedStructure(e)) out.push_back(*t);
+    } else {
+      out = store_.children(s);
+    }
+    return out;
+  };
+  {
+    enum class Mark { Open, Done };
+    std::unordered_map<StructureId, Mark> marks;
+    for (StructureId start : writes) {
+      if (marks.contains(start)) continue;
+      std::vector<std::pair<StructureId, std::vector<StructureId>>> stack;
+      stack.emplace_back(start, childrenAfter(start));
+      marks[start] = Mark::Open;
+      while (!stack.empty()) {
+        auto& [node, pending] = stack.back();
+        if (pending.empty()) {
+          marks[node] = Mark::Done;
+          stack.pop_back();
+          continue;
+        }
+        const StructureId next = pending.back();
+        pending.pop_back();
+        const auto m = marks.find(next);
+        if (m != marks.end()) {
+          if (m->second == Mark::Open) return report(ErrorCode::NetworkWouldBeCyclic, fn);
+          continue;
+        }
+        marks[next] = Mark::Open;
+        stack.emplace_back(next, childrenAfter(next));
+      }
+    }
+  }
+  for (StructureId id : writes) {
+    store_.create(id);
+    store_.assign(id, archive.at(id));  // references to it and its postings stay
+    changed(id);
+  }
+  for (StructureId id : missing) {
+    // Not in the archive: an empty structure takes its place (UPDATE empties an existing one).
+    if (store_.exists(id) && !store_.find(id)->empty()) {
+      store_.take(id);
+      changed(id);
+    }
+    store_.create(id);
+  }
+  if (open_) elementPointer_ = std::min(elementPointer_, openSize());
+  if (!missing.empty()) return report(ErrorCode::ArchiveMissingCreatedEmpty, fn);
+  return ErrorCode::None;
+}
 
 // ---------------------------------------------------------------- inquiries
 

@@ -27,6 +27,10 @@ enum class StructureStatus : int { NonExistent = 0, Empty = 1, NotEmpty = 2 };
 enum class ReferenceFlag : int { Delete = 0, Keep = 1 };
 enum class SearchDirection : int { Backward = 0, Forward = 1 };
 enum class ErrorHandlingMode : int { Off = 0, On = 1 };
+/// SET CONFLICT RESOLUTION values (PRES_MAINTAIN 0, PRES_ABANDON 1, PRES_UPD 2).
+enum class ConflictResolution : int { Maintain = 0, Abandon = 1, Update = 2 };
+/// Structures as an archive holds them: identifier → elements.
+using ArchivedStructures = std::map<StructureId, std::vector<Element>>;
 
 /// INQUIRE ... results: the error indicator and the value (meaningful only without error).
 template <class T>
@@ -123,6 +127,23 @@ class Phigs {
   ErrorCode setPickIdentifier(int pickIdentifier);
   ErrorCode setViewIndex(int viewIndex);
 
+  // ---- Archives: the file format lives in phigs::script; the CSS side lives here.
+  /// SET CONFLICT RESOLUTION. ISO defaults: archival UPDATE, retrieval ABANDON.
+  ErrorCode setConflictResolution(ConflictResolution archival, ConflictResolution retrieval);
+  std::pair<ConflictResolution, ConflictResolution> inquireConflictResolution() const noexcept {
+    return {archivalResolution_, retrievalResolution_};
+  }
+  /// RETRIEVE STRUCTURES: copies the `requested` structures of `archive` into the CSS. A
+  /// requested identifier that also exists in the CSS is a conflict, resolved by the retrieval
+  /// flag: ABANDON → error 405 and nothing is retrieved; MAINTAIN → the CSS copy stays; UPDATE →
+  /// the CSS structure is emptied (keeping references to it and its postings) and refilled.
+  /// Requested identifiers missing from the archive give warning 408 and an empty structure.
+  /// Elements are added regardless of the edit mode; the open structure stays open, with its
+  /// element pointer clamped. A retrieval that would make the network cyclic is refused (−100).
+  ErrorCode retrieveStructures(const ArchivedStructures& archive, const std::vector<StructureId>& requested);
+  /// RETRIEVE ALL STRUCTURES.
+  ErrorCode retrieveAllStructures(const ArchivedStructures& archive);
+
   // ---- Structure inquiries (never call the error handler)
   /// INQUIRE OPEN STRUCTURE: the open structure, or nullopt (status NONE).
   std::optional<StructureId> inquireOpenStructure() const noexcept { return open_; }
@@ -194,6 +215,8 @@ class Phigs {
   int elementPointer_ = 0;
   EditMode editMode_ = EditMode::Insert;
   ErrorHandlingMode errorMode_ = ErrorHandlingMode::On;
+  ConflictResolution archivalResolution_ = ConflictResolution::Update;
+  ConflictResolution retrievalResolution_ = ConflictResolution::Abandon;
   ErrorHandler handler_;
   std::map<std::string, WorkstationFactory> factories_;
   std::map<WorkstationId, std::unique_ptr<Workstation>> workstations_;
