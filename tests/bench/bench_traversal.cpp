@@ -25,7 +25,7 @@ std::string shapeName(const NetworkShape& s) {
   return std::to_string(s.branching) + "x" + std::to_string(s.depth);
 }
 
-/// Collects real time per benchmark name: the median aggregate when repetitions ran, else the
+/// Collects CPU time per benchmark name: the median aggregate when repetitions ran, else the
 /// fastest iteration run (the least disturbed one on a shared machine).
 class CollectingReporter : public benchmark::ConsoleReporter {
  public:
@@ -34,7 +34,7 @@ class CollectingReporter : public benchmark::ConsoleReporter {
     for (const Run& run : runs) {
       if (run.error_occurred) continue;
       const std::string name = run.run_name.function_name;
-      const double ms = run.GetAdjustedRealTime();
+      const double ms = run.GetAdjustedCPUTime();  // CPU time: robust to a shared machine
       if (run.run_type == Run::RT_Aggregate) {
         if (run.aggregate_name == "median") medians_[name] = ms;
       } else if (!best_.contains(name) || ms < best_[name]) {

@@ -174,46 +174,53 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
     f.compositeSaved = false;
     f.undoMark = undo_.size();
   };
-  auto path = [this](std::size_t depth) {
-    return std::span<const PathLevel>(levels_.data(), depth + 1);
-  };
   observer.beginPosted(root, state_);
-  enter(frames_[0], *rootStructure, root);
-  levels_[0] = PathLevel{root, 0, 0};
+  // Locals, not members, in the loop: the compiler must assume an observer call can change any
+  // member, so members would be reloaded after every hook. Refreshed only when frames grow.
+  Frame* frames = frames_.data();
+  PathLevel* levels = levels_.data();
+  std::size_t capacity = frames_.size();
+  std::size_t depth = 0;
+  auto path = [&levels](std::size_t d) { return std::span<const PathLevel>(levels, d + 1); };
+  enter(frames[0], *rootStructure, root);
+  levels[0] = PathLevel{root, 0, 0};
 
   for (;;) {
-    Frame* frame = &frames_[depth_];
+    Frame* frame = frames + depth;
     if (frame->next == frame->end) {
-      if (depth_ == 0) break;
+      if (depth == 0) break;
       // Return: restore exactly what the EXECUTE saved, and undo the child's attributes.
       if (undo_.size() > frame->undoMark) undoTo(frame->undoMark);
       state_.composite = frame->compositeSaved ? frame->savedComposite : state_.global;
       state_.global = frame->savedGlobal;
       state_.local = frame->savedLocal;
       const StructureId child = frame->id;
-      --depth_;
-      PathLevel& level = levels_[depth_];
+      depth_ = --depth;
+      PathLevel& level = levels[depth];
       level.pickIdentifier = state_.pickIdentifier;
-      const TraversalContext at{frames_[depth_].id, level.element, static_cast<int>(depth_),
-                                path(depth_)};
+      const TraversalContext at{frames[depth].id, level.element, static_cast<int>(depth), path(depth)};
       observer.returned(at, child, state_);
       continue;
     }
     const Element& element = *frame->next++;
     const int number = static_cast<int>(frame->next - frame->begin);
-    levels_[depth_].element = number;
+    levels[depth].element = number;
 
     if (const auto* execute = std::get_if<ExecuteStructure>(&element)) {
       const Structure* child = findStructure(execute->structure);
       if (!child) continue;  // cannot happen: the store creates EXECUTE targets
-      levels_[depth_].pickIdentifier = state_.pickIdentifier;
+      levels[depth].pickIdentifier = state_.pickIdentifier;
       const StructureId parentId = frame->id;
-      const std::size_t parentDepth = depth_++;
-      if (depth_ == frames_.size()) {  // deepest level so far: the only time frames grow
+      const std::size_t parentDepth = depth++;
+      if (depth == capacity) {  // deepest level so far: the only time frames grow
         frames_.emplace_back();
         levels_.emplace_back();
+        frames = frames_.data();
+        levels = levels_.data();
+        capacity = frames_.size();
       }
-      Frame& f = frames_[depth_];
+      depth_ = depth;
+      Frame& f = frames[depth];
       enter(f, *child, execute->structure);
       f.savedLocal = state_.local;
       f.savedGlobal = state_.global;
@@ -222,14 +229,21 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
       state_.local = Matrix4(1.0);
       const TraversalContext at{parentId, number, static_cast<int>(parentDepth), path(parentDepth)};
       observer.execute(at, execute->structure, state_);
-      levels_[depth_] = PathLevel{execute->structure, 0, state_.pickIdentifier};
+      levels[depth] = PathLevel{execute->structure, 0, state_.pickIdentifier};
       continue;
     }
 
-    const bool primitive = apply(element, *frame);
-    const TraversalContext at{frame->id, number, static_cast<int>(depth_), path(depth_)};
+    bool primitive = false;
+    if (const auto* t = std::get_if<SetLocalTransformation3>(&element)) {
+      // The most frequent element, dispatched before the variant's jump table.
+      state_.local = composeLocalTransformation(state_.local, t->matrix, t->compose);
+      state_.composite = state_.global * state_.local;
+    } else {
+      primitive = apply(element, *frame);
+    }
+    const TraversalContext at{frame->id, number, static_cast<int>(depth), path(depth)};
     if (primitive) {
-      levels_[depth_].pickIdentifier = state_.pickIdentifier;
+      levels[depth].pickIdentifier = state_.pickIdentifier;
       observer.primitive(at, element, state_);
     } else {
       observer.element(at, element, state_);
