@@ -11,6 +11,7 @@ add_library(phigs_vtk
   src/scene_builder.cpp
   src/render_window.cpp
   src/vtk_workstation.cpp
+  src/image.cpp
 )
 add_library(phigs::vtk ALIAS phigs_vtk)
 set_target_properties(phigs_vtk PROPERTIES EXPORT_NAME vtk OUTPUT_NAME phigs_vtk)

@@ -1,4 +1,12 @@
+# VTK workstation tests: pixel tests, picking, retained mode, golden images. They render
+# offscreen through a surfaceless EGL context, so they need no X server.
 if(NOT TARGET phigs::vtk)
   return()
 endif()
-phigs_add_test(test_vtk_workstation SOURCES test_vtk_workstation.cpp LIBS phigs::vtk)
+phigs_add_test(test_vtk
+  SOURCES test_vtk_render.cpp test_vtk_pick.cpp test_vtk_incremental.cpp
+  LIBS phigs::vtk)
+if(TARGET phigs::script)
+  phigs_add_test(test_vtk_golden SOURCES test_vtk_golden.cpp LIBS phigs::vtk phigs::script)
+  target_compile_definitions(test_vtk_golden PRIVATE PHIGS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()

@@ -29,6 +29,11 @@ constexpr double dotHalfSize = 1.5;
 /// Lines are lifted this far towards the viewer so that edges and markers drawn on a fill
 /// area at the same depth stay visible (the fill is not "later" in a z-buffer).
 constexpr float lineLift = 0.05f;
+/// Painter's order among coplanar primitives of one network (PHIGS without HLHSR draws later
+/// over earlier): each primitive is lifted this far towards the viewer per traversal step.
+/// Coplanar areas then differ by a few depth-buffer steps (a 24-bit buffer over about a
+/// thousand pixels of depth resolves 6e-5 px); 100 000 primitives lift the last by 40 px.
+constexpr double orderLift = 4e-4;
 
 /// On/off lengths in pixels of PHIGS linetypes 2 (dashed), 3 (dotted), 4 (dash-dotted).
 std::span<const double> dashPattern(int linetype) {
@@ -220,6 +225,7 @@ SceneBuilder::SceneBuilder(const DeviceSetup& setup, GeometryCache& cache)
 RootScene SceneBuilder::build(const StructureStore& store, StructureId root) {
   scene_ = RootScene{};
   lastNameSet_ = 0;
+  currentLift_ = 0;
   visited_.assign(1, root);
   Traverser(store).traverse(root, *this);
   std::sort(visited_.begin(), visited_.end());
@@ -246,7 +252,7 @@ const Matrix4& SceneBuilder::viewDevice(int view) {
 bool SceneBuilder::project(const Matrix4& m, const Point3& p, Projected& out) const {
   const glm::dvec4 r = m * glm::dvec4(p, 1.0);
   if (!(r.w > 1e-12)) return false;  // behind the projection reference point
-  out = {static_cast<float>(r.x / r.w), static_cast<float>(r.y / r.w), static_cast<float>(r.z / r.w)};
+  out = {static_cast<float>(r.x / r.w), static_cast<float>(r.y / r.w), static_cast<float>(r.z / r.w + currentLift_)};
   return true;
 }
 
@@ -268,6 +274,7 @@ std::int32_t SceneBuilder::addRecord(const TraversalContext& at, const Traversal
   r.element = at.element;
   r.pickIdentifier = state.pickIdentifier;
   scene_.records.push_back(r);
+  currentLift_ = orderLift * static_cast<double>(scene_.records.size());
   return static_cast<std::int32_t>(scene_.records.size() - 1);
 }
 
@@ -478,6 +485,7 @@ void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& 
       const Vector2 q = ((pen.x + g.points[k].x) * base + (pen.y + g.points[k].y) * up) * height;
       ok = project(m, position + q.x * e1 + q.y * e2, pts[k]);
     }
+    for (auto& p : pts) p.z += lineLift;  // text lies on what it labels, like an edge
     if (ok) addTriangles(key, record, pts, g.triangles, colour);
     if (s.textPath == TextPath::Right) pen.x += g.advance;
   }

@@ -118,7 +118,7 @@ class SceneBuilder : public TraversalObserver {
     float x, y, z;
   };
   const Matrix4& viewDevice(int view);
-  bool project(const Matrix4& m, const Point3& p, Projected& out) const;
+  bool project(const Matrix4& m, const Point3& p, Projected& out) const;  // adds the lift
   std::int32_t addRecord(const TraversalContext& at, const TraversalState& state);
   Chunk& chunkFor(const BatchKey& key, std::int32_t record);
   void addPolyline(const BatchKey& key, std::int32_t record, const std::vector<Projected>& pts,
@@ -142,6 +142,7 @@ class SceneBuilder : public TraversalObserver {
   RootScene scene_;
   std::vector<StructureId> visited_;
   std::size_t lastNameSet_ = 0;
+  double currentLift_ = 0;  // painter's-order depth lift of the current primitive
 };
 
 } // namespace phigs::vtk::detail

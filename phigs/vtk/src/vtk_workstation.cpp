@@ -29,6 +29,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <fstream>
@@ -130,6 +131,8 @@ struct VtkWorkstation::Impl {
   bool replaceAll = true;   // representation changed: rebuild and re-upload everything
   bool needsRender = true;
   bool released = false;
+  bool stopRequested = false;  // interact() ended by a tick, a key or stopInteraction()
+  bool closedByUser = false;
   double builtScreenScale = 1.0;
   std::function<bool()> tick;
   std::function<void(const std::optional<PickPath>&)> onPick;
@@ -404,26 +407,7 @@ struct VtkWorkstation::Impl {
     return std::any_of(roots.begin(), roots.end(), [](const auto& r) { return r.second.dirty; });
   }
 
-  void writePng() {
-    error.clear();
-    const Image image = capture();
-    {
-      std::ofstream probe(path, std::ios::binary);
-      if (!probe) {
-        error = "cannot write PNG \"" + path + "\"";
-        return;
-      }
-    }
-    vtkNew<vtkImageData> data;
-    data->SetDimensions(image.width, image.height, 1);
-    data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-    std::memcpy(data->GetScalarPointer(), image.rgb.data(), image.rgb.size());
-    vtkNew<vtkPNGWriter> writer;
-    writer->SetFileName(path.c_str());
-    writer->SetInputData(data);
-    writer->Write();
-    if (writer->GetErrorCode() != 0) error = "cannot write PNG \"" + path + "\"";
-  }
+  void writeOutput() { error = vtk::writePng(capture(), path); }
 
   std::optional<PickPath> pick(double x, double y) {
     const Filter& filter = self.pickFilter();
@@ -527,7 +511,7 @@ void VtkWorkstation::representationChanged() {
 void VtkWorkstation::update(const Phigs&) {
   if (impl_->released) return;
   impl_->render();
-  if (impl_->mode == Mode::Offscreen && !impl_->path.empty()) impl_->writePng();
+  if (impl_->mode == Mode::Offscreen && !impl_->path.empty()) impl_->writeOutput();
 }
 
 void VtkWorkstation::redraw(const Phigs& phigs) {
@@ -552,6 +536,8 @@ const std::string& VtkWorkstation::outputPath() const noexcept { return impl_->p
 const std::string& VtkWorkstation::lastError() const noexcept { return impl_->error; }
 const UpdateStats& VtkWorkstation::lastUpdate() const noexcept { return impl_->stats; }
 Image VtkWorkstation::capture() { return impl_->capture(); }
+std::string VtkWorkstation::writePng(const std::string& path) { return vtk::writePng(impl_->capture(), path); }
+bool VtkWorkstation::closedByUser() const noexcept { return impl_->closedByUser; }
 void VtkWorkstation::renderFrame() { impl_->render(); }
 void VtkWorkstation::resetCamera() { impl_->resetCamera(); }
 void VtkWorkstation::fitAll() { impl_->fitAll(); }
@@ -569,9 +555,10 @@ void VtkWorkstation::rotateCamera(double azimuthDegrees, double elevationDegrees
 void VtkWorkstation::interact(const std::function<bool()>& tick, int tickMilliseconds,
                               const std::function<void(const std::optional<PickPath>&)>& onPick) {
   Impl& impl = *impl_;
-  if (impl.mode != Mode::Window || impl.released) return;
+  if (impl.mode != Mode::Window || impl.released || impl.closedByUser) return;
+  impl.stopRequested = false;
   impl.tick = tick;
-  impl.onPick = onPick;
+  if (onPick) impl.onPick = onPick;  // processEvents() keeps the viewer's pick handler
   impl.interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
   impl.interactor->SetRenderWindow(impl.window);
   vtkNew<vtkInteractorStyleTrackballCamera> style;
@@ -583,6 +570,7 @@ void VtkWorkstation::interact(const std::function<bool()>& tick, int tickMillise
   timer->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
     auto& self = *static_cast<Impl*>(client);
     if (self.tick && !self.tick()) {
+      self.stopRequested = true;
       self.interactor->TerminateApp();
       return;
     }
@@ -597,7 +585,11 @@ void VtkWorkstation::interact(const std::function<bool()>& tick, int tickMillise
     const char key = self.interactor->GetKeyCode();
     if (key == 'a') self.fitAll();
     if (key == 'h') self.resetCamera();
-    if (key == 'q' || key == 'e') self.interactor->TerminateApp();
+    if (key == 'q' || key == 'e') {
+      self.stopRequested = true;
+      self.closedByUser = true;  // the user asked to leave: as closing the window
+      self.interactor->TerminateApp();
+    }
     if (key == 'p') {
       const int* at = self.interactor->GetEventPosition();
       const auto path = self.pick((at[0] + 0.5) / self.options.width, (at[1] + 0.5) / self.options.height);
@@ -624,13 +616,23 @@ void VtkWorkstation::interact(const std::function<bool()>& tick, int tickMillise
   impl.render();
   const int timerId = impl.interactor->CreateRepeatingTimer(static_cast<unsigned long>(std::max(1, tickMilliseconds)));
   impl.interactor->Start();
-  if (impl.interactor) impl.interactor->DestroyTimer(timerId);
+  if (!impl.stopRequested) impl.closedByUser = true;  // the window manager closed it
+  impl.interactor->DestroyTimer(timerId);
   impl.interactor->RemoveAllObservers();
   impl.interactor = nullptr;
 }
 
 void VtkWorkstation::stopInteraction() {
-  if (impl_->interactor) impl_->interactor->TerminateApp();
+  if (!impl_->interactor) return;
+  impl_->stopRequested = true;
+  impl_->interactor->TerminateApp();
+}
+
+void VtkWorkstation::processEvents(double milliseconds) {
+  const auto until = std::chrono::steady_clock::now() +
+                     std::chrono::microseconds(static_cast<long long>(std::max(0.0, milliseconds) * 1000));
+  const int tick = static_cast<int>(std::clamp(milliseconds, 1.0, 15.0));
+  interact([until] { return std::chrono::steady_clock::now() < until; }, tick, {});
 }
 
 void registerWorkstationTypes(Phigs& phigs, Options options) {

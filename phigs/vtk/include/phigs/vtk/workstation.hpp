@@ -4,8 +4,8 @@
 /// with a trackball camera). Both draw posted networks as batched, pre-transformed polydata and
 /// pick on the CPU. This header includes no VTK header: VTK is a private dependency.
 #include <phigs/phigs.hpp>
+#include <phigs/vtk/image.hpp>
 
-#include <array>
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -39,18 +39,6 @@ std::string displayUnavailableReason();
 /// an empty path renders without writing. OPEN WORKSTATION of `vtk-window` fails with error 55
 /// when there is no display.
 void registerWorkstationTypes(Phigs& phigs, Options options = {});
-
-/// An RGB image, rows bottom-up (pixel (0, 0) is the lower-left corner, as in DC).
-struct Image {
-  int width = 0, height = 0;
-  std::vector<std::uint8_t> rgb;  ///< width*height*3 bytes
-  /// The colour at pixel (x, y), origin lower left.
-  std::array<std::uint8_t, 3> at(int x, int y) const {
-    const auto i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                    static_cast<std::size_t>(x)) * 3;
-    return {rgb[i], rgb[i + 1], rgb[i + 2]};
-  }
-};
 
 /// What the last UPDATE did (retained mode made visible; the tests and the benchmark read it).
 struct UpdateStats {
@@ -93,6 +81,9 @@ class VtkWorkstation : public Workstation {
   const std::string& lastError() const noexcept;
   /// Reads back the current frame (renders first if anything is pending).
   Image capture();
+  /// Writes the current frame as a PNG (as UPDATE does for the connection's path); returns
+  /// an error message, empty on success.
+  std::string writePng(const std::string& path);
   /// Renders once without re-traversal (for benchmarks: a steady frame).
   void renderFrame();
   const UpdateStats& lastUpdate() const noexcept;
@@ -114,6 +105,11 @@ class VtkWorkstation : public Workstation {
                 const std::function<void(const std::optional<PickPath>&)>& onPick);
   /// Ends a running interact() (from a tick or a callback).
   void stopInteraction();
+  /// Shows pending changes and handles window events for `milliseconds` (SLEEP in an
+  /// animating program); returns at once if the user has closed the window.
+  void processEvents(double milliseconds);
+  /// True once the user closed the window (its event loop ended without being asked to).
+  bool closedByUser() const noexcept;
 
  private:
   struct Impl;

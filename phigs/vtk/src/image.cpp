@@ -1,0 +1,74 @@
+#include <phigs/vtk/image.hpp>
+
+#include <vtkImageData.h>
+#include <vtkNew.h>
+#include <vtkPNGReader.h>
+#include <vtkPNGWriter.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+namespace phigs::vtk {
+
+std::string writePng(const Image& image, const std::string& path) {
+  const std::string failure = "cannot write PNG \"" + path + "\"";
+  {
+    // vtkPNGWriter reports an unopenable file only through VTK's error log: check first.
+    std::ofstream probe(path, std::ios::binary);
+    if (!probe) return failure;
+  }
+  vtkNew<vtkImageData> data;
+  data->SetDimensions(image.width, image.height, 1);
+  data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  std::memcpy(data->GetScalarPointer(), image.rgb.data(), image.rgb.size());
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetFileName(path.c_str());
+  writer->SetInputData(data);
+  writer->Write();
+  return writer->GetErrorCode() == 0 ? std::string() : failure;
+}
+
+Image readPng(const std::string& path) {
+  const std::runtime_error failure("cannot read PNG \"" + path + "\"");
+  std::ifstream file(path, std::ios::binary);
+  char signature[8] = {};
+  if (!file.read(signature, 8) || std::memcmp(signature, "\x89PNG\r\n\x1a\n", 8) != 0) throw failure;
+  vtkNew<vtkPNGReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  vtkImageData* data = reader->GetOutput();
+  const int* dims = data->GetDimensions();
+  const int components = data->GetNumberOfScalarComponents();
+  if (dims[0] < 1 || dims[1] < 1 || components < 3 || data->GetScalarType() != VTK_UNSIGNED_CHAR) throw failure;
+  Image image;
+  image.width = dims[0];
+  image.height = dims[1];
+  image.rgb.resize(static_cast<std::size_t>(image.width) * static_cast<std::size_t>(image.height) * 3);
+  const auto* source = static_cast<const std::uint8_t*>(data->GetScalarPointer());
+  for (std::size_t i = 0; i < image.rgb.size() / 3; ++i)
+    for (std::size_t c = 0; c < 3; ++c) image.rgb[3 * i + c] = source[static_cast<std::size_t>(components) * i + c];
+  return image;
+}
+
+ImageDifference compare(const Image& a, const Image& b, int threshold) {
+  ImageDifference d;
+  d.sameSize = a.width == b.width && a.height == b.height && a.rgb.size() == b.rgb.size();
+  if (!d.sameSize) return d;
+  double total = 0;
+  for (std::size_t i = 0; i < a.rgb.size(); i += 3) {
+    int worst = 0;
+    for (std::size_t c = 0; c < 3; ++c) {
+      const int diff = std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c]));
+      worst = std::max(worst, diff);
+      total += diff;
+    }
+    if (worst > threshold) ++d.differingPixels;
+  }
+  d.meanAbsoluteDifference = a.rgb.empty() ? 0 : total / static_cast<double>(a.rgb.size());
+  return d;
+}
+
+} // namespace phigs::vtk

@@ -1,0 +1,121 @@
+// Retained mode: an edit re-traverses only the posted networks that contain the edited
+// structure, and re-uploads only the polydata chunks whose data changed.
+#include "vtk_test_support.hpp"
+
+#include <phigs/matrix.hpp>
+
+using namespace phigs;
+using namespace phigs::vtk;
+using namespace phigs::vtk::testing;
+
+namespace {
+
+constexpr StructureId Grid{1}, Cell{2}, Other{3};
+constexpr int side = 80;  // 6400 instances: four chunks of 2048 instances or fewer
+
+/// A grid of side² instances of a small red square; element 2k−1 is instance k's transform.
+void buildGrid(Session& s) {
+  s.structure(2, [](Phigs& ph) {
+    ph.setInteriorStyle(InteriorStyle::Solid);
+    ph.setInteriorColourIndex(2);
+    ph.fillArea(square(0, 0, 0.008, 0.008));
+  });
+  s.structure(1, [](Phigs& ph) {
+    for (int i = 0; i < side; ++i)
+      for (int j = 0; j < side; ++j) {
+        ph.setLocalTransformation3(translate3({0.1 + 0.01 * j, 0.1 + 0.01 * i, 0}), ComposeType::Replace);
+        ph.executeStructure(Cell);
+      }
+  });
+}
+
+void replaceTransform(Session& s, int instance, const Matrix4& m) {
+  s.phigs.openStructure(Grid);
+  s.phigs.setEditMode(EditMode::Replace);
+  s.phigs.setElementPointer(2 * instance - 1);
+  s.phigs.setLocalTransformation3(m, ComposeType::Replace);
+  s.phigs.setEditMode(EditMode::Insert);
+  s.phigs.closeStructure();
+}
+
+} // namespace
+
+TEST(VtkRetained, OneReplacedTransformReuploadsOnlyTheChunkHoldingThatInstance) {
+  Session s;
+  VtkWorkstation& ws = s.open();
+  buildGrid(s);
+  s.structure(3, [](Phigs& ph) { ph.polyline({{0.0, 0.95}, {1.0, 0.95}}); });
+  s.phigs.postStructure(W1, Grid, 0.5);
+  s.phigs.postStructure(W1, Other, 0.6);
+  Image image = s.show();
+  EXPECT_EQ(ws.lastUpdate().retraversedRoots, 2);
+  EXPECT_EQ(ws.lastUpdate().primitives, static_cast<std::size_t>(side * side + 1));
+  EXPECT_EQ(ws.lastUpdate().uploadedChunks, 5);  // 4 grid chunks + the polyline
+  EXPECT_EQ(at(image, 0.9, 0.9), black);
+
+  // Move the last instance to the top right corner.
+  replaceTransform(s, side * side, translate3({0.9, 0.9, 0}));
+  image = s.show();
+  EXPECT_EQ(ws.lastUpdate().retraversedRoots, 1);  // "Other" does not contain structure 1
+  EXPECT_EQ(ws.lastUpdate().uploadedChunks, 1);
+  EXPECT_EQ(ws.lastUpdate().keptChunks, 3);
+  EXPECT_EQ(at(image, 0.903, 0.903), red);
+  EXPECT_EQ(at(image, 0.893, 0.893), black);  // where it was
+}
+
+TEST(VtkRetained, NothingIsRetraversedWhenNothingChanged) {
+  Session s;
+  VtkWorkstation& ws = s.open();
+  buildGrid(s);
+  s.phigs.postStructure(W1, Grid, 0.5);
+  s.show();
+  s.phigs.updateWorkstation(W1);
+  EXPECT_EQ(ws.lastUpdate().retraversedRoots, 0);
+  EXPECT_EQ(ws.lastUpdate().uploadedChunks, 0);
+  s.structure(7, [](Phigs& ph) { ph.polyline({{0, 0}, {1, 1}}); });  // not posted, not executed
+  s.phigs.updateWorkstation(W1);
+  EXPECT_EQ(ws.lastUpdate().retraversedRoots, 0);
+}
+
+TEST(VtkRetained, EditingASharedLeafRetraversesEveryNetworkThatExecutesIt) {
+  Session s;
+  VtkWorkstation& ws = s.open();
+  buildGrid(s);
+  s.structure(3, [](Phigs& ph) { ph.executeStructure(Cell); });
+  s.phigs.postStructure(W1, Grid, 0.5);
+  s.phigs.postStructure(W1, Other, 0.6);
+  s.show();
+  s.phigs.openStructure(Cell);
+  s.phigs.setEditMode(EditMode::Replace);
+  s.phigs.setElementPointer(2);
+  s.phigs.setInteriorColourIndex(3);
+  s.phigs.closeStructure();
+  const Image image = s.show();
+  EXPECT_EQ(ws.lastUpdate().retraversedRoots, 2);
+  EXPECT_EQ(ws.lastUpdate().uploadedChunks, 5);
+  EXPECT_EQ(count(image, red), 0);
+  EXPECT_EQ(at(image, 0.104, 0.104), green);
+}
+
+TEST(VtkRetained, ColourTableChangeRedrawsWithTheNewColour) {
+  Session s;
+  s.open();
+  buildGrid(s);
+  s.phigs.postStructure(W1, Grid, 0.5);
+  s.show();
+  s.phigs.setColourRepresentation(W1, 2, {0, 0, 1});
+  const Image image = s.show();
+  EXPECT_EQ(count(image, red), 0);
+  EXPECT_EQ(at(image, 0.104, 0.104), blue);
+}
+
+TEST(VtkRetained, RedrawAllStructuresRetraversesEverything) {
+  Session s;
+  VtkWorkstation& ws = s.open();
+  buildGrid(s);
+  s.phigs.postStructure(W1, Grid, 0.5);
+  s.show();
+  s.phigs.redrawAllStructures(W1);
+  EXPECT_EQ(ws.lastUpdate().retraversedRoots, 1);
+  EXPECT_EQ(ws.lastUpdate().uploadedChunks, 4);
+}

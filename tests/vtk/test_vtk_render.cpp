@@ -1,0 +1,538 @@
+// Pixel tests: known networks rendered offscreen (MSAA off, so colours are exact) and colours
+// asserted at pixel positions computed from NPC coordinates (600×600: pixel = NPC × 600).
+#include "vtk_test_support.hpp"
+
+#include <phigs/matrix.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+using namespace phigs;
+using namespace phigs::vtk;
+using namespace phigs::vtk::testing;
+
+namespace {
+
+/// NPC coordinate of the centre of pixel i (lines drawn there light exactly that row/column).
+constexpr double px(int i) { return (i + 0.5) / 600.0; }
+
+void solidSquare(Phigs& ph, int colour, double x0, double y0, double x1, double y1) {
+  ph.setInteriorStyle(InteriorStyle::Solid);
+  ph.setInteriorColourIndex(colour);
+  ph.fillArea(square(x0, y0, x1, y1));
+}
+
+} // namespace
+
+TEST(VtkOffscreen, DefaultViewMapsTheUnitNpcSquareOntoTheWholeSurface) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) { solidSquare(ph, 2, 0.25, 0.25, 0.75, 0.75); });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  ASSERT_EQ(image.width, 600);
+  EXPECT_EQ(image.at(150, 150), red);  // NPC (0.25, 0.25) is pixel 150
+  EXPECT_EQ(image.at(449, 449), red);
+  EXPECT_EQ(image.at(148, 300), black);
+  EXPECT_EQ(image.at(451, 300), black);
+  EXPECT_EQ(image.at(300, 451), black);
+  EXPECT_EQ(count(image, red), 300 * 300);
+}
+
+TEST(VtkOffscreen, BackgroundIsColourZeroAndPrimitivesDefaultToColourOne) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) { ph.polyline({{0.1, px(300)}, {0.9, px(300)}}); });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  s.phigs.setColourRepresentation(W1, 0, {0, 0, 1});
+  const Image image = s.show();
+  EXPECT_EQ(at(image, 0.5, 0.5), white);
+  EXPECT_EQ(at(image, 0.5, 0.8), blue);
+}
+
+TEST(VtkOffscreen, UndefinedColourIndexIsDrawnWithColourOne) {
+  Session s;
+  s.open();
+  s.phigs.setColourRepresentation(W1, 1, {1, 1, 0});
+  s.structure(1, [](Phigs& ph) { solidSquare(ph, 77, 0.2, 0.2, 0.8, 0.8); });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  EXPECT_EQ(at(s.show(), 0.5, 0.5), yellow);
+}
+
+TEST(VtkOffscreen, CompositeMatrixPlacesEachInstanceOfAnExecutedStructure) {
+  Session s;
+  s.open();
+  s.structure(2, [](Phigs& ph) { solidSquare(ph, 2, 0.0, 0.0, 0.2, 0.2); });
+  s.structure(1, [](Phigs& ph) {
+    ph.setLocalTransformation3(translate3({0.1, 0.1, 0}), ComposeType::Replace);
+    ph.executeStructure(StructureId{2});
+    // POSTCONCATENATE: the scale acts after the translation, so the instance moves too.
+    ph.setLocalTransformation3(scale3({3, 3, 1}), ComposeType::Postconcatenate);
+    ph.executeStructure(StructureId{2});
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  EXPECT_EQ(at(image, 0.2, 0.2), red);    // first instance [0.1, 0.3]²
+  EXPECT_EQ(at(image, 0.32, 0.32), red);  // second instance [0.3, 0.9]²
+  EXPECT_EQ(at(image, 0.85, 0.85), red);
+  EXPECT_EQ(at(image, 0.05, 0.05), black);
+  EXPECT_EQ(at(image, 0.95, 0.95), black);
+}
+
+TEST(VtkOffscreen, HigherPriorityNetworkIsDrawnOnTopWhereverItsDepthIs) {
+  Session s;
+  s.open();
+  // The red square is nearer the viewer (NPC z 0.9), but priority, not depth, decides.
+  s.structure(1, [](Phigs& ph) {
+    ph.setInteriorStyle(InteriorStyle::Solid);
+    ph.setInteriorColourIndex(2);
+    ph.fillArea3({{0.2, 0.2, 0.9}, {0.7, 0.2, 0.9}, {0.7, 0.7, 0.9}, {0.2, 0.7, 0.9}});
+  });
+  s.structure(2, [](Phigs& ph) { solidSquare(ph, 4, 0.4, 0.4, 0.9, 0.9); });
+  s.phigs.postStructure(W1, StructureId{1}, 0.2);
+  s.phigs.postStructure(W1, StructureId{2}, 0.8);
+  Image image = s.show();
+  EXPECT_EQ(at(image, 0.55, 0.55), blue);
+  EXPECT_EQ(at(image, 0.3, 0.3), red);
+  s.phigs.postStructure(W1, StructureId{1}, 0.9);  // reposting changes only the priority
+  image = s.show();
+  EXPECT_EQ(at(image, 0.55, 0.55), red);
+  EXPECT_EQ(at(image, 0.8, 0.8), blue);
+  s.phigs.unpostStructure(W1, StructureId{1});
+  image = s.show();
+  EXPECT_EQ(at(image, 0.3, 0.3), black);
+  EXPECT_EQ(at(image, 0.55, 0.55), blue);
+}
+
+TEST(VtkOffscreen, WithinOneNetworkTheNearerAreaHidesTheFartherOne) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.setInteriorStyle(InteriorStyle::Solid);
+    ph.setInteriorColourIndex(2);
+    ph.fillArea3({{0.2, 0.2, 0.8}, {0.7, 0.2, 0.8}, {0.7, 0.7, 0.8}, {0.2, 0.7, 0.8}});
+    ph.setInteriorColourIndex(4);
+    ph.fillArea3({{0.4, 0.4, 0.1}, {0.9, 0.4, 0.1}, {0.9, 0.9, 0.1}, {0.4, 0.9, 0.1}});
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  EXPECT_EQ(at(image, 0.55, 0.55), red);
+  EXPECT_EQ(at(image, 0.8, 0.8), blue);
+}
+
+TEST(VtkOffscreen, SolidLinetypeHasNoGapsAndDashedDottedDashDotHaveGaps) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    for (int type = 1; type <= 4; ++type) {
+      ph.setLinetype(type);
+      ph.polyline({{0.1, px(60 + 120 * type)}, {0.9, px(60 + 120 * type)}});
+    }
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  const auto rowOf = [](int type) { return 60 + 120 * type; };
+  const auto solid = runs(image, rowOf(1), white);
+  ASSERT_EQ(solid.size(), 1u);
+  EXPECT_GE(solid[0], 479);
+  const auto dashed = runs(image, rowOf(2), white);
+  const auto dotted = runs(image, rowOf(3), white);
+  const auto dashDot = runs(image, rowOf(4), white);
+  EXPECT_GT(dashed.size(), 20u);  // 480 px at 18 px per period: about 27 dashes
+  EXPECT_GT(dotted.size(), dashed.size());
+  EXPECT_LE(*std::max_element(dotted.begin(), dotted.end()), 3);
+  // Dash-dot alternates long dashes and dots.
+  EXPECT_GE(*std::max_element(dashDot.begin(), dashDot.end()), 11);
+  EXPECT_LE(*std::min_element(dashDot.begin() + 1, dashDot.end() - 1), 3);
+  const int lit = count(image, white, 0, rowOf(2), 599, rowOf(2));
+  EXPECT_GT(lit, 280);  // two thirds of 480 px are on
+  EXPECT_LT(lit, 360);
+}
+
+TEST(VtkOffscreen, DashesKeepTheirScreenLengthUnderATransformation) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.setLinetype(2);
+    ph.polyline({{0.1, px(180)}, {0.9, px(180)}});
+    // The same line, drawn at a tenth of the size and scaled up by 10.
+    ph.setLocalTransformation3(scale3({10, 10, 1}), ComposeType::Replace);
+    ph.polyline({{0.01, px(420) / 10}, {0.09, px(420) / 10}});
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  EXPECT_EQ(runs(image, 180, white), runs(image, 420, white));
+}
+
+TEST(VtkOffscreen, LinewidthScaleFactorWidensLines) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.polyline({{px(150), 0.1}, {px(150), 0.9}});
+    ph.setLinewidthScaleFactor(7);
+    ph.setPolylineColourIndex(2);
+    ph.polyline({{px(450), 0.1}, {px(450), 0.9}});
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  EXPECT_EQ(count(image, white, 0, 300, 599, 300), 1);
+  const int wide = count(image, red, 0, 300, 599, 300);
+  EXPECT_GE(wide, 6);
+  EXPECT_LE(wide, 8);
+}
+
+TEST(VtkOffscreen, MarkersKeepTheirSizeOnScreenWhenTheViewZooms) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.setMarkerType(2);
+    ph.polymarker({{px(300), px(300)}});
+    ph.setPolylineColourIndex(2);
+    ph.polyline({{px(270), px(180)}, {px(330), px(180)}});
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image before = s.show();
+  const int markerPixels = count(before, white, 280, 280, 320, 320);
+  EXPECT_GE(markerPixels, 15);
+  const int lineBefore = count(before, red);
+  EXPECT_NEAR(lineBefore, 60, 1);
+
+  // View 1 maps the window [0.25, 0.75]² onto the whole NPC square: a 2× zoom.
+  ViewMapping3 mapping;
+  mapping.umin = 0.25;
+  mapping.umax = 0.75;
+  mapping.vmin = 0.25;
+  mapping.vmax = 0.75;
+  ViewRepresentation3 view;
+  view.mapping = evaluateViewMappingMatrix3(mapping).value;
+  ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 1, view), ErrorCode::None);
+  s.phigs.openStructure(StructureId{1});
+  s.phigs.setElementPointer(0);
+  s.phigs.setViewIndex(1);
+  s.phigs.closeStructure();
+  const Image zoomed = s.show();
+  EXPECT_NEAR(count(zoomed, red), 2 * lineBefore, 2);  // the line doubled in length
+  EXPECT_EQ(count(zoomed, white, 280, 280, 320, 320), markerPixels);
+
+  // The camera zoom of the window keeps them too.
+  s.ws().zoomCamera(2.0);
+  const Image camera = s.ws().capture();
+  EXPECT_EQ(count(camera, white, 280, 280, 320, 320), markerPixels);
+}
+
+TEST(VtkOffscreen, EachMarkerTypeHasItsOwnShape) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.setMarkerSizeScaleFactor(3);
+    for (int type = 1; type <= 5; ++type) {
+      ph.setMarkerType(type);
+      ph.polymarker({{0.1 + 0.18 * (type - 1), 0.5}});
+    }
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  std::vector<int> pixels;
+  for (int type = 1; type <= 5; ++type) {
+    const int cx = static_cast<int>((0.1 + 0.18 * (type - 1)) * 600);
+    pixels.push_back(count(image, white, cx - 20, 280, cx + 20, 320));
+  }
+  EXPECT_EQ(pixels[0], 9);  // dot: 3×3, whatever the scale factor
+  EXPECT_GT(pixels[1], 40);  // plus: two 27 px strokes
+  EXPECT_GT(pixels[2], pixels[1]);  // asterisk = plus + cross
+  EXPECT_GT(pixels[3], 60);  // circle
+  EXPECT_EQ(image.at(static_cast<int>(0.64 * 600), 300), black);  // circle centre is empty
+  EXPECT_EQ(image.at(static_cast<int>(0.82 * 600), 300), white);  // cross centre is lit
+  EXPECT_EQ(image.at(static_cast<int>(0.82 * 600) + 8, 300), black);  // ... but not its arms' axis
+}
+
+TEST(VtkOffscreen, ConcaveFillAreaLeavesItsNotchEmpty) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.setInteriorStyle(InteriorStyle::Solid);
+    ph.setInteriorColourIndex(2);
+    ph.fillArea({{0.2, 0.2}, {0.8, 0.2}, {0.8, 0.4}, {0.4, 0.4}, {0.4, 0.8}, {0.2, 0.8}});
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  EXPECT_EQ(at(image, 0.6, 0.6), black);
+  EXPECT_EQ(at(image, 0.3, 0.7), red);
+  EXPECT_EQ(at(image, 0.7, 0.3), red);
+  EXPECT_EQ(count(image, red), 360 * 120 + 120 * 240);
+}
+
+TEST(VtkOffscreen, FillAreaSetLeavesItsHoleEmpty) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.setInteriorStyle(InteriorStyle::Solid);
+    ph.setInteriorColourIndex(3);
+    ph.fillAreaSet({square(0.2, 0.2, 0.8, 0.8), square(0.4, 0.4, 0.6, 0.6)});
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  EXPECT_EQ(at(image, 0.5, 0.5), black);
+  EXPECT_EQ(at(image, 0.3, 0.3), green);
+  EXPECT_EQ(at(image, 0.7, 0.5), green);
+  EXPECT_EQ(count(image, green), 360 * 360 - 120 * 120);
+}
+
+TEST(VtkOffscreen, InteriorStylesHollowSolidAndEmptyWithEdges) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.setInteriorColourIndex(2);
+    ph.setEdgeColourIndex(5);
+    ph.setInteriorStyle(InteriorStyle::Hollow);
+    ph.fillArea(square(px(60), px(60), px(180), px(180)));  // boundary in the interior colour
+    ph.setInteriorStyle(InteriorStyle::Solid);
+    ph.setEdgeFlag(EdgeFlag::On);
+    ph.setEdgewidthScaleFactor(3);
+    ph.fillArea(square(px(240), px(60), px(360), px(180)));  // red, yellow edges on top
+    ph.setInteriorStyle(InteriorStyle::Empty);
+    ph.fillArea(square(px(420), px(60), px(540), px(180)));  // edges only
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  EXPECT_EQ(at(image, 0.2, 0.2), black);
+  EXPECT_EQ(image.at(60, 120), red);
+  EXPECT_EQ(at(image, 0.5, 0.2), red);
+  EXPECT_EQ(image.at(240, 120), yellow);
+  EXPECT_EQ(image.at(239, 120), yellow);  // 3 px wide
+  EXPECT_EQ(image.at(241, 120), yellow);
+  EXPECT_EQ(image.at(242, 120), red);
+  EXPECT_EQ(at(image, 0.8, 0.2), black);
+  EXPECT_EQ(image.at(420, 120), yellow);
+  EXPECT_NEAR(count(image, red, 0, 0, 200, 599), 4 * 120, 2);  // hollow: just the boundary
+}
+
+TEST(VtkOffscreen, TextIsDrawnAtItsPositionWithHeightAndUpVector) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.setTextColourIndex(3);
+    ph.setCharacterHeight(0.1);
+    ph.text({0.2, 0.6}, "HI");
+    ph.setCharacterUpVector({-1, 0});  // the baseline now points up
+    ph.text({0.3, 0.1}, "HI");
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  const int total = count(image, green);
+  // Upright: above the baseline y = 0.6, cap height 0.1, starting at x = 0.2.
+  const int upright = count(image, green, 115, 355, 300, 425);
+  EXPECT_GT(upright, 500);
+  EXPECT_EQ(count(image, green, 0, 355, 117, 425), 0);
+  // Rotated: to the left of x = 0.3, running up from y = 0.1.
+  const int rotated = count(image, green, 110, 55, 185, 240);
+  EXPECT_EQ(upright + rotated, total);
+  EXPECT_EQ(rotated, upright);  // the same glyphs, turned by 90°
+}
+
+TEST(VtkOffscreen, Text3LiesInThePlaneOfItsDirectionVectors) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.setCharacterHeight(0.2);
+    // Text plane spanned by −x and y: the text runs to the left (mirrored).
+    ph.text3({0.8, 0.4, 0.5}, {Vector3(-1, 0, 0), Vector3(0, 1, 0)}, "L");
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  EXPECT_GT(count(image, white, 360, 230, 480, 370), 500);
+  EXPECT_EQ(count(image, white, 0, 0, 355, 599), 0);
+}
+
+TEST(VtkOffscreen, ViewOrientationAndSetViewIndexTransformTheStructure) {
+  Session s;
+  s.open();
+  ViewRepresentation3 view;
+  // Looking from +x onto the y-z plane: VRC u = −z... use the utility, as programs do.
+  const auto orientation = evaluateViewOrientationMatrix3({0.5, 0.5, 0.5}, {0, 0, 1}, {1, 0, 0});
+  ASSERT_EQ(orientation.error, ErrorCode::None);
+  ViewMapping3 mapping;
+  mapping.umin = -0.5;
+  mapping.umax = 0.5;
+  mapping.vmin = -0.5;
+  mapping.vmax = 0.5;
+  mapping.backPlaneDistance = -0.5;
+  mapping.frontPlaneDistance = 0.5;
+  view.orientation = orientation.value;
+  view.mapping = evaluateViewMappingMatrix3(mapping).value;
+  ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 3, view), ErrorCode::None);
+  s.structure(1, [](Phigs& ph) {
+    ph.setViewIndex(3);
+    solidSquare(ph, 2, 0.6, 0.4, 0.9, 0.6);  // right of centre in world x
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  // The view up vector is world x, so world x points up on the screen and world y left.
+  EXPECT_EQ(at(image, 0.5, 0.75), red);
+  EXPECT_EQ(at(image, 0.75, 0.5), black);
+}
+
+TEST(VtkOffscreen, WorkstationViewportScalesUniformlyToItsLowerLeft) {
+  Session s(Options{800, 600});
+  s.open();
+  s.structure(1, [](Phigs& ph) { solidSquare(ph, 2, 0.0, 0.0, 1.0, 1.0); });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  Image image = s.show();
+  // 800×600: the unit square becomes the largest square at the lower left, 600×600.
+  EXPECT_EQ(count(image, red), 600 * 600);
+  EXPECT_EQ(image.at(599, 300), red);
+  EXPECT_EQ(image.at(601, 300), black);
+  ASSERT_EQ(s.phigs.setWorkstationViewport3(W1, {0.5, 1.0, 0.0, 0.5, 0, 1}), ErrorCode::None);
+  image = s.show();
+  EXPECT_EQ(count(image, red), 300 * 300);
+  EXPECT_EQ(image.at(401, 1), red);
+  EXPECT_EQ(image.at(399, 1), black);
+}
+
+TEST(VtkOffscreen, WorkstationWindowSelectsAndClipsPartOfNpc) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    solidSquare(ph, 2, 0.1, 0.1, 0.3, 0.3);
+    solidSquare(ph, 3, 0.4, 0.4, 0.9, 0.9);  // partly outside the window
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  ASSERT_EQ(s.phigs.setWorkstationWindow3(W1, {0, 0.5, 0, 0.5, 0, 1}), ErrorCode::None);
+  const Image image = s.show();
+  EXPECT_EQ(count(image, red), 240 * 240);  // magnified 2×
+  EXPECT_EQ(count(image, green), 120 * 120);  // only [0.4, 0.5]² of it remains
+}
+
+TEST(VtkOffscreen, ViewClipLimitsClipWhereTheIndicatorsSaySo) {
+  Session s;
+  s.open();
+  ViewRepresentation3 view;
+  view.clipLimits = {0.0, 0.5, 0.0, 1.0, 0.0, 1.0};
+  ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 1, view), ErrorCode::None);
+  view.xyClip = false;
+  ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 2, view), ErrorCode::None);
+  s.structure(1, [](Phigs& ph) {
+    ph.setViewIndex(1);
+    solidSquare(ph, 2, 0.1, 0.1, 0.9, 0.4);
+    ph.setViewIndex(2);
+    solidSquare(ph, 3, 0.1, 0.6, 0.9, 0.9);
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  EXPECT_EQ(at(image, 0.4, 0.2), red);
+  EXPECT_EQ(at(image, 0.6, 0.2), black);
+  EXPECT_EQ(at(image, 0.6, 0.7), green);
+}
+
+TEST(VtkOffscreen, InvisibilityFilterHidesAndHighlightingFilterHighlights) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.addNamesToSet({1});
+    solidSquare(ph, 2, 0.1, 0.1, 0.4, 0.4);
+    ph.removeNamesFromSet({1});
+    ph.addNamesToSet({2});
+    solidSquare(ph, 3, 0.6, 0.6, 0.9, 0.9);
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  Image image = s.show();
+  EXPECT_EQ(at(image, 0.2, 0.2), red);
+  EXPECT_EQ(at(image, 0.7, 0.7), green);
+  s.phigs.setInvisibilityFilter(W1, Filter{NameSet::of({1}), {}});
+  s.phigs.setHighlightingFilter(W1, Filter{NameSet::of({2}), {}});
+  image = s.show();
+  EXPECT_EQ(at(image, 0.2, 0.2), black);
+  EXPECT_EQ(at(image, 0.7, 0.7), orange);
+  s.phigs.setHighlightingFilter(W1, Filter{NameSet::of({2}), NameSet::of({2})});  // exclusion wins
+  image = s.show();
+  EXPECT_EQ(at(image, 0.7, 0.7), green);
+}
+
+TEST(VtkOffscreen, SeveralWorkstationsKeepTheirOwnColourTablesAndPostings) {
+  Session s;
+  s.open(W1);
+  s.open(W2);
+  s.phigs.setColourRepresentation(W2, 2, {0, 1, 0});
+  s.structure(1, [](Phigs& ph) { solidSquare(ph, 2, 0.2, 0.2, 0.8, 0.8); });
+  s.structure(2, [](Phigs& ph) { solidSquare(ph, 4, 0.0, 0.0, 0.1, 0.1); });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  s.phigs.postStructure(W2, StructureId{1}, 0.5);
+  s.phigs.postStructure(W2, StructureId{2}, 0.5);
+  const Image one = s.show(W1);
+  const Image two = s.show(W2);
+  EXPECT_EQ(at(one, 0.5, 0.5), red);
+  EXPECT_EQ(at(two, 0.5, 0.5), green);
+  EXPECT_EQ(at(one, 0.05, 0.05), black);
+  EXPECT_EQ(at(two, 0.05, 0.05), blue);
+}
+
+TEST(VtkOffscreen, UpdateAndCloseWriteThePngNamedByTheConnection) {
+  const auto dir = std::filesystem::temp_directory_path() / "phigs_vtk_png_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::string updated = (dir / "update.png").string(), closed = (dir / "close.png").string();
+  Session s;
+  s.open(W1, updated + "@320x200");
+  s.open(W2, closed);
+  EXPECT_EQ(s.ws(W1).width(), 320);
+  EXPECT_EQ(s.ws(W1).height(), 200);
+  EXPECT_EQ(s.ws(W1).outputPath(), updated);
+  s.structure(1, [](Phigs& ph) { solidSquare(ph, 2, 0.2, 0.2, 0.8, 0.8); });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  s.phigs.postStructure(W2, StructureId{1}, 0.5);
+  EXPECT_FALSE(std::filesystem::exists(updated));
+  s.phigs.updateWorkstation(W1);
+  EXPECT_TRUE(std::filesystem::exists(updated));
+  EXPECT_FALSE(std::filesystem::exists(closed));
+  s.phigs.closeWorkstation(W2);
+  EXPECT_TRUE(std::filesystem::exists(closed));
+  // A PNG starts with its 8-byte signature.
+  std::ifstream png(closed, std::ios::binary);
+  char signature[8] = {};
+  png.read(signature, 8);
+  EXPECT_EQ(std::string(signature + 1, 3), "PNG");
+  std::filesystem::remove_all(dir);
+}
+
+TEST(VtkOffscreen, UnwritablePngIsReportedAsTheDeviceError) {
+  Session s;
+  s.open(W1, "/nonexistent-dir/out.png");
+  s.phigs.updateWorkstation(W1);
+  EXPECT_EQ(s.ws().lastError(), "cannot write PNG \"/nonexistent-dir/out.png\"");
+}
+
+TEST(VtkOffscreen, OutOfRangeSizeInTheConnectionCannotOpen) {
+  Session s;
+  EXPECT_EQ(s.phigs.openWorkstation(W1, offscreenType, "x.png@0x100"), ErrorCode::WorkstationCannotOpen);
+  ASSERT_EQ(s.errors.size(), 1u);
+  EXPECT_EQ(s.errors[0], std::make_pair(ErrorCode::WorkstationCannotOpen, std::string("OPEN WORKSTATION")));
+  EXPECT_EQ(s.phigs.workstation(W1), nullptr);
+}
+
+TEST(VtkWindow, WithoutADisplayOpenWorkstationFailsWithError55InsteadOfAborting) {
+  const char* display = std::getenv("DISPLAY");
+  const std::string saved = display ? display : "";
+  unsetenv("DISPLAY");
+  EXPECT_FALSE(displayAvailable());
+  EXPECT_EQ(displayUnavailableReason(), "DISPLAY is not set");
+  Session s;
+  EXPECT_EQ(s.phigs.openWorkstation(W1, windowType), ErrorCode::WorkstationCannotOpen);
+  ASSERT_EQ(s.errors.size(), 1u);
+  EXPECT_EQ(s.errors[0].first, ErrorCode::WorkstationCannotOpen);
+  if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
+}
+
+TEST(VtkOffscreen, RendersWithNoXServerAtAll) {
+  const char* display = std::getenv("DISPLAY");
+  const std::string saved = display ? display : "";
+  unsetenv("DISPLAY");
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) { solidSquare(ph, 2, 0.2, 0.2, 0.8, 0.8); });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  EXPECT_EQ(at(s.show(), 0.5, 0.5), red);
+  if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
+}

@@ -1,0 +1,87 @@
+#pragma once
+// Helpers shared by the VTK workstation tests: a session with offscreen workstations, pixel
+// lookups in NPC terms, and pixel counting.
+#include <phigs/vtk/workstation.hpp>
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace phigs::vtk::testing {
+
+using Rgb = std::array<std::uint8_t, 3>;
+inline constexpr Rgb black{0, 0, 0}, white{255, 255, 255}, red{255, 0, 0}, green{0, 255, 0},
+    blue{0, 0, 255}, yellow{255, 255, 0}, orange{255, 140, 0};
+
+inline constexpr WorkstationId W1{1}, W2{2};
+
+/// A PHIGS session with the VTK types registered and errors collected.
+struct Session {
+  Phigs phigs;
+  std::vector<std::pair<ErrorCode, std::string>> errors;
+
+  explicit Session(Options options = {}) {
+    phigs.setErrorHandler([this](ErrorCode code, std::string_view fn) { errors.emplace_back(code, std::string(fn)); });
+    registerWorkstationTypes(phigs, options);
+  }
+  /// Opens an offscreen workstation (no PNG) with colours 2 red, 3 green, 4 blue, 5 yellow.
+  VtkWorkstation& open(WorkstationId id = W1, const std::string& connection = {}) {
+    EXPECT_EQ(phigs.openWorkstation(id, offscreenType, connection), ErrorCode::None);
+    phigs.setColourRepresentation(id, 2, {1, 0, 0});
+    phigs.setColourRepresentation(id, 3, {0, 1, 0});
+    phigs.setColourRepresentation(id, 4, {0, 0, 1});
+    phigs.setColourRepresentation(id, 5, {1, 1, 0});
+    return ws(id);
+  }
+  VtkWorkstation& ws(WorkstationId id = W1) { return dynamic_cast<VtkWorkstation&>(*phigs.workstation(id)); }
+  /// Builds structure `id` with the calls in `body`.
+  void structure(int id, const std::function<void(Phigs&)>& body) {
+    phigs.openStructure(StructureId{id});
+    body(phigs);
+    phigs.closeStructure();
+  }
+  Image show(WorkstationId id = W1) {
+    phigs.updateWorkstation(id);
+    return ws(id).capture();
+  }
+};
+
+/// The pixel containing NPC point (x, y) under the default workstation transformation.
+inline Rgb at(const Image& image, double x, double y) {
+  return image.at(static_cast<int>(x * image.width), static_cast<int>(y * image.height));
+}
+
+inline int count(const Image& image, const Rgb& colour, int x0 = 0, int y0 = 0, int x1 = -1, int y1 = -1) {
+  if (x1 < 0) x1 = image.width - 1;
+  if (y1 < 0) y1 = image.height - 1;
+  int n = 0;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) n += image.at(x, y) == colour;
+  return n;
+}
+
+/// Runs of `colour` along row y: lengths of the maximal lit stretches.
+inline std::vector<int> runs(const Image& image, int y, const Rgb& colour) {
+  std::vector<int> out;
+  int length = 0;
+  for (int x = 0; x < image.width; ++x) {
+    if (image.at(x, y) == colour) {
+      ++length;
+    } else if (length > 0) {
+      out.push_back(length);
+      length = 0;
+    }
+  }
+  if (length > 0) out.push_back(length);
+  return out;
+}
+
+inline std::vector<Point2> square(double x0, double y0, double x1, double y1) {
+  return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+} // namespace phigs::vtk::testing
