@@ -1,0 +1,90 @@
+// `phigs render` and `phigs view` (the VTK subcommands of the command line).
+#include <phigs/cli/cli.hpp>
+#include <phigs/vtk/image.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <sstream>
+
+namespace fs = std::filesystem;
+using namespace phigs;
+
+namespace {
+
+struct CliRun {
+  int code = 0;
+  std::string out, err;
+};
+
+CliRun phigsCli(const std::vector<std::string>& args) {
+  std::istringstream in;
+  std::ostringstream out, err;
+  CliRun r;
+  r.code = cli::runCli(args, cli::Streams{in, out, err});
+  r.out = out.str();
+  r.err = err.str();
+  return r;
+}
+
+std::string structures(const std::string& name) {
+  const char* dir = std::getenv("PHIGS_SOURCE_DIR");
+  return (fs::path(dir ? dir : PHIGS_TEST_SOURCE_DIR) / "structures" / name).string();
+}
+
+/// Unsets DISPLAY for the lifetime of the object.
+struct NoDisplay {
+  std::string saved;
+  NoDisplay() {
+    if (const char* d = std::getenv("DISPLAY")) saved = d;
+    unsetenv("DISPLAY");
+  }
+  ~NoDisplay() {
+    if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
+  }
+};
+
+} // namespace
+
+TEST(RenderCommand, WritesThePngOfWorkstationOneAtTheRequestedSizeWithoutADisplay) {
+  NoDisplay noDisplay;
+  const std::string png = (fs::temp_directory_path() / "phigs_render_test.png").string();
+  fs::remove(png);
+  const CliRun r = phigsCli({"render", structures("example_19_1_numeric.phs"), "-o", png, "--size", "300x200"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(r.err, "");
+  const vtk::Image image = vtk::readPng(png);
+  EXPECT_EQ(image.width, 300);
+  EXPECT_EQ(image.height, 200);
+  // Structure 6's square, colour 4, around NPC (0.15, 0.15): the 200 px square at the left.
+  EXPECT_EQ(image.at(30, 30), (std::array<std::uint8_t, 3>{64, 115, 242}));
+  fs::remove(png);
+}
+
+TEST(RenderCommand, ReportsAWorkstationThatIsNotOpen) {
+  const CliRun r = phigsCli({"render", structures("car.phs"), "-o", "unused.png", "--workstation", "3"});
+  EXPECT_EQ(r.code, cli::exitScriptError);
+  EXPECT_EQ(r.err, "phigs: error: workstation 3 is not open: the program must open or post to it (--workstation chooses another)\n");
+}
+
+TEST(RenderCommand, RejectsAMalformedSize) {
+  const CliRun r = phigsCli({"render", structures("car.phs"), "-o", "unused.png", "--size", "640"});
+  EXPECT_EQ(r.code, cli::exitUsage);
+  EXPECT_EQ(r.err, "phigs: error: --size must be WIDTHxHEIGHT with 1 to 8192 pixels each, not '640'\n");
+}
+
+TEST(RenderCommand, ReportsAnUnwritablePng) {
+  const CliRun r = phigsCli({"render", structures("car.phs"), "-o", "/nonexistent-dir/car.png"});
+  EXPECT_EQ(r.code, cli::exitIoError);
+  EXPECT_EQ(r.err, "phigs: error: cannot write PNG \"/nonexistent-dir/car.png\"\n");
+}
+
+TEST(ViewCommand, WithoutADisplayExplainsAndSuggestsRender) {
+  NoDisplay noDisplay;
+  const std::string file = structures("human_body.phs");
+  const CliRun r = phigsCli({"view", file});
+  EXPECT_EQ(r.code, cli::exitIoError);
+  EXPECT_EQ(r.err, "phigs view: no display to open a window on (DISPLAY is not set).\n"
+                   "Render a picture instead: phigs render " + file + " -o picture.png\n");
+}
