@@ -105,7 +105,7 @@ struct ElementWriter {
   std::string operator()(const ApplicationData& e) const { return "(" + quoted(e.data) + ")"; }
   template <class T>
     requires requires(T t) { t.points; }
-  std::string operator()(const T& e) const { return "(" + points(e.points) + ")"; }
+  std::string operator()(const T& e) const { return points(e.points); }
   template <class T>
     requires requires(T t) { t.sets; }
   std::string operator()(const T& e) const {
@@ -194,10 +194,13 @@ void writeArchive(std::ostream& out, const Phigs& phigs) {
     const Workstation& ws = *phigs.workstation(wsId);
     const int n = toInt(wsId);
     out << "\nOPEN WORKSTATION (" << n << ")\n";
+    // Only entries that differ from a fresh workstation's (view 0 is predefined, not settable).
     for (const auto& [index, c] : ws.colourTable())
+      if (const auto d = defaults.colourTable().find(index); d == defaults.colourTable().end() || !(d->second == c))
       out << "SET COLOUR REPRESENTATION (" << n << ", " << index << ", (" << exactNumber(c.red) << ", "
           << exactNumber(c.green) << ", " << exactNumber(c.blue) << "))\n";
     for (const auto& [index, v] : ws.viewTable()) {
+      if (const auto d = defaults.viewTable().find(index); d != defaults.viewTable().end() && d->second == v) continue;
       const Limit3& l = v.clipLimits;
       out << "SET VIEW REPRESENTATION 3 (" << n << ", " << index << ", " << literal(v.orientation) << ", "
           << literal(v.mapping) << ", (" << exactNumber(l.xmin) << ", " << exactNumber(l.xmax) << ", "

@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <algorithm>
 #include <deque>
 #include <string_view>
 
@@ -341,13 +342,22 @@ class Parser {
     }
   }
 
+  /// Computes the height of a node built from items and bounds it (a chain like 1+1+1+...
+  /// builds a deep tree without any parentheses).
+  static Expr finish(Expr e) {
+    for (const Expr& item : e.items) e.height = std::max(e.height, item.height + 1);
+    if (e.height > maxNesting)
+      throw ScriptError(e.where, "expression nested deeper than " + std::to_string(maxNesting) + " levels");
+    return e;
+  }
+
   void guard(int depth) {
     if (depth > maxNesting) throw ScriptError(peek().where, "expression nested deeper than " + std::to_string(maxNesting) + " levels");
   }
 
   Expr expression(int depth) {
     guard(depth);
-    Expr left = term(depth + 1);
+    Expr left = term(depth);
     while (at(Tok::Plus) || at(Tok::Minus)) left = binary(std::move(left), depth, [this](int d) { return term(d); });
     return left;
   }
@@ -359,13 +369,13 @@ class Parser {
     e.where = peek().where;
     e.op = next().text[0];
     e.items.push_back(std::move(left));
-    e.items.push_back(operand(depth + 1));
-    return e;
+    e.items.push_back(operand(depth));
+    return finish(std::move(e));
   }
 
   Expr term(int depth) {
     guard(depth);
-    Expr left = unary(depth + 1);
+    Expr left = unary(depth);
     while (at(Tok::Star) || at(Tok::Slash)) left = binary(std::move(left), depth, [this](int d) { return unary(d); });
     return left;
   }
@@ -380,9 +390,9 @@ class Parser {
       e.kind = Expr::Kind::Negate;
       e.where = sign.where;
       e.items.push_back(std::move(operand));
-      return e;
+      return finish(std::move(e));
     }
-    return withUnit(primary(depth + 1));
+    return withUnit(primary(depth));
   }
 
   /// `30 deg`, `0.5 rad`: a unit word directly after an operand.
@@ -393,7 +403,7 @@ class Parser {
       e.where = peek().where;
       e.op = upper(next().text) == "RAD" ? 'r' : 'd';
       e.items.push_back(std::move(operand));
-      return e;
+      return finish(std::move(e));
     }
     return operand;
   }
@@ -420,7 +430,7 @@ class Parser {
           e.kind = Expr::Kind::Call;
           e.text = functionName();
           e.items = argumentList(depth);
-          return e;
+          return finish(std::move(e));
         }
         e.kind = Expr::Kind::Name;
         e.text = next().text;
@@ -438,7 +448,7 @@ class Parser {
           e.items.push_back(expression(depth + 1));
         }
         expect(Tok::RParen, "',' or ')' in the list");
-        return e;
+        return finish(std::move(e));
       }
       case Tok::LBracket: {
         next();
@@ -449,7 +459,7 @@ class Parser {
           e.items.push_back(entry(depth + 1));
         }
         expect(Tok::RBracket, "']' to close the matrix");
-        return e;
+        return finish(std::move(e));
       }
       default:
         throw ScriptError(t.where, "expected a value, found " + describe(t));
@@ -467,11 +477,11 @@ class Parser {
       e.kind = Expr::Kind::Negate;
       e.where = sign.where;
       e.items.push_back(std::move(operand));
-      return e;
+      return finish(std::move(e));
     }
     if (!(at(Tok::Number) || at(Tok::Word) || at(Tok::LParen)))
       throw ScriptError(peek().where, "expected a matrix entry (a number), found " + describe(peek()));
-    return primary(depth + 1);
+    return primary(depth);
   }
 
   /// True if the word sequence starting at the cursor is a single unit word (`rad (`): never.

@@ -67,6 +67,25 @@ std::vector<ElementType> elementTypes(const Expr& e) {
   return out;
 }
 
+/// Point arguments: `POLYLINE 3 ((0,0,0), (1,0,0))`, one point per argument (a single
+/// list of points is accepted too).
+std::vector<Point3> pointArguments3(const Interpreter& in, const Args& a) {
+  if (a.size() == 1 && a[0].kind == Expr::Kind::Tuple && !a[0].items.empty() && a[0].items[0].kind == Expr::Kind::Tuple)
+    return in.points3(a[0]);
+  std::vector<Point3> out;
+  out.reserve(a.size());
+  for (const Expr& e : a) out.push_back(in.point3(e));
+  return out;
+}
+std::vector<Point2> pointArguments2(const Interpreter& in, const Args& a) {
+  if (a.size() == 1 && a[0].kind == Expr::Kind::Tuple && !a[0].items.empty() && a[0].items[0].kind == Expr::Kind::Tuple)
+    return in.points2(a[0]);
+  std::vector<Point2> out;
+  out.reserve(a.size());
+  for (const Expr& e : a) out.push_back(in.point2(e));
+  return out;
+}
+
 void inquiryFailed(Interpreter& in, ErrorCode code, const char* function) { in.reportPhigsError(code, function); }
 
 std::string pathText(const Path& path) {
@@ -160,12 +179,12 @@ Table makeTable() {
   add("APPLICATION DATA", 1, 1, "\"data\"", [](Interpreter& in, const Args& a) { in.phigs().applicationData(in.string(a[0])); });
 
   // ---- Output primitives
-  add("POLYLINE 3", 1, 1, "((x, y, z), ...)", [](Interpreter& in, const Args& a) { in.phigs().polyline3(in.points3(a[0])); });
-  add("POLYLINE", 1, 1, "((x, y), ...)", [](Interpreter& in, const Args& a) { in.phigs().polyline(in.points2(a[0])); });
-  add("POLYMARKER 3", 1, 1, "((x, y, z), ...)", [](Interpreter& in, const Args& a) { in.phigs().polymarker3(in.points3(a[0])); });
-  add("POLYMARKER", 1, 1, "((x, y), ...)", [](Interpreter& in, const Args& a) { in.phigs().polymarker(in.points2(a[0])); });
-  add("FILL AREA 3", 1, 1, "((x, y, z), ...)", [](Interpreter& in, const Args& a) { in.phigs().fillArea3(in.points3(a[0])); });
-  add("FILL AREA", 1, 1, "((x, y), ...)", [](Interpreter& in, const Args& a) { in.phigs().fillArea(in.points2(a[0])); });
+  add("POLYLINE 3", 0, many, "(x, y, z), ...", [](Interpreter& in, const Args& a) { in.phigs().polyline3(pointArguments3(in, a)); });
+  add("POLYLINE", 0, many, "(x, y), ...", [](Interpreter& in, const Args& a) { in.phigs().polyline(pointArguments2(in, a)); });
+  add("POLYMARKER 3", 0, many, "(x, y, z), ...", [](Interpreter& in, const Args& a) { in.phigs().polymarker3(pointArguments3(in, a)); });
+  add("POLYMARKER", 0, many, "(x, y), ...", [](Interpreter& in, const Args& a) { in.phigs().polymarker(pointArguments2(in, a)); });
+  add("FILL AREA 3", 0, many, "(x, y, z), ...", [](Interpreter& in, const Args& a) { in.phigs().fillArea3(pointArguments3(in, a)); });
+  add("FILL AREA", 0, many, "(x, y), ...", [](Interpreter& in, const Args& a) { in.phigs().fillArea(pointArguments2(in, a)); });
   add("FILL AREA SET 3", 0, many, "((x, y, z), ...), ...", [](Interpreter& in, const Args& a) {
     std::vector<std::vector<Point3>> sets;
     for (const Expr& e : a) sets.push_back(in.points3(e));

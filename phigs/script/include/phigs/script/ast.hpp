@@ -28,6 +28,7 @@ struct Expr {
   std::string text;  ///< Name, String, Call
   char op = 0;       ///< Binary, Unit
   std::vector<Expr> items;  ///< Tuple items, matrix entries, call arguments, operands
+  int height = 1;           ///< 1 + the tallest item: bounded so evaluation cannot recurse deeply
 };
 
 /// One statement: a PHIGS function call, a MATRIX definition, or a FOR loop.

@@ -1,0 +1,477 @@
+// The interpreter: statements reach the core, arguments are checked, errors are located.
+#include "script_test_support.hpp"
+
+#include <phigs/script/statements.hpp>
+
+#include <gtest/gtest.h>
+
+#include <numbers>
+
+using namespace phigs;
+using namespace phigs::script;
+using phigs::script::test::failure;
+using phigs::script::test::ScriptRun;
+
+namespace {
+
+ScriptOptions symbolic() {
+  ScriptOptions o;
+  o.symbolic = true;
+  return o;
+}
+
+const Element& elementAt(const Phigs& ph, int structure, std::size_t index) {
+  return ph.store().find(StructureId{structure})->elements().at(index);
+}
+
+void expectMatrixNear(const Matrix4& actual, const Matrix4& expected) {
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(entry(actual, r, c), entry(expected, r, c), 1e-12) << r << "," << c;
+}
+
+} // namespace
+
+// ---- coverage of the core
+
+TEST(StatementTable, EveryElementTypeHasAStatementNamedAfterItsPhigsFunction) {
+  for (int t = 2; t < elementTypeCount; ++t) {
+    const std::string name(functionName(static_cast<ElementType>(t)));
+    EXPECT_TRUE(statementTable().contains(name)) << name;
+  }
+}
+
+TEST(StatementTable, EditingWorkstationAndInquiryFunctionsAreReachable) {
+  for (const char* name :
+       {"OPEN STRUCTURE", "CLOSE STRUCTURE", "SET EDIT MODE", "SET ELEMENT POINTER", "OFFSET ELEMENT POINTER",
+        "SET ELEMENT POINTER AT LABEL", "DELETE ELEMENT", "DELETE ELEMENT RANGE", "DELETE ELEMENTS BETWEEN LABELS",
+        "EMPTY STRUCTURE", "DELETE STRUCTURE", "DELETE STRUCTURE NETWORK", "DELETE ALL STRUCTURES",
+        "COPY ALL ELEMENTS FROM STRUCTURE", "CHANGE STRUCTURE IDENTIFIER", "CHANGE STRUCTURE REFERENCES",
+        "CHANGE STRUCTURE IDENTIFIER AND REFERENCES", "OPEN WORKSTATION", "CLOSE WORKSTATION", "POST STRUCTURE",
+        "UNPOST STRUCTURE", "UNPOST ALL STRUCTURES", "UPDATE WORKSTATION", "REDRAW ALL STRUCTURES",
+        "SET DISPLAY UPDATE STATE", "SET COLOUR REPRESENTATION", "SET VIEW REPRESENTATION 3",
+        "SET WORKSTATION WINDOW 3", "SET WORKSTATION VIEWPORT 3", "SET INVISIBILITY FILTER",
+        "SET HIGHLIGHTING FILTER", "SET PICK FILTER", "PICK", "INQUIRE ELEMENT POINTER", "INQUIRE OPEN STRUCTURE",
+        "INQUIRE EDIT MODE", "INQUIRE CURRENT ELEMENT TYPE", "INQUIRE CURRENT ELEMENT CONTENT",
+        "INQUIRE ELEMENT TYPE", "INQUIRE ELEMENT CONTENT", "INQUIRE STRUCTURE STATUS",
+        "INQUIRE STRUCTURE IDENTIFIERS", "INQUIRE PATHS TO ANCESTORS", "INQUIRE PATHS TO DESCENDANTS",
+        "ELEMENT SEARCH", "INQUIRE POSTED STRUCTURES", "INQUIRE SET OF WORKSTATIONS TO WHICH POSTED",
+        "INQUIRE COLOUR REPRESENTATION", "INQUIRE OPEN WORKSTATIONS", "TRANSFORM POINT 3", "TRANSFORM POINT",
+        "SET ERROR HANDLING MODE", "SLEEP"})
+    EXPECT_TRUE(statementTable().contains(name)) << name;
+}
+
+TEST(MatrixFunctionTable, EveryMatrixUtilityIsAFunction) {
+  for (const char* name :
+       {"TRANSLATE 3", "SCALE 3", "ROTATE X", "ROTATE Y", "ROTATE Z", "COMPOSE MATRIX 3",
+        "BUILD TRANSFORMATION MATRIX 3", "COMPOSE TRANSFORMATION MATRIX 3", "TRANSLATE", "SCALE", "ROTATE",
+        "COMPOSE MATRIX", "BUILD TRANSFORMATION MATRIX", "COMPOSE TRANSFORMATION MATRIX",
+        "EVALUATE VIEW ORIENTATION MATRIX 3", "EVALUATE VIEW MAPPING MATRIX 3"})
+    EXPECT_TRUE(matrixFunctionTable().contains(name)) << name;
+}
+
+// ---- matrices
+
+TEST(Interpreter, MatrixProductIsTheOrdinaryProductWithDegrees) {
+  ScriptRun run;
+  run("MATRIX L41 = TRANSLATE 3 (1, 2, 0) * ROTATE Z (30)\n"
+      "OPEN STRUCTURE (4)\nSET LOCAL TRANSFORMATION 3 (L41, REPLACE)\nCLOSE STRUCTURE\n");
+  const auto& e = std::get<SetLocalTransformation3>(elementAt(run.phigs, 4, 0));
+  expectMatrixNear(e.matrix, translate3({1, 2, 0}) * rotateZ(std::numbers::pi / 6));
+  EXPECT_EQ(e.name, "L41");
+  EXPECT_EQ(e.compose, ComposeType::Replace);
+}
+
+TEST(Interpreter, RadSuffixGivesRadians) {
+  ScriptRun run;
+  run("MATRIX A = ROTATE X (0.25 rad) * ROTATE Y (0.5rad)\n");
+  const Matrix4 m = run.interpreter.matrices().at("A").matrix3D;
+  expectMatrixNear(m, rotateX(0.25) * rotateY(0.5));
+}
+
+TEST(Interpreter, RowMajorLiteralPutsTheTranslationInTheLastColumn) {
+  ScriptRun run;
+  run("MATRIX T = [1 0 0 5; 0 1 0 6; 0 0 1 7; 0 0 0 1]\n");
+  expectMatrixNear(run.interpreter.matrices().at("T").matrix3D, translate3({5, 6, 7}));
+}
+
+TEST(Interpreter, BuildAndComposeTransformationMatrixMatchTheCore) {
+  ScriptRun run;
+  run("MATRIX B = BUILD TRANSFORMATION MATRIX 3 ((1, 1, 1), (0.5, 0, 0), 10, 20, 30, (1, 2, 3))\n"
+      "MATRIX C = COMPOSE TRANSFORMATION MATRIX 3 (B, (0, 0, 0), (1, 0, 0), 0, 0, 90, (1, 1, 1))\n"
+      "MATRIX D = COMPOSE MATRIX 3 (B, C)\n");
+  const double d = std::numbers::pi / 180;
+  const Matrix4 b = buildTransformationMatrix3({1, 1, 1}, {0.5, 0, 0}, 10 * d, 20 * d, 30 * d, {1, 2, 3});
+  const Matrix4 c = composeTransformationMatrix3(b, {0, 0, 0}, {1, 0, 0}, 0, 0, 90 * d, {1, 1, 1});
+  expectMatrixNear(run.interpreter.matrices().at("B").matrix3D, b);
+  expectMatrixNear(run.interpreter.matrices().at("C").matrix3D, c);
+  expectMatrixNear(run.interpreter.matrices().at("D").matrix3D, composeMatrix3(b, c));
+}
+
+TEST(Interpreter, TwoDimensionalTransformationsUse3x3Matrices) {
+  ScriptRun run;
+  run("MATRIX M = TRANSLATE (1, 2) * ROTATE (90) * SCALE (2, 2)\n"
+      "OPEN STRUCTURE (1)\nSET LOCAL TRANSFORMATION (M, PRE)\nSET GLOBAL TRANSFORMATION ([1 0 3; 0 1 4; 0 0 1])\n"
+      "CLOSE STRUCTURE\n");
+  const auto& local = std::get<SetLocalTransformation>(elementAt(run.phigs, 1, 0));
+  const Matrix3 expected = translate({1, 2}) * rotate(std::numbers::pi / 2) * scale({2, 2});
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r) EXPECT_NEAR(local.matrix[c][r], expected[c][r], 1e-12);
+  EXPECT_EQ(local.compose, ComposeType::Preconcatenate);
+  const auto& global = std::get<SetGlobalTransformation>(elementAt(run.phigs, 1, 1));
+  EXPECT_EQ(global.matrix, translate({3, 4}));
+  EXPECT_EQ(global.name, "");
+}
+
+TEST(Interpreter, UndefinedMatrixIsASymbolInSymbolicMode) {
+  ScriptRun run(symbolic());
+  run("OPEN STRUCTURE (4)\nSET GLOBAL TRANSFORMATION 3 (G41)\nCLOSE STRUCTURE\n");
+  const auto& e = std::get<SetGlobalTransformation3>(elementAt(run.phigs, 4, 0));
+  EXPECT_EQ(e.matrix, Matrix4(1.0));
+  EXPECT_EQ(e.name, "G41");
+}
+
+TEST(InterpreterError, UndefinedMatrixIsALocatedErrorInNumericMode) {
+  EXPECT_EQ(failure("OPEN STRUCTURE (4)\nSET GLOBAL TRANSFORMATION 3 (G41)\n"),
+            "test.phs:2:30: error: matrix 'G41' is not defined (define it with MATRIX G41 = ..., or trace with "
+            "--symbolic to use it as a symbol)\n"
+            "SET GLOBAL TRANSFORMATION 3 (G41)\n"
+            "                             ^\n");
+}
+
+TEST(InterpreterError, MatrixLiteralNeeds16Or9Numbers) {
+  EXPECT_EQ(failure("MATRIX M = [1 2 3]\n"),
+            "test.phs:1:12: error: a matrix needs 16 numbers (4x4, row-major) or 9 (3x3), found 3\n"
+            "MATRIX M = [1 2 3]\n"
+            "           ^\n");
+}
+
+TEST(InterpreterError, MixingMatrixSizesIsAnError) {
+  EXPECT_EQ(failure("MATRIX M = TRANSLATE (1, 2) * TRANSLATE 3 (1, 2, 3)\n"),
+            "test.phs:1:29: error: cannot multiply a 3x3 matrix by a 4x4 matrix\n"
+            "MATRIX M = TRANSLATE (1, 2) * TRANSLATE 3 (1, 2, 3)\n"
+            "                            ^\n");
+}
+
+TEST(InterpreterError, ThreeDimensionalStatementRejectsA3x3Matrix) {
+  EXPECT_EQ(failure("OPEN STRUCTURE (1)\nSET LOCAL TRANSFORMATION 3 (ROTATE (5), REPLACE)\n"),
+            "test.phs:2:29: error: expected a 4x4 matrix, found a 3x3 one\n"
+            "SET LOCAL TRANSFORMATION 3 (ROTATE (5), REPLACE)\n"
+            "                            ^\n");
+}
+
+TEST(InterpreterError, UnknownMatrixFunctionSuggestsTheClosestName) {
+  EXPECT_EQ(failure("MATRIX M = ROTATE W (5)\n"),
+            "test.phs:1:12: error: unknown matrix function 'ROTATE W' (did you mean 'ROTATE X'?)\n"
+            "MATRIX M = ROTATE W (5)\n"
+            "           ^\n");
+}
+
+TEST(InterpreterError, MatrixFunctionArgumentCountIsChecked) {
+  EXPECT_EQ(failure("MATRIX M = TRANSLATE 3 (1, 2)\n"),
+            "test.phs:1:12: error: TRANSLATE 3 takes 3 arguments (dx, dy, dz), 2 given\n"
+            "MATRIX M = TRANSLATE 3 (1, 2)\n"
+            "           ^\n");
+}
+
+TEST(InterpreterError, ViewUtilityErrorsAreReportedAsPhigsErrorsAndTheStatementIsIgnored) {
+  ScriptRun run;
+  run("MATRIX V = EVALUATE VIEW ORIENTATION MATRIX 3 ((0, 0, 0), (0, 0, 0), (0, 1, 0))\n");
+  EXPECT_EQ(run.err.str(),
+            "test.phs:1:1: error 159 in EVALUATE VIEW ORIENTATION MATRIX 3: " + std::string(errorText(ErrorCode::ViewPlaneNormalZero)) + "\n");
+  EXPECT_FALSE(run.interpreter.matrices().contains("V"));
+}
+
+// ---- statements and arguments
+
+TEST(Interpreter, ComposeTypesHaveLongAndShortSpellings) {
+  ScriptRun run;
+  run("OPEN STRUCTURE (1)\n"
+      "SET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), REPLACE)\nSET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), rep)\n"
+      "SET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), PRECONCATENATE)\nSET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), Pre)\n"
+      "SET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), POSTCONCATENATE)\nSET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), POST)\n");
+  const ComposeType expected[] = {ComposeType::Replace, ComposeType::Replace, ComposeType::Preconcatenate,
+                                  ComposeType::Preconcatenate, ComposeType::Postconcatenate, ComposeType::Postconcatenate};
+  for (std::size_t i = 0; i < 6; ++i)
+    EXPECT_EQ(std::get<SetLocalTransformation3>(elementAt(run.phigs, 1, i)).compose, expected[i]) << i;
+}
+
+TEST(InterpreterError, UnknownComposeTypeListsTheChoices) {
+  EXPECT_EQ(failure("OPEN STRUCTURE (1)\nSET LOCAL TRANSFORMATION 3 (IDENTITY 3 (), AFTER)\n"),
+            "test.phs:2:44: error: unknown compose type 'AFTER' (expected REPLACE, PRECONCATENATE, POSTCONCATENATE)\n"
+            "SET LOCAL TRANSFORMATION 3 (IDENTITY 3 (), AFTER)\n"
+            "                                           ^\n");
+}
+
+TEST(Interpreter, PrimitivesTakeOnePointPerArgument) {
+  ScriptRun run;
+  run("OPEN STRUCTURE (1)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\nPOLYMARKER ((1, 2))\n"
+      "FILL AREA SET 3 (((0, 0, 0), (1, 0, 0), (0, 1, 0)), ((2, 2, 2), (3, 2, 2), (2, 3, 2)))\n"
+      "TEXT 3 ((1, 2, 3), ((1, 0, 0), (0, 0, 1)), \"Ahoj, svet\")\nCLOSE STRUCTURE\n");
+  EXPECT_EQ(std::get<Polyline3>(elementAt(run.phigs, 1, 0)).points,
+            (std::vector<Point3>{{0, 0, 0}, {1, 0, 0}, {1, 1, 0}}));
+  EXPECT_EQ(std::get<Polymarker>(elementAt(run.phigs, 1, 1)).points, (std::vector<Point2>{{1, 2}}));
+  EXPECT_EQ(std::get<FillAreaSet3>(elementAt(run.phigs, 1, 2)).sets.size(), 2u);
+  const auto& text = std::get<Text3>(elementAt(run.phigs, 1, 3));
+  EXPECT_EQ(text.text, "Ahoj, svet");
+  EXPECT_EQ(text.directions[1], Vector3(0, 0, 1));
+}
+
+TEST(Interpreter, AttributesAndNameSetsBecomeElements) {
+  ScriptRun run;
+  run("OPEN STRUCTURE (1)\nSET INTERIOR STYLE (SOLID)\nSET EDGE FLAG (ON)\nSET TEXT PATH (UP)\n"
+      "ADD NAMES TO SET ((1, 5, 7))\nREMOVE NAMES FROM SET (5)\nSET CHARACTER UP VECTOR ((1, 1))\n"
+      "SET LINEWIDTH SCALE FACTOR (2.5)\nCLOSE STRUCTURE\n");
+  EXPECT_EQ(std::get<SetInteriorStyle>(elementAt(run.phigs, 1, 0)).style, InteriorStyle::Solid);
+  EXPECT_EQ(std::get<SetEdgeFlag>(elementAt(run.phigs, 1, 1)).flag, EdgeFlag::On);
+  EXPECT_EQ(std::get<SetTextPath>(elementAt(run.phigs, 1, 2)).path, TextPath::Up);
+  EXPECT_EQ(std::get<AddNamesToSet>(elementAt(run.phigs, 1, 3)).names, (std::vector<int>{1, 5, 7}));
+  EXPECT_EQ(std::get<RemoveNamesFromSet>(elementAt(run.phigs, 1, 4)).names, (std::vector<int>{5}));
+  EXPECT_EQ(std::get<SetCharacterUpVector>(elementAt(run.phigs, 1, 5)).up, Vector2(1, 1));
+  EXPECT_EQ(std::get<SetLinewidthScaleFactor>(elementAt(run.phigs, 1, 6)).factor, 2.5);
+}
+
+TEST(InterpreterError, UnknownStatementSuggestsTheClosestName) {
+  EXPECT_EQ(failure("OPEN STRUCTURE (1)\nEXECUTE STRUCTUR (2)\n"),
+            "test.phs:2:1: error: unknown statement 'EXECUTE STRUCTUR' (did you mean 'EXECUTE STRUCTURE'?)\n"
+            "EXECUTE STRUCTUR (2)\n"
+            "^\n");
+}
+
+TEST(InterpreterError, SemanticErrorsAreFoundBeforeAnythingRuns) {
+  ScriptRun run;
+  try {
+    run("OPEN STRUCTURE (1)\nLABEL (1, 2)\n");
+    FAIL() << "expected an error";
+  } catch (const ScriptError& e) {
+    EXPECT_EQ(e.message(), "LABEL takes 1 argument (label), 2 given");
+  }
+  EXPECT_FALSE(run.phigs.inquireOpenStructure().has_value());
+}
+
+TEST(InterpreterError, IntegersMustBeWholeNumbersInRange) {
+  EXPECT_EQ(failure("OPEN STRUCTURE (1.5)\n"),
+            "test.phs:1:17: error: expected an integer in [-2147483648, 2147483647]\nOPEN STRUCTURE (1.5)\n                ^\n");
+  EXPECT_EQ(failure("OPEN STRUCTURE (3e10)\n").substr(0, 64),
+            "test.phs:1:17: error: expected an integer in [-2147483648, 21474");
+}
+
+TEST(InterpreterError, NonFiniteArithmeticIsAnError) {
+  EXPECT_EQ(failure("MATRIX M = SCALE 3 (1e308 * 10, 1, 1)\n"),
+            "test.phs:1:27: error: the value is not a finite number\nMATRIX M = SCALE 3 (1e308 * 10, 1, 1)\n"
+            "                          ^\n");
+  EXPECT_EQ(failure("MATRIX M = SCALE 3 (1 / 0, 1, 1)\n").substr(0, 39), "test.phs:1:23: error: division by zero\n");
+}
+
+TEST(InterpreterError, NanIsNotANumberLiteral) {
+  EXPECT_EQ(failure("MATRIX M = SCALE 3 (NaN, 1, 1)\n"),
+            "test.phs:1:21: error: unknown variable 'NaN' (numbers are literals, PI, or FOR loop variables)\n"
+            "MATRIX M = SCALE 3 (NaN, 1, 1)\n"
+            "                    ^\n");
+}
+
+TEST(InterpreterError, WrongArgumentKindNamesWhatWasExpected) {
+  EXPECT_EQ(failure("OPEN STRUCTURE (1)\nPOLYLINE 3 ((0, 0), (1, 1))\n"),
+            "test.phs:2:13: error: expected a list of 3 numbers, found a list of 2\nPOLYLINE 3 ((0, 0), (1, 1))\n"
+            "            ^\n");
+  EXPECT_EQ(failure("OPEN STRUCTURE (1)\nTEXT ((0, 0), hello)\n"),
+            "test.phs:2:15: error: expected a string in double quotes, found the name 'hello'\nTEXT ((0, 0), hello)\n"
+            "              ^\n");
+}
+
+TEST(InterpreterError, UnitOnlyWhereAnAngleIsExpected) {
+  EXPECT_EQ(failure("MATRIX M = TRANSLATE 3 (1 rad, 0, 0)\n"),
+            "test.phs:1:27: error: the unit 'rad' is only allowed where an angle is expected\n"
+            "MATRIX M = TRANSLATE 3 (1 rad, 0, 0)\n"
+            "                          ^\n");
+}
+
+// ---- PHIGS errors
+
+TEST(Interpreter, PhigsErrorIsReportedWithTheStatementLocationAndTheRunContinues) {
+  ScriptRun run;
+  run("OPEN STRUCTURE (1)\nLABEL (1)\nSET ELEMENT POINTER AT LABEL (7)\nLABEL (2)\nCLOSE STRUCTURE\n");
+  EXPECT_EQ(run.err.str(), "test.phs:3:1: error 205 in SET ELEMENT POINTER AT LABEL: " +
+                               std::string(errorText(ErrorCode::LabelNotFound)) + "\n");
+  EXPECT_EQ(run.phigs.store().find(StructureId{1})->size(), 2u);
+  EXPECT_EQ(run.interpreter.phigsErrorCount(), 1);
+}
+
+TEST(Interpreter, StrictModeMakesThePhigsErrorFatal) {
+  ScriptOptions strict;
+  strict.strict = true;
+  ScriptRun run(strict);
+  try {
+    run("OPEN STRUCTURE (1)\nSET ELEMENT POINTER AT LABEL (7)\nLABEL (2)\n");
+    FAIL() << "expected an error";
+  } catch (const ScriptError& e) {
+    EXPECT_EQ(e.kind(), ErrorKind::Phigs);
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_EQ(e.diagnostic(), "test.phs:2:1: error 205 in SET ELEMENT POINTER AT LABEL: " +
+                                  std::string(errorText(ErrorCode::LabelNotFound)) + "\n");
+  }
+  EXPECT_TRUE(run.phigs.store().find(StructureId{1})->empty());
+}
+
+TEST(Interpreter, ErrorHandlingModeOffSilencesPhigsErrors) {
+  ScriptRun run;
+  run("SET ERROR HANDLING MODE (OFF)\nCLOSE STRUCTURE\n");
+  EXPECT_EQ(run.err.str(), "");
+}
+
+// ---- workstations and hooks
+
+TEST(Interpreter, PostStructureWithOneArgumentOpensWorkstationOneWithTheDefaultType) {
+  ScriptRun run;
+  run("OPEN STRUCTURE (4)\nCLOSE STRUCTURE\nPOST STRUCTURE (4)\n");
+  const Workstation* ws = run.phigs.workstation(WorkstationId{1});
+  ASSERT_NE(ws, nullptr);
+  EXPECT_EQ(ws->type(), "trace");
+  ASSERT_EQ(ws->postedStructures().size(), 1u);
+  EXPECT_EQ(ws->postedStructures()[0].priority, 0.5);
+}
+
+TEST(Interpreter, HostChoosesTheDefaultWorkstationType) {
+  ScriptOptions options;
+  options.defaultWorkstationType = "recorder";
+  ScriptRun run(options);
+  run.phigs.registerWorkstationType("recorder", [](WorkstationId id, const std::string&) {
+    return std::make_unique<TraceWorkstation>(id);
+  });
+  run("POST STRUCTURE (4)\n");
+  EXPECT_NE(run.phigs.workstation(WorkstationId{1}), nullptr);
+}
+
+TEST(Interpreter, PostingToAClosedWorkstationIsPhigsError54) {
+  ScriptRun run;
+  run("POST STRUCTURE (2, 4, 0.5)\n");
+  EXPECT_EQ(run.err.str(), "test.phs:1:1: error 54 in POST STRUCTURE: " +
+                               std::string(errorText(ErrorCode::WorkstationNotOpen)) + "\n");
+}
+
+TEST(InterpreterError, PostStructureTakesOneOrThreeArguments) {
+  EXPECT_EQ(failure("POST STRUCTURE (1, 4)\n"),
+            "test.phs:1:20: error: POST STRUCTURE takes (structure) or (workstation, structure, priority)\n"
+            "POST STRUCTURE (1, 4)\n"
+            "                   ^\n");
+}
+
+TEST(Interpreter, UpdateWorkstationAndSleepCallTheHostHooks) {
+  std::vector<std::string> calls;
+  ScriptHooks hooks;
+  hooks.sleep = [&](double ms) { calls.push_back("sleep " + std::to_string(static_cast<int>(ms))); };
+  hooks.workstationUpdated = [&](WorkstationId ws) { calls.push_back("update " + std::to_string(toInt(ws))); };
+  ScriptRun run({}, hooks);
+  run("OPEN WORKSTATION (1, \"trace\")\nFOR i = 1 TO 2\nUPDATE WORKSTATION (1)\nSLEEP (i * 10)\nEND FOR\n"
+      "UPDATE WORKSTATION (3)\n");
+  EXPECT_EQ(calls, (std::vector<std::string>{"update 1", "sleep 10", "update 1", "sleep 20"}));
+}
+
+TEST(Interpreter, WorkstationTablesAndFilters) {
+  ScriptRun run;
+  run("OPEN WORKSTATION (1)\nSET COLOUR REPRESENTATION (1, 2, (1, 0.5, 0))\n"
+      "SET WORKSTATION WINDOW 3 (1, (0, 0.5, 0, 0.5, 0, 1))\nSET PICK FILTER (1, (1, 2), ())\n"
+      "SET VIEW REPRESENTATION 3 (1, 1, SCALE 3 (2, 2, 2), IDENTITY 3 (), (0, 1, 0, 1, 0, 1), NOCLIP, CLIP, CLIP)\n"
+      "INQUIRE COLOUR REPRESENTATION (1, 2)\n");
+  const Workstation& ws = *run.phigs.workstation(WorkstationId{1});
+  EXPECT_EQ(ws.realizedColour(2), (Colour{1, 0.5, 0}));
+  EXPECT_EQ(ws.window(), (Limit3{0, 0.5, 0, 0.5, 0, 1}));
+  EXPECT_TRUE(ws.pickFilter().inclusion.contains(2));
+  EXPECT_EQ(ws.view(1).orientation, scale3({2, 2, 2}));
+  EXPECT_FALSE(ws.view(1).xyClip);
+  EXPECT_EQ(run.out.str(), "COLOUR REPRESENTATION 1 2: 1 0.5 0\n");
+}
+
+TEST(Interpreter, PickPrintsNoneOrThePath) {
+  ScriptRun run;
+  run("OPEN WORKSTATION (1)\nPICK (1, 0.5, 0.5)\n");
+  EXPECT_EQ(run.err.str(), "test.phs:2:1: error 60 in PICK: " + std::string(errorText(ErrorCode::WorkstationNotOutin)) + "\n");
+}
+
+// ---- inquiries print
+
+TEST(Interpreter, InquiriesPrintTheirResults) {
+  ScriptRun run;
+  run("OPEN STRUCTURE (4)\nLABEL (1)\nEXECUTE STRUCTURE (6)\nINQUIRE ELEMENT POINTER\nINQUIRE OPEN STRUCTURE\n"
+      "INQUIRE CURRENT ELEMENT TYPE\nINQUIRE CURRENT ELEMENT CONTENT\nINQUIRE EDIT MODE\nCLOSE STRUCTURE\n"
+      "INQUIRE OPEN STRUCTURE\nINQUIRE STRUCTURE IDENTIFIERS\nINQUIRE STRUCTURE STATUS (6)\n"
+      "INQUIRE ELEMENT TYPE (4, 1)\nINQUIRE PATHS TO ANCESTORS (6, TOP_FIRST, 0)\n"
+      "ELEMENT SEARCH (4, 0, FORWARD, (execute_structure), ())\nELEMENT SEARCH (4, 0, FORWARD, polyline3, ())\n"
+      "TRANSFORM POINT 3 ((1, 1, 1), TRANSLATE 3 (1, 2, 3))\nPRINT MATRIX (SCALE 3 (2, 3, 4))\n");
+  EXPECT_EQ(run.out.str(),
+            "ELEMENT POINTER: 2\n"
+            "OPEN STRUCTURE: 4\n"
+            "CURRENT ELEMENT TYPE: EXECUTE STRUCTURE\n"
+            "CURRENT ELEMENT CONTENT: EXECUTE STRUCTURE (6)\n"
+            "EDIT MODE: INSERT\n"
+            "OPEN STRUCTURE: NONE\n"
+            "STRUCTURE IDENTIFIERS: 4 6\n"
+            "STRUCTURE STATUS 6: EMPTY\n"
+            "ELEMENT TYPE 4 1: LABEL\n"
+            "PATHS TO ANCESTORS 6: 1 path\n"
+            "  (4, 2) (6, 0)\n"
+            "ELEMENT SEARCH: SUCCESS 2\n"
+            "ELEMENT SEARCH: FAILURE\n"
+            "TRANSFORM POINT 3: 2 3 4\n"
+            "MATRIX: [2 0 0 0; 0 3 0 0; 0 0 4 0; 0 0 0 1]\n");
+}
+
+TEST(Interpreter, InquiryErrorsAreReportedLikePhigsErrors) {
+  ScriptRun run;
+  run("INQUIRE ELEMENT POINTER\n");
+  EXPECT_EQ(run.out.str(), "");
+  EXPECT_EQ(run.err.str(), "test.phs:1:1: error 5 in INQUIRE ELEMENT POINTER: " +
+                               std::string(errorText(ErrorCode::RequiresStructureOpen)) + "\n");
+}
+
+// ---- loops
+
+TEST(Interpreter, ForLoopRunsInclusiveRangesWithSteps) {
+  ScriptRun run;
+  run("OPEN STRUCTURE (1)\nFOR i = 1 TO 3\nLABEL (i)\nEND FOR\nFOR k = 10 TO 0 STEP -5\nLABEL (k + 100)\nEND FOR\n"
+      "CLOSE STRUCTURE\n");
+  std::vector<int> labels;
+  for (const Element& e : run.phigs.store().find(StructureId{1})->elements()) labels.push_back(std::get<Label>(e).label);
+  EXPECT_EQ(labels, (std::vector<int>{1, 2, 3, 110, 105, 100}));
+}
+
+TEST(Interpreter, LoopVariableIsScopedToItsLoop) {
+  EXPECT_EQ(failure("FOR i = 1 TO 1\nEND FOR\nOPEN STRUCTURE (i)\n"),
+            "test.phs:3:17: error: unknown variable 'i' (numbers are literals, PI, or FOR loop variables)\n"
+            "OPEN STRUCTURE (i)\n"
+            "                ^\n");
+}
+
+TEST(InterpreterError, StepZeroIsAnError) {
+  EXPECT_EQ(failure("FOR i = 1 TO 2 STEP 0\nEND FOR\n"),
+            "test.phs:1:21: error: FOR loop STEP must not be 0\nFOR i = 1 TO 2 STEP 0\n                    ^\n");
+}
+
+TEST(InterpreterError, LoopsCannotRunForever) {
+  ScriptOptions options;
+  options.maxLoopIterations = 1000;
+  EXPECT_EQ(failure("FOR i = 1 TO 1e300\nEND FOR\n", options),
+            "test.phs:1:1: error: FOR loops ran more than 1000 iterations; stopping (is the range what you meant?)\n"
+            "FOR i = 1 TO 1e300\n"
+            "^\n");
+}
+
+TEST(InterpreterError, SleepNeedsANonNegativeDuration) {
+  EXPECT_EQ(failure("SLEEP (-1)\n"),
+            "test.phs:1:8: error: SLEEP needs a duration of at least 0 milliseconds\nSLEEP (-1)\n       ^\n");
+}
+
+TEST(Interpreter, MatricesAndSessionPersistAcrossRuns) {
+  ScriptRun run;
+  run("MATRIX A = SCALE 3 (2, 2, 2)\n");
+  run("OPEN STRUCTURE (1)\nSET GLOBAL TRANSFORMATION 3 (A)\nCLOSE STRUCTURE\n");
+  EXPECT_EQ(std::get<SetGlobalTransformation3>(elementAt(run.phigs, 1, 0)).matrix, scale3({2, 2, 2}));
+}
+
+TEST(Interpreter, SeedExampleTracesTheTextbookTable) {
+  ScriptRun run(symbolic());
+  run(test::sourceFile("structures/example_19_1.phs"));
+  const auto rows = traceWorkstation(run.phigs.store(), *run.phigs.workstation(WorkstationId{1}));
+  ASSERT_EQ(rows.size(), 14u);
+  EXPECT_EQ(rows[10].label, "local(L72,PRECONCATENATE)");
+  EXPECT_EQ(rows[10].symbolicComposite.toString(), "G41*L42*L41*L71*L72");
+}
