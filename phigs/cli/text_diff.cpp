@@ -49,7 +49,7 @@ std::string unifiedDiff(const std::string& expected, const std::string& actual) 
       if (i < n && j < m && a[prefix + i] == b[prefix + j]) {
         script.emplace_back(' ', a[prefix + i]);
         ++i, ++j;
-      } else if (j < m && (i == n || lcs[i][j + 1] >= lcs[i + 1][j])) {
+      } else if (j < m && (i == n || lcs[i][j + 1] > lcs[i + 1][j])) {
         script.emplace_back('+', b[prefix + j++]);
       } else {
         script.emplace_back('-', a[prefix + i++]);

@@ -1,0 +1,242 @@
+// The `phigs` command line, driven through runCli with string streams.
+#include <phigs/cli/cli.hpp>
+#include <phigs/error.hpp>
+#include <phigs/script/source.hpp>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+using namespace phigs::cli;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code = 0;
+  std::string out, err;
+};
+
+Result phigsCommand(std::vector<std::string> args, const std::string& input = {}) {
+  std::istringstream in(input);
+  std::ostringstream out, err;
+  Result r;
+  r.code = runCli(args, Streams{in, out, err});
+  r.out = out.str();
+  r.err = err.str();
+  return r;
+}
+
+std::string source(const std::string& relative) {
+  const char* root = std::getenv("PHIGS_SOURCE_DIR");
+  return std::string(root ? root : ".") + "/" + relative;
+}
+
+/// A scratch directory removed at the end of the test.
+struct Scratch {
+  fs::path dir = fs::temp_directory_path() / ("phigs_cli_test_" + std::to_string(::getpid()) + "_" +
+                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  Scratch() { fs::create_directories(dir); }
+  ~Scratch() { fs::remove_all(dir); }
+  std::string write(const std::string& name, const std::string& text) const {
+    const std::string path = (dir / name).string();
+    std::ofstream(path, std::ios::binary) << text;
+    return path;
+  }
+  static std::string read(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  }
+};
+
+const char* seedTable =
+    "Operation                  | Local   | Global              | Composite\n"
+    "---------------------------+---------+---------------------+--------------------\n"
+    "post(4)                    | I       | I                   | I\n"
+    "local(L41,REPLACE)         | L41     | I                   | L41\n"
+    "global(G41)                | L41     | G41                 | G41*L41\n"
+    "execute(6)                 | I       | G41*L41             | G41*L41\n"
+    "local(L61,REPLACE)         | L61     | G41*L41             | G41*L41*L61\n"
+    "global(G61)                | L61     | G61                 | G61*L61\n"
+    "return(6->4)               | L41     | G41                 | G41*L41\n"
+    "local(L42,POSTCONCATENATE) | L42*L41 | G41                 | G41*L42*L41\n"
+    "execute(7)                 | I       | G41*L42*L41         | G41*L42*L41\n"
+    "local(L71,REPLACE)         | L71     | G41*L42*L41         | G41*L42*L41*L71\n"
+    "local(L72,PRECONCATENATE)  | L71*L72 | G41*L42*L41         | G41*L42*L41*L71*L72\n"
+    "execute(10)                | I       | G41*L42*L41*L71*L72 | G41*L42*L41*L71*L72\n"
+    "return(10->7)              | L71*L72 | G41*L42*L41         | G41*L42*L41*L71*L72\n"
+    "return(7->4)               | L42*L41 | G41                 | G41*L42*L41\n";
+
+} // namespace
+
+TEST(PhigsCommand, SymbolicTraceOfExample191PrintsTheSeedTableExactly) {
+  const Result r = phigsCommand({"trace", source("structures/example_19_1.phs"), "--symbolic"});
+  EXPECT_EQ(r.code, exitSuccess) << r.err;
+  EXPECT_EQ(r.out, seedTable);
+  EXPECT_EQ(r.err, "");
+}
+
+TEST(PhigsCommand, VersionAndHelp) {
+  EXPECT_EQ(phigsCommand({"--version"}).out, "phigs " + version() + "\n");
+  const Result help = phigsCommand({"--help"});
+  EXPECT_EQ(help.code, exitSuccess);
+  for (const char* command : {"run", "trace", "check", "archive"}) EXPECT_NE(help.out.find(command), std::string::npos) << command;
+  const Result traceHelp = phigsCommand({"trace", "--help"});
+  EXPECT_EQ(traceHelp.code, exitSuccess);
+  EXPECT_NE(traceHelp.out.find("--symbolic"), std::string::npos) << traceHelp.out;
+}
+
+TEST(PhigsCommand, BadCommandLinesExitWithTheUsageCode) {
+  EXPECT_EQ(phigsCommand({}).code, exitUsage);
+  EXPECT_EQ(phigsCommand({"frobnicate"}).code, exitUsage);
+  EXPECT_EQ(phigsCommand({"trace"}).code, exitUsage);
+  const Result badFormat = phigsCommand({"trace", "x.phs", "--format", "xml"});
+  EXPECT_EQ(badFormat.code, exitUsage);
+  EXPECT_NE(badFormat.err.find("xml"), std::string::npos) << badFormat.err;
+}
+
+TEST(PhigsCommand, TraceFormatsJsonAndCsv) {
+  const Result json = phigsCommand({"trace", source("structures/example_19_1.phs"), "--symbolic", "--format", "json"});
+  EXPECT_EQ(json.code, exitSuccess);
+  EXPECT_EQ(json.out.substr(0, 12), "{\n  \"rows\": ");
+  EXPECT_NE(json.out.find("\"label\": \"local(L41,REPLACE)\""), std::string::npos);
+  const Result csv = phigsCommand({"trace", "-", "--format", "csv"}, "OPEN STRUCTURE (1)\nLABEL (5)\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  EXPECT_EQ(csv.out,
+            "op,label,structure,element,depth,local,global,composite\n"
+            "post,post(1),1,0,0,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n"
+            "label,label(5),1,1,0,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n");
+}
+
+TEST(PhigsCommand, TraceOfAnotherWorkstation) {
+  const std::string program = "OPEN WORKSTATION (2)\nPOST STRUCTURE (2, 9, 0.5)\n";
+  EXPECT_EQ(phigsCommand({"trace", "-", "--workstation", "2", "--format", "csv", "--symbolic"}, program).out,
+            "op,label,structure,element,depth,local,global,composite\npost,post(9),9,0,0,I,I,I\n");
+  const Result closed = phigsCommand({"trace", "-"}, program);
+  EXPECT_EQ(closed.code, exitScriptError);
+  EXPECT_EQ(closed.err,
+            "phigs: error: workstation 1 is not open after the program ran: nothing to trace (POST STRUCTURE (id) "
+            "opens workstation 1)\n");
+}
+
+TEST(PhigsCommand, NumericTraceOfASymbolicProgramIsALocatedError) {
+  const Result r = phigsCommand({"trace", source("structures/example_19_1.phs")});
+  EXPECT_EQ(r.code, exitScriptError);
+  EXPECT_NE(r.err.find("example_19_1.phs:8:29: error: matrix 'L41' is not defined"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(PhigsCommand, RunReadsStandardInputAndPrintsInquiries) {
+  const Result r = phigsCommand({"run", "-"}, "OPEN STRUCTURE (1)\nLABEL (1)\nINQUIRE ELEMENT POINTER\n");
+  EXPECT_EQ(r.code, exitSuccess);
+  EXPECT_EQ(r.out, "ELEMENT POINTER: 1\n");
+}
+
+TEST(PhigsCommand, RunExecutesSeveralFilesInOneSession) {
+  Scratch scratch;
+  const std::string a = scratch.write("a.phs", "MATRIX M = SCALE 3 (2, 2, 2)\n");
+  const std::string b = scratch.write("b.phs", "PRINT MATRIX (M)\n");
+  EXPECT_EQ(phigsCommand({"run", a, b}).out, "MATRIX M: [2 0 0 0; 0 2 0 0; 0 0 2 0; 0 0 0 1]\n");
+}
+
+TEST(PhigsCommand, SyntaxErrorPrintsLocationLineAndCaretAndExits3) {
+  const Result r = phigsCommand({"run", "-"}, "OPEN STRUCTURE (1)\nLABEL (1 2)\n");
+  EXPECT_EQ(r.code, exitScriptError);
+  EXPECT_EQ(r.err, "<stdin>:2:10: error: expected ',' or ')' in the argument list, found number '2'\nLABEL (1 2)\n         ^\n");
+}
+
+TEST(PhigsCommand, PhigsErrorsContinueUnlessStrict) {
+  const std::string program = "OPEN STRUCTURE (1)\nSET ELEMENT POINTER AT LABEL (3)\nINQUIRE ELEMENT POINTER\n";
+  const std::string message = "<stdin>:2:1: error 205 in SET ELEMENT POINTER AT LABEL: " +
+                              std::string(phigs::errorText(phigs::ErrorCode::LabelNotFound)) + "\n";
+  const Result lenient = phigsCommand({"run", "-"}, program);
+  EXPECT_EQ(lenient.code, exitSuccess);
+  EXPECT_EQ(lenient.err, message);
+  EXPECT_EQ(lenient.out, "ELEMENT POINTER: 0\n");
+  const Result strict = phigsCommand({"run", "--strict", "-"}, program);
+  EXPECT_EQ(strict.code, exitPhigsError);
+  EXPECT_EQ(strict.err, message + message);  // reported, then the fatal diagnostic
+  EXPECT_EQ(strict.out, "");
+}
+
+TEST(PhigsCommand, UnreadableFileExits5) {
+  const Result r = phigsCommand({"run", "/nonexistent/program.phs"});
+  EXPECT_EQ(r.code, exitIoError);
+  EXPECT_EQ(r.err, "phigs: error: cannot read '/nonexistent/program.phs': No such file or directory\n");
+}
+
+TEST(PhigsCommand, AHundredMegabyteFileIsRefusedWithoutReadingIt) {
+  Scratch scratch;
+  const std::string path = scratch.write("big.phs", "");
+  fs::resize_file(path, 100u * 1024 * 1024);  // sparse: costs no disk and no time
+  const Result r = phigsCommand({"run", path});
+  EXPECT_EQ(r.code, exitScriptError);
+  EXPECT_EQ(r.err, path + ":1:1: error: program is larger than the limit of 8 MiB\n");
+}
+
+TEST(PhigsCommand, OversizedStandardInputIsRefused) {
+  const Result r = phigsCommand({"run", "-"}, std::string(phigs::script::maxSourceBytes + 10, '\n'));
+  EXPECT_EQ(r.code, exitScriptError);
+  EXPECT_EQ(r.err, "<stdin>:1:1: error: program is larger than the limit of 8 MiB\n");
+}
+
+TEST(PhigsCommand, CheckPassesOnAMatchingGoldenAndPrintsADiffOtherwise) {
+  Scratch scratch;
+  const std::string golden = scratch.write("19_1.trace", seedTable);
+  const Result pass = phigsCommand({"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", golden});
+  EXPECT_EQ(pass.code, exitSuccess) << pass.out << pass.err;
+  std::string wrong = seedTable;
+  wrong.replace(wrong.find("G61*L61"), 7, "L61*G61");
+  scratch.write("19_1.trace", wrong);
+  const Result fail = phigsCommand({"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", golden});
+  EXPECT_EQ(fail.code, exitCheckMismatch);
+  EXPECT_NE(fail.out.find("(- expected, + actual):\n@@ line 6 @@\n"), std::string::npos) << fail.out;
+  EXPECT_NE(fail.out.find("\n-global(G61)                | L61     | G61                 | L61*G61\n"
+                          "+global(G61)                | L61     | G61                 | G61*L61\n"),
+            std::string::npos)
+      << fail.out;
+}
+
+TEST(PhigsCommand, CheckUpdateRegeneratesTheGolden) {
+  Scratch scratch;
+  const std::string golden = scratch.write("19_1.json", "stale");
+  const Result r = phigsCommand({"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", golden, "--update"});
+  EXPECT_EQ(r.code, exitSuccess);
+  const std::string text = Scratch::read(golden);
+  EXPECT_EQ(text.substr(0, 12), "{\n  \"rows\": ");  // format from the golden's extension
+  EXPECT_EQ(phigsCommand({"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", golden}).code,
+            exitSuccess);
+}
+
+TEST(PhigsCommand, CheckWithAMissingGoldenExits5) {
+  const Result r = phigsCommand({"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", "/nonexistent/x.trace"});
+  EXPECT_EQ(r.code, exitIoError);
+  EXPECT_EQ(r.err, "phigs: error: cannot read golden trace '/nonexistent/x.trace'\n");
+}
+
+TEST(PhigsCommand, ArchiveThenRunReproducesTheTrace) {
+  Scratch scratch;
+  const std::string archive = (scratch.dir / "human.phs").string();
+  const Result a = phigsCommand({"archive", source("structures/human_body.phs"), "-o", archive});
+  ASSERT_EQ(a.code, exitSuccess) << a.err;
+  const Result original = phigsCommand({"trace", source("structures/human_body.phs")});
+  const Result retrieved = phigsCommand({"trace", archive});
+  EXPECT_EQ(retrieved.code, exitSuccess) << retrieved.err;
+  EXPECT_EQ(retrieved.out, original.out);
+  EXPECT_EQ(phigsCommand({"archive", archive, "-o", "-"}).out, Scratch::read(archive));
+}
+
+TEST(PhigsCommand, ArchiveFailureLeavesNoFileAndExits5) {
+  const Result r = phigsCommand({"archive", source("structures/car.phs"), "-o", "/nonexistent/dir/out.phs"});
+  EXPECT_EQ(r.code, exitIoError);
+  EXPECT_EQ(r.err.substr(0, 35), "phigs: error: cannot create /nonexi");
+  EXPECT_FALSE(fs::exists("/nonexistent/dir/out.phs"));
+}
+
+TEST(PhigsCommand, TraceSendsProgramOutputToStandardError) {
+  const Result r = phigsCommand({"trace", "-", "--format", "csv", "--symbolic"}, "INQUIRE STRUCTURE IDENTIFIERS\nPOST STRUCTURE (3)\n");
+  EXPECT_EQ(r.err, "STRUCTURE IDENTIFIERS:\n");
+  EXPECT_EQ(r.out, "op,label,structure,element,depth,local,global,composite\npost,post(3),3,0,0,I,I,I\n");
+}
