@@ -14,3 +14,12 @@ if(TARGET phigs::cli OR TARGET phigs_cli)
   phigs_add_test(test_vtk_cli SOURCES test_vtk_cli.cpp LIBS phigs_cli phigs::vtk)
   target_compile_definitions(test_vtk_cli PRIVATE PHIGS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
+
+# The benchmark is a separate executable, not a test (no timed assertions anywhere).
+if(PHIGS_BUILD_BENCHMARKS)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_vtk bench_vtk.cpp)
+    target_link_libraries(bench_vtk PRIVATE phigs::vtk benchmark::benchmark phigs_warnings)
+  endif()
+endif()

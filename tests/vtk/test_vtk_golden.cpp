@@ -45,11 +45,15 @@ void expectGolden(const Image& image, const fs::path& golden) {
   EXPECT_LE(d.meanAbsoluteDifference, 0.5) << golden;
 }
 
-/// Runs a structure program with vtk-offscreen as the default workstation type and returns
+/// Runs a structure program with vtk-offscreen as the default (and trace) type and returns
 /// the picture of the first VTK workstation it opened.
 Image renderProgram(const fs::path& file, Options options = {}) {
   Phigs phigs;
   registerWorkstationTypes(phigs, options);
+  // The picture session draws "trace" workstations too: every shipped program gets a picture.
+  phigs.registerWorkstationType("trace", [&phigs, options](WorkstationId id, const std::string&) {
+    return std::make_unique<VtkWorkstation>(id, phigs, Mode::Offscreen, std::string(), options);
+  });
   std::ostringstream out, diagnostics;
   script::ScriptOptions scriptOptions;
   scriptOptions.defaultWorkstationType = offscreenType;

@@ -11,19 +11,19 @@ using namespace phigs::vtk::testing;
 namespace {
 
 constexpr StructureId Grid{1}, Cell{2}, Other{3};
-constexpr int side = 80;  // 6400 instances: four chunks of 2048 instances or fewer
+constexpr int side = 100;  // 10 000 instances: chunks of 8192 and 1808 instances
 
 /// A grid of side² instances of a small red square; element 2k−1 is instance k's transform.
 void buildGrid(Session& s) {
   s.structure(2, [](Phigs& ph) {
     ph.setInteriorStyle(InteriorStyle::Solid);
     ph.setInteriorColourIndex(2);
-    ph.fillArea(square(0, 0, 0.008, 0.008));
+    ph.fillArea(square(0, 0, 0.006, 0.006));
   });
   s.structure(1, [](Phigs& ph) {
     for (int i = 0; i < side; ++i)
       for (int j = 0; j < side; ++j) {
-        ph.setLocalTransformation3(translate3({0.1 + 0.01 * j, 0.1 + 0.01 * i, 0}), ComposeType::Replace);
+        ph.setLocalTransformation3(translate3({0.1 + 0.008 * j, 0.1 + 0.008 * i, 0}), ComposeType::Replace);
         ph.executeStructure(Cell);
       }
   });
@@ -50,7 +50,7 @@ TEST(VtkRetained, OneReplacedTransformReuploadsOnlyTheChunkHoldingThatInstance) 
   Image image = s.show();
   EXPECT_EQ(ws.lastUpdate().retraversedRoots, 2);
   EXPECT_EQ(ws.lastUpdate().primitives, static_cast<std::size_t>(side * side + 1));
-  EXPECT_EQ(ws.lastUpdate().uploadedChunks, 5);  // 4 grid chunks + the polyline
+  EXPECT_EQ(ws.lastUpdate().uploadedChunks, 3);  // 2 grid chunks + the polyline
   EXPECT_EQ(at(image, 0.9, 0.9), black);
 
   // Move the last instance to the top right corner.
@@ -58,9 +58,9 @@ TEST(VtkRetained, OneReplacedTransformReuploadsOnlyTheChunkHoldingThatInstance) 
   image = s.show();
   EXPECT_EQ(ws.lastUpdate().retraversedRoots, 1);  // "Other" does not contain structure 1
   EXPECT_EQ(ws.lastUpdate().uploadedChunks, 1);
-  EXPECT_EQ(ws.lastUpdate().keptChunks, 3);
+  EXPECT_EQ(ws.lastUpdate().keptChunks, 1);
   EXPECT_EQ(at(image, 0.903, 0.903), red);
-  EXPECT_EQ(at(image, 0.893, 0.893), black);  // where it was
+  EXPECT_EQ(at(image, 0.895, 0.895), black);  // where it was
 }
 
 TEST(VtkRetained, NothingIsRetraversedWhenNothingChanged) {
@@ -92,9 +92,9 @@ TEST(VtkRetained, EditingASharedLeafRetraversesEveryNetworkThatExecutesIt) {
   s.phigs.closeStructure();
   const Image image = s.show();
   EXPECT_EQ(ws.lastUpdate().retraversedRoots, 2);
-  EXPECT_EQ(ws.lastUpdate().uploadedChunks, 5);
+  EXPECT_EQ(ws.lastUpdate().uploadedChunks, 3);
   EXPECT_EQ(count(image, red), 0);
-  EXPECT_EQ(at(image, 0.104, 0.104), green);
+  EXPECT_EQ(at(image, 0.103, 0.103), green);
 }
 
 TEST(VtkRetained, ColourTableChangeRedrawsWithTheNewColour) {
@@ -106,7 +106,7 @@ TEST(VtkRetained, ColourTableChangeRedrawsWithTheNewColour) {
   s.phigs.setColourRepresentation(W1, 2, {0, 0, 1});
   const Image image = s.show();
   EXPECT_EQ(count(image, red), 0);
-  EXPECT_EQ(at(image, 0.104, 0.104), blue);
+  EXPECT_EQ(at(image, 0.103, 0.103), blue);
 }
 
 TEST(VtkRetained, RedrawAllStructuresRetraversesEverything) {
@@ -117,5 +117,5 @@ TEST(VtkRetained, RedrawAllStructuresRetraversesEverything) {
   s.show();
   s.phigs.redrawAllStructures(W1);
   EXPECT_EQ(ws.lastUpdate().retraversedRoots, 1);
-  EXPECT_EQ(ws.lastUpdate().uploadedChunks, 4);
+  EXPECT_EQ(ws.lastUpdate().uploadedChunks, 2);
 }

@@ -68,7 +68,7 @@ struct DeviceSetup {
   int width = 600, height = 600;
   /// 1 / camera zoom: screen-sized things (markers, dash lengths) are divided by the zoom.
   double screenScale = 1.0;
-  std::size_t chunkRecords = 2048;
+  std::size_t chunkRecords = 8192;
   Colour highlight{1.0, 0.55, 0.0};
 };
 

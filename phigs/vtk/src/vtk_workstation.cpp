@@ -103,6 +103,9 @@ vtkSmartPointer<vtkPolyData> toPolyData(const Chunk& chunk, BatchKind kind, cons
   return poly;
 }
 
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
+
 struct RootView {
   RootScene scene;
   bool dirty = true;
@@ -341,15 +344,20 @@ struct VtkWorkstation::Impl {
         roots.emplace(p.structure, std::move(view));
       }
       // Priority decides overlap: each posted network is a layer (its own depth buffer),
-      // drawn in ascending priority, ties in posting order.
-      window->SetNumberOfLayers(static_cast<int>(posted.size()) + 1);
-      int layer = 1;
+      // drawn in ascending priority, ties in posting order. The lowest one clears to the
+      // background; the base renderer only does so when nothing is posted.
+      window->RemoveRenderer(base);
+      int layer = 0;
       for (const PostedStructure& p : posted) {
         auto& renderer = roots.at(p.structure).renderer;
-        renderer->SetLayer(layer++);
-        renderer->SetPreserveColorBuffer(1);
+        renderer->SetLayer(layer);
+        renderer->SetPreserveColorBuffer(layer > 0 ? 1 : 0);
         renderer->SetPreserveDepthBuffer(0);
+        renderer->SetInteractive(layer == 0 ? 1 : 0);  // the trackball acts on the bottom layer
+        ++layer;
       }
+      if (posted.empty()) window->AddRenderer(base);
+      window->SetNumberOfLayers(std::max(1, layer));
       layoutDirty = false;
       needsRender = true;
     }
@@ -361,6 +369,7 @@ struct VtkWorkstation::Impl {
     }
     const Colour background = self.realizedColour(0);
     base->SetBackground(background.red, background.green, background.blue);
+    for (auto& [id, view] : roots) view.renderer->SetBackground(background.red, background.green, background.blue);
     stats = UpdateStats{};
     detail::DeviceSetup setup;
     setup.workstation = &self;
@@ -373,8 +382,13 @@ struct VtkWorkstation::Impl {
         view.scene = RootScene{};
       }
       if (view.dirty) {
+        const auto start = Clock::now();
         detail::SceneBuilder builder(setup, cache);
-        applyScene(view, builder.build(phigs.store(), id));
+        RootScene scene = builder.build(phigs.store(), id);
+        const auto built = Clock::now();
+        applyScene(view, std::move(scene));
+        stats.traversalSeconds += seconds(built - start);
+        stats.uploadSeconds += seconds(Clock::now() - built);
         view.dirty = false;
         ++stats.retraversedRoots;
         needsRender = true;
@@ -387,8 +401,65 @@ struct VtkWorkstation::Impl {
   void render() {
     sync();
     updateClippingRange();
+    const auto start = Clock::now();
     window->Render();
+    stats.renderSeconds = seconds(Clock::now() - start);
     needsRender = false;
+  }
+
+  double bareMergedFrameSeconds(int frames) {
+    render();
+    // Every chunk of every network appended into one polydata: lines and triangles.
+    std::vector<float> points;
+    std::vector<std::int64_t> lineOffsets{0}, lineConnectivity, polyOffsets{0}, polyConnectivity;
+    std::vector<std::uint8_t> colours;  // lines' colours first, then the triangles'
+    std::vector<std::uint8_t> polyColours;
+    for (auto& [id, view] : roots)
+      for (const auto& [key, chunks] : view.scene.batches)
+        for (const Chunk& c : chunks) {
+          const auto first = static_cast<std::int64_t>(points.size() / 3);
+          points.insert(points.end(), c.points.begin(), c.points.end());
+          auto& offsets = key.kind == BatchKind::Lines ? lineOffsets : polyOffsets;
+          auto& connectivity = key.kind == BatchKind::Lines ? lineConnectivity : polyConnectivity;
+          auto& rgb = key.kind == BatchKind::Lines ? colours : polyColours;
+          for (std::size_t i = 1; i < c.offsets.size(); ++i) offsets.push_back(c.offsets[i] + offsets.back() - c.offsets[i - 1]);
+          for (std::int64_t v : c.connectivity) connectivity.push_back(v + first);
+          rgb.insert(rgb.end(), c.colours.begin(), c.colours.end());
+        }
+    colours.insert(colours.end(), polyColours.begin(), polyColours.end());
+    vtkNew<vtkPolyData> poly;
+    vtkNew<vtkPoints> pts;
+    pts->SetData(makeArray<vtkFloatArray>(points, 3, nullptr));
+    poly->SetPoints(pts);
+    vtkNew<vtkCellArray> lines, polys;
+    lines->SetData(makeArray<vtkIdTypeArray>(lineOffsets, 1, nullptr), makeArray<vtkIdTypeArray>(lineConnectivity, 1, nullptr));
+    polys->SetData(makeArray<vtkIdTypeArray>(polyOffsets, 1, nullptr), makeArray<vtkIdTypeArray>(polyConnectivity, 1, nullptr));
+    poly->SetLines(lines);
+    poly->SetPolys(polys);
+    poly->GetCellData()->SetScalars(makeArray<vtkUnsignedCharArray>(colours, 3, "colour"));
+    vtkNew<vtkPolyDataMapper> mapper;
+    mapper->SetInputData(poly);
+    mapper->SetScalarModeToUseCellData();
+    mapper->SetColorModeToDirectScalars();
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->LightingOff();
+    for (auto& [id, view] : roots) view.renderer->DrawOff();
+    if (!roots.empty()) window->AddRenderer(base);
+    base->AddActor(actor);
+    window->Render();  // the first frame compiles and uploads: not timed
+    std::vector<double> times;
+    for (int i = 0; i < std::max(1, frames); ++i) {
+      const auto start = Clock::now();
+      window->Render();
+      times.push_back(seconds(Clock::now() - start));
+    }
+    base->RemoveActor(actor);
+    if (!roots.empty()) window->RemoveRenderer(base);
+    for (auto& [id, view] : roots) view.renderer->DrawOn();
+    needsRender = true;
+    std::sort(times.begin(), times.end());
+    return times[times.size() / 2];
   }
 
   Image capture() {
@@ -535,6 +606,7 @@ int VtkWorkstation::height() const noexcept { return impl_->options.height; }
 const std::string& VtkWorkstation::outputPath() const noexcept { return impl_->path; }
 const std::string& VtkWorkstation::lastError() const noexcept { return impl_->error; }
 const UpdateStats& VtkWorkstation::lastUpdate() const noexcept { return impl_->stats; }
+double VtkWorkstation::bareMergedFrameSeconds(int frames) { return impl_->bareMergedFrameSeconds(frames); }
 Image VtkWorkstation::capture() { return impl_->capture(); }
 std::string VtkWorkstation::writePng(const std::string& path) { return vtk::writePng(impl_->capture(), path); }
 bool VtkWorkstation::closedByUser() const noexcept { return impl_->closedByUser; }

@@ -46,6 +46,9 @@ struct UpdateStats {
   int uploadedChunks = 0;       ///< polydata chunks replaced (re-uploaded to the GPU)
   int keptChunks = 0;           ///< chunks whose data did not change
   std::size_t primitives = 0;   ///< primitive instances drawn (all posted networks)
+  double traversalSeconds = 0;  ///< re-traversal and batch building (CPU)
+  double uploadSeconds = 0;     ///< polydata creation for replaced chunks
+  double renderSeconds = 0;     ///< vtkRenderWindow::Render (GPU upload of changed chunks + draw)
 };
 
 /// A VTK workstation. Geometry lives in device pixels: every primitive is transformed on the
@@ -87,6 +90,9 @@ class VtkWorkstation : public Workstation {
   /// Renders once without re-traversal (for benchmarks: a steady frame).
   void renderFrame();
   const UpdateStats& lastUpdate() const noexcept;
+  /// Benchmark baseline: renders the same geometry as one bare merged polydata (one actor,
+  /// no layers, no chunks) in this window `frames` times; returns the median frame seconds.
+  double bareMergedFrameSeconds(int frames);
 
   /// The camera showing the display surface exactly (the default view: the unit NPC cube).
   void resetCamera();

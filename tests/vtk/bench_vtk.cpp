@@ -1,0 +1,111 @@
+// VTK workstation benchmark (not a test): N instances of an 8-point polyline, each with its own
+// SET LOCAL TRANSFORMATION 3 (T·Rz·S) and colour, posted on a 1000×1000 offscreen workstation.
+// Reports build (traversal + batches), first frame, steady frame, one REPLACE → frame, and the
+// ratios against a bare merged-polydata render of the same geometry in the same window.
+//   build-vtk/tests/vtk/bench_vtk --benchmark_counters_tabular=true
+#include <phigs/matrix.hpp>
+#include <phigs/vtk/workstation.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <random>
+#include <vector>
+
+using namespace phigs;
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+constexpr WorkstationId W{1};
+constexpr StructureId Root{1}, Leaf{2};
+
+Matrix4 instanceMatrix(int i, int side, std::mt19937& random) {
+  std::uniform_real_distribution<double> angle(0, 6.283), size(0.3, 1.0);
+  const double cell = 1.0 / side;
+  const double x = (i % side + 0.5) * cell, y = (i / side + 0.5) * cell;
+  return translate3({x, y, 0.5}) * rotateZ(angle(random)) * scale3({size(random) * cell * 0.45, size(random) * cell * 0.45, 1});
+}
+
+void BM_VtkWorkstation(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  const int side = static_cast<int>(std::ceil(std::sqrt(double(n))));
+  std::mt19937 random(42);
+  Phigs phigs;
+  vtk::registerWorkstationTypes(phigs, vtk::Options{1000, 1000});
+  phigs.openWorkstation(W, vtk::offscreenType);
+  auto& ws = dynamic_cast<vtk::VtkWorkstation&>(*phigs.workstation(W));
+  for (int c = 2; c < 18; ++c)
+    phigs.setColourRepresentation(W, c, {(c * 37 % 17) / 16.0, (c * 11 % 13) / 12.0, (c * 5 % 7) / 6.0});
+  ws.renderFrame();  // the context exists before the clock starts, as in the probes
+  phigs.openStructure(Leaf);
+  std::vector<Point3> star;
+  for (int k = 0; k < 8; ++k) star.emplace_back(std::cos(k * 0.785) * (k % 2 ? 0.5 : 1.0), std::sin(k * 0.785) * (k % 2 ? 0.5 : 1.0), 0);
+  phigs.polyline3(star);
+  phigs.closeStructure();
+  phigs.openStructure(Root);
+  for (int i = 0; i < n; ++i) {
+    phigs.setPolylineColourIndex(2 + i % 16);
+    phigs.setLocalTransformation3(instanceMatrix(i, side, random), ComposeType::Replace);
+    phigs.executeStructure(Leaf);
+  }
+  phigs.closeStructure();
+  phigs.postStructure(W, Root, 0.5);
+
+  const auto first = Clock::now();
+  phigs.updateWorkstation(W);
+  const double firstFrame = since(first);
+  const vtk::UpdateStats built = ws.lastUpdate();
+
+  std::vector<double> steady;
+  for (auto _ : state) {
+    const auto start = Clock::now();
+    ws.renderFrame();
+    const double t = since(start);
+    steady.push_back(t);
+    state.SetIterationTime(t);
+  }
+
+  // One REPLACE of the SET LOCAL TRANSFORMATION 3 of an instance in the middle, then update.
+  std::vector<double> edit, traversal, upload;
+  phigs.openStructure(Root);
+  phigs.setEditMode(EditMode::Replace);
+  for (int k = 0; k < 5; ++k) {
+    phigs.setElementPointer(3 * (n / 2) + 2);
+    const auto start = Clock::now();
+    phigs.setLocalTransformation3(instanceMatrix(n / 2 + k, side, random), ComposeType::Replace);
+    phigs.updateWorkstation(W);
+    edit.push_back(since(start));
+    traversal.push_back(ws.lastUpdate().traversalSeconds);
+    upload.push_back(ws.lastUpdate().uploadSeconds);
+  }
+  phigs.closeStructure();
+  const int uploaded = ws.lastUpdate().uploadedChunks, kept = ws.lastUpdate().keptChunks;
+  const double bare = ws.bareMergedFrameSeconds(5);
+  const double steadyMedian = median(steady), editMedian = median(edit);
+
+  state.counters["build_ms"] = built.traversalSeconds * 1e3 + built.uploadSeconds * 1e3;
+  state.counters["first_ms"] = firstFrame * 1e3;
+  state.counters["steady_ms"] = steadyMedian * 1e3;
+  state.counters["edit_ms"] = editMedian * 1e3;
+  state.counters["edit_trav_ms"] = median(traversal) * 1e3;
+  state.counters["bare_ms"] = bare * 1e3;
+  state.counters["steady/bare"] = steadyMedian / bare;
+  state.counters["edit/steady"] = editMedian / steadyMedian;
+  state.counters["chunks_up"] = uploaded;
+  state.counters["chunks_kept"] = kept;
+}
+
+} // namespace
+
+BENCHMARK(BM_VtkWorkstation)->Arg(1000)->Arg(10000)->Arg(100000)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();
