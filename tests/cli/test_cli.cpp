@@ -240,3 +240,11 @@ TEST(PhigsCommand, TraceSendsProgramOutputToStandardError) {
   EXPECT_EQ(r.err, "STRUCTURE IDENTIFIERS:\n");
   EXPECT_EQ(r.out, "op,label,structure,element,depth,local,global,composite\npost,post(3),3,0,0,I,I,I\n");
 }
+
+TEST(PhigsCommand, TheTourRunsEveryStatementWithoutAPhigsError) {
+  const Result r = phigsCommand({"run", "--strict", source("structures/tour.phs")});
+  EXPECT_EQ(r.code, exitSuccess) << r.err;
+  EXPECT_EQ(r.err, "");
+  EXPECT_NE(r.out.find("STRUCTURE IDENTIFIERS: 100 101 106\n"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("CURRENT ELEMENT CONTENT: EXECUTE STRUCTURE (101)\n"), std::string::npos) << r.out;
+}

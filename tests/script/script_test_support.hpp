@@ -48,6 +48,6 @@ inline std::string sourceFile(const std::string& relative) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-inline const char* shippedPrograms[] = {"example_19_1", "example_19_1_numeric", "human_body", "car", "robot_arm"};
+inline const char* shippedPrograms[] = {"example_19_1", "example_19_1_numeric", "human_body", "car", "robot_arm", "tour"};
 
 } // namespace phigs::script::test

@@ -60,6 +60,16 @@ TEST(StatementTable, EditingWorkstationAndInquiryFunctionsAreReachable) {
     EXPECT_TRUE(statementTable().contains(name)) << name;
 }
 
+TEST(StatementTable, TheTourProgramUsesEveryStatementAndMatrixFunction) {
+  const std::string tour = test::sourceFile("structures/tour.phs");
+  ASSERT_FALSE(tour.empty());
+  for (const auto& [name, info] : statementTable())
+    EXPECT_TRUE(tour.find("\n" + name + " (") != std::string::npos || tour.find("\n" + name + "\n") != std::string::npos ||
+                tour.find("  " + name + " (") != std::string::npos)
+        << name;
+  for (const auto& [name, info] : matrixFunctionTable()) EXPECT_NE(tour.find(" " + name + " ("), std::string::npos) << name;
+}
+
 TEST(MatrixFunctionTable, EveryMatrixUtilityIsAFunction) {
   for (const char* name :
        {"TRANSLATE 3", "SCALE 3", "ROTATE X", "ROTATE Y", "ROTATE Z", "COMPOSE MATRIX 3",

@@ -23,3 +23,12 @@ if(PHIGS_BUILD_BENCHMARKS)
     target_link_libraries(bench_vtk PRIVATE phigs::vtk benchmark::benchmark phigs_warnings)
   endif()
 endif()
+
+# The interactive window needs X: run it under a private Xvfb (xvfb-run -a picks a free display).
+find_program(PHIGS_XVFB_RUN xvfb-run)
+if(PHIGS_XVFB_RUN)
+  add_executable(test_vtk_window test_vtk_window.cpp)
+  target_link_libraries(test_vtk_window PRIVATE phigs::vtk GTest::gtest GTest::gtest_main phigs_warnings)
+  add_test(NAME VtkWindow.UnderXvfb
+    COMMAND ${PHIGS_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_vtk_window>)
+endif()

@@ -1,0 +1,90 @@
+// The interactive vtk-window workstation. Needs an X display: CTest runs this executable
+// under `xvfb-run -a` (see CMakeLists.txt); the rest of the VTK tests need no display.
+#include "vtk_test_support.hpp"
+
+#include <phigs/matrix.hpp>
+
+using namespace phigs;
+using namespace phigs::vtk;
+using namespace phigs::vtk::testing;
+
+namespace {
+
+VtkWorkstation& openWindow(Session& s) {
+  EXPECT_TRUE(displayAvailable()) << displayUnavailableReason();
+  EXPECT_EQ(s.phigs.openWorkstation(W1, windowType), ErrorCode::None);
+  s.phigs.setColourRepresentation(W1, 2, {1, 0, 0});
+  s.structure(1, [](Phigs& ph) {
+    ph.addNamesToSet({1});
+    ph.setInteriorStyle(InteriorStyle::Solid);
+    ph.setInteriorColourIndex(2);
+    ph.fillArea(square(0.4, 0.4, 0.6, 0.6));
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  return s.ws();
+}
+
+} // namespace
+
+TEST(VtkWindow, ShowsThePostedNetworkInAnXWindow) {
+  Session s;
+  VtkWorkstation& ws = openWindow(s);
+  EXPECT_EQ(ws.mode(), Mode::Window);
+  EXPECT_EQ(ws.type(), "vtk-window");
+  const Image image = s.show();
+  EXPECT_EQ(at(image, 0.5, 0.5), red);
+  EXPECT_EQ(count(image, red), 120 * 120);
+}
+
+TEST(VtkWindow, EventLoopRunsTicksThatEditAndTheEditsAreShown) {
+  Session s;
+  VtkWorkstation& ws = openWindow(s);
+  int ticks = 0;
+  ws.interact(
+      [&] {
+        if (++ticks == 1) {  // a program editing while the window is open: REPLACE the square
+          s.phigs.openStructure(StructureId{1});
+          s.phigs.setEditMode(EditMode::Replace);
+          s.phigs.setElementPointer(4);
+          s.phigs.fillArea(square(0.0, 0.0, 0.2, 0.2));
+          s.phigs.setEditMode(EditMode::Insert);
+          s.phigs.closeStructure();
+        }
+        return ticks < 3;
+      },
+      5, {});
+  EXPECT_EQ(ticks, 3);
+  EXPECT_FALSE(ws.closedByUser());
+  const Image image = ws.capture();
+  EXPECT_EQ(at(image, 0.1, 0.1), red);
+  EXPECT_EQ(at(image, 0.5, 0.5), black);
+}
+
+TEST(VtkWindow, TrackballRotationFitAllAndHome) {
+  Session s;
+  VtkWorkstation& ws = openWindow(s);
+  s.show();
+  ws.rotateCamera(90, 0);  // edge-on: the square is a line
+  EXPECT_LT(count(ws.capture(), red), 10 * 120);
+  ws.resetCamera();
+  EXPECT_EQ(count(ws.capture(), red), 120 * 120);
+  ws.fitAll();  // the square fills the window
+  EXPECT_GT(count(ws.capture(), red), 300 * 300);
+}
+
+TEST(VtkWindow, PickUsesTheCurrentCamera) {
+  Session s;
+  VtkWorkstation& ws = openWindow(s);
+  s.phigs.setPickFilter(W1, Filter{NameSet::of({1}), {}});
+  EXPECT_FALSE(s.phigs.pick(W1, 0.2, 0.2).value.has_value());
+  ws.fitAll();
+  EXPECT_EQ(*s.phigs.pick(W1, 0.2, 0.2).value, (PickPath{{StructureId{1}, 0, 4}}));
+}
+
+TEST(VtkWindow, ProcessEventsReturnsAfterItsTime) {
+  Session s;
+  VtkWorkstation& ws = openWindow(s);
+  ws.processEvents(30);
+  EXPECT_FALSE(ws.closedByUser());
+  EXPECT_EQ(at(ws.capture(), 0.5, 0.5), red);
+}
