@@ -317,13 +317,12 @@ ErrorCode Phigs::changeStructureIdentifierAndReferences(StructureId original, St
   }
   constexpr std::string_view fn = "CHANGE STRUCTURE IDENTIFIER AND REFERENCES";
   const Structure* orig = store_.find(original);
+  // A new cycle must run through `result` and one of its new children (the original's). One
+  // closed by a redirected reference p → result would need child ⇝ p, but p → original → child
+  // exists today, so that cycle would exist already. The result's current children are
+  // discarded, so testing "p executes result" on today's graph would refuse valid calls.
   if (orig && store_.wouldCreateCycle(result, store_.children(original)))
     return report(ErrorCode::NetworkWouldBeCyclic, fn);
-  if (orig && store_.isReferenced(original)) {
-    for (StructureId parent : store_.parents(original))
-      if (parent != result && store_.wouldCreateCycle(parent, {result}))
-        return report(ErrorCode::NetworkWouldBeCyclic, fn);
-  }
   std::vector<Element> contents = orig ? store_.take(original) : std::vector<Element>{};
   store_.create(result);
   store_.assign(result, std::move(contents));
