@@ -463,7 +463,8 @@ struct VtkWorkstation::Impl {
   }
 
   Image capture() {
-    if (needsRender || pending()) render();
+    // An X window's back buffer is undefined after a swap (event loop, expose): draw again.
+    if (needsRender || pending() || mode == Mode::Window) render();
     Image image;
     image.width = options.width;
     image.height = options.height;
