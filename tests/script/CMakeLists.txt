@@ -3,3 +3,5 @@ phigs_add_test(test_script_interpreter SOURCES test_interpreter.cpp LIBS phigs::
 phigs_add_test(test_script_archive SOURCES test_archive.cpp LIBS phigs::script)
 phigs_add_test(test_script_hardening SOURCES test_hardening.cpp LIBS phigs::script)
 phigs_add_test(test_script_structures SOURCES test_structures.cpp LIBS phigs::script)
+phigs_add_test(test_script_docs SOURCES test_docs.cpp LIBS phigs::script)
+phigs_add_test(test_script_hosting SOURCES test_hosting.cpp LIBS phigs::script)
