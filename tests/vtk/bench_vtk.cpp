@@ -66,12 +66,17 @@ void BM_VtkWorkstation(benchmark::State& state) {
   const double firstFrame = since(first);
   const vtk::UpdateStats built = ws.lastUpdate();
 
-  std::vector<double> steady;
+  // The baseline before and after the measured frames: order effects (warm caches, CPU
+  // frequency) then cannot favour either side; the faster of the two is used.
+  const double bareBefore = ws.bareMergedFrameSeconds(7);
+  for (int k = 0; k < 5; ++k) ws.renderFrame();  // warm up as the baseline does
+  std::vector<double> steady, steadyRender;
   for (auto _ : state) {
     const auto start = Clock::now();
     ws.renderFrame();
     const double t = since(start);
     steady.push_back(t);
+    steadyRender.push_back(ws.lastUpdate().renderSeconds);
     state.SetIterationTime(t);
   }
 
@@ -90,12 +95,13 @@ void BM_VtkWorkstation(benchmark::State& state) {
   }
   phigs.closeStructure();
   const int uploaded = ws.lastUpdate().uploadedChunks, kept = ws.lastUpdate().keptChunks;
-  const double bare = ws.bareMergedFrameSeconds(5);
+  const double bare = std::min(bareBefore, ws.bareMergedFrameSeconds(7));
   const double steadyMedian = median(steady), editMedian = median(edit);
 
   state.counters["build_ms"] = built.traversalSeconds * 1e3 + built.uploadSeconds * 1e3;
   state.counters["first_ms"] = firstFrame * 1e3;
   state.counters["steady_ms"] = steadyMedian * 1e3;
+  state.counters["render_ms"] = median(steadyRender) * 1e3;  // vtkRenderWindow::Render alone
   state.counters["edit_ms"] = editMedian * 1e3;
   state.counters["edit_trav_ms"] = median(traversal) * 1e3;
   state.counters["bare_ms"] = bare * 1e3;

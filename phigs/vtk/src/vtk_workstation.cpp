@@ -246,7 +246,11 @@ struct VtkWorkstation::Impl {
                           position[2] - direction[2] * shift);
       along += shift;
     }
-    camera->SetClippingRange(along - radius, along + radius);
+    // Only when it changed: a modified camera makes every mapper refresh its uniforms.
+    double range[2];
+    camera->GetClippingRange(range);
+    if (std::abs(range[0] - (along - radius)) > 1e-6 || std::abs(range[1] - (along + radius)) > 1e-6)
+      camera->SetClippingRange(along - radius, along + radius);
   }
 
   double screenScale() const { return camera->GetParallelScale() / defaultParallelScale(); }
