@@ -86,7 +86,11 @@ std::vector<Point2> pointArguments2(const Interpreter& in, const Args& a) {
   return out;
 }
 
-void inquiryFailed(Interpreter& in, ErrorCode code, const char* function) { in.reportPhigsError(code, function); }
+/// Inquiries return their error indicator instead of calling the handler; the interpreter
+/// reports it the same way (and, like the handler, not while error handling is OFF).
+void inquiryFailed(Interpreter& in, ErrorCode code, const char* function) {
+  if (in.phigs().errorHandlingMode() == ErrorHandlingMode::On) in.reportPhigsError(code, function);
+}
 
 std::string pathText(const Path& path) {
   std::string out;

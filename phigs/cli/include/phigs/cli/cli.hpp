@@ -35,6 +35,7 @@ struct Streams {
 class CommandError : public std::runtime_error {
  public:
   CommandError(int exitCode, const std::string& message) : std::runtime_error(message), exitCode_(exitCode) {}
+  /// The exit code `phigs` returns for this failure.
   int exitCode() const noexcept { return exitCode_; }
 
  private:
@@ -48,13 +49,14 @@ class CommandRegistry {
   /// Adds subcommand `name`; `action` returns the exit code. Returns the subcommand so the
   /// caller can add its options.
   CLI::App& add(const std::string& name, const std::string& description, std::function<int()> action);
+  /// The streams commands must use (never std::cout directly: tests capture these).
   Streams& io() noexcept { return io_; }
 
  private:
   friend int runCli(const std::vector<std::string>&, Streams);
   CLI::App& app_;
   Streams& io_;
-  std::function<int()> selected_;
+  std::function<int()> selected_;  ///< the action of the subcommand the user chose
 };
 
 /// Registers every subcommand compiled in (generated from phigs_cli_command() in CMake).

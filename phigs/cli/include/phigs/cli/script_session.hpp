@@ -25,7 +25,9 @@ class ScriptSession {
   /// their own types on phigs() before running files.
   ScriptSession(Streams& io, script::ScriptOptions options, script::ScriptHooks hooks = {});
 
+  /// The PHIGS session (register workstation types here before running files).
   Phigs& phigs() noexcept { return phigs_; }
+  /// The interpreter (matrices defined so far, error counts).
   script::Interpreter& interpreter() noexcept { return interpreter_; }
 
   /// Reads `path` ("-" = standard input), parses and runs it. Throws ScriptError or

@@ -69,8 +69,11 @@ class Interpreter {
   int phigsErrorCount() const noexcept { return phigsErrors_; }
   /// The named matrices defined so far.
   const std::map<std::string, MatrixValue>& matrices() const noexcept { return matrices_; }
+  /// The session the program drives.
   Phigs& phigs() noexcept { return phigs_; }
+  /// The options given by the host.
   const ScriptOptions& options() const noexcept { return options_; }
+  /// Where inquiries print.
   std::ostream& out() noexcept { return out_; }
 
   // ---- Argument evaluation, used by the statement table (statements.cpp)
@@ -82,10 +85,13 @@ class Interpreter {
   int integer(const Expr& e) const;
   /// A point/vector: a tuple of `n` numbers.
   std::vector<double> tuple(const Expr& e, std::size_t n) const;
+  /// A 3D point (x, y, z).
   Point3 point3(const Expr& e) const;
+  /// A 2D point (x, y).
   Point2 point2(const Expr& e) const;
   /// A list of points: a tuple of point tuples, or a single point tuple.
   std::vector<Point3> points3(const Expr& e) const;
+  /// The 2D form of points3.
   std::vector<Point2> points2(const Expr& e) const;
   /// A list of integers: a tuple of integers, the empty tuple, or one integer.
   std::vector<int> integers(const Expr& e) const;
@@ -96,7 +102,9 @@ class Interpreter {
               const std::string& what) const;
   /// Evaluates a matrix expression.
   MatrixValue matrix(const Expr& e) const;
+  /// A 4×4 matrix argument (a symbol gives the identity).
   Matrix4 matrix3D(const Expr& e) const;
+  /// A 3×3 matrix argument (a symbol gives the identity).
   Matrix3 matrix2D(const Expr& e) const;
   /// The name an element created from `e` carries: the matrix name if `e` is a bare name.
   std::string matrixName(const Expr& e) const;

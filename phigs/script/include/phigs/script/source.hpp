@@ -43,9 +43,13 @@ class ScriptError : public std::runtime_error {
   /// An error whose diagnostic was already printed or rendered by the caller.
   ScriptError(ErrorKind kind, std::string fileName, int line, int column, std::string message,
               std::string rendered);
+  /// Syntax (exit code 3) or strict PHIGS error (exit code 4).
   ErrorKind kind() const noexcept { return kind_; }
+  /// The file the error is in.
   const std::string& fileName() const noexcept { return fileName_; }
+  /// 1-based line.
   int line() const noexcept { return line_; }
+  /// 1-based column in UTF-8 characters.
   int column() const noexcept { return column_; }
   /// The message without location ("expected ')'").
   const std::string& message() const noexcept { return message_; }
