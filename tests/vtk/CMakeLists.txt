@@ -31,4 +31,6 @@ if(PHIGS_XVFB_RUN)
   target_link_libraries(test_vtk_window PRIVATE phigs::vtk GTest::gtest GTest::gtest_main phigs_warnings)
   add_test(NAME VtkWindow.UnderXvfb
     COMMAND ${PHIGS_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_vtk_window>)
+  # Alone: X connections to a private Xvfb were refused while other tests loaded both CPUs.
+  set_tests_properties(VtkWindow.UnderXvfb PROPERTIES RUN_SERIAL TRUE)
 endif()

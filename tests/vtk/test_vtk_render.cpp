@@ -506,7 +506,10 @@ TEST(VtkOffscreen, UnwritablePngIsReportedAsTheDeviceError) {
 
 TEST(VtkOffscreen, OutOfRangeSizeInTheConnectionCannotOpen) {
   Session s;
+  ::testing::internal::CaptureStderr();
   EXPECT_EQ(s.phigs.openWorkstation(W1, offscreenType, "x.png@0x100"), ErrorCode::WorkstationCannotOpen);
+  EXPECT_EQ(::testing::internal::GetCapturedStderr(),
+            "vtk-offscreen: cannot open workstation 1: workstation size out of range\n");
   ASSERT_EQ(s.errors.size(), 1u);
   EXPECT_EQ(s.errors[0], std::make_pair(ErrorCode::WorkstationCannotOpen, std::string("OPEN WORKSTATION")));
   EXPECT_EQ(s.phigs.workstation(W1), nullptr);

@@ -10,7 +10,9 @@
 
 #include <X11/Xlib.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 #include <stdexcept>
 
 namespace phigs::vtk::detail {
@@ -133,7 +135,12 @@ vtkSmartPointer<vtkRenderWindow> createGlx(int width, int height, bool offscreen
 std::string displayProblem() {
   const char* name = std::getenv("DISPLAY");
   if (!name || !*name) return "DISPLAY is not set";
-  Display* display = XOpenDisplay(name);
+  // A busy server can refuse a connection for a moment: try a few times before giving up.
+  Display* display = nullptr;
+  for (int attempt = 0; attempt < 5 && !display; ++attempt) {
+    if (attempt > 0) std::this_thread::sleep_for(std::chrono::milliseconds(40));
+    display = XOpenDisplay(name);
+  }
   if (!display) return std::string("cannot connect to X display \"") + name + "\"";
   XCloseDisplay(display);
   return {};

@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <stdexcept>
 
@@ -716,12 +717,22 @@ void registerWorkstationTypes(Phigs& phigs, Options options) {
   const Phigs* session = &phigs;
   phigs.registerWorkstationType(offscreenType, [session, options](WorkstationId id, const std::string& connection)
                                                    -> std::unique_ptr<Workstation> {
-    return std::make_unique<VtkWorkstation>(id, *session, Mode::Offscreen, connection, options);
+    try {
+      return std::make_unique<VtkWorkstation>(id, *session, Mode::Offscreen, connection, options);
+    } catch (const std::exception& e) {  // OPEN WORKSTATION reports 55; say why on stderr
+      std::cerr << "vtk-offscreen: cannot open workstation " << toInt(id) << ": " << e.what() << '\n';
+      return nullptr;
+    }
   });
   phigs.registerWorkstationType(windowType, [session, options](WorkstationId id, const std::string& connection)
                                                 -> std::unique_ptr<Workstation> {
     if (!displayAvailable()) return nullptr;  // OPEN WORKSTATION reports 55; VTK would abort
-    return std::make_unique<VtkWorkstation>(id, *session, Mode::Window, connection, options);
+    try {
+      return std::make_unique<VtkWorkstation>(id, *session, Mode::Window, connection, options);
+    } catch (const std::exception& e) {
+      std::cerr << "vtk-window: cannot open workstation " << toInt(id) << ": " << e.what() << '\n';
+      return nullptr;
+    }
   });
 }
 
