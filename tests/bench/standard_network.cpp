@@ -9,7 +9,13 @@ namespace phigs::bench {
 double frac(double x) { return x - std::floor(x); }
 
 namespace {
-double toFloat(double v) { return static_cast<double>(static_cast<float>(v)); }
+/// Rounds to the nearest float. Through a volatile: GCC 12 at -O3 drops the double → float →
+/// double round trip when it vectorises the callers (seen in standardPoint), which would make
+/// the network depend on the compiler.
+double toFloat(double v) {
+  volatile float rounded = static_cast<float>(v);
+  return static_cast<double>(rounded);
+}
 
 /// Rodrigues' rotation by `angle` about the unit `axis` (right-handed, column vectors).
 Matrix4 rotationAbout(const Vector3& axis, double angle) {

@@ -1,0 +1,143 @@
+// `phigs bench FILE`: run a program, then time the traversal of what it posted, so users can
+// measure their own networks. Workload T1 delivers every primitive instance's composite to an
+// observer; T2 (--points) also transforms every point to world coordinates. See
+// docs/performance.md for the standard network and the checksums.
+#include <phigs/cli/script_session.hpp>
+
+#include <phigs/traverser.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <glm/vec4.hpp>
+#include <memory>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace phigs::cli {
+
+namespace {
+
+/// What one traversal delivered.
+struct Checksums {
+  long long instances = 0;
+  double composite = 0;  ///< Σ (C[0][3] + C[1][3] + C[2][3]) over primitive instances
+  double points = 0;     ///< Σ (x + y + z) of every primitive point in world coordinates
+};
+
+/// The benchmark observer: passive, handed the composite by the traverser like any other.
+class ChecksumObserver : public TraversalObserver {
+ public:
+  explicit ChecksumObserver(bool transformPoints) : transformPoints_(transformPoints) {}
+  const Checksums& checksums() const noexcept { return sums_; }
+
+  void primitive(const TraversalContext&, const Element& e, const TraversalState& state) override {
+    const Matrix4& c = state.composite;
+    ++sums_.instances;
+    sums_.composite += c[3][0] + c[3][1] + c[3][2];  // GLM is column-major: C[r][3] = c[3][r]
+    if (!transformPoints_) return;
+    std::visit(
+        [&](const auto& p) {
+          using T = std::decay_t<decltype(p)>;
+          if constexpr (std::is_same_v<T, Polyline3> || std::is_same_v<T, Polymarker3> ||
+                        std::is_same_v<T, FillArea3>) {
+            for (const Point3& q : p.points) add(c, glm::dvec4(q, 1.0));
+          } else if constexpr (std::is_same_v<T, Polyline> || std::is_same_v<T, Polymarker> ||
+                               std::is_same_v<T, FillArea>) {
+            for (const Point2& q : p.points) add(c, glm::dvec4(q, 0.0, 1.0));
+          } else if constexpr (std::is_same_v<T, FillAreaSet3>) {
+            for (const auto& set : p.sets)
+              for (const Point3& q : set) add(c, glm::dvec4(q, 1.0));
+          } else if constexpr (std::is_same_v<T, FillAreaSet>) {
+            for (const auto& set : p.sets)
+              for (const Point2& q : set) add(c, glm::dvec4(q, 0.0, 1.0));
+          }
+          // TEXT has a position, not points: it counts as an instance only.
+        },
+        e);
+  }
+
+ private:
+  void add(const Matrix4& c, const glm::dvec4& p) {
+    const glm::dvec4 w = c * p;
+    sums_.points += w.x + w.y + w.z;
+  }
+  bool transformPoints_;
+  Checksums sums_;
+};
+
+Checksums traverseOnce(const Phigs& phigs, const Workstation& ws, bool points) {
+  ChecksumObserver observer(points);
+  Traverser(phigs.store()).traversePosted(ws, observer);
+  return observer.checksums();
+}
+
+std::string number(double v) {
+  char buffer[40];
+  std::snprintf(buffer, sizeof buffer, "%.17g", v);  // reads back as exactly v
+  return buffer;
+}
+
+} // namespace
+
+void registerBenchCommand(CommandRegistry& registry) {
+  struct Options {
+    std::string file;
+    bool points = false;
+    int repeat = 10;
+    std::string format = "text";
+    int workstation = 1;
+  };
+  auto o = std::make_shared<Options>();
+  Streams& io = registry.io();
+  CLI::App& sub = registry.add("bench", "Run a structure program and time the traversal of what it posted", [o, &io] {
+    // The report owns standard output; what the program prints goes to stderr.
+    Streams programIo{io.in, io.err, io.err};
+    ScriptSession session(programIo, script::ScriptOptions{});
+    session.runFile(o->file);
+    const Phigs& phigs = session.phigs();
+    const Workstation* ws = phigs.workstation(WorkstationId{o->workstation});
+    if (!ws || ws->postedStructures().empty())
+      throw CommandError(exitScriptError, "nothing is posted on workstation " + std::to_string(o->workstation) +
+                                              " after the program ran: nothing to time "
+                                              "(POST STRUCTURE (id) posts on workstation 1)");
+    std::vector<double> times;
+    Checksums timed;
+    for (int i = 0; i < o->repeat; ++i) {
+      const auto start = std::chrono::steady_clock::now();
+      timed = traverseOnce(phigs, *ws, o->points);
+      const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
+      times.push_back(elapsed.count());
+    }
+    std::sort(times.begin(), times.end());
+    const std::size_t middle = times.size() / 2;
+    const double median = times.size() % 2 ? times[middle] : (times[middle - 1] + times[middle]) / 2;
+    // Without --points the timed runs are T1; one more run supplies T2's checksum.
+    const Checksums sums = o->points ? timed : traverseOnce(phigs, *ws, true);
+    if (o->format == "json") {
+      io.out << "{\"instances\": " << sums.instances << ", \"median_ms\": " << number(median)
+             << ", \"checksum_composite\": " << number(sums.composite)
+             << ", \"checksum_points\": " << number(sums.points) << ", \"workload\": \""
+             << (o->points ? "T2" : "T1") << "\", \"repeat\": " << o->repeat << "}\n";
+    } else {
+      io.out << "instances           " << sums.instances << '\n'
+             << "median_ms           " << number(median) << "  (" << (o->points ? "T2" : "T1") << ", "
+             << o->repeat << " runs)\n"
+             << "checksum_composite  " << number(sums.composite) << '\n'
+             << "checksum_points     " << number(sums.points) << '\n';
+    }
+    return static_cast<int>(exitSuccess);
+  });
+  sub.add_option("file", o->file, "Structure program (*.phs); '-' is standard input")->required();
+  sub.add_flag("--points", o->points, "Time T2: also transform every primitive point to world coordinates");
+  sub.add_option("--repeat", o->repeat, "Number of timed traversals; the median is reported")
+      ->check(CLI::Range(1, 1'000'000))
+      ->capture_default_str();
+  sub.add_option("--format", o->format, "text | json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
+  sub.add_option("--workstation", o->workstation, "Workstation whose posted structures are timed")->capture_default_str();
+}
+
+} // namespace phigs::cli
