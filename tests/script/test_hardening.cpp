@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <string_view>
 
 using namespace phigs;
 using namespace phigs::script;
@@ -33,7 +34,8 @@ std::string junk(std::uint32_t seed, std::size_t size, bool printable) {
   for (char& c : out) {
     seed = seed * 1664525u + 1013904223u;
     const auto byte = static_cast<unsigned char>(seed >> 24);
-    c = static_cast<char>(printable ? " ()[],;*/+-=\"\n0123456789.eEabcdXYZ_"[byte % 38] : byte);
+    static constexpr std::string_view alphabet = " ()[],;*/+-=\"\n0123456789.eEabcdXYZ_";
+    c = printable ? alphabet[byte % alphabet.size()] : static_cast<char>(byte);
   }
   return out;
 }
@@ -80,12 +82,20 @@ TEST(Hardening, NanAndInfinityCannotReachTheStore) {
   EXPECT_FALSE(runs("OPEN STRUCTURE (1)\nLABEL (inf)\n"));
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+// Sanitizers check memory safety, which the iterative paths show at any depth; a million
+// levels would take minutes there (the store's allocations dominate).
+constexpr int nestedDepth = 200000;
+#else
+constexpr int nestedDepth = 1000000;
+#endif
+
 TEST(Hardening, AMillionNestedStructuresBuildAndTraverseWithoutRecursion) {
-  constexpr int depth = 1000000;
+  constexpr int depth = nestedDepth;
   ScriptOptions options;
   options.maxLoopIterations = depth;
   ScriptRun run(options);
-  run("FOR i = 1 TO 1000000\nOPEN STRUCTURE (i)\nEXECUTE STRUCTURE (i + 1)\nCLOSE STRUCTURE\nEND FOR\n");
+  run("FOR i = 1 TO " + std::to_string(depth) + "\nOPEN STRUCTURE (i)\nEXECUTE STRUCTURE (i + 1)\nCLOSE STRUCTURE\nEND FOR\n");
   EXPECT_EQ(run.phigs.store().structureCount(), static_cast<std::size_t>(depth) + 1);
   struct Deepest : TraversalObserver {
     int deepest = 0;
