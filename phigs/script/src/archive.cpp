@@ -9,6 +9,7 @@
 #include <sstream>
 #include <system_error>
 #include <type_traits>
+#include <unistd.h>
 
 namespace phigs::script {
 
@@ -239,7 +240,7 @@ std::string writeArchiveFile(const std::string& path, const Phigs& phigs) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   fs::path temporary = target;
-  temporary += ".tmp-" + std::to_string(std::rand());
+  temporary += ".tmp-" + std::to_string(::getpid());  // unique per process, same directory
   {
     std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
     if (!file) return "cannot create " + temporary.string();
