@@ -9,8 +9,8 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cstdio>
+#include <ctime>
 #include <glm/vec4.hpp>
 #include <memory>
 #include <ostream>
@@ -75,9 +75,19 @@ Checksums traverseOnce(const Phigs& phigs, const Workstation& ws, bool points) {
   return observer.checksums();
 }
 
-std::string number(double v) {
+/// CPU time of this thread in milliseconds: the traversal is single-threaded, and unlike wall
+/// time this does not count the time other processes hold the core.
+double threadMilliseconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) * 1e3 + static_cast<double>(now.tv_nsec) * 1e-6;
+}
+
+/// A checksum with 17 significant digits (reads back as exactly the same double), or a time
+/// with 4 (timings are not more precise than that).
+std::string number(double v, int digits = 17) {
   char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.17g", v);  // reads back as exactly v
+  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
   return buffer;
 }
 
@@ -107,10 +117,9 @@ void registerBenchCommand(CommandRegistry& registry) {
     std::vector<double> times;
     Checksums timed;
     for (int i = 0; i < o->repeat; ++i) {
-      const auto start = std::chrono::steady_clock::now();
+      const double start = threadMilliseconds();
       timed = traverseOnce(phigs, *ws, o->points);
-      const std::chrono::duration<double, std::milli> elapsed = std::chrono::steady_clock::now() - start;
-      times.push_back(elapsed.count());
+      times.push_back(threadMilliseconds() - start);
     }
     std::sort(times.begin(), times.end());
     const std::size_t middle = times.size() / 2;
@@ -118,13 +127,13 @@ void registerBenchCommand(CommandRegistry& registry) {
     // Without --points the timed runs are T1; one more run supplies T2's checksum.
     const Checksums sums = o->points ? timed : traverseOnce(phigs, *ws, true);
     if (o->format == "json") {
-      io.out << "{\"instances\": " << sums.instances << ", \"median_ms\": " << number(median)
+      io.out << "{\"instances\": " << sums.instances << ", \"median_ms\": " << number(median, 4)
              << ", \"checksum_composite\": " << number(sums.composite)
              << ", \"checksum_points\": " << number(sums.points) << ", \"workload\": \""
              << (o->points ? "T2" : "T1") << "\", \"repeat\": " << o->repeat << "}\n";
     } else {
       io.out << "instances           " << sums.instances << '\n'
-             << "median_ms           " << number(median) << "  (" << (o->points ? "T2" : "T1") << ", "
+             << "median_ms           " << number(median, 4) << "  (" << (o->points ? "T2" : "T1") << ", "
              << o->repeat << " runs)\n"
              << "checksum_composite  " << number(sums.composite) << '\n'
              << "checksum_points     " << number(sums.points) << '\n';
@@ -133,7 +142,7 @@ void registerBenchCommand(CommandRegistry& registry) {
   });
   sub.add_option("file", o->file, "Structure program (*.phs); '-' is standard input")->required();
   sub.add_flag("--points", o->points, "Time T2: also transform every primitive point to world coordinates");
-  sub.add_option("--repeat", o->repeat, "Number of timed traversals; the median is reported")
+  sub.add_option("--repeat", o->repeat, "Number of timed traversals; the median CPU time is reported")
       ->check(CLI::Range(1, 1'000'000))
       ->capture_default_str();
   sub.add_option("--format", o->format, "text | json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
