@@ -190,7 +190,7 @@ static void BM_ArchiveWrite(benchmark::State& state) {
 BENCHMARK(BM_ArchiveWrite)->Apply(sized);
 
 /// RETRIEVE: parsing and running the archive of an N-element store of labels and colour
-/// indices. Only up to 10^5: the script layer refuses programs over 8 MiB (maxSourceBytes).
+/// indices. Only up to 10^5, to keep the run short (programs are capped by maxSourceBytes).
 static void BM_ArchiveRead(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   auto original = session();

@@ -173,13 +173,13 @@ TEST(PhigsCommand, AHundredMegabyteFileIsRefusedWithoutReadingIt) {
   fs::resize_file(path, 100u * 1024 * 1024);  // sparse: costs no disk and no time
   const Result r = phigsCommand({"run", path});
   EXPECT_EQ(r.code, exitScriptError);
-  EXPECT_EQ(r.err, path + ":1:1: error: program is larger than the limit of 8 MiB\n");
+  EXPECT_EQ(r.err, path + ":1:1: error: program is larger than the limit of 64 MiB\n");
 }
 
 TEST(PhigsCommand, OversizedStandardInputIsRefused) {
   const Result r = phigsCommand({"run", "-"}, std::string(phigs::script::maxSourceBytes + 10, '\n'));
   EXPECT_EQ(r.code, exitScriptError);
-  EXPECT_EQ(r.err, "<stdin>:1:1: error: program is larger than the limit of 8 MiB\n");
+  EXPECT_EQ(r.err, "<stdin>:1:1: error: program is larger than the limit of 64 MiB\n");
 }
 
 TEST(PhigsCommand, CheckPassesOnAMatchingGoldenAndPrintsADiffOtherwise) {

@@ -159,8 +159,7 @@ TEST(DepthAndSize, AStructureOfOneMillionElementsTraversesEveryElement) {
 }
 
 TEST(DepthAndSize, AStructureOfOneHundredThousandElementsSurvivesArchiveAndRetrieve) {
-  // The largest size the script layer retrieves: programs are capped at 8 MiB
-  // (script::maxSourceBytes), which a 10^6-element archive exceeds.
+  // Programs are capped (script::maxSourceBytes); 10^5 elements keep this test fast.
   constexpr int count = 100'000 / sizeDivisor;
   Phigs phigs;
   phigs.openStructure(S(1));

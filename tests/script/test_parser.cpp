@@ -245,7 +245,7 @@ TEST(ParserError, OversizedProgramIsRejectedBeforeLexing) {
     parse(file);
     FAIL() << "expected an error";
   } catch (const ScriptError& e) {
-    EXPECT_EQ(e.message(), "program is larger than the limit of 8 MiB");
+    EXPECT_EQ(e.message(), "program is larger than the limit of 64 MiB");
     EXPECT_EQ(e.line(), 1);
   }
 }

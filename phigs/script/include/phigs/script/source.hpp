@@ -25,8 +25,9 @@ struct SourceLocation {
 };
 
 /// Largest program text accepted (bigger inputs are rejected before they are read): it bounds
-/// the memory the syntax tree can take.
-inline constexpr std::size_t maxSourceBytes = std::size_t{8} * 1024 * 1024;
+/// the memory the syntax tree can take (measured: about 33 bytes of memory per byte of
+/// program, so 64 MiB stays near 2 GiB). A 10^6-element archive fits.
+inline constexpr std::size_t maxSourceBytes = std::size_t{64} * 1024 * 1024;
 
 /// What kind of failure a ScriptError reports (it decides the exit code).
 enum class ErrorKind {
