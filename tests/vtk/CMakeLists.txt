@@ -32,5 +32,8 @@ if(PHIGS_XVFB_RUN)
   add_test(NAME VtkWindow.UnderXvfb
     COMMAND ${PHIGS_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_vtk_window>)
   # Alone: X connections to a private Xvfb were refused while other tests loaded both CPUs.
-  set_tests_properties(VtkWindow.UnderXvfb PROPERTIES RUN_SERIAL TRUE)
+  # Under PHIGS_SANITIZE, Mesa's GLX driver (dlopen'ed, unloaded at exit, so LSan cannot name
+  # or suppress it) leaks 112 bytes; the EGL tests keep leak detection on.
+  set_tests_properties(VtkWindow.UnderXvfb PROPERTIES RUN_SERIAL TRUE
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()

@@ -21,8 +21,8 @@ inline constexpr const char* windowType = "vtk-window";
 
 /// Size of the display surface in pixels (the workstation viewport is normalised to it).
 struct Options {
-  int width = 600;
-  int height = 600;
+  int width = 600;   ///< pixels
+  int height = 600;  ///< pixels
 };
 
 /// How a workstation reaches OpenGL.
@@ -61,22 +61,30 @@ class VtkWorkstation : public Workstation {
                  Options options);
   ~VtkWorkstation() override;
 
+  /// Marks the posted networks that contain `id` for re-traversal at the next update.
   void structureChanged(StructureId id) override;
+  /// Re-layers the networks (priority order) at the next update.
   void postingsChanged() override;
+  /// Tables, window, viewport or filters changed: everything is rebuilt at the next update.
   void representationChanged() override;
   /// Brings the picture up to date (re-traversing only changed networks), renders, and for an
   /// offscreen workstation with a path writes the PNG.
   void update(const Phigs& phigs) override;
   /// Re-traverses everything, then as update.
   void redraw(const Phigs& phigs) override;
+  /// The implicit update (PNG written), then the OpenGL resources are released.
   void close(const Phigs& phigs) override;
+  /// Both VTK types are OUTIN: they have a pick device.
   bool hasPickDevice() const override { return true; }
   /// CPU pick through the current camera: the frontmost eligible primitive within a few
   /// pixels of (x, y); higher priority networks first, then nearest depth, then latest drawn.
   std::optional<PickPath> pick(const Phigs& phigs, double x, double y) override;
 
+  /// Offscreen (EGL or GLX) or an X window.
   Mode mode() const noexcept;
+  /// Display surface width in pixels.
   int width() const noexcept;
+  /// Display surface height in pixels.
   int height() const noexcept;
   /// The PNG path from the connection string (empty: do not write).
   const std::string& outputPath() const noexcept;
@@ -89,6 +97,7 @@ class VtkWorkstation : public Workstation {
   std::string writePng(const std::string& path);
   /// Renders once without re-traversal (for benchmarks: a steady frame).
   void renderFrame();
+  /// What the last update (or frame) did.
   const UpdateStats& lastUpdate() const noexcept;
   /// Benchmark baseline: renders the same geometry as one bare merged polydata (one actor,
   /// no layers, no chunks) in this window `frames` times; returns the median frame seconds.
