@@ -26,6 +26,8 @@ target_link_libraries(phigs_cli PUBLIC phigs_script phigs_traversal CLI11::CLI11
 target_compile_definitions(phigs_cli PRIVATE PHIGS_VERSION="${PROJECT_VERSION}")
 if(TARGET phigs_vtk)
   target_link_libraries(phigs_cli PUBLIC phigs_vtk)
+  # Every session then offers the VTK workstation types (phigs run can OPEN WORKSTATION them).
+  target_compile_definitions(phigs_cli PRIVATE PHIGS_CLI_WITH_VTK=1)
 endif()
 
 set(PHIGS_CLI_COMMANDS "" CACHE INTERNAL "")

@@ -1,6 +1,9 @@
 #include <phigs/cli/script_session.hpp>
 
 #include <phigs/script/parser.hpp>
+#ifdef PHIGS_CLI_WITH_VTK
+#include <phigs/vtk/workstation.hpp>
+#endif
 
 #include <cerrno>
 #include <cstring>
@@ -28,6 +31,10 @@ TraceFormat formatOfFile(const std::string& path) {
 ScriptSession::ScriptSession(Streams& io, script::ScriptOptions options, script::ScriptHooks hooks)
     : io_(io), interpreter_(phigs_, std::move(options), std::move(hooks), io.out, io.err) {
   registerTraceWorkstation(phigs_);
+#ifdef PHIGS_CLI_WITH_VTK
+  // render and view register them again with their picture size.
+  vtk::registerWorkstationTypes(phigs_);
+#endif
 }
 
 namespace {

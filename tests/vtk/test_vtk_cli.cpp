@@ -6,6 +6,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 namespace fs = std::filesystem;
@@ -87,4 +88,30 @@ TEST(ViewCommand, WithoutADisplayExplainsAndSuggestsRender) {
   EXPECT_EQ(r.code, cli::exitIoError);
   EXPECT_EQ(r.err, "phigs view: no display to open a window on (DISPLAY is not set).\n"
                    "Render a picture instead: phigs render " + file + " -o picture.png\n");
+}
+
+TEST(RunCommand, OffersTheVtkWorkstationTypesSoAProgramCanWriteAPicture) {
+  NoDisplay noDisplay;
+  const fs::path dir = fs::temp_directory_path() / "phigs_run_vtk_test";
+  fs::create_directories(dir);
+  const std::string png = (dir / "square.png").string();
+  fs::remove(png);
+  {
+    std::ofstream program(dir / "square.phs");
+    program << "OPEN STRUCTURE (1)\n"
+               "SET INTERIOR STYLE (SOLID)\n"
+               "FILL AREA 3 ((0.25, 0.25, 0), (0.75, 0.25, 0), (0.75, 0.75, 0), (0.25, 0.75, 0))\n"
+               "CLOSE STRUCTURE\n"
+               "OPEN WORKSTATION (2, \"vtk-offscreen\", \""
+            << png << "@100x100\")\n"
+               "POST STRUCTURE (2, 1, 0.5)\n"
+               "UPDATE WORKSTATION (2)\n";
+  }
+  const CliRun r = phigsCli({"run", (dir / "square.phs").string()});
+  EXPECT_EQ(r.code, 0) << r.err;
+  const vtk::Image image = vtk::readPng(png);
+  ASSERT_EQ(image.width, 100);
+  EXPECT_EQ(image.at(50, 50), (std::array<std::uint8_t, 3>{255, 255, 255}));  // colour 1 inside
+  EXPECT_EQ(image.at(5, 5), (std::array<std::uint8_t, 3>{0, 0, 0}));          // colour 0 outside
+  fs::remove_all(dir);
 }
