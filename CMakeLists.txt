@@ -41,19 +41,20 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/phigs/cli/CMakeLists.txt)
   add_subdirectory(phigs/cli)
 endif()
 
+if(PHIGS_BUILD_TESTS)
+  enable_testing()  # before examples/: their output checks are tests too
+endif()
 if(PHIGS_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
-
 if(PHIGS_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 
 # Install and export so that find_package(phigs) works for users.
 include(CMakePackageConfigHelpers)
 install(EXPORT phigsTargets NAMESPACE phigs:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/phigs)
-configure_package_config_file(cmake/phigsConfig.cmake.in
+configure_package_config_file(phigs/phigsConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/phigsConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/phigs)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/phigsConfigVersion.cmake

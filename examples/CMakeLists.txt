@@ -3,9 +3,9 @@
 # find_package(phigs) works.
 cmake_minimum_required(VERSION 3.25)
 if(NOT TARGET phigs::traversal)
-  project(phigs_examples LANGUAGES CXX)
+  project(phigs_examples LANGUAGES C CXX)  # C: VTK's config looks for MPI's C component
   set(CMAKE_CXX_STANDARD 20)
-  find_package(phigs REQUIRED)
+  find_package(phigs REQUIRED OPTIONAL_COMPONENTS vtk)
   enable_testing()
 endif()
 
@@ -22,3 +22,12 @@ set_tests_properties(example.19_1.prints_the_textbook_table PROPERTIES
 add_test(NAME example.editing_tour.runs COMMAND editing_tour)
 set_tests_properties(example.editing_tour.runs PROPERTIES
   PASS_REGULAR_EXPRESSION "hand at x=1\\.70711 y=0\\.707107")
+
+if(TARGET phigs::vtk)
+  add_executable(offscreen_picture offscreen_picture.cpp)
+  target_link_libraries(offscreen_picture PRIVATE phigs::vtk)
+  add_test(NAME example.offscreen_picture.draws_the_square COMMAND offscreen_picture
+           ${CMAKE_CURRENT_BINARY_DIR}/offscreen_picture.png)
+  set_tests_properties(example.offscreen_picture.draws_the_square PROPERTIES
+    PASS_REGULAR_EXPRESSION "\\(200x200\\), pixel \\(50,50\\) = 255,0,0")
+endif()
