@@ -1,17 +1,30 @@
 // `phigs render FILE... -o out.png [--size WxH] [--workstation N]`: run structure programs
 // with the VTK offscreen workstation as the default type and write what workstation N shows.
 // Needs no X server (surfaceless EGL).
-#include <phigs/cli/script_session.hpp>
-#include <phigs/vtk/workstation.hpp>
-
-#include <CLI/CLI.hpp>
+#include "draw_options.hpp"
 
 #include <memory>
 #include <ostream>
 
 namespace phigs::cli {
 
-/// Parses "WxH" (1..8192 each); throws CommandError(exitUsage) otherwise.
+script::ScriptOptions DrawOptions::scriptOptions(const std::string& defaultType) const {
+  script::ScriptOptions options;
+  options.strict = strict;
+  options.symbolic = symbolic;
+  options.defaultWorkstationType = defaultType;
+  return options;
+}
+
+void addDrawOptions(CLI::App& sub, DrawOptions& o, const std::string& surface,
+                    const std::string& workstationUse) {
+  sub.add_option("files", o.files, "Structure programs (*.phs), run in order; '-' is standard input")->required();
+  sub.add_option("--size", o.size, surface + " size in pixels, WIDTHxHEIGHT (default 600x600)");
+  sub.add_option("--workstation", o.workstation, "The workstation to " + workstationUse + " (default 1)");
+  sub.add_flag("--strict", o.strict, "Stop at the first PHIGS error (exit code 4)");
+  sub.add_flag("--symbolic", o.symbolic, "Allow undefined matrix names (identity)");
+}
+
 vtk::Options parseSize(const std::string& text) {
   const auto x = text.find('x');
   const auto number = [](const std::string& s) {
@@ -28,7 +41,6 @@ vtk::Options parseSize(const std::string& text) {
   return options;
 }
 
-/// The VTK workstation `id` of the session, or a CommandError saying why there is none.
 vtk::VtkWorkstation& vtkWorkstation(Phigs& phigs, int id) {
   Workstation* ws = phigs.workstation(WorkstationId{id});
   const std::string name = "workstation " + std::to_string(id);
@@ -42,23 +54,14 @@ vtk::VtkWorkstation& vtkWorkstation(Phigs& phigs, int id) {
 }
 
 void registerRenderCommand(CommandRegistry& registry) {
-  struct Options {
-    std::vector<std::string> files;
+  struct Options : DrawOptions {
     std::string output;
-    std::string size = "600x600";
-    int workstation = 1;
-    bool strict = false;
-    bool symbolic = false;
   };
   auto o = std::make_shared<Options>();
   Streams& io = registry.io();
   CLI::App& sub = registry.add("render", "Run structure programs and write the picture of a workstation as a PNG (no display needed)", [o, &io] {
     const vtk::Options size = parseSize(o->size);
-    script::ScriptOptions options;
-    options.strict = o->strict;
-    options.symbolic = o->symbolic;
-    options.defaultWorkstationType = vtk::offscreenType;
-    ScriptSession session(io, options);
+    ScriptSession session(io, o->scriptOptions(vtk::offscreenType));
     vtk::registerWorkstationTypes(session.phigs(), size);
     for (const std::string& file : o->files) session.runFile(file);
     vtk::VtkWorkstation& ws = vtkWorkstation(session.phigs(), o->workstation);
@@ -66,12 +69,8 @@ void registerRenderCommand(CommandRegistry& registry) {
     if (const std::string error = ws.writePng(o->output); !error.empty()) throw CommandError(exitIoError, error);
     return static_cast<int>(exitSuccess);
   });
-  sub.add_option("files", o->files, "Structure programs (*.phs), run in order; '-' is standard input")->required();
+  addDrawOptions(sub, *o, "Picture", "draw");
   sub.add_option("-o,--output", o->output, "The PNG file to write")->required();
-  sub.add_option("--size", o->size, "Picture size in pixels, WIDTHxHEIGHT (default 600x600)");
-  sub.add_option("--workstation", o->workstation, "The workstation to draw (default 1)");
-  sub.add_flag("--strict", o->strict, "Stop at the first PHIGS error (exit code 4)");
-  sub.add_flag("--symbolic", o->symbolic, "Allow undefined matrix names (identity)");
 }
 
 } // namespace phigs::cli

@@ -2,10 +2,7 @@
 // VTK window (trackball camera). SLEEP in a program shows the picture so far and keeps the
 // window responsive, so animations play while the program runs; afterwards the window stays
 // until closed. Without a display it explains why and suggests `phigs render`.
-#include <phigs/cli/script_session.hpp>
-#include <phigs/vtk/workstation.hpp>
-
-#include <CLI/CLI.hpp>
+#include "draw_options.hpp"
 
 #include <chrono>
 #include <memory>
@@ -13,9 +10,6 @@
 #include <thread>
 
 namespace phigs::cli {
-
-vtk::Options parseSize(const std::string& text);                  // command_render.cpp
-vtk::VtkWorkstation& vtkWorkstation(Phigs& phigs, int id);         // command_render.cpp
 
 namespace {
 
@@ -38,14 +32,7 @@ void printPick(std::ostream& out, const Workstation& ws, const std::optional<Pic
 } // namespace
 
 void registerViewCommand(CommandRegistry& registry) {
-  struct Options {
-    std::vector<std::string> files;
-    std::string size = "600x600";
-    int workstation = 1;
-    bool strict = false;
-    bool symbolic = false;
-  };
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<DrawOptions>();
   Streams& io = registry.io();
   CLI::App& sub = registry.add("view", "Run structure programs in an interactive window (a: fit all, h: home, p: pick, q: quit)", [o, &io] {
     const vtk::Options size = parseSize(o->size);
@@ -54,10 +41,7 @@ void registerViewCommand(CommandRegistry& registry) {
              << ").\nRender a picture instead: phigs render " << o->files.front() << " -o picture.png\n";
       return static_cast<int>(exitIoError);
     }
-    script::ScriptOptions options;
-    options.strict = o->strict;
-    options.symbolic = o->symbolic;
-    options.defaultWorkstationType = vtk::windowType;
+    const script::ScriptOptions options = o->scriptOptions(vtk::windowType);
     auto session = std::make_shared<Phigs*>(nullptr);
     const int id = o->workstation;
     script::ScriptHooks hooks;
@@ -79,11 +63,7 @@ void registerViewCommand(CommandRegistry& registry) {
     *session = nullptr;
     return static_cast<int>(exitSuccess);
   });
-  sub.add_option("files", o->files, "Structure programs (*.phs), run in order; '-' is standard input")->required();
-  sub.add_option("--size", o->size, "Window size in pixels, WIDTHxHEIGHT (default 600x600)");
-  sub.add_option("--workstation", o->workstation, "The workstation to show (default 1)");
-  sub.add_flag("--strict", o->strict, "Stop at the first PHIGS error (exit code 4)");
-  sub.add_flag("--symbolic", o->symbolic, "Allow undefined matrix names (identity)");
+  addDrawOptions(sub, *o, "Window", "show");
 }
 
 } // namespace phigs::cli

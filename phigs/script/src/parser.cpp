@@ -384,15 +384,19 @@ class Parser {
     guard(depth);
     if (at(Tok::Minus) || at(Tok::Plus)) {
       const Token sign = next();
-      Expr operand = unary(depth + 1);
-      if (sign.kind == Tok::Plus) return operand;
-      Expr e;
-      e.kind = Expr::Kind::Negate;
-      e.where = sign.where;
-      e.items.push_back(std::move(operand));
-      return finish(std::move(e));
+      return withSign(sign, unary(depth + 1));
     }
     return withUnit(primary(depth));
+  }
+
+  /// `+x` is x; `-x` is a Negate node located at the sign.
+  Expr withSign(const Token& sign, Expr operand) {
+    if (sign.kind == Tok::Plus) return operand;
+    Expr e;
+    e.kind = Expr::Kind::Negate;
+    e.where = sign.where;
+    e.items.push_back(std::move(operand));
+    return finish(std::move(e));
   }
 
   /// `30 deg`, `0.5 rad`: a unit word directly after an operand.
@@ -471,13 +475,7 @@ class Parser {
     guard(depth);
     if (at(Tok::Minus) || at(Tok::Plus)) {
       const Token sign = next();
-      Expr operand = entry(depth + 1);
-      if (sign.kind == Tok::Plus) return operand;
-      Expr e;
-      e.kind = Expr::Kind::Negate;
-      e.where = sign.where;
-      e.items.push_back(std::move(operand));
-      return finish(std::move(e));
+      return withSign(sign, entry(depth + 1));
     }
     if (!(at(Tok::Number) || at(Tok::Word) || at(Tok::LParen)))
       throw ScriptError(peek().where, "expected a matrix entry (a number), found " + describe(peek()));

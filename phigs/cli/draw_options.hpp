@@ -1,0 +1,35 @@
+#pragma once
+/// \file What `phigs render` and `phigs view` share (defined in command_render.cpp).
+#include <phigs/cli/script_session.hpp>
+#include <phigs/vtk/workstation.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+#include <vector>
+
+namespace phigs::cli {
+
+/// The options of both drawing commands.
+struct DrawOptions {
+  std::vector<std::string> files;
+  std::string size = "600x600";
+  int workstation = 1;
+  bool strict = false;
+  bool symbolic = false;
+  /// The interpreter options, with `defaultType` opened implicitly by POST STRUCTURE.
+  script::ScriptOptions scriptOptions(const std::string& defaultType) const;
+};
+
+/// Adds files, --size, --workstation, --strict and --symbolic; `surface` names what is sized
+/// ("Picture", "Window") and `workstationUse` what the workstation is for ("draw", "show").
+void addDrawOptions(CLI::App& sub, DrawOptions& options, const std::string& surface,
+                    const std::string& workstationUse);
+
+/// Parses "WxH" (1..8192 each); throws CommandError(exitUsage) otherwise.
+vtk::Options parseSize(const std::string& text);
+
+/// The VTK workstation `id` of the session, or a CommandError saying why there is none.
+vtk::VtkWorkstation& vtkWorkstation(Phigs& phigs, int id);
+
+} // namespace phigs::cli
