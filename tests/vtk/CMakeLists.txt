@@ -3,15 +3,22 @@
 if(NOT TARGET phigs::vtk)
   return()
 endif()
+# Under the sanitizers, LeakSanitizer's exit-time tracer crashes (signal 11) in processes that
+# used Mesa's EGL driver, after the test passed; ASan and UBSan stay on, only leak checking is
+# off for the VTK tests.
+set(vtk_env "")
+if(PHIGS_SANITIZE)
+  set(vtk_env ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+endif()
 phigs_add_test(test_vtk
   SOURCES test_vtk_render.cpp test_vtk_pick.cpp test_vtk_incremental.cpp
-  LIBS phigs::vtk)
+  LIBS phigs::vtk ${vtk_env})
 if(TARGET phigs::script)
-  phigs_add_test(test_vtk_golden SOURCES test_vtk_golden.cpp LIBS phigs::vtk phigs::script)
+  phigs_add_test(test_vtk_golden SOURCES test_vtk_golden.cpp LIBS phigs::vtk phigs::script ${vtk_env})
   target_compile_definitions(test_vtk_golden PRIVATE PHIGS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 if(TARGET phigs::cli OR TARGET phigs_cli)
-  phigs_add_test(test_vtk_cli SOURCES test_vtk_cli.cpp LIBS phigs_cli phigs::vtk)
+  phigs_add_test(test_vtk_cli SOURCES test_vtk_cli.cpp LIBS phigs_cli phigs::vtk ${vtk_env})
   target_compile_definitions(test_vtk_cli PRIVATE PHIGS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 
