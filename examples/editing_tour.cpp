@@ -18,7 +18,7 @@ constexpr int kElbowJoint = 100;  // label in front of the elbow's joint transfo
 struct HandTracker : TraversalObserver {
   void primitive(const TraversalContext& at, const Element& e, const TraversalState& s) override {
     if (at.structure != kHand) return;
-    const Point3 p = transformPoint3(std::get<Polymarker3>(e).points[0], s.composite).value;
+    const Point3 p = transformPoint3(std::get<Polymarker3>(e).points[0], s.composite()).value;
     std::cout << "hand at x=" << p.x << " y=" << p.y << '\n';
   }
 };

@@ -34,8 +34,9 @@ class ChecksumObserver : public TraversalObserver {
   explicit ChecksumObserver(bool transformPoints) : transformPoints_(transformPoints) {}
   const Checksums& checksums() const noexcept { return sums_; }
 
+  TraversalEvents wantedEvents() const override { return TraversalEvents::Primitives; }
   void primitive(const TraversalContext&, const Element& e, const TraversalState& state) override {
-    const Matrix4& c = state.composite;
+    const Matrix4& c = state.composite();
     ++sums_.instances;
     sums_.composite += c[3][0] + c[3][1] + c[3][2];  // GLM is column-major: C[r][3] = c[3][r]
     if (!transformPoints_) return;

@@ -81,13 +81,13 @@ void ScriptSession::runText(const std::string& name, std::string text) {
   interpreter_.run(program);
 }
 
-std::vector<TraceRow> ScriptSession::trace(WorkstationId ws) const {
+std::vector<TraceRow> ScriptSession::trace(WorkstationId ws, std::size_t rowLimit) const {
   const Workstation* workstation = phigs_.workstation(ws);
   if (!workstation)
     throw CommandError(exitScriptError, "workstation " + std::to_string(toInt(ws)) +
                                             " is not open after the program ran: nothing to trace "
                                             "(POST STRUCTURE (id) opens workstation 1)");
-  return traceWorkstation(phigs_.store(), *workstation);
+  return traceWorkstation(phigs_.store(), *workstation, rowLimit);
 }
 
 void writeTrace(std::ostream& out, const std::vector<TraceRow>& rows, MatrixMode mode, TraceFormat format) {

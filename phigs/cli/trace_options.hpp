@@ -15,6 +15,7 @@ struct TraceOptions {
   bool strict = false;
   std::string format;  ///< empty: table (trace) or the golden file's extension (check)
   int workstation = 1;
+  std::size_t maxRows = defaultTraceRowLimit;
 
   void addTo(CLI::App& sub) {
     sub.add_option("file", file, "Structure program (*.phs); '-' is standard input")->required();
@@ -22,6 +23,9 @@ struct TraceOptions {
     sub.add_flag("--strict", strict, "Stop at the first PHIGS error (exit code 4)");
     sub.add_option("--format", format, "table | json | csv")->check(CLI::IsMember({"table", "json", "csv"}));
     sub.add_option("--workstation", workstation, "Workstation whose posted structures are traced")->capture_default_str();
+    sub.add_option("--max-rows", maxRows, "Stop the trace after this many rows (the last row then says 'truncated')")
+        ->capture_default_str()
+        ->check(CLI::PositiveNumber);
   }
 
   /// Runs the program and returns its trace in `format`.
@@ -34,8 +38,11 @@ struct TraceOptions {
     ScriptSession session(programIo, options);
     session.runFile(file);
     std::ostringstream text;
-    writeTrace(text, session.trace(WorkstationId{workstation}), symbolic ? MatrixMode::Symbolic : MatrixMode::Numeric,
-               traceFormat);
+    const std::vector<TraceRow> rows = session.trace(WorkstationId{workstation}, maxRows);
+    if (isTruncated(rows))
+      io.err << "phigs: warning: the trace stopped after " << maxRows
+             << " rows (the network has more instances); raise --max-rows to see more\n";
+    writeTrace(text, rows, symbolic ? MatrixMode::Symbolic : MatrixMode::Numeric, traceFormat);
     return text.str();
   }
 };

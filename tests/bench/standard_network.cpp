@@ -167,7 +167,7 @@ Checksums baselineTraversal(const NetworkData& data, bool transformPoints) {
 
 void ChecksumObserver::primitive(const TraversalContext&, const Element& e,
                                  const TraversalState& state) {
-  const Matrix4& c = state.composite;
+  const Matrix4& c = state.composite();
   ++sums_.instances;
   sums_.composite += c[3][0] + c[3][1] + c[3][2];  // PHIGS C[0][3] + C[1][3] + C[2][3]
   if (!transformPoints_) return;

@@ -58,6 +58,7 @@ Checksums baselineTraversal(const NetworkData& data, bool transformPoints);
 class ChecksumObserver : public TraversalObserver {
  public:
   explicit ChecksumObserver(bool transformPoints) : transformPoints_(transformPoints) {}
+  TraversalEvents wantedEvents() const override { return TraversalEvents::Primitives; }
   void primitive(const TraversalContext& at, const Element& e, const TraversalState& state) override;
   const Checksums& checksums() const noexcept { return sums_; }
 

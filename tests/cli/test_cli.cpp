@@ -248,3 +248,21 @@ TEST(PhigsCommand, TheTourRunsEveryStatementWithoutAPhigsError) {
   EXPECT_NE(r.out.find("STRUCTURE IDENTIFIERS: 100 101 106\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("CURRENT ELEMENT CONTENT: EXECUTE STRUCTURE (101)\n"), std::string::npos) << r.out;
 }
+
+TEST(PhigsCommand, TraceOfAnExponentialNetworkStopsAtMaxRowsAndSaysSo) {
+  // 40 structures, each executing the next twice: 2^40 instances from a five-line program.
+  const std::string program =
+      "FOR i = 1 TO 40\nOPEN STRUCTURE (i)\nEXECUTE STRUCTURE (i + 1)\nEXECUTE STRUCTURE (i + 1)\n"
+      "CLOSE STRUCTURE\nEND FOR\nPOST STRUCTURE (1)\n";
+  const Result r = phigsCommand({"trace", "-", "--format", "csv", "--max-rows", "50"}, program);
+  EXPECT_EQ(r.code, exitSuccess);
+  EXPECT_EQ(r.err,
+            "phigs: warning: the trace stopped after 50 rows (the network has more instances); raise "
+            "--max-rows to see more\n");
+  std::istringstream lines(r.out);
+  std::vector<std::string> rows;
+  for (std::string line; std::getline(lines, line);) rows.push_back(line);
+  ASSERT_EQ(rows.size(), 1u + 50u + 1u);  // header, 50 rows, the marker
+  EXPECT_EQ(rows.back().substr(0, 36), "truncated,truncated(after 50 rows),0");
+  EXPECT_EQ(phigsCommand({"trace", "-", "--max-rows", "0"}, program).code, exitUsage);
+}

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <numbers>
+#include <random>
 
 using namespace phigs;
 
@@ -216,4 +218,30 @@ TEST(Matrix, IsFiniteRejectsNanAndInfinity) {
   Matrix3 m3(1.0);
   m3[0][1] = INFINITY;
   EXPECT_FALSE(isFinite(m3));
+}
+
+TEST(Matrix, MultiplyIsBitForBitGlmsProductAndMayAliasItsFactors) {
+  // The traversal's product must round exactly as `a * b` does (no fused multiply-add), so
+  // results do not depend on the CPU the vector path was chosen for.
+  std::mt19937_64 random(5);
+  std::uniform_real_distribution<double> value(-10.0, 10.0);
+  auto randomMatrix = [&] {
+    Matrix4 m;
+    for (int c = 0; c < 4; ++c)
+      for (int r = 0; r < 4; ++r) m[c][r] = value(random);
+    return m;
+  };
+  for (int i = 0; i < 1000; ++i) {
+    const Matrix4 a = randomMatrix(), b = randomMatrix();
+    const Matrix4 expected = a * b;
+    Matrix4 out(0.0);
+    multiply(out, a, b);
+    ASSERT_EQ(std::memcmp(&out, &expected, sizeof out), 0) << "case " << i;
+    Matrix4 left = a;
+    multiply(left, left, b);  // out aliases a
+    ASSERT_EQ(std::memcmp(&left, &expected, sizeof left), 0) << "case " << i;
+    Matrix4 right = b;
+    multiply(right, a, right);  // out aliases b
+    ASSERT_EQ(std::memcmp(&right, &expected, sizeof right), 0) << "case " << i;
+  }
 }

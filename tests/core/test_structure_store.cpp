@@ -1,6 +1,10 @@
+#include "structure_steps_check.hpp"
+
 #include <phigs/structure_store.hpp>
 
 #include <gtest/gtest.h>
+
+#include <random>
 
 using namespace phigs;
 
@@ -98,4 +102,57 @@ TEST(StructureStore, RemoveDetachesFromChildren) {
   store.remove(A);
   EXPECT_FALSE(store.exists(A));
   EXPECT_FALSE(store.isReferenced(B));
+}
+
+TEST(StructureStore, TraversalStepsMirrorTheElementsThroughEveryKindOfEdit) {
+  // Random inserts, replaces, erases, block inserts, assign/take, reference removal and
+  // redirection; after each, the steps and matrix slots must be what the elements imply.
+  std::mt19937 random(11);
+  auto pick = [&](int low, int high) { return std::uniform_int_distribution<int>(low, high)(random); };
+  auto randomElement = [&]() -> Element {
+    const double v = pick(1, 9);
+    switch (pick(0, 7)) {
+      case 0: return SetLocalTransformation3{translate3({v, 0, 0}), static_cast<ComposeType>(pick(0, 2)), ""};
+      case 1: return SetLocalTransformation{translate({v, 1}), static_cast<ComposeType>(pick(0, 2)), ""};
+      case 2: return SetGlobalTransformation3{scale3({v, v, v}), ""};
+      case 3: return SetGlobalTransformation{scale({v, v}), ""};
+      case 4: return exec(pick(0, 1) ? C : D);
+      case 5: return Label{pick(1, 3)};
+      case 6: return Polymarker3{{Point3(v)}};
+      default: return SetPolylineColourIndex{pick(1, 4)};
+    }
+  };
+  StructureStore store;
+  store.create(A);
+  for (int step = 0; step < 3000; ++step) {
+    const std::size_t size = store.find(A)->size();
+    const auto at = [&] { return static_cast<std::size_t>(pick(0, static_cast<int>(size))); };
+    switch (pick(0, 9)) {
+      case 0: case 1: case 2: store.insert(A, at(), randomElement()); break;
+      case 3: {
+        std::vector<Element> block;
+        for (int k = pick(0, 4); k > 0; --k) block.push_back(randomElement());
+        store.insert(A, at(), std::move(block));
+        break;
+      }
+      case 4: case 5:
+        if (size > 0) store.replace(A, static_cast<std::size_t>(pick(0, static_cast<int>(size) - 1)), randomElement());
+        break;
+      case 6: {
+        const std::size_t first = at();
+        store.erase(A, first, std::min(size, first + static_cast<std::size_t>(pick(0, 5))));
+        break;
+      }
+      case 7: store.removeReferencesTo(pick(0, 1) ? C : D); break;
+      case 8: store.redirectReferences(pick(0, 1) ? C : D, pick(0, 1) ? C : D); break;
+      default:
+        if (pick(0, 9) == 0) {
+          std::vector<Element> content = store.take(A);
+          ASSERT_EQ(test_support::stepsMismatch(*store.find(A)), "");
+          store.assign(A, std::move(content));
+        }
+        break;
+    }
+    ASSERT_EQ(test_support::stepsMismatch(*store.find(A)), "") << "after step " << step;
+  }
 }

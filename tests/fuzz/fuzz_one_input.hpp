@@ -20,7 +20,8 @@ namespace phigs::fuzz {
 inline std::string runProgram(const std::string& name, const std::string& text, bool& rejected) {
   const script::SourceFile file{name, text};
   Phigs phigs;
-  registerTraceWorkstation(phigs);
+  // A few lines can build 2^50 instances: the trace's row limit is what bounds the run.
+  registerTraceWorkstation(phigs, 20'000);
   std::ostringstream out, diagnostics;
   script::ScriptOptions options;
   options.symbolic = true;

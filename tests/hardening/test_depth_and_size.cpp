@@ -41,7 +41,7 @@ class Counter : public TraversalObserver {
   void primitive(const TraversalContext& at, const Element&, const TraversalState& s) override {
     ++primitives;
     deepest = std::max(deepest, at.depth);
-    lastComposite = s.composite;
+    lastComposite = s.composite();
   }
   void execute(const TraversalContext& at, StructureId, const TraversalState&) override {
     ++executes;

@@ -6,6 +6,8 @@
 //
 // Each sequence is seeded by its number. A failure names the seed and the steps that led to it;
 // PHIGS_MODEL_SEED=k replays sequence k alone, PHIGS_MODEL_SEQUENCES=n runs n sequences.
+#include "../core/structure_steps_check.hpp"
+
 #include <phigs/phigs.hpp>
 
 #include <gtest/gtest.h>
@@ -436,6 +438,8 @@ std::string difference(const Phigs& phigs, const Model& model) {
     if (s->elements() != elements)
       out << "structure " << id << ": " << s->size() << " elements, model " << elements.size()
           << " (or different content)\n";
+    if (const std::string steps = test_support::stepsMismatch(*s); !steps.empty())
+      out << "structure " << id << ": traversal steps out of step: " << steps << '\n';
     std::vector<StructureId> expectedParents;
     for (int p : model.parentsOf(id)) expectedParents.push_back(StructureId{p});
     if (phigs.store().parents(StructureId{id}) != expectedParents)

@@ -67,7 +67,8 @@ struct ReferenceTraverser {
     TraversalState state;
     out.beginPosted(root, state);
     path = {PathLevel{root, 0, 0}};
-    walk(root, state, 0);
+    Matrices m;
+    walk(root, state, 0, m);
   }
 
   void emit(const std::string& kind, StructureId s, int n, int depth, StructureId child,
@@ -75,7 +76,17 @@ struct ReferenceTraverser {
     out.events.push_back({kind, s, n, depth, path, child, state});
   }
 
-  void walk(StructureId id, TraversalState& state, int depth) {
+  /// The reference keeps L, G and C as plain values and copies them into each state it emits.
+  struct Matrices {
+    Matrix4 local{1.0}, global{1.0}, composite{1.0};
+  };
+  void emit(const std::string& kind, StructureId s, int n, int depth, StructureId child,
+            TraversalState state, const Matrices& m) {
+    state.setTransformations(m.local, m.global, m.composite);
+    emit(kind, s, n, depth, child, state);
+  }
+
+  void walk(StructureId id, TraversalState& state, int depth, Matrices& m) {
     const auto& elements = store.find(id)->elements();
     for (std::size_t i = 0; i < elements.size(); ++i) {
       const int n = static_cast<int>(i) + 1;
@@ -84,27 +95,26 @@ struct ReferenceTraverser {
       if (const auto* x = std::get_if<ExecuteStructure>(&e)) {
         path.back().pickIdentifier = state.pickIdentifier;
         TraversalState child = state;  // inherits everything
-        child.global = state.composite;
-        child.local = Matrix4(1.0);
-        emit("execute", id, n, depth, x->structure, child);
+        Matrices childMatrices{Matrix4(1.0), m.composite, m.composite};
+        emit("execute", id, n, depth, x->structure, child, childMatrices);
         path.push_back(PathLevel{x->structure, 0, child.pickIdentifier});
-        walk(x->structure, child, depth + 1);
+        walk(x->structure, child, depth + 1, childMatrices);
         path.pop_back();
         path.back().pickIdentifier = state.pickIdentifier;
-        emit("return", id, n, depth, x->structure, state);  // the parent's state, untouched
+        emit("return", id, n, depth, x->structure, state, m);  // the parent's state, untouched
         continue;
       }
       std::visit(
           [&](const auto& v) {
             using T = std::decay_t<decltype(v)>;
             if constexpr (std::is_same_v<T, SetLocalTransformation3>) {
-              state.local = composeLocalTransformation(state.local, v.matrix, v.compose);
+              m.local = composeLocalTransformation(m.local, v.matrix, v.compose);
             } else if constexpr (std::is_same_v<T, SetLocalTransformation>) {
-              state.local = composeLocalTransformation(state.local, expand2D(v.matrix), v.compose);
+              m.local = composeLocalTransformation(m.local, expand2D(v.matrix), v.compose);
             } else if constexpr (std::is_same_v<T, SetGlobalTransformation3>) {
-              state.global = v.matrix;
+              m.global = v.matrix;
             } else if constexpr (std::is_same_v<T, SetGlobalTransformation>) {
-              state.global = expand2D(v.matrix);
+              m.global = expand2D(v.matrix);
             } else if constexpr (std::is_same_v<T, SetPolylineColourIndex>) {
               state.polylineColourIndex = v.index;
             } else if constexpr (std::is_same_v<T, SetLinewidthScaleFactor>) {
@@ -124,12 +134,12 @@ struct ReferenceTraverser {
             }
           },
           e);
-      state.composite = state.global * state.local;
+      m.composite = m.global * m.local;
       if (isOutputPrimitive(typeOf(e))) {
         path.back().pickIdentifier = state.pickIdentifier;
-        emit("primitive", id, n, depth, {}, state);
+        emit("primitive", id, n, depth, {}, state, m);
       } else {
-        emit("element", id, n, depth, {}, state);
+        emit("element", id, n, depth, {}, state, m);
       }
     }
   }

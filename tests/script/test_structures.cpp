@@ -25,7 +25,7 @@ struct Extent : TraversalObserver {
   std::vector<std::string> outside;
 
   void check(const Point3& p, const TraversalState& s, const TraversalContext& at) {
-    const auto r = transformPoint3(p, s.composite);
+    const auto r = transformPoint3(p, s.composite());
     for (double v : {r.value.x, r.value.y, r.value.z})
       if (!r || v < 0.0 || v > 1.0)
         outside.push_back("structure " + std::to_string(toInt(at.structure)) + " element " + std::to_string(at.element));

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <optional>
+
 using namespace phigs;
 
 namespace {
@@ -65,11 +67,11 @@ TEST(Traverser, ChildInheritsParentCompositeAsGlobalAndStartsWithIdentityLocal) 
   ph.closeStructure();
   const Recorder r = traverse(ph, S(1));
   ASSERT_EQ(r.primitives.size(), 3u);
-  EXPECT_EQ(r.primitives[0].state.global, t1);
-  EXPECT_EQ(r.primitives[0].state.local, Matrix4(1.0));
-  EXPECT_EQ(r.primitives[1].state.composite, t1 * t2);
-  EXPECT_EQ(r.primitives[2].state.local, t1);  // restored after return
-  EXPECT_EQ(r.primitives[2].state.composite, t1);
+  EXPECT_EQ(r.primitives[0].state.global(), t1);
+  EXPECT_EQ(r.primitives[0].state.local(), Matrix4(1.0));
+  EXPECT_EQ(r.primitives[1].state.composite(), t1 * t2);
+  EXPECT_EQ(r.primitives[2].state.local(), t1);  // restored after return
+  EXPECT_EQ(r.primitives[2].state.composite(), t1);
 }
 
 TEST(Traverser, GlobalTransformationInAChildDiscardsTheInheritedPlacementOnlyThere) {
@@ -87,9 +89,9 @@ TEST(Traverser, GlobalTransformationInAChildDiscardsTheInheritedPlacementOnlyThe
   ph.closeStructure();
   const Recorder r = traverse(ph, S(1));
   ASSERT_EQ(r.primitives.size(), 2u);
-  EXPECT_EQ(r.primitives[0].state.composite, tg * t2);
-  EXPECT_EQ(r.primitives[1].state.global, Matrix4(1.0));
-  EXPECT_EQ(r.primitives[1].state.composite, t1);
+  EXPECT_EQ(r.primitives[0].state.composite(), tg * t2);
+  EXPECT_EQ(r.primitives[1].state.global(), Matrix4(1.0));
+  EXPECT_EQ(r.primitives[1].state.composite(), t1);
 }
 
 TEST(Traverser, ComposeTypesFollowIsoInsideAStructure) {
@@ -104,8 +106,8 @@ TEST(Traverser, ComposeTypesFollowIsoInsideAStructure) {
   ph.closeStructure();
   const Recorder r = traverse(ph, S(1));
   ASSERT_EQ(r.primitives.size(), 1u);
-  EXPECT_EQ(r.primitives[0].state.local, b * a * c);
-  EXPECT_EQ(r.primitives[0].state.composite, g * (b * a * c));
+  EXPECT_EQ(r.primitives[0].state.local(), b * a * c);
+  EXPECT_EQ(r.primitives[0].state.composite(), g * (b * a * c));
 }
 
 TEST(Traverser, TwoDimensionalTransformationsAreEmbeddedIn3D) {
@@ -117,8 +119,8 @@ TEST(Traverser, TwoDimensionalTransformationsAreEmbeddedIn3D) {
   ph.polymarker({{0, 0}});
   ph.closeStructure();
   const Recorder r = traverse(ph, S(1));
-  EXPECT_EQ(r.primitives[0].state.local, translate3({2, 3, 0}));
-  EXPECT_EQ(r.primitives[0].state.global, expand2D(g));
+  EXPECT_EQ(r.primitives[0].state.local(), translate3({2, 3, 0}));
+  EXPECT_EQ(r.primitives[0].state.global(), expand2D(g));
 }
 
 TEST(Traverser, AttributesSetInAChildAreRestoredOnReturn) {
@@ -202,7 +204,7 @@ TEST(Traverser, InitialStateHasTheIsoDefaults) {
   EXPECT_EQ(s.characterUpVector, Vector2(0, 1));
   EXPECT_EQ(s.polylineColourIndex, 1);
   EXPECT_TRUE(s.nameSet.empty());
-  EXPECT_EQ(s.composite, Matrix4(1.0));
+  EXPECT_EQ(s.composite(), Matrix4(1.0));
 }
 
 TEST(Traverser, PathsGiveStructureElementAndPickIdentifierPerLevel) {
@@ -242,7 +244,7 @@ TEST(Traverser, DeepChainsTraverseWithoutStackOverflow) {
   const Recorder r = traverse(ph, S(0));
   ASSERT_EQ(r.primitives.size(), 1u);
   EXPECT_EQ(r.maxDepth, depth);
-  EXPECT_EQ(entry(r.primitives[0].state.composite, 0, 3), depth);
+  EXPECT_EQ(entry(r.primitives[0].state.composite(), 0, 3), depth);
 }
 
 TEST(Traverser, EditsShowUpOnTheNextTraversal) {
@@ -250,15 +252,115 @@ TEST(Traverser, EditsShowUpOnTheNextTraversal) {
   ph.openStructure(S(1));
   ph.setLocalTransformation3(translate3({1, 0, 0}), ComposeType::Replace);
   ph.polymarker3(kPoint);
-  EXPECT_EQ(traverse(ph, S(1)).primitives[0].state.composite, translate3({1, 0, 0}));
+  EXPECT_EQ(traverse(ph, S(1)).primitives[0].state.composite(), translate3({1, 0, 0}));
   ph.setEditMode(EditMode::Replace);
   ph.setElementPointer(1);
   ph.setLocalTransformation3(translate3({5, 0, 0}), ComposeType::Replace);
-  EXPECT_EQ(traverse(ph, S(1)).primitives[0].state.composite, translate3({5, 0, 0}));
+  EXPECT_EQ(traverse(ph, S(1)).primitives[0].state.composite(), translate3({5, 0, 0}));
 }
 
 TEST(Traverser, MissingRootTraversesNothing) {
   Phigs ph;
   const Recorder r = traverse(ph, S(42));
   EXPECT_TRUE(r.events.empty());
+}
+
+namespace {
+/// Counts primitives and stops after `limit` of them.
+struct StopAfter : TraversalObserver {
+  explicit StopAfter(int limit) : limit(limit) {}
+  int limit, primitives = 0, ends = 0;
+  void primitive(const TraversalContext&, const Element&, const TraversalState&) override {
+    if (++primitives == limit) stopTraversal();
+  }
+  void endPosted(StructureId) override { ++ends; }
+};
+
+/// Structures 1..n, each executing the next twice; n + 1 holds one polymarker.
+void buildDoublingChain(Phigs& ph, int n) {
+  for (int i = 1; i <= n; ++i) {
+    ph.openStructure(S(i));
+    ph.executeStructure(S(i + 1));
+    ph.executeStructure(S(i + 1));
+    ph.closeStructure();
+  }
+  ph.openStructure(S(n + 1));
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+}
+} // namespace
+
+TEST(Traverser, AnObserverCanStopATraversalOfAnExponentialNetwork) {
+  Phigs ph;
+  buildDoublingChain(ph, 60);  // 2^60 instances: only stopping makes this test finish
+  ph.registerWorkstationType("test", [](WorkstationId id, const std::string&) {
+    return std::make_unique<Workstation>(id, "test");
+  });
+  ASSERT_EQ(ph.openWorkstation(WorkstationId{1}, "test"), ErrorCode::None);
+  ph.postStructure(WorkstationId{1}, S(1), 0.5);
+  ph.postStructure(WorkstationId{1}, S(2), 0.1);
+  StopAfter observer(1000);
+  Traverser(ph.store()).traversePosted(*ph.workstation(WorkstationId{1}), observer);
+  EXPECT_EQ(observer.primitives, 1000);
+  EXPECT_EQ(observer.ends, 1);  // endPosted still called; the other posted structure skipped
+  EXPECT_TRUE(observer.stopped());
+}
+
+TEST(Traverser, ATraceStopsAtItsRowLimitWithATruncatedRow) {
+  Phigs ph;
+  buildDoublingChain(ph, 60);
+  const std::vector<TraceRow> rows = traceStructure(ph.store(), S(1), 500);
+  ASSERT_EQ(rows.size(), 501u);
+  EXPECT_TRUE(isTruncated(rows));
+  EXPECT_EQ(rows.back().label, "truncated(after 500 rows)");
+  for (std::size_t i = 1; i < 500; ++i)  // the rows before the marker are the ordinary trace
+    ASSERT_TRUE(rows[i].op == "execute" || rows[i].op == "return" || rows[i].op == "polymarker3") << i;
+  // Exactly at the limit: nothing is cut, so nothing is marked.
+  Phigs small;
+  buildDoublingChain(small, 1);  // post, 2 × (execute, polymarker3, return) = 7 rows
+  EXPECT_EQ(traceStructure(small.store(), S(1), 7).size(), 7u);
+  EXPECT_FALSE(isTruncated(traceStructure(small.store(), S(1), 7)));
+  EXPECT_TRUE(isTruncated(traceStructure(small.store(), S(1), 6)));
+}
+
+TEST(Traverser, ObserversAreCalledOnlyForTheEventsTheyAskFor) {
+  struct PrimitivesOnly : Recorder {
+    TraversalEvents wantedEvents() const override { return TraversalEvents::Primitives; }
+  } r;
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setLocalTransformation3(translate3({1, 0, 0}), ComposeType::Replace);
+  ph.executeStructure(S(2));
+  ph.closeStructure();
+  ph.openStructure(S(2));
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  Traverser(ph.store()).traverse(S(1), r);
+  EXPECT_EQ(r.events, (std::vector<std::string>{"post 1", "end 1"}));  // no execute/return
+  ASSERT_EQ(r.primitives.size(), 1u);
+  EXPECT_EQ(r.primitives[0].state.composite(), translate3({1, 0, 0}));
+  EXPECT_EQ(r.primitives[0].path, (std::vector<PathLevel>{{S(1), 2, 0}, {S(2), 1, 0}}));
+}
+
+TEST(Traverser, ACopiedStateIsASnapshotThatOutlivesTheTraversal) {
+  // Observers receive references into the traverser's matrix stack; copies own their matrices.
+  const Matrix4 t = translate3({1, 2, 3});
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setLocalTransformation3(t, ComposeType::Replace);
+  ph.polymarker3(kPoint);
+  ph.setLocalTransformation3(scale3({2, 2, 2}), ComposeType::Replace);
+  ph.closeStructure();
+  std::optional<TraversalState> copy;
+  {
+    Recorder r;
+    Traverser(ph.store()).traverse(S(1), r);
+    copy = r.primitives.at(0).state;
+  }
+  EXPECT_EQ(copy->local(), t);
+  EXPECT_EQ(copy->composite(), t);
+  TraversalState assigned;
+  assigned = *copy;
+  EXPECT_EQ(assigned, *copy);
+  EXPECT_NE(&assigned.local(), &copy->local());
 }

@@ -1,5 +1,9 @@
 #include <phigs/matrix.hpp>
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <cmath>
 #include <glm/geometric.hpp>
 
@@ -45,6 +49,48 @@ bool isFinite(const Matrix3& m) noexcept {
     for (int r = 0; r < 3; ++r)
       if (!std::isfinite(m[c][r])) return false;
   return true;
+}
+
+namespace {
+
+void multiplyPortable(Matrix4& out, const Matrix4& a, const Matrix4& b) noexcept { out = a * b; }
+
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+/// Column i of a·b is Σ_k a[k]·b[i][k], summed k = 0..3 left to right as GLM does; mul and add
+/// stay separate instructions (the "avx" target has no FMA), so the rounding is GLM's.
+__attribute__((target("avx"))) void multiplyAvx(Matrix4& out, const Matrix4& a,
+                                                const Matrix4& b) noexcept {
+  const double* pa = &a[0][0];
+  const double* pb = &b[0][0];
+  const __m256d a0 = _mm256_loadu_pd(pa), a1 = _mm256_loadu_pd(pa + 4),
+                a2 = _mm256_loadu_pd(pa + 8), a3 = _mm256_loadu_pd(pa + 12);
+  __m256d r[4];
+  for (int i = 0; i < 4; ++i) {
+    const double* column = pb + 4 * i;
+    __m256d sum = _mm256_mul_pd(a0, _mm256_broadcast_sd(column));
+    sum = _mm256_add_pd(sum, _mm256_mul_pd(a1, _mm256_broadcast_sd(column + 1)));
+    sum = _mm256_add_pd(sum, _mm256_mul_pd(a2, _mm256_broadcast_sd(column + 2)));
+    r[i] = _mm256_add_pd(sum, _mm256_mul_pd(a3, _mm256_broadcast_sd(column + 3)));
+  }
+  double* po = &out[0][0];  // stored last: out may alias b
+  for (int i = 0; i < 4; ++i) _mm256_storeu_pd(po + 4 * i, r[i]);
+}
+#endif
+
+using MultiplyFunction = void (*)(Matrix4&, const Matrix4&, const Matrix4&) noexcept;
+
+MultiplyFunction selectMultiply() noexcept {
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+  if (__builtin_cpu_supports("avx")) return multiplyAvx;
+#endif
+  return multiplyPortable;
+}
+
+} // namespace
+
+void multiply(Matrix4& out, const Matrix4& a, const Matrix4& b) noexcept {
+  static const MultiplyFunction implementation = selectMultiply();
+  implementation(out, a, b);
 }
 
 Matrix4 expand2D(const Matrix3& m) noexcept {

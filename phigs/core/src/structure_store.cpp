@@ -3,9 +3,91 @@
 #include <algorithm>
 #include <cassert>
 #include <set>
+#include <type_traits>
 #include <unordered_set>
 
 namespace phigs {
+
+namespace {
+
+/// The step of one element; `matrix` receives its 4×4 matrix when the step has one.
+TraversalStep stepOf(const Element& element, Matrix4& matrix) {
+  using Kind = TraversalStep::Kind;
+  return std::visit(
+      [&](const auto& e) -> TraversalStep {
+        using T = std::decay_t<decltype(e)>;
+        if constexpr (std::is_same_v<T, SetLocalTransformation3>) {
+          matrix = e.matrix;
+          return {Kind::LocalTransformation, static_cast<std::uint8_t>(e.compose), 0};
+        } else if constexpr (std::is_same_v<T, SetLocalTransformation>) {
+          matrix = expand2D(e.matrix);
+          return {Kind::LocalTransformation, static_cast<std::uint8_t>(e.compose), 0};
+        } else if constexpr (std::is_same_v<T, SetGlobalTransformation3>) {
+          matrix = e.matrix;
+          return {Kind::GlobalTransformation, 0, 0};
+        } else if constexpr (std::is_same_v<T, SetGlobalTransformation>) {
+          matrix = expand2D(e.matrix);
+          return {Kind::GlobalTransformation, 0, 0};
+        } else if constexpr (std::is_same_v<T, ExecuteStructure>) {
+          return {Kind::Execute, 0, static_cast<std::uint32_t>(toInt(e.structure))};
+        } else if constexpr (std::is_same_v<T, Label> || std::is_same_v<T, ApplicationData>) {
+          return {Kind::Passive, 0, 0};
+        } else {
+          return {isOutputPrimitive(typeOf(element)) ? Kind::Primitive : Kind::Attribute, 0, 0};
+        }
+      },
+      element);
+}
+
+} // namespace
+
+void Structure::spliceSteps(std::size_t first, std::size_t last, std::size_t added) {
+  // The first matrix slot at or after `first` (the slots before it are untouched).
+  std::size_t slot = matrices_.size();
+  std::size_t removedMatrices = 0;
+  bool found = false;
+  for (std::size_t i = first; i < steps_.size() && (i < last || !found); ++i)
+    if (steps_[i].hasMatrix()) {
+      if (!found) slot = steps_[i].value;
+      found = true;
+      if (i < last) ++removedMatrices;
+    }
+  std::vector<TraversalStep> steps;
+  std::vector<Matrix4> matrices;
+  steps.reserve(added);
+  for (std::size_t i = 0; i < added; ++i) {
+    Matrix4 m;
+    TraversalStep step = stepOf(elements_[first + i], m);
+    if (step.hasMatrix()) {
+      step.value = static_cast<std::uint32_t>(slot + matrices.size());
+      matrices.push_back(m);
+    }
+    steps.push_back(step);
+  }
+  // Same shape (the common REPLACE of one transformation by another): overwrite in place.
+  const auto begin = static_cast<std::ptrdiff_t>(first);
+  if (last - first == added && removedMatrices == matrices.size()) {
+    std::copy(steps.begin(), steps.end(), steps_.begin() + begin);
+    std::copy(matrices.begin(), matrices.end(), matrices_.begin() + static_cast<std::ptrdiff_t>(slot));
+    return;
+  }
+  const auto slotBegin = matrices_.begin() + static_cast<std::ptrdiff_t>(slot);
+  matrices_.erase(slotBegin, slotBegin + static_cast<std::ptrdiff_t>(removedMatrices));
+  matrices_.insert(matrices_.begin() + static_cast<std::ptrdiff_t>(slot), matrices.begin(),
+                   matrices.end());
+  steps_.erase(steps_.begin() + begin, steps_.begin() + static_cast<std::ptrdiff_t>(last));
+  steps_.insert(steps_.begin() + begin, steps.begin(), steps.end());
+  const std::uint32_t shift = static_cast<std::uint32_t>(matrices.size() - removedMatrices);
+  if (shift != 0)  // unsigned wrap-around adds a negative shift correctly
+    for (std::size_t i = first + added; i < steps_.size(); ++i)
+      if (steps_[i].hasMatrix()) steps_[i].value += shift;
+}
+
+void Structure::rebuildSteps() {
+  steps_.clear();
+  matrices_.clear();
+  spliceSteps(0, 0, elements_.size());
+}
 
 const Structure* StructureStore::find(StructureId id) const {
   const auto it = nodes_.find(id);
@@ -51,23 +133,26 @@ void StructureStore::unreferenceAll(StructureId parent, const Element& e) {
 void StructureStore::insert(StructureId id, std::size_t position, Element element) {
   node(id);
   referenceAll(id, element);
-  auto& elements = nodes_.at(id).elements_;
-  elements.insert(elements.begin() + static_cast<std::ptrdiff_t>(position), std::move(element));
+  Structure& s = nodes_.at(id);
+  s.elements_.insert(s.elements_.begin() + static_cast<std::ptrdiff_t>(position), std::move(element));
+  s.spliceSteps(position, position, 1);
 }
 
 void StructureStore::insert(StructureId id, std::size_t position, std::vector<Element> added) {
   node(id);
   for (const Element& e : added) referenceAll(id, e);
-  auto& elements = nodes_.at(id).elements_;
-  elements.insert(elements.begin() + static_cast<std::ptrdiff_t>(position),
-                  std::make_move_iterator(added.begin()), std::make_move_iterator(added.end()));
+  Structure& s = nodes_.at(id);
+  s.elements_.insert(s.elements_.begin() + static_cast<std::ptrdiff_t>(position),
+                     std::make_move_iterator(added.begin()), std::make_move_iterator(added.end()));
+  s.spliceSteps(position, position, added.size());
 }
 
 void StructureStore::replace(StructureId id, std::size_t position, Element element) {
   Structure& s = nodes_.at(id);
   referenceAll(id, element);  // first: the new target may equal the old one
   unreferenceAll(id, s.elements_[position]);
-  nodes_.at(id).elements_[position] = std::move(element);
+  s.elements_[position] = std::move(element);
+  s.spliceSteps(position, position + 1, 1);
 }
 
 void StructureStore::erase(StructureId id, std::size_t first, std::size_t last) {
@@ -75,6 +160,7 @@ void StructureStore::erase(StructureId id, std::size_t first, std::size_t last) 
   for (std::size_t i = first; i < last; ++i) unreferenceAll(id, s.elements_[i]);
   s.elements_.erase(s.elements_.begin() + static_cast<std::ptrdiff_t>(first),
                     s.elements_.begin() + static_cast<std::ptrdiff_t>(last));
+  s.spliceSteps(first, last, 0);
 }
 
 void StructureStore::assign(StructureId id, std::vector<Element> elements) {
@@ -83,6 +169,7 @@ void StructureStore::assign(StructureId id, std::vector<Element> elements) {
   Structure& s = nodes_.at(id);
   for (const Element& e : s.elements_) unreferenceAll(id, e);
   s.elements_ = std::move(elements);
+  s.rebuildSteps();
 }
 
 std::vector<Element> StructureStore::take(StructureId id) {
@@ -90,6 +177,7 @@ std::vector<Element> StructureStore::take(StructureId id) {
   for (const Element& e : s.elements_) unreferenceAll(id, e);
   std::vector<Element> out = std::move(s.elements_);
   s.elements_.clear();
+  s.rebuildSteps();
   return out;
 }
 
@@ -125,6 +213,7 @@ std::vector<std::pair<StructureId, std::vector<int>>> StructureStore::removeRefe
       ++out;
     }
     elements.resize(out);
+    nodes_.at(parent).rebuildSteps();
     nodes_.at(parent).children_.erase(child);
     removed.emplace_back(parent, std::move(numbers));
   }
@@ -137,12 +226,14 @@ void StructureStore::redirectReferences(StructureId from, StructureId to) {
   node(to);
   std::vector<StructureId> parentIds = parents(from);
   for (StructureId parent : parentIds) {
-    for (Element& e : nodes_.at(parent).elements_) {
-      auto* exec = std::get_if<ExecuteStructure>(&e);
+    Structure& p = nodes_.at(parent);
+    for (std::size_t i = 0; i < p.elements_.size(); ++i) {
+      auto* exec = std::get_if<ExecuteStructure>(&p.elements_[i]);
       if (exec && exec->structure == from) {
         dropReference(parent, from);
         addReference(parent, to);
         exec->structure = to;
+        p.steps_[i].value = static_cast<std::uint32_t>(toInt(to));
       }
     }
   }

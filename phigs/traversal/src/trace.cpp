@@ -84,8 +84,18 @@ std::string traceName(ElementType type) {
 
 void TraceRecorder::add(std::string op, std::string label, const TraversalContext& at,
                         const TraversalState& s) {
+  if (truncated_) return;
+  if (rows_.size() == rowLimit_) {
+    truncated_ = true;
+    TraceRow last;
+    last.op = "truncated";
+    last.label = "truncated(after " + std::to_string(rowLimit_) + " rows)";
+    rows_.push_back(std::move(last));
+    stopTraversal();
+    return;
+  }
   rows_.push_back(TraceRow{std::move(op), std::move(label), at.structure, at.element, at.depth,
-                           s.local, s.global, s.composite, current_.local, current_.global,
+                           s.local(), s.global(), s.composite(), current_.local, current_.global,
                            current_.composite});
 }
 
@@ -145,26 +155,32 @@ void TraceRecorder::returned(const TraversalContext& at, StructureId child,
       at, state);
 }
 
-std::vector<TraceRow> traceStructure(const StructureStore& store, StructureId root) {
-  TraceRecorder recorder;
+std::vector<TraceRow> traceStructure(const StructureStore& store, StructureId root,
+                                     std::size_t rowLimit) {
+  TraceRecorder recorder(rowLimit);
   Traverser(store).traverse(root, recorder);
   return recorder.take();
 }
 
-std::vector<TraceRow> traceWorkstation(const StructureStore& store, const Workstation& ws) {
-  TraceRecorder recorder;
+std::vector<TraceRow> traceWorkstation(const StructureStore& store, const Workstation& ws,
+                                       std::size_t rowLimit) {
+  TraceRecorder recorder(rowLimit);
   Traverser(store).traversePosted(ws, recorder);
   return recorder.take();
 }
 
+bool isTruncated(const std::vector<TraceRow>& rows) noexcept {
+  return !rows.empty() && rows.back().op == "truncated";
+}
+
 void TraceWorkstation::update(const Phigs& phigs) {
-  trace_ = traceWorkstation(phigs.store(), *this);
+  trace_ = traceWorkstation(phigs.store(), *this, rowLimit_);
   ++updates_;
 }
 
-void registerTraceWorkstation(Phigs& phigs) {
-  phigs.registerWorkstationType("trace", [](WorkstationId id, const std::string&) {
-    return std::make_unique<TraceWorkstation>(id);
+void registerTraceWorkstation(Phigs& phigs, std::size_t rowLimit) {
+  phigs.registerWorkstationType("trace", [rowLimit](WorkstationId id, const std::string&) {
+    return std::make_unique<TraceWorkstation>(id, rowLimit);
   });
 }
 

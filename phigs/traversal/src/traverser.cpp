@@ -48,39 +48,12 @@ void Traverser::undoTo(std::size_t mark) {
   }
 }
 
-bool Traverser::apply(const Element& element, Frame& frame) {
+void Traverser::applyAttribute(const Element& element) {
   TraversalState& s = state_;
-  // The parent's C equals the child's G until the child sets G: save it then, not at EXECUTE.
-  auto saveComposite = [&] {
-    if (depth_ > 0 && !frame.compositeSaved) {
-      frame.savedComposite = s.global;
-      frame.compositeSaved = true;
-    }
-  };
-  return std::visit(
-      [&](const auto& e) -> bool {
+  std::visit(
+      [&](const auto& e) {
         using T = std::decay_t<decltype(e)>;
-        if constexpr (std::is_same_v<T, Polyline3> || std::is_same_v<T, Polyline> ||
-                      std::is_same_v<T, Polymarker3> || std::is_same_v<T, Polymarker> ||
-                      std::is_same_v<T, FillArea3> || std::is_same_v<T, FillArea> ||
-                      std::is_same_v<T, FillAreaSet3> || std::is_same_v<T, FillAreaSet> ||
-                      std::is_same_v<T, Text3> || std::is_same_v<T, Text>) {
-          return true;  // output primitives bind the state but do not change it
-        } else if constexpr (std::is_same_v<T, SetLocalTransformation3>) {
-          s.local = composeLocalTransformation(s.local, e.matrix, e.compose);
-          s.composite = s.global * s.local;
-        } else if constexpr (std::is_same_v<T, SetLocalTransformation>) {
-          s.local = composeLocalTransformation(s.local, expand2D(e.matrix), e.compose);
-          s.composite = s.global * s.local;
-        } else if constexpr (std::is_same_v<T, SetGlobalTransformation3>) {
-          saveComposite();
-          s.global = e.matrix;
-          s.composite = s.global * s.local;
-        } else if constexpr (std::is_same_v<T, SetGlobalTransformation>) {
-          saveComposite();
-          s.global = expand2D(e.matrix);
-          s.composite = s.global * s.local;
-        } else if constexpr (std::is_same_v<T, SetPolylineColourIndex>) {
+        if constexpr (std::is_same_v<T, SetPolylineColourIndex>) {
           log(Field::PolylineColourIndex, s.polylineColourIndex);
           s.polylineColourIndex = e.index;
         } else if constexpr (std::is_same_v<T, SetLinetype>) {
@@ -141,8 +114,7 @@ bool Traverser::apply(const Element& element, Frame& frame) {
           log(Field::ViewIndex, s.viewIndex);
           s.viewIndex = e.viewIndex;
         }
-        // LABEL and APPLICATION DATA do not change the state list (EXECUTE never gets here).
-        return false;
+        // Transformations, EXECUTE, primitives, LABEL and APPLICATION DATA never get here.
       },
       element);
 }
@@ -156,106 +128,186 @@ const Structure* Traverser::findStructure(StructureId id) {
   return found;
 }
 
+namespace {
+const Matrix4 identity(1.0);
+} // namespace
+
 void Traverser::traverse(StructureId root, TraversalObserver& observer) {
   const Structure* rootStructure = store_.find(root);
   if (!rootStructure) return;
+  const TraversalEvents wanted = observer.wantedEvents();
+  const bool wantElement = has(wanted, TraversalEvents::Elements);
+  const bool wantPrimitive = has(wanted, TraversalEvents::Primitives);
+  const bool wantExecute = has(wanted, TraversalEvents::Executes);
+  const bool wantReturn = has(wanted, TraversalEvents::Returns);
+
   state_ = TraversalState{};
+  TraversalState& state = state_;
+  state.local_ = state.global_ = state.composite_ = &identity;
   cache_.assign(cacheSize, CachedStructure{StructureId{}, nullptr});
   undo_.clear();
   depth_ = 0;
   if (frames_.empty()) {
-    frames_.emplace_back();
+    framePointers_.push_back(&frames_.emplace_back());
     levels_.emplace_back();
   }
   auto enter = [this](Frame& f, const Structure& s, StructureId id) {
-    f.begin = f.next = s.elements().data();
+    f.begin = f.next = s.steps().data();
     f.end = f.begin + s.size();
+    f.elements = s.elements().data();
+    f.matrices = s.stepMatrices().data();
     f.id = id;
-    f.compositeSaved = false;
     f.undoMark = undo_.size();
   };
-  observer.beginPosted(root, state_);
+  // C = G·L, multiplied only when neither factor is the identity (then C is the other one).
+  auto updateComposite = [&state](Frame& f) {
+    if (state.local_ == &identity) {
+      state.composite_ = state.global_;
+    } else if (state.global_ == &identity) {
+      state.composite_ = state.local_;
+    } else {
+      multiply(f.composite, *state.global_, *state.local_);
+      state.composite_ = &f.composite;
+    }
+  };
+  observer.beginPosted(root, state);
   // Locals, not members, in the loop: the compiler must assume an observer call can change any
-  // member, so members would be reloaded after every hook. Refreshed only when frames grow.
-  Frame* frames = frames_.data();
+  // member, so members would be reloaded after every hook. The executing structure's cursor
+  // lives in registers and goes to its frame only across an EXECUTE.
+  Frame* const* frames = framePointers_.data();
   PathLevel* levels = levels_.data();
   std::size_t capacity = frames_.size();
   std::size_t depth = 0;
   auto path = [&levels](std::size_t d) { return std::span<const PathLevel>(levels, d + 1); };
-  enter(frames[0], *rootStructure, root);
+  Frame* frame = frames[0];
+  enter(*frame, *rootStructure, root);
   levels[0] = PathLevel{root, 0, 0};
+  const TraversalStep* begin = frame->begin;
+  const TraversalStep* next = frame->next;
+  const TraversalStep* end = frame->end;
+  const Matrix4* matrices = frame->matrices;
 
   for (;;) {
-    Frame* frame = frames + depth;
-    if (frame->next == frame->end) {
+    if (next == end) {
       if (depth == 0) break;
-      // Return: restore exactly what the EXECUTE saved, and undo the child's attributes.
+      // Return: the parent's matrices were never touched; point back at them and undo the
+      // child's attributes.
       if (undo_.size() > frame->undoMark) undoTo(frame->undoMark);
-      state_.composite = frame->compositeSaved ? frame->savedComposite : state_.global;
-      state_.global = frame->savedGlobal;
-      state_.local = frame->savedLocal;
+      state.local_ = frame->savedLocal;
+      state.global_ = frame->savedGlobal;
+      state.composite_ = frame->savedComposite;
       const StructureId child = frame->id;
       depth_ = --depth;
+      frame = frames[depth];
+      begin = frame->begin;
+      next = frame->next;
+      end = frame->end;
+      matrices = frame->matrices;
       PathLevel& level = levels[depth];
-      level.pickIdentifier = state_.pickIdentifier;
-      const TraversalContext at{frames[depth].id, level.element, static_cast<int>(depth), path(depth)};
-      observer.returned(at, child, state_);
-      continue;
-    }
-    const Element& element = *frame->next++;
-    const int number = static_cast<int>(frame->next - frame->begin);
-    levels[depth].element = number;
-
-    if (const auto* execute = std::get_if<ExecuteStructure>(&element)) {
-      const Structure* child = findStructure(execute->structure);
-      if (!child) continue;  // cannot happen: the store creates EXECUTE targets
-      levels[depth].pickIdentifier = state_.pickIdentifier;
-      const StructureId parentId = frame->id;
-      const std::size_t parentDepth = depth++;
-      if (depth == capacity) {  // deepest level so far: the only time frames grow
-        frames_.emplace_back();
-        levels_.emplace_back();
-        frames = frames_.data();
-        levels = levels_.data();
-        capacity = frames_.size();
+      level.pickIdentifier = state.pickIdentifier;
+      if (wantReturn) {
+        const TraversalContext at{frame->id, level.element, static_cast<int>(depth), path(depth)};
+        observer.returned(at, child, state);
+        if (observer.stopped()) break;
       }
-      depth_ = depth;
-      Frame& f = frames[depth];
-      enter(f, *child, execute->structure);
-      f.savedLocal = state_.local;
-      f.savedGlobal = state_.global;
-      // The child inherits everything; G ← C, L ← I (so C is unchanged).
-      state_.global = state_.composite;
-      state_.local = Matrix4(1.0);
-      const TraversalContext at{parentId, number, static_cast<int>(parentDepth), path(parentDepth)};
-      observer.execute(at, execute->structure, state_);
-      levels[depth] = PathLevel{execute->structure, 0, state_.pickIdentifier};
       continue;
     }
+    const TraversalStep step = *next++;
+    // The element number (1-based) of the step just taken; written to the path only when an
+    // observer or a child will read it.
+    auto number = [&] { return static_cast<int>(next - begin); };
+    auto element = [&]() -> const Element& { return frame->elements[next - begin - 1]; };
 
-    bool primitive = false;
-    if (const auto* t = std::get_if<SetLocalTransformation3>(&element)) {
-      // The most frequent element, dispatched before the variant's jump table.
-      state_.local = composeLocalTransformation(state_.local, t->matrix, t->compose);
-      state_.composite = state_.global * state_.local;
-    } else {
-      primitive = apply(element, *frame);
+    switch (step.kind) {
+      case TraversalStep::Kind::LocalTransformation: {
+        const Matrix4& t = matrices[step.value];
+        switch (step.compose()) {
+          case ComposeType::Replace: state.local_ = &t; break;
+          case ComposeType::Preconcatenate:  // L ← L·T (multiply allows out to alias a factor)
+            multiply(frame->local, *state.local_, t);
+            state.local_ = &frame->local;
+            break;
+          case ComposeType::Postconcatenate:  // L ← T·L
+            multiply(frame->local, t, *state.local_);
+            state.local_ = &frame->local;
+            break;
+        }
+        updateComposite(*frame);
+        break;
+      }
+      case TraversalStep::Kind::GlobalTransformation:
+        state.global_ = &matrices[step.value];
+        updateComposite(*frame);
+        break;
+      case TraversalStep::Kind::Execute: {
+        const StructureId childId = step.child();
+        const Structure* child = findStructure(childId);
+        if (!child) continue;  // cannot happen: the store creates EXECUTE targets
+        const int at = number();
+        levels[depth] = PathLevel{frame->id, at, state.pickIdentifier};
+        frame->next = next;
+        const StructureId parentId = frame->id;
+        const std::size_t parentDepth = depth++;
+        if (depth == capacity) {  // deepest level so far: the only time frames grow
+          framePointers_.push_back(&frames_.emplace_back());
+          levels_.emplace_back();
+          frames = framePointers_.data();
+          levels = levels_.data();
+          capacity = frames_.size();
+        }
+        depth_ = depth;
+        frame = frames[depth];
+        enter(*frame, *child, childId);
+        begin = next = frame->begin;
+        end = frame->end;
+        matrices = frame->matrices;
+        frame->savedLocal = state.local_;
+        frame->savedGlobal = state.global_;
+        frame->savedComposite = state.composite_;
+        // The child inherits everything; G ← C, L ← I (so C is unchanged).
+        state.global_ = state.composite_;
+        state.local_ = &identity;
+        if (wantExecute) {
+          const TraversalContext context{parentId, at, static_cast<int>(parentDepth), path(parentDepth)};
+          observer.execute(context, childId, state);
+          if (observer.stopped()) goto stopped;  // out of the switch and the loop
+        }
+        levels[depth] = PathLevel{childId, 0, state.pickIdentifier};
+        continue;
+      }
+      case TraversalStep::Kind::Primitive:
+        levels[depth].pickIdentifier = state.pickIdentifier;  // what a pick path reports
+        if (wantPrimitive) {
+          levels[depth].element = number();
+          const TraversalContext at{frame->id, number(), static_cast<int>(depth), path(depth)};
+          observer.primitive(at, element(), state);
+          if (observer.stopped()) goto stopped;
+        }
+        continue;
+      case TraversalStep::Kind::Attribute:
+        applyAttribute(element());
+        break;
+      case TraversalStep::Kind::Passive:
+        break;
     }
-    const TraversalContext at{frame->id, number, static_cast<int>(depth), path(depth)};
-    if (primitive) {
-      levels[depth].pickIdentifier = state_.pickIdentifier;
-      observer.primitive(at, element, state_);
-    } else {
-      observer.element(at, element, state_);
+    if (wantElement) {
+      levels[depth].element = number();
+      const TraversalContext at{frame->id, number(), static_cast<int>(depth), path(depth)};
+      observer.element(at, element(), state);
+      if (observer.stopped()) break;
     }
   }
+stopped:
   observer.endPosted(root);
 }
 
 void Traverser::traversePosted(const Workstation& ws, TraversalObserver& observer) {
   // Copy: an observer may not edit the store, but keep the walk independent of the list.
   const std::vector<PostedStructure> posted = ws.postedStructures();
-  for (const PostedStructure& p : posted) traverse(p.structure, observer);
+  for (const PostedStructure& p : posted) {
+    if (observer.stopped()) break;
+    traverse(p.structure, observer);
+  }
 }
 
 } // namespace phigs

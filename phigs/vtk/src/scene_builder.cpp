@@ -495,7 +495,7 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
   const Workstation& ws = *setup_.workstation;
   if (ws.invisibilityFilter().eligible(s.nameSet)) return;  // invisible: not drawn, not pickable
   const bool highlight = ws.highlightingFilter().eligible(s.nameSet);
-  const Matrix4 m = viewDevice(s.viewIndex) * s.composite;
+  const Matrix4 m = viewDevice(s.viewIndex) * s.composite();
   const std::int32_t record = addRecord(at, s);
   const auto colourOf = [&](int index) { return highlight ? setup_.highlight : ws.realizedColour(index); };
   const auto polyline = [&](const std::vector<Point3>& points) {

@@ -110,6 +110,7 @@ class SceneBuilder : public TraversalObserver {
   /// Traverses `root` and returns what it draws.
   RootScene build(const StructureStore& store, StructureId root);
 
+  TraversalEvents wantedEvents() const override { return TraversalEvents::Executes | TraversalEvents::Primitives; }
   void execute(const TraversalContext& at, StructureId child, const TraversalState& state) override;
   void primitive(const TraversalContext& at, const Element& e, const TraversalState& state) override;
 

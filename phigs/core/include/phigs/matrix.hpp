@@ -36,6 +36,11 @@ RowMajor3 toRowMajor(const Matrix3& m) noexcept;
 inline double entry(const Matrix4& m, int row, int col) noexcept { return m[col][row]; }
 inline double& entry(Matrix4& m, int row, int col) noexcept { return m[col][row]; }
 
+/// out = a·b, bit for bit what GLM's `a * b` gives (same products, summed in the same order,
+/// no fused multiply-add), but with 256-bit vectors where the CPU has AVX (chosen once, at
+/// run time). `out` may alias `a` or `b`. The one product on the traversal's hot path.
+void multiply(Matrix4& out, const Matrix4& a, const Matrix4& b) noexcept;
+
 /// True when every entry is finite.
 bool isFinite(const Matrix4& m) noexcept;
 bool isFinite(const Matrix3& m) noexcept;

@@ -28,6 +28,30 @@ using Path = std::vector<ElementReference>;
 /// Which end of a path INQUIRE PATHS keeps when it truncates to a depth.
 enum class PathOrder : int { TopFirst = 0, BottomFirst = 1 };
 
+/// What traversal needs of one element, in 8 bytes. Traversal streams these instead of the
+/// elements themselves (176 bytes each, mostly the inline matrix and name of transformation
+/// elements), so a structure of 10^5 EXECUTEs costs 0.8 MB of memory traffic, not 17.6 MB.
+struct TraversalStep {
+  enum class Kind : std::uint8_t {
+    LocalTransformation,   ///< SET LOCAL TRANSFORMATION (3): `value` is the matrix slot
+    GlobalTransformation,  ///< SET GLOBAL TRANSFORMATION (3): `value` is the matrix slot
+    Execute,               ///< EXECUTE STRUCTURE: `value` is the structure identifier
+    Primitive,             ///< an output primitive
+    Attribute,             ///< changes an attribute of the traversal state list
+    Passive,               ///< LABEL, APPLICATION DATA: no effect on the state list
+  };
+  Kind kind = Kind::Passive;
+  std::uint8_t composeType = 0;  ///< the ComposeType of a LocalTransformation (one byte)
+  std::uint32_t value = 0;
+
+  ComposeType compose() const noexcept { return static_cast<ComposeType>(composeType); }
+  bool hasMatrix() const noexcept {
+    return kind == Kind::LocalTransformation || kind == Kind::GlobalTransformation;
+  }
+  StructureId child() const noexcept { return static_cast<StructureId>(static_cast<std::int32_t>(value)); }
+  bool operator==(const TraversalStep&) const = default;
+};
+
 /// A structure: its elements plus the bookkeeping of references in and out.
 class Structure {
  public:
@@ -35,10 +59,23 @@ class Structure {
   std::size_t size() const noexcept { return elements_.size(); }
   bool empty() const noexcept { return elements_.empty(); }
 
+  /// One step per element (same positions as `elements()`), kept in step by every edit.
+  const std::vector<TraversalStep>& steps() const noexcept { return steps_; }
+  /// The matrices of the transformation elements in element order, 2D ones already expanded
+  /// to 4×4: contiguous, so traversal reads them like an array.
+  const std::vector<Matrix4>& stepMatrices() const noexcept { return matrices_; }
+
  private:
   friend class StructureStore;
   using Counts = std::unordered_map<StructureId, std::uint32_t>;
+  /// Replaces steps [first, last) with the steps of elements_[first, first + added). Cost:
+  /// proportional to the elements from `first` to the end, like the vector edit it mirrors.
+  void spliceSteps(std::size_t first, std::size_t last, std::size_t added);
+  void rebuildSteps();
+
   std::vector<Element> elements_;
+  std::vector<TraversalStep> steps_;
+  std::vector<Matrix4> matrices_;
   Counts children_;  ///< structures this one executes → number of EXECUTE elements
   Counts parents_;   ///< structures executing this one → number of EXECUTE elements
 };

@@ -5,6 +5,7 @@
 #include <phigs/symbolic_matrix.hpp>
 #include <phigs/traverser.hpp>
 
+#include <cstddef>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -22,11 +23,19 @@ struct TraceRow {
   SymbolicMatrix symbolicLocal, symbolicGlobal, symbolicComposite;
 };
 
+/// Traces stop after this many rows unless told otherwise (a row takes 0.5–1 KB, so this bounds
+/// a trace near 1 GB). A network's instance count can grow exponentially with its size.
+inline constexpr std::size_t defaultTraceRowLimit = 1'000'000;
+
 /// Observer that records a trace. Symbolic matrices follow the same compose rule as the
-/// numeric ones; an anonymous matrix is named after its element, e.g. `M4.2`.
+/// numeric ones; an anonymous matrix is named after its element, e.g. `M4.2`. After `rowLimit`
+/// rows it stops the traversal and appends one last row, op "truncated".
 class TraceRecorder : public TraversalObserver {
  public:
+  explicit TraceRecorder(std::size_t rowLimit = defaultTraceRowLimit) : rowLimit_(rowLimit) {}
   const std::vector<TraceRow>& rows() const noexcept { return rows_; }
+  /// True when the row limit stopped the traversal.
+  bool truncated() const noexcept { return truncated_; }
   std::vector<TraceRow> take() { return std::move(rows_); }
   void clear() { rows_.clear(); }
 
@@ -39,32 +48,40 @@ class TraceRecorder : public TraversalObserver {
  private:
   struct Symbolic { SymbolicMatrix local, global, composite; };
   void add(std::string op, std::string label, const TraversalContext& at, const TraversalState& s);
+  std::size_t rowLimit_;
+  bool truncated_ = false;
   std::vector<TraceRow> rows_;
   Symbolic current_;
   std::vector<Symbolic> saved_;
 };
 
 /// Traces one posted structure.
-std::vector<TraceRow> traceStructure(const StructureStore& store, StructureId root);
+std::vector<TraceRow> traceStructure(const StructureStore& store, StructureId root,
+                                     std::size_t rowLimit = defaultTraceRowLimit);
 /// Traces everything posted on a workstation, in priority order.
-std::vector<TraceRow> traceWorkstation(const StructureStore& store, const Workstation& ws);
+std::vector<TraceRow> traceWorkstation(const StructureStore& store, const Workstation& ws,
+                                       std::size_t rowLimit = defaultTraceRowLimit);
+/// True when a trace ends in the "truncated" row of a row limit.
+bool isTruncated(const std::vector<TraceRow>& rows) noexcept;
 
 /// The "trace" workstation type: UPDATE WORKSTATION (and CLOSE) traverses what is posted and
 /// keeps the trace of that traversal.
 class TraceWorkstation : public Workstation {
  public:
-  explicit TraceWorkstation(WorkstationId id) : Workstation(id, "trace") {}
+  explicit TraceWorkstation(WorkstationId id, std::size_t rowLimit = defaultTraceRowLimit)
+      : Workstation(id, "trace"), rowLimit_(rowLimit) {}
   void update(const Phigs& phigs) override;
   const std::vector<TraceRow>& lastTrace() const noexcept { return trace_; }
   int updates() const noexcept { return updates_; }
 
  private:
+  std::size_t rowLimit_;
   std::vector<TraceRow> trace_;
   int updates_ = 0;
 };
 
 /// Registers the "trace" workstation type with a PHIGS session.
-void registerTraceWorkstation(Phigs& phigs);
+void registerTraceWorkstation(Phigs& phigs, std::size_t rowLimit = defaultTraceRowLimit);
 
 /// The short name a trace uses for an element type: "polyline3", "marker_type", "label", ...
 std::string traceName(ElementType type);

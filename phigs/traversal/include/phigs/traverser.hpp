@@ -6,6 +6,7 @@
 #include <phigs/workstation.hpp>
 
 #include <cstdint>
+#include <deque>
 #include <span>
 #include <vector>
 
@@ -28,11 +29,31 @@ struct TraversalContext {
   std::span<const PathLevel> path;  ///< root first; the last level is `structure`
 };
 
+/// The per-element observer calls. An observer names the ones it implements, so that the
+/// others cost nothing: at 10^5 instances an empty virtual call per element is measurable.
+enum class TraversalEvents : unsigned {
+  None = 0,
+  Elements = 1,    ///< TraversalObserver::element
+  Primitives = 2,  ///< TraversalObserver::primitive
+  Executes = 4,    ///< TraversalObserver::execute
+  Returns = 8,     ///< TraversalObserver::returned
+  All = 15,
+};
+constexpr TraversalEvents operator|(TraversalEvents a, TraversalEvents b) noexcept {
+  return static_cast<TraversalEvents>(static_cast<unsigned>(a) | static_cast<unsigned>(b));
+}
+constexpr bool has(TraversalEvents set, TraversalEvents e) noexcept {
+  return (static_cast<unsigned>(set) & static_cast<unsigned>(e)) != 0;
+}
+
 /// Receives each traversal step. For every element exactly one of `element`, `primitive` or
-/// `execute` is called, after the element has taken effect on the state.
+/// `execute` is called (if the observer asked for it), after the element has taken effect on
+/// the state. `beginPosted` and `endPosted` are always called.
 class TraversalObserver {
  public:
   virtual ~TraversalObserver() = default;
+  /// The calls this observer wants; asked once per traversal. Default: all of them.
+  virtual TraversalEvents wantedEvents() const { return TraversalEvents::All; }
   /// Traversal of a posted structure begins; the state has its initial values.
   virtual void beginPosted(StructureId /*root*/, const TraversalState&) {}
   virtual void endPosted(StructureId /*root*/) {}
@@ -44,11 +65,27 @@ class TraversalObserver {
   virtual void execute(const TraversalContext& /*at*/, StructureId /*child*/, const TraversalState&) {}
   /// Return from `child` to the EXECUTE element `at`; `state` is restored.
   virtual void returned(const TraversalContext& /*at*/, StructureId /*child*/, const TraversalState&) {}
+
+  /// True once the observer asked to stop: the traversal then ends after the current call
+  /// (`endPosted` is still called) and traversePosted skips the remaining structures.
+  bool stopped() const noexcept { return stopped_; }
+
+ protected:
+  /// Ends the traversal early: how an observer bounds its work on a network with more
+  /// instances than it can hold (a chain of 50 structures each executing the next twice has
+  /// 2^50 instances).
+  void stopTraversal() noexcept { stopped_ = true; }
+  void resumeTraversal() noexcept { stopped_ = false; }
+
+ private:
+  bool stopped_ = false;
 };
 
 /// Walks networks iteratively (an explicit stack: depth is limited by memory, not the call
-/// stack). Saving the state list on EXECUTE costs what changes: the three matrices, plus one
-/// undo record per attribute an element in the child actually sets.
+/// stack). It reads each structure's 8-byte traversal steps and contiguous matrices, and keeps
+/// L, G and C as pointers into a matrix stack: EXECUTE and return move pointers, a REPLACE
+/// points at the element's matrix, and only a real product (G·L, L·T, T·L) writes a matrix.
+/// Attributes are saved by an undo log, one record per attribute a child actually sets.
 class Traverser {
  public:
   explicit Traverser(const StructureStore& store) : store_(store) {}
@@ -65,20 +102,22 @@ class Traverser {
     int integer;
     double first, second;
   };
-  /// One executing structure. Frames are reused across EXECUTEs (never reallocated per call)
-  /// and save only what the child can change: L and G always, C only once the child sets G
-  /// (until then the parent's C is the child's G).
+  /// One executing structure. Frames are reused across EXECUTEs and never move (they live in a
+  /// deque), so a child's G can point at its parent's C.
   struct Frame {
-    const Element* begin;
-    const Element* next;
-    const Element* end;
+    const TraversalStep* begin;
+    const TraversalStep* next;
+    const TraversalStep* end;
+    const Element* elements;
+    const Matrix4* matrices;
     StructureId id;
-    bool compositeSaved;
     std::size_t undoMark;
-    Matrix4 savedLocal, savedGlobal, savedComposite;
+    const Matrix4 *savedLocal, *savedGlobal, *savedComposite;  ///< the parent's, for return
+    Matrix4 local;      ///< storage for L when it is a product
+    Matrix4 composite;  ///< storage for C when it is a product
   };
-  /// Applies a non-EXECUTE element to the state; true if it is an output primitive.
-  bool apply(const Element& e, Frame& frame);
+  /// Applies an attribute element to the state.
+  void applyAttribute(const Element& e);
   const Structure* findStructure(StructureId id);
   void log(Field f, int i, double a = 0, double b = 0);
   void undoTo(std::size_t mark);
@@ -93,7 +132,8 @@ class Traverser {
   };
   static constexpr std::size_t cacheSize = 256;
   std::vector<CachedStructure> cache_;
-  std::vector<Frame> frames_;  ///< grows to the deepest level reached; [0, depth] in use
+  std::deque<Frame> frames_;      ///< grows to the deepest level reached; [0, depth] in use
+  std::vector<Frame*> framePointers_;  ///< frames_ by depth, without deque indexing
   std::vector<PathLevel> levels_;
   std::vector<Undo> undo_;
   std::size_t depth_ = 0;  ///< index of the executing frame (0 = the posted root)

@@ -37,7 +37,7 @@ class ScriptSession {
   void runText(const std::string& name, std::string text);
 
   /// The trace of everything posted on workstation `ws`; CommandError if it is not open.
-  std::vector<TraceRow> trace(WorkstationId ws) const;
+  std::vector<TraceRow> trace(WorkstationId ws, std::size_t rowLimit = defaultTraceRowLimit) const;
 
  private:
   Streams& io_;
