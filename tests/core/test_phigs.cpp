@@ -1050,7 +1050,7 @@ TEST(RetrieveStructures, ConflictWithAbandonIsIgnoredWithError405) {
   s.labelStructure(S(2), {99});
   s.ph.closeStructure();
   s.expectIgnored([&] { return s.ph.retrieveAllStructures(sampleArchive()); }, ErrorCode::ArchiveConflictAbandon,
-                  "RETRIEVE STRUCTURES");
+                  "RETRIEVE ALL STRUCTURES");
   EXPECT_FALSE(s.ph.store().exists(S(1)));  // the whole list was abandoned
 }
 

@@ -26,6 +26,7 @@ inline std::string runProgram(const std::string& name, const std::string& text, 
   script::ScriptOptions options;
   options.symbolic = true;
   options.maxLoopIterations = 2000;
+  options.allowArchiveFiles = false;  // arbitrary text must not write files
   script::Interpreter interpreter(phigs, options, {}, out, diagnostics);
   rejected = false;
   try {

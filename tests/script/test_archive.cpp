@@ -6,7 +6,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
+#include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <limits>
 #include <numbers>
 #include <unistd.h>
@@ -174,4 +178,215 @@ TEST(ArchiveFile, WritesAtomicallyAndReportsFailures) {
   EXPECT_EQ(writeArchiveFile(missing, run.phigs).substr(0, 14), "cannot create ");
   EXPECT_FALSE(std::filesystem::exists(missing));
   std::filesystem::remove_all(dir);
+}
+
+// ---- Archive files opened by a program: OPEN ARCHIVE FILE, ARCHIVE, RETRIEVE, conflicts
+
+namespace {
+
+/// A scratch directory for archive files, removed at the end of the test.
+struct ArchiveDir {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                              ("phigs_archive_file_" + std::to_string(::getpid()) + "_" +
+                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  ArchiveDir() { std::filesystem::create_directories(dir); }
+  ~ArchiveDir() { std::filesystem::remove_all(dir); }
+  std::string path(const std::string& name = "a.phs") const { return (dir / name).string(); }
+};
+
+std::string readFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+void writeFile(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+/// The label values of a structure's LABEL elements, or {-1} if it does not exist.
+std::vector<int> labels(const Phigs& ph, int id) {
+  const Structure* s = ph.store().find(StructureId{id});
+  if (!s) return {-1};
+  std::vector<int> out;
+  for (const Element& e : s->elements())
+    if (const auto* l = std::get_if<Label>(&e)) out.push_back(l->label);
+  return out;
+}
+
+/// Writes an archive holding structure 1 (LABEL 1, EXECUTE 2) and 2 (LABEL 2) to `path`.
+void writeTwoStructureArchive(const std::string& path) {
+  ScriptRun run;
+  run("OPEN STRUCTURE (1)\nLABEL (1)\nEXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\nOPEN STRUCTURE (2)\nLABEL (2)\nCLOSE STRUCTURE\n"
+      "OPEN ARCHIVE FILE (1, \"" + path + "\")\nARCHIVE ALL STRUCTURES (1)\nCLOSE ARCHIVE FILE (1)\n");
+  ASSERT_EQ(run.err.str(), "");
+}
+
+std::string open(const std::string& path) { return "OPEN ARCHIVE FILE (1, \"" + path + "\")\n"; }
+
+} // namespace
+
+TEST(ArchiveStatements, RetrievalConflictsFollowAbandonMaintainAndUpdate) {
+  ArchiveDir d;
+  writeTwoStructureArchive(d.path());
+  const std::string session = "OPEN STRUCTURE (1)\nLABEL (9)\nCLOSE STRUCTURE\n" + open(d.path());
+  {
+    ScriptRun run;  // the ISO default retrieval flag is ABANDON: nothing is retrieved
+    run(session + "RETRIEVE ALL STRUCTURES (1)\n");
+    EXPECT_EQ(run.err.str(), "test.phs:5:1: error 405 in RETRIEVE ALL STRUCTURES: Ignoring function, name conflict "
+                             "occurred while conflict resolution flag has value ABANDON\n");
+    EXPECT_EQ(labels(run.phigs, 1), std::vector<int>{9});
+    EXPECT_EQ(labels(run.phigs, 2), std::vector<int>{-1});
+  }
+  {
+    ScriptRun run;  // MAINTAIN: the store's 1 stays, 2 arrives
+    run(session + "SET CONFLICT RESOLUTION (UPDATE, MAINTAIN)\nRETRIEVE ALL STRUCTURES (1)\n");
+    EXPECT_EQ(run.err.str(), "");
+    EXPECT_EQ(labels(run.phigs, 1), std::vector<int>{9});
+    EXPECT_EQ(labels(run.phigs, 2), std::vector<int>{2});
+  }
+  {
+    ScriptRun run;  // UPDATE: the store's 1 is emptied and refilled; its posting stays
+    run(session + "POST STRUCTURE (1)\nSET CONFLICT RESOLUTION (UPDATE, UPDATE)\nRETRIEVE STRUCTURES (1, (1))\n");
+    EXPECT_EQ(run.err.str(), "");
+    EXPECT_EQ(labels(run.phigs, 1), std::vector<int>{1});
+    EXPECT_EQ(labels(run.phigs, 2), std::vector<int>{});  // created empty by the EXECUTE
+    EXPECT_EQ(run.phigs.workstation(WorkstationId{1})->postedStructures().size(), 1u);
+  }
+  {
+    ScriptRun run;  // networks: 1 brings 2; a missing identifier is warning 408 and an empty structure
+    run(open(d.path()) + "RETRIEVE STRUCTURE NETWORKS (1, (1))\nRETRIEVE STRUCTURES (1, (7))\n");
+    EXPECT_EQ(labels(run.phigs, 2), std::vector<int>{2});
+    EXPECT_EQ(labels(run.phigs, 7), std::vector<int>{});
+    EXPECT_NE(run.err.str().find("test.phs:3:1: warning 408 in RETRIEVE STRUCTURES"), std::string::npos) << run.err.str();
+  }
+}
+
+TEST(ArchiveStatements, ArchivalConflictsFollowAbandonMaintainAndUpdate) {
+  ArchiveDir d;
+  writeTwoStructureArchive(d.path());
+  const std::string before = readFile(d.path());
+  const std::string session = "OPEN STRUCTURE (1)\nLABEL (5)\nCLOSE STRUCTURE\nOPEN STRUCTURE (3)\nLABEL (3)\nCLOSE STRUCTURE\n" +
+                              open(d.path());
+  auto archived = [&](int id) {
+    ScriptRun reader;
+    reader(open(d.path()) + "SET CONFLICT RESOLUTION (UPDATE, UPDATE)\nRETRIEVE ALL STRUCTURES (1)\n");
+    return labels(reader.phigs, id);
+  };
+  {
+    ScriptRun run;
+    run(session + "SET CONFLICT RESOLUTION (ABANDON, ABANDON)\nARCHIVE ALL STRUCTURES (1)\n");
+    EXPECT_NE(run.err.str().find("error 405 in ARCHIVE ALL STRUCTURES"), std::string::npos);
+    EXPECT_EQ(readFile(d.path()), before);  // nothing written
+  }
+  {
+    ScriptRun run;
+    run(session + "SET CONFLICT RESOLUTION (MAINTAIN, ABANDON)\nARCHIVE ALL STRUCTURES (1)\n");
+    EXPECT_EQ(run.err.str(), "");
+    EXPECT_EQ(archived(1), std::vector<int>{1});  // the archive's copy stays
+    EXPECT_EQ(archived(3), std::vector<int>{3});  // the new one is added
+  }
+  {
+    ScriptRun run;  // the ISO default archival flag is UPDATE
+    run(session + "ARCHIVE STRUCTURES (1, (1, 42))\nRETRIEVE STRUCTURE IDENTIFIERS (1)\n");
+    EXPECT_EQ(run.err.str(), "");
+    EXPECT_EQ(archived(1), std::vector<int>{5});
+    EXPECT_EQ(run.out.str(), "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1 2 3\n");  // 42 is not in the store: skipped
+  }
+  {
+    ScriptRun run;
+    run(open(d.path()) + "DELETE STRUCTURES FROM ARCHIVE (1, (3, 99))\nINQUIRE ALL CONFLICTING STRUCTURES (1)\n"
+                         "DELETE ALL STRUCTURES FROM ARCHIVE (1)\nRETRIEVE STRUCTURE IDENTIFIERS (1)\n");
+    EXPECT_EQ(run.err.str(), "test.phs:2:1: warning 407 in DELETE STRUCTURES FROM ARCHIVE: Warning, some of the "
+                             "specified structures do not exist on the archive file\n");
+    EXPECT_EQ(run.out.str(), "CONFLICTING STRUCTURES 1:\nARCHIVE 1 STRUCTURE IDENTIFIERS:\n");
+  }
+}
+
+TEST(ArchiveStatements, ADamagedArchiveIsRefusedWithALocatedNoteAndChangesNothing) {
+  ArchiveDir d;
+  ScriptRun writer;
+  writer("FOR i = 1 TO 3\nOPEN STRUCTURE (i)\nLABEL (i)\nPOLYLINE 3 ((0, 0, 0), (1, 1, i))\nCLOSE STRUCTURE\nEND FOR\n" +
+         open(d.path("good.phs")) + "ARCHIVE ALL STRUCTURES (1)\n");
+  const std::string good = readFile(d.path("good.phs"));
+  ASSERT_GT(good.size(), 200u);
+  const std::size_t half = good.size() / 2;
+  const std::size_t lineCut = good.rfind('\n', good.size() - 2) + 1;  // just before the seal line
+  std::string digit = good;
+  digit[digit.find("LABEL (2)") + 7] = '7';  // still a valid program: only the checksum knows
+  const struct {
+    const char* name;
+    std::string text;
+    std::string note;
+  } cases[] = {
+      {"half.phs", good.substr(0, half), "truncated archive"},
+      {"lines.phs", good.substr(0, lineCut), "truncated archive"},
+      {"digit.phs", digit, "damaged archive: the contents do not match the checksum"},
+      {"program.phs", "OPEN STRUCTURE (1)\nCLOSE STRUCTURE\n", "not a phigs archive"},
+      {"empty.phs", "", "not a phigs archive"},
+  };
+  for (const auto& c : cases) {
+    writeFile(d.path(c.name), c.text);
+    ScriptRun run;
+    run("OPEN STRUCTURE (50)\nLABEL (5)\nCLOSE STRUCTURE\n" + open(d.path(c.name)) + "RETRIEVE ALL STRUCTURES (1)\n");
+    const std::string err = run.err.str();
+    EXPECT_EQ(err.rfind("test.phs:4:1: error 403 in OPEN ARCHIVE FILE: Ignoring function, the archive file is not a "
+                        "PHIGS archive file\n" + d.path(c.name) + ":", 0), 0u) << c.name << "\n" << err;
+    EXPECT_NE(err.find(c.note), std::string::npos) << c.name << "\n" << err;
+    EXPECT_NE(err.find("test.phs:5:1: error 7 in RETRIEVE ALL STRUCTURES"), std::string::npos) << c.name;
+    EXPECT_EQ(run.phigs.inquireStructureIdentifiers(), std::vector<StructureId>{StructureId{50}}) << c.name;
+    EXPECT_EQ(readFile(d.path(c.name)), c.text) << c.name;  // the damaged file is left as it was
+  }
+  // The truncation is located at the line where the seal should be.
+  writeFile(d.path("lines.phs"), good.substr(0, lineCut));
+  ScriptRun run;
+  run(open(d.path("lines.phs")));
+  const int lastLine = static_cast<int>(std::count(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(lineCut), '\n'));  // its last line
+  EXPECT_NE(run.err.str().find(d.path("lines.phs") + ":" + std::to_string(lastLine) + ":1: error: truncated archive"),
+            std::string::npos)
+      << run.err.str();
+}
+
+TEST(ArchiveStatements, AnErrorInsideASealedArchiveIsLocatedInTheArchive) {
+  // A file that is sealed correctly but whose statements fail (hand-made): the archive's own
+  // diagnostic, with line, column and caret, is the note.
+  ArchiveDir d;
+  const std::string body = "// ARCHIVE STRUCTURES: the structure store as a structure program.\nOPEN STRUCTURE (1)\nLABEL (x)\n";
+  std::uint64_t hash = 14695981039346656037ull;
+  for (char c : body) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char seal[80];
+  std::snprintf(seal, sizeof seal, "// END OF ARCHIVE: 1 structures, fnv1a64 %016llx\n", static_cast<unsigned long long>(hash));
+  writeFile(d.path(), body + seal);
+  ScriptRun run;
+  run(open(d.path()));
+  EXPECT_NE(run.err.str().find(d.path() + ":3:8: error: "), std::string::npos) << run.err.str();
+  EXPECT_TRUE(run.interpreter.archives().empty());
+}
+
+TEST(ArchiveStatements, ErrorsOfTheArchiveFunctions) {
+  ArchiveDir d;
+  ScriptRun run;
+  run("RETRIEVE ALL STRUCTURES (1)\n" + open(d.path()) + open(d.path("b.phs")) + "CLOSE ARCHIVE FILE (2)\n" +
+      "OPEN ARCHIVE FILE (3, \"" + d.path("no such dir/x.phs") + "\")\n");
+  const std::string err = run.err.str();
+  EXPECT_NE(err.find("test.phs:1:1: error 7 in RETRIEVE ALL STRUCTURES"), std::string::npos) << err;
+  EXPECT_NE(err.find("test.phs:3:1: error 402 in OPEN ARCHIVE FILE"), std::string::npos) << err;
+  EXPECT_NE(err.find("test.phs:4:1: error 404 in CLOSE ARCHIVE FILE"), std::string::npos) << err;
+  EXPECT_NE(err.find("test.phs:5:1: error 400 in OPEN ARCHIVE FILE"), std::string::npos) << err;
+  EXPECT_NE(err.find("cannot create"), std::string::npos) << err;
+  EXPECT_TRUE(std::filesystem::exists(d.path()));  // a missing archive file is created, empty
+  std::string many;
+  for (int i = 10; i < 18; ++i) many += "OPEN ARCHIVE FILE (" + std::to_string(i) + ", \"" + d.path(std::to_string(i)) + "\")\n";
+  ScriptRun full;
+  full(many + "OPEN ARCHIVE FILE (99, \"" + d.path("99") + "\")\nINQUIRE ARCHIVE FILES\n");
+  EXPECT_EQ(full.err.str(), "test.phs:9:1: error 401 in OPEN ARCHIVE FILE: Ignoring function, opening this archive "
+                            "file would exceed the maximum number of simultaneously open archive files\n");
+  EXPECT_EQ(full.interpreter.archives().size(), 8u);
+}
+
+TEST(ArchiveStatements, AHostCanTurnArchiveFilesOff) {
+  ArchiveDir d;
+  ScriptOptions options;
+  options.allowArchiveFiles = false;
+  ScriptRun run(options);
+  run(open(d.path()));
+  EXPECT_EQ(run.err.str(), "test.phs:1:1: error 400 in OPEN ARCHIVE FILE: Ignoring function, the archive file cannot be "
+                           "opened\n  archive files are turned off in this session\n");
+  EXPECT_FALSE(std::filesystem::exists(d.path()));
 }

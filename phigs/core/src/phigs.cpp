@@ -426,12 +426,16 @@ ErrorCode Phigs::retrieveAllStructures(const ArchivedStructures& archive) {
   std::vector<StructureId> all;
   all.reserve(archive.size());
   for (const auto& [id, elements] : archive) all.push_back(id);
-  return retrieveStructures(archive, all);
+  return retrieve(archive, all, "RETRIEVE ALL STRUCTURES");
 }
 
 ErrorCode Phigs::retrieveStructures(const ArchivedStructures& archive,
                                     const std::vector<StructureId>& requested) {
-  constexpr std::string_view fn = "RETRIEVE STRUCTURES";
+  return retrieve(archive, requested, "RETRIEVE STRUCTURES");
+}
+
+ErrorCode Phigs::retrieve(const ArchivedStructures& archive, const std::vector<StructureId>& requested,
+                          std::string_view fn) {
   // Decide everything first; change nothing until the whole retrieval is known to succeed.
   std::vector<StructureId> writes;  // structures whose content the archive replaces
   std::vector<StructureId> missing;

@@ -1,10 +1,17 @@
 #include <phigs/script/archive.hpp>
 
+#include <phigs/script/interpreter.hpp>
+#include <phigs/script/parser.hpp>
+
 #include <charconv>
+#include <cstdint>
+#include <streambuf>
+#include <string_view>
 
 #include <cctype>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <ostream>
@@ -169,9 +176,75 @@ std::string describeElement(const Element& element) {
   return out;
 }
 
+namespace {
+
+/// FNV-1a, 64 bit: detects damage to an archive (not an adversary), in one pass, no dependency.
+class Fnv1a {
+ public:
+  void add(const char* data, std::size_t size) noexcept {
+    for (std::size_t i = 0; i < size; ++i) {
+      hash_ ^= static_cast<unsigned char>(data[i]);
+      hash_ *= 1099511628211ull;
+    }
+  }
+  std::uint64_t value() const noexcept { return hash_; }
+
+ private:
+  std::uint64_t hash_ = 14695981039346656037ull;
+};
+
+/// Forwards everything to another buffer, hashing it on the way.
+class HashingBuffer : public std::streambuf {
+ public:
+  explicit HashingBuffer(std::streambuf* target) : target_(target) {}
+  std::uint64_t hash() const noexcept { return hash_.value(); }
+
+ protected:
+  int_type overflow(int_type c) override {
+    if (traits_type::eq_int_type(c, traits_type::eof())) return traits_type::not_eof(c);
+    const char ch = traits_type::to_char_type(c);
+    hash_.add(&ch, 1);
+    return target_->sputc(ch);
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    hash_.add(s, static_cast<std::size_t>(n));
+    return target_->sputn(s, n);
+  }
+
+ private:
+  std::streambuf* target_;
+  Fnv1a hash_;
+};
+
+constexpr std::string_view archiveHeader = "// ARCHIVE STRUCTURES: the structure store as a structure program.\n";
+constexpr std::string_view trailerStart = "// END OF ARCHIVE: ";
+
+std::string hex16(std::uint64_t v) {
+  char buffer[17];
+  std::snprintf(buffer, sizeof buffer, "%016llx", static_cast<unsigned long long>(v));
+  return buffer;
+}
+
+void writeArchiveBody(std::ostream& out, const Phigs& phigs);
+
+} // namespace
+
 void writeArchive(std::ostream& out, const Phigs& phigs) {
-  out << "// ARCHIVE STRUCTURES: the structure store as a structure program.\n"
-         "// Rebuild it with `phigs run FILE`. Numbers are exact (shortest round-trip form).\n";
+  HashingBuffer hashing(out.rdbuf());
+  std::ostream hashed(&hashing);
+  writeArchiveBody(hashed, phigs);
+  if (!hashed) out.setstate(std::ios::badbit);
+  // The last line seals the archive: a cut-short or changed file no longer matches it.
+  out << trailerStart << phigs.store().structureCount() << " structures, fnv1a64 " << hex16(hashing.hash())
+      << '\n';
+}
+
+namespace {
+
+void writeArchiveBody(std::ostream& out, const Phigs& phigs) {
+  out << archiveHeader
+      << "// Rebuild it with `phigs run FILE`. Numbers are exact (shortest round-trip form). The\n"
+         "// last line seals the file for OPEN ARCHIVE FILE; edit a copy, not an archive.\n";
   const StructureStore& store = phigs.store();
   for (StructureId id : store.identifiers()) {
     out << "\nOPEN STRUCTURE (" << toInt(id) << ")\n";
@@ -237,6 +310,8 @@ void writeArchive(std::ostream& out, const Phigs& phigs) {
   }
 }
 
+} // namespace
+
 std::string writeArchiveFile(const std::string& path, const Phigs& phigs) {
   namespace fs = std::filesystem;
   const fs::path target(path);
@@ -262,6 +337,74 @@ std::string writeArchiveFile(const std::string& path, const Phigs& phigs) {
     return "cannot rename " + temporary.string() + " to " + path + ": " + error.message();
   }
   return {};
+}
+
+std::string writeArchiveFile(const std::string& path, ArchivedStructures& structures) {
+  Phigs scratch;
+  scratch.setErrorHandler([](ErrorCode, std::string_view) {});
+  scratch.retrieveAllStructures(structures);
+  std::string failure = writeArchiveFile(path, scratch);
+  if (failure.empty())
+    for (StructureId id : scratch.store().identifiers()) structures.try_emplace(id);  // added empty
+  return failure;
+}
+
+ArchivedStructures readArchive(const SourceFile& file) {
+  const std::string& text = file.text;
+  auto at = [&file](std::size_t offset, const std::string& message) {
+    SourceLocation where{&file, offset, 1, 1};
+    for (std::size_t i = 0; i < offset && i < file.text.size(); ++i) {
+      if (file.text[i] == '\n') {
+        ++where.line;
+        where.column = 1;
+      } else if ((static_cast<unsigned char>(file.text[i]) & 0xC0) != 0x80) {
+        ++where.column;
+      }
+    }
+    return ScriptError(where, message);
+  };
+  if (text.compare(0, archiveHeader.size(), archiveHeader) != 0)
+    throw at(0, "not a phigs archive: the first line must be '" +
+                    std::string(archiveHeader.substr(0, archiveHeader.size() - 1)) + "'");
+  // The seal is the last line; everything before it is what its checksum covers.
+  const std::size_t end = !text.empty() && text.back() == '\n' ? text.size() - 1 : text.size();
+  const std::size_t lastLine = text.rfind('\n', end == 0 ? 0 : end - 1);
+  const std::size_t sealStart = lastLine == std::string::npos ? 0 : lastLine + 1;
+  const std::string_view seal(text.data() + sealStart, end - sealStart);
+  if (seal.substr(0, trailerStart.size()) != trailerStart || text.back() != '\n')
+    throw at(sealStart, "truncated archive: the last line is not the \"" + std::string(trailerStart) +
+                            "...\" seal (the file was cut short or is not finished)");
+  unsigned long long count = 0;
+  char hash[17] = {};
+  char extra = 0;
+  const std::string sealText(seal.substr(trailerStart.size()));
+  if (std::sscanf(sealText.c_str(), "%llu structures, fnv1a64 %16[0-9a-f]%c", &count, hash, &extra) != 2 ||
+      std::strlen(hash) != 16)
+    throw at(sealStart, "damaged archive: the seal line is malformed");
+  Fnv1a contents;
+  contents.add(text.data(), sealStart);
+  if (hex16(contents.value()) != hash)
+    throw at(sealStart, "damaged archive: the contents do not match the checksum " + std::string(hash) +
+                            " of the seal (the file was changed or corrupted after it was written)");
+  Phigs scratch;
+  // OPEN WORKSTATION lines of the archive open plain workstations: only the structures matter.
+  scratch.registerWorkstationType("archive", [](WorkstationId id, const std::string&) {
+    return std::make_unique<Workstation>(id, "archive");
+  });
+  ScriptOptions options;
+  options.strict = true;
+  options.defaultWorkstationType = "archive";
+  std::ostringstream ignored;
+  {
+    Interpreter interpreter(scratch, options, {}, ignored, ignored);
+    interpreter.run(parse(file));
+  }
+  if (scratch.store().structureCount() != count)
+    throw at(sealStart, "damaged archive: the seal counts " + std::to_string(count) + " structures, the file holds " +
+                            std::to_string(scratch.store().structureCount()));
+  ArchivedStructures out;
+  for (StructureId id : scratch.store().identifiers()) out.emplace(id, scratch.store().find(id)->elements());
+  return out;
 }
 
 } // namespace phigs::script

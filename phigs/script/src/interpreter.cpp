@@ -193,12 +193,13 @@ void Interpreter::loop(const Statement& s) {
   else variables_.erase(s.name);
 }
 
-void Interpreter::reportPhigsError(ErrorCode code, std::string_view function) {
+void Interpreter::reportPhigsError(ErrorCode code, std::string_view function, std::string_view detail) {
   const bool warning = isWarning(code);
   const std::string where = current_ ? formatLocation(current_->where) : std::string("<session>");
-  const std::string line = where + ": " + (warning ? "warning " : "error ") +
-                           std::to_string(static_cast<int>(code)) + " in " + std::string(function) +
-                           ": " + std::string(errorText(code)) + "\n";
+  std::string line = where + ": " + (warning ? "warning " : "error ") +
+                     std::to_string(static_cast<int>(code)) + " in " + std::string(function) + ": " +
+                     std::string(errorText(code)) + "\n";
+  if (!detail.empty()) line += std::string(detail) + (detail.back() == '\n' ? "" : "\n");
   diagnostics_ << line;
   if (warning) return;
   ++phigsErrors_;

@@ -5,6 +5,9 @@
 #include <phigs/trace.hpp>
 
 #include <cctype>
+#include <filesystem>
+#include <fstream>
+#include <set>
 #include <cstdint>
 #include <ostream>
 
@@ -115,6 +118,100 @@ void printPaths(Interpreter& in, const char* title, StructureId id, const Inquir
 }
 
 using Table = std::map<std::string, StatementInfo>;
+
+// ---- Archive files: the interpreter keeps each open archive's structures; every function
+// that changes one writes the whole file again, atomically, or changes nothing.
+
+/// Simultaneously open archive files (error 401 beyond).
+constexpr std::size_t maxOpenArchives = 8;
+
+ConflictResolution conflictResolution(const Interpreter& in, const Expr& e) {
+  static constexpr ConflictResolution values[] = {ConflictResolution::Maintain, ConflictResolution::Abandon,
+                                                  ConflictResolution::Update};
+  return values[in.keyword(e, {{"MAINTAIN"}, {"ABANDON"}, {"UPDATE"}}, "conflict resolution")];
+}
+
+/// The open archive named by `e`, or nullptr after reporting error 7 (none open) or 404.
+Interpreter::OpenArchive* openArchive(Interpreter& in, const Expr& e, const char* function) {
+  auto& archives = in.archives();
+  if (archives.empty()) {
+    in.reportPhigsError(ErrorCode::RequiresArchiveOpen, function);
+    return nullptr;
+  }
+  const auto it = archives.find(in.integer(e));
+  if (it == archives.end()) {
+    in.reportPhigsError(ErrorCode::ArchiveNotOpen, function);
+    return nullptr;
+  }
+  return &it->second;
+}
+
+std::vector<StructureId> structureIds(const Interpreter& in, const Expr& e) {
+  std::vector<StructureId> ids;
+  for (int id : in.integers(e)) ids.push_back(StructureId{id});
+  return ids;
+}
+
+/// The requested structures and every structure they execute, as held by `archive`.
+std::vector<StructureId> archivedNetworks(const ArchivedStructures& archive, const std::vector<StructureId>& roots) {
+  std::vector<StructureId> order, stack(roots.rbegin(), roots.rend());
+  std::set<StructureId> seen;
+  while (!stack.empty()) {
+    const StructureId id = stack.back();
+    stack.pop_back();
+    if (!seen.insert(id).second) continue;
+    order.push_back(id);
+    if (const auto it = archive.find(id); it != archive.end())
+      for (const Element& e : it->second)
+        if (const StructureId* child = executedStructure(e)) stack.push_back(*child);
+  }
+  return order;
+}
+
+/// Replaces the archive's structures by `updated`, writing the file first; error 400 (with the
+/// reason) and no change if the file cannot be written.
+void commitArchive(Interpreter& in, Interpreter::OpenArchive& archive, ArchivedStructures updated, const char* function) {
+  const std::string failure = writeArchiveFile(archive.path, updated);
+  if (!failure.empty()) return in.reportPhigsError(ErrorCode::ArchiveCannotOpen, function, "  " + failure);
+  archive.structures = std::move(updated);
+}
+
+/// ARCHIVE STRUCTURES and its variants: identifiers already in the archive are conflicts,
+/// resolved by the archival flag (ABANDON: error 405, nothing written; MAINTAIN: the archive's
+/// copy stays; UPDATE: replaced). Identifiers not in the CSS are skipped.
+void archiveStructures(Interpreter& in, const Expr& archiveArg, const std::vector<StructureId>& ids, const char* function) {
+  Interpreter::OpenArchive* archive = openArchive(in, archiveArg, function);
+  if (!archive) return;
+  const StructureStore& store = in.phigs().store();
+  const ConflictResolution resolution = in.phigs().inquireConflictResolution().first;
+  bool conflict = false;
+  for (StructureId id : ids) conflict = conflict || (store.exists(id) && archive->structures.contains(id));
+  if (conflict && resolution == ConflictResolution::Abandon)
+    return in.reportPhigsError(ErrorCode::ArchiveConflictAbandon, function);
+  ArchivedStructures updated = archive->structures;
+  for (StructureId id : ids) {
+    if (!store.exists(id)) continue;
+    if (updated.contains(id) && resolution == ConflictResolution::Maintain) continue;
+    updated[id] = store.find(id)->elements();
+  }
+  commitArchive(in, *archive, std::move(updated), function);
+}
+
+void retrieve(Interpreter& in, const Expr& archiveArg, const std::vector<StructureId>* ids, bool networks, const char* function) {
+  Interpreter::OpenArchive* archive = openArchive(in, archiveArg, function);
+  if (!archive) return;
+  if (!ids) {
+    in.phigs().retrieveAllStructures(archive->structures);
+    return;
+  }
+  in.phigs().retrieveStructures(archive->structures, networks ? archivedNetworks(archive->structures, *ids) : *ids);
+}
+
+void printIds(Interpreter& in, const std::string& title, const std::vector<StructureId>& ids) {
+  in.out() << title << ':';
+  for (StructureId id : ids) in.out() << ' ' << toInt(id);
+  in.out() << '\n';
+}
 
 Table makeTable() {
   Table t;
@@ -409,6 +506,111 @@ Table makeTable() {
       for (const PickPathItem& item : *r.value)
         in.out() << " (" << toInt(item.structure) << ", " << item.pickIdentifier << ", " << item.element << ")";
     in.out() << '\n';
+  });
+
+  // ---- Archive files (ARCHIVE / RETRIEVE with SET CONFLICT RESOLUTION)
+  add("SET CONFLICT RESOLUTION", 2, 2, "archival, retrieval: MAINTAIN | ABANDON | UPDATE", [](Interpreter& in, const Args& a) {
+    in.phigs().setConflictResolution(conflictResolution(in, a[0]), conflictResolution(in, a[1]));
+  });
+  add("OPEN ARCHIVE FILE", 2, 2, "archive, \"file\"", [](Interpreter& in, const Args& a) {
+    static constexpr const char* function = "OPEN ARCHIVE FILE";
+    const int id = in.integer(a[0]);
+    const std::string& path = in.string(a[1]);
+    auto& archives = in.archives();
+    if (archives.contains(id)) return in.reportPhigsError(ErrorCode::ArchiveIdentifierInUse, function);
+    if (archives.size() >= maxOpenArchives) return in.reportPhigsError(ErrorCode::TooManyArchives, function);
+    if (!in.options().allowArchiveFiles)
+      return in.reportPhigsError(ErrorCode::ArchiveCannotOpen, function, "  archive files are turned off in this session");
+    Interpreter::OpenArchive archive{path, {}};
+    std::error_code error;
+    if (!std::filesystem::exists(path, error)) {
+      // ISO: an archive file that does not exist is created, empty.
+      const std::string failure = writeArchiveFile(path, archive.structures);
+      if (!failure.empty()) return in.reportPhigsError(ErrorCode::ArchiveCannotOpen, function, "  " + failure);
+      archives.emplace(id, std::move(archive));
+      return;
+    }
+    std::ifstream file(path, std::ios::binary);
+    if (!file) return in.reportPhigsError(ErrorCode::ArchiveCannotOpen, function, "  cannot read '" + path + "'");
+    SourceFile source{path, {}};
+    char buffer[1 << 16];
+    while (file) {
+      file.read(buffer, sizeof buffer);
+      source.text.append(buffer, static_cast<std::size_t>(file.gcount()));
+      if (source.text.size() > maxSourceBytes)
+        return in.reportPhigsError(ErrorCode::NotAnArchive, function,
+                                   "  " + path + ": larger than the " + std::to_string(maxSourceBytes >> 20) +
+                                       " MiB limit of structure programs");
+    }
+    if (file.bad()) return in.reportPhigsError(ErrorCode::ArchiveCannotOpen, function, "  cannot read '" + path + "'");
+    try {
+      archive.structures = readArchive(source);
+    } catch (const ScriptError& e) {
+      return in.reportPhigsError(ErrorCode::NotAnArchive, function, e.diagnostic());
+    }
+    archives.emplace(id, std::move(archive));
+  });
+  add("CLOSE ARCHIVE FILE", 1, 1, "archive", [](Interpreter& in, const Args& a) {
+    if (openArchive(in, a[0], "CLOSE ARCHIVE FILE")) in.archives().erase(in.integer(a[0]));
+  });
+  add("ARCHIVE STRUCTURES", 2, 2, "archive, (structures)", [](Interpreter& in, const Args& a) {
+    archiveStructures(in, a[0], structureIds(in, a[1]), "ARCHIVE STRUCTURES");
+  });
+  add("ARCHIVE STRUCTURE NETWORKS", 2, 2, "archive, (structures)", [](Interpreter& in, const Args& a) {
+    std::vector<StructureId> ids;
+    std::set<StructureId> seen;
+    for (StructureId root : structureIds(in, a[1]))
+      for (StructureId id : in.phigs().store().network(root))
+        if (seen.insert(id).second) ids.push_back(id);
+    archiveStructures(in, a[0], ids, "ARCHIVE STRUCTURE NETWORKS");
+  });
+  add("ARCHIVE ALL STRUCTURES", 1, 1, "archive", [](Interpreter& in, const Args& a) {
+    archiveStructures(in, a[0], in.phigs().store().identifiers(), "ARCHIVE ALL STRUCTURES");
+  });
+  add("RETRIEVE STRUCTURES", 2, 2, "archive, (structures)", [](Interpreter& in, const Args& a) {
+    const std::vector<StructureId> ids = structureIds(in, a[1]);
+    retrieve(in, a[0], &ids, false, "RETRIEVE STRUCTURES");
+  });
+  add("RETRIEVE STRUCTURE NETWORKS", 2, 2, "archive, (structures)", [](Interpreter& in, const Args& a) {
+    const std::vector<StructureId> ids = structureIds(in, a[1]);
+    retrieve(in, a[0], &ids, true, "RETRIEVE STRUCTURE NETWORKS");
+  });
+  add("RETRIEVE ALL STRUCTURES", 1, 1, "archive", [](Interpreter& in, const Args& a) {
+    retrieve(in, a[0], nullptr, false, "RETRIEVE ALL STRUCTURES");
+  });
+  add("RETRIEVE STRUCTURE IDENTIFIERS", 1, 1, "archive", [](Interpreter& in, const Args& a) {
+    const Interpreter::OpenArchive* archive = openArchive(in, a[0], "RETRIEVE STRUCTURE IDENTIFIERS");
+    if (!archive) return;
+    std::vector<StructureId> ids;
+    for (const auto& [id, elements] : archive->structures) ids.push_back(id);
+    printIds(in, "ARCHIVE " + std::to_string(in.integer(a[0])) + " STRUCTURE IDENTIFIERS", ids);
+  });
+  add("DELETE STRUCTURES FROM ARCHIVE", 2, 2, "archive, (structures)", [](Interpreter& in, const Args& a) {
+    static constexpr const char* function = "DELETE STRUCTURES FROM ARCHIVE";
+    Interpreter::OpenArchive* archive = openArchive(in, a[0], function);
+    if (!archive) return;
+    ArchivedStructures updated = archive->structures;
+    bool missing = false;
+    for (StructureId id : structureIds(in, a[1])) missing = updated.erase(id) == 0 || missing;
+    if (missing) in.reportPhigsError(ErrorCode::ArchiveMissingStructures, function);  // warning, once
+    commitArchive(in, *archive, std::move(updated), function);
+  });
+  add("DELETE ALL STRUCTURES FROM ARCHIVE", 1, 1, "archive", [](Interpreter& in, const Args& a) {
+    static constexpr const char* function = "DELETE ALL STRUCTURES FROM ARCHIVE";
+    if (Interpreter::OpenArchive* archive = openArchive(in, a[0], function)) commitArchive(in, *archive, {}, function);
+  });
+  add("INQUIRE ARCHIVE FILES", 0, 0, "", [](Interpreter& in, const Args&) {
+    in.out() << "ARCHIVE FILES:";
+    for (const auto& [id, archive] : in.archives()) in.out() << " (" << id << ", " << quoted(archive.path) << ")";
+    in.out() << '\n';
+  });
+  add("INQUIRE ALL CONFLICTING STRUCTURES", 1, 1, "archive", [](Interpreter& in, const Args& a) {
+    const Interpreter::OpenArchive* archive = openArchive(in, a[0], "INQUIRE ALL CONFLICTING STRUCTURES");
+    if (!archive) return;
+    std::vector<StructureId> ids;
+    for (const auto& [id, elements] : archive->structures)
+      if (in.phigs().store().exists(id)) ids.push_back(id);
+    printIds(in, "CONFLICTING STRUCTURES " + std::to_string(in.integer(a[0])), ids);
   });
 
   // ---- Utilities that print (the matrix utilities are matrix functions, see below)

@@ -199,6 +199,9 @@ class Phigs {
   const StructureStore& store() const noexcept { return store_; }
 
  private:
+  /// RETRIEVE STRUCTURES under the name of the function that asked (for its errors).
+  ErrorCode retrieve(const ArchivedStructures& archive, const std::vector<StructureId>& requested,
+                     std::string_view function);
   ErrorCode report(ErrorCode code, std::string_view function) const;
   int openSize() const;
   /// Position (1-based) of the first LABEL `label` after element `after`, or 0.

@@ -2,6 +2,7 @@
 /// \file ARCHIVE STRUCTURES as a structure program: the store (and the workstations' postings
 /// and tables) written so that running the text rebuilds them exactly.
 #include <phigs/phigs.hpp>
+#include <phigs/script/source.hpp>
 
 #include <iosfwd>
 #include <string>
@@ -28,5 +29,19 @@ void writeArchive(std::ostream& out, const Phigs& phigs);
 /// writeArchive into a file atomically: a temporary file in the same directory is written,
 /// flushed and renamed over `path`. Returns an empty string or the reason it failed.
 std::string writeArchiveFile(const std::string& path, const Phigs& phigs);
+
+/// The same for a set of archived structures alone (no workstations): what OPEN ARCHIVE FILE
+/// keeps and ARCHIVE STRUCTURES writes back. On success `structures` becomes exactly what the
+/// file holds: a structure executed by an archived one but not archived itself is added empty
+/// (reading the file creates it, as EXECUTE STRUCTURE always does).
+std::string writeArchiveFile(const std::string& path, ArchivedStructures& structures);
+
+/// Reads an archive as OPEN ARCHIVE FILE does. The file must start with the archive header and
+/// end with the seal line writeArchive puts last (its structure count and checksum), so a file
+/// that was cut short or changed is refused before anything runs; then the program is run, with
+/// every PHIGS error fatal, in a scratch session. Throws ScriptError located in `file` (line and
+/// column of the damage where it can be found). Returns the structures only: an archive's
+/// workstation part is for `phigs run`.
+ArchivedStructures readArchive(const SourceFile& file);
 
 } // namespace phigs::script

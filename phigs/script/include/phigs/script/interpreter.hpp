@@ -30,6 +30,9 @@ struct ScriptOptions {
   std::string defaultWorkstationType = "trace";
   /// Upper bound on FOR loop iterations in one run, so that no program runs forever.
   std::uint64_t maxLoopIterations = 10'000'000;
+  /// OPEN ARCHIVE FILE may read and write files; a host running untrusted text (the fuzzer)
+  /// turns this off, and OPEN ARCHIVE FILE then fails with error 400.
+  bool allowArchiveFiles = true;
 };
 
 /// Callbacks into the host; empty functions are no-ops.
@@ -112,8 +115,18 @@ class Interpreter {
   /// Raises a PHIGS error for the current statement from a utility that failed (e.g. a view
   /// matrix evaluation); the statement is abandoned.
   [[noreturn]] void utilityFailed(ErrorCode code, const std::string& function) const;
-  /// Reports a PHIGS error of the current statement (as the session's error handler does).
-  void reportPhigsError(ErrorCode code, std::string_view function);
+  /// Reports a PHIGS error of the current statement (as the session's error handler does);
+  /// `detail`, if given, is printed on the next line (e.g. where an archive file is damaged).
+  void reportPhigsError(ErrorCode code, std::string_view function, std::string_view detail = {});
+
+  /// An archive file opened by OPEN ARCHIVE FILE: where it is and the structures it holds
+  /// (read when opened; written back, atomically, by every function that changes it).
+  struct OpenArchive {
+    std::string path;
+    ArchivedStructures structures;
+  };
+  /// Open archive files by archive identifier.
+  std::map<int, OpenArchive>& archives() noexcept { return archives_; }
   /// The hooks given by the host.
   const ScriptHooks& hooks() const noexcept { return hooks_; }
 
@@ -133,6 +146,7 @@ class Interpreter {
   std::ostream& diagnostics_;
   std::map<std::string, MatrixValue> matrices_;
   std::map<std::string, double> variables_;
+  std::map<int, OpenArchive> archives_;
   const Statement* current_ = nullptr;
   std::uint64_t iterations_ = 0;
   int phigsErrors_ = 0;
