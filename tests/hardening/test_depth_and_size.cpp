@@ -9,11 +9,13 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <functional>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
+#include <unistd.h>
 
 using namespace phigs;
 
@@ -158,9 +160,11 @@ TEST(DepthAndSize, AStructureOfOneMillionElementsTraversesEveryElement) {
   EXPECT_EQ(counter.elements, count - count / 1000);
 }
 
-TEST(DepthAndSize, AStructureOfOneHundredThousandElementsSurvivesArchiveAndRetrieve) {
-  // Programs are capped (script::maxSourceBytes); 10^5 elements keep this test fast.
-  constexpr int count = 100'000 / sizeDivisor;
+TEST(DepthAndSize, AStructureOfOneMillionElementsSurvivesAnArchiveFileAndRetrieve) {
+  // 10^6 elements make a 25 MB archive (programs are capped at 64 MiB): written atomically,
+  // sealed, opened (seal and checksum verified), run and retrieved into a session that already
+  // holds another structure.
+  constexpr int count = 1'000'000 / sizeDivisor;
   Phigs phigs;
   phigs.openStructure(S(1));
   for (int i = 0; i < count; ++i) {
@@ -170,9 +174,23 @@ TEST(DepthAndSize, AStructureOfOneHundredThousandElementsSurvivesArchiveAndRetri
       phigs.setPolylineColourIndex(i % 7);
   }
   phigs.closeStructure();
+  const std::string path = (std::filesystem::temp_directory_path() /
+                            ("phigs_million_" + std::to_string(::getpid()) + ".phs")).string();
+  ASSERT_EQ(script::writeArchiveFile(path, phigs), "");
   Phigs retrieved;
-  archiveAndRetrieve(phigs, retrieved);
-  EXPECT_EQ(contents(retrieved), contents(phigs));
+  std::ostringstream out, diagnostics;
+  {
+    script::Interpreter interpreter(retrieved, {}, {}, out, diagnostics);
+    const script::SourceFile program{"retrieve.phs", "OPEN STRUCTURE (2)\nLABEL (2)\nCLOSE STRUCTURE\n"
+                                                     "OPEN ARCHIVE FILE (1, " + script::quoted(path) + ")\n"
+                                                     "RETRIEVE ALL STRUCTURES (1)\nCLOSE ARCHIVE FILE (1)\n"};
+    interpreter.run(script::parse(program));
+  }
+  std::filesystem::remove(path);
+  EXPECT_EQ(diagnostics.str(), "");
+  ASSERT_TRUE(retrieved.store().exists(S(1)));
+  EXPECT_EQ(retrieved.store().find(S(1))->elements(), phigs.store().find(S(1))->elements());
+  EXPECT_EQ(retrieved.store().find(S(2))->size(), 1u);
 }
 
 // ---------------------------------------------------------------- cycles

@@ -539,3 +539,24 @@ TEST(VtkOffscreen, RendersWithNoXServerAtAll) {
   EXPECT_EQ(at(s.show(), 0.5, 0.5), red);
   if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
 }
+
+TEST(VtkOffscreen, AnExponentialNetworkIsDrawnUpToALimitWithAWarningNotUntilMemoryRunsOut) {
+  // 60 structures each executing the next twice: 2^60 paths. Structure 2 posted next to it
+  // (a square) must still be drawn: the limit is per posted structure.
+  Session s;
+  s.open();
+  for (int i = 10; i < 70; ++i)
+    s.structure(i, [i](Phigs& ph) {
+      ph.executeStructure(StructureId{i + 1});
+      ph.executeStructure(StructureId{i + 1});
+    });
+  s.structure(2, [](Phigs& ph) { solidSquare(ph, 2, 0.25, 0.25, 0.75, 0.75); });
+  s.phigs.postStructure(W1, StructureId{10}, 0.5);
+  s.phigs.postStructure(W1, StructureId{2}, 0.4);
+  ::testing::internal::CaptureStderr();
+  const Image image = s.show();
+  const std::string err = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(err, "phigs: warning: structure 10 was drawn only up to 20000000 EXECUTEs and primitives (its network "
+                 "has more instances than a picture can hold)\n");
+  EXPECT_EQ(at(image, 0.5, 0.5), red);
+}

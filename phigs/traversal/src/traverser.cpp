@@ -119,13 +119,19 @@ void Traverser::applyAttribute(const Element& element) {
       element);
 }
 
-const Structure* Traverser::findStructure(StructureId id) {
+Traverser::Entry Traverser::entryOf(StructureId id, const Structure& s) noexcept {
+  const TraversalStep* begin = s.steps().data();
+  return {id, &s, begin, begin + s.steps().size(), s.elements().data(), s.stepMatrices().data()};
+}
+
+const Traverser::Entry* Traverser::findStructure(StructureId id) {
   const auto key = static_cast<std::uint32_t>(toInt(id));
-  CachedStructure& slot = cache_[(key * 2654435761u) >> 24];  // Fibonacci hash to 8 bits
-  if (slot.structure && slot.id == id) return slot.structure;
+  Entry& slot = cache_[(key * 2654435761u) >> 24];  // Fibonacci hash to 8 bits
+  if (slot.structure && slot.id == id) return &slot;
   const Structure* found = store_.find(id);
-  slot = CachedStructure{id, found};
-  return found;
+  if (!found) return nullptr;
+  slot = entryOf(id, *found);
+  return &slot;
 }
 
 namespace {
@@ -144,19 +150,19 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
   state_ = TraversalState{};
   TraversalState& state = state_;
   state.local_ = state.global_ = state.composite_ = &identity;
-  cache_.assign(cacheSize, CachedStructure{StructureId{}, nullptr});
+  cache_.assign(cacheSize, Entry{StructureId{}, nullptr, nullptr, nullptr, nullptr, nullptr});
   undo_.clear();
   depth_ = 0;
   if (frames_.empty()) {
     framePointers_.push_back(&frames_.emplace_back());
     levels_.emplace_back();
   }
-  auto enter = [this](Frame& f, const Structure& s, StructureId id) {
-    f.begin = f.next = s.steps().data();
-    f.end = f.begin + s.size();
-    f.elements = s.elements().data();
-    f.matrices = s.stepMatrices().data();
-    f.id = id;
+  auto enter = [this](Frame& f, const Entry& e) {
+    f.begin = f.next = e.begin;
+    f.end = e.end;
+    f.elements = e.elements;
+    f.matrices = e.matrices;
+    f.id = e.id;
     f.undoMark = undo_.size();
   };
   // C = G·L, multiplied only when neither factor is the identity (then C is the other one).
@@ -180,12 +186,16 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
   std::size_t depth = 0;
   auto path = [&levels](std::size_t d) { return std::span<const PathLevel>(levels, d + 1); };
   Frame* frame = frames[0];
-  enter(*frame, *rootStructure, root);
+  enter(*frame, entryOf(root, *rootStructure));
   levels[0] = PathLevel{root, 0, 0};
   const TraversalStep* begin = frame->begin;
   const TraversalStep* next = frame->next;
   const TraversalStep* end = frame->end;
   const Matrix4* matrices = frame->matrices;
+  // The 1-based number of the element whose step was just taken, and that element; computed
+  // only where an observer, a child's path or an attribute needs them.
+  auto number = [&] { return static_cast<int>(next - begin); };
+  auto element = [&]() -> const Element& { return frame->elements[next - begin - 1]; };
 
   for (;;) {
     if (next == end) {
@@ -213,11 +223,6 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
       continue;
     }
     const TraversalStep step = *next++;
-    // The element number (1-based) of the step just taken; written to the path only when an
-    // observer or a child will read it.
-    auto number = [&] { return static_cast<int>(next - begin); };
-    auto element = [&]() -> const Element& { return frame->elements[next - begin - 1]; };
-
     switch (step.kind) {
       case TraversalStep::Kind::LocalTransformation: {
         const Matrix4& t = matrices[step.value];
@@ -241,10 +246,12 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
         break;
       case TraversalStep::Kind::Execute: {
         const StructureId childId = step.child();
-        const Structure* child = findStructure(childId);
+        const Entry* child = findStructure(childId);
         if (!child) continue;  // cannot happen: the store creates EXECUTE targets
         const int at = number();
-        levels[depth] = PathLevel{frame->id, at, state.pickIdentifier};
+        PathLevel& level = levels[depth];
+        level.element = at;
+        level.pickIdentifier = state.pickIdentifier;
         frame->next = next;
         const StructureId parentId = frame->id;
         const std::size_t parentDepth = depth++;
@@ -257,10 +264,10 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
         }
         depth_ = depth;
         frame = frames[depth];
-        enter(*frame, *child, childId);
-        begin = next = frame->begin;
-        end = frame->end;
-        matrices = frame->matrices;
+        enter(*frame, *child);
+        begin = next = child->begin;
+        end = child->end;
+        matrices = child->matrices;
         frame->savedLocal = state.local_;
         frame->savedGlobal = state.global_;
         frame->savedComposite = state.composite_;
@@ -278,9 +285,10 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
       case TraversalStep::Kind::Primitive:
         levels[depth].pickIdentifier = state.pickIdentifier;  // what a pick path reports
         if (wantPrimitive) {
-          levels[depth].element = number();
-          const TraversalContext at{frame->id, number(), static_cast<int>(depth), path(depth)};
-          observer.primitive(at, element(), state);
+          const int at = number();
+          levels[depth].element = at;
+          const TraversalContext context{frame->id, at, static_cast<int>(depth), path(depth)};
+          observer.primitive(context, element(), state);
           if (observer.stopped()) goto stopped;
         }
         continue;
@@ -291,9 +299,10 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
         break;
     }
     if (wantElement) {
-      levels[depth].element = number();
-      const TraversalContext at{frame->id, number(), static_cast<int>(depth), path(depth)};
-      observer.element(at, element(), state);
+      const int at = number();
+      levels[depth].element = at;
+      const TraversalContext context{frame->id, at, static_cast<int>(depth), path(depth)};
+      observer.element(context, element(), state);
       if (observer.stopped()) break;
     }
   }

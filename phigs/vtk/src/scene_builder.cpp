@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <iostream>
 #include <numbers>
 #include <span>
 #include <type_traits>
@@ -227,7 +228,12 @@ RootScene SceneBuilder::build(const StructureStore& store, StructureId root) {
   lastNameSet_ = 0;
   currentLift_ = 0;
   visited_.assign(1, root);
+  resumeTraversal();
+  work_ = 0;
   Traverser(store).traverse(root, *this);
+  if (stopped())
+    std::cerr << "phigs: warning: structure " << toInt(root) << " was drawn only up to " << maxWork
+              << " EXECUTEs and primitives (its network has more instances than a picture can hold)\n";
   std::sort(visited_.begin(), visited_.end());
   visited_.erase(std::unique(visited_.begin(), visited_.end()), visited_.end());
   scene_.visited = std::move(visited_);
@@ -236,6 +242,7 @@ RootScene SceneBuilder::build(const StructureStore& store, StructureId root) {
 }
 
 void SceneBuilder::execute(const TraversalContext&, StructureId child, const TraversalState&) {
+  if (++work_ > maxWork) return stopTraversal();
   visited_.push_back(child);
 }
 
@@ -492,6 +499,7 @@ void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& 
 }
 
 void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const TraversalState& s) {
+  if (++work_ > maxWork) return stopTraversal();
   const Workstation& ws = *setup_.workstation;
   if (ws.invisibilityFilter().eligible(s.nameSet)) return;  // invisible: not drawn, not pickable
   const bool highlight = ws.highlightingFilter().eligible(s.nameSet);

@@ -110,6 +110,10 @@ class SceneBuilder : public TraversalObserver {
   /// Traverses `root` and returns what it draws.
   RootScene build(const StructureStore& store, StructureId root);
 
+  /// EXECUTEs plus primitives drawn per posted structure before the traversal is stopped (with
+  /// a warning): a few lines of program can build 2^50 instances, which no memory holds.
+  static constexpr std::uint64_t maxWork = 20'000'000;
+
   TraversalEvents wantedEvents() const override { return TraversalEvents::Executes | TraversalEvents::Primitives; }
   void execute(const TraversalContext& at, StructureId child, const TraversalState& state) override;
   void primitive(const TraversalContext& at, const Element& e, const TraversalState& state) override;
@@ -138,6 +142,7 @@ class SceneBuilder : public TraversalObserver {
 
   DeviceSetup setup_;
   GeometryCache& cache_;
+  std::uint64_t work_ = 0;
   Matrix4 device_{1.0};
   std::map<int, Matrix4> viewDevice_;
   RootScene scene_;

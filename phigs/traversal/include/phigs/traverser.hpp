@@ -118,20 +118,27 @@ class Traverser {
   };
   /// Applies an attribute element to the state.
   void applyAttribute(const Element& e);
-  const Structure* findStructure(StructureId id);
   void log(Field f, int i, double a = 0, double b = 0);
   void undoTo(std::size_t mark);
 
   const StructureStore& store_;
   TraversalState state_;
-  /// Direct-mapped cache of EXECUTE targets, valid for one traversal (the store cannot change
-  /// during it): keeps the hash-map lookup out of the per-EXECUTE cost.
-  struct CachedStructure {
+  /// Direct-mapped cache of EXECUTE targets with what entering them needs, valid for one
+  /// traversal (the store cannot change during it): keeps the hash-map lookup and the
+  /// structure's own fields out of the per-EXECUTE cost.
+  struct Entry {
     StructureId id;
-    const Structure* structure;
+    const Structure* structure;  ///< nullptr: empty slot
+    const TraversalStep* begin;
+    const TraversalStep* end;
+    const Element* elements;
+    const Matrix4* matrices;
   };
   static constexpr std::size_t cacheSize = 256;
-  std::vector<CachedStructure> cache_;
+  static Entry entryOf(StructureId id, const Structure& s) noexcept;
+  /// The entry of structure `id`, or nullptr if it does not exist.
+  const Entry* findStructure(StructureId id);
+  std::vector<Entry> cache_;
   std::deque<Frame> frames_;      ///< grows to the deepest level reached; [0, depth] in use
   std::vector<Frame*> framePointers_;  ///< frames_ by depth, without deque indexing
   std::vector<PathLevel> levels_;
