@@ -22,6 +22,7 @@ TEST(FuzzCorpus, EveryInputRunsArchivesAndRetrievesWithoutCrashing) {
     ++inputs;
   }
   EXPECT_GE(inputs, 20u);
+  EXPECT_FALSE(fs::exists("fuzz.phs"));  // archive_statements.phs: the harness writes no files
 }
 
 TEST(FuzzCorpus, MalformedInputsAreRejectedAndShippedProgramsAreNot) {

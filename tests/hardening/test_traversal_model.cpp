@@ -135,8 +135,8 @@ struct ReferenceTraverser {
           },
           e);
       m.composite = m.global * m.local;
+      path.back().pickIdentifier = state.pickIdentifier;  // the one current after the element
       if (isOutputPrimitive(typeOf(e))) {
-        path.back().pickIdentifier = state.pickIdentifier;
         emit("primitive", id, n, depth, {}, state, m);
       } else {
         emit("element", id, n, depth, {}, state, m);

@@ -110,6 +110,9 @@ void Traverser::applyAttribute(const Element& element) {
         } else if constexpr (std::is_same_v<T, SetPickIdentifier>) {
           log(Field::PickIdentifier, s.pickIdentifier);
           s.pickIdentifier = e.pickIdentifier;
+          // The path level holds the pick identifier current in its structure; only this
+          // element changes it there (a child's changes are undone before its level is left).
+          levels_[depth_].pickIdentifier = e.pickIdentifier;
         } else if constexpr (std::is_same_v<T, SetViewIndex>) {
           log(Field::ViewIndex, s.viewIndex);
           s.viewIndex = e.viewIndex;
@@ -207,14 +210,13 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
       state.global_ = frame->savedGlobal;
       state.composite_ = frame->savedComposite;
       const StructureId child = frame->id;
-      depth_ = --depth;
+      --depth;
       frame = frames[depth];
       begin = frame->begin;
       next = frame->next;
       end = frame->end;
       matrices = frame->matrices;
-      PathLevel& level = levels[depth];
-      level.pickIdentifier = state.pickIdentifier;
+      const PathLevel& level = levels[depth];
       if (wantReturn) {
         const TraversalContext at{frame->id, level.element, static_cast<int>(depth), path(depth)};
         observer.returned(at, child, state);
@@ -249,9 +251,7 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
         const Entry* child = findStructure(childId);
         if (!child) continue;  // cannot happen: the store creates EXECUTE targets
         const int at = number();
-        PathLevel& level = levels[depth];
-        level.element = at;
-        level.pickIdentifier = state.pickIdentifier;
+        levels[depth].element = at;
         frame->next = next;
         const StructureId parentId = frame->id;
         const std::size_t parentDepth = depth++;
@@ -262,7 +262,6 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
           levels = levels_.data();
           capacity = frames_.size();
         }
-        depth_ = depth;
         frame = frames[depth];
         enter(*frame, *child);
         begin = next = child->begin;
@@ -279,11 +278,11 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
           observer.execute(context, childId, state);
           if (observer.stopped()) goto stopped;  // out of the switch and the loop
         }
-        levels[depth] = PathLevel{childId, 0, state.pickIdentifier};
+        levels[depth].structure = childId;  // its element is written before anyone reads it
+        levels[depth].pickIdentifier = state.pickIdentifier;
         continue;
       }
       case TraversalStep::Kind::Primitive:
-        levels[depth].pickIdentifier = state.pickIdentifier;  // what a pick path reports
         if (wantPrimitive) {
           const int at = number();
           levels[depth].element = at;
@@ -293,6 +292,7 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
         }
         continue;
       case TraversalStep::Kind::Attribute:
+        depth_ = depth;  // for the undo log and the path level; kept out of EXECUTE and return
         applyAttribute(element());
         break;
       case TraversalStep::Kind::Passive:

@@ -13,7 +13,7 @@
 namespace phigs {
 
 /// One level of the current path: the structure, the element being traversed in it, and the
-/// pick identifier current at that element (what a pick path reports per level).
+/// pick identifier current at that element, after it took effect (what a pick path reports).
 struct PathLevel {
   StructureId structure{};
   int element = 0;
@@ -143,7 +143,7 @@ class Traverser {
   std::vector<Frame*> framePointers_;  ///< frames_ by depth, without deque indexing
   std::vector<PathLevel> levels_;
   std::vector<Undo> undo_;
-  std::size_t depth_ = 0;  ///< index of the executing frame (0 = the posted root)
+  std::size_t depth_ = 0;  ///< the executing frame's depth, set before an attribute is applied
 };
 
 } // namespace phigs
