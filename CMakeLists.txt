@@ -19,6 +19,16 @@ if(PHIGS_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# The libFuzzer targets (clang only, tests/fuzz). Every library is compiled with libFuzzer's
+# coverage instrumentation too: without it the fuzzer sees only its own harness and mutates blind.
+option(PHIGS_BUILD_FUZZERS "Build the libFuzzer targets (clang only)" OFF)
+if(PHIGS_BUILD_FUZZERS)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "PHIGS_BUILD_FUZZERS needs clang (libFuzzer); the compiler is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 include(GNUInstallDirs)
 find_package(glm REQUIRED)
 
