@@ -4,6 +4,7 @@
 // docs/performance.md for the standard network and the checksums.
 #include <phigs/cli/script_session.hpp>
 
+#include <phigs/checksum_observer.hpp>
 #include <phigs/traverser.hpp>
 
 #include <CLI/CLI.hpp>
@@ -11,7 +12,6 @@
 #include <algorithm>
 #include <cstdio>
 #include <ctime>
-#include <glm/vec4.hpp>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -21,54 +21,7 @@ namespace phigs::cli {
 
 namespace {
 
-/// What one traversal delivered.
-struct Checksums {
-  long long instances = 0;
-  double composite = 0;  ///< Σ (C[0][3] + C[1][3] + C[2][3]) over primitive instances
-  double points = 0;     ///< Σ (x + y + z) of every primitive point in world coordinates
-};
-
-/// The benchmark observer: passive, handed the composite by the traverser like any other.
-class ChecksumObserver : public TraversalObserver {
- public:
-  explicit ChecksumObserver(bool transformPoints) : transformPoints_(transformPoints) {}
-  const Checksums& checksums() const noexcept { return sums_; }
-
-  TraversalEvents wantedEvents() const override { return TraversalEvents::Primitives; }
-  void primitive(const TraversalContext&, const Element& e, const TraversalState& state) override {
-    const Matrix4& c = state.composite();
-    ++sums_.instances;
-    sums_.composite += c[3][0] + c[3][1] + c[3][2];  // GLM is column-major: C[r][3] = c[3][r]
-    if (!transformPoints_) return;
-    std::visit(
-        [&](const auto& p) {
-          using T = std::decay_t<decltype(p)>;
-          if constexpr (std::is_same_v<T, Polyline3> || std::is_same_v<T, Polymarker3> ||
-                        std::is_same_v<T, FillArea3>) {
-            for (const Point3& q : p.points) add(c, glm::dvec4(q, 1.0));
-          } else if constexpr (std::is_same_v<T, Polyline> || std::is_same_v<T, Polymarker> ||
-                               std::is_same_v<T, FillArea>) {
-            for (const Point2& q : p.points) add(c, glm::dvec4(q, 0.0, 1.0));
-          } else if constexpr (std::is_same_v<T, FillAreaSet3>) {
-            for (const auto& set : p.sets)
-              for (const Point3& q : set) add(c, glm::dvec4(q, 1.0));
-          } else if constexpr (std::is_same_v<T, FillAreaSet>) {
-            for (const auto& set : p.sets)
-              for (const Point2& q : set) add(c, glm::dvec4(q, 0.0, 1.0));
-          }
-          // TEXT has a position, not points: it counts as an instance only.
-        },
-        e);
-  }
-
- private:
-  void add(const Matrix4& c, const glm::dvec4& p) {
-    const glm::dvec4 w = c * p;
-    sums_.points += w.x + w.y + w.z;
-  }
-  bool transformPoints_;
-  Checksums sums_;
-};
+using Checksums = TraversalChecksums;
 
 Checksums traverseOnce(const Phigs& phigs, const Workstation& ws, bool points) {
   ChecksumObserver observer(points);

@@ -1,6 +1,7 @@
 # phigs::traversal — traversal state list, traverser, symbolic matrices, trace workstation.
 add_library(phigs_traversal
   src/traverser.cpp
+  src/checksum_observer.cpp
   src/symbolic_matrix.cpp
   src/trace.cpp
   src/trace_format.cpp

@@ -165,19 +165,6 @@ Checksums baselineTraversal(const NetworkData& data, bool transformPoints) {
   return b.sums;
 }
 
-void ChecksumObserver::primitive(const TraversalContext&, const Element& e,
-                                 const TraversalState& state) {
-  const Matrix4& c = state.composite();
-  ++sums_.instances;
-  sums_.composite += c[3][0] + c[3][1] + c[3][2];  // PHIGS C[0][3] + C[1][3] + C[2][3]
-  if (!transformPoints_) return;
-  if (const auto* polyline = std::get_if<Polyline3>(&e))
-    for (const Point3& p : polyline->points) {
-      const glm::dvec4 w = c * glm::dvec4(p, 1.0);
-      sums_.points += w.x + w.y + w.z;
-    }
-}
-
 Checksums phigsTraversal(const StructureStore& store, StructureId root, bool transformPoints) {
   ChecksumObserver observer(transformPoints);
   Traverser(store).traverse(root, observer);

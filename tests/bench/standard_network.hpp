@@ -6,6 +6,7 @@
 /// (M(d,i), REPLACE) + EXECUTE STRUCTURE (d+2); the leaf, structure D+1, holds one POLYLINE 3
 /// of P points. So there are B^D leaf instances but only D+1 structures.
 #include <phigs/phigs.hpp>
+#include <phigs/checksum_observer.hpp>
 #include <phigs/traverser.hpp>
 
 #include <string>
@@ -44,28 +45,11 @@ void buildNetwork(Phigs& phigs, const NetworkData& data);
 /// on workstation 1.
 std::string networkProgram(const NetworkData& data);
 
-/// Checksums of the two workloads.
-struct Checksums {
-  long long instances = 0;  ///< leaf primitive instances reached
-  double composite = 0;     ///< T1: Σ (C[0][3] + C[1][3] + C[2][3]) over leaf instances
-  double points = 0;        ///< T2: Σ (x + y + z) of every leaf point in world coordinates
-};
+/// Checksums of the two workloads (the library's benchmark observer computes them).
+using Checksums = TraversalChecksums;
 
 /// The naive baseline: a hand-written recursive GLM loop over the same matrices and points.
 Checksums baselineTraversal(const NetworkData& data, bool transformPoints);
-
-/// Observer computing the checksums from what the real traverser hands to `primitive`.
-class ChecksumObserver : public TraversalObserver {
- public:
-  explicit ChecksumObserver(bool transformPoints) : transformPoints_(transformPoints) {}
-  TraversalEvents wantedEvents() const override { return TraversalEvents::Primitives; }
-  void primitive(const TraversalContext& at, const Element& e, const TraversalState& state) override;
-  const Checksums& checksums() const noexcept { return sums_; }
-
- private:
-  bool transformPoints_;
-  Checksums sums_;
-};
 
 /// T1 (transformPoints false) or T2 with the real traverser from `root`.
 Checksums phigsTraversal(const StructureStore& store, StructureId root, bool transformPoints);

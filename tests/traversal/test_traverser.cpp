@@ -268,7 +268,7 @@ TEST(Traverser, MissingRootTraversesNothing) {
 namespace {
 /// Counts primitives and stops after `limit` of them.
 struct StopAfter : TraversalObserver {
-  explicit StopAfter(int limit) : limit(limit) {}
+  explicit StopAfter(int max) : limit(max) {}
   int limit, primitives = 0, ends = 0;
   void primitive(const TraversalContext&, const Element&, const TraversalState&) override {
     if (++primitives == limit) stopTraversal();

@@ -62,22 +62,20 @@ __attribute__((target("avx"))) void multiplyAvx(Matrix4& out, const Matrix4& a,
                                                 const Matrix4& b) noexcept {
   const double* pa = &a[0][0];
   const double* pb = &b[0][0];
+  double* po = &out[0][0];
+  // All of a is in registers before anything is stored, and column i of the product needs only
+  // column i of b: so each column is stored as soon as it is made, even when out is a or b.
   const __m256d a0 = _mm256_loadu_pd(pa), a1 = _mm256_loadu_pd(pa + 4),
                 a2 = _mm256_loadu_pd(pa + 8), a3 = _mm256_loadu_pd(pa + 12);
-  __m256d r[4];
   for (int i = 0; i < 4; ++i) {
     const double* column = pb + 4 * i;
     __m256d sum = _mm256_mul_pd(a0, _mm256_broadcast_sd(column));
     sum = _mm256_add_pd(sum, _mm256_mul_pd(a1, _mm256_broadcast_sd(column + 1)));
     sum = _mm256_add_pd(sum, _mm256_mul_pd(a2, _mm256_broadcast_sd(column + 2)));
-    r[i] = _mm256_add_pd(sum, _mm256_mul_pd(a3, _mm256_broadcast_sd(column + 3)));
+    _mm256_storeu_pd(po + 4 * i, _mm256_add_pd(sum, _mm256_mul_pd(a3, _mm256_broadcast_sd(column + 3))));
   }
-  double* po = &out[0][0];  // stored last: out may alias b
-  for (int i = 0; i < 4; ++i) _mm256_storeu_pd(po + 4 * i, r[i]);
 }
 #endif
-
-using MultiplyFunction = void (*)(Matrix4&, const Matrix4&, const Matrix4&) noexcept;
 
 MultiplyFunction selectMultiply() noexcept {
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -88,10 +86,12 @@ MultiplyFunction selectMultiply() noexcept {
 
 } // namespace
 
-void multiply(Matrix4& out, const Matrix4& a, const Matrix4& b) noexcept {
+MultiplyFunction multiplyFunction() noexcept {
   static const MultiplyFunction implementation = selectMultiply();
-  implementation(out, a, b);
+  return implementation;
 }
+
+void multiply(Matrix4& out, const Matrix4& a, const Matrix4& b) noexcept { multiplyFunction()(out, a, b); }
 
 Matrix4 expand2D(const Matrix3& m) noexcept {
   // Row/column indices 0,1 keep their place; 2D index 2 (homogeneous) becomes 3D index 3.

@@ -124,7 +124,8 @@ void Traverser::applyAttribute(const Element& element) {
 
 Traverser::Entry Traverser::entryOf(StructureId id, const Structure& s) noexcept {
   const TraversalStep* begin = s.steps().data();
-  return {id, &s, begin, begin + s.steps().size(), s.elements().data(), s.stepMatrices().data()};
+  return {id, &s, begin, begin + s.steps().size(), s.elements().data(), s.stepMatrices().data(),
+          s.executesStructures()};
 }
 
 const Traverser::Entry* Traverser::findStructure(StructureId id) {
@@ -152,8 +153,17 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
 
   state_ = TraversalState{};
   TraversalState& state = state_;
-  state.local_ = state.global_ = state.composite_ = &identity;
-  cache_.assign(cacheSize, Entry{StructureId{}, nullptr, nullptr, nullptr, nullptr, nullptr});
+  // L, G and C live in registers; the state list points at them only when an observer looks
+  // (`publish`). Kept in memory they would be stored and reloaded around every observer call.
+  const Matrix4* L = &identity;
+  const Matrix4* G = &identity;
+  const Matrix4* C = &identity;
+  auto publish = [&] {
+    state.local_ = L;
+    state.global_ = G;
+    state.composite_ = C;
+  };
+  cache_.assign(cacheSize, Entry{});
   undo_.clear();
   depth_ = 0;
   if (frames_.empty()) {
@@ -169,16 +179,38 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
     f.undoMark = undo_.size();
   };
   // C = G·L, multiplied only when neither factor is the identity (then C is the other one).
-  auto updateComposite = [&state](Frame& f) {
-    if (state.local_ == &identity) {
-      state.composite_ = state.global_;
-    } else if (state.global_ == &identity) {
-      state.composite_ = state.local_;
+  // Products are kept in the frame of the level that makes them.
+  const MultiplyFunction multiply = multiplyFunction();
+  auto updateComposite = [&L, &G, &C, multiply](Frame& f) {
+    if (L == &identity) {
+      C = G;
+    } else if (G == &identity) {
+      C = L;
     } else {
-      multiply(f.composite, *state.global_, *state.local_);
-      state.composite_ = &f.composite;
+      multiply(f.composite, *G, *L);
+      C = &f.composite;
     }
   };
+  auto setLocal = [&L, &updateComposite, multiply](TraversalStep step, const Matrix4* matrices, Frame& f) {
+    const Matrix4& t = matrices[step.value];
+    switch (step.compose()) {
+      case ComposeType::Replace: L = &t; break;
+      case ComposeType::Preconcatenate:  // L ← L·T (multiply allows out to alias a factor)
+        multiply(f.local, *L, t);
+        L = &f.local;
+        break;
+      case ComposeType::Postconcatenate:  // L ← T·L
+        multiply(f.local, t, *L);
+        L = &f.local;
+        break;
+    }
+    updateComposite(f);
+  };
+  auto setGlobal = [&G, &updateComposite](TraversalStep step, const Matrix4* matrices, Frame& f) {
+    G = &matrices[step.value];
+    updateComposite(f);
+  };
+  publish();
   observer.beginPosted(root, state);
   // Locals, not members, in the loop: the compiler must assume an observer call can change any
   // member, so members would be reloaded after every hook. The executing structure's cursor
@@ -198,6 +230,8 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
   // The 1-based number of the element whose step was just taken, and that element; computed
   // only where an observer, a child's path or an attribute needs them.
   auto number = [&] { return static_cast<int>(next - begin); };
+  Entry lastChild;
+  constexpr std::size_t noMark = ~std::size_t{0};
   auto element = [&]() -> const Element& { return frame->elements[next - begin - 1]; };
 
   for (;;) {
@@ -206,9 +240,9 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
       // Return: the parent's matrices were never touched; point back at them and undo the
       // child's attributes.
       if (undo_.size() > frame->undoMark) undoTo(frame->undoMark);
-      state.local_ = frame->savedLocal;
-      state.global_ = frame->savedGlobal;
-      state.composite_ = frame->savedComposite;
+      L = frame->savedLocal;
+      G = frame->savedGlobal;
+      C = frame->savedComposite;
       const StructureId child = frame->id;
       --depth;
       frame = frames[depth];
@@ -219,6 +253,7 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
       const PathLevel& level = levels[depth];
       if (wantReturn) {
         const TraversalContext at{frame->id, level.element, static_cast<int>(depth), path(depth)};
+        publish();
         observer.returned(at, child, state);
         if (observer.stopped()) break;
       }
@@ -226,60 +261,115 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
     }
     const TraversalStep step = *next++;
     switch (step.kind) {
-      case TraversalStep::Kind::LocalTransformation: {
-        const Matrix4& t = matrices[step.value];
-        switch (step.compose()) {
-          case ComposeType::Replace: state.local_ = &t; break;
-          case ComposeType::Preconcatenate:  // L ← L·T (multiply allows out to alias a factor)
-            multiply(frame->local, *state.local_, t);
-            state.local_ = &frame->local;
-            break;
-          case ComposeType::Postconcatenate:  // L ← T·L
-            multiply(frame->local, t, *state.local_);
-            state.local_ = &frame->local;
-            break;
-        }
-        updateComposite(*frame);
+      case TraversalStep::Kind::LocalTransformation:
+        setLocal(step, matrices, *frame);
         break;
-      }
       case TraversalStep::Kind::GlobalTransformation:
-        state.global_ = &matrices[step.value];
-        updateComposite(*frame);
+        setGlobal(step, matrices, *frame);
         break;
       case TraversalStep::Kind::Execute: {
         const StructureId childId = step.child();
-        const Entry* child = findStructure(childId);
-        if (!child) continue;  // cannot happen: the store creates EXECUTE targets
+        // The structure executed last is kept in this stack frame: a structure executes the
+        // same child again and again, and a heap load right after the observer's stores can be
+        // held up by a false (4 KiB-aliased) dependency on them.
+        if (childId != lastChild.id || !lastChild.structure) {
+          const Entry* found = findStructure(childId);
+          if (!found) continue;  // cannot happen: the store creates EXECUTE targets
+          lastChild = *found;
+        }
+        const Entry* const child = &lastChild;
         const int at = number();
         levels[depth].element = at;
-        frame->next = next;
-        const StructureId parentId = frame->id;
-        const std::size_t parentDepth = depth++;
-        if (depth == capacity) {  // deepest level so far: the only time frames grow
+        const std::size_t childDepth = depth + 1;
+        if (childDepth == capacity) {  // deepest level so far: the only time frames grow
           framePointers_.push_back(&frames_.emplace_back());
           levels_.emplace_back();
           frames = framePointers_.data();
           levels = levels_.data();
           capacity = frames_.size();
         }
-        frame = frames[depth];
-        enter(*frame, *child);
-        begin = next = child->begin;
-        end = child->end;
-        matrices = child->matrices;
-        frame->savedLocal = state.local_;
-        frame->savedGlobal = state.global_;
-        frame->savedComposite = state.composite_;
+        Frame& childFrame = *frames[childDepth];
+        const Matrix4* const savedLocal = L;
+        const Matrix4* const savedGlobal = G;
+        const Matrix4* const savedComposite = C;
         // The child inherits everything; G ← C, L ← I (so C is unchanged).
-        state.global_ = state.composite_;
-        state.local_ = &identity;
+        G = C;
+        L = &identity;
         if (wantExecute) {
-          const TraversalContext context{parentId, at, static_cast<int>(parentDepth), path(parentDepth)};
+          const TraversalContext context{frame->id, at, static_cast<int>(depth), path(depth)};
+          publish();
           observer.execute(context, childId, state);
           if (observer.stopped()) goto stopped;  // out of the switch and the loop
         }
-        levels[depth].structure = childId;  // its element is written before anyone reads it
-        levels[depth].pickIdentifier = state.pickIdentifier;
+        levels[childDepth].structure = childId;  // its element is written before anyone reads it
+        levels[childDepth].pickIdentifier = state.pickIdentifier;
+        if (child->executes) {
+          // The child gets a frame: its cursor must survive its own EXECUTEs.
+          frame->next = next;
+          frame = &childFrame;
+          enter(*frame, *child);
+          frame->savedLocal = savedLocal;
+          frame->savedGlobal = savedGlobal;
+          frame->savedComposite = savedComposite;
+          depth = childDepth;
+          begin = next = child->begin;
+          end = child->end;
+          matrices = child->matrices;
+          continue;
+        }
+        // A leaf (it executes nothing) runs right here: its cursor never has to be kept, and
+        // the parent's stays in registers. Every event is the same as through a frame.
+        std::size_t undoMark = noMark;  // taken at the leaf's first attribute
+        const TraversalStep* const leafBegin = child->begin;
+        const TraversalStep* const leafEnd = child->end;
+        const Matrix4* const leafMatrices = child->matrices;
+        const Element* const leafElements = child->elements;
+        for (const TraversalStep* p = leafBegin; p != leafEnd;) {
+          const TraversalStep leafStep = *p++;
+          const int k = static_cast<int>(p - leafBegin);
+          switch (leafStep.kind) {
+            case TraversalStep::Kind::LocalTransformation:
+              setLocal(leafStep, leafMatrices, childFrame);
+              break;
+            case TraversalStep::Kind::GlobalTransformation:
+              setGlobal(leafStep, leafMatrices, childFrame);
+              break;
+            case TraversalStep::Kind::Primitive:
+              if (wantPrimitive) {
+                levels[childDepth].element = k;
+                const TraversalContext context{childId, k, static_cast<int>(childDepth), path(childDepth)};
+                publish();
+                observer.primitive(context, leafElements[k - 1], state);
+                if (observer.stopped()) goto stopped;
+              }
+              continue;
+            case TraversalStep::Kind::Attribute:
+              if (undoMark == noMark) undoMark = undo_.size();
+              depth_ = childDepth;
+              applyAttribute(leafElements[k - 1]);
+              break;
+            case TraversalStep::Kind::Execute:  // a leaf holds none
+            case TraversalStep::Kind::Passive:
+              break;
+          }
+          if (wantElement) {
+            levels[childDepth].element = k;
+            const TraversalContext context{childId, k, static_cast<int>(childDepth), path(childDepth)};
+            publish();
+            observer.element(context, leafElements[k - 1], state);
+            if (observer.stopped()) goto stopped;
+          }
+        }
+        if (undoMark != noMark) undoTo(undoMark);
+        L = savedLocal;
+        G = savedGlobal;
+        C = savedComposite;
+        if (wantReturn) {
+          const TraversalContext context{frame->id, at, static_cast<int>(depth), path(depth)};
+          publish();
+          observer.returned(context, childId, state);
+          if (observer.stopped()) goto stopped;
+        }
         continue;
       }
       case TraversalStep::Kind::Primitive:
@@ -287,6 +377,7 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
           const int at = number();
           levels[depth].element = at;
           const TraversalContext context{frame->id, at, static_cast<int>(depth), path(depth)};
+          publish();
           observer.primitive(context, element(), state);
           if (observer.stopped()) goto stopped;
         }
@@ -302,6 +393,7 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
       const int at = number();
       levels[depth].element = at;
       const TraversalContext context{frame->id, at, static_cast<int>(depth), path(depth)};
+      publish();
       observer.element(context, element(), state);
       if (observer.stopped()) break;
     }

@@ -40,6 +40,10 @@ inline double& entry(Matrix4& m, int row, int col) noexcept { return m[col][row]
 /// no fused multiply-add), but with 256-bit vectors where the CPU has AVX (chosen once, at
 /// run time). `out` may alias `a` or `b`. The one product on the traversal's hot path.
 void multiply(Matrix4& out, const Matrix4& a, const Matrix4& b) noexcept;
+/// The implementation `multiply` forwards to, chosen once. A loop of many products calls it
+/// directly, saving the check of the choice and a second call per product.
+using MultiplyFunction = void (*)(Matrix4& out, const Matrix4& a, const Matrix4& b) noexcept;
+MultiplyFunction multiplyFunction() noexcept;
 
 /// True when every entry is finite.
 bool isFinite(const Matrix4& m) noexcept;

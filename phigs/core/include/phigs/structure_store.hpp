@@ -64,6 +64,9 @@ class Structure {
   /// The matrices of the transformation elements in element order, 2D ones already expanded
   /// to 4×4: contiguous, so traversal reads them like an array.
   const std::vector<Matrix4>& stepMatrices() const noexcept { return matrices_; }
+  /// True if the structure holds an EXECUTE STRUCTURE element. Traversal runs the others (the
+  /// leaves of a network) without a frame of their own: nothing in them needs their cursor kept.
+  bool executesStructures() const noexcept { return !children_.empty(); }
 
  private:
   friend class StructureStore;

@@ -85,7 +85,9 @@ class TraversalObserver {
 /// stack). It reads each structure's 8-byte traversal steps and contiguous matrices, and keeps
 /// L, G and C as pointers into a matrix stack: EXECUTE and return move pointers, a REPLACE
 /// points at the element's matrix, and only a real product (G·L, L·T, T·L) writes a matrix.
-/// Attributes are saved by an undo log, one record per attribute a child actually sets.
+/// Attributes are saved by an undo log, one record per attribute a child actually sets. A leaf
+/// (a structure that executes nothing, where most instances of a network end) is run inside
+/// its parent's EXECUTE without a frame of its own.
 class Traverser {
  public:
   explicit Traverser(const StructureStore& store) : store_(store) {}
@@ -113,8 +115,10 @@ class Traverser {
     StructureId id;
     std::size_t undoMark;
     const Matrix4 *savedLocal, *savedGlobal, *savedComposite;  ///< the parent's, for return
-    Matrix4 local;      ///< storage for L when it is a product
-    Matrix4 composite;  ///< storage for C when it is a product
+    // Cache-line aligned: a 32-byte column that straddles two lines defeats store-to-load
+    // forwarding, and the next level reads C right after it is written.
+    alignas(64) Matrix4 local;      ///< storage for L when it is a product
+    alignas(64) Matrix4 composite;  ///< storage for C when it is a product
   };
   /// Applies an attribute element to the state.
   void applyAttribute(const Element& e);
@@ -127,12 +131,13 @@ class Traverser {
   /// traversal (the store cannot change during it): keeps the hash-map lookup and the
   /// structure's own fields out of the per-EXECUTE cost.
   struct Entry {
-    StructureId id;
-    const Structure* structure;  ///< nullptr: empty slot
-    const TraversalStep* begin;
-    const TraversalStep* end;
-    const Element* elements;
-    const Matrix4* matrices;
+    StructureId id{};
+    const Structure* structure = nullptr;  ///< nullptr: empty slot
+    const TraversalStep* begin = nullptr;
+    const TraversalStep* end = nullptr;
+    const Element* elements = nullptr;
+    const Matrix4* matrices = nullptr;
+    bool executes = false;  ///< false: a leaf, traversed without a frame of its own
   };
   static constexpr std::size_t cacheSize = 256;
   static Entry entryOf(StructureId id, const Structure& s) noexcept;
