@@ -5,6 +5,7 @@
 #include <phigs/cli/script_session.hpp>
 
 #include <phigs/checksum_observer.hpp>
+#include <phigs/traversal_size.hpp>
 #include <phigs/traverser.hpp>
 
 #include <CLI/CLI.hpp>
@@ -54,6 +55,7 @@ void registerBenchCommand(CommandRegistry& registry) {
     int repeat = 10;
     std::string format = "text";
     int workstation = 1;
+    double maxElements = 1e9;  ///< about 10 s per traversal at 10 ns per element visit
   };
   auto o = std::make_shared<Options>();
   Streams& io = registry.io();
@@ -68,6 +70,16 @@ void registerBenchCommand(CommandRegistry& registry) {
       throw CommandError(exitScriptError, "nothing is posted on workstation " + std::to_string(o->workstation) +
                                               " after the program ran: nothing to time "
                                               "(POST STRUCTURE (id) posts on workstation 1)");
+    // Sized before it is timed: a network of 50 structures that each execute the next twice
+    // is a short program and 2^50 instances, and would otherwise be traversed until killed.
+    double visits = 0;
+    for (const PostedStructure& p : ws->postedStructures())
+      visits += traversalSize(phigs.store(), p.structure).elementVisits;
+    if (visits > o->maxElements)
+      throw CommandError(exitScriptError, "a traversal of what is posted on workstation " +
+                                              std::to_string(o->workstation) + " visits " + number(visits, 4) +
+                                              " elements, more than --max-elements " +
+                                              number(o->maxElements, 4) + ": nothing is timed");
     std::vector<double> times;
     Checksums timed;
     for (int i = 0; i < o->repeat; ++i) {
@@ -101,6 +113,11 @@ void registerBenchCommand(CommandRegistry& registry) {
       ->capture_default_str();
   sub.add_option("--format", o->format, "text | json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
   sub.add_option("--workstation", o->workstation, "Workstation whose posted structures are timed")->capture_default_str();
+  sub.add_option("--max-elements", o->maxElements,
+                 "Refuse networks whose traversal visits more elements than this (counted first, "
+                 "from the store)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
 }
 
 } // namespace phigs::cli

@@ -2,6 +2,7 @@
 add_library(phigs_traversal
   src/traverser.cpp
   src/checksum_observer.cpp
+  src/traversal_size.cpp
   src/symbolic_matrix.cpp
   src/trace.cpp
   src/trace_format.cpp

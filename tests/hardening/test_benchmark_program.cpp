@@ -135,6 +135,34 @@ TEST(PhigsBench, AProgramThatPostsNothingIsAnErrorWithExitCode3) {
   EXPECT_EQ(r.out, "");
 }
 
+TEST(PhigsBench, AnExponentialNetworkIsRefusedBeforeItIsTraversed) {
+  // 50 structures, each executing the next twice: 2^50 leaf instances from a 150-line program.
+  std::string text;
+  for (int i = 1; i <= 50; ++i)
+    text += "OPEN STRUCTURE (" + std::to_string(i) + ")\nEXECUTE STRUCTURE (" + std::to_string(i + 1) +
+            ")\nEXECUTE STRUCTURE (" + std::to_string(i + 1) + ")\nCLOSE STRUCTURE\n";
+  text += "OPEN STRUCTURE (51)\nPOLYLINE 3 ((0, 0, 0), (1, 1, 1))\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n";
+  const TempProgram program(text, "exponential");
+  const CliResult r = phigsCli({"bench", program.path.string()});
+  EXPECT_EQ(r.code, cli::exitScriptError);
+  EXPECT_EQ(r.err,
+            "phigs: error: a traversal of what is posted on workstation 1 visits 3.378e+15 elements, "
+            "more than --max-elements 1e+09: nothing is timed\n");
+  EXPECT_EQ(r.out, "");
+}
+
+TEST(PhigsBench, MaxElementsBoundsTheNetworksItTimes) {
+  // Levels of 1, 2 and 4 instances hold 4 elements each, and 8 leaf instances 1: 36 visits.
+  const NetworkData data = makeNetworkData({2, 3, 4});
+  const TempProgram program(networkProgram(data), "bounded");
+  const CliResult refused = phigsCli({"bench", program.path.string(), "--max-elements", "10"});
+  EXPECT_EQ(refused.code, cli::exitScriptError);
+  EXPECT_NE(refused.err.find("visits 36 elements, more than --max-elements 10"), std::string::npos) << refused.err;
+  const CliResult timed = phigsCli({"bench", program.path.string(), "--max-elements", "36", "--repeat", "1"});
+  EXPECT_EQ(timed.code, cli::exitSuccess) << timed.err;
+  EXPECT_NE(timed.out.find("instances           8\n"), std::string::npos) << timed.out;
+}
+
 TEST(PhigsBench, RepeatBelowOneIsAUsageError) {
   const TempProgram program("POST STRUCTURE (1)\n", "repeat");
   const CliResult r = phigsCli({"bench", program.path.string(), "--repeat", "0"});

@@ -359,6 +359,63 @@ TEST(ArchiveStatements, AnErrorInsideASealedArchiveIsLocatedInTheArchive) {
   EXPECT_TRUE(run.interpreter.archives().empty());
 }
 
+TEST(ArchiveStatements, ASealWhoseCountDiffersFromTheStructuresTheFileOpensIsRefused) {
+  // Sealed correctly (hand-made), but the seal counts 2 structures and the file opens 1: the
+  // second one was cut out together with its EXECUTE, and the checksum was redone.
+  ArchiveDir d;
+  const std::string body = "// ARCHIVE STRUCTURES: the structure store as a structure program.\nOPEN STRUCTURE (1)\n"
+                           "EXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\n";
+  std::uint64_t hash = 14695981039346656037ull;
+  for (char c : body) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char seal[80];
+  std::snprintf(seal, sizeof seal, "// END OF ARCHIVE: 2 structures, fnv1a64 %016llx\n", static_cast<unsigned long long>(hash));
+  writeFile(d.path(), body + seal);
+  ScriptRun run;
+  run(open(d.path()));
+  EXPECT_NE(run.err.str().find(d.path() + ":5:1: error: damaged archive: the seal counts 2 structures, the file opens 1"),
+            std::string::npos)
+      << run.err.str();
+  EXPECT_TRUE(run.interpreter.archives().empty());
+}
+
+TEST(ArchiveStatements, AStructureThatIsOnlyExecutedIsNotArchivedAndItsStoreCopyIsKept) {
+  ArchiveDir d;
+  {
+    ScriptRun run;  // 1 executes 2; only 1 is archived
+    run("OPEN STRUCTURE (1)\nLABEL (1)\nEXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\nOPEN STRUCTURE (2)\nLABEL (2)\n"
+        "CLOSE STRUCTURE\n" + open(d.path()) + "ARCHIVE STRUCTURES (1, (1))\nRETRIEVE STRUCTURE IDENTIFIERS (1)\n");
+    EXPECT_EQ(run.err.str(), "");
+    EXPECT_EQ(run.out.str(), "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1\n");
+  }
+  EXPECT_EQ(readFile(d.path()).find("OPEN STRUCTURE (2)"), std::string::npos);
+  {
+    ScriptRun run;  // the store's own 2 is no conflict and keeps its content, even under UPDATE
+    run("OPEN STRUCTURE (2)\nLABEL (99)\nCLOSE STRUCTURE\nSET CONFLICT RESOLUTION (UPDATE, UPDATE)\n" + open(d.path()) +
+        "INQUIRE ALL CONFLICTING STRUCTURES (1)\nRETRIEVE ALL STRUCTURES (1)\n");
+    EXPECT_EQ(run.err.str(), "");
+    EXPECT_EQ(run.out.str(), "CONFLICTING STRUCTURES 1:\n");
+    EXPECT_EQ(labels(run.phigs, 1), std::vector<int>{1});
+    EXPECT_EQ(labels(run.phigs, 2), std::vector<int>{99});
+  }
+  {
+    ScriptRun run;  // into an empty store the EXECUTE creates 2 empty, with no warning 408
+    run(open(d.path()) + "RETRIEVE STRUCTURE NETWORKS (1, (1))\n");
+    EXPECT_EQ(run.err.str(), "");
+    EXPECT_EQ(labels(run.phigs, 1), std::vector<int>{1});
+    EXPECT_EQ(labels(run.phigs, 2), std::vector<int>{});
+  }
+  {
+    ScriptRun run;  // an empty structure that is archived is the archive's; deleted, it stays deleted
+    run("OPEN STRUCTURE (1)\nEXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\n" + open(d.path("b.phs")) +
+        "ARCHIVE STRUCTURES (1, (1, 2))\nRETRIEVE STRUCTURE IDENTIFIERS (1)\nDELETE STRUCTURES FROM ARCHIVE (1, (2))\n"
+        "RETRIEVE STRUCTURE IDENTIFIERS (1)\nCLOSE ARCHIVE FILE (1)\n" + open(d.path("b.phs")) +
+        "RETRIEVE STRUCTURE IDENTIFIERS (1)\n");
+    EXPECT_EQ(run.err.str(), "");
+    EXPECT_EQ(run.out.str(), "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1 2\nARCHIVE 1 STRUCTURE IDENTIFIERS: 1\n"
+                             "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1\n");
+  }
+}
+
 TEST(ArchiveStatements, ErrorsOfTheArchiveFunctions) {
   ArchiveDir d;
   ScriptRun run;

@@ -2,10 +2,12 @@
 // attributes by primitives, pick paths, posting order and deep networks.
 #include <phigs/phigs.hpp>
 #include <phigs/trace.hpp>
+#include <phigs/traversal_size.hpp>
 #include <phigs/traverser.hpp>
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <optional>
 
 using namespace phigs;
@@ -304,6 +306,71 @@ TEST(Traverser, AnObserverCanStopATraversalOfAnExponentialNetwork) {
   EXPECT_EQ(observer.primitives, 1000);
   EXPECT_EQ(observer.ends, 1);  // endPosted still called; the other posted structure skipped
   EXPECT_TRUE(observer.stopped());
+}
+
+TEST(TraversalSize, AnExponentialNetworkIsSizedWithoutTraversingIt) {
+  Phigs ph;
+  buildDoublingChain(ph, 60);  // structure i has 2^(i-1) instances; 61 is the leaf
+  const TraversalSize size = traversalSize(ph.store(), S(1));
+  EXPECT_DOUBLE_EQ(size.structureInstances, std::ldexp(1.0, 61) - 1);
+  // Structure i (1..60) holds two EXECUTEs: 2·2^(i-1) visits, 2^61 - 2 in all; the leaf adds
+  // one element in each of its 2^60 instances.
+  EXPECT_DOUBLE_EQ(size.elementVisits, std::ldexp(1.0, 61) - 2 + std::ldexp(1.0, 60));
+}
+
+namespace {
+/// Counts what a real traversal enters and visits.
+struct VisitCounter : TraversalObserver {
+  double instances = 1, visits = 0;  // the root is entered without an execute call
+  void element(const TraversalContext&, const Element&, const TraversalState&) override { ++visits; }
+  void primitive(const TraversalContext&, const Element&, const TraversalState&) override { ++visits; }
+  void execute(const TraversalContext&, StructureId, const TraversalState&) override {
+    ++visits;
+    ++instances;
+  }
+};
+} // namespace
+
+TEST(TraversalSize, AgreesWithWhatATraversalVisits) {
+  Phigs ph;
+  // 1 executes 2 three times and 3 once; 2 executes 3 twice and sets an attribute; 3 is a leaf.
+  ph.openStructure(S(3));
+  ph.polyline3({Point3(0, 0, 0), Point3(1, 0, 0)});
+  ph.label(7);
+  ph.closeStructure();
+  ph.openStructure(S(2));
+  ph.setPolylineColourIndex(2);
+  ph.executeStructure(S(3));
+  ph.executeStructure(S(3));
+  ph.closeStructure();
+  ph.openStructure(S(1));
+  for (int i = 0; i < 3; ++i) ph.executeStructure(S(2));
+  ph.setLocalTransformation3(translate3({1, 0, 0}), ComposeType::Replace);
+  ph.executeStructure(S(3));
+  ph.closeStructure();
+  VisitCounter counter;
+  Traverser(ph.store()).traverse(S(1), counter);
+  const TraversalSize size = traversalSize(ph.store(), S(1));
+  EXPECT_EQ(size.structureInstances, counter.instances);
+  EXPECT_EQ(size.elementVisits, counter.visits);
+  EXPECT_EQ(size.structureInstances, 1 + 3 + 6 + 1);
+  EXPECT_EQ(size.elementVisits, 5 + 3 * 3 + 7 * 2);
+}
+
+TEST(TraversalSize, ADeepChainIsSizedWithoutTheCallStackAndAMissingRootIsEmpty) {
+  Phigs ph;
+  constexpr int depth = 100'000;
+  for (int i = 1; i < depth; ++i) {
+    ph.openStructure(S(i));
+    ph.executeStructure(S(i + 1));
+    ph.closeStructure();
+  }
+  const TraversalSize size = traversalSize(ph.store(), S(1));
+  EXPECT_EQ(size.structureInstances, depth);
+  EXPECT_EQ(size.elementVisits, depth - 1);
+  const TraversalSize none = traversalSize(ph.store(), S(depth + 5));
+  EXPECT_EQ(none.structureInstances, 0);
+  EXPECT_EQ(none.elementVisits, 0);
 }
 
 TEST(Traverser, ATraceStopsAtItsRowLimitWithATruncatedRow) {

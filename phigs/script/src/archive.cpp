@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <ostream>
+#include <set>
 #include <sstream>
 #include <system_error>
 #include <type_traits>
@@ -225,28 +226,37 @@ std::string hex16(std::uint64_t v) {
   return buffer;
 }
 
-void writeArchiveBody(std::ostream& out, const Phigs& phigs);
+/// Writes the structures `only` names (all if it is null) and the workstations; returns how
+/// many structures it wrote.
+std::size_t writeArchiveBody(std::ostream& out, const Phigs& phigs, const ArchivedStructures* only);
+
+/// The archive with its seal: the structure count and the checksum of everything before it.
+void writeSealedArchive(std::ostream& out, const Phigs& phigs, const ArchivedStructures* only) {
+  HashingBuffer hashing(out.rdbuf());
+  std::ostream hashed(&hashing);
+  const std::size_t count = writeArchiveBody(hashed, phigs, only);
+  if (!hashed) out.setstate(std::ios::badbit);
+  // The last line seals the archive: a cut-short or changed file no longer matches it.
+  out << trailerStart << count << " structures, fnv1a64 " << hex16(hashing.hash()) << '\n';
+}
 
 } // namespace
 
-void writeArchive(std::ostream& out, const Phigs& phigs) {
-  HashingBuffer hashing(out.rdbuf());
-  std::ostream hashed(&hashing);
-  writeArchiveBody(hashed, phigs);
-  if (!hashed) out.setstate(std::ios::badbit);
-  // The last line seals the archive: a cut-short or changed file no longer matches it.
-  out << trailerStart << phigs.store().structureCount() << " structures, fnv1a64 " << hex16(hashing.hash())
-      << '\n';
-}
+void writeArchive(std::ostream& out, const Phigs& phigs) { writeSealedArchive(out, phigs, nullptr); }
 
 namespace {
 
-void writeArchiveBody(std::ostream& out, const Phigs& phigs) {
+std::size_t writeArchiveBody(std::ostream& out, const Phigs& phigs, const ArchivedStructures* only) {
   out << archiveHeader
       << "// Rebuild it with `phigs run FILE`. Numbers are exact (shortest round-trip form). The\n"
          "// last line seals the file for OPEN ARCHIVE FILE; edit a copy, not an archive.\n";
   const StructureStore& store = phigs.store();
+  std::size_t count = 0;
   for (StructureId id : store.identifiers()) {
+    // A structure that is only executed, not archived, is not written: reading the archive
+    // creates it empty, as EXECUTE STRUCTURE does, but it is not one of the archive's.
+    if (only && !only->contains(id)) continue;
+    ++count;
     out << "\nOPEN STRUCTURE (" << toInt(id) << ")\n";
     for (const Element& element : store.find(id)->elements()) {
       std::string name, literalText;
@@ -308,11 +318,14 @@ void writeArchiveBody(std::ostream& out, const Phigs& phigs) {
     for (const PostedStructure& p : ws.postedStructures())
       out << "POST STRUCTURE (" << n << ", " << toInt(p.structure) << ", " << exactNumber(p.priority) << ")\n";
   }
+  return count;
 }
 
 } // namespace
 
-std::string writeArchiveFile(const std::string& path, const Phigs& phigs) {
+namespace {
+
+std::string writeArchiveFileOf(const std::string& path, const Phigs& phigs, const ArchivedStructures* only) {
   namespace fs = std::filesystem;
   const fs::path target(path);
   fs::path temporary = target;
@@ -320,7 +333,7 @@ std::string writeArchiveFile(const std::string& path, const Phigs& phigs) {
   {
     std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
     if (!file) return "cannot create " + temporary.string();
-    writeArchive(file, phigs);
+    writeSealedArchive(file, phigs, only);
     file.flush();
     if (!file) {
       file.close();
@@ -339,14 +352,17 @@ std::string writeArchiveFile(const std::string& path, const Phigs& phigs) {
   return {};
 }
 
-std::string writeArchiveFile(const std::string& path, ArchivedStructures& structures) {
+} // namespace
+
+std::string writeArchiveFile(const std::string& path, const Phigs& phigs) {
+  return writeArchiveFileOf(path, phigs, nullptr);
+}
+
+std::string writeArchiveFile(const std::string& path, const ArchivedStructures& structures) {
   Phigs scratch;
   scratch.setErrorHandler([](ErrorCode, std::string_view) {});
-  scratch.retrieveAllStructures(structures);
-  std::string failure = writeArchiveFile(path, scratch);
-  if (failure.empty())
-    for (StructureId id : scratch.store().identifiers()) structures.try_emplace(id);  // added empty
-  return failure;
+  scratch.retrieveAllStructures(structures);  // also creates what they execute, empty
+  return writeArchiveFileOf(path, scratch, &structures);
 }
 
 ArchivedStructures readArchive(const SourceFile& file) {
@@ -386,6 +402,7 @@ ArchivedStructures readArchive(const SourceFile& file) {
   if (hex16(contents.value()) != hash)
     throw at(sealStart, "damaged archive: the contents do not match the checksum " + std::string(hash) +
                             " of the seal (the file was changed or corrupted after it was written)");
+  const Program program = parse(file);
   Phigs scratch;
   // OPEN WORKSTATION lines of the archive open plain workstations: only the structures matter.
   scratch.registerWorkstationType("archive", [](WorkstationId id, const std::string&) {
@@ -397,13 +414,21 @@ ArchivedStructures readArchive(const SourceFile& file) {
   std::ostringstream ignored;
   {
     Interpreter interpreter(scratch, options, {}, ignored, ignored);
-    interpreter.run(parse(file));
+    interpreter.run(program);
   }
-  if (scratch.store().structureCount() != count)
-    throw at(sealStart, "damaged archive: the seal counts " + std::to_string(count) + " structures, the file holds " +
-                            std::to_string(scratch.store().structureCount()));
+  // The archive's structures are those it opens; the others in the scratch store were only
+  // executed by them (created empty by EXECUTE STRUCTURE) and were not archived.
+  std::set<StructureId> opened;
+  for (const Statement& st : program.statements)
+    if (st.kind == Statement::Kind::Call && st.name == "OPEN STRUCTURE" && st.args.size() == 1 &&
+        st.args[0].kind == Expr::Kind::Number)
+      opened.insert(StructureId{static_cast<int>(st.args[0].number)});
+  if (opened.size() != count)
+    throw at(sealStart, "damaged archive: the seal counts " + std::to_string(count) + " structures, the file opens " +
+                            std::to_string(opened.size()));
   ArchivedStructures out;
-  for (StructureId id : scratch.store().identifiers()) out.emplace(id, scratch.store().find(id)->elements());
+  for (StructureId id : opened)
+    if (const Structure* s = scratch.store().find(id)) out.emplace(id, s->elements());
   return out;
 }
 

@@ -152,7 +152,8 @@ std::vector<StructureId> structureIds(const Interpreter& in, const Expr& e) {
   return ids;
 }
 
-/// The requested structures and every structure they execute, as held by `archive`.
+/// The requested structures and every structure of `archive` they execute (a structure they
+/// execute that the archive does not hold is not retrieved: the EXECUTE creates it if needed).
 std::vector<StructureId> archivedNetworks(const ArchivedStructures& archive, const std::vector<StructureId>& roots) {
   std::vector<StructureId> order, stack(roots.rbegin(), roots.rend());
   std::set<StructureId> seen;
@@ -163,7 +164,8 @@ std::vector<StructureId> archivedNetworks(const ArchivedStructures& archive, con
     order.push_back(id);
     if (const auto it = archive.find(id); it != archive.end())
       for (const Element& e : it->second)
-        if (const StructureId* child = executedStructure(e)) stack.push_back(*child);
+        if (const StructureId* child = executedStructure(e); child && archive.contains(*child))
+          stack.push_back(*child);
   }
   return order;
 }

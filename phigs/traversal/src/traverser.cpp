@@ -227,11 +227,11 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
   const TraversalStep* next = frame->next;
   const TraversalStep* end = frame->end;
   const Matrix4* matrices = frame->matrices;
+  Entry lastChild;  // the structure executed last (see the EXECUTE case)
+  constexpr std::size_t noMark = ~std::size_t{0};  // a leaf's undo mark before it sets anything
   // The 1-based number of the element whose step was just taken, and that element; computed
   // only where an observer, a child's path or an attribute needs them.
   auto number = [&] { return static_cast<int>(next - begin); };
-  Entry lastChild;
-  constexpr std::size_t noMark = ~std::size_t{0};
   auto element = [&]() -> const Element& { return frame->elements[next - begin - 1]; };
 
   for (;;) {

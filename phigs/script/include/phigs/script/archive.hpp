@@ -31,17 +31,17 @@ void writeArchive(std::ostream& out, const Phigs& phigs);
 std::string writeArchiveFile(const std::string& path, const Phigs& phigs);
 
 /// The same for a set of archived structures alone (no workstations): what OPEN ARCHIVE FILE
-/// keeps and ARCHIVE STRUCTURES writes back. On success `structures` becomes exactly what the
-/// file holds: a structure executed by an archived one but not archived itself is added empty
-/// (reading the file creates it, as EXECUTE STRUCTURE always does).
-std::string writeArchiveFile(const std::string& path, ArchivedStructures& structures);
+/// keeps and ARCHIVE STRUCTURES writes back. A structure that an archived one executes but that
+/// is not archived itself is not written (reading the file creates it empty, as EXECUTE
+/// STRUCTURE always does, but it is not one of the archive's structures).
+std::string writeArchiveFile(const std::string& path, const ArchivedStructures& structures);
 
 /// Reads an archive as OPEN ARCHIVE FILE does. The file must start with the archive header and
 /// end with the seal line writeArchive puts last (its structure count and checksum), so a file
 /// that was cut short or changed is refused before anything runs; then the program is run, with
 /// every PHIGS error fatal, in a scratch session. Throws ScriptError located in `file` (line and
-/// column of the damage where it can be found). Returns the structures only: an archive's
-/// workstation part is for `phigs run`.
+/// column of the damage where it can be found). Returns the structures only, those the file
+/// opens (the seal's count must match them); an archive's workstation part is for `phigs run`.
 ArchivedStructures readArchive(const SourceFile& file);
 
 } // namespace phigs::script
