@@ -220,6 +220,16 @@ void writeTwoStructureArchive(const std::string& path) {
 
 std::string open(const std::string& path) { return "OPEN ARCHIVE FILE (1, \"" + path + "\")\n"; }
 
+/// `body` sealed by hand as the writer seals it: a count of `structures` and the FNV-1a of `body`.
+std::string sealed(const std::string& body, int structures) {
+  std::uint64_t hash = 14695981039346656037ull;
+  for (char c : body) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
+  char seal[80];
+  std::snprintf(seal, sizeof seal, "// END OF ARCHIVE: %d structures, fnv1a64 %016llx\n", structures,
+                static_cast<unsigned long long>(hash));
+  return body + seal;
+}
+
 } // namespace
 
 TEST(ArchiveStatements, RetrievalConflictsFollowAbandonMaintainAndUpdate) {
@@ -347,12 +357,9 @@ TEST(ArchiveStatements, AnErrorInsideASealedArchiveIsLocatedInTheArchive) {
   // A file that is sealed correctly but whose statements fail (hand-made): the archive's own
   // diagnostic, with line, column and caret, is the note.
   ArchiveDir d;
-  const std::string body = "// ARCHIVE STRUCTURES: the structure store as a structure program.\nOPEN STRUCTURE (1)\nLABEL (x)\n";
-  std::uint64_t hash = 14695981039346656037ull;
-  for (char c : body) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  char seal[80];
-  std::snprintf(seal, sizeof seal, "// END OF ARCHIVE: 1 structures, fnv1a64 %016llx\n", static_cast<unsigned long long>(hash));
-  writeFile(d.path(), body + seal);
+  writeFile(d.path(), sealed("// ARCHIVE STRUCTURES: the structure store as a structure program.\nOPEN STRUCTURE (1)\n"
+                              "LABEL (x)\n",
+                              1));
   ScriptRun run;
   run(open(d.path()));
   EXPECT_NE(run.err.str().find(d.path() + ":3:8: error: "), std::string::npos) << run.err.str();
@@ -363,13 +370,9 @@ TEST(ArchiveStatements, ASealWhoseCountDiffersFromTheStructuresTheFileOpensIsRef
   // Sealed correctly (hand-made), but the seal counts 2 structures and the file opens 1: the
   // second one was cut out together with its EXECUTE, and the checksum was redone.
   ArchiveDir d;
-  const std::string body = "// ARCHIVE STRUCTURES: the structure store as a structure program.\nOPEN STRUCTURE (1)\n"
-                           "EXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\n";
-  std::uint64_t hash = 14695981039346656037ull;
-  for (char c : body) hash = (hash ^ static_cast<unsigned char>(c)) * 1099511628211ull;
-  char seal[80];
-  std::snprintf(seal, sizeof seal, "// END OF ARCHIVE: 2 structures, fnv1a64 %016llx\n", static_cast<unsigned long long>(hash));
-  writeFile(d.path(), body + seal);
+  writeFile(d.path(), sealed("// ARCHIVE STRUCTURES: the structure store as a structure program.\nOPEN STRUCTURE (1)\n"
+                              "EXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\n",
+                              2));
   ScriptRun run;
   run(open(d.path()));
   EXPECT_NE(run.err.str().find(d.path() + ":5:1: error: damaged archive: the seal counts 2 structures, the file opens 1"),
