@@ -419,6 +419,52 @@ TEST(ArchiveStatements, AStructureThatIsOnlyExecutedIsNotArchivedAndItsStoreCopy
   }
 }
 
+TEST(ArchiveStatements, PathsAreRetrievedFromTheArchiveNotFromTheStore) {
+  // The archive holds 101 → 102, 103 → 104 (a diamond); the store then holds something else.
+  ArchiveDir d;
+  ScriptRun run;
+  run("OPEN STRUCTURE (101)\nEXECUTE STRUCTURE (102)\nEXECUTE STRUCTURE (103)\nCLOSE STRUCTURE\n"
+      "OPEN STRUCTURE (102)\nEXECUTE STRUCTURE (104)\nCLOSE STRUCTURE\nOPEN STRUCTURE (103)\nLABEL (3)\n"
+      "EXECUTE STRUCTURE (104)\nCLOSE STRUCTURE\n" + open(d.path()) +
+      "ARCHIVE STRUCTURES (1, (101, 102, 103))\nDELETE ALL STRUCTURES\nOPEN STRUCTURE (7)\nEXECUTE STRUCTURE (104)\n"
+      "CLOSE STRUCTURE\n"
+      "RETRIEVE PATHS TO ANCESTORS (1, 104, TOP_FIRST, 0)\nRETRIEVE PATHS TO ANCESTORS (1, 104, BOTTOM_FIRST, 2)\n"
+      "RETRIEVE PATHS TO ANCESTORS (1, 101, TOP_FIRST, 0)\nRETRIEVE PATHS TO DESCENDANTS (1, 101, TOP_FIRST, 2)\n"
+      "RETRIEVE PATHS TO DESCENDANTS (1, 104, TOP_FIRST, 0)\nRETRIEVE PATHS TO ANCESTORS (1, 7, TOP_FIRST, 0)\n");
+  EXPECT_EQ(run.err.str(), "");
+  EXPECT_EQ(run.out.str(),
+            "ARCHIVE 1 PATHS TO ANCESTORS 104: 2 paths\n"
+            "  (101, 1) (102, 1) (104, 0)\n"
+            "  (101, 2) (103, 2) (104, 0)\n"
+            "ARCHIVE 1 PATHS TO ANCESTORS 104: 2 paths\n"
+            "  (102, 1) (104, 0)\n"
+            "  (103, 2) (104, 0)\n"
+            "ARCHIVE 1 PATHS TO ANCESTORS 101: 1 path\n"
+            "  (101, 0)\n"
+            "ARCHIVE 1 PATHS TO DESCENDANTS 101: 2 paths\n"
+            "  (101, 1) (102, 1)\n"
+            "  (101, 2) (103, 2)\n"
+            "ARCHIVE 1 PATHS TO DESCENDANTS 104: 1 path\n"
+            "  (104, 0)\n"
+            "ARCHIVE 1 PATHS TO ANCESTORS 7: 0 paths\n");  // 7 is the store's, not the archive's
+  EXPECT_EQ(labels(run.phigs, 103), std::vector<int>{-1});  // nothing was retrieved
+}
+
+TEST(ArchiveStatements, RetrievePathsReportsItsErrorsAndPrintsNothing) {
+  ArchiveDir d;
+  ScriptRun run;
+  run("RETRIEVE PATHS TO ANCESTORS (1, 1, TOP_FIRST, 0)\n" + open(d.path()) +
+      "RETRIEVE PATHS TO DESCENDANTS (2, 1, TOP_FIRST, 0)\nRETRIEVE PATHS TO ANCESTORS (1, 1, TOP_FIRST, -1)\n");
+  EXPECT_EQ(run.err.str(),
+            "test.phs:1:1: error 7 in RETRIEVE PATHS TO ANCESTORS: Ignoring function, function requires state "
+            "(PHOP, *, *, AROP)\n"
+            "test.phs:3:1: error 404 in RETRIEVE PATHS TO DESCENDANTS: Ignoring function, the specified archive file "
+            "is not open\n"
+            "test.phs:4:1: error 207 in RETRIEVE PATHS TO ANCESTORS: Ignoring function, the specified path depth is "
+            "less than zero\n");
+  EXPECT_EQ(run.out.str(), "");
+}
+
 TEST(ArchiveStatements, ErrorsOfTheArchiveFunctions) {
   ArchiveDir d;
   ScriptRun run;

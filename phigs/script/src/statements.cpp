@@ -199,6 +199,26 @@ void archiveStructures(Interpreter& in, const Expr& archiveArg, const std::vecto
   commitArchive(in, *archive, std::move(updated), function);
 }
 
+void retrievePaths(Interpreter& in, const std::vector<Expr>& a, bool ancestors) {
+  const char* function = ancestors ? "RETRIEVE PATHS TO ANCESTORS" : "RETRIEVE PATHS TO DESCENDANTS";
+  const Interpreter::OpenArchive* archive = openArchive(in, a[0], function);
+  if (!archive) return;
+  const StructureId id = structureId(in, a[1]);
+  const PathOrder order = pathOrder(in, a[2]);
+  const int depth = in.integer(a[3]);
+  if (depth < 0) return in.reportPhigsError(ErrorCode::PathDepthInvalid, function);
+  Phigs network;  // the archive's structures, and empty ones for what they execute
+  network.setErrorHandler([](ErrorCode, std::string_view) {});
+  network.retrieveAllStructures(archive->structures);
+  std::vector<Path> paths;
+  if (network.store().exists(id))
+    paths = ancestors ? network.store().pathsToAncestors(id, order, depth)
+                      : network.store().pathsToDescendants(id, order, depth);
+  printPaths(in, (std::string("ARCHIVE ") + std::to_string(in.integer(a[0])) +
+                  (ancestors ? " PATHS TO ANCESTORS" : " PATHS TO DESCENDANTS")).c_str(),
+             id, {ErrorCode::None, std::move(paths)});
+}
+
 void retrieve(Interpreter& in, const Expr& archiveArg, const std::vector<StructureId>* ids, bool networks, const char* function) {
   Interpreter::OpenArchive* archive = openArchive(in, archiveArg, function);
   if (!archive) return;
@@ -614,6 +634,15 @@ Table makeTable() {
       if (in.phigs().store().exists(id)) ids.push_back(id);
     printIds(in, "CONFLICTING STRUCTURES " + std::to_string(in.integer(a[0])), ids);
   });
+
+  // RETRIEVE PATHS TO ANCESTORS / DESCENDANTS: INQUIRE PATHS over the network the archive's
+  // structures form (with the structures they execute); an identifier outside it has no paths.
+  for (const bool ancestors : {true, false}) {
+    add(ancestors ? "RETRIEVE PATHS TO ANCESTORS" : "RETRIEVE PATHS TO DESCENDANTS", 4, 4,
+        "archive, structure, TOP_FIRST | BOTTOM_FIRST, depth",
+        ancestors ? +[](Interpreter& in, const Args& a) { retrievePaths(in, a, true); }
+                  : +[](Interpreter& in, const Args& a) { retrievePaths(in, a, false); });
+  }
 
   // ---- Utilities that print (the matrix utilities are matrix functions, see below)
   add("TRANSFORM POINT 3", 2, 2, "(x, y, z), matrix", [](Interpreter& in, const Args& a) {
