@@ -29,6 +29,21 @@ int runCli(const std::vector<std::string>& args, Streams io) {
              "with --strict, 5 file error. See docs/script.md.");
   CommandRegistry registry(app, io);
   registerCommands(registry);
+  if (!args.empty() && !args.front().empty() && args.front().front() != '-') {
+    // CLI11 would only say "A subcommand is required": name the word and the commands.
+    std::string names;
+    bool known = false;
+    for (const CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+      known = known || sub->check_name(args.front());
+      names += (names.empty() ? "" : ", ") + sub->get_name();
+    }
+    if (!known) {
+      const std::string shown = args.front().size() > 40 ? args.front().substr(0, 40) + "..." : args.front();
+      io.err << "phigs: error: unknown command '" << shown << "' (the commands are " << names
+             << "; phigs --help describes them)\n";
+      return exitUsage;
+    }
+  }
   try {
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 takes them reversed
     app.parse(reversed);

@@ -91,7 +91,10 @@ TEST(PhigsCommand, VersionAndHelp) {
 
 TEST(PhigsCommand, BadCommandLinesExitWithTheUsageCode) {
   EXPECT_EQ(phigsCommand({}).code, exitUsage);
-  EXPECT_EQ(phigsCommand({"frobnicate"}).code, exitUsage);
+  const Result unknown = phigsCommand({"frobnicate", "x.phs"});
+  EXPECT_EQ(unknown.code, exitUsage);
+  EXPECT_EQ(unknown.err.rfind("phigs: error: unknown command 'frobnicate' (the commands are ", 0), 0u) << unknown.err;
+  EXPECT_NE(unknown.err.find("trace"), std::string::npos) << unknown.err;
   EXPECT_EQ(phigsCommand({"trace"}).code, exitUsage);
   const Result badFormat = phigsCommand({"trace", "x.phs", "--format", "xml"});
   EXPECT_EQ(badFormat.code, exitUsage);
@@ -157,8 +160,20 @@ TEST(PhigsCommand, PhigsErrorsContinueUnlessStrict) {
   EXPECT_EQ(lenient.out, "ELEMENT POINTER: 0\n");
   const Result strict = phigsCommand({"run", "--strict", "-"}, program);
   EXPECT_EQ(strict.code, exitPhigsError);
-  EXPECT_EQ(strict.err, message + message);  // reported, then the fatal diagnostic
+  EXPECT_EQ(strict.err, message);  // once: the fatal diagnostic
   EXPECT_EQ(strict.out, "");
+  // ERROR HANDLING MODE OFF silences errors, but --strict still stops at the first one.
+  const Result off = phigsCommand({"run", "--strict", "-"}, "SET ERROR HANDLING MODE (OFF)\n" + program);
+  EXPECT_EQ(off.code, exitPhigsError);
+  EXPECT_EQ(off.err, "<stdin>:3:1: error 205 in SET ELEMENT POINTER AT LABEL: " +
+                         std::string(phigs::errorText(phigs::ErrorCode::LabelNotFound)) + "\n");
+  EXPECT_EQ(off.out, "");
+  const Result offInquiry = phigsCommand({"run", "--strict", "-"}, "SET ERROR HANDLING MODE (OFF)\nINQUIRE ELEMENT CONTENT (9, 1)\nINQUIRE ELEMENT POINTER\n");
+  EXPECT_EQ(offInquiry.code, exitPhigsError);
+  EXPECT_NE(offInquiry.err.find("<stdin>:2:1: error 201 in INQUIRE ELEMENT CONTENT"), std::string::npos) << offInquiry.err;
+  const Result offLenient = phigsCommand({"run", "-"}, "SET ERROR HANDLING MODE (OFF)\n" + program);
+  EXPECT_EQ(offLenient.code, exitSuccess);
+  EXPECT_EQ(offLenient.err, "");
 }
 
 TEST(PhigsCommand, UnreadableFileExits5) {
@@ -241,10 +256,14 @@ TEST(PhigsCommand, TraceSendsProgramOutputToStandardError) {
   EXPECT_EQ(r.out, "op,label,structure,element,depth,local,global,composite\npost,post(3),3,0,0,I,I,I\n");
 }
 
-TEST(PhigsCommand, TheTourRunsEveryStatementWithoutAPhigsError) {
-  const Result r = phigsCommand({"run", "--strict", source("structures/tour.phs")});
+TEST(PhigsCommand, TheTourRunsEveryStatementAndOnlyItsSilencedPickFails) {
+  const Result r = phigsCommand({"run", source("structures/tour.phs")});
   EXPECT_EQ(r.code, exitSuccess) << r.err;
-  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.err, "");  // PICK on the trace workstation (error 60) runs with ERROR HANDLING MODE OFF
+  // --strict stops at the first error even while the program has silenced errors.
+  const Result strict = phigsCommand({"run", "--strict", source("structures/tour.phs")});
+  EXPECT_EQ(strict.code, exitPhigsError);
+  EXPECT_NE(strict.err.find("tour.phs:164:1: error 60 in PICK"), std::string::npos) << strict.err;
   EXPECT_NE(r.out.find("STRUCTURE IDENTIFIERS: 100 101 106\n"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("CURRENT ELEMENT CONTENT: EXECUTE STRUCTURE (101)\n"), std::string::npos) << r.out;
 }

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <functional>
 #include <random>
 
 using namespace phigs;
@@ -155,4 +157,120 @@ TEST(StructureStore, TraversalStepsMirrorTheElementsThroughEveryKindOfEdit) {
     }
     ASSERT_EQ(test_support::stepsMismatch(*store.find(A)), "") << "after step " << step;
   }
+}
+
+namespace {
+
+/// The definition of INQUIRE PATHS, written out: every whole path by recursion, then each
+/// truncated at the end `order` keeps, duplicates dropped (first kept).
+std::vector<Path> referencePaths(const StructureStore& store, StructureId id, PathOrder order, int depth,
+                                 bool ancestors) {
+  std::vector<Path> whole;
+  std::function<void(StructureId, Path&)> down = [&](StructureId s, Path& prefix) {
+    bool leaf = true;
+    const auto& elements = store.find(s)->elements();
+    for (std::size_t i = 0; i < elements.size(); ++i)
+      if (const StructureId* child = executedStructure(elements[i])) {
+        leaf = false;
+        prefix.push_back({s, static_cast<int>(i) + 1});
+        down(*child, prefix);
+        prefix.pop_back();
+      }
+    if (leaf) {
+      whole.push_back(prefix);
+      whole.back().push_back({s, 0});
+    }
+  };
+  std::function<void(StructureId, Path&)> up = [&](StructureId s, Path& suffix) {  // suffix bottom first
+    bool root = true;
+    for (StructureId parent : store.parents(s)) {
+      const auto& elements = store.find(parent)->elements();
+      for (std::size_t i = 0; i < elements.size(); ++i)
+        if (const StructureId* target = executedStructure(elements[i]); target && *target == s) {
+          root = false;
+          suffix.push_back({parent, static_cast<int>(i) + 1});
+          up(parent, suffix);
+          suffix.pop_back();
+        }
+    }
+    if (root) whole.emplace_back(suffix.rbegin(), suffix.rend());
+  };
+  Path start;
+  if (ancestors) {
+    start.push_back({id, 0});
+    up(id, start);
+  } else {
+    down(id, start);
+  }
+  std::vector<Path> out;
+  for (Path p : whole) {
+    if (depth > 0 && p.size() > static_cast<std::size_t>(depth)) {
+      if (order == PathOrder::TopFirst) p.resize(static_cast<std::size_t>(depth));
+      else p.erase(p.begin(), p.end() - depth);
+    }
+    if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+  }
+  return out;
+}
+
+} // namespace
+
+TEST(StructureStore, BoundedPathInquiriesGiveTheDefinitionsPathsInItsOrder) {
+  // Random acyclic networks (children have higher identifiers), every order and depth.
+  std::mt19937 random(20261215);
+  for (int network = 0; network < 300; ++network) {
+    StructureStore store;
+    const int n = 2 + static_cast<int>(random() % 7);
+    for (int s = 1; s <= n; ++s) {
+      store.insert(StructureId{s}, 0, Label{s});
+      const int elements = static_cast<int>(random() % 4);
+      for (int e = 0; e < elements && s < n; ++e) {
+        const int child = s + 1 + static_cast<int>(random() % static_cast<unsigned>(n - s));
+        store.insert(StructureId{s}, store.find(StructureId{s})->size(), exec(StructureId{child}));
+      }
+    }
+    for (int id = 1; id <= n; ++id)
+      for (PathOrder order : {PathOrder::TopFirst, PathOrder::BottomFirst})
+        for (int depth = 0; depth <= n + 1; ++depth)
+          for (bool ancestors : {false, true}) {
+            SCOPED_TRACE("network " + std::to_string(network) + " id " + std::to_string(id) + " depth " +
+                         std::to_string(depth) + (ancestors ? " ancestors" : " descendants") +
+                         (order == PathOrder::TopFirst ? " top first" : " bottom first"));
+            const std::vector<Path> expected = referencePaths(store, StructureId{id}, order, depth, ancestors);
+            const StructureStore::PathList bounded =
+                ancestors ? store.pathsToAncestors(StructureId{id}, order, depth, SIZE_MAX)
+                          : store.pathsToDescendants(StructureId{id}, order, depth, SIZE_MAX);
+            ASSERT_TRUE(bounded.complete);
+            ASSERT_EQ(bounded.paths, expected);
+            if (expected.size() > 1) {
+              const StructureStore::PathList cut =
+                  ancestors ? store.pathsToAncestors(StructureId{id}, order, depth, expected.size() - 1)
+                            : store.pathsToDescendants(StructureId{id}, order, depth, expected.size() - 1);
+              EXPECT_FALSE(cut.complete);
+              EXPECT_EQ(cut.paths, std::vector<Path>(expected.begin(), expected.end() - 1));
+            }
+          }
+  }
+}
+
+TEST(StructureStore, PathInquiriesOfAnExponentialNetworkCostWhatTheDepthAllows) {
+  // 60 structures, each executing the next twice: 2^59 whole paths.
+  StructureStore store;
+  constexpr int n = 60;
+  for (int s = 1; s < n; ++s) {
+    store.insert(StructureId{s}, 0, exec(StructureId{s + 1}));
+    store.insert(StructureId{s}, 1, exec(StructureId{s + 1}));
+  }
+  const Path leaf{{StructureId{n}, 0}};
+  EXPECT_EQ(store.pathsToDescendants(StructureId{1}, PathOrder::BottomFirst, 1, 10).paths, std::vector<Path>{leaf});
+  EXPECT_EQ(store.pathsToAncestors(StructureId{n}, PathOrder::BottomFirst, 1, 10).paths, std::vector<Path>{leaf});
+  EXPECT_EQ(store.pathsToAncestors(StructureId{n}, PathOrder::TopFirst, 1, 10).paths,
+            (std::vector<Path>{{{StructureId{1}, 1}}, {{StructureId{1}, 2}}}));
+  EXPECT_EQ(store.pathsToDescendants(StructureId{1}, PathOrder::TopFirst, 2, 10).paths.size(), 4u);
+  EXPECT_EQ(store.pathsToDescendants(StructureId{1}, PathOrder::BottomFirst, 3, 10).paths.size(), 4u);
+  EXPECT_EQ(store.pathsToAncestors(StructureId{n}, PathOrder::TopFirst, 3, 10).paths.size(), 8u);
+  const StructureStore::PathList whole = store.pathsToDescendants(StructureId{1}, PathOrder::TopFirst, 0, 1000);
+  EXPECT_FALSE(whole.complete);
+  EXPECT_EQ(whole.paths.size(), 1000u);
+  EXPECT_FALSE(store.pathsToAncestors(StructureId{n}, PathOrder::BottomFirst, 0, 1000).complete);
 }

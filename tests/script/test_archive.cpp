@@ -295,7 +295,7 @@ TEST(ArchiveStatements, ArchivalConflictsFollowAbandonMaintainAndUpdate) {
   {
     ScriptRun run;  // the ISO default archival flag is UPDATE
     run(session + "ARCHIVE STRUCTURES (1, (1, 42))\nRETRIEVE STRUCTURE IDENTIFIERS (1)\n");
-    EXPECT_EQ(run.err.str(), "");
+    EXPECT_EQ(run.err.str(), "test.phs:8:1: warning 200 in ARCHIVE STRUCTURES: Warning, ignoring structures that do not exist\n");
     EXPECT_EQ(archived(1), std::vector<int>{5});
     EXPECT_EQ(run.out.str(), "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1 2 3\n");  // 42 is not in the store: skipped
   }
@@ -379,6 +379,65 @@ TEST(ArchiveStatements, ASealWhoseCountDiffersFromTheStructuresTheFileOpensIsRef
             std::string::npos)
       << run.err.str();
   EXPECT_TRUE(run.interpreter.archives().empty());
+}
+
+TEST(ArchiveStatements, ReadingAForgedArchiveOnlyBuildsStructures) {
+  // A re-sealed archive whose body opens, writes or deletes other files, loops or sleeps: it
+  // is refused (403, located at the statement) before anything runs, and no file changes.
+  ArchiveDir d;
+  const std::string header = "// ARCHIVE STRUCTURES: the structure store as a structure program.\n";
+  const std::string victim = d.path("victim.phs");
+  writeTwoStructureArchive(victim);
+  const std::string victimBefore = readFile(victim);
+  const std::string created = d.path("created.phs");
+  struct Case {
+    std::string body;
+    std::string statement;
+  };
+  const std::vector<Case> cases = {
+      {"OPEN ARCHIVE FILE (2, \"" + victim + "\")\nDELETE ALL STRUCTURES FROM ARCHIVE (2)\n", "OPEN ARCHIVE FILE"},
+      {"OPEN ARCHIVE FILE (2, \"" + created + "\")\n", "OPEN ARCHIVE FILE"},
+      {"ARCHIVE ALL STRUCTURES (1)\n", "ARCHIVE ALL STRUCTURES"},
+      {"DELETE STRUCTURES FROM ARCHIVE (1, 1)\n", "DELETE STRUCTURES FROM ARCHIVE"},
+      {"CLOSE ARCHIVE FILE (1)\n", "CLOSE ARCHIVE FILE"},
+      {"SLEEP (100000)\n", "SLEEP"},
+      {"INQUIRE STRUCTURE IDENTIFIERS\n", "INQUIRE STRUCTURE IDENTIFIERS"},
+      {"FOR i = 1 TO 3\n  LABEL (i)\nEND FOR\n", "a FOR loop"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.body);
+    const std::string forged = d.path("forged.phs");
+    writeFile(forged, sealed(header + "OPEN STRUCTURE (1)\nLABEL (1)\n" + c.body + "CLOSE STRUCTURE\n", 1));
+    ScriptRun run;
+    run(open(forged));
+    EXPECT_NE(run.err.str().find("error 403 in OPEN ARCHIVE FILE"), std::string::npos) << run.err.str();
+    const std::string where = forged + ":4:1: error: not allowed in an archive: ";
+    EXPECT_NE(run.err.str().find(where), std::string::npos) << run.err.str();
+    EXPECT_NE(run.err.str().find(c.statement), std::string::npos) << run.err.str();
+    EXPECT_TRUE(run.interpreter.archives().empty());
+    EXPECT_TRUE(run.phigs.inquireStructureIdentifiers().empty());
+    EXPECT_EQ(readFile(victim), victimBefore);
+    EXPECT_FALSE(std::filesystem::exists(created));
+  }
+}
+
+TEST(ArchiveStatements, ArchivesThatOpenThemselvesOrEachOtherAreRefusedWithoutRecursion) {
+  ArchiveDir d;
+  const std::string header = "// ARCHIVE STRUCTURES: the structure store as a structure program.\n";
+  const std::string a = d.path("a.phs"), b = d.path("b.phs");
+  writeFile(a, sealed(header + "OPEN ARCHIVE FILE (1, \"" + a + "\")\nOPEN ARCHIVE FILE (2, \"" + b + "\")\n", 0));
+  writeFile(b, sealed(header + "OPEN ARCHIVE FILE (1, \"" + a + "\")\n", 0));
+  const std::string aBefore = readFile(a), bBefore = readFile(b);
+  for (const std::string& path : {a, b}) {
+    ScriptRun run;
+    run(open(path));
+    EXPECT_NE(run.err.str().find(path + ":2:1: error: not allowed in an archive: the statement OPEN ARCHIVE FILE"),
+              std::string::npos)
+        << run.err.str();
+    EXPECT_TRUE(run.interpreter.archives().empty());
+  }
+  EXPECT_EQ(readFile(a), aBefore);
+  EXPECT_EQ(readFile(b), bBefore);
 }
 
 TEST(ArchiveStatements, AStructureThatIsOnlyExecutedIsNotArchivedAndItsStoreCopyIsKept) {
@@ -495,4 +554,27 @@ TEST(ArchiveStatements, AHostCanTurnArchiveFilesOff) {
   EXPECT_EQ(run.err.str(), "test.phs:1:1: error 400 in OPEN ARCHIVE FILE: Ignoring function, the archive file cannot be "
                            "opened\n  archive files are turned off in this session\n");
   EXPECT_FALSE(std::filesystem::exists(d.path()));
+}
+
+TEST(ArchiveStatements, ArchivingAStructureThatDoesNotExistWarns200AndArchivesTheRest) {
+  ArchiveDir d;
+  ScriptRun run;
+  run("OPEN STRUCTURE (1)\nLABEL (1)\nCLOSE STRUCTURE\n" + open(d.path()) +
+      "ARCHIVE STRUCTURES (1, (1, 9))\nARCHIVE STRUCTURE NETWORKS (1, 8)\nRETRIEVE STRUCTURE IDENTIFIERS (1)\n");
+  EXPECT_EQ(run.err.str(),
+            "test.phs:5:1: warning 200 in ARCHIVE STRUCTURES: Warning, ignoring structures that do not exist\n"
+            "test.phs:6:1: warning 200 in ARCHIVE STRUCTURE NETWORKS: Warning, ignoring structures that do not exist\n");
+  EXPECT_EQ(run.out.str(), "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1\n");
+  EXPECT_EQ(run.interpreter.phigsErrorCount(), 0);
+}
+
+TEST(ArchiveStatements, RetrieveStructureNetworksReportsItsOwnName) {
+  ArchiveDir d;
+  writeTwoStructureArchive(d.path());
+  ScriptRun run;
+  run("OPEN STRUCTURE (2)\nCLOSE STRUCTURE\n" + open(d.path()) +
+      "SET CONFLICT RESOLUTION (UPDATE, ABANDON)\nRETRIEVE STRUCTURE NETWORKS (1, 1)\n");
+  EXPECT_NE(run.err.str().find("test.phs:5:1: error 405 in RETRIEVE STRUCTURE NETWORKS"), std::string::npos)
+      << run.err.str();
+  EXPECT_FALSE(run.phigs.store().exists(StructureId{1}));
 }

@@ -98,6 +98,16 @@ TEST(Interpreter, RadSuffixGivesRadians) {
   expectMatrixNear(m, rotateX(0.25) * rotateY(0.5));
 }
 
+TEST(Interpreter, ASignBeforeANumberWithAUnitNegatesTheAngle) {
+  ScriptRun run;
+  run("MATRIX A = ROTATE Z (-0.5 rad)\nMATRIX B = ROTATE Z (-30 deg)\nMATRIX C = ROTATE Z (+30 deg)\n"
+      "MATRIX D = ROTATE Z (-(-30))\n");
+  expectMatrixNear(run.interpreter.matrices().at("A").matrix3D, rotateZ(-0.5));
+  expectMatrixNear(run.interpreter.matrices().at("B").matrix3D, rotateZ(-std::numbers::pi / 6));
+  expectMatrixNear(run.interpreter.matrices().at("C").matrix3D, rotateZ(std::numbers::pi / 6));
+  expectMatrixNear(run.interpreter.matrices().at("D").matrix3D, rotateZ(std::numbers::pi / 6));
+}
+
 TEST(Interpreter, RowMajorLiteralPutsTheTranslationInTheLastColumn) {
   ScriptRun run;
   run("MATRIX T = [1 0 0 5; 0 1 0 6; 0 0 1 7; 0 0 0 1]\n");

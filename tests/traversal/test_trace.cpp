@@ -198,3 +198,65 @@ TEST(SymbolicMatrix, DropsIdentitiesAndConcatenatesFactors) {
   EXPECT_EQ((i * i).toString(), "I");
   EXPECT_EQ(SymbolicMatrix("I").toString(), "I");
 }
+
+TEST(SymbolicMatrix, ProductsUpToSixteenFactorsAreExact) {
+  SymbolicMatrix m;
+  std::string expected;
+  for (int i = 1; i <= 16; ++i) {
+    m = m * SymbolicMatrix("L" + std::to_string(i));
+    expected += (i > 1 ? "*L" : "L") + std::to_string(i);
+    EXPECT_EQ(m.toString(), expected);
+    EXPECT_FALSE(m.isElided());
+  }
+}
+
+TEST(SymbolicMatrix, LongProductsKeepBothEndsAndTheirCount) {
+  // Built from the left, from the right and from two long halves: the same text.
+  std::vector<SymbolicMatrix> factors;
+  for (int i = 1; i <= 10000; ++i) factors.emplace_back("F" + std::to_string(i));
+  SymbolicMatrix left, right, firstHalf, secondHalf;
+  for (const SymbolicMatrix& f : factors) left = left * f;
+  for (auto it = factors.rbegin(); it != factors.rend(); ++it) right = *it * right;
+  for (std::size_t i = 0; i < 5000; ++i) firstHalf = firstHalf * factors[i];
+  for (std::size_t i = 5000; i < 10000; ++i) secondHalf = secondHalf * factors[i];
+  const std::string expected = "F1*F2*F3*F4*F5*F6*F7*F8*...(10000 factors)...*F9993*F9994*F9995*F9996*F9997*F9998*F9999*F10000";
+  EXPECT_EQ(left.toString(), expected);
+  EXPECT_EQ(right.toString(), expected);
+  EXPECT_EQ((firstHalf * secondHalf).toString(), expected);
+  EXPECT_EQ(left.factorCount(), 10000u);
+  EXPECT_EQ(left.factors().size(), 16u);
+  // Seventeen: one dropped, with an exact operand on each side.
+  SymbolicMatrix a, b;
+  for (int i = 1; i <= 9; ++i) a = a * factors[static_cast<std::size_t>(i - 1)];
+  for (int i = 10; i <= 17; ++i) b = b * factors[static_cast<std::size_t>(i - 1)];
+  EXPECT_EQ((a * b).toString(), "F1*F2*F3*F4*F5*F6*F7*F8*...(17 factors)...*F10*F11*F12*F13*F14*F15*F16*F17");
+}
+
+TEST(SymbolicMatrix, LongNamesAreShortenedAtCharacterBoundaries) {
+  const std::string name = std::string(40, 'a') + "\u00e9\u00e9\u00e9" + std::string(40, 'b');
+  const std::string shown = SymbolicMatrix(name).toString();
+  EXPECT_LE(shown.size(), SymbolicMatrix::maxNameBytes);
+  EXPECT_EQ(shown.substr(0, 30), std::string(30, 'a'));
+  EXPECT_NE(shown.find("..."), std::string::npos);
+  EXPECT_EQ(shown.substr(shown.size() - 30), std::string(30, 'b'));
+  const std::string exact(SymbolicMatrix::maxNameBytes, 'x');
+  EXPECT_EQ(SymbolicMatrix(exact).toString(), exact);
+}
+
+TEST(TraceRecorder, SymbolicTracesOfManyConcatenationsStayLinearInSize) {
+  // 20,000 named PRECONCATENATEs: exact products would hold 2*10^8 factor names.
+  Phigs ph;
+  ph.openStructure(StructureId{1});
+  for (int i = 0; i < 20000; ++i)
+    ph.setLocalTransformation3(translate3({1, 0, 0}), ComposeType::Preconcatenate, "L" + std::to_string(i));
+  ph.closeStructure();
+  const std::vector<TraceRow> rows = traceStructure(ph.store(), StructureId{1});
+  ASSERT_EQ(rows.size(), 20001u);
+  std::size_t factorsKept = 0;
+  for (const TraceRow& row : rows) factorsKept += row.symbolicLocal.factors().size() + row.symbolicComposite.factors().size();
+  EXPECT_LE(factorsKept, 2 * 16 * rows.size());
+  EXPECT_EQ(rows.back().symbolicLocal.factorCount(), 20000u);
+  EXPECT_EQ(rows.back().symbolicLocal.toString().substr(0, 12), "L0*L1*L2*L3*");
+  EXPECT_NE(rows.back().symbolicLocal.toString().find("...(20000 factors)...*L19992*"), std::string::npos);
+  EXPECT_EQ(rows[3].symbolicLocal.toString(), "L0*L1*L2");
+}

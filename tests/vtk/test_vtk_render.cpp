@@ -540,7 +540,7 @@ TEST(VtkOffscreen, RendersWithNoXServerAtAll) {
   if (!saved.empty()) setenv("DISPLAY", saved.c_str(), 1);
 }
 
-TEST(VtkOffscreen, AnExponentialNetworkIsDrawnUpToALimitWithAWarningNotUntilMemoryRunsOut) {
+TEST(VtkOffscreen, AnExponentialNetworkIsSizedFirstAndNotDrawnWithAWarning) {
   // 60 structures each executing the next twice: 2^60 paths. Structure 2 posted next to it
   // (a square) must still be drawn: the limit is per posted structure.
   Session s;
@@ -556,7 +556,8 @@ TEST(VtkOffscreen, AnExponentialNetworkIsDrawnUpToALimitWithAWarningNotUntilMemo
   ::testing::internal::CaptureStderr();
   const Image image = s.show();
   const std::string err = ::testing::internal::GetCapturedStderr();
-  EXPECT_EQ(err, "phigs: warning: structure 10 was drawn only up to 20000000 EXECUTEs and primitives (its network "
-                 "has more instances than a picture can hold)\n");
+  EXPECT_EQ(err, "phigs: warning: structure 10 is not drawn: its traversal visits 2.30584e+18 elements "
+                 "(2.30584e+18 structure instances), more than the 20000000 a picture can hold\n");
   EXPECT_EQ(at(image, 0.5, 0.5), red);
+  EXPECT_EQ(s.ws().lastUpdate().primitives, 1u);
 }

@@ -32,9 +32,12 @@ Phigs::~Phigs() {
 void Phigs::setErrorHandler(ErrorHandler handler) { handler_ = std::move(handler); }
 void Phigs::setErrorHandlingMode(ErrorHandlingMode mode) { errorMode_ = mode; }
 
+void Phigs::setSilencedErrorHandler(ErrorHandler handler) { silencedHandler_ = std::move(handler); }
+
 ErrorCode Phigs::report(ErrorCode code, std::string_view function) const {
-  if (code != ErrorCode::None && errorMode_ == ErrorHandlingMode::On && handler_)
-    handler_(code, function);
+  if (code == ErrorCode::None) return code;
+  const ErrorHandler& handler = errorMode_ == ErrorHandlingMode::On ? handler_ : silencedHandler_;
+  if (handler) handler(code, function);
   return code;
 }
 
@@ -434,6 +437,24 @@ ErrorCode Phigs::retrieveStructures(const ArchivedStructures& archive,
   return retrieve(archive, requested, "RETRIEVE STRUCTURES");
 }
 
+ErrorCode Phigs::retrieveStructureNetworks(const ArchivedStructures& archive,
+                                           const std::vector<StructureId>& roots) {
+  // Depth-first from the roots, in the order given, through the archive's own references.
+  std::vector<StructureId> order, stack(roots.rbegin(), roots.rend());
+  std::unordered_set<StructureId> seen;
+  while (!stack.empty()) {
+    const StructureId id = stack.back();
+    stack.pop_back();
+    if (!seen.insert(id).second) continue;
+    order.push_back(id);
+    if (const auto it = archive.find(id); it != archive.end())
+      for (const Element& e : it->second)
+        if (const StructureId* child = executedStructure(e); child && archive.contains(*child))
+          stack.push_back(*child);
+  }
+  return retrieve(archive, order, "RETRIEVE STRUCTURE NETWORKS");
+}
+
 ErrorCode Phigs::retrieve(const ArchivedStructures& archive, const std::vector<StructureId>& requested,
                           std::string_view fn) {
   // Decide everything first; change nothing until the whole retrieval is known to succeed.
@@ -559,6 +580,20 @@ Inquiry<std::vector<Path>> Phigs::inquirePathsToDescendants(StructureId id, Path
   if (!store_.exists(id)) return {ErrorCode::StructureDoesNotExist, {}};
   if (depth < 0) return {ErrorCode::PathDepthInvalid, {}};
   return {ErrorCode::None, store_.pathsToDescendants(id, order, depth)};
+}
+
+Inquiry<StructureStore::PathList> Phigs::inquirePathsToAncestors(StructureId id, PathOrder order, int depth,
+                                                                 std::size_t maxPaths) const {
+  if (!store_.exists(id)) return {ErrorCode::StructureDoesNotExist, {}};
+  if (depth < 0) return {ErrorCode::PathDepthInvalid, {}};
+  return {ErrorCode::None, store_.pathsToAncestors(id, order, depth, maxPaths)};
+}
+
+Inquiry<StructureStore::PathList> Phigs::inquirePathsToDescendants(StructureId id, PathOrder order, int depth,
+                                                                   std::size_t maxPaths) const {
+  if (!store_.exists(id)) return {ErrorCode::StructureDoesNotExist, {}};
+  if (depth < 0) return {ErrorCode::PathDepthInvalid, {}};
+  return {ErrorCode::None, store_.pathsToDescendants(id, order, depth, maxPaths)};
 }
 
 Inquiry<SearchResult> Phigs::elementSearch(StructureId id, int start, SearchDirection direction,

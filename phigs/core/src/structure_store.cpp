@@ -309,69 +309,128 @@ bool StructureStore::wouldCreateCycle(StructureId parent,
 
 namespace {
 
-/// Truncates each path to `depth` pairs at the chosen end and removes duplicates, keeping the
-/// first occurrence's position.
-std::vector<Path> truncateAndDeduplicate(std::vector<Path> paths, PathOrder order, int depth) {
-  if (depth > 0) {
-    const auto d = static_cast<std::size_t>(depth);
-    for (Path& path : paths) {
-      if (path.size() <= d) continue;
-      if (order == PathOrder::TopFirst)
-        path.resize(d);
-      else
-        path.erase(path.begin(), path.end() - static_cast<std::ptrdiff_t>(d));
+/// Collects a path inquiry's answer: truncates each path found to the depth at the end the
+/// order keeps, drops duplicates (keeping the first), and stops after `maxPaths`.
+class PathCollector {
+ public:
+  PathCollector(PathOrder keep, PathOrder walkStart, int depth, std::size_t maxPaths)
+      : keepWalkStart_(keep == walkStart), depth_(depth > 0 ? static_cast<std::size_t>(depth) : 0),
+        maxPaths_(maxPaths) {}
+
+  /// True when the kept pairs are the walk's first `depth` ones: the walk never goes deeper.
+  bool cutsAtWalkStart() const noexcept { return depth_ > 0 && keepWalkStart_; }
+  /// True when the kept pairs are the walk's last `depth` ones: a structure reached again only
+  /// needs the walk of a few pairs beyond it (a longer path ends in pairs that were all found
+  /// when it was first walked in full); see revisitBudget.
+  bool cutsAtWalkEnd() const noexcept { return depth_ > 0 && !keepWalkStart_; }
+  /// Pairs a structure reached again may add, its own included: `depth` - 1 when its own pair
+  /// belongs to what lies beyond it (walking down: (s, EXECUTE element of s)), `depth` when it
+  /// names the way it was reached (walking up: (parent, its EXECUTE element)).
+  std::size_t revisitBudget(bool ownPairIsTheWayIn) const noexcept { return ownPairIsTheWayIn ? depth_ : depth_ - 1; }
+  /// Pairs the walk may take from its start (cutsAtWalkStart) or unlimited.
+  std::size_t startBudget() const noexcept { return cutsAtWalkStart() ? depth_ : unlimited; }
+  bool full() const noexcept { return !result_.complete; }
+
+  /// Adds the path `pairs` in walk order; `reversed`: the answer lists them the other way.
+  void add(const Path& pairs, bool reversed) {
+    if (full()) return;
+    Path path;
+    const std::size_t n = depth_ > 0 && pairs.size() > depth_ ? depth_ : pairs.size();
+    // Kept: the walk's first n pairs or its last n.
+    const auto first = keepWalkStart_ ? pairs.begin() : pairs.end() - static_cast<std::ptrdiff_t>(n);
+    path.assign(first, first + static_cast<std::ptrdiff_t>(n));
+    if (reversed) std::reverse(path.begin(), path.end());
+    if (cutsAtWalkEnd() && !seen_.insert(path).second) return;  // only then can paths repeat
+    if (result_.paths.size() == maxPaths_) {
+      result_.complete = false;
+      return;
     }
+    result_.paths.push_back(std::move(path));
   }
-  std::set<Path> seen;
-  std::vector<Path> unique;
-  for (Path& path : paths)
-    if (seen.insert(path).second) unique.push_back(std::move(path));
-  return unique;
-}
+  StructureStore::PathList take() { return std::move(result_); }
+
+  static constexpr std::size_t unlimited = SIZE_MAX;
+
+ private:
+  bool keepWalkStart_;
+  std::size_t depth_;
+  std::size_t maxPaths_;
+  std::set<Path> seen_;
+  StructureStore::PathList result_;
+};
 
 } // namespace
 
-std::vector<Path> StructureStore::pathsToDescendants(StructureId id, PathOrder order,
-                                                     int depth) const {
-  std::vector<Path> paths;
-  if (!exists(id)) return paths;
-  // Iterative depth-first walk: each frame is (structure, next element index).
-  struct Frame { StructureId structure; std::size_t next; bool hadChild; };
-  std::vector<Frame> stack{{id, 0, false}};
+std::vector<Path> StructureStore::pathsToDescendants(StructureId id, PathOrder order, int depth) const {
+  return pathsToDescendants(id, order, depth, SIZE_MAX).paths;
+}
+
+std::vector<Path> StructureStore::pathsToAncestors(StructureId id, PathOrder order, int depth) const {
+  return pathsToAncestors(id, order, depth, SIZE_MAX).paths;
+}
+
+StructureStore::PathList StructureStore::pathsToDescendants(StructureId id, PathOrder order, int depth,
+                                                            std::size_t maxPaths) const {
+  PathCollector collect(order, PathOrder::TopFirst, depth, maxPaths);
+  if (!exists(id)) return collect.take();
+  constexpr std::size_t unlimited = PathCollector::unlimited;
+  // Iterative depth-first walk. Each frame: structure, next element index, whether it executes
+  // anything, and how many pairs the path may still take from it down, its own included.
+  struct Frame { StructureId structure; std::size_t next; bool hadChild; std::size_t budget; };
+  std::vector<Frame> stack{{id, 0, false, collect.startBudget()}};
+  std::unordered_set<StructureId> walked{id};  // structures walked in full once (cutsAtWalkEnd)
   Path prefix;
-  while (!stack.empty()) {
+  while (!stack.empty() && !collect.full()) {
     Frame& top = stack.back();
     const auto& elements = nodes_.at(top.structure).elements_;
     bool descended = false;
     while (top.next < elements.size()) {
       const std::size_t index = top.next++;
-      if (const StructureId* child = executedStructure(elements[index])) {
-        top.hadChild = true;
-        prefix.push_back({top.structure, static_cast<int>(index) + 1});
-        stack.push_back({*child, 0, false});
-        descended = true;
-        break;
+      const StructureId* child = executedStructure(elements[index]);
+      if (!child) continue;
+      top.hadChild = true;
+      const ElementReference pair{top.structure, static_cast<int>(index) + 1};
+      if (top.budget == 1) {
+        // The path goes on below the last pair kept: kept from the top it ends here; kept from
+        // the bottom, its last pairs lie below a structure already walked in full.
+        if (collect.cutsAtWalkStart()) {
+          prefix.push_back(pair);
+          collect.add(prefix, false);
+          prefix.pop_back();
+        }
+        continue;
       }
+      std::size_t budget = top.budget == unlimited ? unlimited : top.budget - 1;
+      if (budget == unlimited && collect.cutsAtWalkEnd() && !walked.insert(*child).second)
+        budget = collect.revisitBudget(false);
+      if (budget == 0) continue;
+      prefix.push_back(pair);
+      stack.push_back({*child, 0, false, budget});
+      descended = true;
+      break;
     }
     if (descended) continue;
     if (!top.hadChild) {
-      Path path = prefix;
-      path.push_back({top.structure, 0});
-      paths.push_back(std::move(path));
+      prefix.push_back({top.structure, 0});
+      collect.add(prefix, false);
+      prefix.pop_back();
     }
     stack.pop_back();
     if (!prefix.empty() && !stack.empty()) prefix.pop_back();
   }
-  return truncateAndDeduplicate(std::move(paths), order, depth);
+  return collect.take();
 }
 
-std::vector<Path> StructureStore::pathsToAncestors(StructureId id, PathOrder order,
-                                                   int depth) const {
-  std::vector<Path> paths;
-  if (!exists(id)) return paths;
-  // Walk upwards. Each frame lists the (parent, element number) references to its structure;
-  // `suffix` holds the pairs below the current frame, bottom last.
-  struct Frame { std::vector<ElementReference> references; std::size_t next; };
+StructureStore::PathList StructureStore::pathsToAncestors(StructureId id, PathOrder order, int depth,
+                                                          std::size_t maxPaths) const {
+  // The walk goes up from `id`: its start is the bottom of the paths.
+  PathCollector collect(order, PathOrder::BottomFirst, depth, maxPaths);
+  if (!exists(id)) return collect.take();
+  constexpr std::size_t unlimited = PathCollector::unlimited;
+  // Each frame lists the (parent, element number) references to its structure, whose pair is
+  // the last one of `suffix` (bottom first); `budget` counts the pairs the path may still take
+  // upwards, that one included.
+  struct Frame { std::vector<ElementReference> references; std::size_t next; std::size_t budget; };
   auto referencesTo = [this](StructureId s) {
     std::vector<ElementReference> refs;
     for (StructureId parent : parents(s)) {
@@ -383,11 +442,27 @@ std::vector<Path> StructureStore::pathsToAncestors(StructureId id, PathOrder ord
     }
     return refs;
   };
-  std::vector<ElementReference> suffix{{id, 0}};  // reversed: bottom first
+  Path suffix{{id, 0}};  // bottom first
+  std::unordered_set<StructureId> walked{id};
+  // Enters the structure whose pair was just added to `suffix`; false if the path ends there.
   std::vector<Frame> stack;
-  stack.push_back({referencesTo(id), 0});
-  if (stack.back().references.empty()) return {Path{{id, 0}}};
-  while (!stack.empty()) {
+  auto enter = [&](StructureId s, std::size_t budget) {
+    std::vector<ElementReference> above = referencesTo(s);
+    if (above.empty()) {
+      collect.add(suffix, true);  // a root: the path is complete
+      return false;
+    }
+    if (budget == 1) {
+      // The path goes on above the last pair it may take: kept from the bottom it ends here;
+      // kept from the top, its first pairs lie above a structure already walked in full.
+      if (collect.cutsAtWalkStart()) collect.add(suffix, true);
+      return false;
+    }
+    stack.push_back({std::move(above), 0, budget});
+    return true;
+  };
+  if (!enter(id, collect.startBudget())) return collect.take();
+  while (!stack.empty() && !collect.full()) {
     Frame& top = stack.back();
     if (top.next == top.references.size()) {
       stack.pop_back();
@@ -395,16 +470,14 @@ std::vector<Path> StructureStore::pathsToAncestors(StructureId id, PathOrder ord
       continue;
     }
     const ElementReference ref = top.references[top.next++];
+    std::size_t budget = top.budget == unlimited ? unlimited : top.budget - 1;
+    if (budget == unlimited && collect.cutsAtWalkEnd() && !walked.insert(ref.structure).second)
+      budget = collect.revisitBudget(true);
+    if (budget == 0) continue;
     suffix.push_back(ref);
-    auto above = referencesTo(ref.structure);
-    if (above.empty()) {
-      paths.emplace_back(suffix.rbegin(), suffix.rend());
-      suffix.pop_back();
-    } else {
-      stack.push_back({std::move(above), 0});
-    }
+    if (!enter(ref.structure, budget)) suffix.pop_back();
   }
-  return truncateAndDeduplicate(std::move(paths), order, depth);
+  return collect.take();
 }
 
 } // namespace phigs

@@ -365,6 +365,41 @@ std::string writeArchiveFile(const std::string& path, const ArchivedStructures& 
   return writeArchiveFileOf(path, scratch, &structures);
 }
 
+namespace {
+
+/// The statements writeArchiveBody writes besides element statements (keep the two in step:
+/// the round-trip tests write every element type and every workstation table).
+constexpr std::string_view archiveSessionStatements[] = {
+    "OPEN STRUCTURE", "CLOSE STRUCTURE", "OPEN WORKSTATION", "SET COLOUR REPRESENTATION",
+    "SET VIEW REPRESENTATION 3", "SET WORKSTATION WINDOW 3", "SET WORKSTATION VIEWPORT 3",
+    "SET INVISIBILITY FILTER", "SET HIGHLIGHTING FILTER", "SET PICK FILTER",
+    "SET DISPLAY UPDATE STATE", "POST STRUCTURE"};
+
+bool isElementStatement(std::string_view name) {
+  for (int t = static_cast<int>(ElementType::Nil) + 1; t < elementTypeCount; ++t)
+    if (functionName(static_cast<ElementType>(t)) == name) return true;
+  return false;
+}
+
+bool isArchiveStatement(const Statement& st) {
+  switch (st.kind) {
+    case Statement::Kind::MatrixDefinition: return true;
+    case Statement::Kind::For: return false;
+    case Statement::Kind::Call: break;
+  }
+  for (std::string_view allowed : archiveSessionStatements)
+    if (st.name == allowed) return true;
+  return isElementStatement(st.name);
+}
+
+std::string describeKind(const Statement& st) {
+  if (st.kind == Statement::Kind::For) return "a FOR loop";
+  const std::string name = st.name.size() > 60 ? st.name.substr(0, 60) + "..." : st.name;
+  return "the statement " + name;
+}
+
+} // namespace
+
 ArchivedStructures readArchive(const SourceFile& file) {
   const std::string& text = file.text;
   auto at = [&file](std::size_t offset, const std::string& message) {
@@ -390,19 +425,32 @@ ArchivedStructures readArchive(const SourceFile& file) {
   if (seal.substr(0, trailerStart.size()) != trailerStart || text.back() != '\n')
     throw at(sealStart, "truncated archive: the last line is not the \"" + std::string(trailerStart) +
                             "...\" seal (the file was cut short or is not finished)");
+  const std::string crlfHint = text.find("\r\n") == std::string::npos
+                                   ? ""
+                                   : "; the file has CRLF line ends, which phigs never writes (was it converted by "
+                                     "an editor, or by git's autocrlf?)";
   unsigned long long count = 0;
   char hash[17] = {};
   char extra = 0;
   const std::string sealText(seal.substr(trailerStart.size()));
-  if (std::sscanf(sealText.c_str(), "%llu structures, fnv1a64 %16[0-9a-f]%c", &count, hash, &extra) != 2 ||
+  // %llu alone would read "-3" as 18446744073709551613: the count must start with a digit.
+  if (sealText.empty() || !std::isdigit(static_cast<unsigned char>(sealText[0])) ||
+      std::sscanf(sealText.c_str(), "%llu structures, fnv1a64 %16[0-9a-f]%c", &count, hash, &extra) != 2 ||
       std::strlen(hash) != 16)
-    throw at(sealStart, "damaged archive: the seal line is malformed");
+    throw at(sealStart, "damaged archive: the seal line is malformed" + crlfHint);
   Fnv1a contents;
   contents.add(text.data(), sealStart);
   if (hex16(contents.value()) != hash)
     throw at(sealStart, "damaged archive: the contents do not match the checksum " + std::string(hash) +
-                            " of the seal (the file was changed or corrupted after it was written)");
+                            " of the seal (the file was changed or corrupted after it was written)" + crlfHint);
   const Program program = parse(file);
+  // Reading an archive only builds structures: a forged (re-sealed) file must not open, write or
+  // delete files, sleep or loop when it is merely opened. Every statement is checked against
+  // what writeArchiveBody writes before anything runs.
+  for (const Statement& st : program.statements)
+    if (!isArchiveStatement(st))
+      throw ScriptError(st.where, "not allowed in an archive: " + describeKind(st) +
+                                      " (an archive holds only structures, matrices and workstation tables)");
   Phigs scratch;
   // OPEN WORKSTATION lines of the archive open plain workstations: only the structures matter.
   scratch.registerWorkstationType("archive", [](WorkstationId id, const std::string&) {
@@ -411,6 +459,7 @@ ArchivedStructures readArchive(const SourceFile& file) {
   ScriptOptions options;
   options.strict = true;
   options.defaultWorkstationType = "archive";
+  options.allowArchiveFiles = false;  // never reached (checked above); a second guard
   std::ostringstream ignored;
   {
     Interpreter interpreter(scratch, options, {}, ignored, ignored);

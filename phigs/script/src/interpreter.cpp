@@ -5,6 +5,7 @@
 #include <cmath>
 #include <iostream>
 #include <limits>
+#include <new>
 #include <numbers>
 
 namespace phigs::script {
@@ -88,6 +89,7 @@ Interpreter::Interpreter(Phigs& phigs, ScriptOptions options, ScriptHooks hooks,
     : phigs_(phigs), options_(std::move(options)), hooks_(std::move(hooks)), out_(out),
       diagnostics_(diagnostics) {
   phigs_.setErrorHandler([this](ErrorCode code, std::string_view function) { reportPhigsError(code, function); });
+  phigs_.setSilencedErrorHandler([this](ErrorCode code, std::string_view function) { silencedPhigsError(code, function); });
 }
 
 Interpreter::~Interpreter() {
@@ -96,6 +98,7 @@ Interpreter::~Interpreter() {
     std::cerr << "PHIGS error " << static_cast<int>(code) << " in " << function << ": "
               << errorText(code) << '\n';
   });
+  phigs_.setSilencedErrorHandler({});
 }
 
 void Interpreter::run(const Program& program) {
@@ -157,6 +160,11 @@ void Interpreter::executeOne(const Statement& s) {
     }
   } catch (const Abandon&) {
     // A utility failed: its PHIGS error was reported; the statement is ignored.
+  } catch (const std::bad_alloc&) {
+    // What failed was one large allocation; unwinding freed it, so reporting needs little.
+    current_ = outer;
+    throw ScriptError(s.where, "out of memory while running this statement (the program builds more "
+                               "than this machine can hold)");
   }
   current_ = outer;
   if (strictFailure_) {
@@ -200,18 +208,29 @@ void Interpreter::reportPhigsError(ErrorCode code, std::string_view function, st
                      std::to_string(static_cast<int>(code)) + " in " + std::string(function) + ": " +
                      std::string(errorText(code)) + "\n";
   if (!detail.empty()) line += std::string(detail) + (detail.back() == '\n' ? "" : "\n");
-  diagnostics_ << line;
-  if (warning) return;
+  if (warning) {
+    diagnostics_ << line;
+    return;
+  }
   ++phigsErrors_;
-  if (options_.strict && current_) {
+  if (options_.strict && current_ && !strictFailure_) {
     // Thrown after the failing function returned (the handler runs inside Phigs, which must be
-    // left consistent), so strict errors surface from the statement, not from the core.
+    // left consistent), so strict errors surface from the statement, not from the core. The
+    // host prints the failure's diagnostic: printing the line here too would show it twice.
     strictFailure_ = ScriptError(ErrorKind::Phigs, current_->where.file ? current_->where.file->name : "<input>",
                                  current_->where.line, current_->where.column,
                                  "error " + std::to_string(static_cast<int>(code)) + " in " + std::string(function),
                                  line);
+    return;
   }
+  diagnostics_ << line;
 }
+
+void Interpreter::silencedPhigsError(ErrorCode code, std::string_view function) {
+  if (options_.strict && !isWarning(code)) reportPhigsError(code, function);
+}
+
+SourceLocation Interpreter::statementLocation() const { return current_ ? current_->where : SourceLocation{}; }
 
 void Interpreter::utilityFailed(ErrorCode code, const std::string& function) const {
   const_cast<Interpreter*>(this)->reportPhigsError(code, function);
@@ -259,6 +278,8 @@ double Interpreter::number(const Expr& e) const {
 }
 
 double Interpreter::angle(const Expr& e) const {
+  // `-30 deg` parses as -(30 deg): the grammar allows a sign before a number with a unit.
+  if (e.kind == Expr::Kind::Negate) return -angle(e.items[0]);
   if (e.kind == Expr::Kind::Unit) {
     const double v = number(e.items[0]);
     return e.op == 'r' ? v : v * std::numbers::pi / 180.0;

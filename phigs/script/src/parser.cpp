@@ -25,14 +25,18 @@ struct Token {
   bool integral = false;  ///< Number written without '.' or exponent
 };
 
+/// A token as a message quotes it: a word or number of any length is cut (a 10 MB token must
+/// not make a 10 MB message; the quoted source line is cut around the caret the same way).
 std::string describe(const Token& t) {
+  constexpr std::size_t shown = 40;
+  const std::string text = t.text.size() > shown ? t.text.substr(0, shown) + "..." : t.text;
   switch (t.kind) {
-    case Tok::Word: return "'" + t.text + "'";
-    case Tok::Number: return "number '" + t.text + "'";
+    case Tok::Word: return "'" + text + "'";
+    case Tok::Number: return "number '" + text + "'";
     case Tok::String: return "a string";
     case Tok::Newline: return "end of line";
     case Tok::End: return "end of file";
-    default: return "'" + t.text + "'";
+    default: return "'" + text + "'";
   }
 }
 
@@ -44,7 +48,10 @@ std::string upper(std::string_view s) {
 
 class Lexer {
  public:
-  explicit Lexer(const SourceFile& file) : file_(&file), text_(file.text) {}
+  explicit Lexer(const SourceFile& file) : file_(&file), text_(file.text) {
+    // A UTF-8 byte-order mark (editors on Windows write one) is not part of the program.
+    if (text_.compare(0, 3, "\xEF\xBB\xBF") == 0) pos_ = 3;
+  }
 
   /// The next token (End forever at the end). Tokens are produced on demand so that memory
   /// is bounded by the syntax tree, not by a token array.

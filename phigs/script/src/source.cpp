@@ -32,8 +32,10 @@ std::pair<std::string, std::size_t> quotedLine(const std::string& text, std::siz
     const std::size_t newline = text.rfind('\n', offset - 1);
     if (newline != std::string::npos) begin = newline + 1;
   }
+  if (begin == 0 && text.compare(0, 3, "\xEF\xBB\xBF") == 0 && offset >= 3) begin = 3;  // byte-order mark
   std::size_t end = text.find('\n', offset);
   if (end == std::string::npos) end = text.size();
+  if (end > offset && text[end - 1] == '\r') --end;  // CRLF line ends
   constexpr std::size_t window = 120;  // bytes kept on each side of the column
   const bool cutLeft = offset - begin > window;
   const bool cutRight = end - offset > window;

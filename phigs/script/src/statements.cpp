@@ -4,6 +4,7 @@
 #include <phigs/script/archive.hpp>
 #include <phigs/trace.hpp>
 
+#include <algorithm>
 #include <cctype>
 #include <filesystem>
 #include <fstream>
@@ -93,6 +94,7 @@ std::vector<Point2> pointArguments2(const Interpreter& in, const Args& a) {
 /// reports it the same way (and, like the handler, not while error handling is OFF).
 void inquiryFailed(Interpreter& in, ErrorCode code, const char* function) {
   if (in.phigs().errorHandlingMode() == ErrorHandlingMode::On) in.reportPhigsError(code, function);
+  else in.silencedPhigsError(code, function);
 }
 
 std::string pathText(const Path& path) {
@@ -112,9 +114,16 @@ PathOrder pathOrder(const Interpreter& in, const Expr& e) {
 
 const char* editModeName(EditMode m) { return m == EditMode::Insert ? "INSERT" : "REPLACE"; }
 
-void printPaths(Interpreter& in, const char* title, StructureId id, const Inquiry<std::vector<Path>>& r) {
-  in.out() << title << " " << toInt(id) << ": " << r.value.size() << (r.value.size() == 1 ? " path\n" : " paths\n");
-  for (const Path& p : r.value) in.out() << "  " << pathText(p) << '\n';
+/// Path inquiries print at most this many paths: a few structures can have 2^60.
+constexpr std::size_t maxInquiredPaths = 1'000'000;
+
+void printPaths(Interpreter& in, const std::string& title, StructureId id, const StructureStore::PathList& r) {
+  if (!r.complete)
+    throw ScriptError(in.statementLocation(),
+                      title + " " + std::to_string(toInt(id)) + ": more than " + std::to_string(maxInquiredPaths) +
+                          " paths; nothing is printed (a depth, the last argument, bounds the answer)");
+  in.out() << title << " " << toInt(id) << ": " << r.paths.size() << (r.paths.size() == 1 ? " path\n" : " paths\n");
+  for (const Path& p : r.paths) in.out() << "  " << pathText(p) << '\n';
 }
 
 using Table = std::map<std::string, StatementInfo>;
@@ -152,24 +161,6 @@ std::vector<StructureId> structureIds(const Interpreter& in, const Expr& e) {
   return ids;
 }
 
-/// The requested structures and every structure of `archive` they execute (a structure they
-/// execute that the archive does not hold is not retrieved: the EXECUTE creates it if needed).
-std::vector<StructureId> archivedNetworks(const ArchivedStructures& archive, const std::vector<StructureId>& roots) {
-  std::vector<StructureId> order, stack(roots.rbegin(), roots.rend());
-  std::set<StructureId> seen;
-  while (!stack.empty()) {
-    const StructureId id = stack.back();
-    stack.pop_back();
-    if (!seen.insert(id).second) continue;
-    order.push_back(id);
-    if (const auto it = archive.find(id); it != archive.end())
-      for (const Element& e : it->second)
-        if (const StructureId* child = executedStructure(e); child && archive.contains(*child))
-          stack.push_back(*child);
-  }
-  return order;
-}
-
 /// Replaces the archive's structures by `updated`, writing the file first; error 400 (with the
 /// reason) and no change if the file cannot be written.
 void commitArchive(Interpreter& in, Interpreter::OpenArchive& archive, ArchivedStructures updated, const char* function) {
@@ -180,8 +171,10 @@ void commitArchive(Interpreter& in, Interpreter::OpenArchive& archive, ArchivedS
 
 /// ARCHIVE STRUCTURES and its variants: identifiers already in the archive are conflicts,
 /// resolved by the archival flag (ABANDON: error 405, nothing written; MAINTAIN: the archive's
-/// copy stays; UPDATE: replaced). Identifiers not in the CSS are skipped.
-void archiveStructures(Interpreter& in, const Expr& archiveArg, const std::vector<StructureId>& ids, const char* function) {
+/// copy stays; UPDATE: replaced). Identifiers not in the CSS are skipped; if any of the
+/// `requested` ones is missing, with ISO warning 200.
+void archiveStructures(Interpreter& in, const Expr& archiveArg, const std::vector<StructureId>& ids, const char* function,
+                       const std::vector<StructureId>& requested) {
   Interpreter::OpenArchive* archive = openArchive(in, archiveArg, function);
   if (!archive) return;
   const StructureStore& store = in.phigs().store();
@@ -196,6 +189,9 @@ void archiveStructures(Interpreter& in, const Expr& archiveArg, const std::vecto
     if (updated.contains(id) && resolution == ConflictResolution::Maintain) continue;
     updated[id] = store.find(id)->elements();
   }
+  // ISO warning 200: the structures that do not exist are ignored, the others archived.
+  if (std::any_of(requested.begin(), requested.end(), [&store](StructureId id) { return !store.exists(id); }))
+    in.reportPhigsError(ErrorCode::IgnoringNonexistentStructures, function);
   commitArchive(in, *archive, std::move(updated), function);
 }
 
@@ -210,13 +206,12 @@ void retrievePaths(Interpreter& in, const std::vector<Expr>& a, bool ancestors) 
   Phigs network;  // the archive's structures, and empty ones for what they execute
   network.setErrorHandler([](ErrorCode, std::string_view) {});
   network.retrieveAllStructures(archive->structures);
-  std::vector<Path> paths;
+  StructureStore::PathList paths;
   if (network.store().exists(id))
-    paths = ancestors ? network.store().pathsToAncestors(id, order, depth)
-                      : network.store().pathsToDescendants(id, order, depth);
-  printPaths(in, (std::string("ARCHIVE ") + std::to_string(in.integer(a[0])) +
-                  (ancestors ? " PATHS TO ANCESTORS" : " PATHS TO DESCENDANTS")).c_str(),
-             id, {ErrorCode::None, std::move(paths)});
+    paths = ancestors ? network.store().pathsToAncestors(id, order, depth, maxInquiredPaths)
+                      : network.store().pathsToDescendants(id, order, depth, maxInquiredPaths);
+  printPaths(in, "ARCHIVE " + std::to_string(in.integer(a[0])) + (ancestors ? " PATHS TO ANCESTORS" : " PATHS TO DESCENDANTS"),
+             id, paths);
 }
 
 void retrieve(Interpreter& in, const Expr& archiveArg, const std::vector<StructureId>* ids, bool networks, const char* function) {
@@ -226,7 +221,8 @@ void retrieve(Interpreter& in, const Expr& archiveArg, const std::vector<Structu
     in.phigs().retrieveAllStructures(archive->structures);
     return;
   }
-  in.phigs().retrieveStructures(archive->structures, networks ? archivedNetworks(archive->structures, *ids) : *ids);
+  if (networks) in.phigs().retrieveStructureNetworks(archive->structures, *ids);
+  else in.phigs().retrieveStructures(archive->structures, *ids);
 }
 
 void printIds(Interpreter& in, const std::string& title, const std::vector<StructureId>& ids) {
@@ -400,14 +396,16 @@ Table makeTable() {
     in.out() << '\n';
   });
   add("INQUIRE PATHS TO ANCESTORS", 3, 3, "structure, TOP_FIRST | BOTTOM_FIRST, depth", [](Interpreter& in, const Args& a) {
-    const auto r = in.phigs().inquirePathsToAncestors(structureId(in, a[0]), pathOrder(in, a[1]), in.integer(a[2]));
+    const auto r = in.phigs().inquirePathsToAncestors(structureId(in, a[0]), pathOrder(in, a[1]), in.integer(a[2]),
+                                                   maxInquiredPaths);
     if (!r) return inquiryFailed(in, r.error, "INQUIRE PATHS TO ANCESTORS");
-    printPaths(in, "PATHS TO ANCESTORS", structureId(in, a[0]), r);
+    printPaths(in, "PATHS TO ANCESTORS", structureId(in, a[0]), r.value);
   });
   add("INQUIRE PATHS TO DESCENDANTS", 3, 3, "structure, TOP_FIRST | BOTTOM_FIRST, depth", [](Interpreter& in, const Args& a) {
-    const auto r = in.phigs().inquirePathsToDescendants(structureId(in, a[0]), pathOrder(in, a[1]), in.integer(a[2]));
+    const auto r = in.phigs().inquirePathsToDescendants(structureId(in, a[0]), pathOrder(in, a[1]), in.integer(a[2]),
+                                                   maxInquiredPaths);
     if (!r) return inquiryFailed(in, r.error, "INQUIRE PATHS TO DESCENDANTS");
-    printPaths(in, "PATHS TO DESCENDANTS", structureId(in, a[0]), r);
+    printPaths(in, "PATHS TO DESCENDANTS", structureId(in, a[0]), r.value);
   });
   add("ELEMENT SEARCH", 5, 5, "structure, start element, FORWARD | BACKWARD, (included types), (excluded types)",
       [](Interpreter& in, const Args& a) {
@@ -576,18 +574,20 @@ Table makeTable() {
     if (openArchive(in, a[0], "CLOSE ARCHIVE FILE")) in.archives().erase(in.integer(a[0]));
   });
   add("ARCHIVE STRUCTURES", 2, 2, "archive, (structures)", [](Interpreter& in, const Args& a) {
-    archiveStructures(in, a[0], structureIds(in, a[1]), "ARCHIVE STRUCTURES");
+    const std::vector<StructureId> ids = structureIds(in, a[1]);
+    archiveStructures(in, a[0], ids, "ARCHIVE STRUCTURES", ids);
   });
   add("ARCHIVE STRUCTURE NETWORKS", 2, 2, "archive, (structures)", [](Interpreter& in, const Args& a) {
+    const std::vector<StructureId> roots = structureIds(in, a[1]);
     std::vector<StructureId> ids;
     std::set<StructureId> seen;
-    for (StructureId root : structureIds(in, a[1]))
+    for (StructureId root : roots)
       for (StructureId id : in.phigs().store().network(root))
         if (seen.insert(id).second) ids.push_back(id);
-    archiveStructures(in, a[0], ids, "ARCHIVE STRUCTURE NETWORKS");
+    archiveStructures(in, a[0], ids, "ARCHIVE STRUCTURE NETWORKS", roots);
   });
   add("ARCHIVE ALL STRUCTURES", 1, 1, "archive", [](Interpreter& in, const Args& a) {
-    archiveStructures(in, a[0], in.phigs().store().identifiers(), "ARCHIVE ALL STRUCTURES");
+    archiveStructures(in, a[0], in.phigs().store().identifiers(), "ARCHIVE ALL STRUCTURES", {});
   });
   add("RETRIEVE STRUCTURES", 2, 2, "archive, (structures)", [](Interpreter& in, const Args& a) {
     const std::vector<StructureId> ids = structureIds(in, a[1]);

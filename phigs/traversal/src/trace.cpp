@@ -114,16 +114,15 @@ void TraceRecorder::element(const TraversalContext& at, const Element& element,
         using T = std::decay_t<decltype(e)>;
         if constexpr (std::is_same_v<T, SetLocalTransformation3> ||
                       std::is_same_v<T, SetLocalTransformation>) {
-          const std::string name = matrixName(e.name, at);
-          c.local = composeLocalTransformation(c.local, SymbolicMatrix(name), e.compose);
+          const SymbolicMatrix factor(matrixName(e.name, at));  // a long name is shortened
+          c.local = composeLocalTransformation(c.local, factor, e.compose);
           c.composite = c.global * c.local;
-          add("local", "local(" + name + "," + std::string(toString(e.compose)) + ")", at, state);
+          add("local", "local(" + factor.toString() + "," + std::string(toString(e.compose)) + ")", at, state);
         } else if constexpr (std::is_same_v<T, SetGlobalTransformation3> ||
                              std::is_same_v<T, SetGlobalTransformation>) {
-          const std::string name = matrixName(e.name, at);
-          c.global = SymbolicMatrix(name);
+          c.global = SymbolicMatrix(matrixName(e.name, at));
           c.composite = c.global * c.local;
-          add("global", "global(" + name + ")", at, state);
+          add("global", "global(" + c.global.toString() + ")", at, state);
         } else {
           const std::string op = traceName(typeOf(element));
           add(op, op + "(" + arguments(element) + ")", at, state);

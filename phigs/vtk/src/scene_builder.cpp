@@ -1,5 +1,7 @@
 #include "scene_builder.hpp"
 
+#include <phigs/traversal_size.hpp>
+
 #include <vtkCellArray.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
@@ -230,8 +232,20 @@ RootScene SceneBuilder::build(const StructureStore& store, StructureId root) {
   visited_.assign(1, root);
   resumeTraversal();
   work_ = 0;
+  // Sized before it is built: a few lines can make 2^60 instances, and even the first 2*10^7
+  // of them take minutes and gigabytes to draw. The count costs a walk of the network.
+  const TraversalSize size = traversalSize(store, root);
+  if (size.elementVisits > static_cast<double>(maxWork)) {
+    std::cerr << "phigs: warning: structure " << toInt(root) << " is not drawn: its traversal visits "
+              << size.elementVisits << " elements (" << size.structureInstances
+              << " structure instances), more than the " << maxWork << " a picture can hold\n";
+    scene_.visited = store.network(root);
+    std::sort(scene_.visited.begin(), scene_.visited.end());
+    visited_.clear();
+    return std::move(scene_);
+  }
   Traverser(store).traverse(root, *this);
-  if (stopped())
+  if (stopped())  // cannot happen after the sizing; kept as the guarantee it is
     std::cerr << "phigs: warning: structure " << toInt(root) << " was drawn only up to " << maxWork
               << " EXECUTEs and primitives (its network has more instances than a picture can hold)\n";
   std::sort(visited_.begin(), visited_.end());

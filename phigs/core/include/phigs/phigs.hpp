@@ -64,6 +64,9 @@ class Phigs {
   void setErrorHandler(ErrorHandler handler);
   void setErrorHandlingMode(ErrorHandlingMode mode);
   ErrorHandlingMode errorHandlingMode() const noexcept { return errorMode_; }
+  /// Receives the errors that ERROR HANDLING MODE OFF keeps from the error handler: a host that
+  /// promised to stop at the first error (`phigs run --strict`) must see them all the same.
+  void setSilencedErrorHandler(ErrorHandler handler);
 
   // ---- Structure editing
   ErrorCode openStructure(StructureId id);
@@ -141,6 +144,10 @@ class Phigs {
   /// Elements are added regardless of the edit mode; the open structure stays open, with its
   /// element pointer clamped. A retrieval that would make the network cyclic is refused (−100).
   ErrorCode retrieveStructures(const ArchivedStructures& archive, const std::vector<StructureId>& requested);
+  /// RETRIEVE STRUCTURE NETWORKS: the `roots` and every structure of `archive` they execute,
+  /// directly or not (a structure they execute that the archive does not hold is not retrieved:
+  /// the EXECUTE creates it if needed); otherwise as RETRIEVE STRUCTURES.
+  ErrorCode retrieveStructureNetworks(const ArchivedStructures& archive, const std::vector<StructureId>& roots);
   /// RETRIEVE ALL STRUCTURES.
   ErrorCode retrieveAllStructures(const ArchivedStructures& archive);
 
@@ -159,6 +166,12 @@ class Phigs {
   std::vector<StructureId> inquireStructureIdentifiers() const { return store_.identifiers(); }
   Inquiry<std::vector<Path>> inquirePathsToAncestors(StructureId id, PathOrder order, int depth) const;
   Inquiry<std::vector<Path>> inquirePathsToDescendants(StructureId id, PathOrder order, int depth) const;
+  /// The same, stopped after `maxPaths` distinct paths (StructureStore::PathList::complete
+  /// says whether there were more): a few structures can have 2^60 paths.
+  Inquiry<StructureStore::PathList> inquirePathsToAncestors(StructureId id, PathOrder order, int depth,
+                                                            std::size_t maxPaths) const;
+  Inquiry<StructureStore::PathList> inquirePathsToDescendants(StructureId id, PathOrder order, int depth,
+                                                              std::size_t maxPaths) const;
   /// ELEMENT SEARCH: from `start` (clamped, inclusive) in `direction`, the first element whose
   /// type is in `include` and not in `exclude` (ElementType::All / Nil as in ISO).
   Inquiry<SearchResult> elementSearch(StructureId id, int start, SearchDirection direction,
@@ -221,6 +234,7 @@ class Phigs {
   ConflictResolution archivalResolution_ = ConflictResolution::Update;
   ConflictResolution retrievalResolution_ = ConflictResolution::Abandon;
   ErrorHandler handler_;
+  ErrorHandler silencedHandler_;
   std::map<std::string, WorkstationFactory> factories_;
   std::map<WorkstationId, std::unique_ptr<Workstation>> workstations_;
 };

@@ -136,6 +136,20 @@ class StructureStore {
   /// INQUIRE PATHS TO DESCENDANTS: `id`-to-leaf paths, ending in (leaf, 0).
   std::vector<Path> pathsToDescendants(StructureId id, PathOrder order, int depth) const;
 
+  /// A path inquiry's answer, stopped after a number of paths.
+  struct PathList {
+    std::vector<Path> paths;
+    bool complete = true;  ///< false: there are more than the `maxPaths` asked for
+  };
+  /// The path inquiries with a bound on the answer. A network of n structures that each execute
+  /// the next twice has 2^n paths, while its paths truncated to a depth d are at most 2^d: the
+  /// walk costs what the depth allows (it never goes deeper than d pairs from the end kept,
+  /// and from the other end walks each structure's part of the network in full only once),
+  /// and stops after `maxPaths` distinct paths. The paths and their order are those of the
+  /// unbounded functions.
+  PathList pathsToAncestors(StructureId id, PathOrder order, int depth, std::size_t maxPaths) const;
+  PathList pathsToDescendants(StructureId id, PathOrder order, int depth, std::size_t maxPaths) const;
+
  private:
   Structure& node(StructureId id);
   void addReference(StructureId parent, StructureId child);

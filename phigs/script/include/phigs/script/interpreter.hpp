@@ -115,9 +115,14 @@ class Interpreter {
   /// Raises a PHIGS error for the current statement from a utility that failed (e.g. a view
   /// matrix evaluation); the statement is abandoned.
   [[noreturn]] void utilityFailed(ErrorCode code, const std::string& function) const;
+  /// Where the statement being run starts (for errors a statement raises about itself).
+  SourceLocation statementLocation() const;
   /// Reports a PHIGS error of the current statement (as the session's error handler does);
   /// `detail`, if given, is printed on the next line (e.g. where an archive file is damaged).
   void reportPhigsError(ErrorCode code, std::string_view function, std::string_view detail = {});
+  /// An error raised while ERROR HANDLING MODE is OFF: not printed, but with `strict` it still
+  /// stops the run (the host asked to stop at the first error, whatever the program says).
+  void silencedPhigsError(ErrorCode code, std::string_view function);
 
   /// An archive file opened by OPEN ARCHIVE FILE: where it is and the structures it holds
   /// (read when opened; written back, atomically, by every function that changes it).
