@@ -2,7 +2,7 @@
 # tests/cli); the executable is main.cpp.
 #
 # Adding a subcommand is one line here plus its source file:
-#     phigs_cli_command(render command_render.cpp)
+#     phigs_cli_command(render command_render.cpp empty_picture.cpp)
 # The file defines `void phigs::cli::registerRenderCommand(CommandRegistry&)`; the
 # registration list (commands.cpp) is generated from these calls.
 find_package(CLI11 CONFIG QUIET)
@@ -41,7 +41,7 @@ phigs_cli_command(trace command_trace.cpp)
 phigs_cli_command(check command_check.cpp)
 phigs_cli_command(archive command_archive.cpp)
 if(TARGET phigs_vtk AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/command_render.cpp)
-  phigs_cli_command(render command_render.cpp)
+  phigs_cli_command(render command_render.cpp empty_picture.cpp)
 endif()
 if(TARGET phigs_vtk AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/command_view.cpp)
   phigs_cli_command(view command_view.cpp)

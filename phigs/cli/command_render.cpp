@@ -2,6 +2,7 @@
 // with the VTK offscreen workstation as the default type and write what workstation N shows.
 // Needs no X server (surfaceless EGL).
 #include "draw_options.hpp"
+#include "empty_picture.hpp"
 
 #include <memory>
 #include <ostream>
@@ -66,6 +67,8 @@ void registerRenderCommand(CommandRegistry& registry) {
     for (const std::string& file : o->files) session.runFile(file);
     vtk::VtkWorkstation& ws = vtkWorkstation(session.phigs(), o->workstation);
     session.phigs().updateWorkstation(WorkstationId{o->workstation});
+    if (const std::string why = emptyPictureReason(session.phigs(), ws, ws.capture()); !why.empty())
+      io.err << "phigs: warning: the picture shows only the background: " << why << '\n';
     if (const std::string error = ws.writePng(o->output); !error.empty()) throw CommandError(exitIoError, error);
     return static_cast<int>(exitSuccess);
   });

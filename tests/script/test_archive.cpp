@@ -578,3 +578,24 @@ TEST(ArchiveStatements, RetrieveStructureNetworksReportsItsOwnName) {
       << run.err.str();
   EXPECT_FALSE(run.phigs.store().exists(StructureId{1}));
 }
+
+TEST(ArchiveStatements, ASealWithANegativeCountIsMalformedAndCrlfLineEndsAreNamed) {
+  ArchiveDir d;
+  const std::string body = "// ARCHIVE STRUCTURES: the structure store as a structure program.\nOPEN STRUCTURE (1)\nCLOSE STRUCTURE\n";
+  std::string forged = sealed(body, 1);
+  const std::size_t count = forged.find("1 structures");
+  forged.replace(count, 1, "-3");
+  writeFile(d.path(), forged);
+  ScriptRun run;
+  run(open(d.path()));
+  EXPECT_NE(run.err.str().find("damaged archive: the seal line is malformed"), std::string::npos) << run.err.str();
+  EXPECT_EQ(run.err.str().find("18446744073709551613"), std::string::npos) << run.err.str();
+  // The same archive converted to CRLF: refused, and the message says why it no longer matches.
+  std::string crlf;
+  for (char c : sealed(body, 1)) crlf += c == '\n' ? std::string("\r\n") : std::string(1, c);
+  writeFile(d.path("crlf.phs"), crlf);
+  ScriptRun again;
+  again(open(d.path("crlf.phs")));
+  EXPECT_NE(again.err.str().find("CRLF line ends"), std::string::npos) << again.err.str();
+  EXPECT_TRUE(again.interpreter.archives().empty());
+}

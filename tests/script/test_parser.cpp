@@ -258,3 +258,24 @@ TEST(ParserError, LongLinesAreCutAroundTheColumn) {
   EXPECT_LT(quoted.size(), 600u);
   EXPECT_EQ(quoted.substr(0, 3), "...");
 }
+
+TEST(Parser, AByteOrderMarkAndCrlfLineEndsAreAccepted) {
+  const SourceFile file{"t.phs", "\xEF\xBB\xBFOPEN STRUCTURE (1)\r\nLABEL (2) // two\r\nCLOSE STRUCTURE\r\n"};
+  const Program p = parsed(file);
+  ASSERT_EQ(p.statements.size(), 3u);
+  EXPECT_EQ(p.statements[0].name, "OPEN STRUCTURE");
+  EXPECT_EQ(p.statements[0].where.column, 1);
+  EXPECT_EQ(p.statements[1].where.line, 2);
+  // Diagnostics quote the line without the mark and without the carriage return.
+  EXPECT_EQ(syntaxError("\xEF\xBB\xBFLABEL (1 2)\r\n"), "t.phs:1:10: error: expected ',' or ')' in the argument list, found number '2'\n"
+                                                  "LABEL (1 2)\n         ^\n");
+}
+
+TEST(Parser, AHugeTokenIsQuotedShortInTheMessageAndTheLine) {
+  const std::string word(10'000'000, 'x');
+  const std::string error = syntaxError("LABEL (1 " + word + ")\n");
+  EXPECT_LT(error.size(), 600u) << error.substr(0, 600);
+  EXPECT_NE(error.find("found '" + std::string(40, 'x') + "...'"), std::string::npos) << error.substr(0, 600);
+  const std::string number(5'000'000, '7');
+  EXPECT_LT(syntaxError("LABEL (1 " + number + ")\n").size(), 600u);
+}

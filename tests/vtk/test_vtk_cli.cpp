@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace phigs;
@@ -113,5 +114,57 @@ TEST(RunCommand, OffersTheVtkWorkstationTypesSoAProgramCanWriteAPicture) {
   ASSERT_EQ(image.width, 100);
   EXPECT_EQ(image.at(50, 50), (std::array<std::uint8_t, 3>{255, 255, 255}));  // colour 1 inside
   EXPECT_EQ(image.at(5, 5), (std::array<std::uint8_t, 3>{0, 0, 0}));          // colour 0 outside
+  fs::remove_all(dir);
+}
+
+TEST(RenderCommand, APictureOfOnlyTheBackgroundIsExplained) {
+  NoDisplay noDisplay;
+  const fs::path dir = fs::temp_directory_path() / ("phigs_render_empty_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  struct Case {
+    std::string program, reason;
+  };
+  const std::vector<Case> cases = {
+      {"OPEN WORKSTATION (1)\n",
+       "nothing is posted on workstation 1 (POST STRUCTURE (1, id, priority) draws a structure there)"},
+      {"OPEN STRUCTURE (1)\nLABEL (1)\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n",
+       "the structures posted on workstation 1 contain no output primitives"},
+      {"OPEN STRUCTURE (1)\nPOLYLINE 3 ((5, 5, 0), (6, 7, 0))\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n",
+       "everything lies outside the view volumes (clip limits) of its views: the geometry spans NPC x 5..6, y 5..7, z 0..0"},
+      {"OPEN STRUCTURE (1)\nPOLYLINE 3 ((0.2, 0.2, 0), (0.4, 0.4, 0))\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n"
+       "SET WORKSTATION WINDOW 3 (1, (0.5, 1, 0.5, 1, 0, 1))\n",
+       "everything lies outside the workstation window (NPC x 0.5..1, y 0.5..1, z 0..1): the geometry spans NPC x "
+       "0.2..0.4, y 0.2..0.4, z 0..0"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.program);
+    const std::string program = (dir / "p.phs").string(), png = (dir / "p.png").string();
+    std::ofstream(program) << c.program;
+    const CliRun r = phigsCli({"render", program, "-o", png});
+    EXPECT_EQ(r.code, 0) << r.err;
+    EXPECT_EQ(r.err, "phigs: warning: the picture shows only the background: " + c.reason + "\n");
+    EXPECT_TRUE(fs::exists(png));
+  }
+  fs::remove_all(dir);
+}
+
+TEST(RenderCommand, AnExponentialNetworkIsRefusedBeforeItIsDrawn) {
+  NoDisplay noDisplay;
+  const fs::path dir = fs::temp_directory_path() / ("phigs_render_exp_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  std::string text;
+  for (int i = 1; i < 60; ++i)
+    text += "OPEN STRUCTURE (" + std::to_string(i) + ")\nEXECUTE STRUCTURE (" + std::to_string(i + 1) +
+            ")\nEXECUTE STRUCTURE (" + std::to_string(i + 1) + ")\nCLOSE STRUCTURE\n";
+  text += "OPEN STRUCTURE (60)\nPOLYLINE 3 ((0.2, 0.2, 0), (0.4, 0.4, 0))\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n";
+  const std::string program = (dir / "p.phs").string(), png = (dir / "p.png").string();
+  std::ofstream(program) << text;
+  ::testing::internal::CaptureStderr();  // the workstation warns on the process's stderr
+  const CliRun r = phigsCli({"render", program, "-o", png});
+  const std::string deviceWarnings = ::testing::internal::GetCapturedStderr();
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(deviceWarnings, "phigs: warning: structure 1 is not drawn: its traversal visits 1.72938e+18 elements "
+                            "(1.15292e+18 structure instances), more than the 20000000 a picture can hold\n");
+  EXPECT_NE(r.err.find("the picture shows only the background"), std::string::npos) << r.err;
   fs::remove_all(dir);
 }

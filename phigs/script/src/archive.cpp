@@ -414,9 +414,13 @@ ArchivedStructures readArchive(const SourceFile& file) {
     }
     return ScriptError(where, message);
   };
+  const std::string crlfHint = text.find("\r\n") == std::string::npos
+                                   ? ""
+                                   : "; the file has CRLF line ends, which phigs never writes (was it converted by "
+                                     "an editor, or by git's autocrlf?)";
   if (text.compare(0, archiveHeader.size(), archiveHeader) != 0)
     throw at(0, "not a phigs archive: the first line must be '" +
-                    std::string(archiveHeader.substr(0, archiveHeader.size() - 1)) + "'");
+                    std::string(archiveHeader.substr(0, archiveHeader.size() - 1)) + "'" + crlfHint);
   // The seal is the last line; everything before it is what its checksum covers.
   const std::size_t end = !text.empty() && text.back() == '\n' ? text.size() - 1 : text.size();
   const std::size_t lastLine = text.rfind('\n', end == 0 ? 0 : end - 1);
@@ -425,10 +429,6 @@ ArchivedStructures readArchive(const SourceFile& file) {
   if (seal.substr(0, trailerStart.size()) != trailerStart || text.back() != '\n')
     throw at(sealStart, "truncated archive: the last line is not the \"" + std::string(trailerStart) +
                             "...\" seal (the file was cut short or is not finished)");
-  const std::string crlfHint = text.find("\r\n") == std::string::npos
-                                   ? ""
-                                   : "; the file has CRLF line ends, which phigs never writes (was it converted by "
-                                     "an editor, or by git's autocrlf?)";
   unsigned long long count = 0;
   char hash[17] = {};
   char extra = 0;

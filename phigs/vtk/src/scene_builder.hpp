@@ -3,6 +3,7 @@
 // pre-transformed geometry (device pixels), split into fixed-size chunks so that an edit
 // re-uploads only the chunks whose data changed.
 #include <phigs/traverser.hpp>
+#include <phigs/vtk/workstation.hpp>
 #include <phigs/workstation.hpp>
 
 #include <compare>
@@ -112,7 +113,7 @@ class SceneBuilder : public TraversalObserver {
 
   /// EXECUTEs plus primitives drawn per posted structure before the traversal is stopped (with
   /// a warning): a few lines of program can build 2^50 instances, which no memory holds.
-  static constexpr std::uint64_t maxWork = 20'000'000;
+  static constexpr std::uint64_t maxWork = maxDrawnElementVisits;
 
   TraversalEvents wantedEvents() const override { return TraversalEvents::Executes | TraversalEvents::Primitives; }
   void execute(const TraversalContext& at, StructureId child, const TraversalState& state) override;

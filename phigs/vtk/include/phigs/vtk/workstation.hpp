@@ -25,6 +25,10 @@ struct Options {
   int height = 600;  ///< pixels
 };
 
+/// A posted structure whose traversal visits more elements than this is not drawn (with a
+/// warning): a few lines of program can build 2^60 instances. Sized first, by traversalSize.
+inline constexpr std::uint64_t maxDrawnElementVisits = 20'000'000;
+
 /// How a workstation reaches OpenGL.
 enum class Mode { Offscreen, Window };
 
