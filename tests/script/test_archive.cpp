@@ -113,10 +113,12 @@ TEST(Archive, WorkstationTablesAndPostingsRoundTrip) {
   EXPECT_EQ(a.viewTable(), b.viewTable());
   EXPECT_EQ(a.viewport(), b.viewport());
   EXPECT_EQ(a.highlightingFilter(), b.highlightingFilter());
-  ASSERT_EQ(a.postedStructures().size(), b.postedStructures().size());
-  for (std::size_t i = 0; i < a.postedStructures().size(); ++i) {
-    EXPECT_EQ(a.postedStructures()[i].structure, b.postedStructures()[i].structure);
-    EXPECT_EQ(a.postedStructures()[i].priority, b.postedStructures()[i].priority);
+  const std::vector<PostedStructure> postedA = a.postedStructures().toVector();
+  const std::vector<PostedStructure> postedB = b.postedStructures().toVector();
+  ASSERT_EQ(postedA.size(), postedB.size());
+  for (std::size_t i = 0; i < postedA.size(); ++i) {
+    EXPECT_EQ(postedA[i].structure, postedB[i].structure);
+    EXPECT_EQ(postedA[i].priority, postedB[i].priority);
   }
 }
 

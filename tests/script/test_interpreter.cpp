@@ -337,7 +337,7 @@ TEST(Interpreter, PostStructureWithOneArgumentOpensWorkstationOneWithTheDefaultT
   ASSERT_NE(ws, nullptr);
   EXPECT_EQ(ws->type(), "trace");
   ASSERT_EQ(ws->postedStructures().size(), 1u);
-  EXPECT_EQ(ws->postedStructures()[0].priority, 0.5);
+  EXPECT_EQ(ws->postedStructures().begin()->priority, 0.5);
 }
 
 TEST(Interpreter, HostChoosesTheDefaultWorkstationType) {

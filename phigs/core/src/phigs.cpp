@@ -149,10 +149,7 @@ ErrorCode Phigs::emptyStructure(StructureId id) {
 
 void Phigs::unpostEverywhere(StructureId id) {
   for (auto& [wsId, ws] : workstations_) {
-    auto& posted = ws->posted_;
-    const auto before = posted.size();
-    std::erase_if(posted, [id](const PostedStructure& p) { return p.structure == id; });
-    if (posted.size() != before) postingsChanged(*ws);
+    if (ws->posted_.unpost(id)) postingsChanged(*ws);
   }
 }
 
@@ -216,10 +213,7 @@ ErrorCode Phigs::deleteStructureNetwork(StructureId root, ReferenceFlag flag) {
 
 ErrorCode Phigs::deleteAllStructures() {
   for (auto& [wsId, ws] : workstations_) {
-    if (!ws->posted_.empty()) {
-      ws->posted_.clear();
-      postingsChanged(*ws);
-    }
+    if (ws->posted_.clear()) postingsChanged(*ws);
   }
   const std::vector<StructureId> ids = store_.identifiers();
   store_.clear();
@@ -251,16 +245,12 @@ ErrorCode Phigs::copyAllElementsFromStructure(StructureId id) {
 
 void Phigs::movePostings(StructureId from, StructureId to) {
   for (auto& [wsId, ws] : workstations_) {
-    auto& posted = ws->posted_;
-    const auto it = std::find_if(posted.begin(), posted.end(),
-                                 [from](const PostedStructure& p) { return p.structure == from; });
-    if (it == posted.end()) continue;
-    const bool targetPosted = ws->isPosted(to);
-    if (targetPosted) {
-      posted.erase(it);  // the result keeps its own priority
-    } else {
-      it->structure = to;  // the result takes over the original's priority and place
-    }
+    PostingList& posted = ws->posted_;
+    if (!posted.contains(from)) continue;
+    if (posted.contains(to))
+      posted.unpost(from);  // the result keeps its own priority
+    else
+      posted.rename(from, to);  // the result takes over the original's priority and place
     postingsChanged(*ws);
   }
 }
@@ -639,15 +629,8 @@ ErrorCode Phigs::postStructure(WorkstationId wsId, StructureId id, double priori
   if (!ws) return report(ErrorCode::WorkstationNotOpen, fn);
   if (!(priority >= 0.0 && priority <= 1.0)) return report(ErrorCode::DisplayPriorityOutOfRange, fn);
   store_.create(id);
-  auto& posted = ws->posted_;
-  std::erase_if(posted, [id](const PostedStructure& p) { return p.structure == id; });
-  const PostedStructure entry{id, priority, ws->nextSequence_++};
   // Ascending priority; among equals the later posting goes last (is "higher").
-  const auto at = std::upper_bound(posted.begin(), posted.end(), entry,
-                                   [](const PostedStructure& a, const PostedStructure& b) {
-                                     return a.priority < b.priority;
-                                   });
-  posted.insert(at, entry);
+  ws->posted_.post(id, priority);
   postingsChanged(*ws);
   return ErrorCode::None;
 }
@@ -655,18 +638,14 @@ ErrorCode Phigs::postStructure(WorkstationId wsId, StructureId id, double priori
 ErrorCode Phigs::unpostStructure(WorkstationId wsId, StructureId id) {
   Workstation* ws = openWorkstationOrNull(wsId);
   if (!ws) return report(ErrorCode::WorkstationNotOpen, "UNPOST STRUCTURE");
-  if (std::erase_if(ws->posted_, [id](const PostedStructure& p) { return p.structure == id; }))
-    postingsChanged(*ws);
+  if (ws->posted_.unpost(id)) postingsChanged(*ws);
   return ErrorCode::None;
 }
 
 ErrorCode Phigs::unpostAllStructures(WorkstationId wsId) {
   Workstation* ws = openWorkstationOrNull(wsId);
   if (!ws) return report(ErrorCode::WorkstationNotOpen, "UNPOST ALL STRUCTURES");
-  if (!ws->posted_.empty()) {
-    ws->posted_.clear();
-    postingsChanged(*ws);
-  }
+  if (ws->posted_.clear()) postingsChanged(*ws);
   return ErrorCode::None;
 }
 
@@ -778,7 +757,7 @@ ErrorCode Phigs::setPickFilter(WorkstationId wsId, const Filter& f) {
 Inquiry<std::vector<PostedStructure>> Phigs::inquirePostedStructures(WorkstationId wsId) const {
   Workstation* ws = openWorkstationOrNull(wsId);
   if (!ws) return {ErrorCode::WorkstationNotOpen, {}};
-  return {ErrorCode::None, ws->posted_};
+  return {ErrorCode::None, ws->posted_.toVector()};
 }
 
 Inquiry<std::vector<WorkstationId>> Phigs::inquireSetOfWorkstationsToWhichPosted(StructureId id) const {

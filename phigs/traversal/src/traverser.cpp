@@ -404,7 +404,7 @@ stopped:
 
 void Traverser::traversePosted(const Workstation& ws, TraversalObserver& observer) {
   // Copy: an observer may not edit the store, but keep the walk independent of the list.
-  const std::vector<PostedStructure> posted = ws.postedStructures();
+  const std::vector<PostedStructure> posted = ws.postedStructures().toVector();
   for (const PostedStructure& p : posted) {
     if (observer.stopped()) break;
     traverse(p.structure, observer);

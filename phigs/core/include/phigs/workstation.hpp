@@ -9,7 +9,9 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace phigs {
@@ -39,6 +41,50 @@ struct PostedStructure {
   bool operator==(const PostedStructure&) const = default;
 };
 
+/// Traversal order of postings: ascending priority; among equal priorities, posting order.
+struct TraversalOrder {
+  bool operator()(const PostedStructure& a, const PostedStructure& b) const noexcept {
+    return a.priority != b.priority ? a.priority < b.priority : a.sequence < b.sequence;
+  }
+};
+
+/// A workstation's posted list: the postings in traversal order (a balanced tree) and an index
+/// by structure. POST, UNPOST and a priority change (re-POST) cost O(log n); iterating in
+/// traversal order is a walk of the tree.
+class PostingList {
+ public:
+  using const_iterator = std::set<PostedStructure, TraversalOrder>::const_iterator;
+  using const_reverse_iterator = std::set<PostedStructure, TraversalOrder>::const_reverse_iterator;
+
+  const_iterator begin() const noexcept { return ordered_.begin(); }
+  const_iterator end() const noexcept { return ordered_.end(); }
+  const_reverse_iterator rbegin() const noexcept { return ordered_.rbegin(); }
+  const_reverse_iterator rend() const noexcept { return ordered_.rend(); }
+  std::size_t size() const noexcept { return ordered_.size(); }
+  bool empty() const noexcept { return ordered_.empty(); }
+  bool contains(StructureId id) const noexcept { return index_.contains(id); }
+  /// The posting of `id`, or nullptr if it is not posted.
+  const PostedStructure* find(StructureId id) const noexcept;
+  /// The postings in traversal order, as a vector (what INQUIRE POSTED STRUCTURES returns).
+  std::vector<PostedStructure> toVector() const { return {ordered_.begin(), ordered_.end()}; }
+
+  /// Posts `id` with `priority`, replacing an earlier posting of it: either way it becomes the
+  /// latest posting, traversed after every other posting of equal priority.
+  void post(StructureId id, double priority);
+  /// Removes the posting of `id`; false if it was not posted.
+  bool unpost(StructureId id);
+  /// Removes every posting; false if there was none.
+  bool clear();
+  /// Gives `from`'s posting (priority and place in the order) to `to`, which must not be
+  /// posted; false if `from` is not posted.
+  bool rename(StructureId from, StructureId to);
+
+ private:
+  std::set<PostedStructure, TraversalOrder> ordered_;
+  std::unordered_map<StructureId, const_iterator> index_;
+  std::uint64_t nextSequence_ = 0;
+};
+
 /// One level of a pick path: the structure, the pick identifier current there, and the element
 /// number (of the EXECUTE element on upper levels, of the picked primitive at the bottom).
 struct PickPathItem {
@@ -65,8 +111,8 @@ class Workstation {
   const std::string& type() const noexcept { return type_; }
 
   /// Posted structures in traversal order: ascending priority, ties in posting order.
-  const std::vector<PostedStructure>& postedStructures() const noexcept { return posted_; }
-  bool isPosted(StructureId id) const noexcept;
+  const PostingList& postedStructures() const noexcept { return posted_; }
+  bool isPosted(StructureId id) const noexcept { return posted_.contains(id); }
 
   /// The colour actually used for an index: undefined indices use index 1 (ISO).
   Colour realizedColour(int index) const;
@@ -105,8 +151,7 @@ class Workstation {
   friend class Phigs;
   WorkstationId id_;
   std::string type_;
-  std::vector<PostedStructure> posted_;
-  std::uint64_t nextSequence_ = 0;
+  PostingList posted_;
   std::map<int, Colour> colours_;
   std::map<int, ViewRepresentation3> views_;
   Limit3 window_{};
