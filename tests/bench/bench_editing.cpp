@@ -45,6 +45,24 @@ void sized(benchmark::internal::Benchmark* b) {
   b->RangeMultiplier(10)->Range(10'000, 1'000'000)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN);
 }
 
+/// A session with workstation 1 open (a plain `Workstation`: postings cost only the core).
+std::unique_ptr<Phigs> sessionWithWorkstation() {
+  auto phigs = session();
+  phigs->registerWorkstationType("bench", [](WorkstationId id, const std::string&) {
+    return std::make_unique<Workstation>(id, "bench");
+  });
+  phigs->openWorkstation(WorkstationId{1}, "bench");
+  return phigs;
+}
+
+/// A priority for posting number i: 16 distinct values, so most postings tie with others.
+double postingPriority(int i) { return static_cast<double>((i * 7) % 16) / 15.0; }
+
+/// N operations of O(log N) each: fitted to N log N.
+void sizedLogarithmic(benchmark::internal::Benchmark* b) {
+  b->RangeMultiplier(10)->Range(10'000, 1'000'000)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oNLogN);
+}
+
 /// Bytes in use on the heap, including large blocks glibc serves with mmap.
 std::size_t heapBytes() {
   const struct mallinfo2 info = mallinfo2();
@@ -171,6 +189,67 @@ static void BM_DeleteStructureWithManyParents(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * n);
 }
 BENCHMARK(BM_DeleteStructureWithManyParents)->Apply(sized);
+
+/// POST STRUCTURE of N structures (16 priorities, so ties are decided by posting order).
+static void BM_PostStructures(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto phigs = sessionWithWorkstation();
+    for (int id = 1; id <= n; ++id) phigs->emptyStructure(S(id));
+    state.ResumeTiming();
+    for (int id = 1; id <= n; ++id) phigs->postStructure(WorkstationId{1}, S(id), postingPriority(id));
+    benchmark::DoNotOptimize(phigs->workstation(WorkstationId{1})->postedStructures().size());
+    state.PauseTiming();
+    phigs.reset();
+    state.ResumeTiming();
+  }
+  state.SetComplexityN(n);
+  state.SetItemsProcessed(state.iterations() * n);
+}
+BENCHMARK(BM_PostStructures)->Apply(sizedLogarithmic);
+
+/// UNPOST STRUCTURE of N posted structures, in an order unrelated to the posting order.
+static void BM_UnpostStructures(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto phigs = sessionWithWorkstation();
+    for (int id = 1; id <= n; ++id) phigs->postStructure(WorkstationId{1}, S(id), postingPriority(id));
+    state.ResumeTiming();
+    for (int k = 0; k < n; ++k)  // 7919 is prime and does not divide N: every id once
+      phigs->unpostStructure(WorkstationId{1}, S(static_cast<int>((static_cast<std::int64_t>(k) * 7919) % n) + 1));
+    if (!phigs->workstation(WorkstationId{1})->postedStructures().empty()) state.SkipWithError("not all unposted");
+    state.PauseTiming();
+    phigs.reset();
+    state.ResumeTiming();
+  }
+  state.SetComplexityN(n);
+  state.SetItemsProcessed(state.iterations() * n);
+}
+BENCHMARK(BM_UnpostStructures)->Apply(sizedLogarithmic);
+
+/// Re-POST of each of N posted structures with another priority (a priority change).
+static void BM_RepostWithAnotherPriority(benchmark::State& state) {
+  const int n = static_cast<int>(state.range(0));
+  for (auto _ : state) {
+    state.PauseTiming();
+    auto phigs = sessionWithWorkstation();
+    for (int id = 1; id <= n; ++id) phigs->postStructure(WorkstationId{1}, S(id), postingPriority(id));
+    state.ResumeTiming();
+    for (int k = 0; k < n; ++k) {
+      const int id = static_cast<int>((static_cast<std::int64_t>(k) * 7919) % n) + 1;
+      phigs->postStructure(WorkstationId{1}, S(id), postingPriority(id + 5));
+    }
+    benchmark::DoNotOptimize(phigs->workstation(WorkstationId{1})->postedStructures().size());
+    state.PauseTiming();
+    phigs.reset();
+    state.ResumeTiming();
+  }
+  state.SetComplexityN(n);
+  state.SetItemsProcessed(state.iterations() * n);
+}
+BENCHMARK(BM_RepostWithAnotherPriority)->Apply(sizedLogarithmic);
 
 /// ARCHIVE: writing an N-element store (the standard flat network) as a structure program.
 static void BM_ArchiveWrite(benchmark::State& state) {
