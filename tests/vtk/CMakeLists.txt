@@ -44,3 +44,20 @@ if(PHIGS_XVFB_RUN)
   set_tests_properties(VtkWindow.UnderXvfb PROPERTIES RUN_SERIAL TRUE
     ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
 endif()
+
+# `phigs view` driven as a user drives it: the real binary as a child process on a private Xvfb,
+# keys and mouse through xdotool, window closing through a WM_DELETE_WINDOW message (Xlib).
+find_program(PHIGS_XDOTOOL xdotool)
+if(PHIGS_XVFB_RUN AND PHIGS_XDOTOOL AND TARGET phigs)
+  find_package(X11 REQUIRED)
+  add_executable(test_vtk_view test_vtk_view.cpp)
+  target_link_libraries(test_vtk_view PRIVATE phigs::vtk X11::X11 GTest::gtest GTest::gtest_main phigs_warnings)
+  target_compile_definitions(test_vtk_view PRIVATE PHIGS_EXECUTABLE="$<TARGET_FILE:phigs>"
+    PHIGS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_dependencies(test_vtk_view phigs)
+  add_test(NAME PhigsView.UnderXvfb
+    COMMAND ${PHIGS_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:test_vtk_view>)
+  # Alone, as VtkWindow.UnderXvfb; the phigs child inherits the leak-detection setting (GLX).
+  set_tests_properties(PhigsView.UnderXvfb PROPERTIES RUN_SERIAL TRUE
+    ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endif()

@@ -90,6 +90,19 @@ TEST(ViewCommand, WithoutADisplayExplainsAndSuggestsRender) {
                    "Render a picture instead: phigs render " + file + " -o picture.png\n");
 }
 
+TEST(ViewCommand, HelpListsTheKeysOfTheWindow) {
+  const CliRun r = phigsCli({"view", "--help"});
+  EXPECT_EQ(r.code, cli::exitSuccess);
+  for (const char* line : {"  mouse   drag with the left button rotates, the wheel zooms (also while a program animates)\n",
+                           "  a       fit all\n", "  h       home (the default view)\n",
+                           "  p       pick under the mouse (printed as PICK: ...)\n",
+                           "  space   pause / resume the program (at its SLEEP and UPDATE WORKSTATION)\n",
+                           "  r       restart the program from the beginning (a fresh session, the files read again)\n",
+                           "  s       screenshot: writes phigs-view-N.png in the current directory, prints its path\n",
+                           "  q, e    quit (as closing the window); exit code 0\n"})
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << r.out;
+}
+
 TEST(RunCommand, OffersTheVtkWorkstationTypesSoAProgramCanWriteAPicture) {
   NoDisplay noDisplay;
   const fs::path dir = fs::temp_directory_path() / "phigs_run_vtk_test";

@@ -9,8 +9,11 @@
 #include <vtkOpenGLRenderWindow.h>
 
 #include <X11/Xlib.h>
+#include <poll.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <thread>
 #include <stdexcept>
@@ -132,15 +135,24 @@ vtkSmartPointer<vtkRenderWindow> createGlx(int width, int height, bool offscreen
 
 } // namespace
 
-std::string displayProblem() {
-  const char* name = std::getenv("DISPLAY");
-  if (!name || !*name) return "DISPLAY is not set";
-  // A busy server can refuse a connection for a moment: try a few times before giving up.
+namespace {
+
+/// XOpenDisplay, tried a few times: a busy server can refuse a connection for a moment.
+Display* openDisplay(const char* name, int attempts) {
   Display* display = nullptr;
-  for (int attempt = 0; attempt < 5 && !display; ++attempt) {
+  for (int attempt = 0; attempt < attempts && !display; ++attempt) {
     if (attempt > 0) std::this_thread::sleep_for(std::chrono::milliseconds(40));
     display = XOpenDisplay(name);
   }
+  return display;
+}
+
+} // namespace
+
+std::string displayProblem() {
+  const char* name = std::getenv("DISPLAY");
+  if (!name || !*name) return "DISPLAY is not set";
+  Display* display = openDisplay(name, 5);
   if (!display) return std::string("cannot connect to X display \"") + name + "\"";
   XCloseDisplay(display);
   return {};
@@ -164,11 +176,38 @@ vtkSmartPointer<vtkRenderWindow> createOffscreenWindow(int width, int height, st
   return createGlx(width, height, true);
 }
 
-vtkSmartPointer<vtkRenderWindow> createOnscreenWindow(int width, int height, const std::string& title) {
+OnscreenWindow::OnscreenWindow(int width, int height, const std::string& title) {
   if (const std::string problem = displayProblem(); !problem.empty()) throw std::runtime_error(problem);
-  auto window = createGlx(width, height, false);
-  window->SetWindowName(title.c_str());
-  return window;
+  // Our own connection, opened with retries: VTK opens one once and aborts the process if the
+  // server refuses it (seen under Xvfb on a loaded machine).
+  Display* display = openDisplay(std::getenv("DISPLAY"), 50);
+  if (!display) throw std::runtime_error(std::string("cannot connect to X display \"") + std::getenv("DISPLAY") + "\"");
+  connection_ = display;
+  window_ = createGlx(width, height, false);
+  window_->SetDisplayId(display);
+  window_->SetWindowName(title.c_str());
+  // Created and mapped now, before an interactor selects its input on it.
+  vtkOpenGLRenderWindow::SafeDownCast(window_)->Initialize();
+}
+
+void OnscreenWindow::close() {
+  if (!connection_) return;
+  window_->Finalize();
+  window_->SetDisplayId(nullptr);  // the window's destructor finalizes again: not on a closed one
+  XCloseDisplay(static_cast<Display*>(connection_));
+  connection_ = nullptr;
+}
+
+void waitForWindowEvents(vtkRenderWindow* window, double milliseconds) {
+  auto* display = window->GetOffScreenRendering() ? nullptr : static_cast<Display*>(window->GetGenericDisplayId());
+  const int timeout = static_cast<int>(std::ceil(std::max(0.0, milliseconds)));
+  if (!display) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(timeout));
+    return;
+  }
+  if (XPending(display) > 0) return;  // already read from the connection
+  pollfd connection{ConnectionNumber(display), POLLIN, 0};
+  poll(&connection, 1, timeout);
 }
 
 } // namespace phigs::vtk::detail

@@ -124,6 +124,7 @@ struct VtkWorkstation::Impl {
   Options options;
   std::string backend;
   std::string error;
+  std::unique_ptr<detail::OnscreenWindow> onscreen;  // vtk-window: the window and its X connection
   vtkSmartPointer<vtkRenderWindow> window;
   vtkSmartPointer<vtkRenderer> base;  // layer 0: the background; networks draw in layers above
   vtkSmartPointer<vtkCamera> camera;
@@ -135,11 +136,11 @@ struct VtkWorkstation::Impl {
   bool replaceAll = true;   // representation changed: rebuild and re-upload everything
   bool needsRender = true;
   bool released = false;
-  bool stopRequested = false;  // interact() ended by a tick, a key or stopInteraction()
-  bool closedByUser = false;
+  bool stopRequested = false;  // interact() / processEvents() asked to return
+  bool closedByUser = false;   // q, e or the window closed: the window is gone
   double builtScreenScale = 1.0;
-  std::function<bool()> tick;
   std::function<void(const std::optional<PickPath>&)> onPick;
+  std::function<void(char)> onKey;
 
   Impl(VtkWorkstation& ws, const Phigs& p, Mode m, std::string output, Options o)
       : self(ws), phigs(p), mode(m), path(std::move(output)), options(o) {
@@ -148,8 +149,9 @@ struct VtkWorkstation::Impl {
     if (mode == Mode::Offscreen) {
       window = detail::createOffscreenWindow(options.width, options.height, backend);
     } else {
-      window = detail::createOnscreenWindow(options.width, options.height,
-                                            "PHIGS workstation " + std::to_string(toInt(ws.id())));
+      onscreen = std::make_unique<detail::OnscreenWindow>(options.width, options.height,
+                                                          "PHIGS workstation " + std::to_string(toInt(ws.id())));
+      window = onscreen->window();
       backend = "glx";
     }
     camera = vtkSmartPointer<vtkCamera>::New();
@@ -158,15 +160,117 @@ struct VtkWorkstation::Impl {
     base->SetLayer(0);
     window->AddRenderer(base);
     resetCamera();
+    // The window opens now, with its input selected: a key pressed while the program computes
+    // waits in the queue for the next SLEEP or UPDATE instead of being lost.
+    if (mode == Mode::Window) createInteractor();  // the window is created already (see there)
   }
 
   ~Impl() { release(); }
 
+  /// Destroys the window and its context. Never from inside a VTK event callback: the event
+  /// loop would go on with the closed display (vtk-wave2-notes §8). The interactor goes after
+  /// the window, as the notes' verified pattern does.
   void release() {
     if (released) return;
     released = true;
-    if (interactor) interactor->TerminateApp();
+    if (interactor) interactor->RemoveAllObservers();
     window->Finalize();
+    interactor = nullptr;
+    if (onscreen) onscreen->close();  // the X connection last
+  }
+
+  // ---- The window's events (vtk-window only). No VTK event loop runs: VTK 9.1's X loop can
+  // be entered once only, and its TerminateApp() destroys the window inside the loop. Our loop
+  // calls ProcessEvents() (re-entrant), and a quit only sets flags: the window is closed by
+  // handleEvents() after ProcessEvents() has returned.
+
+  bool windowOpen() const { return mode == Mode::Window && !released && !closedByUser; }
+
+  void quitByUser() {
+    closedByUser = true;
+    stopRequested = true;
+    interactor->SetDone(true);  // ProcessEvents() stops dispatching
+  }
+
+  void createInteractor() {
+    interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
+    interactor->SetRenderWindow(window);
+    vtkNew<vtkInteractorStyleTrackballCamera> style;
+    interactor->SetInteractorStyle(style);
+    interactor->Initialize();
+
+    vtkNew<vtkCallbackCommand> exit;  // closing the window (WM_DELETE_WINDOW) comes here
+    exit->SetClientData(this);
+    exit->SetCallback([](vtkObject*, unsigned long, void* client, void*) { static_cast<Impl*>(client)->quitByUser(); });
+    interactor->AddObserver(vtkCommand::ExitEvent, exit);
+
+    vtkNew<vtkCallbackCommand> keys;
+    keys->SetClientData(this);
+    keys->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+      auto& impl = *static_cast<Impl*>(client);
+      const char key = impl.interactor->GetKeyCode();
+      if (key == 'q' || key == 'e') return impl.quitByUser();
+      if (key == 'a') {
+        impl.fitAll();
+      } else if (key == 'h') {
+        impl.resetCamera();
+      } else if (key == 'p') {
+        const int* at = impl.interactor->GetEventPosition();
+        const auto picked = impl.pick((at[0] + 0.5) / impl.options.width, (at[1] + 0.5) / impl.options.height);
+        if (impl.onPick) impl.onPick(picked);
+      } else if (impl.onKey) {
+        impl.onKey(key);
+      }
+      if (impl.needsRender) impl.render();
+    });
+    // Before the trackball style, which would otherwise act on the same keys; its other key
+    // bindings (wireframe, stereo, fly-to) do not apply to a PHIGS picture, so all are consumed.
+    keys->SetAbortFlagOnExecute(1);
+    interactor->AddObserver(vtkCommand::CharEvent, keys, 1.0f);
+
+    vtkNew<vtkCallbackCommand> cameraMoved;
+    cameraMoved->SetClientData(this);
+    cameraMoved->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
+      auto& impl = *static_cast<Impl*>(client);
+      // Zooming changes the screen scale: markers and dashes are rebuilt to keep their size.
+      if (impl.pending() || std::abs(impl.screenScale() / impl.builtScreenScale - 1) > 1e-3) impl.render();
+    });
+    style->AddObserver(vtkCommand::EndInteractionEvent, cameraMoved);
+    interactor->AddObserver(vtkCommand::MouseWheelForwardEvent, cameraMoved, -1.0f);
+    interactor->AddObserver(vtkCommand::MouseWheelBackwardEvent, cameraMoved, -1.0f);
+  }
+
+  /// Dispatches the pending window events, then closes the window if the user quit, else
+  /// shows pending changes.
+  void handleEvents() {
+    if (!windowOpen()) return;
+    interactor->ProcessEvents();
+    if (closedByUser) return release();
+    if (needsRender || pending()) render();
+  }
+
+  /// Handles events until `until`, or until the user quits or stopInteraction() is called.
+  /// `tick` (if any) runs every `tickMilliseconds`; a false return ends the loop.
+  void eventLoop(Clock::time_point until, const std::function<bool()>& tick, int tickMilliseconds) {
+    stopRequested = false;
+    const auto period = std::chrono::milliseconds(std::max(1, tickMilliseconds));
+    auto nextTick = Clock::now() + period;
+    handleEvents();
+    while (windowOpen() && !stopRequested) {
+      auto now = Clock::now();
+      if (now >= until) break;
+      if (tick && now >= nextTick) {
+        if (!tick()) break;
+        nextTick = Clock::now() + period;
+        handleEvents();  // shows what the tick changed
+        continue;
+      }
+      auto wake = std::min(until, now + std::chrono::milliseconds(20));
+      if (tick) wake = std::min(wake, nextTick);
+      detail::waitForWindowEvents(window, std::chrono::duration<double, std::milli>(wake - now).count());
+      handleEvents();
+    }
+    stopRequested = false;
   }
 
   double deviceScale() const {
@@ -404,6 +508,7 @@ struct VtkWorkstation::Impl {
   }
 
   void render() {
+    if (released) return;  // a closed window would be re-created by Render()
     sync();
     updateClippingRange();
     const auto start = Clock::now();
@@ -468,6 +573,7 @@ struct VtkWorkstation::Impl {
   }
 
   Image capture() {
+    if (released) return {};
     // An X window's back buffer is undefined after a swap (event loop, expose): draw again.
     if (needsRender || pending() || mode == Mode::Window) render();
     Image image;
@@ -632,86 +738,24 @@ void VtkWorkstation::rotateCamera(double azimuthDegrees, double elevationDegrees
 
 void VtkWorkstation::interact(const std::function<bool()>& tick, int tickMilliseconds,
                               const std::function<void(const std::optional<PickPath>&)>& onPick) {
-  Impl& impl = *impl_;
-  if (impl.mode != Mode::Window || impl.released || impl.closedByUser) return;
-  impl.stopRequested = false;
-  impl.tick = tick;
-  if (onPick) impl.onPick = onPick;  // processEvents() keeps the viewer's pick handler
-  impl.interactor = vtkSmartPointer<vtkRenderWindowInteractor>::New();
-  impl.interactor->SetRenderWindow(impl.window);
-  vtkNew<vtkInteractorStyleTrackballCamera> style;
-  impl.interactor->SetInteractorStyle(style);
-  impl.interactor->Initialize();
-
-  vtkNew<vtkCallbackCommand> timer;
-  timer->SetClientData(&impl);
-  timer->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    auto& self = *static_cast<Impl*>(client);
-    if (self.tick && !self.tick()) {
-      self.stopRequested = true;
-      self.interactor->TerminateApp();
-      return;
-    }
-    if (self.needsRender || self.pending()) self.render();  // ASAP: show edits after each tick
-  });
-  impl.interactor->AddObserver(vtkCommand::TimerEvent, timer);
-
-  vtkNew<vtkCallbackCommand> keys;
-  keys->SetClientData(&impl);
-  keys->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    auto& self = *static_cast<Impl*>(client);
-    const char key = self.interactor->GetKeyCode();
-    if (key == 'a') self.fitAll();
-    if (key == 'h') self.resetCamera();
-    if (key == 'q' || key == 'e') {
-      self.stopRequested = true;
-      self.closedByUser = true;  // the user asked to leave: as closing the window
-      self.interactor->TerminateApp();
-    }
-    if (key == 'p') {
-      const int* at = self.interactor->GetEventPosition();
-      const auto path = self.pick((at[0] + 0.5) / self.options.width, (at[1] + 0.5) / self.options.height);
-      if (self.onPick) self.onPick(path);
-    }
-    if (self.needsRender) self.render();
-  });
-  // Before the trackball style, which would otherwise act on the same keys; its other key
-  // bindings (wireframe, stereo, fly-to) do not apply to a PHIGS picture, so all are consumed.
-  keys->SetAbortFlagOnExecute(1);
-  impl.interactor->AddObserver(vtkCommand::CharEvent, keys, 1.0f);
-
-  vtkNew<vtkCallbackCommand> cameraMoved;
-  cameraMoved->SetClientData(&impl);
-  cameraMoved->SetCallback([](vtkObject*, unsigned long, void* client, void*) {
-    auto& self = *static_cast<Impl*>(client);
-    // Zooming changes the screen scale: markers and dashes are rebuilt to keep their size.
-    if (self.pending() || std::abs(self.screenScale() / self.builtScreenScale - 1) > 1e-3) self.render();
-  });
-  style->AddObserver(vtkCommand::EndInteractionEvent, cameraMoved);
-  impl.interactor->AddObserver(vtkCommand::MouseWheelForwardEvent, cameraMoved, -1.0f);
-  impl.interactor->AddObserver(vtkCommand::MouseWheelBackwardEvent, cameraMoved, -1.0f);
-
-  impl.render();
-  const int timerId = impl.interactor->CreateRepeatingTimer(static_cast<unsigned long>(std::max(1, tickMilliseconds)));
-  impl.interactor->Start();
-  if (!impl.stopRequested) impl.closedByUser = true;  // the window manager closed it
-  impl.interactor->DestroyTimer(timerId);
-  impl.interactor->RemoveAllObservers();
-  impl.interactor = nullptr;
+  if (onPick) impl_->onPick = onPick;
+  impl_->eventLoop(Clock::time_point::max(), tick, tickMilliseconds);
 }
 
-void VtkWorkstation::stopInteraction() {
-  if (!impl_->interactor) return;
-  impl_->stopRequested = true;
-  impl_->interactor->TerminateApp();
-}
+void VtkWorkstation::stopInteraction() { impl_->stopRequested = true; }
 
 void VtkWorkstation::processEvents(double milliseconds) {
-  const auto until = std::chrono::steady_clock::now() +
-                     std::chrono::microseconds(static_cast<long long>(std::max(0.0, milliseconds) * 1000));
-  const int tick = static_cast<int>(std::clamp(milliseconds, 1.0, 15.0));
-  interact([until] { return std::chrono::steady_clock::now() < until; }, tick, {});
+  const auto duration = std::chrono::microseconds(static_cast<long long>(std::clamp(milliseconds, 0.0, 1e12) * 1000));
+  impl_->eventLoop(Clock::now() + duration, {}, 0);
 }
+
+void VtkWorkstation::pollEvents() { impl_->handleEvents(); }
+
+void VtkWorkstation::setPickHandler(std::function<void(const std::optional<PickPath>&)> onPick) {
+  impl_->onPick = std::move(onPick);
+}
+
+void VtkWorkstation::setKeyHandler(std::function<void(char)> onKey) { impl_->onKey = std::move(onKey); }
 
 void registerWorkstationTypes(Phigs& phigs, Options options) {
   const Phigs* session = &phigs;

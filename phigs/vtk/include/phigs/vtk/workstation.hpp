@@ -90,7 +90,8 @@ class VtkWorkstation : public Workstation {
   const std::string& outputPath() const noexcept;
   /// The last device error (a PNG that could not be written); empty when none.
   const std::string& lastError() const noexcept;
-  /// Reads back the current frame (renders first if anything is pending).
+  /// Reads back the current frame (renders first if anything is pending); an empty image once
+  /// the workstation is closed.
   Image capture();
   /// Writes the current frame as a PNG (as UPDATE does for the connection's path); returns
   /// an error message, empty on success.
@@ -112,18 +113,28 @@ class VtkWorkstation : public Workstation {
   /// Rotates the camera about the view up vector (azimuth) and the right vector (elevation).
   void rotateCamera(double azimuthDegrees, double elevationDegrees);
 
-  /// The interactive loop of a `vtk-window`: runs until the window is closed or `tick` returns
-  /// false. `tick` is called every `tickMilliseconds` (a program may edit and update in it);
-  /// pending changes are shown after each tick. Keys: `a` fit all, `h` home (default view),
-  /// `p` pick under the mouse (reported to `onPick`), `q` quit.
+  /// The interactive loop of a `vtk-window`: handles window events until the user quits (`q`,
+  /// `e`, closing the window), `tick` returns false or stopInteraction() is called. `tick` is
+  /// called every `tickMilliseconds` (a program may edit and update in it); pending changes
+  /// are shown after each tick. Keys: `a` fit all, `h` home (default view), `p` pick under the
+  /// mouse (reported to `onPick`, if given, else to the pick handler), `q` or `e` quit; other
+  /// keys go to the key handler. Once the user has quit, the window is closed (closedByUser()).
   void interact(const std::function<bool()>& tick, int tickMilliseconds,
                 const std::function<void(const std::optional<PickPath>&)>& onPick);
-  /// Ends a running interact() (from a tick or a callback).
+  /// Ends a running interact() or processEvents() early (from a tick or a handler).
   void stopInteraction();
   /// Shows pending changes and handles window events for `milliseconds` (SLEEP in an
-  /// animating program); returns at once if the user has closed the window.
+  /// animating program); returns early if the user quits or stopInteraction() is called.
   void processEvents(double milliseconds);
-  /// True once the user closed the window (its event loop ended without being asked to).
+  /// Handles the window events pending now and shows pending changes, without waiting (UPDATE
+  /// WORKSTATION in an animating program).
+  void pollEvents();
+  /// Where `p` reports picks when interact() was given no handler (also during processEvents).
+  void setPickHandler(std::function<void(const std::optional<PickPath>&)> onPick);
+  /// Receives the keys the window does not handle itself (all but a, h, p, q, e).
+  void setKeyHandler(std::function<void(char key)> onKey);
+  /// True once the user quit (`q`, `e` or closing the window). The window is closed then:
+  /// updates, frames and picks do nothing, capture() returns an empty image.
   bool closedByUser() const noexcept;
 
  private:
