@@ -190,15 +190,24 @@ static void BM_DeleteStructureWithManyParents(benchmark::State& state) {
 }
 BENCHMARK(BM_DeleteStructureWithManyParents)->Apply(sized);
 
-/// POST STRUCTURE of N structures (16 priorities, so ties are decided by posting order).
-static void BM_PostStructures(benchmark::State& state) {
+namespace {
+
+/// Times `timed(phigs, n)` in a session with workstation 1 open and structures 1..N created,
+/// and posted (priorities from postingPriority) if `posted`.
+template <class Timed>
+void timePostings(benchmark::State& state, bool posted, Timed timed) {
   const int n = static_cast<int>(state.range(0));
   for (auto _ : state) {
     state.PauseTiming();
     auto phigs = sessionWithWorkstation();
-    for (int id = 1; id <= n; ++id) phigs->emptyStructure(S(id));
+    for (int id = 1; id <= n; ++id) {
+      if (posted)
+        phigs->postStructure(WorkstationId{1}, S(id), postingPriority(id));
+      else
+        phigs->emptyStructure(S(id));
+    }
     state.ResumeTiming();
-    for (int id = 1; id <= n; ++id) phigs->postStructure(WorkstationId{1}, S(id), postingPriority(id));
+    timed(*phigs, n);
     benchmark::DoNotOptimize(phigs->workstation(WorkstationId{1})->postedStructures().size());
     state.PauseTiming();
     phigs.reset();
@@ -206,48 +215,39 @@ static void BM_PostStructures(benchmark::State& state) {
   }
   state.SetComplexityN(n);
   state.SetItemsProcessed(state.iterations() * n);
+}
+
+/// Structure k (0 ≤ k < N) of 1..N in an order unrelated to the posting order: 7919 is prime
+/// and divides no N here, so every structure comes once.
+StructureId scattered(int k, int n) { return S(static_cast<int>((static_cast<std::int64_t>(k) * 7919) % n) + 1); }
+
+} // namespace
+
+/// POST STRUCTURE of N structures (16 priorities, so ties are decided by posting order).
+static void BM_PostStructures(benchmark::State& state) {
+  timePostings(state, false, [](Phigs& phigs, int n) {
+    for (int id = 1; id <= n; ++id) phigs.postStructure(WorkstationId{1}, S(id), postingPriority(id));
+  });
 }
 BENCHMARK(BM_PostStructures)->Apply(sizedLogarithmic);
 
 /// UNPOST STRUCTURE of N posted structures, in an order unrelated to the posting order.
 static void BM_UnpostStructures(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  for (auto _ : state) {
-    state.PauseTiming();
-    auto phigs = sessionWithWorkstation();
-    for (int id = 1; id <= n; ++id) phigs->postStructure(WorkstationId{1}, S(id), postingPriority(id));
-    state.ResumeTiming();
-    for (int k = 0; k < n; ++k)  // 7919 is prime and does not divide N: every id once
-      phigs->unpostStructure(WorkstationId{1}, S(static_cast<int>((static_cast<std::int64_t>(k) * 7919) % n) + 1));
-    if (!phigs->workstation(WorkstationId{1})->postedStructures().empty()) state.SkipWithError("not all unposted");
-    state.PauseTiming();
-    phigs.reset();
-    state.ResumeTiming();
-  }
-  state.SetComplexityN(n);
-  state.SetItemsProcessed(state.iterations() * n);
+  timePostings(state, true, [&state](Phigs& phigs, int n) {
+    for (int k = 0; k < n; ++k) phigs.unpostStructure(WorkstationId{1}, scattered(k, n));
+    if (!phigs.workstation(WorkstationId{1})->postedStructures().empty()) state.SkipWithError("not all unposted");
+  });
 }
 BENCHMARK(BM_UnpostStructures)->Apply(sizedLogarithmic);
 
 /// Re-POST of each of N posted structures with another priority (a priority change).
 static void BM_RepostWithAnotherPriority(benchmark::State& state) {
-  const int n = static_cast<int>(state.range(0));
-  for (auto _ : state) {
-    state.PauseTiming();
-    auto phigs = sessionWithWorkstation();
-    for (int id = 1; id <= n; ++id) phigs->postStructure(WorkstationId{1}, S(id), postingPriority(id));
-    state.ResumeTiming();
+  timePostings(state, true, [](Phigs& phigs, int n) {
     for (int k = 0; k < n; ++k) {
-      const int id = static_cast<int>((static_cast<std::int64_t>(k) * 7919) % n) + 1;
-      phigs->postStructure(WorkstationId{1}, S(id), postingPriority(id + 5));
+      const StructureId id = scattered(k, n);
+      phigs.postStructure(WorkstationId{1}, id, postingPriority(toInt(id) + 5));
     }
-    benchmark::DoNotOptimize(phigs->workstation(WorkstationId{1})->postedStructures().size());
-    state.PauseTiming();
-    phigs.reset();
-    state.ResumeTiming();
-  }
-  state.SetComplexityN(n);
-  state.SetItemsProcessed(state.iterations() * n);
+  });
 }
 BENCHMARK(BM_RepostWithAnotherPriority)->Apply(sizedLogarithmic);
 
