@@ -209,7 +209,7 @@ void closeWindow(const std::string& window) {
 std::string shipped(const std::string& name) { return std::string(PHIGS_TEST_SOURCE_DIR) + "/structures/" + name; }
 
 /// An animation of `frames` frames: a red square turned 3 degrees a frame (REPLACE, UPDATE
-/// WORKSTATION, SLEEP), the element pointer printed every frame ("ELEMENT POINTER: 5"), and
+/// WORKSTATION, SLEEP; no SLEEP if `sleepMilliseconds` < 0), the element pointer printed every frame ("ELEMENT POINTER: 5"), and
 /// after the last SLEEP the posted structures ("POSTED STRUCTURES 1: 1 (0.5)"). The square
 /// carries name 1 and the pick filter includes it, so `p` over it picks.
 std::string writeAnimation(const fs::path& directory, int frames, int sleepMilliseconds) {
@@ -240,10 +240,8 @@ std::string writeAnimation(const fs::path& directory, int frames, int sleepMilli
                          "  INQUIRE ELEMENT POINTER\n"
                          "  CLOSE STRUCTURE\n"
                          "  UPDATE WORKSTATION (1)\n"
-                         "  SLEEP ("
-                      << sleepMilliseconds
-                      << ")\n"
-                         "END FOR\n"
+                      << (sleepMilliseconds >= 0 ? "  SLEEP (" + std::to_string(sleepMilliseconds) + ")\n" : "")
+                      << "END FOR\n"
                          "INQUIRE POSTED STRUCTURES (1)\n";
   return path.string();
 }
@@ -328,6 +326,23 @@ TEST(PhigsView, QuittingDuringTheAnimationStopsTheProgramAndExitsZero) {
   key(window, "q");
   EXPECT_EQ(viewer.exitCode(), 0) << viewer.describe();
   EXPECT_EQ(occurrences(viewer.out(), endLine), 0u) << viewer.out();
+}
+
+TEST(PhigsView, AnAnimationWithoutSleepStaysInteractiveAtUpdateWorkstation) {
+  // A million frames: it cannot end before the test is done with it.
+  Viewer viewer;
+  viewer.start({writeAnimation(viewer.directory(), 1000000, -1)});
+  const std::string window = viewer.window();
+  ASSERT_FALSE(window.empty()) << viewer.describe();
+  key(window, "space");
+  ASSERT_TRUE(viewer.waitForOutput("PAUSED")) << viewer.describe();
+  key(window, "p");
+  ASSERT_TRUE(viewer.waitForOutput("PICK:")) << viewer.describe();
+  key(window, "space");
+  ASSERT_TRUE(viewer.waitForOutput("RESUMED")) << viewer.describe();
+  key(window, "q");
+  EXPECT_EQ(viewer.exitCode(), 0) << viewer.describe();
+  EXPECT_EQ(occurrences(viewer.out(), endLine), 0u);
 }
 
 TEST(PhigsView, ClosingTheWindowDuringTheAnimationExitsZero) {
