@@ -2,10 +2,10 @@
 #include "trace_options.hpp"
 
 #include <phigs/cli/text_diff.hpp>
-#include <phigs/script/archive.hpp>
+#include <phigs/files/input_file.hpp>
+#include <phigs/files/output_file.hpp>
+#include <phigs/script/source.hpp>
 
-#include <filesystem>
-#include <fstream>
 #include <memory>
 
 namespace phigs::cli {
@@ -20,22 +20,16 @@ void registerCheckCommand(CommandRegistry& registry) {
   CLI::App& sub = registry.add("check", "Compare a program's trace with a golden file (exit 1 and a diff if they differ)", [o, &io] {
     const TraceFormat format = o->format.empty() ? formatOfFile(o->golden) : parseTraceFormat(o->format);
     const std::string actual = o->traceText(io, format);
+    // Goldens are bounded like programs, and --update refuses what check could not read back.
     if (o->update) {
-      const std::string temporary = o->golden + ".tmp";
-      {
-        std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-        file << actual;
-        if (!file.flush()) throw CommandError(exitIoError, "cannot write '" + temporary + "'");
-      }
-      std::error_code error;
-      std::filesystem::rename(temporary, o->golden, error);
-      if (error) throw CommandError(exitIoError, "cannot replace '" + o->golden + "': " + error.message());
+      if (const std::string failure = files::writeFile(o->golden, actual, script::maxSourceBytes); !failure.empty())
+        throw CommandError(exitIoError, failure);
       io.out << "updated " << o->golden << '\n';
       return static_cast<int>(exitSuccess);
     }
-    std::ifstream file(o->golden, std::ios::binary);
-    if (!file) throw CommandError(exitIoError, "cannot read golden trace '" + o->golden + "'");
-    const std::string expected((std::istreambuf_iterator<char>(file)), std::istreambuf_iterator<char>());
+    const files::ReadResult golden = files::readFile(o->golden, script::maxSourceBytes);
+    if (!golden) throw CommandError(exitIoError, golden.error);
+    const std::string& expected = golden.text;
     if (expected == actual) return static_cast<int>(exitSuccess);
     io.out << "trace of " << o->file << " differs from " << o->golden << " (- expected, + actual):\n"
            << unifiedDiff(expected, actual);

@@ -1,14 +1,12 @@
 #include <phigs/cli/script_session.hpp>
 
+#include <phigs/files/input_file.hpp>
 #include <phigs/script/parser.hpp>
 #ifdef PHIGS_CLI_WITH_VTK
 #include <phigs/vtk/workstation.hpp>
 #endif
 
-#include <cerrno>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
 #include <istream>
 #include <ostream>
 
@@ -49,26 +47,12 @@ namespace {
 } // namespace
 
 std::string readSource(const std::string& path, std::istream& standardInput) {
-  std::string text;
-  std::istream* in = &standardInput;
-  std::ifstream file;
-  if (path != "-") {
-    std::error_code error;
-    if (std::filesystem::is_directory(path, error)) throw CommandError(exitIoError, "cannot read '" + path + "': it is a directory");
-    const auto size = std::filesystem::file_size(path, error);
-    if (!error && size > script::maxSourceBytes) tooLarge(path);
-    file.open(path, std::ios::binary);
-    if (!file) throw CommandError(exitIoError, "cannot read '" + path + "': " + std::strerror(errno));
-    in = &file;
-  }
-  char buffer[1 << 16];
-  while (*in) {
-    in->read(buffer, sizeof buffer);
-    text.append(buffer, static_cast<std::size_t>(in->gcount()));
-    if (text.size() > script::maxSourceBytes) tooLarge(path == "-" ? "<stdin>" : path);
-  }
-  if (in->bad()) throw CommandError(exitIoError, "cannot read '" + path + "'");
-  return text;
+  const bool stdinput = path == "-";
+  files::ReadResult read = stdinput ? files::readStream(standardInput, "<stdin>", script::maxSourceBytes)
+                                    : files::readFile(path, script::maxSourceBytes);
+  if (read.tooLarge) tooLarge(stdinput ? "<stdin>" : path);
+  if (!read) throw CommandError(exitIoError, read.error);
+  return std::move(read.text);
 }
 
 void ScriptSession::runFile(const std::string& path) {

@@ -1,56 +1,14 @@
 // The `phigs` command line, driven through runCli with string streams.
-#include <phigs/cli/cli.hpp>
+#include "cli_test_support.hpp"
+
 #include <phigs/error.hpp>
 #include <phigs/script/source.hpp>
 
-#include <gtest/gtest.h>
-
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <unistd.h>
-
 using namespace phigs::cli;
+using namespace phigs::cli::test;
 namespace fs = std::filesystem;
 
 namespace {
-
-struct Result {
-  int code = 0;
-  std::string out, err;
-};
-
-Result phigsCommand(std::vector<std::string> args, const std::string& input = {}) {
-  std::istringstream in(input);
-  std::ostringstream out, err;
-  Result r;
-  r.code = runCli(args, Streams{in, out, err});
-  r.out = out.str();
-  r.err = err.str();
-  return r;
-}
-
-std::string source(const std::string& relative) {
-  const char* root = std::getenv("PHIGS_SOURCE_DIR");
-  return std::string(root ? root : ".") + "/" + relative;
-}
-
-/// A scratch directory removed at the end of the test.
-struct Scratch {
-  fs::path dir = fs::temp_directory_path() / ("phigs_cli_test_" + std::to_string(::getpid()) + "_" +
-                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  Scratch() { fs::create_directories(dir); }
-  ~Scratch() { fs::remove_all(dir); }
-  std::string write(const std::string& name, const std::string& text) const {
-    const std::string path = (dir / name).string();
-    std::ofstream(path, std::ios::binary) << text;
-    return path;
-  }
-  static std::string read(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  }
-};
 
 const char* seedTable =
     "Operation                  | Local   | Global              | Composite\n"
@@ -213,7 +171,7 @@ TEST(PhigsCommand, CheckUpdateRegeneratesTheGolden) {
 TEST(PhigsCommand, CheckWithAMissingGoldenExits5) {
   const Result r = phigsCommand({"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", "/nonexistent/x.trace"});
   EXPECT_EQ(r.code, exitIoError);
-  EXPECT_EQ(r.err, "phigs: error: cannot read golden trace '/nonexistent/x.trace'\n");
+  EXPECT_EQ(r.err, "phigs: error: cannot read '/nonexistent/x.trace': No such file or directory\n");
 }
 
 TEST(PhigsCommand, ArchiveThenRunReproducesTheTrace) {
@@ -231,7 +189,8 @@ TEST(PhigsCommand, ArchiveThenRunReproducesTheTrace) {
 TEST(PhigsCommand, ArchiveFailureLeavesNoFileAndExits5) {
   const Result r = phigsCommand({"archive", source("structures/car.phs"), "-o", "/nonexistent/dir/out.phs"});
   EXPECT_EQ(r.code, exitIoError);
-  EXPECT_EQ(r.err.substr(0, 35), "phigs: error: cannot create /nonexi");
+  EXPECT_EQ(r.err, "phigs: error: cannot write '/nonexistent/dir/out.phs': cannot create a temporary file in "
+                   "'/nonexistent/dir': No such file or directory\n");
   EXPECT_FALSE(fs::exists("/nonexistent/dir/out.phs"));
 }
 

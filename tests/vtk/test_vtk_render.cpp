@@ -501,7 +501,8 @@ TEST(VtkOffscreen, UnwritablePngIsReportedAsTheDeviceError) {
   Session s;
   s.open(W1, "/nonexistent-dir/out.png");
   s.phigs.updateWorkstation(W1);
-  EXPECT_EQ(s.ws().lastError(), "cannot write PNG \"/nonexistent-dir/out.png\"");
+  EXPECT_EQ(s.ws().lastError(), "cannot write '/nonexistent-dir/out.png': cannot create a temporary file in "
+                                "'/nonexistent-dir': No such file or directory");
 }
 
 TEST(VtkOffscreen, OutOfRangeSizeInTheConnectionCannotOpen) {

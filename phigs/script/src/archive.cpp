@@ -1,5 +1,7 @@
 #include <phigs/script/archive.hpp>
 
+#include <phigs/files/output_file.hpp>
+
 #include <phigs/script/interpreter.hpp>
 #include <phigs/script/parser.hpp>
 
@@ -12,14 +14,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <ostream>
 #include <set>
 #include <sstream>
 #include <system_error>
 #include <type_traits>
-#include <unistd.h>
 
 namespace phigs::script {
 
@@ -325,31 +324,10 @@ std::size_t writeArchiveBody(std::ostream& out, const Phigs& phigs, const Archiv
 
 namespace {
 
+/// Atomic (phigs::files::writeFile), and refused past maxSourceBytes: OPEN ARCHIVE FILE and
+/// `phigs run` could not read a larger archive back.
 std::string writeArchiveFileOf(const std::string& path, const Phigs& phigs, const ArchivedStructures* only) {
-  namespace fs = std::filesystem;
-  const fs::path target(path);
-  fs::path temporary = target;
-  temporary += ".tmp-" + std::to_string(::getpid());  // unique per process, same directory
-  {
-    std::ofstream file(temporary, std::ios::binary | std::ios::trunc);
-    if (!file) return "cannot create " + temporary.string();
-    writeSealedArchive(file, phigs, only);
-    file.flush();
-    if (!file) {
-      file.close();
-      std::error_code ignored;
-      fs::remove(temporary, ignored);
-      return "cannot write " + temporary.string();
-    }
-  }
-  std::error_code error;
-  fs::rename(temporary, target, error);
-  if (error) {
-    std::error_code ignored;
-    fs::remove(temporary, ignored);
-    return "cannot rename " + temporary.string() + " to " + path + ": " + error.message();
-  }
-  return {};
+  return files::writeFile(path, [&](std::ostream& out) { writeSealedArchive(out, phigs, only); }, maxSourceBytes);
 }
 
 } // namespace

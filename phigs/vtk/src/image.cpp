@@ -1,34 +1,38 @@
 #include <phigs/vtk/image.hpp>
 
+#include <phigs/files/output_file.hpp>
+
 #include <vtkImageData.h>
 #include <vtkNew.h>
 #include <vtkPNGReader.h>
 #include <vtkPNGWriter.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
 #include <stdexcept>
+#include <string_view>
 
 namespace phigs::vtk {
 
 std::string writePng(const Image& image, const std::string& path) {
-  const std::string failure = "cannot write PNG \"" + path + "\"";
-  {
-    // vtkPNGWriter reports an unopenable file only through VTK's error log: check first.
-    std::ofstream probe(path, std::ios::binary);
-    if (!probe) return failure;
-  }
   vtkNew<vtkImageData> data;
   data->SetDimensions(image.width, image.height, 1);
   data->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
   std::memcpy(data->GetScalarPointer(), image.rgb.data(), image.rgb.size());
+  // Encoded in memory, then written like every phigs output (atomically, with the OS's reason
+  // on failure): vtkPNGWriter itself reports an unwritable file only through VTK's error log.
   vtkNew<vtkPNGWriter> writer;
-  writer->SetFileName(path.c_str());
+  writer->WriteToMemoryOn();
   writer->SetInputData(data);
   writer->Write();
-  return writer->GetErrorCode() == 0 ? std::string() : failure;
+  vtkUnsignedCharArray* png = writer->GetResult();
+  if (writer->GetErrorCode() != 0 || !png) return "cannot write PNG '" + path + "': the image could not be encoded";
+  const std::string_view bytes(reinterpret_cast<const char*>(png->GetPointer(0)),
+                               static_cast<std::size_t>(png->GetNumberOfValues()));
+  return files::writeFile(path, bytes);
 }
 
 Image readPng(const std::string& path) {

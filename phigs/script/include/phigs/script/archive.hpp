@@ -26,8 +26,9 @@ std::string describeElement(const Element& element);
 /// with its non-default tables and its postings in traversal order.
 void writeArchive(std::ostream& out, const Phigs& phigs);
 
-/// writeArchive into a file atomically: a temporary file in the same directory is written,
-/// flushed and renamed over `path`. Returns an empty string or the reason it failed.
+/// writeArchive into a file as phigs::files::writeFile does (atomically for a regular file).
+/// An archive larger than maxSourceBytes is refused (nothing is written: no reader could open
+/// it). Returns an empty string or the reason it failed, with the OS's words.
 std::string writeArchiveFile(const std::string& path, const Phigs& phigs);
 
 /// The same for a set of archived structures alone (no workstations): what OPEN ARCHIVE FILE

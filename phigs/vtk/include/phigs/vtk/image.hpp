@@ -20,7 +20,8 @@ struct Image {
   }
 };
 
-/// Writes `image` as a PNG; returns an error message, empty on success.
+/// Writes `image` as a PNG file (as phigs::files::writeFile writes: a regular file atomically);
+/// returns an error message naming the OS's reason, empty on success.
 std::string writePng(const Image& image, const std::string& path);
 /// Reads an RGB(A) PNG (alpha dropped); throws std::runtime_error("cannot read PNG \"path\"").
 Image readPng(const std::string& path);
