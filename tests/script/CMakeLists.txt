@@ -5,3 +5,4 @@ phigs_add_test(test_script_hardening SOURCES test_hardening.cpp LIBS phigs::scri
 phigs_add_test(test_script_structures SOURCES test_structures.cpp LIBS phigs::script)
 phigs_add_test(test_script_docs SOURCES test_docs.cpp LIBS phigs::script)
 phigs_add_test(test_script_hosting SOURCES test_hosting.cpp LIBS phigs::script)
+phigs_add_test(test_script_archive_files SOURCES test_archive_files.cpp LIBS phigs::script)

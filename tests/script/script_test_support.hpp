@@ -5,10 +5,15 @@
 #include <phigs/script/parser.hpp>
 #include <phigs/trace.hpp>
 
+#include <gtest/gtest.h>
+
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <sstream>
 #include <string>
+
+#include <unistd.h>
 
 namespace phigs::script::test {
 
@@ -47,6 +52,16 @@ inline std::string sourceFile(const std::string& relative) {
   std::ifstream in(std::string(root ? root : ".") + "/" + relative, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
+
+/// A scratch directory for archive files, removed at the end of the test.
+struct ArchiveDir {
+  std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                              ("phigs_archive_file_" + std::to_string(::getpid()) + "_" +
+                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  ArchiveDir() { std::filesystem::create_directories(dir); }
+  ~ArchiveDir() { std::filesystem::remove_all(dir); }
+  std::string path(const std::string& name = "a.phs") const { return (dir / name).string(); }
+};
 
 inline const char* shippedPrograms[] = {"example_19_1", "example_19_1_numeric", "human_body", "car", "robot_arm", "tour"};
 

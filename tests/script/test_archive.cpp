@@ -175,7 +175,8 @@ TEST(ArchiveFile, WritesAtomicallyAndReportsFailures) {
   for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
   EXPECT_EQ(files, 1u);  // no temporary left behind
   const std::string missing = (dir / "no such dir" / "out.phs").string();
-  EXPECT_EQ(writeArchiveFile(missing, run.phigs).substr(0, 14), "cannot create ");
+  EXPECT_EQ(writeArchiveFile(missing, run.phigs), "cannot write '" + missing + "': cannot create a temporary file in '" +
+                                                      (dir / "no such dir").string() + "': No such file or directory");
   EXPECT_FALSE(std::filesystem::exists(missing));
   std::filesystem::remove_all(dir);
 }
@@ -184,15 +185,7 @@ TEST(ArchiveFile, WritesAtomicallyAndReportsFailures) {
 
 namespace {
 
-/// A scratch directory for archive files, removed at the end of the test.
-struct ArchiveDir {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                              ("phigs_archive_file_" + std::to_string(::getpid()) + "_" +
-                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  ArchiveDir() { std::filesystem::create_directories(dir); }
-  ~ArchiveDir() { std::filesystem::remove_all(dir); }
-  std::string path(const std::string& name = "a.phs") const { return (dir / name).string(); }
-};
+using phigs::script::test::ArchiveDir;
 
 std::string readFile(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -287,14 +280,15 @@ TEST(ArchiveStatements, ArchivalConflictsFollowAbandonMaintainAndUpdate) {
   }
   {
     ScriptRun run;
-    run(session + "SET CONFLICT RESOLUTION (MAINTAIN, ABANDON)\nARCHIVE ALL STRUCTURES (1)\n");
+    // Closed before the reader opens it: an open archive is locked against other sessions.
+    run(session + "SET CONFLICT RESOLUTION (MAINTAIN, ABANDON)\nARCHIVE ALL STRUCTURES (1)\nCLOSE ARCHIVE FILE (1)\n");
     EXPECT_EQ(run.err.str(), "");
     EXPECT_EQ(archived(1), std::vector<int>{1});  // the archive's copy stays
     EXPECT_EQ(archived(3), std::vector<int>{3});  // the new one is added
   }
   {
     ScriptRun run;  // the ISO default archival flag is UPDATE
-    run(session + "ARCHIVE STRUCTURES (1, (1, 42))\nRETRIEVE STRUCTURE IDENTIFIERS (1)\n");
+    run(session + "ARCHIVE STRUCTURES (1, (1, 42))\nRETRIEVE STRUCTURE IDENTIFIERS (1)\nCLOSE ARCHIVE FILE (1)\n");
     EXPECT_EQ(run.err.str(), "");
     EXPECT_EQ(archived(1), std::vector<int>{5});
     EXPECT_EQ(run.out.str(), "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1 2 3\n");  // 42 is not in the store: skipped
@@ -475,7 +469,7 @@ TEST(ArchiveStatements, ErrorsOfTheArchiveFunctions) {
   EXPECT_NE(err.find("test.phs:3:1: error 402 in OPEN ARCHIVE FILE"), std::string::npos) << err;
   EXPECT_NE(err.find("test.phs:4:1: error 404 in CLOSE ARCHIVE FILE"), std::string::npos) << err;
   EXPECT_NE(err.find("test.phs:5:1: error 400 in OPEN ARCHIVE FILE"), std::string::npos) << err;
-  EXPECT_NE(err.find("cannot create"), std::string::npos) << err;
+  EXPECT_NE(err.find("cannot create a temporary file in"), std::string::npos) << err;
   EXPECT_TRUE(std::filesystem::exists(d.path()));  // a missing archive file is created, empty
   std::string many;
   for (int i = 10; i < 18; ++i) many += "OPEN ARCHIVE FILE (" + std::to_string(i) + ", \"" + d.path(std::to_string(i)) + "\")\n";
@@ -493,6 +487,6 @@ TEST(ArchiveStatements, AHostCanTurnArchiveFilesOff) {
   ScriptRun run(options);
   run(open(d.path()));
   EXPECT_EQ(run.err.str(), "test.phs:1:1: error 400 in OPEN ARCHIVE FILE: Ignoring function, the archive file cannot be "
-                           "opened\n  archive files are turned off in this session\n");
+                           "opened\n  archive files are turned off (--no-files)\n");
   EXPECT_FALSE(std::filesystem::exists(d.path()));
 }

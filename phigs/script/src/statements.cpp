@@ -1,12 +1,13 @@
 // The statement table: one entry per PHIGS function, in the order of phigs.hpp.
 #include <phigs/script/statements.hpp>
 
+#include <phigs/files/file_lock.hpp>
+#include <phigs/files/input_file.hpp>
 #include <phigs/script/archive.hpp>
 #include <phigs/trace.hpp>
 
 #include <cctype>
 #include <filesystem>
-#include <fstream>
 #include <set>
 #include <cstdint>
 #include <ostream>
@@ -422,7 +423,12 @@ Table makeTable() {
   // ---- Workstations
   add("OPEN WORKSTATION", 1, 3, "workstation, \"type\", \"connection\"", [](Interpreter& in, const Args& a) {
     const std::string type = a.size() > 1 ? in.string(a[1]) : in.options().defaultWorkstationType;
-    in.phigs().openWorkstation(workstationId(in, a[0]), type, a.size() > 2 ? in.string(a[2]) : std::string());
+    const std::string connection = a.size() > 2 ? in.string(a[2]) : std::string();
+    // A connection names the file a workstation writes ("out.png@800x600"); "@WxH" is a size only.
+    if (!in.options().allowArchiveFiles && !connection.substr(0, connection.rfind('@')).empty())
+      return in.reportPhigsError(ErrorCode::WorkstationCannotOpen, "OPEN WORKSTATION",
+                                 "  a connection that names a file is turned off (--no-files)");
+    in.phigs().openWorkstation(workstationId(in, a[0]), type, connection);
   });
   add("CLOSE WORKSTATION", 1, 1, "workstation", [](Interpreter& in, const Args& a) { in.phigs().closeWorkstation(workstationId(in, a[0])); });
   add("POST STRUCTURE", 1, 3, "[workstation,] structure [, priority]", [](Interpreter& in, const Args& a) {
@@ -541,30 +547,32 @@ Table makeTable() {
     auto& archives = in.archives();
     if (archives.contains(id)) return in.reportPhigsError(ErrorCode::ArchiveIdentifierInUse, function);
     if (archives.size() >= maxOpenArchives) return in.reportPhigsError(ErrorCode::TooManyArchives, function);
-    if (!in.options().allowArchiveFiles)
-      return in.reportPhigsError(ErrorCode::ArchiveCannotOpen, function, "  archive files are turned off in this session");
-    Interpreter::OpenArchive archive{path, {}};
+    const auto cannotOpen = [&in](const std::string& why) {
+      in.reportPhigsError(ErrorCode::ArchiveCannotOpen, function, "  " + why);
+    };
+    if (!in.options().allowArchiveFiles) return cannotOpen("archive files are turned off (--no-files)");
+    for (const auto& [other, open] : archives)
+      if (files::sameFile(open.path, path))
+        return cannotOpen("'" + path + "' is already open as archive " + std::to_string(other) + " (the same file)");
+    // Locked before it is read, so that no other session writes it between our read and our writes.
+    std::string lockError;
+    Interpreter::OpenArchive archive{path, {}, files::FileLock::acquire(path, lockError)};
+    if (!archive.lock.held()) return cannotOpen("'" + path + "': " + lockError);
     std::error_code error;
     if (!std::filesystem::exists(path, error)) {
       // ISO: an archive file that does not exist is created, empty.
       const std::string failure = writeArchiveFile(path, archive.structures);
-      if (!failure.empty()) return in.reportPhigsError(ErrorCode::ArchiveCannotOpen, function, "  " + failure);
+      if (!failure.empty()) return cannotOpen(failure);
       archives.emplace(id, std::move(archive));
       return;
     }
-    std::ifstream file(path, std::ios::binary);
-    if (!file) return in.reportPhigsError(ErrorCode::ArchiveCannotOpen, function, "  cannot read '" + path + "'");
-    SourceFile source{path, {}};
-    char buffer[1 << 16];
-    while (file) {
-      file.read(buffer, sizeof buffer);
-      source.text.append(buffer, static_cast<std::size_t>(file.gcount()));
-      if (source.text.size() > maxSourceBytes)
-        return in.reportPhigsError(ErrorCode::NotAnArchive, function,
-                                   "  " + path + ": larger than the " + std::to_string(maxSourceBytes >> 20) +
-                                       " MiB limit of structure programs");
-    }
-    if (file.bad()) return in.reportPhigsError(ErrorCode::ArchiveCannotOpen, function, "  cannot read '" + path + "'");
+    files::ReadResult read = files::readFile(path, maxSourceBytes);
+    if (read.tooLarge)
+      return in.reportPhigsError(ErrorCode::NotAnArchive, function,
+                                 "  " + path + ": larger than the " + std::to_string(maxSourceBytes >> 20) +
+                                     " MiB limit of structure programs");
+    if (!read) return cannotOpen(read.error);
+    const SourceFile source{path, std::move(read.text)};
     try {
       archive.structures = readArchive(source);
     } catch (const ScriptError& e) {

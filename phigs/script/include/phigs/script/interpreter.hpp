@@ -5,6 +5,7 @@
 /// the workstation types it offers, and chooses how the program talks to it: the workstation
 /// type `POST STRUCTURE (id)` opens implicitly, whether undefined matrices are symbols, and
 /// hooks for SLEEP and UPDATE WORKSTATION (an animation loop redraws there).
+#include <phigs/files/file_lock.hpp>
 #include <phigs/phigs.hpp>
 #include <phigs/script/ast.hpp>
 
@@ -30,8 +31,9 @@ struct ScriptOptions {
   std::string defaultWorkstationType = "trace";
   /// Upper bound on FOR loop iterations in one run, so that no program runs forever.
   std::uint64_t maxLoopIterations = 10'000'000;
-  /// OPEN ARCHIVE FILE may read and write files; a host running untrusted text (the fuzzer)
-  /// turns this off, and OPEN ARCHIVE FILE then fails with error 400.
+  /// Programs may read and write files: OPEN ARCHIVE FILE, and OPEN WORKSTATION with a
+  /// connection that names a file (a PNG). A host running untrusted text (the fuzzer, --no-files)
+  /// turns this off: OPEN ARCHIVE FILE then fails with error 400, such an OPEN WORKSTATION with 55.
   bool allowArchiveFiles = true;
 };
 
@@ -120,10 +122,12 @@ class Interpreter {
   void reportPhigsError(ErrorCode code, std::string_view function, std::string_view detail = {});
 
   /// An archive file opened by OPEN ARCHIVE FILE: where it is and the structures it holds
-  /// (read when opened; written back, atomically, by every function that changes it).
+  /// (read when opened; written back, atomically, by every function that changes it), locked
+  /// against other sessions until CLOSE ARCHIVE FILE or the end of the session.
   struct OpenArchive {
     std::string path;
     ArchivedStructures structures;
+    files::FileLock lock;
   };
   /// Open archive files by archive identifier.
   std::map<int, OpenArchive>& archives() noexcept { return archives_; }
