@@ -14,6 +14,7 @@ endif()
 
 add_library(phigs_cli STATIC
   cli.cpp
+  command_options.cpp
   script_session.cpp
   text_diff.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/commands.cpp
@@ -22,7 +23,7 @@ add_library(phigs::cli ALIAS phigs_cli)
 target_include_directories(phigs_cli PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(phigs_cli PUBLIC phigs_script phigs_traversal CLI11::CLI11
-  PRIVATE $<BUILD_INTERFACE:phigs_warnings>)
+  PRIVATE phigs_files $<BUILD_INTERFACE:phigs_warnings>)
 target_compile_definitions(phigs_cli PRIVATE PHIGS_VERSION="${PROJECT_VERSION}")
 if(TARGET phigs_vtk)
   target_link_libraries(phigs_cli PUBLIC phigs_vtk)
@@ -74,5 +75,5 @@ ${calls}}
 ")
 
 add_executable(phigs main.cpp)
-target_link_libraries(phigs PRIVATE phigs_cli phigs_warnings)
+target_link_libraries(phigs PRIVATE phigs_cli phigs_files phigs_warnings)
 install(TARGETS phigs)

@@ -2,6 +2,8 @@
 // measure their own networks. Workload T1 delivers every primitive instance's composite to an
 // observer; T2 (--points) also transforms every point to world coordinates. See
 // docs/performance.md for the standard network and the checksums.
+#include "command_options.hpp"
+
 #include <phigs/cli/script_session.hpp>
 
 #include <phigs/checksum_observer.hpp>
@@ -56,13 +58,16 @@ void registerBenchCommand(CommandRegistry& registry) {
     std::string format = "text";
     int workstation = 1;
     double maxElements = 1e9;  ///< about 10 s per traversal at 10 ns per element visit
+    bool noFiles = false;
   };
   auto o = std::make_shared<Options>();
   Streams& io = registry.io();
   CLI::App& sub = registry.add("bench", "Run a structure program and time the traversal of what it posted", [o, &io] {
     // The report owns standard output; what the program prints goes to stderr.
     Streams programIo{io.in, io.err, io.err};
-    ScriptSession session(programIo, script::ScriptOptions{});
+    script::ScriptOptions options;
+    options.allowArchiveFiles = !o->noFiles;
+    ScriptSession session(programIo, options);
     session.runFile(o->file);
     const Phigs& phigs = session.phigs();
     const Workstation* ws = phigs.workstation(WorkstationId{o->workstation});
@@ -109,15 +114,18 @@ void registerBenchCommand(CommandRegistry& registry) {
   sub.add_option("file", o->file, "Structure program (*.phs); '-' is standard input")->required();
   sub.add_flag("--points", o->points, "Time T2: also transform every primitive point to world coordinates");
   sub.add_option("--repeat", o->repeat, "Number of timed traversals; the median CPU time is reported")
-      ->check(CLI::Range(1, 1'000'000))
+      ->check(numberIn(1, 1'000'000))
       ->capture_default_str();
   sub.add_option("--format", o->format, "text | json")->check(CLI::IsMember({"text", "json"}))->capture_default_str();
-  sub.add_option("--workstation", o->workstation, "Workstation whose posted structures are timed")->capture_default_str();
+  sub.add_option("--workstation", o->workstation, "Workstation whose posted structures are timed")
+      ->check(workstationNumber())
+      ->capture_default_str();
   sub.add_option("--max-elements", o->maxElements,
                  "Refuse networks whose traversal visits more elements than this (counted first, "
                  "from the store)")
-      ->check(CLI::PositiveNumber)
+      ->check(numberIn(1, 1e12, false))  // 10^12 visits: hours per traversal
       ->capture_default_str();
+  addNoFilesFlag(sub, o->noFiles);
 }
 
 } // namespace phigs::cli

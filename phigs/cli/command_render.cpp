@@ -1,6 +1,7 @@
 // `phigs render FILE... -o out.png [--size WxH] [--workstation N]`: run structure programs
 // with the VTK offscreen workstation as the default type and write what workstation N shows.
 // Needs no X server (surfaceless EGL).
+#include "command_options.hpp"
 #include "draw_options.hpp"
 
 #include <memory>
@@ -13,6 +14,7 @@ script::ScriptOptions DrawOptions::scriptOptions(const std::string& defaultType)
   options.strict = strict;
   options.symbolic = symbolic;
   options.defaultWorkstationType = defaultType;
+  options.allowArchiveFiles = !noFiles;
   return options;
 }
 
@@ -20,9 +22,11 @@ void addDrawOptions(CLI::App& sub, DrawOptions& o, const std::string& surface,
                     const std::string& workstationUse) {
   sub.add_option("files", o.files, "Structure programs (*.phs), run in order; '-' is standard input")->required();
   sub.add_option("--size", o.size, surface + " size in pixels, WIDTHxHEIGHT (default 600x600)");
-  sub.add_option("--workstation", o.workstation, "The workstation to " + workstationUse + " (default 1)");
+  sub.add_option("--workstation", o.workstation, "The workstation to " + workstationUse + " (default 1)")
+      ->check(workstationNumber());
   sub.add_flag("--strict", o.strict, "Stop at the first PHIGS error (exit code 4)");
   sub.add_flag("--symbolic", o.symbolic, "Allow undefined matrix names (identity)");
+  addNoFilesFlag(sub, o.noFiles);
 }
 
 vtk::Options parseSize(const std::string& text) {

@@ -17,11 +17,12 @@ struct DrawOptions {
   int workstation = 1;
   bool strict = false;
   bool symbolic = false;
+  bool noFiles = false;
   /// The interpreter options, with `defaultType` opened implicitly by POST STRUCTURE.
   script::ScriptOptions scriptOptions(const std::string& defaultType) const;
 };
 
-/// Adds files, --size, --workstation, --strict and --symbolic; `surface` names what is sized
+/// Adds files, --size, --workstation, --strict, --symbolic and --no-files; `surface` names what is sized
 /// ("Picture", "Window") and `workstationUse` what the workstation is for ("draw", "show").
 void addDrawOptions(CLI::App& sub, DrawOptions& options, const std::string& surface,
                     const std::string& workstationUse);

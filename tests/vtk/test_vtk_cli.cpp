@@ -1,6 +1,7 @@
 // `phigs render` and `phigs view` (the VTK subcommands of the command line).
 #include <phigs/cli/cli.hpp>
 #include <phigs/vtk/image.hpp>
+#include <phigs/vtk/workstation.hpp>
 
 #include <gtest/gtest.h>
 
@@ -8,6 +9,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace phigs;
@@ -78,7 +81,8 @@ TEST(RenderCommand, RejectsAMalformedSize) {
 TEST(RenderCommand, ReportsAnUnwritablePng) {
   const CliRun r = phigsCli({"render", structures("car.phs"), "-o", "/nonexistent-dir/car.png"});
   EXPECT_EQ(r.code, cli::exitIoError);
-  EXPECT_EQ(r.err, "phigs: error: cannot write PNG \"/nonexistent-dir/car.png\"\n");
+  EXPECT_EQ(r.err, "phigs: error: cannot write '/nonexistent-dir/car.png': cannot create a temporary file in "
+                   "'/nonexistent-dir': No such file or directory\n");
 }
 
 TEST(ViewCommand, WithoutADisplayExplainsAndSuggestsRender) {
@@ -114,4 +118,59 @@ TEST(RunCommand, OffersTheVtkWorkstationTypesSoAProgramCanWriteAPicture) {
   EXPECT_EQ(image.at(50, 50), (std::array<std::uint8_t, 3>{255, 255, 255}));  // colour 1 inside
   EXPECT_EQ(image.at(5, 5), (std::array<std::uint8_t, 3>{0, 0, 0}));          // colour 0 outside
   fs::remove_all(dir);
+}
+
+namespace {
+
+/// A scratch directory with a program that opens an archive file there and posts a square.
+struct NoFilesCase {
+  fs::path dir = fs::temp_directory_path() / ("phigs_no_files_" + std::to_string(::getpid()) + "_" +
+                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::string archive = (dir / "a.phs").string();
+  std::string program = (dir / "opens.phs").string();
+  NoFilesCase() {
+    fs::create_directories(dir);
+    std::ofstream(program) << "OPEN ARCHIVE FILE (1, \"" << archive << "\")\nOPEN STRUCTURE (1)\n"
+                           << "FILL AREA 3 ((0.25, 0.25, 0), (0.75, 0.25, 0), (0.75, 0.75, 0))\nCLOSE STRUCTURE\n"
+                           << "POST STRUCTURE (1)\n";
+  }
+  ~NoFilesCase() { fs::remove_all(dir); }
+  std::string refusal() const {
+    return program + ":1:1: error 400 in OPEN ARCHIVE FILE: Ignoring function, the archive file cannot be opened\n"
+                     "  archive files are turned off (--no-files)\n";
+  }
+};
+
+} // namespace
+
+TEST(RenderCommand, NoFilesRefusesOpenArchiveFileAndCreatesNoFile) {
+  NoDisplay noDisplay;
+  NoFilesCase c;
+  const std::string png = (c.dir / "out.png").string();
+  const CliRun r = phigsCli({"render", c.program, "-o", png, "--no-files"});
+  EXPECT_EQ(r.code, 0);
+  EXPECT_EQ(r.err, c.refusal());
+  EXPECT_FALSE(fs::exists(c.archive));
+  EXPECT_FALSE(fs::exists(c.archive + ".lock"));
+  EXPECT_TRUE(fs::exists(png));  // the command line's own output
+  // Nor may the program name a PNG for a workstation of its own.
+  const std::string other = (c.dir / "other.png").string();
+  std::ofstream(c.program) << "OPEN WORKSTATION (2, \"vtk-offscreen\", \"" << other << "@50x50\")\n"
+                           << "OPEN STRUCTURE (1)\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n";
+  const CliRun w = phigsCli({"render", c.program, "-o", png, "--no-files"});
+  EXPECT_EQ(w.code, 0);
+  EXPECT_EQ(w.err, c.program + ":1:1: error 55 in OPEN WORKSTATION: Ignoring function, the specified workstation cannot "
+                               "be opened\n  a connection that names a file is turned off (--no-files)\n");
+  EXPECT_FALSE(fs::exists(other));
+}
+
+TEST(ViewCommand, NoFilesRefusesOpenArchiveFileAndCreatesNoFile) {
+  if (!vtk::displayAvailable()) GTEST_SKIP() << "needs a display (ctest under xvfb-run)";
+  NoFilesCase c;
+  // --strict ends the run at the refusal, before a window would wait for the user.
+  const CliRun r = phigsCli({"view", c.program, "--no-files", "--strict"});
+  EXPECT_EQ(r.code, cli::exitPhigsError);
+  EXPECT_EQ(r.err, c.refusal() + c.refusal());  // reported, then the fatal diagnostic
+  EXPECT_FALSE(fs::exists(c.archive));
+  EXPECT_FALSE(fs::exists(c.archive + ".lock"));
 }

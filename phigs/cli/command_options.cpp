@@ -1,0 +1,43 @@
+#include "command_options.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <sstream>
+
+namespace phigs::cli {
+
+namespace {
+
+std::string shortest(double v) {
+  std::ostringstream text;
+  text.precision(15);
+  text << v;
+  return text.str();
+}
+
+} // namespace
+
+CLI::Validator numberIn(double min, double max, bool whole) {
+  const std::string range = (whole ? "a whole number from " : "a number from ") + shortest(min) + " to " + shortest(max);
+  return CLI::Validator(
+      [=](std::string& text) -> std::string {
+        const std::string refusal = "must be " + range + ", not '" + text + "'";
+        if (text.empty()) return refusal;
+        if (whole && text.find_first_not_of("+-0123456789") != std::string::npos) return refusal;
+        char* end = nullptr;
+        errno = 0;
+        const double v = std::strtod(text.c_str(), &end);
+        // strtod reads "nan", "inf" and "1e999" (ERANGE) too: all refused here.
+        if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v) || v < min || v > max) return refusal;
+        return {};
+      },
+      range);
+}
+
+void addNoFilesFlag(CLI::App& sub, bool& noFiles) {
+  sub.add_flag("--no-files", noFiles,
+               "Refuse OPEN ARCHIVE FILE (error 400): the programs read and write no files (for untrusted programs)");
+}
+
+} // namespace phigs::cli
