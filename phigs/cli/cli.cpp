@@ -1,5 +1,6 @@
 #include <phigs/cli/cli.hpp>
 
+#include <phigs/files/output_file.hpp>
 #include <phigs/script/source.hpp>
 
 #include <CLI/CLI.hpp>
@@ -21,7 +22,8 @@ CLI::App& CommandRegistry::add(const std::string& name, const std::string& descr
   return *sub;
 }
 
-int runCli(const std::vector<std::string>& args, Streams io) {
+/// runCli without the final check of standard output.
+int runCommand(const std::vector<std::string>& args, Streams io) {
   CLI::App app("phigs — structure programs: run, trace, check and archive PHIGS structure networks", "phigs");
   app.set_version_flag("--version", "phigs " + version());
   app.require_subcommand(1);
@@ -52,6 +54,16 @@ int runCli(const std::vector<std::string>& args, Streams io) {
     io.err << "phigs: error: " << e.what() << '\n';
     return exitScriptError;
   }
+}
+
+int runCli(const std::vector<std::string>& args, Streams io) {
+  const int code = runCommand(args, io);
+  // A full disk or a closed file must not pass for success: standard output is the result.
+  if (const std::string failure = files::flush(io.out); !failure.empty()) {
+    io.err << "phigs: error: cannot write standard output: " << failure << '\n';
+    return code == exitSuccess || code == exitCheckMismatch ? static_cast<int>(exitIoError) : code;
+  }
+  return code;
 }
 
 } // namespace phigs::cli

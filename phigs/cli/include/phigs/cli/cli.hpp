@@ -53,7 +53,7 @@ class CommandRegistry {
   Streams& io() noexcept { return io_; }
 
  private:
-  friend int runCli(const std::vector<std::string>&, Streams);
+  friend int runCommand(const std::vector<std::string>&, Streams);  // runCli's body (cli.cpp)
   CLI::App& app_;
   Streams& io_;
   std::function<int()> selected_;  ///< the action of the subcommand the user chose
@@ -62,7 +62,8 @@ class CommandRegistry {
 /// Registers every subcommand compiled in (generated from phigs_cli_command() in CMake).
 void registerCommands(CommandRegistry& registry);
 
-/// Runs `phigs` with `args` (without the program name). Never throws.
+/// Runs `phigs` with `args` (without the program name). Never throws. Standard output is flushed
+/// and checked last: if it could not be written the exit code is exitIoError.
 int runCli(const std::vector<std::string>& args, Streams io);
 
 /// The version `phigs --version` prints.
