@@ -162,6 +162,19 @@ TEST(OutputFiles, AReplacedFileKeepsItsMode) {
   EXPECT_EQ(names(scratch.dir), (std::vector<std::string>{"car.trace", "out.phs"}));
 }
 
+TEST(OutputFiles, AReplacedFileKeepsItsOwnerWhereTheOsAllowsIt) {
+  if (::geteuid() != 0) GTEST_SKIP() << "only root may give a file to another user";
+  Scratch scratch;
+  const std::string archive = scratch.write("out.phs", "old");
+  ASSERT_EQ(::chown(archive.c_str(), 12345, 54321), 0);
+  ASSERT_EQ(phigsCommand({"archive", source("structures/car.phs"), "-o", archive}).code, exitSuccess);
+  struct stat st {};
+  ASSERT_EQ(::stat(archive.c_str(), &st), 0);
+  EXPECT_EQ(st.st_uid, 12345u);
+  EXPECT_EQ(st.st_gid, 54321u);
+  EXPECT_NE(Scratch::read(archive), "old");
+}
+
 TEST(OutputFiles, ALinkIsFollowedItsTargetReplacedAndTheLinkKept) {
   Scratch scratch;
   const std::string real = scratch.write("real.phs", "old");
@@ -329,6 +342,11 @@ TEST(StandardOutput, AWriteErrorExits5WithTheReason) {
   const std::string golden = scratch.write("wrong.trace", "not the trace\n");
   s.args = {"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", golden};
   EXPECT_EQ(runPhigs(s), exitIoError);  // the diff is lost: not just a mismatch
+  // An earlier failure keeps its own code (here a strict PHIGS error after an inquiry printed).
+  const std::string strict = scratch.write("strict.phs", "INQUIRE STRUCTURE IDENTIFIERS\nCLOSE STRUCTURE\n");
+  s.args = {"run", strict, "--strict"};
+  EXPECT_EQ(runPhigs(s), exitPhigsError);
+  EXPECT_NE(Scratch::read(s.err).find(message), std::string::npos) << Scratch::read(s.err);
   s.out = "/dev/null";
   s.args = {"trace", source("structures/example_19_1.phs"), "--symbolic"};
   EXPECT_EQ(runPhigs(s), exitSuccess);
