@@ -1,6 +1,8 @@
 #include <phigs/files/input_file.hpp>
 #include <phigs/files/output_file.hpp>
 
+#include "size_text.hpp"
+
 #include <cerrno>
 #include <cstdint>
 #include <istream>
@@ -15,15 +17,10 @@ namespace {
 
 constexpr std::size_t chunk = std::size_t{1} << 16;
 
-std::string limitText(std::size_t bytes) {
-  constexpr std::size_t mebibyte = std::size_t{1} << 20;
-  return bytes % mebibyte == 0 ? std::to_string(bytes / mebibyte) + " MiB" : std::to_string(bytes) + " bytes";
-}
-
 ReadResult tooLarge(const std::string& name, std::size_t maxBytes) {
   ReadResult r;
   r.tooLarge = true;
-  r.error = "cannot read '" + name + "': it is larger than the limit of " + limitText(maxBytes);
+  r.error = "cannot read '" + name + "': it is larger than the limit of " + sizeText(maxBytes);
   return r;
 }
 

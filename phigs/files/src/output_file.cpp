@@ -1,5 +1,7 @@
 #include <phigs/files/output_file.hpp>
 
+#include "size_text.hpp"
+
 #include <atomic>
 #include <cerrno>
 #include <csignal>
@@ -149,11 +151,6 @@ void removeStaleTemporaries(const std::string& target) {
   ::closedir(dir);
 }
 
-std::string limitText(std::uint64_t bytes) {
-  constexpr std::uint64_t mebibyte = std::uint64_t{1} << 20;
-  return bytes % mebibyte == 0 ? std::to_string(bytes / mebibyte) + " MiB" : std::to_string(bytes) + " bytes";
-}
-
 /// Runs `fill` into `fd`; "" or the reason it failed. `fill` may throw: the caller cleans up.
 std::string fillDescriptor(int fd, const std::function<void(std::ostream&)>& fill, std::uint64_t maxBytes) {
   OutputBuffer buffer(fd, maxBytes);
@@ -161,7 +158,7 @@ std::string fillDescriptor(int fd, const std::function<void(std::ostream&)>& fil
   fill(out);
   out.flush();
   if (buffer.overLimit())
-    return "it would be larger than the limit of " + limitText(maxBytes) + " of files phigs reads back; nothing was written";
+    return "it would be larger than the limit of " + sizeText(maxBytes) + " of files phigs reads back; nothing was written";
   if (buffer.error() != 0) return reason(buffer.error());
   if (!out) return "write error";
   return {};
