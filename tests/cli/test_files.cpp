@@ -355,18 +355,25 @@ TEST(StandardOutput, AWriteErrorExits5WithTheReason) {
 
 // ---- 6. Limits that match
 
-TEST(InputLimits, AnArchiveTheReaderWouldRefuseIsNotWritten) {
+TEST(InputLimits, AnArchiveOrGoldenTheReaderWouldRefuseIsNotWritten) {
   Scratch scratch;
   // 1100 TEXT elements of 64 KiB: an archive of some 70 MiB from a 64 KiB program.
   const std::string program = scratch.write(
-      "big.phs", "OPEN STRUCTURE (1)\nFOR i = 1 TO 1100\nTEXT ((0, 0), \"" + std::string(65536, 'x') + "\")\nEND FOR\nCLOSE STRUCTURE\n");
+      "big.phs", "OPEN STRUCTURE (1)\nFOR i = 1 TO 1100\nTEXT ((0, 0), \"" + std::string(65536, 'x') + "\")\nEND FOR\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
   const std::string archive = scratch.write("out.phs", "old");
   const Result r = phigsCommand({"archive", program, "-o", archive});
   EXPECT_EQ(r.code, exitIoError);
   EXPECT_EQ(r.err, "phigs: error: cannot write '" + archive +
                        "': it would be larger than the limit of 64 MiB of files phigs reads back; nothing was written\n");
   EXPECT_EQ(Scratch::read(archive), "old");
-  EXPECT_EQ(names(scratch.dir), (std::vector<std::string>{"big.phs", "out.phs"}));
+  // Its trace has 1100 rows that quote the text: a golden check could not read back either.
+  const std::string golden = scratch.write("big.csv", "stale");
+  const Result c = phigsCommand({"check", program, "--expect-trace", golden, "--update"});
+  EXPECT_EQ(c.code, exitIoError);
+  EXPECT_EQ(c.err, "phigs: error: cannot write '" + golden +
+                       "': it would be larger than the limit of 64 MiB of files phigs reads back; nothing was written\n");
+  EXPECT_EQ(Scratch::read(golden), "stale");
+  EXPECT_EQ(names(scratch.dir), (std::vector<std::string>{"big.csv", "big.phs", "out.phs"}));
 }
 
 TEST(InputLimits, GoldenTracesAreBoundedAndADirectoryIsAFileError) {
