@@ -441,7 +441,12 @@ TEST(ArchiveFiles, AWriterKilledAtRandomPointsLeavesTheOldOrTheNewArchiveNeverAT
   fs::create_directories(archiveDir);
   const std::string archive = (archiveDir / "a.phs").string();
   std::mt19937 random(20251215);
-  std::uniform_int_distribution<int> delay(5, 250);  // milliseconds before the kill
+  std::uniform_int_distribution<int> delay(0, 150);  // milliseconds after the writer's first write
+  // Every write renames a new file (a new inode) over the archive.
+  const auto inode = [&archive] {
+    struct stat st {};
+    return ::stat(archive.c_str(), &st) == 0 ? st.st_ino : ino_t{0};
+  };
   constexpr int kills = 30;
   int midWrite = 0, reads = 0, lost = 0;
   std::set<int> before;
@@ -455,12 +460,25 @@ TEST(ArchiveFiles, AWriterKilledAtRandomPointsLeavesTheOldOrTheNewArchiveNeverAT
     text += ")\nCLOSE STRUCTURE\nARCHIVE STRUCTURES (1, (i))\nEND FOR\n";
     Spawn s;
     s.args = {"run", scratch.write("writer" + std::to_string(child) + ".phs", text)};
+    const ino_t previous = inode();
     const pid_t pid = start(s);
+    // Killed at a random point once it writes (a slow start, as under the sanitizers, must not
+    // make every kill land before the first write).
+    int status = 0;
+    while (inode() == previous) {
+      ASSERT_EQ(::waitpid(pid, &status, WNOHANG), 0) << "the writer ended before its first write";
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
     std::this_thread::sleep_for(std::chrono::milliseconds(delay(random)));
     ::kill(pid, SIGKILL);
     ASSERT_EQ(finish(pid), 128 + SIGKILL) << "the writer ended before it was killed: raise its loop";
-    for (const std::string& name : names(archiveDir)) midWrite += name.find(".tmp-" + std::to_string(pid) + "-") != std::string::npos;
-    if (!fs::exists(archive)) continue;  // killed before it created the file
+    // Its first write removed the temporaries of the writers killed before it.
+    const std::string own = ".tmp-" + std::to_string(pid) + "-";
+    for (const std::string& name : names(archiveDir))
+      if (name.find(".tmp-") != std::string::npos) {
+        EXPECT_NE(name.find(own), std::string::npos) << name;
+        ++midWrite;
+      }
     phigs::script::SourceFile file{archive, Scratch::read(archive)};
     ++reads;
     phigs::ArchivedStructures structures;
