@@ -152,13 +152,16 @@ void removeStaleTemporaries(const std::string& target) {
 }
 
 /// Runs `fill` into `fd`; "" or the reason it failed. `fill` may throw: the caller cleans up.
-std::string fillDescriptor(int fd, const std::function<void(std::ostream&)>& fill, std::uint64_t maxBytes) {
+/// `replacing`: the target is untouched on failure (a temporary file is being written).
+std::string fillDescriptor(int fd, const std::function<void(std::ostream&)>& fill, std::uint64_t maxBytes,
+                           bool replacing) {
   OutputBuffer buffer(fd, maxBytes);
   std::ostream out(&buffer);
   fill(out);
   out.flush();
   if (buffer.overLimit())
-    return "it would be larger than the limit of " + sizeText(maxBytes) + " of files phigs reads back; nothing was written";
+    return "it would be larger than the limit of " + sizeText(maxBytes) + " of files phigs reads back" +
+           (replacing ? "; nothing was written" : "");
   if (buffer.error() != 0) return reason(buffer.error());
   if (!out) return "write error";
   return {};
@@ -170,7 +173,7 @@ std::string writeDirectly(const std::string& path, const std::string& target,
   if (fd < 0) return "cannot write '" + path + "': " + reason(errno);
   std::string failure;
   try {
-    failure = fillDescriptor(fd, fill, maxBytes);
+    failure = fillDescriptor(fd, fill, maxBytes, false);
   } catch (...) {
     ::close(fd);
     throw;
@@ -218,7 +221,7 @@ std::string writeFile(const std::string& path, const std::function<void(std::ost
   }
   std::string failure;
   try {
-    failure = fillDescriptor(fd, fill, maxBytes);
+    failure = fillDescriptor(fd, fill, maxBytes, true);
   } catch (...) {
     ::close(fd);
     ::unlink(temporary.c_str());

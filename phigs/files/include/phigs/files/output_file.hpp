@@ -58,8 +58,8 @@ std::string flush(std::ostream& out);
 ///  - anything else that exists (/dev/null, a FIFO, a terminal) is written directly;
 ///  - before writing, temporary files of `path` left by processes that no longer run (killed
 ///    writers) are removed.
-/// Returns "" or "cannot write 'PATH': REASON"; on failure the target is unchanged and the
-/// temporary file is gone.
+/// Returns "" or "cannot write 'PATH': REASON"; on failure a regular target is unchanged and the
+/// temporary file is gone (a special file may have received part of the output).
 std::string writeFile(const std::string& path, const std::function<void(std::ostream&)>& fill,
                       std::uint64_t maxBytes = std::numeric_limits<std::uint64_t>::max());
 
