@@ -226,7 +226,9 @@ TEST(RenderCommand, NoFilesRefusesOpenArchiveFileAndCreatesNoFile) {
   const CliRun w = phigsCli({"render", c.program, "-o", png, "--no-files"});
   EXPECT_EQ(w.code, 0);
   EXPECT_EQ(w.err, c.program + ":1:1: error 55 in OPEN WORKSTATION: Ignoring function, the specified workstation cannot "
-                               "be opened\n  a connection that names a file is turned off (--no-files)\n");
+                               "be opened\n  a connection that names a file is turned off (--no-files)\n"
+                               "phigs: warning: the picture shows only the background: the structures posted on "
+                               "workstation 1 contain no output primitives\n");
   EXPECT_FALSE(fs::exists(other));
 }
 
