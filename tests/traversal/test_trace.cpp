@@ -260,3 +260,18 @@ TEST(TraceRecorder, SymbolicTracesOfManyConcatenationsStayLinearInSize) {
   EXPECT_NE(rows.back().symbolicLocal.toString().find("...(20000 factors)...*L19992*"), std::string::npos);
   EXPECT_EQ(rows[3].symbolicLocal.toString(), "L0*L1*L2");
 }
+
+TEST(TraceWorkstation, CloseSkipsTheImplicitTraceThatNobodyCouldRead) {
+  Phigs ph;
+  registerTraceWorkstation(ph);
+  ph.openWorkstation(WorkstationId{1}, "trace");
+  ph.openStructure(StructureId{1});
+  ph.closeStructure();
+  ph.postStructure(WorkstationId{1}, StructureId{1}, 0.5);
+  auto* ws = dynamic_cast<TraceWorkstation*>(ph.workstation(WorkstationId{1}));
+  ASSERT_NE(ws, nullptr);
+  ws->close(ph);
+  EXPECT_EQ(ws->updates(), 0);
+  ph.updateWorkstation(WorkstationId{1});
+  EXPECT_EQ(ws->updates(), 1);
+}

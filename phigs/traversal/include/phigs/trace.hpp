@@ -71,6 +71,9 @@ class TraceWorkstation : public Workstation {
   explicit TraceWorkstation(WorkstationId id, std::size_t rowLimit = defaultTraceRowLimit)
       : Workstation(id, "trace"), rowLimit_(rowLimit) {}
   void update(const Phigs& phigs) override;
+  /// CLOSE WORKSTATION's implicit update is skipped: its trace would be destroyed with the
+  /// workstation unread, and tracing an exponential network to the row limit takes seconds.
+  void close(const Phigs&) override {}
   const std::vector<TraceRow>& lastTrace() const noexcept { return trace_; }
   int updates() const noexcept { return updates_; }
 
