@@ -7,6 +7,7 @@
 #include "draw_options.hpp"
 
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <memory>
 #include <ostream>
@@ -135,6 +136,9 @@ void registerViewCommand(CommandRegistry& registry) {
               "r: restart, s: screenshot, q: quit)",
       [o, &io] {
         const vtk::Options size = parseSize(o->size);
+        // A write to an X connection the server dropped would kill the viewer silently with
+        // SIGPIPE; ignored, Xlib reports the broken connection instead (seen under a loaded Xvfb).
+        std::signal(SIGPIPE, SIG_IGN);
         if (!vtk::displayAvailable()) {
           io.err << "phigs view: no display to open a window on (" << vtk::displayUnavailableReason()
                  << ").\nRender a picture instead: phigs render " << o->files.front() << " -o picture.png\n";
