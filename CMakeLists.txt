@@ -38,10 +38,12 @@ target_compile_options(phigs_warnings INTERFACE
   $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
 
 # One folder = one target; dependencies point one way:
-#   core <- traversal <- {script, vtk} <- cli, and files (how files are read and written,
+#   core <- traversal <- {script, vtk} <- cli; core <- geometry (odd-even fill, GLU) <- vtk;
+#   and files (how files are read and written,
 #   standard library and POSIX only) used by script, vtk and cli
 add_subdirectory(phigs/files)
 add_subdirectory(phigs/core)
+add_subdirectory(phigs/geometry)
 add_subdirectory(phigs/traversal)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/phigs/script/CMakeLists.txt)
   add_subdirectory(phigs/script)

@@ -15,6 +15,7 @@ function(phigs_add_test name)
 endfunction()
 
 add_subdirectory(core)
+add_subdirectory(geometry)
 add_subdirectory(traversal)
 foreach(module script cli golden fuzz vtk hardening bench)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)

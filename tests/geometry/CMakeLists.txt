@@ -1,0 +1,1 @@
+phigs_add_test(test_tessellation SOURCES test_tessellation.cpp LIBS phigs::geometry)

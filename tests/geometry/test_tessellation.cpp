@@ -1,0 +1,151 @@
+#include <phigs/geometry/tessellation.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+namespace {
+
+using phigs::Point2;
+using phigs::Point3;
+using phigs::geometry::Tessellation;
+using phigs::geometry::WindingRule;
+using phigs::geometry::tessellate;
+using Contours = std::vector<std::vector<Point2>>;
+
+double area(const Tessellation& t) {
+  double a = 0;
+  for (std::size_t i = 0; i + 2 < t.triangles.size(); i += 3) {
+    const Point2 p = t.points[t.triangles[i]], q = t.points[t.triangles[i + 1]], r = t.points[t.triangles[i + 2]];
+    a += std::abs((q.x - p.x) * (r.y - p.y) - (r.x - p.x) * (q.y - p.y)) / 2;
+  }
+  return a;
+}
+
+/// How many triangles cover p (a tessellation never overlaps itself: 0 or 1).
+int cover(const Tessellation& t, Point2 p) {
+  int n = 0;
+  for (std::size_t i = 0; i + 2 < t.triangles.size(); i += 3) {
+    const Point2 a = t.points[t.triangles[i]], b = t.points[t.triangles[i + 1]], c = t.points[t.triangles[i + 2]];
+    const auto side = [&](Point2 u, Point2 v) { return (v.x - u.x) * (p.y - u.y) - (p.x - u.x) * (v.y - u.y); };
+    const double s1 = side(a, b), s2 = side(b, c), s3 = side(c, a);
+    if ((s1 > 0 && s2 > 0 && s3 > 0) || (s1 < 0 && s2 < 0 && s3 < 0)) ++n;
+  }
+  return n;
+}
+
+/// The definition: a ray from p crosses the boundary an odd number of times.
+bool insideOddEven(const Contours& contours, Point2 p) {
+  bool in = false;
+  for (const auto& c : contours)
+    for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++)
+      if ((c[i].y > p.y) != (c[j].y > p.y) &&
+          p.x < (c[j].x - c[i].x) * (p.y - c[i].y) / (c[j].y - c[i].y) + c[i].x)
+        in = !in;
+  return in;
+}
+
+/// Samples points and compares coverage with the parity rule.
+void expectParityFill(const Contours& contours, double lo, double hi) {
+  const Tessellation t = tessellate(contours);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> u(lo, hi);
+  for (int k = 0; k < 2000; ++k) {
+    const Point2 p(u(random), u(random));
+    EXPECT_EQ(cover(t, p), insideOddEven(contours, p) ? 1 : 0) << "at " << p.x << ", " << p.y;
+  }
+}
+
+std::vector<Point2> pentagram(double r) {
+  std::vector<Point2> star;
+  for (int k = 0; k < 5; ++k) {  // every second vertex of a pentagon: the edges cross
+    const double a = std::numbers::pi / 2 + 2 * std::numbers::pi * (2 * k % 5) / 5;
+    star.emplace_back(r * std::cos(a), r * std::sin(a));
+  }
+  return star;
+}
+
+TEST(Tessellation, BowTieFillsBothLoopsAndAddsTheCrossing) {
+  const Contours bowTie{{{0, 0}, {2, 2}, {2, 0}, {0, 2}}};
+  const Tessellation t = tessellate(bowTie);
+  EXPECT_NEAR(area(t), 2.0, 1e-12);  // two triangles of area 1, not the square
+  ASSERT_EQ(t.added.size(), 1u);
+  EXPECT_NEAR(t.points[4].x, 1.0, 1e-12);
+  EXPECT_NEAR(t.points[4].y, 1.0, 1e-12);
+  expectParityFill(bowTie, -0.5, 2.5);
+}
+
+TEST(Tessellation, PentagramLeavesItsCentreEmptyByOddEvenAndFillsItByNonZero) {
+  const Contours star{pentagram(1.0)};
+  // The inner pentagon's circumradius is r·cos(72°)/cos(36°); its area (5/2)·R²·sin 72°.
+  const double inner = std::cos(2 * std::numbers::pi / 5) / std::cos(std::numbers::pi / 5);
+  const double pentagon = 2.5 * inner * inner * std::sin(2 * std::numbers::pi / 5);
+  const double oddEven = area(tessellate(star, WindingRule::OddEven));
+  const double nonZero = area(tessellate(star, WindingRule::NonZero));
+  EXPECT_NEAR(nonZero - oddEven, pentagon, 1e-6);  // GLU places crossings in single precision
+  EXPECT_EQ(cover(tessellate(star), {0.0, 0.0}), 0);
+  EXPECT_EQ(cover(tessellate(star, WindingRule::NonZero), {0.0, 0.0}), 1);
+  expectParityFill(star, -1.1, 1.1);
+}
+
+TEST(Tessellation, InnerContourIsAHoleWhateverItsWinding) {
+  const std::vector<Point2> outer{{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  const std::vector<Point2> sameWay{{1, 1}, {3, 1}, {3, 3}, {1, 3}};
+  const std::vector<Point2> otherWay{{1, 1}, {1, 3}, {3, 3}, {3, 1}};
+  EXPECT_NEAR(area(tessellate({outer, sameWay})), 12.0, 1e-12);
+  EXPECT_NEAR(area(tessellate({outer, otherWay})), 12.0, 1e-12);
+  // An island in the hole is filled again (depth 2).
+  const std::vector<Point2> island{{1.5, 1.5}, {2.5, 1.5}, {2.5, 2.5}, {1.5, 2.5}};
+  EXPECT_NEAR(area(tessellate({outer, sameWay, island})), 13.0, 1e-12);
+  expectParityFill({outer, otherWay, island}, -0.5, 4.5);
+}
+
+TEST(Tessellation, CrossingContoursLeaveTheirOverlapEmpty) {
+  const Contours two{{{0, 0}, {2, 0}, {2, 2}, {0, 2}}, {{1, 1}, {3, 1}, {3, 3}, {1, 3}}};
+  EXPECT_NEAR(area(tessellate(two)), 6.0, 1e-12);  // union 7 minus the overlap 1
+  EXPECT_NEAR(area(tessellate(two, WindingRule::NonZero)), 7.0, 1e-12);
+  expectParityFill(two, -0.5, 3.5);
+}
+
+TEST(Tessellation, RandomSelfIntersectingPolygonsFollowTheParityRule) {
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> u(0.0, 10.0);
+  for (int n = 3; n < 12; ++n) {
+    Contours c(1);
+    for (int k = 0; k < n; ++k) c[0].emplace_back(u(random), u(random));
+    expectParityFill(c, -0.5, 10.5);
+  }
+}
+
+TEST(Tessellation, AddedVerticesCarryValuesAttachedToTheInput) {
+  const Contours bowTie{{{0, 0}, {2, 2}, {2, 0}, {0, 2}}};
+  const Tessellation t = tessellate(bowTie);
+  // A 3D area z = 2x + 3y, triangulated in its xy projection: added vertices lie on it.
+  std::vector<Point3> lifted;
+  for (const Point2& p : bowTie[0]) lifted.emplace_back(p.x, p.y, 2 * p.x + 3 * p.y);
+  phigs::geometry::extendToAddedVertices(t, lifted);
+  ASSERT_EQ(lifted.size(), t.points.size());
+  for (std::size_t i = 0; i < lifted.size(); ++i) {
+    EXPECT_NEAR(lifted[i].x, t.points[i].x, 1e-6);
+    EXPECT_NEAR(lifted[i].y, t.points[i].y, 1e-6);
+    EXPECT_NEAR(lifted[i].z, 2 * t.points[i].x + 3 * t.points[i].y, 1e-5);
+  }
+}
+
+TEST(Tessellation, DegenerateInputGivesNoTrianglesAndNoError) {
+  EXPECT_TRUE(tessellate({}).triangles.empty());
+  EXPECT_TRUE(tessellate({{{0, 0}, {1, 1}}}).triangles.empty());                 // two points
+  EXPECT_TRUE(tessellate({{{0, 0}, {1, 1}, {2, 2}, {3, 3}}}).triangles.empty());  // collinear
+  EXPECT_TRUE(tessellate({{{0, 0}, {0, 0}, {0, 0}}}).triangles.empty());          // one point
+  const double nan = std::nan("");
+  const Contours withNaN{{{0, 0}, {nan, 1}, {1, 1}}, {{0, 0}, {1, 0}, {1, 1}}};
+  const Tessellation t = tessellate(withNaN);
+  EXPECT_EQ(t.inputVertices, 6u);
+  EXPECT_NEAR(area(t), 0.5, 1e-12);  // the contour with NaN is left out, the other filled
+  for (std::int32_t i : t.triangles) EXPECT_GE(i, 3);
+  EXPECT_TRUE(tessellate({{{0, 0}, {1e200, 0}, {0, 1}}}).triangles.empty());
+}
+
+} // namespace
