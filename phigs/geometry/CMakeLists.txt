@@ -1,7 +1,10 @@
 # phigs::geometry — planar geometry the workstations and exporters share: filling contours by
 # PHIGS's odd-even rule (the GLU tessellator, which needs no OpenGL context).
 # Depends on core's point types and GLU only.
-find_package(OpenGL REQUIRED COMPONENTS GLU)
+find_package(OpenGL REQUIRED)  # GLU is not a component: OpenGL::GLU exists when found
+if(NOT TARGET OpenGL::GLU)
+  message(FATAL_ERROR "phigs::geometry needs GLU (Debian: libglu1-mesa-dev)")
+endif()
 add_library(phigs_geometry
   src/tessellation.cpp
 )
