@@ -930,9 +930,38 @@ TEST(ColourTable, PredefinesDistinctIndicesZeroAndOneAndRealizesUndefinedAsOne) 
   const Colour background = s.ph.inquireColourRepresentation(WS, 0).value;
   const Colour foreground = s.ph.inquireColourRepresentation(WS, 1).value;
   EXPECT_NE(background, foreground);
-  EXPECT_EQ(s.ph.inquireColourRepresentation(WS, 37).value, foreground);
-  s.ph.setColourRepresentation(WS, 37, {1, 0, 0});
-  EXPECT_EQ(s.ph.inquireColourRepresentation(WS, 37).value, (Colour{1, 0, 0}));
+  EXPECT_EQ(s.ph.inquireColourRepresentation(WS, predefinedColourCount).value, foreground);
+  EXPECT_EQ(s.ph.inquireColourRepresentation(WS, 100000).value, foreground);
+  s.ph.setColourRepresentation(WS, 300, {1, 0, 0});
+  EXPECT_EQ(s.ph.inquireColourRepresentation(WS, 300).value, (Colour{1, 0, 0}));
+}
+
+TEST(ColourTable, PredefinesTheTraditionalEightThenDarkHalvesACubeAndAGreyRamp) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  const auto at = [&](int i) { return s.ph.inquireColourRepresentation(WS, i).value; };
+  const Colour eight[8] = {{0, 0, 0}, {1, 1, 1}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}, {0, 1, 1}, {1, 0, 1}};
+  for (int i = 0; i < 8; ++i) EXPECT_EQ(at(i), eight[i]) << "index " << i;
+  EXPECT_EQ(at(8), (Colour{0.5, 0.5, 0.5}));
+  EXPECT_EQ(at(10), (Colour{0.5, 0, 0}));   // maroon: the dark half of 2
+  EXPECT_EQ(at(15), (Colour{0.5, 0, 0.5}));  // purple: the dark half of 7
+  EXPECT_EQ(at(16 + 36 * 5), (Colour{1, 0, 0}));
+  EXPECT_EQ(at(16 + 36 * 1 + 6 * 2 + 3), (Colour{0.2, 0.4, 0.6}));
+  EXPECT_EQ(at(231), (Colour{1, 1, 1}));
+  EXPECT_NEAR(at(232).red, 0.04, 1e-12);
+  EXPECT_NEAR(at(255).red, 0.96, 1e-12);
+  for (int i = 233; i < 256; ++i) EXPECT_GT(at(i).red, at(i - 1).red);
+  for (int i = 0; i < predefinedColourCount; ++i) EXPECT_EQ(at(i), predefinedColour(i));
+  EXPECT_EQ(s.ph.workstation(WS)->colourTable().size(), static_cast<std::size_t>(predefinedColourCount));
+}
+
+TEST(ColourTable, ContrastRatioIsTheWcagOne) {
+  EXPECT_NEAR(contrastRatio({0, 0, 0}, {1, 1, 1}), 21.0, 1e-12);
+  EXPECT_NEAR(contrastRatio({1, 1, 1}, {0, 0, 0}), 21.0, 1e-12);
+  EXPECT_NEAR(contrastRatio({0.3, 0.3, 0.3}, {0.3, 0.3, 0.3}), 1.0, 1e-12);
+  EXPECT_NEAR(luminance({0, 1, 0}), 0.7152, 1e-12);
+  EXPECT_NEAR(luminance({0.5, 0.5, 0.5}), 0.2140, 1e-4);  // sRGB 0.5 is a fifth of the light
+  EXPECT_NEAR(contrastRatio({0.15, 0.15, 0.15}, {0, 0, 0}), 1.39, 0.01);
 }
 
 TEST(ColourTable, InvalidIndexOrComponentIsIgnored) {
@@ -942,7 +971,7 @@ TEST(ColourTable, InvalidIndexOrComponentIsIgnored) {
                   "SET COLOUR REPRESENTATION");
   s.expectIgnored([&] { return s.ph.setColourRepresentation(WS, 2, {1.5, 0, 0}); }, ErrorCode::ColourOutOfRange,
                   "SET COLOUR REPRESENTATION");
-  EXPECT_EQ(s.ph.inquireColourRepresentation(WS, 2).value, s.ph.inquireColourRepresentation(WS, 1).value);
+  EXPECT_EQ(s.ph.inquireColourRepresentation(WS, 2).value, predefinedColour(2));
 }
 
 TEST(ViewTable, IndexZeroIsFixedAndClipLimitsAreChecked) {

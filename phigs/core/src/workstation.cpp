@@ -1,17 +1,49 @@
 #include <phigs/workstation.hpp>
 
+#include <cmath>
 #include <iterator>
 
 namespace phigs {
 
 Workstation::Workstation(WorkstationId id, std::string type) : id_(id), type_(std::move(type)) {
-  // ISO predefined entries: 0 background (black), 1 foreground (white); both always exist.
-  colours_[0] = Colour{0, 0, 0};
-  colours_[1] = Colour{1, 1, 1};
+  // ISO requires 0 (background) and 1 (foreground) to exist; the rest is this
+  // implementation's predefined table, so that a program's index 2 is red, not white.
+  for (int i = 0; i < predefinedColourCount; ++i) colours_.emplace_hint(colours_.end(), i, predefinedColour(i));
   views_[0] = ViewRepresentation3{};
 }
 
 Workstation::~Workstation() = default;
+
+Colour predefinedColour(int index) noexcept {
+  static constexpr Colour first[16] = {
+      {0, 0, 0},   {1, 1, 1},     {1, 0, 0},    {0, 1, 0},   {0, 0, 1},     {1, 1, 0},
+      {0, 1, 1},   {1, 0, 1},     {0.5, 0.5, 0.5}, {0.75, 0.75, 0.75}, {0.5, 0, 0}, {0, 0.5, 0},
+      {0, 0, 0.5}, {0.5, 0.5, 0}, {0, 0.5, 0.5}, {0.5, 0, 0.5}};
+  if (index < 0 || index >= predefinedColourCount) return first[1];
+  if (index < 16) return first[index];
+  if (index < 232) {
+    const int k = index - 16;
+    return Colour{(k / 36) / 5.0, (k / 6 % 6) / 5.0, (k % 6) / 5.0};
+  }
+  const double grey = 0.04 + (index - 232) * (0.92 / 23);
+  return Colour{grey, grey, grey};
+}
+
+double luminance(const Colour& c) noexcept {
+  const auto linear = [](double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); };
+  return 0.2126 * linear(c.red) + 0.7152 * linear(c.green) + 0.0722 * linear(c.blue);
+}
+
+double contrastRatio(const Colour& a, const Colour& b) noexcept {
+  const double la = luminance(a) + 0.05, lb = luminance(b) + 0.05;
+  return la > lb ? la / lb : lb / la;
+}
+
+void Workstation::predefineBackground(const Colour& background) {
+  colours_[0] = background;
+  const Colour black{0, 0, 0}, white{1, 1, 1};
+  colours_[1] = contrastRatio(background, black) >= contrastRatio(background, white) ? black : white;
+}
 
 const PostedStructure* PostingList::find(StructureId id) const noexcept {
   const auto it = index_.find(id);

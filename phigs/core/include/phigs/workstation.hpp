@@ -24,6 +24,23 @@ struct Colour {
   bool operator==(const Colour&) const = default;
 };
 
+/// Size of every workstation's predefined colour table (indices 0 to 255).
+inline constexpr int predefinedColourCount = 256;
+/// The predefined colour of `index` (0 <= index < predefinedColourCount), the table a
+/// workstation starts with (docs/vtk.md shows it):
+/// - 0 black (background), 1 white (foreground), 2 red, 3 green, 4 blue, 5 yellow, 6 cyan,
+///   7 magenta — the colours PHIGS programs traditionally assume;
+/// - 8 mid grey, 9 light grey, then 10-15 the dark halves of 2-7 (maroon, dark green, navy,
+///   olive, teal, purple);
+/// - 16-231 a 6 x 6 x 6 colour cube: index 16 + 36 r + 6 g + b is (r, g, b) / 5, r, g, b in 0..5;
+/// - 232-255 a 24-step grey ramp from 0.04 to 0.96, without black and white.
+Colour predefinedColour(int index) noexcept;
+/// Relative luminance as WCAG defines it, 0 black to 1 white: the components are decoded as
+/// sRGB values (which is how the workstations display them) and weighted by sRGB's primaries.
+double luminance(const Colour& c) noexcept;
+/// The WCAG contrast ratio of two colours, 1 (same) to 21 (black on white).
+double contrastRatio(const Colour& a, const Colour& b) noexcept;
+
 /// Pview_rep3: a view table entry.
 struct ViewRepresentation3 {
   Matrix4 orientation{1.0};
@@ -146,6 +163,12 @@ class Workstation {
   /// Picks at a device position (x, y in [0,1], origin lower left): the path of the frontmost
   /// pickable primitive there (honouring the pick filter), or nullopt if nothing is hit.
   virtual std::optional<PickPath> pick(const Phigs&, double /*x*/, double /*y*/) { return std::nullopt; }
+
+ protected:
+  /// Lets a workstation type predefine another background: colour index 0 becomes
+  /// `background`, and index 1 (the foreground) black or white, whichever contrasts more with it. Only a device's constructor calls it: afterwards a program's
+  /// SET COLOUR REPRESENTATION decides.
+  void predefineBackground(const Colour& background);
 
  private:
   friend class Phigs;
