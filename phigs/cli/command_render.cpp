@@ -5,6 +5,8 @@
 #include "draw_options.hpp"
 #include "empty_picture.hpp"
 
+#include <charconv>
+#include <cmath>
 #include <memory>
 #include <ostream>
 
@@ -19,10 +21,19 @@ script::ScriptOptions DrawOptions::scriptOptions(const std::string& defaultType)
   return options;
 }
 
+vtk::Options DrawOptions::deviceOptions() const {
+  vtk::Options options = parseSize(size);
+  if (!background.empty()) options.background = parseBackground(background);
+  return options;
+}
+
 void addDrawOptions(CLI::App& sub, DrawOptions& o, const std::string& surface,
                     const std::string& workstationUse) {
   sub.add_option("files", o.files, "Structure programs (*.phs), run in order; '-' is standard input")->required();
   sub.add_option("--size", o.size, surface + " size in pixels, WIDTHxHEIGHT (default 600x600)");
+  sub.add_option("--background", o.background,
+                 "Background (colour index 0): black (default), white, R,G,B from 0 to 1, or #RRGGBB; "
+                 "index 1 becomes black or white, whichever stands out more");
   sub.add_option("--workstation", o.workstation, "The workstation to " + workstationUse + " (default 1)")
       ->check(workstationNumber());
   sub.add_flag("--strict", o.strict, "Stop at the first PHIGS error (exit code 4)");
@@ -46,6 +57,34 @@ vtk::Options parseSize(const std::string& text) {
   return options;
 }
 
+Colour parseBackground(const std::string& text) {
+  const CommandError bad(exitUsage, "--background must be black, white, R,G,B (each from 0 to 1) or #RRGGBB, not '" +
+                                        text + "'");
+  if (text == "black") return Colour{0, 0, 0};
+  if (text == "white") return Colour{1, 1, 1};
+  double c[3] = {};
+  if (text.size() == 7 && text[0] == '#') {
+    for (int i = 0; i < 3; ++i) {
+      unsigned value = 0;
+      const char* first = text.data() + 1 + 2 * i;
+      const auto [end, ec] = std::from_chars(first, first + 2, value, 16);
+      if (ec != std::errc{} || end != first + 2) throw bad;
+      c[i] = value / 255.0;
+    }
+    return Colour{c[0], c[1], c[2]};
+  }
+  const char* at = text.data();
+  const char* const end = text.data() + text.size();
+  for (int i = 0; i < 3; ++i) {
+    const auto [next, ec] = std::from_chars(at, end, c[i]);
+    if (ec != std::errc{} || !std::isfinite(c[i]) || c[i] < 0 || c[i] > 1) throw bad;
+    at = next;
+    if (i < 2 && (at == end || *at++ != ',')) throw bad;
+  }
+  if (at != end) throw bad;
+  return Colour{c[0], c[1], c[2]};
+}
+
 vtk::VtkWorkstation& vtkWorkstation(Phigs& phigs, int id) {
   Workstation* ws = phigs.workstation(WorkstationId{id});
   const std::string name = "workstation " + std::to_string(id);
@@ -61,13 +100,15 @@ vtk::VtkWorkstation& vtkWorkstation(Phigs& phigs, int id) {
 void registerRenderCommand(CommandRegistry& registry) {
   struct Options : DrawOptions {
     std::string output;
+    bool antialias = true;
   };
   auto o = std::make_shared<Options>();
   Streams& io = registry.io();
   CLI::App& sub = registry.add("render", "Run structure programs and write the picture of a workstation as a PNG (no display needed)", [o, &io] {
-    const vtk::Options size = parseSize(o->size);
+    vtk::Options device = o->deviceOptions();
+    device.supersampling = o->antialias ? vtk::defaultSupersampling : 1;
     ScriptSession session(io, o->scriptOptions(vtk::offscreenType));
-    vtk::registerWorkstationTypes(session.phigs(), size);
+    vtk::registerWorkstationTypes(session.phigs(), device);
     for (const std::string& file : o->files) session.runFile(file);
     vtk::VtkWorkstation& ws = vtkWorkstation(session.phigs(), o->workstation);
     session.phigs().updateWorkstation(WorkstationId{o->workstation});
@@ -78,6 +119,10 @@ void registerRenderCommand(CommandRegistry& registry) {
   });
   addDrawOptions(sub, *o, "Picture", "draw");
   sub.add_option("-o,--output", o->output, "The PNG file to write")->required();
+  sub.add_flag("--antialias,!--no-antialias", o->antialias,
+               "Antialiased lines, edges and text (the default: " + std::to_string(vtk::defaultSupersampling) +
+                   " x " + std::to_string(vtk::defaultSupersampling) +
+                   " supersampling), or the exact aliased picture (--no-antialias)");
 }
 
 } // namespace phigs::cli

@@ -135,7 +135,7 @@ void registerViewCommand(CommandRegistry& registry) {
       "view", "Run structure programs in an interactive window (a: fit all, h: home, p: pick, space: pause, "
               "r: restart, s: screenshot, q: quit)",
       [o, &io] {
-        const vtk::Options size = parseSize(o->size);
+        const vtk::Options device = o->deviceOptions();
         // A write to an X connection the server dropped would kill the viewer silently with
         // SIGPIPE; ignored, Xlib reports the broken connection instead (seen under a loaded Xvfb).
         std::signal(SIGPIPE, SIG_IGN);
@@ -154,7 +154,7 @@ void registerViewCommand(CommandRegistry& registry) {
           viewer.paused = false;
           ScriptSession script(io, options, hooks);
           viewer.phigs = &script.phigs();
-          vtk::registerWorkstationTypes(script.phigs(), size);
+          vtk::registerWorkstationTypes(script.phigs(), device);
           viewer.running = true;
           try {
             for (const std::string& file : o->files) script.runFile(file);

@@ -41,7 +41,9 @@ void BM_VtkWorkstation(benchmark::State& state) {
   const int side = static_cast<int>(std::ceil(std::sqrt(double(n))));
   std::mt19937 random(42);
   Phigs phigs;
-  vtk::registerWorkstationTypes(phigs, vtk::Options{1000, 1000});
+  vtk::Options options;
+  options.width = options.height = 1000;
+  vtk::registerWorkstationTypes(phigs, options);
   phigs.openWorkstation(W, vtk::offscreenType);
   auto& ws = dynamic_cast<vtk::VtkWorkstation&>(*phigs.workstation(W));
   for (int c = 2; c < 18; ++c)
@@ -111,7 +113,56 @@ void BM_VtkWorkstation(benchmark::State& state) {
   state.counters["chunks_kept"] = kept;
 }
 
+/// The cost of a picture (render + read back + filter down: what `phigs render` pays) with k x k
+/// supersampling, 600 x 600, 1000 polyline instances; the counter k1_ratio divides by the
+/// aliased picture measured in the same process, right before.
+double pictureSeconds(int samples, int frames) {
+  std::mt19937 random(42);
+  Phigs phigs;
+  vtk::Options options;
+  options.supersampling = samples;  // 600 x 600
+  vtk::registerWorkstationTypes(phigs, options);
+  phigs.openWorkstation(W, vtk::offscreenType);
+  auto& ws = dynamic_cast<vtk::VtkWorkstation&>(*phigs.workstation(W));
+  phigs.openStructure(Leaf);
+  std::vector<Point3> star;
+  for (int k = 0; k < 8; ++k) star.emplace_back(std::cos(k * 0.785) * (k % 2 ? 0.5 : 1.0), std::sin(k * 0.785) * (k % 2 ? 0.5 : 1.0), 0);
+  phigs.polyline3(star);
+  phigs.closeStructure();
+  phigs.openStructure(Root);
+  for (int i = 0; i < 1000; ++i) {
+    phigs.setLocalTransformation3(instanceMatrix(i, 32, random), ComposeType::Replace);
+    phigs.executeStructure(Leaf);
+  }
+  phigs.closeStructure();
+  phigs.postStructure(W, Root, 0.5);
+  phigs.updateWorkstation(W);
+  std::vector<double> times;
+  for (int f = 0; f < frames; ++f) {
+    const auto start = Clock::now();
+    ws.renderFrame();
+    benchmark::DoNotOptimize(ws.capture());
+    times.push_back(since(start));
+  }
+  return median(times);
+}
+
+void BM_SupersampledPicture(benchmark::State& state) {
+  const int samples = static_cast<int>(state.range(0));
+  const double aliased = pictureSeconds(1, 7);
+  std::vector<double> times;
+  for (auto _ : state) {
+    const double t = pictureSeconds(samples, 7);
+    times.push_back(t);
+    state.SetIterationTime(t);
+  }
+  state.counters["picture_ms"] = median(times) * 1e3;
+  state.counters["aliased_ms"] = aliased * 1e3;
+  state.counters["k1_ratio"] = median(times) / aliased;
+}
+
 } // namespace
 
+BENCHMARK(BM_SupersampledPicture)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Iterations(3)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_VtkWorkstation)->Arg(1000)->Arg(10000)->Arg(100000)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

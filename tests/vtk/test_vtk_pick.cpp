@@ -143,3 +143,25 @@ TEST(VtkPick, PickAfterAnEditSeesTheEditedNetworkWithoutAnUpdate) {
   EXPECT_FALSE(s.phigs.pick(W1, 0.75, 0.25).value.has_value());
   EXPECT_EQ(*s.phigs.pick(W1, 0.75, 0.75).value, (PickPath{{S1, 6, 7}, {S2, 9, 3}}));
 }
+
+TEST(VtkPick, ThePickEchoHighlightsThePickedInstanceOnlyUntilTheNextEcho) {
+  Session s;
+  VtkWorkstation& ws = s.open();
+  sharedNetwork(s);
+  s.phigs.setPickFilter(W1, include({1}));
+  const auto first = s.phigs.pick(W1, 0.25, 0.25).value;
+  ASSERT_TRUE(first.has_value());
+  ws.echoPick(first);
+  EXPECT_EQ(ws.pickEcho(), first);
+  Image image = s.show();
+  EXPECT_EQ(at(image, 0.25, 0.25), orange);  // the picked instance of S2 ...
+  EXPECT_EQ(at(image, 0.75, 0.25), white);   // ... not the other instance of the same structure
+  ws.echoPick(s.phigs.pick(W1, 0.75, 0.25).value);
+  image = s.show();
+  EXPECT_EQ(at(image, 0.25, 0.25), white);
+  EXPECT_EQ(at(image, 0.75, 0.25), orange);
+  ws.echoPick(std::nullopt);
+  image = s.show();
+  EXPECT_EQ(at(image, 0.75, 0.25), white);
+  EXPECT_EQ(ws.lastUpdate().retraversedRoots, 1);
+}

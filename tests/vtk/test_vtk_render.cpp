@@ -5,6 +5,7 @@
 #include <phigs/matrix.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -57,7 +58,7 @@ TEST(VtkOffscreen, UndefinedColourIndexIsDrawnWithColourOne) {
   Session s;
   s.open();
   s.phigs.setColourRepresentation(W1, 1, {1, 1, 0});
-  s.structure(1, [](Phigs& ph) { solidSquare(ph, 77, 0.2, 0.2, 0.8, 0.8); });
+  s.structure(1, [](Phigs& ph) { solidSquare(ph, predefinedColourCount + 20, 0.2, 0.2, 0.8, 0.8); });
   s.phigs.postStructure(W1, StructureId{1}, 0.5);
   EXPECT_EQ(at(s.show(), 0.5, 0.5), yellow);
 }
@@ -561,4 +562,118 @@ TEST(VtkOffscreen, AnExponentialNetworkIsSizedFirstAndNotDrawnWithAWarning) {
                  "(2.30584e+18 structure instances), more than the 20000000 a picture can hold\n");
   EXPECT_EQ(at(image, 0.5, 0.5), red);
   EXPECT_EQ(s.ws().lastUpdate().primitives, 1u);
+}
+
+// ---- Colour table, background and antialiasing
+
+TEST(VtkOffscreen, PredefinedColourTableDrawsTheTraditionalColoursWithoutSetup) {
+  Session s;
+  ASSERT_EQ(s.phigs.openWorkstation(W1, offscreenType, ""), ErrorCode::None);  // no colours set
+  s.structure(1, [](Phigs& ph) {
+    solidSquare(ph, 2, 0.0, 0.0, 0.5, 0.5);
+    solidSquare(ph, 3, 0.5, 0.0, 1.0, 0.5);
+    solidSquare(ph, 4, 0.0, 0.5, 0.5, 1.0);
+    solidSquare(ph, 16 + 36 * 5 + 6 * 5, 0.5, 0.5, 1.0, 1.0);  // cube (5, 5, 0): yellow
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  EXPECT_EQ(at(image, 0.25, 0.25), red);
+  EXPECT_EQ(at(image, 0.75, 0.25), green);
+  EXPECT_EQ(at(image, 0.25, 0.75), blue);
+  EXPECT_EQ(at(image, 0.75, 0.75), yellow);
+}
+
+TEST(VtkOffscreen, BackgroundOptionPredefinesIndexZeroAndAContrastingForeground) {
+  Options light;
+  light.background = Colour{1, 1, 1};
+  Session s(light);
+  s.open();
+  s.structure(1, [](Phigs& ph) { ph.polyline({{0.1, px(300)}, {0.9, px(300)}}); });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  Image image = s.show();
+  EXPECT_EQ(at(image, 0.5, 0.8), white);
+  EXPECT_EQ(at(image, 0.5, 0.5), black);  // index 1 is black on a light background
+  EXPECT_EQ(s.phigs.inquireColourRepresentation(W1, 1).value, (Colour{0, 0, 0}));
+  // A program's own colour 0 still decides.
+  s.phigs.setColourRepresentation(W1, 0, {0, 0, 1});
+  image = s.show();
+  EXPECT_EQ(at(image, 0.5, 0.8), blue);
+
+  Options dark;
+  dark.background = Colour{0.2, 0.2, 0.4};
+  Session d(dark);
+  d.open();
+  EXPECT_EQ(d.phigs.inquireColourRepresentation(W1, 1).value, (Colour{1, 1, 1}));
+  EXPECT_EQ(d.show().at(10, 10), (Rgb{51, 51, 102}));
+}
+
+namespace {
+
+/// Distinct colours in an image.
+std::size_t distinctColours(const Image& image) {
+  std::vector<std::uint32_t> seen;
+  for (std::size_t i = 0; i < image.rgb.size(); i += 3)
+    seen.push_back(std::uint32_t(image.rgb[i]) << 16 | std::uint32_t(image.rgb[i + 1]) << 8 | image.rgb[i + 2]);
+  std::sort(seen.begin(), seen.end());
+  return static_cast<std::size_t>(std::unique(seen.begin(), seen.end()) - seen.begin());
+}
+
+/// The light a row (or column) of a grey image emits, in linear units of one full pixel.
+double linearInk(const Image& image, int x0, int y0, int x1, int y1) {
+  double sum = 0;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) {
+      const double v = image.at(x, y)[1] / 255.0;
+      sum += v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+    }
+  return sum;
+}
+
+Image lines(int supersampling) {
+  Options options;
+  options.supersampling = supersampling;
+  Session s(options);
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.polyline({{0.1, 0.1}, {0.9, 0.6}});            // a shallow diagonal: a staircase when aliased
+    ph.polyline({{0.1, px(500)}, {0.9, px(500)}});    // horizontal, 1 px
+    ph.setLinewidthScaleFactor(7);
+    ph.polyline({{px(100), 0.7}, {px(100), 0.95}});   // vertical, 7 px
+    solidSquare(ph, 2, 0.6, 0.7, 0.9, 0.95);
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  return s.show();
+}
+
+} // namespace
+
+TEST(VtkOffscreen, SupersamplingSmoothsLinesAndKeepsTheirWidthsLightAndFills) {
+  const Image exact = lines(1);
+  const Image smooth = lines(3);
+  ASSERT_EQ(smooth.width, 600);
+  ASSERT_EQ(smooth.height, 600);
+  EXPECT_LE(distinctColours(exact), 3u);  // black, white, red
+  EXPECT_GE(distinctColours(smooth), 10u);  // 3 x 3 samples: up to 9 grey levels along the diagonal
+  // A 1-px line emits about one pixel of light per column either way (linear-light average).
+  const double exactInk = linearInk(exact, 300, 490, 300, 510), smoothInk = linearInk(smooth, 300, 490, 300, 510);
+  EXPECT_NEAR(exactInk, 1.0, 0.05);
+  EXPECT_NEAR(smoothInk, 1.0, 0.2);
+  // Line widths scale with the samples: the 7-px line stays about 7 px wide.
+  EXPECT_NEAR(linearInk(smooth, 80, 550, 120, 550), 7.0, 1.0);
+  EXPECT_NEAR(linearInk(exact, 80, 550, 120, 550), 7.0, 1.0);
+  // Inside a fill, colours are exact.
+  EXPECT_EQ(at(smooth, 0.75, 0.82), red);
+  EXPECT_EQ(at(smooth, 0.3, 0.3), black);
+}
+
+TEST(VtkOffscreen, DownsampleAveragesInLinearLight) {
+  Image big;
+  big.width = 2;
+  big.height = 2;
+  big.rgb = {255, 255, 255, 0, 0, 0, 0, 0, 0, 255, 255, 255};
+  const Image small = downsample(big, 2);
+  ASSERT_EQ(small.width, 1);
+  ASSERT_EQ(small.height, 1);
+  EXPECT_EQ(small.at(0, 0), (Rgb{188, 188, 188}));  // half the light is sRGB 188, not 128
+  EXPECT_EQ(downsample(big, 1).rgb, big.rgb);
 }

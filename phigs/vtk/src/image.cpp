@@ -9,6 +9,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
@@ -55,6 +56,48 @@ Image readPng(const std::string& path) {
   for (std::size_t i = 0; i < image.rgb.size() / 3; ++i)
     for (std::size_t c = 0; c < 3; ++c) image.rgb[3 * i + c] = source[static_cast<std::size_t>(components) * i + c];
   return image;
+}
+
+namespace {
+
+double decode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+double encode(double v) { return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055; }
+
+} // namespace
+
+Image downsample(const Image& image, int factor) {
+  if (factor <= 1) return image;
+  static const auto linear = [] {
+    std::array<float, 256> t{};
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<float>(decode(static_cast<double>(i) / 255.0));
+    return t;
+  }();
+  // Linear light back to bytes through a table fine enough for the darkest steps (1/4095 of
+  // linear range is below sRGB's first step above zero, 1/3295).
+  static const auto srgb = [] {
+    std::array<std::uint8_t, 4096> t{};
+    for (std::size_t i = 0; i < t.size(); ++i)
+      t[i] = static_cast<std::uint8_t>(std::lround(encode(static_cast<double>(i) / 4095.0) * 255.0));
+    return t;
+  }();
+  Image out;
+  out.width = image.width / factor;
+  out.height = image.height / factor;
+  out.rgb.resize(static_cast<std::size_t>(out.width) * static_cast<std::size_t>(out.height) * 3);
+  const auto w = static_cast<std::size_t>(image.width), k = static_cast<std::size_t>(factor);
+  const float scale = 4095.0f / static_cast<float>(k * k);
+  for (std::size_t y = 0; y < static_cast<std::size_t>(out.height); ++y)
+    for (std::size_t x = 0; x < static_cast<std::size_t>(out.width); ++x)
+      for (std::size_t c = 0; c < 3; ++c) {
+        float sum = 0;
+        for (std::size_t dy = 0; dy < k; ++dy) {
+          const std::uint8_t* row = &image.rgb[((y * k + dy) * w + x * k) * 3 + c];
+          for (std::size_t dx = 0; dx < k; ++dx) sum += linear[row[dx * 3]];
+        }
+        out.rgb[(y * static_cast<std::size_t>(out.width) + x) * 3 + c] =
+            srgb[static_cast<std::size_t>(std::lround(std::min(sum * scale, 4095.0f)))];
+      }
+  return out;
 }
 
 ImageDifference compare(const Image& a, const Image& b, int threshold) {

@@ -516,7 +516,16 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
   if (++work_ > maxWork) return stopTraversal();
   const Workstation& ws = *setup_.workstation;
   if (ws.invisibilityFilter().eligible(s.nameSet)) return;  // invisible: not drawn, not pickable
-  const bool highlight = ws.highlightingFilter().eligible(s.nameSet);
+  const auto echoed = [&] {  // the picked instance: the same structure, pick id and element at every level
+    const PickPath& p = *setup_.echo;
+    if (p.size() != at.path.size()) return false;
+    for (std::size_t i = 0; i < p.size(); ++i)
+      if (p[i].structure != at.path[i].structure || p[i].element != at.path[i].element ||
+          p[i].pickIdentifier != at.path[i].pickIdentifier)
+        return false;
+    return true;
+  };
+  const bool highlight = ws.highlightingFilter().eligible(s.nameSet) || (setup_.echo && echoed());
   const Matrix4 m = viewDevice(s.viewIndex) * s.composite();
   const std::int32_t record = addRecord(at, s);
   const auto colourOf = [&](int index) { return highlight ? setup_.highlight : ws.realizedColour(index); };

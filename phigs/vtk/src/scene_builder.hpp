@@ -71,6 +71,8 @@ struct DeviceSetup {
   double screenScale = 1.0;
   std::size_t chunkRecords = 8192;
   Colour highlight{1.0, 0.55, 0.0};
+  /// The pick echo: the primitive at the end of this path is drawn highlighted (may be null).
+  const PickPath* echo = nullptr;
 };
 
 /// NPC → device pixels: the workstation transformation (uniform x/y scale, window to the lower

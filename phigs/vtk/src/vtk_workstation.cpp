@@ -122,6 +122,7 @@ struct VtkWorkstation::Impl {
   Mode mode;
   std::string path;
   Options options;
+  int samples = 1;  // supersampling factor: the render window is samples times the surface
   std::string backend;
   std::string error;
   std::unique_ptr<detail::OnscreenWindow> onscreen;  // vtk-window: the window and its X connection
@@ -139,6 +140,7 @@ struct VtkWorkstation::Impl {
   bool stopRequested = false;  // interact() / processEvents() asked to return
   bool closedByUser = false;   // q, e or the window closed: the window is gone
   double builtScreenScale = 1.0;
+  std::optional<PickPath> echo;  // the pick echo (drawn highlighted)
   std::function<void(const std::optional<PickPath>&)> onPick;
   std::function<void(char)> onKey;
 
@@ -147,7 +149,8 @@ struct VtkWorkstation::Impl {
     if (options.width < 1 || options.height < 1 || options.width > 8192 || options.height > 8192)
       throw std::runtime_error("workstation size out of range");
     if (mode == Mode::Offscreen) {
-      window = detail::createOffscreenWindow(options.width, options.height, backend);
+      samples = std::clamp(std::min(options.supersampling, 8192 / std::max(options.width, options.height)), 1, 16);
+      window = detail::createOffscreenWindow(options.width * samples, options.height * samples, backend);
     } else {
       onscreen = std::make_unique<detail::OnscreenWindow>(options.width, options.height,
                                                           "PHIGS workstation " + std::to_string(toInt(ws.id())));
@@ -217,6 +220,7 @@ struct VtkWorkstation::Impl {
       } else if (key == 'p') {
         const int* at = impl.interactor->GetEventPosition();
         const auto picked = impl.pick((at[0] + 0.5) / impl.options.width, (at[1] + 0.5) / impl.options.height);
+        impl.setEcho(picked);
         if (impl.onPick) impl.onPick(picked);
       } else if (impl.onKey) {
         impl.onKey(key);
@@ -379,7 +383,7 @@ struct VtkWorkstation::Impl {
           mapper->ScalarVisibilityOn();
           actor->SetMapper(mapper);
           actor->GetProperty()->LightingOff();
-          actor->GetProperty()->SetLineWidth(key.width);
+          actor->GetProperty()->SetLineWidth(key.width * static_cast<float>(samples));
           actor->PickableOff();
           view.renderer->AddActor(actor);
           actors.push_back(actor);
@@ -485,6 +489,7 @@ struct VtkWorkstation::Impl {
     setup.width = options.width;
     setup.height = options.height;
     setup.screenScale = builtScreenScale;
+    setup.echo = echo ? &*echo : nullptr;
     for (auto& [id, view] : roots) {
       if (replaceAll) {
         view.dirty = true;
@@ -577,12 +582,25 @@ struct VtkWorkstation::Impl {
     // An X window's back buffer is undefined after a swap (event loop, expose): draw again.
     if (needsRender || pending() || mode == Mode::Window) render();
     Image image;
-    image.width = options.width;
-    image.height = options.height;
+    image.width = options.width * samples;
+    image.height = options.height * samples;
     vtkNew<vtkUnsignedCharArray> pixels;
-    window->GetPixelData(0, 0, options.width - 1, options.height - 1, 0, pixels, 0);
+    window->GetPixelData(0, 0, image.width - 1, image.height - 1, 0, pixels, 0);
     image.rgb.assign(pixels->GetPointer(0), pixels->GetPointer(0) + pixels->GetNumberOfValues());
-    return image;
+    return downsample(image, samples);
+  }
+
+  void setEcho(const std::optional<PickPath>& path) {
+    if (path == echo) return;
+    // Only the networks of the old and the new echo are drawn again.
+    const auto redraw = [this](const std::optional<PickPath>& p) {
+      if (p && !p->empty())
+        if (auto it = roots.find(p->front().structure); it != roots.end()) it->second.dirty = true;
+    };
+    redraw(echo);
+    redraw(path);
+    echo = path;
+    needsRender = true;
   }
 
   bool pending() const {
@@ -673,6 +691,7 @@ VtkWorkstation::VtkWorkstation(WorkstationId id, const Phigs& phigs, Mode mode, 
                                Options options)
     : Workstation(id, mode == Mode::Offscreen ? offscreenType : windowType) {
   auto [path, size] = parseConnection(connection, options);
+  if (options.background) predefineBackground(*options.background);
   impl_ = std::make_unique<Impl>(*this, phigs, mode, path, size);
 }
 
@@ -711,6 +730,9 @@ std::optional<PickPath> VtkWorkstation::pick(const Phigs&, double x, double y) {
   if (impl_->released) return std::nullopt;
   return impl_->pick(x, y);
 }
+
+void VtkWorkstation::echoPick(const std::optional<PickPath>& path) { impl_->setEcho(path); }
+const std::optional<PickPath>& VtkWorkstation::pickEcho() const noexcept { return impl_->echo; }
 
 Mode VtkWorkstation::mode() const noexcept { return impl_->mode; }
 int VtkWorkstation::width() const noexcept { return impl_->options.width; }

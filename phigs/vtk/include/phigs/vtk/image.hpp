@@ -20,6 +20,11 @@ struct Image {
   }
 };
 
+/// Averages each `factor` x `factor` block of `image` into one pixel, in linear light (sRGB
+/// decoded, averaged, encoded again), so a thin bright line keeps its brightness on screen.
+/// The size is divided by `factor` (rounded down); factor 1 returns the image unchanged.
+Image downsample(const Image& image, int factor);
+
 /// Writes `image` as a PNG file (as phigs::files::writeFile writes: a regular file atomically);
 /// returns an error message naming the OS's reason, empty on success.
 std::string writePng(const Image& image, const std::string& path);

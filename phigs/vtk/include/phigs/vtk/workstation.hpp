@@ -19,10 +19,21 @@ namespace phigs::vtk {
 inline constexpr const char* offscreenType = "vtk-offscreen";
 inline constexpr const char* windowType = "vtk-window";
 
-/// Size of the display surface in pixels (the workstation viewport is normalised to it).
+/// Supersampling factor `phigs render` uses by default (measured in docs/vtk.md: 3 x 3 samples
+/// smooth 1-pixel lines and glyph edges at about 4x the cost of an aliased frame).
+inline constexpr int defaultSupersampling = 3;
+
+/// How a VTK workstation is set up when it opens.
 struct Options {
-  int width = 600;   ///< pixels
+  int width = 600;   ///< display surface size in pixels (the workstation viewport is normalised to it)
   int height = 600;  ///< pixels
+  /// Offscreen only: draws k times larger (line widths too) and averages k x k samples per pixel
+  /// in linear light, so lines, edges and text are antialiased. 1 draws the exact, aliased
+  /// picture the pixel tests use. Lowered where k times the size would pass 8192 pixels.
+  int supersampling = 1;
+  /// The predefined background (colour index 0; index 1 becomes the contrasting black or
+  /// white); unset: black. A program's SET COLOUR REPRESENTATION of index 0 or 1 still decides.
+  std::optional<Colour> background;
 };
 
 /// A posted structure whose traversal visits more elements than this is not drawn (with a
@@ -133,6 +144,11 @@ class VtkWorkstation : public Workstation {
   /// Handles the window events pending now and shows pending changes, without waiting (UPDATE
   /// WORKSTATION in an animating program).
   void pollEvents();
+  /// The pick echo: the primitive a pick path ends at is drawn highlighted (as the highlighting
+  /// filter draws), until the next echo; nullopt removes it. `p` in the window echoes its pick.
+  void echoPick(const std::optional<PickPath>& path);
+  /// The path echoed now, if any.
+  const std::optional<PickPath>& pickEcho() const noexcept;
   /// Where `p` reports picks when interact() was given no handler (also during processEvents).
   void setPickHandler(std::function<void(const std::optional<PickPath>&)> onPick);
   /// Receives the keys the window does not handle itself (all but a, h, p, q, e).
