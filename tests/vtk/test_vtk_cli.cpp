@@ -5,12 +5,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <set>
 #include <sstream>
-#include <unistd.h>
-
 #include <unistd.h>
 
 namespace fs = std::filesystem;
@@ -241,4 +242,246 @@ TEST(ViewCommand, NoFilesRefusesOpenArchiveFileAndCreatesNoFile) {
   EXPECT_EQ(r.err, c.refusal());  // once: the fatal diagnostic
   EXPECT_FALSE(fs::exists(c.archive));
   EXPECT_FALSE(fs::exists(c.archive + ".lock"));
+}
+
+namespace {
+
+std::size_t distinctColours(const vtk::Image& image) {
+  std::vector<std::uint32_t> seen;
+  for (std::size_t i = 0; i < image.rgb.size(); i += 3)
+    seen.push_back(std::uint32_t(image.rgb[i]) << 16 | std::uint32_t(image.rgb[i + 1]) << 8 | image.rgb[i + 2]);
+  std::sort(seen.begin(), seen.end());
+  return static_cast<std::size_t>(std::unique(seen.begin(), seen.end()) - seen.begin());
+}
+
+/// Renders with `options` to a temporary PNG and reads it back.
+vtk::Image render(const std::string& program, std::vector<std::string> options) {
+  const std::string png = (fs::temp_directory_path() / ("phigs_render_" + std::to_string(getpid()) + ".png")).string();
+  std::vector<std::string> args{"render", structures(program), "-o", png};
+  args.insert(args.end(), options.begin(), options.end());
+  const CliRun r = phigsCli(args);
+  EXPECT_EQ(r.code, 0) << r.err;
+  vtk::Image image = vtk::readPng(png);
+  fs::remove(png);
+  return image;
+}
+
+} // namespace
+
+TEST(RenderCommand, BackgroundSetsColourZeroAsWordsComponentsOrHex) {
+  using Rgb = std::array<std::uint8_t, 3>;
+  EXPECT_EQ(render("example_19_1_numeric.phs", {}).at(2, 2), (Rgb{0, 0, 0}));
+  EXPECT_EQ(render("example_19_1_numeric.phs", {"--background", "white"}).at(2, 2), (Rgb{255, 255, 255}));
+  EXPECT_EQ(render("example_19_1_numeric.phs", {"--background", "0.2,0.4,0.6"}).at(2, 2), (Rgb{51, 102, 153}));
+  EXPECT_EQ(render("example_19_1_numeric.phs", {"--background", "#336699"}).at(2, 2), (Rgb{51, 102, 153}));
+  for (const std::string bad : {"grey", "1,1", "1,1,1,", "2,0,0", "nan,0,0", "#12345", "#12345g"}) {
+    const CliRun r = phigsCli({"render", structures("car.phs"), "-o", "unused.png", "--background", bad});
+    EXPECT_EQ(r.code, cli::exitUsage) << bad;
+    EXPECT_EQ(r.err, "phigs: error: --background must be black, white, R,G,B (each from 0 to 1) or #RRGGBB, not '" +
+                         bad + "'\n");
+  }
+  EXPECT_FALSE(fs::exists("unused.png"));
+}
+
+TEST(RenderCommand, AntialiasesByDefaultAndNoAntialiasDrawsTheExactPicture) {
+  const vtk::Image smooth = render("car.phs", {});
+  const vtk::Image exact = render("car.phs", {"--no-antialias"});
+  EXPECT_EQ(smooth.width, exact.width);
+  EXPECT_LE(distinctColours(exact), 12u);
+  EXPECT_GE(distinctColours(smooth), 50u);
+  EXPECT_EQ(render("car.phs", {"--antialias"}).rgb, smooth.rgb);
+}
+
+// ---- The pictures in the docs are what the commands printed beside them make
+
+namespace {
+
+fs::path sourceDir() {
+  const char* dir = std::getenv("PHIGS_SOURCE_DIR");
+  return dir ? fs::path(dir) : fs::path(PHIGS_TEST_SOURCE_DIR);
+}
+
+struct DocPicture {
+  std::vector<std::string> args;  ///< as printed, without the leading "phigs"
+  std::string image;              ///< the -o path, relative to the source directory
+};
+
+/// Every "`phigs render … -o docs/images/….png`" command in a markdown file.
+std::vector<DocPicture> picturesIn(const fs::path& markdown) {
+  std::ifstream in(markdown);
+  std::vector<DocPicture> out;
+  for (std::string line; std::getline(in, line);) {
+    for (std::size_t at = line.find("`phigs render "); at != std::string::npos; at = line.find("`phigs render ", at + 1)) {
+      const std::size_t end = line.find('`', at + 1);
+      std::istringstream words(line.substr(at + 1, end - at - 1));
+      DocPicture p;
+      std::string word;
+      words >> word;  // phigs
+      while (words >> word) p.args.push_back(word);
+      for (std::size_t i = 0; i + 1 < p.args.size(); ++i)
+        if (p.args[i] == "-o") p.image = p.args[i + 1];
+      if (p.image.rfind("docs/images/", 0) == 0) out.push_back(p);
+    }
+  }
+  return out;
+}
+
+/// A scratch directory that looks like the repository root (structures, tests and docs linked):
+/// commands run as printed there, and what programs write (tour.phs's archive) stays there.
+struct ScratchRoot {
+  fs::path path = fs::temp_directory_path() / ("phigs_root_" + std::to_string(getpid()));
+  fs::path saved = fs::current_path();
+  ScratchRoot() {
+    fs::remove_all(path);
+    fs::create_directories(path);
+    for (const char* dir : {"structures", "tests", "docs"}) fs::create_directory_symlink(sourceDir() / dir, path / dir);
+    fs::current_path(path);
+  }
+  ~ScratchRoot() {
+    fs::current_path(saved);
+    fs::remove_all(path);
+  }
+};
+
+/// Runs a documented command from a scratch root, writing its picture to `output` (relative to
+/// that root: "docs/images/…" writes the source's file).
+vtk::Image runDocumented(const DocPicture& p, const std::string& output) {
+  ScratchRoot root;
+  std::vector<std::string> args = p.args;
+  for (std::size_t i = 0; i + 1 < args.size(); ++i)
+    if (args[i] == "-o") args[i + 1] = output;
+  const CliRun r = phigsCli(args);
+  EXPECT_EQ(r.code, 0) << r.err;
+  return vtk::readPng(fs::absolute(output).string());
+}
+
+bool updatingGoldens() {
+  const char* update = std::getenv("PHIGS_UPDATE_GOLDEN");
+  return update && std::string(update) == "1";
+}
+
+} // namespace
+
+TEST(DocsPictures, EveryShippedProgramHasAPictureOnEachBackgroundMadeByItsDocumentedCommand) {
+  const std::vector<DocPicture> pictures = picturesIn(sourceDir() / "docs/vtk.md");
+  std::set<std::string> images, programs;
+  for (const DocPicture& p : pictures) {
+    images.insert(fs::path(p.image).filename().string());
+    const bool white = std::find(p.args.begin(), p.args.end(), "white") != p.args.end();
+    for (const std::string& a : p.args)
+      if (a.rfind("structures/", 0) == 0) programs.insert(fs::path(a).filename().string() + (white ? " white" : " black"));
+  }
+  for (const auto& entry : fs::directory_iterator(sourceDir() / "structures"))
+    if (entry.path().extension() == ".phs") {
+      const std::string name = entry.path().filename().string();
+      if (!programs.contains(name + " black") && !programs.contains(name + " white")) {
+        // Only a program that draws nothing (symbolic example 19.1: no primitives) has none.
+        const ScratchRoot root;
+        const CliRun r = phigsCli({"render", "--symbolic", entry.path().string(), "-o", "empty.png"});
+        EXPECT_NE(r.err.find("the picture shows only the background"), std::string::npos) << name << " has no picture";
+        continue;
+      }
+      EXPECT_TRUE(programs.contains(name + " black")) << entry.path();
+      EXPECT_TRUE(programs.contains(name + " white")) << entry.path();
+    }
+  for (const auto& entry : fs::directory_iterator(sourceDir() / "docs/images"))
+    EXPECT_TRUE(images.contains(entry.path().filename().string())) << entry.path() << " is made by no documented command";
+  // The README's picture is one of them.
+  std::ifstream readme(sourceDir() / "README.md");
+  const std::string text((std::istreambuf_iterator<char>(readme)), std::istreambuf_iterator<char>());
+  std::size_t shown = 0;
+  for (const std::string& image : images) shown += text.find("docs/images/" + image) != std::string::npos;
+  EXPECT_GE(shown, 1u);
+}
+
+TEST(DocsPictures, EachPictureInTheDocsIsWhatItsCommandMakes) {
+  const std::vector<DocPicture> pictures = picturesIn(sourceDir() / "docs/vtk.md");
+  ASSERT_GE(pictures.size(), 10u);
+  const std::string scratch = (fs::temp_directory_path() / ("phigs_doc_" + std::to_string(getpid()) + ".png")).string();  // absolute
+  for (const DocPicture& p : pictures) {
+    SCOPED_TRACE(p.image);
+    if (updatingGoldens()) {
+      runDocumented(p, p.image);
+      continue;
+    }
+    const vtk::Image actual = runDocumented(p, scratch);
+    const vtk::Image expected = vtk::readPng((sourceDir() / p.image).string());
+    const vtk::ImageDifference d = vtk::compare(actual, expected);
+    const auto pixels = static_cast<std::size_t>(actual.width) * static_cast<std::size_t>(actual.height);
+    EXPECT_TRUE(d.sameSize);
+    EXPECT_LE(d.differingPixels, pixels / 500) << "regenerate: PHIGS_UPDATE_GOLDEN=1 ctest -R DocsPictures";
+    EXPECT_LE(d.meanAbsoluteDifference, 0.5);
+  }
+  fs::remove(scratch);
+}
+
+TEST(DocsPictures, ShippedProgramsStandOutFromABlackAndAWhiteBackground) {
+  // What "nearly vanishes" means, measured: the share of drawn pixels whose contrast with the
+  // background is below 1.5 (WCAG ratio; dark grey 0.15 on black is 1.4). Aliased pictures,
+  // so that only the programs' own colours count, not blends at edges.
+  for (const auto& entry : fs::directory_iterator(sourceDir() / "structures")) {
+    if (entry.path().extension() != ".phs") continue;
+    for (const std::string background : {"black", "white"}) {
+      SCOPED_TRACE(entry.path().filename().string() + " on " + background);
+      const fs::path cwd = fs::current_path();
+      fs::current_path(fs::temp_directory_path());  // tour.phs writes an archive file
+      const vtk::Image image = render(entry.path().filename().string(), {"--no-antialias", "--symbolic", "--background", background});
+      fs::current_path(cwd);
+      const double b = background == "white" ? 1.0 : 0.0;
+      const Colour bg{b, b, b};
+      std::size_t drawn = 0, faint = 0;
+      for (std::size_t i = 0; i < image.rgb.size(); i += 3) {
+        const Colour c{image.rgb[i] / 255.0, image.rgb[i + 1] / 255.0, image.rgb[i + 2] / 255.0};
+        if (c == bg) continue;
+        ++drawn;
+        faint += contrastRatio(c, bg) < 1.5;
+      }
+      if (drawn == 0 && entry.path().stem() == "example_19_1") continue;  // symbolic: no primitives
+      EXPECT_GT(drawn, 1000u);
+      EXPECT_LT(static_cast<double>(faint), 0.01 * static_cast<double>(drawn)) << faint << " of " << drawn;
+    }
+  }
+}
+
+// ---- The README's commands work as printed
+
+namespace {
+
+/// The `phigs …` lines of the README's sh blocks, comments cut, split into words.
+std::vector<std::vector<std::string>> readmeCommands() {
+  std::ifstream in(sourceDir() / "README.md");
+  std::vector<std::vector<std::string>> out;
+  bool inShell = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("```", 0) == 0) {
+      inShell = line == "```sh";
+      continue;
+    }
+    if (!inShell || line.rfind("phigs ", 0) != 0) continue;
+    if (const auto hash = line.find(" #"); hash != std::string::npos) line.resize(hash);
+    std::istringstream words(line);
+    std::vector<std::string> args;
+    for (std::string w; words >> w;) args.push_back(w);
+    out.push_back(std::vector<std::string>(args.begin() + 1, args.end()));
+  }
+  return out;
+}
+
+} // namespace
+
+TEST(Readme, EveryPhigsCommandItPrintsRunsAsPrintedFromTheRepositoryRoot) {
+  const auto commands = readmeCommands();
+  ASSERT_GE(commands.size(), 8u);
+  const ScratchRoot root;  // what the commands write stays out of the source
+  std::size_t ran = 0;
+  for (const auto& args : commands) {
+    if (args.front() == "view") continue;  // a window until q: test_vtk_view runs it with keys
+    std::string line = "phigs";
+    for (const auto& a : args) line += " " + a;
+    SCOPED_TRACE(line);
+    const CliRun r = phigsCli(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    ++ran;
+  }
+  EXPECT_GE(ran, 8u);
 }

@@ -1,7 +1,7 @@
 // Golden images: whole pictures compared with stored PNGs (MSAA off; a tolerance absorbs
 // rasteriser differences between Mesa versions). PHIGS_UPDATE_GOLDEN=1 rewrites the files,
 // to be reviewed with an image viewer before committing. The pictures of the shipped structure
-// programs are the ones docs/vtk.md shows (docs/images/), so the docs cannot go stale.
+// programs in docs/images are checked by test_vtk_cli (DocsPictures), through the command line.
 #include "vtk_test_support.hpp"
 
 #include <phigs/matrix.hpp>
@@ -130,16 +130,4 @@ TEST(VtkGolden, Example191NumericPutsStructure6sSquareWhereItsCompositeSays) {
   EXPECT_EQ(at(image, 0.15 + 0.065, 0.15), colour4);
   EXPECT_NE(at(image, 0.15 + 0.06, 0.15 + 0.06), colour4);  // outside the diamond's edge
   EXPECT_NE(at(image, 0.15 + 0.076, 0.15), colour4);
-}
-
-TEST(VtkGolden, EveryShippedStructureProgramMatchesItsPictureInTheDocs) {
-  std::vector<fs::path> programs;
-  for (const auto& entry : fs::directory_iterator(sourceDir() / "structures"))
-    if (entry.path().extension() == ".phs") programs.push_back(entry.path());
-  std::sort(programs.begin(), programs.end());
-  ASSERT_FALSE(programs.empty());
-  for (const fs::path& program : programs) {
-    SCOPED_TRACE(program.string());
-    expectGolden(renderProgram(program), sourceDir() / "docs/images" / (program.stem().string() + ".png"));
-  }
 }

@@ -405,3 +405,51 @@ TEST(PhigsView, RRestartsTheProgramFromTheBeginningInAFreshSession) {
   // Fresh session: 3 frames, then the 2 of the new file (element pointer 5: nothing left over).
   EXPECT_EQ(occurrences(viewer.out(), frameLine), 5u) << viewer.out();
 }
+
+TEST(PhigsView, TheReadmesViewCommandsOpenTheirWindowAndQuitWithQ) {
+  std::ifstream readme(std::string(PHIGS_TEST_SOURCE_DIR) + "/README.md");
+  std::size_t ran = 0;
+  for (std::string line; std::getline(readme, line);) {
+    if (line.rfind("phigs view ", 0) != 0) continue;
+    if (const auto hash = line.find(" #"); hash != std::string::npos) line.resize(hash);
+    SCOPED_TRACE(line);
+    std::istringstream words(line.substr(std::string("phigs view ").size()));
+    std::vector<std::string> args;
+    for (std::string w; words >> w;)  // as from the repository root
+      args.push_back(w.rfind("structures/", 0) == 0 ? shipped(w.substr(std::string("structures/").size())) : w);
+    Viewer viewer;
+    viewer.start(args);
+    const std::string window = viewer.window();
+    ASSERT_FALSE(window.empty()) << viewer.describe();
+    key(window, "q");
+    EXPECT_EQ(viewer.exitCode(), 0) << viewer.describe();
+    ++ran;
+  }
+  EXPECT_GE(ran, 1u);
+}
+
+TEST(PhigsView, PEchoesThePickedPrimitiveInTheHighlightColourUntilTheNextPick) {
+  Viewer viewer;
+  viewer.start({writeAnimation(viewer.directory(), 1, 0)});
+  const std::string window = viewer.window();
+  ASSERT_FALSE(window.empty()) << viewer.describe();
+  ASSERT_TRUE(viewer.waitForOutput(endLine)) << viewer.describe();
+  std::system(("xdotool mousemove --window " + window + " 300 300").c_str());
+  key(window, "p");  // over the square
+  ASSERT_TRUE(viewer.waitForOutput("PICK: ")) << viewer.describe();
+  key(window, "s");
+  ASSERT_TRUE(viewer.waitForOutput("SCREENSHOT: phigs-view-1.png\n")) << viewer.describe();
+  std::system(("xdotool mousemove --window " + window + " 20 20").c_str());
+  key(window, "p");  // over the background: nothing, and the echo goes
+  ASSERT_TRUE(viewer.waitForOutput("PICK: ", 2)) << viewer.describe();
+  key(window, "s");
+  ASSERT_TRUE(viewer.waitForOutput("SCREENSHOT: phigs-view-2.png\n")) << viewer.describe();
+  key(window, "q");
+  EXPECT_EQ(viewer.exitCode(), 0) << viewer.describe();
+  const auto picked = phigs::vtk::readPng((viewer.directory() / "phigs-view-1.png").string());
+  const auto after = phigs::vtk::readPng((viewer.directory() / "phigs-view-2.png").string());
+  const std::array<std::uint8_t, 3> orange{255, 140, 0};
+  EXPECT_EQ(picked.at(300, 300), orange) << viewer.describe();
+  EXPECT_EQ(redPixels(picked), 0u);
+  EXPECT_EQ(after.at(300, 300), (std::array<std::uint8_t, 3>{255, 0, 0}));
+}
