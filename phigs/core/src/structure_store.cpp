@@ -291,18 +291,26 @@ bool StructureStore::wouldCreateCycle(StructureId parent,
     // child → … → parent, whose last step makes parent referenced. None exists.
     return false;
   }
-  std::unordered_set<StructureId> seen;
-  std::vector<StructureId> stack;
+  // Depth-first from the new children: is parent among their descendants? Each structure is
+  // visited once, marked with this check's number (the store is not shared between threads).
+  const std::uint64_t mark = ++cycleChecks_;
+  std::vector<const Structure*> stack;
   for (StructureId child : newChildren)
-    if (seen.insert(child).second) stack.push_back(child);
+    if (const Structure* s = find(child); s && s->cycleCheckMark_ != mark) {
+      s->cycleCheckMark_ = mark;
+      stack.push_back(s);
+    }
   while (!stack.empty()) {
-    const StructureId current = stack.back();
+    const Structure* s = stack.back();
     stack.pop_back();
-    if (current == parent) return true;
-    const Structure* s = find(current);
-    if (!s) continue;
-    for (const auto& [next, count] : s->children_)
-      if (seen.insert(next).second) stack.push_back(next);
+    for (const auto& [next, count] : s->children_) {
+      if (next == parent) return true;
+      const Structure* n = find(next);
+      if (n && n->cycleCheckMark_ != mark) {
+        n->cycleCheckMark_ = mark;
+        stack.push_back(n);
+      }
+    }
   }
   return false;
 }

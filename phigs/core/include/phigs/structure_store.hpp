@@ -81,6 +81,9 @@ class Structure {
   std::vector<Matrix4> matrices_;
   Counts children_;  ///< structures this one executes → number of EXECUTE elements
   Counts parents_;   ///< structures executing this one → number of EXECUTE elements
+  /// The cycle check that last reached this structure (StructureStore::wouldCreateCycle marks
+  /// instead of filling a set: a refused EXECUTE costs a walk, not a walk of allocations).
+  mutable std::uint64_t cycleCheckMark_ = 0;
 };
 
 class StructureStore {
@@ -158,6 +161,7 @@ class StructureStore {
   void unreferenceAll(StructureId parent, const Element& e);
 
   std::unordered_map<StructureId, Structure> nodes_;
+  mutable std::uint64_t cycleChecks_ = 0;  ///< numbers the cycle checks (see Structure's mark)
 };
 
 } // namespace phigs
