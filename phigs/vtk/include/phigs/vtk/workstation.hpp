@@ -20,7 +20,8 @@ inline constexpr const char* offscreenType = "vtk-offscreen";
 inline constexpr const char* windowType = "vtk-window";
 
 /// Supersampling factor `phigs render` uses by default (measured in docs/vtk.md: 3 x 3 samples
-/// smooth 1-pixel lines and glyph edges at about 4x the cost of an aliased frame).
+/// give lines and glyph edges 10 coverage levels for about 6x the cost of an aliased picture,
+/// some 0.1 s at 600 x 600).
 inline constexpr int defaultSupersampling = 3;
 
 /// How a VTK workstation is set up when it opens.
