@@ -134,6 +134,48 @@ TEST(Tessellation, AddedVerticesCarryValuesAttachedToTheInput) {
   }
 }
 
+TEST(Tessellation, PentagramsAtCommonAnglesKeepEveryCrossing) {
+  // Squashed or not, mirrored or not, turned by multiples of 15°, 18° or 90°: an edge parallel
+  // to GLU's sweep line with crossings on it lost two of its five crossings in about 4 % of
+  // these when the contours went to GLU as given.
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int wrong = 0;
+  for (int trial = 0; trial < 4000; ++trial) {
+    const double step = std::numbers::pi / (trial % 3 == 0 ? 12 : trial % 3 == 1 ? 10 : 2);
+    const double turn = step * std::floor(u(random) * 24);
+    const bool mirror = u(random) < 0.5;
+    const double cx = u(random) * 10 - 5, cy = u(random) * 10 - 5, r = 0.01 + u(random) * 3;
+    const double squash = trial % 2 ? 1.0 : 0.2 + 0.8 * u(random);
+    Contours star(1);
+    for (int k = 0; k < 5; ++k) {
+      const double a = std::numbers::pi / 2 + k * 0.8 * std::numbers::pi;
+      const double x = r * std::cos(a), y = r * std::sin(a) * squash;
+      const double tx = x * std::cos(turn) - y * std::sin(turn), ty = x * std::sin(turn) + y * std::cos(turn);
+      star[0].emplace_back(cx + (mirror ? -tx : tx), cy + ty);
+    }
+    const Tessellation t = tessellate(star);
+    wrong += t.added.size() != 5 || t.triangles.size() != 15;
+    if (trial % 400 == 0) expectParityFill(star, std::min(cx, cy) - r, std::max(cx, cy) + r);
+  }
+  EXPECT_EQ(wrong, 0);
+}
+
+TEST(Tessellation, AddedVerticesWeighTheFirstInputVertexToo) {
+  // Away from the origin, so that a crossing which forgot input vertex 0 (as GLU's null
+  // "unused source" would, if vertex 0 were passed as a null pointer) lands elsewhere.
+  const Contours bowTie{{{5, 5}, {7, 7}, {7, 5}, {5, 7}}};
+  const Tessellation t = tessellate(bowTie);
+  ASSERT_EQ(t.added.size(), 1u);
+  double sum = 0;
+  for (double w : t.added[0].weight) sum += w;
+  EXPECT_NEAR(sum, 1.0, 1e-6);
+  std::vector<Point2> values(bowTie[0]);
+  phigs::geometry::extendToAddedVertices(t, values);
+  EXPECT_NEAR(values[4].x, 6.0, 1e-6);
+  EXPECT_NEAR(values[4].y, 6.0, 1e-6);
+}
+
 TEST(Tessellation, DegenerateInputGivesNoTrianglesAndNoError) {
   EXPECT_TRUE(tessellate({}).triangles.empty());
   EXPECT_TRUE(tessellate({{{0, 0}, {1, 1}}}).triangles.empty());                 // two points
