@@ -20,7 +20,7 @@ target_include_directories(phigs_vtk PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(phigs_vtk
   PUBLIC phigs_traversal
-  PRIVATE phigs_files $<BUILD_INTERFACE:phigs_warnings> ${VTK_LIBRARIES} OpenGL::EGL X11::X11)
+  PRIVATE phigs_files phigs_geometry $<BUILD_INTERFACE:phigs_warnings> ${VTK_LIBRARIES} OpenGL::EGL X11::X11)
 # VTK's object factories (OpenGL window, interactor style, FreeType) register through autoinit;
 # without it vtkRenderWindow::New() is abstract and renders nothing.
 vtk_module_autoinit(TARGETS phigs_vtk MODULES ${VTK_LIBRARIES})

@@ -143,3 +143,25 @@ TEST(VtkPick, PickAfterAnEditSeesTheEditedNetworkWithoutAnUpdate) {
   EXPECT_FALSE(s.phigs.pick(W1, 0.75, 0.25).value.has_value());
   EXPECT_EQ(*s.phigs.pick(W1, 0.75, 0.75).value, (PickPath{{S1, 6, 7}, {S2, 9, 3}}));
 }
+
+TEST(VtkPick, FillAreasArePickedByTheOddEvenRule) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.addNamesToSet({1});
+    ph.setInteriorStyle(InteriorStyle::Solid);
+    ph.setPickIdentifier(1);
+    std::vector<Point3> star;
+    for (const Point2& p : pentagram(0.5, 0.5, 0.4)) star.emplace_back(p.x, p.y, 0.5);
+    ph.fillArea3(star);  // 4: in front of the square, which is larger than the centre pentagon
+    ph.setPickIdentifier(2);
+    ph.fillArea3({{0.45, 0.45, 0.1}, {0.55, 0.45, 0.1}, {0.55, 0.55, 0.1}, {0.45, 0.55, 0.1}});  // 6
+  });
+  s.phigs.postStructure(W1, S1, 0.5);
+  s.phigs.setPickFilter(W1, include({1}));
+  EXPECT_EQ(*s.phigs.pick(W1, 0.5, 0.8).value, (PickPath{{S1, 1, 4}}));  // a point of the star
+  // In the star's empty centre the square below it is picked, not the star.
+  EXPECT_EQ(*s.phigs.pick(W1, 0.5, 0.5).value, (PickPath{{S1, 2, 6}}));
+  EXPECT_FALSE(s.phigs.pick(W1, 0.5, 0.58).value.has_value());  // centre pentagon, off the square
+  EXPECT_EQ(*s.phigs.pick(W1, 0.5, 0.68).value, (PickPath{{S1, 1, 4}}));
+}

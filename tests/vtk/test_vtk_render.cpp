@@ -167,6 +167,34 @@ TEST(VtkOffscreen, DashesKeepTheirScreenLengthUnderATransformation) {
   EXPECT_EQ(runs(image, 180, white), runs(image, 420, white));
 }
 
+TEST(VtkOffscreen, DashesStayOnTheirLineWhenTheCameraRotates) {
+  // A line rising out of the display surface, seen by a camera turned about it: dashed, every
+  // lit pixel is one of the solid line's (give or take the rasterisation of a cut segment).
+  const auto picture = [](int linetype) {
+    Session s;
+    VtkWorkstation& ws = s.open();
+    s.structure(1, [&](Phigs& ph) {
+      ph.setLinetype(linetype);
+      ph.polyline3({{0.1, 0.3, 0.2}, {0.9, 0.6, 0.8}});
+    });
+    s.phigs.postStructure(W1, StructureId{1}, 0.5);
+    s.phigs.updateWorkstation(W1);
+    ws.rotateCamera(10, 40);
+    return ws.capture();
+  };
+  const Image solid = picture(1), dashed = picture(2);
+  int lit = 0, offTheLine = 0;
+  for (int y = 1; y < 599; ++y)
+    for (int x = 1; x < 599; ++x) {
+      if (dashed.at(x, y) != white) continue;
+      ++lit;
+      offTheLine += count(solid, white, x - 1, y - 1, x + 1, y + 1) == 0;
+    }
+  EXPECT_EQ(offTheLine, 0);
+  EXPECT_GT(lit, 150);
+  EXPECT_LT(lit, count(solid, white) * 4 / 5);  // with gaps
+}
+
 TEST(VtkOffscreen, LinewidthScaleFactorWidensLines) {
   Session s;
   s.open();
@@ -281,6 +309,112 @@ TEST(VtkOffscreen, FillAreaSetLeavesItsHoleEmpty) {
   EXPECT_EQ(count(image, green), 360 * 360 - 120 * 120);
 }
 
+// Odd-even fill: every pixel is compared with the parity rule at its centre. GLU places
+// crossings to about 1e-7 of the area's size, so only a centre within that of an edge could
+// come out either way; none of these shapes has one.
+namespace {
+
+using Contours = std::vector<std::vector<Point2>>;
+
+Image fillAreaSetImage(const Contours& contours) {
+  Session s;
+  s.open();
+  s.structure(1, [&](Phigs& ph) {
+    ph.setInteriorStyle(InteriorStyle::Solid);
+    ph.setInteriorColourIndex(2);
+    if (contours.size() == 1) ph.fillArea(contours[0]);
+    else ph.fillAreaSet(contours);
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  return s.show();
+}
+
+} // namespace
+
+TEST(VtkOddEvenFill, PentagramFillsItsPointsAndLeavesItsCentreEmpty) {
+  const Contours star{pentagram(0.5, 0.5, 0.4)};
+  const Image image = fillAreaSetImage(star);
+  EXPECT_EQ(at(image, 0.5, 0.5), black);  // the centre pentagon: crossed twice
+  EXPECT_EQ(at(image, 0.5, 0.56), black);
+  EXPECT_EQ(at(image, 0.5, 0.8), red);  // the top point
+  const double s36 = std::sin(std::numbers::pi / 5), c36 = std::cos(std::numbers::pi / 5);
+  EXPECT_EQ(at(image, 0.5 - 0.3 * s36, 0.5 - 0.3 * c36), red);    // the point at 234°
+  EXPECT_EQ(at(image, 0.5 + 0.3 * s36, 0.5 + 0.3 * c36), black);  // between the points at 18° and 90°
+  EXPECT_GT(count(image, red), 10000);
+  EXPECT_EQ(parityMismatches(image, star, red), 0);
+}
+
+TEST(VtkOddEvenFill, BowTieFillsItsTwoTrianglesOnly) {
+  // (No pixel centre lies on its diagonals, which cross at (0.5, 0.475).)
+  const Contours bowTie{{{0.2, 0.2}, {0.8, 0.75}, {0.8, 0.2}, {0.2, 0.75}}};
+  const Image image = fillAreaSetImage(bowTie);
+  EXPECT_EQ(at(image, 0.3, 0.475), red);
+  EXPECT_EQ(at(image, 0.7, 0.475), red);
+  EXPECT_EQ(at(image, 0.5, 0.3), black);
+  EXPECT_EQ(at(image, 0.5, 0.65), black);
+  EXPECT_NEAR(count(image, red), 2 * 330 * 180 / 2, 330);  // two triangles, 330 px high, 180 wide
+  EXPECT_EQ(parityMismatches(image, bowTie, red), 0);
+}
+
+TEST(VtkOddEvenFill, HoleIsEmptyWhicheverWayItIsWound) {
+  const auto reversed = [](std::vector<Point2> c) { return std::vector<Point2>(c.rbegin(), c.rend()); };
+  for (const bool sameWinding : {true, false}) {
+    SCOPED_TRACE(sameWinding ? "hole wound as the outer contour" : "hole wound against it");
+    const auto hole = square(0.4, 0.4, 0.6, 0.6);
+    const Contours set{square(0.2, 0.2, 0.8, 0.8), sameWinding ? hole : reversed(hole)};
+    const Image image = fillAreaSetImage(set);
+    EXPECT_EQ(at(image, 0.5, 0.5), black);
+    EXPECT_EQ(at(image, 0.3, 0.3), red);
+    EXPECT_EQ(count(image, red), 360 * 360 - 120 * 120);
+    EXPECT_EQ(parityMismatches(image, set, red), 0);
+  }
+}
+
+TEST(VtkOddEvenFill, IslandInAHoleIsFilled) {
+  const Contours set{square(0.1, 0.1, 0.9, 0.9), square(0.3, 0.3, 0.7, 0.7), square(0.4, 0.4, 0.6, 0.6)};
+  const Image image = fillAreaSetImage(set);
+  EXPECT_EQ(at(image, 0.2, 0.2), red);
+  EXPECT_EQ(at(image, 0.35, 0.5), black);
+  EXPECT_EQ(at(image, 0.5, 0.5), red);
+  EXPECT_EQ(count(image, red), 480 * 480 - 240 * 240 + 120 * 120);
+  EXPECT_EQ(parityMismatches(image, set, red), 0);
+}
+
+TEST(VtkOddEvenFill, OverlapOfTwoCrossingContoursIsEmpty) {
+  const Contours set{square(0.1, 0.1, 0.6, 0.6), square(0.4, 0.4, 0.9, 0.9)};  // both counter-clockwise
+  const Image image = fillAreaSetImage(set);
+  EXPECT_EQ(at(image, 0.2, 0.2), red);
+  EXPECT_EQ(at(image, 0.8, 0.8), red);
+  EXPECT_EQ(at(image, 0.5, 0.5), black);
+  EXPECT_EQ(count(image, red), 2 * (300 * 300 - 120 * 120));
+  EXPECT_EQ(parityMismatches(image, set, red), 0);
+}
+
+TEST(VtkOddEvenFill, FillArea3InATiltedPlanePlacesTheCrossingsOnThePlane) {
+  // The pentagram tilted by 60° about x: its plane's major axis is y, so it is tessellated in
+  // the z-x plane and the five crossings must be carried back onto the tilted plane.
+  const double c = std::cos(std::numbers::pi / 3), s = std::sin(std::numbers::pi / 3);
+  std::vector<Point3> tilted;
+  Contours seen(1);  // what the default (parallel, along z) view shows
+  for (const Point2& p : pentagram(0.5, 0.5, 0.4)) {
+    tilted.emplace_back(p.x, 0.5 + (p.y - 0.5) * c, 0.5 + (p.y - 0.5) * s);
+    seen[0].emplace_back(p.x, 0.5 + (p.y - 0.5) * c);
+  }
+  Session session;
+  session.open();
+  session.structure(1, [&](Phigs& ph) {
+    ph.setInteriorStyle(InteriorStyle::Solid);
+    ph.setInteriorColourIndex(3);
+    ph.fillArea3(tilted);
+  });
+  session.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = session.show();
+  EXPECT_EQ(at(image, 0.5, 0.5), black);
+  EXPECT_EQ(at(image, 0.5, 0.5 + 0.3 * c), green);
+  EXPECT_GT(count(image, green), 5000);
+  EXPECT_EQ(parityMismatches(image, seen, green), 0);
+}
+
 TEST(VtkOffscreen, InteriorStylesHollowSolidAndEmptyWithEdges) {
   Session s;
   s.open();
@@ -308,6 +442,26 @@ TEST(VtkOffscreen, InteriorStylesHollowSolidAndEmptyWithEdges) {
   EXPECT_EQ(at(image, 0.8, 0.2), black);
   EXPECT_EQ(image.at(420, 120), yellow);
   EXPECT_NEAR(count(image, red, 0, 0, 200, 599), 4 * 120, 2);  // hollow: just the boundary
+}
+
+TEST(VtkOffscreen, DashedEdgesAreDrawnOverTheHollowBoundary) {
+  // Boundary and edge lie on the same pixels: the edge must win (it is drawn on the area),
+  // the boundary shows in the edge's gaps. test_vtk_window compares this with GLX.
+  Session s;
+  VtkWorkstation& ws = s.open();
+  hollowAreasWithDashedEdges(s);
+  const Image image = s.show();
+  EXPECT_EQ(ws.backend(), "egl");
+  for (const int row : {100, 400}) {
+    SCOPED_TRACE(row == 100 ? "1 px edges" : "3 px edges");
+    const auto dashes = runs(image, row, yellow);
+    EXPECT_GE(dashes.size(), 20u);  // 400 px at 18 px per period: 22 dashes
+    for (std::size_t i = 1; i + 1 < dashes.size(); ++i) EXPECT_NEAR(dashes[i], 12, 1);
+    const auto gaps = runs(image, row, red);
+    EXPECT_GE(gaps.size(), 20u);
+    for (std::size_t i = 1; i + 1 < gaps.size(); ++i) EXPECT_NEAR(gaps[i], 6, 1);
+    EXPECT_NEAR(count(image, yellow, 0, row, 599, row), 400 * 2 / 3, 12);
+  }
 }
 
 TEST(VtkOffscreen, TextIsDrawnAtItsPositionWithHeightAndUpVector) {
@@ -425,6 +579,37 @@ TEST(VtkOffscreen, ViewClipLimitsClipWhereTheIndicatorsSaySo) {
   EXPECT_EQ(at(image, 0.4, 0.2), red);
   EXPECT_EQ(at(image, 0.6, 0.2), black);
   EXPECT_EQ(at(image, 0.6, 0.7), green);
+}
+
+TEST(VtkPerspective, LineAndAreaReachingBehindTheEyeAreDrawnUpToTheNearClip) {
+  Session s;
+  s.open();
+  ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 1, perspectiveView()), ErrorCode::None);
+  s.structure(1, [](Phigs& ph) {
+    ph.setViewIndex(1);
+    // A line beside the eye, from in front (z = −1) to behind it (z = 4): on screen it runs
+    // from NPC (2/3, 0.6) out through the right edge at (1, 0.8).
+    ph.setPolylineColourIndex(3);
+    ph.polyline3({{0.5, 0.3, -1}, {0.5, 0.3, 4}});
+    // A floor below the eye reaching behind it: a trapezoid from NPC y 0.386 down to the bottom.
+    ph.setInteriorStyle(InteriorStyle::Solid);
+    ph.setInteriorColourIndex(2);
+    ph.fillArea3({{-0.6, -0.4, -1.5}, {0.6, -0.4, -1.5}, {0.6, -0.4, 4}, {-0.6, -0.4, 4}});
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  const auto near = [&](int x, int y, const Rgb& colour) { return count(image, colour, x - 2, y - 2, x + 2, y + 2) > 0; };
+  EXPECT_TRUE(near(400, 360, green));  // z = −1
+  EXPECT_TRUE(near(450, 390, green));  // z = 0
+  EXPECT_TRUE(near(525, 435, green));  // z = 2/3
+  EXPECT_NEAR(count(image, green), 200, 6);  // one pixel per column from x = 400 to the edge
+  // The part behind the eye would project mirrored, from (2/3, 0.6) back towards (1/4, 0.35).
+  EXPECT_EQ(count(image, green, 0, 0, 396, 599), 0);
+  EXPECT_EQ(at(image, 0.5, 0.2), red);
+  EXPECT_EQ(at(image, 0.02, 0.04), red);  // z ≈ 1.2: the floor has spread past the sides
+  EXPECT_EQ(at(image, 0.1, 0.3), black);  // beside the floor (its sides are at x = 0.2, 0.8 there)
+  EXPECT_EQ(count(image, red, 0, 236, 599, 599), 0);  // nothing above its far edge (y = 231.4)
+  EXPECT_GT(count(image, red, 0, 0, 599, 228), 100000);
 }
 
 TEST(VtkOffscreen, InvisibilityFilterHidesAndHighlightingFilterHighlights) {

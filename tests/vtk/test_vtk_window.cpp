@@ -1,8 +1,11 @@
 // The interactive vtk-window workstation. Needs an X display: CTest runs this executable
-// under `xvfb-run -a` (see CMakeLists.txt); the rest of the VTK tests need no display.
+// under `xvfb-run -a` (see CMakeLists.txt); the rest of the VTK tests need no display. The
+// display also lets the offscreen workstation take its GLX path, compared here with EGL.
 #include "vtk_test_support.hpp"
 
 #include <phigs/matrix.hpp>
+
+#include <cstdlib>
 
 using namespace phigs;
 using namespace phigs::vtk;
@@ -87,4 +90,27 @@ TEST(VtkWindow, ProcessEventsReturnsAfterItsTime) {
   ws.processEvents(30);
   EXPECT_FALSE(ws.closedByUser());
   EXPECT_EQ(at(ws.capture(), 0.5, 0.5), red);
+}
+
+TEST(VtkOffscreen, GlxDrawsDashedEdgesOverAHollowBoundaryExactlyAsEgl) {
+  // The two offscreen paths (PHIGS_VTK_OFFSCREEN chooses) must give the same pixels where an
+  // edge and the hollow boundary coincide: the edge on top, the boundary in its gaps.
+  const auto picture = [](const char* path) {
+    EXPECT_EQ(setenv("PHIGS_VTK_OFFSCREEN", path, 1), 0);
+    Session s;
+    VtkWorkstation& ws = s.open();
+    unsetenv("PHIGS_VTK_OFFSCREEN");
+    EXPECT_EQ(ws.backend(), path);
+    hollowAreasWithDashedEdges(s);
+    return s.show();
+  };
+  const Image glx = picture("glx");
+  const Image egl = picture("egl");
+  for (const Image* image : {&glx, &egl})
+    for (const int row : {100, 400}) {
+      EXPECT_GE(runs(*image, row, yellow).size(), 20u);
+      EXPECT_GE(runs(*image, row, red).size(), 20u);
+    }
+  EXPECT_EQ(compare(glx, egl, 0).differingPixels, 0u);
+  EXPECT_EQ(glx.rgb, egl.rgb);
 }

@@ -1,11 +1,13 @@
 #pragma once
 // Helpers shared by the VTK workstation tests: a session with offscreen workstations, pixel
 // lookups in NPC terms, and pixel counting.
+#include <phigs/matrix.hpp>
 #include <phigs/vtk/workstation.hpp>
 
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <string>
@@ -82,6 +84,78 @@ inline std::vector<int> runs(const Image& image, int y, const Rgb& colour) {
 
 inline std::vector<Point2> square(double x0, double y0, double x1, double y1) {
   return {{x0, y0}, {x1, y0}, {x1, y1}, {x0, y1}};
+}
+
+/// Structure 1: HOLLOW squares (red boundary) with dashed yellow edges on top, 1 and 3 px wide;
+/// the lower one's bottom side is row 100, the upper one's row 400, from x = 100 to 500.
+inline void hollowAreasWithDashedEdges(Session& s) {
+  s.structure(1, [](Phigs& ph) {
+    ph.setInteriorStyle(InteriorStyle::Hollow);
+    ph.setInteriorColourIndex(2);
+    ph.setEdgeFlag(EdgeFlag::On);
+    ph.setEdgeColourIndex(5);
+    ph.setEdgetype(2);
+    const auto pixel = [](int i) { return (i + 0.5) / 600.0; };
+    ph.fillArea(square(pixel(100), pixel(100), pixel(500), pixel(250)));
+    ph.setEdgewidthScaleFactor(3);
+    ph.fillArea(square(pixel(100), pixel(400), pixel(500), pixel(550)));
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+}
+
+/// A perspective view looking down −z (VRC = WC), the projection reference point at
+/// (0, 0, 2), the window [−1, 1]² on the view plane z = 0 filling NPC, back plane z = −2 and
+/// front plane z = 1.9 (NPC z 0 and 1). A point (x, y, z) in front of the PRP lands at NPC
+/// (0.5 + x / (2 − z), 0.5 + y / (2 − z)); a point behind it (z > 2) is not visible.
+inline ViewRepresentation3 perspectiveView() {
+  ViewMapping3 mapping;
+  mapping.umin = mapping.vmin = -1;
+  mapping.umax = mapping.vmax = 1;
+  mapping.projection = ProjectionType::Perspective;
+  mapping.projectionReferencePoint = {0, 0, 2};
+  mapping.viewPlaneDistance = 0;
+  mapping.backPlaneDistance = -2;
+  mapping.frontPlaneDistance = 1.9;
+  const auto m = evaluateViewMappingMatrix3(mapping);
+  EXPECT_EQ(m.error, ErrorCode::None);
+  ViewRepresentation3 view;
+  view.mapping = m.value;
+  return view;
+}
+
+/// A five-pointed star drawn in one stroke (each vertex joined to the next but one), centred at
+/// (cx, cy), its first point straight up: self-intersecting, its centre pentagon outside by
+/// the odd-even rule.
+inline std::vector<Point2> pentagram(double cx, double cy, double radius) {
+  std::vector<Point2> out;
+  for (int k = 0; k < 5; ++k) {
+    const double a = 1.5707963267948966 + k * 2.5132741228718345;  // 90° + k · 144°
+    out.emplace_back(cx + radius * std::cos(a), cy + radius * std::sin(a));
+  }
+  return out;
+}
+
+/// PHIGS's fill rule, by its definition: a ray from p crosses the contours an odd number of times.
+inline bool insideOddEven(const std::vector<std::vector<Point2>>& contours, Point2 p) {
+  bool in = false;
+  for (const auto& c : contours)
+    for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++)
+      if ((c[i].y > p.y) != (c[j].y > p.y) &&
+          p.x < (c[j].x - c[i].x) * (p.y - c[i].y) / (c[j].y - c[i].y) + c[i].x)
+        in = !in;
+  return in;
+}
+
+/// Pixels whose colour disagrees with the odd-even rule at their centre (NPC = pixel / size):
+/// `colour` inside, anything else outside.
+inline int parityMismatches(const Image& image, const std::vector<std::vector<Point2>>& contours, const Rgb& colour) {
+  int n = 0;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x) {
+      const Point2 centre((x + 0.5) / image.width, (y + 0.5) / image.height);
+      n += (image.at(x, y) == colour) != insideOddEven(contours, centre);
+    }
+  return n;
 }
 
 } // namespace phigs::vtk::testing

@@ -2,12 +2,11 @@
 
 #include <phigs/traversal_size.hpp>
 
+#include <phigs/geometry/tessellation.hpp>
+
 #include <vtkCellArray.h>
-#include <vtkIdList.h>
 #include <vtkNew.h>
-#include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkContourTriangulator.h>
 #include <vtkTriangleFilter.h>
 #include <vtkVectorText.h>
 
@@ -32,6 +31,11 @@ constexpr double dotHalfSize = 1.5;
 /// Lines are lifted this far towards the viewer so that edges and markers drawn on a fill
 /// area at the same depth stay visible (the fill is not "later" in a z-buffer).
 constexpr float lineLift = 0.05f;
+/// The HOLLOW boundary lies this far towards the viewer, below the edge drawn on it (at
+/// lineLift): where both are drawn the edge wins the depth test by about 400 steps of a
+/// 24-bit buffer, whatever the rasteriser does with equal depths (the EGL and GLX paths broke
+/// such ties differently).
+constexpr float boundaryLift = lineLift / 2;
 /// Painter's order among coplanar primitives of one network (PHIGS without HLHSR draws later
 /// over earlier): each primitive is lifted this far towards the viewer per traversal step.
 /// Coplanar areas then differ by a few depth-buffer steps (a 24-bit buffer over about a
@@ -51,25 +55,62 @@ std::span<const double> dashPattern(int linetype) {
   }
 }
 
+/// Primitives are clipped before the perspective divide at w = nearW, just in front of the
+/// projection reference point (the PHIGS mapping has w = 1 on the back plane, so this is a
+/// millionth of the PRP's distance to it), and at the front of the view's clip box.
+constexpr double nearW = 1e-6;
+
+bool finite(const glm::dvec4& r) {
+  return std::isfinite(r.x) && std::isfinite(r.y) && std::isfinite(r.z) && std::isfinite(r.w);
+}
+
+/// Signed distances of a homogeneous point from the two clipping planes (kept where ≥ 0).
+std::array<double, 2> clipDistances(const glm::dvec4& r, double front) { return {r.w - nearW, front * r.w - r.z}; }
+
+/// The parameter interval [t0, t1] of the segment a→b kept by both planes; false if none.
+bool clipSegment(const glm::dvec4& a, const glm::dvec4& b, double front, double& t0, double& t1) {
+  const auto da = clipDistances(a, front), db = clipDistances(b, front);
+  t0 = 0;
+  t1 = 1;
+  for (std::size_t k = 0; k < 2; ++k) {
+    if (da[k] < 0 && db[k] < 0) return false;
+    if (da[k] < 0) t0 = std::max(t0, da[k] / (da[k] - db[k]));
+    else if (db[k] < 0) t1 = std::min(t1, da[k] / (da[k] - db[k]));
+  }
+  return t0 <= t1;
+}
+
+/// A normal of the plane of an area. Newell's vector (the area-weighted normal) is the robust
+/// choice unless the signed areas of its parts cancel, as the two lobes of a bow tie do; then
+/// the plane through three spread-out points.
+Vector3 planeNormal(const std::vector<std::vector<Point3>>& sets) {
+  Vector3 newell(0.0);
+  const Point3* first = nullptr;
+  for (const auto& s : sets)
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const Point3& a = s[i];
+      const Point3& b = s[(i + 1) % s.size()];
+      newell += Vector3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+      if (!first) first = &a;
+    }
+  if (!first) return newell;
+  Point3 far = *first;
+  for (const auto& s : sets)
+    for (const Point3& p : s)
+      if (glm::length(p - *first) > glm::length(far - *first)) far = p;
+  const Vector3 axis = far - *first;
+  Vector3 best(0.0);
+  for (const auto& s : sets)
+    for (const Point3& p : s) {
+      const Vector3 c = glm::cross(axis, p - *first);
+      if (glm::length(c) > glm::length(best)) best = c;
+    }
+  // |newell| is twice the net area; compare it with the spread of the points.
+  return glm::length(newell) > 1e-9 * glm::length(best) ? newell : best;
+}
+
 std::uint8_t toByte(double c) {
   return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0, 1.0) * 255.0));
-}
-
-/// Shoelace area of a 2D contour (positive = counter-clockwise).
-double signedArea(const std::vector<Point2>& c) {
-  double a = 0;
-  for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++) a += c[j].x * c[i].y - c[i].x * c[j].y;
-  return a / 2;
-}
-
-bool inside(const Point2& p, const std::vector<Point2>& c) {
-  bool in = false;
-  for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++) {
-    if ((c[i].y > p.y) != (c[j].y > p.y) &&
-        p.x < (c[j].x - c[i].x) * (p.y - c[i].y) / (c[j].y - c[i].y) + c[i].x)
-      in = !in;
-  }
-  return in;
 }
 
 } // namespace
@@ -126,66 +167,24 @@ const GeometryCache::Triangulation& GeometryCache::triangulate(
 
   Triangulation t;
   t.points = flat;
-  // The plane of the area: Newell's normal over all contours; project along its major axis.
-  Vector3 normal(0.0);
-  for (const auto& s : sets)
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      const Point3& a = s[i];
-      const Point3& b = s[(i + 1) % s.size()];
-      normal += Vector3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
-    }
-  const Vector3 n = glm::abs(normal);
+  t.vertices = std::move(flat);
+  // The plane of the area; project along its major axis (an affine map of the plane, so the
+  // odd-even region and the crossings' weights carry over).
+  const Vector3 n = glm::abs(planeNormal(sets));
   if (n.x + n.y + n.z > 1e-300) {
     const int axis = n.x >= n.y && n.x >= n.z ? 0 : (n.y >= n.z ? 1 : 2);
     const int u = (axis + 1) % 3, v = (axis + 2) % 3;
     std::vector<std::vector<Point2>> contours;
+    contours.reserve(sets.size());
     for (const auto& s : sets) {
       std::vector<Point2> c;
+      c.reserve(s.size());
       for (const Point3& p : s) c.emplace_back(p[u], p[v]);
       contours.push_back(std::move(c));
     }
-    vtkNew<vtkPoints> points;
-    for (const auto& c : contours)
-      for (const Point2& p : c) points->InsertNextPoint(p.x, p.y, 0.0);
-    vtkNew<vtkCellArray> triangles;
-    if (contours.size() == 1) {
-      vtkNew<vtkIdList> ids;
-      for (vtkIdType i = 0; i < static_cast<vtkIdType>(contours[0].size()); ++i) ids->InsertNextId(i);
-      vtkContourTriangulator::TriangulatePolygon(ids, points, triangles);
-    } else {
-      // Even-odd rule: a contour inside an odd number of others is a hole. The triangulator
-      // tells holes by winding, so wind outer contours counter-clockwise and holes clockwise.
-      vtkNew<vtkPolyData> data;
-      vtkNew<vtkCellArray> lines;
-      vtkIdType base = 0;
-      for (std::size_t i = 0; i < contours.size(); ++i) {
-        const auto& c = contours[i];
-        const auto size = static_cast<vtkIdType>(c.size());
-        if (size >= 3) {
-          int depth = 0;
-          for (std::size_t j = 0; j < contours.size(); ++j)
-            if (j != i && contours[j].size() >= 3 && inside(c[0], contours[j])) ++depth;
-          const bool wantCcw = depth % 2 == 0;
-          const bool ccw = signedArea(c) > 0;
-          for (vtkIdType k = 0; k < size; ++k) {
-            vtkIdType a = base + k, b = base + (k + 1) % size;
-            if (wantCcw != ccw) std::swap(a, b);
-            const vtkIdType seg[2] = {a, b};
-            lines->InsertNextCell(2, seg);
-          }
-        }
-        base += size;
-      }
-      data->SetPoints(points);
-      data->SetLines(lines);
-      const double up[3] = {0, 0, 1};
-      vtkContourTriangulator::TriangulateContours(data, 0, lines->GetNumberOfCells(), triangles, up);
-    }
-    const vtkIdType* ids = nullptr;
-    vtkIdType count = 0;
-    for (triangles->InitTraversal(); triangles->GetNextCell(count, ids);)
-      if (count == 3)
-        for (int k = 0; k < 3; ++k) t.triangles.push_back(static_cast<std::int32_t>(ids[k]));
+    geometry::Tessellation tessellation = geometry::tessellate(contours, geometry::WindingRule::OddEven);
+    geometry::extendToAddedVertices(tessellation, t.vertices);  // crossings placed on the area
+    t.triangles = std::move(tessellation.triangles);
   }
   auto [it, inserted] = triangulations_.insert_or_assign(element, std::move(t));
   return it->second;
@@ -260,21 +259,38 @@ void SceneBuilder::execute(const TraversalContext&, StructureId child, const Tra
   visited_.push_back(child);
 }
 
-const Matrix4& SceneBuilder::viewDevice(int view) {
+const SceneBuilder::ViewDevice& SceneBuilder::viewDevice(int view) {
   auto it = viewDevice_.find(view);
   if (it == viewDevice_.end()) {
     const ViewRepresentation3& v = setup_.workstation->view(view);
     // p_NPC = Map · Ori · C · p, then the workstation transformation to device pixels.
-    it = viewDevice_.emplace(view, device_ * v.mapping * v.orientation).first;
+    const ClipBox box = clipBox(*setup_.workstation, view, setup_.width, setup_.height);
+    it = viewDevice_.emplace(view, ViewDevice{device_ * v.mapping * v.orientation, box.max[2]}).first;
   }
   return it->second;
 }
 
 bool SceneBuilder::project(const Matrix4& m, const Point3& p, Projected& out) const {
-  const glm::dvec4 r = m * glm::dvec4(p, 1.0);
-  if (!(r.w > 1e-12)) return false;  // behind the projection reference point
-  out = {static_cast<float>(r.x / r.w), static_cast<float>(r.y / r.w), static_cast<float>(r.z / r.w + currentLift_)};
+  const Homogeneous r = m * Homogeneous(p, 1.0);
+  if (!(r.w >= nearW) || !finite(r)) return false;  // behind the projection reference point
+  out = divide(r);
   return true;
+}
+
+bool SceneBuilder::transform(const Matrix4& m, const std::vector<Point3>& points, std::vector<Homogeneous>& out) {
+  out.resize(points.size());
+  bool ok = true;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    out[i] = m * Homogeneous(points[i], 1.0);
+    ok = ok && finite(out[i]);
+  }
+  return ok;
+}
+
+bool SceneBuilder::kept(const Homogeneous& r) const noexcept { return r.w >= nearW && r.z <= front_ * r.w; }
+
+SceneBuilder::Projected SceneBuilder::divide(const Homogeneous& r) const noexcept {
+  return {static_cast<float>(r.x / r.w), static_cast<float>(r.y / r.w), static_cast<float>(r.z / r.w + currentLift_)};
 }
 
 std::int32_t SceneBuilder::addRecord(const TraversalContext& at, const TraversalState& state) {
@@ -328,10 +344,10 @@ void SceneBuilder::addCell(Chunk& c, const Projected* pts, std::size_t n, bool c
 
 void SceneBuilder::addPolyline(const BatchKey& key, std::int32_t record,
                                const std::vector<Projected>& input, int linetype, bool closed,
-                               const Colour& colour) {
+                               const Colour& colour, float lift) {
   if (input.size() < 2) return;
   std::vector<Projected> pts = input;
-  for (auto& p : pts) p.z += lineLift;
+  for (auto& p : pts) p.z += lift;
   Chunk& c = chunkFor(key, record);
   const std::span<const double> pattern = dashPattern(linetype);
   if (pattern.empty()) {
@@ -371,6 +387,87 @@ void SceneBuilder::addPolyline(const BatchKey& key, std::int32_t record,
   if (on && run.size() >= 2) addCell(c, run.data(), run.size(), false, colour, record);
 }
 
+void SceneBuilder::addClippedPolyline(const BatchKey& key, std::int32_t record, const Homogeneous* pts,
+                                      std::size_t n, int linetype, bool closed, const Colour& colour,
+                                      float lift) {
+  if (n < 2) return;
+  closed = closed && n > 2;
+  std::size_t first = n;  // a vertex the clipping removes, if any
+  for (std::size_t i = 0; i < n && first == n; ++i)
+    if (!kept(pts[i])) first = i;
+  if (first == n) {  // all kept: the kept region is convex, so the whole polyline is
+    projected_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) projected_[i] = divide(pts[i]);
+    return addPolyline(key, record, projected_, linetype, closed, colour, lift);
+  }
+  // Cut into the visible runs; a closed one is walked from a removed vertex, so no run wraps.
+  const std::size_t start = closed ? first : 0;
+  const std::size_t segments = closed ? n : n - 1;
+  run_.clear();
+  const auto flush = [&] {
+    if (run_.size() >= 2) addPolyline(key, record, run_, linetype, false, colour, lift);
+    run_.clear();
+  };
+  for (std::size_t k = 0; k < segments; ++k) {
+    const Homogeneous& a = pts[(start + k) % n];
+    const Homogeneous& b = pts[(start + k + 1) % n];
+    double t0 = 0, t1 = 1;
+    if (!clipSegment(a, b, front_, t0, t1)) {
+      flush();
+      continue;
+    }
+    if (t0 > 0 || run_.empty()) {
+      flush();
+      run_.push_back(divide(a + t0 * (b - a)));
+    }
+    run_.push_back(divide(t1 < 1 ? a + t1 * (b - a) : b));
+    if (t1 < 1) flush();
+  }
+  flush();
+}
+
+void SceneBuilder::addClippedTriangles(const BatchKey& key, std::int32_t record,
+                                       const std::vector<Homogeneous>& pts,
+                                       const std::vector<std::int32_t>& triangles, const Colour& colour) {
+  if (std::all_of(pts.begin(), pts.end(), [this](const Homogeneous& r) { return kept(r); })) {
+    projected_.resize(pts.size());
+    for (std::size_t i = 0; i < pts.size(); ++i) projected_[i] = divide(pts[i]);
+    return addTriangles(key, record, projected_, triangles, colour);
+  }
+  // Sutherland–Hodgman per triangle: the union of the clipped triangles is the clipped area,
+  // the odd-even region included, and the element's cached tessellation stays valid.
+  clipped_.clear();
+  std::vector<std::int32_t> out;
+  std::array<Homogeneous, 5> polygon{}, next{};
+  for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
+    std::size_t size = 3;
+    for (std::size_t k = 0; k < 3; ++k) polygon[k] = pts[static_cast<std::size_t>(triangles[t + k])];
+    for (std::size_t plane = 0; plane < 2 && size > 0; ++plane) {
+      std::size_t inside = 0;
+      for (std::size_t i = 0; i < size; ++i) {
+        const Homogeneous& a = polygon[i];
+        const Homogeneous& b = polygon[(i + 1) % size];
+        const double da = clipDistances(a, front_)[plane], db = clipDistances(b, front_)[plane];
+        if (da >= 0) next[inside++] = a;
+        if ((da >= 0) != (db >= 0)) next[inside++] = a + (da / (da - db)) * (b - a);
+      }
+      size = inside;  // a triangle cut by one plane has at most 4 vertices, by two at most 5
+      polygon = next;
+    }
+    if (size < 3) continue;
+    const auto base = static_cast<std::int32_t>(clipped_.size());
+    clipped_.insert(clipped_.end(), polygon.begin(), polygon.begin() + static_cast<std::ptrdiff_t>(size));
+    for (std::size_t k = 1; k + 1 < size; ++k) {  // a fan: the clipped polygon is convex
+      out.push_back(base);
+      out.push_back(base + static_cast<std::int32_t>(k));
+      out.push_back(base + static_cast<std::int32_t>(k + 1));
+    }
+  }
+  projected_.resize(clipped_.size());
+  for (std::size_t i = 0; i < clipped_.size(); ++i) projected_[i] = divide(clipped_[i]);
+  addTriangles(key, record, projected_, out, colour);
+}
+
 void SceneBuilder::addTriangles(const BatchKey& key, std::int32_t record,
                                 const std::vector<Projected>& pts,
                                 const std::vector<std::int32_t>& triangles, const Colour& colour) {
@@ -401,8 +498,9 @@ void SceneBuilder::addMarkers(std::int32_t record, const Matrix4& m, const std::
   const BatchKey lines{BatchKind::Lines, 1.0f, s.viewIndex};
   const BatchKey fills{BatchKind::Triangles, 1.0f, s.viewIndex};
   for (const Point3& p : points) {
-    Projected c{};
-    if (!project(m, p, c)) continue;
+    const Homogeneous r = m * Homogeneous(p, 1.0);
+    if (!finite(r) || !kept(r)) continue;  // each marker on its own: behind the eye, dropped
+    const Projected c = divide(r);
     const auto fx = [&](double dx) { return static_cast<float>(c.x + dx); };
     const auto fy = [&](double dy) { return static_cast<float>(c.y + dy); };
     const float z = c.z + lineLift;
@@ -444,32 +542,45 @@ void SceneBuilder::addFill(std::int32_t record, const Element& e, const Matrix4&
                            const std::vector<std::vector<Point3>>& sets, const TraversalState& s,
                            bool highlight) {
   const Workstation& ws = *setup_.workstation;
-  std::vector<std::vector<Projected>> projected;
-  for (const auto& set : sets) {
-    std::vector<Projected> pts(set.size());
-    for (std::size_t i = 0; i < set.size(); ++i)
-      if (!project(m, set[i], pts[i])) return;
-    projected.push_back(std::move(pts));
-  }
+  const bool edges = s.edgeFlag == EdgeFlag::On;
+  if (s.interiorStyle == InteriorStyle::Empty && !edges) return;
+  // The contours before the divide, one after the other (the triangulation's first vertices).
+  homogeneous_.clear();
+  for (const auto& set : sets)
+    for (const Point3& p : set) {
+      homogeneous_.push_back(m * Homogeneous(p, 1.0));
+      if (!finite(homogeneous_.back())) return;
+    }
+  const auto eachContour = [&](const auto& draw) {
+    std::size_t base = 0;
+    for (const auto& set : sets) {
+      draw(homogeneous_.data() + base, set.size());
+      base += set.size();
+    }
+  };
   const Colour interior = highlight ? setup_.highlight : ws.realizedColour(s.interiorColourIndex);
   switch (s.interiorStyle) {
     case InteriorStyle::Empty: break;
-    case InteriorStyle::Hollow:  // the boundary, in the interior colour
-      for (const auto& pts : projected)
-        addPolyline({BatchKind::Lines, 1.0f, s.viewIndex}, record, pts, 1, true, interior);
+    case InteriorStyle::Hollow:  // the boundary, in the interior colour, under any edge
+      eachContour([&](const Homogeneous* pts, std::size_t n) {
+        addClippedPolyline({BatchKind::Lines, 1.0f, s.viewIndex}, record, pts, n, 1, true, interior, boundaryLift);
+      });
       break;
     default: {  // SOLID; PATTERN and HATCH are drawn solid by this workstation
       const auto& tri = cache_.triangulate(&e, sets);
-      std::vector<Projected> flat;
-      for (const auto& pts : projected) flat.insert(flat.end(), pts.begin(), pts.end());
-      addTriangles({BatchKind::Triangles, 1.0f, s.viewIndex}, record, flat, tri.triangles, interior);
+      for (std::size_t i = homogeneous_.size(); i < tri.vertices.size(); ++i) {
+        homogeneous_.push_back(m * Homogeneous(tri.vertices[i], 1.0));
+        if (!finite(homogeneous_.back())) return;
+      }
+      addClippedTriangles({BatchKind::Triangles, 1.0f, s.viewIndex}, record, homogeneous_, tri.triangles, interior);
     }
   }
-  if (s.edgeFlag == EdgeFlag::On) {
+  if (edges) {
     const Colour edge = highlight ? setup_.highlight : ws.realizedColour(s.edgeColourIndex);
     const auto width = static_cast<float>(std::max(1.0, s.edgewidthScaleFactor));
-    for (const auto& pts : projected)
-      addPolyline({BatchKind::Lines, width, s.viewIndex}, record, pts, s.edgetype, true, edge);
+    eachContour([&](const Homogeneous* pts, std::size_t n) {
+      addClippedPolyline({BatchKind::Lines, width, s.viewIndex}, record, pts, n, s.edgetype, true, edge, lineLift);
+    });
   }
 }
 
@@ -517,16 +628,16 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
   const Workstation& ws = *setup_.workstation;
   if (ws.invisibilityFilter().eligible(s.nameSet)) return;  // invisible: not drawn, not pickable
   const bool highlight = ws.highlightingFilter().eligible(s.nameSet);
-  const Matrix4 m = viewDevice(s.viewIndex) * s.composite();
+  const ViewDevice& view = viewDevice(s.viewIndex);
+  const Matrix4 m = view.matrix * s.composite();
+  front_ = view.front;
   const std::int32_t record = addRecord(at, s);
   const auto colourOf = [&](int index) { return highlight ? setup_.highlight : ws.realizedColour(index); };
   const auto polyline = [&](const std::vector<Point3>& points) {
-    std::vector<Projected> pts(points.size());
-    for (std::size_t i = 0; i < points.size(); ++i)
-      if (!project(m, points[i], pts[i])) return;
+    if (!transform(m, points, homogeneous_)) return;
     const auto width = static_cast<float>(std::max(1.0, s.linewidthScaleFactor));
-    addPolyline({BatchKind::Lines, width, s.viewIndex}, record, pts, s.linetype, false,
-                colourOf(s.polylineColourIndex));
+    addClippedPolyline({BatchKind::Lines, width, s.viewIndex}, record, homogeneous_.data(), homogeneous_.size(),
+                       s.linetype, false, colourOf(s.polylineColourIndex), lineLift);
   };
   const auto lift = [](const auto& points2) {
     std::vector<Point3> out;

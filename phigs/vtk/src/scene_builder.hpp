@@ -6,6 +6,8 @@
 #include <phigs/vtk/workstation.hpp>
 #include <phigs/workstation.hpp>
 
+#include <glm/vec4.hpp>
+
 #include <compare>
 #include <cstdint>
 #include <map>
@@ -84,15 +86,17 @@ ClipBox clipBox(const Workstation& ws, int view, int width, int height);
 class GeometryCache {
  public:
   struct Triangulation {
-    std::vector<Point3> points;       // the element's points, flattened (validates the entry)
-    std::vector<std::int32_t> triangles;  // indices into points
+    std::vector<Point3> points;    // the element's points, flattened (validates the entry)
+    std::vector<Point3> vertices;  // points, then the crossings the tessellator added (MC)
+    std::vector<std::int32_t> triangles;  // indices into vertices
   };
   struct Glyph {
     std::vector<Point2> points;
     std::vector<std::int32_t> triangles;
     double advance = 0.6;
   };
-  /// The triangles of a (possibly concave, possibly holed) planar area; cached per element.
+  /// The triangles that fill a planar area by the odd-even rule (concave, self-intersecting,
+  /// holed, crossing contours); cached per element.
   const Triangulation& triangulate(const void* element, const std::vector<std::vector<Point3>>& sets);
   /// A character of the stroke font, about one unit high.
   const Glyph& glyph(char c);
@@ -123,12 +127,31 @@ class SceneBuilder : public TraversalObserver {
   struct Projected {
     float x, y, z;
   };
-  const Matrix4& viewDevice(int view);
+  /// A view's MC-independent part: NPC·view matrices then the workstation transformation, and
+  /// the device z of the front of its clip box (front clipping plane or workstation window).
+  struct ViewDevice {
+    Matrix4 matrix;
+    double front = 0;
+  };
+  using Homogeneous = glm::dvec4;
+  const ViewDevice& viewDevice(int view);
   bool project(const Matrix4& m, const Point3& p, Projected& out) const;  // adds the lift
+  /// m·p for each point into `out`; false if one of them is not finite.
+  static bool transform(const Matrix4& m, const std::vector<Point3>& points, std::vector<Homogeneous>& out);
+  /// Kept by the clipping before the perspective divide: in front of the projection reference
+  /// point and behind the front of the clip box.
+  bool kept(const Homogeneous& r) const noexcept;
+  Projected divide(const Homogeneous& r) const noexcept;  // adds the lift
+  /// A polyline given before the divide, cut at the clipping planes into its visible runs.
+  void addClippedPolyline(const BatchKey& key, std::int32_t record, const Homogeneous* pts, std::size_t n,
+                          int linetype, bool closed, const Colour& colour, float lift);
+  /// Triangles given before the divide, each clipped at the clipping planes.
+  void addClippedTriangles(const BatchKey& key, std::int32_t record, const std::vector<Homogeneous>& pts,
+                           const std::vector<std::int32_t>& triangles, const Colour& colour);
   std::int32_t addRecord(const TraversalContext& at, const TraversalState& state);
   Chunk& chunkFor(const BatchKey& key, std::int32_t record);
   void addPolyline(const BatchKey& key, std::int32_t record, const std::vector<Projected>& pts,
-                   int linetype, bool closed, const Colour& colour);
+                   int linetype, bool closed, const Colour& colour, float lift);
   void addCell(Chunk& c, const Projected* pts, std::size_t n, bool closed, const Colour& colour,
                std::int32_t record);
   void addTriangles(const BatchKey& key, std::int32_t record, const std::vector<Projected>& pts,
@@ -145,7 +168,11 @@ class SceneBuilder : public TraversalObserver {
   GeometryCache& cache_;
   std::uint64_t work_ = 0;
   Matrix4 device_{1.0};
-  std::map<int, Matrix4> viewDevice_;
+  std::map<int, ViewDevice> viewDevice_;
+  double front_ = 0;  // the front clip of the current primitive's view (device z)
+  // Scratch buffers reused from primitive to primitive.
+  std::vector<Homogeneous> homogeneous_, clipped_;
+  std::vector<Projected> projected_, run_;
   RootScene scene_;
   std::vector<StructureId> visited_;
   std::size_t lastNameSet_ = 0;

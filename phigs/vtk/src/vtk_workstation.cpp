@@ -713,6 +713,7 @@ std::optional<PickPath> VtkWorkstation::pick(const Phigs&, double x, double y) {
 }
 
 Mode VtkWorkstation::mode() const noexcept { return impl_->mode; }
+const std::string& VtkWorkstation::backend() const noexcept { return impl_->backend; }
 int VtkWorkstation::width() const noexcept { return impl_->options.width; }
 int VtkWorkstation::height() const noexcept { return impl_->options.height; }
 const std::string& VtkWorkstation::outputPath() const noexcept { return impl_->path; }

@@ -86,6 +86,8 @@ class VtkWorkstation : public Workstation {
 
   /// Offscreen (EGL or GLX) or an X window.
   Mode mode() const noexcept;
+  /// The OpenGL path it draws through: "egl" (offscreen, no X) or "glx".
+  const std::string& backend() const noexcept;
   /// Display surface width in pixels.
   int width() const noexcept;
   /// Display surface height in pixels.
