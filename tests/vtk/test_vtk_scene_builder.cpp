@@ -170,3 +170,23 @@ TEST(SceneBuilder, DashPointsLieOnTheLineInDeviceSpace) {
     for (const Point3& p : pts) EXPECT_LT(offLine(p, line.a, line.b), 0.1) << p.x << ", " << p.y << ", " << p.z;
   }
 }
+
+TEST(SceneBuilder, MarkersAreBuiltFlatInTheDisplaySurfacePlane) {
+  // Device-space symbols: around the projected position in x and y, at its depth, so a turned
+  // camera sees them obliquely (and, unlike the dashes, not along any line of the model).
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.setMarkerType(4);                     // 1: circle
+    ph.setMarkerSizeScaleFactor(2);          // 2: 18 px across
+    ph.polymarker3({{0.5, 0.5, 0.7}});       // 3
+  });
+  const RootScene scene = build(s);
+  const auto circle = pointsOf(scene, BatchKind::Lines, 3);
+  ASSERT_GT(circle.size(), 20u);
+  for (const Point3& p : circle) {
+    EXPECT_NEAR(std::hypot(p.x - 300, p.y - 300), 9, 1e-3);
+    EXPECT_NEAR(p.z, circle[0].z, 1e-4);
+    EXPECT_NEAR(p.z, 420, 0.1);  // NPC z 0.7, plus the small painter's-order lifts
+  }
+}
