@@ -190,3 +190,29 @@ TEST(SceneBuilder, MarkersAreBuiltFlatInTheDisplaySurfacePlane) {
     EXPECT_NEAR(p.z, 420, 0.1);  // NPC z 0.7, plus the small painter's-order lifts
   }
 }
+
+TEST(SceneBuilder, TextCharactersWithAVertexBehindTheEyeAreDropped) {
+  Session s;
+  s.open();
+  ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 1, perspectiveView()), ErrorCode::None);
+  const std::array<Vector3, 2> alongZ{Vector3(0, 0, 1), Vector3(0, 1, 0)};
+  s.structure(1, [&](Phigs& ph) {
+    ph.setViewIndex(1);                                      // 1
+    ph.setCharacterHeight(0.1);                              // 2
+    ph.text3({0.1, -0.3, -1.5}, alongZ, "HHHHHHHH");         // 3: in front of the eye
+    ph.text3({0.1, -0.3, 2.5}, alongZ, "HHHHHHHH");          // 4: behind it
+    ph.text3({0.1, -0.3, 1.5}, alongZ, "HHHHHHHH");          // 5: from in front to behind
+  });
+  const RootScene scene = build(s);
+  EXPECT_TRUE(allFinite(scene));
+  int front = 0, behind = 0, across = 0;
+  pointsOf(scene, BatchKind::Triangles, 3, &front);
+  pointsOf(scene, BatchKind::Triangles, 4, &behind);
+  const auto crossing = pointsOf(scene, BatchKind::Triangles, 5, &across);
+  EXPECT_GT(front, 0);
+  EXPECT_EQ(behind, 0);
+  EXPECT_GT(across, 0);  // the characters wholly in front of the eye
+  EXPECT_LT(across, front);
+  // In front of the eye x = 0.1 lands right of the centre; mirrored from behind it, left.
+  for (const Point3& p : crossing) EXPECT_GT(p.x, 300);
+}
