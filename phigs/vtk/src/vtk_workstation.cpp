@@ -735,6 +735,7 @@ void VtkWorkstation::echoPick(const std::optional<PickPath>& path) { impl_->setE
 const std::optional<PickPath>& VtkWorkstation::pickEcho() const noexcept { return impl_->echo; }
 
 Mode VtkWorkstation::mode() const noexcept { return impl_->mode; }
+const std::string& VtkWorkstation::backend() const noexcept { return impl_->backend; }
 int VtkWorkstation::width() const noexcept { return impl_->options.width; }
 int VtkWorkstation::height() const noexcept { return impl_->options.height; }
 const std::string& VtkWorkstation::outputPath() const noexcept { return impl_->path; }
