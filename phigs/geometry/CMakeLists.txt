@@ -1,7 +1,12 @@
 # phigs::geometry — planar geometry the workstations and exporters share: filling contours by
 # PHIGS's odd-even rule (the GLU tessellator, which needs no OpenGL context).
 # Depends on core's point types and GLU only.
-find_package(OpenGL REQUIRED COMPONENTS GLU)
+# CMake 3.25's FindOpenGL has no GLU component (COMPONENTS GLU always fails): find OpenGL and
+# require the OpenGL::GLU target it defines when libGLU is present.
+find_package(OpenGL REQUIRED)
+if(NOT TARGET OpenGL::GLU)
+  message(FATAL_ERROR "phigs::geometry needs GLU (Debian: libglu1-mesa-dev)")
+endif()
 add_library(phigs_geometry
   src/tessellation.cpp
 )
