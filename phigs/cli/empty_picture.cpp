@@ -44,6 +44,9 @@ class NpcBounds : public TraversalObserver {
                 if constexpr (requires { p.z; }) add(p.x, p.y, p.z);
                 else add(p.x, p.y, 0.0);
               }
+          } else if constexpr (requires { el.referencePoint; }) {
+            if constexpr (requires { el.referencePoint.z; }) add(el.referencePoint.x, el.referencePoint.y, el.referencePoint.z);
+            else add(el.referencePoint.x, el.referencePoint.y, 0.0);
           } else if constexpr (requires { el.position; }) {
             if constexpr (requires { el.position.z; }) add(el.position.x, el.position.y, el.position.z);
             else add(el.position.x, el.position.y, 0.0);

@@ -58,6 +58,56 @@ TEST(Element, ValidateRejectsEnumerationsOutOfRange) {
   EXPECT_EQ(validate(SetInteriorStyle{static_cast<InteriorStyle>(5)}), ErrorCode::EnumerationOutOfRange);
   EXPECT_EQ(validate(SetEdgeFlag{static_cast<EdgeFlag>(2)}), ErrorCode::EnumerationOutOfRange);
   EXPECT_EQ(validate(SetTextPath{static_cast<TextPath>(4)}), ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetTextPrecision{static_cast<TextPrecision>(3)}), ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetTextPrecision{static_cast<TextPrecision>(-1)}), ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetTextPrecision{TextPrecision::Stroke}), ErrorCode::None);
+  EXPECT_EQ(validate(SetTextAlignment{{static_cast<HorizontalAlignment>(4), VerticalAlignment::Base}}),
+            ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetTextAlignment{{HorizontalAlignment::Left, static_cast<VerticalAlignment>(6)}}),
+            ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetTextAlignment{{static_cast<HorizontalAlignment>(-1), VerticalAlignment::Top}}),
+            ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetTextAlignment{{HorizontalAlignment::Right, VerticalAlignment::Bottom}}), ErrorCode::None);
+}
+
+TEST(Element, AnnotationTextIsAPrimitiveAndItsAttributesAreChecked) {
+  EXPECT_TRUE(isOutputPrimitive(ElementType::AnnotationText3));
+  EXPECT_TRUE(isOutputPrimitive(ElementType::AnnotationText));
+  EXPECT_FALSE(isOutputPrimitive(ElementType::SetAnnotationStyle));
+  EXPECT_FALSE(isOutputPrimitive(ElementType::SetTextAlignment));
+  EXPECT_EQ(functionName(ElementType::AnnotationText3), "ANNOTATION TEXT RELATIVE 3");
+  EXPECT_EQ(validate(AnnotationText3{{0, 0, 0}, {0, NAN, 0}, "a"}), ErrorCode::ValueNotFinite);
+  EXPECT_EQ(validate(AnnotationText{{INFINITY, 0}, {0, 0}, "a"}), ErrorCode::ValueNotFinite);
+  EXPECT_EQ(validate(AnnotationText{{0, 0}, {0.1, 0.1}, "a"}), ErrorCode::None);
+  EXPECT_EQ(validate(SetAnnotationTextPath{static_cast<TextPath>(4)}), ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetAnnotationTextAlignment{{HorizontalAlignment::Left, static_cast<VerticalAlignment>(6)}}),
+            ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetAnnotationTextCharacterHeight{NAN}), ErrorCode::ValueNotFinite);
+  EXPECT_EQ(validate(SetAnnotationTextCharacterUpVector{{INFINITY, 1}}), ErrorCode::ValueNotFinite);
+  EXPECT_EQ(validate(SetAnnotationStyle{7}), ErrorCode::None);  // unavailable styles draw style 1
+}
+
+TEST(Element, TextFontNumbersAreNotCheckedAtCreation) {
+  // ISO: a font the workstation lacks is a workstation matter (it draws font 1), not an error.
+  EXPECT_EQ(validate(SetTextFont{0}), ErrorCode::None);
+  EXPECT_EQ(validate(SetTextFont{-7}), ErrorCode::None);
+  EXPECT_EQ(validate(SetTextFont{99}), ErrorCode::None);
+}
+
+TEST(Element, TextAttributeEnumerationsAreTheIsoCBindingValues) {
+  EXPECT_EQ(static_cast<int>(TextPrecision::String), 0);
+  EXPECT_EQ(static_cast<int>(TextPrecision::Stroke), 2);
+  EXPECT_EQ(static_cast<int>(HorizontalAlignment::Centre), 2);
+  EXPECT_EQ(static_cast<int>(VerticalAlignment::Half), 3);
+  EXPECT_EQ(static_cast<int>(VerticalAlignment::Bottom), 5);
+  EXPECT_EQ(toString(TextPrecision::Char), "CHAR");
+  EXPECT_EQ(toString(HorizontalAlignment::Centre), "CENTRE");
+  EXPECT_EQ(toString(VerticalAlignment::Cap), "CAP");
+  EXPECT_EQ(functionName(ElementType::SetCharacterExpansionFactor), "SET CHARACTER EXPANSION FACTOR");
+  // Appended at the end: the types released before keep their numbers.
+  EXPECT_EQ(static_cast<int>(ElementType::SetViewIndex), 38);
+  EXPECT_EQ(static_cast<int>(ElementType::SetTextFont), 39);
+  EXPECT_EQ(typeOf(Element{SetTextAlignment{}}), ElementType::SetTextAlignment);
 }
 
 TEST(Element, ValidateRejectsNonFiniteNumbers) {
@@ -67,6 +117,9 @@ TEST(Element, ValidateRejectsNonFiniteNumbers) {
   EXPECT_EQ(validate(Polyline3{{{0, 0, INFINITY}}}), ErrorCode::ValueNotFinite);
   EXPECT_EQ(validate(FillAreaSet{{{{0, 0}}, {{std::nan(""), 0}}}}), ErrorCode::ValueNotFinite);
   EXPECT_EQ(validate(SetCharacterHeight{INFINITY}), ErrorCode::ValueNotFinite);
+  EXPECT_EQ(validate(SetCharacterExpansionFactor{std::nan("")}), ErrorCode::ValueNotFinite);
+  EXPECT_EQ(validate(SetCharacterSpacing{-INFINITY}), ErrorCode::ValueNotFinite);
+  EXPECT_EQ(validate(SetCharacterSpacing{-0.5}), ErrorCode::None);  // negative spacing overlaps, legally
   EXPECT_EQ(validate(Text3{{0, 0, 0}, {Vector3(1, 0, 0), Vector3(0, NAN, 0)}, "x"}), ErrorCode::ValueNotFinite);
   EXPECT_EQ(validate(Polyline3{{{0, 0, 0}, {1, 2, 3}}}), ErrorCode::None);
 }

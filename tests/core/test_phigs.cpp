@@ -828,6 +828,49 @@ TEST(ElementCreation, InvalidArgumentsAreIgnoredWithTheirIsoNumbers) {
   s.expectIgnored([&] { return s.ph.polyline3({{0, 0, std::nan("")}}); }, ErrorCode::ValueNotFinite, "POLYLINE 3");
 }
 
+TEST(ElementCreation, InvalidTextAttributesAreIgnoredWithTheirIsoNumbers) {
+  Session s;
+  s.ph.openStructure(S(1));
+  s.expectIgnored([&] { return s.ph.setTextPrecision(static_cast<TextPrecision>(3)); },
+                  ErrorCode::EnumerationOutOfRange, "SET TEXT PRECISION");
+  s.expectIgnored([&] { return s.ph.setTextAlignment({static_cast<HorizontalAlignment>(4), VerticalAlignment::Top}); },
+                  ErrorCode::EnumerationOutOfRange, "SET TEXT ALIGNMENT");
+  s.expectIgnored([&] { return s.ph.setTextAlignment({HorizontalAlignment::Left, static_cast<VerticalAlignment>(-1)}); },
+                  ErrorCode::EnumerationOutOfRange, "SET TEXT ALIGNMENT");
+  s.expectIgnored([&] { return s.ph.setCharacterExpansionFactor(INFINITY); }, ErrorCode::ValueNotFinite,
+                  "SET CHARACTER EXPANSION FACTOR");
+  s.expectIgnored([&] { return s.ph.setCharacterSpacing(std::nan("")); }, ErrorCode::ValueNotFinite,
+                  "SET CHARACTER SPACING");
+  s.ph.closeStructure();
+  s.expectIgnored([&] { return s.ph.setTextFont(2); }, ErrorCode::RequiresStructureOpen, "SET TEXT FONT");
+  s.ph.openStructure(S(1));
+  EXPECT_EQ(s.ph.setTextFont(2), ErrorCode::None);
+  EXPECT_EQ(s.ph.setTextPrecision(TextPrecision::Stroke), ErrorCode::None);
+  EXPECT_EQ(s.ph.setCharacterExpansionFactor(0.5), ErrorCode::None);
+  EXPECT_EQ(s.ph.setCharacterSpacing(0.2), ErrorCode::None);
+  EXPECT_EQ(s.ph.setTextAlignment({HorizontalAlignment::Centre, VerticalAlignment::Half}), ErrorCode::None);
+  EXPECT_EQ(s.ph.store().find(S(1))->elements().size(), 5u);
+}
+
+TEST(ElementCreation, InvalidAnnotationTextAndItsAttributesAreIgnoredWithTheirIsoNumbers) {
+  Session s;
+  s.ph.openStructure(S(1));
+  s.expectIgnored([&] { return s.ph.annotationTextRelative3({0, 0, 0}, {std::nan(""), 0, 0}, "a"); },
+                  ErrorCode::ValueNotFinite, "ANNOTATION TEXT RELATIVE 3");
+  s.expectIgnored([&] { return s.ph.annotationTextRelative({INFINITY, 0}, {0, 0}, "a"); }, ErrorCode::ValueNotFinite,
+                  "ANNOTATION TEXT RELATIVE");
+  s.expectIgnored([&] { return s.ph.setAnnotationTextPath(static_cast<TextPath>(-1)); },
+                  ErrorCode::EnumerationOutOfRange, "SET ANNOTATION TEXT PATH");
+  s.expectIgnored([&] { return s.ph.setAnnotationTextAlignment({static_cast<HorizontalAlignment>(9), VerticalAlignment::Top}); },
+                  ErrorCode::EnumerationOutOfRange, "SET ANNOTATION TEXT ALIGNMENT");
+  s.expectIgnored([&] { return s.ph.setAnnotationTextCharacterHeight(INFINITY); }, ErrorCode::ValueNotFinite,
+                  "SET ANNOTATION TEXT CHARACTER HEIGHT");
+  s.expectIgnored([&] { return s.ph.setAnnotationTextCharacterUpVector({0, std::nan("")}); },
+                  ErrorCode::ValueNotFinite, "SET ANNOTATION TEXT CHARACTER UP VECTOR");
+  s.ph.closeStructure();
+  s.expectIgnored([&] { return s.ph.setAnnotationStyle(2); }, ErrorCode::RequiresStructureOpen, "SET ANNOTATION STYLE");
+}
+
 TEST(ErrorHandling, ModeOffStillIgnoresTheFunctionButCallsNoHandler) {
   Session s;
   s.ph.setErrorHandlingMode(ErrorHandlingMode::Off);

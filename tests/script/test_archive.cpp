@@ -90,13 +90,36 @@ TEST(Archive, EveryElementTypeRoundTrips) {
         "SET MARKER SIZE SCALE FACTOR (2)\nSET INTERIOR COLOUR INDEX (4)\nSET INTERIOR STYLE (HATCH)\n"
         "SET EDGE COLOUR INDEX (5)\nSET EDGE FLAG (ON)\nSET EDGETYPE (2)\nSET EDGEWIDTH SCALE FACTOR (1.5)\n"
         "SET TEXT COLOUR INDEX (6)\nSET CHARACTER HEIGHT (0.07)\nSET CHARACTER UP VECTOR ((-1, 0))\n"
-        "SET TEXT PATH (LEFT)\nADD NAMES TO SET ((1, 2))\nADD NAMES TO SET (3)\nADD NAMES TO SET (())\n"
+        "SET TEXT PATH (LEFT)\nSET TEXT FONT (3)\nSET TEXT PRECISION (CHAR)\nSET CHARACTER EXPANSION FACTOR (0.1)\n"
+        "SET CHARACTER SPACING (-0.25)\nSET TEXT ALIGNMENT (RIGHT, BOTTOM)\n"
+        "ANNOTATION TEXT RELATIVE 3 ((1, 2, 3), (0.25, 0, -0.5), \"a\")\nANNOTATION TEXT RELATIVE ((1, 2), (0, 0.1), \"b\")\n"
+        "SET ANNOTATION TEXT CHARACTER HEIGHT (0.03)\nSET ANNOTATION TEXT CHARACTER UP VECTOR ((1, 1))\n"
+        "SET ANNOTATION TEXT PATH (UP)\nSET ANNOTATION TEXT ALIGNMENT (CENTRE, HALF)\nSET ANNOTATION STYLE (2)\nADD NAMES TO SET ((1, 2))\nADD NAMES TO SET (3)\nADD NAMES TO SET (())\n"
         "REMOVE NAMES FROM SET ((2))\nSET PICK IDENTIFIER (9)\nSET VIEW INDEX (1)\nEXECUTE STRUCTURE (2)\n"
         "SET LOCAL TRANSFORMATION ([1 2 3; 4 5 6; 0 0 1], REPLACE)\nCLOSE STRUCTURE\n");
   ScriptRun second;
   second(archiveOf(first.phigs));
   expectSameStore(first.phigs, second.phigs);
   EXPECT_EQ(second.err.str(), "");
+}
+
+TEST(Archive, TextAttributesRoundTripThroughTheArchiveReader) {
+  // readArchive accepts only the statements the writer writes: the new elements must be among them.
+  ScriptRun first;
+  first("OPEN STRUCTURE (4)\nSET TEXT FONT (2)\nSET TEXT PRECISION (STROKE)\nSET CHARACTER EXPANSION FACTOR (1.25)\n"
+        "SET CHARACTER SPACING (0.1)\nSET TEXT ALIGNMENT (CENTRE, CAP)\nTEXT ((0, 0), \"P\xc3\xadklad\")\n"
+        "ANNOTATION TEXT RELATIVE 3 ((1, 2, 3), (0.25, 0, 0), \"a\")\nSET ANNOTATION TEXT CHARACTER HEIGHT (0.03)\n"
+        "SET ANNOTATION TEXT CHARACTER UP VECTOR ((1, 1))\nSET ANNOTATION TEXT PATH (UP)\n"
+        "SET ANNOTATION TEXT ALIGNMENT (CENTRE, HALF)\nSET ANNOTATION STYLE (2)\n"
+        "ANNOTATION TEXT RELATIVE ((1, 2), (0, 0.1), \"b\")\nCLOSE STRUCTURE\n");
+  const ArchivedStructures read = readArchive(SourceFile{"a.phar", archiveOf(first.phigs)});
+  ASSERT_EQ(read.size(), 1u);
+  const auto& elements = read.begin()->second;
+  ASSERT_EQ(elements.size(), 13u);
+  EXPECT_EQ(elements, first.phigs.store().find(StructureId{4})->elements());
+  EXPECT_EQ(std::get<SetTextAlignment>(elements[4]).alignment,
+            (TextAlignment{HorizontalAlignment::Centre, VerticalAlignment::Cap}));
+  EXPECT_EQ(std::get<Text>(elements[5]).text, "P\xc3\xadklad");
 }
 
 TEST(Archive, WorkstationTablesAndPostingsRoundTrip) {

@@ -250,6 +250,51 @@ TEST(Interpreter, AttributesAndNameSetsBecomeElements) {
   EXPECT_EQ(std::get<SetLinewidthScaleFactor>(elementAt(run.phigs, 1, 6)).factor, 2.5);
 }
 
+TEST(Interpreter, TextAttributesBecomeElements) {
+  ScriptRun run;
+  run("OPEN STRUCTURE (1)\nSET TEXT FONT (2)\nSET TEXT PRECISION (STROKE)\nSET CHARACTER EXPANSION FACTOR (1.5)\n"
+      "SET CHARACTER SPACING (-0.1)\nSET TEXT ALIGNMENT (CENTRE, HALF)\nSET TEXT ALIGNMENT (center, normal)\n"
+      "CLOSE STRUCTURE\n");
+  EXPECT_EQ(std::get<SetTextFont>(elementAt(run.phigs, 1, 0)).font, 2);
+  EXPECT_EQ(std::get<SetTextPrecision>(elementAt(run.phigs, 1, 1)).precision, TextPrecision::Stroke);
+  EXPECT_EQ(std::get<SetCharacterExpansionFactor>(elementAt(run.phigs, 1, 2)).factor, 1.5);
+  EXPECT_EQ(std::get<SetCharacterSpacing>(elementAt(run.phigs, 1, 3)).spacing, -0.1);
+  EXPECT_EQ(std::get<SetTextAlignment>(elementAt(run.phigs, 1, 4)).alignment,
+            (TextAlignment{HorizontalAlignment::Centre, VerticalAlignment::Half}));
+  EXPECT_EQ(std::get<SetTextAlignment>(elementAt(run.phigs, 1, 5)).alignment,
+            (TextAlignment{HorizontalAlignment::Centre, VerticalAlignment::Normal}));
+}
+
+TEST(Interpreter, AnnotationTextAndItsAttributesBecomeElements) {
+  ScriptRun run;
+  run("OPEN STRUCTURE (1)\nANNOTATION TEXT RELATIVE 3 ((1, 2, 3), (0.1, 0, 0), \"a\")\n"
+      "ANNOTATION TEXT RELATIVE ((1, 2), (0, -0.1), \"b\")\nSET ANNOTATION TEXT CHARACTER HEIGHT (0.02)\n"
+      "SET ANNOTATION TEXT CHARACTER UP VECTOR ((-1, 0))\nSET ANNOTATION TEXT PATH (DOWN)\n"
+      "SET ANNOTATION TEXT ALIGNMENT (RIGHT, TOP)\nSET ANNOTATION STYLE (2)\nCLOSE STRUCTURE\n");
+  const auto& a = std::get<AnnotationText3>(elementAt(run.phigs, 1, 0));
+  EXPECT_EQ(a.referencePoint, Point3(1, 2, 3));
+  EXPECT_EQ(a.offset, Vector3(0.1, 0, 0));
+  EXPECT_EQ(a.text, "a");
+  EXPECT_EQ(std::get<AnnotationText>(elementAt(run.phigs, 1, 1)).offset, Vector2(0, -0.1));
+  EXPECT_EQ(std::get<SetAnnotationTextCharacterHeight>(elementAt(run.phigs, 1, 2)).height, 0.02);
+  EXPECT_EQ(std::get<SetAnnotationTextCharacterUpVector>(elementAt(run.phigs, 1, 3)).up, Vector2(-1, 0));
+  EXPECT_EQ(std::get<SetAnnotationTextPath>(elementAt(run.phigs, 1, 4)).path, TextPath::Down);
+  EXPECT_EQ(std::get<SetAnnotationTextAlignment>(elementAt(run.phigs, 1, 5)).alignment,
+            (TextAlignment{HorizontalAlignment::Right, VerticalAlignment::Top}));
+  EXPECT_EQ(std::get<SetAnnotationStyle>(elementAt(run.phigs, 1, 6)).style, 2);
+}
+
+TEST(InterpreterError, TextAttributeKeywordsAreCheckedWithTheirNames) {
+  EXPECT_EQ(failure("OPEN STRUCTURE (1)\nSET TEXT PRECISION (EXACT)\n"),
+            "test.phs:2:21: error: unknown text precision 'EXACT' (expected STRING, CHAR, STROKE)\n"
+            "SET TEXT PRECISION (EXACT)\n"
+            "                    ^\n");
+  EXPECT_EQ(failure("OPEN STRUCTURE (1)\nSET TEXT ALIGNMENT (LEFT, MIDDLE)\n"),
+            "test.phs:2:27: error: unknown vertical text alignment 'MIDDLE' (expected NORMAL, TOP, CAP, HALF, BASE, BOTTOM)\n"
+            "SET TEXT ALIGNMENT (LEFT, MIDDLE)\n"
+            "                          ^\n");
+}
+
 TEST(InterpreterError, UnknownStatementSuggestsTheClosestName) {
   EXPECT_EQ(failure("OPEN STRUCTURE (1)\nEXECUTE STRUCTUR (2)\n"),
             "test.phs:2:1: error: unknown statement 'EXECUTE STRUCTUR' (did you mean 'EXECUTE STRUCTURE'?)\n"

@@ -275,3 +275,32 @@ TEST(TraceWorkstation, CloseSkipsTheImplicitTraceThatNobodyCouldRead) {
   ph.updateWorkstation(WorkstationId{1});
   EXPECT_EQ(ws->updates(), 1);
 }
+
+TEST(TraceRecorder, TextAttributeRowsPrintTheirArguments) {
+  Phigs ph;
+  ph.openStructure(StructureId{1});
+  ph.setTextFont(2);
+  ph.setTextPrecision(TextPrecision::Char);
+  ph.setCharacterExpansionFactor(1.5);
+  ph.setCharacterSpacing(-0.25);
+  ph.setTextAlignment({HorizontalAlignment::Centre, VerticalAlignment::Half});
+  ph.setTextPath(TextPath::Down);
+  ph.text({0, 0}, "Príklad");
+  ph.setAnnotationTextCharacterHeight(0.02);
+  ph.setAnnotationTextCharacterUpVector({1, 0});
+  ph.setAnnotationTextPath(TextPath::Up);
+  ph.setAnnotationTextAlignment({HorizontalAlignment::Right, VerticalAlignment::Top});
+  ph.setAnnotationStyle(2);
+  ph.annotationTextRelative3({0, 0, 0}, {0.1, 0, 0}, "a");
+  ph.closeStructure();
+  const std::vector<TraceRow> rows = traceStructure(ph.store(), StructureId{1});
+  std::vector<std::string> labels;
+  for (const TraceRow& r : rows) labels.push_back(r.label);
+  EXPECT_EQ(labels, (std::vector<std::string>{"post(1)", "text_font(2)", "text_precision(CHAR)",
+                                              "character_expansion_factor(1.5)", "character_spacing(-0.25)",
+                                              "text_alignment(CENTRE,HALF)", "text_path(DOWN)",
+                                              "text(\"Príklad\")", "annotation_text_character_height(0.02)",
+                                              "annotation_text_character_up_vector(1,0)",
+                                              "annotation_text_path(UP)", "annotation_text_alignment(RIGHT,TOP)",
+                                              "annotation_style(2)", "annotation_text_relative3(\"a\")"}));
+}

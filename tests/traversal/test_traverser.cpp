@@ -144,6 +144,16 @@ TEST(Traverser, AttributesSetInAChildAreRestoredOnReturn) {
   ph.setCharacterUpVector({1, 0});
   ph.setTextPath(TextPath::Up);
   ph.setCharacterHeight(0.5);
+  ph.setTextFont(3);
+  ph.setTextPrecision(TextPrecision::Stroke);
+  ph.setCharacterExpansionFactor(1.5);
+  ph.setCharacterSpacing(0.25);
+  ph.setTextAlignment({HorizontalAlignment::Right, VerticalAlignment::Cap});
+  ph.setAnnotationTextCharacterHeight(0.03);
+  ph.setAnnotationTextCharacterUpVector({1, 1});
+  ph.setAnnotationTextPath(TextPath::Left);
+  ph.setAnnotationTextAlignment({HorizontalAlignment::Centre, VerticalAlignment::Bottom});
+  ph.setAnnotationStyle(2);
   ph.setMarkerType(4);
   ph.setMarkerSizeScaleFactor(2);
   ph.setPolymarkerColourIndex(3);
@@ -169,6 +179,16 @@ TEST(Traverser, AttributesSetInAChildAreRestoredOnReturn) {
   EXPECT_EQ(changed.linetype, 2);
   EXPECT_EQ(changed.interiorStyle, InteriorStyle::Solid);
   EXPECT_EQ(changed.textPath, TextPath::Up);
+  EXPECT_EQ(changed.textFont, 3);
+  EXPECT_EQ(changed.textPrecision, TextPrecision::Stroke);
+  EXPECT_EQ(changed.characterExpansionFactor, 1.5);
+  EXPECT_EQ(changed.characterSpacing, 0.25);
+  EXPECT_EQ(changed.textAlignment, (TextAlignment{HorizontalAlignment::Right, VerticalAlignment::Cap}));
+  EXPECT_EQ(changed.annotationCharacterHeight, 0.03);
+  EXPECT_EQ(changed.annotationCharacterUpVector, Vector2(1, 1));
+  EXPECT_EQ(changed.annotationTextPath, TextPath::Left);
+  EXPECT_EQ(changed.annotationTextAlignment, (TextAlignment{HorizontalAlignment::Centre, VerticalAlignment::Bottom}));
+  EXPECT_EQ(changed.annotationStyle, 2);
   EXPECT_EQ(changed.nameSet, NameSet::of({2, 3}));
   EXPECT_EQ(changed.viewIndex, 2);
   // After return every entry is exactly the parent's again.

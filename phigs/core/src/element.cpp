@@ -45,12 +45,25 @@ std::string_view functionName(ElementType type) noexcept {
     case ElementType::RemoveNamesFromSet: return "REMOVE NAMES FROM SET";
     case ElementType::SetPickIdentifier: return "SET PICK IDENTIFIER";
     case ElementType::SetViewIndex: return "SET VIEW INDEX";
+    case ElementType::SetTextFont: return "SET TEXT FONT";
+    case ElementType::SetTextPrecision: return "SET TEXT PRECISION";
+    case ElementType::SetCharacterExpansionFactor: return "SET CHARACTER EXPANSION FACTOR";
+    case ElementType::SetCharacterSpacing: return "SET CHARACTER SPACING";
+    case ElementType::SetTextAlignment: return "SET TEXT ALIGNMENT";
+    case ElementType::AnnotationText3: return "ANNOTATION TEXT RELATIVE 3";
+    case ElementType::AnnotationText: return "ANNOTATION TEXT RELATIVE";
+    case ElementType::SetAnnotationTextCharacterHeight: return "SET ANNOTATION TEXT CHARACTER HEIGHT";
+    case ElementType::SetAnnotationTextCharacterUpVector: return "SET ANNOTATION TEXT CHARACTER UP VECTOR";
+    case ElementType::SetAnnotationTextPath: return "SET ANNOTATION TEXT PATH";
+    case ElementType::SetAnnotationTextAlignment: return "SET ANNOTATION TEXT ALIGNMENT";
+    case ElementType::SetAnnotationStyle: return "SET ANNOTATION STYLE";
   }
   return "UNKNOWN";
 }
 
 bool isOutputPrimitive(ElementType type) noexcept {
-  return type >= ElementType::Polyline3 && type <= ElementType::Text;
+  return (type >= ElementType::Polyline3 && type <= ElementType::Text) || type == ElementType::AnnotationText3 ||
+         type == ElementType::AnnotationText;
 }
 
 namespace {
@@ -132,6 +145,34 @@ struct Validator {
     const int v = static_cast<int>(e.path);
     return v < 0 || v > 3 ? ErrorCode::EnumerationOutOfRange : ErrorCode::None;
   }
+  ErrorCode operator()(const SetTextPrecision& e) const {
+    const int v = static_cast<int>(e.precision);
+    return v < 0 || v > 2 ? ErrorCode::EnumerationOutOfRange : ErrorCode::None;
+  }
+  ErrorCode operator()(const SetCharacterExpansionFactor& e) const { return num(e.factor); }
+  ErrorCode operator()(const SetCharacterSpacing& e) const { return num(e.spacing); }
+  ErrorCode operator()(const SetTextAlignment& e) const {
+    const int h = static_cast<int>(e.alignment.horizontal), v = static_cast<int>(e.alignment.vertical);
+    return h < 0 || h > 3 || v < 0 || v > 5 ? ErrorCode::EnumerationOutOfRange : ErrorCode::None;
+  }
+  ErrorCode operator()(const AnnotationText3& e) const {
+    return finite(e.referencePoint) && finite(e.offset) ? ErrorCode::None : ErrorCode::ValueNotFinite;
+  }
+  ErrorCode operator()(const AnnotationText& e) const {
+    return finite(e.referencePoint) && finite(e.offset) ? ErrorCode::None : ErrorCode::ValueNotFinite;
+  }
+  ErrorCode operator()(const SetAnnotationTextCharacterHeight& e) const { return num(e.height); }
+  ErrorCode operator()(const SetAnnotationTextCharacterUpVector& e) const {
+    return finite(e.up) ? ErrorCode::None : ErrorCode::ValueNotFinite;
+  }
+  ErrorCode operator()(const SetAnnotationTextPath& e) const {
+    const int v = static_cast<int>(e.path);
+    return v < 0 || v > 3 ? ErrorCode::EnumerationOutOfRange : ErrorCode::None;
+  }
+  ErrorCode operator()(const SetAnnotationTextAlignment& e) const {
+    const int h = static_cast<int>(e.alignment.horizontal), v = static_cast<int>(e.alignment.vertical);
+    return h < 0 || h > 3 || v < 0 || v > 5 ? ErrorCode::EnumerationOutOfRange : ErrorCode::None;
+  }
   ErrorCode operator()(const SetViewIndex& e) const {
     return e.viewIndex < 0 ? ErrorCode::ViewIndexInvalid : ErrorCode::None;
   }
@@ -172,6 +213,35 @@ std::string_view toString(TextPath p) noexcept {
     case TextPath::Left: return "LEFT";
     case TextPath::Up: return "UP";
     case TextPath::Down: return "DOWN";
+  }
+  return "?";
+}
+
+std::string_view toString(TextPrecision p) noexcept {
+  switch (p) {
+    case TextPrecision::String: return "STRING";
+    case TextPrecision::Char: return "CHAR";
+    case TextPrecision::Stroke: return "STROKE";
+  }
+  return "?";
+}
+std::string_view toString(HorizontalAlignment a) noexcept {
+  switch (a) {
+    case HorizontalAlignment::Normal: return "NORMAL";
+    case HorizontalAlignment::Left: return "LEFT";
+    case HorizontalAlignment::Centre: return "CENTRE";
+    case HorizontalAlignment::Right: return "RIGHT";
+  }
+  return "?";
+}
+std::string_view toString(VerticalAlignment a) noexcept {
+  switch (a) {
+    case VerticalAlignment::Normal: return "NORMAL";
+    case VerticalAlignment::Top: return "TOP";
+    case VerticalAlignment::Cap: return "CAP";
+    case VerticalAlignment::Half: return "HALF";
+    case VerticalAlignment::Base: return "BASE";
+    case VerticalAlignment::Bottom: return "BOTTOM";
   }
   return "?";
 }

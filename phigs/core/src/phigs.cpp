@@ -400,6 +400,22 @@ ErrorCode Phigs::addNamesToSet(std::vector<int> n) { return addElement(AddNamesT
 ErrorCode Phigs::removeNamesFromSet(std::vector<int> n) { return addElement(RemoveNamesFromSet{std::move(n)}); }
 ErrorCode Phigs::setPickIdentifier(int p) { return addElement(SetPickIdentifier{p}); }
 ErrorCode Phigs::setViewIndex(int v) { return addElement(SetViewIndex{v}); }
+ErrorCode Phigs::setTextFont(int font) { return addElement(SetTextFont{font}); }
+ErrorCode Phigs::setTextPrecision(TextPrecision p) { return addElement(SetTextPrecision{p}); }
+ErrorCode Phigs::setCharacterExpansionFactor(double f) { return addElement(SetCharacterExpansionFactor{f}); }
+ErrorCode Phigs::setCharacterSpacing(double s) { return addElement(SetCharacterSpacing{s}); }
+ErrorCode Phigs::setTextAlignment(const TextAlignment& a) { return addElement(SetTextAlignment{a}); }
+ErrorCode Phigs::annotationTextRelative3(const Point3& p, const Vector3& o, std::string t) {
+  return addElement(AnnotationText3{p, o, std::move(t)});
+}
+ErrorCode Phigs::annotationTextRelative(const Point2& p, const Vector2& o, std::string t) {
+  return addElement(AnnotationText{p, o, std::move(t)});
+}
+ErrorCode Phigs::setAnnotationTextCharacterHeight(double h) { return addElement(SetAnnotationTextCharacterHeight{h}); }
+ErrorCode Phigs::setAnnotationTextCharacterUpVector(const Vector2& up) { return addElement(SetAnnotationTextCharacterUpVector{up}); }
+ErrorCode Phigs::setAnnotationTextPath(TextPath p) { return addElement(SetAnnotationTextPath{p}); }
+ErrorCode Phigs::setAnnotationTextAlignment(const TextAlignment& a) { return addElement(SetAnnotationTextAlignment{a}); }
+ErrorCode Phigs::setAnnotationStyle(int style) { return addElement(SetAnnotationStyle{style}); }
 
 // ---------------------------------------------------------------- archives
 

@@ -145,6 +145,25 @@ struct ElementWriter {
   std::string operator()(const T& e) const { return "(" + integers(e.names) + ")"; }
   std::string operator()(const SetPickIdentifier& e) const { return "(" + std::to_string(e.pickIdentifier) + ")"; }
   std::string operator()(const SetViewIndex& e) const { return "(" + std::to_string(e.viewIndex) + ")"; }
+  std::string operator()(const AnnotationText3& e) const {
+    return "(" + point(e.referencePoint) + ", " + point(e.offset) + ", " + quoted(e.text) + ")";
+  }
+  std::string operator()(const AnnotationText& e) const {
+    return "(" + point(e.referencePoint) + ", " + point(e.offset) + ", " + quoted(e.text) + ")";
+  }
+  std::string operator()(const SetAnnotationTextCharacterHeight& e) const { return "(" + exactNumber(e.height) + ")"; }
+  std::string operator()(const SetAnnotationTextCharacterUpVector& e) const { return "(" + point(e.up) + ")"; }
+  std::string operator()(const SetAnnotationTextPath& e) const { return "(" + std::string(toString(e.path)) + ")"; }
+  std::string operator()(const SetAnnotationTextAlignment& e) const {
+    return "(" + std::string(toString(e.alignment.horizontal)) + ", " + std::string(toString(e.alignment.vertical)) + ")";
+  }
+  std::string operator()(const SetAnnotationStyle& e) const { return "(" + std::to_string(e.style) + ")"; }
+  std::string operator()(const SetTextFont& e) const { return "(" + std::to_string(e.font) + ")"; }
+  std::string operator()(const SetTextPrecision& e) const { return "(" + std::string(toString(e.precision)) + ")"; }
+  std::string operator()(const SetCharacterSpacing& e) const { return "(" + exactNumber(e.spacing) + ")"; }
+  std::string operator()(const SetTextAlignment& e) const {
+    return "(" + std::string(toString(e.alignment.horizontal)) + ", " + std::string(toString(e.alignment.vertical)) + ")";
+  }
 };
 
 /// The name and inline literal of a transformation element's matrix, if it is one.

@@ -321,6 +321,12 @@ Table makeTable() {
     const std::array<Vector3, 2> directions{in.point3(a[1].items[0]), in.point3(a[1].items[1])};
     in.phigs().text3(in.point3(a[0]), directions, in.string(a[2]));
   });
+  add("ANNOTATION TEXT RELATIVE 3", 3, 3, "(x, y, z), (dx, dy, dz), \"text\"", [](Interpreter& in, const Args& a) {
+    in.phigs().annotationTextRelative3(in.point3(a[0]), in.point3(a[1]), in.string(a[2]));
+  });
+  add("ANNOTATION TEXT RELATIVE", 3, 3, "(x, y), (dx, dy), \"text\"", [](Interpreter& in, const Args& a) {
+    in.phigs().annotationTextRelative(in.point2(a[0]), in.point2(a[1]), in.string(a[2]));
+  });
   add("TEXT", 2, 2, "(x, y), \"text\"", [](Interpreter& in, const Args& a) { in.phigs().text(in.point2(a[0]), in.string(a[1])); });
 
   // ---- Attributes
@@ -347,6 +353,28 @@ Table makeTable() {
   add("SET TEXT PATH", 1, 1, "RIGHT | LEFT | UP | DOWN", [](Interpreter& in, const Args& a) {
     in.phigs().setTextPath(static_cast<TextPath>(in.keyword(a[0], {{"RIGHT"}, {"LEFT"}, {"UP"}, {"DOWN"}}, "text path")));
   });
+  add("SET TEXT FONT", 1, 1, "font", [](Interpreter& in, const Args& a) { in.phigs().setTextFont(in.integer(a[0])); });
+  add("SET TEXT PRECISION", 1, 1, "STRING | CHAR | STROKE", [](Interpreter& in, const Args& a) {
+    in.phigs().setTextPrecision(static_cast<TextPrecision>(in.keyword(a[0], {{"STRING"}, {"CHAR"}, {"STROKE"}}, "text precision")));
+  });
+  add("SET CHARACTER EXPANSION FACTOR", 1, 1, "factor", [](Interpreter& in, const Args& a) { in.phigs().setCharacterExpansionFactor(in.number(a[0])); });
+  add("SET CHARACTER SPACING", 1, 1, "spacing", [](Interpreter& in, const Args& a) { in.phigs().setCharacterSpacing(in.number(a[0])); });
+  add("SET TEXT ALIGNMENT", 2, 2, "NORMAL | LEFT | CENTRE | RIGHT, NORMAL | TOP | CAP | HALF | BASE | BOTTOM", [](Interpreter& in, const Args& a) {
+    const int h = in.keyword(a[0], {{"NORMAL"}, {"LEFT"}, {"CENTRE", "CENTER"}, {"RIGHT"}}, "horizontal text alignment");
+    const int v = in.keyword(a[1], {{"NORMAL"}, {"TOP"}, {"CAP"}, {"HALF"}, {"BASE"}, {"BOTTOM"}}, "vertical text alignment");
+    in.phigs().setTextAlignment({static_cast<HorizontalAlignment>(h), static_cast<VerticalAlignment>(v)});
+  });
+  add("SET ANNOTATION TEXT CHARACTER HEIGHT", 1, 1, "height", [](Interpreter& in, const Args& a) { in.phigs().setAnnotationTextCharacterHeight(in.number(a[0])); });
+  add("SET ANNOTATION TEXT CHARACTER UP VECTOR", 1, 1, "(x, y)", [](Interpreter& in, const Args& a) { in.phigs().setAnnotationTextCharacterUpVector(in.point2(a[0])); });
+  add("SET ANNOTATION TEXT PATH", 1, 1, "RIGHT | LEFT | UP | DOWN", [](Interpreter& in, const Args& a) {
+    in.phigs().setAnnotationTextPath(static_cast<TextPath>(in.keyword(a[0], {{"RIGHT"}, {"LEFT"}, {"UP"}, {"DOWN"}}, "text path")));
+  });
+  add("SET ANNOTATION TEXT ALIGNMENT", 2, 2, "NORMAL | LEFT | CENTRE | RIGHT, NORMAL | TOP | CAP | HALF | BASE | BOTTOM", [](Interpreter& in, const Args& a) {
+    const int h = in.keyword(a[0], {{"NORMAL"}, {"LEFT"}, {"CENTRE", "CENTER"}, {"RIGHT"}}, "horizontal text alignment");
+    const int v = in.keyword(a[1], {{"NORMAL"}, {"TOP"}, {"CAP"}, {"HALF"}, {"BASE"}, {"BOTTOM"}}, "vertical text alignment");
+    in.phigs().setAnnotationTextAlignment({static_cast<HorizontalAlignment>(h), static_cast<VerticalAlignment>(v)});
+  });
+  add("SET ANNOTATION STYLE", 1, 1, "style", [](Interpreter& in, const Args& a) { in.phigs().setAnnotationStyle(in.integer(a[0])); });
   add("ADD NAMES TO SET", 1, 1, "(name, ...)", [](Interpreter& in, const Args& a) { in.phigs().addNamesToSet(in.integers(a[0])); });
   add("REMOVE NAMES FROM SET", 1, 1, "(name, ...)", [](Interpreter& in, const Args& a) { in.phigs().removeNamesFromSet(in.integers(a[0])); });
   add("SET PICK IDENTIFIER", 1, 1, "pick identifier", [](Interpreter& in, const Args& a) { in.phigs().setPickIdentifier(in.integer(a[0])); });

@@ -52,6 +52,24 @@ std::string arguments(const Element& element) {
           return std::string(toString(e.flag));
         } else if constexpr (std::is_same_v<T, SetTextPath>) {
           return std::string(toString(e.path));
+        } else if constexpr (std::is_same_v<T, SetTextFont>) {
+          return std::to_string(e.font);
+        } else if constexpr (std::is_same_v<T, SetTextPrecision>) {
+          return std::string(toString(e.precision));
+        } else if constexpr (std::is_same_v<T, SetCharacterSpacing>) {
+          return number(e.spacing);
+        } else if constexpr (std::is_same_v<T, SetTextAlignment>) {
+          return std::string(toString(e.alignment.horizontal)) + "," + std::string(toString(e.alignment.vertical));
+        } else if constexpr (std::is_same_v<T, SetAnnotationTextPath>) {
+          return std::string(toString(e.path));
+        } else if constexpr (std::is_same_v<T, SetAnnotationTextAlignment>) {
+          return std::string(toString(e.alignment.horizontal)) + "," + std::string(toString(e.alignment.vertical));
+        } else if constexpr (std::is_same_v<T, SetAnnotationTextCharacterHeight>) {
+          return number(e.height);
+        } else if constexpr (std::is_same_v<T, SetAnnotationTextCharacterUpVector>) {
+          return number(e.up.x) + "," + number(e.up.y);
+        } else if constexpr (std::is_same_v<T, SetAnnotationStyle>) {
+          return std::to_string(e.style);
         } else if constexpr (std::is_same_v<T, SetCharacterHeight>) {
           return number(e.height);
         } else if constexpr (std::is_same_v<T, SetCharacterUpVector>) {

@@ -10,7 +10,9 @@ enum class Traverser::Field : std::uint8_t {
   PolylineColourIndex, Linetype, LinewidthScaleFactor, PolymarkerColourIndex, MarkerType,
   MarkerSizeScaleFactor, InteriorColourIndex, InteriorStyle, EdgeColourIndex, EdgeFlag,
   Edgetype, EdgewidthScaleFactor, TextColourIndex, CharacterHeight, CharacterUpVector,
-  TextPath, NameAdded, NameRemoved, PickIdentifier, ViewIndex,
+  TextPath, NameAdded, NameRemoved, PickIdentifier, ViewIndex, TextFont, TextPrecision,
+  CharacterExpansionFactor, CharacterSpacing, TextAlignment, AnnotationCharacterHeight,
+  AnnotationCharacterUpVector, AnnotationTextPath, AnnotationTextAlignment, AnnotationStyle,
 };
 
 void Traverser::log(Field f, int i, double a, double b) {
@@ -44,6 +46,21 @@ void Traverser::undoTo(std::size_t mark) {
       case Field::NameRemoved: s.nameSet.insert(u.integer); break;
       case Field::PickIdentifier: s.pickIdentifier = u.integer; break;
       case Field::ViewIndex: s.viewIndex = u.integer; break;
+      case Field::TextFont: s.textFont = u.integer; break;
+      case Field::TextPrecision: s.textPrecision = static_cast<TextPrecision>(u.integer); break;
+      case Field::CharacterExpansionFactor: s.characterExpansionFactor = u.first; break;
+      case Field::CharacterSpacing: s.characterSpacing = u.first; break;
+      case Field::TextAlignment:
+        s.textAlignment = {static_cast<HorizontalAlignment>(u.integer), static_cast<VerticalAlignment>(u.first)};
+        break;
+      case Field::AnnotationCharacterHeight: s.annotationCharacterHeight = u.first; break;
+      case Field::AnnotationCharacterUpVector: s.annotationCharacterUpVector = Vector2(u.first, u.second); break;
+      case Field::AnnotationTextPath: s.annotationTextPath = static_cast<TextPath>(u.integer); break;
+      case Field::AnnotationTextAlignment:
+        s.annotationTextAlignment = {static_cast<HorizontalAlignment>(u.integer),
+                                     static_cast<VerticalAlignment>(u.first)};
+        break;
+      case Field::AnnotationStyle: s.annotationStyle = u.integer; break;
     }
   }
 }
@@ -101,6 +118,38 @@ void Traverser::applyAttribute(const Element& element) {
         } else if constexpr (std::is_same_v<T, SetTextPath>) {
           log(Field::TextPath, static_cast<int>(s.textPath));
           s.textPath = e.path;
+        } else if constexpr (std::is_same_v<T, SetTextFont>) {
+          log(Field::TextFont, s.textFont);
+          s.textFont = e.font;
+        } else if constexpr (std::is_same_v<T, SetTextPrecision>) {
+          log(Field::TextPrecision, static_cast<int>(s.textPrecision));
+          s.textPrecision = e.precision;
+        } else if constexpr (std::is_same_v<T, SetCharacterExpansionFactor>) {
+          log(Field::CharacterExpansionFactor, 0, s.characterExpansionFactor);
+          s.characterExpansionFactor = e.factor;
+        } else if constexpr (std::is_same_v<T, SetCharacterSpacing>) {
+          log(Field::CharacterSpacing, 0, s.characterSpacing);
+          s.characterSpacing = e.spacing;
+        } else if constexpr (std::is_same_v<T, SetTextAlignment>) {
+          log(Field::TextAlignment, static_cast<int>(s.textAlignment.horizontal),
+              static_cast<double>(s.textAlignment.vertical));
+          s.textAlignment = e.alignment;
+        } else if constexpr (std::is_same_v<T, SetAnnotationTextCharacterHeight>) {
+          log(Field::AnnotationCharacterHeight, 0, s.annotationCharacterHeight);
+          s.annotationCharacterHeight = e.height;
+        } else if constexpr (std::is_same_v<T, SetAnnotationTextCharacterUpVector>) {
+          log(Field::AnnotationCharacterUpVector, 0, s.annotationCharacterUpVector.x, s.annotationCharacterUpVector.y);
+          s.annotationCharacterUpVector = e.up;
+        } else if constexpr (std::is_same_v<T, SetAnnotationTextPath>) {
+          log(Field::AnnotationTextPath, static_cast<int>(s.annotationTextPath));
+          s.annotationTextPath = e.path;
+        } else if constexpr (std::is_same_v<T, SetAnnotationTextAlignment>) {
+          log(Field::AnnotationTextAlignment, static_cast<int>(s.annotationTextAlignment.horizontal),
+              static_cast<double>(s.annotationTextAlignment.vertical));
+          s.annotationTextAlignment = e.alignment;
+        } else if constexpr (std::is_same_v<T, SetAnnotationStyle>) {
+          log(Field::AnnotationStyle, s.annotationStyle);
+          s.annotationStyle = e.style;
         } else if constexpr (std::is_same_v<T, AddNamesToSet>) {
           for (int name : e.names)
             if (s.nameSet.insert(name)) log(Field::NameAdded, name);

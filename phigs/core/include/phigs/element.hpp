@@ -23,6 +23,19 @@ enum class ComposeType : int { Preconcatenate = 0, Postconcatenate = 1, Replace 
 enum class InteriorStyle : int { Hollow = 0, Solid = 1, Pattern = 2, Hatch = 3, Empty = 4 };
 enum class EdgeFlag : int { Off = 0, On = 1 };
 enum class TextPath : int { Right = 0, Left = 1, Up = 2, Down = 3 };
+/// Text precision (ISO C binding PPREC_STRING 0, PPREC_CHAR 1, PPREC_STROKE 2).
+enum class TextPrecision : int { String = 0, Char = 1, Stroke = 2 };
+/// Horizontal text alignment (PHOR_NORM 0, PHOR_LEFT 1, PHOR_CTR 2, PHOR_RIGHT 3).
+enum class HorizontalAlignment : int { Normal = 0, Left = 1, Centre = 2, Right = 3 };
+/// Vertical text alignment (PVERT_NORM 0, PVERT_TOP 1, PVERT_CAP 2, PVERT_HALF 3, PVERT_BASE 4,
+/// PVERT_BOTTOM 5).
+enum class VerticalAlignment : int { Normal = 0, Top = 1, Cap = 2, Half = 3, Base = 4, Bottom = 5 };
+/// Where the text position lies on the text extent rectangle.
+struct TextAlignment {
+  HorizontalAlignment horizontal = HorizontalAlignment::Normal;
+  VerticalAlignment vertical = VerticalAlignment::Normal;
+  bool operator==(const TextAlignment&) const = default;
+};
 
 // ---- Transformations and structure references
 struct SetLocalTransformation3 {
@@ -106,6 +119,20 @@ struct Text {
   std::string text;
   bool operator==(const Text&) const = default;
 };
+/// ANNOTATION TEXT RELATIVE 3: text drawn flat in NPC at the reference point's NPC position plus
+/// the offset, with the annotation text attributes (ISO 9592 §4.4.5).
+struct AnnotationText3 {
+  Point3 referencePoint{0.0};  ///< modelling coordinates
+  Vector3 offset{0.0};         ///< annotation offset, NPC
+  std::string text;
+  bool operator==(const AnnotationText3&) const = default;
+};
+struct AnnotationText {
+  Point2 referencePoint{0.0};
+  Vector2 offset{0.0};
+  std::string text;
+  bool operator==(const AnnotationText&) const = default;
+};
 
 // ---- Attributes
 struct SetPolylineColourIndex { int index = 1; bool operator==(const SetPolylineColourIndex&) const = default; };
@@ -128,6 +155,21 @@ struct AddNamesToSet { std::vector<int> names; bool operator==(const AddNamesToS
 struct RemoveNamesFromSet { std::vector<int> names; bool operator==(const RemoveNamesFromSet&) const = default; };
 struct SetPickIdentifier { int pickIdentifier = 0; bool operator==(const SetPickIdentifier&) const = default; };
 struct SetViewIndex { int viewIndex = 0; bool operator==(const SetViewIndex&) const = default; };
+/// SET TEXT FONT: a workstation draws an unavailable font as font 1.
+struct SetTextFont { int font = 1; bool operator==(const SetTextFont&) const = default; };
+struct SetTextPrecision { TextPrecision precision = TextPrecision::String; bool operator==(const SetTextPrecision&) const = default; };
+/// SET CHARACTER EXPANSION FACTOR: width / height ratio of the characters relative to the font's.
+struct SetCharacterExpansionFactor { double factor = 1.0; bool operator==(const SetCharacterExpansionFactor&) const = default; };
+/// SET CHARACTER SPACING: extra space between character bodies, as a fraction of the height.
+struct SetCharacterSpacing { double spacing = 0.0; bool operator==(const SetCharacterSpacing&) const = default; };
+struct SetTextAlignment { TextAlignment alignment; bool operator==(const SetTextAlignment&) const = default; };
+/// SET ANNOTATION TEXT CHARACTER HEIGHT: in NPC (annotation text is not transformed).
+struct SetAnnotationTextCharacterHeight { double height = 0.01; bool operator==(const SetAnnotationTextCharacterHeight&) const = default; };
+struct SetAnnotationTextCharacterUpVector { Vector2 up{0.0, 1.0}; bool operator==(const SetAnnotationTextCharacterUpVector&) const = default; };
+struct SetAnnotationTextPath { TextPath path = TextPath::Right; bool operator==(const SetAnnotationTextPath&) const = default; };
+struct SetAnnotationTextAlignment { TextAlignment alignment; bool operator==(const SetAnnotationTextAlignment&) const = default; };
+/// SET ANNOTATION STYLE: 1 unconnected, 2 lead line; a workstation draws others as 1.
+struct SetAnnotationStyle { int style = 1; bool operator==(const SetAnnotationStyle&) const = default; };
 
 /// Every element a structure can hold. The order defines ElementType (index + 2).
 using Element = std::variant<
@@ -139,7 +181,12 @@ using Element = std::variant<
     SetMarkerType, SetMarkerSizeScaleFactor, SetInteriorColourIndex, SetInteriorStyle,
     SetEdgeColourIndex, SetEdgeFlag, SetEdgetype, SetEdgewidthScaleFactor, SetTextColourIndex,
     SetCharacterHeight, SetCharacterUpVector, SetTextPath, AddNamesToSet, RemoveNamesFromSet,
-    SetPickIdentifier, SetViewIndex>;
+    SetPickIdentifier, SetViewIndex,
+    // appended after the first release: earlier types keep their numbers
+    SetTextFont, SetTextPrecision, SetCharacterExpansionFactor, SetCharacterSpacing,
+    SetTextAlignment, AnnotationText3, AnnotationText, SetAnnotationTextCharacterHeight,
+    SetAnnotationTextCharacterUpVector, SetAnnotationTextPath, SetAnnotationTextAlignment,
+    SetAnnotationStyle>;
 
 /// Element types as INQUIRE ELEMENT TYPE AND SIZE reports them. `All` and `Nil` are the
 /// pseudo-types of ELEMENT SEARCH (PELEM_ALL 0, PELEM_NIL 1: the empty slot at position 0).
@@ -154,8 +201,12 @@ enum class ElementType : int {
   SetEdgeColourIndex, SetEdgeFlag, SetEdgetype, SetEdgewidthScaleFactor, SetTextColourIndex,
   SetCharacterHeight, SetCharacterUpVector, SetTextPath, AddNamesToSet, RemoveNamesFromSet,
   SetPickIdentifier, SetViewIndex,
+  SetTextFont, SetTextPrecision, SetCharacterExpansionFactor, SetCharacterSpacing,
+  SetTextAlignment, AnnotationText3, AnnotationText, SetAnnotationTextCharacterHeight,
+  SetAnnotationTextCharacterUpVector, SetAnnotationTextPath, SetAnnotationTextAlignment,
+  SetAnnotationStyle,
 };
-inline constexpr int elementTypeCount = static_cast<int>(ElementType::SetViewIndex) + 1;
+inline constexpr int elementTypeCount = static_cast<int>(ElementType::SetAnnotationStyle) + 1;
 
 /// The type of an element.
 inline ElementType typeOf(const Element& e) noexcept {
@@ -163,7 +214,7 @@ inline ElementType typeOf(const Element& e) noexcept {
 }
 /// The PHIGS function name that creates elements of this type ("SET LOCAL TRANSFORMATION 3").
 std::string_view functionName(ElementType type) noexcept;
-/// True for output primitives (POLYLINE 3 ... TEXT).
+/// True for output primitives (POLYLINE 3 ... TEXT, ANNOTATION TEXT RELATIVE 3 and 2D).
 bool isOutputPrimitive(ElementType type) noexcept;
 /// Checks an element's arguments as element creation does (113 colour index < 0, 114 view
 /// index < 0, 2202 enumeration out of range, -102 non-finite numbers).
@@ -178,5 +229,8 @@ std::string_view toString(ComposeType type) noexcept;
 std::string_view toString(InteriorStyle style) noexcept;
 std::string_view toString(EdgeFlag flag) noexcept;
 std::string_view toString(TextPath path) noexcept;
+std::string_view toString(TextPrecision precision) noexcept;
+std::string_view toString(HorizontalAlignment alignment) noexcept;
+std::string_view toString(VerticalAlignment alignment) noexcept;
 
 } // namespace phigs

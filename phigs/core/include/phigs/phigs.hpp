@@ -129,6 +129,18 @@ class Phigs {
   ErrorCode removeNamesFromSet(std::vector<int> names);
   ErrorCode setPickIdentifier(int pickIdentifier);
   ErrorCode setViewIndex(int viewIndex);
+  ErrorCode setTextFont(int font);
+  ErrorCode setTextPrecision(TextPrecision precision);
+  ErrorCode setCharacterExpansionFactor(double factor);
+  ErrorCode setCharacterSpacing(double spacing);
+  ErrorCode setTextAlignment(const TextAlignment& alignment);
+  ErrorCode annotationTextRelative3(const Point3& referencePoint, const Vector3& offset, std::string text);
+  ErrorCode annotationTextRelative(const Point2& referencePoint, const Vector2& offset, std::string text);
+  ErrorCode setAnnotationTextCharacterHeight(double height);
+  ErrorCode setAnnotationTextCharacterUpVector(const Vector2& up);
+  ErrorCode setAnnotationTextPath(TextPath path);
+  ErrorCode setAnnotationTextAlignment(const TextAlignment& alignment);
+  ErrorCode setAnnotationStyle(int style);
 
   // ---- Archives: the file format lives in phigs::script; the CSS side lives here.
   /// SET CONFLICT RESOLUTION. ISO defaults: archival UPDATE, retrieval ABANDON.

@@ -25,6 +25,16 @@ struct TraversalAttributes {
   double characterHeight = 0.01;
   Vector2 characterUpVector{0.0, 1.0};
   TextPath textPath = TextPath::Right;
+  int textFont = 1;
+  TextPrecision textPrecision = TextPrecision::String;
+  double characterExpansionFactor = 1.0;
+  double characterSpacing = 0.0;
+  TextAlignment textAlignment;
+  double annotationCharacterHeight = 0.01;  ///< NPC
+  Vector2 annotationCharacterUpVector{0.0, 1.0};
+  TextPath annotationTextPath = TextPath::Right;
+  TextAlignment annotationTextAlignment;
+  int annotationStyle = 1;  ///< 1 unconnected, 2 lead line
 
   NameSet nameSet;
   int pickIdentifier = 0;
