@@ -6,9 +6,11 @@ find_package(VTK 9.1 REQUIRED COMPONENTS
   FiltersSources RenderingCore RenderingOpenGL2 RenderingFreeType InteractionStyle IOImage)
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(X11 REQUIRED)
+find_package(Freetype REQUIRED)  # glyph outlines of the text fonts (Debian libfreetype-dev)
 
 add_library(phigs_vtk
   src/scene_builder.cpp
+  src/font.cpp
   src/render_window.cpp
   src/vtk_workstation.cpp
   src/image.cpp
@@ -20,7 +22,7 @@ target_include_directories(phigs_vtk PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(phigs_vtk
   PUBLIC phigs_traversal
-  PRIVATE phigs_files $<BUILD_INTERFACE:phigs_warnings> ${VTK_LIBRARIES} OpenGL::EGL X11::X11)
+  PRIVATE phigs_files phigs::geometry Freetype::Freetype $<BUILD_INTERFACE:phigs_warnings> ${VTK_LIBRARIES} OpenGL::EGL X11::X11)
 # VTK's object factories (OpenGL window, interactor style, FreeType) register through autoinit;
 # without it vtkRenderWindow::New() is abstract and renders nothing.
 vtk_module_autoinit(TARGETS phigs_vtk MODULES ${VTK_LIBRARIES})

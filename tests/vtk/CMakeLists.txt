@@ -11,8 +11,10 @@ if(PHIGS_SANITIZE)
   set(vtk_env ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
 endif()
 phigs_add_test(test_vtk
-  SOURCES test_vtk_render.cpp test_vtk_pick.cpp test_vtk_incremental.cpp
+  SOURCES test_vtk_render.cpp test_vtk_pick.cpp test_vtk_incremental.cpp test_vtk_font.cpp
   LIBS phigs::vtk ${vtk_env})
+# test_vtk_font tests the private font module (phigs/vtk/src/font.hpp) of the static library.
+target_include_directories(test_vtk PRIVATE ${PROJECT_SOURCE_DIR}/phigs/vtk/src)
 if(TARGET phigs::script)
   phigs_add_test(test_vtk_golden SOURCES test_vtk_golden.cpp LIBS phigs::vtk phigs::script ${vtk_env})
   target_compile_definitions(test_vtk_golden PRIVATE PHIGS_TEST_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <numbers>
 
@@ -345,6 +346,252 @@ TEST(VtkOffscreen, Text3LiesInThePlaneOfItsDirectionVectors) {
   const Image image = s.show();
   EXPECT_GT(count(image, white, 360, 230, 480, 370), 500);
   EXPECT_EQ(count(image, white, 0, 0, 355, 599), 0);
+}
+
+namespace {
+
+/// A picture of one TEXT at (x, y) in white, after the attribute calls in `attributes`.
+Image textPicture(const std::string& text, const std::function<void(Phigs&)>& attributes = {},
+                  double x = 0.5, double y = 0.5) {
+  Session s;
+  s.open();
+  s.structure(1, [&](Phigs& ph) {
+    ph.setCharacterHeight(0.1);  // 60 px
+    if (attributes) attributes(ph);
+    ph.text({x, y}, text);
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  return s.show();
+}
+
+} // namespace
+
+TEST(VtkText, CharacterHeightIsTheCapHeightOfTheFont) {
+  const InkBox h = inkBox(textPicture("H"), white);
+  EXPECT_NEAR(h.y0, 300, 1);  // on the baseline
+  EXPECT_NEAR(h.y1 + 1 - h.y0, 60, 1);  // cap height = character height 0.1
+  EXPECT_GE(h.x0, 300);  // NORMAL = LEFT for path RIGHT: the body starts at the position
+  EXPECT_LE(h.x0, 312);  // the left side bearing only
+}
+
+TEST(VtkText, DiacriticsAreDrawnAndEveryCharacterAddsInk) {
+  const auto small = [](Phigs& ph) { ph.setCharacterHeight(0.045); };  // 27 px: the string fits
+  const std::string plain = "Priklad 19.1: struktura";
+  const std::string accented = "Príklad 19.1: štruktúra";
+  const Image a = textPicture(plain, small, 0.02);
+  const Image b = textPicture(accented, small, 0.02);
+  EXPECT_GT(differingPixels(a, b), 40);  // 78 measured: í, š, ú at 27 px
+  const InkBox boxA = inkBox(a, white), boxB = inkBox(b, white);
+  EXPECT_GT(boxB.pixels, boxA.pixels + 50);  // the acutes and the caron
+  EXPECT_LT(boxB.x1, 590);                   // the whole string is in the picture
+  // Each character adds ink of its own (no gaps): the picture of the first k+1 characters has
+  // more ink than that of the first k, for every character but the spaces.
+  const std::u32string chars = U"Príklad 19.1: štruktúra";
+  std::size_t bytes = 0;
+  int previous = 0;
+  for (std::size_t k = 0; k < chars.size(); ++k) {
+    bytes += chars[k] < 0x80 ? 1 : 2;
+    const int ink = count(textPicture(accented.substr(0, bytes), small, 0.02), white);
+    if (chars[k] == U' ') {
+      EXPECT_EQ(ink, previous) << "character " << k;
+    } else {
+      EXPECT_GT(ink, previous + 8) << "character " << k << " draws no ink";
+    }
+    previous = ink;
+  }
+  EXPECT_EQ(bytes, accented.size());
+  EXPECT_EQ(previous, boxB.pixels);
+}
+
+TEST(VtkText, HorizontalAlignmentPutsTheExtentsLeftCentreOrRightAtThePosition) {
+  const auto align = [](HorizontalAlignment h) {
+    return [h](Phigs& ph) { ph.setTextAlignment({h, VerticalAlignment::Base}); };
+  };
+  // "HxH": the ink starts and ends a side bearing (≤ 12 px) inside the text extent.
+  const InkBox left = inkBox(textPicture("HxH", align(HorizontalAlignment::Left)), white);
+  const InkBox centre = inkBox(textPicture("HxH", align(HorizontalAlignment::Centre)), white);
+  const InkBox right = inkBox(textPicture("HxH", align(HorizontalAlignment::Right)), white);
+  const InkBox normal = inkBox(textPicture("HxH"), white);
+  EXPECT_GE(left.x0, 300);
+  EXPECT_LE(left.x0, 312);
+  EXPECT_LE(right.x1, 300);
+  EXPECT_GE(right.x1, 288);
+  EXPECT_NEAR(centre.centreX(), 300, 1.5);  // H's bearings are symmetric
+  EXPECT_EQ(normal.x0, left.x0);  // NORMAL on path RIGHT is LEFT
+  const int width = left.x1 - left.x0;
+  EXPECT_NEAR(right.x1 - right.x0, width, 1);
+  EXPECT_NEAR(centre.x1 - centre.x0, width, 1);
+  // Path LEFT: NORMAL is RIGHT, the text extent ends at the position.
+  const InkBox pathLeft = inkBox(textPicture("HxH", [](Phigs& ph) { ph.setTextPath(TextPath::Left); }), white);
+  EXPECT_LE(pathLeft.x1, 300);
+  EXPECT_GE(pathLeft.x1, 288);
+}
+
+TEST(VtkText, VerticalAlignmentPutsTopCapHalfBaseOrBottomAtThePosition) {
+  const auto align = [](VerticalAlignment v) {
+    return [v](Phigs& ph) { ph.setTextAlignment({HorizontalAlignment::Left, v}); };
+  };
+  // "H" spans exactly the baseline to the cap line (60 px); DejaVu Sans's top line (ascender)
+  // is 1901/1493 cap heights up, its bottom line (descender) 483/1493 down.
+  const InkBox base = inkBox(textPicture("H", align(VerticalAlignment::Base)), white);
+  const InkBox cap = inkBox(textPicture("H", align(VerticalAlignment::Cap)), white);
+  const InkBox half = inkBox(textPicture("H", align(VerticalAlignment::Half)), white);
+  const InkBox top = inkBox(textPicture("H", align(VerticalAlignment::Top)), white);
+  const InkBox bottom = inkBox(textPicture("H", align(VerticalAlignment::Bottom)), white);
+  EXPECT_NEAR(base.y0, 300, 1);
+  EXPECT_NEAR(cap.y1 + 1, 300, 1);
+  EXPECT_NEAR(half.centreY(), 300, 1);
+  EXPECT_NEAR(top.y1 + 1, 300 - 60 * (1901.0 / 1493 - 1), 1.5);
+  EXPECT_NEAR(bottom.y0, 300 + 60 * 483.0 / 1493, 1.5);
+  const InkBox normal = inkBox(textPicture("H"), white);
+  EXPECT_EQ(normal.y0, base.y0);  // NORMAL on path RIGHT is BASE
+}
+
+TEST(VtkText, OnPathDownNormalAlignmentIsCentreTop) {
+  const InkBox down = inkBox(textPicture("HH", [](Phigs& ph) { ph.setTextPath(TextPath::Down); }), white);
+  EXPECT_NEAR(down.centreX(), 300, 1.5);
+  EXPECT_NEAR(down.y1 + 1, 300 - 60 * (1901.0 / 1493 - 1), 1.5);  // the top line at the position
+  // Two bodies one above the other: baseline to baseline is top − bottom = 2384/1493 cap heights.
+  EXPECT_NEAR(down.y1 + 1 - down.y0, 60 + 60 * 2384.0 / 1493, 1.5);
+  const InkBox up = inkBox(textPicture("HH", [](Phigs& ph) { ph.setTextPath(TextPath::Up); }), white);
+  EXPECT_NEAR(up.y0, 300, 1);  // NORMAL on path UP is CENTRE, BASE
+  EXPECT_NEAR(up.centreX(), 300, 1.5);
+}
+
+TEST(VtkText, ExpansionFactorTwoDoublesTheInkWidthAndKeepsItsHeight) {
+  const InkBox normal = inkBox(textPicture("HHHH", {}, 0.1), white);
+  const InkBox wide = inkBox(textPicture("HHHH", [](Phigs& ph) { ph.setCharacterExpansionFactor(2); }, 0.1), white);
+  const double ratio = double(wide.x1 + 1 - wide.x0) / (normal.x1 + 1 - normal.x0);
+  EXPECT_NEAR(ratio, 2.0, 0.03);
+  EXPECT_EQ(wide.y1 - wide.y0, normal.y1 - normal.y0);
+  EXPECT_NEAR(wide.pixels, 2 * normal.pixels, 0.03 * normal.pixels);
+}
+
+TEST(VtkText, CharacterSpacingWidensTheTextBySpacingTimesHeightPerGap) {
+  const InkBox normal = inkBox(textPicture("HHHH", {}, 0.1), white);
+  const InkBox spaced = inkBox(textPicture("HHHH", [](Phigs& ph) { ph.setCharacterSpacing(0.5); }, 0.1), white);
+  // Three gaps of 0.5 × 60 px.
+  EXPECT_NEAR((spaced.x1 - spaced.x0) - (normal.x1 - normal.x0), 90, 1);
+  EXPECT_EQ(spaced.pixels, normal.pixels);
+  const InkBox tight = inkBox(textPicture("HHHH", [](Phigs& ph) { ph.setCharacterSpacing(-0.1); }, 0.1), white);
+  EXPECT_NEAR((normal.x1 - normal.x0) - (tight.x1 - tight.x0), 18, 1);
+}
+
+TEST(VtkText, TheThreeFontsDifferAndAnUnavailableFontDrawsFontOne) {
+  const auto font = [](int f) { return [f](Phigs& ph) { ph.setTextFont(f); }; };
+  const Image sans = textPicture("Ag", font(1), 0.2);
+  const Image serif = textPicture("Ag", font(2), 0.2);
+  const Image mono = textPicture("Ag", font(3), 0.2);
+  EXPECT_GT(differingPixels(sans, serif), 300);
+  EXPECT_GT(differingPixels(sans, mono), 300);
+  EXPECT_GT(differingPixels(serif, mono), 300);
+  EXPECT_EQ(differingPixels(textPicture("Ag", font(7), 0.2), sans), 0);
+  EXPECT_EQ(differingPixels(textPicture("Ag", font(0), 0.2), sans), 0);
+  EXPECT_EQ(differingPixels(textPicture("Ag", {}, 0.2), sans), 0);  // font 1 is the default
+}
+
+TEST(VtkText, InvalidUtf8DrawsTheReplacementCharacter) {
+  const Image invalid = textPicture("A\xff" "B\xc3", {}, 0.2);
+  const Image replaced = textPicture("A\xef\xbf\xbd" "B\xef\xbf\xbd", {}, 0.2);
+  EXPECT_EQ(differingPixels(invalid, replaced), 0);
+  EXPECT_GT(differingPixels(invalid, textPicture("AB", {}, 0.2)), 100);
+  // A character the font lacks draws its .notdef box, not nothing.
+  EXPECT_GT(count(textPicture("\xf4\x8f\xbf\xbd", {}, 0.2), white), 100);  // U+10FFFD
+}
+
+TEST(VtkText, PrecisionDecidesHowTextIsClippedAtTheWorkstationWindow) {
+  const auto precision = [](TextPrecision p) { return [p](Phigs& ph) { ph.setTextPrecision(p); }; };
+  // "HHHH" from x = 0.85: the third character crosses x = 1 (600 px), the fourth is outside.
+  const InkBox stroke = inkBox(textPicture("HHHH", precision(TextPrecision::Stroke), 0.85), white);
+  const InkBox character = inkBox(textPicture("HHHH", precision(TextPrecision::Char), 0.85), white);
+  const InkBox string = inkBox(textPicture("HHHH", precision(TextPrecision::String), 0.85), white);
+  EXPECT_EQ(stroke.x1, 599);  // cut exactly at the window
+  EXPECT_LT(character.x1, 600 - 10);  // only whole characters
+  EXPECT_GT(character.pixels, 0);
+  EXPECT_LT(character.pixels, stroke.pixels);
+  EXPECT_EQ(string.pixels, stroke.pixels);  // the position is inside: drawn, clipped exactly
+  // The position outside: STRING draws nothing, STROKE what falls inside.
+  const auto outside = [](TextPrecision p) {
+    return [p](Phigs& ph) {
+      ph.setTextPrecision(p);
+      ph.setTextAlignment({HorizontalAlignment::Right, VerticalAlignment::Base});
+    };
+  };
+  EXPECT_EQ(count(textPicture("HHHH", outside(TextPrecision::String), 1.05), white), 0);
+  EXPECT_GT(count(textPicture("HHHH", outside(TextPrecision::Stroke), 1.05), white), 500);
+}
+
+TEST(VtkText, ATextPrimitiveIsPickedOnItsGlyphsIncludingTheirAccents) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.addNamesToSet({1});       // 1
+    ph.setPickIdentifier(4);     // 2
+    ph.setCharacterHeight(0.2);  // 3
+    ph.text({0.2, 0.4}, "Ž");    // 4
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  s.phigs.setPickFilter(W1, Filter{NameSet::of({1}), {}});
+  const Image image = s.show();
+  const InkBox z = inkBox(image, white);
+  ASSERT_FALSE(z.empty());
+  const auto firstInk = [&](int y) {
+    for (int x = z.x0; x <= z.x1; ++x)
+      if (image.at(x, y) == white) return x;
+    return -1;
+  };
+  const PickPath expected{{StructureId{1}, 4, 4}};
+  for (const int y : {static_cast<int>(z.centreY()), z.y1}) {  // the letter, then the caron
+    const int x = firstInk(y);
+    ASSERT_GE(x, 0) << y;
+    const auto picked = s.phigs.pick(W1, (x + 0.5) / 600, (y + 0.5) / 600);
+    ASSERT_EQ(picked.error, ErrorCode::None);
+    ASSERT_TRUE(picked.value.has_value()) << "row " << y;
+    EXPECT_EQ(*picked.value, expected);
+  }
+  EXPECT_FALSE(s.phigs.pick(W1, 0.1, 0.1).value.has_value());
+  EXPECT_FALSE(s.phigs.pick(W1, 0.9, 0.9).value.has_value());
+}
+
+TEST(VtkText, AnnotationTextStaysFlatAndNpcSizedAtItsReferencePointPlusOffset) {
+  const auto picture = [](const Matrix4& local, int style, const Vector3& offset = {0.2, 0.3, 0}) {
+    Session s;
+    s.open();
+    s.structure(1, [&](Phigs& ph) {
+      ph.setLocalTransformation3(local, ComposeType::Replace);
+      ph.setAnnotationTextCharacterHeight(0.1);
+      ph.setAnnotationStyle(style);
+      ph.annotationTextRelative3({0.25, 0.25, 0}, offset, "H");
+    });
+    s.phigs.postStructure(W1, StructureId{1}, 0.5);
+    return s.show();
+  };
+  // Identity: the reference point is at NPC (0.25, 0.25), the annotation point at (0.45, 0.55).
+  const InkBox plain = inkBox(picture(Matrix4(1.0), 1), white);
+  EXPECT_NEAR(plain.y0, 330, 1);
+  EXPECT_NEAR(plain.y1 + 1 - plain.y0, 60, 1);  // 0.1 NPC whatever the modelling scale
+  EXPECT_GE(plain.x0, 270);
+  EXPECT_LE(plain.x0, 282);
+  // Scaled by 2 about the origin: the reference point moves to NPC (0.5, 0.5), the text keeps
+  // its NPC size.
+  const InkBox scaled = inkBox(picture(scale3({2, 2, 2}), 1), white);
+  EXPECT_NEAR(scaled.y0, 480, 1);
+  EXPECT_NEAR(scaled.y1 + 1 - scaled.y0, 60, 1);
+  EXPECT_EQ(scaled.x1 - scaled.x0, plain.x1 - plain.x0);
+  // Turned by 90° about z and moved back so that the reference point lands where it was: the
+  // same picture, the text stays upright.
+  const Image turned = picture(translate3({0.5, 0, 0}) * rotateZ(std::numbers::pi / 2), 1);
+  EXPECT_EQ(differingPixels(turned, picture(Matrix4(1.0), 1)), 0);
+  // Style 2: a lead line from the reference point (150, 150) to the annotation point (270, 330).
+  const Image lead = picture(Matrix4(1.0), 2);
+  EXPECT_GT(count(lead, white, 147, 147, 153, 153), 0);
+  EXPECT_GT(count(lead, white, 207, 237, 213, 243), 0);  // its middle
+  EXPECT_GT(count(lead, white), plain.pixels + 100);
+  EXPECT_EQ(count(picture(Matrix4(1.0), 1), white, 207, 237, 213, 243), 0);
+  EXPECT_EQ(differingPixels(picture(Matrix4(1.0), 5), picture(Matrix4(1.0), 1)), 0);  // unavailable: style 1
+  // The reference point outside the window: nothing, though the annotation point is inside.
+  EXPECT_GT(count(picture(translate3({-0.2, 0, 0}), 1, {0.3, 0.3, 0}), white), 500);
+  EXPECT_EQ(count(picture(translate3({-0.3, 0, 0}), 1, {0.3, 0.3, 0}), white), 0);
 }
 
 TEST(VtkOffscreen, ViewOrientationAndSetViewIndexTransformTheStructure) {

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <functional>
@@ -78,6 +79,33 @@ inline std::vector<int> runs(const Image& image, int y, const Rgb& colour) {
   }
   if (length > 0) out.push_back(length);
   return out;
+}
+
+/// The bounding box of the pixels of `colour` (x0 > x1 when there are none).
+struct InkBox {
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1, pixels = 0;
+  bool empty() const { return pixels == 0; }
+  double centreX() const { return (x0 + x1 + 1) / 2.0; }
+  double centreY() const { return (y0 + y1 + 1) / 2.0; }
+};
+inline InkBox inkBox(const Image& image, const Rgb& colour) {
+  InkBox box;
+  for (int y = 0; y < image.height; ++y)
+    for (int x = 0; x < image.width; ++x)
+      if (image.at(x, y) == colour) {
+        box.x0 = std::min(box.x0, x), box.x1 = std::max(box.x1, x);
+        box.y0 = std::min(box.y0, y), box.y1 = std::max(box.y1, y);
+        ++box.pixels;
+      }
+  return box;
+}
+
+/// Pixels that differ between two images of the same size.
+inline int differingPixels(const Image& a, const Image& b) {
+  int n = 0;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) n += a.at(x, y) != b.at(x, y);
+  return n;
 }
 
 inline std::vector<Point2> square(double x0, double y0, double x1, double y1) {

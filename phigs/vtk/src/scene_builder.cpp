@@ -9,7 +9,6 @@
 #include <vtkPolyData.h>
 #include <vtkContourTriangulator.h>
 #include <vtkTriangleFilter.h>
-#include <vtkVectorText.h>
 
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
@@ -189,34 +188,6 @@ const GeometryCache::Triangulation& GeometryCache::triangulate(
   }
   auto [it, inserted] = triangulations_.insert_or_assign(element, std::move(t));
   return it->second;
-}
-
-const GeometryCache::Glyph& GeometryCache::glyph(char c) {
-  if (const auto it = glyphs_.find(c); it != glyphs_.end()) return it->second;
-  Glyph g;
-  if (c != ' ') {
-    vtkNew<vtkVectorText> text;
-    text->SetText(std::string(1, c).c_str());
-    vtkNew<vtkTriangleFilter> triangles;
-    triangles->SetInputConnection(text->GetOutputPort());
-    triangles->Update();
-    vtkPolyData* out = triangles->GetOutput();
-    double xmax = 0.0;
-    for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i) {
-      double p[3];
-      out->GetPoint(i, p);
-      g.points.emplace_back(p[0], p[1]);
-      xmax = std::max(xmax, p[0]);
-    }
-    const vtkIdType* ids = nullptr;
-    vtkIdType count = 0;
-    vtkCellArray* polys = out->GetPolys();
-    for (polys->InitTraversal(); polys->GetNextCell(count, ids);)
-      if (count == 3)
-        for (int k = 0; k < 3; ++k) g.triangles.push_back(static_cast<std::int32_t>(ids[k]));
-    if (!g.points.empty()) g.advance = xmax + 0.15;
-  }
-  return glyphs_.emplace(c, std::move(g)).first->second;
 }
 
 // ---- SceneBuilder
@@ -486,30 +457,148 @@ void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& 
   Vector2 up = s.characterUpVector;
   up = glm::length(up) > 1e-300 ? glm::normalize(up) : Vector2(0, 1);
   const Vector2 base(up.y, -up.x);
-  const double height = s.characterHeight;
-  const BatchKey key{BatchKind::Triangles, 1.0f, s.viewIndex};
-  Vector2 pen(0.0);
-  std::vector<Projected> pts;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const auto& g = cache_.glyph(text[i]);
-    if (i > 0) {
-      switch (s.textPath) {
-        case TextPath::Left: pen.x -= g.advance; break;
-        case TextPath::Up: pen.y += 1.3; break;
-        case TextPath::Down: pen.y -= 1.3; break;
-        case TextPath::Right: break;
+  // This workstation uses the magnitudes of the height and the expansion factor.
+  const double height = std::abs(s.characterHeight);
+  const double expansion = std::abs(s.characterExpansionFactor);
+  const double spacing = s.characterSpacing;  // in character heights, so in glyph units
+  FontLibrary& fonts = cache_.fonts();
+  const int font = fonts.resolve(s.textFont);
+  const FontLines lines = fonts.lines(font);
+  const std::u32string chars = decodeUtf8(text);
+  if (chars.empty()) return;
+
+  // Layout in glyph units (cap height 1) along the base and up vectors: each character body is
+  // advance · expansion wide and top − bottom high; bodies are `spacing` apart along the path.
+  struct Placed {
+    const FontGlyph* glyph;
+    double x, y;  // left of the body, baseline
+  };
+  std::vector<Placed> placed;
+  placed.reserve(chars.size());
+  const double bodyHeight = lines.top - lines.bottom;
+  const double step = bodyHeight + spacing;  // from baseline to baseline on UP and DOWN paths
+  const auto n = static_cast<double>(chars.size());
+  double xmin = 0, xmax = 0, topBaseline = 0, bottomBaseline = 0;
+  double pen = 0;
+  for (std::size_t i = 0; i < chars.size(); ++i) {
+    const FontGlyph& g = fonts.glyph(font, chars[i]);
+    const double width = g.advance * expansion;
+    switch (s.textPath) {
+      case TextPath::Right:
+        if (i > 0) pen += spacing + fonts.kerning(font, chars[i - 1], chars[i]) * expansion;
+        placed.push_back({&g, pen, 0.0});
+        pen += width;
+        xmax = pen;
+        break;
+      case TextPath::Left:  // each character to the left of the one before it
+        if (i > 0) pen -= spacing + fonts.kerning(font, chars[i], chars[i - 1]) * expansion;
+        pen -= width;
+        placed.push_back({&g, pen, 0.0});
+        xmin = pen;
+        break;
+      case TextPath::Up:
+      case TextPath::Down: {  // bodies centred on the path's centre line
+        const double y = (s.textPath == TextPath::Up ? 1.0 : -1.0) * step * static_cast<double>(i);
+        placed.push_back({&g, -width / 2, y});
+        xmin = std::min(xmin, -width / 2);
+        xmax = std::max(xmax, width / 2);
+        break;
       }
+    }
+  }
+  if (s.textPath == TextPath::Up) topBaseline = step * (n - 1);
+  if (s.textPath == TextPath::Down) bottomBaseline = -step * (n - 1);
+
+  // ISO's NORMAL alignment per path, then the point of the text extent rectangle at the text
+  // position. On UP and DOWN paths TOP and CAP refer to the topmost character, BASE and BOTTOM
+  // to the bottommost, HALF to midway between their half lines.
+  HorizontalAlignment horizontal = s.textAlignment.horizontal;
+  if (horizontal == HorizontalAlignment::Normal)
+    horizontal = s.textPath == TextPath::Right  ? HorizontalAlignment::Left
+                 : s.textPath == TextPath::Left ? HorizontalAlignment::Right
+                                                : HorizontalAlignment::Centre;
+  VerticalAlignment vertical = s.textAlignment.vertical;
+  if (vertical == VerticalAlignment::Normal)
+    vertical = s.textPath == TextPath::Down ? VerticalAlignment::Top : VerticalAlignment::Base;
+  double ax = xmin;
+  if (horizontal == HorizontalAlignment::Centre) ax = (xmin + xmax) / 2;
+  if (horizontal == HorizontalAlignment::Right) ax = xmax;
+  double ay = bottomBaseline;
+  switch (vertical) {
+    case VerticalAlignment::Top: ay = topBaseline + lines.top; break;
+    case VerticalAlignment::Cap: ay = topBaseline + lines.cap; break;
+    case VerticalAlignment::Half: ay = (topBaseline + bottomBaseline) / 2 + lines.half; break;
+    case VerticalAlignment::Bottom: ay = bottomBaseline + lines.bottom; break;
+    default: break;  // BASE
+  }
+
+  // Precision decides how text is clipped (see docs/vtk.md): STRING draws a string only when its
+  // text position is inside the clip limits, CHAR only the characters whose bodies are wholly
+  // inside; every precision is then clipped exactly, as other primitives are.
+  const ClipBox box = clipBox(*setup_.workstation, s.viewIndex, setup_.width, setup_.height);
+  const auto inside = [&box](const Projected& p) {
+    return p.x >= box.min[0] && p.x <= box.max[0] && p.y >= box.min[1] && p.y <= box.max[1] &&
+           p.z >= box.min[2] && p.z <= box.max[2];
+  };
+  const auto toWorld = [&](double x, double y) {
+    const Vector2 q = ((x - ax) * base + (y - ay) * up) * height;
+    return position + q.x * e1 + q.y * e2;
+  };
+  if (s.textPrecision == TextPrecision::String) {
+    Projected at{};
+    if (!project(m, position, at) || !inside(at)) return;
+  }
+  const BatchKey key{BatchKind::Triangles, 1.0f, s.viewIndex};
+  std::vector<Projected> pts;
+  for (const Placed& c : placed) {
+    const FontGlyph& g = *c.glyph;
+    if (g.triangles.empty()) continue;  // a space
+    if (s.textPrecision == TextPrecision::Char) {
+      const double w = g.advance * expansion;
+      bool whole = true;
+      const std::pair<double, double> corners[4] = {{0.0, lines.bottom}, {w, lines.bottom}, {w, lines.top}, {0.0, lines.top}};
+      for (const auto& [x, y] : corners) {
+        Projected corner{};
+        whole = whole && project(m, toWorld(c.x + x, c.y + y), corner) && inside(corner);
+      }
+      if (!whole) continue;
     }
     pts.resize(g.points.size());
     bool ok = true;
-    for (std::size_t k = 0; k < g.points.size() && ok; ++k) {
-      const Vector2 q = ((pen.x + g.points[k].x) * base + (pen.y + g.points[k].y) * up) * height;
-      ok = project(m, position + q.x * e1 + q.y * e2, pts[k]);
-    }
+    for (std::size_t k = 0; k < g.points.size() && ok; ++k)
+      ok = project(m, toWorld(c.x + g.points[k].x * expansion, c.y + g.points[k].y), pts[k]);
+    if (!ok) continue;
     for (auto& p : pts) p.z += lineLift;  // text lies on what it labels, like an edge
-    if (ok) addTriangles(key, record, pts, g.triangles, colour);
-    if (s.textPath == TextPath::Right) pen.x += g.advance;
+    addTriangles(key, record, pts, g.triangles, colour);
   }
+}
+
+void SceneBuilder::addAnnotation(std::int32_t record, const Point3& referencePoint, const Vector3& offset,
+                                 const std::string& text, const TraversalState& s, const Colour& colour) {
+  // The reference point goes through the modelling and viewing transformations to NPC; the
+  // annotation is drawn flat in NPC from there plus the offset, so it faces the viewer and keeps
+  // its NPC size however the structure is transformed. Its reference point clipped: not drawn.
+  const ViewRepresentation3& v = setup_.workstation->view(s.viewIndex);
+  const glm::dvec4 r = v.mapping * v.orientation * s.composite() * glm::dvec4(referencePoint, 1.0);
+  if (!(r.w > 1e-12)) return;
+  const Point3 npc(r.x / r.w, r.y / r.w, r.z / r.w);
+  const ClipBox box = clipBox(*setup_.workstation, s.viewIndex, setup_.width, setup_.height);
+  Projected from{};
+  if (!project(device_, npc, from)) return;
+  for (int i = 0; i < 3; ++i) {
+    const double c = i == 0 ? from.x : i == 1 ? from.y : from.z;
+    if (c < box.min[i] || c > box.max[i]) return;
+  }
+  const Point3 annotationPoint = npc + offset;
+  TraversalState a = s;  // the annotation text attributes in place of the text ones
+  a.characterHeight = s.annotationCharacterHeight;
+  a.characterUpVector = s.annotationCharacterUpVector;
+  a.textPath = s.annotationTextPath;
+  a.textAlignment = s.annotationTextAlignment;
+  addText(record, device_, annotationPoint, Vector3(1, 0, 0), Vector3(0, 1, 0), text, a, colour);
+  Projected to{};
+  if (s.annotationStyle == 2 && project(device_, annotationPoint, to))  // a lead line
+    addPolyline({BatchKind::Lines, 1.0f, s.viewIndex}, record, {from, to}, 1, false, colour);
 }
 
 void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const TraversalState& s) {
@@ -561,6 +650,11 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
         } else if constexpr (std::is_same_v<T, Text>) {
           addText(record, m, Point3(p.position, 0.0), Vector3(1, 0, 0), Vector3(0, 1, 0), p.text, s,
                   colourOf(s.textColourIndex));
+        } else if constexpr (std::is_same_v<T, AnnotationText3>) {
+          addAnnotation(record, p.referencePoint, p.offset, p.text, s, colourOf(s.textColourIndex));
+        } else if constexpr (std::is_same_v<T, AnnotationText>) {
+          addAnnotation(record, Point3(p.referencePoint, 0.0), Vector3(p.offset, 0.0), p.text, s,
+                        colourOf(s.textColourIndex));
         }
       },
       e);

@@ -2,6 +2,8 @@
 // Private to phigs::vtk: turns the traversal of one posted network into CPU-side batches of
 // pre-transformed geometry (device pixels), split into fixed-size chunks so that an edit
 // re-uploads only the chunks whose data changed.
+#include "font.hpp"
+
 #include <phigs/traverser.hpp>
 #include <phigs/vtk/workstation.hpp>
 #include <phigs/workstation.hpp>
@@ -87,21 +89,18 @@ class GeometryCache {
     std::vector<Point3> points;       // the element's points, flattened (validates the entry)
     std::vector<std::int32_t> triangles;  // indices into points
   };
-  struct Glyph {
-    std::vector<Point2> points;
-    std::vector<std::int32_t> triangles;
-    double advance = 0.6;
-  };
   /// The triangles of a (possibly concave, possibly holed) planar area; cached per element.
   const Triangulation& triangulate(const void* element, const std::vector<std::vector<Point3>>& sets);
-  /// A character of the stroke font, about one unit high.
-  const Glyph& glyph(char c);
+  /// The filled glyph of a character in PHIGS text font `font`, one cap height high.
+  const FontGlyph& glyph(int font, char32_t codePoint) { return fonts_.glyph(font, codePoint); }
+  /// The text fonts (faces and glyphs are loaded once per workstation).
+  FontLibrary& fonts() { return fonts_; }
   /// Forgets tessellations (their elements may have been edited or freed).
   void clearTessellations() { triangulations_.clear(); }
 
  private:
   std::unordered_map<const void*, Triangulation> triangulations_;
-  std::unordered_map<char, Glyph> glyphs_;
+  FontLibrary fonts_;
 };
 
 /// The traversal observer that fills a RootScene.
@@ -140,6 +139,8 @@ class SceneBuilder : public TraversalObserver {
   void addText(std::int32_t record, const Matrix4& m, const Point3& position, const Vector3& d1,
                const Vector3& d2, const std::string& text, const TraversalState& s,
                const Colour& colour);
+  void addAnnotation(std::int32_t record, const Point3& referencePoint, const Vector3& offset,
+                     const std::string& text, const TraversalState& s, const Colour& colour);
 
   DeviceSetup setup_;
   GeometryCache& cache_;
