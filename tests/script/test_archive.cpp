@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <numbers>
+#include <set>
 #include <unistd.h>
 
 using namespace phigs;
@@ -94,9 +95,19 @@ TEST(Archive, EveryElementTypeRoundTrips) {
         "SET CHARACTER SPACING (-0.25)\nSET TEXT ALIGNMENT (RIGHT, BOTTOM)\n"
         "ANNOTATION TEXT RELATIVE 3 ((1, 2, 3), (0.25, 0, -0.5), \"a\")\nANNOTATION TEXT RELATIVE ((1, 2), (0, 0.1), \"b\")\n"
         "SET ANNOTATION TEXT CHARACTER HEIGHT (0.03)\nSET ANNOTATION TEXT CHARACTER UP VECTOR ((1, 1))\n"
-        "SET ANNOTATION TEXT PATH (UP)\nSET ANNOTATION TEXT ALIGNMENT (CENTRE, HALF)\nSET ANNOTATION STYLE (2)\nADD NAMES TO SET ((1, 2))\nADD NAMES TO SET (3)\nADD NAMES TO SET (())\n"
+        "SET ANNOTATION TEXT PATH (UP)\nSET ANNOTATION TEXT ALIGNMENT (CENTRE, HALF)\nSET ANNOTATION STYLE (2)\n"
+        "ADD NAMES TO SET ((1, 2))\nADD NAMES TO SET (3)\nADD NAMES TO SET (())\n"
         "REMOVE NAMES FROM SET ((2))\nSET PICK IDENTIFIER (9)\nSET VIEW INDEX (1)\nEXECUTE STRUCTURE (2)\n"
-        "SET LOCAL TRANSFORMATION ([1 2 3; 4 5 6; 0 0 1], REPLACE)\nCLOSE STRUCTURE\n");
+        "SET LOCAL TRANSFORMATION ([1 2 3; 4 5 6; 0 0 1], REPLACE)\n"
+        "SET LOCAL TRANSFORMATION 3 ([1 0 0 2; 0 1 0 0; 0 0 1 0; 0 0 0 1], PRECONCATENATE)\n"
+        "SET GLOBAL TRANSFORMATION 3 ([1 0 0 0; 0 2 0 0; 0 0 1 0; 0 0 0 1])\n"
+        "SET GLOBAL TRANSFORMATION ([1 0 3; 0 1 0; 0 0 1])\nAPPLICATION DATA (\"x\")\nPOLYLINE 3 ((0, 0, 0), (1, 1, 1))\n"
+        "POLYMARKER ((1, 2))\nFILL AREA 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\nTEXT ((0, 0), \"u\")\nCLOSE STRUCTURE\n");
+  // The program uses every element type: a new type without a writer case fails here.
+  std::set<ElementType> used;
+  for (const Element& e : first.phigs.store().find(StructureId{1})->elements()) used.insert(typeOf(e));
+  for (int t = static_cast<int>(ElementType::Nil) + 1; t < elementTypeCount; ++t)
+    EXPECT_TRUE(used.contains(static_cast<ElementType>(t))) << functionName(static_cast<ElementType>(t));
   ScriptRun second;
   second(archiveOf(first.phigs));
   expectSameStore(first.phigs, second.phigs);
