@@ -778,7 +778,7 @@ TEST(VtkOffscreen, ViewOrientationAndSetViewIndexTransformTheStructure) {
 }
 
 TEST(VtkOffscreen, WorkstationViewportScalesUniformlyToItsLowerLeft) {
-  Session s(Options{800, 600});
+  Session s(Options{800, 600, 1, std::nullopt});
   s.open();
   s.structure(1, [](Phigs& ph) { solidSquare(ph, 2, 0.0, 0.0, 1.0, 1.0); });
   s.phigs.postStructure(W1, StructureId{1}, 0.5);

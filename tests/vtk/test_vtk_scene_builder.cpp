@@ -201,14 +201,15 @@ TEST(SceneBuilder, TextCharactersWithAVertexBehindTheEyeAreDropped) {
     ph.setCharacterHeight(0.1);                              // 2
     ph.text3({0.1, -0.3, -1.5}, alongZ, "HHHHHHHH");         // 3: in front of the eye
     ph.text3({0.1, -0.3, 2.5}, alongZ, "HHHHHHHH");          // 4: behind it
-    ph.text3({0.1, -0.3, 1.5}, alongZ, "HHHHHHHH");          // 5: from in front to behind
+    ph.setTextPrecision(TextPrecision::Stroke);              // 5: STRING would drop all of 6
+    ph.text3({0.1, -0.3, 1.5}, alongZ, "HHHHHHHH");          // 6: from in front to behind
   });
   const RootScene scene = build(s);
   EXPECT_TRUE(allFinite(scene));
   int front = 0, behind = 0, across = 0;
   pointsOf(scene, BatchKind::Triangles, 3, &front);
   pointsOf(scene, BatchKind::Triangles, 4, &behind);
-  const auto crossing = pointsOf(scene, BatchKind::Triangles, 5, &across);
+  const auto crossing = pointsOf(scene, BatchKind::Triangles, 6, &across);
   EXPECT_GT(front, 0);
   EXPECT_EQ(behind, 0);
   EXPECT_GT(across, 0);  // the characters wholly in front of the eye

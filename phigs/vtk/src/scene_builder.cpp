@@ -709,7 +709,7 @@ void SceneBuilder::addAnnotation(std::int32_t record, const Point3& referencePoi
   addText(record, device_, annotationPoint, Vector3(1, 0, 0), Vector3(0, 1, 0), text, a, colour);
   Projected to{};
   if (s.annotationStyle == 2 && project(device_, annotationPoint, to))  // a lead line
-    addPolyline({BatchKind::Lines, 1.0f, s.viewIndex}, record, {from, to}, 1, false, colour);
+    addPolyline({BatchKind::Lines, 1.0f, s.viewIndex}, record, {from, to}, 1, false, colour, lineLift);
 }
 
 void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const TraversalState& s) {

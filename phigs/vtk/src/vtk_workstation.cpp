@@ -590,16 +590,16 @@ struct VtkWorkstation::Impl {
     return downsample(image, samples);
   }
 
-  void setEcho(const std::optional<PickPath>& path) {
-    if (path == echo) return;
+  void setEcho(const std::optional<PickPath>& picked) {
+    if (picked == echo) return;
     // Only the networks of the old and the new echo are drawn again.
     const auto redraw = [this](const std::optional<PickPath>& p) {
       if (p && !p->empty())
         if (auto it = roots.find(p->front().structure); it != roots.end()) it->second.dirty = true;
     };
     redraw(echo);
-    redraw(path);
-    echo = path;
+    redraw(picked);
+    echo = picked;
     needsRender = true;
   }
 
