@@ -112,9 +112,10 @@ void registerRenderCommand(CommandRegistry& registry) {
     for (const std::string& file : o->files) session.runFile(file);
     vtk::VtkWorkstation& ws = vtkWorkstation(session.phigs(), o->workstation);
     session.phigs().updateWorkstation(WorkstationId{o->workstation});
-    if (const std::string why = emptyPictureReason(session.phigs(), ws, ws.capture()); !why.empty())
+    const vtk::Image picture = ws.capture();  // once: a supersampled read-back is not free
+    if (const std::string why = emptyPictureReason(session.phigs(), ws, picture); !why.empty())
       io.err << "phigs: warning: the picture shows only the background: " << why << '\n';
-    if (const std::string error = ws.writePng(o->output); !error.empty()) throw CommandError(exitIoError, error);
+    if (const std::string error = vtk::writePng(picture, o->output); !error.empty()) throw CommandError(exitIoError, error);
     return static_cast<int>(exitSuccess);
   });
   addDrawOptions(sub, *o, "Picture", "draw");

@@ -1,5 +1,7 @@
 #include <phigs/geometry/tessellation.hpp>
 
+#include "odd_even_oracle.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,6 +15,8 @@ using phigs::Point3;
 using phigs::geometry::Tessellation;
 using phigs::geometry::WindingRule;
 using phigs::geometry::tessellate;
+using phigs::testing::insideOddEven;
+using phigs::testing::pentagram;
 using Contours = std::vector<std::vector<Point2>>;
 
 double area(const Tessellation& t) {
@@ -36,17 +40,6 @@ int cover(const Tessellation& t, Point2 p) {
   return n;
 }
 
-/// The definition: a ray from p crosses the boundary an odd number of times.
-bool insideOddEven(const Contours& contours, Point2 p) {
-  bool in = false;
-  for (const auto& c : contours)
-    for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++)
-      if ((c[i].y > p.y) != (c[j].y > p.y) &&
-          p.x < (c[j].x - c[i].x) * (p.y - c[i].y) / (c[j].y - c[i].y) + c[i].x)
-        in = !in;
-  return in;
-}
-
 /// Samples points and compares coverage with the parity rule.
 void expectParityFill(const Contours& contours, double lo, double hi) {
   const Tessellation t = tessellate(contours);
@@ -56,15 +49,6 @@ void expectParityFill(const Contours& contours, double lo, double hi) {
     const Point2 p(u(random), u(random));
     EXPECT_EQ(cover(t, p), insideOddEven(contours, p) ? 1 : 0) << "at " << p.x << ", " << p.y;
   }
-}
-
-std::vector<Point2> pentagram(double r) {
-  std::vector<Point2> star;
-  for (int k = 0; k < 5; ++k) {  // every second vertex of a pentagon: the edges cross
-    const double a = std::numbers::pi / 2 + 2 * std::numbers::pi * (2 * k % 5) / 5;
-    star.emplace_back(r * std::cos(a), r * std::sin(a));
-  }
-  return star;
 }
 
 TEST(Tessellation, BowTieFillsBothLoopsAndAddsTheCrossing) {
@@ -78,7 +62,7 @@ TEST(Tessellation, BowTieFillsBothLoopsAndAddsTheCrossing) {
 }
 
 TEST(Tessellation, PentagramLeavesItsCentreEmptyByOddEvenAndFillsItByNonZero) {
-  const Contours star{pentagram(1.0)};
+  const Contours star{pentagram(0.0, 0.0, 1.0)};
   // The inner pentagon's circumradius is r·cos(72°)/cos(36°); its area (5/2)·R²·sin 72°.
   const double inner = std::cos(2 * std::numbers::pi / 5) / std::cos(std::numbers::pi / 5);
   const double pentagon = 2.5 * inner * inner * std::sin(2 * std::numbers::pi / 5);

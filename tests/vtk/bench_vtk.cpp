@@ -36,6 +36,15 @@ Matrix4 instanceMatrix(int i, int side, std::mt19937& random) {
   return translate3({x, y, 0.5}) * rotateZ(angle(random)) * scale3({size(random) * cell * 0.45, size(random) * cell * 0.45, 1});
 }
 
+/// The instanced leaf: an 8-point star polyline.
+void buildLeaf(Phigs& phigs) {
+  phigs.openStructure(Leaf);
+  std::vector<Point3> star;
+  for (int k = 0; k < 8; ++k) star.emplace_back(std::cos(k * 0.785) * (k % 2 ? 0.5 : 1.0), std::sin(k * 0.785) * (k % 2 ? 0.5 : 1.0), 0);
+  phigs.polyline3(star);
+  phigs.closeStructure();
+}
+
 void BM_VtkWorkstation(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const int side = static_cast<int>(std::ceil(std::sqrt(double(n))));
@@ -49,11 +58,7 @@ void BM_VtkWorkstation(benchmark::State& state) {
   for (int c = 2; c < 18; ++c)
     phigs.setColourRepresentation(W, c, {(c * 37 % 17) / 16.0, (c * 11 % 13) / 12.0, (c * 5 % 7) / 6.0});
   ws.renderFrame();  // the context exists before the clock starts, as in the probes
-  phigs.openStructure(Leaf);
-  std::vector<Point3> star;
-  for (int k = 0; k < 8; ++k) star.emplace_back(std::cos(k * 0.785) * (k % 2 ? 0.5 : 1.0), std::sin(k * 0.785) * (k % 2 ? 0.5 : 1.0), 0);
-  phigs.polyline3(star);
-  phigs.closeStructure();
+  buildLeaf(phigs);
   phigs.openStructure(Root);
   for (int i = 0; i < n; ++i) {
     phigs.setPolylineColourIndex(2 + i % 16);
@@ -124,11 +129,7 @@ double pictureSeconds(int samples, int frames) {
   vtk::registerWorkstationTypes(phigs, options);
   phigs.openWorkstation(W, vtk::offscreenType);
   auto& ws = dynamic_cast<vtk::VtkWorkstation&>(*phigs.workstation(W));
-  phigs.openStructure(Leaf);
-  std::vector<Point3> star;
-  for (int k = 0; k < 8; ++k) star.emplace_back(std::cos(k * 0.785) * (k % 2 ? 0.5 : 1.0), std::sin(k * 0.785) * (k % 2 ? 0.5 : 1.0), 0);
-  phigs.polyline3(star);
-  phigs.closeStructure();
+  buildLeaf(phigs);
   phigs.openStructure(Root);
   for (int i = 0; i < 1000; ++i) {
     phigs.setLocalTransformation3(instanceMatrix(i, 32, random), ComposeType::Replace);

@@ -3,6 +3,8 @@
 #include <phigs/vtk/image.hpp>
 #include <phigs/vtk/workstation.hpp>
 
+#include "vtk_test_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -16,6 +18,7 @@
 
 namespace fs = std::filesystem;
 using namespace phigs;
+using phigs::vtk::testing::distinctColours;
 
 namespace {
 
@@ -246,13 +249,6 @@ TEST(ViewCommand, NoFilesRefusesOpenArchiveFileAndCreatesNoFile) {
 
 namespace {
 
-std::size_t distinctColours(const vtk::Image& image) {
-  std::vector<std::uint32_t> seen;
-  for (std::size_t i = 0; i < image.rgb.size(); i += 3)
-    seen.push_back(std::uint32_t(image.rgb[i]) << 16 | std::uint32_t(image.rgb[i + 1]) << 8 | image.rgb[i + 2]);
-  std::sort(seen.begin(), seen.end());
-  return static_cast<std::size_t>(std::unique(seen.begin(), seen.end()) - seen.begin());
-}
 
 /// Renders with `options` to a temporary PNG and reads it back.
 vtk::Image render(const std::string& program, std::vector<std::string> options) {

@@ -1041,22 +1041,13 @@ TEST(VtkOffscreen, BackgroundOptionPredefinesIndexZeroAndAContrastingForeground)
 
 namespace {
 
-/// Distinct colours in an image.
-std::size_t distinctColours(const Image& image) {
-  std::vector<std::uint32_t> seen;
-  for (std::size_t i = 0; i < image.rgb.size(); i += 3)
-    seen.push_back(std::uint32_t(image.rgb[i]) << 16 | std::uint32_t(image.rgb[i + 1]) << 8 | image.rgb[i + 2]);
-  std::sort(seen.begin(), seen.end());
-  return static_cast<std::size_t>(std::unique(seen.begin(), seen.end()) - seen.begin());
-}
 
 /// The light a row (or column) of a grey image emits, in linear units of one full pixel.
 double linearInk(const Image& image, int x0, int y0, int x1, int y1) {
   double sum = 0;
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) {
-      const double v = image.at(x, y)[1] / 255.0;
-      sum += v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4);
+      sum += linearFromSrgb(image.at(x, y)[1] / 255.0);
     }
   return sum;
 }

@@ -4,6 +4,8 @@
 #include <phigs/matrix.hpp>
 #include <phigs/vtk/workstation.hpp>
 
+#include "../geometry/odd_even_oracle.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -15,6 +17,9 @@
 #include <vector>
 
 namespace phigs::vtk::testing {
+
+using phigs::testing::insideOddEven;
+using phigs::testing::pentagram;
 
 using Rgb = std::array<std::uint8_t, 3>;
 inline constexpr Rgb black{0, 0, 0}, white{255, 255, 255}, red{255, 0, 0}, green{0, 255, 0},
@@ -65,6 +70,15 @@ inline int count(const Image& image, const Rgb& colour, int x0 = 0, int y0 = 0, 
   for (int y = y0; y <= y1; ++y)
     for (int x = x0; x <= x1; ++x) n += image.at(x, y) == colour;
   return n;
+}
+
+/// Distinct colours in an image (an aliased picture has a handful, an antialiased one many).
+inline std::size_t distinctColours(const Image& image) {
+  std::vector<std::uint32_t> seen;
+  for (std::size_t i = 0; i < image.rgb.size(); i += 3)
+    seen.push_back(std::uint32_t(image.rgb[i]) << 16 | std::uint32_t(image.rgb[i + 1]) << 8 | image.rgb[i + 2]);
+  std::sort(seen.begin(), seen.end());
+  return static_cast<std::size_t>(std::unique(seen.begin(), seen.end()) - seen.begin());
 }
 
 /// Runs of `colour` along row y: lengths of the maximal lit stretches.
@@ -149,29 +163,6 @@ inline ViewRepresentation3 perspectiveView() {
   ViewRepresentation3 view;
   view.mapping = m.value;
   return view;
-}
-
-/// A five-pointed star drawn in one stroke (each vertex joined to the next but one), centred at
-/// (cx, cy), its first point straight up: self-intersecting, its centre pentagon outside by
-/// the odd-even rule.
-inline std::vector<Point2> pentagram(double cx, double cy, double radius) {
-  std::vector<Point2> out;
-  for (int k = 0; k < 5; ++k) {
-    const double a = 1.5707963267948966 + k * 2.5132741228718345;  // 90° + k · 144°
-    out.emplace_back(cx + radius * std::cos(a), cy + radius * std::sin(a));
-  }
-  return out;
-}
-
-/// PHIGS's fill rule, by its definition: a ray from p crosses the contours an odd number of times.
-inline bool insideOddEven(const std::vector<std::vector<Point2>>& contours, Point2 p) {
-  bool in = false;
-  for (const auto& c : contours)
-    for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++)
-      if ((c[i].y > p.y) != (c[j].y > p.y) &&
-          p.x < (c[j].x - c[i].x) * (p.y - c[i].y) / (c[j].y - c[i].y) + c[i].x)
-        in = !in;
-  return in;
 }
 
 /// Pixels whose colour disagrees with the odd-even rule at their centre (NPC = pixel / size):

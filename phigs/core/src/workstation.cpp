@@ -29,9 +29,10 @@ Colour predefinedColour(int index) noexcept {
   return Colour{grey, grey, grey};
 }
 
+double linearFromSrgb(double v) noexcept { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
+
 double luminance(const Colour& c) noexcept {
-  const auto linear = [](double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); };
-  return 0.2126 * linear(c.red) + 0.7152 * linear(c.green) + 0.0722 * linear(c.blue);
+  return 0.2126 * linearFromSrgb(c.red) + 0.7152 * linearFromSrgb(c.green) + 0.0722 * linearFromSrgb(c.blue);
 }
 
 double contrastRatio(const Colour& a, const Colour& b) noexcept {

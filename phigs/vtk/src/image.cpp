@@ -1,6 +1,7 @@
 #include <phigs/vtk/image.hpp>
 
 #include <phigs/files/output_file.hpp>
+#include <phigs/workstation.hpp>
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -60,7 +61,6 @@ Image readPng(const std::string& path) {
 
 namespace {
 
-double decode(double v) { return v <= 0.04045 ? v / 12.92 : std::pow((v + 0.055) / 1.055, 2.4); }
 double encode(double v) { return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055; }
 
 } // namespace
@@ -69,7 +69,7 @@ Image downsample(const Image& image, int factor) {
   if (factor <= 1) return image;
   static const auto linear = [] {
     std::array<float, 256> t{};
-    for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<float>(decode(static_cast<double>(i) / 255.0));
+    for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<float>(linearFromSrgb(static_cast<double>(i) / 255.0));
     return t;
   }();
   // Linear light back to bytes through a table fine enough for the darkest steps (1/4095 of

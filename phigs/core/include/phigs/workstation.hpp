@@ -35,6 +35,8 @@ inline constexpr int predefinedColourCount = 256;
 /// - 16-231 a 6 x 6 x 6 colour cube: index 16 + 36 r + 6 g + b is (r, g, b) / 5, r, g, b in 0..5;
 /// - 232-255 a 24-step grey ramp from 0.04 to 0.96, without black and white.
 Colour predefinedColour(int index) noexcept;
+/// The linear light of an sRGB-encoded component (0..1), as sRGB's transfer function defines it.
+double linearFromSrgb(double component) noexcept;
 /// Relative luminance as WCAG defines it, 0 black to 1 white: the components are decoded as
 /// sRGB values (which is how the workstations display them) and weighted by sRGB's primaries.
 double luminance(const Colour& c) noexcept;
