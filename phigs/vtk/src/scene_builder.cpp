@@ -236,7 +236,7 @@ const SceneBuilder::ViewDevice& SceneBuilder::viewDevice(int view) {
     const ViewRepresentation3& v = setup_.workstation->view(view);
     // p_NPC = Map · Ori · C · p, then the workstation transformation to device pixels.
     const ClipBox box = clipBox(*setup_.workstation, view, setup_.width, setup_.height);
-    it = viewDevice_.emplace(view, ViewDevice{device_ * v.mapping * v.orientation, box.max[2]}).first;
+    it = viewDevice_.emplace(view, ViewDevice{device_ * v.mapping * v.orientation, box, box.max[2]}).first;
   }
   return it->second;
 }
@@ -646,7 +646,7 @@ void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& 
   // Precision decides how text is clipped (see docs/vtk.md): STRING draws a string only when its
   // text position is inside the clip limits, CHAR only the characters whose bodies are wholly
   // inside; every precision is then clipped exactly, as other primitives are.
-  const ClipBox box = clipBox(*setup_.workstation, s.viewIndex, setup_.width, setup_.height);
+  const ClipBox& box = viewDevice(s.viewIndex).box;
   const auto inside = [&box](const Projected& p) {
     return p.x >= box.min[0] && p.x <= box.max[0] && p.y >= box.min[1] && p.y <= box.max[1] &&
            p.z >= box.min[2] && p.z <= box.max[2];
@@ -693,7 +693,7 @@ void SceneBuilder::addAnnotation(std::int32_t record, const Point3& referencePoi
   const glm::dvec4 r = v.mapping * v.orientation * s.composite() * glm::dvec4(referencePoint, 1.0);
   if (!(r.w > 1e-12)) return;
   const Point3 npc(r.x / r.w, r.y / r.w, r.z / r.w);
-  const ClipBox box = clipBox(*setup_.workstation, s.viewIndex, setup_.width, setup_.height);
+  const ClipBox& box = viewDevice(s.viewIndex).box;
   Projected from{};
   if (!project(device_, npc, from)) return;
   for (int i = 0; i < 3; ++i) {

@@ -132,7 +132,8 @@ class SceneBuilder : public TraversalObserver {
   /// the device z of the front of its clip box (front clipping plane or workstation window).
   struct ViewDevice {
     Matrix4 matrix;
-    double front = 0;
+    ClipBox box;       ///< the view's clip box in device pixels
+    double front = 0;  ///< box.max[2]: the front of the clip box
   };
   using Homogeneous = glm::dvec4;
   const ViewDevice& viewDevice(int view);
