@@ -1094,6 +1094,59 @@ TEST(Workstation, DevicesHearAboutEditsOfStructures) {
   EXPECT_EQ(device->postingChanges, 1);
 }
 
+TEST(Workstation, ATransformationReplacedByATransformationIsReportedAsSuch) {
+  // Only then may a device move what it drew (docs/vtk.md); any other edit is a change.
+  struct Recording : Workstation {
+    using Workstation::Workstation;
+    std::vector<std::string> events;
+    void structureChanged(StructureId id) override { events.push_back("changed " + std::to_string(toInt(id))); }
+    void transformationReplaced(StructureId id) override { events.push_back("moved " + std::to_string(toInt(id))); }
+  };
+  Phigs ph;
+  Recording* device = nullptr;
+  ph.registerWorkstationType("rec", [&](WorkstationId id, const std::string&) {
+    auto ws = std::make_unique<Recording>(id, "rec");
+    device = ws.get();
+    return ws;
+  });
+  ph.openWorkstation(WS, "rec");
+  ph.openStructure(S(1));
+  ph.setLocalTransformation3(Matrix4(1.0), ComposeType::Replace);  // inserted: a change
+  ph.setEditMode(EditMode::Replace);
+  ph.setLocalTransformation3(Matrix4(2.0), ComposeType::Preconcatenate);  // moved
+  ph.setGlobalTransformation(Matrix3(2.0));                              // still a transformation: moved
+  ph.label(5);                                                           // a label replaces it: a change
+  ph.setLocalTransformation(Matrix3(1.0), ComposeType::Replace);         // a transformation replaces the label
+  EXPECT_EQ(ph.setLocalTransformation3(Matrix4(0.0), static_cast<ComposeType>(9)), ErrorCode::EnumerationOutOfRange);
+  ph.closeStructure();
+  ASSERT_NE(device, nullptr);
+  EXPECT_EQ(device->events, (std::vector<std::string>{"changed 1", "moved 1", "moved 1", "changed 1", "changed 1"}));
+  EXPECT_EQ(ph.store().find(S(1))->elements().size(), 1u);
+}
+
+TEST(Workstation, ByDefaultAReplacedTransformationIsAChange) {
+  struct Recording : Workstation {
+    using Workstation::Workstation;
+    int changes = 0;
+    void structureChanged(StructureId) override { ++changes; }
+  };
+  Phigs ph;
+  Recording* device = nullptr;
+  ph.registerWorkstationType("rec", [&](WorkstationId id, const std::string&) {
+    auto ws = std::make_unique<Recording>(id, "rec");
+    device = ws.get();
+    return ws;
+  });
+  ph.openWorkstation(WS, "rec");
+  ph.openStructure(S(1));
+  ph.setLocalTransformation3(Matrix4(1.0), ComposeType::Replace);
+  ph.setEditMode(EditMode::Replace);
+  ph.setLocalTransformation3(Matrix4(2.0), ComposeType::Replace);
+  ph.closeStructure();
+  ASSERT_NE(device, nullptr);
+  EXPECT_EQ(device->changes, 2);  // the insert and the replace
+}
+
 // ---------------------------------------------------------------- retrieval and conflict resolution (PVT 03.05)
 
 namespace {

@@ -320,6 +320,7 @@ void BM_AnimationFrame(benchmark::State& state) {
   state.counters["traversal_ms"] = median(traversal) * 1e3;
   state.counters["chunks_up"] = ws.lastUpdate().uploadedChunks;
   state.counters["chunks_kept"] = ws.lastUpdate().keptChunks;
+  state.counters["chunks_moved"] = ws.lastUpdate().movedChunks;
 }
 
 /// The cost of a picture (render + read back + filter down: what `phigs render` pays) with k x k

@@ -43,6 +43,13 @@ ErrorCode Phigs::report(ErrorCode code, std::string_view function) const {
 
 int Phigs::openSize() const { return static_cast<int>(store_.find(*open_)->size()); }
 
+namespace {
+bool isTransformation(const Element& e) {
+  return std::holds_alternative<SetLocalTransformation3>(e) || std::holds_alternative<SetLocalTransformation>(e) ||
+         std::holds_alternative<SetGlobalTransformation3>(e) || std::holds_alternative<SetGlobalTransformation>(e);
+}
+} // namespace
+
 void Phigs::changed(StructureId id) {
   for (auto& [wsId, ws] : workstations_) ws->structureChanged(id);
 }
@@ -346,10 +353,17 @@ ErrorCode Phigs::addElement(Element element) {
   if (editMode_ == EditMode::Insert || elementPointer_ == 0) {
     store_.insert(*open_, static_cast<std::size_t>(elementPointer_), std::move(element));
     ++elementPointer_;
-  } else {
-    store_.replace(*open_, static_cast<std::size_t>(elementPointer_ - 1), std::move(element));
+    changed(*open_);
+    return ErrorCode::None;
   }
-  changed(*open_);
+  const auto at = static_cast<std::size_t>(elementPointer_ - 1);
+  const bool moved = isTransformation(store_.find(*open_)->elements()[at]) && isTransformation(element);
+  store_.replace(*open_, at, std::move(element));
+  if (!moved) {
+    changed(*open_);
+    return ErrorCode::None;
+  }
+  for (auto& [wsId, ws] : workstations_) ws->transformationReplaced(*open_);
   return ErrorCode::None;
 }
 

@@ -12,6 +12,7 @@
 #include <vtkTriangleFilter.h>
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 #include <glm/vec4.hpp>
 
 #include <algorithm>
@@ -20,6 +21,7 @@
 #include <iostream>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <span>
 #include <type_traits>
 
@@ -115,6 +117,18 @@ Vector3 planeNormal(const std::vector<std::vector<Point3>>& sets) {
 template <class T>
 void fit(std::vector<T>& v) {
   if (v.capacity() - v.size() > v.size() / 8) v.shrink_to_fit();
+}
+
+std::array<float, 6> boundsOf(const std::vector<float>& points) {
+  std::array<float, 6> b{};
+  if (points.empty()) return b;
+  for (int axis = 0; axis < 3; ++axis) b[2 * axis] = b[2 * axis + 1] = points[static_cast<std::size_t>(axis)];
+  for (std::size_t i = 0; i < points.size(); i += 3)
+    for (std::size_t axis = 0; axis < 3; ++axis) {
+      b[2 * axis] = std::min(b[2 * axis], points[i + axis]);
+      b[2 * axis + 1] = std::max(b[2 * axis + 1], points[i + axis]);
+    }
+  return b;
 }
 
 void fit(Chunk& c) {
@@ -247,7 +261,10 @@ RootScene SceneBuilder::build(const StructureStore& store, StructureId root) {
   }
   chunkRecords_ = chunkRecordsFor(setup_, size.primitiveVisits);
   Traverser(store).traverse(root, *this);
-  for (auto& [key, chunks] : scene_.batches) fit(chunks.back());
+  for (auto& [key, chunks] : scene_.batches) {
+    fit(chunks.back());
+    for (Chunk& c : chunks) c.bounds = boundsOf(c.points);
+  }
   if (stopped())  // cannot happen after the sizing; kept as the guarantee it is
     std::cerr << "phigs: warning: structure " << toInt(root) << " was drawn only up to " << maxWork
               << " EXECUTEs and primitives (its network has more instances than a picture can hold)\n";
@@ -263,13 +280,17 @@ void SceneBuilder::execute(const TraversalContext&, StructureId child, const Tra
   visited_.push_back(child);
 }
 
+Matrix4 viewDeviceMatrix(const Workstation& ws, int view, const Matrix4& device) {
+  // p_NPC = Map · Ori · C · p, then the workstation transformation to device pixels.
+  const ViewRepresentation3& v = ws.view(view);
+  return device * v.mapping * v.orientation;
+}
+
 const SceneBuilder::ViewDevice& SceneBuilder::viewDevice(int view) {
   auto it = viewDevice_.find(view);
   if (it == viewDevice_.end()) {
-    const ViewRepresentation3& v = setup_.workstation->view(view);
-    // p_NPC = Map · Ori · C · p, then the workstation transformation to device pixels.
     const ClipBox box = clipBox(*setup_.workstation, view, setup_.width, setup_.height);
-    it = viewDevice_.emplace(view, ViewDevice{device_ * v.mapping * v.orientation, box, box.max[2]}).first;
+    it = viewDevice_.emplace(view, ViewDevice{viewDeviceMatrix(*setup_.workstation, view, device_), box, box.max[2]}).first;
   }
   return it->second;
 }
@@ -332,6 +353,7 @@ std::int32_t SceneBuilder::addRecord(const TraversalContext& at, const Traversal
   r.element = at.element;
   r.pickIdentifier = state.pickIdentifier;
   scene_.records.push_back(r);
+  scene_.fixed.push_back(0);
   currentLift_ = orderLift * static_cast<double>(scene_.records.size());
   return static_cast<std::int32_t>(scene_.records.size() - 1);
 }
@@ -395,6 +417,7 @@ void SceneBuilder::addPolyline(const BatchKey& key, std::int32_t record,
   // Dashes are cut in device pixels along the drawn line (the pattern runs on across
   // vertices), so they look the same whatever the transformation; the zoom divides them.
   scene_.screenSized = true;
+  markFixed();
   if (closed) pts.push_back(pts.front());
   std::size_t index = 0;
   double remaining = pattern[0] * setup_.screenScale;
@@ -438,6 +461,7 @@ void SceneBuilder::addClippedPolyline(const BatchKey& key, std::int32_t record, 
     for (std::size_t i = 0; i < n; ++i) projected_[i] = divide(pts[i]);
     return addPolyline(key, record, projected_, linetype, closed, colour, lift);
   }
+  markFixed();  // what the clipping cut away may come back when it moves
   // Cut into the visible runs; a closed one is walked from a removed vertex, so no run wraps.
   const std::size_t start = closed ? first : 0;
   const std::size_t segments = closed ? n : n - 1;
@@ -472,6 +496,7 @@ void SceneBuilder::addClippedTriangles(const BatchKey& key, std::int32_t record,
     for (std::size_t i = 0; i < pts.size(); ++i) projected_[i] = divide(pts[i]);
     return addTriangles(key, record, projected_, triangles, colour);
   }
+  markFixed();  // what the clipping cut away may come back when it moves
   // Sutherland–Hodgman per triangle: the union of the clipped triangles is the clipped area,
   // the odd-even region included, and the element's cached tessellation stays valid.
   clipped_.clear();
@@ -593,7 +618,7 @@ void SceneBuilder::addFill(std::int32_t record, const Element& e, const Matrix4&
   for (const auto& set : sets)
     for (const Point3& p : set) {
       homogeneous_.push_back(m * Homogeneous(p, 1.0));
-      if (!finite(homogeneous_.back())) return;
+      if (!finite(homogeneous_.back())) return markFixed();
     }
   const auto eachContour = [&](const auto& draw) {
     std::size_t base = 0;
@@ -616,7 +641,7 @@ void SceneBuilder::addFill(std::int32_t record, const Element& e, const Matrix4&
       const auto& tri = cache_.triangulate(&e, sets);
       for (std::size_t i = homogeneous_.size(); i < tri.vertices.size(); ++i) {
         homogeneous_.push_back(m * Homogeneous(tri.vertices[i], 1.0));
-        if (!finite(homogeneous_.back())) return;
+        if (!finite(homogeneous_.back())) return markFixed();
       }
       if (setup_.recorder) recordArea(record, s.viewIndex, homogeneous_.data(), contourSizes(sets), interior);
       recordTriangles_ = !setup_.recorder;  // vector output has the area as one even-odd path
@@ -675,6 +700,7 @@ void SceneBuilder::addHatch(std::int32_t record, const std::vector<std::vector<P
   const auto depth = [&](const Point2& p) { return origin.z + gx * (p.x - origin.x) + gy * (p.y - origin.y); };
 
   scene_.screenSized = true;  // the spacing is in screen pixels
+  markFixed();
   const ClipBox& box = viewDevice(s.viewIndex).box;
   const geometry::Box2 window{Point2(box.min[0], box.min[1]), Point2(box.max[0], box.max[1])};
   const BatchKey key{BatchKind::Lines, 1.0f, s.viewIndex};
@@ -704,7 +730,7 @@ void SceneBuilder::addPattern(std::int32_t record, const Element& e, const Matri
   const auto colourOf = [&](int index) { return highlight ? setup_.highlight : ws.realizedColour(index); };
   const auto fillSolid = [&](const Colour& colour) {  // the area's own triangles, in one colour
     std::vector<Homogeneous> pts;
-    if (!transform(m, tri.vertices, pts)) return;
+    if (!transform(m, tri.vertices, pts)) return markFixed();
     addClippedTriangles(key, record, pts, tri.triangles, colour);
   };
   const auto average = [&] {
@@ -771,7 +797,7 @@ void SceneBuilder::addPattern(std::int32_t record, const Element& e, const Matri
       const auto first = static_cast<std::int32_t>(out.points.size());
       for (const Point2& q : piece.polygon) {
         out.points.push_back(m * Homogeneous(origin + q.x * a + q.y * b, 1.0));
-        if (!finite(out.points.back())) return;
+        if (!finite(out.points.back())) return markFixed();
       }
       for (std::size_t k = 1; k + 1 < piece.polygon.size(); ++k) {
         out.triangles.push_back(first);
@@ -786,6 +812,7 @@ void SceneBuilder::addPattern(std::int32_t record, const Element& e, const Matri
 void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& position,
                            const Vector3& d1, const Vector3& d2, const std::string& text,
                            const TraversalState& s, const Colour& colour) {
+  markFixed();  // precision decides against the clip box in device pixels what is drawn
   // The text plane: e1 along the first direction vector, e2 its orthogonal part of the second.
   const double l1 = glm::length(d1);
   if (l1 < 1e-300) return;
@@ -965,6 +992,7 @@ void SceneBuilder::recordGlyph(std::int32_t record, int view, const Colour& colo
 
 void SceneBuilder::addAnnotation(std::int32_t record, const Point3& referencePoint, const Vector3& offset,
                                  const std::string& text, const TraversalState& s, const Colour& colour) {
+  markFixed();  // drawn flat in NPC: faces the viewer whatever the transformation
   // The reference point goes through the modelling and viewing transformations to NPC; the
   // annotation is drawn flat in NPC from there plus the offset, so it faces the viewer and keeps
   // its NPC size however the structure is transformed. Its reference point clipped: not drawn.
@@ -1009,9 +1037,10 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
   const Matrix4 m = view.matrix * s.composite();
   front_ = view.front;
   const std::int32_t record = addRecord(at, s);
+  if (setup_.recordMatrices) scene_.matrices.push_back(m);
   const auto colourOf = [&](int index) { return highlight ? setup_.highlight : ws.realizedColour(index); };
   const auto polyline = [&](const std::vector<Point3>& points) {
-    if (!transform(m, points, homogeneous_)) return;
+    if (!transform(m, points, homogeneous_)) return markFixed();
     const auto width = static_cast<float>(std::max(1.0, s.linewidthScaleFactor));
     addClippedPolyline({BatchKind::Lines, width, s.viewIndex}, record, homogeneous_.data(), homogeneous_.size(),
                        s.linetype, false, colourOf(s.polylineColourIndex), lineLift);
@@ -1030,8 +1059,10 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
         } else if constexpr (std::is_same_v<T, Polyline>) {
           polyline(lift(p.points));
         } else if constexpr (std::is_same_v<T, Polymarker3>) {
+          markFixed();
           addMarkers(record, m, p.points, s, colourOf(s.polymarkerColourIndex));
         } else if constexpr (std::is_same_v<T, Polymarker>) {
+          markFixed();
           addMarkers(record, m, lift(p.points), s, colourOf(s.polymarkerColourIndex));
         } else if constexpr (std::is_same_v<T, FillArea3>) {
           addFill(record, e, m, {p.points}, s, highlight);
@@ -1057,6 +1088,120 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
         }
       },
       e);
+}
+
+namespace {
+
+/// The traversal moveScene needs: the MC → device matrix of every record the builder would
+/// make, in the builder's order (it skips the invisible primitives as the builder does).
+class MatrixTracker : public TraversalObserver {
+ public:
+  MatrixTracker(const RootScene& scene, const DeviceSetup& setup)
+      : scene_(scene), ws_(*setup.workstation), device_(deviceTransform(ws_, setup.width, setup.height)) {
+    matrices.reserve(scene.records.size());
+  }
+  TraversalEvents wantedEvents() const override { return TraversalEvents::Executes | TraversalEvents::Primitives; }
+  void execute(const TraversalContext&, StructureId, const TraversalState&) override {
+    if (++work_ > SceneBuilder::maxWork) fail();
+  }
+  void primitive(const TraversalContext& at, const Element&, const TraversalState& s) override {
+    if (++work_ > SceneBuilder::maxWork) return fail();
+    if (ws_.invisibilityFilter().eligible(s.nameSet)) return;
+    const std::size_t r = matrices.size();
+    if (r >= scene_.records.size() || scene_.records[r].structure != at.structure ||
+        scene_.records[r].element != at.element)
+      return fail();  // not the network the scene was built from
+    auto it = views_.find(s.viewIndex);
+    if (it == views_.end()) it = views_.emplace(s.viewIndex, viewDeviceMatrix(ws_, s.viewIndex, device_)).first;
+    matrices.push_back(it->second * s.composite());
+  }
+  std::vector<Matrix4> matrices;
+  bool failed = false;
+
+ private:
+  void fail() {
+    failed = true;
+    stopTraversal();
+  }
+  const RootScene& scene_;
+  const Workstation& ws_;
+  Matrix4 device_;
+  std::map<int, Matrix4> views_;
+  std::uint64_t work_ = 0;
+};
+
+double largest(const Matrix4& m) {
+  double l = 0;
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) l = std::max(l, std::abs(m[c][r]));
+  return l;
+}
+
+/// Equal up to rounding: both matrices went through the same few products.
+bool close(const Matrix4& a, const Matrix4& b) {
+  const double tolerance = 1e-10 * (1 + std::max(largest(a), largest(b)));
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r)
+      if (!(std::abs(a[c][r] - b[c][r]) <= tolerance)) return false;
+  return true;
+}
+
+/// The device matrix D with now = D · before, if it is one a chunk may be moved by: finite,
+/// affine (w stays 1, so the clipping before the divide is unchanged) and keeping the z axis
+/// (the painter's-order lifts are along device z and must stay there).
+std::optional<Matrix4> movement(const Matrix4& before, const Matrix4& now) {
+  const Matrix4 d = now * glm::inverse(before);
+  if (!std::isfinite(largest(d)) || !close(d * before, now)) return std::nullopt;  // singular
+  const double tolerance = 1e-12 * (1 + largest(d));
+  if (std::abs(d[0][3]) > tolerance || std::abs(d[1][3]) > tolerance || std::abs(d[2][3]) > tolerance ||
+      std::abs(d[3][3] - 1) > tolerance)
+    return std::nullopt;  // projective
+  if (std::abs(d[2][0]) > tolerance || std::abs(d[2][1]) > tolerance || !(d[2][2] > 0))
+    return std::nullopt;  // turns device z into x or y, or flips it
+  return d;
+}
+
+} // namespace
+
+bool moveScene(RootScene& scene, const StructureStore& store, StructureId root, const DeviceSetup& setup,
+               std::vector<MovedChunk>& moved) {
+  moved.clear();
+  if (scene.records.empty() || scene.matrices.size() != scene.records.size()) return false;
+  MatrixTracker tracker(scene, setup);
+  Traverser(store).traverse(root, tracker);
+  if (tracker.failed || tracker.matrices.size() != scene.records.size()) return false;
+  const std::vector<Matrix4>& now = tracker.matrices;
+  const std::size_t n = now.size();
+  // A record that moved must be movable: a fixed one may draw differently (or at all) now.
+  std::vector<std::uint8_t> still(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    still[r] = close(now[r], scene.matrices[r]) ? 1 : 0;
+    if (!still[r] && scene.fixed[r]) return false;
+  }
+  std::vector<std::pair<MovedChunk, Matrix4>> plan;
+  for (const auto& [key, chunks] : scene.batches)
+    for (std::size_t i = 0; i < chunks.size(); ++i) {
+      const Chunk& c = chunks[i];
+      const auto recordOf = [&](std::size_t cell) { return static_cast<std::size_t>(c.records[cell]); };
+      bool any = false;
+      for (std::size_t cell = 0; cell < c.cells() && !any; ++cell) any = !still[recordOf(cell)];
+      if (!any) continue;
+      // One D for the chunk, from its first record; every other record must agree.
+      const std::size_t first = recordOf(0);
+      const std::optional<Matrix4> d = movement(scene.matrices[first], now[first]);
+      if (!d) return false;
+      for (std::size_t cell = 0; cell < c.cells(); ++cell) {
+        const std::size_t r = recordOf(cell);
+        if ((cell == 0 || r != recordOf(cell - 1)) && !close(now[r], *d * scene.matrices[r])) return false;
+      }
+      plan.push_back({MovedChunk{key, i}, *d * c.placement});
+    }
+  for (const auto& [chunk, placement] : plan) {
+    scene.batches[chunk.key][chunk.index].placement = placement;
+    moved.push_back(chunk);
+  }
+  scene.matrices = std::move(tracker.matrices);
+  return true;
 }
 
 } // namespace phigs::vtk::detail

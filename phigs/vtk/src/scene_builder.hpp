@@ -10,6 +10,7 @@
 
 #include <glm/vec4.hpp>
 
+#include <array>
 #include <compare>
 #include <cstdint>
 #include <map>
@@ -61,6 +62,10 @@ struct Chunk {
   std::vector<std::uint8_t> colours;  // r, g, b per cell
   std::vector<std::int32_t> records;  // per cell
   int distinctRecords = 0;
+  std::array<float, 6> bounds{};  ///< of the points: x min, x max, y min, y max, z min, z max
+  /// Device pixels as built → device pixels now: the identity, or the actor matrix of a chunk
+  /// that moved with a transformation (moveScene) instead of being drawn again.
+  Matrix4 placement{1.0};
   bool operator==(const Chunk&) const = default;
   std::size_t cells() const noexcept { return records.size(); }
 };
@@ -83,6 +88,12 @@ struct RootScene {
   std::vector<NameSet> nameSets;
   std::vector<StructureId> visited;  ///< sorted: the structures of the network
   bool screenSized = false;          ///< has markers, dashes or hatches (depend on the camera zoom)
+  /// Per record: 1 if a matrix cannot move what it drew (sized or placed in device pixels:
+  /// markers, dashes, hatches, text; or cut by the clipping before the divide, or not finite).
+  std::vector<std::uint8_t> fixed;
+  /// Per record, only with DeviceSetup::recordMatrices: its MC → device matrix (view · C) as
+  /// drawn now; what moveScene compares the new traversal with.
+  std::vector<Matrix4> matrices;
 };
 
 /// An axis-aligned clip box in device pixels.
@@ -109,7 +120,28 @@ struct DeviceSetup {
   /// Vector output (vector_recorder.hpp): receives every stroke, polygon, fill area (as its
   /// clipped contours) and glyph the builder emits, in device space. Null for VTK drawing.
   VectorRecorder* recorder = nullptr;
+  /// Keep each record's matrix (RootScene::matrices), so that the scene can be moved later.
+  bool recordMatrices = false;
 };
+
+/// A chunk moveScene gave a new placement.
+struct MovedChunk {
+  BatchKey key;
+  std::size_t index = 0;
+};
+
+/// Moves a built scene (built with recordMatrices) after edits that only replaced
+/// transformation elements: the network is traversed again for its matrices only, and a chunk
+/// whose records all moved by one device matrix D gets placement D · placement, keeping its
+/// points. D must be affine and keep the device z direction (translations, turns about the
+/// viewing direction, scalings: the painter's-order lift along z stays along z), and what
+/// moves must not be fixed. Returns false, with the scene unchanged, when it cannot be moved
+/// that way (it must then be built again); else the chunks that moved.
+bool moveScene(RootScene& scene, const StructureStore& store, StructureId root, const DeviceSetup& setup,
+               std::vector<MovedChunk>& moved);
+/// WC → device pixels for a view: its mapping and orientation matrices to NPC, then the
+/// workstation transformation `device`.
+Matrix4 viewDeviceMatrix(const Workstation& ws, int view, const Matrix4& device);
 
 /// The records per chunk for a network of `primitives` instances (see DeviceSetup::chunkRecords).
 std::size_t chunkRecordsFor(const DeviceSetup& setup, double primitives);
@@ -189,6 +221,8 @@ class SceneBuilder : public TraversalObserver {
   void addClippedTriangles(const BatchKey& key, std::int32_t record, const std::vector<Homogeneous>& pts,
                            const std::vector<std::int32_t>& triangles, const Colour& colour);
   std::int32_t addRecord(const TraversalContext& at, const TraversalState& state);
+  /// The current record cannot be moved by a matrix (RootScene::fixed).
+  void markFixed() noexcept { scene_.fixed.back() = 1; }
   Chunk& chunkFor(const BatchKey& key, std::int32_t record);
   void addPolyline(const BatchKey& key, std::int32_t record, const std::vector<Projected>& pts,
                    int linetype, bool closed, const Colour& colour, float lift);

@@ -124,9 +124,15 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 
 struct RootView {
   RootScene scene;
-  bool dirty = true;
+  bool dirty = true;   // to be built again
+  bool moved = false;  // only transformation elements were replaced: moving may do
+  bool moving = false; // has been moved once: its scenes keep their record matrices
   vtkSmartPointer<vtkRenderer> renderer;
   std::map<BatchKey, std::vector<vtkSmartPointer<vtkActor>>> actors;
+  /// Per actor: the sides of its clip box it has a clipping plane on (bits 2·axis for the
+  /// minimum, 2·axis + 1 for the maximum). Changing a mapper's
+  /// planes makes VTK upload its buffers again, so they change only when the set does.
+  std::map<BatchKey, std::vector<int>> clipSides;
 };
 
 } // namespace
@@ -391,10 +397,83 @@ struct VtkWorkstation::Impl {
 
   double screenScale() const { return camera->GetParallelScale() / defaultParallelScale(); }
 
+  /// A chunk's actor matrix (its placement) and its clipping to the view's clip limits and the
+  /// workstation window: a plane only on the sides where the placed chunk reaches beyond them.
+  void place(vtkActor& actor, int& sides, const Chunk& chunk, int view, std::map<int, detail::ClipBox>& boxes) {
+    if (chunk.placement != Matrix4(1.0)) {
+      vtkNew<vtkMatrix4x4> m;
+      for (int r = 0; r < 4; ++r)
+        for (int c = 0; c < 4; ++c) m->SetElement(r, c, chunk.placement[c][r]);
+      actor.SetUserMatrix(m);
+    }
+    auto box = boxes.find(view);
+    if (box == boxes.end()) box = boxes.emplace(view, detail::clipBox(self, view, options.width, options.height)).first;
+    double b[6];
+    placedBounds(chunk, b);
+    int wanted = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+      if (b[2 * axis] < box->second.min[axis]) wanted |= 1 << (2 * axis);
+      if (b[2 * axis + 1] > box->second.max[axis]) wanted |= 1 << (2 * axis + 1);
+    }
+    if (wanted == sides) return;
+    sides = wanted;
+    auto* mapper = vtkPolyDataMapper::SafeDownCast(actor.GetMapper());
+    mapper->RemoveAllClippingPlanes();
+    for (int axis = 0; axis < 3; ++axis) {
+      if (wanted & (1 << (2 * axis))) {
+        vtkNew<vtkPlane> plane;
+        double origin[3] = {0, 0, 0}, normal[3] = {0, 0, 0};
+        origin[axis] = box->second.min[axis];
+        normal[axis] = 1;
+        plane->SetOrigin(origin);
+        plane->SetNormal(normal);
+        mapper->AddClippingPlane(plane);
+      }
+      if (wanted & (1 << (2 * axis + 1))) {
+        vtkNew<vtkPlane> plane;
+        double origin[3] = {0, 0, 0}, normal[3] = {0, 0, 0};
+        origin[axis] = box->second.max[axis];
+        normal[axis] = -1;
+        plane->SetOrigin(origin);
+        plane->SetNormal(normal);
+        mapper->AddClippingPlane(plane);
+      }
+    }
+  }
+
+  /// The bounds of a chunk where it is drawn: its points' box through its placement (affine).
+  static void placedBounds(const Chunk& chunk, double b[6]) {
+    for (int axis = 0; axis < 3; ++axis) {
+      b[2 * axis] = std::numeric_limits<double>::infinity();
+      b[2 * axis + 1] = -std::numeric_limits<double>::infinity();
+    }
+    for (int corner = 0; corner < 8; ++corner) {
+      const glm::dvec4 p = chunk.placement * glm::dvec4(chunk.bounds[corner & 1 ? 1 : 0], chunk.bounds[corner & 2 ? 3 : 2],
+                                                        chunk.bounds[corner & 4 ? 5 : 4], 1.0);
+      for (int axis = 0; axis < 3; ++axis) {
+        b[2 * axis] = std::min(b[2 * axis], p[axis]);
+        b[2 * axis + 1] = std::max(b[2 * axis + 1], p[axis]);
+      }
+    }
+  }
+
+  /// Gives the moved chunks of a view their new placements (the GPU keeps their points).
+  void applyMotion(RootView& view, const std::vector<detail::MovedChunk>& moved) {
+    std::map<int, detail::ClipBox> boxes;
+    for (const detail::MovedChunk& c : moved)
+      place(*view.actors.at(c.key).at(c.index), view.clipSides.at(c.key).at(c.index), view.scene.batches.at(c.key)[c.index],
+            c.key.view, boxes);
+    stats.movedChunks += static_cast<int>(moved.size());
+    std::size_t chunks = 0;
+    for (const auto& [key, list] : view.scene.batches) chunks += list.size();
+    stats.keptChunks += static_cast<int>(chunks - moved.size());
+  }
+
   void applyScene(RootView& view, RootScene scene, bool uploadAll) {
     std::map<int, detail::ClipBox> boxes;
     for (auto& [key, chunks] : scene.batches) {
       auto& actors = view.actors[key];
+      auto& sides = view.clipSides[key];
       const auto old = view.scene.batches.find(key);
       for (std::size_t i = 0; i < chunks.size(); ++i) {
         if (!uploadAll && i < actors.size() && old != view.scene.batches.end() && i < old->second.size() &&
@@ -416,41 +495,18 @@ struct VtkWorkstation::Impl {
           actor->PickableOff();
           view.renderer->AddActor(actor);
           actors.push_back(actor);
+          sides.push_back(0);  // a new mapper has no clipping planes
         }
         auto poly = toPolyData(chunks[i], key.kind, scene);
         auto* mapper = vtkPolyDataMapper::SafeDownCast(actors[i]->GetMapper());
         mapper->SetInputData(poly);
-        // Clip to the view's clip limits and the workstation window, only where needed.
-        mapper->RemoveAllClippingPlanes();
-        auto box = boxes.find(key.view);
-        if (box == boxes.end())
-          box = boxes.emplace(key.view, detail::clipBox(self, key.view, options.width, options.height)).first;
-        double b[6];
-        poly->GetBounds(b);
-        for (int axis = 0; axis < 3; ++axis) {
-          if (b[2 * axis] < box->second.min[axis]) {
-            vtkNew<vtkPlane> plane;
-            double origin[3] = {0, 0, 0}, normal[3] = {0, 0, 0};
-            origin[axis] = box->second.min[axis];
-            normal[axis] = 1;
-            plane->SetOrigin(origin);
-            plane->SetNormal(normal);
-            mapper->AddClippingPlane(plane);
-          }
-          if (b[2 * axis + 1] > box->second.max[axis]) {
-            vtkNew<vtkPlane> plane;
-            double origin[3] = {0, 0, 0}, normal[3] = {0, 0, 0};
-            origin[axis] = box->second.max[axis];
-            normal[axis] = -1;
-            plane->SetOrigin(origin);
-            plane->SetNormal(normal);
-            mapper->AddClippingPlane(plane);
-          }
-        }
+        actors[i]->SetUserMatrix(nullptr);  // built where it is drawn
+        place(*actors[i], sides[i], chunks[i], key.view, boxes);
         ++stats.uploadedChunks;
       }
       for (std::size_t i = chunks.size(); i < actors.size(); ++i) view.renderer->RemoveActor(actors[i]);
       actors.resize(std::min(actors.size(), chunks.size()));
+      sides.resize(actors.size());
     }
     for (auto it = view.actors.begin(); it != view.actors.end();) {
       if (scene.batches.contains(it->first)) {
@@ -458,6 +514,7 @@ struct VtkWorkstation::Impl {
         continue;
       }
       for (auto& actor : it->second) view.renderer->RemoveActor(actor);
+      view.clipSides.erase(it->first);
       it = view.actors.erase(it);
     }
     view.scene = std::move(scene);
@@ -523,15 +580,29 @@ struct VtkWorkstation::Impl {
       // Everything is re-uploaded (applyScene compares with nothing); the old chunks stay until
       // then, since the actors' polydata share their arrays.
       if (replaceAll) view.dirty = true;
+      if (!view.dirty && view.moved) {
+        const auto start = Clock::now();
+        std::vector<detail::MovedChunk> moved;
+        if (detail::moveScene(view.scene, phigs.store(), id, setup, moved)) {
+          applyMotion(view, moved);
+          stats.traversalSeconds += seconds(Clock::now() - start);
+          ++stats.retraversedRoots;
+          needsRender = true;
+        } else {
+          view.dirty = true;  // built again: what moved cannot be moved by matrices
+        }
+        view.moved = false;
+      }
       if (view.dirty) {
         const auto start = Clock::now();
+        setup.recordMatrices = view.moving;
         detail::SceneBuilder builder(setup, cache);
         RootScene scene = builder.build(phigs.store(), id);
         const auto built = Clock::now();
         applyScene(view, std::move(scene), replaceAll);
         stats.traversalSeconds += seconds(built - start);
         stats.uploadSeconds += seconds(Clock::now() - built);
-        view.dirty = false;
+        view.dirty = view.moved = false;
         ++stats.retraversedRoots;
         needsRender = true;
       }
@@ -682,7 +753,7 @@ struct VtkWorkstation::Impl {
 
   bool pending() const {
     if (layoutDirty || replaceAll) return true;
-    return std::any_of(roots.begin(), roots.end(), [](const auto& r) { return r.second.dirty; });
+    return std::any_of(roots.begin(), roots.end(), [](const auto& r) { return r.second.dirty || r.second.moved; });
   }
 
   /// The connection's file: vectors when it ends in .svg, .pdf or .eps, else a PNG.
@@ -718,11 +789,17 @@ struct VtkWorkstation::Impl {
       for (const auto& [key, chunks] : scene.batches) {
         const double tolerance = key.kind == BatchKind::Lines ? std::max(3.0, key.width / 2.0 + 1.5) : 1.0;
         for (const Chunk& chunk : chunks) {
+          double pm[4][4];  // the camera after the chunk's placement
+          for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) {
+              pm[i][j] = 0;
+              for (int k = 0; k < 4; ++k) pm[i][j] += m[i][k] * chunk.placement[j][k];
+            }
           screen.resize(chunk.points.size() / 3);
           for (std::size_t i = 0; i < screen.size(); ++i) {
             const double v[3] = {chunk.points[3 * i], chunk.points[3 * i + 1], chunk.points[3 * i + 2]};
             double r[4];
-            for (int k = 0; k < 4; ++k) r[k] = m[k][0] * v[0] + m[k][1] * v[1] + m[k][2] * v[2] + m[k][3];
+            for (int k = 0; k < 4; ++k) r[k] = pm[k][0] * v[0] + pm[k][1] * v[1] + pm[k][2] * v[2] + pm[k][3];
             screen[i] = {(r[0] / r[3] + 1) / 2 * w, (r[1] / r[3] + 1) / 2 * h, r[2] / r[3]};
           }
           for (std::size_t c = 0; c < chunk.cells(); ++c) {
@@ -779,6 +856,12 @@ void VtkWorkstation::structureChanged(StructureId id) {
   impl_->cache.clearTessellations();
   for (auto& [root, view] : impl_->roots)
     if (std::binary_search(view.scene.visited.begin(), view.scene.visited.end(), id)) view.dirty = true;
+}
+
+void VtkWorkstation::transformationReplaced(StructureId id) {
+  // The tessellations stay valid: no other element changed, and replacing keeps the addresses.
+  for (auto& [root, view] : impl_->roots)
+    if (std::binary_search(view.scene.visited.begin(), view.scene.visited.end(), id)) view.moved = view.moving = true;
 }
 
 void VtkWorkstation::postingsChanged() { impl_->layoutDirty = true; }

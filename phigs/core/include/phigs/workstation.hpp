@@ -165,6 +165,10 @@ class Workstation {
   // ---- Device hooks (called by Phigs; defaults do nothing)
   /// A structure's content changed (any structure: the device decides if it is visible).
   virtual void structureChanged(StructureId) {}
+  /// A REPLACE edit put a transformation element (local or global, 2D or 3D) where one was:
+  /// only the matrices under it changed, so a device can move what it drew instead of drawing
+  /// it again. The default treats it as any change.
+  virtual void transformationReplaced(StructureId id) { structureChanged(id); }
   /// The posted list changed.
   virtual void postingsChanged() {}
   /// A colour/view table entry, window, viewport or filter changed.

@@ -64,6 +64,7 @@ struct UpdateStats {
   int retraversedRoots = 0;     ///< posted networks traversed again
   int uploadedChunks = 0;       ///< polydata chunks replaced (re-uploaded to the GPU)
   int keptChunks = 0;           ///< chunks whose data did not change
+  int movedChunks = 0;          ///< chunks that kept their data and got a new actor matrix
   std::size_t primitives = 0;   ///< primitive instances drawn (all posted networks)
   double traversalSeconds = 0;  ///< re-traversal and batch building (CPU)
   double uploadSeconds = 0;     ///< polydata creation for replaced chunks
@@ -72,7 +73,8 @@ struct UpdateStats {
 
 /// A VTK workstation. Geometry lives in device pixels: every primitive is transformed on the
 /// CPU by DC ← workstation transformation · view mapping · view orientation · C, so the VTK
-/// camera only shows the display surface (or rotates it, in the window).
+/// camera only shows the display surface (or rotates it, in the window). A chunk that moved
+/// with a replaced transformation keeps its points and gets an actor matrix (docs/vtk.md).
 class VtkWorkstation : public Workstation {
  public:
   /// Opens the device; throws std::runtime_error if no OpenGL context can be created.
@@ -82,6 +84,10 @@ class VtkWorkstation : public Workstation {
 
   /// Marks the posted networks that contain `id` for re-traversal at the next update.
   void structureChanged(StructureId id) override;
+  /// Marks the posted networks that contain `id` for moving at the next update: what lies under
+  /// a replaced transformation keeps its buffers and gets a new actor matrix where one matrix
+  /// moves all of a chunk (else it is drawn again).
+  void transformationReplaced(StructureId id) override;
   /// Re-layers the networks (priority order) at the next update.
   void postingsChanged() override;
   /// Tables, window, viewport or filters changed: everything is rebuilt at the next update.
