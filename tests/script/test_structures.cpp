@@ -101,6 +101,31 @@ TEST(AnimatedPrograms, TheEulerAndSlerpTrailsAreWhereTheAnimationPutsTheTips) {
   }
 }
 
+// human_body.phs: each thigh (20 left, 22 right) has its own knee above the shared shin, so
+// the knees bend in turn: the right one in the first half of the 1.2-second step, the left one
+// in the second, each by about 30° at its quarter and straight (4° spread) half a step later.
+TEST(AnimatedPrograms, TheWalkingFigureBendsEachKneeInItsOwnHalfOfTheStep) {
+  test::ScriptRun run;
+  run(test::sourceFile("structures/human_body.phs"));
+  const auto kneeBend = [&](int thigh) {  // the angle between the shin and the thigh, degrees
+    const auto& elements = run.phigs.store().find(StructureId{thigh})->elements();
+    for (std::size_t i = 0; i + 1 < elements.size(); ++i)
+      if (const auto* l = std::get_if<Label>(&elements[i]); l && l->label == 1) {
+        const Matrix4& m = std::get<SetLocalTransformation3>(elements[i + 1]).matrix;
+        const Vector3 shin = glm::normalize(Vector3(m * glm::dvec4(0, -1, 0, 0)));
+        return glm::degrees(std::acos(std::clamp(-shin.y, -1.0, 1.0)));
+      }
+    ADD_FAILURE() << "no knee in structure " << thigh;
+    return 0.0;
+  };
+  run.interpreter.animation().apply(run.phigs, 0.3);  // fraction 0.25
+  EXPECT_NEAR(kneeBend(22), 30.26, 0.05);
+  EXPECT_NEAR(kneeBend(20), 4.0, 1e-6);
+  run.interpreter.animation().apply(run.phigs, 0.9);  // fraction 0.75
+  EXPECT_NEAR(kneeBend(20), 30.26, 0.05);
+  EXPECT_NEAR(kneeBend(22), 4.0, 1e-6);
+}
+
 // kb_spline.phs draws each ball's path as a polyline of 41 points: they must be the values its
 // interpolator sends at the fractions 0, 1/40, …, 1 of the 3-second clock.
 TEST(AnimatedPrograms, TheKochanekBartelsCurvesAreThePathsTheirInterpolatorsGive) {
