@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include <memory>
+#include <optional>
 
 namespace phigs::cli {
 
@@ -16,6 +17,7 @@ void registerArchiveCommand(CommandRegistry& registry) {
     std::vector<std::string> files;
     std::string output;
     bool noFiles = false;
+    std::optional<double> time;
   };
   auto o = std::make_shared<Options>();
   Streams& io = registry.io();
@@ -25,6 +27,7 @@ void registerArchiveCommand(CommandRegistry& registry) {
     options.allowArchiveFiles = !o->noFiles;  // -o is the command line's own output, written anyway
     ScriptSession session(io, options);
     for (const std::string& file : o->files) session.runFile(file);
+    if (o->time) session.applyAnimation(*o->time);
     if (o->output == "-") {
       script::writeArchive(io.out, session.phigs());
       return static_cast<int>(exitSuccess);
@@ -40,6 +43,11 @@ void registerArchiveCommand(CommandRegistry& registry) {
   sub.add_option("files", o->files, "Structure programs (*.phs), run in order; '-' is standard input")->required();
   sub.add_option("-o,--output", o->output, "Archive file to write atomically ('-' = standard output)")->required();
   addNoFilesFlag(sub, o->noFiles);
+  // The animation itself (sensors, interpolators, routes) is not part of the structure store:
+  // the archive holds the network as it stands at that time.
+  sub.add_option("--time", o->time, "Archive the network at this animation time in seconds (the program's TIME "
+                                    "SENSORs, INTERPOLATORs and ROUTEs applied; they are not archived)")
+      ->check(numberIn(-1e9, 1e9, false));
 }
 
 } // namespace phigs::cli

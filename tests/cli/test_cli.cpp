@@ -201,6 +201,24 @@ TEST(PhigsCommand, ArchiveThenRunReproducesTheTrace) {
   EXPECT_EQ(phigsCommand({"archive", archive, "-o", "-"}).out, Scratch::read(archive));
 }
 
+TEST(PhigsCommand, ArchiveAtATimeHoldsTheAnimatedNetworkButNotTheAnimation) {
+  // The walking figure at 0.3 s: the archive traces as the program does at --time 0.3, and
+  // without the TIME SENSOR and routes it stays there at any time.
+  Scratch scratch;
+  const std::string archive = (scratch.dir / "walk.phs").string();
+  const Result a = phigsCommand({"archive", source("structures/human_body.phs"), "--time", "0.3", "-o", archive});
+  ASSERT_EQ(a.code, exitSuccess) << a.err;
+  const Result animated = phigsCommand({"trace", source("structures/human_body.phs"), "--time", "0.3"});
+  const Result still = phigsCommand({"trace", source("structures/human_body.phs")});
+  const Result archived = phigsCommand({"trace", archive});
+  EXPECT_EQ(archived.out, animated.out);
+  EXPECT_NE(archived.out, still.out);
+  EXPECT_EQ(Scratch::read(archive).find("TIME SENSOR"), std::string::npos);
+  const Result later = phigsCommand({"trace", archive, "--time", "0.9"});
+  EXPECT_EQ(later.out, animated.out);
+  EXPECT_NE(later.err.find("defines no animation"), std::string::npos) << later.err;
+}
+
 TEST(PhigsCommand, ArchiveFailureLeavesNoFileAndExits5) {
   const Result r = phigsCommand({"archive", source("structures/car.phs"), "-o", "/nonexistent/dir/out.phs"});
   EXPECT_EQ(r.code, exitIoError);

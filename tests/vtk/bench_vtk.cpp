@@ -255,7 +255,7 @@ void BM_AtScale(benchmark::State& state) {
 /// a root transform, animated (arg 0) in one instance's SET LOCAL TRANSFORMATION 3 or (arg 1)
 /// in the root's, a time sensor and an angle interpolator driving it. A frame = apply the
 /// animation at the frame's time (routes + REPLACE edit) + UPDATE WORKSTATION (re-traversal,
-/// changed chunks, render); against a steady frame of the same scene.
+/// changed chunks or new actor matrices, render); against a steady frame of the same scene.
 void BM_AnimationFrame(benchmark::State& state) {
   const bool root = state.range(0) == 1;
   const int n = 100'000;
@@ -296,16 +296,19 @@ void BM_AnimationFrame(benchmark::State& state) {
   a.apply(phigs, 0.0);
   phigs.updateWorkstation(W);
 
-  std::vector<double> steady;
-  for (int k = 0; k < 5; ++k) {
-    const auto start = Clock::now();
+  // Each animation frame right after a steady one, so that both see the same load of a shared
+  // machine; the first two frames draw everything (the second keeps the matrices for moving).
+  for (int frame = 1; frame <= 2; ++frame) {
+    a.apply(phigs, frame / 25.0);
+    phigs.updateWorkstation(W);
+  }
+  std::vector<double> steady, frames, traversal;
+  int frame = 3;
+  for (auto _ : state) {
+    auto start = Clock::now();
     ws.renderFrame();
     steady.push_back(since(start));
-  }
-  std::vector<double> frames, traversal;
-  int frame = 1;
-  for (auto _ : state) {
-    const auto start = Clock::now();
+    start = Clock::now();
     a.apply(phigs, frame++ / 25.0);
     phigs.updateWorkstation(W);
     const double t = since(start);
