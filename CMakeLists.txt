@@ -38,8 +38,9 @@ target_compile_options(phigs_warnings INTERFACE
   $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
 
 # One folder = one target; dependencies point one way:
-#   core <- traversal <- {script, vtk} <- cli; core <- geometry (odd-even fill, GLU) <- vtk;
-#   core <- animation (sensors, interpolators, routes: they edit the store);
+#   core <- traversal <- vtk <- cli; core <- geometry (odd-even fill, GLU) <- vtk;
+#   core <- animation (sensors, interpolators, routes: they edit the store) <- script <- cli;
+#   traversal <- cli (traces);
 #   core <- export (the network diagram; Graphviz if found);
 #   and files (how files are read and written,
 #   standard library and POSIX only) used by script, vtk and cli

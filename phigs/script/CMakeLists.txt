@@ -12,6 +12,6 @@ set_target_properties(phigs_script PROPERTIES EXPORT_NAME script OUTPUT_NAME phi
 target_include_directories(phigs_script PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(phigs_script PUBLIC phigs_traversal phigs_files phigs_animation PRIVATE $<BUILD_INTERFACE:phigs_warnings>)
+target_link_libraries(phigs_script PUBLIC phigs_core phigs_files phigs_animation PRIVATE $<BUILD_INTERFACE:phigs_warnings>)
 install(TARGETS phigs_script EXPORT phigsTargets)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

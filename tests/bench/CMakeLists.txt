@@ -14,7 +14,7 @@ if(PHIGS_BUILD_BENCHMARKS)
   set(phigs_benchmarks bench_traversal bench_editing)
   foreach(name ${phigs_benchmarks})
     add_executable(${name} ${name}.cpp)
-    target_link_libraries(${name} PRIVATE phigs_bench_support phigs::script benchmark::benchmark phigs_warnings)
+    target_link_libraries(${name} PRIVATE phigs_bench_support phigs::script phigs::traversal benchmark::benchmark phigs_warnings)
   endforeach()
   add_custom_target(bench
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run.sh ${CMAKE_BINARY_DIR}

@@ -1,5 +1,6 @@
 #include <phigs/element.hpp>
 
+#include <cctype>
 #include <cmath>
 
 namespace phigs {
@@ -63,6 +64,15 @@ std::string_view functionName(ElementType type) noexcept {
     case ElementType::SetPatternReferencePointAndVectors: return "SET PATTERN REFERENCE POINT AND VECTORS";
   }
   return "UNKNOWN";
+}
+
+std::string traceName(ElementType type) {
+  std::string name(functionName(type));
+  if (name.rfind("SET ", 0) == 0) name.erase(0, 4);
+  if (name.size() > 2 && name.compare(name.size() - 2, 2, " 3") == 0)
+    name.erase(name.size() - 2, 1);  // "POLYLINE 3" → "POLYLINE3"
+  for (char& c : name) c = c == ' ' ? '_' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return name;
 }
 
 bool isOutputPrimitive(ElementType type) noexcept {

@@ -6,7 +6,6 @@
 #include <phigs/files/file_lock.hpp>
 #include <phigs/files/input_file.hpp>
 #include <phigs/script/archive.hpp>
-#include <phigs/trace.hpp>
 
 #include <algorithm>
 #include <cctype>

@@ -98,15 +98,6 @@ std::string arguments(const Element& element) {
 
 } // namespace
 
-std::string traceName(ElementType type) {
-  std::string name(functionName(type));
-  if (name.rfind("SET ", 0) == 0) name.erase(0, 4);
-  if (name.size() > 2 && name.compare(name.size() - 2, 2, " 3") == 0)
-    name.erase(name.size() - 2, 1);  // "POLYLINE 3" → "POLYLINE3"
-  for (char& c : name) c = c == ' ' ? '_' : static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return name;
-}
-
 void TraceRecorder::add(std::string op, std::string label, const TraversalContext& at,
                         const TraversalState& s) {
   if (truncated_) return;

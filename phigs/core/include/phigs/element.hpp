@@ -234,6 +234,8 @@ inline ElementType typeOf(const Element& e) noexcept {
 }
 /// The PHIGS function name that creates elements of this type ("SET LOCAL TRANSFORMATION 3").
 std::string_view functionName(ElementType type) noexcept;
+/// The short name traces and ELEMENT SEARCH type lists use: "polyline3", "marker_type", "label".
+std::string traceName(ElementType type);
 /// True for output primitives (POLYLINE 3 ... TEXT, ANNOTATION TEXT RELATIVE 3 and 2D).
 bool isOutputPrimitive(ElementType type) noexcept;
 /// Checks an element's arguments as element creation does (113 colour index < 0, 114 view

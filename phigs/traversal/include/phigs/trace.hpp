@@ -87,9 +87,6 @@ class TraceWorkstation : public Workstation {
 /// Registers the "trace" workstation type with a PHIGS session.
 void registerTraceWorkstation(Phigs& phigs, std::size_t rowLimit = defaultTraceRowLimit);
 
-/// The short name a trace uses for an element type: "polyline3", "marker_type", "label", ...
-std::string traceName(ElementType type);
-
 enum class MatrixMode { Numeric, Symbolic };
 
 /// The textbook layout: Operation | Local | Global | Composite, one line per row.
