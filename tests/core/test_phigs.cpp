@@ -1,5 +1,5 @@
-// The PHIGS editing model and error semantics (after NIST PVT 02.x / 05.03 / 09.x and
-// ../shared/reference/phigs-semantics.md §10.2). Every error path asserts the ISO number and
+// The PHIGS editing model and error semantics (after NIST PVT 02.x / 05.03 / 09.x and the
+// error table of ISO 9592-1, docs/errors.md). Every error path asserts the ISO number and
 // that nothing changed.
 #include <phigs/phigs.hpp>
 

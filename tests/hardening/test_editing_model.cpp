@@ -88,7 +88,7 @@ struct Model {
     return 0;
   }
 
-  // ---- editing functions, written from docs/phigs-semantics §1 ----
+  // ---- editing functions, written from ISO 9592-1's editing rules (docs/phigs-mapping.md) ----
 
   ErrorCode openStructure(int id) {
     if (open) return ErrorCode::RequiresStructureClosed;

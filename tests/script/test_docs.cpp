@@ -56,3 +56,35 @@ TEST(Docs, EveryExampleLineIsALineOfAShippedProgram) {
   }
   EXPECT_GT(checked, 100);
 }
+
+// Docs and comments speak of the project alone: no path out of the repository (the research
+// notes it was built from live beside it, not in it), so a reader of a fresh clone can follow
+// every reference.
+TEST(Docs, NoFileReferencesAPathOutsideTheRepository) {
+  const char* root = std::getenv("PHIGS_SOURCE_DIR");
+  const std::filesystem::path top(root ? root : ".");
+  // Spelled in pieces so that this file does not match itself.
+  const std::vector<std::string> outside = {std::string("../sha") + "red", std::string("shared/refe") + "rence",
+                                            std::string("vtk-") + "notes", std::string("vtk-wave2-") + "notes",
+                                            std::string("phigs-seman") + "tics.md", std::string("animation-and-") + "users",
+                                            std::string("web-export-") + "notes"};
+  int files = 0;
+  for (const char* folder : {"docs", "phigs", "tests", "examples", "structures", ".ci"}) {
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(top / folder)) {
+      if (!entry.is_regular_file()) continue;
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".md" && ext != ".cpp" && ext != ".hpp" && ext != ".phs" && ext != ".txt" && ext != ".in" &&
+          ext != ".sh" && ext != ".h" && ext != ".c" && entry.path().filename() != "setup" &&
+          entry.path().filename() != "test")
+        continue;
+      const std::string text = test::sourceFile(std::filesystem::relative(entry.path(), top).string());
+      for (const std::string& s : outside) EXPECT_EQ(text.find(s), std::string::npos) << entry.path() << ": " << s;
+      ++files;
+    }
+  }
+  for (const char* file : {"README.md", "CMakeLists.txt"}) {
+    const std::string text = test::sourceFile(file);
+    for (const std::string& s : outside) EXPECT_EQ(text.find(s), std::string::npos) << file << ": " << s;
+  }
+  EXPECT_GT(files, 100);
+}

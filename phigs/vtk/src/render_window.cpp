@@ -39,7 +39,7 @@ EGLDisplay surfacelessDisplay() {
 
 /// vtkGenericOpenGLRenderWindow on our own EGL context. Debian's GLEW is GLX-only: glewInit
 /// loads every entry point and then reports GLEW_ERROR_NO_GLX_DISPLAY, which stock VTK treats
-/// as fatal; this window accepts it (vtk-notes §2b).
+/// as fatal; this window accepts it (the entry points are loaded, only the GLX check failed).
 class EglRenderWindow : public vtkGenericOpenGLRenderWindow {
  public:
   static EglRenderWindow* New();

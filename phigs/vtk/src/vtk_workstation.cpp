@@ -193,8 +193,8 @@ struct VtkWorkstation::Impl {
   ~Impl() { release(); }
 
   /// Destroys the window and its context. Never from inside a VTK event callback: the event
-  /// loop would go on with the closed display (vtk-wave2-notes §8). The interactor goes after
-  /// the window, as the notes' verified pattern does.
+  /// loop would go on with the closed display (VTK 9.1 reads the closed X connection in
+  /// XPending). The interactor goes after the window: the other order was seen to crash.
   void release() {
     if (released) return;
     released = true;
