@@ -1069,6 +1069,21 @@ TEST(Filters, EligibilityNeedsInclusionAndNoExclusion) {
   EXPECT_EQ(s.ph.workstation(WS)->invisibilityFilter(), f);
 }
 
+namespace {
+/// Opens workstation WS on a new device of type D (registered as type "rec").
+template <class D>
+D* openDevice(Phigs& ph) {
+  D* device = nullptr;
+  ph.registerWorkstationType("rec", [&device](WorkstationId id, const std::string&) {
+    auto ws = std::make_unique<D>(id, "rec");
+    device = ws.get();
+    return ws;
+  });
+  ph.openWorkstation(WS, "rec");
+  return device;
+}
+} // namespace
+
 TEST(Workstation, DevicesHearAboutEditsOfStructures) {
   struct Recording : Workstation {
     using Workstation::Workstation;
@@ -1078,13 +1093,7 @@ TEST(Workstation, DevicesHearAboutEditsOfStructures) {
     void postingsChanged() override { ++postingChanges; }
   };
   Phigs ph;
-  Recording* device = nullptr;
-  ph.registerWorkstationType("rec", [&](WorkstationId id, const std::string&) {
-    auto ws = std::make_unique<Recording>(id, "rec");
-    device = ws.get();
-    return ws;
-  });
-  ph.openWorkstation(WS, "rec");
+  Recording* device = openDevice<Recording>(ph);
   ph.openStructure(S(1));
   ph.label(1);
   ph.closeStructure();
@@ -1103,13 +1112,7 @@ TEST(Workstation, ATransformationReplacedByATransformationIsReportedAsSuch) {
     void transformationReplaced(StructureId id) override { events.push_back("moved " + std::to_string(toInt(id))); }
   };
   Phigs ph;
-  Recording* device = nullptr;
-  ph.registerWorkstationType("rec", [&](WorkstationId id, const std::string&) {
-    auto ws = std::make_unique<Recording>(id, "rec");
-    device = ws.get();
-    return ws;
-  });
-  ph.openWorkstation(WS, "rec");
+  Recording* device = openDevice<Recording>(ph);
   ph.openStructure(S(1));
   ph.setLocalTransformation3(Matrix4(1.0), ComposeType::Replace);  // inserted: a change
   ph.setEditMode(EditMode::Replace);
@@ -1131,13 +1134,7 @@ TEST(Workstation, ByDefaultAReplacedTransformationIsAChange) {
     void structureChanged(StructureId) override { ++changes; }
   };
   Phigs ph;
-  Recording* device = nullptr;
-  ph.registerWorkstationType("rec", [&](WorkstationId id, const std::string&) {
-    auto ws = std::make_unique<Recording>(id, "rec");
-    device = ws.get();
-    return ws;
-  });
-  ph.openWorkstation(WS, "rec");
+  Recording* device = openDevice<Recording>(ph);
   ph.openStructure(S(1));
   ph.setLocalTransformation3(Matrix4(1.0), ComposeType::Replace);
   ph.setEditMode(EditMode::Replace);

@@ -216,15 +216,30 @@ Matrix4 turnAboutZ(double degrees, const Vector3& shift = {0, 0, 0}) {
 /// pixel in 360 000 was seen after turning the 10 000 squares).
 constexpr int edgeRounding = 20;
 
-/// The picture a fresh workstation draws of the moving grid with its root transform at `m`,
-/// in view 1 = `view` when given.
+/// Opens the workstation and draws the moving grid with its root transform at `m`, in view 1 =
+/// `view` when given, the names of `rootStart` added first.
+Image showMovingGrid(Session& s, const Matrix4& m = Matrix4(1.0), const Calls& cellExtra = {},
+                     const std::optional<ViewRepresentation3>& view = {}, const Calls& rootStart = {}) {
+  s.open();
+  if (view) s.phigs.setViewRepresentation3(W1, 1, *view);
+  buildMovingGrid(s, m, cellExtra, [&](Phigs& ph) {
+    if (view) ph.setViewIndex(1);
+    if (rootStart) rootStart(ph);
+  });
+  s.phigs.postStructure(W1, Root, 0.5);
+  return s.show();
+}
+
+/// The picture a fresh workstation draws of the moving grid with its root transform at `m`.
 Image freshPicture(const Matrix4& m, const Calls& cellExtra = {}, const std::optional<ViewRepresentation3>& view = {}) {
   Session fresh;
-  fresh.open();
-  if (view) fresh.phigs.setViewRepresentation3(W1, 1, *view);
-  buildMovingGrid(fresh, m, cellExtra, view ? [](Phigs& ph) { ph.setViewIndex(1); } : Calls{});
-  fresh.phigs.postStructure(W1, Root, 0.5);
-  return fresh.show();
+  return showMovingGrid(fresh, m, cellExtra, view);
+}
+
+/// The first move of a network draws it again (keeping its matrices); later ones may move it.
+void startMoving(Session& s) {
+  replaceRootTransform(s, turnAboutZ(5));
+  s.show();
 }
 
 /// Moves the posted grid through `steps` (the first one only records the matrices: the scene
@@ -244,10 +259,8 @@ int moveThrough(Session& s, const std::vector<Matrix4>& steps, const Calls& cell
 
 TEST(VtkMotion, TurningTheRootAboutTheViewingDirectionMovesEveryChunkWithoutUploadingOne) {
   Session s;
-  VtkWorkstation& ws = s.open();
-  buildMovingGrid(s, Matrix4(1.0));
-  s.phigs.postStructure(W1, Root, 0.5);
-  s.show();
+  showMovingGrid(s);
+  VtkWorkstation& ws = s.ws();
   replaceRootTransform(s, turnAboutZ(5));
   const Image first = s.show();
   EXPECT_EQ(ws.lastUpdate().movedChunks, 0);  // the first move draws again, keeping the matrices
@@ -270,10 +283,7 @@ TEST(VtkMotion, TurningTheRootAboutTheViewingDirectionMovesEveryChunkWithoutUplo
 
 TEST(VtkMotion, MovingPastTheWorkstationWindowClipsTheMovedChunksThere) {
   Session s;
-  s.open();
-  buildMovingGrid(s, Matrix4(1.0));
-  s.phigs.postStructure(W1, Root, 0.5);
-  s.show();
+  showMovingGrid(s);
   // Half the grid leaves the window to the right and then to the top; clipping planes follow.
   EXPECT_EQ(moveThrough(s, {translate3({0.1, 0, 0}), translate3({0.5, 0, 0}), translate3({0.5, 0.5, 0}),
                             translate3({0, 0, 0})}),
@@ -282,20 +292,15 @@ TEST(VtkMotion, MovingPastTheWorkstationWindowClipsTheMovedChunksThere) {
 
 TEST(VtkMotion, ScalingInTheScreenPlaneMoves) {
   Session s;
-  s.open();
-  buildMovingGrid(s, Matrix4(1.0));
-  s.phigs.postStructure(W1, Root, 0.5);
-  s.show();
+  showMovingGrid(s);
   EXPECT_EQ(moveThrough(s, {scale3({0.9, 0.9, 1}), scale3({0.5, 1.2, 1}), scale3({1.5, 0.7, 3})}), 2);
 }
 
 TEST(VtkMotion, TiltingOutOfTheScreenPlaneIsDrawnAgain) {
   // A turn about x takes device z into y: the painter's-order lifts would move sideways.
   Session s;
-  VtkWorkstation& ws = s.open();
-  buildMovingGrid(s, Matrix4(1.0));
-  s.phigs.postStructure(W1, Root, 0.5);
-  s.show();
+  showMovingGrid(s);
+  VtkWorkstation& ws = s.ws();
   EXPECT_EQ(moveThrough(s, {rotateX(0.2), rotateX(0.4)}), 0);
   EXPECT_EQ(ws.lastUpdate().uploadedChunks, 2);
 }
@@ -303,21 +308,15 @@ TEST(VtkMotion, TiltingOutOfTheScreenPlaneIsDrawnAgain) {
 TEST(VtkMotion, MarkersAreDrawnAgainBecauseTheirSizeIsInPixels) {
   const auto marker = [](Phigs& ph) { ph.polymarker({{0.003, 0.003}}); };
   Session s;
-  s.open();
-  buildMovingGrid(s, Matrix4(1.0), marker);
-  s.phigs.postStructure(W1, Root, 0.5);
-  s.show();
+  showMovingGrid(s, Matrix4(1.0), marker);
   EXPECT_EQ(moveThrough(s, {turnAboutZ(10), turnAboutZ(20), scale3({0.5, 0.5, 1})}, marker), 0);
 }
 
 TEST(VtkMotion, AChunkWhoseInstancesMoveDifferentlyIsDrawnAgain) {
   Session s;
-  VtkWorkstation& ws = s.open();
-  buildMovingGrid(s, Matrix4(1.0));
-  s.phigs.postStructure(W1, Root, 0.5);
-  s.show();
-  replaceRootTransform(s, turnAboutZ(5));
-  s.show();
+  showMovingGrid(s);
+  VtkWorkstation& ws = s.ws();
+  startMoving(s);
   replaceTransform(s, side * side, translate3({0.9, 0.9, 0}));  // one instance of the second chunk
   s.show();
   EXPECT_EQ(ws.lastUpdate().movedChunks, 0);
@@ -327,12 +326,9 @@ TEST(VtkMotion, AChunkWhoseInstancesMoveDifferentlyIsDrawnAgain) {
 
 TEST(VtkMotion, AnyOtherEditInTheSameUpdateDrawsAgain) {
   Session s;
-  VtkWorkstation& ws = s.open();
-  buildMovingGrid(s, Matrix4(1.0));
-  s.phigs.postStructure(W1, Root, 0.5);
-  s.show();
-  replaceRootTransform(s, turnAboutZ(5));
-  s.show();
+  showMovingGrid(s);
+  VtkWorkstation& ws = s.ws();
+  startMoving(s);
   replaceRootTransform(s, turnAboutZ(15));
   s.phigs.openStructure(Cell);
   s.phigs.setElementPointer(2);
@@ -352,11 +348,8 @@ TEST(VtkMotion, UnderAPerspectiveViewAShiftIsDrawnAgain) {
   // across the view plane the device shift depends on the depth (device x takes in z), which
   // would carry the painter's-order lifts sideways.
   Session s;
-  VtkWorkstation& ws = s.open();
-  s.phigs.setViewRepresentation3(W1, 1, perspectiveView());
-  buildMovingGrid(s, Matrix4(1.0), {}, [](Phigs& ph) { ph.setViewIndex(1); });
-  s.phigs.postStructure(W1, Root, 0.5);
-  s.show();
+  showMovingGrid(s, Matrix4(1.0), {}, perspectiveView());
+  VtkWorkstation& ws = s.ws();
   EXPECT_EQ(moveThrough(s, {translate3({-0.5, -0.5, 0}), translate3({-0.4, -0.5, 0.5}), translate3({-0.3, -0.5, 0.5})},
                         {}, perspectiveView()),
             0);
@@ -365,11 +358,8 @@ TEST(VtkMotion, UnderAPerspectiveViewAShiftIsDrawnAgain) {
 
 TEST(VtkMotion, PickingFindsAMovedPrimitiveWhereItIsDrawn) {
   Session s;
-  s.open();
-  buildMovingGrid(s, Matrix4(1.0), {}, [](Phigs& ph) { ph.addNamesToSet({1}); });
+  showMovingGrid(s, Matrix4(1.0), {}, {}, [](Phigs& ph) { ph.addNamesToSet({1}); });
   s.phigs.setPickFilter(W1, Filter{NameSet::of({1}), {}});
-  s.phigs.postStructure(W1, Root, 0.5);
-  s.show();
   replaceRootTransform(s, translate3({0.1, 0, 0}));
   s.show();
   replaceRootTransform(s, translate3({0.2, 0.05, 0}));
