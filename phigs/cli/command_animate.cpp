@@ -4,6 +4,7 @@
 #include "command_options.hpp"
 #include "draw_options.hpp"
 
+#include <phigs/files/file_name.hpp>
 #include <phigs/vtk/movie.hpp>
 
 #include <algorithm>
@@ -20,11 +21,7 @@ namespace phigs::cli {
 
 namespace {
 
-bool isMovie(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext == ".ogv";
-}
+bool isMovie(const std::string& path) { return files::extensionOf(path) == ".ogv"; }
 
 /// frame_00042.png
 std::string frameName(std::size_t k) {

@@ -6,6 +6,7 @@
 #include "draw_options.hpp"
 #include "empty_picture.hpp"
 
+#include <phigs/files/file_name.hpp>
 #include <phigs/vtk/vector_output.hpp>
 
 #include <cctype>
@@ -107,12 +108,7 @@ vtk::VtkWorkstation& vtkWorkstation(Phigs& phigs, int id) {
 
 namespace {
 
-bool isPng(const std::string& path) {
-  if (path.size() < 4) return false;
-  std::string extension = path.substr(path.size() - 4);
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return extension == ".png";
-}
+bool isPng(const std::string& path) { return files::extensionOf(path) == ".png"; }
 
 } // namespace
 

@@ -5,6 +5,7 @@ add_library(phigs_files
   src/output_file.cpp
   src/input_file.cpp
   src/file_lock.cpp
+  src/file_name.cpp
 )
 add_library(phigs::files ALIAS phigs_files)
 set_target_properties(phigs_files PROPERTIES EXPORT_NAME files OUTPUT_NAME phigs_files)

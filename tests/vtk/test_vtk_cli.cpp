@@ -597,6 +597,49 @@ TEST(AnimateCommand, WritesAnOggTheoraMovie) {
   fs::remove(movie);
 }
 
+TEST(AnimateCommand, AMovieReplacesItsFileAsEveryOutputDoesAndAFailureLeavesItAsItWas) {
+  // Through a temporary beside it that is renamed at the end (files::Replacement): the old
+  // file's mode is kept; a read-only movie or a missing directory is refused with the reason,
+  // and no temporary is left.
+  const fs::path dir = fs::temp_directory_path() / ("phigs_movie_file_" + std::to_string(getpid()));
+  fs::create_directories(dir);
+  const std::string movie = (dir / "walk.ogv").string();
+  { std::ofstream(movie) << "old"; }
+  fs::permissions(movie, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  const std::vector<std::string> args = {"animate", structures("bouncing_ball.phs"), "--duration", "0.2", "--fps", "10",
+                                         "--size", "160x120", "-o"};
+  auto run = [&](const std::string& out) {
+    std::vector<std::string> a = args;
+    a.push_back(out);
+    return phigsCli(a);
+  };
+  const CliRun written = run(movie);
+  ASSERT_EQ(written.code, 0) << written.err;
+  EXPECT_EQ(fs::status(movie).permissions() & fs::perms::all,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+  std::ifstream in(movie, std::ios::binary);
+  std::string head(4, '\0');
+  in.read(head.data(), 4);
+  EXPECT_EQ(head, "OggS");
+
+  fs::permissions(movie, fs::perms::owner_read);
+  const auto size = fs::file_size(movie);
+  const CliRun readOnly = run(movie);
+  EXPECT_EQ(readOnly.code, cli::exitIoError);
+  EXPECT_NE(readOnly.err.find("cannot write '" + movie + "': Permission denied (the file is read-only)"), std::string::npos)
+      << readOnly.err;
+  EXPECT_EQ(fs::file_size(movie), size);
+
+  const CliRun missing = run((dir / "no" / "walk.ogv").string());
+  EXPECT_EQ(missing.code, cli::exitIoError);
+  EXPECT_NE(missing.err.find("cannot create a temporary file in"), std::string::npos) << missing.err;
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++entries;
+  EXPECT_EQ(entries, 1);  // the movie alone: no temporary left
+  fs::permissions(movie, fs::perms::owner_all);
+  fs::remove_all(dir);
+}
+
 TEST(AnimateCommand, RefusesWhatItCannotAnimateWithTheReason) {
   const std::string dir = (fs::temp_directory_path() / ("phigs_animate_refused_" + std::to_string(getpid()))).string() + "/";
   const CliRun still = phigsCli({"animate", structures("car.phs"), "-o", dir});

@@ -1,5 +1,6 @@
 #include <phigs/export/network_graph.hpp>
 
+#include <phigs/files/file_name.hpp>
 #include <phigs/files/output_file.hpp>
 
 #include <algorithm>
@@ -88,8 +89,7 @@ std::string networkDot(const Phigs& phigs) {
 }
 
 std::string graphFormatOf(const std::string& path) {
-  std::string ext = std::filesystem::path(path).extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  const std::string ext = files::extensionOf(path);
   if (ext == ".dot" || ext == ".gv") return "dot";
   if (ext == ".svg") return "svg";
   if (ext == ".png") return "png";

@@ -184,6 +184,97 @@ std::string writeDirectly(const std::string& path, const std::string& target,
 
 } // namespace
 
+namespace {
+/// Why `target` (links followed) cannot be replaced through a temporary, or "".
+std::string checkReplaceable(const std::string& target, const struct stat& st, bool exists) {
+  if (exists && S_ISDIR(st.st_mode)) return reason(EISDIR);
+  // Root may write anything, so access() alone would not refuse a read-only file for root.
+  if (exists && (st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0) return reason(EACCES) + " (the file is read-only)";
+  if (exists && ::access(target.c_str(), W_OK) != 0) return reason(errno);
+  return {};
+}
+} // namespace
+
+Replacement Replacement::begin(const std::string& path, std::string& error) {
+  Replacement r;
+  r.path_ = path;
+  const auto fail = [&](const std::string& why) {
+    error = "cannot write '" + path + "': " + why;
+    return std::move(r);
+  };
+  std::string linkError;
+  r.target_ = resolveLinks(path, linkError);
+  if (r.target_.empty()) return fail(linkError);
+  struct stat st {};
+  const bool exists = ::stat(r.target_.c_str(), &st) == 0;
+  if (!exists && errno != ENOENT) return fail(reason(errno));
+  if (exists && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) return fail("not a regular file");
+  if (const std::string why = checkReplaceable(r.target_, st, exists); !why.empty()) return fail(why);
+  removeStaleTemporaries(r.target_);
+  static std::atomic<unsigned> counter{0};
+  const std::string temporary = r.target_ + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
+  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, exists ? 0600 : 0666);
+  if (fd < 0) return fail("cannot create a temporary file in '" + directoryOf(r.target_) + "': " + reason(errno));
+  r.temporary_ = temporary;
+  r.fd_ = fd;
+  if (exists) {
+    // The new file takes the old one's place: owner first (a chown clears set-id bits), then mode.
+    // Only root may give a file away; a user keeps the group where allowed.
+    if ((st.st_uid != ::geteuid() || st.st_gid != ::getegid()) && ::fchown(fd, st.st_uid, st.st_gid) != 0)
+      (void)::fchown(fd, static_cast<uid_t>(-1), st.st_gid);
+    if (::fchmod(fd, st.st_mode & 07777) != 0) {
+      const int e = errno;
+      r.discard();
+      return fail(reason(e));
+    }
+  }
+  error.clear();
+  return r;
+}
+
+Replacement::Replacement(Replacement&& other) noexcept
+    : path_(std::move(other.path_)), target_(std::move(other.target_)), temporary_(std::move(other.temporary_)),
+      fd_(other.fd_) {
+  other.fd_ = -1;
+}
+
+Replacement::~Replacement() { discard(); }
+
+void Replacement::discard() noexcept {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(temporary_.c_str());
+  fd_ = -1;
+}
+
+std::string Replacement::commit() {
+  if (fd_ < 0) return "cannot write '" + path_ + "': nothing to commit";
+  const auto fail = [this](const std::string& why) {
+    discard();
+    return "cannot write '" + path_ + "': " + why;
+  };
+  // On disk before the rename, so a power cut cannot leave the new name on empty blocks. The
+  // descriptor reaches the data a writer wrote by name: the same file.
+  if (::fsync(fd_) != 0) return fail(reason(errno));
+  const int fd = fd_;
+  fd_ = -1;
+  if (::close(fd) != 0) {
+    const int e = errno;
+    ::unlink(temporary_.c_str());
+    return "cannot write '" + path_ + "': " + reason(e);
+  }
+  if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(temporary_.c_str());
+    return "cannot write '" + path_ + "': cannot rename '" + temporary_ + "' over it: " + reason(e);
+  }
+  if (const int dir = ::open(directoryOf(target_).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); dir >= 0) {
+    (void)::fsync(dir);  // the rename itself durable; a failure here changes nothing on disk
+    ::close(dir);
+  }
+  return {};
+}
+
 std::string writeFile(const std::string& path, const std::function<void(std::ostream&)>& fill, std::uint64_t maxBytes) {
   const auto fail = [&path](const std::string& why) { return "cannot write '" + path + "': " + why; };
   std::string linkError;
@@ -192,51 +283,18 @@ std::string writeFile(const std::string& path, const std::function<void(std::ost
   struct stat st {};
   const bool exists = ::stat(target.c_str(), &st) == 0;
   if (!exists && errno != ENOENT) return fail(reason(errno));
-  if (exists && S_ISDIR(st.st_mode)) return fail(reason(EISDIR));
   // /dev/null, FIFOs, terminals: nothing to replace, and renaming over them would be wrong.
-  if (exists && !S_ISREG(st.st_mode)) return writeDirectly(path, target, fill, maxBytes);
-  // Root may write anything, so access() alone would not refuse a read-only file for root.
-  if (exists && (st.st_mode & (S_IWUSR | S_IWGRP | S_IWOTH)) == 0) return fail(reason(EACCES) + " (the file is read-only)");
-  if (exists && ::access(target.c_str(), W_OK) != 0) return fail(reason(errno));
-
-  removeStaleTemporaries(target);
-  static std::atomic<unsigned> counter{0};
-  const std::string temporary = target + ".tmp-" + std::to_string(::getpid()) + "-" + std::to_string(counter++);
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, exists ? 0600 : 0666);
-  if (fd < 0) return fail("cannot create a temporary file in '" + directoryOf(target) + "': " + reason(errno));
-  const auto discard = [&](const std::string& why) {
-    ::unlink(temporary.c_str());
-    return fail(why);
-  };
-  if (exists) {
-    // The new file takes the old one's place: owner first (a chown clears set-id bits), then mode.
-    // Only root may give a file away; a user keeps the group where allowed.
-    if ((st.st_uid != ::geteuid() || st.st_gid != ::getegid()) && ::fchown(fd, st.st_uid, st.st_gid) != 0)
-      (void)::fchown(fd, static_cast<uid_t>(-1), st.st_gid);
-    if (::fchmod(fd, st.st_mode & 07777) != 0) {
-      const int error = errno;
-      ::close(fd);
-      return discard(reason(error));
-    }
-  }
+  if (exists && !S_ISREG(st.st_mode) && !S_ISDIR(st.st_mode)) return writeDirectly(path, target, fill, maxBytes);
+  std::string error;
+  Replacement replacement = Replacement::begin(path, error);
+  if (!replacement.open()) return error;
   std::string failure;
-  try {
-    failure = fillDescriptor(fd, fill, maxBytes, true);
-  } catch (...) {
-    ::close(fd);
-    ::unlink(temporary.c_str());
-    throw;
+  failure = fillDescriptor(replacement.fd_, fill, maxBytes, true);  // may throw: the replacement discards
+  if (!failure.empty()) {
+    replacement.discard();
+    return fail(failure);
   }
-  // On disk before the rename, so a power cut cannot leave the new name on empty blocks.
-  if (failure.empty() && ::fsync(fd) != 0) failure = reason(errno);
-  if (::close(fd) != 0 && failure.empty()) failure = reason(errno);
-  if (!failure.empty()) return discard(failure);
-  if (::rename(temporary.c_str(), target.c_str()) != 0) return discard("cannot rename '" + temporary + "' over it: " + reason(errno));
-  if (const int dir = ::open(directoryOf(target).c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC); dir >= 0) {
-    (void)::fsync(dir);  // the rename itself durable; a failure here changes nothing on disk
-    ::close(dir);
-  }
-  return {};
+  return replacement.commit();
 }
 
 std::string writeFile(const std::string& path, std::string_view contents, std::uint64_t maxBytes) {

@@ -2,6 +2,8 @@
 
 #include <phigs/script/statements.hpp>
 
+#include "case_folding.hpp"
+
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -12,11 +14,7 @@ namespace phigs::script {
 
 namespace {
 
-std::string upper(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
+using detail::upper;
 
 std::string kindName(const Expr& e) {
   switch (e.kind) {

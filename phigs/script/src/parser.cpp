@@ -1,5 +1,7 @@
 #include <phigs/script/parser.hpp>
 
+#include "case_folding.hpp"
+
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -40,11 +42,7 @@ std::string describe(const Token& t) {
   }
 }
 
-std::string upper(std::string_view s) {
-  std::string out(s);
-  for (char& c : out) c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
-  return out;
-}
+using detail::upper;
 
 class Lexer {
  public:

@@ -2,6 +2,7 @@
 #include <phigs/script/statements.hpp>
 
 #include "animation_statements.hpp"
+#include "case_folding.hpp"
 
 #include <phigs/files/file_lock.hpp>
 #include <phigs/files/input_file.hpp>
@@ -45,10 +46,7 @@ bool clip(const Interpreter& in, const Expr& e) {
   return in.keyword(e, {{"CLIP"}, {"NOCLIP"}}, "clipping indicator") == 0;
 }
 
-std::string lower(std::string s) {
-  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
+using detail::lower;
 
 /// Element types by their trace names (polyline3, execute_structure, ...), plus all and nil.
 std::vector<ElementType> elementTypes(const Expr& e) {

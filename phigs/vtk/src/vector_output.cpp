@@ -4,6 +4,7 @@
 #include "scene_builder.hpp"
 #include "vector_recorder.hpp"
 
+#include <phigs/files/file_name.hpp>
 #include <phigs/files/output_file.hpp>
 
 #include <cairo-ft.h>
@@ -27,14 +28,10 @@
 namespace phigs::vtk {
 
 std::optional<VectorFormat> vectorFormatOf(const std::string& path) {
-  const auto dot = path.find_last_of('.');
-  const auto slash = path.find_last_of('/');
-  if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return std::nullopt;
-  std::string extension = path.substr(dot + 1);
-  for (char& c : extension) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-  if (extension == "svg") return VectorFormat::Svg;
-  if (extension == "pdf") return VectorFormat::Pdf;
-  if (extension == "eps") return VectorFormat::Eps;
+  const std::string extension = files::extensionOf(path);
+  if (extension == ".svg") return VectorFormat::Svg;
+  if (extension == ".pdf") return VectorFormat::Pdf;
+  if (extension == ".eps") return VectorFormat::Eps;
   return std::nullopt;
 }
 

@@ -63,6 +63,35 @@ std::string flush(std::ostream& out);
 std::string writeFile(const std::string& path, const std::function<void(std::ostream&)>& fill,
                       std::uint64_t maxBytes = std::numeric_limits<std::uint64_t>::max());
 
+/// A regular file being replaced by writeFile's rules, for writers that must open the file by
+/// name themselves (VTK's movie writer): `begin` checks the target (links followed, read-only
+/// refused, stale temporaries removed) and creates an empty temporary beside it with the old
+/// file's owner and mode; the writer writes `temporary()`; `commit` makes it the target
+/// atomically. A replacement that is not committed removes its temporary.
+class Replacement {
+ public:
+  /// The replacement of `path`, or one that is not open() with `error` set ("cannot write
+  /// 'PATH': REASON"). A special file (/dev/null, a FIFO) cannot be written by name through a
+  /// temporary: it is refused.
+  static Replacement begin(const std::string& path, std::string& error);
+  Replacement(Replacement&& other) noexcept;
+  Replacement& operator=(Replacement&&) = delete;
+  ~Replacement();
+  bool open() const noexcept { return fd_ >= 0; }
+  const std::string& temporary() const noexcept { return temporary_; }
+  /// Flushes the temporary to disk and renames it over the target; "" or why not (the
+  /// temporary is then gone and the target unchanged).
+  std::string commit();
+  /// Removes the temporary (the target stays as it was).
+  void discard() noexcept;
+
+ private:
+  friend std::string writeFile(const std::string&, const std::function<void(std::ostream&)>&, std::uint64_t);
+  Replacement() = default;
+  std::string path_, target_, temporary_;
+  int fd_ = -1;
+};
+
 /// writeFile with fixed contents.
 std::string writeFile(const std::string& path, std::string_view contents,
                       std::uint64_t maxBytes = std::numeric_limits<std::uint64_t>::max());
