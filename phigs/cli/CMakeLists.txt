@@ -12,6 +12,8 @@ if(NOT TARGET CLI11::CLI11)
   target_include_directories(CLI11::CLI11 INTERFACE ${PHIGS_CLI11_INCLUDE})
 endif()
 
+find_package(nlohmann_json 3 REQUIRED)
+
 add_library(phigs_cli STATIC
   cli.cpp
   command_options.cpp
@@ -23,7 +25,7 @@ add_library(phigs::cli ALIAS phigs_cli)
 target_include_directories(phigs_cli PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 target_link_libraries(phigs_cli PUBLIC phigs_script phigs_traversal CLI11::CLI11
-  PRIVATE phigs_files phigs_export $<BUILD_INTERFACE:phigs_warnings>)
+  PRIVATE phigs_files phigs_export nlohmann_json::nlohmann_json $<BUILD_INTERFACE:phigs_warnings>)
 target_compile_definitions(phigs_cli PRIVATE PHIGS_VERSION="${PROJECT_VERSION}")
 if(TARGET phigs_vtk)
   target_link_libraries(phigs_cli PUBLIC phigs_vtk)

@@ -11,6 +11,7 @@
 #include <phigs/traverser.hpp>
 
 #include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cstdio>
@@ -98,10 +99,14 @@ void registerBenchCommand(CommandRegistry& registry) {
     // Without --points the timed runs are T1; one more run supplies T2's checksum.
     const Checksums sums = o->points ? timed : traverseOnce(phigs, *ws, true);
     if (o->format == "json") {
-      io.out << "{\"instances\": " << sums.instances << ", \"median_ms\": " << number(median, 4)
-             << ", \"checksum_composite\": " << number(sums.composite)
-             << ", \"checksum_points\": " << number(sums.points) << ", \"workload\": \""
-             << (o->points ? "T2" : "T1") << "\", \"repeat\": " << o->repeat << "}\n";
+      nlohmann::ordered_json report;
+      report["instances"] = sums.instances;
+      report["median_ms"] = std::stod(number(median, 4));  // 4 digits, as the text says it
+      report["checksum_composite"] = sums.composite;        // exact: written to round-trip
+      report["checksum_points"] = sums.points;
+      report["workload"] = o->points ? "T2" : "T1";
+      report["repeat"] = o->repeat;
+      io.out << report.dump() << '\n';
     } else {
       io.out << "instances           " << sums.instances << '\n'
              << "median_ms           " << number(median, 4) << "  (" << (o->points ? "T2" : "T1") << ", "
