@@ -4,6 +4,8 @@
 // docs/performance.md for the standard network and the checksums.
 #include "command_options.hpp"
 
+#include <phigs/number_text.hpp>
+
 #include <phigs/cli/script_session.hpp>
 
 #include <phigs/checksum_observer.hpp>
@@ -43,11 +45,7 @@ double threadMilliseconds() {
 
 /// A checksum with 17 significant digits (reads back as exactly the same double), or a time
 /// with 4 (timings are not more precise than that).
-std::string number(double v, int digits = 17) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.*g", digits, v);
-  return buffer;
-}
+std::string number(double v, int digits = 17) { return significantText(v, digits); }
 
 } // namespace
 

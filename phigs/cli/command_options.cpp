@@ -1,5 +1,7 @@
 #include "command_options.hpp"
 
+#include <phigs/number_text.hpp>
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -9,12 +11,7 @@ namespace phigs::cli {
 
 namespace {
 
-std::string shortest(double v) {
-  std::ostringstream text;
-  text.precision(15);
-  text << v;
-  return text.str();
-}
+std::string shortest(double v) { return significantText(v, 15); }
 
 } // namespace
 

@@ -1,5 +1,7 @@
 #include "empty_picture.hpp"
 
+#include <phigs/number_text.hpp>
+
 #include <phigs/traversal_size.hpp>
 #include <phigs/traverser.hpp>
 #include <phigs/vtk/workstation.hpp>
@@ -73,9 +75,9 @@ class NpcBounds : public TraversalObserver {
              min[2] <= l.zmax && max[2] >= l.zmin;
     }
     std::string text() const {
-      std::ostringstream s;
-      s << "x " << min[0] << ".." << max[0] << ", y " << min[1] << ".." << max[1] << ", z " << min[2] << ".." << max[2];
-      return s.str();
+      const auto n = [](double v) { return significantText(v); };
+      return "x " + n(min[0]) + ".." + n(max[0]) + ", y " + n(min[1]) + ".." + n(max[1]) + ", z " + n(min[2]) + ".." +
+             n(max[2]);
     }
   };
   Box all, clipped;
@@ -85,9 +87,8 @@ class NpcBounds : public TraversalObserver {
 };
 
 std::string limits(const Limit3& l) {
-  std::ostringstream s;
-  s << "x " << l.xmin << ".." << l.xmax << ", y " << l.ymin << ".." << l.ymax << ", z " << l.zmin << ".." << l.zmax;
-  return s.str();
+  const auto n = [](double v) { return significantText(v); };
+  return "x " + n(l.xmin) + ".." + n(l.xmax) + ", y " + n(l.ymin) + ".." + n(l.ymax) + ", z " + n(l.zmin) + ".." + n(l.zmax);
 }
 
 } // namespace

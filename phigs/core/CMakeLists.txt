@@ -4,6 +4,7 @@ add_library(phigs_core
   src/error.cpp
   src/matrix.cpp
   src/element.cpp
+  src/number_text.cpp
   src/workstation.cpp
   src/structure_store.cpp
   src/phigs.cpp

@@ -1,5 +1,7 @@
 #include <phigs/export/network_graph.hpp>
 
+#include <phigs/number_text.hpp>
+
 #include <phigs/files/file_name.hpp>
 #include <phigs/files/output_file.hpp>
 
@@ -28,11 +30,7 @@ int keepGraphvizMessage(char* message) {
 }
 #endif
 
-std::string number(double v) {
-  std::ostringstream out;
-  out << v;
-  return out.str();
-}
+std::string number(double v) { return significantText(v); }
 
 } // namespace
 

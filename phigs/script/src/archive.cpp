@@ -1,5 +1,7 @@
 #include <phigs/script/archive.hpp>
 
+#include <phigs/number_text.hpp>
+
 #include <phigs/files/output_file.hpp>
 
 #include <phigs/script/interpreter.hpp>
@@ -22,13 +24,7 @@
 
 namespace phigs::script {
 
-std::string exactNumber(double v) {
-  // std::to_chars without a precision is the shortest text that reads back as exactly v
-  // (and 30× faster than trying printf precisions one by one).
-  char buffer[40];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, v);
-  return std::string(buffer, result.ptr);
-}
+std::string exactNumber(double v) { return exactText(v); }
 
 std::string quoted(const std::string& text) {
   static constexpr char hex[] = "0123456789abcdef";

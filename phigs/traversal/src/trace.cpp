@@ -1,5 +1,7 @@
 #include <phigs/trace.hpp>
 
+#include <phigs/number_text.hpp>
+
 #include <phigs/compose.hpp>
 
 #include <cctype>
@@ -15,11 +17,7 @@ std::string matrixName(const std::string& name, const TraversalContext& at) {
   return "M" + std::to_string(toInt(at.structure)) + "." + std::to_string(at.element);
 }
 
-std::string number(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
+std::string number(double v) { return significantText(v, 6); }
 
 /// The text inside a row label's parentheses for elements other than transformations.
 std::string arguments(const Element& element) {

@@ -1,5 +1,7 @@
 #include <phigs/trace.hpp>
 
+#include <phigs/number_text.hpp>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -12,9 +14,7 @@ namespace {
 
 std::string formatNumber(double v) {
   if (v == 0.0) v = 0.0;  // print -0 as 0
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", v);
-  return buffer;
+  return significantText(v, 6);
 }
 
 std::string cell(const Matrix4& numeric, const SymbolicMatrix& symbolic, MatrixMode mode) {

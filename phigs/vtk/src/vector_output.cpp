@@ -1,6 +1,8 @@
 // Vector output: the recorder that the scene builder fills, and the SVG (written here as XML)
 // and PDF / EPS (through cairo) writers. See docs/vtk.md, "Vector output".
 #include "font.hpp"
+
+#include <phigs/number_text.hpp>
 #include "scene_builder.hpp"
 #include "vector_recorder.hpp"
 
@@ -376,23 +378,12 @@ std::vector<int> viewsOf(const std::vector<VectorItem>& items) {
 
 // ---- SVG
 
-std::string number(double v) {
-  if (!std::isfinite(v)) v = 0;
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.3f", v);
-  std::string s = buffer;
-  while (s.back() == '0') s.pop_back();
-  if (s.back() == '.') s.pop_back();
-  if (s == "-0") s = "0";
-  return s;
-}
+std::string number(double v) { return decimalText(std::isfinite(v) ? v : 0.0, 3); }
 
 /// A matrix entry: nine significant digits.
 std::string precise(double v) {
   if (!std::isfinite(v) || v == 0) return "0";
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.9g", v);
-  return buffer;
+  return significantText(v, 9);
 }
 
 std::string hex(const Colour& c) {
