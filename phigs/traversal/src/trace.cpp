@@ -154,8 +154,7 @@ void TraceRecorder::primitive(const TraversalContext& at, const Element& element
 void TraceRecorder::execute(const TraversalContext& at, StructureId child,
                             const TraversalState& state) {
   saved_.push_back(current_);
-  current_.global = current_.composite;
-  current_.local = SymbolicMatrix{};
+  enterStructure(current_.local, current_.global, current_.composite, SymbolicMatrix{});
   add("execute", "execute(" + std::to_string(toInt(child)) + ")", at, state);
 }
 

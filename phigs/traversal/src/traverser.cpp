@@ -274,18 +274,12 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
     }
   };
   auto setLocal = [&L, &updateComposite, multiply](TraversalStep step, const Matrix4* matrices, Frame& f) {
-    const Matrix4& t = matrices[step.value];
-    switch (step.compose()) {
-      case ComposeType::Replace: L = &t; break;
-      case ComposeType::Preconcatenate:  // L ← L·T (multiply allows out to alias a factor)
-        multiply(f.local, *L, t);
-        L = &f.local;
-        break;
-      case ComposeType::Postconcatenate:  // L ← T·L
-        multiply(f.local, t, *L);
-        L = &f.local;
-        break;
-    }
+    // compose.hpp's rule on pointers: a product goes to the frame (multiply allows `out` to
+    // alias a factor), REPLACE points at T itself.
+    L = composeLocal(L, &matrices[step.value], step.compose(), [&f, multiply](const Matrix4* a, const Matrix4* b) {
+      multiply(f.local, *a, *b);
+      return static_cast<const Matrix4*>(&f.local);
+    });
     updateComposite(f);
   };
   auto setGlobal = [&G, &updateComposite](TraversalStep step, const Matrix4* matrices, Frame& f) {
@@ -375,8 +369,7 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
         const Matrix4* const savedGlobal = G;
         const Matrix4* const savedComposite = C;
         // The child inherits everything; G ← C, L ← I (so C is unchanged).
-        G = C;
-        L = &identity;
+        enterStructure(L, G, C, &identity);
         if (wantExecute) {
           const TraversalContext context{frame->id, at, static_cast<int>(depth), path(depth)};
           publish();
