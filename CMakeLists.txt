@@ -40,15 +40,15 @@ target_compile_options(phigs_warnings INTERFACE
 # One folder = one target; dependencies point one way:
 #   core <- traversal <- {script, vtk} <- cli; core <- geometry (odd-even fill, GLU) <- vtk;
 #   core <- animation (sensors, interpolators, routes: they edit the store);
-#   core <- export (the network diagram; Graphviz if found);
+#   core <- traversal <- export (the network diagram, Graphviz if found; glTF, OBJ; uses geometry) <- cli;
 #   and files (how files are read and written,
 #   standard library and POSIX only) used by script, vtk and cli
 add_subdirectory(phigs/files)
 add_subdirectory(phigs/core)
 add_subdirectory(phigs/geometry)
 add_subdirectory(phigs/animation)
-add_subdirectory(phigs/export)
 add_subdirectory(phigs/traversal)
+add_subdirectory(phigs/export)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/phigs/script/CMakeLists.txt)
   add_subdirectory(phigs/script)
 endif()

@@ -1,0 +1,132 @@
+// `phigs export FILE... -o out.gltf|.glb|.obj [--time T] [--workstation N] [--structure ID]`:
+// run structure programs, then write the posted networks (or one structure's network) as a
+// scene for other programs: glTF 2.0 with the hierarchy kept, or flattened OBJ + MTL.
+#include "command_options.hpp"
+
+#include <phigs/cli/script_session.hpp>
+#include <phigs/export/export_error.hpp>
+#include <phigs/export/gltf.hpp>
+#include <phigs/export/obj.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <ostream>
+
+namespace phigs::cli {
+
+namespace {
+
+/// One output format of `phigs export`: chosen by the output's extension (any case).
+struct ExportFormat {
+  const char* extension;  ///< with the dot
+  /// Writes the scene to `path`; returns "" or the reason it could not.
+  std::function<std::string(const exporting::Scene&, const std::string& path)> write;
+};
+
+const std::vector<ExportFormat>& exportFormats() {
+  static const std::vector<ExportFormat> formats = {
+      {".gltf", [](const exporting::Scene& s, const std::string& p) { return exporting::writeGltf(s, p, false); }},
+      {".glb", [](const exporting::Scene& s, const std::string& p) { return exporting::writeGltf(s, p, true); }},
+      {".obj", [](const exporting::Scene& s, const std::string& p) { return exporting::writeObj(s, p); }},
+  };
+  return formats;
+}
+
+const ExportFormat* formatOf(const std::string& path) {
+  for (const ExportFormat& f : exportFormats()) {
+    const std::string_view extension = f.extension;
+    if (path.size() <= extension.size()) continue;
+    std::string tail = path.substr(path.size() - extension.size());
+    for (char& c : tail) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (tail == extension) return &f;
+  }
+  return nullptr;
+}
+
+std::string extensionList() {
+  std::string list;
+  const auto& formats = exportFormats();
+  for (std::size_t i = 0; i < formats.size(); ++i)
+    list += std::string(i == 0 ? "" : i + 1 == formats.size() ? " or " : ", ") + formats[i].extension;
+  return list;
+}
+
+} // namespace
+
+void registerExportCommand(CommandRegistry& registry) {
+  struct Options {
+    std::vector<std::string> files;
+    std::string output;
+    std::optional<double> time;
+    int workstation = 1;
+    std::optional<int> structure;
+    bool strict = false;
+    bool symbolic = false;
+    bool noFiles = false;
+  };
+  auto o = std::make_shared<Options>();
+  Streams& io = registry.io();
+  CLI::App& sub = registry.add(
+      "export",
+      "Run structure programs and write the posted networks as a scene: glTF 2.0 (.gltf, .glb: one node per "
+      "structure execution, shared meshes) or flattened OBJ + MTL (.obj)",
+      [o, &io] {
+        const ExportFormat* format = formatOf(o->output);
+        if (!format)
+          throw CommandError(exitUsage, "-o must end in " + extensionList() + " (the scene's format), not '" +
+                                            o->output + "'");
+        script::ScriptOptions options;
+        options.strict = o->strict;
+        options.symbolic = o->symbolic;
+        options.allowArchiveFiles = !o->noFiles;
+        ScriptSession session(io, options);
+        for (const std::string& file : o->files) session.runFile(file);
+        if (o->time) session.applyAnimation(*o->time);
+        const Phigs& phigs = session.phigs();
+        const Workstation* ws = phigs.workstation(WorkstationId{o->workstation});
+        exporting::Scene scene;
+        try {
+          if (o->structure) {
+            scene = exporting::unfoldNetwork(phigs, StructureId{*o->structure}, ws);  // colours of ws, if open
+          } else {
+            if (!ws)
+              throw CommandError(exitScriptError,
+                                 "workstation " + std::to_string(o->workstation) +
+                                     " is not open after the program ran: nothing posted to export "
+                                     "(POST STRUCTURE (id) opens workstation 1; --structure ID exports one network)");
+            scene = exporting::unfoldPostedNetworks(phigs, *ws);
+          }
+        } catch (const exporting::ExportError& e) {
+          throw CommandError(exitScriptError, std::string("cannot export: ") + e.what());
+        }
+        for (const std::string& warning : scene.warnings) io.err << "phigs: warning: " << warning << '\n';
+        if (scene.meshes.empty()) io.err << "phigs: warning: the exported scene draws nothing\n";
+        if (const std::string error = format->write(scene, o->output); !error.empty())
+          throw CommandError(exitIoError, error);
+        return static_cast<int>(exitSuccess);
+      });
+  sub.add_option("files", o->files, "Structure programs (*.phs), run in order; '-' is standard input")->required();
+  sub.add_option("-o,--output", o->output,
+                 "The scene: .gltf (glTF JSON, buffer embedded), .glb (binary glTF) or .obj (with NAME.mtl beside it)")
+      ->required();
+  sub.add_option("--time", o->time, "The network at this animation time in seconds (the program's TIME SENSORs, "
+                                    "INTERPOLATORs and ROUTEs applied)")
+      ->check(numberIn(-1e9, 1e9, false));
+  sub.add_option("--workstation", o->workstation,
+                 "The workstation whose posted structures (and colour table) are exported (default 1)")
+      ->check(workstationNumber());
+  sub.add_option("--structure", o->structure,
+                 "Export the network below this structure instead of the posted ones (colours of --workstation, "
+                 "or the predefined table when it is not open)")
+      ->check(numberIn(-2147483648.0, 2147483647));
+  sub.add_flag("--strict", o->strict, "Stop at the first PHIGS error (exit code 4)");
+  sub.add_flag("--symbolic", o->symbolic, "Allow undefined matrix names (identity)");
+  addNoFilesFlag(sub, o->noFiles);
+}
+
+} // namespace phigs::cli

@@ -1,0 +1,125 @@
+#pragma once
+/// \file A structure network unfolded into a scene tree, the form glTF and OBJ take it in.
+///
+/// glTF nodes must form trees (a node has at most one parent), a PHIGS network is a DAG. So
+/// every *execution* of a structure becomes a node of its own, one chain per execution path,
+/// while the geometry of a structure is built once and shared by all of its executions.
+///
+/// The matrices on the nodes are PHIGS's own local transformations. The composite is C = G·L,
+/// and EXECUTE STRUCTURE starts the child with G ← the parent's C and L ← I, so a node per
+/// structure execution whose matrix is the parent's L at the EXECUTE gives that execution's G as
+/// the product of the matrices from the root (the posted root starts with G = L = I). Inside one
+/// structure, the primitives after the same transformation element (SET LOCAL or SET GLOBAL
+/// TRANSFORMATION, or none) form one *group*: they share one L and one G. A group's primitives
+/// are one mesh on a child node of the execution's node whose matrix is that L (the group before
+/// any transformation element, where L = I, puts its mesh on the execution's node itself). After
+/// SET GLOBAL TRANSFORMATION, G no longer depends on the parents (it is replaced, not composed),
+/// so such a group's node hangs from the posted root's node with the matrix C = G·L.
+///
+/// glTF allows only translation · rotation · scale on a node. An affine matrix that is not one
+/// (a shear, a non-uniform scale in a rotated frame) becomes two nodes: A = U·Σ·Vᵀ (singular
+/// value decomposition of the linear part), the outer node T·R(U)·S(Σ), the inner one R(Vᵀ)
+/// (a mirror is a negative scale). A projective matrix (bottom row not 0 0 0 1) cannot be put
+/// on a node at all: it is *baked* into the coordinates (divided by w), its node has the
+/// identity, and so has every node below it, whose geometry is then baked too (and shared only
+/// by executions baked with the same matrix).
+#include <phigs/phigs.hpp>
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace phigs::exporting {
+
+/// How a part's vertices are drawn (glTF's primitive modes).
+enum class PartMode : int { Points = 0, Lines = 1, Triangles = 4 };
+
+/// The geometry of one glTF primitive: one piece of one output primitive (a polyline's
+/// segments, a fill area's triangles or its edges, a polymarker's points), in the coordinates of
+/// the node its mesh hangs on.
+struct Part {
+  PartMode mode = PartMode::Lines;
+  std::vector<Point3> positions;
+  std::vector<std::uint32_t> indices;  ///< pairs (Lines) or triples (Triangles); empty for Points
+  StructureId structure{};
+  int element = 0;  ///< the output primitive's element number
+  bool operator==(const Part&) const = default;
+};
+
+/// A material: the colour a workstation shows (sRGB components, from its colour table) and
+/// whether it fills areas (two-sided) or draws lines and points.
+struct Material {
+  Colour colour;
+  bool area = false;
+  bool operator==(const Material&) const = default;
+};
+
+/// The geometry of one group of one structure: its parts, shared by every mesh drawn from it.
+struct Geometry {
+  std::string name;
+  std::vector<std::size_t> parts;  ///< indices into Scene::parts
+};
+
+/// A mesh: a geometry with one material per part. Executions that inherit other colours get
+/// another mesh over the same geometry (the same glTF accessors).
+struct Mesh {
+  std::string name;
+  std::size_t geometry = 0;
+  std::vector<std::size_t> materials;  ///< indices into Scene::materials, one per part
+};
+
+/// A node: a translation · rotation · scale matrix (never a shear or a projection), its children
+/// and at most one mesh.
+struct Node {
+  std::string name;
+  Matrix4 matrix{1.0};
+  std::optional<std::size_t> parent;
+  std::vector<std::size_t> children;
+  std::optional<std::size_t> mesh;
+  StructureId structure{};  ///< the structure this node (an execution or a group of it) belongs to
+};
+
+/// The unfolded network.
+struct Scene {
+  std::vector<Node> nodes;
+  std::vector<std::size_t> roots;  ///< one node per posted structure, in traversal order
+  std::vector<Part> parts;
+  std::vector<Geometry> geometries;
+  std::vector<Mesh> meshes;
+  std::vector<Material> materials;
+  std::size_t skippedTexts = 0;        ///< TEXT and ANNOTATION TEXT primitives (not exported)
+  std::size_t skippedPrimitives = 0;   ///< baked primitives with a vertex at or behind w = 0
+  std::vector<std::string> warnings;   ///< what the exporter could not keep, for the user
+};
+
+/// Unfolds the networks posted on `ws` (in traversal order: lowest priority first), colours
+/// from its colour table, primitives its invisibility filter hides left out.
+Scene unfoldPostedNetworks(const Phigs& phigs, const Workstation& ws);
+/// Unfolds the network below `root` as if it were posted alone; colours from `ws`'s colour
+/// table, or the predefined table when `ws` is null.
+Scene unfoldNetwork(const Phigs& phigs, StructureId root, const Workstation* ws = nullptr);
+
+/// The product of the node matrices from the root down to `node` (its world matrix).
+Matrix4 worldMatrix(const Scene& scene, std::size_t node);
+
+/// translation · rotation · scale of a matrix that is one (TRS split of an affine matrix).
+struct TrsFields {
+  Vector3 translation{0.0};
+  std::array<double, 4> rotation{0.0, 0.0, 0.0, 1.0};  ///< unit quaternion x, y, z, w
+  Vector3 scale{1.0};
+};
+/// The TRS fields of `m`, which must be translation · rotation · scale.
+TrsFields trsFields(const Matrix4& m);
+/// An affine `m` as outer · inner, both translation · rotation · scale (inner is a rotation:
+/// the identity when `m` needs no split). Singular value decomposition of the linear part.
+std::pair<Matrix4, Matrix4> splitAffine(const Matrix4& m);
+/// Whether `m` is affine (its bottom row is 0 0 0 1).
+bool isAffine(const Matrix4& m) noexcept;
+
+/// The components of an sRGB colour in linear light (what glTF's baseColorFactor holds).
+std::array<double, 3> linearColour(const Colour& c) noexcept;
+
+} // namespace phigs::exporting

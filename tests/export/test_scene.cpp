@@ -1,0 +1,255 @@
+// The network unfolded into a scene tree and written as glTF: trees, shared meshes and
+// accessors, and node matrices whose products are the traversal's composite for every primitive.
+#include "export_test_support.hpp"
+
+#include <phigs/export/export_error.hpp>
+#include <phigs/export/scene.hpp>
+
+using namespace phigs;
+using namespace phigs::exporting;
+using namespace phigs::exporting::test;
+
+namespace {
+
+/// Checks a written glTF against the traversal: a set of trees, every node reachable once from
+/// the scene, and every drawn primitive instance where C puts it.
+void expectSameAsTraversal(const Phigs& phigs, const Workstation& ws) {
+  const Scene scene = unfoldPostedNetworks(phigs, ws);
+  const ReferenceObserver ref = reference(phigs, ws);
+  for (const bool binary : {false, true}) {
+    SCOPED_TRACE(binary ? "glb" : "gltf");
+    const Gltf g = binary ? Gltf::fromGlb(glbBytes(scene)) : Gltf::fromText(gltfText(scene));
+    const std::vector<long> parent = g.parents();
+    for (const auto& r : g.json["scenes"][0]["nodes"]) EXPECT_EQ(parent[r.get<std::size_t>()], -1);
+    std::size_t reachable = 0;
+    std::vector<std::size_t> stack(g.json["scenes"][0]["nodes"].begin(), g.json["scenes"][0]["nodes"].end());
+    while (!stack.empty()) {
+      const std::size_t n = stack.back();
+      stack.pop_back();
+      ++reachable;
+      for (const auto& c : g.json["nodes"][n].value("children", nlohmann::json::array())) stack.push_back(c);
+    }
+    EXPECT_EQ(reachable, g.json["nodes"].size());
+    EXPECT_TRUE(sameDrawing(ref.drawn, g.drawn(), ref.edges));  // edges: a second primitive
+  }
+}
+
+/// Distinct POSITION accessors the meshes use, and how many primitives use them.
+std::pair<std::set<std::size_t>, std::size_t> positionAccessors(const Gltf& g) {
+  std::set<std::size_t> distinct;
+  std::size_t uses = 0;
+  for (const auto& m : g.json["meshes"])
+    for (const auto& p : m["primitives"]) {
+      distinct.insert(p["attributes"]["POSITION"].get<std::size_t>());
+      ++uses;
+    }
+  return {distinct, uses};
+}
+
+const char* const twoColours =
+    "OPEN STRUCTURE (2)\n"
+    "POLYLINE 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\n"
+    "CLOSE STRUCTURE\n"
+    "OPEN STRUCTURE (1)\n"
+    "SET POLYLINE COLOUR INDEX (2)\n"
+    "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (1, 0, 0), REPLACE)\n"
+    "EXECUTE STRUCTURE (2)\n"
+    "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (2, 0, 0), REPLACE)\n"
+    "EXECUTE STRUCTURE (2)\n"
+    "SET POLYLINE COLOUR INDEX (3)\n"
+    "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (3, 0, 0), REPLACE)\n"
+    "EXECUTE STRUCTURE (2)\n"
+    "CLOSE STRUCTURE\n"
+    "POST STRUCTURE (1)\n";
+
+} // namespace
+
+TEST(ExportScene, ShippedNetworksUnfoldIntoTreesWhoseNodeMatricesGiveTheTraversalsComposite) {
+  for (const char* program : {"structures/example_19_1_numeric.phs", "structures/robot_arm.phs",
+                              "structures/human_body.phs", "structures/car.phs", "structures/luxo.phs",
+                              "structures/tour.phs", "structures/kb_spline.phs", "structures/bouncing_ball.phs",
+                              "structures/euler_vs_slerp.phs"}) {
+    SCOPED_TRACE(program);
+    const auto s = Session::ofFile(program);
+    expectSameAsTraversal(s->phigs, s->ws());
+  }
+}
+
+TEST(ExportScene, FillAreaEdgesAreASecondPrimitiveOfTheSameElement) {
+  const auto s = Session::ofFile("structures/interiors.phs");
+  const ReferenceObserver ref = reference(s->phigs, s->ws());
+  ASSERT_GT(ref.edges, 0u);  // the program draws fill areas with edges
+  const Gltf g = Gltf::fromText(gltfText(unfoldPostedNetworks(s->phigs, s->ws())));
+  EXPECT_TRUE(sameDrawing(ref.drawn, g.drawn(), ref.edges));
+  EXPECT_FALSE(sameDrawing(ref.drawn, g.drawn(), 0));
+}
+
+TEST(ExportScene, OneGeometryPerStructureGroupSharedByEveryExecution) {
+  for (const char* program : {"structures/robot_arm.phs", "structures/human_body.phs", "structures/example_19_1_numeric.phs"}) {
+    SCOPED_TRACE(program);
+    const auto s = Session::ofFile(program);
+    const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());
+    const ReferenceObserver ref = reference(s->phigs, s->ws());
+    EXPECT_EQ(scene.geometries.size(), ref.groups.size());
+    if (std::string(program) != "structures/example_19_1_numeric.phs") {  // its structure 4 draws in 3 groups
+      EXPECT_EQ(scene.geometries.size(), ref.structures.size());
+    }
+    // Each part is written once: the meshes use as many accessors as there are parts.
+    const Gltf g = Gltf::fromText(gltfText(scene));
+    EXPECT_EQ(positionAccessors(g).first.size(), scene.parts.size());
+    EXPECT_LT(scene.parts.size(), ref.drawn.size() + 1);
+  }
+  // The human body draws one finger structure 10 times, one leg for both hips.
+  const auto s = Session::ofFile("structures/human_body.phs");
+  const ReferenceObserver ref = reference(s->phigs, s->ws());
+  const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());
+  EXPECT_GT(ref.drawn.size(), scene.parts.size() + 10);
+}
+
+TEST(ExportScene, AnInheritedColourIsAnotherMeshOnTheSameAccessors) {
+  const Session s(twoColours);
+  const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
+  ASSERT_EQ(scene.geometries.size(), 1u);
+  ASSERT_EQ(scene.meshes.size(), 2u);
+  EXPECT_EQ(scene.meshes[0].geometry, scene.meshes[1].geometry);
+  EXPECT_NE(scene.meshes[0].materials, scene.meshes[1].materials);
+  const Gltf g = Gltf::fromText(gltfText(scene));
+  ASSERT_EQ(g.json["meshes"].size(), 2u);
+  EXPECT_EQ(g.json["meshes"][0]["primitives"][0]["attributes"], g.json["meshes"][1]["primitives"][0]["attributes"]);
+  EXPECT_EQ(g.json["meshes"][0]["primitives"][0]["indices"], g.json["meshes"][1]["primitives"][0]["indices"]);
+  EXPECT_EQ(g.json["accessors"].size(), 2u);  // positions and indices, once
+  // Colour 2 is red: sRGB 1, 0, 0 stays 1, 0, 0 in linear light; the three executions use the
+  // two meshes 2 : 1.
+  std::map<std::size_t, int> uses;
+  for (const auto& n : g.json["nodes"])
+    if (n.contains("mesh")) ++uses[n["mesh"].get<std::size_t>()];
+  EXPECT_EQ(uses.size(), 2u);
+  EXPECT_EQ(uses[0] + uses[1], 3);
+  expectSameAsTraversal(s.phigs, s.ws());
+}
+
+TEST(ExportScene, NodeMatricesAreThePhigsLocalTransformationsAtTheExecute) {
+  const Session s(twoColours);
+  const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
+  ASSERT_EQ(scene.roots.size(), 1u);
+  const Node& root = scene.nodes[scene.roots[0]];
+  EXPECT_EQ(root.name, "structure 1 (posted)");
+  ASSERT_EQ(root.children.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const Node& child = scene.nodes[root.children[i]];
+    EXPECT_EQ(child.matrix, translate3(Vector3(static_cast<double>(i + 1), 0, 0)));
+    EXPECT_EQ(child.name, "structure 2 from 1/" + std::to_string(3 + 2 * i + (i == 2)));
+    EXPECT_TRUE(child.mesh.has_value());
+  }
+}
+
+TEST(ExportScene, ColoursAreWrittenInLinearLight) {
+  const auto c = linearColour(Colour{0.5, 1.0, 0.0});
+  EXPECT_NEAR(c[0], 0.214041, 1e-6);  // sRGB's transfer function
+  EXPECT_EQ(c[1], 1.0);
+  EXPECT_EQ(c[2], 0.0);
+  const Session s("OPEN WORKSTATION (1)\nSET COLOUR REPRESENTATION (1, 2, (0.5, 1, 0))\n"
+                  "OPEN STRUCTURE (1)\nSET POLYLINE COLOUR INDEX (2)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 0))\nCLOSE STRUCTURE\n"
+                  "POST STRUCTURE (1)\n");
+  const Gltf g = Gltf::fromText(gltfText(unfoldPostedNetworks(s.phigs, s.ws())));
+  ASSERT_EQ(g.json["materials"].size(), 1u);
+  const auto& factor = g.json["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"];
+  EXPECT_NEAR(factor[0].get<double>(), 0.214041, 1e-6);
+  EXPECT_EQ(factor[1].get<double>(), 1.0);
+  EXPECT_TRUE(g.json["materials"][0]["extensions"].contains("KHR_materials_unlit"));
+}
+
+TEST(ExportScene, AShearIsSplitIntoTwoTrsNodes) {
+  const Matrix4 shear = fromRowMajor({1, 0.5, 0, 0.2, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1});
+  const auto [outer, inner] = splitAffine(shear);
+  EXPECT_NE(inner, Matrix4(1.0));
+  const Matrix4 product = outer * inner;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(entry(product, r, c), entry(shear, r, c), 1e-12);
+  // outer is T·R·S and inner a rotation: their TRS fields give them back.
+  for (const Matrix4& m : {outer, inner}) {
+    const TrsFields f = trsFields(m);
+    const Matrix4 trs = translate3(f.translation) *
+                        Matrix4(glm::mat3_cast(glm::dquat(f.rotation[3], f.rotation[0], f.rotation[1], f.rotation[2]))) *
+                        scale3(f.scale);
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) EXPECT_NEAR(entry(trs, r, c), entry(m, r, c), 1e-12);
+  }
+  // A rotation times a scale, a mirror included, needs no split.
+  EXPECT_EQ(splitAffine(rotateZ(0.3) * scale3(Vector3(2, -1, 3))).second, Matrix4(1.0));
+  const Session s("OPEN STRUCTURE (2)\nFILL AREA 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\nPOLYLINE 3 ((0, 0, 1), (1, 1, 1))\nCLOSE STRUCTURE\n"
+                  "OPEN STRUCTURE (1)\n"
+                  "SET INTERIOR STYLE (SOLID)\n"
+                  "SET LOCAL TRANSFORMATION 3 ([1 0.5 0 0.2; 0 1 0.3 0; 0 0 1 0; 0 0 0 1], REPLACE)\n"
+                  "EXECUTE STRUCTURE (2)\n"
+                  "SET LOCAL TRANSFORMATION 3 (SCALE 3 (1, -2, 1), POSTCONCATENATE)\n"
+                  "POLYLINE 3 ((0, 0, 0), (1, 1, 1))\n"
+                  "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
+  std::size_t splits = 0;
+  for (const Node& n : scene.nodes) splits += n.name.find("(shear: rotation of the split)") != std::string::npos;
+  EXPECT_EQ(splits, 2u);  // the EXECUTE's node and the group after element 4
+  expectSameAsTraversal(s.phigs, s.ws());
+}
+
+TEST(ExportScene, AProjectiveMatrixIsBakedIntoTheCoordinatesBelowIt) {
+  EXPECT_FALSE(isAffine(fromRowMajor({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -0.5, 1})));
+  const Session s("OPEN STRUCTURE (3)\nPOLYMARKER 3 ((0, 0, 0), (0.5, 0.5, 0.5))\nCLOSE STRUCTURE\n"
+                  "OPEN STRUCTURE (2)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 1), (1, 1, 1))\n"
+                  "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (0, 1, 0), REPLACE)\nEXECUTE STRUCTURE (3)\nCLOSE STRUCTURE\n"
+                  "OPEN STRUCTURE (1)\n"
+                  "SET LOCAL TRANSFORMATION 3 ([1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 -0.5 1], REPLACE)\n"
+                  "EXECUTE STRUCTURE (2)\n"
+                  "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (4, 0, 0), REPLACE)\n"
+                  "EXECUTE STRUCTURE (2)\n"
+                  "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
+  for (const Node& n : scene.nodes)
+    if (n.name.find("(projective: baked)") != std::string::npos) {
+      EXPECT_EQ(n.matrix, Matrix4(1.0));
+    }
+  // Structure 2 and 3 baked under the projection, and each once more under the translation.
+  EXPECT_EQ(scene.geometries.size(), 4u);
+  expectSameAsTraversal(s.phigs, s.ws());
+}
+
+TEST(ExportScene, AfterSetGlobalTransformationTheGroupHangsFromThePostedRoot) {
+  const Session s("OPEN STRUCTURE (2)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 0))\n"
+                  "SET GLOBAL TRANSFORMATION 3 (TRANSLATE 3 (0, 5, 0))\nPOLYLINE 3 ((0, 0, 0), (0, 1, 0))\nCLOSE STRUCTURE\n"
+                  "OPEN STRUCTURE (1)\nSET LOCAL TRANSFORMATION 3 (SCALE 3 (2, 2, 2), REPLACE)\nEXECUTE STRUCTURE (2)\n"
+                  "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
+  const Node& root = scene.nodes[scene.roots[0]];
+  ASSERT_EQ(root.children.size(), 2u);
+  const Node& global = scene.nodes[root.children[1]];
+  EXPECT_EQ(global.name, "structure 2 after element 2");
+  EXPECT_EQ(global.matrix, translate3(Vector3(0, 5, 0)));
+  expectSameAsTraversal(s.phigs, s.ws());
+}
+
+TEST(ExportScene, AnUnknownStructureIsAnExportError) {
+  const Phigs phigs;
+  try {
+    unfoldNetwork(phigs, StructureId{7});
+    FAIL() << "no error";
+  } catch (const ExportError& e) {
+    EXPECT_STREQ(e.what(), "structure 7 does not exist");
+  }
+}
+
+TEST(ExportScene, TextIsCountedAndLeftOut) {
+  const auto s = Session::ofFile("structures/robot_arm.phs");
+  const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());
+  EXPECT_EQ(scene.skippedTexts, 1u);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_EQ(scene.warnings[0], "1 text primitive(s) (TEXT, ANNOTATION TEXT) not exported: text is not supported yet");
+}
+
+TEST(ExportScene, Base64IsRfc4648) {
+  EXPECT_EQ(base64(""), "");
+  EXPECT_EQ(base64("f"), "Zg==");
+  EXPECT_EQ(base64("fo"), "Zm8=");
+  EXPECT_EQ(base64("foo"), "Zm9v");
+  EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
+  EXPECT_EQ(base64(std::string("\xff\x00\x80", 3)), "/wCA");
+}
