@@ -318,3 +318,58 @@ TEST(PhigsCommand, GraphWritesTheNetworkAsDotSvgOrPng) {
   EXPECT_NE(bad.err.find("-o must end in .dot, .svg or .png"), std::string::npos) << bad.err;
   EXPECT_FALSE(fs::exists(scratch.dir / "net.pdf"));
 }
+
+// ---- phigs export: glTF and OBJ
+
+TEST(PhigsCommand, ExportWritesGltfGlbAndObjWithItsMtl) {
+  Scratch scratch;
+  const std::string arm = source("structures/robot_arm.phs");
+  const Result gltf = phigsCommand({"export", arm, "-o", (scratch.dir / "arm.gltf").string()});
+  ASSERT_EQ(gltf.code, 0) << gltf.err;
+  EXPECT_EQ(gltf.err, "phigs: warning: 1 text primitive(s) (TEXT, ANNOTATION TEXT) not exported: text is not supported yet\n");
+  const std::string text = Scratch::read((scratch.dir / "arm.gltf").string());
+  EXPECT_EQ(text.rfind("{\n \"accessors\"", 0), 0u) << text.substr(0, 40);
+  EXPECT_NE(text.find("\"uri\": \"data:application/octet-stream;base64,"), std::string::npos);
+  EXPECT_NE(text.find("\"name\": \"structure 1 [label 10] (posted)\""), std::string::npos);
+  ASSERT_EQ(phigsCommand({"export", arm, "-o", (scratch.dir / "arm.GLB").string()}).code, 0);
+  EXPECT_EQ(Scratch::read((scratch.dir / "arm.GLB").string()).substr(0, 4), "glTF");
+  ASSERT_EQ(phigsCommand({"export", arm, "-o", (scratch.dir / "arm.obj").string()}).code, 0);
+  EXPECT_NE(Scratch::read((scratch.dir / "arm.obj").string()).find("mtllib arm.mtl\n"), std::string::npos);
+  EXPECT_NE(Scratch::read((scratch.dir / "arm.mtl").string()).find("newmtl colour0\n"), std::string::npos);
+}
+
+TEST(PhigsCommand, ExportAtATimeAppliesTheAnimationFirst) {
+  Scratch scratch;
+  const std::string arm = source("structures/robot_arm.phs");
+  const std::string at0 = (scratch.dir / "t0.gltf").string(), at1 = (scratch.dir / "t1.gltf").string();
+  ASSERT_EQ(phigsCommand({"export", arm, "-o", at0, "--time", "0"}).code, 0);
+  ASSERT_EQ(phigsCommand({"export", arm, "-o", at1, "--time", "1"}).code, 0);
+  // The elbow's angle at t = 0 is -50 degrees, at t = 1 (a quarter of the 4 s cycle, halfway to
+  // the key at 0.5) -30: the node of structure 3 turns.
+  EXPECT_NE(Scratch::read(at0), Scratch::read(at1));
+  const Result none = phigsCommand({"export", source("structures/human_body.phs"), "-o", at0, "--time", "0.3"});
+  EXPECT_EQ(none.code, 0) << none.err;
+}
+
+TEST(PhigsCommand, ExportErrorsSayWhatIsWrongAndWriteNothing) {
+  Scratch scratch;
+  const std::string arm = source("structures/robot_arm.phs");
+  const Result bad = phigsCommand({"export", arm, "-o", (scratch.dir / "arm.fbx").string()});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.err.find("-o must end in .gltf, .glb or .obj (the scene's format), not '"), std::string::npos) << bad.err;
+  const Result unknown = phigsCommand({"export", arm, "--structure", "77", "-o", (scratch.dir / "arm.gltf").string()});
+  EXPECT_EQ(unknown.code, 3);
+  EXPECT_NE(unknown.err.find("cannot export: structure 77 does not exist"), std::string::npos) << unknown.err;
+  const Result closed = phigsCommand({"export", arm, "--workstation", "5", "-o", (scratch.dir / "arm.gltf").string()});
+  EXPECT_EQ(closed.code, 3);
+  EXPECT_NE(closed.err.find("workstation 5 is not open after the program ran"), std::string::npos) << closed.err;
+  const std::string nowhere = (scratch.dir / "no" / "arm.glb").string();
+  const Result unwritable = phigsCommand({"export", arm, "-o", nowhere});
+  EXPECT_EQ(unwritable.code, 5);
+  EXPECT_NE(unwritable.err.find("cannot write '" + nowhere + "': "), std::string::npos) << unwritable.err;
+  EXPECT_TRUE(fs::is_empty(scratch.dir)) << "a file was left behind";
+  // One structure's network, coloured by the predefined table when no workstation is open.
+  const Result one = phigsCommand({"export", arm, "--structure", "5", "--workstation", "9", "-o", (scratch.dir / "finger.gltf").string()});
+  EXPECT_EQ(one.code, 0) << one.err;
+  EXPECT_NE(Scratch::read((scratch.dir / "finger.gltf").string()).find("\"structure 5 (posted)\""), std::string::npos);
+}
