@@ -11,3 +11,17 @@ if(TARGET phigs)
             ${CMAKE_CURRENT_BINARY_DIR}/validated)
   set_tests_properties(ExportGltf.KhronosValidatorFindsNoErrorsInTheShippedPrograms PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+
+# Round trip through VTK's own glTF importer (vtkGLTFImporter, VTK::IOImport): only the test
+# links VTK, phigs::export does not.
+if(TARGET phigs::vtk)
+  find_package(VTK 9.1 REQUIRED COMPONENTS IOImport RenderingCore RenderingOpenGL2)
+  set(vtk_env "")
+  if(PHIGS_SANITIZE)  # as tests/vtk: LeakSanitizer's exit-time tracer crashes after Mesa's EGL
+    set(vtk_env ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+  endif()
+  phigs_add_test(test_export_vtk SOURCES test_export_vtk.cpp
+    LIBS phigs::export phigs::script phigs::traversal nlohmann_json::nlohmann_json VTK::IOImport VTK::RenderingCore
+         VTK::RenderingOpenGL2 ${vtk_env})
+  vtk_module_autoinit(TARGETS test_export_vtk MODULES VTK::RenderingOpenGL2)
+endif()
