@@ -4,7 +4,7 @@ phigs_add_test(test_export SOURCES test_network_graph.cpp test_scene.cpp test_ob
 
 # The Khronos glTF validator (npm gltf-validator, pinned by tests/export/node/package-lock.json,
 # installed by .ci/setup with npm ci) on every shipped program that draws something, as .gltf and
-# .glb: no errors. Skipped (exit 77) only when node or node_modules is missing.
+# .glb: no errors and no warnings. Skipped (exit 77) only when node or node_modules is missing.
 if(TARGET phigs)
   add_test(NAME ExportGltf.KhronosValidatorFindsNoErrorsInTheShippedPrograms
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_shipped.sh $<TARGET_FILE:phigs> ${PROJECT_SOURCE_DIR}

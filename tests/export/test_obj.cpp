@@ -121,5 +121,9 @@ TEST(ExportObj, WritesTheMtlBesideTheObjAndNothingWhenItCannot) {
   const std::string error = writeObj(scene, missing);
   EXPECT_EQ(error.rfind("cannot write '" + (dir / "no" / "such" / "arm.mtl").string() + "': ", 0), 0u) << error;
   EXPECT_FALSE(std::filesystem::exists(dir / "no"));
+  // The OBJ cannot be written (a directory is in the way): the MTL this call made is removed.
+  std::filesystem::create_directories(dir / "box.obj");
+  EXPECT_NE(writeObj(scene, (dir / "box.obj").string()), "");
+  EXPECT_FALSE(std::filesystem::exists(dir / "box.mtl"));
   std::filesystem::remove_all(dir);
 }

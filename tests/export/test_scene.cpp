@@ -30,6 +30,8 @@ void expectSameAsTraversal(const Phigs& phigs, const Workstation& ws) {
       for (const auto& c : g.json["nodes"][n].value("children", nlohmann::json::array())) stack.push_back(c);
     }
     EXPECT_EQ(reachable, g.json["nodes"].size());
+    for (std::size_t n = 0; n < parent.size(); ++n)  // no empty nodes but posted roots
+      EXPECT_TRUE(parent[n] == -1 || g.json["nodes"][n].contains("mesh") || g.json["nodes"][n].contains("children")) << n;
     EXPECT_TRUE(sameDrawing(ref.drawn, g.drawn(), ref.edges));  // edges: a second primitive
   }
 }
@@ -252,4 +254,42 @@ TEST(ExportScene, Base64IsRfc4648) {
   EXPECT_EQ(base64("foo"), "Zm9v");
   EXPECT_EQ(base64("foobar"), "Zm9vYmFy");
   EXPECT_EQ(base64(std::string("\xff\x00\x80", 3)), "/wCA");
+}
+
+TEST(ExportScene, HatchIsFilledInItsColourPatternInItsAverageAndInvisiblePrimitivesAreLeftOut) {
+  const Session s("OPEN WORKSTATION (1)\n"
+                  "SET PATTERN REPRESENTATION (1, 2, 2, 1, (2, 4))\n"
+                  "SET INVISIBILITY FILTER (1, (7), ())\n"
+                  "OPEN STRUCTURE (1)\n"
+                  "SET INTERIOR STYLE (HATCH)\nSET INTERIOR COLOUR INDEX (3)\n"
+                  "FILL AREA 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\n"
+                  "SET INTERIOR STYLE (PATTERN)\nSET INTERIOR STYLE INDEX (2)\n"
+                  "FILL AREA 3 ((0, 0, 1), (1, 0, 1), (1, 1, 1))\n"
+                  "ADD NAMES TO SET (7)\n"
+                  "POLYLINE 3 ((0, 0, 0), (5, 5, 5))\n"
+                  "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
+  ASSERT_EQ(scene.parts.size(), 2u);  // the polyline's name 7 is invisible
+  for (const Part& p : scene.parts) EXPECT_EQ(p.mode, PartMode::Triangles);
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  const auto& materials = scene.meshes[0].materials;
+  ASSERT_EQ(materials.size(), 2u);
+  EXPECT_EQ(scene.materials[materials[0]].colour, predefinedColour(3));  // green
+  EXPECT_EQ(scene.materials[materials[1]].colour, (Colour{0.5, 0, 0.5}));  // red and blue
+  EXPECT_TRUE(scene.materials[materials[0]].area);
+}
+
+TEST(ExportScene, NodesAreNamedAfterStructuresLabelsAndMatrices) {
+  const auto s = Session::ofFile("structures/robot_arm.phs");
+  const Gltf g = Gltf::fromText(gltfText(unfoldPostedNetworks(s->phigs, s->ws())));
+  std::set<std::string> names;
+  for (const auto& n : g.json["nodes"]) names.insert(n["name"].get<std::string>());
+  EXPECT_TRUE(names.contains("structure 1 [label 10] (posted)"));
+  EXPECT_TRUE(names.contains("structure 5 from 4/8 · FINGER_R"));
+  EXPECT_TRUE(names.contains("structure 1 [label 10] after element 1 · BASE"));
+  for (const auto& m : g.json["meshes"])
+    for (const auto& p : m["primitives"]) {
+      EXPECT_TRUE(p["extras"].contains("structure"));
+      EXPECT_TRUE(p["extras"].contains("element"));
+    }
 }
