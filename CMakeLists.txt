@@ -40,7 +40,8 @@ target_compile_options(phigs_warnings INTERFACE
 # One folder = one target; dependencies point one way:
 #   core <- traversal <- {script, vtk} <- cli; core <- geometry (odd-even fill, GLU) <- vtk;
 #   core <- animation (sensors, interpolators, routes: they edit the store);
-#   core <- traversal <- export (the network diagram, Graphviz if found; glTF, OBJ; uses geometry) <- cli;
+#   core <- traversal <- export (the network diagram, Graphviz if found; glTF, OBJ; uses geometry
+#   and animation) <- cli;
 #   and files (how files are read and written,
 #   standard library and POSIX only) used by script, vtk and cli
 add_subdirectory(phigs/files)

@@ -1,12 +1,15 @@
-// `phigs export FILE... -o out.gltf|.glb|.obj [--time T] [--workstation N] [--structure ID]`:
+// `phigs export FILE... -o out.gltf|.glb|.obj [--time T] [--duration S] [--fps F] [--workstation N]
+// [--structure ID]`:
 // run structure programs, then write the posted networks (or one structure's network) as a
-// scene for other programs: glTF 2.0 with the hierarchy kept, or flattened OBJ + MTL.
+// scene for other programs: glTF 2.0 with the hierarchy kept and the animation as channels, or
+// flattened OBJ + MTL.
 #include "command_options.hpp"
 
 #include <phigs/cli/script_session.hpp>
 #include <phigs/export/export_error.hpp>
 #include <phigs/export/gltf.hpp>
 #include <phigs/export/obj.hpp>
+#include <phigs/export/scene_animation.hpp>
 
 #include <CLI/CLI.hpp>
 
@@ -24,15 +27,16 @@ namespace {
 /// One output format of `phigs export`: chosen by the output's extension (any case).
 struct ExportFormat {
   const char* extension;  ///< with the dot
+  bool animated;          ///< can hold the program's animation
   /// Writes the scene to `path`; returns "" or the reason it could not.
   std::function<std::string(const exporting::Scene&, const std::string& path)> write;
 };
 
 const std::vector<ExportFormat>& exportFormats() {
   static const std::vector<ExportFormat> formats = {
-      {".gltf", [](const exporting::Scene& s, const std::string& p) { return exporting::writeGltf(s, p, false); }},
-      {".glb", [](const exporting::Scene& s, const std::string& p) { return exporting::writeGltf(s, p, true); }},
-      {".obj", [](const exporting::Scene& s, const std::string& p) { return exporting::writeObj(s, p); }},
+      {".gltf", true, [](const exporting::Scene& s, const std::string& p) { return exporting::writeGltf(s, p, false); }},
+      {".glb", true, [](const exporting::Scene& s, const std::string& p) { return exporting::writeGltf(s, p, true); }},
+      {".obj", false, [](const exporting::Scene& s, const std::string& p) { return exporting::writeObj(s, p); }},
   };
   return formats;
 }
@@ -65,6 +69,8 @@ void registerExportCommand(CommandRegistry& registry) {
     std::optional<double> time;
     int workstation = 1;
     std::optional<int> structure;
+    std::optional<double> duration;
+    double fps = 30;
     bool strict = false;
     bool symbolic = false;
     bool noFiles = false;
@@ -87,19 +93,31 @@ void registerExportCommand(CommandRegistry& registry) {
         ScriptSession session(io, options);
         for (const std::string& file : o->files) session.runFile(file);
         if (o->time) session.applyAnimation(*o->time);
-        const Phigs& phigs = session.phigs();
-        const Workstation* ws = phigs.workstation(WorkstationId{o->workstation});
+        Phigs& phigs = session.phigs();
+        const auto unfold = [o](const Phigs& p) {
+          const Workstation* ws = p.workstation(WorkstationId{o->workstation});
+          if (o->structure) return exporting::unfoldNetwork(p, StructureId{*o->structure}, ws);  // colours of ws, if open
+          if (!ws)
+            throw CommandError(exitScriptError,
+                               "workstation " + std::to_string(o->workstation) +
+                                   " is not open after the program ran: nothing posted to export "
+                                   "(POST STRUCTURE (id) opens workstation 1; --structure ID exports one network)");
+          return exporting::unfoldPostedNetworks(p, *ws);
+        };
         exporting::Scene scene;
         try {
-          if (o->structure) {
-            scene = exporting::unfoldNetwork(phigs, StructureId{*o->structure}, ws);  // colours of ws, if open
-          } else {
-            if (!ws)
-              throw CommandError(exitScriptError,
-                                 "workstation " + std::to_string(o->workstation) +
-                                     " is not open after the program ran: nothing posted to export "
-                                     "(POST STRUCTURE (id) opens workstation 1; --structure ID exports one network)");
-            scene = exporting::unfoldPostedNetworks(phigs, *ws);
+          scene = unfold(phigs);
+          const animation::Animation& animation = session.interpreter().animation();
+          if (!animation.empty() && format->animated) {
+            const double duration = o->duration ? *o->duration : animation.naturalDuration();
+            if (duration > 0)
+              exporting::addAnimation(scene, phigs, animation, {0.0, duration, o->fps}, unfold, o->time);
+            else
+              scene.warnings.push_back("the animation is not exported: its time sensors loop (give --duration S to "
+                                       "export its first S seconds)");
+          } else if (!animation.empty()) {
+            scene.warnings.push_back(std::string("the animation is not exported: ") + format->extension +
+                                     " files hold one moment (--time T chooses it)");
           }
         } catch (const exporting::ExportError& e) {
           throw CommandError(exitScriptError, std::string("cannot export: ") + e.what());
@@ -117,6 +135,13 @@ void registerExportCommand(CommandRegistry& registry) {
   sub.add_option("--time", o->time, "The network at this animation time in seconds (the program's TIME SENSORs, "
                                     "INTERPOLATORs and ROUTEs applied)")
       ->check(numberIn(-1e9, 1e9, false));
+  sub.add_option("--duration", o->duration,
+                 "Seconds of the program's animation exported as glTF animation channels (default: until its "
+                 "sensors stop; looping sensors need it)")
+      ->check(numberIn(1e-6, 1e6, false));
+  sub.add_option("--fps", o->fps, "Animation samples per second (default 30): keys exact at these times, "
+                                  "interpolated linearly between them")
+      ->check(numberIn(0.01, 1000, false));
   sub.add_option("--workstation", o->workstation,
                  "The workstation whose posted structures (and colour table) are exported (default 1)")
       ->check(workstationNumber());

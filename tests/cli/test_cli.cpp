@@ -1,6 +1,8 @@
 // The `phigs` command line, driven through runCli with string streams.
 #include "cli_test_support.hpp"
 
+#include <nlohmann/json.hpp>
+
 #include <phigs/error.hpp>
 #include <phigs/script/source.hpp>
 
@@ -326,7 +328,9 @@ TEST(PhigsCommand, ExportWritesGltfGlbAndObjWithItsMtl) {
   const std::string arm = source("structures/robot_arm.phs");
   const Result gltf = phigsCommand({"export", arm, "-o", (scratch.dir / "arm.gltf").string()});
   ASSERT_EQ(gltf.code, 0) << gltf.err;
-  EXPECT_EQ(gltf.err, "phigs: warning: 1 text primitive(s) (TEXT, ANNOTATION TEXT) not exported: text is not supported yet\n");
+  EXPECT_EQ(gltf.err, "phigs: warning: 1 text primitive(s) (TEXT, ANNOTATION TEXT) not exported: text is not supported yet\n"
+                      "phigs: warning: the animation is not exported: its time sensors loop (give --duration S to export "
+                      "its first S seconds)\n");
   const std::string text = Scratch::read((scratch.dir / "arm.gltf").string());
   EXPECT_EQ(text.rfind("{\n \"accessors\"", 0), 0u) << text.substr(0, 40);
   EXPECT_NE(text.find("\"uri\": \"data:application/octet-stream;base64,"), std::string::npos);
@@ -372,4 +376,25 @@ TEST(PhigsCommand, ExportErrorsSayWhatIsWrongAndWriteNothing) {
   const Result one = phigsCommand({"export", arm, "--structure", "5", "--workstation", "9", "-o", (scratch.dir / "finger.gltf").string()});
   EXPECT_EQ(one.code, 0) << one.err;
   EXPECT_NE(Scratch::read((scratch.dir / "finger.gltf").string()).find("\"structure 5 (posted)\""), std::string::npos);
+}
+
+TEST(PhigsCommand, ExportWritesTheAnimationAsChannelsForItsDuration) {
+  Scratch scratch;
+  const std::string arm = source("structures/robot_arm.phs"), out = (scratch.dir / "arm.gltf").string();
+  const Result r = phigsCommand({"export", arm, "--duration", "4", "--fps", "5", "-o", out});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const nlohmann::json g = nlohmann::json::parse(Scratch::read(out));
+  ASSERT_EQ(g["animations"].size(), 1u);
+  const auto& a = g["animations"][0];
+  ASSERT_EQ(a["channels"].size(), 2u);  // the elbow and the wrist turn
+  for (const auto& c : a["channels"]) EXPECT_EQ(c["target"]["path"], "rotation");
+  EXPECT_EQ(g["accessors"][a["samplers"][0]["input"].get<std::size_t>()]["count"], 21);  // 0, 0.2, ..., 4 s
+  // A ball that stops after 2 s: its natural duration, no --duration needed; OBJ holds one moment.
+  const std::string ball = source("structures/bouncing_ball.phs");
+  ASSERT_EQ(phigsCommand({"export", ball, "-o", out}).code, 0);
+  EXPECT_EQ(nlohmann::json::parse(Scratch::read(out))["animations"][0]["samplers"].size() > 0, true);
+  const Result obj = phigsCommand({"export", ball, "-o", (scratch.dir / "ball.obj").string()});
+  EXPECT_EQ(obj.code, 0);
+  EXPECT_NE(obj.err.find("the animation is not exported: .obj files hold one moment (--time T chooses it)"), std::string::npos)
+      << obj.err;
 }

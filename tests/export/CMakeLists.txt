@@ -1,5 +1,5 @@
 find_package(nlohmann_json 3 REQUIRED)
-phigs_add_test(test_export SOURCES test_network_graph.cpp test_scene.cpp test_obj.cpp
+phigs_add_test(test_export SOURCES test_network_graph.cpp test_scene.cpp test_scene_animation.cpp test_obj.cpp
   LIBS phigs::export phigs::script phigs::traversal nlohmann_json::nlohmann_json)
 
 # The Khronos glTF validator (npm gltf-validator, pinned by tests/export/node/package-lock.json,

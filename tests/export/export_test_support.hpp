@@ -208,7 +208,7 @@ struct Gltf {
   std::vector<T> read(std::size_t accessor) const {
     const auto& a = json["accessors"][accessor];
     const auto& view = json["bufferViews"][a["bufferView"].get<std::size_t>()];
-    const std::size_t components = a["type"] == "VEC3" ? 3 : 1;
+    const std::size_t components = a["type"] == "VEC4" ? 4 : a["type"] == "VEC3" ? 3 : 1;
     std::vector<T> out(a["count"].get<std::size_t>() * components);
     std::memcpy(out.data(), buffer.data() + view.value("byteOffset", std::size_t{0}) + a.value("byteOffset", std::size_t{0}),
                 out.size() * sizeof(T));

@@ -2,7 +2,7 @@
 # CTest ExportGltf.KhronosValidatorFindsNoErrorsInTheShippedPrograms:
 #   validate_shipped.sh PHIGS SOURCE_DIR WORK_DIR
 # exports every program in structures/ that draws something, and unfolding_cases.phs (shear,
-# projection, SET GLOBAL, inherited colours), as .gltf and .glb, and validates
+# projection, SET GLOBAL, inherited colours), as .gltf and as .glb with 2 s of its animation, and validates
 # them all with the Khronos glTF validator (tests/export/node, one Node process). Exit 77
 # (skipped) only when node or the validator's node_modules are missing: .ci/setup installs them.
 set -euo pipefail
@@ -23,7 +23,8 @@ for program in "$source"/structures/*.phs "$source"/tests/export/unfolding_cases
   if grep -q "draws nothing" "$work/$name.err"; then
     echo "$name: draws nothing, not validated"; continue
   fi
-  "$phigs" export --symbolic "$program" -o "$work/$name.glb" > /dev/null 2>&1
+  # The .glb with 2 s of the animation as channels (also for sensors that loop).
+  "$phigs" export --symbolic --duration 2 --fps 10 "$program" -o "$work/$name.glb" > /dev/null 2>&1
   files+=("$work/$name.gltf" "$work/$name.glb")
 done
 (( ${#files[@]} >= 18 )) || { echo "only ${#files[@]} files exported"; exit 1; }

@@ -88,6 +88,62 @@ std::pair<std::size_t, std::optional<std::size_t>> addPart(Document& d, const Pa
   return {position, indices};
 }
 
+/// Float data for an animation sampler (no bufferView target: it is neither vertices nor indices).
+std::size_t addSamplerAccessor(Document& d, const std::vector<double>& values, const char* type, bool withBounds) {
+  pad(d.buffer, '\0');
+  json view = {{"buffer", 0}, {"byteOffset", d.buffer.size()}, {"byteLength", values.size() * sizeof(float)}};
+  float lo = std::numeric_limits<float>::max(), hi = -lo;
+  for (const double v : values) {
+    const auto f = static_cast<float>(v);
+    lo = std::min(lo, f);
+    hi = std::max(hi, f);
+    appendValue(d.buffer, f);
+  }
+  d.gltf["bufferViews"].push_back(std::move(view));
+  const std::size_t components = std::string(type) == "SCALAR" ? 1 : std::string(type) == "VEC3" ? 3 : 4;
+  json accessor = {{"bufferView", d.gltf["bufferViews"].size() - 1},
+                   {"componentType", componentFloat},
+                   {"count", values.size() / components},
+                   {"type", type}};
+  if (withBounds) {  // a sampler's input must have them
+    accessor["min"] = {lo};
+    accessor["max"] = {hi};
+  }
+  d.gltf["accessors"].push_back(std::move(accessor));
+  return d.gltf["accessors"].size() - 1;
+}
+
+void addAnimations(Document& d, const Scene& scene) {
+  json& g = d.gltf;
+  g["animations"] = json::array();
+  for (const SceneAnimation& a : scene.animations) {
+    const std::size_t input = addSamplerAccessor(d, a.times, "SCALAR", true);
+    json samplers = json::array(), channels = json::array();
+    const auto add = [&](std::size_t node, const char* path, const std::vector<double>& values, const char* type) {
+      samplers.push_back({{"input", input}, {"output", addSamplerAccessor(d, values, type, false)}, {"interpolation", "LINEAR"}});
+      channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", path}}}});
+    };
+    for (const NodeChannel& c : a.channels) {
+      std::vector<double> values;
+      if (!c.translations.empty()) {
+        for (const Vector3& v : c.translations) values.insert(values.end(), {v.x, v.y, v.z});
+        add(c.node, "translation", values, "VEC3");
+      }
+      if (!c.rotations.empty()) {
+        values.clear();
+        for (const auto& q : c.rotations) values.insert(values.end(), q.begin(), q.end());
+        add(c.node, "rotation", values, "VEC4");
+      }
+      if (!c.scales.empty()) {
+        values.clear();
+        for (const Vector3& v : c.scales) values.insert(values.end(), {v.x, v.y, v.z});
+        add(c.node, "scale", values, "VEC3");
+      }
+    }
+    g["animations"].push_back({{"name", a.name}, {"samplers", std::move(samplers)}, {"channels", std::move(channels)}});
+  }
+}
+
 json nodeJson(const Node& node) {
   json n = {{"name", node.name}};
   if (!node.children.empty()) n["children"] = node.children;
@@ -145,6 +201,7 @@ Document document(const Scene& scene) {
     g["materials"].push_back(std::move(material));
   }
   if (!scene.materials.empty()) g["extensionsUsed"] = {"KHR_materials_unlit"};
+  if (!scene.animations.empty()) addAnimations(d, scene);
   pad(d.buffer, '\0');
   g["buffers"] = json::array({{{"byteLength", d.buffer.size()}}});
   return d;

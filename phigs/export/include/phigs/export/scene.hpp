@@ -82,6 +82,23 @@ struct Node {
   StructureId structure{};  ///< the structure this node (an execution or a group of it) belongs to
 };
 
+/// How one node moves: its translation, rotation and scale at each time of its animation
+/// (only the ones that change are filled, one value per time).
+struct NodeChannel {
+  std::size_t node = 0;
+  std::vector<Vector3> translations;
+  std::vector<std::array<double, 4>> rotations;  ///< unit quaternions x, y, z, w
+  std::vector<Vector3> scales;
+};
+
+/// The program's animation as node channels sampled at `times` (seconds from its start),
+/// interpolated linearly between them (rotations by slerp).
+struct SceneAnimation {
+  std::string name;
+  std::vector<double> times;
+  std::vector<NodeChannel> channels;
+};
+
 /// The unfolded network.
 struct Scene {
   std::vector<Node> nodes;
@@ -93,6 +110,7 @@ struct Scene {
   std::size_t skippedTexts = 0;        ///< TEXT and ANNOTATION TEXT primitives (not exported)
   std::size_t skippedPrimitives = 0;   ///< baked primitives with a vertex at or behind w = 0
   std::vector<std::string> warnings;   ///< what the exporter could not keep, for the user
+  std::vector<SceneAnimation> animations;
 };
 
 /// Unfolds the networks posted on `ws` (in traversal order: lowest priority first), colours
