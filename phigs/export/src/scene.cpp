@@ -291,7 +291,10 @@ class Unfolder final : public TraversalObserver {
     std::map<int, Group> groups;
   };
 
-  std::string nameOf(StructureId id) const {
+  /// "structure 4 [label 10, 20]": its identifier and labels (found once per structure).
+  const std::string& nameOf(StructureId id) {
+    const auto known = names_.find(id);
+    if (known != names_.end()) return known->second;
     std::string name = "structure " + std::to_string(toInt(id));
     if (const Structure* s = phigs_.store().find(id)) {
       std::string labels;
@@ -299,7 +302,7 @@ class Unfolder final : public TraversalObserver {
         if (const auto* l = std::get_if<Label>(&e)) labels += (labels.empty() ? "" : ", ") + std::to_string(l->label);
       if (!labels.empty()) name += " [label " + labels + "]";
     }
-    return name;
+    return names_.emplace(id, std::move(name)).first->second;
   }
 
   Colour colour(int index) const {
@@ -457,6 +460,7 @@ class Unfolder final : public TraversalObserver {
   std::map<std::string, Built> geometries_;
   std::map<std::pair<std::size_t, std::vector<std::size_t>>, std::size_t> meshes_;
   std::map<std::size_t, std::size_t> variantsOf_;
+  std::map<StructureId, std::string> names_;
 };
 
 /// Removes nodes that hold nothing (no mesh, no children left: an execution that draws only
