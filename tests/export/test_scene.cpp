@@ -93,8 +93,10 @@ TEST(ExportScene, OneGeometryPerStructureGroupSharedByEveryExecution) {
     const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());
     const ReferenceObserver ref = reference(s->phigs, s->ws());
     EXPECT_EQ(scene.geometries.size(), ref.groups.size());
-    if (std::string(program) != "structures/example_19_1_numeric.phs") {  // its structure 4 draws in 3 groups
+    if (std::string(program) != "structures/example_19_1_numeric.phs") {
       EXPECT_EQ(scene.geometries.size(), ref.structures.size());
+    } else {  // its structure 4 draws after SET GLOBAL (element 2) and after L42 (element 6)
+      EXPECT_EQ(scene.geometries.size(), ref.structures.size() + 1);
     }
     // Each part is written once: the meshes use as many accessors as there are parts.
     const Gltf g = Gltf::fromText(gltfText(scene));
@@ -292,4 +294,20 @@ TEST(ExportScene, NodesAreNamedAfterStructuresLabelsAndMatrices) {
       EXPECT_TRUE(p["extras"].contains("structure"));
       EXPECT_TRUE(p["extras"].contains("element"));
     }
+}
+
+TEST(ExportScene, ABakedVertexBehindWZeroLeavesItsPrimitiveOutAndOneStructureUsesThePredefinedColours) {
+  const Session s("OPEN STRUCTURE (2)\nPOLYLINE 3 ((0, 0, 0), (0, 0, 4))\nPOLYLINE 3 ((0, 0, 0), (1, 0, 0))\nCLOSE STRUCTURE\n"
+                  "OPEN STRUCTURE (1)\n"
+                  "SET LOCAL TRANSFORMATION 3 ([1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 -0.5 1], REPLACE)\n"
+                  "EXECUTE STRUCTURE (2)\n"
+                  "CLOSE STRUCTURE\n");
+  const Scene scene = unfoldNetwork(s.phigs, StructureId{1});  // no workstation: the predefined table
+  EXPECT_EQ(scene.skippedPrimitives, 1u);  // w = 1 - 0.5 · 4 < 0 at (0, 0, 4)
+  ASSERT_EQ(scene.parts.size(), 1u);
+  EXPECT_EQ(scene.parts[0].element, 2);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_EQ(scene.warnings[0], "1 primitive(s) not exported: a vertex at infinity or behind a projective transformation");
+  ASSERT_EQ(scene.materials.size(), 1u);
+  EXPECT_EQ(scene.materials[0].colour, predefinedColour(1));
 }
