@@ -24,19 +24,27 @@ namespace phigs::cli {
 
 namespace {
 
-/// One output format of `phigs export`: chosen by the output's extension (any case).
+/// What a format's writer is given: the unfolded scene and the session it came from.
+struct ExportContext {
+  const exporting::Scene& scene;
+  const Phigs& phigs;
+  const Workstation* workstation;  ///< --workstation, if it is open
+};
+
+/// One output format of `phigs export`: chosen by the output's extension (any case). A new
+/// format is one more row.
 struct ExportFormat {
   const char* extension;  ///< with the dot
-  bool animated;          ///< can hold the program's animation
-  /// Writes the scene to `path`; returns "" or the reason it could not.
-  std::function<std::string(const exporting::Scene&, const std::string& path)> write;
+  bool animated;          ///< can hold the program's animation (the scene then has it)
+  /// Writes to `path`; returns "" or the reason it could not.
+  std::function<std::string(const ExportContext&, const std::string& path)> write;
 };
 
 const std::vector<ExportFormat>& exportFormats() {
   static const std::vector<ExportFormat> formats = {
-      {".gltf", true, [](const exporting::Scene& s, const std::string& p) { return exporting::writeGltf(s, p, false); }},
-      {".glb", true, [](const exporting::Scene& s, const std::string& p) { return exporting::writeGltf(s, p, true); }},
-      {".obj", false, [](const exporting::Scene& s, const std::string& p) { return exporting::writeObj(s, p); }},
+      {".gltf", true, [](const ExportContext& c, const std::string& p) { return exporting::writeGltf(c.scene, p, false); }},
+      {".glb", true, [](const ExportContext& c, const std::string& p) { return exporting::writeGltf(c.scene, p, true); }},
+      {".obj", false, [](const ExportContext& c, const std::string& p) { return exporting::writeObj(c.scene, p); }},
   };
   return formats;
 }
@@ -124,7 +132,8 @@ void registerExportCommand(CommandRegistry& registry) {
         }
         for (const std::string& warning : scene.warnings) io.err << "phigs: warning: " << warning << '\n';
         if (scene.meshes.empty()) io.err << "phigs: warning: the exported scene draws nothing\n";
-        if (const std::string error = format->write(scene, o->output); !error.empty())
+        const ExportContext context{scene, phigs, phigs.workstation(WorkstationId{o->workstation})};
+        if (const std::string error = format->write(context, o->output); !error.empty())
           throw CommandError(exitIoError, error);
         return static_cast<int>(exitSuccess);
       });
