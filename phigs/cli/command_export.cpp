@@ -88,7 +88,7 @@ void registerExportCommand(CommandRegistry& registry) {
   CLI::App& sub = registry.add(
       "export",
       "Run structure programs and write the posted networks as a scene: glTF 2.0 (.gltf, .glb: one node per "
-      "structure execution, shared meshes) or flattened OBJ + MTL (.obj)",
+      "structure execution, shared meshes, the animation as channels) or flattened OBJ + MTL (.obj)",
       [o, &io] {
         const ExportFormat* format = formatOf(o->output);
         if (!format)
