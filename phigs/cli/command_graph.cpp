@@ -12,12 +12,8 @@
 namespace phigs::cli {
 
 void registerGraphCommand(CommandRegistry& registry) {
-  struct Options {
-    std::vector<std::string> files;
+  struct Options : ProgramOptions {
     std::string output;
-    bool strict = false;
-    bool symbolic = false;
-    bool noFiles = false;
   };
   auto o = std::make_shared<Options>();
   Streams& io = registry.io();
@@ -31,22 +27,15 @@ void registerGraphCommand(CommandRegistry& registry) {
         if (format != "dot" && !exporting::canDrawGraphs())
           throw CommandError(exitUsage, "this phigs was built without Graphviz (libgraphviz-dev): write .dot and draw it "
                                         "with `dot -T" + format + "`");
-        script::ScriptOptions options;
-        options.strict = o->strict;
-        options.symbolic = o->symbolic;
-        options.allowArchiveFiles = !o->noFiles;
-        ScriptSession session(io, options);
-        for (const std::string& file : o->files) session.runFile(file);
+        ScriptSession session(io, scriptOptionsOf(*o));
+        runPrograms(session, *o);
         if (const std::string error = exporting::writeGraph(exporting::networkDot(session.phigs()), format, o->output);
             !error.empty())
           throw CommandError(exitIoError, error);
         return static_cast<int>(exitSuccess);
       });
-  sub.add_option("files", o->files, "Structure programs (*.phs), run in order; '-' is standard input")->required();
+  addProgramOptions(sub, *o);
   sub.add_option("-o,--output", o->output, "The diagram: .dot (Graphviz text), .svg or .png (laid out by Graphviz)")->required();
-  sub.add_flag("--strict", o->strict, "Stop at the first PHIGS error (exit code 4)");
-  sub.add_flag("--symbolic", o->symbolic, "Allow undefined matrix names (identity)");
-  addNoFilesFlag(sub, o->noFiles);
 }
 
 } // namespace phigs::cli

@@ -32,6 +32,25 @@ CLI::Validator numberIn(double min, double max, bool whole) {
       range);
 }
 
+void addProgramOptions(CLI::App& sub, ProgramOptions& o, const std::string& symbolicHelp) {
+  sub.add_option("files", o.files, "Structure programs (*.phs), run in order; '-' is standard input")->required();
+  sub.add_flag("--strict", o.strict, "Stop at the first PHIGS error (exit code 4)");
+  sub.add_flag("--symbolic", o.symbolic, symbolicHelp);
+  addNoFilesFlag(sub, o.noFiles);
+}
+
+script::ScriptOptions scriptOptionsOf(const ProgramOptions& o) {
+  script::ScriptOptions options;
+  options.strict = o.strict;
+  options.symbolic = o.symbolic;
+  options.allowArchiveFiles = !o.noFiles;
+  return options;
+}
+
+void runPrograms(ScriptSession& session, const ProgramOptions& o) {
+  for (const std::string& file : o.files) session.runFile(file);
+}
+
 void addNoFilesFlag(CLI::App& sub, bool& noFiles) {
   sub.add_flag("--no-files", noFiles,
                "Refuse OPEN ARCHIVE FILE (error 400): the programs read and write no files (for untrusted programs)");

@@ -10,6 +10,7 @@ if(NOT TARGET OpenGL::GLU)
 endif()
 add_library(phigs_geometry
   src/hatch.cpp
+  src/plane.cpp
   src/tessellation.cpp
 )
 add_library(phigs::geometry ALIAS phigs_geometry)

@@ -1,1 +1,27 @@
-phigs_add_test(test_export SOURCES test_network_graph.cpp LIBS phigs::export)
+find_package(nlohmann_json 3 REQUIRED)
+phigs_add_test(test_export SOURCES test_network_graph.cpp test_scene.cpp test_scene_animation.cpp test_obj.cpp
+  LIBS phigs::export phigs::script phigs::traversal nlohmann_json::nlohmann_json)
+
+# The Khronos glTF validator (npm gltf-validator, pinned by tests/export/node/package-lock.json,
+# installed by .ci/setup with npm ci) on every shipped program that draws something, as .gltf and
+# .glb: no errors and no warnings. Skipped (exit 77) only when node or node_modules is missing.
+if(TARGET phigs)
+  add_test(NAME ExportGltf.KhronosValidatorFindsNoErrorsInTheShippedPrograms
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_shipped.sh $<TARGET_FILE:phigs> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/validated)
+  set_tests_properties(ExportGltf.KhronosValidatorFindsNoErrorsInTheShippedPrograms PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# Round trip through VTK's own glTF importer (vtkGLTFImporter, VTK::IOImport): only the test
+# links VTK, phigs::export does not.
+if(TARGET phigs::vtk)
+  find_package(VTK 9.1 REQUIRED COMPONENTS IOImport RenderingCore RenderingOpenGL2)
+  set(vtk_env "")
+  if(PHIGS_SANITIZE)  # as tests/vtk: LeakSanitizer's exit-time tracer crashes after Mesa's EGL
+    set(vtk_env ENVIRONMENT_MODIFICATION "ASAN_OPTIONS=string_append::detect_leaks=0")
+  endif()
+  phigs_add_test(test_export_vtk SOURCES test_export_vtk.cpp
+    LIBS phigs::export phigs::script phigs::traversal nlohmann_json::nlohmann_json VTK::IOImport VTK::RenderingCore
+         VTK::RenderingOpenGL2 ${vtk_env})
+  vtk_module_autoinit(TARGETS test_export_vtk MODULES VTK::RenderingOpenGL2)
+endif()

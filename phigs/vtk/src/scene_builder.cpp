@@ -4,6 +4,7 @@
 #include <phigs/traversal_size.hpp>
 
 #include <phigs/geometry/hatch.hpp>
+#include <phigs/geometry/plane.hpp>
 #include <phigs/geometry/tessellation.hpp>
 
 #include <vtkCellArray.h>
@@ -82,35 +83,6 @@ bool clipSegment(const glm::dvec4& a, const glm::dvec4& b, double front, double&
     else if (db[k] < 0) t1 = std::min(t1, da[k] / (da[k] - db[k]));
   }
   return t0 <= t1;
-}
-
-/// A normal of the plane of an area. Newell's vector (the area-weighted normal) is the robust
-/// choice unless the signed areas of its parts cancel, as the two lobes of a bow tie do; then
-/// the plane through three spread-out points.
-Vector3 planeNormal(const std::vector<std::vector<Point3>>& sets) {
-  Vector3 newell(0.0);
-  const Point3* first = nullptr;
-  for (const auto& s : sets)
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      const Point3& a = s[i];
-      const Point3& b = s[(i + 1) % s.size()];
-      newell += Vector3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
-      if (!first) first = &a;
-    }
-  if (!first) return newell;
-  Point3 far = *first;
-  for (const auto& s : sets)
-    for (const Point3& p : s)
-      if (glm::length(p - *first) > glm::length(far - *first)) far = p;
-  const Vector3 axis = far - *first;
-  Vector3 best(0.0);
-  for (const auto& s : sets)
-    for (const Point3& p : s) {
-      const Vector3 c = glm::cross(axis, p - *first);
-      if (glm::length(c) > glm::length(best)) best = c;
-    }
-  // |newell| is twice the net area; compare it with the spread of the points.
-  return glm::length(newell) > 1e-9 * glm::length(best) ? newell : best;
 }
 
 /// Frees a vector's growth slack (up to half of it) when there is more than an eighth.
@@ -214,7 +186,7 @@ const GeometryCache::Triangulation& GeometryCache::triangulate(
   t.vertices = std::move(flat);
   // The plane of the area; project along its major axis (an affine map of the plane, so the
   // odd-even region and the crossings' weights carry over).
-  const Vector3 n = glm::abs(planeNormal(sets));
+  const Vector3 n = glm::abs(geometry::areaNormal(sets));
   if (n.x + n.y + n.z > 1e-300) {
     const int axis = n.x >= n.y && n.x >= n.z ? 0 : (n.y >= n.z ? 1 : 2);
     const int u = (axis + 1) % 3, v = (axis + 2) % 3;
@@ -693,7 +665,7 @@ void SceneBuilder::addHatch(std::int32_t record, const std::vector<std::vector<P
   }
   if (contours.empty()) return;
   // The area's plane in device space (a projection maps planes to planes): z = z0 + gx·x + gy·y.
-  const Vector3 n = planeNormal(device);
+  const Vector3 n = geometry::areaNormal(device);
   if (!(std::abs(n.z) > 1e-9 * glm::length(n))) return;  // seen edge-on: no interior to hatch
   const Point3 origin = device.front().front();
   const double gx = -n.x / n.z, gy = -n.y / n.z;
@@ -748,7 +720,7 @@ void SceneBuilder::addPattern(std::int32_t record, const Element& e, const Matri
   // The pattern box in modelling coordinates: anchored at the reference point, its sides along
   // the reference vectors as long as the pattern size, projected along the area's normal onto
   // its plane; one cell is a 1/dx by 1/dy part of it.
-  Vector3 normal = planeNormal(sets);
+  Vector3 normal = geometry::areaNormal(sets);
   const Point3 onPlane = tri.vertices.front();
   const Vector3 u = s.patternReferenceVectors[0], v = s.patternReferenceVectors[1];
   const double nl = glm::length(normal), ul = glm::length(u), vl = glm::length(v);

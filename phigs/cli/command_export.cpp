@@ -1,0 +1,152 @@
+// `phigs export FILE... -o out.gltf|.glb|.obj [--time T] [--duration S] [--fps F] [--workstation N]
+// [--structure ID]`:
+// run structure programs, then write the posted networks (or one structure's network) as a
+// scene for other programs: glTF 2.0 with the hierarchy kept and the animation as channels, or
+// flattened OBJ + MTL.
+#include "command_options.hpp"
+
+#include <phigs/cli/script_session.hpp>
+#include <phigs/export/export_error.hpp>
+#include <phigs/export/gltf.hpp>
+#include <phigs/export/obj.hpp>
+#include <phigs/export/scene_animation.hpp>
+#include <phigs/files/file_name.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <algorithm>
+#include <cctype>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <ostream>
+
+namespace phigs::cli {
+
+namespace {
+
+/// What a format's writer is given: the unfolded scene and the session it came from.
+struct ExportContext {
+  const exporting::Scene& scene;
+  const Phigs& phigs;
+  const Workstation* workstation;  ///< --workstation, if it is open
+};
+
+/// One output format of `phigs export`: chosen by the output's extension (any case). A new
+/// format is one more row.
+struct ExportFormat {
+  const char* extension;  ///< with the dot
+  bool animated;          ///< can hold the program's animation (the scene then has it)
+  /// Writes to `path`; returns "" or the reason it could not.
+  std::function<std::string(const ExportContext&, const std::string& path)> write;
+};
+
+const std::vector<ExportFormat>& exportFormats() {
+  static const std::vector<ExportFormat> formats = {
+      {".gltf", true, [](const ExportContext& c, const std::string& p) { return exporting::writeGltf(c.scene, p, false); }},
+      {".glb", true, [](const ExportContext& c, const std::string& p) { return exporting::writeGltf(c.scene, p, true); }},
+      {".obj", false, [](const ExportContext& c, const std::string& p) { return exporting::writeObj(c.scene, p); }},
+  };
+  return formats;
+}
+
+const ExportFormat* formatOf(const std::string& path) {
+  const std::string extension = files::extensionOf(path);
+  for (const ExportFormat& f : exportFormats())
+    if (extension == f.extension) return &f;
+  return nullptr;
+}
+
+std::string extensionList() {
+  std::string list;
+  const auto& formats = exportFormats();
+  for (std::size_t i = 0; i < formats.size(); ++i)
+    list += std::string(i == 0 ? "" : i + 1 == formats.size() ? " or " : ", ") + formats[i].extension;
+  return list;
+}
+
+} // namespace
+
+void registerExportCommand(CommandRegistry& registry) {
+  struct Options : ProgramOptions {
+    std::string output;
+    std::optional<double> time;
+    int workstation = 1;
+    std::optional<int> structure;
+    std::optional<double> duration;
+    double fps = 30;
+  };
+  auto o = std::make_shared<Options>();
+  Streams& io = registry.io();
+  CLI::App& sub = registry.add(
+      "export",
+      "Run structure programs and write the posted networks as a scene: glTF 2.0 (.gltf, .glb: one node per "
+      "structure execution, shared meshes, the animation as channels) or flattened OBJ + MTL (.obj)",
+      [o, &io] {
+        const ExportFormat* format = formatOf(o->output);
+        if (!format)
+          throw CommandError(exitUsage, "-o must end in " + extensionList() + " (the scene's format), not '" +
+                                            o->output + "'");
+        ScriptSession session(io, scriptOptionsOf(*o));
+        runPrograms(session, *o);
+        if (o->time) session.applyAnimation(*o->time);
+        Phigs& phigs = session.phigs();
+        const auto unfold = [o](const Phigs& p) {
+          const Workstation* ws = p.workstation(WorkstationId{o->workstation});
+          if (o->structure) return exporting::unfoldNetwork(p, StructureId{*o->structure}, ws);  // colours of ws, if open
+          if (!ws)
+            throw CommandError(exitScriptError,
+                               "workstation " + std::to_string(o->workstation) +
+                                   " is not open after the program ran: nothing posted to export "
+                                   "(POST STRUCTURE (id) opens workstation 1; --structure ID exports one network)");
+          return exporting::unfoldPostedNetworks(p, *ws);
+        };
+        exporting::Scene scene;
+        try {
+          scene = unfold(phigs);
+          const animation::Animation& animation = session.interpreter().animation();
+          if (!animation.empty() && format->animated) {
+            const double duration = o->duration ? *o->duration : animation.naturalDuration();
+            if (duration > 0)
+              exporting::addAnimation(scene, phigs, animation, {0.0, duration, o->fps}, unfold, o->time);
+            else
+              scene.warnings.push_back("the animation is not exported: its time sensors loop (give --duration S to "
+                                       "export its first S seconds)");
+          } else if (!animation.empty()) {
+            scene.warnings.push_back(std::string("the animation is not exported: ") + format->extension +
+                                     " files hold one moment (--time T chooses it)");
+          }
+        } catch (const exporting::ExportError& e) {
+          throw CommandError(exitScriptError, std::string("cannot export: ") + e.what());
+        }
+        for (const std::string& warning : scene.warnings) io.err << "phigs: warning: " << warning << '\n';
+        if (scene.meshes.empty()) io.err << "phigs: warning: the exported scene draws nothing\n";
+        const ExportContext context{scene, phigs, phigs.workstation(WorkstationId{o->workstation})};
+        if (const std::string error = format->write(context, o->output); !error.empty())
+          throw CommandError(exitIoError, error);
+        return static_cast<int>(exitSuccess);
+      });
+  addProgramOptions(sub, *o);
+  sub.add_option("-o,--output", o->output,
+                 "The scene: .gltf (glTF JSON, buffer embedded), .glb (binary glTF) or .obj (with NAME.mtl beside it)")
+      ->required();
+  sub.add_option("--time", o->time, "The network at this animation time in seconds (the program's TIME SENSORs, "
+                                    "INTERPOLATORs and ROUTEs applied)")
+      ->check(numberIn(-1e9, 1e9, false));
+  sub.add_option("--duration", o->duration,
+                 "Seconds of the program's animation exported as glTF animation channels (default: until its "
+                 "sensors stop; looping sensors need it)")
+      ->check(numberIn(1e-6, 1e6, false));
+  sub.add_option("--fps", o->fps, "Animation samples per second (default 30): keys exact at these times, "
+                                  "interpolated linearly between them")
+      ->check(numberIn(0.01, 1000, false));
+  sub.add_option("--workstation", o->workstation,
+                 "The workstation whose posted structures (and colour table) are exported (default 1)")
+      ->check(workstationNumber());
+  sub.add_option("--structure", o->structure,
+                 "Export the network below this structure instead of the posted ones (colours of --workstation, "
+                 "or the predefined table when it is not open)")
+      ->check(numberIn(-2147483648.0, 2147483647));
+}
+
+} // namespace phigs::cli
