@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(phigs VERSION 0.1.0
         DESCRIPTION "PHIGS (ISO 9592) structure store, traversal and VTK workstation"
-        LANGUAGES CXX)
+        LANGUAGES C CXX)  # C: the C binding's examples and header checks
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -42,7 +42,8 @@ target_compile_options(phigs_warnings INTERFACE
 #   core <- animation (sensors, interpolators, routes: they edit the store);
 #   core <- export (the network diagram; Graphviz if found);
 #   and files (how files are read and written,
-#   standard library and POSIX only) used by script, vtk and cli
+#   standard library and POSIX only) used by script, vtk and cli;
+#   {core, traversal, vtk} <- c (the ISO C binding, libphigs.so); nothing depends on c
 add_subdirectory(phigs/files)
 add_subdirectory(phigs/core)
 add_subdirectory(phigs/geometry)
@@ -58,6 +59,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/phigs/cli/CMakeLists.txt)
   add_subdirectory(phigs/cli)
 endif()
+add_subdirectory(phigs/c)
 
 if(PHIGS_BUILD_TESTS)
   enable_testing()  # before examples/: their output checks are tests too

@@ -1,0 +1,495 @@
+/*
+ * phigs.h -- the ISO C binding of PHIGS (ISO/IEC 9593-4) over the phigs library.
+ *
+ * Pure C99. Names, types, constants and argument orders are the binding's; only the functions
+ * the library implements are declared (docs/c-binding.md lists the others and why they are
+ * missing). Pfloat is float, as in the binding; the library computes in double.
+ *
+ * Matrices: Pmatrix3 is Pfloat[4][4] indexed [row][col]; points are column vectors, p' = M.p,
+ * so a translation is in the last column (m[0][3], m[1][3], m[2][3]).
+ *
+ * Errors: a function that fails changes nothing and calls the error handler (perr_hand by
+ * default, which calls perr_log: one line to the error file named at popen_phigs, stderr when
+ * NULL). Inquiries and utilities return their error in *error_ind instead. No C++ exception
+ * leaves the library: memory exhaustion is error 900.
+ */
+#ifndef PHIGS_PHIGS_H
+#define PHIGS_PHIGS_H
+
+#include <stddef.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+#if defined(__GNUC__)
+#define PHIGS_C_API __attribute__((visibility("default")))
+#else
+#define PHIGS_C_API
+#endif
+
+/* In C++ the enumerations are int-based, so that any int a C caller passes is a valid value
+ * (the library reports the out-of-range ones as error 2202). */
+#ifdef __cplusplus
+#define PHIGS_ENUM_BASE : int
+#else
+#define PHIGS_ENUM_BASE
+#endif
+
+/* ---- Basic types */
+typedef int Pint;
+typedef long Plong;
+typedef float Pfloat;
+/** A store: memory the library owns for the variable-size results of inquiries. */
+typedef void *Pstore;
+/** A connection identifier (popen_ws): for the workstation types below, a file path or NULL. */
+typedef void *Pconnid;
+typedef Pfloat Pmatrix3[4][4];
+typedef Pfloat Pmatrix[3][3];
+
+/* ---- Workstation types (popen_ws). Values are this library's. */
+/** An X window (VTK); OPEN WORKSTATION fails with error 55 when no display can be opened. */
+#define PHIGS_WS_TYPE_WINDOW    ((Pint)1)
+/** Offscreen (VTK): conn_id is the PNG path ("out.png", optionally "out.png@WxH"; default
+ *  600x600, 3x3 supersampled as `phigs render`), written at each pupd_ws and at pclose_ws;
+ *  NULL or "" draws without writing. */
+#define PHIGS_WS_TYPE_OFFSCREEN ((Pint)2)
+/** Trace: each pupd_ws traverses what is posted and writes the textbook table of L, G and
+ *  C = G.L (numeric) to the file conn_id (replaced at each update), or to stdout when NULL. */
+#define PHIGS_WS_TYPE_TRACE     ((Pint)3)
+/** The X11R5/PEX-SI type names: both are the window type here. */
+extern PHIGS_C_API Pint phigs_ws_type_x_tool;
+extern PHIGS_C_API Pint phigs_ws_type_x_drawable;
+
+/* ---- popen_phigs arguments */
+#define PDEF_MEM_SIZE ((size_t)(-1))
+#define PDEF_ERR_FILE ((const char *)0)
+
+/* ---- Error numbers this binding adds (implementation-defined, negative as ISO reserves) */
+/** A list argument has a negative count, or a NULL array with a positive count. */
+#define PHIGS_ERR_BAD_LIST  (-200)
+/** The library failed unexpectedly (an internal exception, caught at the binding). */
+#define PHIGS_ERR_INTERNAL  (-201)
+
+/* ---- Enumerations */
+typedef enum PHIGS_ENUM_BASE { PSYS_ST_PHCL, PSYS_ST_PHOP } Psys_st;
+typedef enum PHIGS_ENUM_BASE { PWS_ST_WSCL, PWS_ST_WSOP } Pws_st;
+typedef enum PHIGS_ENUM_BASE { PSTRUCT_ST_STCL, PSTRUCT_ST_STOP } Pstruct_st;
+typedef enum PHIGS_ENUM_BASE { PSTRUCT_STATUS_NON_EXISTENT, PSTRUCT_STATUS_EMPTY, PSTRUCT_STATUS_NOT_EMPTY } Pstruct_status;
+typedef enum PHIGS_ENUM_BASE { PSTRUCT_NONE, PSTRUCT_OPEN } Popen_struct_status;
+typedef enum PHIGS_ENUM_BASE { PEDIT_INSERT, PEDIT_REPLACE } Pedit_mode;
+typedef enum PHIGS_ENUM_BASE { PFLAG_DEL, PFLAG_KEEP } Pref_flag;
+typedef enum PHIGS_ENUM_BASE { PERR_OFF, PERR_ON } Perr_mode;
+typedef enum PHIGS_ENUM_BASE { PDIR_BACKWARD, PDIR_FORWARD } Psearch_dir;
+typedef enum PHIGS_ENUM_BASE { PSEARCH_STATUS_FAILURE, PSEARCH_STATUS_SUCCESS } Psearch_status;
+typedef enum PHIGS_ENUM_BASE { PORDER_TOP_FIRST, PORDER_BOTTOM_FIRST } Ppath_order;
+typedef enum PHIGS_ENUM_BASE { PTYPE_PRECONCAT, PTYPE_POSTCONCAT, PTYPE_REPLACE } Pcompose_type;
+typedef enum PHIGS_ENUM_BASE { PTYPE_PARAL, PTYPE_PERSPECT } Pproj_type;
+typedef enum PHIGS_ENUM_BASE { PIND_NO_CLIP, PIND_CLIP } Pclip_ind;
+typedef enum PHIGS_ENUM_BASE { PFLAG_COND, PFLAG_ALWAYS } Pctrl_flag;
+typedef enum PHIGS_ENUM_BASE { PFLAG_POSTPONE, PFLAG_PERFORM } Pregen_flag;
+typedef enum PHIGS_ENUM_BASE { PDEFER_ASAP, PDEFER_BNIG, PDEFER_BNIL, PDEFER_ASTI, PDEFER_WAIT } Pdefer_mode;
+typedef enum PHIGS_ENUM_BASE { PMODE_NIVE, PMODE_UWOR, PMODE_UQUM } Pmod_mode;
+typedef enum PHIGS_ENUM_BASE { PINQ_SET, PINQ_REALIZED } Pinq_type;
+typedef enum PHIGS_ENUM_BASE { PPREC_STRING, PPREC_CHAR, PPREC_STROKE } Ptext_prec;
+typedef enum PHIGS_ENUM_BASE { PPATH_RIGHT, PPATH_LEFT, PPATH_UP, PPATH_DOWN } Ptext_path;
+typedef enum PHIGS_ENUM_BASE { PHOR_NORM, PHOR_LEFT, PHOR_CTR, PHOR_RIGHT } Phor_text_align;
+typedef enum PHIGS_ENUM_BASE { PVERT_NORM, PVERT_TOP, PVERT_CAP, PVERT_HALF, PVERT_BASE, PVERT_BOTTOM } Pvert_text_align;
+typedef enum PHIGS_ENUM_BASE { PSTYLE_HOLLOW, PSTYLE_SOLID, PSTYLE_PAT, PSTYLE_HATCH, PSTYLE_EMPTY } Pint_style;
+typedef enum PHIGS_ENUM_BASE { PEDGE_OFF, PEDGE_ON } Pedge_flag;
+
+/** Element types, in the binding's order. The library creates the ones its functions make;
+ *  the others (cell arrays, GDPs, bundles, model clipping, ...) never occur in its structures. */
+typedef enum PHIGS_ENUM_BASE {
+  PELEM_ALL, PELEM_NIL,
+  PELEM_POLYLINE3, PELEM_POLYLINE, PELEM_POLYMARKER3, PELEM_POLYMARKER, PELEM_TEXT3, PELEM_TEXT,
+  PELEM_ANNO_TEXT_REL3, PELEM_ANNO_TEXT_REL, PELEM_FILL_AREA3, PELEM_FILL_AREA,
+  PELEM_FILL_AREA_SET3, PELEM_FILL_AREA_SET, PELEM_CELL_ARRAY3, PELEM_CELL_ARRAY, PELEM_GDP3,
+  PELEM_GDP, PELEM_LINE_IND, PELEM_MARKER_IND, PELEM_TEXT_IND, PELEM_INT_IND, PELEM_EDGE_IND,
+  PELEM_LINETYPE, PELEM_LINEWIDTH, PELEM_LINE_COLR_IND, PELEM_MARKER_TYPE, PELEM_MARKER_SIZE,
+  PELEM_MARKER_COLR_IND, PELEM_TEXT_FONT, PELEM_TEXT_PREC, PELEM_CHAR_EXPAN, PELEM_CHAR_SPACE,
+  PELEM_TEXT_COLR_IND, PELEM_CHAR_HT, PELEM_CHAR_UP_VEC, PELEM_TEXT_PATH, PELEM_TEXT_ALIGN,
+  PELEM_ANNO_CHAR_HT, PELEM_ANNO_CHAR_UP_VEC, PELEM_ANNO_PATH, PELEM_ANNO_ALIGN,
+  PELEM_ANNO_STYLE, PELEM_INT_STYLE, PELEM_INT_STYLE_IND, PELEM_INT_COLR_IND, PELEM_EDGE_FLAG,
+  PELEM_EDGETYPE, PELEM_EDGEWIDTH, PELEM_EDGE_COLR_IND, PELEM_PAT_SIZE,
+  PELEM_PAT_REF_POINT_VECS, PELEM_PAT_REF_POINT, PELEM_ADD_NAMES_SET, PELEM_REMOVE_NAMES_SET,
+  PELEM_INDIV_ASF, PELEM_HLHSR_ID, PELEM_LOCAL_MODEL_TRAN3, PELEM_LOCAL_MODEL_TRAN,
+  PELEM_GLOBAL_MODEL_TRAN3, PELEM_GLOBAL_MODEL_TRAN, PELEM_MODEL_CLIP_VOL3,
+  PELEM_MODEL_CLIP_VOL, PELEM_MODEL_CLIP_IND, PELEM_RESTORE_MODEL_CLIP_VOL, PELEM_VIEW_IND,
+  PELEM_EXEC_STRUCT, PELEM_LABEL, PELEM_APPL_DATA, PELEM_GSE, PELEM_PICK_ID,
+  PELEM_NUM_EL_TYPES
+} Pelem_type;
+
+/* ---- Line and marker types, annotation styles */
+#define PLINE_SOLID     (1)
+#define PLINE_DASH      (2)
+#define PLINE_DOT       (3)
+#define PLINE_DASH_DOT  (4)
+#define PMARKER_DOT      (1)
+#define PMARKER_PLUS     (2)
+#define PMARKER_ASTERISK (3)
+#define PMARKER_CIRCLE   (4)
+#define PMARKER_CROSS    (5)
+#define PANNO_STYLE_UNCONNECTED (1)
+#define PANNO_STYLE_LEAD_LINE   (2)
+#define PMODEL_RGB (1)
+
+/* ---- Structured types */
+typedef struct { Pfloat x, y; } Ppoint;
+typedef struct { Pfloat x, y, z; } Ppoint3;
+typedef struct { Pfloat delta_x, delta_y; } Pvec;
+typedef struct { Pfloat delta_x, delta_y, delta_z; } Pvec3;
+typedef struct { Pfloat size_x, size_y; } Pfloat_size;
+typedef struct { Pint size_x, size_y; } Pint_size;
+typedef struct { Pfloat x_min, x_max, y_min, y_max; } Plimit;
+typedef struct { Pfloat x_min, x_max, y_min, y_max, z_min, z_max; } Plimit3;
+typedef struct { Pint num_points; Ppoint *points; } Ppoint_list;
+typedef struct { Pint num_points; Ppoint3 *points; } Ppoint_list3;
+typedef struct { Pint num_point_lists; Ppoint_list *point_lists; } Ppoint_list_list;
+typedef struct { Pint num_point_lists; Ppoint_list3 *point_lists; } Ppoint_list_list3;
+typedef struct { Pint num_ints; Pint *ints; } Pint_list;
+typedef struct { size_t size; void *data; } Pdata;
+typedef struct { Phor_text_align hor; Pvert_text_align vert; } Ptext_align;
+typedef struct { Pfloat red, green, blue; } Prgb;
+typedef struct { Pfloat cieluv_x, cieluv_y, cieluv_y_lum; } Pcieluv;
+typedef struct { Pfloat hue, satur, value; } Phsv;
+typedef struct { Pfloat hue, lightness, satur; } Phls;
+/** A colour; this library's workstations use the RGB model (rgb). */
+typedef union { Prgb rgb; Pcieluv cieluv; Phls hls; Phsv hsv; Pdata unsupp; } Pcolr_rep;
+typedef struct { Pint_size dims; Pint *colr_array; } Ppat_rep;
+typedef struct { Pint struct_id; Pint elem_pos; } Pelem_ref;
+typedef struct { Pint num_elem_refs; Pelem_ref *elem_refs; } Pelem_ref_list;
+typedef struct { Pint num_elem_ref_lists; Pelem_ref_list *elem_ref_lists; } Pelem_ref_list_list;
+typedef struct { Pint num_elem_types; Pelem_type *elem_types; } Pelem_type_list;
+typedef struct { Pint_list incl_set; Pint_list excl_set; } Pfilter;
+typedef struct { Pint id; Pfloat disp_pri; } Pposted_struct;
+typedef struct { Pint num_postings; Pposted_struct *postings; } Pposted_struct_list;
+typedef struct {
+  Pmatrix3 ori_matrix;
+  Pmatrix3 map_matrix;
+  Plimit3 clip_limit;
+  Pclip_ind xy_clip, back_clip, front_clip;
+} Pview_rep3;
+typedef struct {
+  Plimit win;
+  Plimit3 proj_vp;
+  Pproj_type proj_type;
+  Ppoint3 proj_ref_point;
+  Pfloat view_plane, back_plane, front_plane;
+} Pview_map3;
+
+/** Element content (pinq_elem_content): the member named after the element type is valid. */
+typedef union {
+  Pint int_data;       /* colour indices, types, label, EXECUTE target, pick id, view index, ... */
+  Pfloat float_data;   /* scale factors, character heights, expansion, spacing */
+  Ppoint_list3 point_list3;
+  Ppoint_list point_list;
+  Ppoint_list_list3 point_list_list3;
+  Ppoint_list_list point_list_list;
+  struct { Ppoint3 pos; Pvec3 dir[2]; char *char_string; } text3;
+  struct { Ppoint pos; char *char_string; } text;
+  struct { Ppoint3 ref_point; Pvec3 offset; char *char_string; } anno_text_rel3;
+  struct { Ppoint ref_point; Pvec offset; char *char_string; } anno_text_rel;
+  Ptext_prec text_prec;
+  Pvec char_up_vec;    /* also the annotation text up vector */
+  Ptext_path text_path;
+  Ptext_align text_align;
+  Pint_style int_style;
+  Pedge_flag edge_flag;
+  Ppoint pat_ref_point;
+  Pfloat_size pat_size;
+  struct { Ppoint3 ref_point; Pvec3 ref_vec[2]; } pat_ref_point_vecs;
+  Pint_list names;
+  struct { Pcompose_type compose_type; Pmatrix3 matrix; } local_tran3;
+  struct { Pcompose_type compose_type; Pmatrix matrix; } local_tran;
+  Pmatrix3 global_tran3;
+  Pmatrix global_tran;
+  Pdata appl_data;
+} Pelem_data;
+
+/* ---- Function identifiers (the error handler's second argument) */
+#define Pfn_open_phigs            (0)
+#define Pfn_close_phigs           (1)
+#define Pfn_open_ws               (2)
+#define Pfn_close_ws              (3)
+#define Pfn_redraw_all_structs    (4)
+#define Pfn_upd_ws                (5)
+#define Pfn_set_disp_upd_st       (6)
+#define Pfn_polyline3             (8)
+#define Pfn_polyline              (9)
+#define Pfn_polymarker3           (10)
+#define Pfn_polymarker            (11)
+#define Pfn_text3                 (12)
+#define Pfn_text                  (13)
+#define Pfn_anno_text_rel3        (14)
+#define Pfn_anno_text_rel         (15)
+#define Pfn_fill_area3            (16)
+#define Pfn_fill_area             (17)
+#define Pfn_fill_area_set3        (18)
+#define Pfn_fill_area_set         (19)
+#define Pfn_set_linetype          (29)
+#define Pfn_set_linewidth         (30)
+#define Pfn_set_line_colr_ind     (31)
+#define Pfn_set_marker_type       (32)
+#define Pfn_set_marker_size       (33)
+#define Pfn_set_marker_colr_ind   (34)
+#define Pfn_set_text_font         (35)
+#define Pfn_set_text_prec         (36)
+#define Pfn_set_char_expan        (37)
+#define Pfn_set_char_space        (38)
+#define Pfn_set_text_colr_ind     (39)
+#define Pfn_set_char_ht           (40)
+#define Pfn_set_char_up_vec       (41)
+#define Pfn_set_text_path         (42)
+#define Pfn_set_text_align        (43)
+#define Pfn_set_anno_char_ht      (44)
+#define Pfn_set_anno_char_up_vec  (45)
+#define Pfn_set_anno_path         (46)
+#define Pfn_set_anno_align        (47)
+#define Pfn_set_anno_style        (48)
+#define Pfn_set_int_style         (49)
+#define Pfn_set_int_style_ind     (50)
+#define Pfn_set_int_colr_ind      (51)
+#define Pfn_set_edge_flag         (52)
+#define Pfn_set_edgetype          (53)
+#define Pfn_set_edgewidth         (54)
+#define Pfn_set_edge_colr_ind     (55)
+#define Pfn_set_pat_size          (56)
+#define Pfn_set_pat_ref_point_vecs (57)
+#define Pfn_set_pat_ref_point     (58)
+#define Pfn_add_names_set         (59)
+#define Pfn_remove_names_set      (60)
+#define Pfn_set_pat_rep           (67)
+#define Pfn_set_colr_rep          (68)
+#define Pfn_set_highl_filter      (69)
+#define Pfn_set_invis_filter      (70)
+#define Pfn_set_local_tran3       (74)
+#define Pfn_set_local_tran        (75)
+#define Pfn_set_global_tran3      (76)
+#define Pfn_set_global_tran       (77)
+#define Pfn_set_view_ind          (82)
+#define Pfn_set_view_rep3         (83)
+#define Pfn_set_ws_win3           (86)
+#define Pfn_set_ws_vp3            (88)
+#define Pfn_open_struct           (90)
+#define Pfn_close_struct          (91)
+#define Pfn_exec_struct           (92)
+#define Pfn_label                 (93)
+#define Pfn_appl_data             (94)
+#define Pfn_set_edit_mode         (96)
+#define Pfn_copy_all_elems_struct (97)
+#define Pfn_set_elem_ptr          (98)
+#define Pfn_offset_elem_ptr       (99)
+#define Pfn_set_elem_ptr_label    (100)
+#define Pfn_del_elem              (101)
+#define Pfn_del_elem_range        (102)
+#define Pfn_del_elems_labels      (103)
+#define Pfn_empty_struct          (104)
+#define Pfn_del_struct            (105)
+#define Pfn_del_struct_net        (106)
+#define Pfn_del_all_structs       (107)
+#define Pfn_change_struct_id      (108)
+#define Pfn_change_struct_refs    (109)
+#define Pfn_change_struct_id_refs (110)
+#define Pfn_post_struct           (111)
+#define Pfn_unpost_struct         (112)
+#define Pfn_unpost_all_structs    (113)
+#define Pfn_set_pick_id           (129)
+#define Pfn_set_pick_filter       (130)
+#define Pfn_set_err_hand_mode     (179)
+
+/* ---- Control and error handling */
+/** OPEN PHIGS. error_file: the file perr_log appends to (NULL: stderr); memory is ignored. */
+PHIGS_C_API void popen_phigs(const char *error_file, size_t memory);
+/** CLOSE PHIGS: closes the open workstations (their implicit update) and frees the stores. */
+PHIGS_C_API void pclose_phigs(void);
+typedef void (*Perr_hand_func)(Pint error_num, Pint funct_num, const char *error_file);
+/** The default error handler: calls perr_log. */
+PHIGS_C_API void perr_hand(Pint error_num, Pint funct_num, const char *error_file);
+/** ERROR LOGGING: appends "PHIGS error N in FUNCTION (pfunction): text" to error_file
+ *  (stderr when NULL or when the file cannot be opened). */
+PHIGS_C_API void perr_log(Pint error_num, Pint funct_num, const char *error_file);
+/** SET ERROR HANDLER: new_err_hand is called for every error (NULL restores perr_hand); the
+ *  previous one is stored in *old_err_hand when that is not NULL. */
+PHIGS_C_API void pset_err_hand(Perr_hand_func new_err_hand, Perr_hand_func *old_err_hand);
+PHIGS_C_API void pset_err_hand_mode(Perr_mode mode);
+PHIGS_C_API void pinq_err_hand_mode(Pint *error_ind, Perr_mode *mode);
+PHIGS_C_API void pinq_sys_st(Psys_st *sys_st);
+PHIGS_C_API void pinq_ws_st(Pws_st *ws_st);
+PHIGS_C_API void pinq_struct_st(Pstruct_st *struct_st);
+
+/* ---- Workstations */
+PHIGS_C_API void popen_ws(Pint ws_id, const void *conn_id, Pint ws_type);
+PHIGS_C_API void pclose_ws(Pint ws_id);
+PHIGS_C_API void predraw_all_structs(Pint ws_id, Pctrl_flag control_flag);
+PHIGS_C_API void pupd_ws(Pint ws_id, Pregen_flag regen_flag);
+PHIGS_C_API void pset_disp_upd_st(Pint ws_id, Pdefer_mode def_mode, Pmod_mode mod_mode);
+PHIGS_C_API void ppost_struct(Pint ws_id, Pint struct_id, Pfloat priority);
+PHIGS_C_API void punpost_struct(Pint ws_id, Pint struct_id);
+PHIGS_C_API void punpost_all_structs(Pint ws_id);
+PHIGS_C_API void pset_colr_rep(Pint ws_id, Pint colr_ind, const Pcolr_rep *colr_rep);
+PHIGS_C_API void pset_pat_rep(Pint ws_id, Pint pat_ind, const Ppat_rep *pat_rep);
+PHIGS_C_API void pset_view_rep3(Pint ws_id, Pint view_ind, const Pview_rep3 *view_rep);
+PHIGS_C_API void pset_ws_win3(Pint ws_id, const Plimit3 *window);
+PHIGS_C_API void pset_ws_vp3(Pint ws_id, const Plimit3 *viewport);
+PHIGS_C_API void pset_invis_filter(Pint ws_id, const Pfilter *filter);
+PHIGS_C_API void pset_highl_filter(Pint ws_id, const Pfilter *filter);
+/** SET PICK FILTER: the workstation's one pick device; pick_num is not checked. */
+PHIGS_C_API void pset_pick_filter(Pint ws_id, Pint pick_num, const Pfilter *filter);
+
+/* ---- Structures */
+PHIGS_C_API void popen_struct(Pint struct_id);
+PHIGS_C_API void pclose_struct(void);
+PHIGS_C_API void pset_edit_mode(Pedit_mode edit_mode);
+PHIGS_C_API void pset_elem_ptr(Pint elem_ptr_value);
+PHIGS_C_API void poffset_elem_ptr(Pint elem_ptr_offset);
+PHIGS_C_API void pset_elem_ptr_label(Pint label);
+PHIGS_C_API void pdel_elem(void);
+PHIGS_C_API void pdel_elem_range(Pint elem_ptr1_value, Pint elem_ptr2_value);
+PHIGS_C_API void pdel_elems_labels(Pint label1_id, Pint label2_id);
+PHIGS_C_API void pempty_struct(Pint struct_id);
+PHIGS_C_API void pdel_struct(Pint struct_id);
+PHIGS_C_API void pdel_struct_net(Pint struct_id, Pref_flag ref_flag);
+PHIGS_C_API void pdel_all_structs(void);
+PHIGS_C_API void pcopy_all_elems_struct(Pint struct_id);
+PHIGS_C_API void pchange_struct_id(Pint orig_struct_id, Pint result_struct_id);
+PHIGS_C_API void pchange_struct_refs(Pint orig_struct_id, Pint result_struct_id);
+PHIGS_C_API void pchange_struct_id_refs(Pint orig_struct_id, Pint result_struct_id);
+
+/* ---- Structure elements: transformations, references, labels */
+PHIGS_C_API void pset_local_tran3(Pmatrix3 local_tran, Pcompose_type compose_type);
+PHIGS_C_API void pset_local_tran(Pmatrix local_tran, Pcompose_type compose_type);
+PHIGS_C_API void pset_global_tran3(Pmatrix3 global_tran);
+PHIGS_C_API void pset_global_tran(Pmatrix global_tran);
+PHIGS_C_API void pexec_struct(Pint struct_id);
+PHIGS_C_API void plabel(Pint label_id);
+PHIGS_C_API void pappl_data(const Pdata *data);
+
+/* ---- Output primitives */
+PHIGS_C_API void ppolyline3(const Ppoint_list3 *point_list);
+PHIGS_C_API void ppolyline(const Ppoint_list *point_list);
+PHIGS_C_API void ppolymarker3(const Ppoint_list3 *point_list);
+PHIGS_C_API void ppolymarker(const Ppoint_list *point_list);
+PHIGS_C_API void pfill_area3(const Ppoint_list3 *point_list);
+PHIGS_C_API void pfill_area(const Ppoint_list *point_list);
+PHIGS_C_API void pfill_area_set3(const Ppoint_list_list3 *point_list_list);
+PHIGS_C_API void pfill_area_set(const Ppoint_list_list *point_list_list);
+PHIGS_C_API void ptext3(const Ppoint3 *text_pos, const Pvec3 text_dir[2], const char *char_string);
+PHIGS_C_API void ptext(const Ppoint *text_pos, const char *char_string);
+PHIGS_C_API void panno_text_rel3(const Ppoint3 *ref_point, const Pvec3 *offset, const char *char_string);
+PHIGS_C_API void panno_text_rel(const Ppoint *ref_point, const Pvec *offset, const char *char_string);
+
+/* ---- Attributes */
+PHIGS_C_API void pset_line_colr_ind(Pint line_colr_ind);
+PHIGS_C_API void pset_linetype(Pint linetype);
+PHIGS_C_API void pset_linewidth(Pfloat linewidth);
+PHIGS_C_API void pset_marker_colr_ind(Pint marker_colr_ind);
+PHIGS_C_API void pset_marker_type(Pint marker_type);
+PHIGS_C_API void pset_marker_size(Pfloat marker_size);
+PHIGS_C_API void pset_int_colr_ind(Pint int_colr_ind);
+PHIGS_C_API void pset_int_style(Pint_style int_style);
+PHIGS_C_API void pset_int_style_ind(Pint int_style_ind);
+PHIGS_C_API void pset_pat_size(const Pfloat_size *pat_size);
+PHIGS_C_API void pset_pat_ref_point(const Ppoint *ref_point);
+PHIGS_C_API void pset_pat_ref_point_vecs(const Ppoint3 *ref_point, const Pvec3 pat_ref_vec[2]);
+PHIGS_C_API void pset_edge_colr_ind(Pint edge_colr_ind);
+PHIGS_C_API void pset_edge_flag(Pedge_flag edge_flag);
+PHIGS_C_API void pset_edgetype(Pint edgetype);
+PHIGS_C_API void pset_edgewidth(Pfloat edgewidth);
+PHIGS_C_API void pset_text_colr_ind(Pint text_colr_ind);
+PHIGS_C_API void pset_char_ht(Pfloat char_ht);
+PHIGS_C_API void pset_char_up_vec(const Pvec *char_up_vec);
+PHIGS_C_API void pset_text_path(Ptext_path text_path);
+PHIGS_C_API void pset_text_font(Pint font);
+PHIGS_C_API void pset_text_prec(Ptext_prec prec);
+PHIGS_C_API void pset_char_expan(Pfloat char_expan);
+PHIGS_C_API void pset_char_space(Pfloat char_space);
+PHIGS_C_API void pset_text_align(const Ptext_align *text_align);
+PHIGS_C_API void pset_anno_char_ht(Pfloat char_ht);
+PHIGS_C_API void pset_anno_char_up_vec(const Pvec *char_up_vec);
+PHIGS_C_API void pset_anno_path(Ptext_path text_path);
+PHIGS_C_API void pset_anno_align(const Ptext_align *text_align);
+PHIGS_C_API void pset_anno_style(Pint anno_style);
+PHIGS_C_API void padd_names_set(const Pint_list *set);
+PHIGS_C_API void premove_names_set(const Pint_list *set);
+PHIGS_C_API void pset_pick_id(Pint pick_id);
+PHIGS_C_API void pset_view_ind(Pint view_ind);
+
+/* ---- Transformation utilities (angles in radians; errors in *error_ind, no handler call) */
+PHIGS_C_API void ptranslate3(const Pvec3 *trans_vector, Pint *error_ind, Pmatrix3 tran_matrix);
+PHIGS_C_API void ptranslate(const Pvec *trans_vector, Pint *error_ind, Pmatrix tran_matrix);
+PHIGS_C_API void pscale3(const Pvec3 *scale_vector, Pint *error_ind, Pmatrix3 tran_matrix);
+PHIGS_C_API void pscale(const Pvec *scale_vector, Pint *error_ind, Pmatrix tran_matrix);
+PHIGS_C_API void protate_x(Pfloat rot_angle, Pint *error_ind, Pmatrix3 tran_matrix);
+PHIGS_C_API void protate_y(Pfloat rot_angle, Pint *error_ind, Pmatrix3 tran_matrix);
+PHIGS_C_API void protate_z(Pfloat rot_angle, Pint *error_ind, Pmatrix3 tran_matrix);
+PHIGS_C_API void protate(Pfloat rot_angle, Pint *error_ind, Pmatrix tran_matrix);
+/** COMPOSE MATRIX 3: result = a.b (b applied first); result may be a or b. */
+PHIGS_C_API void pcompose_matrix3(Pmatrix3 a, Pmatrix3 b, Pint *error_ind, Pmatrix3 result);
+PHIGS_C_API void pcompose_matrix(Pmatrix a, Pmatrix b, Pint *error_ind, Pmatrix result);
+/** BUILD TRANSFORMATION MATRIX 3: T(shift).T(pt).Rz.Ry.Rx.S.T(-pt). */
+PHIGS_C_API void pbuild_tran_matrix3(const Ppoint3 *pt, const Pvec3 *shift, Pfloat x_angle,
+                                     Pfloat y_angle, Pfloat z_angle, const Pvec3 *scale,
+                                     Pint *error_ind, Pmatrix3 tran_matrix);
+PHIGS_C_API void pbuild_tran_matrix(const Ppoint *pt, const Pvec *shift, Pfloat angle,
+                                    const Pvec *scale, Pint *error_ind, Pmatrix tran_matrix);
+/** COMPOSE TRANSFORMATION MATRIX 3: BUILD(...).matrix. */
+PHIGS_C_API void pcompose_tran_matrix3(Pmatrix3 matrix, const Ppoint3 *pt, const Pvec3 *shift,
+                                       Pfloat x_angle, Pfloat y_angle, Pfloat z_angle,
+                                       const Pvec3 *scale, Pint *error_ind, Pmatrix3 result);
+PHIGS_C_API void pcompose_tran_matrix(Pmatrix matrix, const Ppoint *pt, const Pvec *shift,
+                                      Pfloat angle, const Pvec *scale, Pint *error_ind,
+                                      Pmatrix result);
+/** TRANSFORM POINT 3: error -101 when the homogeneous w is 0. */
+PHIGS_C_API void ptran_point3(const Ppoint3 *point, Pmatrix3 tran_matrix, Pint *error_ind, Ppoint3 *result);
+PHIGS_C_API void ptran_point(const Ppoint *point, Pmatrix tran_matrix, Pint *error_ind, Ppoint *result);
+PHIGS_C_API void peval_view_ori_matrix3(const Ppoint3 *view_ref_point, const Pvec3 *view_norm_vec,
+                                        const Pvec3 *view_up_vec, Pint *error_ind,
+                                        Pmatrix3 view_ori_matrix);
+PHIGS_C_API void peval_view_map_matrix3(const Pview_map3 *map, Pint *error_ind, Pmatrix3 view_map_matrix);
+
+/* ---- Stores: each inquiry that fills a store replaces what the store held before */
+PHIGS_C_API void pcreate_store(Pint *error_ind, Pstore *store);
+PHIGS_C_API void pdel_store(Pstore store);
+
+/* ---- Inquiries (errors in *error_ind, never the handler) */
+PHIGS_C_API void pinq_edit_mode(Pint *error_ind, Pedit_mode *edit_mode);
+PHIGS_C_API void pinq_open_struct(Pint *error_ind, Popen_struct_status *status, Pint *struct_id);
+PHIGS_C_API void pinq_elem_ptr(Pint *error_ind, Pint *elem_ptr_value);
+PHIGS_C_API void pinq_struct_status(Pint struct_id, Pint *error_ind, Pstruct_status *status);
+/** Identifiers ascending. The application's list struct_ids->ints holds num_elems_appl_list
+ *  entries; from start_ind on as many as fit are copied; *num_elems_impl_list is the total. */
+PHIGS_C_API void pinq_struct_ids(Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                 Pint_list *struct_ids, Pint *num_elems_impl_list);
+/** elem_size: the bytes pinq_elem_content needs in a store for this element. */
+PHIGS_C_API void pinq_elem_type_size(Pint struct_id, Pint elem_num, Pint *error_ind,
+                                     Pelem_type *elem_type, size_t *elem_size);
+PHIGS_C_API void pinq_cur_elem_type_size(Pint *error_ind, Pelem_type *elem_type, size_t *elem_size);
+/** *elem_data points into store, valid until the store is used again or deleted. */
+PHIGS_C_API void pinq_elem_content(Pint struct_id, Pint elem_num, Pstore store, Pint *error_ind,
+                                   Pelem_data **elem_data);
+PHIGS_C_API void pinq_cur_elem_content(Pstore store, Pint *error_ind, Pelem_data **elem_data);
+PHIGS_C_API void pinq_paths_ances(Pint struct_id, Ppath_order order, Pint depth, Pstore store,
+                                  Pint *error_ind, Pelem_ref_list_list **paths);
+PHIGS_C_API void pinq_paths_descs(Pint struct_id, Ppath_order order, Pint depth, Pstore store,
+                                  Pint *error_ind, Pelem_ref_list_list **paths);
+PHIGS_C_API void pelem_search(Pint struct_id, Pint start_elem, Psearch_dir dir,
+                              const Pelem_type_list *incl, const Pelem_type_list *excl,
+                              Pint *error_ind, Psearch_status *status, Pint *found_elem);
+/** Postings in traversal order; list->postings holds num_elems_appl_list entries. */
+PHIGS_C_API void pinq_posted_structs(Pint ws_id, Pint num_elems_appl_list, Pint start_ind,
+                                     Pint *error_ind, Pposted_struct_list *list,
+                                     Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_wss_posted(Pint struct_id, Pint num_elems_appl_list, Pint start_ind,
+                                 Pint *error_ind, Pint_list *ws, Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_open_wss(Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                               Pint_list *open_ws_ids, Pint *num_elems_impl_list);
+/** PINQ_SET: error 101 for an index that was never defined; PINQ_REALIZED: index 1's colour. */
+PHIGS_C_API void pinq_colr_rep(Pint ws_id, Pint colr_ind, Pinq_type type, Pint *error_ind,
+                               Pcolr_rep *colr_rep);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* PHIGS_PHIGS_H */

@@ -1,0 +1,1439 @@
+// The ISO C binding (ISO/IEC 9593-4) over phigs::Phigs. Every entry point catches every
+// exception: std::bad_alloc becomes error 900, anything else PHIGS_ERR_INTERNAL. Errors the
+// C++ session reports during a call are collected and handed to the C error handler after the
+// call returns, with the binding's function identifier, so a handler may call inquiries.
+#include <phigs/phigs.h>
+
+#include "session.hpp"
+
+#include <phigs/matrix.hpp>
+#include <phigs/phigs.hpp>
+#include <phigs/trace.hpp>
+#ifdef PHIGS_C_WITH_VTK
+#include <phigs/vtk/workstation.hpp>
+#endif
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <iterator>
+#include <new>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+extern "C" {
+Pint phigs_ws_type_x_tool = PHIGS_WS_TYPE_WINDOW;
+Pint phigs_ws_type_x_drawable = PHIGS_WS_TYPE_WINDOW;
+}
+
+namespace phigs::c {
+namespace {
+
+constexpr const char* traceTypeName = "c-trace";
+
+/// A store: blocks of memory that one inquiry's result lives in, freed by the next use.
+struct Store {
+  std::vector<std::unique_ptr<std::max_align_t[]>> blocks;
+  std::size_t bytes = 0;
+  void reset() {
+    blocks.clear();
+    bytes = 0;
+  }
+  void* allocate(std::size_t size) {
+    if (size == 0) return nullptr;
+    const std::size_t n = (size + sizeof(std::max_align_t) - 1) / sizeof(std::max_align_t);
+    blocks.push_back(std::make_unique<std::max_align_t[]>(n));
+    bytes += size;
+    return blocks.back().get();
+  }
+  template <class T>
+  T* array(std::size_t count) {
+    return static_cast<T*>(allocate(count * sizeof(T)));
+  }
+};
+
+/// The trace workstation of the binding: the numeric table, to a file or stdout, at each update.
+class TraceFileWorkstation : public TraceWorkstation {
+ public:
+  TraceFileWorkstation(WorkstationId id, std::string path) : TraceWorkstation(id), path_(std::move(path)) {}
+  void update(const Phigs& phigs) override {
+    TraceWorkstation::update(phigs);
+    if (path_.empty()) {
+      writeTable(std::cout, lastTrace(), MatrixMode::Numeric);
+      std::cout.flush();
+      return;
+    }
+    std::ofstream out(path_, std::ios::trunc);
+    writeTable(out, lastTrace(), MatrixMode::Numeric);
+  }
+
+ private:
+  std::string path_;
+};
+
+struct State {
+  std::unique_ptr<Phigs> phigs;
+  bool hasErrorFile = false;
+  std::string errorFile;
+  Perr_hand_func handler = perr_hand;
+  Perr_mode errorMode = PERR_ON;
+  std::vector<int> pending;
+  std::set<Store*> stores;
+};
+
+State& state() {
+  static State s;
+  return s;
+}
+
+const char* errorFileArgument() {
+  const State& s = state();
+  return s.hasErrorFile ? s.errorFile.c_str() : nullptr;
+}
+
+/// Hands the errors of the call just made to the C handler.
+void dispatch(Pint function) {
+  State& s = state();
+  if (s.pending.empty()) return;
+  std::vector<int> errors;
+  errors.swap(s.pending);
+  for (int e : errors) {
+    if (s.errorMode == PERR_OFF) continue;
+    s.handler(e, function, errorFileArgument());
+  }
+}
+
+/// An error the binding itself detects (state, lists, exceptions), reported as PHIGS does.
+void raise(int error, Pint function) {
+  state().pending.push_back(error);
+  dispatch(function);
+}
+
+/// Runs one non-inquiry function: PHIGS must be open; exceptions become errors.
+template <class F>
+void call(Pint function, F&& body) {
+  State& s = state();
+  if (!s.phigs) {
+    raise(static_cast<int>(ErrorCode::RequiresPhigsOpen), function);
+    return;
+  }
+  try {
+    body(*s.phigs);
+  } catch (const std::bad_alloc&) {
+    s.pending.push_back(static_cast<int>(ErrorCode::StorageOverflow));
+  } catch (...) {
+    s.pending.push_back(PHIGS_ERR_INTERNAL);
+  }
+  dispatch(function);
+}
+
+/// Runs one inquiry: the error goes to *error_ind only.
+template <class F>
+void inquire(Pint* errorInd, F&& body) {
+  Pint ignored = 0;
+  Pint& error = errorInd ? *errorInd : ignored;
+  error = 0;
+  State& s = state();
+  if (!s.phigs) {
+    error = static_cast<int>(ErrorCode::RequiresPhigsOpen);
+    return;
+  }
+  try {
+    error = static_cast<Pint>(body(static_cast<const Phigs&>(*s.phigs)));
+  } catch (const std::bad_alloc&) {
+    error = static_cast<int>(ErrorCode::StorageOverflow);
+  } catch (...) {
+    error = PHIGS_ERR_INTERNAL;
+  }
+}
+
+/// Runs one utility (no PHIGS state needed).
+template <class F>
+void utility(Pint* errorInd, F&& body) {
+  Pint ignored = 0;
+  Pint& error = errorInd ? *errorInd : ignored;
+  try {
+    error = static_cast<Pint>(body());
+  } catch (const std::bad_alloc&) {
+    error = static_cast<int>(ErrorCode::StorageOverflow);
+  } catch (...) {
+    error = PHIGS_ERR_INTERNAL;
+  }
+}
+
+/// Thrown by the conversions when a list is malformed; call() turns it into the error.
+struct BadList {};
+
+void report(ErrorCode code) {
+  if (code != ErrorCode::None) state().pending.push_back(static_cast<int>(code));
+}
+
+// ---- Conversions: the one place Pmatrix3 [row][col] meets GLM's [col][row]
+
+Matrix4 toMatrix4(const Pfloat m[4][4]) {
+  RowMajor4 values{};
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) values[static_cast<std::size_t>(r * 4 + c)] = m[r][c];
+  return fromRowMajor(values);
+}
+Matrix3 toMatrix3(const Pfloat m[3][3]) {
+  RowMajor3 values{};
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) values[static_cast<std::size_t>(r * 3 + c)] = m[r][c];
+  return fromRowMajor(values);
+}
+void fromMatrix4(const Matrix4& m, Pfloat out[4][4]) {
+  const RowMajor4 values = toRowMajor(m);
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) out[r][c] = static_cast<Pfloat>(values[static_cast<std::size_t>(r * 4 + c)]);
+}
+void fromMatrix3(const Matrix3& m, Pfloat out[3][3]) {
+  const RowMajor3 values = toRowMajor(m);
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) out[r][c] = static_cast<Pfloat>(values[static_cast<std::size_t>(r * 3 + c)]);
+}
+
+Point3 toPoint(const Ppoint3& p) { return {p.x, p.y, p.z}; }
+Point2 toPoint(const Ppoint& p) { return {p.x, p.y}; }
+Vector3 toVector(const Pvec3& v) { return {v.delta_x, v.delta_y, v.delta_z}; }
+Vector2 toVector(const Pvec& v) { return {v.delta_x, v.delta_y}; }
+Ppoint3 toC(const Point3& p) { return {static_cast<Pfloat>(p.x), static_cast<Pfloat>(p.y), static_cast<Pfloat>(p.z)}; }
+Ppoint toC(const Point2& p) { return {static_cast<Pfloat>(p.x), static_cast<Pfloat>(p.y)}; }
+Pvec3 toCVector(const Vector3& v) { return {static_cast<Pfloat>(v.x), static_cast<Pfloat>(v.y), static_cast<Pfloat>(v.z)}; }
+Pvec toCVector(const Vector2& v) { return {static_cast<Pfloat>(v.x), static_cast<Pfloat>(v.y)}; }
+Limit3 toLimit(const Plimit3& l) { return {l.x_min, l.x_max, l.y_min, l.y_max, l.z_min, l.z_max}; }
+
+template <class T>
+void checkList(int count, const T* items) {
+  if (count < 0 || (count > 0 && !items)) throw BadList{};
+}
+std::vector<Point3> toPoints(const Ppoint_list3* list) {
+  if (!list) throw BadList{};
+  checkList(list->num_points, list->points);
+  std::vector<Point3> out;
+  out.reserve(static_cast<std::size_t>(list->num_points));
+  for (int i = 0; i < list->num_points; ++i) out.push_back(toPoint(list->points[i]));
+  return out;
+}
+std::vector<Point2> toPoints(const Ppoint_list* list) {
+  if (!list) throw BadList{};
+  checkList(list->num_points, list->points);
+  std::vector<Point2> out;
+  out.reserve(static_cast<std::size_t>(list->num_points));
+  for (int i = 0; i < list->num_points; ++i) out.push_back(toPoint(list->points[i]));
+  return out;
+}
+template <class List, class Point>
+std::vector<std::vector<Point>> toSets(const List* lists) {
+  if (!lists) throw BadList{};
+  checkList(lists->num_point_lists, lists->point_lists);
+  std::vector<std::vector<Point>> out;
+  out.reserve(static_cast<std::size_t>(lists->num_point_lists));
+  for (int i = 0; i < lists->num_point_lists; ++i) out.push_back(toPoints(&lists->point_lists[i]));
+  return out;
+}
+std::vector<int> toInts(const Pint_list* list) {
+  if (!list) throw BadList{};
+  checkList(list->num_ints, list->ints);
+  return {list->ints, list->ints + list->num_ints};
+}
+std::string toText(const char* s) {
+  if (!s) throw BadList{};
+  return s;
+}
+Filter toFilter(const Pfilter* f) {
+  if (!f) throw BadList{};
+  return Filter{NameSet::of(toInts(&f->incl_set)), NameSet::of(toInts(&f->excl_set))};
+}
+
+/// The same as call(), with BadList turned into PHIGS_ERR_BAD_LIST.
+template <class F>
+void edit(Pint function, F&& body) {
+  call(function, [&](Phigs& ph) {
+    try {
+      body(ph);
+    } catch (const BadList&) {
+      state().pending.push_back(PHIGS_ERR_BAD_LIST);
+    }
+  });
+}
+
+// ---- Element types: the binding's Pelem_type ↔ ElementType
+
+struct TypePair {
+  ElementType cpp;
+  Pelem_type c;
+};
+constexpr TypePair typePairs[] = {
+    {ElementType::All, PELEM_ALL},
+    {ElementType::Nil, PELEM_NIL},
+    {ElementType::SetLocalTransformation3, PELEM_LOCAL_MODEL_TRAN3},
+    {ElementType::SetLocalTransformation, PELEM_LOCAL_MODEL_TRAN},
+    {ElementType::SetGlobalTransformation3, PELEM_GLOBAL_MODEL_TRAN3},
+    {ElementType::SetGlobalTransformation, PELEM_GLOBAL_MODEL_TRAN},
+    {ElementType::ExecuteStructure, PELEM_EXEC_STRUCT},
+    {ElementType::Label, PELEM_LABEL},
+    {ElementType::ApplicationData, PELEM_APPL_DATA},
+    {ElementType::Polyline3, PELEM_POLYLINE3},
+    {ElementType::Polyline, PELEM_POLYLINE},
+    {ElementType::Polymarker3, PELEM_POLYMARKER3},
+    {ElementType::Polymarker, PELEM_POLYMARKER},
+    {ElementType::FillArea3, PELEM_FILL_AREA3},
+    {ElementType::FillArea, PELEM_FILL_AREA},
+    {ElementType::FillAreaSet3, PELEM_FILL_AREA_SET3},
+    {ElementType::FillAreaSet, PELEM_FILL_AREA_SET},
+    {ElementType::Text3, PELEM_TEXT3},
+    {ElementType::Text, PELEM_TEXT},
+    {ElementType::SetPolylineColourIndex, PELEM_LINE_COLR_IND},
+    {ElementType::SetLinetype, PELEM_LINETYPE},
+    {ElementType::SetLinewidthScaleFactor, PELEM_LINEWIDTH},
+    {ElementType::SetPolymarkerColourIndex, PELEM_MARKER_COLR_IND},
+    {ElementType::SetMarkerType, PELEM_MARKER_TYPE},
+    {ElementType::SetMarkerSizeScaleFactor, PELEM_MARKER_SIZE},
+    {ElementType::SetInteriorColourIndex, PELEM_INT_COLR_IND},
+    {ElementType::SetInteriorStyle, PELEM_INT_STYLE},
+    {ElementType::SetEdgeColourIndex, PELEM_EDGE_COLR_IND},
+    {ElementType::SetEdgeFlag, PELEM_EDGE_FLAG},
+    {ElementType::SetEdgetype, PELEM_EDGETYPE},
+    {ElementType::SetEdgewidthScaleFactor, PELEM_EDGEWIDTH},
+    {ElementType::SetTextColourIndex, PELEM_TEXT_COLR_IND},
+    {ElementType::SetCharacterHeight, PELEM_CHAR_HT},
+    {ElementType::SetCharacterUpVector, PELEM_CHAR_UP_VEC},
+    {ElementType::SetTextPath, PELEM_TEXT_PATH},
+    {ElementType::AddNamesToSet, PELEM_ADD_NAMES_SET},
+    {ElementType::RemoveNamesFromSet, PELEM_REMOVE_NAMES_SET},
+    {ElementType::SetPickIdentifier, PELEM_PICK_ID},
+    {ElementType::SetViewIndex, PELEM_VIEW_IND},
+    {ElementType::SetTextFont, PELEM_TEXT_FONT},
+    {ElementType::SetTextPrecision, PELEM_TEXT_PREC},
+    {ElementType::SetCharacterExpansionFactor, PELEM_CHAR_EXPAN},
+    {ElementType::SetCharacterSpacing, PELEM_CHAR_SPACE},
+    {ElementType::SetTextAlignment, PELEM_TEXT_ALIGN},
+    {ElementType::AnnotationText3, PELEM_ANNO_TEXT_REL3},
+    {ElementType::AnnotationText, PELEM_ANNO_TEXT_REL},
+    {ElementType::SetAnnotationTextCharacterHeight, PELEM_ANNO_CHAR_HT},
+    {ElementType::SetAnnotationTextCharacterUpVector, PELEM_ANNO_CHAR_UP_VEC},
+    {ElementType::SetAnnotationTextPath, PELEM_ANNO_PATH},
+    {ElementType::SetAnnotationTextAlignment, PELEM_ANNO_ALIGN},
+    {ElementType::SetAnnotationStyle, PELEM_ANNO_STYLE},
+    {ElementType::SetInteriorStyleIndex, PELEM_INT_STYLE_IND},
+    {ElementType::SetPatternSize, PELEM_PAT_SIZE},
+    {ElementType::SetPatternReferencePoint, PELEM_PAT_REF_POINT},
+    {ElementType::SetPatternReferencePointAndVectors, PELEM_PAT_REF_POINT_VECS},
+};
+static_assert(std::size(typePairs) == static_cast<std::size_t>(elementTypeCount),
+              "every element type has its binding value");
+
+Pelem_type toC(ElementType type) {
+  for (const TypePair& p : typePairs)
+    if (p.cpp == type) return p.c;
+  return PELEM_NIL;
+}
+/// The C++ type of a binding value; nullopt for types the library never creates.
+std::optional<ElementType> toCpp(int type) {
+  for (const TypePair& p : typePairs)
+    if (static_cast<int>(p.c) == type) return p.cpp;
+  return std::nullopt;
+}
+
+// ---- Element content into a store
+
+char* copyText(Store& store, const std::string& text) {
+  char* out = store.array<char>(text.size() + 1);
+  std::memcpy(out, text.c_str(), text.size() + 1);
+  return out;
+}
+Ppoint_list3 copyPoints(Store& store, const std::vector<Point3>& points) {
+  Ppoint_list3 list{static_cast<Pint>(points.size()), store.array<Ppoint3>(points.size())};
+  for (std::size_t i = 0; i < points.size(); ++i) list.points[i] = toC(points[i]);
+  return list;
+}
+Ppoint_list copyPoints(Store& store, const std::vector<Point2>& points) {
+  Ppoint_list list{static_cast<Pint>(points.size()), store.array<Ppoint>(points.size())};
+  for (std::size_t i = 0; i < points.size(); ++i) list.points[i] = toC(points[i]);
+  return list;
+}
+Pint_list copyInts(Store& store, const std::vector<int>& ints) {
+  Pint_list list{static_cast<Pint>(ints.size()), store.array<Pint>(ints.size())};
+  std::copy(ints.begin(), ints.end(), list.ints);
+  return list;
+}
+Ptext_align toC(const TextAlignment& a) {
+  return {static_cast<Phor_text_align>(a.horizontal), static_cast<Pvert_text_align>(a.vertical)};
+}
+
+/// Lays `element` out in `store` (which is reset first); returns the record.
+Pelem_data* writeContent(Store& store, const Element& element) {
+  store.reset();
+  auto* data = static_cast<Pelem_data*>(store.allocate(sizeof(Pelem_data)));
+  std::memset(data, 0, sizeof(Pelem_data));
+  Pelem_data& d = *data;
+  auto f = [](double v) { return static_cast<Pfloat>(v); };
+  std::visit(
+      [&](const auto& e) {
+        using T = std::decay_t<decltype(e)>;
+        if constexpr (std::is_same_v<T, SetLocalTransformation3>) {
+          d.local_tran3.compose_type = static_cast<Pcompose_type>(e.compose);
+          fromMatrix4(e.matrix, d.local_tran3.matrix);
+        } else if constexpr (std::is_same_v<T, SetLocalTransformation>) {
+          d.local_tran.compose_type = static_cast<Pcompose_type>(e.compose);
+          fromMatrix3(e.matrix, d.local_tran.matrix);
+        } else if constexpr (std::is_same_v<T, SetGlobalTransformation3>) {
+          fromMatrix4(e.matrix, d.global_tran3);
+        } else if constexpr (std::is_same_v<T, SetGlobalTransformation>) {
+          fromMatrix3(e.matrix, d.global_tran);
+        } else if constexpr (std::is_same_v<T, ExecuteStructure>) {
+          d.int_data = toInt(e.structure);
+        } else if constexpr (std::is_same_v<T, Label>) {
+          d.int_data = e.label;
+        } else if constexpr (std::is_same_v<T, ApplicationData>) {
+          d.appl_data.size = e.data.size();
+          void* bytes = store.allocate(e.data.size());
+          if (!e.data.empty()) std::memcpy(bytes, e.data.data(), e.data.size());
+          d.appl_data.data = bytes;
+        } else if constexpr (std::is_same_v<T, Polyline3> || std::is_same_v<T, Polymarker3> ||
+                             std::is_same_v<T, FillArea3>) {
+          d.point_list3 = copyPoints(store, e.points);
+        } else if constexpr (std::is_same_v<T, Polyline> || std::is_same_v<T, Polymarker> ||
+                             std::is_same_v<T, FillArea>) {
+          d.point_list = copyPoints(store, e.points);
+        } else if constexpr (std::is_same_v<T, FillAreaSet3>) {
+          d.point_list_list3.num_point_lists = static_cast<Pint>(e.sets.size());
+          d.point_list_list3.point_lists = store.array<Ppoint_list3>(e.sets.size());
+          for (std::size_t i = 0; i < e.sets.size(); ++i)
+            d.point_list_list3.point_lists[i] = copyPoints(store, e.sets[i]);
+        } else if constexpr (std::is_same_v<T, FillAreaSet>) {
+          d.point_list_list.num_point_lists = static_cast<Pint>(e.sets.size());
+          d.point_list_list.point_lists = store.array<Ppoint_list>(e.sets.size());
+          for (std::size_t i = 0; i < e.sets.size(); ++i)
+            d.point_list_list.point_lists[i] = copyPoints(store, e.sets[i]);
+        } else if constexpr (std::is_same_v<T, Text3>) {
+          d.text3.pos = toC(e.position);
+          d.text3.dir[0] = toCVector(e.directions[0]);
+          d.text3.dir[1] = toCVector(e.directions[1]);
+          d.text3.char_string = copyText(store, e.text);
+        } else if constexpr (std::is_same_v<T, Text>) {
+          d.text.pos = toC(e.position);
+          d.text.char_string = copyText(store, e.text);
+        } else if constexpr (std::is_same_v<T, AnnotationText3>) {
+          d.anno_text_rel3.ref_point = toC(e.referencePoint);
+          d.anno_text_rel3.offset = toCVector(e.offset);
+          d.anno_text_rel3.char_string = copyText(store, e.text);
+        } else if constexpr (std::is_same_v<T, AnnotationText>) {
+          d.anno_text_rel.ref_point = toC(e.referencePoint);
+          d.anno_text_rel.offset = toCVector(e.offset);
+          d.anno_text_rel.char_string = copyText(store, e.text);
+        } else if constexpr (std::is_same_v<T, SetPolylineColourIndex> || std::is_same_v<T, SetPolymarkerColourIndex> ||
+                             std::is_same_v<T, SetInteriorColourIndex> || std::is_same_v<T, SetEdgeColourIndex> ||
+                             std::is_same_v<T, SetTextColourIndex> || std::is_same_v<T, SetInteriorStyleIndex>) {
+          d.int_data = e.index;
+        } else if constexpr (std::is_same_v<T, SetLinetype>) {
+          d.int_data = e.linetype;
+        } else if constexpr (std::is_same_v<T, SetMarkerType>) {
+          d.int_data = e.markerType;
+        } else if constexpr (std::is_same_v<T, SetEdgetype>) {
+          d.int_data = e.edgetype;
+        } else if constexpr (std::is_same_v<T, SetLinewidthScaleFactor> || std::is_same_v<T, SetMarkerSizeScaleFactor> ||
+                             std::is_same_v<T, SetEdgewidthScaleFactor> || std::is_same_v<T, SetCharacterExpansionFactor>) {
+          d.float_data = f(e.factor);
+        } else if constexpr (std::is_same_v<T, SetCharacterHeight> || std::is_same_v<T, SetAnnotationTextCharacterHeight>) {
+          d.float_data = f(e.height);
+        } else if constexpr (std::is_same_v<T, SetCharacterSpacing>) {
+          d.float_data = f(e.spacing);
+        } else if constexpr (std::is_same_v<T, SetInteriorStyle>) {
+          d.int_style = static_cast<Pint_style>(e.style);
+        } else if constexpr (std::is_same_v<T, SetEdgeFlag>) {
+          d.edge_flag = static_cast<Pedge_flag>(e.flag);
+        } else if constexpr (std::is_same_v<T, SetCharacterUpVector> || std::is_same_v<T, SetAnnotationTextCharacterUpVector>) {
+          d.char_up_vec = toCVector(e.up);
+        } else if constexpr (std::is_same_v<T, SetTextPath> || std::is_same_v<T, SetAnnotationTextPath>) {
+          d.text_path = static_cast<Ptext_path>(e.path);
+        } else if constexpr (std::is_same_v<T, AddNamesToSet> || std::is_same_v<T, RemoveNamesFromSet>) {
+          d.names = copyInts(store, e.names);
+        } else if constexpr (std::is_same_v<T, SetPickIdentifier>) {
+          d.int_data = e.pickIdentifier;
+        } else if constexpr (std::is_same_v<T, SetViewIndex>) {
+          d.int_data = e.viewIndex;
+        } else if constexpr (std::is_same_v<T, SetTextFont>) {
+          d.int_data = e.font;
+        } else if constexpr (std::is_same_v<T, SetTextPrecision>) {
+          d.text_prec = static_cast<Ptext_prec>(e.precision);
+        } else if constexpr (std::is_same_v<T, SetTextAlignment> || std::is_same_v<T, SetAnnotationTextAlignment>) {
+          d.text_align = toC(e.alignment);
+        } else if constexpr (std::is_same_v<T, SetAnnotationStyle>) {
+          d.int_data = e.style;
+        } else if constexpr (std::is_same_v<T, SetPatternSize>) {
+          d.pat_size = {f(e.size.x), f(e.size.y)};
+        } else if constexpr (std::is_same_v<T, SetPatternReferencePoint>) {
+          d.pat_ref_point = toC(e.point);
+        } else if constexpr (std::is_same_v<T, SetPatternReferencePointAndVectors>) {
+          d.pat_ref_point_vecs.ref_point = toC(e.point);
+          d.pat_ref_point_vecs.ref_vec[0] = toCVector(e.vectors[0]);
+          d.pat_ref_point_vecs.ref_vec[1] = toCVector(e.vectors[1]);
+        } else {
+          static_assert(sizeof(T) == 0, "every element type has its content");
+        }
+      },
+      element);
+  return data;
+}
+
+/// The bytes writeContent needs for `element`.
+std::size_t contentSize(const Element& element) {
+  Store scratch;
+  writeContent(scratch, element);
+  return scratch.bytes;
+}
+
+Store* liveStore(Pstore store) {
+  auto* s = static_cast<Store*>(store);
+  return state().stores.contains(s) ? s : nullptr;
+}
+
+/// Copies paths into `store` as a Pelem_ref_list_list.
+Pelem_ref_list_list* writePaths(Store& store, const std::vector<Path>& paths) {
+  store.reset();
+  auto* out = store.array<Pelem_ref_list_list>(1);
+  out->num_elem_ref_lists = static_cast<Pint>(paths.size());
+  out->elem_ref_lists = store.array<Pelem_ref_list>(paths.size());
+  for (std::size_t i = 0; i < paths.size(); ++i) {
+    Pelem_ref_list& list = out->elem_ref_lists[i];
+    list.num_elem_refs = static_cast<Pint>(paths[i].size());
+    list.elem_refs = store.array<Pelem_ref>(paths[i].size());
+    for (std::size_t j = 0; j < paths[i].size(); ++j)
+      list.elem_refs[j] = {toInt(paths[i][j].structure), paths[i][j].element};
+  }
+  return out;
+}
+
+/// The binding's list convention: copy from `start` as many of `all` as the application's
+/// `capacity` holds; 2201 when start is outside a non-empty list.
+template <class T, class Out, class Convert>
+ErrorCode copyRange(const std::vector<T>& all, int capacity, int start, Out* out, Pint* total,
+                    Convert convert) {
+  if (total) *total = static_cast<Pint>(all.size());
+  if (all.empty()) return ErrorCode::None;
+  if (start < 0 || static_cast<std::size_t>(start) >= all.size()) return ErrorCode::StartIndexOutOfRange;
+  if (capacity <= 0 || !out) return ErrorCode::None;
+  const std::size_t n = std::min(static_cast<std::size_t>(capacity), all.size() - static_cast<std::size_t>(start));
+  for (std::size_t i = 0; i < n; ++i) out[i] = convert(all[static_cast<std::size_t>(start) + i]);
+  return ErrorCode::None;
+}
+
+const char* functionName(Pint fn) {
+  switch (fn) {
+    case Pfn_open_phigs: return "OPEN PHIGS";
+    case Pfn_close_phigs: return "CLOSE PHIGS";
+    case Pfn_open_ws: return "OPEN WORKSTATION";
+    case Pfn_close_ws: return "CLOSE WORKSTATION";
+    case Pfn_redraw_all_structs: return "REDRAW ALL STRUCTURES";
+    case Pfn_upd_ws: return "UPDATE WORKSTATION";
+    case Pfn_set_disp_upd_st: return "SET DISPLAY UPDATE STATE";
+    case Pfn_polyline3: return "POLYLINE 3";
+    case Pfn_polyline: return "POLYLINE";
+    case Pfn_polymarker3: return "POLYMARKER 3";
+    case Pfn_polymarker: return "POLYMARKER";
+    case Pfn_text3: return "TEXT 3";
+    case Pfn_text: return "TEXT";
+    case Pfn_anno_text_rel3: return "ANNOTATION TEXT RELATIVE 3";
+    case Pfn_anno_text_rel: return "ANNOTATION TEXT RELATIVE";
+    case Pfn_fill_area3: return "FILL AREA 3";
+    case Pfn_fill_area: return "FILL AREA";
+    case Pfn_fill_area_set3: return "FILL AREA SET 3";
+    case Pfn_fill_area_set: return "FILL AREA SET";
+    case Pfn_set_linetype: return "SET LINETYPE";
+    case Pfn_set_linewidth: return "SET LINEWIDTH SCALE FACTOR";
+    case Pfn_set_line_colr_ind: return "SET POLYLINE COLOUR INDEX";
+    case Pfn_set_marker_type: return "SET MARKER TYPE";
+    case Pfn_set_marker_size: return "SET MARKER SIZE SCALE FACTOR";
+    case Pfn_set_marker_colr_ind: return "SET POLYMARKER COLOUR INDEX";
+    case Pfn_set_text_font: return "SET TEXT FONT";
+    case Pfn_set_text_prec: return "SET TEXT PRECISION";
+    case Pfn_set_char_expan: return "SET CHARACTER EXPANSION FACTOR";
+    case Pfn_set_char_space: return "SET CHARACTER SPACING";
+    case Pfn_set_text_colr_ind: return "SET TEXT COLOUR INDEX";
+    case Pfn_set_char_ht: return "SET CHARACTER HEIGHT";
+    case Pfn_set_char_up_vec: return "SET CHARACTER UP VECTOR";
+    case Pfn_set_text_path: return "SET TEXT PATH";
+    case Pfn_set_text_align: return "SET TEXT ALIGNMENT";
+    case Pfn_set_anno_char_ht: return "SET ANNOTATION TEXT CHARACTER HEIGHT";
+    case Pfn_set_anno_char_up_vec: return "SET ANNOTATION TEXT CHARACTER UP VECTOR";
+    case Pfn_set_anno_path: return "SET ANNOTATION TEXT PATH";
+    case Pfn_set_anno_align: return "SET ANNOTATION TEXT ALIGNMENT";
+    case Pfn_set_anno_style: return "SET ANNOTATION STYLE";
+    case Pfn_set_int_style: return "SET INTERIOR STYLE";
+    case Pfn_set_int_style_ind: return "SET INTERIOR STYLE INDEX";
+    case Pfn_set_int_colr_ind: return "SET INTERIOR COLOUR INDEX";
+    case Pfn_set_edge_flag: return "SET EDGE FLAG";
+    case Pfn_set_edgetype: return "SET EDGETYPE";
+    case Pfn_set_edgewidth: return "SET EDGEWIDTH SCALE FACTOR";
+    case Pfn_set_edge_colr_ind: return "SET EDGE COLOUR INDEX";
+    case Pfn_set_pat_size: return "SET PATTERN SIZE";
+    case Pfn_set_pat_ref_point_vecs: return "SET PATTERN REFERENCE POINT AND VECTORS";
+    case Pfn_set_pat_ref_point: return "SET PATTERN REFERENCE POINT";
+    case Pfn_add_names_set: return "ADD NAMES TO SET";
+    case Pfn_remove_names_set: return "REMOVE NAMES FROM SET";
+    case Pfn_set_pat_rep: return "SET PATTERN REPRESENTATION";
+    case Pfn_set_colr_rep: return "SET COLOUR REPRESENTATION";
+    case Pfn_set_highl_filter: return "SET HIGHLIGHTING FILTER";
+    case Pfn_set_invis_filter: return "SET INVISIBILITY FILTER";
+    case Pfn_set_local_tran3: return "SET LOCAL TRANSFORMATION 3";
+    case Pfn_set_local_tran: return "SET LOCAL TRANSFORMATION";
+    case Pfn_set_global_tran3: return "SET GLOBAL TRANSFORMATION 3";
+    case Pfn_set_global_tran: return "SET GLOBAL TRANSFORMATION";
+    case Pfn_set_view_ind: return "SET VIEW INDEX";
+    case Pfn_set_view_rep3: return "SET VIEW REPRESENTATION 3";
+    case Pfn_set_ws_win3: return "SET WORKSTATION WINDOW 3";
+    case Pfn_set_ws_vp3: return "SET WORKSTATION VIEWPORT 3";
+    case Pfn_open_struct: return "OPEN STRUCTURE";
+    case Pfn_close_struct: return "CLOSE STRUCTURE";
+    case Pfn_exec_struct: return "EXECUTE STRUCTURE";
+    case Pfn_label: return "LABEL";
+    case Pfn_appl_data: return "APPLICATION DATA";
+    case Pfn_set_edit_mode: return "SET EDIT MODE";
+    case Pfn_copy_all_elems_struct: return "COPY ALL ELEMENTS FROM STRUCTURE";
+    case Pfn_set_elem_ptr: return "SET ELEMENT POINTER";
+    case Pfn_offset_elem_ptr: return "OFFSET ELEMENT POINTER";
+    case Pfn_set_elem_ptr_label: return "SET ELEMENT POINTER AT LABEL";
+    case Pfn_del_elem: return "DELETE ELEMENT";
+    case Pfn_del_elem_range: return "DELETE ELEMENT RANGE";
+    case Pfn_del_elems_labels: return "DELETE ELEMENTS BETWEEN LABELS";
+    case Pfn_empty_struct: return "EMPTY STRUCTURE";
+    case Pfn_del_struct: return "DELETE STRUCTURE";
+    case Pfn_del_struct_net: return "DELETE STRUCTURE NETWORK";
+    case Pfn_del_all_structs: return "DELETE ALL STRUCTURES";
+    case Pfn_change_struct_id: return "CHANGE STRUCTURE IDENTIFIER";
+    case Pfn_change_struct_refs: return "CHANGE STRUCTURE REFERENCES";
+    case Pfn_change_struct_id_refs: return "CHANGE STRUCTURE IDENTIFIER AND REFERENCES";
+    case Pfn_post_struct: return "POST STRUCTURE";
+    case Pfn_unpost_struct: return "UNPOST STRUCTURE";
+    case Pfn_unpost_all_structs: return "UNPOST ALL STRUCTURES";
+    case Pfn_set_pick_id: return "SET PICK IDENTIFIER";
+    case Pfn_set_pick_filter: return "SET PICK FILTER";
+    case Pfn_set_err_hand_mode: return "SET ERROR HANDLING MODE";
+    default: return "UNKNOWN FUNCTION";
+  }
+}
+
+std::string errorMessage(Pint error) {
+  switch (error) {
+    case PHIGS_ERR_BAD_LIST: return "Ignoring function, a list has a negative count or no array";
+    case PHIGS_ERR_INTERNAL: return "Ignoring function, the library failed unexpectedly";
+    case 2203: return "Error while allocating a Store";
+    default: {
+      const std::string_view text = errorText(static_cast<ErrorCode>(error));
+      return text.empty() ? std::string("Unknown error") : std::string(text);
+    }
+  }
+}
+
+} // namespace
+
+Phigs* session() noexcept { return state().phigs.get(); }
+
+const char* workstationTypeName(int wsType) noexcept {
+  switch (wsType) {
+#ifdef PHIGS_C_WITH_VTK
+    case PHIGS_WS_TYPE_WINDOW: return vtk::windowType;
+    case PHIGS_WS_TYPE_OFFSCREEN: return vtk::offscreenType;
+#endif
+    case PHIGS_WS_TYPE_TRACE: return traceTypeName;
+    default: return "";
+  }
+}
+
+} // namespace phigs::c
+
+using namespace phigs;
+using namespace phigs::c;
+
+namespace {
+StructureId sid(Pint id) { return StructureId{id}; }
+WorkstationId wid(Pint id) { return WorkstationId{id}; }
+}  // namespace
+
+extern "C" {
+
+// ---- Control and errors
+
+void popen_phigs(const char* error_file, size_t /*memory*/) {
+  State& s = state();
+  if (s.phigs) {
+    raise(static_cast<int>(ErrorCode::RequiresPhigsClosed), Pfn_open_phigs);
+    return;
+  }
+  try {
+    auto ph = std::make_unique<Phigs>();
+    ph->setErrorHandler([](ErrorCode code, std::string_view) { report(code); });
+    ph->registerWorkstationType(traceTypeName, [](WorkstationId id, const std::string& connection) {
+      return std::make_unique<TraceFileWorkstation>(id, connection);
+    });
+#ifdef PHIGS_C_WITH_VTK
+    vtk::Options options;
+    options.supersampling = vtk::defaultSupersampling;  // the pixels `phigs render` draws
+    vtk::registerWorkstationTypes(*ph, options);
+#endif
+    s.hasErrorFile = error_file != nullptr;
+    s.errorFile = error_file ? error_file : "";
+    s.errorMode = PERR_ON;
+    s.phigs = std::move(ph);
+  } catch (const std::bad_alloc&) {
+    raise(static_cast<int>(ErrorCode::StorageOverflow), Pfn_open_phigs);
+  } catch (...) {
+    raise(PHIGS_ERR_INTERNAL, Pfn_open_phigs);
+  }
+}
+
+void pclose_phigs(void) {
+  State& s = state();
+  if (!s.phigs) {
+    raise(static_cast<int>(ErrorCode::RequiresPhigsOpen), Pfn_close_phigs);
+    return;
+  }
+  if (s.phigs->inquireOpenStructure() || !s.phigs->inquireOpenWorkstations().empty()) {
+    raise(static_cast<int>(ErrorCode::RequiresAllClosed), Pfn_close_phigs);
+    return;
+  }
+  try {
+    s.phigs.reset();
+  } catch (...) {
+    s.phigs.release();  // a destructor that threw: the session is gone either way
+  }
+  for (Store* store : s.stores) delete store;
+  s.stores.clear();
+  s.pending.clear();
+}
+
+void perr_log(Pint error_num, Pint funct_num, const char* error_file) {
+  const std::string line = "PHIGS error " + std::to_string(error_num) + " in " + functionName(funct_num) +
+                           ": " + errorMessage(error_num) + "\n";
+  FILE* out = error_file ? std::fopen(error_file, "a") : nullptr;
+  std::fputs(line.c_str(), out ? out : stderr);
+  if (out) std::fclose(out);
+}
+
+void perr_hand(Pint error_num, Pint funct_num, const char* error_file) {
+  perr_log(error_num, funct_num, error_file);
+}
+
+void pset_err_hand(Perr_hand_func new_err_hand, Perr_hand_func* old_err_hand) {
+  State& s = state();
+  if (old_err_hand) *old_err_hand = s.handler;
+  s.handler = new_err_hand ? new_err_hand : perr_hand;
+}
+
+void pset_err_hand_mode(Perr_mode mode) {
+  call(Pfn_set_err_hand_mode, [&](Phigs& ph) {
+    if (mode != PERR_OFF && mode != PERR_ON) return report(ErrorCode::EnumerationOutOfRange);
+    state().errorMode = mode;
+    ph.setErrorHandlingMode(mode == PERR_ON ? ErrorHandlingMode::On : ErrorHandlingMode::Off);
+  });
+}
+
+void pinq_err_hand_mode(Pint* error_ind, Perr_mode* mode) {
+  inquire(error_ind, [&](const Phigs&) {
+    if (mode) *mode = state().errorMode;
+    return ErrorCode::None;
+  });
+}
+
+void pinq_sys_st(Psys_st* sys_st) {
+  if (sys_st) *sys_st = state().phigs ? PSYS_ST_PHOP : PSYS_ST_PHCL;
+}
+
+void pinq_ws_st(Pws_st* ws_st) {
+  if (ws_st) *ws_st = state().phigs && !state().phigs->inquireOpenWorkstations().empty() ? PWS_ST_WSOP : PWS_ST_WSCL;
+}
+
+void pinq_struct_st(Pstruct_st* struct_st) {
+  if (struct_st) *struct_st = state().phigs && state().phigs->inquireOpenStructure() ? PSTRUCT_ST_STOP : PSTRUCT_ST_STCL;
+}
+
+// ---- Workstations
+
+void popen_ws(Pint ws_id, const void* conn_id, Pint ws_type) {
+  call(Pfn_open_ws, [&](Phigs& ph) {
+    const char* type = workstationTypeName(ws_type);
+    const std::string connection = conn_id ? static_cast<const char*>(conn_id) : "";
+    // An unknown type number reaches OPEN WORKSTATION as a name it does not know: error 52.
+    ph.openWorkstation(wid(ws_id), *type ? type : "unknown type " + std::to_string(ws_type), connection);
+  });
+}
+
+void pclose_ws(Pint ws_id) {
+  call(Pfn_close_ws, [&](Phigs& ph) { ph.closeWorkstation(wid(ws_id)); });
+}
+
+void predraw_all_structs(Pint ws_id, Pctrl_flag control_flag) {
+  call(Pfn_redraw_all_structs, [&](Phigs& ph) {
+    if (control_flag != PFLAG_COND && control_flag != PFLAG_ALWAYS) return report(ErrorCode::EnumerationOutOfRange);
+    ph.redrawAllStructures(wid(ws_id));
+  });
+}
+
+void pupd_ws(Pint ws_id, Pregen_flag regen_flag) {
+  call(Pfn_upd_ws, [&](Phigs& ph) {
+    if (regen_flag != PFLAG_POSTPONE && regen_flag != PFLAG_PERFORM) return report(ErrorCode::EnumerationOutOfRange);
+    // POSTPONE still checks the workstation; there is nothing deferred to postpone.
+    if (regen_flag == PFLAG_POSTPONE) {
+      if (!ph.workstation(wid(ws_id))) report(ErrorCode::WorkstationNotOpen);
+      return;
+    }
+    ph.updateWorkstation(wid(ws_id));
+  });
+}
+
+void pset_disp_upd_st(Pint ws_id, Pdefer_mode def_mode, Pmod_mode mod_mode) {
+  call(Pfn_set_disp_upd_st, [&](Phigs& ph) {
+    if (mod_mode < PMODE_NIVE || mod_mode > PMODE_UQUM) return report(ErrorCode::EnumerationOutOfRange);
+    ph.setDisplayUpdateState(wid(ws_id), static_cast<DeferralMode>(def_mode));
+  });
+}
+
+void ppost_struct(Pint ws_id, Pint struct_id, Pfloat priority) {
+  call(Pfn_post_struct, [&](Phigs& ph) { ph.postStructure(wid(ws_id), sid(struct_id), priority); });
+}
+
+void punpost_struct(Pint ws_id, Pint struct_id) {
+  call(Pfn_unpost_struct, [&](Phigs& ph) { ph.unpostStructure(wid(ws_id), sid(struct_id)); });
+}
+
+void punpost_all_structs(Pint ws_id) {
+  call(Pfn_unpost_all_structs, [&](Phigs& ph) { ph.unpostAllStructures(wid(ws_id)); });
+}
+
+void pset_colr_rep(Pint ws_id, Pint colr_ind, const Pcolr_rep* colr_rep) {
+  edit(Pfn_set_colr_rep, [&](Phigs& ph) {
+    if (!colr_rep) throw BadList{};
+    ph.setColourRepresentation(wid(ws_id), colr_ind, Colour{colr_rep->rgb.red, colr_rep->rgb.green, colr_rep->rgb.blue});
+  });
+}
+
+void pset_pat_rep(Pint ws_id, Pint pat_ind, const Ppat_rep* pat_rep) {
+  edit(Pfn_set_pat_rep, [&](Phigs& ph) {
+    if (!pat_rep) throw BadList{};
+    PatternRepresentation pattern;
+    pattern.dx = pat_rep->dims.size_x;
+    pattern.dy = pat_rep->dims.size_y;
+    pattern.colours.clear();
+    if (pattern.dx > 0 && pattern.dy > 0) {
+      const long long n = static_cast<long long>(pattern.dx) * pattern.dy;
+      checkList(n > 0x7fffffff ? -1 : static_cast<int>(n), pat_rep->colr_array);
+      pattern.colours.assign(pat_rep->colr_array, pat_rep->colr_array + n);
+    }
+    ph.setPatternRepresentation(wid(ws_id), pat_ind, pattern);
+  });
+}
+
+void pset_view_rep3(Pint ws_id, Pint view_ind, const Pview_rep3* view_rep) {
+  edit(Pfn_set_view_rep3, [&](Phigs& ph) {
+    if (!view_rep) throw BadList{};
+    ViewRepresentation3 view;
+    view.orientation = toMatrix4(view_rep->ori_matrix);
+    view.mapping = toMatrix4(view_rep->map_matrix);
+    view.clipLimits = toLimit(view_rep->clip_limit);
+    view.xyClip = view_rep->xy_clip == PIND_CLIP;
+    view.backClip = view_rep->back_clip == PIND_CLIP;
+    view.frontClip = view_rep->front_clip == PIND_CLIP;
+    ph.setViewRepresentation3(wid(ws_id), view_ind, view);
+  });
+}
+
+void pset_ws_win3(Pint ws_id, const Plimit3* window) {
+  edit(Pfn_set_ws_win3, [&](Phigs& ph) {
+    if (!window) throw BadList{};
+    ph.setWorkstationWindow3(wid(ws_id), toLimit(*window));
+  });
+}
+
+void pset_ws_vp3(Pint ws_id, const Plimit3* viewport) {
+  edit(Pfn_set_ws_vp3, [&](Phigs& ph) {
+    if (!viewport) throw BadList{};
+    ph.setWorkstationViewport3(wid(ws_id), toLimit(*viewport));
+  });
+}
+
+void pset_invis_filter(Pint ws_id, const Pfilter* filter) {
+  edit(Pfn_set_invis_filter, [&](Phigs& ph) { ph.setInvisibilityFilter(wid(ws_id), toFilter(filter)); });
+}
+
+void pset_highl_filter(Pint ws_id, const Pfilter* filter) {
+  edit(Pfn_set_highl_filter, [&](Phigs& ph) { ph.setHighlightingFilter(wid(ws_id), toFilter(filter)); });
+}
+
+void pset_pick_filter(Pint ws_id, Pint /*pick_num*/, const Pfilter* filter) {
+  edit(Pfn_set_pick_filter, [&](Phigs& ph) { ph.setPickFilter(wid(ws_id), toFilter(filter)); });
+}
+
+// ---- Structures
+
+void popen_struct(Pint struct_id) { call(Pfn_open_struct, [&](Phigs& ph) { ph.openStructure(sid(struct_id)); }); }
+void pclose_struct(void) { call(Pfn_close_struct, [&](Phigs& ph) { ph.closeStructure(); }); }
+void pset_edit_mode(Pedit_mode edit_mode) {
+  call(Pfn_set_edit_mode, [&](Phigs& ph) { ph.setEditMode(static_cast<EditMode>(edit_mode)); });
+}
+void pset_elem_ptr(Pint v) { call(Pfn_set_elem_ptr, [&](Phigs& ph) { ph.setElementPointer(v); }); }
+void poffset_elem_ptr(Pint v) { call(Pfn_offset_elem_ptr, [&](Phigs& ph) { ph.offsetElementPointer(v); }); }
+void pset_elem_ptr_label(Pint v) { call(Pfn_set_elem_ptr_label, [&](Phigs& ph) { ph.setElementPointerAtLabel(v); }); }
+void pdel_elem(void) { call(Pfn_del_elem, [&](Phigs& ph) { ph.deleteElement(); }); }
+void pdel_elem_range(Pint a, Pint b) { call(Pfn_del_elem_range, [&](Phigs& ph) { ph.deleteElementRange(a, b); }); }
+void pdel_elems_labels(Pint a, Pint b) {
+  call(Pfn_del_elems_labels, [&](Phigs& ph) { ph.deleteElementsBetweenLabels(a, b); });
+}
+void pempty_struct(Pint id) { call(Pfn_empty_struct, [&](Phigs& ph) { ph.emptyStructure(sid(id)); }); }
+void pdel_struct(Pint id) { call(Pfn_del_struct, [&](Phigs& ph) { ph.deleteStructure(sid(id)); }); }
+void pdel_struct_net(Pint id, Pref_flag ref_flag) {
+  call(Pfn_del_struct_net, [&](Phigs& ph) { ph.deleteStructureNetwork(sid(id), static_cast<ReferenceFlag>(ref_flag)); });
+}
+void pdel_all_structs(void) { call(Pfn_del_all_structs, [&](Phigs& ph) { ph.deleteAllStructures(); }); }
+void pcopy_all_elems_struct(Pint id) {
+  call(Pfn_copy_all_elems_struct, [&](Phigs& ph) { ph.copyAllElementsFromStructure(sid(id)); });
+}
+void pchange_struct_id(Pint a, Pint b) {
+  call(Pfn_change_struct_id, [&](Phigs& ph) { ph.changeStructureIdentifier(sid(a), sid(b)); });
+}
+void pchange_struct_refs(Pint a, Pint b) {
+  call(Pfn_change_struct_refs, [&](Phigs& ph) { ph.changeStructureReferences(sid(a), sid(b)); });
+}
+void pchange_struct_id_refs(Pint a, Pint b) {
+  call(Pfn_change_struct_id_refs, [&](Phigs& ph) { ph.changeStructureIdentifierAndReferences(sid(a), sid(b)); });
+}
+
+// ---- Elements
+
+void pset_local_tran3(Pmatrix3 m, Pcompose_type type) {
+  edit(Pfn_set_local_tran3, [&](Phigs& ph) {
+    if (!m) throw BadList{};
+    ph.setLocalTransformation3(toMatrix4(m), static_cast<ComposeType>(type));
+  });
+}
+void pset_local_tran(Pmatrix m, Pcompose_type type) {
+  edit(Pfn_set_local_tran, [&](Phigs& ph) {
+    if (!m) throw BadList{};
+    ph.setLocalTransformation(toMatrix3(m), static_cast<ComposeType>(type));
+  });
+}
+void pset_global_tran3(Pmatrix3 m) {
+  edit(Pfn_set_global_tran3, [&](Phigs& ph) {
+    if (!m) throw BadList{};
+    ph.setGlobalTransformation3(toMatrix4(m));
+  });
+}
+void pset_global_tran(Pmatrix m) {
+  edit(Pfn_set_global_tran, [&](Phigs& ph) {
+    if (!m) throw BadList{};
+    ph.setGlobalTransformation(toMatrix3(m));
+  });
+}
+void pexec_struct(Pint id) { call(Pfn_exec_struct, [&](Phigs& ph) { ph.executeStructure(sid(id)); }); }
+void plabel(Pint label) { call(Pfn_label, [&](Phigs& ph) { ph.label(label); }); }
+void pappl_data(const Pdata* data) {
+  edit(Pfn_appl_data, [&](Phigs& ph) {
+    if (!data || (data->size > 0 && !data->data)) throw BadList{};
+    const char* bytes = static_cast<const char*>(data->data);
+    ph.applicationData(data->size ? std::string(bytes, data->size) : std::string());
+  });
+}
+
+void ppolyline3(const Ppoint_list3* l) { edit(Pfn_polyline3, [&](Phigs& ph) { ph.polyline3(toPoints(l)); }); }
+void ppolyline(const Ppoint_list* l) { edit(Pfn_polyline, [&](Phigs& ph) { ph.polyline(toPoints(l)); }); }
+void ppolymarker3(const Ppoint_list3* l) { edit(Pfn_polymarker3, [&](Phigs& ph) { ph.polymarker3(toPoints(l)); }); }
+void ppolymarker(const Ppoint_list* l) { edit(Pfn_polymarker, [&](Phigs& ph) { ph.polymarker(toPoints(l)); }); }
+void pfill_area3(const Ppoint_list3* l) { edit(Pfn_fill_area3, [&](Phigs& ph) { ph.fillArea3(toPoints(l)); }); }
+void pfill_area(const Ppoint_list* l) { edit(Pfn_fill_area, [&](Phigs& ph) { ph.fillArea(toPoints(l)); }); }
+void pfill_area_set3(const Ppoint_list_list3* l) {
+  edit(Pfn_fill_area_set3, [&](Phigs& ph) { ph.fillAreaSet3(toSets<Ppoint_list_list3, Point3>(l)); });
+}
+void pfill_area_set(const Ppoint_list_list* l) {
+  edit(Pfn_fill_area_set, [&](Phigs& ph) { ph.fillAreaSet(toSets<Ppoint_list_list, Point2>(l)); });
+}
+void ptext3(const Ppoint3* pos, const Pvec3 dir[2], const char* s) {
+  edit(Pfn_text3, [&](Phigs& ph) {
+    if (!pos || !dir) throw BadList{};
+    ph.text3(toPoint(*pos), {toVector(dir[0]), toVector(dir[1])}, toText(s));
+  });
+}
+void ptext(const Ppoint* pos, const char* s) {
+  edit(Pfn_text, [&](Phigs& ph) {
+    if (!pos) throw BadList{};
+    ph.text(toPoint(*pos), toText(s));
+  });
+}
+void panno_text_rel3(const Ppoint3* ref, const Pvec3* offset, const char* s) {
+  edit(Pfn_anno_text_rel3, [&](Phigs& ph) {
+    if (!ref || !offset) throw BadList{};
+    ph.annotationTextRelative3(toPoint(*ref), toVector(*offset), toText(s));
+  });
+}
+void panno_text_rel(const Ppoint* ref, const Pvec* offset, const char* s) {
+  edit(Pfn_anno_text_rel, [&](Phigs& ph) {
+    if (!ref || !offset) throw BadList{};
+    ph.annotationTextRelative(toPoint(*ref), toVector(*offset), toText(s));
+  });
+}
+
+void pset_line_colr_ind(Pint v) { call(Pfn_set_line_colr_ind, [&](Phigs& ph) { ph.setPolylineColourIndex(v); }); }
+void pset_linetype(Pint v) { call(Pfn_set_linetype, [&](Phigs& ph) { ph.setLinetype(v); }); }
+void pset_linewidth(Pfloat v) { call(Pfn_set_linewidth, [&](Phigs& ph) { ph.setLinewidthScaleFactor(v); }); }
+void pset_marker_colr_ind(Pint v) { call(Pfn_set_marker_colr_ind, [&](Phigs& ph) { ph.setPolymarkerColourIndex(v); }); }
+void pset_marker_type(Pint v) { call(Pfn_set_marker_type, [&](Phigs& ph) { ph.setMarkerType(v); }); }
+void pset_marker_size(Pfloat v) { call(Pfn_set_marker_size, [&](Phigs& ph) { ph.setMarkerSizeScaleFactor(v); }); }
+void pset_int_colr_ind(Pint v) { call(Pfn_set_int_colr_ind, [&](Phigs& ph) { ph.setInteriorColourIndex(v); }); }
+void pset_int_style(Pint_style v) {
+  call(Pfn_set_int_style, [&](Phigs& ph) { ph.setInteriorStyle(static_cast<InteriorStyle>(v)); });
+}
+void pset_int_style_ind(Pint v) { call(Pfn_set_int_style_ind, [&](Phigs& ph) { ph.setInteriorStyleIndex(v); }); }
+void pset_pat_size(const Pfloat_size* size) {
+  edit(Pfn_set_pat_size, [&](Phigs& ph) {
+    if (!size) throw BadList{};
+    ph.setPatternSize({size->size_x, size->size_y});
+  });
+}
+void pset_pat_ref_point(const Ppoint* p) {
+  edit(Pfn_set_pat_ref_point, [&](Phigs& ph) {
+    if (!p) throw BadList{};
+    ph.setPatternReferencePoint(toPoint(*p));
+  });
+}
+void pset_pat_ref_point_vecs(const Ppoint3* p, const Pvec3 v[2]) {
+  edit(Pfn_set_pat_ref_point_vecs, [&](Phigs& ph) {
+    if (!p || !v) throw BadList{};
+    ph.setPatternReferencePointAndVectors(toPoint(*p), {toVector(v[0]), toVector(v[1])});
+  });
+}
+void pset_edge_colr_ind(Pint v) { call(Pfn_set_edge_colr_ind, [&](Phigs& ph) { ph.setEdgeColourIndex(v); }); }
+void pset_edge_flag(Pedge_flag v) { call(Pfn_set_edge_flag, [&](Phigs& ph) { ph.setEdgeFlag(static_cast<EdgeFlag>(v)); }); }
+void pset_edgetype(Pint v) { call(Pfn_set_edgetype, [&](Phigs& ph) { ph.setEdgetype(v); }); }
+void pset_edgewidth(Pfloat v) { call(Pfn_set_edgewidth, [&](Phigs& ph) { ph.setEdgewidthScaleFactor(v); }); }
+void pset_text_colr_ind(Pint v) { call(Pfn_set_text_colr_ind, [&](Phigs& ph) { ph.setTextColourIndex(v); }); }
+void pset_char_ht(Pfloat v) { call(Pfn_set_char_ht, [&](Phigs& ph) { ph.setCharacterHeight(v); }); }
+void pset_char_up_vec(const Pvec* v) {
+  edit(Pfn_set_char_up_vec, [&](Phigs& ph) {
+    if (!v) throw BadList{};
+    ph.setCharacterUpVector(toVector(*v));
+  });
+}
+void pset_text_path(Ptext_path v) { call(Pfn_set_text_path, [&](Phigs& ph) { ph.setTextPath(static_cast<TextPath>(v)); }); }
+void pset_text_font(Pint v) { call(Pfn_set_text_font, [&](Phigs& ph) { ph.setTextFont(v); }); }
+void pset_text_prec(Ptext_prec v) {
+  call(Pfn_set_text_prec, [&](Phigs& ph) { ph.setTextPrecision(static_cast<TextPrecision>(v)); });
+}
+void pset_char_expan(Pfloat v) { call(Pfn_set_char_expan, [&](Phigs& ph) { ph.setCharacterExpansionFactor(v); }); }
+void pset_char_space(Pfloat v) { call(Pfn_set_char_space, [&](Phigs& ph) { ph.setCharacterSpacing(v); }); }
+void pset_text_align(const Ptext_align* a) {
+  edit(Pfn_set_text_align, [&](Phigs& ph) {
+    if (!a) throw BadList{};
+    ph.setTextAlignment({static_cast<HorizontalAlignment>(a->hor), static_cast<VerticalAlignment>(a->vert)});
+  });
+}
+void pset_anno_char_ht(Pfloat v) {
+  call(Pfn_set_anno_char_ht, [&](Phigs& ph) { ph.setAnnotationTextCharacterHeight(v); });
+}
+void pset_anno_char_up_vec(const Pvec* v) {
+  edit(Pfn_set_anno_char_up_vec, [&](Phigs& ph) {
+    if (!v) throw BadList{};
+    ph.setAnnotationTextCharacterUpVector(toVector(*v));
+  });
+}
+void pset_anno_path(Ptext_path v) {
+  call(Pfn_set_anno_path, [&](Phigs& ph) { ph.setAnnotationTextPath(static_cast<TextPath>(v)); });
+}
+void pset_anno_align(const Ptext_align* a) {
+  edit(Pfn_set_anno_align, [&](Phigs& ph) {
+    if (!a) throw BadList{};
+    ph.setAnnotationTextAlignment({static_cast<HorizontalAlignment>(a->hor), static_cast<VerticalAlignment>(a->vert)});
+  });
+}
+void pset_anno_style(Pint v) { call(Pfn_set_anno_style, [&](Phigs& ph) { ph.setAnnotationStyle(v); }); }
+void padd_names_set(const Pint_list* set) { edit(Pfn_add_names_set, [&](Phigs& ph) { ph.addNamesToSet(toInts(set)); }); }
+void premove_names_set(const Pint_list* set) {
+  edit(Pfn_remove_names_set, [&](Phigs& ph) { ph.removeNamesFromSet(toInts(set)); });
+}
+void pset_pick_id(Pint v) { call(Pfn_set_pick_id, [&](Phigs& ph) { ph.setPickIdentifier(v); }); }
+void pset_view_ind(Pint v) { call(Pfn_set_view_ind, [&](Phigs& ph) { ph.setViewIndex(v); }); }
+
+// ---- Utilities
+
+void ptranslate3(const Pvec3* v, Pint* error_ind, Pmatrix3 out) {
+  utility(error_ind, [&] {
+    fromMatrix4(translate3(toVector(*v)), out);
+    return ErrorCode::None;
+  });
+}
+void ptranslate(const Pvec* v, Pint* error_ind, Pmatrix out) {
+  utility(error_ind, [&] {
+    fromMatrix3(translate(toVector(*v)), out);
+    return ErrorCode::None;
+  });
+}
+void pscale3(const Pvec3* v, Pint* error_ind, Pmatrix3 out) {
+  utility(error_ind, [&] {
+    fromMatrix4(scale3(toVector(*v)), out);
+    return ErrorCode::None;
+  });
+}
+void pscale(const Pvec* v, Pint* error_ind, Pmatrix out) {
+  utility(error_ind, [&] {
+    fromMatrix3(scale(toVector(*v)), out);
+    return ErrorCode::None;
+  });
+}
+void protate_x(Pfloat a, Pint* error_ind, Pmatrix3 out) {
+  utility(error_ind, [&] {
+    fromMatrix4(rotateX(a), out);
+    return ErrorCode::None;
+  });
+}
+void protate_y(Pfloat a, Pint* error_ind, Pmatrix3 out) {
+  utility(error_ind, [&] {
+    fromMatrix4(rotateY(a), out);
+    return ErrorCode::None;
+  });
+}
+void protate_z(Pfloat a, Pint* error_ind, Pmatrix3 out) {
+  utility(error_ind, [&] {
+    fromMatrix4(rotateZ(a), out);
+    return ErrorCode::None;
+  });
+}
+void protate(Pfloat a, Pint* error_ind, Pmatrix out) {
+  utility(error_ind, [&] {
+    fromMatrix3(rotate(a), out);
+    return ErrorCode::None;
+  });
+}
+void pcompose_matrix3(Pmatrix3 a, Pmatrix3 b, Pint* error_ind, Pmatrix3 result) {
+  utility(error_ind, [&] {
+    fromMatrix4(composeMatrix3(toMatrix4(a), toMatrix4(b)), result);
+    return ErrorCode::None;
+  });
+}
+void pcompose_matrix(Pmatrix a, Pmatrix b, Pint* error_ind, Pmatrix result) {
+  utility(error_ind, [&] {
+    fromMatrix3(composeMatrix(toMatrix3(a), toMatrix3(b)), result);
+    return ErrorCode::None;
+  });
+}
+void pbuild_tran_matrix3(const Ppoint3* pt, const Pvec3* shift, Pfloat x, Pfloat y, Pfloat z,
+                         const Pvec3* scale, Pint* error_ind, Pmatrix3 out) {
+  utility(error_ind, [&] {
+    fromMatrix4(buildTransformationMatrix3(toPoint(*pt), toVector(*shift), x, y, z, toVector(*scale)), out);
+    return ErrorCode::None;
+  });
+}
+void pbuild_tran_matrix(const Ppoint* pt, const Pvec* shift, Pfloat angle, const Pvec* scale,
+                        Pint* error_ind, Pmatrix out) {
+  utility(error_ind, [&] {
+    fromMatrix3(buildTransformationMatrix(toPoint(*pt), toVector(*shift), angle, toVector(*scale)), out);
+    return ErrorCode::None;
+  });
+}
+void pcompose_tran_matrix3(Pmatrix3 m, const Ppoint3* pt, const Pvec3* shift, Pfloat x, Pfloat y,
+                           Pfloat z, const Pvec3* scale, Pint* error_ind, Pmatrix3 result) {
+  utility(error_ind, [&] {
+    fromMatrix4(composeTransformationMatrix3(toMatrix4(m), toPoint(*pt), toVector(*shift), x, y, z, toVector(*scale)),
+                result);
+    return ErrorCode::None;
+  });
+}
+void pcompose_tran_matrix(Pmatrix m, const Ppoint* pt, const Pvec* shift, Pfloat angle,
+                          const Pvec* scale, Pint* error_ind, Pmatrix result) {
+  utility(error_ind, [&] {
+    fromMatrix3(composeTransformationMatrix(toMatrix3(m), toPoint(*pt), toVector(*shift), angle, toVector(*scale)),
+                result);
+    return ErrorCode::None;
+  });
+}
+void ptran_point3(const Ppoint3* p, Pmatrix3 m, Pint* error_ind, Ppoint3* result) {
+  utility(error_ind, [&] {
+    const Result<Point3> r = transformPoint3(toPoint(*p), toMatrix4(m));
+    if (r) *result = toC(r.value);
+    return r.error;
+  });
+}
+void ptran_point(const Ppoint* p, Pmatrix m, Pint* error_ind, Ppoint* result) {
+  utility(error_ind, [&] {
+    const Result<Point2> r = transformPoint(toPoint(*p), toMatrix3(m));
+    if (r) *result = toC(r.value);
+    return r.error;
+  });
+}
+void peval_view_ori_matrix3(const Ppoint3* vrp, const Pvec3* vpn, const Pvec3* vup, Pint* error_ind,
+                            Pmatrix3 out) {
+  utility(error_ind, [&] {
+    const Result<Matrix4> r = evaluateViewOrientationMatrix3(toPoint(*vrp), toVector(*vpn), toVector(*vup));
+    if (r) fromMatrix4(r.value, out);
+    return r.error;
+  });
+}
+void peval_view_map_matrix3(const Pview_map3* map, Pint* error_ind, Pmatrix3 out) {
+  utility(error_ind, [&] {
+    ViewMapping3 m;
+    m.umin = map->win.x_min;
+    m.umax = map->win.x_max;
+    m.vmin = map->win.y_min;
+    m.vmax = map->win.y_max;
+    m.projectionViewport = toLimit(map->proj_vp);
+    m.projection = map->proj_type == PTYPE_PERSPECT ? ProjectionType::Perspective : ProjectionType::Parallel;
+    if (map->proj_type != PTYPE_PARAL && map->proj_type != PTYPE_PERSPECT) return ErrorCode::EnumerationOutOfRange;
+    m.projectionReferencePoint = toPoint(map->proj_ref_point);
+    m.viewPlaneDistance = map->view_plane;
+    m.backPlaneDistance = map->back_plane;
+    m.frontPlaneDistance = map->front_plane;
+    const Result<Matrix4> r = evaluateViewMappingMatrix3(m);
+    if (r) fromMatrix4(r.value, out);
+    return r.error;
+  });
+}
+
+// ---- Stores
+
+void pcreate_store(Pint* error_ind, Pstore* store) {
+  utility(error_ind, [&] {
+    if (!store) return ErrorCode::StorageOverflow;
+    auto created = std::make_unique<Store>();
+    state().stores.insert(created.get());
+    *store = created.release();
+    return ErrorCode::None;
+  });
+}
+
+void pdel_store(Pstore store) {
+  Store* s = liveStore(store);
+  if (!s) return;
+  state().stores.erase(s);
+  delete s;
+}
+
+// ---- Inquiries
+
+void pinq_edit_mode(Pint* error_ind, Pedit_mode* edit_mode) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    if (edit_mode) *edit_mode = static_cast<Pedit_mode>(ph.inquireEditMode());
+    return ErrorCode::None;
+  });
+}
+
+void pinq_open_struct(Pint* error_ind, Popen_struct_status* status, Pint* struct_id) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    const auto open = ph.inquireOpenStructure();
+    if (status) *status = open ? PSTRUCT_OPEN : PSTRUCT_NONE;
+    if (open && struct_id) *struct_id = toInt(*open);
+    return ErrorCode::None;
+  });
+}
+
+void pinq_elem_ptr(Pint* error_ind, Pint* elem_ptr_value) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    const Inquiry<int> r = ph.inquireElementPointer();
+    if (r && elem_ptr_value) *elem_ptr_value = r.value;
+    return r.error;
+  });
+}
+
+void pinq_struct_status(Pint struct_id, Pint* error_ind, Pstruct_status* status) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    if (status) *status = static_cast<Pstruct_status>(ph.inquireStructureStatus(sid(struct_id)));
+    return ErrorCode::None;
+  });
+}
+
+void pinq_struct_ids(Pint num_elems_appl_list, Pint start_ind, Pint* error_ind, Pint_list* struct_ids,
+                     Pint* num_elems_impl_list) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    const std::vector<StructureId> ids = ph.inquireStructureIdentifiers();
+    Pint* out = struct_ids ? struct_ids->ints : nullptr;
+    const ErrorCode e = copyRange(ids, num_elems_appl_list, start_ind, out, num_elems_impl_list,
+                                  [](StructureId id) { return toInt(id); });
+    if (struct_ids) {
+      const long long left = static_cast<long long>(ids.size()) - start_ind;
+      struct_ids->num_ints = e == ErrorCode::None && out && num_elems_appl_list > 0 && left > 0
+                                 ? static_cast<Pint>(std::min<long long>(num_elems_appl_list, left))
+                                 : 0;
+    }
+    return e;
+  });
+}
+
+}  // extern "C"
+
+namespace {
+/// INQUIRE (CURRENT) ELEMENT TYPE AND SIZE from an element inquiry's result.
+ErrorCode typeAndSize(const Inquiry<std::optional<Element>>& r, Pelem_type* type, size_t* size) {
+  if (!r) return r.error;
+  if (type) *type = r.value ? toC(typeOf(*r.value)) : PELEM_NIL;
+  if (size) *size = r.value ? contentSize(*r.value) : 0;
+  return ErrorCode::None;
+}
+ErrorCode content(const Inquiry<std::optional<Element>>& r, Pstore store, Pelem_data** data) {
+  Store* s = liveStore(store);
+  if (!s) return static_cast<ErrorCode>(2203);  // the binding's "error while allocating a Store"
+  if (!r) return r.error;
+  if (!r.value) {  // NIL: no content
+    s->reset();
+    if (data) *data = nullptr;
+    return ErrorCode::None;
+  }
+  Pelem_data* d = writeContent(*s, *r.value);
+  if (data) *data = d;
+  return ErrorCode::None;
+}
+}  // namespace
+
+extern "C" {
+
+void pinq_elem_type_size(Pint struct_id, Pint elem_num, Pint* error_ind, Pelem_type* elem_type, size_t* elem_size) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    return typeAndSize(ph.inquireElementContent(sid(struct_id), elem_num), elem_type, elem_size);
+  });
+}
+
+void pinq_cur_elem_type_size(Pint* error_ind, Pelem_type* elem_type, size_t* elem_size) {
+  inquire(error_ind, [&](const Phigs& ph) { return typeAndSize(ph.inquireCurrentElementContent(), elem_type, elem_size); });
+}
+
+void pinq_elem_content(Pint struct_id, Pint elem_num, Pstore store, Pint* error_ind, Pelem_data** elem_data) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    return content(ph.inquireElementContent(sid(struct_id), elem_num), store, elem_data);
+  });
+}
+
+void pinq_cur_elem_content(Pstore store, Pint* error_ind, Pelem_data** elem_data) {
+  inquire(error_ind, [&](const Phigs& ph) { return content(ph.inquireCurrentElementContent(), store, elem_data); });
+}
+
+}  // extern "C"
+
+namespace {
+template <class Inquire>
+void paths(Pstore store, Pint* error_ind, Pelem_ref_list_list** out, Inquire&& inquiry) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    Store* s = liveStore(store);
+    if (!s) return static_cast<ErrorCode>(2203);
+    const Inquiry<std::vector<Path>> r = inquiry(ph);
+    if (!r) return r.error;
+    Pelem_ref_list_list* list = writePaths(*s, r.value);
+    if (out) *out = list;
+    return ErrorCode::None;
+  });
+}
+}  // namespace
+
+extern "C" {
+
+void pinq_paths_ances(Pint struct_id, Ppath_order order, Pint depth, Pstore store, Pint* error_ind,
+                      Pelem_ref_list_list** p) {
+  paths(store, error_ind, p, [&](const Phigs& ph) {
+    return ph.inquirePathsToAncestors(sid(struct_id), static_cast<PathOrder>(order), depth);
+  });
+}
+
+void pinq_paths_descs(Pint struct_id, Ppath_order order, Pint depth, Pstore store, Pint* error_ind,
+                      Pelem_ref_list_list** p) {
+  paths(store, error_ind, p, [&](const Phigs& ph) {
+    return ph.inquirePathsToDescendants(sid(struct_id), static_cast<PathOrder>(order), depth);
+  });
+}
+
+void pelem_search(Pint struct_id, Pint start_elem, Psearch_dir dir, const Pelem_type_list* incl,
+                  const Pelem_type_list* excl, Pint* error_ind, Psearch_status* status, Pint* found_elem) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    if (dir != PDIR_BACKWARD && dir != PDIR_FORWARD) return ErrorCode::EnumerationOutOfRange;
+    auto types = [](const Pelem_type_list* list, std::vector<ElementType>& out) {
+      if (!list) return true;
+      if (list->num_elem_types < 0 || (list->num_elem_types > 0 && !list->elem_types)) return false;
+      for (int i = 0; i < list->num_elem_types; ++i) {
+        const int t = list->elem_types[i];
+        if (t < PELEM_ALL || t >= PELEM_NUM_EL_TYPES) return false;
+        // Types the library never creates match nothing: they are left out of the list.
+        if (const auto cpp = toCpp(t)) out.push_back(*cpp);
+      }
+      return true;
+    };
+    std::vector<ElementType> include, exclude;
+    if (!types(incl, include) || !types(excl, exclude)) return ErrorCode::EnumerationOutOfRange;
+    const Inquiry<SearchResult> r =
+        ph.elementSearch(sid(struct_id), start_elem, static_cast<SearchDirection>(dir), include, exclude);
+    if (!r) return r.error;
+    if (status) *status = r.value ? PSEARCH_STATUS_SUCCESS : PSEARCH_STATUS_FAILURE;
+    if (r.value && found_elem) *found_elem = *r.value;
+    return ErrorCode::None;
+  });
+}
+
+void pinq_posted_structs(Pint ws_id, Pint num_elems_appl_list, Pint start_ind, Pint* error_ind,
+                         Pposted_struct_list* list, Pint* num_elems_impl_list) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    const Inquiry<std::vector<PostedStructure>> r = ph.inquirePostedStructures(wid(ws_id));
+    if (!r) return r.error;
+    Pposted_struct* out = list ? list->postings : nullptr;
+    const ErrorCode e = copyRange(r.value, num_elems_appl_list, start_ind, out, num_elems_impl_list,
+                                  [](const PostedStructure& p) {
+                                    return Pposted_struct{toInt(p.structure), static_cast<Pfloat>(p.priority)};
+                                  });
+    if (list) {
+      const long long left = static_cast<long long>(r.value.size()) - start_ind;
+      list->num_postings = e == ErrorCode::None && out && num_elems_appl_list > 0 && left > 0
+                               ? static_cast<Pint>(std::min<long long>(num_elems_appl_list, left))
+                               : 0;
+    }
+    return e;
+  });
+}
+
+}  // extern "C"
+
+namespace {
+ErrorCode intRange(const std::vector<WorkstationId>& all, Pint capacity, Pint start, Pint_list* list, Pint* total) {
+  Pint* out = list ? list->ints : nullptr;
+  const ErrorCode e = copyRange(all, capacity, start, out, total, [](WorkstationId id) { return toInt(id); });
+  if (list) {
+    const long long left = static_cast<long long>(all.size()) - start;
+    list->num_ints = e == ErrorCode::None && out && capacity > 0 && left > 0
+                         ? static_cast<Pint>(std::min<long long>(capacity, left))
+                         : 0;
+  }
+  return e;
+}
+}  // namespace
+
+extern "C" {
+
+void pinq_wss_posted(Pint struct_id, Pint num_elems_appl_list, Pint start_ind, Pint* error_ind, Pint_list* ws,
+                     Pint* num_elems_impl_list) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    const Inquiry<std::vector<WorkstationId>> r = ph.inquireSetOfWorkstationsToWhichPosted(sid(struct_id));
+    if (!r) return r.error;
+    return intRange(r.value, num_elems_appl_list, start_ind, ws, num_elems_impl_list);
+  });
+}
+
+void pinq_open_wss(Pint num_elems_appl_list, Pint start_ind, Pint* error_ind, Pint_list* open_ws_ids,
+                   Pint* num_elems_impl_list) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    return intRange(ph.inquireOpenWorkstations(), num_elems_appl_list, start_ind, open_ws_ids, num_elems_impl_list);
+  });
+}
+
+void pinq_colr_rep(Pint ws_id, Pint colr_ind, Pinq_type type, Pint* error_ind, Pcolr_rep* colr_rep) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    if (type != PINQ_SET && type != PINQ_REALIZED) return ErrorCode::EnumerationOutOfRange;
+    const Inquiry<Colour> r = ph.inquireColourRepresentation(wid(ws_id), colr_ind);
+    if (!r) return r.error;
+    if (type == PINQ_SET && !ph.workstation(wid(ws_id))->colourTable().contains(colr_ind))
+      return ErrorCode::RepresentationNotDefined;
+    if (colr_rep) {
+      colr_rep->rgb.red = static_cast<Pfloat>(r.value.red);
+      colr_rep->rgb.green = static_cast<Pfloat>(r.value.green);
+      colr_rep->rgb.blue = static_cast<Pfloat>(r.value.blue);
+    }
+    return ErrorCode::None;
+  });
+}
+
+}  // extern "C"

@@ -1,0 +1,572 @@
+// The ISO C binding called from C++: layouts, the matrix convention, errors through the
+// handler (state unchanged), stores, the list conventions, and no exception crossing.
+#include <phigs/phigs.h>
+
+#include "session.hpp"
+
+#include <phigs/phigs.hpp>
+#include <phigs/trace.hpp>
+
+#include <gtest/gtest.h>
+
+#include <cstddef>
+#include <cstdio>
+#include <fstream>
+#include <new>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace {
+
+struct Reported {
+  Pint error;
+  Pint function;
+};
+std::vector<Reported> reported;
+
+void recordError(Pint error, Pint function, const char*) { reported.push_back({error, function}); }
+
+class CBinding : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    reported.clear();
+    pset_err_hand(recordError, nullptr);
+    popen_phigs(nullptr, PDEF_MEM_SIZE);
+    ASSERT_NE(phigs::c::session(), nullptr);
+  }
+  void TearDown() override {
+    Pstruct_st st;
+    pinq_struct_st(&st);
+    if (st == PSTRUCT_ST_STOP) pclose_struct();
+    for (phigs::WorkstationId ws : phigs::c::session()->inquireOpenWorkstations()) pclose_ws(phigs::toInt(ws));
+    pclose_phigs();
+    pset_err_hand(nullptr, nullptr);
+  }
+  static phigs::Phigs& ph() { return *phigs::c::session(); }
+  static const phigs::Structure& structure(int id) { return *ph().store().find(phigs::StructureId{id}); }
+};
+
+Ppoint3 p3(float x, float y, float z) { return {x, y, z}; }
+
+TEST(CBindingTypes, LayoutsAreTheBindingsFloatsAndInts) {
+  static_assert(std::is_same_v<Pint, int>);
+  static_assert(std::is_same_v<Pfloat, float>);
+  EXPECT_EQ(sizeof(Pmatrix3), 16 * sizeof(float));
+  EXPECT_EQ(sizeof(Pmatrix), 9 * sizeof(float));
+  EXPECT_EQ(sizeof(Ppoint3), 3 * sizeof(float));
+  EXPECT_EQ(sizeof(Ppoint), 2 * sizeof(float));
+  EXPECT_EQ(sizeof(Pvec3), 3 * sizeof(float));
+  EXPECT_EQ(offsetof(Ppoint3, z), 2 * sizeof(float));
+  EXPECT_EQ(offsetof(Pvec3, delta_z), 2 * sizeof(float));
+  EXPECT_EQ(offsetof(Ppoint_list3, points), sizeof(void*));  // count, then the pointer
+  EXPECT_EQ(offsetof(Pelem_ref, elem_pos), sizeof(int));
+  EXPECT_EQ(offsetof(Plimit3, z_max), 5 * sizeof(float));
+  EXPECT_EQ(static_cast<int>(PTYPE_PRECONCAT), 0);
+  EXPECT_EQ(static_cast<int>(PTYPE_POSTCONCAT), 1);
+  EXPECT_EQ(static_cast<int>(PTYPE_REPLACE), 2);
+  EXPECT_EQ(static_cast<int>(PELEM_POLYLINE3), 2);
+  EXPECT_EQ(static_cast<int>(PELEM_LOCAL_MODEL_TRAN3), 57);
+  EXPECT_EQ(static_cast<int>(PELEM_EXEC_STRUCT), 66);
+  EXPECT_EQ(static_cast<int>(PELEM_PICK_ID), 70);
+  EXPECT_EQ(phigs_ws_type_x_tool, PHIGS_WS_TYPE_WINDOW);
+  EXPECT_EQ(phigs_ws_type_x_drawable, PHIGS_WS_TYPE_WINDOW);
+}
+
+TEST(CBindingMatrix, Pmatrix3IsRowColumnWithColumnVectors) {
+  Pint error = -1;
+  Pmatrix3 m;
+  const Pvec3 shift{1, 2, 3};
+  ptranslate3(&shift, &error, m);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(m[0][3], 1.0f);
+  EXPECT_EQ(m[1][3], 2.0f);
+  EXPECT_EQ(m[2][3], 3.0f);
+  EXPECT_EQ(m[3][0], 0.0f);
+  EXPECT_EQ(m[3][3], 1.0f);
+  const Ppoint3 origin{0, 0, 0};
+  Ppoint3 moved{};
+  ptran_point3(&origin, m, &error, &moved);  // p' = M.p
+  EXPECT_EQ(error, 0);
+  EXPECT_FLOAT_EQ(moved.x, 1);
+  EXPECT_FLOAT_EQ(moved.y, 2);
+  EXPECT_FLOAT_EQ(moved.z, 3);
+}
+
+TEST(CBindingMatrix, ComposeAppliesTheSecondMatrixFirst) {
+  Pint error = -1;
+  Pmatrix3 t, r, tr;
+  const Pvec3 shift{1, 0, 0};
+  ptranslate3(&shift, &error, t);
+  protate_z(static_cast<Pfloat>(3.14159265358979 / 2), &error, r);
+  pcompose_matrix3(t, r, &error, tr);  // T.R: rotate, then translate
+  const Ppoint3 x{1, 0, 0};
+  Ppoint3 out{};
+  ptran_point3(&x, tr, &error, &out);
+  EXPECT_EQ(error, 0);
+  EXPECT_NEAR(out.x, 1, 1e-6);
+  EXPECT_NEAR(out.y, 1, 1e-6);
+}
+
+TEST(CBindingMatrix, TransformPointAtInfinityIsErrorMinus101) {
+  Pmatrix3 m = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 0}};
+  const Ppoint3 p{1, 1, 1};
+  Ppoint3 out{7, 7, 7};
+  Pint error = 0;
+  ptran_point3(&p, m, &error, &out);
+  EXPECT_EQ(error, -101);
+  EXPECT_EQ(out.x, 7.0f);  // unchanged
+}
+
+TEST(CBindingMatrix, ViewOrientationErrorsAreReturnedNotReported) {
+  reported.clear();
+  const Ppoint3 vrp{0, 0, 0};
+  const Pvec3 zero{0, 0, 0}, up{0, 1, 0};
+  Pmatrix3 m;
+  Pint error = 0;
+  peval_view_ori_matrix3(&vrp, &zero, &up, &error, m);
+  EXPECT_EQ(error, 159);
+  EXPECT_TRUE(reported.empty());
+}
+
+TEST_F(CBinding, LocalTransformationReachesTheStoreRowForRow) {
+  Pmatrix3 m = {{1, 0, 0, 5}, {0, 1, 0, 6}, {0, 0, 1, 7}, {0, 0, 0, 1}};
+  popen_struct(1);
+  pset_local_tran3(m, PTYPE_POSTCONCAT);
+  pclose_struct();
+  ASSERT_TRUE(reported.empty());
+  const auto& e = std::get<phigs::SetLocalTransformation3>(structure(1).elements().at(0));
+  EXPECT_EQ(phigs::entry(e.matrix, 0, 3), 5.0);
+  EXPECT_EQ(phigs::entry(e.matrix, 2, 3), 7.0);
+  EXPECT_EQ(e.compose, phigs::ComposeType::Postconcatenate);
+}
+
+TEST_F(CBinding, OpenStructureWhileOneIsOpenReportsSixAndChangesNothing) {
+  popen_struct(1);
+  plabel(10);
+  pset_elem_ptr(0);
+  popen_struct(2);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 6);
+  EXPECT_EQ(reported[0].function, Pfn_open_struct);
+  Pint error = -1, id = 0, ep = -1;
+  Popen_struct_status status;
+  pinq_open_struct(&error, &status, &id);
+  EXPECT_EQ(status, PSTRUCT_OPEN);
+  EXPECT_EQ(id, 1);
+  pinq_elem_ptr(&error, &ep);
+  EXPECT_EQ(ep, 0);
+  Pstruct_status exists;
+  pinq_struct_status(2, &error, &exists);
+  EXPECT_EQ(exists, PSTRUCT_STATUS_NON_EXISTENT);
+}
+
+TEST_F(CBinding, ElementFunctionsWithoutAnOpenStructureReportFive) {
+  ppolyline3(nullptr);  // the state is checked... after the list: a NULL list is -200
+  Ppoint3 pts[2] = {p3(0, 0, 0), p3(1, 1, 0)};
+  const Ppoint_list3 list{2, pts};
+  reported.clear();
+  ppolyline3(&list);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 5);
+  EXPECT_EQ(reported[0].function, Pfn_polyline3);
+}
+
+TEST_F(CBinding, ComposeTypeOutOfRangeReports2202AndAddsNothing) {
+  Pmatrix3 m = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  popen_struct(1);
+  pset_local_tran3(m, static_cast<Pcompose_type>(7));
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 2202);
+  EXPECT_EQ(reported[0].function, Pfn_set_local_tran3);
+  EXPECT_EQ(structure(1).size(), 0u);
+}
+
+TEST_F(CBinding, MalformedListsReportMinus200AndAddNothing) {
+  popen_struct(1);
+  const Ppoint_list3 negative{-1, nullptr};
+  ppolyline3(&negative);
+  const Ppoint_list3 missing{3, nullptr};
+  pfill_area3(&missing);
+  const Pint_list names{2, nullptr};
+  padd_names_set(&names);
+  ptext(nullptr, "x");
+  ASSERT_EQ(reported.size(), 4u);
+  for (const Reported& r : reported) EXPECT_EQ(r.error, PHIGS_ERR_BAD_LIST);
+  EXPECT_EQ(reported[1].function, Pfn_fill_area3);
+  EXPECT_EQ(structure(1).size(), 0u);
+}
+
+TEST_F(CBinding, ErrorHandlingModeOffSilencesTheHandler) {
+  pset_err_hand_mode(PERR_OFF);
+  pclose_struct();  // error 5
+  EXPECT_TRUE(reported.empty());
+  Pint error = -1;
+  Perr_mode mode;
+  pinq_err_hand_mode(&error, &mode);
+  EXPECT_EQ(mode, PERR_OFF);
+  pset_err_hand_mode(PERR_ON);
+  pclose_struct();
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 5);
+}
+
+TEST_F(CBinding, SetErrorHandlerReturnsThePreviousOne) {
+  Perr_hand_func old = nullptr;
+  pset_err_hand(perr_hand, &old);
+  EXPECT_EQ(old, &recordError);
+  pset_err_hand(recordError, &old);
+  EXPECT_EQ(old, &perr_hand);
+}
+
+TEST(CBindingErrors, FunctionsBeforeOpenPhigsReportTwo) {
+  reported.clear();
+  pset_err_hand(recordError, nullptr);
+  popen_struct(1);
+  Pint error = 0, ep = 0;
+  pinq_elem_ptr(&error, &ep);
+  pset_err_hand(nullptr, nullptr);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 2);
+  EXPECT_EQ(reported[0].function, Pfn_open_struct);
+  EXPECT_EQ(error, 2);  // inquiries: in error_ind
+  Psys_st st;
+  pinq_sys_st(&st);
+  EXPECT_EQ(st, PSYS_ST_PHCL);
+}
+
+TEST(CBindingErrors, OpenPhigsTwiceReportsOneAndCloseWithAStructureOpenReportsFour) {
+  reported.clear();
+  pset_err_hand(recordError, nullptr);
+  popen_phigs(nullptr, PDEF_MEM_SIZE);
+  popen_phigs(nullptr, PDEF_MEM_SIZE);
+  popen_struct(3);
+  pclose_phigs();
+  Psys_st st;
+  pinq_sys_st(&st);
+  EXPECT_EQ(st, PSYS_ST_PHOP);  // the failed CLOSE PHIGS changed nothing
+  pclose_struct();
+  pclose_phigs();
+  pinq_sys_st(&st);
+  EXPECT_EQ(st, PSYS_ST_PHCL);
+  pset_err_hand(nullptr, nullptr);
+  ASSERT_EQ(reported.size(), 2u);
+  EXPECT_EQ(reported[0].error, 1);
+  EXPECT_EQ(reported[0].function, Pfn_open_phigs);
+  EXPECT_EQ(reported[1].error, 4);
+  EXPECT_EQ(reported[1].function, Pfn_close_phigs);
+}
+
+TEST(CBindingErrors, TheDefaultHandlerLogsToTheErrorFile) {
+  const std::string path = ::testing::TempDir() + "phigs_c_errors.log";
+  std::remove(path.c_str());
+  pset_err_hand(nullptr, nullptr);
+  popen_phigs(path.c_str(), PDEF_MEM_SIZE);
+  pclose_struct();
+  pexec_struct(-1);
+  pclose_phigs();
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(),
+            "PHIGS error 5 in CLOSE STRUCTURE: Ignoring function, function requires state (PHOP, *, STOP, *)\n"
+            "PHIGS error 5 in EXECUTE STRUCTURE: Ignoring function, function requires state (PHOP, *, STOP, *)\n");
+}
+
+// ---- No exception crosses the binding
+
+class ThrowingWorkstation : public phigs::Workstation {
+ public:
+  ThrowingWorkstation(phigs::WorkstationId id, bool outOfMemory)
+      : Workstation(id, "throwing"), outOfMemory_(outOfMemory) {}
+  void update(const phigs::Phigs&) override {
+    if (outOfMemory_) throw std::bad_alloc();
+    throw std::runtime_error("device failure");
+  }
+  void close(const phigs::Phigs&) override {}
+
+ private:
+  bool outOfMemory_;
+};
+
+TEST_F(CBinding, OutOfMemoryInsideAFunctionIsError900NotAnException) {
+  ph().registerWorkstationType("unknown type 77", [](phigs::WorkstationId id, const std::string&) {
+    return std::make_unique<ThrowingWorkstation>(id, true);
+  });
+  popen_ws(1, nullptr, 77);
+  ASSERT_TRUE(reported.empty());
+  EXPECT_NO_THROW(pupd_ws(1, PFLAG_PERFORM));
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 900);
+  EXPECT_EQ(reported[0].function, Pfn_upd_ws);
+}
+
+TEST_F(CBinding, AnyOtherExceptionIsTheInternalError) {
+  ph().registerWorkstationType("unknown type 78", [](phigs::WorkstationId id, const std::string&) {
+    return std::make_unique<ThrowingWorkstation>(id, false);
+  });
+  popen_ws(2, nullptr, 78);
+  EXPECT_NO_THROW(predraw_all_structs(2, PFLAG_ALWAYS));
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, PHIGS_ERR_INTERNAL);
+  EXPECT_EQ(reported[0].function, Pfn_redraw_all_structs);
+}
+
+TEST_F(CBinding, AnUnknownWorkstationTypeIsError52) {
+  popen_ws(1, nullptr, 4242);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 52);
+  EXPECT_EQ(reported[0].function, Pfn_open_ws);
+  EXPECT_TRUE(ph().inquireOpenWorkstations().empty());
+}
+
+// ---- Stores and element content
+
+TEST_F(CBinding, ElementContentIsLaidOutInTheStoreAndReplacedByItsNextUse) {
+  Ppoint3 pts[3] = {p3(0, 0, 0), p3(1, 2, 3), p3(4, 5, 6)};
+  const Ppoint_list3 list{3, pts};
+  popen_struct(1);
+  ppolyline3(&list);
+  ptext(nullptr, nullptr);  // -200, nothing added
+  const Ppoint pos{0.5f, 0.25f};
+  ptext(&pos, "hello");
+  pclose_struct();
+  ASSERT_EQ(reported.size(), 1u);
+
+  Pint error = -1;
+  Pstore store = nullptr;
+  pcreate_store(&error, &store);
+  ASSERT_EQ(error, 0);
+  Pelem_data* data = nullptr;
+  pinq_elem_content(1, 1, store, &error, &data);
+  ASSERT_EQ(error, 0);
+  ASSERT_EQ(data->point_list3.num_points, 3);
+  EXPECT_EQ(data->point_list3.points[2].z, 6.0f);
+  EXPECT_NE(data->point_list3.points, pts);  // a copy, in the store
+
+  Pelem_type type;
+  size_t size = 0;
+  pinq_elem_type_size(1, 2, &error, &type, &size);
+  EXPECT_EQ(type, PELEM_TEXT);
+  EXPECT_EQ(size, sizeof(Pelem_data) + 6);  // the record and "hello\0"
+  pinq_elem_content(1, 2, store, &error, &data);
+  ASSERT_EQ(error, 0);
+  EXPECT_STREQ(data->text.char_string, "hello");
+  EXPECT_EQ(data->text.pos.y, 0.25f);
+
+  pinq_elem_content(1, 3, store, &error, &data);
+  EXPECT_EQ(error, 202);
+  pinq_elem_content(9, 1, store, &error, &data);
+  EXPECT_EQ(error, 201);
+  pdel_store(store);
+  pinq_elem_content(1, 1, store, &error, &data);  // a deleted store is not used
+  EXPECT_EQ(error, 2203);
+  EXPECT_EQ(reported.size(), 1u);  // inquiries never call the handler
+}
+
+TEST_F(CBinding, EveryElementTypeInquiresAsItsBindingType) {
+  Pmatrix3 m4 = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  Pmatrix m3 = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  Pint names[2] = {1, 2};
+  const Pint_list set{2, names};
+  const Pvec up{0, 1};
+  popen_struct(1);
+  pset_local_tran3(m4, PTYPE_REPLACE);
+  pset_global_tran(m3);
+  pexec_struct(2);
+  plabel(3);
+  pset_line_colr_ind(2);
+  pset_linewidth(2.5f);
+  pset_int_style(PSTYLE_HATCH);
+  padd_names_set(&set);
+  pset_char_up_vec(&up);
+  pset_pick_id(9);
+  pclose_struct();
+  ASSERT_TRUE(reported.empty());
+  const Pelem_type expected[] = {PELEM_LOCAL_MODEL_TRAN3, PELEM_GLOBAL_MODEL_TRAN, PELEM_EXEC_STRUCT,
+                                 PELEM_LABEL, PELEM_LINE_COLR_IND, PELEM_LINEWIDTH, PELEM_INT_STYLE,
+                                 PELEM_ADD_NAMES_SET, PELEM_CHAR_UP_VEC, PELEM_PICK_ID};
+  Pstore store;
+  Pint error;
+  pcreate_store(&error, &store);
+  for (int i = 0; i < 10; ++i) {
+    Pelem_type type;
+    size_t size;
+    pinq_elem_type_size(1, i + 1, &error, &type, &size);
+    EXPECT_EQ(type, expected[i]) << "element " << i + 1;
+  }
+  Pelem_data* d;
+  pinq_elem_content(1, 3, store, &error, &d);
+  EXPECT_EQ(d->int_data, 2);
+  pinq_elem_content(1, 6, store, &error, &d);
+  EXPECT_EQ(d->float_data, 2.5f);
+  pinq_elem_content(1, 7, store, &error, &d);
+  EXPECT_EQ(d->int_style, PSTYLE_HATCH);
+  pinq_elem_content(1, 8, store, &error, &d);
+  ASSERT_EQ(d->names.num_ints, 2);
+  EXPECT_EQ(d->names.ints[1], 2);
+  pinq_elem_content(1, 1, store, &error, &d);
+  EXPECT_EQ(d->local_tran3.compose_type, PTYPE_REPLACE);
+  EXPECT_EQ(d->local_tran3.matrix[3][3], 1.0f);
+  pset_elem_ptr(0);  // no structure open: 5
+  EXPECT_EQ(reported.size(), 1u);
+  pdel_store(store);
+}
+
+TEST_F(CBinding, CurrentElementAtPointerZeroIsNil) {
+  popen_struct(1);
+  plabel(1);
+  pset_elem_ptr(0);
+  Pint error = -1;
+  Pelem_type type = PELEM_ALL;
+  size_t size = 99;
+  pinq_cur_elem_type_size(&error, &type, &size);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(type, PELEM_NIL);
+  EXPECT_EQ(size, 0u);
+}
+
+TEST_F(CBinding, PathsToAncestorsAreElementReferenceListsInTheStore) {
+  popen_struct(1);
+  pexec_struct(3);
+  pclose_struct();
+  popen_struct(2);
+  plabel(0);
+  pexec_struct(3);
+  pclose_struct();
+  Pint error = -1;
+  Pstore store;
+  pcreate_store(&error, &store);
+  Pelem_ref_list_list* paths = nullptr;
+  pinq_paths_ances(3, PORDER_TOP_FIRST, 0, store, &error, &paths);
+  ASSERT_EQ(error, 0);
+  ASSERT_EQ(paths->num_elem_ref_lists, 2);
+  const Pelem_ref_list& second = paths->elem_ref_lists[1];
+  ASSERT_EQ(second.num_elem_refs, 2);
+  EXPECT_EQ(second.elem_refs[0].struct_id, 2);
+  EXPECT_EQ(second.elem_refs[0].elem_pos, 2);
+  EXPECT_EQ(second.elem_refs[1].struct_id, 3);
+  EXPECT_EQ(second.elem_refs[1].elem_pos, 0);
+  pinq_paths_descs(1, PORDER_TOP_FIRST, -1, store, &error, &paths);
+  EXPECT_EQ(error, 207);
+  pdel_store(store);
+}
+
+TEST_F(CBinding, StructureIdentifiersFollowTheListConvention) {
+  for (int id : {5, 1, 3}) pempty_struct(id);
+  Pint ids[2] = {0, 0};
+  Pint_list list{0, ids};
+  Pint error = -1, total = 0;
+  pinq_struct_ids(2, 1, &error, &list, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 3);
+  ASSERT_EQ(list.num_ints, 2);
+  EXPECT_EQ(ids[0], 3);
+  EXPECT_EQ(ids[1], 5);
+  pinq_struct_ids(0, 0, &error, &list, &total);  // how many, nothing copied
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(list.num_ints, 0);
+  EXPECT_EQ(total, 3);
+  pinq_struct_ids(2, 3, &error, &list, &total);
+  EXPECT_EQ(error, 2201);
+}
+
+TEST_F(CBinding, ElementSearchFindsTheFirstIncludedType) {
+  Ppoint3 pts[2] = {p3(0, 0, 0), p3(1, 0, 0)};
+  const Ppoint_list3 line{2, pts};
+  popen_struct(1);
+  plabel(1);
+  ppolyline3(&line);
+  plabel(2);
+  pclose_struct();
+  Pelem_type labels[] = {PELEM_LABEL};
+  const Pelem_type_list incl{1, labels};
+  const Pelem_type_list excl{0, nullptr};
+  Pint error = -1, found = 0;
+  Psearch_status status;
+  pelem_search(1, 2, PDIR_FORWARD, &incl, &excl, &error, &status, &found);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(status, PSEARCH_STATUS_SUCCESS);
+  EXPECT_EQ(found, 3);
+  Pelem_type cells[] = {PELEM_CELL_ARRAY3};  // a type the library never creates
+  const Pelem_type_list none{1, cells};
+  pelem_search(1, 0, PDIR_FORWARD, &none, &excl, &error, &status, &found);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(status, PSEARCH_STATUS_FAILURE);
+  pelem_search(7, 0, PDIR_FORWARD, &incl, &excl, &error, &status, &found);
+  EXPECT_EQ(error, 201);
+}
+
+TEST_F(CBinding, TraceWorkstationWritesTheCompositeTableAtEachUpdate) {
+  const std::string path = ::testing::TempDir() + "phigs_c_trace.txt";
+  Pmatrix3 m;
+  Pint error;
+  const Pvec3 shift{1, 0, 0};
+  ptranslate3(&shift, &error, m);
+  popen_struct(4);
+  pset_local_tran3(m, PTYPE_REPLACE);
+  pclose_struct();
+  popen_ws(1, path.c_str(), PHIGS_WS_TYPE_TRACE);
+  ppost_struct(1, 4, 0.5f);
+  pupd_ws(1, PFLAG_PERFORM);
+  ASSERT_TRUE(reported.empty());
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::ostringstream expected;
+  phigs::writeTable(expected, phigs::traceStructure(ph().store(), phigs::StructureId{4}), phigs::MatrixMode::Numeric);
+  EXPECT_EQ(text.str(), expected.str());
+  EXPECT_NE(text.str().find("[1 0 0 1; 0 1 0 0; 0 0 1 0; 0 0 0 1]"), std::string::npos);
+
+  Pposted_struct posted[1];
+  Pposted_struct_list list{0, posted};
+  Pint total = 0;
+  pinq_posted_structs(1, 1, 0, &error, &list, &total);
+  EXPECT_EQ(error, 0);
+  ASSERT_EQ(list.num_postings, 1);
+  EXPECT_EQ(posted[0].id, 4);
+  EXPECT_EQ(posted[0].disp_pri, 0.5f);
+  pinq_posted_structs(9, 1, 0, &error, &list, &total);
+  EXPECT_EQ(error, 54);
+}
+
+TEST_F(CBinding, FiltersAndViewsReachTheWorkstationState) {
+  popen_ws(1, nullptr, PHIGS_WS_TYPE_TRACE);
+  Pint incl[] = {1, 3}, excl[] = {3};
+  const Pfilter filter{{2, incl}, {1, excl}};
+  pset_invis_filter(1, &filter);
+  pset_pick_filter(1, 1, &filter);
+  const phigs::Workstation& ws = *ph().workstation(phigs::WorkstationId{1});
+  EXPECT_TRUE(ws.invisibilityFilter().inclusion.contains(3));
+  EXPECT_TRUE(ws.pickFilter().exclusion.contains(3));
+  EXPECT_FALSE(ws.pickFilter().inclusion.contains(2));
+  Pview_rep3 rep{};
+  Pint error;
+  const Pvec3 shift{0.1f, 0, 0};
+  ptranslate3(&shift, &error, rep.ori_matrix);
+  const Pvec3 one{1, 1, 1};
+  pscale3(&one, &error, rep.map_matrix);
+  rep.clip_limit = {0, 1, 0, 1, 0, 1};
+  rep.xy_clip = rep.back_clip = rep.front_clip = PIND_CLIP;
+  pset_view_rep3(1, 1, &rep);
+  pset_view_rep3(1, 0, &rep);  // 115: view 0 cannot be set
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 115);
+  EXPECT_EQ(reported[0].function, Pfn_set_view_rep3);
+  EXPECT_NEAR(phigs::entry(ws.view(1).orientation, 0, 3), 0.1, 1e-7);
+  EXPECT_EQ(ws.view(0).orientation, phigs::Matrix4(1.0));
+  const Pcolr_rep red{{1, 0, 0}};
+  pset_colr_rep(1, 300, &red);
+  Pcolr_rep back{};
+  pinq_colr_rep(1, 300, PINQ_SET, &error, &back);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(back.rgb.red, 1.0f);
+  pinq_colr_rep(1, 301, PINQ_SET, &error, &back);
+  EXPECT_EQ(error, 101);
+  pinq_colr_rep(1, 301, PINQ_REALIZED, &error, &back);
+  EXPECT_EQ(error, 0);
+}
+
+} // namespace
