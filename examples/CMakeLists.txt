@@ -45,3 +45,8 @@ if(TARGET phigs::vtk)
   set_tests_properties(example.vector_picture.writes_a_pdf PROPERTIES
     PASS_REGULAR_EXPRESSION "vector_picture\\.pdf: 1 area, 0 strokes, 1 text run")
 endif()
+
+# The same programs in C, on the ISO C binding.
+if(TARGET phigs::c)
+  add_subdirectory(c)
+endif()

@@ -1,0 +1,32 @@
+# Runs a C example and the `phigs` command on the same structure program and compares them:
+#   MODE=trace: the C program's trace table against `phigs trace PROGRAM` (check_trace);
+#   MODE=png:   the C program's PNG against `phigs render PROGRAM -o`, pixel by pixel
+#               (COMPARE_PNG, within THRESHOLD per channel).
+foreach(var MODE EXAMPLE PHIGS PROGRAM OUT)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "compare.cmake needs -D${var}=...")
+  endif()
+endforeach()
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "${ARGN} failed (${rc}):\n${out}${err}")
+  endif()
+  set(last_output "${out}" PARENT_SCOPE)
+endfunction()
+if(MODE STREQUAL "trace")
+  run(${EXAMPLE})
+  file(WRITE ${OUT}.c.txt "${last_output}")
+  run(${PHIGS} trace ${PROGRAM})
+  file(WRITE ${OUT}.phigs.txt "${last_output}")
+  run(${CHECK_TRACE} ${OUT}.phigs.txt ${OUT}.c.txt)
+  message(STATUS "${last_output}")
+elseif(MODE STREQUAL "png")
+  file(REMOVE ${OUT}.c.png ${OUT}.phigs.png)
+  run(${EXAMPLE} ${OUT}.c.png)
+  run(${PHIGS} render ${PROGRAM} -o ${OUT}.phigs.png)
+  run(${COMPARE_PNG} ${OUT}.c.png ${OUT}.phigs.png ${THRESHOLD})  # Pfloat: 1 level of 255 at most
+  message(STATUS "${last_output}")
+else()
+  message(FATAL_ERROR "unknown MODE ${MODE}")
+endif()
