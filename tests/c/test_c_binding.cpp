@@ -9,7 +9,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstddef>
+#include <iterator>
 #include <cstdio>
 #include <fstream>
 #include <new>
@@ -164,14 +166,14 @@ TEST_F(CBinding, OpenStructureWhileOneIsOpenReportsSixAndChangesNothing) {
 }
 
 TEST_F(CBinding, ElementFunctionsWithoutAnOpenStructureReportFive) {
-  ppolyline3(nullptr);  // the state is checked... after the list: a NULL list is -200
   Ppoint3 pts[2] = {p3(0, 0, 0), p3(1, 1, 0)};
   const Ppoint_list3 list{2, pts};
-  reported.clear();
   ppolyline3(&list);
-  ASSERT_EQ(reported.size(), 1u);
+  ppolyline3(nullptr);  // the state is checked before the arguments
+  ASSERT_EQ(reported.size(), 2u);
   EXPECT_EQ(reported[0].error, 5);
   EXPECT_EQ(reported[0].function, Pfn_polyline3);
+  EXPECT_EQ(reported[1].error, 5);
 }
 
 TEST_F(CBinding, ComposeTypeOutOfRangeReports2202AndAddsNothing) {
@@ -567,6 +569,309 @@ TEST_F(CBinding, FiltersAndViewsReachTheWorkstationState) {
   EXPECT_EQ(error, 101);
   pinq_colr_rep(1, 301, PINQ_REALIZED, &error, &back);
   EXPECT_EQ(error, 0);
+}
+
+// ---- Every function of the header does what its C++ counterpart does
+
+TEST_F(CBinding, EveryElementFunctionCreatesItsElementWithItsContent) {
+  Ppoint3 p3s[2] = {p3(0, 0, 0), p3(1, 2, 3)};
+  Ppoint p2s[2] = {{0, 0}, {4, 5}};
+  const Ppoint_list3 l3{2, p3s};
+  const Ppoint_list l2{2, p2s};
+  Ppoint_list3 sets3[1] = {l3};
+  Ppoint_list sets2[1] = {l2};
+  const Ppoint_list_list3 ll3{1, sets3};
+  const Ppoint_list_list ll2{1, sets2};
+  Pmatrix m3 = {{1, 0, 7}, {0, 1, 0}, {0, 0, 1}};
+  Pmatrix3 m4 = {{1, 0, 0, 8}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  const Ppoint3 pos3{1, 2, 3};
+  const Ppoint pos2{1, 2};
+  const Pvec3 dirs[2] = {{1, 0, 0}, {0, 1, 0}};
+  const Pvec3 off3{0.1f, 0.2f, 0.3f};
+  const Pvec off2{0.1f, 0.2f};
+  const Pvec up{0.5f, 1};
+  const Ptext_align align{PHOR_CTR, PVERT_HALF};
+  const Pfloat_size pat{2, 3};
+  Pint names[1] = {7};
+  const Pint_list set{1, names};
+  char bytes[3] = {'a', 'b', 'c'};
+  const Pdata data{3, bytes};
+  popen_struct(1);
+  pset_local_tran3(m4, PTYPE_PRECONCAT);   // 1
+  pset_local_tran(m3, PTYPE_REPLACE);      // 2
+  pset_global_tran3(m4);                   // 3
+  pset_global_tran(m3);                    // 4
+  pexec_struct(2);                         // 5
+  plabel(11);                              // 6
+  pappl_data(&data);                       // 7
+  ppolyline3(&l3);                         // 8
+  ppolyline(&l2);                          // 9
+  ppolymarker3(&l3);                       // 10
+  ppolymarker(&l2);                        // 11
+  pfill_area3(&l3);                        // 12
+  pfill_area(&l2);                         // 13
+  pfill_area_set3(&ll3);                   // 14
+  pfill_area_set(&ll2);                    // 15
+  ptext3(&pos3, dirs, "t3");               // 16
+  ptext(&pos2, "t2");                      // 17
+  panno_text_rel3(&pos3, &off3, "a3");     // 18
+  panno_text_rel(&pos2, &off2, "a2");      // 19
+  pset_line_colr_ind(20);                  // 20
+  pset_linetype(PLINE_DASH);               // 21
+  pset_linewidth(2.5f);                    // 22
+  pset_marker_colr_ind(23);                // 23
+  pset_marker_type(PMARKER_CROSS);         // 24
+  pset_marker_size(3.5f);                  // 25
+  pset_int_colr_ind(26);                   // 26
+  pset_int_style(PSTYLE_PAT);              // 27
+  pset_int_style_ind(28);                  // 28
+  pset_pat_size(&pat);                     // 29
+  pset_pat_ref_point(&pos2);               // 30
+  pset_pat_ref_point_vecs(&pos3, dirs);    // 31
+  pset_edge_colr_ind(32);                  // 32
+  pset_edge_flag(PEDGE_ON);                // 33
+  pset_edgetype(3);                        // 34
+  pset_edgewidth(4.5f);                    // 35
+  pset_text_colr_ind(36);                  // 36
+  pset_char_ht(0.25f);                     // 37
+  pset_char_up_vec(&up);                   // 38
+  pset_text_path(PPATH_UP);                // 39
+  pset_text_font(2);                       // 40
+  pset_text_prec(PPREC_STROKE);            // 41
+  pset_char_expan(1.5f);                   // 42
+  pset_char_space(0.125f);                 // 43
+  pset_text_align(&align);                 // 44
+  pset_anno_char_ht(0.0625f);              // 45
+  pset_anno_char_up_vec(&up);              // 46
+  pset_anno_path(PPATH_LEFT);              // 47
+  pset_anno_align(&align);                 // 48
+  pset_anno_style(PANNO_STYLE_LEAD_LINE);  // 49
+  padd_names_set(&set);                    // 50
+  premove_names_set(&set);                 // 51
+  pset_pick_id(52);                        // 52
+  pset_view_ind(53);                       // 53
+  pclose_struct();
+  ASSERT_TRUE(reported.empty());
+  const Pelem_type types[] = {
+      PELEM_LOCAL_MODEL_TRAN3, PELEM_LOCAL_MODEL_TRAN, PELEM_GLOBAL_MODEL_TRAN3, PELEM_GLOBAL_MODEL_TRAN,
+      PELEM_EXEC_STRUCT, PELEM_LABEL, PELEM_APPL_DATA, PELEM_POLYLINE3, PELEM_POLYLINE, PELEM_POLYMARKER3,
+      PELEM_POLYMARKER, PELEM_FILL_AREA3, PELEM_FILL_AREA, PELEM_FILL_AREA_SET3, PELEM_FILL_AREA_SET, PELEM_TEXT3,
+      PELEM_TEXT, PELEM_ANNO_TEXT_REL3, PELEM_ANNO_TEXT_REL, PELEM_LINE_COLR_IND, PELEM_LINETYPE, PELEM_LINEWIDTH,
+      PELEM_MARKER_COLR_IND, PELEM_MARKER_TYPE, PELEM_MARKER_SIZE, PELEM_INT_COLR_IND, PELEM_INT_STYLE,
+      PELEM_INT_STYLE_IND, PELEM_PAT_SIZE, PELEM_PAT_REF_POINT, PELEM_PAT_REF_POINT_VECS, PELEM_EDGE_COLR_IND,
+      PELEM_EDGE_FLAG, PELEM_EDGETYPE, PELEM_EDGEWIDTH, PELEM_TEXT_COLR_IND, PELEM_CHAR_HT, PELEM_CHAR_UP_VEC,
+      PELEM_TEXT_PATH, PELEM_TEXT_FONT, PELEM_TEXT_PREC, PELEM_CHAR_EXPAN, PELEM_CHAR_SPACE, PELEM_TEXT_ALIGN,
+      PELEM_ANNO_CHAR_HT, PELEM_ANNO_CHAR_UP_VEC, PELEM_ANNO_PATH, PELEM_ANNO_ALIGN, PELEM_ANNO_STYLE,
+      PELEM_ADD_NAMES_SET, PELEM_REMOVE_NAMES_SET, PELEM_PICK_ID, PELEM_VIEW_IND};
+  ASSERT_EQ(structure(1).size(), std::size(types));
+  Pint error;
+  Pstore store;
+  pcreate_store(&error, &store);
+  std::vector<Pelem_data> c;  // the records (pointers into the store are not kept)
+  for (std::size_t i = 0; i < std::size(types); ++i) {
+    Pelem_type type;
+    size_t size;
+    const Pint n = static_cast<Pint>(i + 1);
+    pinq_elem_type_size(1, n, &error, &type, &size);
+    EXPECT_EQ(type, types[i]) << "element " << n;
+    Pelem_data* d = nullptr;
+    pinq_elem_content(1, n, store, &error, &d);
+    ASSERT_EQ(error, 0);
+    switch (n) {  // one value of each content, read while the store holds it
+      case 1: EXPECT_EQ(d->local_tran3.matrix[0][3], 8.0f); EXPECT_EQ(d->local_tran3.compose_type, PTYPE_PRECONCAT); break;
+      case 2: EXPECT_EQ(d->local_tran.matrix[0][2], 7.0f); break;
+      case 3: EXPECT_EQ(d->global_tran3[0][3], 8.0f); break;
+      case 4: EXPECT_EQ(d->global_tran[0][2], 7.0f); break;
+      case 5: EXPECT_EQ(d->int_data, 2); break;
+      case 6: EXPECT_EQ(d->int_data, 11); break;
+      case 7: ASSERT_EQ(d->appl_data.size, 3u); EXPECT_EQ(static_cast<const char*>(d->appl_data.data)[2], 'c'); break;
+      case 8: case 10: case 12: EXPECT_EQ(d->point_list3.points[1].z, 3.0f); break;
+      case 9: case 11: case 13: EXPECT_EQ(d->point_list.points[1].y, 5.0f); break;
+      case 14: EXPECT_EQ(d->point_list_list3.point_lists[0].points[1].y, 2.0f); break;
+      case 15: EXPECT_EQ(d->point_list_list.point_lists[0].points[1].x, 4.0f); break;
+      case 16: EXPECT_STREQ(d->text3.char_string, "t3"); EXPECT_EQ(d->text3.dir[1].delta_y, 1.0f); break;
+      case 17: EXPECT_STREQ(d->text.char_string, "t2"); EXPECT_EQ(d->text.pos.y, 2.0f); break;
+      case 18: EXPECT_STREQ(d->anno_text_rel3.char_string, "a3"); EXPECT_EQ(d->anno_text_rel3.offset.delta_z, 0.3f); break;
+      case 19: EXPECT_STREQ(d->anno_text_rel.char_string, "a2"); EXPECT_EQ(d->anno_text_rel.offset.delta_y, 0.2f); break;
+      case 21: EXPECT_EQ(d->int_data, PLINE_DASH); break;
+      case 22: EXPECT_EQ(d->float_data, 2.5f); break;
+      case 24: EXPECT_EQ(d->int_data, PMARKER_CROSS); break;
+      case 25: EXPECT_EQ(d->float_data, 3.5f); break;
+      case 27: EXPECT_EQ(d->int_style, PSTYLE_PAT); break;
+      case 29: EXPECT_EQ(d->pat_size.size_y, 3.0f); break;
+      case 30: EXPECT_EQ(d->pat_ref_point.y, 2.0f); break;
+      case 31: EXPECT_EQ(d->pat_ref_point_vecs.ref_point.z, 3.0f); EXPECT_EQ(d->pat_ref_point_vecs.ref_vec[0].delta_x, 1.0f); break;
+      case 33: EXPECT_EQ(d->edge_flag, PEDGE_ON); break;
+      case 34: EXPECT_EQ(d->int_data, 3); break;
+      case 35: EXPECT_EQ(d->float_data, 4.5f); break;
+      case 37: EXPECT_EQ(d->float_data, 0.25f); break;
+      case 38: case 46: EXPECT_EQ(d->char_up_vec.delta_x, 0.5f); break;
+      case 39: EXPECT_EQ(d->text_path, PPATH_UP); break;
+      case 40: EXPECT_EQ(d->int_data, 2); break;
+      case 41: EXPECT_EQ(d->text_prec, PPREC_STROKE); break;
+      case 42: EXPECT_EQ(d->float_data, 1.5f); break;
+      case 43: EXPECT_EQ(d->float_data, 0.125f); break;
+      case 44: case 48: EXPECT_EQ(d->text_align.hor, PHOR_CTR); EXPECT_EQ(d->text_align.vert, PVERT_HALF); break;
+      case 45: EXPECT_EQ(d->float_data, 0.0625f); break;
+      case 47: EXPECT_EQ(d->text_path, PPATH_LEFT); break;
+      case 49: EXPECT_EQ(d->int_data, PANNO_STYLE_LEAD_LINE); break;
+      case 50: case 51: ASSERT_EQ(d->names.num_ints, 1); EXPECT_EQ(d->names.ints[0], 7); break;
+      default: EXPECT_EQ(d->int_data, n) << "element " << n; break;  // the colour indices, styles, ids
+    }
+  }
+  pdel_store(store);
+}
+
+TEST_F(CBinding, StructureFunctionsEditTheStoreAsTheCppApiDoes) {
+  popen_struct(1);
+  for (int label : {1, 2, 3, 4, 5}) plabel(label);
+  pset_elem_ptr(2);
+  poffset_elem_ptr(1);
+  pset_edit_mode(PEDIT_REPLACE);
+  plabel(30);  // replaces element 3
+  pset_edit_mode(PEDIT_INSERT);
+  pset_elem_ptr(0);
+  pset_elem_ptr_label(4);
+  pdel_elem();  // deletes LABEL 4
+  pdel_elem_range(1, 1);
+  pset_elem_ptr(0);
+  pdel_elems_labels(2, 5);  // deletes LABEL 30; EP on LABEL 2
+  pexec_struct(2);          // inserted after it
+  pclose_struct();
+  ASSERT_TRUE(reported.empty());
+  std::vector<phigs::Element> expected = {phigs::Label{2}, phigs::ExecuteStructure{phigs::StructureId{2}}, phigs::Label{5}};
+  EXPECT_EQ(structure(1).elements(), expected);
+
+  popen_struct(3);
+  pcopy_all_elems_struct(1);
+  pclose_struct();
+  EXPECT_EQ(structure(3).elements(), expected);
+  pchange_struct_id(3, 4);  // 3 becomes 4
+  EXPECT_FALSE(ph().store().exists(phigs::StructureId{3}));
+  pchange_struct_refs(2, 5);  // EXECUTE 2 becomes EXECUTE 5
+  EXPECT_EQ(std::get<phigs::ExecuteStructure>(structure(1).elements().at(1)).structure, phigs::StructureId{5});
+  pchange_struct_id_refs(5, 6);
+  EXPECT_EQ(std::get<phigs::ExecuteStructure>(structure(4).elements().at(1)).structure, phigs::StructureId{6});
+  pempty_struct(4);
+  EXPECT_EQ(structure(4).size(), 0u);
+  pdel_struct(4);
+  EXPECT_FALSE(ph().store().exists(phigs::StructureId{4}));
+  pdel_struct_net(1, PFLAG_DEL);
+  EXPECT_FALSE(ph().store().exists(phigs::StructureId{1}));
+  EXPECT_FALSE(ph().store().exists(phigs::StructureId{6}));
+  pempty_struct(7);
+  pdel_all_structs();
+  EXPECT_TRUE(ph().inquireStructureIdentifiers().empty());
+  EXPECT_TRUE(reported.empty());
+}
+
+TEST_F(CBinding, WorkstationFunctionsChangeTheWorkstationState) {
+  popen_ws(1, nullptr, PHIGS_WS_TYPE_TRACE);
+  popen_ws(2, nullptr, PHIGS_WS_TYPE_TRACE);
+  pempty_struct(1);
+  ppost_struct(1, 1, 0.5f);
+  ppost_struct(2, 1, 0.5f);
+  Pint ids[4];
+  Pint_list list{0, ids};
+  Pint error, total;
+  pinq_wss_posted(1, 4, 0, &error, &list, &total);
+  EXPECT_EQ(error, 0);
+  ASSERT_EQ(list.num_ints, 2);
+  EXPECT_EQ(ids[1], 2);
+  pinq_open_wss(4, 0, &error, &list, &total);
+  EXPECT_EQ(total, 2);
+  punpost_struct(1, 1);
+  punpost_all_structs(2);
+  pinq_wss_posted(1, 4, 0, &error, &list, &total);
+  EXPECT_EQ(total, 0);
+  const phigs::Workstation& ws = *ph().workstation(phigs::WorkstationId{1});
+  const Plimit3 window{0, 0.5f, 0, 0.5f, 0, 1};
+  pset_ws_win3(1, &window);
+  EXPECT_EQ(ws.window().xmax, 0.5);
+  const Plimit3 viewport{0, 0.5f, 0, 0.25f, 0, 1};
+  pset_ws_vp3(1, &viewport);
+  EXPECT_EQ(ws.viewport().ymax, 0.25);
+  Pint incl[] = {4};
+  const Pfilter filter{{1, incl}, {0, nullptr}};
+  pset_highl_filter(1, &filter);
+  EXPECT_TRUE(ws.highlightingFilter().inclusion.contains(4));
+  Pint colours[4] = {1, 2, 3, 4};
+  const Ppat_rep pattern{{2, 2}, colours};
+  pset_pat_rep(1, 2, &pattern);
+  EXPECT_EQ(ws.realizedPattern(2).colours, (std::vector<int>{1, 2, 3, 4}));
+  pset_disp_upd_st(1, PDEFER_WAIT, PMODE_NIVE);
+  EXPECT_EQ(ws.deferralMode(), phigs::DeferralMode::Wait);
+  pupd_ws(1, PFLAG_POSTPONE);
+  predraw_all_structs(1, PFLAG_COND);
+  EXPECT_TRUE(reported.empty());
+  pupd_ws(1, static_cast<Pregen_flag>(5));
+  pclose_ws(2);
+  pclose_ws(2);
+  ASSERT_EQ(reported.size(), 2u);
+  EXPECT_EQ(reported[0].error, 2202);
+  EXPECT_EQ(reported[1].error, 54);
+  EXPECT_EQ(reported[1].function, Pfn_close_ws);
+  Pws_st st;
+  pinq_ws_st(&st);
+  EXPECT_EQ(st, PWS_ST_WSOP);
+}
+
+TEST(CBindingMatrix, TheUtilitiesAreTheCppOnes) {
+  Pint error = -1;
+  Pmatrix3 m;
+  Pmatrix m2, n2, r2;
+  const Pvec v2{2, 3};
+  ptranslate(&v2, &error, m2);
+  EXPECT_EQ(m2[0][2], 2.0f);
+  EXPECT_EQ(m2[1][2], 3.0f);
+  pscale(&v2, &error, n2);
+  EXPECT_EQ(n2[1][1], 3.0f);
+  pcompose_matrix(m2, n2, &error, r2);  // T.S
+  const Ppoint one{1, 1};
+  Ppoint out2{};
+  ptran_point(&one, r2, &error, &out2);
+  EXPECT_FLOAT_EQ(out2.x, 4);
+  EXPECT_FLOAT_EQ(out2.y, 6);
+  protate(static_cast<Pfloat>(3.14159265358979 / 2), &error, m2);
+  EXPECT_NEAR(m2[1][0], 1, 1e-7);  // x axis onto y
+  protate_x(0.5f, &error, m);
+  EXPECT_FLOAT_EQ(m[2][1], static_cast<float>(std::sin(0.5f)));
+  protate_y(0.5f, &error, m);
+  EXPECT_FLOAT_EQ(m[0][2], static_cast<float>(std::sin(0.5f)));
+  const Ppoint3 fixed{1, 0, 0};
+  const Pvec3 shift{0, 0, 1}, unit{1, 1, 1}, twice{2, 2, 2};
+  pbuild_tran_matrix3(&fixed, &shift, 0, 0, 0, &twice, &error, m);
+  const phigs::Matrix4 expected = phigs::buildTransformationMatrix3({1, 0, 0}, {0, 0, 1}, 0, 0, 0, {2, 2, 2});
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_FLOAT_EQ(m[r][c], static_cast<float>(phigs::entry(expected, r, c)));
+  Pmatrix3 composed;
+  pcompose_tran_matrix3(m, &fixed, &shift, 0, 0, 0, &unit, &error, composed);  // BUILD(shift).m
+  EXPECT_FLOAT_EQ(composed[2][3], 2);
+  const Ppoint fixed2{0, 0};
+  const Pvec zero2{0, 0}, scale2{3, 3};
+  pbuild_tran_matrix(&fixed2, &zero2, 0, &scale2, &error, m2);
+  EXPECT_EQ(m2[0][0], 3.0f);
+  pcompose_tran_matrix(m2, &fixed2, &v2, 0, &scale2, &error, n2);
+  EXPECT_EQ(n2[0][0], 9.0f);
+  EXPECT_EQ(n2[0][2], 2.0f);
+  Pview_map3 map{};
+  map.win = {0, 1, 0, 1};
+  map.proj_vp = {0, 1, 0, 1, 0, 1};
+  map.proj_type = PTYPE_PARAL;
+  map.proj_ref_point = {0.5f, 0.5f, 5};
+  map.view_plane = 0;
+  map.back_plane = 0;
+  map.front_plane = 1;
+  peval_view_map_matrix3(&map, &error, m);
+  EXPECT_EQ(error, 0);
+  map.win = {1, 0, 0, 1};
+  peval_view_map_matrix3(&map, &error, m);
+  EXPECT_EQ(error, 151);
+  const Ppoint3 vrp{0, 0, 0};
+  const Pvec3 vpn{0, 0, 1}, vup{0, 1, 0};
+  peval_view_ori_matrix3(&vrp, &vpn, &vup, &error, m);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(m[0][0], 1.0f);
 }
 
 } // namespace

@@ -263,6 +263,16 @@ void edit(Pint function, F&& body) {
   });
 }
 
+/// An element-creating function: the state (a structure open, error 5) is checked before the
+/// arguments, as PHIGS orders its errors.
+template <class F>
+void element(Pint function, F&& body) {
+  edit(function, [&](Phigs& ph) {
+    if (!ph.inquireOpenStructure()) return report(ErrorCode::RequiresStructureOpen);
+    body(ph);
+  });
+}
+
 // ---- Element types: the binding's Pelem_type ↔ ElementType
 
 struct TypePair {
@@ -907,25 +917,25 @@ void pchange_struct_id_refs(Pint a, Pint b) {
 // ---- Elements
 
 void pset_local_tran3(Pmatrix3 m, Pcompose_type type) {
-  edit(Pfn_set_local_tran3, [&](Phigs& ph) {
+  element(Pfn_set_local_tran3, [&](Phigs& ph) {
     if (!m) throw BadList{};
     ph.setLocalTransformation3(toMatrix4(m), static_cast<ComposeType>(type));
   });
 }
 void pset_local_tran(Pmatrix m, Pcompose_type type) {
-  edit(Pfn_set_local_tran, [&](Phigs& ph) {
+  element(Pfn_set_local_tran, [&](Phigs& ph) {
     if (!m) throw BadList{};
     ph.setLocalTransformation(toMatrix3(m), static_cast<ComposeType>(type));
   });
 }
 void pset_global_tran3(Pmatrix3 m) {
-  edit(Pfn_set_global_tran3, [&](Phigs& ph) {
+  element(Pfn_set_global_tran3, [&](Phigs& ph) {
     if (!m) throw BadList{};
     ph.setGlobalTransformation3(toMatrix4(m));
   });
 }
 void pset_global_tran(Pmatrix m) {
-  edit(Pfn_set_global_tran, [&](Phigs& ph) {
+  element(Pfn_set_global_tran, [&](Phigs& ph) {
     if (!m) throw BadList{};
     ph.setGlobalTransformation(toMatrix3(m));
   });
@@ -933,45 +943,45 @@ void pset_global_tran(Pmatrix m) {
 void pexec_struct(Pint id) { call(Pfn_exec_struct, [&](Phigs& ph) { ph.executeStructure(sid(id)); }); }
 void plabel(Pint label) { call(Pfn_label, [&](Phigs& ph) { ph.label(label); }); }
 void pappl_data(const Pdata* data) {
-  edit(Pfn_appl_data, [&](Phigs& ph) {
+  element(Pfn_appl_data, [&](Phigs& ph) {
     if (!data || (data->size > 0 && !data->data)) throw BadList{};
     const char* bytes = static_cast<const char*>(data->data);
     ph.applicationData(data->size ? std::string(bytes, data->size) : std::string());
   });
 }
 
-void ppolyline3(const Ppoint_list3* l) { edit(Pfn_polyline3, [&](Phigs& ph) { ph.polyline3(toPoints(l)); }); }
-void ppolyline(const Ppoint_list* l) { edit(Pfn_polyline, [&](Phigs& ph) { ph.polyline(toPoints(l)); }); }
-void ppolymarker3(const Ppoint_list3* l) { edit(Pfn_polymarker3, [&](Phigs& ph) { ph.polymarker3(toPoints(l)); }); }
-void ppolymarker(const Ppoint_list* l) { edit(Pfn_polymarker, [&](Phigs& ph) { ph.polymarker(toPoints(l)); }); }
-void pfill_area3(const Ppoint_list3* l) { edit(Pfn_fill_area3, [&](Phigs& ph) { ph.fillArea3(toPoints(l)); }); }
-void pfill_area(const Ppoint_list* l) { edit(Pfn_fill_area, [&](Phigs& ph) { ph.fillArea(toPoints(l)); }); }
+void ppolyline3(const Ppoint_list3* l) { element(Pfn_polyline3, [&](Phigs& ph) { ph.polyline3(toPoints(l)); }); }
+void ppolyline(const Ppoint_list* l) { element(Pfn_polyline, [&](Phigs& ph) { ph.polyline(toPoints(l)); }); }
+void ppolymarker3(const Ppoint_list3* l) { element(Pfn_polymarker3, [&](Phigs& ph) { ph.polymarker3(toPoints(l)); }); }
+void ppolymarker(const Ppoint_list* l) { element(Pfn_polymarker, [&](Phigs& ph) { ph.polymarker(toPoints(l)); }); }
+void pfill_area3(const Ppoint_list3* l) { element(Pfn_fill_area3, [&](Phigs& ph) { ph.fillArea3(toPoints(l)); }); }
+void pfill_area(const Ppoint_list* l) { element(Pfn_fill_area, [&](Phigs& ph) { ph.fillArea(toPoints(l)); }); }
 void pfill_area_set3(const Ppoint_list_list3* l) {
-  edit(Pfn_fill_area_set3, [&](Phigs& ph) { ph.fillAreaSet3(toSets<Ppoint_list_list3, Point3>(l)); });
+  element(Pfn_fill_area_set3, [&](Phigs& ph) { ph.fillAreaSet3(toSets<Ppoint_list_list3, Point3>(l)); });
 }
 void pfill_area_set(const Ppoint_list_list* l) {
-  edit(Pfn_fill_area_set, [&](Phigs& ph) { ph.fillAreaSet(toSets<Ppoint_list_list, Point2>(l)); });
+  element(Pfn_fill_area_set, [&](Phigs& ph) { ph.fillAreaSet(toSets<Ppoint_list_list, Point2>(l)); });
 }
 void ptext3(const Ppoint3* pos, const Pvec3 dir[2], const char* s) {
-  edit(Pfn_text3, [&](Phigs& ph) {
+  element(Pfn_text3, [&](Phigs& ph) {
     if (!pos || !dir) throw BadList{};
     ph.text3(toPoint(*pos), {toVector(dir[0]), toVector(dir[1])}, toText(s));
   });
 }
 void ptext(const Ppoint* pos, const char* s) {
-  edit(Pfn_text, [&](Phigs& ph) {
+  element(Pfn_text, [&](Phigs& ph) {
     if (!pos) throw BadList{};
     ph.text(toPoint(*pos), toText(s));
   });
 }
 void panno_text_rel3(const Ppoint3* ref, const Pvec3* offset, const char* s) {
-  edit(Pfn_anno_text_rel3, [&](Phigs& ph) {
+  element(Pfn_anno_text_rel3, [&](Phigs& ph) {
     if (!ref || !offset) throw BadList{};
     ph.annotationTextRelative3(toPoint(*ref), toVector(*offset), toText(s));
   });
 }
 void panno_text_rel(const Ppoint* ref, const Pvec* offset, const char* s) {
-  edit(Pfn_anno_text_rel, [&](Phigs& ph) {
+  element(Pfn_anno_text_rel, [&](Phigs& ph) {
     if (!ref || !offset) throw BadList{};
     ph.annotationTextRelative(toPoint(*ref), toVector(*offset), toText(s));
   });
@@ -989,19 +999,19 @@ void pset_int_style(Pint_style v) {
 }
 void pset_int_style_ind(Pint v) { call(Pfn_set_int_style_ind, [&](Phigs& ph) { ph.setInteriorStyleIndex(v); }); }
 void pset_pat_size(const Pfloat_size* size) {
-  edit(Pfn_set_pat_size, [&](Phigs& ph) {
+  element(Pfn_set_pat_size, [&](Phigs& ph) {
     if (!size) throw BadList{};
     ph.setPatternSize({size->size_x, size->size_y});
   });
 }
 void pset_pat_ref_point(const Ppoint* p) {
-  edit(Pfn_set_pat_ref_point, [&](Phigs& ph) {
+  element(Pfn_set_pat_ref_point, [&](Phigs& ph) {
     if (!p) throw BadList{};
     ph.setPatternReferencePoint(toPoint(*p));
   });
 }
 void pset_pat_ref_point_vecs(const Ppoint3* p, const Pvec3 v[2]) {
-  edit(Pfn_set_pat_ref_point_vecs, [&](Phigs& ph) {
+  element(Pfn_set_pat_ref_point_vecs, [&](Phigs& ph) {
     if (!p || !v) throw BadList{};
     ph.setPatternReferencePointAndVectors(toPoint(*p), {toVector(v[0]), toVector(v[1])});
   });
@@ -1013,7 +1023,7 @@ void pset_edgewidth(Pfloat v) { call(Pfn_set_edgewidth, [&](Phigs& ph) { ph.setE
 void pset_text_colr_ind(Pint v) { call(Pfn_set_text_colr_ind, [&](Phigs& ph) { ph.setTextColourIndex(v); }); }
 void pset_char_ht(Pfloat v) { call(Pfn_set_char_ht, [&](Phigs& ph) { ph.setCharacterHeight(v); }); }
 void pset_char_up_vec(const Pvec* v) {
-  edit(Pfn_set_char_up_vec, [&](Phigs& ph) {
+  element(Pfn_set_char_up_vec, [&](Phigs& ph) {
     if (!v) throw BadList{};
     ph.setCharacterUpVector(toVector(*v));
   });
@@ -1026,7 +1036,7 @@ void pset_text_prec(Ptext_prec v) {
 void pset_char_expan(Pfloat v) { call(Pfn_set_char_expan, [&](Phigs& ph) { ph.setCharacterExpansionFactor(v); }); }
 void pset_char_space(Pfloat v) { call(Pfn_set_char_space, [&](Phigs& ph) { ph.setCharacterSpacing(v); }); }
 void pset_text_align(const Ptext_align* a) {
-  edit(Pfn_set_text_align, [&](Phigs& ph) {
+  element(Pfn_set_text_align, [&](Phigs& ph) {
     if (!a) throw BadList{};
     ph.setTextAlignment({static_cast<HorizontalAlignment>(a->hor), static_cast<VerticalAlignment>(a->vert)});
   });
@@ -1035,7 +1045,7 @@ void pset_anno_char_ht(Pfloat v) {
   call(Pfn_set_anno_char_ht, [&](Phigs& ph) { ph.setAnnotationTextCharacterHeight(v); });
 }
 void pset_anno_char_up_vec(const Pvec* v) {
-  edit(Pfn_set_anno_char_up_vec, [&](Phigs& ph) {
+  element(Pfn_set_anno_char_up_vec, [&](Phigs& ph) {
     if (!v) throw BadList{};
     ph.setAnnotationTextCharacterUpVector(toVector(*v));
   });
@@ -1044,15 +1054,15 @@ void pset_anno_path(Ptext_path v) {
   call(Pfn_set_anno_path, [&](Phigs& ph) { ph.setAnnotationTextPath(static_cast<TextPath>(v)); });
 }
 void pset_anno_align(const Ptext_align* a) {
-  edit(Pfn_set_anno_align, [&](Phigs& ph) {
+  element(Pfn_set_anno_align, [&](Phigs& ph) {
     if (!a) throw BadList{};
     ph.setAnnotationTextAlignment({static_cast<HorizontalAlignment>(a->hor), static_cast<VerticalAlignment>(a->vert)});
   });
 }
 void pset_anno_style(Pint v) { call(Pfn_set_anno_style, [&](Phigs& ph) { ph.setAnnotationStyle(v); }); }
-void padd_names_set(const Pint_list* set) { edit(Pfn_add_names_set, [&](Phigs& ph) { ph.addNamesToSet(toInts(set)); }); }
+void padd_names_set(const Pint_list* set) { element(Pfn_add_names_set, [&](Phigs& ph) { ph.addNamesToSet(toInts(set)); }); }
 void premove_names_set(const Pint_list* set) {
-  edit(Pfn_remove_names_set, [&](Phigs& ph) { ph.removeNamesFromSet(toInts(set)); });
+  element(Pfn_remove_names_set, [&](Phigs& ph) { ph.removeNamesFromSet(toInts(set)); });
 }
 void pset_pick_id(Pint v) { call(Pfn_set_pick_id, [&](Phigs& ph) { ph.setPickIdentifier(v); }); }
 void pset_view_ind(Pint v) { call(Pfn_set_view_ind, [&](Phigs& ph) { ph.setViewIndex(v); }); }
