@@ -207,6 +207,10 @@ Ppoint toC(const Point2& p) { return {static_cast<Pfloat>(p.x), static_cast<Pflo
 Pvec3 toCVector(const Vector3& v) { return {static_cast<Pfloat>(v.x), static_cast<Pfloat>(v.y), static_cast<Pfloat>(v.z)}; }
 Pvec toCVector(const Vector2& v) { return {static_cast<Pfloat>(v.x), static_cast<Pfloat>(v.y)}; }
 Limit3 toLimit(const Plimit3& l) { return {l.x_min, l.x_max, l.y_min, l.y_max, l.z_min, l.z_max}; }
+Plimit3 toC(const Limit3& l) {
+  auto f = [](double v) { return static_cast<Pfloat>(v); };
+  return {f(l.xmin), f(l.xmax), f(l.ymin), f(l.ymax), f(l.zmin), f(l.zmax)};
+}
 
 template <class T>
 void checkList(int count, const T* items) {
@@ -600,6 +604,8 @@ const char* functionName(Pint fn) {
     case Pfn_set_view_rep3: return "SET VIEW REPRESENTATION 3";
     case Pfn_set_ws_win3: return "SET WORKSTATION WINDOW 3";
     case Pfn_set_ws_vp3: return "SET WORKSTATION VIEWPORT 3";
+    case Pfn_set_ws_win: return "SET WORKSTATION WINDOW";
+    case Pfn_set_ws_vp: return "SET WORKSTATION VIEWPORT";
     case Pfn_open_struct: return "OPEN STRUCTURE";
     case Pfn_close_struct: return "CLOSE STRUCTURE";
     case Pfn_exec_struct: return "EXECUTE STRUCTURE";
@@ -865,6 +871,26 @@ void pset_ws_vp3(Pint ws_id, const Plimit3* viewport) {
   edit(Pfn_set_ws_vp3, [&](Phigs& ph) {
     if (!viewport) throw BadList{};
     ph.setWorkstationViewport3(wid(ws_id), toLimit(*viewport));
+  });
+}
+
+void pset_ws_win(Pint ws_id, const Plimit* window) {
+  edit(Pfn_set_ws_win, [&](Phigs& ph) {
+    if (!window) throw BadList{};
+    const Workstation* ws = ph.workstation(wid(ws_id));
+    if (!ws) return report(ErrorCode::WorkstationNotOpen);
+    ph.setWorkstationWindow3(wid(ws_id), {window->x_min, window->x_max, window->y_min, window->y_max,
+                                          ws->window().zmin, ws->window().zmax});
+  });
+}
+
+void pset_ws_vp(Pint ws_id, const Plimit* viewport) {
+  edit(Pfn_set_ws_vp, [&](Phigs& ph) {
+    if (!viewport) throw BadList{};
+    const Workstation* ws = ph.workstation(wid(ws_id));
+    if (!ws) return report(ErrorCode::WorkstationNotOpen);
+    ph.setWorkstationViewport3(wid(ws_id), {viewport->x_min, viewport->x_max, viewport->y_min, viewport->y_max,
+                                            ws->viewport().zmin, ws->viewport().zmax});
   });
 }
 
@@ -1442,6 +1468,61 @@ void pinq_colr_rep(Pint ws_id, Pint colr_ind, Pinq_type type, Pint* error_ind, P
       colr_rep->rgb.green = static_cast<Pfloat>(r.value.green);
       colr_rep->rgb.blue = static_cast<Pfloat>(r.value.blue);
     }
+    return ErrorCode::None;
+  });
+}
+
+void pinq_ws_tran3(Pint ws_id, Pint* error_ind, Pupd_st* upd_st, Plimit3* req_win_lim, Plimit3* cur_win_lim,
+                   Plimit3* req_vp_lim, Plimit3* cur_vp_lim) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    const Workstation* ws = ph.workstation(wid(ws_id));
+    if (!ws) return ErrorCode::WorkstationNotOpen;
+    if (upd_st) *upd_st = PUPD_NOT_PEND;
+    for (Plimit3* out : {req_win_lim, cur_win_lim})
+      if (out) *out = toC(ws->window());
+    for (Plimit3* out : {req_vp_lim, cur_vp_lim})
+      if (out) *out = toC(ws->viewport());
+    return ErrorCode::None;
+  });
+}
+
+void pinq_view_rep(Pint ws_id, Pint view_ind, Pint* error_ind, Pupd_st* upd_st, Pview_rep3* cur_view_rep,
+                   Pview_rep3* req_view_rep) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    const Workstation* ws = ph.workstation(wid(ws_id));
+    if (!ws) return ErrorCode::WorkstationNotOpen;
+    if (view_ind < 0) return ErrorCode::ViewIndexInvalid;
+    if (view_ind != 0 && !ws->viewTable().contains(view_ind)) return ErrorCode::RepresentationNotDefined;
+    const ViewRepresentation3& view = ws->view(view_ind);
+    for (Pview_rep3* out : {cur_view_rep, req_view_rep}) {
+      if (!out) continue;
+      fromMatrix4(view.orientation, out->ori_matrix);
+      fromMatrix4(view.mapping, out->map_matrix);
+      out->clip_limit = toC(view.clipLimits);
+      out->xy_clip = view.xyClip ? PIND_CLIP : PIND_NO_CLIP;
+      out->back_clip = view.backClip ? PIND_CLIP : PIND_NO_CLIP;
+      out->front_clip = view.frontClip ? PIND_CLIP : PIND_NO_CLIP;
+    }
+    if (upd_st) *upd_st = PUPD_NOT_PEND;
+    return ErrorCode::None;
+  });
+}
+
+void pinq_pat_rep(Pint ws_id, Pint pat_ind, Pinq_type type, Pstore store, Pint* error_ind, Ppat_rep** pat_rep) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    if (type != PINQ_SET && type != PINQ_REALIZED) return ErrorCode::EnumerationOutOfRange;
+    Store* s = liveStore(store);
+    if (!s) return static_cast<ErrorCode>(2203);
+    const Inquiry<PatternRepresentation> r = ph.inquirePatternRepresentation(wid(ws_id), pat_ind);
+    if (!r) return r.error;
+    if (type == PINQ_SET && !ph.workstation(wid(ws_id))->patternTable().contains(pat_ind))
+      return ErrorCode::RepresentationNotDefined;
+    s->reset();
+    auto* rep = s->array<Ppat_rep>(1);
+    rep->dims = {r.value.dx, r.value.dy};
+    rep->colr_array = s->array<Pint>(r.value.colours.size());
+    std::copy(r.value.colours.begin(), r.value.colours.end(), rep->colr_array);
+    if (pat_rep) *pat_rep = rep;
     return ErrorCode::None;
   });
 }

@@ -91,6 +91,7 @@ typedef enum PHIGS_ENUM_BASE { PFLAG_POSTPONE, PFLAG_PERFORM } Pregen_flag;
 typedef enum PHIGS_ENUM_BASE { PDEFER_ASAP, PDEFER_BNIG, PDEFER_BNIL, PDEFER_ASTI, PDEFER_WAIT } Pdefer_mode;
 typedef enum PHIGS_ENUM_BASE { PMODE_NIVE, PMODE_UWOR, PMODE_UQUM } Pmod_mode;
 typedef enum PHIGS_ENUM_BASE { PINQ_SET, PINQ_REALIZED } Pinq_type;
+typedef enum PHIGS_ENUM_BASE { PUPD_NOT_PEND, PUPD_PEND } Pupd_st;
 typedef enum PHIGS_ENUM_BASE { PPREC_STRING, PPREC_CHAR, PPREC_STROKE } Ptext_prec;
 typedef enum PHIGS_ENUM_BASE { PPATH_RIGHT, PPATH_LEFT, PPATH_UP, PPATH_DOWN } Ptext_path;
 typedef enum PHIGS_ENUM_BASE { PHOR_NORM, PHOR_LEFT, PHOR_CTR, PHOR_RIGHT } Phor_text_align;
@@ -270,7 +271,9 @@ typedef union {
 #define Pfn_set_view_ind          (82)
 #define Pfn_set_view_rep3         (83)
 #define Pfn_set_ws_win3           (86)
+#define Pfn_set_ws_win            (87)
 #define Pfn_set_ws_vp3            (88)
+#define Pfn_set_ws_vp             (89)
 #define Pfn_open_struct           (90)
 #define Pfn_close_struct          (91)
 #define Pfn_exec_struct           (92)
@@ -332,6 +335,9 @@ PHIGS_C_API void pset_pat_rep(Pint ws_id, Pint pat_ind, const Ppat_rep *pat_rep)
 PHIGS_C_API void pset_view_rep3(Pint ws_id, Pint view_ind, const Pview_rep3 *view_rep);
 PHIGS_C_API void pset_ws_win3(Pint ws_id, const Plimit3 *window);
 PHIGS_C_API void pset_ws_vp3(Pint ws_id, const Plimit3 *viewport);
+/** The 2D forms: x and y as given, z as it was. */
+PHIGS_C_API void pset_ws_win(Pint ws_id, const Plimit *window);
+PHIGS_C_API void pset_ws_vp(Pint ws_id, const Plimit *viewport);
 PHIGS_C_API void pset_invis_filter(Pint ws_id, const Pfilter *filter);
 PHIGS_C_API void pset_highl_filter(Pint ws_id, const Pfilter *filter);
 /** SET PICK FILTER: the workstation's one pick device; pick_num is not checked. */
@@ -484,6 +490,15 @@ PHIGS_C_API void pinq_wss_posted(Pint struct_id, Pint num_elems_appl_list, Pint 
                                  Pint *error_ind, Pint_list *ws, Pint *num_elems_impl_list);
 PHIGS_C_API void pinq_open_wss(Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
                                Pint_list *open_ws_ids, Pint *num_elems_impl_list);
+/** Requested and current are the same here (changes apply at once): *upd_st is PUPD_NOT_PEND. */
+PHIGS_C_API void pinq_ws_tran3(Pint ws_id, Pint *error_ind, Pupd_st *upd_st, Plimit3 *req_win_lim,
+                               Plimit3 *cur_win_lim, Plimit3 *req_vp_lim, Plimit3 *cur_vp_lim);
+/** 114 for an index below 0, 101 for one that was never set (0 is always defined). */
+PHIGS_C_API void pinq_view_rep(Pint ws_id, Pint view_ind, Pint *error_ind, Pupd_st *upd_st,
+                               Pview_rep3 *cur_view_rep, Pview_rep3 *req_view_rep);
+/** The colour array lives in store. PINQ_SET: 101 for an index never set; 112 below 1. */
+PHIGS_C_API void pinq_pat_rep(Pint ws_id, Pint pat_ind, Pinq_type type, Pstore store, Pint *error_ind,
+                              Ppat_rep **pat_rep);
 /** PINQ_SET: error 101 for an index that was never defined; PINQ_REALIZED: index 1's colour. */
 PHIGS_C_API void pinq_colr_rep(Pint ws_id, Pint colr_ind, Pinq_type type, Pint *error_ind,
                                Pcolr_rep *colr_rep);
