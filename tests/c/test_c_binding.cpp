@@ -261,6 +261,31 @@ TEST(CBindingErrors, OpenPhigsTwiceReportsOneAndCloseWithAStructureOpenReportsFo
   EXPECT_EQ(reported[1].function, Pfn_close_phigs);
 }
 
+TEST(CBindingErrors, EmergencyCloseClosesEverythingAndReportsNothing) {
+  const std::string path = ::testing::TempDir() + "phigs_c_emergency.txt";
+  std::remove(path.c_str());
+  reported.clear();
+  pset_err_hand(recordError, nullptr);
+  popen_phigs(nullptr, PDEF_MEM_SIZE);
+  popen_ws(1, path.c_str(), PHIGS_WS_TYPE_TRACE);
+  Pint error;
+  Pstore store;
+  pcreate_store(&error, &store);
+  void* conn = nullptr;
+  Pint type = 0;
+  pinq_ws_conn_type(1, store, &error, &conn, &type);
+  EXPECT_STREQ(static_cast<const char*>(conn), path.c_str());
+  popen_struct(1);
+  pemergency_close_phigs();
+  Psys_st st;
+  pinq_sys_st(&st);
+  EXPECT_EQ(st, PSYS_ST_PHCL);
+  EXPECT_TRUE(reported.empty());
+  pemergency_close_phigs();  // closed already: nothing, no error
+  EXPECT_TRUE(reported.empty());
+  pset_err_hand(nullptr, nullptr);
+}
+
 TEST(CBindingErrors, TheDefaultHandlerLogsToTheErrorFile) {
   const std::string path = ::testing::TempDir() + "phigs_c_errors.log";
   std::remove(path.c_str());
@@ -839,6 +864,26 @@ TEST_F(CBinding, WorkstationFunctionsChangeTheWorkstationState) {
   EXPECT_EQ(req_vp.y_max, 0.5f);
   pinq_ws_tran3(9, &error, &upd, &req_win, &cur_win, &req_vp, &cur_vp);
   EXPECT_EQ(error, 54);
+  Pint inds[3];
+  Pint_list ind_list{0, inds};
+  pinq_list_pat_inds(1, 3, 0, &error, &ind_list, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 2);  // pattern 1 (predefined) and 2
+  EXPECT_EQ(inds[1], 2);
+  pinq_list_colr_inds(1, 3, 254, &error, &ind_list, &total);
+  EXPECT_EQ(total, 256);  // the predefined table
+  ASSERT_EQ(ind_list.num_ints, 2);
+  EXPECT_EQ(inds[1], 255);
+  pinq_list_view_inds(1, 3, 0, &error, &ind_list, &total);
+  EXPECT_EQ(total, 1);  // view 0
+  pcreate_store(&error, &store);
+  void* conn = nullptr;
+  Pint type = 0;
+  pinq_ws_conn_type(1, store, &error, &conn, &type);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(type, PHIGS_WS_TYPE_TRACE);
+  EXPECT_STREQ(static_cast<const char*>(conn), "");
+  pdel_store(store);
   pset_disp_upd_st(1, PDEFER_WAIT, PMODE_NIVE);
   EXPECT_EQ(ws.deferralMode(), phigs::DeferralMode::Wait);
   pupd_ws(1, PFLAG_POSTPONE);

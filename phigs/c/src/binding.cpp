@@ -18,6 +18,7 @@
 #include <cstring>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <iterator>
 #include <new>
@@ -84,6 +85,8 @@ struct State {
   Perr_mode errorMode = PERR_ON;
   std::vector<int> pending;
   std::set<Store*> stores;
+  /// What popen_ws was given, by workstation (for INQUIRE WORKSTATION CONNECTION AND TYPE).
+  std::map<int, std::pair<Pint, std::string>> connections;
 };
 
 State& state() {
@@ -723,6 +726,29 @@ void pclose_phigs(void) {
   for (Store* store : s.stores) delete store;
   s.stores.clear();
   s.pending.clear();
+  s.connections.clear();
+}
+
+void pemergency_close_phigs(void) {
+  State& s = state();
+  if (!s.phigs) return;
+  try {
+    s.phigs->setErrorHandler({});
+    s.phigs->setSilencedErrorHandler({});
+    if (s.phigs->inquireOpenStructure()) s.phigs->closeStructure();
+    for (WorkstationId ws : s.phigs->inquireOpenWorkstations()) s.phigs->closeWorkstation(ws);
+  } catch (...) {
+    // an emergency close reports nothing and goes on
+  }
+  try {
+    s.phigs.reset();
+  } catch (...) {
+    s.phigs.release();
+  }
+  for (Store* store : s.stores) delete store;
+  s.stores.clear();
+  s.pending.clear();
+  s.connections.clear();
 }
 
 void perr_log(Pint error_num, Pint funct_num, const char* error_file) {
@@ -777,12 +803,16 @@ void popen_ws(Pint ws_id, const void* conn_id, Pint ws_type) {
     const char* type = workstationTypeName(ws_type);
     const std::string connection = conn_id ? static_cast<const char*>(conn_id) : "";
     // An unknown type number reaches OPEN WORKSTATION as a name it does not know: error 52.
-    ph.openWorkstation(wid(ws_id), *type ? type : "unknown type " + std::to_string(ws_type), connection);
+    if (ph.openWorkstation(wid(ws_id), *type ? type : "unknown type " + std::to_string(ws_type), connection) ==
+        ErrorCode::None)
+      state().connections[ws_id] = {ws_type, connection};
   });
 }
 
 void pclose_ws(Pint ws_id) {
-  call(Pfn_close_ws, [&](Phigs& ph) { ph.closeWorkstation(wid(ws_id)); });
+  call(Pfn_close_ws, [&](Phigs& ph) {
+    if (ph.closeWorkstation(wid(ws_id)) == ErrorCode::None) state().connections.erase(ws_id);
+  });
 }
 
 void predraw_all_structs(Pint ws_id, Pctrl_flag control_flag) {
@@ -1525,6 +1555,60 @@ void pinq_pat_rep(Pint ws_id, Pint pat_ind, Pinq_type type, Pstore store, Pint* 
     if (pat_rep) *pat_rep = rep;
     return ErrorCode::None;
   });
+}
+
+void pinq_ws_conn_type(Pint ws_id, Pstore store, Pint* error_ind, void** conn_id, Pint* ws_type) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    Store* s = liveStore(store);
+    if (!s) return static_cast<ErrorCode>(2203);
+    if (!ph.workstation(wid(ws_id))) return ErrorCode::WorkstationNotOpen;
+    const auto it = state().connections.find(ws_id);
+    const std::pair<Pint, std::string> unknown{0, ""};  // opened through the C++ API
+    const auto& [type, connection] = it != state().connections.end() ? it->second : unknown;
+    s->reset();
+    char* text = copyText(*s, connection);
+    if (conn_id) *conn_id = text;
+    if (ws_type) *ws_type = type;
+    return ErrorCode::None;
+  });
+}
+
+}  // extern "C"
+
+namespace {
+template <class Table>
+void tableIndices(Pint ws_id, Pint capacity, Pint start, Pint* error_ind, Pint_list* list, Pint* total,
+                  Table&& table) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    const Workstation* ws = ph.workstation(wid(ws_id));
+    if (!ws) return ErrorCode::WorkstationNotOpen;
+    std::vector<int> indices;
+    for (const auto& entry : table(*ws)) indices.push_back(entry.first);
+    Pint* out = list ? list->ints : nullptr;
+    const ErrorCode e = copyRange(indices, capacity, start, out, total, [](int i) { return i; });
+    if (list) {
+      const long long left = static_cast<long long>(indices.size()) - start;
+      list->num_ints = e == ErrorCode::None && out && capacity > 0 && left > 0
+                           ? static_cast<Pint>(std::min<long long>(capacity, left))
+                           : 0;
+    }
+    return e;
+  });
+}
+}  // namespace
+
+extern "C" {
+
+void pinq_list_colr_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
+  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.colourTable(); });
+}
+
+void pinq_list_pat_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
+  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.patternTable(); });
+}
+
+void pinq_list_view_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
+  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.viewTable(); });
 }
 
 }  // extern "C"

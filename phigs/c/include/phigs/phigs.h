@@ -9,8 +9,8 @@
  * so a translation is in the last column (m[0][3], m[1][3], m[2][3]).
  *
  * Errors: a function that fails changes nothing and calls the error handler (perr_hand by
- * default, which calls perr_log: one line to the error file named at popen_phigs, stderr when
- * NULL). Inquiries and utilities return their error in *error_ind instead. No C++ exception
+ * default, which calls perr_log: one line "PHIGS error N in FUNCTION NAME: text" appended to
+ * the error file named at popen_phigs, stderr when NULL). Inquiries and utilities return their error in *error_ind instead. No C++ exception
  * leaves the library: memory exhaustion is error 900.
  */
 #ifndef PHIGS_PHIGS_H
@@ -304,13 +304,16 @@ typedef union {
 /* ---- Control and error handling */
 /** OPEN PHIGS. error_file: the file perr_log appends to (NULL: stderr); memory is ignored. */
 PHIGS_C_API void popen_phigs(const char *error_file, size_t memory);
-/** CLOSE PHIGS: closes the open workstations (their implicit update) and frees the stores. */
+/** CLOSE PHIGS: requires every workstation and the structure closed (error 4); frees the stores. */
 PHIGS_C_API void pclose_phigs(void);
+/** EMERGENCY CLOSE PHIGS: closes the open structure, the workstations (as pclose_ws does) and
+ *  PHIGS; reports nothing. */
+PHIGS_C_API void pemergency_close_phigs(void);
 typedef void (*Perr_hand_func)(Pint error_num, Pint funct_num, const char *error_file);
 /** The default error handler: calls perr_log. */
 PHIGS_C_API void perr_hand(Pint error_num, Pint funct_num, const char *error_file);
-/** ERROR LOGGING: appends "PHIGS error N in FUNCTION (pfunction): text" to error_file
- *  (stderr when NULL or when the file cannot be opened). */
+/** ERROR LOGGING: appends "PHIGS error N in FUNCTION NAME: text" to error_file (stderr when
+ *  NULL or when the file cannot be opened). */
 PHIGS_C_API void perr_log(Pint error_num, Pint funct_num, const char *error_file);
 /** SET ERROR HANDLER: new_err_hand is called for every error (NULL restores perr_hand); the
  *  previous one is stored in *old_err_hand when that is not NULL. */
@@ -488,6 +491,15 @@ PHIGS_C_API void pinq_posted_structs(Pint ws_id, Pint num_elems_appl_list, Pint 
                                      Pint *num_elems_impl_list);
 PHIGS_C_API void pinq_wss_posted(Pint struct_id, Pint num_elems_appl_list, Pint start_ind,
                                  Pint *error_ind, Pint_list *ws, Pint *num_elems_impl_list);
+/** The connection identifier (a string in store, as given to popen_ws; "" for NULL) and type. */
+PHIGS_C_API void pinq_ws_conn_type(Pint ws_id, Pstore store, Pint *error_ind, void **conn_id, Pint *ws_type);
+/** The defined table indices, ascending, by the list convention of pinq_struct_ids. */
+PHIGS_C_API void pinq_list_colr_inds(Pint ws_id, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                     Pint_list *indices, Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_list_pat_inds(Pint ws_id, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                    Pint_list *indices, Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_list_view_inds(Pint ws_id, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                     Pint_list *view_inds, Pint *num_elems_impl_list);
 PHIGS_C_API void pinq_open_wss(Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
                                Pint_list *open_ws_ids, Pint *num_elems_impl_list);
 /** Requested and current are the same here (changes apply at once): *upd_st is PUPD_NOT_PEND. */
