@@ -6,6 +6,9 @@
 
 #include <phigs/phigs.hpp>
 #include <phigs/trace.hpp>
+#ifdef PHIGS_C_WITH_VTK
+#include <phigs/vtk/workstation.hpp>
+#endif
 
 #include <gtest/gtest.h>
 
@@ -13,6 +16,7 @@
 #include <cstddef>
 #include <iterator>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <new>
 #include <sstream>
@@ -163,6 +167,9 @@ TEST_F(CBinding, OpenStructureWhileOneIsOpenReportsSixAndChangesNothing) {
   Pstruct_status exists;
   pinq_struct_status(2, &error, &exists);
   EXPECT_EQ(exists, PSTRUCT_STATUS_NON_EXISTENT);
+  Pstruct_st st;
+  pinq_struct_st(&st);
+  EXPECT_EQ(st, PSTRUCT_ST_STOP);
 }
 
 TEST_F(CBinding, ElementFunctionsWithoutAnOpenStructureReportFive) {
@@ -348,6 +355,33 @@ TEST_F(CBinding, AnUnknownWorkstationTypeIsError52) {
   EXPECT_EQ(reported[0].function, Pfn_open_ws);
   EXPECT_TRUE(ph().inquireOpenWorkstations().empty());
 }
+
+#ifdef PHIGS_C_WITH_VTK
+TEST_F(CBinding, TheWindowTypeIsTheVtkWindowOrErrorFiftyFiveWithoutADisplay) {
+  popen_ws(1, nullptr, phigs_ws_type_x_tool);
+  if (phigs::vtk::displayAvailable()) {
+    ASSERT_TRUE(reported.empty());
+    EXPECT_EQ(ph().workstation(phigs::WorkstationId{1})->type(), phigs::vtk::windowType);
+  } else {
+    ASSERT_EQ(reported.size(), 1u);
+    EXPECT_EQ(reported[0].error, 55);
+  }
+}
+
+TEST_F(CBinding, TheOffscreenTypeWritesItsPngAtEachUpdateAndAtClose) {
+  const std::string path = ::testing::TempDir() + "phigs_c_offscreen.png";
+  std::filesystem::remove(path);
+  popen_ws(1, (path + "@64x48").c_str(), PHIGS_WS_TYPE_OFFSCREEN);
+  ASSERT_TRUE(reported.empty());
+  EXPECT_FALSE(std::filesystem::exists(path));
+  pupd_ws(1, PFLAG_PERFORM);
+  EXPECT_TRUE(std::filesystem::exists(path));
+  std::filesystem::remove(path);
+  pclose_ws(1);
+  ASSERT_TRUE(std::filesystem::exists(path));
+  EXPECT_TRUE(reported.empty());
+}
+#endif
 
 // ---- Stores and element content
 
@@ -886,8 +920,15 @@ TEST_F(CBinding, WorkstationFunctionsChangeTheWorkstationState) {
   pdel_store(store);
   pset_disp_upd_st(1, PDEFER_WAIT, PMODE_NIVE);
   EXPECT_EQ(ws.deferralMode(), phigs::DeferralMode::Wait);
-  pupd_ws(1, PFLAG_POSTPONE);
+  const auto& trace = dynamic_cast<const phigs::TraceWorkstation&>(ws);
+  pupd_ws(1, PFLAG_POSTPONE);  // nothing is drawn
+  EXPECT_EQ(trace.updates(), 0);
+  pupd_ws(1, PFLAG_PERFORM);
+  EXPECT_EQ(trace.updates(), 1);
   predraw_all_structs(1, PFLAG_COND);
+  EXPECT_EQ(trace.updates(), 2);
+  const Pfilter pick{{0, nullptr}, {0, nullptr}};
+  pset_pick_filter(1, 5, &pick);  // any pick device number: the workstation has one
   EXPECT_TRUE(reported.empty());
   pupd_ws(1, static_cast<Pregen_flag>(5));
   pclose_ws(2);
