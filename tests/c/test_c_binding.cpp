@@ -60,6 +60,7 @@ Ppoint3 p3(float x, float y, float z) { return {x, y, z}; }
 TEST(CBindingTypes, LayoutsAreTheBindingsFloatsAndInts) {
   static_assert(std::is_same_v<Pint, int>);
   static_assert(std::is_same_v<Pfloat, float>);
+  static_assert(std::is_same_v<Pstore, void*>);
   EXPECT_EQ(sizeof(Pmatrix3), 16 * sizeof(float));
   EXPECT_EQ(sizeof(Pmatrix), 9 * sizeof(float));
   EXPECT_EQ(sizeof(Ppoint3), 3 * sizeof(float));
@@ -293,6 +294,25 @@ TEST(CBindingErrors, EmergencyCloseClosesEverythingAndReportsNothing) {
   pset_err_hand(nullptr, nullptr);
 }
 
+TEST(CBindingErrors, ClosePhigsFreesTheStores) {
+  popen_phigs(nullptr, PDEF_MEM_SIZE);
+  popen_struct(1);
+  plabel(1);
+  pclose_struct();
+  Pint error = -1;
+  Pstore store = nullptr;
+  pcreate_store(&error, &store);
+  Pelem_data* data = nullptr;
+  pinq_elem_content(1, 1, store, &error, &data);
+  EXPECT_EQ(error, 0);
+  pclose_phigs();
+  popen_phigs(nullptr, PDEF_MEM_SIZE);
+  pempty_struct(1);
+  pinq_elem_content(1, 1, store, &error, &data);
+  EXPECT_EQ(error, 2203);  // the store went with the session
+  pclose_phigs();
+}
+
 TEST(CBindingErrors, TheDefaultHandlerLogsToTheErrorFile) {
   const std::string path = ::testing::TempDir() + "phigs_c_errors.log";
   std::remove(path.c_str());
@@ -380,6 +400,14 @@ TEST_F(CBinding, TheOffscreenTypeWritesItsPngAtEachUpdateAndAtClose) {
   pclose_ws(1);
   ASSERT_TRUE(std::filesystem::exists(path));
   EXPECT_TRUE(reported.empty());
+}
+#else
+TEST_F(CBinding, TheWindowTypeIsErrorFiftyTwoWithoutVtk) {
+  popen_ws(1, nullptr, PHIGS_WS_TYPE_WINDOW);
+  popen_ws(2, "x.png", PHIGS_WS_TYPE_OFFSCREEN);
+  ASSERT_EQ(reported.size(), 2u);
+  EXPECT_EQ(reported[0].error, 52);
+  EXPECT_EQ(reported[1].error, 52);
 }
 #endif
 
@@ -920,6 +948,11 @@ TEST_F(CBinding, WorkstationFunctionsChangeTheWorkstationState) {
   pdel_store(store);
   pset_disp_upd_st(1, PDEFER_WAIT, PMODE_NIVE);
   EXPECT_EQ(ws.deferralMode(), phigs::DeferralMode::Wait);
+  pset_disp_upd_st(1, PDEFER_ASAP, static_cast<Pmod_mode>(3));
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 2202);
+  EXPECT_EQ(ws.deferralMode(), phigs::DeferralMode::Wait);
+  reported.clear();
   const auto& trace = dynamic_cast<const phigs::TraceWorkstation&>(ws);
   pupd_ws(1, PFLAG_POSTPONE);  // nothing is drawn
   EXPECT_EQ(trace.updates(), 0);

@@ -14,6 +14,7 @@
 #endif
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -84,7 +85,9 @@ struct State {
   Perr_hand_func handler = perr_hand;
   Perr_mode errorMode = PERR_ON;
   std::vector<int> pending;
-  std::set<Store*> stores;
+  /// Stores by handle: a Pstore is a number, never reused, so a deleted store is always known.
+  std::map<std::uintptr_t, std::unique_ptr<Store>> stores;
+  std::uintptr_t nextStore = 1;
   /// What popen_ws was given, by workstation (for INQUIRE WORKSTATION CONNECTION AND TYPE).
   std::map<int, std::pair<Pint, std::string>> connections;
 };
@@ -508,8 +511,8 @@ std::size_t contentSize(const Element& element) {
 }
 
 Store* liveStore(Pstore store) {
-  auto* s = static_cast<Store*>(store);
-  return state().stores.contains(s) ? s : nullptr;
+  const auto it = state().stores.find(reinterpret_cast<std::uintptr_t>(store));
+  return it != state().stores.end() ? it->second.get() : nullptr;
 }
 
 /// Copies paths into `store` as a Pelem_ref_list_list.
@@ -723,7 +726,6 @@ void pclose_phigs(void) {
   } catch (...) {
     s.phigs.release();  // a destructor that threw: the session is gone either way
   }
-  for (Store* store : s.stores) delete store;
   s.stores.clear();
   s.pending.clear();
   s.connections.clear();
@@ -745,7 +747,6 @@ void pemergency_close_phigs(void) {
   } catch (...) {
     s.phigs.release();
   }
-  for (Store* store : s.stores) delete store;
   s.stores.clear();
   s.pending.clear();
   s.connections.clear();
@@ -1262,19 +1263,16 @@ void peval_view_map_matrix3(const Pview_map3* map, Pint* error_ind, Pmatrix3 out
 void pcreate_store(Pint* error_ind, Pstore* store) {
   utility(error_ind, [&] {
     if (!store) return ErrorCode::StorageOverflow;
-    auto created = std::make_unique<Store>();
-    state().stores.insert(created.get());
-    *store = created.release();
+    State& st = state();
+    const std::uintptr_t handle = st.nextStore;
+    st.stores.emplace(handle, std::make_unique<Store>());
+    ++st.nextStore;
+    *store = reinterpret_cast<Pstore>(handle);
     return ErrorCode::None;
   });
 }
 
-void pdel_store(Pstore store) {
-  Store* s = liveStore(store);
-  if (!s) return;
-  state().stores.erase(s);
-  delete s;
-}
+void pdel_store(Pstore store) { state().stores.erase(reinterpret_cast<std::uintptr_t>(store)); }
 
 // ---- Inquiries
 

@@ -40,7 +40,8 @@ extern "C" {
 typedef int Pint;
 typedef long Plong;
 typedef float Pfloat;
-/** A store: memory the library owns for the variable-size results of inquiries. */
+/** A store: memory the library owns for the variable-size results of inquiries (a handle, not
+ *  an address: handles are never reused, so a deleted store is recognised). */
 typedef void *Pstore;
 /** A connection identifier (popen_ws): for the workstation types below, a file path or NULL. */
 typedef void *Pconnid;
