@@ -127,6 +127,20 @@ TEST(CBindingMatrix, TransformPointAtInfinityIsErrorMinus101) {
   EXPECT_EQ(out.x, 7.0f);  // unchanged
 }
 
+TEST(CBindingMatrix, MissingArgumentsAreMinus200NotACrash) {
+  Pint error = 0;
+  Pmatrix3 m;
+  ptranslate3(nullptr, &error, m);
+  EXPECT_EQ(error, PHIGS_ERR_BAD_LIST);
+  error = 0;
+  const Ppoint3 p{0, 0, 0};
+  ptran_point3(&p, m, &error, nullptr);
+  EXPECT_EQ(error, PHIGS_ERR_BAD_LIST);
+  error = 0;
+  peval_view_map_matrix3(nullptr, &error, m);
+  EXPECT_EQ(error, PHIGS_ERR_BAD_LIST);
+}
+
 TEST(CBindingMatrix, ViewOrientationErrorsAreReturnedNotReported) {
   reported.clear();
   const Ppoint3 vrp{0, 0, 0};

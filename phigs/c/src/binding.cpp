@@ -158,6 +158,16 @@ void inquire(Pint* errorInd, F&& body) {
   }
 }
 
+/// Thrown by the conversions when a list or pointer argument is malformed; edit() and utility()
+/// turn it into PHIGS_ERR_BAD_LIST.
+struct BadList {};
+
+/// The pointer arguments a function needs, or BadList.
+template <class... T>
+void need(const T*... pointers) {
+  if (((pointers == nullptr) || ...)) throw BadList{};
+}
+
 /// Runs one utility (no PHIGS state needed).
 template <class F>
 void utility(Pint* errorInd, F&& body) {
@@ -165,6 +175,8 @@ void utility(Pint* errorInd, F&& body) {
   Pint& error = errorInd ? *errorInd : ignored;
   try {
     error = static_cast<Pint>(body());
+  } catch (const BadList&) {
+    error = PHIGS_ERR_BAD_LIST;
   } catch (const std::bad_alloc&) {
     error = static_cast<int>(ErrorCode::StorageOverflow);
   } catch (...) {
@@ -172,8 +184,6 @@ void utility(Pint* errorInd, F&& body) {
   }
 }
 
-/// Thrown by the conversions when a list is malformed; call() turns it into the error.
-struct BadList {};
 
 void report(ErrorCode code) {
   if (code != ErrorCode::None) state().pending.push_back(static_cast<int>(code));
@@ -1128,60 +1138,70 @@ void pset_view_ind(Pint v) { call(Pfn_set_view_ind, [&](Phigs& ph) { ph.setViewI
 
 void ptranslate3(const Pvec3* v, Pint* error_ind, Pmatrix3 out) {
   utility(error_ind, [&] {
+    need(v, out);
     fromMatrix4(translate3(toVector(*v)), out);
     return ErrorCode::None;
   });
 }
 void ptranslate(const Pvec* v, Pint* error_ind, Pmatrix out) {
   utility(error_ind, [&] {
+    need(v, out);
     fromMatrix3(translate(toVector(*v)), out);
     return ErrorCode::None;
   });
 }
 void pscale3(const Pvec3* v, Pint* error_ind, Pmatrix3 out) {
   utility(error_ind, [&] {
+    need(v, out);
     fromMatrix4(scale3(toVector(*v)), out);
     return ErrorCode::None;
   });
 }
 void pscale(const Pvec* v, Pint* error_ind, Pmatrix out) {
   utility(error_ind, [&] {
+    need(v, out);
     fromMatrix3(scale(toVector(*v)), out);
     return ErrorCode::None;
   });
 }
 void protate_x(Pfloat a, Pint* error_ind, Pmatrix3 out) {
   utility(error_ind, [&] {
+    need(out);
     fromMatrix4(rotateX(a), out);
     return ErrorCode::None;
   });
 }
 void protate_y(Pfloat a, Pint* error_ind, Pmatrix3 out) {
   utility(error_ind, [&] {
+    need(out);
     fromMatrix4(rotateY(a), out);
     return ErrorCode::None;
   });
 }
 void protate_z(Pfloat a, Pint* error_ind, Pmatrix3 out) {
   utility(error_ind, [&] {
+    need(out);
     fromMatrix4(rotateZ(a), out);
     return ErrorCode::None;
   });
 }
 void protate(Pfloat a, Pint* error_ind, Pmatrix out) {
   utility(error_ind, [&] {
+    need(out);
     fromMatrix3(rotate(a), out);
     return ErrorCode::None;
   });
 }
 void pcompose_matrix3(Pmatrix3 a, Pmatrix3 b, Pint* error_ind, Pmatrix3 result) {
   utility(error_ind, [&] {
+    need(a, b, result);
     fromMatrix4(composeMatrix3(toMatrix4(a), toMatrix4(b)), result);
     return ErrorCode::None;
   });
 }
 void pcompose_matrix(Pmatrix a, Pmatrix b, Pint* error_ind, Pmatrix result) {
   utility(error_ind, [&] {
+    need(a, b, result);
     fromMatrix3(composeMatrix(toMatrix3(a), toMatrix3(b)), result);
     return ErrorCode::None;
   });
@@ -1189,6 +1209,7 @@ void pcompose_matrix(Pmatrix a, Pmatrix b, Pint* error_ind, Pmatrix result) {
 void pbuild_tran_matrix3(const Ppoint3* pt, const Pvec3* shift, Pfloat x, Pfloat y, Pfloat z,
                          const Pvec3* scale, Pint* error_ind, Pmatrix3 out) {
   utility(error_ind, [&] {
+    need(pt, shift, scale, out);
     fromMatrix4(buildTransformationMatrix3(toPoint(*pt), toVector(*shift), x, y, z, toVector(*scale)), out);
     return ErrorCode::None;
   });
@@ -1196,6 +1217,7 @@ void pbuild_tran_matrix3(const Ppoint3* pt, const Pvec3* shift, Pfloat x, Pfloat
 void pbuild_tran_matrix(const Ppoint* pt, const Pvec* shift, Pfloat angle, const Pvec* scale,
                         Pint* error_ind, Pmatrix out) {
   utility(error_ind, [&] {
+    need(pt, shift, scale, out);
     fromMatrix3(buildTransformationMatrix(toPoint(*pt), toVector(*shift), angle, toVector(*scale)), out);
     return ErrorCode::None;
   });
@@ -1203,6 +1225,7 @@ void pbuild_tran_matrix(const Ppoint* pt, const Pvec* shift, Pfloat angle, const
 void pcompose_tran_matrix3(Pmatrix3 m, const Ppoint3* pt, const Pvec3* shift, Pfloat x, Pfloat y,
                            Pfloat z, const Pvec3* scale, Pint* error_ind, Pmatrix3 result) {
   utility(error_ind, [&] {
+    need(m, pt, shift, scale, result);
     fromMatrix4(composeTransformationMatrix3(toMatrix4(m), toPoint(*pt), toVector(*shift), x, y, z, toVector(*scale)),
                 result);
     return ErrorCode::None;
@@ -1211,6 +1234,7 @@ void pcompose_tran_matrix3(Pmatrix3 m, const Ppoint3* pt, const Pvec3* shift, Pf
 void pcompose_tran_matrix(Pmatrix m, const Ppoint* pt, const Pvec* shift, Pfloat angle,
                           const Pvec* scale, Pint* error_ind, Pmatrix result) {
   utility(error_ind, [&] {
+    need(m, pt, shift, scale, result);
     fromMatrix3(composeTransformationMatrix(toMatrix3(m), toPoint(*pt), toVector(*shift), angle, toVector(*scale)),
                 result);
     return ErrorCode::None;
@@ -1218,6 +1242,7 @@ void pcompose_tran_matrix(Pmatrix m, const Ppoint* pt, const Pvec* shift, Pfloat
 }
 void ptran_point3(const Ppoint3* p, Pmatrix3 m, Pint* error_ind, Ppoint3* result) {
   utility(error_ind, [&] {
+    need(p, m, result);
     const Result<Point3> r = transformPoint3(toPoint(*p), toMatrix4(m));
     if (r) *result = toC(r.value);
     return r.error;
@@ -1225,6 +1250,7 @@ void ptran_point3(const Ppoint3* p, Pmatrix3 m, Pint* error_ind, Ppoint3* result
 }
 void ptran_point(const Ppoint* p, Pmatrix m, Pint* error_ind, Ppoint* result) {
   utility(error_ind, [&] {
+    need(p, m, result);
     const Result<Point2> r = transformPoint(toPoint(*p), toMatrix3(m));
     if (r) *result = toC(r.value);
     return r.error;
@@ -1233,6 +1259,7 @@ void ptran_point(const Ppoint* p, Pmatrix m, Pint* error_ind, Ppoint* result) {
 void peval_view_ori_matrix3(const Ppoint3* vrp, const Pvec3* vpn, const Pvec3* vup, Pint* error_ind,
                             Pmatrix3 out) {
   utility(error_ind, [&] {
+    need(vrp, vpn, vup, out);
     const Result<Matrix4> r = evaluateViewOrientationMatrix3(toPoint(*vrp), toVector(*vpn), toVector(*vup));
     if (r) fromMatrix4(r.value, out);
     return r.error;
@@ -1240,6 +1267,7 @@ void peval_view_ori_matrix3(const Ppoint3* vrp, const Pvec3* vpn, const Pvec3* v
 }
 void peval_view_map_matrix3(const Pview_map3* map, Pint* error_ind, Pmatrix3 out) {
   utility(error_ind, [&] {
+    need(map, out);
     ViewMapping3 m;
     m.umin = map->win.x_min;
     m.umax = map->win.x_max;

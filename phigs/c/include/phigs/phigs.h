@@ -67,7 +67,8 @@ extern PHIGS_C_API Pint phigs_ws_type_x_drawable;
 #define PDEF_ERR_FILE ((const char *)0)
 
 /* ---- Error numbers this binding adds (implementation-defined, negative as ISO reserves) */
-/** A list argument has a negative count, or a NULL array with a positive count. */
+/** A list argument has a negative count or a NULL array with a positive count, or a pointer
+ *  argument is NULL. */
 #define PHIGS_ERR_BAD_LIST  (-200)
 /** The library failed unexpectedly (an internal exception, caught at the binding). */
 #define PHIGS_ERR_INTERNAL  (-201)
