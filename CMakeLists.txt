@@ -43,7 +43,7 @@ target_compile_options(phigs_warnings INTERFACE
 #   core <- export (the network diagram; Graphviz if found);
 #   and files (how files are read and written,
 #   standard library and POSIX only) used by script, vtk and cli;
-#   {core, traversal, vtk} <- c (the ISO C binding, libphigs.so); nothing depends on c
+#   {core, traversal, script, vtk} <- c (the ISO C binding, libphigs.so); nothing depends on c
 add_subdirectory(phigs/files)
 add_subdirectory(phigs/core)
 add_subdirectory(phigs/geometry)

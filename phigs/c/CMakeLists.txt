@@ -1,14 +1,14 @@
 # phigs::c — the ISO C binding (ISO/IEC 9593-4): <phigs/phigs.h> (and <phigs.h>), implemented
-# in C++ over core, traversal and (when built) vtk. Nothing depends on it.
+# in C++ over core, traversal, script (archive files) and (when built) vtk. Nothing depends on it.
 #
 # It is a SHARED library, libphigs.so, that absorbs the static phigs libraries it is built on
 # (compiled position-independent for it): a C program links `-lphigs` alone, not the C++
 # runtime, VTK, cairo and the rest (pkg-config's Libs stays one line). Only the binding's
 # functions are exported (-fvisibility=hidden, --exclude-libs). The tests link the same
 # objects statically (phigs_c_objects) so that they can reach the C++ session behind them.
-set(phigs_c_absorbed phigs_core phigs_traversal)
+set(phigs_c_absorbed phigs_core phigs_traversal phigs_script phigs_animation phigs_files)
 if(TARGET phigs_vtk)
-  list(APPEND phigs_c_absorbed phigs_vtk phigs_files phigs_geometry)
+  list(APPEND phigs_c_absorbed phigs_vtk phigs_geometry)
 endif()
 set_target_properties(${phigs_c_absorbed} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
@@ -18,7 +18,7 @@ set_target_properties(phigs_c_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
 target_include_directories(phigs_c_objects PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(phigs_c_objects PUBLIC phigs_traversal PRIVATE $<BUILD_INTERFACE:phigs_warnings>)
+target_link_libraries(phigs_c_objects PUBLIC phigs_traversal phigs_script PRIVATE $<BUILD_INTERFACE:phigs_warnings>)
 if(TARGET phigs_vtk)
   target_link_libraries(phigs_c_objects PUBLIC phigs_vtk)
   target_compile_definitions(phigs_c_objects PRIVATE PHIGS_C_WITH_VTK)
@@ -31,7 +31,7 @@ set_target_properties(phigs_c PROPERTIES EXPORT_NAME c OUTPUT_NAME phigs
 target_include_directories(phigs_c PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(phigs_c PRIVATE phigs_traversal $<$<TARGET_EXISTS:phigs_vtk>:phigs_vtk>)
+target_link_libraries(phigs_c PRIVATE phigs_traversal phigs_script $<$<TARGET_EXISTS:phigs_vtk>:phigs_vtk>)
 target_link_options(phigs_c PRIVATE LINKER:--exclude-libs,ALL)
 install(TARGETS phigs_c EXPORT phigsTargets)
 install(FILES include/phigs.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

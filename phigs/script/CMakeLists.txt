@@ -5,6 +5,7 @@ add_library(phigs_script
   src/interpreter.cpp
   src/statements.cpp
   src/archive.cpp
+  src/archive_file.cpp
   src/animation_statements.cpp
 )
 add_library(phigs::script ALIAS phigs_script)

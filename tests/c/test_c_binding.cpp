@@ -425,6 +425,109 @@ TEST_F(CBinding, TheWindowTypeIsErrorFiftyTwoWithoutVtk) {
 }
 #endif
 
+// ---- Archive files
+
+TEST_F(CBinding, ArchivedStructuresComeBackWithTheirElements) {
+  const std::string path = ::testing::TempDir() + "phigs_c_archive.phs";
+  std::filesystem::remove(path);
+  Ppoint3 pts[2] = {p3(0, 0, 0), p3(1, 2, 3)};
+  const Ppoint_list3 line{2, pts};
+  popen_struct(1);
+  plabel(5);
+  ppolyline3(&line);
+  pexec_struct(2);
+  pclose_struct();
+  const std::vector<phigs::Element> elements = structure(1).elements();
+  Par_st st;
+  pinq_ar_st(&st);
+  EXPECT_EQ(st, PST_ARCL);
+  popen_ar_file(1, path.c_str());  // created, empty
+  ASSERT_TRUE(reported.empty());
+  pinq_ar_st(&st);
+  EXPECT_EQ(st, PST_AROP);
+  popen_ar_file(1, path.c_str());  // 402: the identifier is in use
+  popen_ar_file(2, path.c_str());  // 400: the same file is open
+  Pint ids[] = {1, 9};
+  const Pint_list list{2, ids};
+  par_structs(1, &list);            // 200: 9 does not exist; 1 is archived
+  par_structs(3, &list);            // 404
+  ASSERT_EQ(reported.size(), 4u);
+  EXPECT_EQ(reported[0].error, 402);
+  EXPECT_EQ(reported[0].function, Pfn_open_ar_file);
+  EXPECT_EQ(reported[1].error, 400);
+  EXPECT_EQ(reported[2].error, 200);
+  EXPECT_EQ(reported[2].function, Pfn_ar_structs);
+  EXPECT_EQ(reported[3].error, 404);
+  reported.clear();
+  pclose_phigs();  // 4: an archive file is open
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 4);
+  reported.clear();
+  pclose_ar_file(1);
+  pclose_ar_file(1);  // 7: none open
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 7);
+  reported.clear();
+
+  popen_ar_file(1, path.c_str());
+  pret_structs(1, &list);  // 405: 1 exists (retrieval ABANDON, the default)
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 405);
+  EXPECT_EQ(reported[0].function, Pfn_ret_structs);
+  reported.clear();
+  pdel_all_structs();
+  pret_structs(1, &list);  // 408: 9 is not in the archive (created empty)
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 408);
+  reported.clear();
+  EXPECT_EQ(structure(1).elements(), elements);
+  EXPECT_EQ(structure(9).size(), 0u);
+
+  Pint error = -1;
+  Pconf_res archival, retrieval;
+  pinq_conf_res(&error, &archival, &retrieval);
+  EXPECT_EQ(archival, PRES_UPD);
+  EXPECT_EQ(retrieval, PRES_ABANDON);
+  pset_conf_res(PRES_MAINTAIN, PRES_UPD);
+  pinq_conf_res(&error, &archival, &retrieval);
+  EXPECT_EQ(archival, PRES_MAINTAIN);
+  EXPECT_EQ(retrieval, PRES_UPD);
+  pret_all_structs(1);  // UPDATE: no conflict error
+  par_all_structs(1);
+  par_struct_nets(1, &list);
+  pret_struct_nets(1, &list);
+  EXPECT_TRUE(reported.empty());
+  Pint missing[] = {9, 42};
+  const Pint_list gone{2, missing};
+  pdel_structs_ar(1, &gone);  // 407: 42 is not in the archive (9 is deleted)
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 407);
+  reported.clear();
+  pdel_all_structs_ar(1);
+  pclose_ar_file(1);
+  pdel_all_structs();
+  popen_ar_file(1, path.c_str());
+  pret_all_structs(1);
+  EXPECT_TRUE(ph().inquireStructureIdentifiers().empty());  // the archive is empty now
+  pemergency_close_phigs();  // closes the archive file too
+  popen_phigs(nullptr, PDEF_MEM_SIZE);
+  EXPECT_TRUE(reported.empty());
+}
+
+TEST_F(CBinding, AFileThatIsNotAnArchiveIsError403) {
+  const std::string path = ::testing::TempDir() + "phigs_c_not_an_archive.phs";
+  {
+    std::ofstream out(path);
+    out << "OPEN STRUCTURE (1)\nCLOSE STRUCTURE\n";
+  }
+  popen_ar_file(1, path.c_str());
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 403);
+  Par_st st;
+  pinq_ar_st(&st);
+  EXPECT_EQ(st, PST_ARCL);
+}
+
 // ---- Stores and element content
 
 TEST_F(CBinding, ElementContentIsLaidOutInTheStoreAndReplacedByItsNextUse) {

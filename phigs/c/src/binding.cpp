@@ -8,6 +8,8 @@
 
 #include <phigs/matrix.hpp>
 #include <phigs/phigs.hpp>
+#include <phigs/files/file_lock.hpp>
+#include <phigs/script/archive_file.hpp>
 #include <phigs/trace.hpp>
 #ifdef PHIGS_C_WITH_VTK
 #include <phigs/vtk/workstation.hpp>
@@ -88,6 +90,8 @@ struct State {
   /// Stores by handle: a Pstore is a number, never reused, so a deleted store is always known.
   std::map<std::uintptr_t, std::unique_ptr<Store>> stores;
   std::uintptr_t nextStore = 1;
+  /// Open archive files by archive identifier.
+  std::map<int, script::ArchiveFile> archives;
   /// What popen_ws was given, by workstation (for INQUIRE WORKSTATION CONNECTION AND TYPE).
   std::map<int, std::pair<Pint, std::string>> connections;
 };
@@ -646,6 +650,17 @@ const char* functionName(Pint fn) {
     case Pfn_unpost_struct: return "UNPOST STRUCTURE";
     case Pfn_unpost_all_structs: return "UNPOST ALL STRUCTURES";
     case Pfn_set_pick_id: return "SET PICK IDENTIFIER";
+    case Pfn_open_ar_file: return "OPEN ARCHIVE FILE";
+    case Pfn_close_ar_file: return "CLOSE ARCHIVE FILE";
+    case Pfn_ar_structs: return "ARCHIVE STRUCTURES";
+    case Pfn_ar_struct_nets: return "ARCHIVE STRUCTURE NETWORKS";
+    case Pfn_ar_all_structs: return "ARCHIVE ALL STRUCTURES";
+    case Pfn_set_conf_res: return "SET CONFLICT RESOLUTION";
+    case Pfn_ret_structs: return "RETRIEVE STRUCTURES";
+    case Pfn_ret_struct_nets: return "RETRIEVE STRUCTURE NETWORKS";
+    case Pfn_ret_all_structs: return "RETRIEVE ALL STRUCTURES";
+    case Pfn_del_structs_ar: return "DELETE STRUCTURES FROM ARCHIVE";
+    case Pfn_del_all_structs_ar: return "DELETE ALL STRUCTURES FROM ARCHIVE";
     case Pfn_set_pick_filter: return "SET PICK FILTER";
     case Pfn_set_err_hand_mode: return "SET ERROR HANDLING MODE";
     default: return "UNKNOWN FUNCTION";
@@ -727,7 +742,7 @@ void pclose_phigs(void) {
     raise(static_cast<int>(ErrorCode::RequiresPhigsOpen), Pfn_close_phigs);
     return;
   }
-  if (s.phigs->inquireOpenStructure() || !s.phigs->inquireOpenWorkstations().empty()) {
+  if (s.phigs->inquireOpenStructure() || !s.phigs->inquireOpenWorkstations().empty() || !s.archives.empty()) {
     raise(static_cast<int>(ErrorCode::RequiresAllClosed), Pfn_close_phigs);
     return;
   }
@@ -748,6 +763,7 @@ void pemergency_close_phigs(void) {
     s.phigs->setErrorHandler({});
     s.phigs->setSilencedErrorHandler({});
     if (s.phigs->inquireOpenStructure()) s.phigs->closeStructure();
+    s.archives.clear();
     for (WorkstationId ws : s.phigs->inquireOpenWorkstations()) s.phigs->closeWorkstation(ws);
   } catch (...) {
     // an emergency close reports nothing and goes on
@@ -1635,6 +1651,133 @@ void pinq_list_pat_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_li
 
 void pinq_list_view_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
   tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.viewTable(); });
+}
+
+}  // extern "C"
+
+namespace {
+/// The open archive `id`, or nullptr after reporting 7 (none open) or 404.
+script::ArchiveFile* openArchive(Pint id) {
+  auto& archives = state().archives;
+  if (archives.empty()) {
+    report(ErrorCode::RequiresArchiveOpen);
+    return nullptr;
+  }
+  const auto it = archives.find(id);
+  if (it == archives.end()) {
+    report(ErrorCode::ArchiveNotOpen);
+    return nullptr;
+  }
+  return &it->second;
+}
+
+std::vector<StructureId> toIds(const Pint_list* list) {
+  std::vector<StructureId> ids;
+  for (int id : toInts(list)) ids.push_back(sid(id));
+  return ids;
+}
+
+/// ARCHIVE …; `list` nullptr: ALL STRUCTURES.
+void archive(Pint function, Pint archiveId, const Pint_list* list, bool networks, bool all = false) {
+  edit(function, [&](Phigs& ph) {
+    const std::vector<StructureId> requested = all ? ph.inquireStructureIdentifiers() : toIds(list);
+    script::ArchiveFile* file = openArchive(archiveId);
+    if (!file) return;
+    const std::vector<StructureId> ids = networks ? script::networksOf(ph.store(), requested) : requested;
+    bool missing = false;
+    const script::ArchiveResult r =
+        script::archiveStructures(ph, *file, ids, all ? std::vector<StructureId>{} : requested, missing);
+    if (missing) report(ErrorCode::IgnoringNonexistentStructures);
+    report(r.error);
+  });
+}
+
+/// RETRIEVE …; `all`: ALL STRUCTURES.
+void retrieve(Pint function, Pint archiveId, const Pint_list* list, bool networks, bool all = false) {
+  edit(function, [&](Phigs& ph) {
+    const std::vector<StructureId> ids = all ? std::vector<StructureId>{} : toIds(list);
+    script::ArchiveFile* file = openArchive(archiveId);
+    if (!file) return;
+    if (all) ph.retrieveAllStructures(file->structures);
+    else if (networks) ph.retrieveStructureNetworks(file->structures, ids);
+    else ph.retrieveStructures(file->structures, ids);
+  });
+}
+}  // namespace
+
+extern "C" {
+
+void popen_ar_file(Pint archive_id, const char* archive_file) {
+  edit(Pfn_open_ar_file, [&](Phigs&) {
+    const std::string path = toText(archive_file);
+    auto& archives = state().archives;
+    if (archives.contains(archive_id)) return report(ErrorCode::ArchiveIdentifierInUse);
+    if (archives.size() >= script::maxOpenArchives) return report(ErrorCode::TooManyArchives);
+    for (const auto& [other, open] : archives)
+      if (files::sameFile(open.path, path)) return report(ErrorCode::ArchiveCannotOpen);
+    script::ArchiveFile file;
+    const script::ArchiveResult r = script::openArchiveFile(path, file);
+    if (r.error != ErrorCode::None) return report(r.error);
+    archives.emplace(archive_id, std::move(file));
+  });
+}
+
+void pclose_ar_file(Pint archive_id) {
+  call(Pfn_close_ar_file, [&](Phigs&) {
+    if (openArchive(archive_id)) state().archives.erase(archive_id);
+  });
+}
+
+void par_structs(Pint archive_id, const Pint_list* struct_ids) { archive(Pfn_ar_structs, archive_id, struct_ids, false); }
+void par_struct_nets(Pint archive_id, const Pint_list* struct_ids) {
+  archive(Pfn_ar_struct_nets, archive_id, struct_ids, true);
+}
+void par_all_structs(Pint archive_id) { archive(Pfn_ar_all_structs, archive_id, nullptr, false, true); }
+
+void pset_conf_res(Pconf_res archive_res, Pconf_res retrieve_res) {
+  call(Pfn_set_conf_res, [&](Phigs& ph) {
+    ph.setConflictResolution(static_cast<ConflictResolution>(archive_res), static_cast<ConflictResolution>(retrieve_res));
+  });
+}
+
+void pret_structs(Pint archive_id, const Pint_list* struct_ids) {
+  retrieve(Pfn_ret_structs, archive_id, struct_ids, false);
+}
+void pret_struct_nets(Pint archive_id, const Pint_list* struct_ids) {
+  retrieve(Pfn_ret_struct_nets, archive_id, struct_ids, true);
+}
+void pret_all_structs(Pint archive_id) { retrieve(Pfn_ret_all_structs, archive_id, nullptr, false, true); }
+
+void pdel_structs_ar(Pint archive_id, const Pint_list* struct_ids) {
+  edit(Pfn_del_structs_ar, [&](Phigs&) {
+    const std::vector<StructureId> ids = toIds(struct_ids);
+    script::ArchiveFile* file = openArchive(archive_id);
+    if (!file) return;
+    ArchivedStructures updated = file->structures;
+    bool missing = false;
+    for (StructureId id : ids) missing = updated.erase(id) == 0 || missing;
+    if (missing) report(ErrorCode::ArchiveMissingStructures);  // warning, once
+    report(script::commitArchive(*file, std::move(updated)).error);
+  });
+}
+
+void pdel_all_structs_ar(Pint archive_id) {
+  call(Pfn_del_all_structs_ar, [&](Phigs&) {
+    if (script::ArchiveFile* file = openArchive(archive_id)) report(script::commitArchive(*file, {}).error);
+  });
+}
+
+void pinq_ar_st(Par_st* archive_state) {
+  if (archive_state) *archive_state = state().archives.empty() ? PST_ARCL : PST_AROP;
+}
+
+void pinq_conf_res(Pint* error_ind, Pconf_res* archive_res, Pconf_res* retrieve_res) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    const auto [archival, retrieval] = ph.inquireConflictResolution();
+    if (archive_res) *archive_res = static_cast<Pconf_res>(archival);
+    if (retrieve_res) *retrieve_res = static_cast<Pconf_res>(retrieval);
+    return ErrorCode::None;
+  });
 }
 
 }  // extern "C"

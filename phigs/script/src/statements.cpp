@@ -6,6 +6,7 @@
 #include <phigs/files/file_lock.hpp>
 #include <phigs/files/input_file.hpp>
 #include <phigs/script/archive.hpp>
+#include <phigs/script/archive_file.hpp>
 #include <phigs/trace.hpp>
 
 #include <algorithm>
@@ -135,7 +136,6 @@ using Table = std::map<std::string, StatementInfo>;
 // that changes one writes the whole file again, atomically, or changes nothing.
 
 /// Simultaneously open archive files (error 401 beyond).
-constexpr std::size_t maxOpenArchives = 8;
 
 ConflictResolution conflictResolution(const Interpreter& in, const Expr& e) {
   static constexpr ConflictResolution values[] = {ConflictResolution::Maintain, ConflictResolution::Abandon,
@@ -164,38 +164,22 @@ std::vector<StructureId> structureIds(const Interpreter& in, const Expr& e) {
   return ids;
 }
 
-/// Replaces the archive's structures by `updated`, writing the file first; error 400 (with the
-/// reason) and no change if the file cannot be written.
+/// Replaces the archive's structures by `updated` (script::commitArchive), reporting its error.
 void commitArchive(Interpreter& in, Interpreter::OpenArchive& archive, ArchivedStructures updated, const char* function) {
-  const std::string failure = writeArchiveFile(archive.path, updated);
-  if (!failure.empty()) return in.reportPhigsError(ErrorCode::ArchiveCannotOpen, function, "  " + failure);
-  archive.structures = std::move(updated);
+  const ArchiveResult result = script::commitArchive(archive, std::move(updated));
+  if (result.error != ErrorCode::None) in.reportPhigsError(result.error, function, result.note);
 }
 
-/// ARCHIVE STRUCTURES and its variants: identifiers already in the archive are conflicts,
-/// resolved by the archival flag (ABANDON: error 405, nothing written; MAINTAIN: the archive's
-/// copy stays; UPDATE: replaced). Identifiers not in the CSS are skipped; if any of the
-/// `requested` ones is missing, with ISO warning 200.
+/// ARCHIVE STRUCTURES and its variants (script::archiveStructures), reporting ISO warning 200
+/// for requested structures that do not exist, then any error.
 void archiveStructures(Interpreter& in, const Expr& archiveArg, const std::vector<StructureId>& ids, const char* function,
                        const std::vector<StructureId>& requested) {
   Interpreter::OpenArchive* archive = openArchive(in, archiveArg, function);
   if (!archive) return;
-  const StructureStore& store = in.phigs().store();
-  const ConflictResolution resolution = in.phigs().inquireConflictResolution().first;
-  bool conflict = false;
-  for (StructureId id : ids) conflict = conflict || (store.exists(id) && archive->structures.contains(id));
-  if (conflict && resolution == ConflictResolution::Abandon)
-    return in.reportPhigsError(ErrorCode::ArchiveConflictAbandon, function);
-  ArchivedStructures updated = archive->structures;
-  for (StructureId id : ids) {
-    if (!store.exists(id)) continue;
-    if (updated.contains(id) && resolution == ConflictResolution::Maintain) continue;
-    updated[id] = store.find(id)->elements();
-  }
-  // ISO warning 200: the structures that do not exist are ignored, the others archived.
-  if (std::any_of(requested.begin(), requested.end(), [&store](StructureId id) { return !store.exists(id); }))
-    in.reportPhigsError(ErrorCode::IgnoringNonexistentStructures, function);
-  commitArchive(in, *archive, std::move(updated), function);
+  bool missing = false;
+  const ArchiveResult result = script::archiveStructures(in.phigs(), *archive, ids, requested, missing);
+  if (missing) in.reportPhigsError(ErrorCode::IgnoringNonexistentStructures, function);
+  if (result.error != ErrorCode::None) in.reportPhigsError(result.error, function, result.note);
 }
 
 void retrievePaths(Interpreter& in, const std::vector<Expr>& a, bool ancestors) {
@@ -606,30 +590,9 @@ Table makeTable() {
     for (const auto& [other, open] : archives)
       if (files::sameFile(open.path, path))
         return cannotOpen("'" + path + "' is already open as archive " + std::to_string(other) + " (the same file)");
-    // Locked before it is read, so that no other session writes it between our read and our writes.
-    std::string lockError;
-    Interpreter::OpenArchive archive{path, {}, files::FileLock::acquire(path, lockError)};
-    if (!archive.lock.held()) return cannotOpen("'" + path + "': " + lockError);
-    std::error_code error;
-    if (!std::filesystem::exists(path, error)) {
-      // ISO: an archive file that does not exist is created, empty.
-      const std::string failure = writeArchiveFile(path, archive.structures);
-      if (!failure.empty()) return cannotOpen(failure);
-      archives.emplace(id, std::move(archive));
-      return;
-    }
-    files::ReadResult read = files::readFile(path, maxSourceBytes);
-    if (read.tooLarge)
-      return in.reportPhigsError(ErrorCode::NotAnArchive, function,
-                                 "  " + path + ": larger than the " + std::to_string(maxSourceBytes >> 20) +
-                                     " MiB limit of structure programs");
-    if (!read) return cannotOpen(read.error);
-    const SourceFile source{path, std::move(read.text)};
-    try {
-      archive.structures = readArchive(source);
-    } catch (const ScriptError& e) {
-      return in.reportPhigsError(ErrorCode::NotAnArchive, function, e.diagnostic());
-    }
+    Interpreter::OpenArchive archive;
+    const ArchiveResult result = openArchiveFile(path, archive);
+    if (result.error != ErrorCode::None) return in.reportPhigsError(result.error, function, result.note);
     archives.emplace(id, std::move(archive));
   });
   add("CLOSE ARCHIVE FILE", 1, 1, "archive", [](Interpreter& in, const Args& a) {
@@ -641,12 +604,7 @@ Table makeTable() {
   });
   add("ARCHIVE STRUCTURE NETWORKS", 2, 2, "archive, (structures)", [](Interpreter& in, const Args& a) {
     const std::vector<StructureId> roots = structureIds(in, a[1]);
-    std::vector<StructureId> ids;
-    std::set<StructureId> seen;
-    for (StructureId root : roots)
-      for (StructureId id : in.phigs().store().network(root))
-        if (seen.insert(id).second) ids.push_back(id);
-    archiveStructures(in, a[0], ids, "ARCHIVE STRUCTURE NETWORKS", roots);
+    archiveStructures(in, a[0], networksOf(in.phigs().store(), roots), "ARCHIVE STRUCTURE NETWORKS", roots);
   });
   add("ARCHIVE ALL STRUCTURES", 1, 1, "archive", [](Interpreter& in, const Args& a) {
     archiveStructures(in, a[0], in.phigs().store().identifiers(), "ARCHIVE ALL STRUCTURES", {});

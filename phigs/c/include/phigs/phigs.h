@@ -77,6 +77,8 @@ extern PHIGS_C_API Pint phigs_ws_type_x_drawable;
 typedef enum PHIGS_ENUM_BASE { PSYS_ST_PHCL, PSYS_ST_PHOP } Psys_st;
 typedef enum PHIGS_ENUM_BASE { PWS_ST_WSCL, PWS_ST_WSOP } Pws_st;
 typedef enum PHIGS_ENUM_BASE { PSTRUCT_ST_STCL, PSTRUCT_ST_STOP } Pstruct_st;
+typedef enum PHIGS_ENUM_BASE { PST_ARCL, PST_AROP } Par_st;
+typedef enum PHIGS_ENUM_BASE { PRES_MAINTAIN, PRES_ABANDON, PRES_UPD } Pconf_res;
 typedef enum PHIGS_ENUM_BASE { PSTRUCT_STATUS_NON_EXISTENT, PSTRUCT_STATUS_EMPTY, PSTRUCT_STATUS_NOT_EMPTY } Pstruct_status;
 typedef enum PHIGS_ENUM_BASE { PSTRUCT_NONE, PSTRUCT_OPEN } Popen_struct_status;
 typedef enum PHIGS_ENUM_BASE { PEDIT_INSERT, PEDIT_REPLACE } Pedit_mode;
@@ -299,6 +301,17 @@ typedef union {
 #define Pfn_post_struct           (111)
 #define Pfn_unpost_struct         (112)
 #define Pfn_unpost_all_structs    (113)
+#define Pfn_open_ar_file          (114)
+#define Pfn_close_ar_file         (115)
+#define Pfn_ar_structs            (116)
+#define Pfn_ar_struct_nets        (117)
+#define Pfn_ar_all_structs        (118)
+#define Pfn_set_conf_res          (119)
+#define Pfn_ret_structs           (121)
+#define Pfn_ret_struct_nets       (122)
+#define Pfn_ret_all_structs       (123)
+#define Pfn_del_structs_ar        (126)
+#define Pfn_del_all_structs_ar    (128)
 #define Pfn_set_pick_id           (129)
 #define Pfn_set_pick_filter       (130)
 #define Pfn_set_err_hand_mode     (179)
@@ -306,10 +319,11 @@ typedef union {
 /* ---- Control and error handling */
 /** OPEN PHIGS. error_file: the file perr_log appends to (NULL: stderr); memory is ignored. */
 PHIGS_C_API void popen_phigs(const char *error_file, size_t memory);
-/** CLOSE PHIGS: requires every workstation and the structure closed (error 4); frees the stores. */
+/** CLOSE PHIGS: requires every workstation, the structure and every archive file closed
+ *  (error 4); frees the stores. */
 PHIGS_C_API void pclose_phigs(void);
-/** EMERGENCY CLOSE PHIGS: closes the open structure, the workstations (as pclose_ws does) and
- *  PHIGS; reports nothing. */
+/** EMERGENCY CLOSE PHIGS: closes the open structure, the archive files, the workstations (as
+ *  pclose_ws does) and PHIGS; reports nothing. */
 PHIGS_C_API void pemergency_close_phigs(void);
 typedef void (*Perr_hand_func)(Pint error_num, Pint funct_num, const char *error_file);
 /** The default error handler: calls perr_log. */
@@ -366,6 +380,29 @@ PHIGS_C_API void pcopy_all_elems_struct(Pint struct_id);
 PHIGS_C_API void pchange_struct_id(Pint orig_struct_id, Pint result_struct_id);
 PHIGS_C_API void pchange_struct_refs(Pint orig_struct_id, Pint result_struct_id);
 PHIGS_C_API void pchange_struct_id_refs(Pint orig_struct_id, Pint result_struct_id);
+
+/* ---- Archive files: the library's sealed archive format (docs/script.md), read at
+ * popen_ar_file and written back at every function that changes it; locked against other
+ * processes while open. At most 8 open at once (error 401). */
+PHIGS_C_API void popen_ar_file(Pint archive_id, const char *archive_file);
+PHIGS_C_API void pclose_ar_file(Pint archive_id);
+/** ARCHIVE STRUCTURES: conflicts by the archival flag of pset_conf_res; warning 200 for
+ *  structures that do not exist (the others are archived). */
+PHIGS_C_API void par_structs(Pint archive_id, const Pint_list *struct_ids);
+PHIGS_C_API void par_struct_nets(Pint archive_id, const Pint_list *struct_ids);
+PHIGS_C_API void par_all_structs(Pint archive_id);
+/** SET CONFLICT RESOLUTION. Defaults: archival PRES_UPD, retrieval PRES_ABANDON. */
+PHIGS_C_API void pset_conf_res(Pconf_res archive_res, Pconf_res retrieve_res);
+/** RETRIEVE STRUCTURES: conflicts by the retrieval flag (ABANDON: 405, nothing retrieved);
+ *  identifiers the archive lacks give warning 408 and empty structures. */
+PHIGS_C_API void pret_structs(Pint archive_id, const Pint_list *struct_ids);
+PHIGS_C_API void pret_struct_nets(Pint archive_id, const Pint_list *struct_ids);
+PHIGS_C_API void pret_all_structs(Pint archive_id);
+/** DELETE STRUCTURES FROM ARCHIVE: warning 407 when some are not in the archive. */
+PHIGS_C_API void pdel_structs_ar(Pint archive_id, const Pint_list *struct_ids);
+PHIGS_C_API void pdel_all_structs_ar(Pint archive_id);
+PHIGS_C_API void pinq_ar_st(Par_st *archive_state);
+PHIGS_C_API void pinq_conf_res(Pint *error_ind, Pconf_res *archive_res, Pconf_res *retrieve_res);
 
 /* ---- Structure elements: transformations, references, labels */
 PHIGS_C_API void pset_local_tran3(Pmatrix3 local_tran, Pcompose_type compose_type);

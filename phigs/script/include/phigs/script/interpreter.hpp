@@ -8,6 +8,7 @@
 #include <phigs/animation/animation.hpp>
 #include <phigs/files/file_lock.hpp>
 #include <phigs/phigs.hpp>
+#include <phigs/script/archive_file.hpp>
 #include <phigs/script/ast.hpp>
 
 #include <cstdint>
@@ -130,11 +131,7 @@ class Interpreter {
   /// An archive file opened by OPEN ARCHIVE FILE: where it is and the structures it holds
   /// (read when opened; written back, atomically, by every function that changes it), locked
   /// against other sessions until CLOSE ARCHIVE FILE or the end of the session.
-  struct OpenArchive {
-    std::string path;
-    ArchivedStructures structures;
-    files::FileLock lock;
-  };
+  using OpenArchive = ArchiveFile;
   /// Open archive files by archive identifier.
   std::map<int, OpenArchive>& archives() noexcept { return archives_; }
   /// The hooks given by the host.
