@@ -392,10 +392,21 @@ TEST_F(CBinding, AnUnknownWorkstationTypeIsError52) {
 
 #ifdef PHIGS_C_WITH_VTK
 TEST_F(CBinding, TheWindowTypeIsTheVtkWindowOrErrorFiftyFiveWithoutADisplay) {
-  popen_ws(1, nullptr, phigs_ws_type_x_tool);
+  const int x11_connection[2] = {7, 7};  // an X11 program's Pconnid_x_drawable: not a string
+  popen_ws(1, x11_connection, phigs_ws_type_x_tool);
   if (phigs::vtk::displayAvailable()) {
     ASSERT_TRUE(reported.empty());
     EXPECT_EQ(ph().workstation(phigs::WorkstationId{1})->type(), phigs::vtk::windowType);
+    Pint error = -1, type = 0;
+    Pstore store;
+    pcreate_store(&error, &store);
+    void* conn = nullptr;
+    pinq_ws_conn_type(1, store, &error, &conn, &type);
+    EXPECT_EQ(error, 0);
+    EXPECT_EQ(conn, x11_connection);  // given back as it was given
+    EXPECT_EQ(type, PHIGS_WS_TYPE_WINDOW);
+    pdel_store(store);
+    EXPECT_EQ(dynamic_cast<phigs::vtk::VtkWorkstation&>(*ph().workstation(phigs::WorkstationId{1})).width(), 600);
   } else {
     ASSERT_EQ(reported.size(), 1u);
     EXPECT_EQ(reported[0].error, 55);

@@ -93,7 +93,12 @@ struct State {
   /// Open archive files by archive identifier.
   std::map<int, script::ArchiveFile> archives;
   /// What popen_ws was given, by workstation (for INQUIRE WORKSTATION CONNECTION AND TYPE).
-  std::map<int, std::pair<Pint, std::string>> connections;
+  struct Connection {
+    Pint type = 0;
+    std::string path;          ///< the connection identifier of the path types
+    const void* raw = nullptr; ///< the window's, as given
+  };
+  std::map<int, Connection> connections;
 };
 
 State& state() {
@@ -828,11 +833,14 @@ void pinq_struct_st(Pstruct_st* struct_st) {
 void popen_ws(Pint ws_id, const void* conn_id, Pint ws_type) {
   call(Pfn_open_ws, [&](Phigs& ph) {
     const char* type = workstationTypeName(ws_type);
-    const std::string connection = conn_id ? static_cast<const char*>(conn_id) : "";
+    // The window's connection identifier is not read: an X11 program passes an X connection
+    // (a display name, a Pconnid_x_drawable) that means nothing here. The others are paths.
+    const bool window = ws_type == PHIGS_WS_TYPE_WINDOW;
+    const std::string connection = conn_id && !window ? static_cast<const char*>(conn_id) : "";
     // An unknown type number reaches OPEN WORKSTATION as a name it does not know: error 52.
     if (ph.openWorkstation(wid(ws_id), *type ? type : "unknown type " + std::to_string(ws_type), connection) ==
         ErrorCode::None)
-      state().connections[ws_id] = {ws_type, connection};
+      state().connections[ws_id] = {ws_type, connection, window ? conn_id : nullptr};
   });
 }
 
@@ -1605,12 +1613,12 @@ void pinq_ws_conn_type(Pint ws_id, Pstore store, Pint* error_ind, void** conn_id
     if (!s) return static_cast<ErrorCode>(2203);
     if (!ph.workstation(wid(ws_id))) return ErrorCode::WorkstationNotOpen;
     const auto it = state().connections.find(ws_id);
-    const std::pair<Pint, std::string> unknown{0, ""};  // opened through the C++ API
-    const auto& [type, connection] = it != state().connections.end() ? it->second : unknown;
+    const State::Connection unknown;  // opened through the C++ API
+    const State::Connection& c = it != state().connections.end() ? it->second : unknown;
     s->reset();
-    char* text = copyText(*s, connection);
-    if (conn_id) *conn_id = text;
-    if (ws_type) *ws_type = type;
+    char* text = copyText(*s, c.path);
+    if (conn_id) *conn_id = c.type == PHIGS_WS_TYPE_WINDOW ? const_cast<void*>(c.raw) : text;
+    if (ws_type) *ws_type = c.type;
     return ErrorCode::None;
   });
 }

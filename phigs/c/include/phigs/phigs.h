@@ -49,7 +49,8 @@ typedef Pfloat Pmatrix3[4][4];
 typedef Pfloat Pmatrix[3][3];
 
 /* ---- Workstation types (popen_ws). Values are this library's. */
-/** An X window (VTK); OPEN WORKSTATION fails with error 55 when no display can be opened. */
+/** An X window (VTK), 600x600; OPEN WORKSTATION fails with error 55 when no display can be
+ *  opened. Its connection identifier is not read (an X11 program's means nothing here). */
 #define PHIGS_WS_TYPE_WINDOW    ((Pint)1)
 /** Offscreen (VTK): conn_id is the PNG path ("out.png", optionally "out.png@WxH"; default
  *  600x600, 3x3 supersampled as `phigs render`), written at each pupd_ws and at pclose_ws;
@@ -530,7 +531,8 @@ PHIGS_C_API void pinq_posted_structs(Pint ws_id, Pint num_elems_appl_list, Pint 
                                      Pint *num_elems_impl_list);
 PHIGS_C_API void pinq_wss_posted(Pint struct_id, Pint num_elems_appl_list, Pint start_ind,
                                  Pint *error_ind, Pint_list *ws, Pint *num_elems_impl_list);
-/** The connection identifier (a string in store, as given to popen_ws; "" for NULL) and type. */
+/** The connection identifier and type: for the path types a string in store ("" for NULL);
+ *  for the window type the pointer popen_ws was given. */
 PHIGS_C_API void pinq_ws_conn_type(Pint ws_id, Pstore store, Pint *error_ind, void **conn_id, Pint *ws_type);
 /** The defined table indices, ascending, by the list convention of pinq_struct_ids. */
 PHIGS_C_API void pinq_list_colr_inds(Pint ws_id, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
