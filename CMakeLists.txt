@@ -13,6 +13,9 @@ option(PHIGS_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(PHIGS_BUILD_EXAMPLES "Build the C++ example programs" ON)
 option(PHIGS_WITH_VTK "Build the VTK workstation (phigs::vtk)" ON)
 option(PHIGS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The C binding is a shared library that absorbs the static ones, which are then compiled
+# position-independent (-fPIC); OFF builds neither.
+option(PHIGS_BUILD_C_BINDING "Build the ISO C binding (phigs::c, libphigs.so, pkg-config phigs)" ON)
 
 if(PHIGS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -59,7 +62,9 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/phigs/cli/CMakeLists.txt)
   add_subdirectory(phigs/cli)
 endif()
-add_subdirectory(phigs/c)
+if(PHIGS_BUILD_C_BINDING)
+  add_subdirectory(phigs/c)
+endif()
 
 if(PHIGS_BUILD_TESTS)
   enable_testing()  # before examples/: their output checks are tests too
