@@ -237,6 +237,25 @@ TEST_F(CBinding, ErrorHandlingModeOffSilencesTheHandler) {
   EXPECT_EQ(reported[0].error, 5);
 }
 
+Pint pointerSeenByTheHandler = -1;
+void inquiringHandler(Pint error, Pint function, const char*) {
+  reported.push_back({error, function});
+  Pint inquiryError = -1;
+  pinq_elem_ptr(&inquiryError, &pointerSeenByTheHandler);  // allowed in a handler
+}
+
+TEST_F(CBinding, TheHandlerMayInquireTheUnchangedState) {
+  popen_struct(1);
+  for (int label : {1, 2, 3}) plabel(label);
+  pset_elem_ptr(2);
+  pset_err_hand(inquiringHandler, nullptr);
+  pset_elem_ptr_label(99);
+  pset_err_hand(recordError, nullptr);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 205);
+  EXPECT_EQ(pointerSeenByTheHandler, 2);
+}
+
 TEST_F(CBinding, SetErrorHandlerReturnsThePreviousOne) {
   Perr_hand_func old = nullptr;
   pset_err_hand(perr_hand, &old);
