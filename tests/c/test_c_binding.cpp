@@ -776,6 +776,23 @@ TEST_F(CBinding, FiltersAndViewsReachTheWorkstationState) {
   pset_pick_filter(1, 1, &filter);
   const phigs::Workstation& ws = *ph().workstation(phigs::WorkstationId{1});
   EXPECT_TRUE(ws.invisibilityFilter().inclusion.contains(3));
+  {
+    Pint e = -1;
+    Pstore store;
+    pcreate_store(&e, &store);
+    Pfilter* got = nullptr;
+    pinq_invis_filter(1, store, &e, &got);
+    EXPECT_EQ(e, 0);
+    ASSERT_EQ(got->incl_set.num_ints, 2);
+    EXPECT_EQ(got->incl_set.ints[1], 3);
+    ASSERT_EQ(got->excl_set.num_ints, 1);
+    pinq_highl_filter(1, store, &e, &got);  // never set: empty
+    EXPECT_EQ(e, 0);
+    EXPECT_EQ(got->incl_set.num_ints, 0);
+    pinq_highl_filter(7, store, &e, &got);
+    EXPECT_EQ(e, 54);
+    pdel_store(store);
+  }
   EXPECT_TRUE(ws.pickFilter().exclusion.contains(3));
   EXPECT_FALSE(ws.pickFilter().inclusion.contains(2));
   Pview_rep3 rep{};

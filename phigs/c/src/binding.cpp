@@ -1789,3 +1789,33 @@ void pinq_conf_res(Pint* error_ind, Pconf_res* archive_res, Pconf_res* retrieve_
 }
 
 }  // extern "C"
+
+namespace {
+void inquireFilter(Pint ws_id, Pstore store, Pint* error_ind, Pfilter** filter, bool highlighting) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    Store* s = liveStore(store);
+    if (!s) return static_cast<ErrorCode>(2203);
+    const Workstation* ws = ph.workstation(wid(ws_id));
+    if (!ws) return ErrorCode::WorkstationNotOpen;
+    const Filter& f = highlighting ? ws->highlightingFilter() : ws->invisibilityFilter();
+    s->reset();
+    auto* out = s->array<Pfilter>(1);
+    out->incl_set = copyInts(*s, f.inclusion.names());
+    out->excl_set = copyInts(*s, f.exclusion.names());
+    if (filter) *filter = out;
+    return ErrorCode::None;
+  });
+}
+}  // namespace
+
+extern "C" {
+
+void pinq_highl_filter(Pint ws_id, Pstore store, Pint* error_ind, Pfilter** highl_filter) {
+  inquireFilter(ws_id, store, error_ind, highl_filter, true);
+}
+
+void pinq_invis_filter(Pint ws_id, Pstore store, Pint* error_ind, Pfilter** invis_filter) {
+  inquireFilter(ws_id, store, error_ind, invis_filter, false);
+}
+
+}  // extern "C"

@@ -552,6 +552,9 @@ PHIGS_C_API void pinq_view_rep(Pint ws_id, Pint view_ind, Pint *error_ind, Pupd_
 /** The colour array lives in store. PINQ_SET: 101 for an index never set; 112 below 1. */
 PHIGS_C_API void pinq_pat_rep(Pint ws_id, Pint pat_ind, Pinq_type type, Pstore store, Pint *error_ind,
                               Ppat_rep **pat_rep);
+/** The filter's name sets live in store. */
+PHIGS_C_API void pinq_highl_filter(Pint ws_id, Pstore store, Pint *error_ind, Pfilter **highl_filter);
+PHIGS_C_API void pinq_invis_filter(Pint ws_id, Pstore store, Pint *error_ind, Pfilter **invis_filter);
 /** PINQ_SET: error 101 for an index that was never defined; PINQ_REALIZED: index 1's colour. */
 PHIGS_C_API void pinq_colr_rep(Pint ws_id, Pint colr_ind, Pinq_type type, Pint *error_ind,
                                Pcolr_rep *colr_rep);
