@@ -512,6 +512,19 @@ TEST_F(CBinding, ArchivedStructuresComeBackWithTheirElements) {
   reported.clear();
   EXPECT_EQ(structure(1).elements(), elements);
   EXPECT_EQ(structure(9).size(), 0u);
+  Pint got[4] = {0, 0, 0, 0};
+  Pint_list got_list{0, got};
+  Pint total = 0;
+  pret_struct_ids(1, 4, 0, &got_list, &total);  // 1 only: 9 did not exist when it was archived
+  EXPECT_TRUE(reported.empty());
+  EXPECT_EQ(total, 1);
+  ASSERT_EQ(got_list.num_ints, 1);
+  EXPECT_EQ(got[0], 1);
+  pret_struct_ids(1, 4, 3, &got_list, &total);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 2201);
+  EXPECT_EQ(reported[0].function, Pfn_ret_struct_ids);
+  reported.clear();
 
   Pint error = -1;
   Pconf_res archival, retrieval;

@@ -661,6 +661,7 @@ const char* functionName(Pint fn) {
     case Pfn_ar_struct_nets: return "ARCHIVE STRUCTURE NETWORKS";
     case Pfn_ar_all_structs: return "ARCHIVE ALL STRUCTURES";
     case Pfn_set_conf_res: return "SET CONFLICT RESOLUTION";
+    case Pfn_ret_struct_ids: return "RETRIEVE STRUCTURE IDENTIFIERS";
     case Pfn_ret_structs: return "RETRIEVE STRUCTURES";
     case Pfn_ret_struct_nets: return "RETRIEVE STRUCTURE NETWORKS";
     case Pfn_ret_all_structs: return "RETRIEVE ALL STRUCTURES";
@@ -1755,6 +1756,25 @@ void pret_struct_nets(Pint archive_id, const Pint_list* struct_ids) {
   retrieve(Pfn_ret_struct_nets, archive_id, struct_ids, true);
 }
 void pret_all_structs(Pint archive_id) { retrieve(Pfn_ret_all_structs, archive_id, nullptr, false, true); }
+
+void pret_struct_ids(Pint archive_id, Pint num_elems_appl_list, Pint start_ind, Pint_list* ids,
+                     Pint* num_elems_impl_list) {
+  call(Pfn_ret_struct_ids, [&](Phigs&) {
+    script::ArchiveFile* file = openArchive(archive_id);
+    if (!file) return;
+    std::vector<int> all;
+    for (const auto& entry : file->structures) all.push_back(toInt(entry.first));
+    Pint* out = ids ? ids->ints : nullptr;
+    const ErrorCode e = copyRange(all, num_elems_appl_list, start_ind, out, num_elems_impl_list, [](int i) { return i; });
+    if (ids) {
+      const long long left = static_cast<long long>(all.size()) - start_ind;
+      ids->num_ints = e == ErrorCode::None && out && num_elems_appl_list > 0 && left > 0
+                          ? static_cast<Pint>(std::min<long long>(num_elems_appl_list, left))
+                          : 0;
+    }
+    report(e);
+  });
+}
 
 void pdel_structs_ar(Pint archive_id, const Pint_list* struct_ids) {
   edit(Pfn_del_structs_ar, [&](Phigs&) {

@@ -308,6 +308,7 @@ typedef union {
 #define Pfn_ar_struct_nets        (117)
 #define Pfn_ar_all_structs        (118)
 #define Pfn_set_conf_res          (119)
+#define Pfn_ret_struct_ids        (120)
 #define Pfn_ret_structs           (121)
 #define Pfn_ret_struct_nets       (122)
 #define Pfn_ret_all_structs       (123)
@@ -399,6 +400,10 @@ PHIGS_C_API void pset_conf_res(Pconf_res archive_res, Pconf_res retrieve_res);
 PHIGS_C_API void pret_structs(Pint archive_id, const Pint_list *struct_ids);
 PHIGS_C_API void pret_struct_nets(Pint archive_id, const Pint_list *struct_ids);
 PHIGS_C_API void pret_all_structs(Pint archive_id);
+/** RETRIEVE STRUCTURE IDENTIFIERS: the archive's identifiers, ascending, by the list convention
+ *  of pinq_struct_ids (a start outside the list is error 2201, reported to the handler). */
+PHIGS_C_API void pret_struct_ids(Pint archive_id, Pint num_elems_appl_list, Pint start_ind, Pint_list *ids,
+                                 Pint *num_elems_impl_list);
 /** DELETE STRUCTURES FROM ARCHIVE: warning 407 when some are not in the archive. */
 PHIGS_C_API void pdel_structs_ar(Pint archive_id, const Pint_list *struct_ids);
 PHIGS_C_API void pdel_all_structs_ar(Pint archive_id);
