@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(phigs VERSION 0.1.0
         DESCRIPTION "PHIGS (ISO 9592) structure store, traversal and VTK workstation"
-        LANGUAGES CXX)
+        LANGUAGES C CXX)  # C: the C binding's examples and header checks
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -13,6 +13,9 @@ option(PHIGS_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(PHIGS_BUILD_EXAMPLES "Build the C++ example programs" ON)
 option(PHIGS_WITH_VTK "Build the VTK workstation (phigs::vtk)" ON)
 option(PHIGS_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The C binding is a shared library that absorbs the static ones, which are then compiled
+# position-independent (-fPIC); OFF builds neither.
+option(PHIGS_BUILD_C_BINDING "Build the ISO C binding (phigs::c, libphigs.so, pkg-config phigs)" ON)
 
 if(PHIGS_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -44,7 +47,8 @@ target_compile_options(phigs_warnings INTERFACE
 #   core <- traversal <- export (the network diagram, Graphviz if found; glTF, OBJ; uses geometry
 #   and animation) <- cli;
 #   and files (how files are read and written,
-#   standard library and POSIX only) used by script, vtk and cli
+#   standard library and POSIX only) used by script, vtk and cli;
+#   {core, traversal, script, vtk} <- c (the ISO C binding, libphigs.so); nothing depends on c
 add_subdirectory(phigs/files)
 add_subdirectory(phigs/core)
 add_subdirectory(phigs/geometry)
@@ -59,6 +63,9 @@ if(PHIGS_WITH_VTK AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/phigs/vtk/CMakeLists.tx
 endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/phigs/cli/CMakeLists.txt)
   add_subdirectory(phigs/cli)
+endif()
+if(PHIGS_BUILD_C_BINDING)
+  add_subdirectory(phigs/c)
 endif()
 
 if(PHIGS_BUILD_TESTS)

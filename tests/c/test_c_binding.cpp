@@ -1,0 +1,1213 @@
+// The ISO C binding called from C++: layouts, the matrix convention, errors through the
+// handler (state unchanged), stores, the list conventions, and no exception crossing.
+#include <phigs/phigs.h>
+
+#include "session.hpp"
+
+#include <phigs/phigs.hpp>
+#include <phigs/trace.hpp>
+#ifdef PHIGS_C_WITH_VTK
+#include <phigs/vtk/workstation.hpp>
+#endif
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstddef>
+#include <iterator>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <new>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+namespace {
+
+struct Reported {
+  Pint error;
+  Pint function;
+};
+std::vector<Reported> reported;
+
+void recordError(Pint error, Pint function, const char*) { reported.push_back({error, function}); }
+
+class CBinding : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    reported.clear();
+    pset_err_hand(recordError, nullptr);
+    popen_phigs(nullptr, PDEF_MEM_SIZE);
+    ASSERT_NE(phigs::c::session(), nullptr);
+  }
+  void TearDown() override {
+    Pstruct_st st;
+    pinq_struct_st(&st);
+    if (st == PSTRUCT_ST_STOP) pclose_struct();
+    for (phigs::WorkstationId ws : phigs::c::session()->inquireOpenWorkstations()) pclose_ws(phigs::toInt(ws));
+    pclose_phigs();
+    pset_err_hand(nullptr, nullptr);
+  }
+  static phigs::Phigs& ph() { return *phigs::c::session(); }
+  static const phigs::Structure& structure(int id) { return *ph().store().find(phigs::StructureId{id}); }
+};
+
+Ppoint3 p3(float x, float y, float z) { return {x, y, z}; }
+
+TEST(CBindingTypes, LayoutsAreTheBindingsFloatsAndInts) {
+  static_assert(std::is_same_v<Pint, int>);
+  static_assert(std::is_same_v<Pfloat, float>);
+  static_assert(std::is_same_v<Pstore, void*>);
+  EXPECT_EQ(sizeof(Pmatrix3), 16 * sizeof(float));
+  EXPECT_EQ(sizeof(Pmatrix), 9 * sizeof(float));
+  EXPECT_EQ(sizeof(Ppoint3), 3 * sizeof(float));
+  EXPECT_EQ(sizeof(Ppoint), 2 * sizeof(float));
+  EXPECT_EQ(sizeof(Pvec3), 3 * sizeof(float));
+  EXPECT_EQ(offsetof(Ppoint3, z), 2 * sizeof(float));
+  EXPECT_EQ(offsetof(Pvec3, delta_z), 2 * sizeof(float));
+  EXPECT_EQ(offsetof(Ppoint_list3, points), sizeof(void*));  // count, then the pointer
+  EXPECT_EQ(offsetof(Pelem_ref, elem_pos), sizeof(int));
+  EXPECT_EQ(offsetof(Plimit3, z_max), 5 * sizeof(float));
+  EXPECT_EQ(static_cast<int>(PTYPE_PRECONCAT), 0);
+  EXPECT_EQ(static_cast<int>(PTYPE_POSTCONCAT), 1);
+  EXPECT_EQ(static_cast<int>(PTYPE_REPLACE), 2);
+  EXPECT_EQ(static_cast<int>(PELEM_POLYLINE3), 2);
+  EXPECT_EQ(static_cast<int>(PELEM_LOCAL_MODEL_TRAN3), 57);
+  EXPECT_EQ(static_cast<int>(PELEM_EXEC_STRUCT), 66);
+  EXPECT_EQ(static_cast<int>(PELEM_PICK_ID), 70);
+  EXPECT_EQ(phigs_ws_type_x_tool, PHIGS_WS_TYPE_WINDOW);
+  EXPECT_EQ(phigs_ws_type_x_drawable, PHIGS_WS_TYPE_WINDOW);
+}
+
+TEST(CBindingMatrix, Pmatrix3IsRowColumnWithColumnVectors) {
+  Pint error = -1;
+  Pmatrix3 m;
+  const Pvec3 shift{1, 2, 3};
+  ptranslate3(&shift, &error, m);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(m[0][3], 1.0f);
+  EXPECT_EQ(m[1][3], 2.0f);
+  EXPECT_EQ(m[2][3], 3.0f);
+  EXPECT_EQ(m[3][0], 0.0f);
+  EXPECT_EQ(m[3][3], 1.0f);
+  const Ppoint3 origin{0, 0, 0};
+  Ppoint3 moved{};
+  ptran_point3(&origin, m, &error, &moved);  // p' = M.p
+  EXPECT_EQ(error, 0);
+  EXPECT_FLOAT_EQ(moved.x, 1);
+  EXPECT_FLOAT_EQ(moved.y, 2);
+  EXPECT_FLOAT_EQ(moved.z, 3);
+}
+
+TEST(CBindingMatrix, ComposeAppliesTheSecondMatrixFirst) {
+  Pint error = -1;
+  Pmatrix3 t, r, tr;
+  const Pvec3 shift{1, 0, 0};
+  ptranslate3(&shift, &error, t);
+  protate_z(static_cast<Pfloat>(3.14159265358979 / 2), &error, r);
+  pcompose_matrix3(t, r, &error, tr);  // T.R: rotate, then translate
+  const Ppoint3 x{1, 0, 0};
+  Ppoint3 out{};
+  ptran_point3(&x, tr, &error, &out);
+  EXPECT_EQ(error, 0);
+  EXPECT_NEAR(out.x, 1, 1e-6);
+  EXPECT_NEAR(out.y, 1, 1e-6);
+}
+
+TEST(CBindingMatrix, TransformPointAtInfinityIsErrorMinus101) {
+  Pmatrix3 m = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 0}};
+  const Ppoint3 p{1, 1, 1};
+  Ppoint3 out{7, 7, 7};
+  Pint error = 0;
+  ptran_point3(&p, m, &error, &out);
+  EXPECT_EQ(error, -101);
+  EXPECT_EQ(out.x, 7.0f);  // unchanged
+}
+
+TEST(CBindingMatrix, MissingArgumentsAreMinus200NotACrash) {
+  Pint error = 0;
+  Pmatrix3 m;
+  ptranslate3(nullptr, &error, m);
+  EXPECT_EQ(error, PHIGS_ERR_BAD_LIST);
+  error = 0;
+  const Ppoint3 p{0, 0, 0};
+  ptran_point3(&p, m, &error, nullptr);
+  EXPECT_EQ(error, PHIGS_ERR_BAD_LIST);
+  error = 0;
+  peval_view_map_matrix3(nullptr, &error, m);
+  EXPECT_EQ(error, PHIGS_ERR_BAD_LIST);
+}
+
+TEST(CBindingMatrix, ViewOrientationErrorsAreReturnedNotReported) {
+  reported.clear();
+  const Ppoint3 vrp{0, 0, 0};
+  const Pvec3 zero{0, 0, 0}, up{0, 1, 0};
+  Pmatrix3 m;
+  Pint error = 0;
+  peval_view_ori_matrix3(&vrp, &zero, &up, &error, m);
+  EXPECT_EQ(error, 159);
+  EXPECT_TRUE(reported.empty());
+}
+
+TEST_F(CBinding, LocalTransformationReachesTheStoreRowForRow) {
+  Pmatrix3 m = {{1, 0, 0, 5}, {0, 1, 0, 6}, {0, 0, 1, 7}, {0, 0, 0, 1}};
+  popen_struct(1);
+  pset_local_tran3(m, PTYPE_POSTCONCAT);
+  pclose_struct();
+  ASSERT_TRUE(reported.empty());
+  const auto& e = std::get<phigs::SetLocalTransformation3>(structure(1).elements().at(0));
+  EXPECT_EQ(phigs::entry(e.matrix, 0, 3), 5.0);
+  EXPECT_EQ(phigs::entry(e.matrix, 2, 3), 7.0);
+  EXPECT_EQ(e.compose, phigs::ComposeType::Postconcatenate);
+}
+
+TEST_F(CBinding, OpenStructureWhileOneIsOpenReportsSixAndChangesNothing) {
+  popen_struct(1);
+  plabel(10);
+  pset_elem_ptr(0);
+  popen_struct(2);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 6);
+  EXPECT_EQ(reported[0].function, Pfn_open_struct);
+  Pint error = -1, id = 0, ep = -1;
+  Popen_struct_status status;
+  pinq_open_struct(&error, &status, &id);
+  EXPECT_EQ(status, PSTRUCT_OPEN);
+  EXPECT_EQ(id, 1);
+  pinq_elem_ptr(&error, &ep);
+  EXPECT_EQ(ep, 0);
+  Pstruct_status exists;
+  pinq_struct_status(2, &error, &exists);
+  EXPECT_EQ(exists, PSTRUCT_STATUS_NON_EXISTENT);
+  Pstruct_st st;
+  pinq_struct_st(&st);
+  EXPECT_EQ(st, PSTRUCT_ST_STOP);
+}
+
+TEST_F(CBinding, ElementFunctionsWithoutAnOpenStructureReportFive) {
+  Ppoint3 pts[2] = {p3(0, 0, 0), p3(1, 1, 0)};
+  const Ppoint_list3 list{2, pts};
+  ppolyline3(&list);
+  ppolyline3(nullptr);  // the state is checked before the arguments
+  ASSERT_EQ(reported.size(), 2u);
+  EXPECT_EQ(reported[0].error, 5);
+  EXPECT_EQ(reported[0].function, Pfn_polyline3);
+  EXPECT_EQ(reported[1].error, 5);
+}
+
+TEST_F(CBinding, ComposeTypeOutOfRangeReports2202AndAddsNothing) {
+  Pmatrix3 m = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  popen_struct(1);
+  pset_local_tran3(m, static_cast<Pcompose_type>(7));
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 2202);
+  EXPECT_EQ(reported[0].function, Pfn_set_local_tran3);
+  EXPECT_EQ(structure(1).size(), 0u);
+}
+
+TEST_F(CBinding, MalformedListsReportMinus200AndAddNothing) {
+  popen_struct(1);
+  const Ppoint_list3 negative{-1, nullptr};
+  ppolyline3(&negative);
+  const Ppoint_list3 missing{3, nullptr};
+  pfill_area3(&missing);
+  const Pint_list names{2, nullptr};
+  padd_names_set(&names);
+  ptext(nullptr, "x");
+  ASSERT_EQ(reported.size(), 4u);
+  for (const Reported& r : reported) EXPECT_EQ(r.error, PHIGS_ERR_BAD_LIST);
+  EXPECT_EQ(reported[1].function, Pfn_fill_area3);
+  EXPECT_EQ(structure(1).size(), 0u);
+}
+
+TEST_F(CBinding, ErrorHandlingModeOffSilencesTheHandler) {
+  pset_err_hand_mode(PERR_OFF);
+  pclose_struct();  // error 5
+  EXPECT_TRUE(reported.empty());
+  Pint error = -1;
+  Perr_mode mode;
+  pinq_err_hand_mode(&error, &mode);
+  EXPECT_EQ(mode, PERR_OFF);
+  pset_err_hand_mode(PERR_ON);
+  pclose_struct();
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 5);
+}
+
+Pint pointerSeenByTheHandler = -1;
+void inquiringHandler(Pint error, Pint function, const char*) {
+  reported.push_back({error, function});
+  Pint inquiryError = -1;
+  pinq_elem_ptr(&inquiryError, &pointerSeenByTheHandler);  // allowed in a handler
+}
+
+TEST_F(CBinding, TheHandlerMayInquireTheUnchangedState) {
+  popen_struct(1);
+  for (int label : {1, 2, 3}) plabel(label);
+  pset_elem_ptr(2);
+  pset_err_hand(inquiringHandler, nullptr);
+  pset_elem_ptr_label(99);
+  pset_err_hand(recordError, nullptr);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 205);
+  EXPECT_EQ(pointerSeenByTheHandler, 2);
+}
+
+TEST_F(CBinding, SetErrorHandlerReturnsThePreviousOne) {
+  Perr_hand_func old = nullptr;
+  pset_err_hand(perr_hand, &old);
+  EXPECT_EQ(old, &recordError);
+  pset_err_hand(recordError, &old);
+  EXPECT_EQ(old, &perr_hand);
+}
+
+TEST(CBindingErrors, FunctionsBeforeOpenPhigsReportTwo) {
+  reported.clear();
+  pset_err_hand(recordError, nullptr);
+  popen_struct(1);
+  Pint error = 0, ep = 0;
+  pinq_elem_ptr(&error, &ep);
+  pset_err_hand(nullptr, nullptr);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 2);
+  EXPECT_EQ(reported[0].function, Pfn_open_struct);
+  EXPECT_EQ(error, 2);  // inquiries: in error_ind
+  Psys_st st;
+  pinq_sys_st(&st);
+  EXPECT_EQ(st, PSYS_ST_PHCL);
+}
+
+TEST(CBindingErrors, OpenPhigsTwiceReportsOneAndCloseWithAStructureOpenReportsFour) {
+  reported.clear();
+  pset_err_hand(recordError, nullptr);
+  popen_phigs(nullptr, PDEF_MEM_SIZE);
+  popen_phigs(nullptr, PDEF_MEM_SIZE);
+  popen_struct(3);
+  pclose_phigs();
+  Psys_st st;
+  pinq_sys_st(&st);
+  EXPECT_EQ(st, PSYS_ST_PHOP);  // the failed CLOSE PHIGS changed nothing
+  pclose_struct();
+  pclose_phigs();
+  pinq_sys_st(&st);
+  EXPECT_EQ(st, PSYS_ST_PHCL);
+  pset_err_hand(nullptr, nullptr);
+  ASSERT_EQ(reported.size(), 2u);
+  EXPECT_EQ(reported[0].error, 1);
+  EXPECT_EQ(reported[0].function, Pfn_open_phigs);
+  EXPECT_EQ(reported[1].error, 4);
+  EXPECT_EQ(reported[1].function, Pfn_close_phigs);
+}
+
+TEST(CBindingErrors, EmergencyCloseClosesEverythingAndReportsNothing) {
+  const std::string path = ::testing::TempDir() + "phigs_c_emergency.txt";
+  std::remove(path.c_str());
+  reported.clear();
+  pset_err_hand(recordError, nullptr);
+  popen_phigs(nullptr, PDEF_MEM_SIZE);
+  popen_ws(1, path.c_str(), PHIGS_WS_TYPE_TRACE);
+  Pint error;
+  Pstore store;
+  pcreate_store(&error, &store);
+  void* conn = nullptr;
+  Pint type = 0;
+  pinq_ws_conn_type(1, store, &error, &conn, &type);
+  EXPECT_STREQ(static_cast<const char*>(conn), path.c_str());
+  popen_struct(1);
+  pemergency_close_phigs();
+  Psys_st st;
+  pinq_sys_st(&st);
+  EXPECT_EQ(st, PSYS_ST_PHCL);
+  EXPECT_TRUE(reported.empty());
+  pemergency_close_phigs();  // closed already: nothing, no error
+  EXPECT_TRUE(reported.empty());
+  pset_err_hand(nullptr, nullptr);
+}
+
+TEST(CBindingErrors, ClosePhigsFreesTheStores) {
+  popen_phigs(nullptr, PDEF_MEM_SIZE);
+  popen_struct(1);
+  plabel(1);
+  pclose_struct();
+  Pint error = -1;
+  Pstore store = nullptr;
+  pcreate_store(&error, &store);
+  Pelem_data* data = nullptr;
+  pinq_elem_content(1, 1, store, &error, &data);
+  EXPECT_EQ(error, 0);
+  pclose_phigs();
+  popen_phigs(nullptr, PDEF_MEM_SIZE);
+  pempty_struct(1);
+  pinq_elem_content(1, 1, store, &error, &data);
+  EXPECT_EQ(error, 2203);  // the store went with the session
+  pclose_phigs();
+}
+
+TEST(CBindingErrors, TheDefaultHandlerLogsToTheErrorFile) {
+  const std::string path = ::testing::TempDir() + "phigs_c_errors.log";
+  std::remove(path.c_str());
+  pset_err_hand(nullptr, nullptr);
+  popen_phigs(path.c_str(), PDEF_MEM_SIZE);
+  pclose_struct();
+  pexec_struct(-1);
+  pclose_phigs();
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  EXPECT_EQ(text.str(),
+            "PHIGS error 5 in CLOSE STRUCTURE: Ignoring function, function requires state (PHOP, *, STOP, *)\n"
+            "PHIGS error 5 in EXECUTE STRUCTURE: Ignoring function, function requires state (PHOP, *, STOP, *)\n");
+}
+
+// ---- No exception crosses the binding
+
+class ThrowingWorkstation : public phigs::Workstation {
+ public:
+  ThrowingWorkstation(phigs::WorkstationId id, bool outOfMemory)
+      : Workstation(id, "throwing"), outOfMemory_(outOfMemory) {}
+  void update(const phigs::Phigs&) override {
+    if (outOfMemory_) throw std::bad_alloc();
+    throw std::runtime_error("device failure");
+  }
+  void close(const phigs::Phigs&) override {}
+
+ private:
+  bool outOfMemory_;
+};
+
+TEST_F(CBinding, OutOfMemoryInsideAFunctionIsError900NotAnException) {
+  ph().registerWorkstationType("unknown type 77", [](phigs::WorkstationId id, const std::string&) {
+    return std::make_unique<ThrowingWorkstation>(id, true);
+  });
+  popen_ws(1, nullptr, 77);
+  ASSERT_TRUE(reported.empty());
+  EXPECT_NO_THROW(pupd_ws(1, PFLAG_PERFORM));
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 900);
+  EXPECT_EQ(reported[0].function, Pfn_upd_ws);
+}
+
+TEST_F(CBinding, AnyOtherExceptionIsTheInternalError) {
+  ph().registerWorkstationType("unknown type 78", [](phigs::WorkstationId id, const std::string&) {
+    return std::make_unique<ThrowingWorkstation>(id, false);
+  });
+  popen_ws(2, nullptr, 78);
+  EXPECT_NO_THROW(predraw_all_structs(2, PFLAG_ALWAYS));
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, PHIGS_ERR_INTERNAL);
+  EXPECT_EQ(reported[0].function, Pfn_redraw_all_structs);
+}
+
+TEST_F(CBinding, AnUnknownWorkstationTypeIsError52) {
+  popen_ws(1, nullptr, 4242);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 52);
+  EXPECT_EQ(reported[0].function, Pfn_open_ws);
+  EXPECT_TRUE(ph().inquireOpenWorkstations().empty());
+}
+
+#ifdef PHIGS_C_WITH_VTK
+TEST_F(CBinding, TheWindowTypeIsTheVtkWindowOrErrorFiftyFiveWithoutADisplay) {
+  const int x11_connection[2] = {7, 7};  // an X11 program's Pconnid_x_drawable: not a string
+  popen_ws(1, x11_connection, phigs_ws_type_x_tool);
+  if (phigs::vtk::displayAvailable()) {
+    ASSERT_TRUE(reported.empty());
+    EXPECT_EQ(ph().workstation(phigs::WorkstationId{1})->type(), phigs::vtk::windowType);
+    Pint error = -1, type = 0;
+    Pstore store;
+    pcreate_store(&error, &store);
+    void* conn = nullptr;
+    pinq_ws_conn_type(1, store, &error, &conn, &type);
+    EXPECT_EQ(error, 0);
+    EXPECT_EQ(conn, x11_connection);  // given back as it was given
+    EXPECT_EQ(type, PHIGS_WS_TYPE_WINDOW);
+    pdel_store(store);
+    EXPECT_EQ(dynamic_cast<phigs::vtk::VtkWorkstation&>(*ph().workstation(phigs::WorkstationId{1})).width(), 600);
+  } else {
+    ASSERT_EQ(reported.size(), 1u);
+    EXPECT_EQ(reported[0].error, 55);
+  }
+}
+
+TEST_F(CBinding, TheOffscreenTypeWritesItsPngAtEachUpdateAndAtClose) {
+  const std::string path = ::testing::TempDir() + "phigs_c_offscreen.png";
+  std::filesystem::remove(path);
+  popen_ws(1, (path + "@64x48").c_str(), PHIGS_WS_TYPE_OFFSCREEN);
+  ASSERT_TRUE(reported.empty());
+  EXPECT_FALSE(std::filesystem::exists(path));
+  pupd_ws(1, PFLAG_PERFORM);
+  EXPECT_TRUE(std::filesystem::exists(path));
+  std::filesystem::remove(path);
+  pclose_ws(1);
+  ASSERT_TRUE(std::filesystem::exists(path));
+  EXPECT_TRUE(reported.empty());
+}
+#else
+TEST_F(CBinding, TheWindowTypeIsErrorFiftyTwoWithoutVtk) {
+  popen_ws(1, nullptr, PHIGS_WS_TYPE_WINDOW);
+  popen_ws(2, "x.png", PHIGS_WS_TYPE_OFFSCREEN);
+  ASSERT_EQ(reported.size(), 2u);
+  EXPECT_EQ(reported[0].error, 52);
+  EXPECT_EQ(reported[1].error, 52);
+}
+#endif
+
+// ---- Archive files
+
+TEST_F(CBinding, ArchivedStructuresComeBackWithTheirElements) {
+  const std::string path = ::testing::TempDir() + "phigs_c_archive.phs";
+  std::filesystem::remove(path);
+  Ppoint3 pts[2] = {p3(0, 0, 0), p3(1, 2, 3)};
+  const Ppoint_list3 line{2, pts};
+  popen_struct(1);
+  plabel(5);
+  ppolyline3(&line);
+  pexec_struct(2);
+  pclose_struct();
+  const std::vector<phigs::Element> elements = structure(1).elements();
+  Par_st st;
+  pinq_ar_st(&st);
+  EXPECT_EQ(st, PST_ARCL);
+  popen_ar_file(1, path.c_str());  // created, empty
+  ASSERT_TRUE(reported.empty());
+  pinq_ar_st(&st);
+  EXPECT_EQ(st, PST_AROP);
+  popen_ar_file(1, path.c_str());  // 402: the identifier is in use
+  popen_ar_file(2, path.c_str());  // 400: the same file is open
+  Pint ids[] = {1, 9};
+  const Pint_list list{2, ids};
+  par_structs(1, &list);            // 200: 9 does not exist; 1 is archived
+  par_structs(3, &list);            // 404
+  ASSERT_EQ(reported.size(), 4u);
+  EXPECT_EQ(reported[0].error, 402);
+  EXPECT_EQ(reported[0].function, Pfn_open_ar_file);
+  EXPECT_EQ(reported[1].error, 400);
+  EXPECT_EQ(reported[2].error, 200);
+  EXPECT_EQ(reported[2].function, Pfn_ar_structs);
+  EXPECT_EQ(reported[3].error, 404);
+  reported.clear();
+  pclose_phigs();  // 4: an archive file is open
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 4);
+  reported.clear();
+  pclose_ar_file(1);
+  pclose_ar_file(1);  // 7: none open
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 7);
+  reported.clear();
+
+  popen_ar_file(1, path.c_str());
+  pret_structs(1, &list);  // 405: 1 exists (retrieval ABANDON, the default)
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 405);
+  EXPECT_EQ(reported[0].function, Pfn_ret_structs);
+  reported.clear();
+  pdel_all_structs();
+  pret_structs(1, &list);  // 408: 9 is not in the archive (created empty)
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 408);
+  reported.clear();
+  EXPECT_EQ(structure(1).elements(), elements);
+  EXPECT_EQ(structure(9).size(), 0u);
+  Pint got[4] = {0, 0, 0, 0};
+  Pint_list got_list{0, got};
+  Pint total = 0;
+  pret_struct_ids(1, 4, 0, &got_list, &total);  // 1 only: 9 did not exist when it was archived
+  EXPECT_TRUE(reported.empty());
+  EXPECT_EQ(total, 1);
+  ASSERT_EQ(got_list.num_ints, 1);
+  EXPECT_EQ(got[0], 1);
+  pret_struct_ids(1, 4, 3, &got_list, &total);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 2201);
+  EXPECT_EQ(reported[0].function, Pfn_ret_struct_ids);
+  reported.clear();
+
+  Pint error = -1;
+  Pconf_res archival, retrieval;
+  pinq_conf_res(&error, &archival, &retrieval);
+  EXPECT_EQ(archival, PRES_UPD);
+  EXPECT_EQ(retrieval, PRES_ABANDON);
+  pset_conf_res(PRES_MAINTAIN, PRES_UPD);
+  pinq_conf_res(&error, &archival, &retrieval);
+  EXPECT_EQ(archival, PRES_MAINTAIN);
+  EXPECT_EQ(retrieval, PRES_UPD);
+  pret_all_structs(1);  // UPDATE: no conflict error
+  par_all_structs(1);
+  par_struct_nets(1, &list);
+  pret_struct_nets(1, &list);
+  EXPECT_TRUE(reported.empty());
+  Pint missing[] = {9, 42};
+  const Pint_list gone{2, missing};
+  pdel_structs_ar(1, &gone);  // 407: 42 is not in the archive (9 is deleted)
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 407);
+  reported.clear();
+  pdel_all_structs_ar(1);
+  pclose_ar_file(1);
+  pdel_all_structs();
+  popen_ar_file(1, path.c_str());
+  pret_all_structs(1);
+  EXPECT_TRUE(ph().inquireStructureIdentifiers().empty());  // the archive is empty now
+  pemergency_close_phigs();  // closes the archive file too
+  popen_phigs(nullptr, PDEF_MEM_SIZE);
+  EXPECT_TRUE(reported.empty());
+}
+
+TEST_F(CBinding, AFileThatIsNotAnArchiveIsError403) {
+  const std::string path = ::testing::TempDir() + "phigs_c_not_an_archive.phs";
+  {
+    std::ofstream out(path);
+    out << "OPEN STRUCTURE (1)\nCLOSE STRUCTURE\n";
+  }
+  popen_ar_file(1, path.c_str());
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 403);
+  Par_st st;
+  pinq_ar_st(&st);
+  EXPECT_EQ(st, PST_ARCL);
+}
+
+// ---- Stores and element content
+
+TEST_F(CBinding, ElementContentIsLaidOutInTheStoreAndReplacedByItsNextUse) {
+  Ppoint3 pts[3] = {p3(0, 0, 0), p3(1, 2, 3), p3(4, 5, 6)};
+  const Ppoint_list3 list{3, pts};
+  popen_struct(1);
+  ppolyline3(&list);
+  ptext(nullptr, nullptr);  // -200, nothing added
+  const Ppoint pos{0.5f, 0.25f};
+  ptext(&pos, "hello");
+  pclose_struct();
+  ASSERT_EQ(reported.size(), 1u);
+
+  Pint error = -1;
+  Pstore store = nullptr;
+  pcreate_store(&error, &store);
+  ASSERT_EQ(error, 0);
+  Pelem_data* data = nullptr;
+  pinq_elem_content(1, 1, store, &error, &data);
+  ASSERT_EQ(error, 0);
+  ASSERT_EQ(data->point_list3.num_points, 3);
+  EXPECT_EQ(data->point_list3.points[2].z, 6.0f);
+  EXPECT_NE(data->point_list3.points, pts);  // a copy, in the store
+
+  Pelem_type type;
+  size_t size = 0;
+  pinq_elem_type_size(1, 2, &error, &type, &size);
+  EXPECT_EQ(type, PELEM_TEXT);
+  EXPECT_EQ(size, sizeof(Pelem_data) + 6);  // the record and "hello\0"
+  pinq_elem_content(1, 2, store, &error, &data);
+  ASSERT_EQ(error, 0);
+  EXPECT_STREQ(data->text.char_string, "hello");
+  EXPECT_EQ(data->text.pos.y, 0.25f);
+
+  pinq_elem_content(1, 3, store, &error, &data);
+  EXPECT_EQ(error, 202);
+  pinq_elem_content(9, 1, store, &error, &data);
+  EXPECT_EQ(error, 201);
+  pdel_store(store);
+  pinq_elem_content(1, 1, store, &error, &data);  // a deleted store is not used
+  EXPECT_EQ(error, 2203);
+  EXPECT_EQ(reported.size(), 1u);  // inquiries never call the handler
+}
+
+TEST_F(CBinding, EveryElementTypeInquiresAsItsBindingType) {
+  Pmatrix3 m4 = {{1, 0, 0, 0}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  Pmatrix m3 = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  Pint names[2] = {1, 2};
+  const Pint_list set{2, names};
+  const Pvec up{0, 1};
+  popen_struct(1);
+  pset_local_tran3(m4, PTYPE_REPLACE);
+  pset_global_tran(m3);
+  pexec_struct(2);
+  plabel(3);
+  pset_line_colr_ind(2);
+  pset_linewidth(2.5f);
+  pset_int_style(PSTYLE_HATCH);
+  padd_names_set(&set);
+  pset_char_up_vec(&up);
+  pset_pick_id(9);
+  pclose_struct();
+  ASSERT_TRUE(reported.empty());
+  const Pelem_type expected[] = {PELEM_LOCAL_MODEL_TRAN3, PELEM_GLOBAL_MODEL_TRAN, PELEM_EXEC_STRUCT,
+                                 PELEM_LABEL, PELEM_LINE_COLR_IND, PELEM_LINEWIDTH, PELEM_INT_STYLE,
+                                 PELEM_ADD_NAMES_SET, PELEM_CHAR_UP_VEC, PELEM_PICK_ID};
+  Pstore store;
+  Pint error;
+  pcreate_store(&error, &store);
+  for (int i = 0; i < 10; ++i) {
+    Pelem_type type;
+    size_t size;
+    pinq_elem_type_size(1, i + 1, &error, &type, &size);
+    EXPECT_EQ(type, expected[i]) << "element " << i + 1;
+  }
+  Pelem_data* d;
+  pinq_elem_content(1, 3, store, &error, &d);
+  EXPECT_EQ(d->int_data, 2);
+  pinq_elem_content(1, 6, store, &error, &d);
+  EXPECT_EQ(d->float_data, 2.5f);
+  pinq_elem_content(1, 7, store, &error, &d);
+  EXPECT_EQ(d->int_style, PSTYLE_HATCH);
+  pinq_elem_content(1, 8, store, &error, &d);
+  ASSERT_EQ(d->names.num_ints, 2);
+  EXPECT_EQ(d->names.ints[1], 2);
+  pinq_elem_content(1, 1, store, &error, &d);
+  EXPECT_EQ(d->local_tran3.compose_type, PTYPE_REPLACE);
+  EXPECT_EQ(d->local_tran3.matrix[3][3], 1.0f);
+  pset_elem_ptr(0);  // no structure open: 5
+  EXPECT_EQ(reported.size(), 1u);
+  pdel_store(store);
+}
+
+TEST_F(CBinding, CurrentElementAtPointerZeroIsNil) {
+  popen_struct(1);
+  plabel(1);
+  pset_elem_ptr(0);
+  Pint error = -1;
+  Pelem_type type = PELEM_ALL;
+  size_t size = 99;
+  pinq_cur_elem_type_size(&error, &type, &size);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(type, PELEM_NIL);
+  EXPECT_EQ(size, 0u);
+}
+
+TEST_F(CBinding, PathsToAncestorsAreElementReferenceListsInTheStore) {
+  popen_struct(1);
+  pexec_struct(3);
+  pclose_struct();
+  popen_struct(2);
+  plabel(0);
+  pexec_struct(3);
+  pclose_struct();
+  Pint error = -1;
+  Pstore store;
+  pcreate_store(&error, &store);
+  Pelem_ref_list_list* paths = nullptr;
+  pinq_paths_ances(3, PORDER_TOP_FIRST, 0, store, &error, &paths);
+  ASSERT_EQ(error, 0);
+  ASSERT_EQ(paths->num_elem_ref_lists, 2);
+  const Pelem_ref_list& second = paths->elem_ref_lists[1];
+  ASSERT_EQ(second.num_elem_refs, 2);
+  EXPECT_EQ(second.elem_refs[0].struct_id, 2);
+  EXPECT_EQ(second.elem_refs[0].elem_pos, 2);
+  EXPECT_EQ(second.elem_refs[1].struct_id, 3);
+  EXPECT_EQ(second.elem_refs[1].elem_pos, 0);
+  pinq_paths_descs(1, PORDER_TOP_FIRST, -1, store, &error, &paths);
+  EXPECT_EQ(error, 207);
+  pdel_store(store);
+}
+
+TEST_F(CBinding, StructureIdentifiersFollowTheListConvention) {
+  for (int id : {5, 1, 3}) pempty_struct(id);
+  Pint ids[2] = {0, 0};
+  Pint_list list{0, ids};
+  Pint error = -1, total = 0;
+  pinq_struct_ids(2, 1, &error, &list, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 3);
+  ASSERT_EQ(list.num_ints, 2);
+  EXPECT_EQ(ids[0], 3);
+  EXPECT_EQ(ids[1], 5);
+  pinq_struct_ids(0, 0, &error, &list, &total);  // how many, nothing copied
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(list.num_ints, 0);
+  EXPECT_EQ(total, 3);
+  pinq_struct_ids(2, 3, &error, &list, &total);
+  EXPECT_EQ(error, 2201);
+}
+
+TEST_F(CBinding, ElementSearchFindsTheFirstIncludedType) {
+  Ppoint3 pts[2] = {p3(0, 0, 0), p3(1, 0, 0)};
+  const Ppoint_list3 line{2, pts};
+  popen_struct(1);
+  plabel(1);
+  ppolyline3(&line);
+  plabel(2);
+  pclose_struct();
+  Pelem_type labels[] = {PELEM_LABEL};
+  const Pelem_type_list incl{1, labels};
+  const Pelem_type_list excl{0, nullptr};
+  Pint error = -1, found = 0;
+  Psearch_status status;
+  pelem_search(1, 2, PDIR_FORWARD, &incl, &excl, &error, &status, &found);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(status, PSEARCH_STATUS_SUCCESS);
+  EXPECT_EQ(found, 3);
+  Pelem_type cells[] = {PELEM_CELL_ARRAY3};  // a type the library never creates
+  const Pelem_type_list none{1, cells};
+  pelem_search(1, 0, PDIR_FORWARD, &none, &excl, &error, &status, &found);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(status, PSEARCH_STATUS_FAILURE);
+  pelem_search(7, 0, PDIR_FORWARD, &incl, &excl, &error, &status, &found);
+  EXPECT_EQ(error, 201);
+}
+
+TEST_F(CBinding, TraceWorkstationWritesTheCompositeTableAtEachUpdate) {
+  const std::string path = ::testing::TempDir() + "phigs_c_trace.txt";
+  Pmatrix3 m;
+  Pint error;
+  const Pvec3 shift{1, 0, 0};
+  ptranslate3(&shift, &error, m);
+  popen_struct(4);
+  pset_local_tran3(m, PTYPE_REPLACE);
+  pclose_struct();
+  popen_ws(1, path.c_str(), PHIGS_WS_TYPE_TRACE);
+  ppost_struct(1, 4, 0.5f);
+  pupd_ws(1, PFLAG_PERFORM);
+  ASSERT_TRUE(reported.empty());
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::ostringstream expected;
+  phigs::writeTable(expected, phigs::traceStructure(ph().store(), phigs::StructureId{4}), phigs::MatrixMode::Numeric);
+  EXPECT_EQ(text.str(), expected.str());
+  EXPECT_NE(text.str().find("[1 0 0 1; 0 1 0 0; 0 0 1 0; 0 0 0 1]"), std::string::npos);
+
+  Pposted_struct posted[1];
+  Pposted_struct_list list{0, posted};
+  Pint total = 0;
+  pinq_posted_structs(1, 1, 0, &error, &list, &total);
+  EXPECT_EQ(error, 0);
+  ASSERT_EQ(list.num_postings, 1);
+  EXPECT_EQ(posted[0].id, 4);
+  EXPECT_EQ(posted[0].disp_pri, 0.5f);
+  pinq_posted_structs(9, 1, 0, &error, &list, &total);
+  EXPECT_EQ(error, 54);
+}
+
+TEST_F(CBinding, FiltersAndViewsReachTheWorkstationState) {
+  popen_ws(1, nullptr, PHIGS_WS_TYPE_TRACE);
+  Pint incl[] = {1, 3}, excl[] = {3};
+  const Pfilter filter{{2, incl}, {1, excl}};
+  pset_invis_filter(1, &filter);
+  pset_pick_filter(1, 1, &filter);
+  const phigs::Workstation& ws = *ph().workstation(phigs::WorkstationId{1});
+  EXPECT_TRUE(ws.invisibilityFilter().inclusion.contains(3));
+  {
+    Pint e = -1;
+    Pstore store;
+    pcreate_store(&e, &store);
+    Pfilter* got = nullptr;
+    pinq_invis_filter(1, store, &e, &got);
+    EXPECT_EQ(e, 0);
+    ASSERT_EQ(got->incl_set.num_ints, 2);
+    EXPECT_EQ(got->incl_set.ints[1], 3);
+    ASSERT_EQ(got->excl_set.num_ints, 1);
+    pinq_highl_filter(1, store, &e, &got);  // never set: empty
+    EXPECT_EQ(e, 0);
+    EXPECT_EQ(got->incl_set.num_ints, 0);
+    pinq_highl_filter(7, store, &e, &got);
+    EXPECT_EQ(e, 54);
+    pdel_store(store);
+  }
+  EXPECT_TRUE(ws.pickFilter().exclusion.contains(3));
+  EXPECT_FALSE(ws.pickFilter().inclusion.contains(2));
+  Pview_rep3 rep{};
+  Pint error;
+  const Pvec3 shift{0.1f, 0, 0};
+  ptranslate3(&shift, &error, rep.ori_matrix);
+  const Pvec3 one{1, 1, 1};
+  pscale3(&one, &error, rep.map_matrix);
+  rep.clip_limit = {0, 1, 0, 1, 0, 1};
+  rep.xy_clip = rep.back_clip = rep.front_clip = PIND_CLIP;
+  pset_view_rep3(1, 1, &rep);
+  pset_view_rep3(1, 0, &rep);  // 115: view 0 cannot be set
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 115);
+  EXPECT_EQ(reported[0].function, Pfn_set_view_rep3);
+  EXPECT_NEAR(phigs::entry(ws.view(1).orientation, 0, 3), 0.1, 1e-7);
+  EXPECT_EQ(ws.view(0).orientation, phigs::Matrix4(1.0));
+  Pview_rep3 cur{}, req{};
+  Pupd_st upd;
+  pinq_view_rep(1, 1, &error, &upd, &cur, &req);
+  EXPECT_EQ(error, 0);
+  EXPECT_FLOAT_EQ(cur.ori_matrix[0][3], 0.1f);
+  EXPECT_EQ(req.front_clip, PIND_CLIP);
+  pinq_view_rep(1, 0, &error, &upd, &cur, &req);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(cur.ori_matrix[0][3], 0.0f);
+  pinq_view_rep(1, 2, &error, &upd, &cur, &req);
+  EXPECT_EQ(error, 101);
+  pinq_view_rep(1, -1, &error, &upd, &cur, &req);
+  EXPECT_EQ(error, 114);
+  const Pcolr_rep red{{1, 0, 0}};
+  pset_colr_rep(1, 300, &red);
+  Pcolr_rep back{};
+  pinq_colr_rep(1, 300, PINQ_SET, &error, &back);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(back.rgb.red, 1.0f);
+  pinq_colr_rep(1, 301, PINQ_SET, &error, &back);
+  EXPECT_EQ(error, 101);
+  pinq_colr_rep(1, 301, PINQ_REALIZED, &error, &back);
+  EXPECT_EQ(error, 0);
+}
+
+// ---- Every function of the header does what its C++ counterpart does
+
+TEST_F(CBinding, EveryElementFunctionCreatesItsElementWithItsContent) {
+  Ppoint3 p3s[2] = {p3(0, 0, 0), p3(1, 2, 3)};
+  Ppoint p2s[2] = {{0, 0}, {4, 5}};
+  const Ppoint_list3 l3{2, p3s};
+  const Ppoint_list l2{2, p2s};
+  Ppoint_list3 sets3[1] = {l3};
+  Ppoint_list sets2[1] = {l2};
+  const Ppoint_list_list3 ll3{1, sets3};
+  const Ppoint_list_list ll2{1, sets2};
+  Pmatrix m3 = {{1, 0, 7}, {0, 1, 0}, {0, 0, 1}};
+  Pmatrix3 m4 = {{1, 0, 0, 8}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  const Ppoint3 pos3{1, 2, 3};
+  const Ppoint pos2{1, 2};
+  const Pvec3 dirs[2] = {{1, 0, 0}, {0, 1, 0}};
+  const Pvec3 off3{0.1f, 0.2f, 0.3f};
+  const Pvec off2{0.1f, 0.2f};
+  const Pvec up{0.5f, 1};
+  const Ptext_align align{PHOR_CTR, PVERT_HALF};
+  const Pfloat_size pat{2, 3};
+  Pint names[1] = {7};
+  const Pint_list set{1, names};
+  char bytes[3] = {'a', 'b', 'c'};
+  const Pdata data{3, bytes};
+  popen_struct(1);
+  pset_local_tran3(m4, PTYPE_PRECONCAT);   // 1
+  pset_local_tran(m3, PTYPE_REPLACE);      // 2
+  pset_global_tran3(m4);                   // 3
+  pset_global_tran(m3);                    // 4
+  pexec_struct(2);                         // 5
+  plabel(11);                              // 6
+  pappl_data(&data);                       // 7
+  ppolyline3(&l3);                         // 8
+  ppolyline(&l2);                          // 9
+  ppolymarker3(&l3);                       // 10
+  ppolymarker(&l2);                        // 11
+  pfill_area3(&l3);                        // 12
+  pfill_area(&l2);                         // 13
+  pfill_area_set3(&ll3);                   // 14
+  pfill_area_set(&ll2);                    // 15
+  ptext3(&pos3, dirs, "t3");               // 16
+  ptext(&pos2, "t2");                      // 17
+  panno_text_rel3(&pos3, &off3, "a3");     // 18
+  panno_text_rel(&pos2, &off2, "a2");      // 19
+  pset_line_colr_ind(20);                  // 20
+  pset_linetype(PLINE_DASH);               // 21
+  pset_linewidth(2.5f);                    // 22
+  pset_marker_colr_ind(23);                // 23
+  pset_marker_type(PMARKER_CROSS);         // 24
+  pset_marker_size(3.5f);                  // 25
+  pset_int_colr_ind(26);                   // 26
+  pset_int_style(PSTYLE_PAT);              // 27
+  pset_int_style_ind(28);                  // 28
+  pset_pat_size(&pat);                     // 29
+  pset_pat_ref_point(&pos2);               // 30
+  pset_pat_ref_point_vecs(&pos3, dirs);    // 31
+  pset_edge_colr_ind(32);                  // 32
+  pset_edge_flag(PEDGE_ON);                // 33
+  pset_edgetype(3);                        // 34
+  pset_edgewidth(4.5f);                    // 35
+  pset_text_colr_ind(36);                  // 36
+  pset_char_ht(0.25f);                     // 37
+  pset_char_up_vec(&up);                   // 38
+  pset_text_path(PPATH_UP);                // 39
+  pset_text_font(2);                       // 40
+  pset_text_prec(PPREC_STROKE);            // 41
+  pset_char_expan(1.5f);                   // 42
+  pset_char_space(0.125f);                 // 43
+  pset_text_align(&align);                 // 44
+  pset_anno_char_ht(0.0625f);              // 45
+  pset_anno_char_up_vec(&up);              // 46
+  pset_anno_path(PPATH_LEFT);              // 47
+  pset_anno_align(&align);                 // 48
+  pset_anno_style(PANNO_STYLE_LEAD_LINE);  // 49
+  padd_names_set(&set);                    // 50
+  premove_names_set(&set);                 // 51
+  pset_pick_id(52);                        // 52
+  pset_view_ind(53);                       // 53
+  pclose_struct();
+  ASSERT_TRUE(reported.empty());
+  const Pelem_type types[] = {
+      PELEM_LOCAL_MODEL_TRAN3, PELEM_LOCAL_MODEL_TRAN, PELEM_GLOBAL_MODEL_TRAN3, PELEM_GLOBAL_MODEL_TRAN,
+      PELEM_EXEC_STRUCT, PELEM_LABEL, PELEM_APPL_DATA, PELEM_POLYLINE3, PELEM_POLYLINE, PELEM_POLYMARKER3,
+      PELEM_POLYMARKER, PELEM_FILL_AREA3, PELEM_FILL_AREA, PELEM_FILL_AREA_SET3, PELEM_FILL_AREA_SET, PELEM_TEXT3,
+      PELEM_TEXT, PELEM_ANNO_TEXT_REL3, PELEM_ANNO_TEXT_REL, PELEM_LINE_COLR_IND, PELEM_LINETYPE, PELEM_LINEWIDTH,
+      PELEM_MARKER_COLR_IND, PELEM_MARKER_TYPE, PELEM_MARKER_SIZE, PELEM_INT_COLR_IND, PELEM_INT_STYLE,
+      PELEM_INT_STYLE_IND, PELEM_PAT_SIZE, PELEM_PAT_REF_POINT, PELEM_PAT_REF_POINT_VECS, PELEM_EDGE_COLR_IND,
+      PELEM_EDGE_FLAG, PELEM_EDGETYPE, PELEM_EDGEWIDTH, PELEM_TEXT_COLR_IND, PELEM_CHAR_HT, PELEM_CHAR_UP_VEC,
+      PELEM_TEXT_PATH, PELEM_TEXT_FONT, PELEM_TEXT_PREC, PELEM_CHAR_EXPAN, PELEM_CHAR_SPACE, PELEM_TEXT_ALIGN,
+      PELEM_ANNO_CHAR_HT, PELEM_ANNO_CHAR_UP_VEC, PELEM_ANNO_PATH, PELEM_ANNO_ALIGN, PELEM_ANNO_STYLE,
+      PELEM_ADD_NAMES_SET, PELEM_REMOVE_NAMES_SET, PELEM_PICK_ID, PELEM_VIEW_IND};
+  ASSERT_EQ(structure(1).size(), std::size(types));
+  Pint error;
+  Pstore store;
+  pcreate_store(&error, &store);
+  std::vector<Pelem_data> c;  // the records (pointers into the store are not kept)
+  for (std::size_t i = 0; i < std::size(types); ++i) {
+    Pelem_type type;
+    size_t size;
+    const Pint n = static_cast<Pint>(i + 1);
+    pinq_elem_type_size(1, n, &error, &type, &size);
+    EXPECT_EQ(type, types[i]) << "element " << n;
+    Pelem_data* d = nullptr;
+    pinq_elem_content(1, n, store, &error, &d);
+    ASSERT_EQ(error, 0);
+    switch (n) {  // one value of each content, read while the store holds it
+      case 1: EXPECT_EQ(d->local_tran3.matrix[0][3], 8.0f); EXPECT_EQ(d->local_tran3.compose_type, PTYPE_PRECONCAT); break;
+      case 2: EXPECT_EQ(d->local_tran.matrix[0][2], 7.0f); break;
+      case 3: EXPECT_EQ(d->global_tran3[0][3], 8.0f); break;
+      case 4: EXPECT_EQ(d->global_tran[0][2], 7.0f); break;
+      case 5: EXPECT_EQ(d->int_data, 2); break;
+      case 6: EXPECT_EQ(d->int_data, 11); break;
+      case 7: ASSERT_EQ(d->appl_data.size, 3u); EXPECT_EQ(static_cast<const char*>(d->appl_data.data)[2], 'c'); break;
+      case 8: case 10: case 12: EXPECT_EQ(d->point_list3.points[1].z, 3.0f); break;
+      case 9: case 11: case 13: EXPECT_EQ(d->point_list.points[1].y, 5.0f); break;
+      case 14: EXPECT_EQ(d->point_list_list3.point_lists[0].points[1].y, 2.0f); break;
+      case 15: EXPECT_EQ(d->point_list_list.point_lists[0].points[1].x, 4.0f); break;
+      case 16: EXPECT_STREQ(d->text3.char_string, "t3"); EXPECT_EQ(d->text3.dir[1].delta_y, 1.0f); break;
+      case 17: EXPECT_STREQ(d->text.char_string, "t2"); EXPECT_EQ(d->text.pos.y, 2.0f); break;
+      case 18: EXPECT_STREQ(d->anno_text_rel3.char_string, "a3"); EXPECT_EQ(d->anno_text_rel3.offset.delta_z, 0.3f); break;
+      case 19: EXPECT_STREQ(d->anno_text_rel.char_string, "a2"); EXPECT_EQ(d->anno_text_rel.offset.delta_y, 0.2f); break;
+      case 21: EXPECT_EQ(d->int_data, PLINE_DASH); break;
+      case 22: EXPECT_EQ(d->float_data, 2.5f); break;
+      case 24: EXPECT_EQ(d->int_data, PMARKER_CROSS); break;
+      case 25: EXPECT_EQ(d->float_data, 3.5f); break;
+      case 27: EXPECT_EQ(d->int_style, PSTYLE_PAT); break;
+      case 29: EXPECT_EQ(d->pat_size.size_y, 3.0f); break;
+      case 30: EXPECT_EQ(d->pat_ref_point.y, 2.0f); break;
+      case 31: EXPECT_EQ(d->pat_ref_point_vecs.ref_point.z, 3.0f); EXPECT_EQ(d->pat_ref_point_vecs.ref_vec[0].delta_x, 1.0f); break;
+      case 33: EXPECT_EQ(d->edge_flag, PEDGE_ON); break;
+      case 34: EXPECT_EQ(d->int_data, 3); break;
+      case 35: EXPECT_EQ(d->float_data, 4.5f); break;
+      case 37: EXPECT_EQ(d->float_data, 0.25f); break;
+      case 38: case 46: EXPECT_EQ(d->char_up_vec.delta_x, 0.5f); break;
+      case 39: EXPECT_EQ(d->text_path, PPATH_UP); break;
+      case 40: EXPECT_EQ(d->int_data, 2); break;
+      case 41: EXPECT_EQ(d->text_prec, PPREC_STROKE); break;
+      case 42: EXPECT_EQ(d->float_data, 1.5f); break;
+      case 43: EXPECT_EQ(d->float_data, 0.125f); break;
+      case 44: case 48: EXPECT_EQ(d->text_align.hor, PHOR_CTR); EXPECT_EQ(d->text_align.vert, PVERT_HALF); break;
+      case 45: EXPECT_EQ(d->float_data, 0.0625f); break;
+      case 47: EXPECT_EQ(d->text_path, PPATH_LEFT); break;
+      case 49: EXPECT_EQ(d->int_data, PANNO_STYLE_LEAD_LINE); break;
+      case 50: case 51: ASSERT_EQ(d->names.num_ints, 1); EXPECT_EQ(d->names.ints[0], 7); break;
+      default: EXPECT_EQ(d->int_data, n) << "element " << n; break;  // the colour indices, styles, ids
+    }
+  }
+  pdel_store(store);
+}
+
+TEST_F(CBinding, StructureFunctionsEditTheStoreAsTheCppApiDoes) {
+  popen_struct(1);
+  for (int label : {1, 2, 3, 4, 5}) plabel(label);
+  pset_elem_ptr(2);
+  poffset_elem_ptr(1);
+  pset_edit_mode(PEDIT_REPLACE);
+  plabel(30);  // replaces element 3
+  pset_edit_mode(PEDIT_INSERT);
+  pset_elem_ptr(0);
+  pset_elem_ptr_label(4);
+  pdel_elem();  // deletes LABEL 4
+  pdel_elem_range(1, 1);
+  pset_elem_ptr(0);
+  pdel_elems_labels(2, 5);  // deletes LABEL 30; EP on LABEL 2
+  pexec_struct(2);          // inserted after it
+  pclose_struct();
+  ASSERT_TRUE(reported.empty());
+  std::vector<phigs::Element> expected = {phigs::Label{2}, phigs::ExecuteStructure{phigs::StructureId{2}}, phigs::Label{5}};
+  EXPECT_EQ(structure(1).elements(), expected);
+
+  popen_struct(3);
+  pcopy_all_elems_struct(1);
+  pclose_struct();
+  EXPECT_EQ(structure(3).elements(), expected);
+  pchange_struct_id(3, 4);  // 3 becomes 4
+  EXPECT_FALSE(ph().store().exists(phigs::StructureId{3}));
+  pchange_struct_refs(2, 5);  // EXECUTE 2 becomes EXECUTE 5
+  EXPECT_EQ(std::get<phigs::ExecuteStructure>(structure(1).elements().at(1)).structure, phigs::StructureId{5});
+  pchange_struct_id_refs(5, 6);
+  EXPECT_EQ(std::get<phigs::ExecuteStructure>(structure(4).elements().at(1)).structure, phigs::StructureId{6});
+  pempty_struct(4);
+  EXPECT_EQ(structure(4).size(), 0u);
+  pdel_struct(4);
+  EXPECT_FALSE(ph().store().exists(phigs::StructureId{4}));
+  pdel_struct_net(1, PFLAG_DEL);
+  EXPECT_FALSE(ph().store().exists(phigs::StructureId{1}));
+  EXPECT_FALSE(ph().store().exists(phigs::StructureId{6}));
+  pempty_struct(7);
+  pdel_all_structs();
+  EXPECT_TRUE(ph().inquireStructureIdentifiers().empty());
+  EXPECT_TRUE(reported.empty());
+}
+
+TEST_F(CBinding, WorkstationFunctionsChangeTheWorkstationState) {
+  popen_ws(1, nullptr, PHIGS_WS_TYPE_TRACE);
+  popen_ws(2, nullptr, PHIGS_WS_TYPE_TRACE);
+  pempty_struct(1);
+  ppost_struct(1, 1, 0.5f);
+  ppost_struct(2, 1, 0.5f);
+  Pint ids[4];
+  Pint_list list{0, ids};
+  Pint error, total;
+  pinq_wss_posted(1, 4, 0, &error, &list, &total);
+  EXPECT_EQ(error, 0);
+  ASSERT_EQ(list.num_ints, 2);
+  EXPECT_EQ(ids[1], 2);
+  pinq_open_wss(4, 0, &error, &list, &total);
+  EXPECT_EQ(total, 2);
+  punpost_struct(1, 1);
+  punpost_all_structs(2);
+  pinq_wss_posted(1, 4, 0, &error, &list, &total);
+  EXPECT_EQ(total, 0);
+  const phigs::Workstation& ws = *ph().workstation(phigs::WorkstationId{1});
+  const Plimit3 window{0, 0.5f, 0, 0.5f, 0, 1};
+  pset_ws_win3(1, &window);
+  EXPECT_EQ(ws.window().xmax, 0.5);
+  const Plimit3 viewport{0, 0.5f, 0, 0.25f, 0, 1};
+  pset_ws_vp3(1, &viewport);
+  EXPECT_EQ(ws.viewport().ymax, 0.25);
+  Pint incl[] = {4};
+  const Pfilter filter{{1, incl}, {0, nullptr}};
+  pset_highl_filter(1, &filter);
+  EXPECT_TRUE(ws.highlightingFilter().inclusion.contains(4));
+  Pint colours[4] = {1, 2, 3, 4};
+  const Ppat_rep pattern{{2, 2}, colours};
+  pset_pat_rep(1, 2, &pattern);
+  EXPECT_EQ(ws.realizedPattern(2).colours, (std::vector<int>{1, 2, 3, 4}));
+  Pstore store;
+  pcreate_store(&error, &store);
+  Ppat_rep* got = nullptr;
+  pinq_pat_rep(1, 2, PINQ_SET, store, &error, &got);
+  EXPECT_EQ(error, 0);
+  ASSERT_EQ(got->dims.size_x, 2);
+  EXPECT_EQ(got->colr_array[3], 4);
+  pinq_pat_rep(1, 3, PINQ_SET, store, &error, &got);
+  EXPECT_EQ(error, 101);
+  pinq_pat_rep(1, 0, PINQ_REALIZED, store, &error, &got);
+  EXPECT_EQ(error, 112);
+  pdel_store(store);
+  const Plimit window2{0.25f, 0.75f, 0, 1};
+  pset_ws_win(1, &window2);  // z as it was
+  EXPECT_EQ(ws.window().xmin, 0.25);
+  EXPECT_EQ(ws.window().zmax, 1.0);
+  const Plimit viewport2{0, 0.5f, 0, 0.5f};
+  pset_ws_vp(1, &viewport2);
+  Plimit3 req_win, cur_win, req_vp, cur_vp;
+  Pupd_st upd;
+  pinq_ws_tran3(1, &error, &upd, &req_win, &cur_win, &req_vp, &cur_vp);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(upd, PUPD_NOT_PEND);
+  EXPECT_EQ(cur_win.x_max, 0.75f);
+  EXPECT_EQ(req_vp.y_max, 0.5f);
+  pinq_ws_tran3(9, &error, &upd, &req_win, &cur_win, &req_vp, &cur_vp);
+  EXPECT_EQ(error, 54);
+  Pint inds[3];
+  Pint_list ind_list{0, inds};
+  pinq_list_pat_inds(1, 3, 0, &error, &ind_list, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 2);  // pattern 1 (predefined) and 2
+  EXPECT_EQ(inds[1], 2);
+  pinq_list_colr_inds(1, 3, 254, &error, &ind_list, &total);
+  EXPECT_EQ(total, 256);  // the predefined table
+  ASSERT_EQ(ind_list.num_ints, 2);
+  EXPECT_EQ(inds[1], 255);
+  pinq_list_view_inds(1, 3, 0, &error, &ind_list, &total);
+  EXPECT_EQ(total, 1);  // view 0
+  pcreate_store(&error, &store);
+  void* conn = nullptr;
+  Pint type = 0;
+  pinq_ws_conn_type(1, store, &error, &conn, &type);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(type, PHIGS_WS_TYPE_TRACE);
+  EXPECT_STREQ(static_cast<const char*>(conn), "");
+  pdel_store(store);
+  pset_disp_upd_st(1, PDEFER_WAIT, PMODE_NIVE);
+  EXPECT_EQ(ws.deferralMode(), phigs::DeferralMode::Wait);
+  pset_disp_upd_st(1, PDEFER_ASAP, static_cast<Pmod_mode>(3));
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 2202);
+  EXPECT_EQ(ws.deferralMode(), phigs::DeferralMode::Wait);
+  reported.clear();
+  const auto& trace = dynamic_cast<const phigs::TraceWorkstation&>(ws);
+  pupd_ws(1, PFLAG_POSTPONE);  // nothing is drawn
+  EXPECT_EQ(trace.updates(), 0);
+  pupd_ws(1, PFLAG_PERFORM);
+  EXPECT_EQ(trace.updates(), 1);
+  predraw_all_structs(1, PFLAG_COND);
+  EXPECT_EQ(trace.updates(), 2);
+  const Pfilter pick{{0, nullptr}, {0, nullptr}};
+  pset_pick_filter(1, 5, &pick);  // any pick device number: the workstation has one
+  EXPECT_TRUE(reported.empty());
+  pupd_ws(1, static_cast<Pregen_flag>(5));
+  pclose_ws(2);
+  pclose_ws(2);
+  ASSERT_EQ(reported.size(), 2u);
+  EXPECT_EQ(reported[0].error, 2202);
+  EXPECT_EQ(reported[1].error, 54);
+  EXPECT_EQ(reported[1].function, Pfn_close_ws);
+  Pws_st st;
+  pinq_ws_st(&st);
+  EXPECT_EQ(st, PWS_ST_WSOP);
+}
+
+TEST(CBindingMatrix, TheUtilitiesAreTheCppOnes) {
+  Pint error = -1;
+  Pmatrix3 m;
+  Pmatrix m2, n2, r2;
+  const Pvec v2{2, 3};
+  ptranslate(&v2, &error, m2);
+  EXPECT_EQ(m2[0][2], 2.0f);
+  EXPECT_EQ(m2[1][2], 3.0f);
+  pscale(&v2, &error, n2);
+  EXPECT_EQ(n2[1][1], 3.0f);
+  pcompose_matrix(m2, n2, &error, r2);  // T.S
+  const Ppoint one{1, 1};
+  Ppoint out2{};
+  ptran_point(&one, r2, &error, &out2);
+  EXPECT_FLOAT_EQ(out2.x, 4);
+  EXPECT_FLOAT_EQ(out2.y, 6);
+  protate(static_cast<Pfloat>(3.14159265358979 / 2), &error, m2);
+  EXPECT_NEAR(m2[1][0], 1, 1e-7);  // x axis onto y
+  protate_x(0.5f, &error, m);
+  EXPECT_FLOAT_EQ(m[2][1], static_cast<float>(std::sin(0.5f)));
+  protate_y(0.5f, &error, m);
+  EXPECT_FLOAT_EQ(m[0][2], static_cast<float>(std::sin(0.5f)));
+  const Ppoint3 fixed{1, 0, 0};
+  const Pvec3 shift{0, 0, 1}, unit{1, 1, 1}, twice{2, 2, 2};
+  pbuild_tran_matrix3(&fixed, &shift, 0, 0, 0, &twice, &error, m);
+  const phigs::Matrix4 expected = phigs::buildTransformationMatrix3({1, 0, 0}, {0, 0, 1}, 0, 0, 0, {2, 2, 2});
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) EXPECT_FLOAT_EQ(m[r][c], static_cast<float>(phigs::entry(expected, r, c)));
+  Pmatrix3 composed;
+  pcompose_tran_matrix3(m, &fixed, &shift, 0, 0, 0, &unit, &error, composed);  // BUILD(shift).m
+  EXPECT_FLOAT_EQ(composed[2][3], 2);
+  const Ppoint fixed2{0, 0};
+  const Pvec zero2{0, 0}, scale2{3, 3};
+  pbuild_tran_matrix(&fixed2, &zero2, 0, &scale2, &error, m2);
+  EXPECT_EQ(m2[0][0], 3.0f);
+  pcompose_tran_matrix(m2, &fixed2, &v2, 0, &scale2, &error, n2);
+  EXPECT_EQ(n2[0][0], 9.0f);
+  EXPECT_EQ(n2[0][2], 2.0f);
+  Pview_map3 map{};
+  map.win = {0, 1, 0, 1};
+  map.proj_vp = {0, 1, 0, 1, 0, 1};
+  map.proj_type = PTYPE_PARAL;
+  map.proj_ref_point = {0.5f, 0.5f, 5};
+  map.view_plane = 0;
+  map.back_plane = 0;
+  map.front_plane = 1;
+  peval_view_map_matrix3(&map, &error, m);
+  EXPECT_EQ(error, 0);
+  map.win = {1, 0, 0, 1};
+  peval_view_map_matrix3(&map, &error, m);
+  EXPECT_EQ(error, 151);
+  const Ppoint3 vrp{0, 0, 0};
+  const Pvec3 vpn{0, 0, 1}, vup{0, 1, 0};
+  peval_view_ori_matrix3(&vrp, &vpn, &vup, &error, m);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(m[0][0], 1.0f);
+}
+
+} // namespace
