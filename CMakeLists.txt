@@ -39,6 +39,11 @@ find_package(glm REQUIRED)
 add_library(phigs_warnings INTERFACE)
 target_compile_options(phigs_warnings INTERFACE
   $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
+# The CI build (preset ci) turns every warning of our own code into an error, so none lands.
+option(PHIGS_WERROR "Treat warnings in phigs's own code as errors" OFF)
+if(PHIGS_WERROR)
+  target_compile_options(phigs_warnings INTERFACE $<BUILD_INTERFACE:-Werror>)
+endif()
 
 # One folder = one target; dependencies point one way:
 #   core <- traversal <- vtk <- cli; core <- geometry (odd-even fill, GLU) <- vtk;
