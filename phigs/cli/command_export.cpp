@@ -1,8 +1,8 @@
-// `phigs export FILE... -o out.gltf|.glb|.obj [--time T] [--duration S] [--fps F] [--workstation N]
+// `phigs export FILE... -o out.gltf|.glb|.x3d|.obj [--time T] [--duration S] [--fps F] [--workstation N]
 // [--structure ID]`:
 // run structure programs, then write the posted networks (or one structure's network) as a
-// scene for other programs: glTF 2.0 with the hierarchy kept and the animation as channels, or
-// flattened OBJ + MTL.
+// scene for other programs: glTF 2.0 with the hierarchy kept and the animation as channels, X3D
+// (Transforms, DEF/USE, interpolators and ROUTEs), or flattened OBJ + MTL.
 #include "command_options.hpp"
 
 #include <phigs/cli/script_session.hpp>
@@ -10,6 +10,7 @@
 #include <phigs/export/gltf.hpp>
 #include <phigs/export/obj.hpp>
 #include <phigs/export/scene_animation.hpp>
+#include <phigs/export/x3d.hpp>
 #include <phigs/files/file_name.hpp>
 
 #include <CLI/CLI.hpp>
@@ -45,6 +46,7 @@ const std::vector<ExportFormat>& exportFormats() {
   static const std::vector<ExportFormat> formats = {
       {".gltf", true, [](const ExportContext& c, const std::string& p) { return exporting::writeGltf(c.scene, p, false); }},
       {".glb", true, [](const ExportContext& c, const std::string& p) { return exporting::writeGltf(c.scene, p, true); }},
+      {".x3d", true, [](const ExportContext& c, const std::string& p) { return exporting::writeX3d(c.scene, p); }},
       {".obj", false, [](const ExportContext& c, const std::string& p) { return exporting::writeObj(c.scene, p); }},
   };
   return formats;
@@ -81,7 +83,8 @@ void registerExportCommand(CommandRegistry& registry) {
   CLI::App& sub = registry.add(
       "export",
       "Run structure programs and write the posted networks as a scene: glTF 2.0 (.gltf, .glb: one node per "
-      "structure execution, shared meshes, the animation as channels) or flattened OBJ + MTL (.obj)",
+      "structure execution, shared meshes, the animation as channels), X3D (.x3d: Transforms, shared structures "
+      "DEF'd once and USE'd, the animation as interpolators and ROUTEs) or flattened OBJ + MTL (.obj)",
       [o, &io] {
         const ExportFormat* format = formatOf(o->output);
         if (!format)
@@ -128,13 +131,14 @@ void registerExportCommand(CommandRegistry& registry) {
       });
   addProgramOptions(sub, *o);
   sub.add_option("-o,--output", o->output,
-                 "The scene: .gltf (glTF JSON, buffer embedded), .glb (binary glTF) or .obj (with NAME.mtl beside it)")
+                 "The scene: .gltf (glTF JSON, buffer embedded), .glb (binary glTF), .x3d (X3D, XML encoding) or .obj "
+                 "(with NAME.mtl beside it)")
       ->required();
   sub.add_option("--time", o->time, "The network at this animation time in seconds (the program's TIME SENSORs, "
                                     "INTERPOLATORs and ROUTEs applied)")
       ->check(numberIn(-1e9, 1e9, false));
   sub.add_option("--duration", o->duration,
-                 "Seconds of the program's animation exported as glTF animation channels (default: until its "
+                 "Seconds of the program's animation exported as glTF animation channels or X3D interpolators (default: until its "
                  "sensors stop; looping sensors need it)")
       ->check(numberIn(1e-6, 1e6, false));
   sub.add_option("--fps", o->fps, "Animation samples per second (default 30): keys exact at these times, "

@@ -1,7 +1,7 @@
 # phigs::export — the structure network taken elsewhere: its diagram (the textbook's figure
 # 19.3: DOT text from the store, laid out and drawn by Graphviz, Debian's libgvc, found through
 # pkg-config; without it only .dot is written), and the network unfolded into a scene tree
-# (scene.hpp) written as glTF 2.0 (gltf.hpp) or flattened OBJ + MTL (obj.hpp).
+# (scene.hpp) written as glTF 2.0 (gltf.hpp), X3D (x3d.hpp) or flattened OBJ + MTL (obj.hpp).
 # Depends on core, traversal (the unfolding is a traversal observer), geometry (odd-even fill)
 # and animation (its channels, scene_animation.hpp); never on vtk or script.
 find_package(nlohmann_json 3 REQUIRED)
@@ -10,6 +10,7 @@ add_library(phigs_export
   src/scene.cpp
   src/gltf.cpp
   src/obj.cpp
+  src/x3d.cpp
   src/scene_animation.cpp
 )
 add_library(phigs::export ALIAS phigs_export)

@@ -341,7 +341,7 @@ TEST(PhigsCommand, GraphWritesTheNetworkAsDotSvgOrPng) {
 
 // ---- phigs export: glTF and OBJ
 
-TEST(PhigsCommand, ExportWritesGltfGlbAndObjWithItsMtl) {
+TEST(PhigsCommand, ExportWritesGltfGlbX3dAndObjWithItsMtl) {
   Scratch scratch;
   const std::string arm = source("structures/robot_arm.phs");
   const Result gltf = phigsCommand({"export", arm, "-o", (scratch.dir / "arm.gltf").string()});
@@ -358,6 +358,11 @@ TEST(PhigsCommand, ExportWritesGltfGlbAndObjWithItsMtl) {
   ASSERT_EQ(phigsCommand({"export", arm, "-o", (scratch.dir / "arm.obj").string()}).code, 0);
   EXPECT_NE(Scratch::read((scratch.dir / "arm.obj").string()).find("mtllib arm.mtl\n"), std::string::npos);
   EXPECT_NE(Scratch::read((scratch.dir / "arm.mtl").string()).find("newmtl colour0\n"), std::string::npos);
+  ASSERT_EQ(phigsCommand({"export", arm, "--duration", "4", "-o", (scratch.dir / "arm.X3D").string()}).code, 0);
+  const std::string x3d = Scratch::read((scratch.dir / "arm.X3D").string());
+  EXPECT_NE(x3d.find("<X3D profile=\"Interchange\" version=\"3.3\""), std::string::npos);
+  EXPECT_NE(x3d.find("<!-- structure 1 [label 10] (posted) -->"), std::string::npos);
+  EXPECT_NE(x3d.find("<TimeSensor DEF=\"A0_clock\" cycleInterval=\"4\" loop=\"true\"/>"), std::string::npos);
 }
 
 TEST(PhigsCommand, ExportAtATimeAppliesTheAnimationFirst) {
@@ -378,7 +383,7 @@ TEST(PhigsCommand, ExportErrorsSayWhatIsWrongAndWriteNothing) {
   const std::string arm = source("structures/robot_arm.phs");
   const Result bad = phigsCommand({"export", arm, "-o", (scratch.dir / "arm.fbx").string()});
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.err.find("-o must end in .gltf, .glb or .obj (the scene's format), not '"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("-o must end in .gltf, .glb, .x3d or .obj (the scene's format), not '"), std::string::npos) << bad.err;
   const Result unknown = phigsCommand({"export", arm, "--structure", "77", "-o", (scratch.dir / "arm.gltf").string()});
   EXPECT_EQ(unknown.code, 3);
   EXPECT_NE(unknown.err.find("cannot export: structure 77 does not exist"), std::string::npos) << unknown.err;

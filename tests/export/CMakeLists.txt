@@ -1,5 +1,6 @@
 find_package(nlohmann_json 3 REQUIRED)
 phigs_add_test(test_export SOURCES test_network_graph.cpp test_scene.cpp test_scene_animation.cpp test_obj.cpp
+  test_x3d.cpp
   LIBS phigs::export phigs::script phigs::traversal nlohmann_json::nlohmann_json)
 
 # The Khronos glTF validator (npm gltf-validator, pinned by tests/export/node/package-lock.json,
@@ -10,6 +11,16 @@ if(TARGET phigs)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_shipped.sh $<TARGET_FILE:phigs> ${PROJECT_SOURCE_DIR}
             ${CMAKE_CURRENT_BINARY_DIR}/validated)
   set_tests_properties(ExportGltf.KhronosValidatorFindsNoErrorsInTheShippedPrograms PROPERTIES SKIP_RETURN_CODE 77)
+endif()
+
+# xmllint (well-formed XML) and tovrmlx3d (Debian view3dscene: nodes, fields, DEF/USE) on every
+# shipped program that draws something, as .x3d with 2 s of its animation: exit 0 and no
+# warning. Skipped (exit 77) only when either program is missing.
+if(TARGET phigs)
+  add_test(NAME ExportX3d.XmllintAndTovrmlx3dAcceptTheShippedPrograms
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/validate_x3d.sh $<TARGET_FILE:phigs> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/x3d_checked)
+  set_tests_properties(ExportX3d.XmllintAndTovrmlx3dAcceptTheShippedPrograms PROPERTIES SKIP_RETURN_CODE 77)
 endif()
 
 # Round trip through VTK's own glTF importer (vtkGLTFImporter, VTK::IOImport): only the test

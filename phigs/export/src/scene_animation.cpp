@@ -42,6 +42,7 @@ void addAnimation(Scene& scene, Phigs& phigs, const animation::Animation& animat
   };
   SceneAnimation result;
   result.name = "animation";
+  result.loop = !(animation.naturalDuration() > 0);
   std::vector<std::vector<Matrix4>> matrices(scene.nodes.size());
   bool coloursChanged = false;
   try {

@@ -97,6 +97,7 @@ struct SceneAnimation {
   std::string name;
   std::vector<double> times;
   std::vector<NodeChannel> channels;
+  bool loop = false;  ///< the program's animation has no natural end (its sensors loop)
 };
 
 /// The unfolded network.

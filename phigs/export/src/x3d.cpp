@@ -1,0 +1,212 @@
+// X3D 3.3, XML encoding, of an unfolded scene (x3d.hpp): Transforms, DEF/USE'd Groups and
+// geometry nodes, interpolators and ROUTEs.
+#include <phigs/export/x3d.hpp>
+#include <phigs/files/output_file.hpp>
+#include <phigs/number_text.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+namespace phigs::exporting {
+
+namespace {
+
+std::string number(double v) { return significantText(v, 9); }
+
+std::string vector3(const Vector3& v) { return number(v.x) + ' ' + number(v.y) + ' ' + number(v.z); }
+
+std::string idText(StructureId id) {
+  const std::int64_t v = toInt(id);
+  return v < 0 ? "m" + std::to_string(-v) : std::to_string(v);
+}
+
+/// A unit quaternion x, y, z, w as X3D's SFRotation: axis x y z and angle in radians.
+std::string axisAngle(const std::array<double, 4>& q) {
+  const double s = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2]);
+  if (!(s > 1e-300)) return "0 0 1 0";
+  const double angle = 2 * std::atan2(s, q[3]);
+  return number(q[0] / s) + ' ' + number(q[1] / s) + ' ' + number(q[2] / s) + ' ' + number(angle);
+}
+
+/// Text that may stand inside an XML comment (no "--", no "-" at the end).
+std::string commentText(std::string text) {
+  for (std::size_t at = text.find("--"); at != std::string::npos; at = text.find("--", at)) text.replace(at, 2, "- -");
+  if (!text.empty() && text.back() == '-') text += ' ';
+  return text;
+}
+
+class Writer {
+ public:
+  explicit Writer(const Scene& scene) : scene_(scene), meshWritten_(scene.meshes.size()), partWritten_(scene.parts.size()) {
+    for (const SceneAnimation& a : scene.animations)
+      for (const NodeChannel& c : a.channels) moving_.push_back(c.node);
+  }
+
+  std::string text() {
+    out_ << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+            "<X3D profile=\"Interchange\" version=\"3.3\" "
+            "xmlns:xsd=\"http://www.w3.org/2001/XMLSchema-instance\" "
+            "xsd:noNamespaceSchemaLocation=\"http://www.web3d.org/specifications/x3d-3.3.xsd\">\n"
+            "<head>\n<meta name=\"generator\" content=\"phigs export\"/>\n</head>\n<Scene>\n";
+    for (const std::size_t r : scene_.roots) node(r, 1);
+    for (std::size_t a = 0; a < scene_.animations.size(); ++a) animation(a);
+    out_ << "</Scene>\n</X3D>\n";
+    return out_.str();
+  }
+
+ private:
+  void indent(int depth) { out_ << std::string(static_cast<std::size_t>(depth) * 2, ' '); }
+
+  bool moves(std::size_t n) const { return std::find(moving_.begin(), moving_.end(), n) != moving_.end(); }
+
+  void node(std::size_t n, int depth) {
+    const Node& node = scene_.nodes[n];
+    indent(depth);
+    out_ << "<!-- " << commentText(node.name) << " -->\n";
+    indent(depth);
+    out_ << "<Transform";
+    if (moves(n)) out_ << " DEF=\"" << x3dNodeName(scene_, n) << '"';
+    if (node.matrix != Matrix4(1.0)) {
+      // A field is left out when its text is the default (a rotation's scale is 1 ± 1e-16).
+      const TrsFields f = trsFields(node.matrix);
+      if (const std::string t = vector3(f.translation); t != "0 0 0") out_ << " translation=\"" << t << '"';
+      if (const std::string r = axisAngle(f.rotation); !r.ends_with(" 0")) out_ << " rotation=\"" << r << '"';
+      if (const std::string s = vector3(f.scale); s != "1 1 1") out_ << " scale=\"" << s << '"';
+    }
+    if (!node.mesh && node.children.empty()) {
+      out_ << "/>\n";
+      return;
+    }
+    out_ << ">\n";
+    if (node.mesh) mesh(*node.mesh, depth + 1);
+    for (const std::size_t c : node.children) this->node(c, depth + 1);
+    indent(depth);
+    out_ << "</Transform>\n";
+  }
+
+  void mesh(std::size_t m, int depth) {
+    indent(depth);
+    if (meshWritten_[m]) {
+      out_ << "<Group USE=\"" << x3dMeshName(scene_, m) << "\"/>\n";
+      return;
+    }
+    meshWritten_[m] = true;
+    out_ << "<Group DEF=\"" << x3dMeshName(scene_, m) << "\">\n";
+    const Mesh& mesh = scene_.meshes[m];
+    const Geometry& geometry = scene_.geometries.at(mesh.geometry);
+    for (std::size_t k = 0; k < geometry.parts.size(); ++k) {
+      const Material& material = scene_.materials.at(mesh.materials.at(k));
+      const std::string colour = number(material.colour.red) + ' ' + number(material.colour.green) + ' ' +
+                                 number(material.colour.blue);
+      indent(depth + 1);
+      out_ << "<Shape>\n";
+      indent(depth + 2);
+      out_ << "<Appearance><Material " << (material.area ? "diffuseColor" : "emissiveColor") << "=\"" << colour
+           << "\"/></Appearance>\n";
+      part(geometry.parts[k], depth + 2);
+      indent(depth + 1);
+      out_ << "</Shape>\n";
+    }
+    indent(depth);
+    out_ << "</Group>\n";
+  }
+
+  void part(std::size_t p, int depth) {
+    const Part& part = scene_.parts[p];
+    const char* type = part.mode == PartMode::Points ? "PointSet"
+                       : part.mode == PartMode::Lines ? "IndexedLineSet"
+                                                      : "IndexedFaceSet";
+    indent(depth);
+    if (partWritten_[p]) {
+      out_ << '<' << type << " USE=\"" << x3dPartName(scene_, p) << "\"/>\n";
+      return;
+    }
+    partWritten_[p] = true;
+    out_ << '<' << type << " DEF=\"" << x3dPartName(scene_, p) << '"';
+    const std::size_t group = part.mode == PartMode::Lines ? 2 : 3;
+    if (part.mode != PartMode::Points) {
+      out_ << " coordIndex=\"";
+      for (std::size_t i = 0; i < part.indices.size(); ++i)
+        out_ << (i ? " " : "") << part.indices[i] << ((i + 1) % group == 0 ? " -1" : "");
+      out_ << '"';
+    }
+    if (part.mode == PartMode::Triangles) out_ << " solid=\"false\"";  // PHIGS fills both sides
+    out_ << ">\n";
+    indent(depth + 1);
+    out_ << "<Coordinate point=\"";
+    for (std::size_t i = 0; i < part.positions.size(); ++i) out_ << (i ? ", " : "") << vector3(part.positions[i]);
+    out_ << "\"/>\n";
+    indent(depth);
+    out_ << "</" << type << ">\n";
+  }
+
+  void animation(std::size_t a) {
+    const SceneAnimation& animation = scene_.animations[a];
+    if (animation.times.size() < 2 || !(animation.times.back() > animation.times.front())) {
+      out_ << "<!-- " << commentText(animation.name) << ": one sample only, not written -->\n";
+      return;
+    }
+    const double start = animation.times.front(), duration = animation.times.back() - start;
+    const std::string clock = "A" + std::to_string(a) + "_clock";
+    out_ << "<!-- " << commentText(animation.name) << ": " << animation.times.size() << " samples over "
+         << number(duration) << " s, linear between them -->\n";
+    out_ << "<TimeSensor DEF=\"" << clock << "\" cycleInterval=\"" << number(duration) << "\" loop=\""
+         << (animation.loop ? "true" : "false") << "\"/>\n";
+    std::string keys;
+    for (std::size_t k = 0; k < animation.times.size(); ++k)
+      keys += (k ? " " : "") + number((animation.times[k] - start) / duration);
+    for (const NodeChannel& c : animation.channels) {
+      const std::string target = x3dNodeName(scene_, c.node);
+      const auto interpolator = [&](const char* type, const char* field, const std::vector<std::string>& values) {
+        if (values.empty()) return;
+        const std::string name = "A" + std::to_string(a) + "_" + target + "_" + field;
+        out_ << '<' << type << " DEF=\"" << name << "\" key=\"" << keys << "\" keyValue=\"";
+        for (std::size_t k = 0; k < values.size(); ++k) out_ << (k ? ", " : "") << values[k];
+        out_ << "\"/>\n";
+        out_ << "<ROUTE fromNode=\"" << clock << "\" fromField=\"fraction_changed\" toNode=\"" << name
+             << "\" toField=\"set_fraction\"/>\n";
+        out_ << "<ROUTE fromNode=\"" << name << "\" fromField=\"value_changed\" toNode=\"" << target
+             << "\" toField=\"set_" << field << "\"/>\n";
+      };
+      std::vector<std::string> values;
+      for (const Vector3& v : c.translations) values.push_back(vector3(v));
+      interpolator("PositionInterpolator", "translation", values);
+      values.clear();
+      for (const auto& q : c.rotations) values.push_back(axisAngle(q));
+      interpolator("OrientationInterpolator", "rotation", values);
+      values.clear();
+      for (const Vector3& v : c.scales) values.push_back(vector3(v));
+      interpolator("PositionInterpolator", "scale", values);
+    }
+  }
+
+  const Scene& scene_;
+  std::ostringstream out_;
+  std::vector<bool> meshWritten_, partWritten_;
+  std::vector<std::size_t> moving_;
+};
+
+} // namespace
+
+std::string x3dMeshName(const Scene& scene, std::size_t mesh) {
+  const Geometry& geometry = scene.geometries.at(scene.meshes.at(mesh).geometry);
+  const StructureId s = geometry.parts.empty() ? StructureId{} : scene.parts.at(geometry.parts[0]).structure;
+  return "M" + std::to_string(mesh) + "_S" + idText(s);
+}
+
+std::string x3dPartName(const Scene& scene, std::size_t part) {
+  const Part& p = scene.parts.at(part);
+  return "P" + std::to_string(part) + "_S" + idText(p.structure) + "_E" + std::to_string(p.element);
+}
+
+std::string x3dNodeName(const Scene& scene, std::size_t node) {
+  return "N" + std::to_string(node) + "_S" + idText(scene.nodes.at(node).structure);
+}
+
+std::string x3dText(const Scene& scene) { return Writer(scene).text(); }
+
+std::string writeX3d(const Scene& scene, const std::string& path) { return files::writeFile(path, x3dText(scene)); }
+
+} // namespace phigs::exporting

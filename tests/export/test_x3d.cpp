@@ -1,0 +1,440 @@
+// X3D: the written XML read back (a small reader for the exporter's own output) — Transforms
+// whose products are the traversal's composite, DEF/USE for what is drawn more than once,
+// interpolators whose keys are the scene's channels, ROUTEs into DEF'd nodes.
+#include "export_test_support.hpp"
+
+#include <phigs/export/scene_animation.hpp>
+#include <phigs/export/x3d.hpp>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <optional>
+#include <regex>
+
+using namespace phigs;
+using namespace phigs::exporting;
+using namespace phigs::exporting::test;
+
+namespace {
+
+/// An XML document as the exporter writes it: elements with attributes, comments; no text
+/// content, no CDATA. Malformed input fails the test.
+struct Xml {
+  struct Element {
+    std::string name;
+    std::map<std::string, std::string> attributes;
+    std::vector<std::size_t> children;
+    std::string attribute(const std::string& key) const {
+      const auto it = attributes.find(key);
+      return it == attributes.end() ? std::string() : it->second;
+    }
+  };
+  std::vector<Element> elements;  ///< [0]: the document, its one child the root element
+  std::vector<std::string> comments;
+  std::map<std::string, std::size_t> defs;  ///< DEF name -> element
+  std::map<std::string, std::size_t> uses;  ///< DEF name -> how many USEs
+  std::vector<std::string> problems;        ///< duplicate DEFs, USEs before their DEF, bad nesting
+
+  static std::string decode(std::string v) {
+    for (const auto& [entity, c] : std::vector<std::pair<std::string, std::string>>{
+             {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&apos;", "'"}, {"&amp;", "&"}})
+      for (std::size_t at = v.find(entity); at != std::string::npos; at = v.find(entity, at + 1)) v.replace(at, entity.size(), c);
+    return v;
+  }
+
+  explicit Xml(const std::string& text) {
+    elements.push_back({"#document", {}, {}});
+    std::vector<std::size_t> open{0};
+    std::size_t at = 0;
+    const auto fail = [&](const std::string& what) { problems.push_back(what + " at offset " + std::to_string(at)); };
+    while ((at = text.find('<', at)) != std::string::npos) {
+      if (text.compare(at, 2, "<?") == 0) {
+        at = text.find("?>", at) + 2;
+      } else if (text.compare(at, 4, "<!--") == 0) {
+        const std::size_t end = text.find("-->", at);
+        comments.push_back(text.substr(at + 4, end - at - 4));
+        at = end + 3;
+      } else if (text.compare(at, 2, "</") == 0) {
+        const std::size_t end = text.find('>', at);
+        if (open.size() < 2 || elements[open.back()].name != text.substr(at + 2, end - at - 2)) fail("unmatched end tag");
+        if (open.size() > 1) open.pop_back();
+        at = end + 1;
+      } else {
+        std::size_t i = at + 1;
+        Element e;
+        while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '>' && text[i] != '/')
+          e.name += text[i++];
+        bool empty = false;
+        for (;;) {
+          while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
+          if (i >= text.size()) { fail("unterminated tag"); return; }
+          if (text[i] == '>') { ++i; break; }
+          if (text.compare(i, 2, "/>") == 0) { i += 2; empty = true; break; }
+          const std::size_t eq = text.find('=', i);
+          const std::string key = text.substr(i, eq - i);
+          const char quote = text[eq + 1];
+          const std::size_t close = text.find(quote, eq + 2);
+          if (e.attributes.contains(key)) fail("attribute " + key + " twice");
+          e.attributes[key] = decode(text.substr(eq + 2, close - eq - 2));
+          i = close + 1;
+        }
+        const std::size_t index = elements.size();
+        if (const std::string def = e.attribute("DEF"); !def.empty()) {
+          if (defs.contains(def)) fail("DEF " + def + " twice");
+          defs[def] = index;
+        }
+        if (const std::string use = e.attribute("USE"); !use.empty()) {
+          if (!defs.contains(use)) fail("USE " + use + " before its DEF");
+          ++uses[use];
+        }
+        elements.push_back(std::move(e));
+        elements[open.back()].children.push_back(index);
+        if (!empty) open.push_back(index);
+        at = i;
+      }
+    }
+    if (open.size() != 1) fail("unclosed elements");
+  }
+
+  /// The element itself, or the DEF'd one a USE names.
+  const Element& resolved(std::size_t e) const {
+    const std::string use = elements[e].attribute("USE");
+    return use.empty() ? elements[e] : elements[defs.at(use)];
+  }
+  std::vector<std::size_t> childrenNamed(const Element& e, const std::string& name) const {
+    std::vector<std::size_t> out;
+    for (const std::size_t c : e.children)
+      if (elements[c].name == name) out.push_back(c);
+    return out;
+  }
+  const Element& scene() const {
+    const Element& x3d = elements[elements[0].children.at(0)];
+    return elements[childrenNamed(x3d, "Scene").at(0)];
+  }
+};
+
+std::vector<double> numbers(std::string text) {
+  for (char& c : text)
+    if (c == ',') c = ' ';
+  std::istringstream in(text);
+  std::vector<double> out;
+  for (double v; in >> v;) out.push_back(v);
+  return out;
+}
+
+Matrix4 rotationMatrix(const std::vector<double>& r) {
+  return glm::rotate(Matrix4(1.0), r.at(3), Vector3(r.at(0), r.at(1), r.at(2)));
+}
+
+/// T·R·S of a Transform's fields (center and scaleOrientation would fail the test).
+Matrix4 transformMatrix(const Xml::Element& t) {
+  EXPECT_EQ(t.attribute("center"), "");
+  EXPECT_EQ(t.attribute("scaleOrientation"), "");
+  Matrix4 m(1.0);
+  if (const std::string v = t.attribute("translation"); !v.empty()) {
+    const auto x = numbers(v);
+    m = translate3(Vector3(x.at(0), x.at(1), x.at(2)));
+  }
+  if (const std::string v = t.attribute("rotation"); !v.empty()) m = m * rotationMatrix(numbers(v));
+  if (const std::string v = t.attribute("scale"); !v.empty()) {
+    const auto x = numbers(v);
+    m = m * scale3(Vector3(x.at(0), x.at(1), x.at(2)));
+  }
+  return m;
+}
+
+/// Structure and element from a geometry node's DEF name ("P7_S12_E5", "Sm4" for -4).
+std::pair<int, int> structureAndElement(const std::string& def) {
+  std::smatch m;
+  EXPECT_TRUE(std::regex_match(def, m, std::regex("P[0-9]+_S(m?)([0-9]+)_E([0-9]+)"))) << def;
+  if (m.empty()) return {0, 0};
+  return {(m[1] == "m" ? -1 : 1) * std::stoi(m[2]), std::stoi(m[3])};
+}
+
+/// Every Shape drawn, in world coordinates (through the product of the Transforms above it).
+void collect(const Xml& x, const Xml::Element& e, const Matrix4& above, std::vector<Drawn>& out) {
+  for (const std::size_t c : e.children) {
+    const Xml::Element& child = x.resolved(c);
+    if (child.name == "Transform") {
+      collect(x, child, above * transformMatrix(child), out);
+    } else if (child.name == "Group") {
+      collect(x, child, above, out);
+    } else if (child.name == "Shape") {
+      for (const std::size_t g : child.children) {
+        const std::string name = x.elements[g].name;
+        if (name == "Appearance") continue;
+        const Xml::Element& geometry = x.resolved(g);
+        const auto [structure, element] = structureAndElement(geometry.attribute("DEF"));
+        Drawn d{structure, element, name == "PointSet" ? 0 : name == "IndexedLineSet" ? 1 : name == "IndexedFaceSet" ? 4 : -1,
+                false, {}};
+        EXPECT_NE(d.mode, -1) << name;
+        const auto coordinates = x.childrenNamed(geometry, "Coordinate");
+        EXPECT_EQ(coordinates.size(), 1u);
+        const auto p = numbers(x.elements[coordinates.at(0)].attribute("point"));
+        for (std::size_t i = 0; i + 2 < p.size(); i += 3) d.points.push_back(Point3(above * glm::dvec4(p[i], p[i + 1], p[i + 2], 1.0)));
+        // Indices in range, one segment or triangle each.
+        const auto index = numbers(geometry.attribute("coordIndex"));
+        const std::size_t width = d.mode == 1 ? 3 : 4;
+        if (d.mode != 0) {
+          EXPECT_EQ(index.size() % width, 0u);
+        }
+        for (std::size_t i = 0; i < index.size(); ++i)
+          EXPECT_TRUE((i + 1) % width == 0 ? index[i] == -1 : index[i] >= 0 && index[i] < static_cast<double>(d.points.size()));
+        out.push_back(std::move(d));
+      }
+    }
+  }
+}
+
+std::vector<Drawn> drawnOf(const Xml& x) {
+  std::vector<Drawn> out;
+  collect(x, x.scene(), Matrix4(1.0), out);
+  return out;
+}
+
+Xml readBack(const Scene& scene) {
+  Xml x(x3dText(scene));
+  EXPECT_TRUE(x.problems.empty()) << x.problems.front();
+  return x;
+}
+
+const char* const twoColours =
+    "OPEN STRUCTURE (2)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\nCLOSE STRUCTURE\n"
+    "OPEN STRUCTURE (1)\nSET POLYLINE COLOUR INDEX (2)\n"
+    "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (1, 0, 0), REPLACE)\nEXECUTE STRUCTURE (2)\n"
+    "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (2, 0, 0), REPLACE)\nEXECUTE STRUCTURE (2)\n"
+    "SET POLYLINE COLOUR INDEX (3)\n"
+    "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (3, 0, 0), REPLACE)\nEXECUTE STRUCTURE (2)\n"
+    "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n";
+
+/// The structures whose elements the traversal draws more than once (executed more than once).
+std::set<int> drawnMoreThanOnce(const ReferenceObserver& ref) {
+  std::map<std::pair<int, int>, int> count;
+  for (const Drawn& d : ref.drawn) ++count[{d.structure, d.element}];
+  std::set<int> out;
+  for (const auto& [key, n] : count)
+    if (n > 1) out.insert(key.first);
+  return out;
+}
+
+/// The structures of the DEF'd nodes that are USE'd at least once.
+std::set<int> structuresUsed(const Xml& x) {
+  std::set<int> out;
+  for (const auto& [name, n] : x.uses) {
+    std::smatch m;
+    EXPECT_TRUE(std::regex_search(name, m, std::regex("_S(m?)([0-9]+)"))) << name;
+    if (!m.empty()) out.insert((m[1] == "m" ? -1 : 1) * std::stoi(m[2]));
+  }
+  return out;
+}
+
+} // namespace
+
+TEST(ExportX3d, TransformsGiveTheTraversalsCompositeForEveryPrimitive) {
+  for (const char* program : {"structures/example_19_1_numeric.phs", "structures/robot_arm.phs",
+                              "structures/human_body.phs", "structures/car.phs", "structures/luxo.phs",
+                              "structures/tour.phs", "structures/kb_spline.phs", "structures/bouncing_ball.phs",
+                              "structures/euler_vs_slerp.phs", "structures/interiors.phs",
+                              "tests/export/unfolding_cases.phs"}) {
+    SCOPED_TRACE(program);
+    const auto s = Session::ofFile(program);
+    const ReferenceObserver ref = reference(s->phigs, s->ws());
+    const Xml x = readBack(unfoldPostedNetworks(s->phigs, s->ws()));
+    EXPECT_TRUE(sameDrawing(ref.drawn, drawnOf(x), ref.edges));  // edges: a second Shape
+  }
+}
+
+TEST(ExportX3d, WhatTheTraversalDrawsMoreThanOnceIsDefinedOnceAndUsed) {
+  // The claim: the structures whose DEF'd nodes are USE'd are exactly the structures the
+  // traversal draws more than once; every part's coordinates are written once.
+  for (const char* program : {"structures/robot_arm.phs", "structures/human_body.phs", "structures/car.phs",
+                              "structures/example_19_1_numeric.phs", "structures/interiors.phs",
+                              "tests/export/unfolding_cases.phs"}) {
+    SCOPED_TRACE(program);
+    const auto s = Session::ofFile(program);
+    const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());
+    const Xml x = readBack(scene);
+    const ReferenceObserver ref = reference(s->phigs, s->ws());
+    EXPECT_EQ(structuresUsed(x), drawnMoreThanOnce(ref));
+    std::size_t coordinates = 0;
+    for (const Xml::Element& e : x.elements) coordinates += e.name == "Coordinate";
+    EXPECT_EQ(coordinates, scene.parts.size());
+  }
+  {  // The human body: one finger structure drawn 10 times, one Group DEF'd and USE'd 9 times.
+    const auto s = Session::ofFile("structures/human_body.phs");
+    const Xml x = readBack(unfoldPostedNetworks(s->phigs, s->ws()));
+    std::size_t most = 0;
+    for (const auto& [name, n] : x.uses)
+      if (name[0] == 'M') most = std::max(most, n);
+    EXPECT_EQ(most, 9u);
+    EXPECT_FALSE(structuresUsed(x).empty());
+  }
+  // Another inherited colour: another Group with its own Appearance around the same geometry.
+  const Session s(twoColours);
+  const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
+  const Xml x = readBack(scene);
+  std::size_t groupDefs = 0, groupUses = 0, lineSetUses = 0;
+  for (const Xml::Element& e : x.elements) {
+    groupDefs += e.name == "Group" && !e.attribute("DEF").empty();
+    groupUses += e.name == "Group" && !e.attribute("USE").empty();
+    lineSetUses += e.name == "IndexedLineSet" && !e.attribute("USE").empty();
+  }
+  EXPECT_EQ(groupDefs, 2u);   // colour 2 and colour 3
+  EXPECT_EQ(groupUses, 1u);   // the second execution in colour 2
+  EXPECT_EQ(lineSetUses, 1u);  // colour 3 draws the same IndexedLineSet
+  EXPECT_EQ(x.uses.size(), 2u);
+  EXPECT_EQ(x.uses.at(x3dMeshName(scene, 0)), 1u);
+  EXPECT_EQ(x.uses.at(x3dPartName(scene, 0)), 1u);
+  EXPECT_EQ(structuresUsed(x), (std::set<int>{2}));
+  // The colours as the workstation shows them (sRGB, not glTF's linear light): red lines.
+  EXPECT_NE(x3dText(scene).find("<Material emissiveColor=\"1 0 0\"/>"), std::string::npos);
+}
+
+TEST(ExportX3d, AreasAreDiffuseAndTwoSidedLinesAndPointsEmissive) {
+  const Session s("OPEN WORKSTATION (1)\nSET COLOUR REPRESENTATION (1, 2, (0.5, 1, 0))\n"
+                  "OPEN STRUCTURE (1)\nSET INTERIOR STYLE (SOLID)\nSET INTERIOR COLOUR INDEX (2)\n"
+                  "FILL AREA 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\nSET POLYMARKER COLOUR INDEX (3)\n"
+                  "POLYMARKER 3 ((0, 0, 0), (1, 1, 1))\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Xml x = readBack(unfoldPostedNetworks(s.phigs, s.ws()));
+  std::size_t faces = 0, points = 0;
+  for (std::size_t i = 0; i < x.elements.size(); ++i) {
+    const Xml::Element& shape = x.elements[i];
+    if (shape.name != "Shape") continue;
+    const Xml::Element& appearance = x.elements[x.childrenNamed(shape, "Appearance").at(0)];
+    const Xml::Element& material = x.elements[x.childrenNamed(appearance, "Material").at(0)];
+    if (!x.childrenNamed(shape, "IndexedFaceSet").empty()) {
+      ++faces;
+      EXPECT_EQ(material.attribute("diffuseColor"), "0.5 1 0");
+      EXPECT_EQ(x.elements[x.childrenNamed(shape, "IndexedFaceSet")[0]].attribute("solid"), "false");
+    } else {
+      ++points;
+      EXPECT_FALSE(x.childrenNamed(shape, "PointSet").empty());
+      EXPECT_EQ(material.attribute("emissiveColor"), "0 1 0");
+    }
+  }
+  EXPECT_EQ(faces, 1u);
+  EXPECT_EQ(points, 1u);
+}
+
+TEST(ExportX3d, InterpolatorKeysAreTheScenesChannelsAndRoutesReachDefinedNodes) {
+  for (const auto& [program, duration, loops] : std::vector<std::tuple<std::string, double, bool>>{
+           {"structures/robot_arm.phs", 4.0, true}, {"structures/bouncing_ball.phs", 2.0, false}, {"structures/luxo.phs", 2.0, true}}) {
+    SCOPED_TRACE(program);
+    const auto s = Session::ofFile(program);
+    const auto unfold = [](const Phigs& p) { return unfoldPostedNetworks(p, *p.workstation(WorkstationId{1})); };
+    Scene scene = unfold(s->phigs);
+    addAnimation(scene, s->phigs, s->interpreter->animation(), {0.0, duration, 10.0}, unfold);
+    ASSERT_EQ(scene.animations.size(), 1u);
+    const SceneAnimation& a = scene.animations[0];
+    const Xml x = readBack(scene);
+    const Xml::Element& root = x.scene();
+    const auto sensors = x.childrenNamed(root, "TimeSensor");
+    ASSERT_EQ(sensors.size(), 1u);
+    const Xml::Element& sensor = x.elements[sensors[0]];
+    EXPECT_EQ(numbers(sensor.attribute("cycleInterval")).at(0), a.times.back());
+    EXPECT_EQ(sensor.attribute("loop"), loops ? "true" : "false");
+    // Every ROUTE joins DEF'd nodes: the sensor to each interpolator, each interpolator to a Transform.
+    std::map<std::string, std::pair<std::string, std::string>> into;  // interpolator -> (Transform, field)
+    std::set<std::string> clocked;
+    for (const std::size_t r : x.childrenNamed(root, "ROUTE")) {
+      const Xml::Element& route = x.elements[r];
+      ASSERT_TRUE(x.defs.contains(route.attribute("fromNode"))) << route.attribute("fromNode");
+      ASSERT_TRUE(x.defs.contains(route.attribute("toNode"))) << route.attribute("toNode");
+      const Xml::Element& to = x.elements[x.defs.at(route.attribute("toNode"))];
+      if (route.attribute("fromField") == "fraction_changed") {
+        EXPECT_EQ(route.attribute("fromNode"), sensor.attribute("DEF"));
+        EXPECT_EQ(route.attribute("toField"), "set_fraction");
+        clocked.insert(route.attribute("toNode"));
+      } else {
+        EXPECT_EQ(route.attribute("fromField"), "value_changed");
+        EXPECT_EQ(to.name, "Transform");
+        into[route.attribute("fromNode")] = {route.attribute("toNode"), route.attribute("toField")};
+      }
+    }
+    std::size_t interpolators = 0;
+    for (const NodeChannel& c : a.channels) {
+      const std::string target = x3dNodeName(scene, c.node);
+      ASSERT_TRUE(x.defs.contains(target));
+      for (const auto& [field, count] : std::vector<std::pair<std::string, std::size_t>>{
+               {"translation", c.translations.size()}, {"rotation", c.rotations.size()}, {"scale", c.scales.size()}}) {
+        const auto found = std::find_if(into.begin(), into.end(), [&](const auto& i) {
+          return i.second == std::make_pair(target, "set_" + field);
+        });
+        if (count == 0) {
+          EXPECT_EQ(found, into.end()) << target << " " << field;
+          continue;
+        }
+        ASSERT_NE(found, into.end()) << target << " " << field;
+        ++interpolators;
+        EXPECT_TRUE(clocked.contains(found->first));
+        const Xml::Element& interpolator = x.elements[x.defs.at(found->first)];
+        EXPECT_EQ(interpolator.name, field == "rotation" ? "OrientationInterpolator" : "PositionInterpolator");
+        const auto key = numbers(interpolator.attribute("key"));
+        const auto value = numbers(interpolator.attribute("keyValue"));
+        ASSERT_EQ(key.size(), a.times.size());
+        ASSERT_EQ(value.size(), a.times.size() * (field == "rotation" ? 4 : 3));
+        for (std::size_t k = 0; k < key.size(); ++k) {
+          EXPECT_NEAR(key[k] * a.times.back(), a.times[k], 1e-7);
+          if (field == "rotation") {
+            const auto& q = c.rotations[k];
+            const Matrix4 expected(glm::mat3_cast(glm::dquat(q[3], q[0], q[1], q[2])));
+            const Matrix4 written = rotationMatrix({value.begin() + static_cast<long>(4 * k), value.begin() + static_cast<long>(4 * k + 4)});
+            for (int i = 0; i < 3; ++i)
+              for (int j = 0; j < 3; ++j) EXPECT_NEAR(entry(written, i, j), entry(expected, i, j), 1e-6) << k;
+          } else {
+            const Vector3 expected = field == "translation" ? c.translations[k] : c.scales[k];
+            for (int i = 0; i < 3; ++i) EXPECT_NEAR(value[3 * k + static_cast<std::size_t>(i)], expected[i], 1e-6 * std::max(1.0, std::abs(expected[i])));
+          }
+        }
+      }
+    }
+    EXPECT_GT(interpolators, 0u);
+    EXPECT_EQ(interpolators, into.size());
+    EXPECT_EQ(clocked.size(), into.size());
+  }
+}
+
+TEST(ExportX3d, DefNamesAreUniqueX3dNamesAndCommentsNameTheNodes) {
+  const auto s = Session::ofFile("structures/robot_arm.phs");
+  const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());
+  const Xml x = readBack(scene);  // a DEF twice would be a problem
+  EXPECT_FALSE(x.defs.empty());
+  for (const auto& [name, at] : x.defs) EXPECT_TRUE(std::regex_match(name, std::regex("[A-Za-z][A-Za-z0-9_]*"))) << name;
+  const std::set<std::string> comments(x.comments.begin(), x.comments.end());
+  EXPECT_TRUE(comments.contains(" structure 1 [label 10] (posted) "));
+  EXPECT_TRUE(comments.contains(" structure 5 from 4/8 · FINGER_R "));
+  EXPECT_TRUE(comments.contains(" structure 1 [label 10] after element 1 · BASE "));
+  // A baked projection says so where it is.
+  const auto u = Session::ofFile("tests/export/unfolding_cases.phs");
+  const Xml cases = readBack(unfoldPostedNetworks(u->phigs, u->ws()));
+  std::size_t baked = 0, split = 0;
+  for (const std::string& c : cases.comments) {
+    baked += c.find("(projective: baked)") != std::string::npos;
+    split += c.find("(shear: rotation of the split)") != std::string::npos;
+  }
+  EXPECT_EQ(baked, 2u);  // the EXECUTE under the projection and the one below it
+  EXPECT_EQ(split, 1u);
+  EXPECT_EQ(x3dNodeName(scene, 0), "N0_S1");
+  Scene negative;
+  negative.nodes.push_back(Node{});
+  negative.nodes[0].structure = StructureId{-4};
+  EXPECT_EQ(x3dNodeName(negative, 0), "N0_Sm4");
+}
+
+TEST(ExportX3d, WritesTheFileAtomicallyAndNothingWhenItCannot) {
+  const auto dir = std::filesystem::temp_directory_path() / ("phigs_export_x3d_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto s = Session::ofFile("structures/robot_arm.phs");
+  const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());
+  const std::string good = (dir / "arm.x3d").string();
+  EXPECT_EQ(writeX3d(scene, good), "");
+  EXPECT_EQ(readText(good), x3dText(scene));
+  const std::string missing = (dir / "no" / "arm.x3d").string();
+  const std::string error = writeX3d(scene, missing);
+  EXPECT_EQ(error.rfind("cannot write '" + missing + "': ", 0), 0u) << error;
+  EXPECT_FALSE(std::filesystem::exists(dir / "no"));
+  std::filesystem::create_directories(dir / "box.x3d");  // a directory in the way
+  EXPECT_NE(writeX3d(scene, (dir / "box.x3d").string()), "");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 2);
+  std::filesystem::remove_all(dir);
+}
