@@ -130,6 +130,9 @@ Matrix4 rotationMatrix(const std::vector<double>& r) {
 Matrix4 transformMatrix(const Xml::Element& t) {
   EXPECT_EQ(t.attribute("center"), "");
   EXPECT_EQ(t.attribute("scaleOrientation"), "");
+  EXPECT_NE(t.attribute("translation"), "0 0 0");  // a default field is left out
+  EXPECT_NE(t.attribute("scale"), "1 1 1");
+  EXPECT_FALSE(t.attribute("rotation").ends_with(" 0"));
   Matrix4 m(1.0);
   if (const std::string v = t.attribute("translation"); !v.empty()) {
     const auto x = numbers(v);
@@ -260,6 +263,18 @@ TEST(ExportX3d, WhatTheTraversalDrawsMoreThanOnceIsDefinedOnceAndUsed) {
     for (const Xml::Element& e : x.elements) coordinates += e.name == "Coordinate";
     EXPECT_EQ(coordinates, scene.parts.size());
   }
+  {  // The exception: executions under different projective bakes have different coordinates.
+    const Session s("OPEN STRUCTURE (2)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 1))\nCLOSE STRUCTURE\n"
+                    "OPEN STRUCTURE (1)\n"
+                    "SET LOCAL TRANSFORMATION 3 ([1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 -0.5 1], REPLACE)\n"
+                    "EXECUTE STRUCTURE (2)\n"
+                    "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (4, 0, 0), REPLACE)\n"
+                    "EXECUTE STRUCTURE (2)\n"
+                    "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+    const Xml x = readBack(unfoldPostedNetworks(s.phigs, s.ws()));
+    EXPECT_EQ(drawnMoreThanOnce(reference(s.phigs, s.ws())), (std::set<int>{2}));
+    EXPECT_TRUE(structuresUsed(x).empty());
+  }
   {  // The human body: one finger structure drawn 10 times, one Group DEF'd and USE'd 9 times.
     const auto s = Session::ofFile("structures/human_body.phs");
     const Xml x = readBack(unfoldPostedNetworks(s->phigs, s->ws()));
@@ -389,6 +404,9 @@ TEST(ExportX3d, InterpolatorKeysAreTheScenesChannelsAndRoutesReachDefinedNodes) 
       }
     }
     EXPECT_GT(interpolators, 0u);
+    std::size_t namedTransforms = 0;  // only the moving ones
+    for (const auto& [name, at] : x.defs) namedTransforms += x.elements[at].name == "Transform";
+    EXPECT_EQ(namedTransforms, a.channels.size());
     EXPECT_EQ(interpolators, into.size());
     EXPECT_EQ(clocked.size(), into.size());
   }
@@ -404,6 +422,10 @@ TEST(ExportX3d, DefNamesAreUniqueX3dNamesAndCommentsNameTheNodes) {
   EXPECT_TRUE(comments.contains(" structure 1 [label 10] (posted) "));
   EXPECT_TRUE(comments.contains(" structure 5 from 4/8 · FINGER_R "));
   EXPECT_TRUE(comments.contains(" structure 1 [label 10] after element 1 · BASE "));
+  // The shoulder turns by 40 degrees about z: axis and angle in radians, 9 significant digits.
+  EXPECT_NE(x3dText(scene).find("rotation=\"0 0 1 0.698131701\""), std::string::npos);
+  // Without an animation no Transform needs a name.
+  for (const auto& [name, at] : x.defs) EXPECT_NE(x.elements[at].name, "Transform") << name;
   // A baked projection says so where it is.
   const auto u = Session::ofFile("tests/export/unfolding_cases.phs");
   const Xml cases = readBack(unfoldPostedNetworks(u->phigs, u->ws()));
