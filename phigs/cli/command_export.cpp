@@ -125,8 +125,13 @@ void registerExportCommand(CommandRegistry& registry) {
         for (const std::string& warning : scene.warnings) io.err << "phigs: warning: " << warning << '\n';
         if (scene.meshes.empty()) io.err << "phigs: warning: the exported scene draws nothing\n";
         const ExportContext context{scene, phigs, phigs.workstation(WorkstationId{o->workstation})};
-        if (const std::string error = format->write(context, o->output); !error.empty())
-          throw CommandError(exitIoError, error);
+        std::string error;
+        try {
+          error = format->write(context, o->output);
+        } catch (const exporting::ExportError& e) {  // a scene the format cannot hold
+          throw CommandError(exitScriptError, std::string("cannot export: ") + e.what());
+        }
+        if (!error.empty()) throw CommandError(exitIoError, error);
         return static_cast<int>(exitSuccess);
       });
   addProgramOptions(sub, *o);

@@ -3,6 +3,7 @@
 // interpolators whose keys are the scene's channels, ROUTEs into DEF'd nodes.
 #include "export_test_support.hpp"
 
+#include <phigs/export/export_error.hpp>
 #include <phigs/export/scene_animation.hpp>
 #include <phigs/export/x3d.hpp>
 
@@ -459,4 +460,37 @@ TEST(ExportX3d, WritesTheFileAtomicallyAndNothingWhenItCannot) {
   EXPECT_NE(writeX3d(scene, (dir / "box.x3d").string()), "");
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()), 2);
   std::filesystem::remove_all(dir);
+}
+
+TEST(ExportX3d, ASceneNodeThatIsNotTrsIsSplitAndAProjectionRefused) {
+  // The unfolding never makes one; a scene built by hand may.
+  Scene scene;
+  scene.nodes.push_back(Node{});
+  scene.nodes[0].name = "sheared";
+  scene.nodes[0].matrix = fromRowMajor({1, 0.5, 0, 0.2, 0, 1, 0.3, 0, 0, 0, 1, 0, 0, 0, 0, 1});
+  scene.nodes[0].mesh = 0;
+  scene.nodes[0].structure = StructureId{1};
+  scene.roots = {0};
+  scene.parts.push_back(Part{PartMode::Lines, {Point3(0, 0, 0), Point3(1, 2, 3)}, {0, 1}, StructureId{1}, 1});
+  scene.geometries.push_back(Geometry{"g", {0}});
+  scene.materials.push_back(Material{Colour{1, 0, 0}, false});
+  scene.meshes.push_back(Mesh{"m", 0, {0}});
+  const Xml x = readBack(scene);
+  const std::vector<Drawn> drawn = drawnOf(x);
+  ASSERT_EQ(drawn.size(), 1u);
+  const Point3 expected = Point3(scene.nodes[0].matrix * glm::dvec4(1, 2, 3, 1));
+  EXPECT_LT(glm::length(drawn[0].points.at(1) - expected), 1e-7);
+  std::size_t transforms = 0;
+  for (const Xml::Element& e : x.elements) transforms += e.name == "Transform";
+  EXPECT_EQ(transforms, 2u);
+  EXPECT_NE(std::find(x.comments.begin(), x.comments.end(),
+                      " not translation · rotation · scale: split in two, the rotation of the split "),
+            x.comments.end());
+  scene.nodes[0].matrix = fromRowMajor({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -0.5, 1});
+  try {
+    x3dText(scene);
+    FAIL() << "no error";
+  } catch (const ExportError& e) {
+    EXPECT_STREQ(e.what(), "node 0 (sheared) has a projective matrix: X3D Transforms cannot hold one (the unfolding bakes them)");
+  }
 }

@@ -1,8 +1,11 @@
 // X3D 3.3, XML encoding, of an unfolded scene (x3d.hpp): Transforms, DEF/USE'd Groups and
 // geometry nodes, interpolators and ROUTEs.
+#include <phigs/export/export_error.hpp>
 #include <phigs/export/x3d.hpp>
 #include <phigs/files/output_file.hpp>
 #include <phigs/number_text.hpp>
+
+#include <glm/gtc/quaternion.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -66,24 +69,61 @@ class Writer {
     indent(depth);
     out_ << "<!-- " << commentText(node.name) << " -->\n";
     indent(depth);
-    out_ << "<Transform";
-    if (moves(n)) out_ << " DEF=\"" << x3dNodeName(scene_, n) << '"';
-    if (node.matrix != Matrix4(1.0)) {
-      // A field is left out when its text is the default (a rotation's scale is 1 ± 1e-16).
-      const TrsFields f = trsFields(node.matrix);
-      if (const std::string t = vector3(f.translation); t != "0 0 0") out_ << " translation=\"" << t << '"';
-      if (const std::string r = axisAngle(f.rotation); !r.ends_with(" 0")) out_ << " rotation=\"" << r << '"';
-      if (const std::string s = vector3(f.scale); s != "1 1 1") out_ << " scale=\"" << s << '"';
+    // The unfolding gives every node a T·R·S matrix; a scene made otherwise may hold a shear,
+    // split here as the unfolding would (a projection cannot be on a Transform at all).
+    if (!isAffine(node.matrix))
+      throw ExportError("node " + std::to_string(n) + " (" + node.name +
+                        ") has a projective matrix: X3D Transforms cannot hold one (the unfolding bakes them)");
+    const auto [outer, inner] = splitAffine(node.matrix);
+    const bool split = inner != Matrix4(1.0) && !isTrs(node.matrix);
+    transform(split ? outer : node.matrix, moves(n) ? x3dNodeName(scene_, n) : std::string());
+    if (split) {
+      out_ << ">\n";
+      indent(depth + 1);
+      out_ << "<!-- not translation · rotation · scale: split in two, the rotation of the split -->\n";
+      indent(depth + 1);
+      transform(inner, {});
     }
     if (!node.mesh && node.children.empty()) {
       out_ << "/>\n";
-      return;
+    } else {
+      out_ << ">\n";
+      if (node.mesh) mesh(*node.mesh, depth + 1 + split);
+      for (const std::size_t c : node.children) this->node(c, depth + 1 + split);
+      indent(depth + split);
+      out_ << "</Transform>\n";
     }
-    out_ << ">\n";
-    if (node.mesh) mesh(*node.mesh, depth + 1);
-    for (const std::size_t c : node.children) this->node(c, depth + 1);
-    indent(depth);
-    out_ << "</Transform>\n";
+    if (split) {
+      indent(depth);
+      out_ << "</Transform>\n";
+    }
+  }
+
+  /// Whether `m` is translation · rotation · scale: its TRS fields give it back.
+  static bool isTrs(const Matrix4& m) {
+    const TrsFields f = trsFields(m);
+    const Matrix4 trs = translate3(f.translation) *
+                        Matrix4(glm::mat3_cast(glm::dquat(f.rotation[3], f.rotation[0], f.rotation[1], f.rotation[2]))) *
+                        scale3(f.scale);
+    double largest = 0, error = 0;
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) {
+        largest = std::max(largest, std::abs(entry(m, r, c)));
+        error = std::max(error, std::abs(entry(trs, r, c) - entry(m, r, c)));
+      }
+    return error <= 1e-9 * std::max(1.0, largest);
+  }
+
+  /// `<Transform` with the fields of the T·R·S matrix `m` (not closed); a field is left out
+  /// when its text is the default (a rotation's scale is 1 ± 1e-16).
+  void transform(const Matrix4& m, const std::string& def) {
+    out_ << "<Transform";
+    if (!def.empty()) out_ << " DEF=\"" << def << '"';
+    if (m == Matrix4(1.0)) return;
+    const TrsFields f = trsFields(m);
+    if (const std::string t = vector3(f.translation); t != "0 0 0") out_ << " translation=\"" << t << '"';
+    if (const std::string r = axisAngle(f.rotation); !r.ends_with(" 0")) out_ << " rotation=\"" << r << '"';
+    if (const std::string s = vector3(f.scale); s != "1 1 1") out_ << " scale=\"" << s << '"';
   }
 
   void mesh(std::size_t m, int depth) {

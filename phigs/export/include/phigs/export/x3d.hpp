@@ -12,11 +12,13 @@
 
 namespace phigs::exporting {
 
-/// The X3D (XML encoding) text of `scene`.
+/// The X3D (XML encoding) text of `scene`. The unfolding gives every node a T·R·S matrix; in a
+/// scene made otherwise, a shear is split into two Transforms (with a comment that says so) and
+/// a projective matrix is an ExportError.
 std::string x3dText(const Scene& scene);
 
 /// Writes `scene` to `path` as X3D (atomically). Returns "" or the reason it could not
-/// ("cannot write 'PATH': REASON").
+/// ("cannot write 'PATH': REASON"); ExportError as x3dText.
 std::string writeX3d(const Scene& scene, const std::string& path);
 
 /// The DEF name of mesh `mesh`'s Group ("M3_S12": mesh 3, of structure 12; "Sm4" for -4).
