@@ -494,3 +494,24 @@ TEST(ExportX3d, ASceneNodeThatIsNotTrsIsSplitAndAProjectionRefused) {
     EXPECT_STREQ(e.what(), "node 0 (sheared) has a projective matrix: X3D Transforms cannot hold one (the unfolding bakes them)");
   }
 }
+
+TEST(ExportX3d, AChainOf100000ExecutionsIsWrittenWithoutRecursion) {
+  Phigs phigs;  // structures 1 -> 2 -> ... -> 100000, the last one drawing
+  constexpr int depth = 100'000;
+  for (int id = 1; id < depth; ++id) {
+    phigs.openStructure(StructureId{id});
+    phigs.executeStructure(StructureId{id + 1});
+    phigs.closeStructure();
+  }
+  phigs.openStructure(StructureId{depth});
+  phigs.polyline3({Point3(0, 0, 0), Point3(1, 1, 1)});
+  phigs.closeStructure();
+  const std::string text = x3dText(unfoldNetwork(phigs, StructureId{1}));
+  std::size_t opened = 0, closed = 0;
+  for (std::size_t at = text.find("<Transform"); at != std::string::npos; at = text.find("<Transform", at + 1)) ++opened;
+  for (std::size_t at = text.find("</Transform>"); at != std::string::npos; at = text.find("</Transform>", at + 1)) ++closed;
+  EXPECT_EQ(opened, static_cast<std::size_t>(depth));
+  EXPECT_EQ(closed, opened);
+  EXPECT_LT(text.size(), 400u * depth);  // linear: the indentation stops growing
+  EXPECT_NE(text.find("<Coordinate point=\"0 0 0, 1 1 1\"/>"), std::string::npos);
+}

@@ -42,9 +42,10 @@ std::string commentText(std::string text) {
 
 class Writer {
  public:
-  explicit Writer(const Scene& scene) : scene_(scene), meshWritten_(scene.meshes.size()), partWritten_(scene.parts.size()) {
+  explicit Writer(const Scene& scene)
+      : scene_(scene), meshWritten_(scene.meshes.size()), partWritten_(scene.parts.size()), moving_(scene.nodes.size()) {
     for (const SceneAnimation& a : scene.animations)
-      for (const NodeChannel& c : a.channels) moving_.push_back(c.node);
+      for (const NodeChannel& c : a.channels) moving_.at(c.node) = true;
   }
 
   std::string text() {
@@ -53,49 +54,69 @@ class Writer {
             "xmlns:xsd=\"http://www.w3.org/2001/XMLSchema-instance\" "
             "xsd:noNamespaceSchemaLocation=\"http://www.web3d.org/specifications/x3d-3.3.xsd\">\n"
             "<head>\n<meta name=\"generator\" content=\"phigs export\"/>\n</head>\n<Scene>\n";
-    for (const std::size_t r : scene_.roots) node(r, 1);
+    for (const std::size_t r : scene_.roots) tree(r);
     for (std::size_t a = 0; a < scene_.animations.size(); ++a) animation(a);
     out_ << "</Scene>\n</X3D>\n";
     return out_.str();
   }
 
  private:
-  void indent(int depth) { out_ << std::string(static_cast<std::size_t>(depth) * 2, ' '); }
+  /// Two spaces a level, at most 40 levels (deep chains would make the file quadratic).
+  void indent(int depth) { out_ << std::string(static_cast<std::size_t>(std::min(depth, 40)) * 2, ' '); }
 
-  bool moves(std::size_t n) const { return std::find(moving_.begin(), moving_.end(), n) != moving_.end(); }
-
-  void node(std::size_t n, int depth) {
-    const Node& node = scene_.nodes[n];
-    indent(depth);
-    out_ << "<!-- " << commentText(node.name) << " -->\n";
-    indent(depth);
-    // The unfolding gives every node a T·R·S matrix; a scene made otherwise may hold a shear,
-    // split here as the unfolding would (a projection cannot be on a Transform at all).
-    if (!isAffine(node.matrix))
-      throw ExportError("node " + std::to_string(n) + " (" + node.name +
-                        ") has a projective matrix: X3D Transforms cannot hold one (the unfolding bakes them)");
-    const auto [outer, inner] = splitAffine(node.matrix);
-    const bool split = inner != Matrix4(1.0) && !isTrs(node.matrix);
-    transform(split ? outer : node.matrix, moves(n) ? x3dNodeName(scene_, n) : std::string());
-    if (split) {
-      out_ << ">\n";
-      indent(depth + 1);
-      out_ << "<!-- not translation · rotation · scale: split in two, the rotation of the split -->\n";
-      indent(depth + 1);
-      transform(inner, {});
-    }
-    if (!node.mesh && node.children.empty()) {
-      out_ << "/>\n";
-    } else {
-      out_ << ">\n";
-      if (node.mesh) mesh(*node.mesh, depth + 1 + split);
-      for (const std::size_t c : node.children) this->node(c, depth + 1 + split);
-      indent(depth + split);
-      out_ << "</Transform>\n";
-    }
-    if (split) {
+  /// The Transforms below a root, depth first without recursion (a chain of 100,000 executions
+  /// is 100,000 nested Transforms).
+  void tree(std::size_t root) {
+    struct Step {
+      std::size_t node;
+      int depth;
+      bool close, split;
+    };
+    std::vector<Step> steps{{root, 1, false, false}};
+    while (!steps.empty()) {
+      const Step step = steps.back();
+      steps.pop_back();
+      if (step.close) {
+        for (int k = step.split ? 1 : 0; k >= 0; --k) {
+          indent(step.depth + k);
+          out_ << "</Transform>\n";
+        }
+        continue;
+      }
+      const std::size_t n = step.node;
+      const int depth = step.depth;
+      const Node& node = scene_.nodes[n];
       indent(depth);
-      out_ << "</Transform>\n";
+      out_ << "<!-- " << commentText(node.name) << " -->\n";
+      indent(depth);
+      // The unfolding gives every node a T·R·S matrix; a scene made otherwise may hold a shear,
+      // split here as the unfolding would (a projection cannot be on a Transform at all).
+      if (!isAffine(node.matrix))
+        throw ExportError("node " + std::to_string(n) + " (" + node.name +
+                          ") has a projective matrix: X3D Transforms cannot hold one (the unfolding bakes them)");
+      const auto [outer, inner] = splitAffine(node.matrix);
+      const bool split = inner != Matrix4(1.0) && !isTrs(node.matrix);
+      transform(split ? outer : node.matrix, moving_[n] ? x3dNodeName(scene_, n) : std::string());
+      if (split) {
+        out_ << ">\n";
+        indent(depth + 1);
+        out_ << "<!-- not translation · rotation · scale: split in two, the rotation of the split -->\n";
+        indent(depth + 1);
+        transform(inner, {});
+      }
+      const int inside = depth + 1 + (split ? 1 : 0);
+      if (!node.mesh && node.children.empty()) {
+        out_ << "/>\n";
+        if (split) {
+          indent(depth);
+          out_ << "</Transform>\n";
+        }
+        continue;
+      }
+      out_ << ">\n";
+      if (node.mesh) mesh(*node.mesh, inside);
+      steps.push_back({n, depth, true, split});
+      for (auto c = node.children.rbegin(); c != node.children.rend(); ++c) steps.push_back({*c, inside, false, false});
     }
   }
 
@@ -224,8 +245,7 @@ class Writer {
 
   const Scene& scene_;
   std::ostringstream out_;
-  std::vector<bool> meshWritten_, partWritten_;
-  std::vector<std::size_t> moving_;
+  std::vector<bool> meshWritten_, partWritten_, moving_;  ///< moving_: a channel moves the node
 };
 
 } // namespace
