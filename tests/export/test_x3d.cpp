@@ -279,11 +279,20 @@ TEST(ExportX3d, WhatTheTraversalDrawsMoreThanOnceIsDefinedOnceAndUsed) {
   {  // The human body: one finger structure drawn 10 times, one Group DEF'd and USE'd 9 times.
     const auto s = Session::ofFile("structures/human_body.phs");
     const Xml x = readBack(unfoldPostedNetworks(s->phigs, s->ws()));
-    std::size_t most = 0;
+    const ReferenceObserver ref = reference(s->phigs, s->ws());
+    std::size_t fingers = 0;  // the traversal's instances of the finger's (structure 14) first primitive
+    int first = 0;
+    for (const Drawn& d : ref.drawn)
+      if (d.structure == 14 && (first == 0 || d.element == first)) {
+        first = d.element;
+        ++fingers;
+      }
+    EXPECT_EQ(fingers, 10u);
+    std::map<std::string, std::size_t> groupUses;  // of structure 14's Groups
     for (const auto& [name, n] : x.uses)
-      if (name[0] == 'M') most = std::max(most, n);
-    EXPECT_EQ(most, 9u);
-    EXPECT_FALSE(structuresUsed(x).empty());
+      if (name[0] == 'M' && name.ends_with("_S14")) groupUses[name] = n;
+    ASSERT_EQ(groupUses.size(), 1u);
+    EXPECT_EQ(groupUses.begin()->second, 9u);
   }
   // Another inherited colour: another Group with its own Appearance around the same geometry.
   const Session s(twoColours);
