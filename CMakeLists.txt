@@ -41,7 +41,7 @@ target_compile_options(phigs_warnings INTERFACE
 #   core <- traversal <- vtk <- cli; core <- geometry (odd-even fill, GLU) <- vtk;
 #   core <- animation (sensors, interpolators, routes: they edit the store) <- script <- cli;
 #   traversal <- cli (traces);
-#   core <- traversal <- export (the network diagram, Graphviz if found; glTF, OBJ; uses geometry
+#   core <- traversal <- export (the network diagram, Graphviz if found; glTF, X3D, OBJ; uses geometry
 #   and animation) <- cli;
 #   and files (how files are read and written,
 #   standard library and POSIX only) used by script, vtk and cli
