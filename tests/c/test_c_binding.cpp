@@ -23,6 +23,7 @@
 #include <stdexcept>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace {
@@ -554,6 +555,214 @@ TEST_F(CBinding, ArchivedStructuresComeBackWithTheirElements) {
   EXPECT_TRUE(ph().inquireStructureIdentifiers().empty());  // the archive is empty now
   pemergency_close_phigs();  // closes the archive file too
   popen_phigs(nullptr, PDEF_MEM_SIZE);
+  EXPECT_TRUE(reported.empty());
+}
+
+/// The element reference lists of `paths`, for comparing one inquiry's paths with another's.
+std::vector<std::vector<std::pair<int, int>>> refs(const Pelem_ref_list_list* paths) {
+  std::vector<std::vector<std::pair<int, int>>> out;
+  for (int i = 0; i < paths->num_elem_ref_lists; ++i) {
+    out.emplace_back();
+    for (int j = 0; j < paths->elem_ref_lists[i].num_elem_refs; ++j)
+      out.back().emplace_back(paths->elem_ref_lists[i].elem_refs[j].struct_id, paths->elem_ref_lists[i].elem_refs[j].elem_pos);
+  }
+  return out;
+}
+
+std::string fileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// The archive's identifiers, by RETRIEVE STRUCTURE IDENTIFIERS.
+std::vector<int> archivedIds(Pint archive) {
+  Pint got[16];
+  Pint_list list{0, got};
+  Pint total = 0;
+  pret_struct_ids(archive, 16, 0, &list, &total);
+  return {got, got + list.num_ints};
+}
+
+TEST_F(CBinding, ArchiveNetworksGivePathsConflictsAndDeletions) {
+  const std::string path = ::testing::TempDir() + "phigs_c_archive_networks.phs";
+  const std::string other = ::testing::TempDir() + "phigs_c_archive_networks_2.phs";
+  std::filesystem::remove(path);
+  std::filesystem::remove(other);
+  popen_struct(1);  // 1 executes 2 and 3, 2 executes 3; 4 stands alone
+  pexec_struct(2);
+  pexec_struct(3);
+  pclose_struct();
+  popen_struct(2);
+  plabel(7);
+  pexec_struct(3);
+  pclose_struct();
+  popen_struct(4);
+  pclose_struct();
+  Pint error = -1;
+  Pstore store = nullptr;
+  pcreate_store(&error, &store);
+  Pint ints[8];
+  Pint_list ids{0, ints};
+  Pint total = -1;
+  Pelem_ref_list_list* paths = nullptr;
+  Pint two[] = {2, 99};
+  const Pint_list twoAnd99{2, two};
+
+  // No archive open: 7 for each, reported or in the error indicator.
+  pret_paths_ances(1, 3, PORDER_TOP_FIRST, 0, store, &paths);
+  pret_paths_descs(1, 1, PORDER_TOP_FIRST, 0, store, &paths);
+  pdel_struct_nets_ar(1, &twoAnd99);
+  ASSERT_EQ(reported.size(), 3u);
+  EXPECT_EQ(reported[0].error, 7);
+  EXPECT_EQ(reported[0].function, Pfn_ret_paths_ances);
+  EXPECT_EQ(reported[1].error, 7);
+  EXPECT_EQ(reported[1].function, Pfn_ret_paths_descs);
+  EXPECT_EQ(reported[2].error, 7);
+  EXPECT_EQ(reported[2].function, Pfn_del_struct_nets_ar);
+  reported.clear();
+  EXPECT_EQ(paths, nullptr);
+  pinq_all_conf_structs(1, 8, 0, &error, &ids, &total);
+  EXPECT_EQ(error, 7);
+  pinq_conf_structs_net(1, 1, PNET_CSS, 8, 0, &error, &ids, &total);
+  EXPECT_EQ(error, 7);
+  EXPECT_EQ(total, -1);
+  Par_file_list* files = nullptr;
+  pinq_ar_files(store, &error, &files);
+  EXPECT_EQ(error, 0);
+  ASSERT_NE(files, nullptr);
+  EXPECT_EQ(files->num_ar_files, 0);
+
+  // INQUIRE ARCHIVE FILES: identifiers ascending, the names as given, in the store.
+  popen_ar_file(3, other.c_str());
+  popen_ar_file(1, path.c_str());
+  par_all_structs(1);
+  ASSERT_TRUE(reported.empty());
+  pinq_ar_files(store, &error, &files);
+  EXPECT_EQ(error, 0);
+  ASSERT_EQ(files->num_ar_files, 2);
+  EXPECT_EQ(files->ar_files[0].id, 1);
+  EXPECT_EQ(std::string(files->ar_files[0].name), path);
+  EXPECT_EQ(files->ar_files[1].id, 3);
+  EXPECT_EQ(std::string(files->ar_files[1].name), other);
+  Pstore deleted = nullptr;
+  pcreate_store(&error, &deleted);
+  pdel_store(deleted);
+  Par_file_list* untouched = files;
+  pinq_ar_files(deleted, &error, &untouched);
+  EXPECT_EQ(error, 2203);
+  EXPECT_EQ(untouched, files);
+  pclose_ar_file(3);
+
+  // RETRIEVE PATHS: the archive's network gives the paths INQUIRE PATHS gives for the same
+  // structures, after they are gone from the store too; a structure the archive lacks has none.
+  pinq_paths_ances(3, PORDER_BOTTOM_FIRST, 0, store, &error, &paths);
+  ASSERT_EQ(error, 0);
+  const auto ancestors = refs(paths);
+  ASSERT_EQ(ancestors.size(), 2u);
+  pinq_paths_descs(1, PORDER_TOP_FIRST, 1, store, &error, &paths);
+  ASSERT_EQ(error, 0);
+  const auto descendants = refs(paths);
+  pdel_all_structs();
+  pret_paths_ances(1, 3, PORDER_BOTTOM_FIRST, 0, store, &paths);
+  EXPECT_TRUE(reported.empty());
+  EXPECT_EQ(refs(paths), ancestors);
+  pret_paths_descs(1, 1, PORDER_TOP_FIRST, 1, store, &paths);  // the store's next use replaces it
+  EXPECT_TRUE(reported.empty());
+  EXPECT_EQ(refs(paths), descendants);
+  EXPECT_FALSE(descendants.empty());
+  pret_paths_ances(1, 99, PORDER_TOP_FIRST, 0, store, &paths);
+  EXPECT_TRUE(reported.empty());
+  EXPECT_EQ(paths->num_elem_ref_lists, 0);
+  pret_paths_ances(1, 3, PORDER_BOTTOM_FIRST, 0, store, &paths);
+  Pelem_ref_list_list* kept = paths;
+  pret_paths_ances(1, 3, PORDER_TOP_FIRST, -1, store, &paths);                 // 207
+  pret_paths_descs(5, 1, PORDER_TOP_FIRST, 0, store, &paths);                  // 404
+  pret_paths_descs(1, 1, static_cast<Ppath_order>(7), 0, store, &paths);       // 2202
+  pret_paths_ances(1, 3, PORDER_TOP_FIRST, 0, deleted, &paths);                // 2203
+  ASSERT_EQ(reported.size(), 4u);
+  EXPECT_EQ(reported[0].error, 207);
+  EXPECT_EQ(reported[0].function, Pfn_ret_paths_ances);
+  EXPECT_EQ(reported[1].error, 404);
+  EXPECT_EQ(reported[1].function, Pfn_ret_paths_descs);
+  EXPECT_EQ(reported[2].error, 2202);
+  EXPECT_EQ(reported[3].error, 2203);
+  reported.clear();
+  EXPECT_EQ(paths, kept);  // nothing changed: the pointer and the store's content
+  EXPECT_EQ(refs(paths), ancestors);
+  EXPECT_TRUE(ph().inquireStructureIdentifiers().empty());
+
+  // Conflicts: archived identifiers that exist in the store too, by the list convention.
+  pset_conf_res(PRES_UPD, PRES_UPD);
+  pret_all_structs(1);  // 1, 2, 3, 4 again
+  popen_struct(1);
+  pexec_struct(5);  // in the store's network of 1, not in the archive's
+  pclose_struct();
+  Pint five[] = {5};
+  const Pint_list only5{1, five};
+  par_structs(1, &only5);
+  pdel_struct(4);
+  ASSERT_TRUE(reported.empty());
+  pinq_all_conf_structs(1, 8, 0, &error, &ids, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 4);  // 1, 2, 3, 5 (4 is in the archive only)
+  EXPECT_EQ(std::vector<int>(ints, ints + ids.num_ints), (std::vector<int>{1, 2, 3, 5}));
+  pinq_all_conf_structs(1, 2, 1, &error, &ids, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(std::vector<int>(ints, ints + ids.num_ints), (std::vector<int>{2, 3}));
+  pinq_all_conf_structs(1, 0, 0, &error, &ids, &total);  // the total only
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(ids.num_ints, 0);
+  EXPECT_EQ(total, 4);
+  pinq_all_conf_structs(1, 8, 4, &error, &ids, &total);
+  EXPECT_EQ(error, 2201);
+  pinq_all_conf_structs(2, 8, 0, &error, &ids, &total);
+  EXPECT_EQ(error, 404);
+  pinq_conf_structs_net(1, 1, PNET_CSS, 8, 0, &error, &ids, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(std::vector<int>(ints, ints + ids.num_ints), (std::vector<int>{1, 2, 3, 5}));
+  pinq_conf_structs_net(1, 1, PNET_AR, 8, 0, &error, &ids, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(std::vector<int>(ints, ints + ids.num_ints), (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(total, 3);
+  pinq_conf_structs_net(1, 4, PNET_AR, 8, 0, &error, &ids, &total);  // 4 is not in the store
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 0);
+  EXPECT_EQ(ids.num_ints, 0);
+  pinq_conf_structs_net(1, 4, PNET_CSS, 8, 0, &error, &ids, &total);
+  EXPECT_EQ(error, 201);
+  pinq_conf_structs_net(1, 99, PNET_AR, 8, 0, &error, &ids, &total);
+  EXPECT_EQ(error, 201);
+  pinq_conf_structs_net(1, 1, static_cast<Pstruct_net_source>(2), 8, 0, &error, &ids, &total);
+  EXPECT_EQ(error, 2202);
+  pinq_conf_structs_net(2, 1, PNET_AR, 8, 0, &error, &ids, &total);
+  EXPECT_EQ(error, 404);
+  EXPECT_TRUE(reported.empty());  // inquiries never call the handler
+
+  // DELETE STRUCTURE NETWORKS FROM ARCHIVE: the networks as the archive holds them.
+  const std::string before = fileBytes(path);
+  pdel_struct_nets_ar(2, &twoAnd99);  // 404
+  const Pint_list malformed{-1, two};
+  pdel_struct_nets_ar(1, &malformed);  // -200
+  pdel_struct_nets_ar(1, nullptr);     // -200
+  ASSERT_EQ(reported.size(), 3u);
+  EXPECT_EQ(reported[0].error, 404);
+  EXPECT_EQ(reported[0].function, Pfn_del_struct_nets_ar);
+  EXPECT_EQ(reported[1].error, PHIGS_ERR_BAD_LIST);
+  EXPECT_EQ(reported[2].error, PHIGS_ERR_BAD_LIST);
+  reported.clear();
+  EXPECT_EQ(fileBytes(path), before);  // nothing changed
+  EXPECT_EQ(archivedIds(1), (std::vector<int>{1, 2, 3, 4, 5}));
+  pdel_struct_nets_ar(1, &twoAnd99);  // 407 for 99; 2's network (2, 3) is deleted
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 407);
+  EXPECT_EQ(reported[0].function, Pfn_del_struct_nets_ar);
+  reported.clear();
+  EXPECT_EQ(archivedIds(1), (std::vector<int>{1, 4, 5}));
+  pclose_ar_file(1);
+  popen_ar_file(1, path.c_str());  // the deletion was written to the file
+  EXPECT_EQ(archivedIds(1), (std::vector<int>{1, 4, 5}));
+  pclose_ar_file(1);
+  pdel_store(store);
   EXPECT_TRUE(reported.empty());
 }
 

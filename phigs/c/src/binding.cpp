@@ -564,6 +564,27 @@ ErrorCode copyRange(const std::vector<T>& all, int capacity, int start, Out* out
   return ErrorCode::None;
 }
 
+/// copyRange into the application's Pint_list, whose num_ints then says how many were copied.
+template <class T, class Convert>
+ErrorCode copyIntList(const std::vector<T>& all, Pint capacity, Pint start, Pint_list* list, Pint* total,
+                      Convert convert) {
+  Pint* out = list ? list->ints : nullptr;
+  const ErrorCode e = copyRange(all, capacity, start, out, total, convert);
+  if (list) {
+    const long long left = static_cast<long long>(all.size()) - start;
+    list->num_ints = e == ErrorCode::None && out && capacity > 0 && left > 0
+                         ? static_cast<Pint>(std::min<long long>(capacity, left))
+                         : 0;
+  }
+  return e;
+}
+ErrorCode copyIntList(const std::vector<int>& all, Pint capacity, Pint start, Pint_list* list, Pint* total) {
+  return copyIntList(all, capacity, start, list, total, [](int i) { return i; });
+}
+ErrorCode copyIntList(const std::vector<StructureId>& all, Pint capacity, Pint start, Pint_list* list, Pint* total) {
+  return copyIntList(all, capacity, start, list, total, [](StructureId id) { return toInt(id); });
+}
+
 const char* functionName(Pint fn) {
   switch (fn) {
     case Pfn_open_phigs: return "OPEN PHIGS";
@@ -665,7 +686,10 @@ const char* functionName(Pint fn) {
     case Pfn_ret_structs: return "RETRIEVE STRUCTURES";
     case Pfn_ret_struct_nets: return "RETRIEVE STRUCTURE NETWORKS";
     case Pfn_ret_all_structs: return "RETRIEVE ALL STRUCTURES";
+    case Pfn_ret_paths_ances: return "RETRIEVE PATHS TO ANCESTORS";
+    case Pfn_ret_paths_descs: return "RETRIEVE PATHS TO DESCENDANTS";
     case Pfn_del_structs_ar: return "DELETE STRUCTURES FROM ARCHIVE";
+    case Pfn_del_struct_nets_ar: return "DELETE STRUCTURE NETWORKS FROM ARCHIVE";
     case Pfn_del_all_structs_ar: return "DELETE ALL STRUCTURES FROM ARCHIVE";
     case Pfn_set_pick_filter: return "SET PICK FILTER";
     case Pfn_set_err_hand_mode: return "SET ERROR HANDLING MODE";
@@ -1363,17 +1387,8 @@ void pinq_struct_status(Pint struct_id, Pint* error_ind, Pstruct_status* status)
 void pinq_struct_ids(Pint num_elems_appl_list, Pint start_ind, Pint* error_ind, Pint_list* struct_ids,
                      Pint* num_elems_impl_list) {
   inquire(error_ind, [&](const Phigs& ph) {
-    const std::vector<StructureId> ids = ph.inquireStructureIdentifiers();
-    Pint* out = struct_ids ? struct_ids->ints : nullptr;
-    const ErrorCode e = copyRange(ids, num_elems_appl_list, start_ind, out, num_elems_impl_list,
-                                  [](StructureId id) { return toInt(id); });
-    if (struct_ids) {
-      const long long left = static_cast<long long>(ids.size()) - start_ind;
-      struct_ids->num_ints = e == ErrorCode::None && out && num_elems_appl_list > 0 && left > 0
-                                 ? static_cast<Pint>(std::min<long long>(num_elems_appl_list, left))
-                                 : 0;
-    }
-    return e;
+    return copyIntList(ph.inquireStructureIdentifiers(), num_elems_appl_list, start_ind, struct_ids,
+                       num_elems_impl_list);
   });
 }
 
@@ -1507,15 +1522,7 @@ void pinq_posted_structs(Pint ws_id, Pint num_elems_appl_list, Pint start_ind, P
 
 namespace {
 ErrorCode intRange(const std::vector<WorkstationId>& all, Pint capacity, Pint start, Pint_list* list, Pint* total) {
-  Pint* out = list ? list->ints : nullptr;
-  const ErrorCode e = copyRange(all, capacity, start, out, total, [](WorkstationId id) { return toInt(id); });
-  if (list) {
-    const long long left = static_cast<long long>(all.size()) - start;
-    list->num_ints = e == ErrorCode::None && out && capacity > 0 && left > 0
-                         ? static_cast<Pint>(std::min<long long>(capacity, left))
-                         : 0;
-  }
-  return e;
+  return copyIntList(all, capacity, start, list, total, [](WorkstationId id) { return toInt(id); });
 }
 }  // namespace
 
@@ -1635,15 +1642,7 @@ void tableIndices(Pint ws_id, Pint capacity, Pint start, Pint* error_ind, Pint_l
     if (!ws) return ErrorCode::WorkstationNotOpen;
     std::vector<int> indices;
     for (const auto& entry : table(*ws)) indices.push_back(entry.first);
-    Pint* out = list ? list->ints : nullptr;
-    const ErrorCode e = copyRange(indices, capacity, start, out, total, [](int i) { return i; });
-    if (list) {
-      const long long left = static_cast<long long>(indices.size()) - start;
-      list->num_ints = e == ErrorCode::None && out && capacity > 0 && left > 0
-                           ? static_cast<Pint>(std::min<long long>(capacity, left))
-                           : 0;
-    }
-    return e;
+    return copyIntList(indices, capacity, start, list, total);
   });
 }
 }  // namespace
@@ -1665,19 +1664,22 @@ void pinq_list_view_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_l
 }  // extern "C"
 
 namespace {
+/// The open archive `id`, or nullptr with `error` 7 (none open) or 404.
+script::ArchiveFile* findArchive(Pint id, ErrorCode& error) {
+  auto& archives = state().archives;
+  const auto it = archives.find(id);
+  error = archives.empty() ? ErrorCode::RequiresArchiveOpen
+          : it == archives.end() ? ErrorCode::ArchiveNotOpen
+                                 : ErrorCode::None;
+  return error == ErrorCode::None ? &it->second : nullptr;
+}
+
 /// The open archive `id`, or nullptr after reporting 7 (none open) or 404.
 script::ArchiveFile* openArchive(Pint id) {
-  auto& archives = state().archives;
-  if (archives.empty()) {
-    report(ErrorCode::RequiresArchiveOpen);
-    return nullptr;
-  }
-  const auto it = archives.find(id);
-  if (it == archives.end()) {
-    report(ErrorCode::ArchiveNotOpen);
-    return nullptr;
-  }
-  return &it->second;
+  ErrorCode error = ErrorCode::None;
+  script::ArchiveFile* file = findArchive(id, error);
+  report(error);
+  return file;
 }
 
 std::vector<StructureId> toIds(const Pint_list* list) {
@@ -1710,6 +1712,23 @@ void retrieve(Pint function, Pint archiveId, const Pint_list* list, bool network
     if (all) ph.retrieveAllStructures(file->structures);
     else if (networks) ph.retrieveStructureNetworks(file->structures, ids);
     else ph.retrieveStructures(file->structures, ids);
+  });
+}
+
+/// DELETE STRUCTURES (or, `networks`, STRUCTURE NETWORKS, as the archive holds them) FROM
+/// ARCHIVE: warning 407, once, when some of `list` are not in the archive.
+void deleteFromArchive(Pint function, Pint archiveId, const Pint_list* list, bool networks) {
+  edit(function, [&](Phigs&) {
+    const std::vector<StructureId> ids = toIds(list);
+    script::ArchiveFile* file = openArchive(archiveId);
+    if (!file) return;
+    ArchivedStructures updated = file->structures;
+    const bool missing = std::any_of(ids.begin(), ids.end(), [&](StructureId id) { return !updated.contains(id); });
+    const std::vector<StructureId> deleted =
+        networks ? script::networksOf(script::archivedNetwork(file->structures)->store(), ids) : ids;
+    for (StructureId id : deleted) updated.erase(id);
+    if (missing) report(ErrorCode::ArchiveMissingStructures);  // warning, once
+    report(script::commitArchive(*file, std::move(updated)).error);
   });
 }
 }  // namespace
@@ -1757,6 +1776,44 @@ void pret_struct_nets(Pint archive_id, const Pint_list* struct_ids) {
 }
 void pret_all_structs(Pint archive_id) { retrieve(Pfn_ret_all_structs, archive_id, nullptr, false, true); }
 
+}  // extern "C"
+
+namespace {
+/// RETRIEVE PATHS TO ANCESTORS / DESCENDANTS: the paths in the archive's network, in `store`.
+void retrievePaths(Pint function, Pint archiveId, Pint structId, Ppath_order order, Pint depth, Pstore store,
+                   Pelem_ref_list_list** out, bool ancestors) {
+  call(function, [&](Phigs&) {
+    const script::ArchiveFile* file = openArchive(archiveId);
+    if (!file) return;
+    if (depth < 0) return report(ErrorCode::PathDepthInvalid);
+    if (order != PORDER_TOP_FIRST && order != PORDER_BOTTOM_FIRST) return report(ErrorCode::EnumerationOutOfRange);
+    Store* s = liveStore(store);
+    if (!s) return report(static_cast<ErrorCode>(2203));
+    const std::unique_ptr<Phigs> session = script::archivedNetwork(file->structures);
+    const StructureStore& network = session->store();
+    const StructureId id = sid(structId);
+    const auto o = static_cast<PathOrder>(order);
+    std::vector<Path> paths;
+    if (network.exists(id))
+      paths = ancestors ? network.pathsToAncestors(id, o, depth) : network.pathsToDescendants(id, o, depth);
+    Pelem_ref_list_list* list = writePaths(*s, paths);
+    if (out) *out = list;
+  });
+}
+}  // namespace
+
+extern "C" {
+
+void pret_paths_ances(Pint archive_id, Pint struct_id, Ppath_order order, Pint depth, Pstore store,
+                      Pelem_ref_list_list** paths) {
+  retrievePaths(Pfn_ret_paths_ances, archive_id, struct_id, order, depth, store, paths, true);
+}
+
+void pret_paths_descs(Pint archive_id, Pint struct_id, Ppath_order order, Pint depth, Pstore store,
+                      Pelem_ref_list_list** paths) {
+  retrievePaths(Pfn_ret_paths_descs, archive_id, struct_id, order, depth, store, paths, false);
+}
+
 void pret_struct_ids(Pint archive_id, Pint num_elems_appl_list, Pint start_ind, Pint_list* ids,
                      Pint* num_elems_impl_list) {
   call(Pfn_ret_struct_ids, [&](Phigs&) {
@@ -1764,34 +1821,79 @@ void pret_struct_ids(Pint archive_id, Pint num_elems_appl_list, Pint start_ind, 
     if (!file) return;
     std::vector<int> all;
     for (const auto& entry : file->structures) all.push_back(toInt(entry.first));
-    Pint* out = ids ? ids->ints : nullptr;
-    const ErrorCode e = copyRange(all, num_elems_appl_list, start_ind, out, num_elems_impl_list, [](int i) { return i; });
-    if (ids) {
-      const long long left = static_cast<long long>(all.size()) - start_ind;
-      ids->num_ints = e == ErrorCode::None && out && num_elems_appl_list > 0 && left > 0
-                          ? static_cast<Pint>(std::min<long long>(num_elems_appl_list, left))
-                          : 0;
-    }
-    report(e);
+    report(copyIntList(all, num_elems_appl_list, start_ind, ids, num_elems_impl_list));
   });
 }
 
 void pdel_structs_ar(Pint archive_id, const Pint_list* struct_ids) {
-  edit(Pfn_del_structs_ar, [&](Phigs&) {
-    const std::vector<StructureId> ids = toIds(struct_ids);
-    script::ArchiveFile* file = openArchive(archive_id);
-    if (!file) return;
-    ArchivedStructures updated = file->structures;
-    bool missing = false;
-    for (StructureId id : ids) missing = updated.erase(id) == 0 || missing;
-    if (missing) report(ErrorCode::ArchiveMissingStructures);  // warning, once
-    report(script::commitArchive(*file, std::move(updated)).error);
-  });
+  deleteFromArchive(Pfn_del_structs_ar, archive_id, struct_ids, false);
+}
+
+void pdel_struct_nets_ar(Pint archive_id, const Pint_list* struct_ids) {
+  deleteFromArchive(Pfn_del_struct_nets_ar, archive_id, struct_ids, true);
 }
 
 void pdel_all_structs_ar(Pint archive_id) {
   call(Pfn_del_all_structs_ar, [&](Phigs&) {
     if (script::ArchiveFile* file = openArchive(archive_id)) report(script::commitArchive(*file, {}).error);
+  });
+}
+
+void pinq_ar_files(Pstore store, Pint* error_ind, Par_file_list** ar_files) {
+  inquire(error_ind, [&](const Phigs&) {
+    Store* s = liveStore(store);
+    if (!s) return static_cast<ErrorCode>(2203);
+    const auto& archives = state().archives;
+    s->reset();
+    auto* out = s->array<Par_file_list>(1);
+    out->num_ar_files = static_cast<Pint>(archives.size());
+    out->ar_files = s->array<Par_file>(archives.size());
+    Par_file* file = out->ar_files;
+    for (const auto& [id, open] : archives) {
+      file->id = id;
+      file->name = s->array<char>(open.path.size() + 1);
+      std::memcpy(file->name, open.path.c_str(), open.path.size() + 1);
+      ++file;
+    }
+    if (ar_files) *ar_files = out;
+    return ErrorCode::None;
+  });
+}
+
+void pinq_all_conf_structs(Pint archive_id, Pint num_elems_appl_list, Pint start_ind, Pint* error_ind, Pint_list* ids,
+                           Pint* num_elems_impl_list) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    ErrorCode e = ErrorCode::None;
+    const script::ArchiveFile* file = findArchive(archive_id, e);
+    if (!file) return e;
+    std::vector<StructureId> conflicts;
+    for (const auto& entry : file->structures)
+      if (ph.store().exists(entry.first)) conflicts.push_back(entry.first);
+    return copyIntList(conflicts, num_elems_appl_list, start_ind, ids, num_elems_impl_list);
+  });
+}
+
+void pinq_conf_structs_net(Pint archive_id, Pint struct_id, Pstruct_net_source source, Pint num_elems_appl_list,
+                           Pint start_ind, Pint* error_ind, Pint_list* ids, Pint* num_elems_impl_list) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    ErrorCode e = ErrorCode::None;
+    const script::ArchiveFile* file = findArchive(archive_id, e);
+    if (!file) return e;
+    if (source != PNET_CSS && source != PNET_AR) return ErrorCode::EnumerationOutOfRange;
+    const StructureId root = sid(struct_id);
+    std::vector<StructureId> network;
+    if (source == PNET_CSS) {
+      if (!ph.store().exists(root)) return ErrorCode::StructureDoesNotExist;
+      network = script::networksOf(ph.store(), {root});
+    } else {
+      if (!file->structures.contains(root)) return ErrorCode::StructureDoesNotExist;
+      network = script::networksOf(script::archivedNetwork(file->structures)->store(), {root});
+    }
+    std::vector<StructureId> conflicts;
+    for (StructureId id : network)
+      if (file->structures.contains(id) && ph.store().exists(id)) conflicts.push_back(id);
+    std::sort(conflicts.begin(), conflicts.end());
+    return copyIntList(conflicts, num_elems_appl_list, start_ind, ids, num_elems_impl_list);
   });
 }
 

@@ -75,4 +75,11 @@ std::vector<StructureId> networksOf(const StructureStore& store, const std::vect
   return ids;
 }
 
+std::unique_ptr<Phigs> archivedNetwork(const ArchivedStructures& structures) {
+  auto network = std::make_unique<Phigs>();
+  network->setErrorHandler([](ErrorCode, std::string_view) {});
+  network->retrieveAllStructures(structures);
+  return network;
+}
+
 } // namespace phigs::script

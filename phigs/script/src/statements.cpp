@@ -187,13 +187,12 @@ void retrievePaths(Interpreter& in, const std::vector<Expr>& a, bool ancestors) 
   const PathOrder order = pathOrder(in, a[2]);
   const int depth = in.integer(a[3]);
   if (depth < 0) return in.reportPhigsError(ErrorCode::PathDepthInvalid, function);
-  Phigs network;  // the archive's structures, and empty ones for what they execute
-  network.setErrorHandler([](ErrorCode, std::string_view) {});
-  network.retrieveAllStructures(archive->structures);
+  const std::unique_ptr<Phigs> session = archivedNetwork(archive->structures);
+  const StructureStore& network = session->store();
   StructureStore::PathList paths;
-  if (network.store().exists(id))
-    paths = ancestors ? network.store().pathsToAncestors(id, order, depth, maxInquiredPaths)
-                      : network.store().pathsToDescendants(id, order, depth, maxInquiredPaths);
+  if (network.exists(id))
+    paths = ancestors ? network.pathsToAncestors(id, order, depth, maxInquiredPaths)
+                      : network.pathsToDescendants(id, order, depth, maxInquiredPaths);
   printPaths(in, "ARCHIVE " + std::to_string(in.integer(a[0])) + (ancestors ? " PATHS TO ANCESTORS" : " PATHS TO DESCENDANTS"),
              id, paths);
 }

@@ -95,6 +95,9 @@ typedef enum PHIGS_ENUM_BASE { PFLAG_COND, PFLAG_ALWAYS } Pctrl_flag;
 typedef enum PHIGS_ENUM_BASE { PFLAG_POSTPONE, PFLAG_PERFORM } Pregen_flag;
 typedef enum PHIGS_ENUM_BASE { PDEFER_ASAP, PDEFER_BNIG, PDEFER_BNIL, PDEFER_ASTI, PDEFER_WAIT } Pdefer_mode;
 typedef enum PHIGS_ENUM_BASE { PMODE_NIVE, PMODE_UWOR, PMODE_UQUM } Pmod_mode;
+typedef enum PHIGS_ENUM_BASE { PSURF_NOT_EMPTY, PSURF_EMPTY } Pdisp_surf_empty;
+typedef enum PHIGS_ENUM_BASE { PVISUAL_ST_CORRECT, PVISUAL_ST_DEFER, PVISUAL_ST_SIMULATED } Pvisual_st;
+typedef enum PHIGS_ENUM_BASE { PNET_CSS, PNET_AR } Pstruct_net_source;
 typedef enum PHIGS_ENUM_BASE { PINQ_SET, PINQ_REALIZED } Pinq_type;
 typedef enum PHIGS_ENUM_BASE { PUPD_NOT_PEND, PUPD_PEND } Pupd_st;
 typedef enum PHIGS_ENUM_BASE { PPREC_STRING, PPREC_CHAR, PPREC_STROKE } Ptext_prec;
@@ -167,6 +170,8 @@ typedef struct { Pint struct_id; Pint elem_pos; } Pelem_ref;
 typedef struct { Pint num_elem_refs; Pelem_ref *elem_refs; } Pelem_ref_list;
 typedef struct { Pint num_elem_ref_lists; Pelem_ref_list *elem_ref_lists; } Pelem_ref_list_list;
 typedef struct { Pint num_elem_types; Pelem_type *elem_types; } Pelem_type_list;
+typedef struct { Pint id; char *name; } Par_file;
+typedef struct { Pint num_ar_files; Par_file *ar_files; } Par_file_list;
 typedef struct { Pint_list incl_set; Pint_list excl_set; } Pfilter;
 typedef struct { Pint id; Pfloat disp_pri; } Pposted_struct;
 typedef struct { Pint num_postings; Pposted_struct *postings; } Pposted_struct_list;
@@ -312,7 +317,10 @@ typedef union {
 #define Pfn_ret_structs           (121)
 #define Pfn_ret_struct_nets       (122)
 #define Pfn_ret_all_structs       (123)
+#define Pfn_ret_paths_ances       (124)
+#define Pfn_ret_paths_descs       (125)
 #define Pfn_del_structs_ar        (126)
+#define Pfn_del_struct_nets_ar    (127)
 #define Pfn_del_all_structs_ar    (128)
 #define Pfn_set_pick_id           (129)
 #define Pfn_set_pick_filter       (130)
@@ -406,9 +414,31 @@ PHIGS_C_API void pret_struct_ids(Pint archive_id, Pint num_elems_appl_list, Pint
                                  Pint *num_elems_impl_list);
 /** DELETE STRUCTURES FROM ARCHIVE: warning 407 when some are not in the archive. */
 PHIGS_C_API void pdel_structs_ar(Pint archive_id, const Pint_list *struct_ids);
+/** DELETE STRUCTURE NETWORKS FROM ARCHIVE: each root's network as the archive holds it;
+ *  warning 407 when a root is not in the archive (the others' networks are deleted). */
+PHIGS_C_API void pdel_struct_nets_ar(Pint archive_id, const Pint_list *struct_ids);
 PHIGS_C_API void pdel_all_structs_ar(Pint archive_id);
 PHIGS_C_API void pinq_ar_st(Par_st *archive_state);
 PHIGS_C_API void pinq_conf_res(Pint *error_ind, Pconf_res *archive_res, Pconf_res *retrieve_res);
+/** RETRIEVE PATHS TO ANCESTORS / DESCENDANTS: INQUIRE PATHS over the network the archive's
+ *  structures form; *paths points into store (replaced by its next use). A structure the
+ *  archive lacks has no paths. Errors to the handler: 7, 404, 207 (depth < 0), 2202, 2203. */
+PHIGS_C_API void pret_paths_ances(Pint archive_id, Pint struct_id, Ppath_order order, Pint depth,
+                                  Pstore store, Pelem_ref_list_list **paths);
+PHIGS_C_API void pret_paths_descs(Pint archive_id, Pint struct_id, Ppath_order order, Pint depth,
+                                  Pstore store, Pelem_ref_list_list **paths);
+/** The open archive files, ascending by identifier; names (as popen_ar_file was given them)
+ *  live in store. */
+PHIGS_C_API void pinq_ar_files(Pstore store, Pint *error_ind, Par_file_list **ar_files);
+/** The archive's identifiers that also exist in the structure store, ascending, by the list
+ *  convention of pinq_struct_ids. Errors in *error_ind: 7, 404, 2201. */
+PHIGS_C_API void pinq_all_conf_structs(Pint archive_id, Pint num_elems_appl_list, Pint start_ind,
+                                       Pint *error_ind, Pint_list *ids, Pint *num_elems_impl_list);
+/** The conflicting structures of struct_id's network in the store (PNET_CSS) or in the archive
+ *  (PNET_AR), ascending; 201 when struct_id is not in that source. */
+PHIGS_C_API void pinq_conf_structs_net(Pint archive_id, Pint struct_id, Pstruct_net_source source,
+                                       Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                       Pint_list *ids, Pint *num_elems_impl_list);
 
 /* ---- Structure elements: transformations, references, labels */
 PHIGS_C_API void pset_local_tran3(Pmatrix3 local_tran, Pcompose_type compose_type);

@@ -7,6 +7,7 @@
 #include <phigs/phigs.hpp>
 
 #include <cstddef>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -51,5 +52,11 @@ ArchiveResult archiveStructures(const Phigs& phigs, ArchiveFile& archive, const 
 
 /// The structures ARCHIVE STRUCTURE NETWORKS archives: each root's network, each structure once.
 std::vector<StructureId> networksOf(const StructureStore& store, const std::vector<StructureId>& roots);
+
+/// The network the archive's structures form, as a session of its own holding them (and empty
+/// structures for the ones they execute that the archive lacks), reporting no errors: what
+/// RETRIEVE PATHS TO ANCESTORS / DESCENDANTS, DELETE STRUCTURE NETWORKS FROM ARCHIVE and
+/// INQUIRE CONFLICTING STRUCTURES IN NETWORK look at.
+std::unique_ptr<Phigs> archivedNetwork(const ArchivedStructures& structures);
 
 } // namespace phigs::script
