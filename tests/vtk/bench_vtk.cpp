@@ -66,6 +66,16 @@ void postInstances(Phigs& phigs, int n, int side, std::mt19937& random) {
   phigs.postStructure(W, Root, 0.5);
 }
 
+/// Opens the offscreen workstation W with `options` and draws one empty frame, so that the
+/// OpenGL context exists before any clock starts.
+vtk::VtkWorkstation& openOffscreen(Phigs& phigs, const vtk::Options& options) {
+  vtk::registerWorkstationTypes(phigs, options);
+  phigs.openWorkstation(W, vtk::offscreenType);
+  auto& ws = dynamic_cast<vtk::VtkWorkstation&>(*phigs.workstation(W));
+  ws.renderFrame();
+  return ws;
+}
+
 void BM_VtkWorkstation(benchmark::State& state) {
   const int n = static_cast<int>(state.range(0));
   const int side = static_cast<int>(std::ceil(std::sqrt(double(n))));
@@ -73,10 +83,7 @@ void BM_VtkWorkstation(benchmark::State& state) {
   Phigs phigs;
   vtk::Options options;
   options.width = options.height = 1000;
-  vtk::registerWorkstationTypes(phigs, options);
-  phigs.openWorkstation(W, vtk::offscreenType);
-  auto& ws = dynamic_cast<vtk::VtkWorkstation&>(*phigs.workstation(W));
-  ws.renderFrame();  // the context exists before the clock starts, as in the probes
+  auto& ws = openOffscreen(phigs, options);  // the context exists before the clock starts
   postInstances(phigs, n, side, random);
 
   const auto first = Clock::now();
@@ -194,10 +201,7 @@ void BM_AtScale(benchmark::State& state) {
     double floorBuild = 0, floorPeak = 0;
     {
       Phigs phigs;
-      vtk::registerWorkstationTypes(phigs, options);
-      phigs.openWorkstation(W, vtk::offscreenType);
-      auto& ws = dynamic_cast<vtk::VtkWorkstation&>(*phigs.workstation(W));
-      ws.renderFrame();
+      auto& ws = openOffscreen(phigs, options);
       floorPeak = peakBytesOf([&] {
         const auto start = Clock::now();
         auto lines = bareInstances(n, side);
@@ -210,10 +214,7 @@ void BM_AtScale(benchmark::State& state) {
     {
       std::mt19937 random(42);
       Phigs phigs;
-      vtk::registerWorkstationTypes(phigs, options);
-      phigs.openWorkstation(W, vtk::offscreenType);
-      auto& ws = dynamic_cast<vtk::VtkWorkstation&>(*phigs.workstation(W));
-      ws.renderFrame();
+      auto& ws = openOffscreen(phigs, options);
       postInstances(phigs, n, side, random);
       peak = peakBytesOf([&] {
         const auto start = Clock::now();
@@ -264,10 +265,7 @@ void BM_AnimationFrame(benchmark::State& state) {
   Phigs phigs;
   vtk::Options options;
   options.width = options.height = 1000;
-  vtk::registerWorkstationTypes(phigs, options);
-  phigs.openWorkstation(W, vtk::offscreenType);
-  auto& ws = dynamic_cast<vtk::VtkWorkstation&>(*phigs.workstation(W));
-  ws.renderFrame();
+  auto& ws = openOffscreen(phigs, options);
   buildLeaf(phigs);
   constexpr StructureId Instances{3};
   phigs.openStructure(Instances);
