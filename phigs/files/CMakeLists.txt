@@ -6,6 +6,7 @@ add_library(phigs_files
   src/input_file.cpp
   src/file_lock.cpp
   src/file_name.cpp
+  src/markup_text.cpp
 )
 add_library(phigs::files ALIAS phigs_files)
 set_target_properties(phigs_files PROPERTIES EXPORT_NAME files OUTPUT_NAME phigs_files)

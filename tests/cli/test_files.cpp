@@ -6,6 +6,7 @@
 #include "cli_test_support.hpp"
 
 #include <phigs/files/file_lock.hpp>
+#include <phigs/files/markup_text.hpp>
 #include <phigs/script/archive.hpp>
 #include <phigs/script/interpreter.hpp>
 #include <phigs/script/parser.hpp>
@@ -147,6 +148,21 @@ TEST(NumericOptions, SizeRefusesNanInfinitiesNegativeAndAbsurdValues) {
 #endif
 
 // ---- 4. Output files
+
+TEST(MarkupText, EscapesEntitiesControlsAndBrokenUtf8) {
+  using phigs::files::xmlText;
+  EXPECT_EQ(xmlText("plain text"), "plain text");
+  EXPECT_EQ(xmlText("a<b>&\"c\"'d'"), "a&lt;b&gt;&amp;&quot;c&quot;&apos;d&apos;");
+  EXPECT_EQ(xmlText("tab\tnew\nline\x01"), "tab new line ");  // XML 1.0 holds no C0 controls as written here
+  EXPECT_EQ(xmlText("caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80"), "caf\xc3\xa9 \xe2\x82\xac \xf0\x9f\x98\x80");
+  // A stray byte, a cut sequence, an overlong form, a surrogate, beyond U+10FFFF: each bad byte is U+FFFD.
+  EXPECT_EQ(xmlText("\xff"), "\xef\xbf\xbd");
+  EXPECT_EQ(xmlText("x\xc3"), "x\xef\xbf\xbd");
+  EXPECT_EQ(xmlText("\xe0\x80\x80"), "\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd");
+  EXPECT_EQ(xmlText("\xed\xa0\x80"), "\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd");
+  EXPECT_EQ(xmlText("\xf4\x90\x80\x80"), "\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd");
+  EXPECT_EQ(xmlText(std::string("a\0b", 3)), "a b");
+}
 
 TEST(OutputFiles, AReplacedFileKeepsItsMode) {
   Scratch scratch;

@@ -610,7 +610,7 @@ TEST(ExportX3d, TextIsATextInATransformThatPutsItOnItsPlaneWhereTheTraversalDraw
 
 TEST(ExportX3d, TextStringsAreEscapedAndAlignmentBecomesJustify) {
   EXPECT_EQ(x3dStringValue("plain"), "\"plain\"");
-  EXPECT_EQ(x3dStringValue("a\"b\\c"), "\"a\\\"b\\\\c\"");  // MFString escapes
+  EXPECT_EQ(x3dStringValue("a\"b\\c"), "\"a\\&quot;b\\\\c\"");  // MFString escapes, then XML
   EXPECT_EQ(x3dStringValue("<&>'"), "\"&lt;&amp;&gt;&apos;\"");
   EXPECT_EQ(x3dStringValue("tab\there"), "\"tab here\"");  // XML 1.0 has no C0 controls in names or values we keep
   EXPECT_EQ(x3dStringValue("caf\xc3\xa9 \xe2\x82\xac"), "\"caf\xc3\xa9 \xe2\x82\xac\"");  // UTF-8 kept

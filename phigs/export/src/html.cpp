@@ -4,6 +4,7 @@
 #include <phigs/export/export_error.hpp>
 #include <phigs/export/gltf.hpp>
 #include <phigs/export/html.hpp>
+#include <phigs/files/markup_text.hpp>
 #include <phigs/files/output_file.hpp>
 #include <phigs/number_text.hpp>
 
@@ -28,20 +29,6 @@ std::string scriptSafe(const std::string& jsonText) {
       out += "\\u003c";
     else
       out += c;
-  }
-  return out;
-}
-
-std::string htmlEscaped(const std::string& text) {
-  std::string out;
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
   }
   return out;
 }
@@ -128,7 +115,7 @@ std::string htmlText(const Scene& scene, const HtmlPage& page, const HtmlViewer&
     throw ExportError("this phigs was built without the web page viewer (three.js, bundled when phigs is built: "
                       "run 'npm ci' in phigs/export/web, then build phigs again)");
   const std::string trace = scriptSafe(traceJson(scene, page).dump());
-  const std::string title = htmlEscaped(page.title.empty() ? std::string("phigs") : page.title);
+  const std::string title = files::xmlText(page.title.empty() ? std::string("phigs") : page.title);
   std::string out;
   out += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
   out += "<meta name=\"generator\" content=\"phigs export\">\n";

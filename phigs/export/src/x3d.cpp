@@ -2,6 +2,7 @@
 // geometry nodes, interpolators and ROUTEs.
 #include <phigs/export/export_error.hpp>
 #include <phigs/export/x3d.hpp>
+#include <phigs/files/markup_text.hpp>
 #include <phigs/files/output_file.hpp>
 #include <phigs/number_text.hpp>
 
@@ -342,47 +343,14 @@ std::pair<std::string, std::string> x3dJustify(const TextPrimitive& t) {
 }
 
 std::string x3dStringValue(const std::string& text) {
-  // MFString: one string in double quotes, '"' and '\\' escaped with a backslash; then XML for an
-  // attribute in single quotes. Characters XML 1.0 cannot hold (C0 controls) become spaces,
-  // bytes that are not UTF-8 U+FFFD (a parser rejects the whole file otherwise).
-  std::string out = "\"";
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    const char c = text[i];
-    const auto lead = static_cast<unsigned char>(c);
-    if (lead >= 0x80) {
-      const std::size_t n = lead >= 0xF0 && lead <= 0xF4 ? 4 : lead >= 0xE0 ? 3 : lead >= 0xC2 && lead <= 0xDF ? 2 : 0;
-      bool valid = n > 0 && i + n <= text.size();
-      for (std::size_t k = 1; valid && k < n; ++k) valid = (static_cast<unsigned char>(text[i + k]) & 0xC0) == 0x80;
-      if (valid && n == 3) {  // no overlong form, no surrogate
-        const auto second = static_cast<unsigned char>(text[i + 1]);
-        valid = !(lead == 0xE0 && second < 0xA0) && !(lead == 0xED && second >= 0xA0);
-      }
-      if (valid && n == 4) {  // no overlong form, nothing above U+10FFFF
-        const auto second = static_cast<unsigned char>(text[i + 1]);
-        valid = !(lead == 0xF0 && second < 0x90) && !(lead == 0xF4 && second >= 0x90);
-      }
-      if (valid) {
-        out.append(text, i, n);
-        i += n - 1;
-      } else {
-        out += "\xEF\xBF\xBD";
-      }
-      continue;
-    }
-    switch (c) {
-      case '"': out += "\\\""; break;
-      case '\\': out += "\\\\"; break;
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (static_cast<unsigned char>(c) < 0x20) out += ' ';
-        else out += c;
-    }
+  // MFString: one string in double quotes, '"' and '\\' escaped with a backslash; its content
+  // then as XML text (the attribute is in single quotes, the outer quotes stay readable).
+  std::string value;
+  for (const char c : text) {
+    if (c == '"' || c == '\\') value += '\\';
+    value += c;
   }
-  out += '"';
-  return out;
+  return '"' + files::xmlText(value) + '"';
 }
 
 std::string x3dMeshName(const Scene& scene, std::size_t mesh) {

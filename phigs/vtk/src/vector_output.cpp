@@ -7,6 +7,7 @@
 #include "vector_recorder.hpp"
 
 #include <phigs/files/file_name.hpp>
+#include <phigs/files/markup_text.hpp>
 #include <phigs/files/output_file.hpp>
 
 #include <cairo-ft.h>
@@ -393,19 +394,6 @@ std::string hex(const Colour& c) {
   return buffer;
 }
 
-std::string escapeXml(const std::string& s) {
-  std::string out;
-  for (char c : s) switch (c) {
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '&': out += "&amp;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  return out;
-}
-
 std::string pathData(const VectorItem& item, const Page& page) {
   std::string d;
   for (std::size_t i = 0; i < item.paths.size(); ++i) {
@@ -457,7 +445,7 @@ std::string svgDocument(const std::vector<VectorItem>& items, const Workstation&
         for (const TextRun& run : textRuns(*it, page)) {
           const double em = emPerCap / run.capsPerUnit;
           // The clip path is in the user space of the element it is on: the group's, the page.
-          out << "<g" << clip << "><text xml:space=\"preserve\" font-family=\"" << escapeXml(family)
+          out << "<g" << clip << "><text xml:space=\"preserve\" font-family=\"" << files::xmlText(family)
               << "\" font-size=\"" << number(em) << "\" fill=\"" << hex(it->colour) << "\" transform=\"matrix(";
           for (int k = 0; k < 6; ++k) out << (k ? " " : "") << precise(run.matrix[k]);
           out << ")\">";
@@ -465,7 +453,7 @@ std::string svgDocument(const std::vector<VectorItem>& items, const Workstation&
           // other than RIGHT), as a tspan: librsvg 2.54 ignores x/y lists after their first value.
           for (std::size_t k = 0; k < run.positions.size(); ++k)
             out << "<tspan x=\"" << number(run.positions[k].first) << "\" y=\"" << number(run.positions[k].second)
-                << "\">" << escapeXml(run.characters[k]) << "</tspan>";
+                << "\">" << files::xmlText(run.characters[k]) << "</tspan>";
           out << "</text></g>\n";
           ++stats.texts;
         }
