@@ -41,6 +41,7 @@ target_compile_options(phigs_warnings INTERFACE
   $<BUILD_INTERFACE:-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion>)
 # The CI build (preset ci) turns every warning of our own code into an error, so none lands.
 option(PHIGS_WERROR "Treat warnings in phigs's own code as errors" OFF)
+option(PHIGS_STYLE_CHECKS "Test the library and tool sources with clang-tidy (.clang-tidy)" OFF)
 if(PHIGS_WERROR)
   target_compile_options(phigs_warnings INTERFACE $<BUILD_INTERFACE:-Werror>)
 endif()

@@ -27,3 +27,12 @@ endforeach()
 if(TARGET phigs_c)
   add_subdirectory(c)
 endif()
+
+# The style checks of the ci preset: clang-tidy with the project's .clang-tidy over every source
+# file of the library and the tools (not the generated ones in the build tree).
+if(PHIGS_STYLE_CHECKS)
+  find_program(PHIGS_RUN_CLANG_TIDY NAMES run-clang-tidy run-clang-tidy-14 REQUIRED)
+  add_test(NAME Style.ClangTidy
+    COMMAND ${PHIGS_RUN_CLANG_TIDY} -quiet -j 2 -p ${PROJECT_BINARY_DIR} "^${PROJECT_SOURCE_DIR}/phigs/.*\\.cpp$")
+  set_tests_properties(Style.ClangTidy PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+endif()

@@ -19,7 +19,7 @@ CLI::Validator numberIn(double min, double max, bool whole) {
   const std::string range = (whole ? "a whole number from " : "a number from ") + shortest(min) + " to " + shortest(max);
   return CLI::Validator(
       [=](std::string& text) -> std::string {
-        const std::string refusal = "must be " + range + ", not '" + text + "'";
+        std::string refusal = "must be " + range + ", not '" + text + "'";
         if (text.empty()) return refusal;
         if (whole && text.find_first_not_of("+-0123456789") != std::string::npos) return refusal;
         char* end = nullptr;

@@ -154,7 +154,7 @@ struct BadList {};
 /// The pointer arguments a function needs, or BadList.
 template <class... T>
 void need(const T*... pointers) {
-  if (((pointers == nullptr) || ...)) throw BadList{};
+  if (!(pointers && ...)) throw BadList{};
 }
 
 /// Runs one utility (no PHIGS state needed).

@@ -21,7 +21,7 @@ WorkstationId wid(Pint id) { return WorkstationId{id}; }
 
 template <class... T>
 void need(const T*... pointers) {
-  if (((pointers == nullptr) || ...)) throwBadList();
+  if (!(pointers && ...)) throwBadList();
 }
 
 Limit3 toLimit(const Plimit3* l) {

@@ -100,7 +100,8 @@ std::string resolveLinks(const std::string& path, std::string& error) {
     }
     target.resize(static_cast<std::size_t>(n));
     const std::size_t slash = current.rfind('/');
-    current = target.front() == '/' || slash == std::string::npos ? target : current.substr(0, slash + 1) + target;
+    if (target.front() == '/' || slash == std::string::npos) current = target;
+    else current.replace(slash + 1, std::string::npos, target);
   }
   error = reason(ELOOP);
   return {};

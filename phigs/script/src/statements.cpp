@@ -22,7 +22,6 @@ namespace phigs::script {
 namespace {
 
 using Args = std::vector<Expr>;
-constexpr std::size_t many = SIZE_MAX;
 
 StructureId structureId(const Interpreter& in, const Expr& e) { return StructureId{in.integer(e)}; }
 WorkstationId workstationId(const Interpreter& in, const Expr& e) { return WorkstationId{in.integer(e)}; }

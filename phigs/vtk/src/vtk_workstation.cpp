@@ -850,7 +850,7 @@ struct VtkWorkstation::Impl {
   }
 };
 
-VtkWorkstation::VtkWorkstation(WorkstationId id, const Phigs& phigs, Mode mode, std::string connection,
+VtkWorkstation::VtkWorkstation(WorkstationId id, const Phigs& phigs, Mode mode, const std::string& connection,
                                Options options)
     : Workstation(id, mode == Mode::Offscreen ? offscreenType : windowType) {
   auto [path, size] = parseConnection(connection, options);

@@ -78,7 +78,7 @@ struct UpdateStats {
 class VtkWorkstation : public Workstation {
  public:
   /// Opens the device; throws std::runtime_error if no OpenGL context can be created.
-  VtkWorkstation(WorkstationId id, const Phigs& phigs, Mode mode, std::string connection,
+  VtkWorkstation(WorkstationId id, const Phigs& phigs, Mode mode, const std::string& connection,
                  Options options);
   ~VtkWorkstation() override;
 
