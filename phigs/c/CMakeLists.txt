@@ -18,7 +18,7 @@ foreach(target IN LISTS phigs_c_absorbed)
   target_compile_options(${target} PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-fno-semantic-interposition>)
 endforeach()
 
-add_library(phigs_c_objects OBJECT src/binding.cpp src/binding_input.cpp)
+add_library(phigs_c_objects OBJECT src/binding.cpp src/binding_input.cpp src/binding_description.cpp)
 set_target_properties(phigs_c_objects PROPERTIES POSITION_INDEPENDENT_CODE ON
   CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
 target_include_directories(phigs_c_objects PUBLIC

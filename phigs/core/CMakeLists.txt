@@ -9,6 +9,7 @@ add_library(phigs_core
   src/structure_store.cpp
   src/phigs.cpp
   src/input.cpp
+  src/workstation_description.cpp
 )
 add_library(phigs::core ALIAS phigs_core)
 set_target_properties(phigs_core PROPERTIES EXPORT_NAME core OUTPUT_NAME phigs_core)

@@ -1463,4 +1463,219 @@ TEST(CBindingMatrix, TheUtilitiesAreTheCppOnes) {
   EXPECT_EQ(m[0][0], 1.0f);
 }
 
+// ---- Workstation description table
+
+TEST_F(CBinding, TheDescriptionTableInquiriesAnswerForTheBindingsTypes) {
+  Pint error = -1, total = 0;
+  Pint types[4] = {};
+  Pint_list list{0, types};
+  pinq_list_avail_ws_types(4, 0, &error, &list, &total);
+  EXPECT_EQ(error, 0);
+#ifdef PHIGS_C_WITH_VTK
+  ASSERT_EQ(total, 3);
+  EXPECT_EQ(types[0], PHIGS_WS_TYPE_WINDOW);
+  EXPECT_EQ(types[1], PHIGS_WS_TYPE_OFFSCREEN);
+#else
+  ASSERT_EQ(total, 1);
+#endif
+  EXPECT_EQ(types[total - 1], PHIGS_WS_TYPE_TRACE);
+  pinq_list_avail_ws_types(4, total, &error, &list, &total);
+  EXPECT_EQ(error, 2201);
+
+  Pws_cat cat = PCAT_MI;
+  pinq_ws_cat(PHIGS_WS_TYPE_TRACE, &error, &cat);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(cat, PCAT_OUT);
+  Pws_class cls = PCLASS_VEC;
+  pinq_ws_class(PHIGS_WS_TYPE_TRACE, &error, &cls);
+  EXPECT_EQ(cls, PCLASS_OTHER);
+  Pnum_in num{};
+  pinq_num_avail_in(PHIGS_WS_TYPE_TRACE, &error, &num);
+  EXPECT_EQ(error, 61);  // the trace workstation takes no input
+  Pint n = -1;
+  pinq_num_disp_pris(PHIGS_WS_TYPE_TRACE, &error, &n);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(n, 0);
+  Pdefer_mode def = PDEFER_WAIT;
+  Pmod_mode mod = PMODE_NIVE;
+  pinq_def_disp_upd_st(PHIGS_WS_TYPE_TRACE, &error, &def, &mod);
+  EXPECT_EQ(def, PDEFER_ASAP);
+  EXPECT_EQ(mod, PMODE_UQUM);
+  Pdyns_ws_attrs attrs{};
+  pinq_dyns_ws_attrs(PHIGS_WS_TYPE_TRACE, &error, &attrs);
+  EXPECT_EQ(attrs.colr_rep, PDYN_IRG);
+  Pdyns_structs dyns{};
+  pinq_dyns_structs(PHIGS_WS_TYPE_TRACE, &error, &dyns);
+  EXPECT_EQ(dyns.content, PDYN_IRG);
+
+  // The tables are those of a workstation opened with the type.
+  popen_ws(1, nullptr, PHIGS_WS_TYPE_TRACE);
+  ASSERT_TRUE(reported.empty());
+  Pws_st_tables lengths{};
+  pinq_ws_st_table(PHIGS_WS_TYPE_TRACE, &error, &lengths);
+  EXPECT_EQ(error, 0);
+  const auto cxx = ph().inquireWorkstationStateTableLengths("c-trace").value;
+  EXPECT_EQ(lengths.colr_reps, cxx.colours);
+  EXPECT_EQ(lengths.view_reps, cxx.views);
+  EXPECT_EQ(lengths.pat_reps, cxx.patterns);
+  Pcolr_facs facs{};
+  pinq_colr_facs(PHIGS_WS_TYPE_TRACE, &error, &facs);
+  EXPECT_EQ(facs.num_pred_inds, 256);
+  EXPECT_EQ(facs.colr_avail, PAVAIL_COLR);
+  EXPECT_FLOAT_EQ(facs.prim_colrs[0].cieluv_x, 0.64f);
+  Pcolr_rep rep{};
+  pinq_pred_colr_rep(PHIGS_WS_TYPE_TRACE, 2, &error, &rep);
+  EXPECT_EQ(error, 0);
+  Pcolr_rep realized{};
+  pinq_colr_rep(1, 2, PINQ_REALIZED, &error, &realized);
+  EXPECT_EQ(rep.rgb.red, realized.rgb.red);
+  EXPECT_EQ(rep.rgb.green, realized.rgb.green);
+  pinq_pred_colr_rep(PHIGS_WS_TYPE_TRACE, 256, &error, &rep);
+  EXPECT_EQ(error, 102);
+  pinq_pred_colr_rep(PHIGS_WS_TYPE_TRACE, -1, &error, &rep);
+  EXPECT_EQ(error, 113);
+  pinq_view_facs(PHIGS_WS_TYPE_TRACE, &error, &n);
+  EXPECT_EQ(n, 1);
+  Pview_rep3 view{};
+  pinq_pred_view_rep(PHIGS_WS_TYPE_TRACE, 0, &error, &view);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(view.ori_matrix[0][0], 1.0f);
+  EXPECT_EQ(view.xy_clip, PIND_CLIP);
+  pinq_pred_view_rep(PHIGS_WS_TYPE_TRACE, 1, &error, &view);
+  EXPECT_EQ(error, 101);
+  Pstore store = nullptr;
+  pcreate_store(&error, &store);
+  Ppat_rep* pattern = nullptr;
+  pinq_pred_pat_rep(PHIGS_WS_TYPE_TRACE, 1, store, &error, &pattern);
+  ASSERT_EQ(error, 0);
+  ASSERT_NE(pattern, nullptr);
+  EXPECT_EQ(pattern->dims.size_x, 2);
+  EXPECT_EQ(pattern->colr_array[0], 1);
+  pinq_pred_pat_rep(PHIGS_WS_TYPE_TRACE, 2, store, &error, &pattern);
+  EXPECT_EQ(error, 102);
+  pinq_pred_pat_rep(PHIGS_WS_TYPE_TRACE, 1, nullptr, &error, &pattern);
+  EXPECT_EQ(error, 2203);
+  pdel_store(store);
+  pinq_pat_facs(PHIGS_WS_TYPE_TRACE, &error, &n);
+  EXPECT_EQ(n, 1);
+  EXPECT_TRUE(reported.empty());  // inquiries never call the handler
+}
+
+TEST_F(CBinding, AnUnknownTypeIsError52ForTheDescriptionInquiries) {
+  Pint error = -1, n = 7;
+  Pws_cat cat = PCAT_MI;
+  pinq_ws_cat(4242, &error, &cat);
+  EXPECT_EQ(error, 52);
+  EXPECT_EQ(cat, PCAT_MI);  // untouched
+  pinq_num_disp_pris(4242, &error, &n);
+  EXPECT_EQ(error, 52);
+  Pdisp_space_size3 size{};
+  pinq_disp_space_size3(4242, &error, &size);
+  EXPECT_EQ(error, 52);
+  pinq_pat_facs(4242, &error, &n);
+  EXPECT_EQ(error, 52);
+  EXPECT_EQ(n, 7);
+  EXPECT_TRUE(reported.empty());
+}
+
+TEST_F(CBinding, PhigsFacilitiesAreTheLimitsTheFunctionsKeep) {
+  Pint error = -1, ws = 0, ar = 0, names = 0, total = 0, norm = -1, inv = -1;
+  Pint sets[2] = {};
+  Pint_list list{0, sets};
+  pinq_phigs_facs(2, 0, &error, &ws, &ar, &names, &list, &total, &norm, &inv);
+  ASSERT_EQ(error, 0);
+  EXPECT_EQ(total, 1);
+  EXPECT_EQ(sets[0], PCS_ASCII);
+  EXPECT_EQ(norm, 0);
+  EXPECT_EQ(inv, 0);
+  EXPECT_EQ(names, phigs::NameSet::capacity);
+  // ar archive files open; one more is error 401.
+  std::vector<std::string> paths;
+  for (int i = 0; i <= ar; ++i) {
+    paths.push_back(::testing::TempDir() + "phigs_c_facs_" + std::to_string(i) + ".phs");
+    std::filesystem::remove(paths.back());
+    popen_ar_file(i + 1, paths.back().c_str());
+  }
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 401);
+  for (int i = 0; i < ar; ++i) pclose_ar_file(i + 1);
+  for (const auto& p : paths) std::filesystem::remove(p);
+  reported.clear();
+  // ws workstations open; one more is error 63.
+  for (int i = 0; i <= ws; ++i) popen_ws(i + 1, nullptr, PHIGS_WS_TYPE_TRACE);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 63);
+}
+
+TEST_F(CBinding, DisplayUpdateStateKeepsTheModesAndTheVisualState) {
+  popen_ws(1, nullptr, PHIGS_WS_TYPE_TRACE);
+  pset_disp_upd_st(1, PDEFER_BNIL, PMODE_UWOR);
+  Pint error = -1;
+  Pdefer_mode def = PDEFER_ASAP;
+  Pmod_mode mod = PMODE_UQUM;
+  Pdisp_surf_empty empty = PSURF_NOT_EMPTY;
+  Pvisual_st visual = PVISUAL_ST_SIMULATED;
+  pinq_disp_upd_st(1, &error, &def, &mod, &empty, &visual);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(def, PDEFER_BNIL);
+  EXPECT_EQ(mod, PMODE_UWOR);
+  EXPECT_EQ(empty, PSURF_EMPTY);  // the trace workstation draws nothing
+  EXPECT_EQ(visual, PVISUAL_ST_CORRECT);
+  ppost_struct(1, 5, 0.5f);
+  pinq_disp_upd_st(1, &error, &def, &mod, &empty, &visual);
+  EXPECT_EQ(visual, PVISUAL_ST_DEFER);
+  pupd_ws(1, PFLAG_PERFORM);
+  pinq_disp_upd_st(1, &error, &def, &mod, &empty, &visual);
+  EXPECT_EQ(visual, PVISUAL_ST_CORRECT);
+  ASSERT_TRUE(reported.empty());
+  pset_disp_upd_st(1, PDEFER_ASAP, static_cast<Pmod_mode>(7));
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 2202);
+  EXPECT_EQ(reported[0].function, Pfn_set_disp_upd_st);
+  pinq_disp_upd_st(1, &error, &def, &mod, &empty, &visual);
+  EXPECT_EQ(def, PDEFER_BNIL);  // unchanged
+  EXPECT_EQ(mod, PMODE_UWOR);
+  pinq_disp_upd_st(2, &error, &def, &mod, &empty, &visual);
+  EXPECT_EQ(error, 54);
+}
+
+#ifdef PHIGS_C_WITH_VTK
+TEST_F(CBinding, TheOffscreenTypesDescriptionIsItsSurfaceAndDevices) {
+  Pint error = -1;
+  Pdisp_space_size3 size{};
+  pinq_disp_space_size3(PHIGS_WS_TYPE_OFFSCREEN, &error, &size);
+  ASSERT_EQ(error, 0);
+  EXPECT_EQ(size.dc_units, PDC_OTHER);
+  EXPECT_EQ(size.size_dc.size_x, 1.0f);
+  Pdisp_space_size size2{};
+  pinq_disp_space_size(PHIGS_WS_TYPE_OFFSCREEN, &error, &size2);
+  EXPECT_EQ(size2.size_raster.size_x, size.size_raster.size_x);
+  popen_ws(1, "", PHIGS_WS_TYPE_OFFSCREEN);
+  ASSERT_TRUE(reported.empty());
+  auto& ws = dynamic_cast<phigs::vtk::VtkWorkstation&>(*ph().workstation(phigs::WorkstationId{1}));
+  EXPECT_EQ(size.size_raster.size_x, ws.width());
+  EXPECT_EQ(size.size_raster.size_y, ws.height());
+  Pws_cat cat = PCAT_MI;
+  pinq_ws_cat(PHIGS_WS_TYPE_OFFSCREEN, &error, &cat);
+  EXPECT_EQ(cat, PCAT_OUTIN);
+  Pnum_in num{};
+  pinq_num_avail_in(PHIGS_WS_TYPE_OFFSCREEN, &error, &num);
+  EXPECT_EQ(error, 0);
+  const auto counts = ws.inputDeviceCounts();
+  EXPECT_EQ(num.loc, counts[0]);
+  EXPECT_EQ(num.pick, counts[4]);
+  EXPECT_EQ(num.string, counts[5]);
+  Pint styles[4] = {};
+  Pint_list list{0, styles};
+  Pint total = 0, heights = -1;
+  Pfloat low = -1, high = -1;
+  pinq_anno_facs(PHIGS_WS_TYPE_OFFSCREEN, 4, 0, &error, &list, &total, &heights, &low, &high);
+  EXPECT_EQ(error, 0);
+  ASSERT_EQ(list.num_ints, 2);
+  EXPECT_EQ(styles[0], PANNO_STYLE_UNCONNECTED);
+  EXPECT_EQ(styles[1], PANNO_STYLE_LEAD_LINE);
+  EXPECT_EQ(heights, 0);
+}
+#endif
+
 } // namespace

@@ -472,4 +472,96 @@ TEST_F(CInput, DeviceStateInquiryErrorsHaveTheirNumbersAndChangeNothing) {
   popen_phigs(nullptr, PDEF_MEM_SIZE);  // for TearDown
 }
 
+// ---- INQUIRE DEFAULT ... DEVICE DATA
+
+TEST_F(CInput, DefaultDeviceDataIsTheStateADeviceStartsIn) {
+  Pint error = -1;
+  Pstore store = nullptr, states = nullptr;
+  pcreate_store(&error, &store);
+  pcreate_store(&error, &states);
+  Pint_list* pets = nullptr;
+  Plimit3 volume{};
+  Ppoint3 position{9, 9, 9};
+  Ploc_data3* loc = nullptr;
+  pinq_def_loc_data3(PHIGS_WS_TYPE_OFFSCREEN, 1, store, &error, &position, &pets, &volume, &loc);
+  ASSERT_EQ(error, 0);
+  ASSERT_NE(pets, nullptr);
+  ASSERT_EQ(pets->num_ints, 1);
+  EXPECT_EQ(pets->ints[0], 1);
+  EXPECT_NE(loc, nullptr);
+  // The open workstation's locator, never initialized, is in that state.
+  Pop_mode mode{};
+  Pecho_switch echo{};
+  Pint view = -1, pet = 0;
+  Ppoint3 initial{};
+  Plimit3 stateVolume{};
+  Ploc_data3* stateData = nullptr;
+  pinq_loc_st3(1, 1, PINQ_SET, states, &error, &mode, &echo, &view, &initial, &pet, &stateVolume, &stateData);
+  ASSERT_EQ(error, 0);
+  EXPECT_EQ(position.x, initial.x);
+  EXPECT_EQ(position.y, initial.y);
+  EXPECT_EQ(position.z, initial.z);
+  EXPECT_EQ(volume.x_max, stateVolume.x_max);
+  EXPECT_EQ(volume.z_max, stateVolume.z_max);
+  EXPECT_EQ(pet, pets->ints[0]);
+
+  Pint maxBuffer = 0;
+  Pstroke_data3* stroke = nullptr;
+  pinq_def_stroke_data3(PHIGS_WS_TYPE_OFFSCREEN, 1, store, &error, &maxBuffer, &pets, &volume, &stroke);
+  ASSERT_EQ(error, 0);
+  ASSERT_NE(stroke, nullptr);
+  EXPECT_EQ(stroke->buffer_size, state(InputClass::Stroke).data.bufferSize);
+  EXPECT_EQ(stroke->init_pos, 1);
+  // The largest buffer is one INITIALIZE STROKE takes.
+  Pstroke_data3 big = *stroke;
+  big.buffer_size = maxBuffer;
+  const Ppoint_list3 none{0, nullptr};
+  const Plimit3 unit{0, 1, 0, 1, 0, 1};
+  pinit_stroke3(1, 1, 0, &none, 1, &unit, &big);
+  EXPECT_TRUE(reported.empty());
+  EXPECT_EQ(state(InputClass::Stroke).data.bufferSize, maxBuffer);
+
+  Pfloat value = -1;
+  Pval_data* val = nullptr;
+  Plimit area{};
+  pinq_def_val_data(PHIGS_WS_TYPE_OFFSCREEN, 1, store, &error, &value, &pets, &area, &val);
+  ASSERT_EQ(error, 0);
+  EXPECT_EQ(value, static_cast<Pfloat>(std::get<double>(state(InputClass::Valuator).initial)));
+  EXPECT_EQ(val->low, 0.0f);
+  EXPECT_EQ(val->high, 1.0f);
+
+  Pint maxChoices = 0;
+  Pchoice_data3* choice = nullptr;
+  pinq_def_choice_data3(PHIGS_WS_TYPE_OFFSCREEN, 1, store, &error, &maxChoices, &pets, &volume, &choice);
+  ASSERT_EQ(error, 0);
+  pinit_choice3(1, 1, PIN_STATUS_OK, maxChoices, 1, &unit, choice);
+  EXPECT_TRUE(reported.empty());
+  pinit_choice3(1, 1, PIN_STATUS_OK, maxChoices + 1, 1, &unit, choice);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 261);  // one more alternative than the device has
+  reported.clear();
+
+  Ppick_data* pick = nullptr;
+  pinq_def_pick_data(PHIGS_WS_TYPE_OFFSCREEN, 1, store, &error, &pets, &area, &pick);
+  EXPECT_EQ(error, 0);
+  Pstring_data3* string = nullptr;
+  pinq_def_string_data3(PHIGS_WS_TYPE_OFFSCREEN, 1, store, &error, &maxBuffer, &pets, &volume, &string);
+  ASSERT_EQ(error, 0);
+  EXPECT_EQ(string->buffer_size, state(InputClass::String).data.bufferSize);
+
+  // The errors: a device the type does not have, a type without input, a type that does not
+  // exist, a store pcreate_store did not make; none calls the handler.
+  pinq_def_loc_data3(PHIGS_WS_TYPE_OFFSCREEN, 2, store, &error, &position, &pets, &volume, &loc);
+  EXPECT_EQ(error, 250);
+  pinq_def_loc_data3(PHIGS_WS_TYPE_TRACE, 1, store, &error, &position, &pets, &volume, &loc);
+  EXPECT_EQ(error, 61);
+  pinq_def_loc_data3(4242, 1, store, &error, &position, &pets, &volume, &loc);
+  EXPECT_EQ(error, 52);
+  pinq_def_loc_data3(PHIGS_WS_TYPE_OFFSCREEN, 1, nullptr, &error, &position, &pets, &volume, &loc);
+  EXPECT_EQ(error, 2203);
+  EXPECT_TRUE(reported.empty());
+  pdel_store(store);
+  pdel_store(states);
+}
+
 #endif // PHIGS_C_WITH_VTK

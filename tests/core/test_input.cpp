@@ -25,7 +25,6 @@ using A = OperatorAction;
 class InputWorkstation : public Workstation {
  public:
   explicit InputWorkstation(WorkstationId id) : Workstation(id, "input") {}
-  std::array<int, 6> inputDeviceCounts() const override { return {2, 1, 1, 1, 1, 1}; }
   std::array<double, 2> displaySurfaceSize() const override { return {200, 100}; }
   bool hasPickDevice() const override { return true; }
   std::optional<PickPath> pick(const Phigs&, double x, double) override {
@@ -47,11 +46,14 @@ struct Session {
   InputWorkstation* ws = nullptr;
   Session() {
     ph.setErrorHandler([this](ErrorCode c, std::string_view f) { errors.emplace_back(c, std::string(f)); });
+    WorkstationDescription input;
+    input.category = WorkstationCategory::Outin;
+    input.inputDevices = {2, 1, 1, 1, 1, 1};
     ph.registerWorkstationType("input", [this](WorkstationId id, const std::string&) {
       auto w = std::make_unique<InputWorkstation>(id);
       if (id == WS) ws = w.get();
       return w;
-    });
+    }, input);
     ph.registerWorkstationType("output", [](WorkstationId id, const std::string&) {
       return std::make_unique<Workstation>(id, "output");
     });

@@ -1416,3 +1416,82 @@ TEST(PatternTable, InvalidIndexDimensionsOrColourIndexIsIgnoredWithItsIsoNumber)
   EXPECT_EQ(static_cast<int>(ErrorCode::PatternIndexInvalid), 112);
   EXPECT_EQ(static_cast<int>(ErrorCode::PatternDimensionsInvalid), 116);
 }
+
+// ---- Display update state
+
+namespace {
+VisualState visualState(const Phigs& ph) { return ph.inquireDisplayUpdateState(WS).value.visualState; }
+} // namespace
+
+TEST(DisplayUpdateState, SetDisplayUpdateStateKeepsBothModes) {
+  Session s;
+  ASSERT_EQ(s.ph.openWorkstation(WS, "test"), ErrorCode::None);
+  const DisplayUpdateState initial = s.ph.inquireDisplayUpdateState(WS).value;
+  EXPECT_EQ(initial.deferral, DeferralMode::Asap);  // the description's defaults
+  EXPECT_EQ(initial.modification, ModificationMode::Uqum);
+  EXPECT_TRUE(initial.displaySurfaceEmpty);  // this device draws nothing
+  EXPECT_EQ(initial.visualState, VisualState::Correct);
+  ASSERT_EQ(s.ph.setDisplayUpdateState(WS, DeferralMode::Bnil, ModificationMode::Nive), ErrorCode::None);
+  const DisplayUpdateState set = s.ph.inquireDisplayUpdateState(WS).value;
+  EXPECT_EQ(set.deferral, DeferralMode::Bnil);
+  EXPECT_EQ(set.modification, ModificationMode::Nive);
+  s.expectIgnored([&] { return s.ph.setDisplayUpdateState(WS, DeferralMode::Asap, static_cast<ModificationMode>(3)); },
+                  ErrorCode::EnumerationOutOfRange, "SET DISPLAY UPDATE STATE");
+  s.expectIgnored([&] { return s.ph.setDisplayUpdateState(WS, static_cast<DeferralMode>(5)); },
+                  ErrorCode::EnumerationOutOfRange, "SET DISPLAY UPDATE STATE");
+  EXPECT_EQ(s.ph.inquireDisplayUpdateState(WS).value, set);  // the ignored calls changed nothing
+  EXPECT_EQ(s.ph.inquireDisplayUpdateState(WorkstationId{9}).error, ErrorCode::WorkstationNotOpen);
+}
+
+TEST(DisplayUpdateState, AHeldBackChangeIsDeferredUntilUpdateOrRedraw) {
+  Session s;
+  ASSERT_EQ(s.ph.openWorkstation(WS, "test"), ErrorCode::None);
+  s.ph.openStructure(S(1));
+  s.ph.executeStructure(S(2));
+  s.ph.closeStructure();
+  s.ph.openStructure(S(3));  // not part of any posted network
+  s.ph.label(1);
+  s.ph.closeStructure();
+  EXPECT_EQ(visualState(s.ph), VisualState::Correct);  // nothing posted: no picture changed
+
+  s.ph.postStructure(WS, S(1), 0.5);
+  EXPECT_EQ(visualState(s.ph), VisualState::Deferred);
+  s.ph.updateWorkstation(WS);
+  EXPECT_EQ(visualState(s.ph), VisualState::Correct);
+
+  s.ph.openStructure(S(3));
+  s.ph.label(2);  // an edit outside the posted network
+  s.ph.closeStructure();
+  EXPECT_EQ(visualState(s.ph), VisualState::Correct);
+  s.ph.openStructure(S(2));
+  s.ph.label(3);  // an edit of a structure the posted one executes
+  s.ph.closeStructure();
+  EXPECT_EQ(visualState(s.ph), VisualState::Deferred);
+  s.ph.redrawAllStructures(WS);
+  EXPECT_EQ(visualState(s.ph), VisualState::Correct);
+
+  s.ph.setColourRepresentation(WS, 2, {0.5, 0.5, 0.5});
+  EXPECT_EQ(visualState(s.ph), VisualState::Deferred);
+  s.ph.updateWorkstation(WS);
+  s.ph.setWorkstationWindow(WS, {0, 0.5, 0, 0.5});
+  EXPECT_EQ(visualState(s.ph), VisualState::Deferred);
+  s.ph.updateWorkstation(WS);
+  s.ph.openStructure(S(2));
+  s.ph.setLocalTransformation3(Matrix4{1.0}, ComposeType::Replace);
+  s.ph.setEditMode(EditMode::Replace);
+  s.ph.setLocalTransformation3(Matrix4{2.0}, ComposeType::Replace);  // a transformation replaced
+  s.ph.setEditMode(EditMode::Insert);
+  s.ph.closeStructure();
+  s.ph.updateWorkstation(WS);
+  EXPECT_EQ(visualState(s.ph), VisualState::Correct);
+  s.ph.openStructure(S(2));
+  s.ph.setEditMode(EditMode::Replace);
+  s.ph.setLocalTransformation3(Matrix4{3.0}, ComposeType::Replace);
+  s.ph.closeStructure();
+  EXPECT_EQ(visualState(s.ph), VisualState::Deferred);
+  s.ph.updateWorkstation(WS);
+  s.ph.unpostStructure(WS, S(1));
+  EXPECT_EQ(visualState(s.ph), VisualState::Deferred);
+  s.ph.updateWorkstation(WS);
+  EXPECT_EQ(visualState(s.ph), VisualState::Correct);
+}

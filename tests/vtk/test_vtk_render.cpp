@@ -1039,6 +1039,69 @@ TEST(VtkOffscreen, BackgroundOptionPredefinesIndexZeroAndAContrastingForeground)
   EXPECT_EQ(d.show().at(10, 10), (Rgb{51, 51, 102}));
 }
 
+TEST(VtkOffscreen, TheDescriptionTableIsWhatTheWorkstationDraws) {
+  Options options;
+  options.width = 320;
+  options.height = 200;
+  options.background = Colour{0.2, 0.2, 0.4};
+  Session s(options);
+  for (const char* type : {offscreenType, windowType}) {
+    EXPECT_EQ(s.phigs.inquireWorkstationCategory(type).value, WorkstationCategory::Outin);
+    EXPECT_EQ(s.phigs.inquireWorkstationClassification(type).value, WorkstationClassification::Raster);
+  }
+  const DisplaySpaceSize size = s.phigs.inquireDisplaySpaceSize3(offscreenType).value;
+  EXPECT_EQ(size.rasterUnits[0], 320);
+  EXPECT_EQ(size.rasterUnits[1], 200);
+  ASSERT_EQ(s.phigs.openWorkstation(W1, offscreenType, ""), ErrorCode::None);
+  VtkWorkstation& ws = s.ws();
+  const Image image = s.show();
+  EXPECT_EQ(image.width, size.rasterUnits[0]);
+  EXPECT_EQ(image.height, size.rasterUnits[1]);
+  // The device coordinates are the surface normalised: a viewport past 1 is outside it.
+  const auto dc = size.deviceCoordinates;
+  EXPECT_EQ(s.phigs.setWorkstationViewport3(W1, {0, dc[0], 0, dc[1], 0, dc[2]}), ErrorCode::None);
+  EXPECT_EQ(s.phigs.setWorkstationViewport3(W1, {0, dc[0] * 1.01, 0, dc[1], 0, dc[2]}),
+            ErrorCode::WorkstationViewportOutsideDisplay);
+  // Colour 0 (the background every pixel shows) and 1 are the predefined ones.
+  const Colour background = s.phigs.inquirePredefinedColourRepresentation(offscreenType, 0).value;
+  EXPECT_EQ(background, *options.background);
+  EXPECT_EQ(image.at(10, 10), (Rgb{51, 51, 102}));
+  EXPECT_EQ(s.phigs.inquireColourRepresentation(W1, 1).value,
+            s.phigs.inquirePredefinedColourRepresentation(offscreenType, 1).value);
+  // The input devices are the workstation's, and OUTIN means it can pick.
+  const auto devices = s.phigs.inquireNumberOfAvailableLogicalInputDevices(offscreenType).value;
+  EXPECT_EQ(ws.inputDeviceCounts(), devices);
+  EXPECT_EQ(devices, (std::array<int, 6>{1, 1, 1, 1, 1, 1}));
+  EXPECT_TRUE(ws.hasPickDevice());
+  EXPECT_EQ(s.phigs.inquireInputDeviceState(W1, InputClass::Pick, 2).error, ErrorCode::InputDeviceNotAvailable);
+}
+
+TEST(VtkOffscreen, TheDisplayUpdateStateSaysWhatTheNextUpdateWillShow) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) { solidSquare(ph, 2, 0.2, 0.2, 0.8, 0.8); });
+  s.phigs.updateWorkstation(W1);
+  EXPECT_TRUE(s.phigs.inquireDisplayUpdateState(W1).value.displaySurfaceEmpty);  // nothing posted
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  EXPECT_EQ(s.phigs.inquireDisplayUpdateState(W1).value.visualState, VisualState::Deferred);
+  Image image = s.show();
+  EXPECT_EQ(at(image, 0.5, 0.5), red);
+  DisplayUpdateState state = s.phigs.inquireDisplayUpdateState(W1).value;
+  EXPECT_EQ(state.visualState, VisualState::Correct);
+  EXPECT_FALSE(state.displaySurfaceEmpty);
+  // A change waits for the next frame the device draws (UPDATE, or a frame it draws by itself:
+  // capture renders what is pending, as a window's event loop does).
+  s.phigs.setColourRepresentation(W1, 2, {0, 0, 1});
+  EXPECT_EQ(s.phigs.inquireDisplayUpdateState(W1).value.visualState, VisualState::Deferred);
+  EXPECT_EQ(at(s.ws().capture(), 0.5, 0.5), blue);
+  EXPECT_EQ(s.phigs.inquireDisplayUpdateState(W1).value.visualState, VisualState::Correct);
+  s.phigs.setColourRepresentation(W1, 2, {0, 1, 0});
+  EXPECT_EQ(s.phigs.inquireDisplayUpdateState(W1).value.visualState, VisualState::Deferred);
+  image = s.show();
+  EXPECT_EQ(at(image, 0.5, 0.5), green);
+  EXPECT_EQ(s.phigs.inquireDisplayUpdateState(W1).value.visualState, VisualState::Correct);
+}
+
 namespace {
 
 

@@ -729,6 +729,37 @@ const char* workstationTypeName(int wsType) noexcept {
   }
 }
 
+Pview_rep3 toCView(const ViewRepresentation3& view) {
+  Pview_rep3 out{};
+  fromMatrix4(view.orientation, out.ori_matrix);
+  fromMatrix4(view.mapping, out.map_matrix);
+  out.clip_limit = toC(view.clipLimits);
+  out.xy_clip = view.xyClip ? PIND_CLIP : PIND_NO_CLIP;
+  out.back_clip = view.backClip ? PIND_CLIP : PIND_NO_CLIP;
+  out.front_clip = view.frontClip ? PIND_CLIP : PIND_NO_CLIP;
+  return out;
+}
+
+Ppat_rep* copyPattern(Store& store, const PatternRepresentation& pattern) {
+  store.reset();
+  auto* rep = store.array<Ppat_rep>(1);
+  rep->dims = {pattern.dx, pattern.dy};
+  rep->colr_array = store.array<Pint>(pattern.colours.size());
+  std::copy(pattern.colours.begin(), pattern.colours.end(), rep->colr_array);
+  return rep;
+}
+
+std::vector<Pint> workstationTypeValues() {
+  std::vector<Pint> values;
+  for (Pint type : {PHIGS_WS_TYPE_WINDOW, PHIGS_WS_TYPE_OFFSCREEN, PHIGS_WS_TYPE_TRACE})
+    if (*workstationTypeName(type)) values.push_back(type);
+  return values;
+}
+
+ErrorCode copyIntegerList(const std::vector<int>& all, Pint capacity, Pint start, Pint_list* list, Pint* total) {
+  return copyIntList(all, capacity, start, list, total);
+}
+
 void runFunction(int function, const std::function<void(Phigs&)>& body) { edit(function, body); }
 
 void runInquiry(int* errorInd, const std::function<ErrorCode(Phigs&)>& body) {
@@ -911,8 +942,7 @@ void pupd_ws(Pint ws_id, Pregen_flag regen_flag) {
 
 void pset_disp_upd_st(Pint ws_id, Pdefer_mode def_mode, Pmod_mode mod_mode) {
   call(Pfn_set_disp_upd_st, [&](Phigs& ph) {
-    if (mod_mode < PMODE_NIVE || mod_mode > PMODE_UQUM) return report(ErrorCode::EnumerationOutOfRange);
-    ph.setDisplayUpdateState(wid(ws_id), static_cast<DeferralMode>(def_mode));
+    ph.setDisplayUpdateState(wid(ws_id), static_cast<DeferralMode>(def_mode), static_cast<ModificationMode>(mod_mode));
   });
 }
 
@@ -1637,17 +1667,23 @@ void pinq_view_rep(Pint ws_id, Pint view_ind, Pint* error_ind, Pupd_st* upd_st, 
     const Workstation* ws = ph.workstation(wid(ws_id));
     if (view_ind < 0) return ErrorCode::ViewIndexInvalid;
     if (view_ind != 0 && !ws->viewTable().contains(view_ind)) return ErrorCode::RepresentationNotDefined;
-    const ViewRepresentation3& view = ws->view(view_ind);
-    for (Pview_rep3* out : {cur_view_rep, req_view_rep}) {
-      if (!out) continue;
-      fromMatrix4(view.orientation, out->ori_matrix);
-      fromMatrix4(view.mapping, out->map_matrix);
-      out->clip_limit = toC(view.clipLimits);
-      out->xy_clip = view.xyClip ? PIND_CLIP : PIND_NO_CLIP;
-      out->back_clip = view.backClip ? PIND_CLIP : PIND_NO_CLIP;
-      out->front_clip = view.frontClip ? PIND_CLIP : PIND_NO_CLIP;
-    }
+    const Pview_rep3 view = toCView(ws->view(view_ind));
+    for (Pview_rep3* out : {cur_view_rep, req_view_rep})
+      if (out) *out = view;
     if (upd_st) *upd_st = PUPD_NOT_PEND;
+    return ErrorCode::None;
+  });
+}
+
+void pinq_disp_upd_st(Pint ws_id, Pint* error_ind, Pdefer_mode* def_mode, Pmod_mode* mod_mode,
+                      Pdisp_surf_empty* disp_surf_empty, Pvisual_st* vis_rep) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    const Inquiry<DisplayUpdateState> r = ph.inquireDisplayUpdateState(wid(ws_id));
+    if (!r) return r.error;
+    if (def_mode) *def_mode = static_cast<Pdefer_mode>(r.value.deferral);
+    if (mod_mode) *mod_mode = static_cast<Pmod_mode>(r.value.modification);
+    if (disp_surf_empty) *disp_surf_empty = r.value.displaySurfaceEmpty ? PSURF_EMPTY : PSURF_NOT_EMPTY;
+    if (vis_rep) *vis_rep = static_cast<Pvisual_st>(r.value.visualState);
     return ErrorCode::None;
   });
 }
@@ -1661,11 +1697,7 @@ void pinq_pat_rep(Pint ws_id, Pint pat_ind, Pinq_type type, Pstore store, Pint* 
     if (!r) return r.error;
     if (type == PINQ_SET && !ph.workstation(wid(ws_id))->patternTable().contains(pat_ind))
       return ErrorCode::RepresentationNotDefined;
-    s->reset();
-    auto* rep = s->array<Ppat_rep>(1);
-    rep->dims = {r.value.dx, r.value.dy};
-    rep->colr_array = s->array<Pint>(r.value.colours.size());
-    std::copy(r.value.colours.begin(), r.value.colours.end(), rep->colr_array);
+    Ppat_rep* rep = copyPattern(*s, r.value);
     if (pat_rep) *pat_rep = rep;
     return ErrorCode::None;
   });

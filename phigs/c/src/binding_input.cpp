@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstring>
+#include <limits>
 #include <string>
 
 using namespace phigs;
@@ -202,6 +203,35 @@ void putRecord(Store& s, Record** out) {
   if (out) *out = record;
 }
 
+/// The stroke data record: the buffer size kept; the operator's positions are added after the
+/// `points` initial points (editing position: their number + 1), each one (intervals 0).
+template <class Record>
+void putStrokeRecord(Store& s, const InputDataRecord& data, Pint points, Record** out) {
+  Record* record = s.array<Record>(1);
+  *record = {};
+  record->buffer_size = data.bufferSize;
+  record->init_pos = points + 1;
+  if (out) *out = record;
+}
+template <class Record>
+void putValuatorRecord(Store& s, const InputDataRecord& data, Record** out) {
+  Record* record = s.array<Record>(1);
+  *record = {};
+  record->low = static_cast<Pfloat>(data.low);
+  record->high = static_cast<Pfloat>(data.high);
+  if (out) *out = record;
+}
+/// The string data record: the buffer size kept; the operator's text replaces the initial
+/// string (editing position 1).
+template <class Record>
+void putStringRecord(Store& s, const InputDataRecord& data, Record** out) {
+  Record* record = s.array<Record>(1);
+  *record = {};
+  record->buffer_size = data.bufferSize;
+  record->init_pos = 1;
+  if (out) *out = record;
+}
+
 template <class Point, class Volume, class Record>
 void locatorState(Pint ws_id, Pint loc_num, Pinq_type type, Pstore store, Pint* error_ind, StateOut<Volume> out,
                   Pint* init_view_ind, Point* init_loc_pos, Record** loc_data) {
@@ -214,8 +244,6 @@ void locatorState(Pint ws_id, Pint loc_num, Pinq_type type, Pstore store, Pint* 
                      });
 }
 
-/// The stroke data record: the buffer size kept; the operator's positions are added after the
-/// initial points (editing position: their number + 1), each one (intervals 0).
 template <class List, class Point, class Volume, class Record>
 void strokeState(Pint ws_id, Pint stroke_num, Pinq_type type, Pstore store, Pint* error_ind, StateOut<Volume> out,
                  Pint* init_view_ind, List** init_stroke, Record** stroke_data) {
@@ -228,11 +256,7 @@ void strokeState(Pint ws_id, Pint stroke_num, Pinq_type type, Pstore store, Pint
                        list->points = s.array<Point>(m.points.size());
                        for (std::size_t i = 0; i < m.points.size(); ++i) put(&list->points[i], m.points[i]);
                        if (init_stroke) *init_stroke = list;
-                       Record* record = s.array<Record>(1);
-                       *record = {};
-                       record->buffer_size = st.data.bufferSize;
-                       record->init_pos = list->num_points + 1;
-                       if (stroke_data) *stroke_data = record;
+                       putStrokeRecord(s, st.data, list->num_points, stroke_data);
                      });
 }
 
@@ -242,11 +266,7 @@ void valuatorState(Pint ws_id, Pint val_num, Pstore store, Pint* error_ind, Stat
   inquireDeviceState(ws_id, InputClass::Valuator, val_num, PINQ_SET, store, error_ind, out,
                      [&](Phigs&, const InputDeviceState& st, Store& s) {
                        if (init_value) *init_value = static_cast<Pfloat>(std::get<double>(st.initial));
-                       Record* record = s.array<Record>(1);
-                       *record = {};
-                       record->low = static_cast<Pfloat>(st.data.low);
-                       record->high = static_cast<Pfloat>(st.data.high);
-                       if (val_data) *val_data = record;
+                       putValuatorRecord(s, st.data, val_data);
                      });
 }
 
@@ -282,8 +302,6 @@ void pickState(Pint ws_id, Pint pick_num, Pinq_type type, Pstore store, Pint* er
                      });
 }
 
-/// The string data record: the buffer size kept; the operator's text replaces the initial
-/// string (editing position 1).
 template <class Volume, class Record>
 void stringState(Pint ws_id, Pint string_num, Pstore store, Pint* error_ind, StateOut<Volume> out, char** init_string,
                  Record** string_data) {
@@ -293,11 +311,85 @@ void stringState(Pint ws_id, Pint string_num, Pstore store, Pint* error_ind, Sta
                        char* copy = s.array<char>(text.size() + 1);
                        putString(text, copy);
                        if (init_string) *init_string = copy;
-                       Record* record = s.array<Record>(1);
-                       *record = {};
-                       record->buffer_size = st.data.bufferSize;
-                       record->init_pos = 1;
-                       if (string_data) *string_data = record;
+                       putStringRecord(s, st.data, string_data);
+                     });
+}
+/// The largest buffer INITIALIZE STROKE and STRING accept (only one below 1 is 260).
+constexpr Pint maxBufferSize = std::numeric_limits<Pint>::max();
+
+/// Every INQUIRE DEFAULT ... DEVICE DATA: the store (2203), the type (52, 61) and the device
+/// (250); then the prompt/echo types and the echo volume into the store (reset first), and
+/// `fill` the class's values from the state a device starts in.
+template <class Volume, class Fill>
+void inquireDefaultData(Pint ws_type, InputClass c, Pint device, Pstore store, Pint* error_ind, Pint_list** pets,
+                        Volume* echo_volume, Fill fill) {
+  runInquiry(error_ind, [&](Phigs& ph) {
+    Store* s = liveStore(store);
+    if (!s) return static_cast<ErrorCode>(2203);
+    const Inquiry<DefaultDeviceData> r = ph.inquireDefaultDeviceData(workstationTypeName(ws_type), c, device);
+    if (!r) return r.error;
+    s->reset();
+    auto* list = s->array<Pint_list>(1);
+    list->num_ints = static_cast<Pint>(r.value.promptEchoTypes.size());
+    list->ints = s->array<Pint>(r.value.promptEchoTypes.size());
+    std::copy(r.value.promptEchoTypes.begin(), r.value.promptEchoTypes.end(), list->ints);
+    if (pets) *pets = list;
+    if (echo_volume) put(echo_volume, r.value.echoVolume);
+    fill(r.value, *s);
+    return ErrorCode::None;
+  });
+}
+
+template <class Point, class Volume, class Record>
+void defaultLocator(Pint ws_type, Pint device, Pstore store, Pint* error_ind, Point* position, Pint_list** pets,
+                    Volume* echo_volume, Record** data) {
+  inquireDefaultData(ws_type, InputClass::Locator, device, store, error_ind, pets, echo_volume,
+                     [&](const DefaultDeviceData& d, Store& s) {
+                       if (position) put(position, std::get<LocatorMeasure>(d.initial).position);
+                       putRecord(s, data);
+                     });
+}
+template <class Volume, class Record>
+void defaultStroke(Pint ws_type, Pint device, Pstore store, Pint* error_ind, Pint* max_buffer, Pint_list** pets,
+                   Volume* echo_volume, Record** data) {
+  inquireDefaultData(ws_type, InputClass::Stroke, device, store, error_ind, pets, echo_volume,
+                     [&](const DefaultDeviceData& d, Store& s) {
+                       if (max_buffer) *max_buffer = maxBufferSize;
+                       const auto points = std::get<StrokeMeasure>(d.initial).points.size();
+                       putStrokeRecord(s, d.data, static_cast<Pint>(points), data);
+                     });
+}
+template <class Volume, class Record>
+void defaultValuator(Pint ws_type, Pint device, Pstore store, Pint* error_ind, Pfloat* value, Pint_list** pets,
+                     Volume* echo_volume, Record** data) {
+  inquireDefaultData(ws_type, InputClass::Valuator, device, store, error_ind, pets, echo_volume,
+                     [&](const DefaultDeviceData& d, Store& s) {
+                       if (value) *value = static_cast<Pfloat>(std::get<double>(d.initial));
+                       putValuatorRecord(s, d.data, data);
+                     });
+}
+template <class Volume, class Record>
+void defaultChoice(Pint ws_type, Pint device, Pstore store, Pint* error_ind, Pint* max_choices, Pint_list** pets,
+                   Volume* echo_volume, Record** data) {
+  inquireDefaultData(ws_type, InputClass::Choice, device, store, error_ind, pets, echo_volume,
+                     [&](const DefaultDeviceData&, Store& s) {
+                       if (max_choices) *max_choices = Phigs::choiceAlternatives;
+                       putRecord(s, data);
+                     });
+}
+template <class Volume, class Record>
+void defaultPick(Pint ws_type, Pint device, Pstore store, Pint* error_ind, Pint_list** pets, Volume* echo_volume,
+                 Record** data) {
+  inquireDefaultData(ws_type, InputClass::Pick, device, store, error_ind, pets, echo_volume,
+                     [&](const DefaultDeviceData&, Store& s) { putRecord(s, data); });
+}
+template <class Volume, class Record>
+void defaultString(Pint ws_type, Pint device, Pstore store, Pint* error_ind, Pint* max_buffer, Pint_list** pets,
+                   Volume* echo_volume, Record** data) {
+  inquireDefaultData(ws_type, InputClass::String, device, store, error_ind, pets, echo_volume,
+                     [&](const DefaultDeviceData& d, Store& s) {
+                       if (max_buffer) *max_buffer = maxBufferSize;
+                       putStringRecord(s, d.data, data);
                      });
 }
 } // namespace
@@ -703,6 +795,57 @@ void pinq_string_st(Pint ws_id, Pint string_num, Pstore store, Pint* error_ind, 
                     Pstring_data** string_data) {
   stringState(ws_id, string_num, store, error_ind, StateOut<Plimit>{op_mode, echo_switch, prompt_echo, echo_area},
               init_string, string_data);
+}
+
+// ---- INQUIRE DEFAULT ... DEVICE DATA
+
+void pinq_def_loc_data3(Pint ws_type, Pint loc_num, Pstore store, Pint* error_ind, Ppoint3* loc_pos, Pint_list** pets,
+                        Plimit3* echo_vol, Ploc_data3** loc_data) {
+  defaultLocator(ws_type, loc_num, store, error_ind, loc_pos, pets, echo_vol, loc_data);
+}
+void pinq_def_loc_data(Pint ws_type, Pint loc_num, Pstore store, Pint* error_ind, Ppoint* loc_pos, Pint_list** pets,
+                       Plimit* echo_area, Ploc_data** loc_data) {
+  defaultLocator(ws_type, loc_num, store, error_ind, loc_pos, pets, echo_area, loc_data);
+}
+void pinq_def_stroke_data3(Pint ws_type, Pint stroke_num, Pstore store, Pint* error_ind, Pint* max_buf_size,
+                           Pint_list** pets, Plimit3* echo_vol, Pstroke_data3** stroke_data) {
+  defaultStroke(ws_type, stroke_num, store, error_ind, max_buf_size, pets, echo_vol, stroke_data);
+}
+void pinq_def_stroke_data(Pint ws_type, Pint stroke_num, Pstore store, Pint* error_ind, Pint* max_buf_size,
+                          Pint_list** pets, Plimit* echo_area, Pstroke_data** stroke_data) {
+  defaultStroke(ws_type, stroke_num, store, error_ind, max_buf_size, pets, echo_area, stroke_data);
+}
+void pinq_def_val_data3(Pint ws_type, Pint val_num, Pstore store, Pint* error_ind, Pfloat* def_value, Pint_list** pets,
+                        Plimit3* echo_vol, Pval_data3** val_data) {
+  defaultValuator(ws_type, val_num, store, error_ind, def_value, pets, echo_vol, val_data);
+}
+void pinq_def_val_data(Pint ws_type, Pint val_num, Pstore store, Pint* error_ind, Pfloat* def_value, Pint_list** pets,
+                       Plimit* echo_area, Pval_data** val_data) {
+  defaultValuator(ws_type, val_num, store, error_ind, def_value, pets, echo_area, val_data);
+}
+void pinq_def_choice_data3(Pint ws_type, Pint choice_num, Pstore store, Pint* error_ind, Pint* max_choices,
+                           Pint_list** pets, Plimit3* echo_vol, Pchoice_data3** choice_data) {
+  defaultChoice(ws_type, choice_num, store, error_ind, max_choices, pets, echo_vol, choice_data);
+}
+void pinq_def_choice_data(Pint ws_type, Pint choice_num, Pstore store, Pint* error_ind, Pint* max_choices,
+                          Pint_list** pets, Plimit* echo_area, Pchoice_data** choice_data) {
+  defaultChoice(ws_type, choice_num, store, error_ind, max_choices, pets, echo_area, choice_data);
+}
+void pinq_def_pick_data3(Pint ws_type, Pint pick_num, Pstore store, Pint* error_ind, Pint_list** pets,
+                         Plimit3* echo_vol, Ppick_data3** pick_data) {
+  defaultPick(ws_type, pick_num, store, error_ind, pets, echo_vol, pick_data);
+}
+void pinq_def_pick_data(Pint ws_type, Pint pick_num, Pstore store, Pint* error_ind, Pint_list** pets,
+                        Plimit* echo_area, Ppick_data** pick_data) {
+  defaultPick(ws_type, pick_num, store, error_ind, pets, echo_area, pick_data);
+}
+void pinq_def_string_data3(Pint ws_type, Pint string_num, Pstore store, Pint* error_ind, Pint* max_buf_size,
+                           Pint_list** pets, Plimit3* echo_vol, Pstring_data3** string_data) {
+  defaultString(ws_type, string_num, store, error_ind, max_buf_size, pets, echo_vol, string_data);
+}
+void pinq_def_string_data(Pint ws_type, Pint string_num, Pstore store, Pint* error_ind, Pint* max_buf_size,
+                          Pint_list** pets, Plimit* echo_area, Pstring_data** string_data) {
+  defaultString(ws_type, string_num, store, error_ind, max_buf_size, pets, echo_area, string_data);
 }
 
 }  // extern "C"

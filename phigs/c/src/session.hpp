@@ -19,6 +19,18 @@ Phigs* session() noexcept;
 /// "vtk-offscreen", "c-trace"); empty for an unknown value.
 const char* workstationTypeName(int wsType) noexcept;
 
+struct Store;
+/// A view table entry as the binding gives it.
+Pview_rep3 toCView(const ViewRepresentation3& view);
+/// A pattern in `store` (reset first), as the binding gives it.
+Ppat_rep* copyPattern(Store& store, const PatternRepresentation& pattern);
+
+/// The binding's PHIGS_WS_TYPE_* values, ascending (those this build has).
+std::vector<Pint> workstationTypeValues();
+/// The binding's list convention for a Pint_list: from `start` as many of `all` as `capacity`
+/// holds; 2201 when start is outside a non-empty list.
+ErrorCode copyIntegerList(const std::vector<int>& all, Pint capacity, Pint start, Pint_list* list, Pint* total);
+
 /// For the binding's other files (binding_input.cpp): runs one non-inquiry function as every
 /// binding function runs (PHIGS open or error 2, exceptions and malformed arguments become
 /// errors, the errors go to the C handler with `function` after the body returned).

@@ -22,10 +22,13 @@ std::string_view errorText(ErrorCode code) noexcept {
     case ErrorCode::WorkstationNoOutput: return "Ignoring function, the specified workstation does not have output capability";
     case ErrorCode::WorkstationNotOutin: return "Ignoring function, the specified workstation is not of category OUTIN";
     case ErrorCode::WorkstationNotInput: return "Ignoring function, specified workstation is neither of category INPUT nor of category OUTIN";
+    case ErrorCode::WorkstationCategoryMO: return "Ignoring function, the specified workstation is of category MO";
     case ErrorCode::TooManyWorkstations: return "Ignoring function, opening this workstation would exceed the maximum number of simultaneously open workstations";
     case ErrorCode::WorkstationIdentifierInvalid: return "Ignoring function, the specified workstation identifier is invalid";
     case ErrorCode::BundleIndexInvalid: return "Ignoring function, the bundle index value is less than one";
     case ErrorCode::RepresentationNotDefined: return "Ignoring function, the specified representation has not been defined";
+    case ErrorCode::RepresentationNotPredefined: return "Ignoring function, the specified representation has not been predefined on this workstation";
+    case ErrorCode::TableFull: return "Ignoring function, setting this bundle table entry would exceed the maximum number of entries allowed in the workstation bundle table";
     case ErrorCode::LinetypeNotAvailable: return "Ignoring function, the specified linetype is not available on the specified workstation";
     case ErrorCode::MarkerTypeNotAvailable: return "Ignoring function, the specified marker type is not available on the specified workstation";
     case ErrorCode::PatternIndexInvalid: return "Ignoring function, the pattern index value is less than one";

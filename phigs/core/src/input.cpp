@@ -28,6 +28,15 @@ Measure defaultMeasure(InputClass c) {
   }
 }
 
+} // namespace
+
+InputDeviceState initialDeviceState(InputClass c) {
+  InputDeviceState state;
+  state.initial = defaultMeasure(c);
+  return state;
+}
+
+namespace {
 bool volumeInvalid(const Limit3& v) { return !(v.xmin < v.xmax && v.ymin < v.ymax && v.zmin <= v.zmax); }
 bool volumeOutsideDevice(const Limit3& v) {
   return v.xmin < 0 || v.xmax > 1 || v.ymin < 0 || v.ymax > 1 || v.zmin < 0 || v.zmax > 1;
@@ -101,7 +110,7 @@ InputDevices::InputDevices(WorkstationId ws, const std::array<int, 6>& counts) :
     counts_[static_cast<std::size_t>(c - 1)] = std::max(0, counts_[static_cast<std::size_t>(c - 1)]);
     for (int d = 1; d <= counts_[static_cast<std::size_t>(c - 1)]; ++d) {
       Device device;
-      device.state.initial = defaultMeasure(static_cast<InputClass>(c));
+      device.state = initialDeviceState(static_cast<InputClass>(c));
       device.current = device.state.initial;
       devices_.emplace(std::pair{c, d}, std::move(device));
     }
@@ -376,8 +385,8 @@ ErrorCode Phigs::initialize(WorkstationId wsId, InputClass c, int device, Measur
     default: break;
   }
   // Executed from here on; a prompt/echo type other than 1 is only a warning.
-  const bool petAvailable = promptEchoType == 1;
-  d.state.promptEchoType = 1;
+  const bool petAvailable = promptEchoType == availablePromptEchoType;
+  d.state.promptEchoType = availablePromptEchoType;
   d.state.echoVolume = echoVolume;
   d.state.initial = std::move(initial);
   d.state.data = data;

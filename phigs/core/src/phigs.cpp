@@ -5,6 +5,7 @@
 #include <iostream>
 #include <limits>
 #include <set>
+#include <stdexcept>
 #include <unordered_map>
 #include <unordered_set>
 
@@ -55,10 +56,22 @@ bool isTransformation(const Element& e) {
 } // namespace
 
 void Phigs::changed(StructureId id) {
-  for (auto& [wsId, ws] : workstations_) ws->structureChanged(id);
+  for (auto& [wsId, ws] : workstations_) {
+    // Whether `id` is part of a posted network is asked only when the visual state is.
+    if (!ws->posted_.empty()) ws->heldBackStructures_.insert(id);
+    ws->structureChanged(id);
+  }
 }
 
-void Phigs::postingsChanged(Workstation& ws) { ws.postingsChanged(); }
+void Phigs::postingsChanged(Workstation& ws) {
+  ws.heldBackChange_ = true;
+  ws.postingsChanged();
+}
+
+void Phigs::representationChanged(Workstation& ws) {
+  ws.heldBackChange_ = true;
+  ws.representationChanged();
+}
 
 int Phigs::findLabel(int label, int after) const {
   const auto& elements = store_.find(*open_)->elements();
@@ -367,7 +380,10 @@ ErrorCode Phigs::addElement(Element element) {
     changed(*open_);
     return ErrorCode::None;
   }
-  for (auto& [wsId, ws] : workstations_) ws->transformationReplaced(*open_);
+  for (auto& [wsId, ws] : workstations_) {
+    if (!ws->posted_.empty()) ws->heldBackStructures_.insert(*open_);
+    ws->transformationReplaced(*open_);
+  }
   return ErrorCode::None;
 }
 
@@ -575,8 +591,13 @@ Inquiry<SearchResult> Phigs::elementSearch(StructureId id, int start, SearchDire
 
 // ---------------------------------------------------------------- workstations
 
-void Phigs::registerWorkstationType(std::string type, WorkstationFactory factory) {
-  factories_[std::move(type)] = std::move(factory);
+void Phigs::registerWorkstationType(std::string type, WorkstationFactory factory, WorkstationDescription description) {
+  // The state list's realized colours, views and patterns fall back on these entries.
+  if (description.predefinedColours.size() < 2 || description.predefinedViews.empty() ||
+      description.predefinedPatterns.empty())
+    throw std::invalid_argument("workstation type " + type + ": the description must predefine colours 0 and 1, view 0 and pattern 1");
+  factories_[std::move(type)] =
+      WorkstationType{std::move(factory), std::make_shared<const WorkstationDescription>(std::move(description))};
 }
 
 std::vector<std::string> Phigs::workstationTypes() const {
@@ -622,11 +643,12 @@ ErrorCode Phigs::openWorkstation(WorkstationId id, const std::string& type,
     return report(ErrorCode::TooManyWorkstations, fn);
   std::unique_ptr<Workstation> ws;
   try {
-    ws = factory->second(id, connection);
+    ws = factory->second.factory(id, connection);
   } catch (const std::exception&) {
     ws.reset();
   }
   if (!ws) return report(ErrorCode::WorkstationCannotOpen, fn);
+  ws->describe(factory->second.description);
   workstations_.emplace(id, std::move(ws));
   return ErrorCode::None;
 }
@@ -669,6 +691,7 @@ ErrorCode Phigs::updateWorkstation(WorkstationId wsId) {
   Workstation* ws = nullptr;
   if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, "UPDATE WORKSTATION");
   ws->update(*this);
+  ws->pictureUpToDate();
   return ErrorCode::None;
 }
 
@@ -676,17 +699,39 @@ ErrorCode Phigs::redrawAllStructures(WorkstationId wsId) {
   Workstation* ws = nullptr;
   if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, "REDRAW ALL STRUCTURES");
   ws->redraw(*this);
+  ws->pictureUpToDate();
   return ErrorCode::None;
 }
 
-ErrorCode Phigs::setDisplayUpdateState(WorkstationId wsId, DeferralMode mode) {
+ErrorCode Phigs::setDisplayUpdateState(WorkstationId wsId, DeferralMode mode, ModificationMode modification) {
   constexpr std::string_view fn = "SET DISPLAY UPDATE STATE";
   Workstation* ws = nullptr;
   if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, fn);
-  const int v = static_cast<int>(mode);
-  if (v < 0 || v > 4) return report(ErrorCode::EnumerationOutOfRange, fn);
+  const int v = static_cast<int>(mode), m = static_cast<int>(modification);
+  if (v < 0 || v > 4 || m < 0 || m > 2) return report(ErrorCode::EnumerationOutOfRange, fn);
   ws->deferral_ = mode;
+  ws->modification_ = modification;
   return ErrorCode::None;
+}
+
+Inquiry<DisplayUpdateState> Phigs::inquireDisplayUpdateState(WorkstationId wsId) const {
+  Workstation* ws = nullptr;
+  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return {e, {}};
+  bool deferred = ws->heldBackChange_;
+  if (!deferred && !ws->heldBackStructures_.empty()) {
+    // An edit waits only if a posted network holds the edited structure.
+    std::unordered_set<StructureId> seen;
+    for (const PostedStructure& p : ws->posted_) {
+      for (StructureId s : store_.network(p.structure)) seen.insert(s);
+      if (std::any_of(ws->heldBackStructures_.begin(), ws->heldBackStructures_.end(),
+                      [&](StructureId s) { return seen.contains(s); })) {
+        deferred = true;
+        break;
+      }
+    }
+  }
+  return {ErrorCode::None, DisplayUpdateState{ws->deferral_, ws->modification_, ws->displaySurfaceEmpty(),
+                                              deferred ? VisualState::Deferred : VisualState::Correct}};
 }
 
 ErrorCode Phigs::setColourRepresentation(WorkstationId wsId, int index, const Colour& c) {
@@ -696,8 +741,11 @@ ErrorCode Phigs::setColourRepresentation(WorkstationId wsId, int index, const Co
   if (index < 0) return report(ErrorCode::ColourIndexInvalid, fn);
   auto inUnit = [](double v) { return v >= 0.0 && v <= 1.0; };
   if (!inUnit(c.red) || !inUnit(c.green) || !inUnit(c.blue)) return report(ErrorCode::ColourOutOfRange, fn);
+  if (!ws->colours_.contains(index) &&
+      static_cast<int>(ws->colours_.size()) >= ws->description().tableLengths.colours)
+    return report(ErrorCode::TableFull, fn);
   ws->colours_[index] = c;
-  ws->representationChanged();
+  representationChanged(*ws);
   return ErrorCode::None;
 }
 
@@ -711,8 +759,11 @@ ErrorCode Phigs::setPatternRepresentation(WorkstationId wsId, int index, const P
     return report(ErrorCode::PatternDimensionsInvalid, fn);
   for (int c : p.colours)
     if (c < 0) return report(ErrorCode::ColourIndexInvalid, fn);
+  if (!ws->patterns_.contains(index) &&
+      static_cast<int>(ws->patterns_.size()) >= ws->description().tableLengths.patterns)
+    return report(ErrorCode::TableFull, fn);
   ws->patterns_[index] = p;
-  ws->representationChanged();
+  representationChanged(*ws);
   return ErrorCode::None;
 }
 
@@ -737,12 +788,13 @@ ErrorCode Phigs::setView(WorkstationId wsId, int index, const ViewRepresentation
   Workstation* ws = nullptr;
   if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, fn);
   if (index < 1) return report(ErrorCode::ViewIndexNotSettable, fn);
-  if (index >= 64 && !ws->views_.contains(index)) return report(ErrorCode::ViewTableFull, fn);
+  if (!ws->views_.contains(index) && static_cast<int>(ws->views_.size()) >= ws->description().tableLengths.views)
+    return report(ErrorCode::ViewTableFull, fn);
   if (!validLimits(v.clipLimits)) return report(ErrorCode::ViewClippingLimitsInvalid, fn);
   if (!withinUnitCube(v.clipLimits)) return report(ErrorCode::ViewClippingLimitsOutsideNpc, fn);
   if (!isFinite(v.orientation) || !isFinite(v.mapping)) return report(ErrorCode::ValueNotFinite, fn);
   ws->views_[index] = v;
-  ws->representationChanged();
+  representationChanged(*ws);
   return ErrorCode::None;
 }
 
@@ -789,7 +841,7 @@ ErrorCode Phigs::setLimits(WorkstationId wsId, const Limit3& limits, Limit3 Work
   if (!validLimits(limits)) return report(invalid, fn);
   if (!withinUnitCube(limits)) return report(outside, fn);
   ws->*member = limits;
-  ws->representationChanged();
+  representationChanged(*ws);
   return ErrorCode::None;
 }
 
@@ -797,7 +849,7 @@ ErrorCode Phigs::setInvisibilityFilter(WorkstationId wsId, const Filter& f) {
   Workstation* ws = nullptr;
   if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, "SET INVISIBILITY FILTER");
   ws->invisibility_ = f;
-  ws->representationChanged();
+  representationChanged(*ws);
   return ErrorCode::None;
 }
 
@@ -805,7 +857,7 @@ ErrorCode Phigs::setHighlightingFilter(WorkstationId wsId, const Filter& f) {
   Workstation* ws = nullptr;
   if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, "SET HIGHLIGHTING FILTER");
   ws->highlighting_ = f;
-  ws->representationChanged();
+  representationChanged(*ws);
   return ErrorCode::None;
 }
 

@@ -1,5 +1,6 @@
 #include <phigs/input.hpp>
 #include <phigs/workstation.hpp>
+#include <phigs/workstation_description.hpp>
 
 #include <cmath>
 #include <iterator>
@@ -59,10 +60,52 @@ double contrastRatio(const Colour& a, const Colour& b) noexcept {
   return la > lb ? la / lb : lb / la;
 }
 
-void Workstation::predefineBackground(const Colour& background) {
-  colours_[0] = background;
+namespace {
+const std::shared_ptr<const WorkstationDescription>& coreDescription() {
+  static const auto description = std::make_shared<const WorkstationDescription>();
+  return description;
+}
+} // namespace
+
+const WorkstationDescription& Workstation::description() const noexcept {
+  return description_ ? *description_ : *coreDescription();
+}
+
+std::array<int, 6> Workstation::inputDeviceCounts() const { return description().inputDevices; }
+
+void Workstation::pictureUpToDate() noexcept {
+  heldBackStructures_.clear();
+  heldBackChange_ = false;
+}
+
+void Workstation::describe(std::shared_ptr<const WorkstationDescription> description) {
+  description_ = std::move(description);
+  const WorkstationDescription& d = *description_;
+  colours_.clear();
+  for (std::size_t i = 0; i < d.predefinedColours.size(); ++i)
+    colours_.emplace_hint(colours_.end(), static_cast<int>(i), d.predefinedColours[i]);
+  views_.clear();
+  for (std::size_t i = 0; i < d.predefinedViews.size(); ++i) views_.emplace(static_cast<int>(i), d.predefinedViews[i]);
+  patterns_.clear();
+  for (std::size_t i = 0; i < d.predefinedPatterns.size(); ++i)
+    patterns_.emplace(static_cast<int>(i) + 1, d.predefinedPatterns[i]);
+  deferral_ = d.defaultDeferral;
+  modification_ = d.defaultModification;
+}
+
+std::vector<Colour> WorkstationDescription::predefinedColourTable() {
+  std::vector<Colour> table;
+  table.reserve(predefinedColourCount);
+  for (int i = 0; i < predefinedColourCount; ++i) table.push_back(predefinedColour(i));
+  return table;
+}
+
+void predefineBackground(WorkstationDescription& description, const Colour& background) {
+  auto& table = description.predefinedColours;
+  if (table.size() < 2) table.resize(2);
+  table[0] = background;
   const Colour black{0, 0, 0}, white{1, 1, 1};
-  colours_[1] = contrastRatio(background, black) >= contrastRatio(background, white) ? black : white;
+  table[1] = contrastRatio(background, black) >= contrastRatio(background, white) ? black : white;
 }
 
 const PostedStructure* PostingList::find(StructureId id) const noexcept {

@@ -617,6 +617,7 @@ struct VtkWorkstation::Impl {
       stats.primitives += view.scene.records.size();
     }
     replaceAll = false;
+    self.pictureUpToDate();
   }
 
   void render() {
@@ -854,7 +855,6 @@ VtkWorkstation::VtkWorkstation(WorkstationId id, const Phigs& phigs, Mode mode, 
                                Options options)
     : Workstation(id, mode == Mode::Offscreen ? offscreenType : windowType) {
   auto [path, size] = parseConnection(connection, options);
-  if (options.background) predefineBackground(*options.background);
   impl_ = std::make_unique<Impl>(*this, phigs, mode, path, size);
 }
 
@@ -901,6 +901,8 @@ std::optional<PickPath> VtkWorkstation::pick(const Phigs&, double x, double y) {
   if (impl_->released) return std::nullopt;
   return impl_->pick(x, y);
 }
+
+bool VtkWorkstation::displaySurfaceEmpty() const { return impl_->stats.primitives == 0; }
 
 std::array<double, 2> VtkWorkstation::displaySurfaceSize() const {
   return {static_cast<double>(impl_->options.width), static_cast<double>(impl_->options.height)};
@@ -972,8 +974,22 @@ void VtkWorkstation::setPickHandler(std::function<void(const std::optional<PickP
 void VtkWorkstation::setKeyHandler(std::function<void(char)> onKey) { impl_->onKey = std::move(onKey); }
 void VtkWorkstation::setStepHandler(std::function<void(int)> onStep) { impl_->onStep = std::move(onStep); }
 
+WorkstationDescription describeWorkstationTypes(const Options& options) {
+  WorkstationDescription d;
+  d.category = WorkstationCategory::Outin;
+  d.classification = WorkstationClassification::Raster;
+  // Device coordinates are the display surface normalised to [0, 1]^3 (SET WORKSTATION
+  // VIEWPORT takes nothing beyond it); the raster is the surface's pixels.
+  d.displaySpace = {DeviceCoordinateUnits::Other, {1.0, 1.0, 1.0}, {options.width, options.height, 0}};
+  if (options.background) predefineBackground(d, *options.background);
+  d.annotation = {{1, 2}, 0, 0.0, 1.0};
+  d.inputDevices = {1, 1, 1, 1, 1, 1};
+  return d;
+}
+
 void registerWorkstationTypes(Phigs& phigs, Options options) {
   const Phigs* session = &phigs;
+  const WorkstationDescription description = describeWorkstationTypes(options);
   phigs.registerWorkstationType(offscreenType, [session, options](WorkstationId id, const std::string& connection)
                                                    -> std::unique_ptr<Workstation> {
     try {
@@ -982,7 +998,7 @@ void registerWorkstationTypes(Phigs& phigs, Options options) {
       std::cerr << "vtk-offscreen: cannot open workstation " << toInt(id) << ": " << e.what() << '\n';
       return nullptr;
     }
-  });
+  }, description);
   phigs.registerWorkstationType(windowType, [session, options](WorkstationId id, const std::string& connection)
                                                 -> std::unique_ptr<Workstation> {
     if (!displayAvailable()) return nullptr;  // OPEN WORKSTATION reports 55; VTK would abort
@@ -992,7 +1008,7 @@ void registerWorkstationTypes(Phigs& phigs, Options options) {
       std::cerr << "vtk-window: cannot open workstation " << toInt(id) << ": " << e.what() << '\n';
       return nullptr;
     }
-  });
+  }, description);
 }
 
 } // namespace phigs::vtk

@@ -611,6 +611,11 @@ PHIGS_C_API void pinq_pat_rep(Pint ws_id, Pint pat_ind, Pinq_type type, Pstore s
 PHIGS_C_API void pinq_highl_filter(Pint ws_id, Pstore store, Pint *error_ind, Pfilter **highl_filter);
 PHIGS_C_API void pinq_invis_filter(Pint ws_id, Pstore store, Pint *error_ind, Pfilter **invis_filter);
 /** PINQ_SET: error 101 for an index that was never defined; PINQ_REALIZED: index 1's colour. */
+/** INQUIRE DISPLAY UPDATE STATE: the modes pset_disp_upd_st set; the surface is empty when the
+ *  last update drew nothing; the visual state is PVISUAL_ST_DEFER while a change of the picture
+ *  waits for pupd_ws or predraw_all_structs (every change does, whatever the modes), CORRECT after. */
+PHIGS_C_API void pinq_disp_upd_st(Pint ws_id, Pint *error_ind, Pdefer_mode *def_mode, Pmod_mode *mod_mode,
+                                  Pdisp_surf_empty *disp_surf_empty, Pvisual_st *vis_rep);
 PHIGS_C_API void pinq_colr_rep(Pint ws_id, Pint colr_ind, Pinq_type type, Pint *error_ind,
                                Pcolr_rep *colr_rep);
 
@@ -813,6 +818,101 @@ PHIGS_C_API void pinq_string_st3(Pint ws_id, Pint string_num, Pstore store, Pint
 PHIGS_C_API void pinq_string_st(Pint ws_id, Pint string_num, Pstore store, Pint *error_ind, Pop_mode *op_mode,
                                 Pecho_switch *echo_switch, char **init_string, Pint *prompt_echo,
                                 Plimit *echo_area, Pstring_data **string_data);
+
+/* ---- Workstation description table (the workstation type's, from the PHIGS_WS_TYPE_* values;
+ * errors in *error_ind: 2, 52 for a type this build does not have, 59 / 57 / 62 / 61 where the
+ * type's category lacks the entry). The VTK types are OUTIN, RASTER; the trace type is OUTPUT,
+ * OTHER. */
+typedef enum PHIGS_ENUM_BASE { PCAT_OUT, PCAT_IN, PCAT_OUTIN, PCAT_MO, PCAT_MI } Pws_cat;
+typedef enum PHIGS_ENUM_BASE { PCLASS_VEC, PCLASS_RASTER, PCLASS_OTHER } Pws_class;
+typedef enum PHIGS_ENUM_BASE { PDC_METRES, PDC_OTHER } Pdc_units;
+typedef enum PHIGS_ENUM_BASE { PDYN_IRG, PDYN_IMM, PDYN_CBS } Pdyn_mod;
+typedef enum PHIGS_ENUM_BASE { PAVAIL_MONOCHR, PAVAIL_COLR } Pcolr_avail;
+#define PCS_ASCII (0)
+typedef struct { Pfloat size_x, size_y, size_z; } Pfloat_size3;
+typedef struct { Pint size_x, size_y, size_z; } Pint_size3;
+/** Device coordinates are the display surface normalised to [0, 1] (PDC_OTHER, size 1 x 1 x 1);
+ *  the raster is its pixels (z 0: depth has no raster units). */
+typedef struct { Pdc_units dc_units; Pfloat_size size_dc; Pint_size size_raster; } Pdisp_space_size;
+typedef struct { Pdc_units dc_units; Pfloat_size3 size_dc; Pint_size3 size_raster; } Pdisp_space_size3;
+/** The most entries each table takes (one more is error 103, views 150). */
+typedef struct {
+  Pint line_bundles, mark_bundles, text_bundles, int_bundles, edge_bundles, pat_reps, colr_reps, view_reps;
+} Pws_st_tables;
+typedef struct {
+  Pdyn_mod line_bundle, marker_bundle, text_bundle, int_bundle, edge_bundle, pat_rep, colr_rep, view_rep,
+      ws_tran, highl_filter, invis_filter, hlhsr_mode;
+} Pdyns_ws_attrs;
+typedef struct { Pdyn_mod content, post, unpost, del, ref; } Pdyns_structs;
+/** num_colrs 0: a continuous range; prim_colrs: the sRGB primaries (CIE x, y and luminance). */
+typedef struct { Pint num_colrs; Pcolr_avail colr_avail; Pint num_pred_inds; Pcieluv prim_colrs[3]; } Pcolr_facs;
+typedef struct { Pint loc, stroke, val, choice, pick, string; } Pnum_in;
+
+/** The PHIGS_WS_TYPE_* values this build has, by the list convention of pinq_struct_ids. */
+PHIGS_C_API void pinq_list_avail_ws_types(Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                          Pint_list *ws_types, Pint *num_elems_impl_list);
+/** char_sets by the list convention (PCS_ASCII); the filter list lengths are those of incremental
+ *  spatial search, which this library does not have (0). */
+PHIGS_C_API void pinq_phigs_facs(Pint num_elems_appl_list, Pint start_ind, Pint *error_ind, Pint *max_open_ws,
+                                 Pint *max_open_ar, Pint *num_avail_names, Pint_list *char_sets,
+                                 Pint *num_elems_impl_list, Pint *max_norm_filt, Pint *max_inv_filt);
+PHIGS_C_API void pinq_ws_cat(Pint ws_type, Pint *error_ind, Pws_cat *ws_cat);
+PHIGS_C_API void pinq_ws_class(Pint ws_type, Pint *error_ind, Pws_class *ws_class);
+PHIGS_C_API void pinq_disp_space_size3(Pint ws_type, Pint *error_ind, Pdisp_space_size3 *size);
+PHIGS_C_API void pinq_disp_space_size(Pint ws_type, Pint *error_ind, Pdisp_space_size *size);
+/** 0: a continuous range (POST STRUCTURE's priorities in [0, 1] are all told apart). */
+PHIGS_C_API void pinq_num_disp_pris(Pint ws_type, Pint *error_ind, Pint *num_pris);
+PHIGS_C_API void pinq_ws_st_table(Pint ws_type, Pint *error_ind, Pws_st_tables *lengths);
+PHIGS_C_API void pinq_dyns_ws_attrs(Pint ws_type, Pint *error_ind, Pdyns_ws_attrs *dyns);
+PHIGS_C_API void pinq_dyns_structs(Pint ws_type, Pint *error_ind, Pdyns_structs *dyns);
+PHIGS_C_API void pinq_def_disp_upd_st(Pint ws_type, Pint *error_ind, Pdefer_mode *def_mode, Pmod_mode *mod_mode);
+/** The number of predefined views (indices 0 to num - 1). */
+PHIGS_C_API void pinq_view_facs(Pint ws_type, Pint *error_ind, Pint *num_pred_views);
+/** 114 for an index < 0, 101 for one that is not predefined. */
+PHIGS_C_API void pinq_pred_view_rep(Pint ws_type, Pint view_ind, Pint *error_ind, Pview_rep3 *view_rep);
+PHIGS_C_API void pinq_colr_facs(Pint ws_type, Pint *error_ind, Pcolr_facs *colr_facs);
+/** In RGB (rgb); 113 for an index < 0, 102 for one that is not predefined. */
+PHIGS_C_API void pinq_pred_colr_rep(Pint ws_type, Pint colr_ind, Pint *error_ind, Pcolr_rep *colr_rep);
+/** The number of predefined patterns (indices 1 to num). */
+PHIGS_C_API void pinq_pat_facs(Pint ws_type, Pint *error_ind, Pint *num_pred_inds);
+/** *pat_rep points into store; 112 for an index < 1, 102 for one that is not predefined. */
+PHIGS_C_API void pinq_pred_pat_rep(Pint ws_type, Pint pat_ind, Pstore store, Pint *error_ind, Ppat_rep **pat_rep);
+/** The annotation styles by the list convention; num_char_hts 0: a continuous range. */
+PHIGS_C_API void pinq_anno_facs(Pint ws_type, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                Pint_list *styles, Pint *num_elems_impl_list, Pint *num_char_hts,
+                                Pfloat *min_char_ht, Pfloat *max_char_ht);
+PHIGS_C_API void pinq_num_avail_in(Pint ws_type, Pint *error_ind, Pnum_in *num_in);
+
+/** INQUIRE DEFAULT ... DEVICE DATA (3): the state a device of the type starts in (52, 61 for a
+ *  type without input, 250 for a device it does not have, 2203 for a bad store). *pets (the
+ *  prompt/echo types: 1) and *..._data point into store. The stroke and string buffers take any
+ *  size from 1 up (max_buf_size is INT_MAX); a choice device has 9 alternatives. */
+PHIGS_C_API void pinq_def_loc_data3(Pint ws_type, Pint loc_num, Pstore store, Pint *error_ind, Ppoint3 *loc_pos,
+                                    Pint_list **pets, Plimit3 *echo_vol, Ploc_data3 **loc_data);
+PHIGS_C_API void pinq_def_loc_data(Pint ws_type, Pint loc_num, Pstore store, Pint *error_ind, Ppoint *loc_pos,
+                                   Pint_list **pets, Plimit *echo_area, Ploc_data **loc_data);
+PHIGS_C_API void pinq_def_stroke_data3(Pint ws_type, Pint stroke_num, Pstore store, Pint *error_ind, Pint *max_buf_size,
+                                       Pint_list **pets, Plimit3 *echo_vol, Pstroke_data3 **stroke_data);
+PHIGS_C_API void pinq_def_stroke_data(Pint ws_type, Pint stroke_num, Pstore store, Pint *error_ind, Pint *max_buf_size,
+                                      Pint_list **pets, Plimit *echo_area, Pstroke_data **stroke_data);
+PHIGS_C_API void pinq_def_val_data3(Pint ws_type, Pint val_num, Pstore store, Pint *error_ind, Pfloat *def_value,
+                                    Pint_list **pets, Plimit3 *echo_vol, Pval_data3 **val_data);
+PHIGS_C_API void pinq_def_val_data(Pint ws_type, Pint val_num, Pstore store, Pint *error_ind, Pfloat *def_value,
+                                   Pint_list **pets, Plimit *echo_area, Pval_data **val_data);
+PHIGS_C_API void pinq_def_choice_data3(Pint ws_type, Pint choice_num, Pstore store, Pint *error_ind, Pint *max_choices,
+                                       Pint_list **pets, Plimit3 *echo_vol, Pchoice_data3 **choice_data);
+PHIGS_C_API void pinq_def_choice_data(Pint ws_type, Pint choice_num, Pstore store, Pint *error_ind, Pint *max_choices,
+                                      Pint_list **pets, Plimit *echo_area, Pchoice_data **choice_data);
+PHIGS_C_API void pinq_def_pick_data3(Pint ws_type, Pint pick_num, Pstore store, Pint *error_ind, Pint_list **pets,
+                                     Plimit3 *echo_vol, Ppick_data3 **pick_data);
+PHIGS_C_API void pinq_def_pick_data(Pint ws_type, Pint pick_num, Pstore store, Pint *error_ind, Pint_list **pets,
+                                    Plimit *echo_area, Ppick_data **pick_data);
+PHIGS_C_API void pinq_def_string_data3(Pint ws_type, Pint string_num, Pstore store, Pint *error_ind,
+                                       Pint *max_buf_size, Pint_list **pets, Plimit3 *echo_vol,
+                                       Pstring_data3 **string_data);
+PHIGS_C_API void pinq_def_string_data(Pint ws_type, Pint string_num, Pstore store, Pint *error_ind,
+                                      Pint *max_buf_size, Pint_list **pets, Plimit *echo_area,
+                                      Pstring_data **string_data);
 
 #ifdef __cplusplus
 }

@@ -27,11 +27,14 @@ enum class ErrorCode : int {
   WorkstationNoOutput = 59,
   WorkstationNotOutin = 60,
   WorkstationNotInput = 61,  ///< neither INPUT nor OUTIN: no input devices
+  WorkstationCategoryMO = 62,
   TooManyWorkstations = 63,
   WorkstationIdentifierInvalid = 65,
   // Output attributes
   BundleIndexInvalid = 100,
   RepresentationNotDefined = 101,
+  RepresentationNotPredefined = 102,
+  TableFull = 103,  ///< a bundle, pattern or colour table
   LinetypeNotAvailable = 104,
   MarkerTypeNotAvailable = 105,
   PatternIndexInvalid = 112,

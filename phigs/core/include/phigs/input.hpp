@@ -85,6 +85,12 @@ struct InputDeviceState {
   InputDataRecord data;
 };
 
+/// The one prompt/echo type of every device (INITIALIZE ... with another warns 253).
+inline constexpr int availablePromptEchoType = 1;
+/// The state a device of class `c` starts in when its workstation opens (INQUIRE DEFAULT ...
+/// DEVICE DATA reports it).
+InputDeviceState initialDeviceState(InputClass c);
+
 /// The class, workstation and device of an event report (what AWAIT EVENT and INQUIRE INPUT
 /// QUEUE OVERFLOW return); class NONE: no event.
 struct EventIdentity {

@@ -11,6 +11,7 @@
 #include <phigs/input.hpp>
 #include <phigs/structure_store.hpp>
 #include <phigs/workstation.hpp>
+#include <phigs/workstation_description.hpp>
 
 #include <functional>
 #include <iosfwd>
@@ -53,6 +54,8 @@ class Phigs {
   using WorkstationFactory =
       std::function<std::unique_ptr<Workstation>(WorkstationId, const std::string& connection)>;
   static constexpr int maxOpenWorkstations = 16;
+  /// Archive files open at once (the archive functions live in phigs::script and the C binding).
+  static constexpr int maxOpenArchiveFiles = 8;
 
   /// OPEN PHIGS: an empty store, edit mode INSERT, error handling ON, errors logged to
   /// `errorFile` (OPEN PHIGS's error file; it must outlive the session).
@@ -206,9 +209,53 @@ class Phigs {
                                       const std::vector<ElementType>& exclude) const;
 
   // ---- Workstations
-  /// Makes a workstation type available to OPEN WORKSTATION.
-  void registerWorkstationType(std::string type, WorkstationFactory factory);
+  /// Makes a workstation type available to OPEN WORKSTATION, with its description table (the
+  /// default one describes the core's state list alone: category OUTPUT, no input devices).
+  /// Throws std::invalid_argument for a description without colours 0 and 1, view 0 or pattern 1.
+  void registerWorkstationType(std::string type, WorkstationFactory factory, WorkstationDescription description = {});
+  /// INQUIRE LIST OF AVAILABLE WORKSTATION TYPES, by name.
   std::vector<std::string> workstationTypes() const;
+
+  // ---- Workstation description table inquiries (workstation_description.cpp). A type that
+  // is not registered gives 52; a type without output gives 59 where the standard says so
+  // (INPUT or MI), 57 for MI and 62 for MO where the entry needs a display.
+  /// INQUIRE PHIGS FACILITIES.
+  PhigsFacilities inquirePhigsFacilities() const;
+  /// The whole description of `type` (52 if it is not registered).
+  Inquiry<const WorkstationDescription*> inquireWorkstationDescription(const std::string& type) const;
+  Inquiry<WorkstationCategory> inquireWorkstationCategory(const std::string& type) const;
+  /// 59.
+  Inquiry<WorkstationClassification> inquireWorkstationClassification(const std::string& type) const;
+  /// INQUIRE DISPLAY SPACE SIZE 3 (57); the 2D inquiry is its x and y.
+  Inquiry<DisplaySpaceSize> inquireDisplaySpaceSize3(const std::string& type) const;
+  /// 59, 62.
+  Inquiry<int> inquireNumberOfDisplayPrioritiesSupported(const std::string& type) const;
+  /// 59.
+  Inquiry<StateTableLengths> inquireWorkstationStateTableLengths(const std::string& type) const;
+  /// 59.
+  Inquiry<WorkstationAttributeDynamics> inquireDynamicsOfWorkstationAttributes(const std::string& type) const;
+  /// 59.
+  Inquiry<StructureDynamics> inquireDynamicsOfStructures(const std::string& type) const;
+  /// 59.
+  Inquiry<std::pair<DeferralMode, ModificationMode>> inquireDefaultDisplayUpdateState(const std::string& type) const;
+  /// INQUIRE VIEW FACILITIES: the number of predefined views (57, 62).
+  Inquiry<int> inquireViewFacilities(const std::string& type) const;
+  /// 57, 114 if index < 0, 101 if it is not predefined.
+  Inquiry<ViewRepresentation3> inquirePredefinedViewRepresentation(const std::string& type, int index) const;
+  /// 59.
+  Inquiry<ColourFacilities> inquireColourFacilities(const std::string& type) const;
+  /// 59, 113 if index < 0, 102 if it is not predefined.
+  Inquiry<Colour> inquirePredefinedColourRepresentation(const std::string& type, int index) const;
+  /// INQUIRE PATTERN FACILITIES: the number of predefined patterns (59, 62).
+  Inquiry<int> inquirePatternFacilities(const std::string& type) const;
+  /// 59, 112 if index < 1, 102 if it is not predefined.
+  Inquiry<PatternRepresentation> inquirePredefinedPatternRepresentation(const std::string& type, int index) const;
+  /// 59, 62.
+  Inquiry<AnnotationFacilities> inquireAnnotationFacilities(const std::string& type) const;
+  /// Devices of each class (index class − 1); 61 unless INPUT or OUTIN.
+  Inquiry<std::array<int, 6>> inquireNumberOfAvailableLogicalInputDevices(const std::string& type) const;
+  /// INQUIRE DEFAULT LOCATOR / ... DEVICE DATA (3): 61, 250 if the type has no such device.
+  Inquiry<DefaultDeviceData> inquireDefaultDeviceData(const std::string& type, InputClass c, int device) const;
   ErrorCode openWorkstation(WorkstationId id, const std::string& type, const std::string& connection = {});
   ErrorCode closeWorkstation(WorkstationId id);
   /// The open workstation, or nullptr.
@@ -222,7 +269,14 @@ class Phigs {
   ErrorCode unpostAllStructures(WorkstationId ws);
   ErrorCode updateWorkstation(WorkstationId ws);
   ErrorCode redrawAllStructures(WorkstationId ws);
-  ErrorCode setDisplayUpdateState(WorkstationId ws, DeferralMode mode);
+  /// SET DISPLAY UPDATE STATE: 2202 for a mode out of range. Every workstation here shows a
+  /// change at the next UPDATE or REDRAW whatever the modes say (its dynamics are IRG).
+  ErrorCode setDisplayUpdateState(WorkstationId ws, DeferralMode mode,
+                                  ModificationMode modification = ModificationMode::Uqum);
+  /// INQUIRE DISPLAY UPDATE STATE: the visual state is DEFERRED while a change of the picture
+  /// (a posting, a representation, the window or viewport, a filter, an edit of a structure a
+  /// posted network executes) waits for UPDATE or REDRAW, CORRECT after it.
+  Inquiry<DisplayUpdateState> inquireDisplayUpdateState(WorkstationId ws) const;
   ErrorCode setColourRepresentation(WorkstationId ws, int index, const Colour& colour);
   ErrorCode setViewRepresentation3(WorkstationId ws, int index, const ViewRepresentation3& view);
   /// SET VIEW REPRESENTATION (2D): the entry expand2D(view) makes, with the errors of the 3D
@@ -351,6 +405,8 @@ class Phigs {
   void movePostings(StructureId from, StructureId to);
   void changed(StructureId id);
   void postingsChanged(Workstation& ws);
+  /// A table, the window, viewport or a filter of `ws` changed.
+  void representationChanged(Workstation& ws);
   Workstation* openWorkstationOrNull(WorkstationId id) const;
   /// The open workstation `id` for a workstation function: error 3 when no workstation is open
   /// at all, 54 when this one is not.
@@ -366,7 +422,15 @@ class Phigs {
   std::ostream* errorFile_;
   ErrorHandler handler_;
   ErrorHandler silencedHandler_;
-  std::map<std::string, WorkstationFactory> factories_;
+  struct WorkstationType {
+    WorkstationFactory factory;
+    std::shared_ptr<const WorkstationDescription> description;
+  };
+  std::map<std::string, WorkstationType> factories_;
+  /// The description of a registered type (52) that has what an inquiry needs: `noOutput` (59,
+  /// or 57 for MI alone) unless the category has output, 62 for MO when `needsDisplay`.
+  Inquiry<const WorkstationDescription*> describedType(const std::string& type, ErrorCode noOutput,
+                                                       bool needsDisplay) const;
   std::map<WorkstationId, std::unique_ptr<Workstation>> workstations_;
   // ---- Input (input.cpp)
   /// The checks every workstation-addressed input function makes; the device, or nullptr

@@ -149,6 +149,23 @@ using PickPath = std::vector<PickPathItem>;
 
 /// Deferral mode of SET DISPLAY UPDATE STATE.
 enum class DeferralMode : int { Asap = 0, Bnig = 1, Bnil = 2, Asti = 3, Wait = 4 };
+/// Modification mode of SET DISPLAY UPDATE STATE: no immediate visual effect (NIVE), update
+/// without regeneration (UWOR), use quick update methods (UQUM).
+enum class ModificationMode : int { Nive = 0, Uwor = 1, Uqum = 2 };
+/// State of visual representation: the picture shows every change (CORRECT), some change waits
+/// for an update (DEFERRED), or is shown approximately (SIMULATED, never here).
+enum class VisualState : int { Correct = 0, Deferred = 1, Simulated = 2 };
+
+/// INQUIRE DISPLAY UPDATE STATE.
+struct DisplayUpdateState {
+  DeferralMode deferral{};
+  ModificationMode modification{};
+  bool displaySurfaceEmpty = true;
+  VisualState visualState = VisualState::Correct;
+  bool operator==(const DisplayUpdateState&) const = default;
+};
+
+struct WorkstationDescription;
 
 /// A workstation: its state list and the device hooks. Subclasses draw or record.
 class Workstation {
@@ -160,6 +177,9 @@ class Workstation {
 
   WorkstationId id() const noexcept { return id_; }
   const std::string& type() const noexcept { return type_; }
+  /// The description table of the workstation's type (OPEN WORKSTATION gives it; before that,
+  /// the core's default description).
+  const WorkstationDescription& description() const noexcept;
 
   /// Posted structures in traversal order: ascending priority, ties in posting order.
   const PostingList& postedStructures() const noexcept { return posted_; }
@@ -181,6 +201,7 @@ class Workstation {
   const Filter& highlightingFilter() const noexcept { return highlighting_; }
   const Filter& pickFilter() const noexcept { return pick_; }
   DeferralMode deferralMode() const noexcept { return deferral_; }
+  ModificationMode modificationMode() const noexcept { return modification_; }
 
   // ---- Device hooks (called by Phigs; defaults do nothing)
   /// A structure's content changed (any structure: the device decides if it is visible).
@@ -199,6 +220,9 @@ class Workstation {
   virtual void redraw(const Phigs& phigs) { update(phigs); }
   /// CLOSE WORKSTATION: an implicit update; the device releases its resources.
   virtual void close(const Phigs& phigs) { update(phigs); }
+  /// Whether the last UPDATE or REDRAW left the display surface empty (nothing drawn): true by
+  /// default, for devices that draw nothing.
+  virtual bool displaySurfaceEmpty() const { return true; }
   /// True for devices with a pick input device (category OUTIN).
   virtual bool hasPickDevice() const { return false; }
   /// Picks at a device position (x, y in [0,1], origin lower left): the path of the frontmost
@@ -206,9 +230,10 @@ class Workstation {
   virtual std::optional<PickPath> pick(const Phigs&, double /*x*/, double /*y*/) { return std::nullopt; }
 
   // ---- Input devices (<phigs/input.hpp>)
-  /// How many logical input devices of each class (index class - 1) the workstation has; none
-  /// by default (category OUTPUT). Asked once, when the input state is first used.
-  virtual std::array<int, 6> inputDeviceCounts() const { return {}; }
+  /// How many logical input devices of each class (index class - 1) the workstation has: its
+  /// description's (none by default: category OUTPUT). Asked once, when the input state is
+  /// first used.
+  std::array<int, 6> inputDeviceCounts() const;
   /// Display surface size in device units (x, y): the aspect the workstation transformation
   /// keeps, which a device position's inverse needs.
   virtual std::array<double, 2> displaySurfaceSize() const { return {1.0, 1.0}; }
@@ -226,12 +251,13 @@ class Workstation {
   bool performOperatorAction(const Phigs& phigs, const OperatorAction& action);
 
  protected:
-  /// Lets a workstation type predefine another background: colour index 0 becomes
-  /// `background`, and index 1 (the foreground) black or white, whichever contrasts more with it. Only a device's constructor calls it: afterwards a program's
-  /// SET COLOUR REPRESENTATION decides.
-  void predefineBackground(const Colour& background);
+  /// A device that brought its picture up to date by itself (a window's frame, a capture) says
+  /// so: no change waits any more (INQUIRE DISPLAY UPDATE STATE's visual state is CORRECT).
+  void pictureUpToDate() noexcept;
 
  private:
+  /// OPEN WORKSTATION: the description's predefined tables become the state list's.
+  void describe(std::shared_ptr<const WorkstationDescription> description);
   friend class Phigs;
   WorkstationId id_;
   std::string type_;
@@ -243,6 +269,11 @@ class Workstation {
   Limit3 viewport_{};
   Filter invisibility_, highlighting_, pick_;
   DeferralMode deferral_ = DeferralMode::Asap;
+  ModificationMode modification_ = ModificationMode::Uqum;
+  // The changes the next update shows: every device here draws a change at UPDATE or REDRAW.
+  std::set<StructureId> heldBackStructures_;  ///< edited since, maybe not part of the picture
+  bool heldBackChange_ = false;               ///< postings or representations changed since
+  std::shared_ptr<const WorkstationDescription> description_;
   mutable std::unique_ptr<InputDevices> inputs_;
 };
 

@@ -14,7 +14,7 @@
 namespace phigs::script {
 
 /// Archive files a session may have open at once (error 401 beyond).
-inline constexpr std::size_t maxOpenArchives = 8;
+inline constexpr std::size_t maxOpenArchives = Phigs::maxOpenArchiveFiles;
 
 /// An open archive file: where it is and the structures it holds (read when opened; written
 /// back, atomically, by every function that changes it), locked against other sessions for as

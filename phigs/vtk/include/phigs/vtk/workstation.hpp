@@ -58,6 +58,11 @@ std::string displayUnavailableReason();
 /// renders without writing. OPEN WORKSTATION of `vtk-window` fails with error 55
 /// when there is no display.
 void registerWorkstationTypes(Phigs& phigs, Options options = {});
+/// The description table both types are registered with: category OUTIN (one logical input
+/// device of every class, device number 1: the window's mouse and keys drive them, docs/vtk.md;
+/// offscreen they take injected actions only), RASTER, options.width x options.height pixels,
+/// the predefined background of `options`.
+WorkstationDescription describeWorkstationTypes(const Options& options);
 
 /// What the last UPDATE did (retained mode made visible; the tests and the benchmark read it).
 struct UpdateStats {
@@ -100,14 +105,13 @@ class VtkWorkstation : public Workstation {
   /// The implicit update (PNG written), then the OpenGL resources are released. Offscreen
   /// without a PNG path there is nobody to show it to: only the release.
   void close(const Phigs& phigs) override;
+  /// True when the last update drew no primitive instance (UpdateStats::primitives).
+  bool displaySurfaceEmpty() const override;
   /// Both VTK types are OUTIN: they have a pick device.
   bool hasPickDevice() const override { return true; }
   /// CPU pick through the current camera: the frontmost eligible primitive within a few
   /// pixels of (x, y); higher priority networks first, then nearest depth, then latest drawn.
   std::optional<PickPath> pick(const Phigs& phigs, double x, double y) override;
-  /// One logical input device of every class (device number 1), in both types: the window's
-  /// mouse and keys drive them (docs/vtk.md), and offscreen they take injected actions only.
-  std::array<int, 6> inputDeviceCounts() const override { return {1, 1, 1, 1, 1, 1}; }
   /// width x height pixels.
   std::array<double, 2> displaySurfaceSize() const override;
   /// A window runs its event loop (the user's clicks and keys become operator actions) for up

@@ -1,0 +1,282 @@
+// The workstation description table: each inquiry's answer is what a workstation of the type
+// really does (its tables at OPEN, the lengths SET ... REPRESENTATION accepts, its devices),
+// and the errors are the standard's, with nothing changed.
+#include <phigs/phigs.hpp>
+#include <phigs/workstation_description.hpp>
+
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace phigs;
+
+constexpr WorkstationId WS{1};
+
+struct Session {
+  Phigs ph;
+  std::vector<ErrorCode> errors;
+  Session() {
+    ph.setErrorHandler([this](ErrorCode c, std::string_view) { errors.push_back(c); });
+  }
+  void add(const std::string& type, const WorkstationDescription& d = {}) {
+    ph.registerWorkstationType(type, [type](WorkstationId id, const std::string&) {
+      return std::make_unique<Workstation>(id, type);
+    }, d);
+  }
+  Workstation& ws(WorkstationId id = WS) { return *ph.workstation(id); }
+};
+
+WorkstationDescription ofCategory(WorkstationCategory c) {
+  WorkstationDescription d;
+  d.category = c;
+  if (c == WorkstationCategory::Input || c == WorkstationCategory::Outin) d.inputDevices = {1, 2, 0, 0, 1, 0};
+  return d;
+}
+
+/// Every type inquiry, by name, with the error it gives for `type`.
+std::vector<std::pair<std::string, ErrorCode>> errorsOf(const Phigs& ph, const std::string& type) {
+  return {
+      {"category", ph.inquireWorkstationCategory(type).error},
+      {"classification", ph.inquireWorkstationClassification(type).error},
+      {"display space", ph.inquireDisplaySpaceSize3(type).error},
+      {"priorities", ph.inquireNumberOfDisplayPrioritiesSupported(type).error},
+      {"table lengths", ph.inquireWorkstationStateTableLengths(type).error},
+      {"attribute dynamics", ph.inquireDynamicsOfWorkstationAttributes(type).error},
+      {"structure dynamics", ph.inquireDynamicsOfStructures(type).error},
+      {"default update state", ph.inquireDefaultDisplayUpdateState(type).error},
+      {"view facilities", ph.inquireViewFacilities(type).error},
+      {"predefined view", ph.inquirePredefinedViewRepresentation(type, 0).error},
+      {"colour facilities", ph.inquireColourFacilities(type).error},
+      {"predefined colour", ph.inquirePredefinedColourRepresentation(type, 0).error},
+      {"pattern facilities", ph.inquirePatternFacilities(type).error},
+      {"predefined pattern", ph.inquirePredefinedPatternRepresentation(type, 1).error},
+      {"annotation facilities", ph.inquireAnnotationFacilities(type).error},
+      {"input devices", ph.inquireNumberOfAvailableLogicalInputDevices(type).error},
+      {"default locator data", ph.inquireDefaultDeviceData(type, InputClass::Locator, 1).error},
+  };
+}
+
+TEST(WorkstationDescription, AnUnregisteredTypeIsError52ForEveryInquiryAndReportsNothing) {
+  Session s;
+  s.add("plain");
+  ASSERT_EQ(s.ph.openWorkstation(WS, "plain"), ErrorCode::None);
+  for (const auto& [inquiry, error] : errorsOf(s.ph, "no such type")) EXPECT_EQ(error, ErrorCode::WorkstationTypeInvalid) << inquiry;
+  EXPECT_EQ(s.ph.inquireWorkstationDescription("no such type").error, ErrorCode::WorkstationTypeInvalid);
+  EXPECT_TRUE(s.errors.empty());  // inquiries never call the handler
+  EXPECT_EQ(s.ph.inquireOpenWorkstations(), std::vector<WorkstationId>{WS});
+}
+
+TEST(WorkstationDescription, TheCategoryDecidesWhichEntriesATypeHas) {
+  Session s;
+  s.add("out", ofCategory(WorkstationCategory::Output));
+  s.add("in", ofCategory(WorkstationCategory::Input));
+  s.add("outin", ofCategory(WorkstationCategory::Outin));
+  s.add("mo", ofCategory(WorkstationCategory::Mo));
+  s.add("mi", ofCategory(WorkstationCategory::Mi));
+  const auto expect = [&](const std::string& type, const std::map<std::string, ErrorCode>& refused) {
+    for (const auto& [inquiry, error] : errorsOf(s.ph, type)) {
+      const auto it = refused.find(inquiry);
+      EXPECT_EQ(error, it == refused.end() ? ErrorCode::None : it->second) << type << ": " << inquiry;
+    }
+  };
+  const auto noInput = ErrorCode::WorkstationNotInput, noOutput = ErrorCode::WorkstationNoOutput,
+             mi = ErrorCode::WorkstationCategoryMI, mo = ErrorCode::WorkstationCategoryMO;
+  expect("out", {{"input devices", noInput}, {"default locator data", noInput}});
+  expect("outin", {});
+  expect("in", {{"classification", noOutput}, {"priorities", noOutput}, {"table lengths", noOutput},
+                {"attribute dynamics", noOutput}, {"structure dynamics", noOutput},
+                {"default update state", noOutput}, {"colour facilities", noOutput}, {"predefined colour", noOutput},
+                {"pattern facilities", noOutput}, {"predefined pattern", noOutput},
+                {"annotation facilities", noOutput}});
+  expect("mo", {{"priorities", mo}, {"view facilities", mo}, {"predefined view", mo}, {"pattern facilities", mo},
+                {"annotation facilities", mo}, {"input devices", noInput}, {"default locator data", noInput}});
+  expect("mi", {{"classification", noOutput}, {"display space", mi}, {"priorities", noOutput},
+                {"table lengths", noOutput}, {"attribute dynamics", noOutput}, {"structure dynamics", noOutput},
+                {"default update state", noOutput}, {"view facilities", mi}, {"predefined view", mi},
+                {"colour facilities", noOutput}, {"predefined colour", noOutput}, {"pattern facilities", noOutput},
+                {"predefined pattern", noOutput}, {"annotation facilities", noOutput}, {"input devices", noInput},
+                {"default locator data", noInput}});
+  EXPECT_EQ(s.ph.inquireWorkstationCategory("mo").value, WorkstationCategory::Mo);
+  EXPECT_EQ(s.ph.workstationTypes(), (std::vector<std::string>{"in", "mi", "mo", "out", "outin"}));
+}
+
+TEST(WorkstationDescription, OpenCopiesThePredefinedTablesAndTheDefaultUpdateState) {
+  Session s;
+  WorkstationDescription d;
+  d.predefinedColours = {{0, 0, 0}, {1, 1, 1}, {0.25, 0.5, 0.75}};
+  ViewRepresentation3 second;
+  second.clipLimits = {0.1, 0.9, 0.2, 0.8, 0, 1};
+  d.predefinedViews = {ViewRepresentation3{}, second};
+  d.predefinedPatterns = {predefinedPattern(), PatternRepresentation{1, 2, {2, 3}}};
+  d.defaultDeferral = DeferralMode::Wait;
+  s.add("custom", d);
+  ASSERT_EQ(s.ph.openWorkstation(WS, "custom"), ErrorCode::None);
+  const Workstation& ws = s.ws();
+  EXPECT_EQ(ws.colourTable().size(), 3u);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_EQ(s.ph.inquireColourRepresentation(WS, i).value, s.ph.inquirePredefinedColourRepresentation("custom", i).value);
+  }
+  EXPECT_EQ(s.ph.inquireColourRepresentation(WS, 2).value, (Colour{0.25, 0.5, 0.75}));
+  EXPECT_EQ(ws.viewTable().size(), 2u);
+  EXPECT_EQ(ws.view(1), s.ph.inquirePredefinedViewRepresentation("custom", 1).value);
+  EXPECT_EQ(s.ph.inquireViewFacilities("custom").value, 2);
+  EXPECT_EQ(ws.patternTable().size(), 2u);
+  EXPECT_EQ(s.ph.inquirePatternRepresentation(WS, 2).value, s.ph.inquirePredefinedPatternRepresentation("custom", 2).value);
+  EXPECT_EQ(s.ph.inquirePatternFacilities("custom").value, 2);
+  EXPECT_EQ(s.ph.inquireColourFacilities("custom").value.predefinedIndices, 3);
+  EXPECT_EQ(ws.deferralMode(), DeferralMode::Wait);
+  EXPECT_EQ(s.ph.inquireDefaultDisplayUpdateState("custom").value,
+            (std::pair{DeferralMode::Wait, ModificationMode::Uqum}));
+  EXPECT_EQ(ws.modificationMode(), ModificationMode::Uqum);
+}
+
+TEST(WorkstationDescription, TheCoreDefaultIsThePredefinedTableEveryWorkstationHad) {
+  Session s;
+  s.add("plain");
+  ASSERT_EQ(s.ph.openWorkstation(WS, "plain"), ErrorCode::None);
+  const int n = s.ph.inquireColourFacilities("plain").value.predefinedIndices;
+  EXPECT_EQ(n, predefinedColourCount);
+  EXPECT_EQ(static_cast<int>(s.ws().colourTable().size()), n);
+  for (int i = 0; i < n; ++i) EXPECT_EQ(s.ph.inquirePredefinedColourRepresentation("plain", i).value, predefinedColour(i));
+  EXPECT_EQ(s.ph.inquirePredefinedPatternRepresentation("plain", 1).value, predefinedPattern());
+  EXPECT_EQ(s.ph.inquirePredefinedViewRepresentation("plain", 0).value, ViewRepresentation3{});
+  EXPECT_EQ(s.ph.inquireColourFacilities("plain").value.primaries, srgbPrimaries);
+}
+
+TEST(WorkstationDescription, IndicesThatAreNotPredefinedAreTheirErrors) {
+  Session s;
+  s.add("plain");
+  EXPECT_EQ(s.ph.inquirePredefinedColourRepresentation("plain", -1).error, ErrorCode::ColourIndexInvalid);
+  EXPECT_EQ(s.ph.inquirePredefinedColourRepresentation("plain", predefinedColourCount).error,
+            ErrorCode::RepresentationNotPredefined);
+  EXPECT_EQ(s.ph.inquirePredefinedPatternRepresentation("plain", 0).error, ErrorCode::PatternIndexInvalid);
+  EXPECT_EQ(s.ph.inquirePredefinedPatternRepresentation("plain", 2).error, ErrorCode::RepresentationNotPredefined);
+  EXPECT_EQ(s.ph.inquirePredefinedViewRepresentation("plain", -1).error, ErrorCode::ViewIndexInvalid);
+  EXPECT_EQ(s.ph.inquirePredefinedViewRepresentation("plain", 1).error, ErrorCode::RepresentationNotDefined);
+  EXPECT_TRUE(s.errors.empty());
+}
+
+TEST(WorkstationDescription, TableLengthsAreWhatSetRepresentationAcceptsThenTheTableIsFull) {
+  Session s;
+  WorkstationDescription d;
+  d.predefinedColours = {{0, 0, 0}, {1, 1, 1}};
+  d.tableLengths.colours = 3;
+  d.tableLengths.patterns = 2;
+  d.tableLengths.views = 3;
+  s.add("small", d);
+  ASSERT_EQ(s.ph.inquireWorkstationStateTableLengths("small").value, d.tableLengths);
+  ASSERT_EQ(s.ph.openWorkstation(WS, "small"), ErrorCode::None);
+
+  EXPECT_EQ(s.ph.setColourRepresentation(WS, 40, {1, 0, 0}), ErrorCode::None);  // the third entry
+  EXPECT_EQ(s.ph.setColourRepresentation(WS, 41, {0, 1, 0}), ErrorCode::TableFull);
+  EXPECT_EQ(s.ph.setColourRepresentation(WS, 40, {0, 0, 1}), ErrorCode::None);  // redefining is no new entry
+  EXPECT_EQ(s.ws().colourTable().size(), 3u);
+  EXPECT_FALSE(s.ws().colourTable().contains(41));
+
+  const PatternRepresentation p{1, 1, {2}};
+  EXPECT_EQ(s.ph.setPatternRepresentation(WS, 9, p), ErrorCode::None);
+  EXPECT_EQ(s.ph.setPatternRepresentation(WS, 10, p), ErrorCode::TableFull);
+  EXPECT_EQ(s.ws().patternTable().size(), 2u);
+
+  const ViewRepresentation3 v;
+  EXPECT_EQ(s.ph.setViewRepresentation3(WS, 5, v), ErrorCode::None);
+  EXPECT_EQ(s.ph.setViewRepresentation3(WS, 6, v), ErrorCode::None);
+  EXPECT_EQ(s.ph.setViewRepresentation3(WS, 7, v), ErrorCode::ViewTableFull);
+  EXPECT_EQ(s.ws().viewTable().size(), 3u);
+  EXPECT_EQ(s.errors, (std::vector<ErrorCode>{ErrorCode::TableFull, ErrorCode::TableFull, ErrorCode::ViewTableFull}));
+}
+
+TEST(WorkstationDescription, TheDefaultTableLengthsAreReachedExactly) {
+  Session s;
+  s.add("plain");
+  ASSERT_EQ(s.ph.openWorkstation(WS, "plain"), ErrorCode::None);
+  const StateTableLengths l = s.ph.inquireWorkstationStateTableLengths("plain").value;
+  int index = 1000;
+  while (static_cast<int>(s.ws().colourTable().size()) < l.colours)
+    ASSERT_EQ(s.ph.setColourRepresentation(WS, index++, {0.5, 0.5, 0.5}), ErrorCode::None);
+  EXPECT_EQ(s.ph.setColourRepresentation(WS, index, {0.5, 0.5, 0.5}), ErrorCode::TableFull);
+  for (int i = 2; i <= l.patterns; ++i) ASSERT_EQ(s.ph.setPatternRepresentation(WS, i, predefinedPattern()), ErrorCode::None);
+  EXPECT_EQ(s.ph.setPatternRepresentation(WS, l.patterns + 1, predefinedPattern()), ErrorCode::TableFull);
+  for (int i = 1; i < l.views; ++i) ASSERT_EQ(s.ph.setViewRepresentation3(WS, i, ViewRepresentation3{}), ErrorCode::None);
+  EXPECT_EQ(s.ph.setViewRepresentation3(WS, l.views, ViewRepresentation3{}), ErrorCode::ViewTableFull);
+  EXPECT_EQ(static_cast<int>(s.ws().viewTable().size()), l.views);
+  // No bundle tables in the state list yet.
+  EXPECT_EQ(l.polylineBundles + l.polymarkerBundles + l.textBundles + l.interiorBundles + l.edgeBundles, 0);
+}
+
+TEST(WorkstationDescription, DisplayPrioritiesAreAContinuousRange) {
+  Session s;
+  s.add("plain");
+  ASSERT_EQ(s.ph.inquireNumberOfDisplayPrioritiesSupported("plain").value, 0);
+  ASSERT_EQ(s.ph.openWorkstation(WS, "plain"), ErrorCode::None);
+  // The later posting has the (barely) lower priority, and is traversed first all the same.
+  s.ph.postStructure(WS, StructureId{1}, 0.5 + 1e-12);
+  s.ph.postStructure(WS, StructureId{2}, 0.5);
+  const auto posted = s.ph.inquirePostedStructures(WS).value;
+  ASSERT_EQ(posted.size(), 2u);
+  EXPECT_EQ(posted[0].structure, StructureId{2});
+}
+
+TEST(WorkstationDescription, InputDevicesAreTheOpenWorkstationsDevices) {
+  Session s;
+  s.add("outin", ofCategory(WorkstationCategory::Outin));
+  const auto counts = s.ph.inquireNumberOfAvailableLogicalInputDevices("outin");
+  ASSERT_TRUE(counts);
+  ASSERT_EQ(s.ph.openWorkstation(WS, "outin"), ErrorCode::None);
+  EXPECT_EQ(s.ws().inputDeviceCounts(), counts.value);
+  for (int c = 1; c <= 6; ++c) {
+    const auto inputClass = static_cast<InputClass>(c);
+    const int n = counts.value[static_cast<std::size_t>(c - 1)];
+    for (int device = 1; device <= n; ++device) {
+      const auto state = s.ph.inquireInputDeviceState(WS, inputClass, device);
+      ASSERT_TRUE(state) << c << " " << device;
+      const auto data = s.ph.inquireDefaultDeviceData("outin", inputClass, device);
+      ASSERT_TRUE(data);
+      // The default data is the state a device has before INITIALIZE.
+      EXPECT_EQ(data.value.initial, state.value.initial);
+      EXPECT_EQ(data.value.echoVolume, state.value.echoVolume);
+      EXPECT_EQ(data.value.data, state.value.data);
+      EXPECT_EQ(data.value.promptEchoTypes, std::vector<int>{state.value.promptEchoType});
+    }
+    EXPECT_EQ(s.ph.inquireInputDeviceState(WS, inputClass, n + 1).error, ErrorCode::InputDeviceNotAvailable);
+    EXPECT_EQ(s.ph.inquireDefaultDeviceData("outin", inputClass, n + 1).error, ErrorCode::InputDeviceNotAvailable);
+  }
+}
+
+TEST(WorkstationDescription, PhigsFacilitiesAreTheSessionsLimits) {
+  Session s;
+  s.add("plain");
+  const PhigsFacilities f = s.ph.inquirePhigsFacilities();
+  for (int i = 0; i < f.maxOpenWorkstations; ++i)
+    ASSERT_EQ(s.ph.openWorkstation(WorkstationId{i}, "plain"), ErrorCode::None);
+  EXPECT_EQ(s.ph.openWorkstation(WorkstationId{f.maxOpenWorkstations}, "plain"), ErrorCode::TooManyWorkstations);
+  // Names 0 to availableNames - 1 are kept; the next is ignored, as PHIGS permits.
+  NameSet names;
+  names.insert(f.availableNames - 1);
+  names.insert(f.availableNames);
+  EXPECT_EQ(names.names(), std::vector<int>{f.availableNames - 1});
+  EXPECT_EQ(f.characterSets, std::vector<int>{0});
+  EXPECT_EQ(f.maxOpenArchiveFiles, Phigs::maxOpenArchiveFiles);
+}
+
+TEST(WorkstationDescription, ADescriptionWithoutTheRequiredEntriesIsRefused) {
+  Session s;
+  WorkstationDescription d;
+  d.predefinedColours.resize(1);
+  EXPECT_THROW(s.add("bad", d), std::invalid_argument);
+  d = {};
+  d.predefinedViews.clear();
+  EXPECT_THROW(s.add("bad", d), std::invalid_argument);
+  d = {};
+  d.predefinedPatterns.clear();
+  EXPECT_THROW(s.add("bad", d), std::invalid_argument);
+  EXPECT_TRUE(s.ph.workstationTypes().empty());
+}
+
+} // namespace
