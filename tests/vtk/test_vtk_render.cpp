@@ -1076,6 +1076,23 @@ TEST(VtkOffscreen, TheDescriptionTableIsWhatTheWorkstationDraws) {
   EXPECT_EQ(s.phigs.inquireInputDeviceState(W1, InputClass::Pick, 2).error, ErrorCode::InputDeviceNotAvailable);
 }
 
+TEST(VtkOffscreen, TheDisplayShowsTheColoursItsDescriptionCounts) {
+  Session s;
+  const ColourFacilities facilities = s.phigs.inquireColourFacilities(offscreenType).value;
+  ASSERT_EQ(facilities.colours, 256 * 256 * 256);  // 256 levels of each primary
+  s.open();
+  s.phigs.setColourRepresentation(W1, 6, {128 / 255.0, 1 / 255.0, 254 / 255.0});
+  s.phigs.setColourRepresentation(W1, 7, {129 / 255.0, 2 / 255.0, 253 / 255.0});
+  s.structure(1, [](Phigs& ph) {
+    solidSquare(ph, 6, 0.0, 0.0, 0.5, 1.0);
+    solidSquare(ph, 7, 0.5, 0.0, 1.0, 1.0);
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  EXPECT_EQ(at(image, 0.25, 0.5), (Rgb{128, 1, 254}));  // neighbouring levels stay apart
+  EXPECT_EQ(at(image, 0.75, 0.5), (Rgb{129, 2, 253}));
+}
+
 TEST(VtkOffscreen, TheDisplayUpdateStateSaysWhatTheNextUpdateWillShow) {
   Session s;
   s.open();
