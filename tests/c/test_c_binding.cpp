@@ -1243,6 +1243,71 @@ TEST_F(CBinding, EveryElementFunctionCreatesItsElementWithItsContent) {
   pdel_store(store);
 }
 
+TEST_F(CBinding, CellArraysAreCreatedAndInquiredWithTheBindingsParallelogramAndColourArray) {
+  Pint colours[6] = {1, 2, 3, 4, 5, 6};
+  const Ppat_rep array{{3, 2}, colours};
+  const Pparal paral{p3(0, 0, 0), p3(3, 0, 0), p3(0, 2, 1)};
+  const Prect rect{{1, 2}, {5, 4}};
+  popen_struct(1);
+  pcell_array3(&paral, &array);
+  pcell_array(&rect, &array);
+  pclose_struct();
+  ASSERT_TRUE(reported.empty());
+  const auto& c3 = std::get<phigs::CellArray3>(structure(1).elements()[0]);
+  EXPECT_EQ(c3.r, phigs::Point3(0, 2, 1));
+  EXPECT_EQ(c3.colours, (phigs::ColourIndexArray{3, 2, {1, 2, 3, 4, 5, 6}}));
+  EXPECT_EQ(std::get<phigs::CellArray>(structure(1).elements()[1]).q, phigs::Point2(5, 4));
+  Pint error;
+  Pstore store;
+  pcreate_store(&error, &store);
+  Pelem_type type;
+  size_t size;
+  pinq_elem_type_size(1, 1, &error, &type, &size);
+  EXPECT_EQ(type, PELEM_CELL_ARRAY3);
+  pinq_elem_type_size(1, 2, &error, &type, &size);
+  EXPECT_EQ(type, PELEM_CELL_ARRAY);
+  Pelem_data* d = nullptr;
+  pinq_elem_content(1, 1, store, &error, &d);
+  ASSERT_EQ(error, 0);
+  EXPECT_EQ(d->cell_array3.paral.q.x, 3.0f);
+  EXPECT_EQ(d->cell_array3.paral.r.z, 1.0f);
+  EXPECT_EQ(d->cell_array3.colr_array.dims.size_x, 3);
+  EXPECT_EQ(d->cell_array3.colr_array.dims.size_y, 2);
+  EXPECT_EQ(d->cell_array3.colr_array.colr_array[5], 6);
+  pinq_elem_content(1, 2, store, &error, &d);
+  ASSERT_EQ(error, 0);
+  EXPECT_EQ(d->cell_array.rect.p.y, 2.0f);
+  EXPECT_EQ(d->cell_array.rect.q.x, 5.0f);
+  EXPECT_EQ(d->cell_array.colr_array.colr_array[2], 3);
+  pdel_store(store);
+}
+
+TEST_F(CBinding, CellArrayErrorsAre117And113AndABadListAndAddNothing) {
+  Pint colours[2] = {4, -1};
+  const Pparal paral{p3(0, 0, 0), p3(1, 0, 0), p3(0, 1, 0)};
+  const Prect rect{{0, 0}, {1, 1}};
+  const Ppat_rep negative{{-1, 2}, colours};
+  const Ppat_rep badIndex{{2, 1}, colours};
+  const Ppat_rep missing{{2, 1}, nullptr};
+  pcell_array3(&paral, &negative);  // no structure open: 5 comes first
+  popen_struct(1);
+  pcell_array3(&paral, &negative);
+  pcell_array(&rect, &badIndex);
+  pcell_array(&rect, &missing);
+  pcell_array(nullptr, &badIndex);
+  ASSERT_EQ(reported.size(), 5u);
+  EXPECT_EQ(reported[0].error, 5);
+  EXPECT_EQ(reported[1].error, 117);
+  EXPECT_EQ(reported[1].function, Pfn_cell_array3);
+  EXPECT_EQ(reported[2].error, 113);
+  EXPECT_EQ(reported[2].function, Pfn_cell_array);
+  EXPECT_EQ(reported[3].error, PHIGS_ERR_BAD_LIST);
+  EXPECT_EQ(reported[4].error, PHIGS_ERR_BAD_LIST);
+  EXPECT_EQ(structure(1).size(), 0u);
+  EXPECT_EQ(Pfn_cell_array3, 20);
+  EXPECT_EQ(Pfn_cell_array, 21);
+}
+
 TEST_F(CBinding, StructureFunctionsEditTheStoreAsTheCppApiDoes) {
   popen_struct(1);
   for (int label : {1, 2, 3, 4, 5}) plabel(label);

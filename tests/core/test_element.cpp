@@ -137,7 +137,7 @@ TEST(Element, InteriorStyleIndexAndPatternElementsAreAppendedAfterTheTextOnes) {
   EXPECT_EQ(static_cast<int>(elementType<SetPatternSize>), 52);
   EXPECT_EQ(static_cast<int>(elementType<SetPatternReferencePoint>), 53);
   EXPECT_EQ(static_cast<int>(elementType<SetPatternReferencePointAndVectors>), 54);
-  EXPECT_EQ(elementTypeCount, 55);
+  EXPECT_EQ(elementTypeCount, 57);  // CELL ARRAY 3 and CELL ARRAY follow
   EXPECT_EQ(typeOf(Element{SetPatternReferencePointAndVectors{}}), elementType<SetPatternReferencePointAndVectors>);
   EXPECT_EQ(functionName(elementType<SetInteriorStyleIndex>), "SET INTERIOR STYLE INDEX");
   EXPECT_EQ(functionName(elementType<SetPatternReferencePointAndVectors>), "SET PATTERN REFERENCE POINT AND VECTORS");
@@ -146,4 +146,42 @@ TEST(Element, InteriorStyleIndexAndPatternElementsAreAppendedAfterTheTextOnes) {
     EXPECT_FALSE(isOutputPrimitive(t));
   EXPECT_EQ(validate(SetInteriorStyleIndex{-7}), ErrorCode::None);  // hatch styles < 1: workstation-dependent
   EXPECT_EQ(validate(SetPatternSize{{INFINITY, 1}}), ErrorCode::ValueNotFinite);
+}
+
+TEST(Element, CellArraysAreAppendedPrimitivesNamedAfterTheirFunctions) {
+  EXPECT_EQ(static_cast<int>(elementType<CellArray3>), 55);
+  EXPECT_EQ(static_cast<int>(elementType<CellArray>), 56);
+  EXPECT_EQ(functionName(elementType<CellArray3>), "CELL ARRAY 3");
+  EXPECT_EQ(traceName(elementType<CellArray3>), "cell_array3");
+  EXPECT_EQ(traceName(elementType<CellArray>), "cell_array");
+  EXPECT_TRUE(isOutputPrimitive(elementType<CellArray3>));
+  EXPECT_TRUE(isOutputPrimitive(elementType<CellArray>));
+}
+
+TEST(Element, CellArrayValidationIs117ForDimensionsAnd113ForIndices) {
+  const Point3 p(0, 0, 0), q(1, 0, 0), r(0, 1, 0);
+  EXPECT_EQ(validate(CellArray3{p, q, r, {2, 1, {1, 2}}}), ErrorCode::None);
+  EXPECT_EQ(validate(CellArray3{p, q, r, {0, 3, {}}}), ErrorCode::None);  // empty: stored, draws nothing
+  EXPECT_EQ(validate(CellArray3{p, q, r, {-1, 1, {}}}), ErrorCode::ColourArrayDimensionsInvalid);
+  EXPECT_EQ(validate(CellArray{{0, 0}, {1, 1}, {1, -2, {}}}), ErrorCode::ColourArrayDimensionsInvalid);
+  EXPECT_EQ(validate(CellArray{{0, 0}, {1, 1}, {2, 2, {1, 2, 3}}}), ErrorCode::ColourArrayDimensionsInvalid);
+  EXPECT_EQ(validate(CellArray{{0, 0}, {1, 1}, {2, 1, {1, -1}}}), ErrorCode::ColourIndexInvalid);
+  EXPECT_EQ(validate(CellArray3{p, q, Point3(0, NAN, 0), {1, 1, {1}}}), ErrorCode::ValueNotFinite);
+  EXPECT_EQ(static_cast<int>(ErrorCode::ColourArrayDimensionsInvalid), 117);
+}
+
+TEST(Element, ACellArraysParallelogramGivesItsCellCorners) {
+  // 2D: P and Q are diagonal corners; columns along x, rows along y from P.
+  const CellParallelogram r = cellParallelogram(CellArray{{1, 2}, {5, 4}, {2, 2, {1, 2, 3, 4}}});
+  EXPECT_EQ(r.p, Point3(1, 2, 0));
+  EXPECT_EQ(r.q, Point3(5, 2, 0));
+  EXPECT_EQ(r.r, Point3(1, 4, 0));
+  const ColourIndexArray a{2, 2, {1, 2, 3, 4}};
+  EXPECT_EQ(r.corner(a, 1, 0), Point3(3, 2, 0));
+  EXPECT_EQ(r.corner(a, 2, 2), Point3(5, 4, 0));
+  EXPECT_EQ(a.at(1, 0), 2);  // row by row from P
+  EXPECT_EQ(a.at(0, 1), 3);
+  // 3D: the fourth corner is Q + R − P.
+  const CellParallelogram t = cellParallelogram(CellArray3{{0, 0, 1}, {2, 0, 1}, {0, 0, 3}, a});
+  EXPECT_EQ(t.corner(a, 2, 2), Point3(2, 0, 3));
 }

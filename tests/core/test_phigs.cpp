@@ -830,6 +830,19 @@ TEST(ElementCreation, InvalidArgumentsAreIgnoredWithTheirIsoNumbers) {
   s.expectIgnored([&] { return s.ph.polyline3({{0, 0, std::nan("")}}); }, ErrorCode::ValueNotFinite, "POLYLINE 3");
 }
 
+TEST(ElementCreation, CellArraysWithBadDimensionsOrIndicesAreIgnored) {
+  Session s;
+  s.ph.openStructure(S(1));
+  s.expectIgnored([&] { return s.ph.cellArray3({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 2, {}}); },
+                  ErrorCode::ColourArrayDimensionsInvalid, "CELL ARRAY 3");
+  s.expectIgnored([&] { return s.ph.cellArray({0, 0}, {1, 1}, {2, 2, {1, 2, 3}}); },
+                  ErrorCode::ColourArrayDimensionsInvalid, "CELL ARRAY");
+  s.expectIgnored([&] { return s.ph.cellArray({0, 0}, {1, 1}, {2, 1, {4, -3}}); }, ErrorCode::ColourIndexInvalid,
+                  "CELL ARRAY");
+  EXPECT_EQ(s.ph.cellArray({0, 0}, {1, 1}, {2, 1, {4, 3}}), ErrorCode::None);
+  EXPECT_EQ(std::get<CellArray>(s.ph.store().find(S(1))->elements().back()).colours.colours, (std::vector<int>{4, 3}));
+}
+
 TEST(ElementCreation, InvalidTextAttributesAreIgnoredWithTheirIsoNumbers) {
   Session s;
   s.ph.openStructure(S(1));

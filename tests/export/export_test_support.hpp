@@ -64,7 +64,8 @@ struct Drawn {
 };
 
 /// What the traversal draws: every polyline, polymarker and fill area instance, its points
-/// through the composite C (divided by w). Fill areas count as the mode of their interior.
+/// through the composite C (divided by w). Fill areas count as the mode of their interior; a
+/// cell array is one triangle piece per colour index.
 class ReferenceObserver : public TraversalObserver {
  public:
   TraversalEvents wantedEvents() const override { return TraversalEvents::Primitives; }
@@ -99,8 +100,10 @@ class ReferenceObserver : public TraversalObserver {
         },
         e);
     if (d.fillArea && s.edgeFlag == EdgeFlag::On) ++edges;
-    if (d.mode < 0) return;  // text, or an EMPTY interior
-    drawn.push_back(std::move(d));
+    std::vector<Drawn> cells = cellPieces(at, e, s.composite());
+    if (d.mode < 0 && cells.empty()) return;  // text, an EMPTY interior, an empty cell array
+    if (d.mode >= 0) drawn.push_back(std::move(d));
+    for (Drawn& c : cells) drawn.push_back(std::move(c));
     structures.insert(toInt(at.structure));
     // The group: the last transformation element before the primitive in its structure.
     const Structure& st = *store->find(at.structure);
@@ -112,6 +115,40 @@ class ReferenceObserver : public TraversalObserver {
         after = k;
     }
     groups.insert({toInt(at.structure), after});
+  }
+  /// A cell array: one triangle piece per colour index, in the order the cells first use it,
+  /// each cell's corners P + c (Q − P) / dx + r (R − P) / dy (the 2D rectangle: Q = (qx, py),
+  /// R = (px, qy)).
+  static std::vector<Drawn> cellPieces(const TraversalContext& at, const Element& e, const Matrix4& composite) {
+    std::vector<Drawn> out;
+    Point3 p, q, r;
+    const ColourIndexArray* a = nullptr;
+    if (const auto* c3 = std::get_if<CellArray3>(&e)) {
+      p = c3->p, q = c3->q, r = c3->r, a = &c3->colours;
+    } else if (const auto* c2 = std::get_if<CellArray>(&e)) {
+      p = Point3(c2->p, 0), q = Point3(c2->q.x, c2->p.y, 0), r = Point3(c2->p.x, c2->q.y, 0), a = &c2->colours;
+    } else {
+      return out;
+    }
+    std::vector<int> order;
+    for (const int i : a->colours)
+      if (std::find(order.begin(), order.end(), i) == order.end()) order.push_back(i);
+    const auto corner = [&](int column, int row) {
+      return p + (q - p) * (double(column) / a->dx) + (r - p) * (double(row) / a->dy);
+    };
+    for (const int index : order) {
+      Drawn d{toInt(at.structure), at.element, 4, false, {}};
+      for (int row = 0; row < a->dy; ++row)
+        for (int column = 0; column < a->dx; ++column)
+          if (a->colours[static_cast<std::size_t>(row * a->dx + column)] == index)
+            for (const Point3& k : {corner(column, row), corner(column + 1, row), corner(column + 1, row + 1), corner(column, row + 1)})
+            {
+              const glm::dvec4 w = composite * glm::dvec4(k, 1.0);
+              d.points.emplace_back(w.x / w.w, w.y / w.w, w.z / w.w);
+            }
+      out.push_back(std::move(d));
+    }
+    return out;
   }
   const StructureStore* store = nullptr;
   std::vector<Drawn> drawn;

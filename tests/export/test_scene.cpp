@@ -384,3 +384,29 @@ TEST(ExportScene, ABakedVertexBehindWZeroLeavesItsPrimitiveOutAndOneStructureUse
   ASSERT_EQ(scene.materials.size(), 1u);
   EXPECT_EQ(scene.materials[0].colour, predefinedColour(1));
 }
+
+TEST(ExportScene, ACellArrayIsOneTrianglePartPerColourIndexWithTheCellsExactCorners) {
+  const Session s("OPEN WORKSTATION (1)\nSET COLOUR REPRESENTATION (1, 2, (1, 0, 0))\n"
+                  "OPEN STRUCTURE (1)\n"
+                  "CELL ARRAY ((0, 0), (2, 1), 2, 2, (2, 3, 3, 2))\n"
+                  "CELL ARRAY 3 ((0, 0, 1), (1, 0, 1), (0, 0, 2), 1, 1, (5))\n"
+                  "CELL ARRAY ((0, 0), (1, 1), 0, 0, ())\n"
+                  "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
+  ASSERT_EQ(scene.parts.size(), 3u);  // colours 2 and 3 of the first, 5 of the second; the empty one draws nothing
+  for (const Part& p : scene.parts) EXPECT_EQ(p.mode, PartMode::Triangles);
+  // Colour 2: cell (0, 0) and cell (1, 1), four corners and two triangles each.
+  EXPECT_EQ(scene.parts[0].positions, (std::vector<Point3>{{0, 0, 0}, {1, 0, 0}, {1, 0.5, 0}, {0, 0.5, 0},
+                                                           {1, 0.5, 0}, {2, 0.5, 0}, {2, 1, 0}, {1, 1, 0}}));
+  EXPECT_EQ(scene.parts[0].indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7}));
+  EXPECT_EQ(scene.parts[1].positions.size(), 8u);
+  EXPECT_EQ(scene.parts[2].positions, (std::vector<Point3>{{0, 0, 1}, {1, 0, 1}, {1, 0, 2}, {0, 0, 2}}));
+  ASSERT_EQ(scene.meshes.size(), 1u);
+  const auto& materials = scene.meshes[0].materials;
+  ASSERT_EQ(materials.size(), 3u);
+  EXPECT_EQ(scene.materials[materials[0]].colour, (Colour{1, 0, 0}));  // the workstation's colour 2
+  EXPECT_EQ(scene.materials[materials[1]].colour, predefinedColour(3));
+  EXPECT_EQ(scene.materials[materials[2]].colour, predefinedColour(5));
+  for (const std::size_t m : materials) EXPECT_TRUE(scene.materials[m].area);
+  EXPECT_EQ(scene.primitives.size(), 3u);
+}

@@ -608,6 +608,27 @@ TEST(Interpreter, InteriorStyleIndexAndPatternAttributesBecomeElements) {
   EXPECT_EQ(pv.vectors[1], Vector3(0, 0, 1));
 }
 
+TEST(Interpreter, CellArraysTakeTheirCornersThenDxDyAndTheIndicesRowByRow) {
+  ScriptRun run;
+  run("OPEN STRUCTURE (1)\nCELL ARRAY 3 ((0, 0, 0), (2, 0, 0), (0, 1, 1), 3, 2, (1, 2, 3, 4, 5, 6))\n"
+      "CELL ARRAY ((1, 1), (3, 2), 1, 1, 9)\nCELL ARRAY ((0, 0), (1, 1), -1, 1, ())\n"
+      "CELL ARRAY ((0, 0), (1, 1), 2, 2, (1, 2, 3))\nCELL ARRAY 3 ((0, 0, 0), (1, 0, 0), (0, 1, 0), 1, 1, (-2))\n"
+      "CLOSE STRUCTURE\n");
+  const auto& c3 = std::get<CellArray3>(elementAt(run.phigs, 1, 0));
+  EXPECT_EQ(c3.q, Point3(2, 0, 0));
+  EXPECT_EQ(c3.r, Point3(0, 1, 1));
+  EXPECT_EQ(c3.colours, (ColourIndexArray{3, 2, {1, 2, 3, 4, 5, 6}}));
+  const auto& c = std::get<CellArray>(elementAt(run.phigs, 1, 1));
+  EXPECT_EQ(c.p, Point2(1, 1));
+  EXPECT_EQ(c.colours, (ColourIndexArray{1, 1, {9}}));
+  EXPECT_EQ(run.phigs.store().find(StructureId{1})->elements().size(), 2u);  // the three in error are ignored
+  const std::string dims = std::string(errorText(ErrorCode::ColourArrayDimensionsInvalid));
+  EXPECT_EQ(run.err.str(), "test.phs:4:1: error 117 in CELL ARRAY: " + dims + "\n" +
+                               "test.phs:5:1: error 117 in CELL ARRAY: " + dims + "\n" +
+                               "test.phs:6:1: error 113 in CELL ARRAY 3: " +
+                               std::string(errorText(ErrorCode::ColourIndexInvalid)) + "\n");
+}
+
 TEST(Interpreter, PatternRepresentationIsSetRowByRowAndInquired) {
   ScriptRun run;
   run("OPEN WORKSTATION (1)\nSET PATTERN REPRESENTATION (1, 2, 3, 2, (2, 3, 4, 5, 6, 7))\n"

@@ -349,6 +349,8 @@ constexpr TypePair typePairs[] = {
     {elementType<SetPatternSize>, PELEM_PAT_SIZE},
     {elementType<SetPatternReferencePoint>, PELEM_PAT_REF_POINT},
     {elementType<SetPatternReferencePointAndVectors>, PELEM_PAT_REF_POINT_VECS},
+    {elementType<CellArray3>, PELEM_CELL_ARRAY3},
+    {elementType<CellArray>, PELEM_CELL_ARRAY},
 };
 static_assert(std::size(typePairs) == static_cast<std::size_t>(elementTypeCount),
               "every element type has its binding value");
@@ -394,6 +396,11 @@ Pint_list copyInts(Store& store, const std::vector<int>& ints) {
   Pint_list list{static_cast<Pint>(ints.size()), store.array<Pint>(ints.size())};
   std::copy(ints.begin(), ints.end(), list.ints);
   return list;
+}
+Ppat_rep copyColourArray(Store& store, const ColourIndexArray& a) {
+  Ppat_rep rep{{a.dx, a.dy}, store.array<Pint>(a.colours.size())};
+  std::copy(a.colours.begin(), a.colours.end(), rep.colr_array);
+  return rep;
 }
 Ptext_align toC(const TextAlignment& a) {
   return {static_cast<Phor_text_align>(a.horizontal), static_cast<Pvert_text_align>(a.vertical)};
@@ -460,6 +467,12 @@ Pelem_data* writeContent(Store& store, const Element& element) {
           d.anno_text_rel.ref_point = toC(e.referencePoint);
           d.anno_text_rel.offset = toCVector(e.offset);
           d.anno_text_rel.char_string = copyText(store, e.text);
+        } else if constexpr (std::is_same_v<T, CellArray3>) {
+          d.cell_array3.paral = {toC(e.p), toC(e.q), toC(e.r)};
+          d.cell_array3.colr_array = copyColourArray(store, e.colours);
+        } else if constexpr (std::is_same_v<T, CellArray>) {
+          d.cell_array.rect = {toC(e.p), toC(e.q)};
+          d.cell_array.colr_array = copyColourArray(store, e.colours);
         } else if constexpr (std::is_same_v<T, SetPolylineColourIndex> || std::is_same_v<T, SetPolymarkerColourIndex> ||
                              std::is_same_v<T, SetInteriorColourIndex> || std::is_same_v<T, SetEdgeColourIndex> ||
                              std::is_same_v<T, SetTextColourIndex> || std::is_same_v<T, SetInteriorStyleIndex>) {
@@ -1098,6 +1111,32 @@ void pfill_area_set3(const Ppoint_list_list3* l) {
 }
 void pfill_area_set(const Ppoint_list_list* l) {
   element(Pfn_fill_area_set, [&](Phigs& ph) { ph.fillAreaSet(toSets<Ppoint_list_list, Point2>(l)); });
+}
+namespace {
+/// A Ppat_rep as a colour index array: a negative dimension passes through (the library
+/// reports 117), else dx · dy indices are read.
+ColourIndexArray toColourArray(const Ppat_rep* rep) {
+  if (!rep) throw BadList{};
+  ColourIndexArray a{rep->dims.size_x, rep->dims.size_y, {}};
+  if (a.dx > 0 && a.dy > 0) {
+    const long long n = static_cast<long long>(a.dx) * a.dy;
+    checkList(n > 0x7fffffff ? -1 : static_cast<int>(n), rep->colr_array);
+    a.colours.assign(rep->colr_array, rep->colr_array + n);
+  }
+  return a;
+}
+} // namespace
+void pcell_array3(const Pparal* paral, const Ppat_rep* colr_array) {
+  element(Pfn_cell_array3, [&](Phigs& ph) {
+    if (!paral) throw BadList{};
+    ph.cellArray3(toPoint(paral->p), toPoint(paral->q), toPoint(paral->r), toColourArray(colr_array));
+  });
+}
+void pcell_array(const Prect* rect, const Ppat_rep* colr_array) {
+  element(Pfn_cell_array, [&](Phigs& ph) {
+    if (!rect) throw BadList{};
+    ph.cellArray(toPoint(rect->p), toPoint(rect->q), toColourArray(colr_array));
+  });
 }
 void ptext3(const Ppoint3* pos, const Pvec3 dir[2], const char* s) {
   element(Pfn_text3, [&](Phigs& ph) {

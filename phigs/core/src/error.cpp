@@ -31,6 +31,8 @@ std::string_view errorText(ErrorCode code) noexcept {
     case ErrorCode::PatternIndexInvalid: return "Ignoring function, the pattern index value is less than one";
     case ErrorCode::PatternDimensionsInvalid:
       return "Ignoring function, one of the dimensions of pattern colour index array is less than one";
+    case ErrorCode::ColourArrayDimensionsInvalid:
+      return "Ignoring function, one of the dimensions of the colour index array is less than zero";
     case ErrorCode::ColourIndexInvalid: return "Ignoring function, the colour index value is less than zero";
     case ErrorCode::ViewIndexInvalid: return "Ignoring function, the view index value is less than zero";
     case ErrorCode::ViewIndexNotSettable: return "Ignoring function, the view index value is less than one";

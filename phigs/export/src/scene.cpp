@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <set>
 #include <string_view>
 #include <type_traits>
 
@@ -34,14 +35,28 @@ bool isGlobal(const Element& e) noexcept {
   return std::holds_alternative<SetGlobalTransformation3>(e) || std::holds_alternative<SetGlobalTransformation>(e);
 }
 /// What one output primitive contributes to a group: which piece, drawn how, in which colour.
-enum class PieceKind : std::uint8_t { Polyline, Markers, Interior, Boundary, Edges };
+/// Cells: the cells of a cell array in one colour index (`cellColour`), two triangles each.
+enum class PieceKind : std::uint8_t { Polyline, Markers, Interior, Boundary, Edges, Cells };
 
 struct Piece {
   const Element* element = nullptr;
   int elementNumber = 0;
   PieceKind kind = PieceKind::Polyline;
   Material material;
+  int cellColour = -1;
 };
+
+/// The cells of a CELL ARRAY (3) in colour index `colour`: four corners and two triangles a cell.
+void addCellTriangles(const CellParallelogram& paral, const ColourIndexArray& a, int colour, Part& part) {
+  for (int row = 0; row < a.dy; ++row)
+    for (int column = 0; column < a.dx; ++column) {
+      if (a.at(column, row) != colour) continue;
+      const auto base = static_cast<std::uint32_t>(part.positions.size());
+      part.positions.insert(part.positions.end(), {paral.corner(a, column, row), paral.corner(a, column + 1, row),
+                                                    paral.corner(a, column + 1, row + 1), paral.corner(a, column, row + 1)});
+      part.indices.insert(part.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
+    }
+}
 
 std::vector<Point3> lift(const std::vector<Point2>& points) {
   std::vector<Point3> out;
@@ -117,6 +132,18 @@ std::optional<Part> buildPart(const Piece& piece, StructureId structure, const s
         const auto n = static_cast<std::uint32_t>(s.size());
         for (std::uint32_t i = 0; i < n; ++i) part.indices.insert(part.indices.end(), {base + i, base + (i + 1) % n});
       }
+      if (part.indices.empty()) return std::nullopt;
+      break;
+    }
+    case PieceKind::Cells: {
+      part.mode = PartMode::Triangles;
+      std::visit(
+          [&](const auto& p) {
+            using T = std::decay_t<decltype(p)>;
+            if constexpr (std::is_same_v<T, CellArray3> || std::is_same_v<T, CellArray>)
+              addCellTriangles(cellParallelogram(p), p.colours, piece.cellColour, part);
+          },
+          *piece.element);
       if (part.indices.empty()) return std::nullopt;
       break;
     }
@@ -239,7 +266,15 @@ class Unfolder final : public TraversalObserver {
       else if constexpr (std::is_same_v<T, FillArea3> || std::is_same_v<T, FillArea> ||
                          std::is_same_v<T, FillAreaSet3> || std::is_same_v<T, FillAreaSet>)
         fill();
-      else
+      else if constexpr (std::is_same_v<T, CellArray3> || std::is_same_v<T, CellArray>) {
+        // One piece per colour index, in the order the cells first use them: exact face colours.
+        Group& g = drawn();
+        std::set<int> seen;
+        for (const int index : p.colours.colours) {
+          if (!seen.insert(index).second) continue;
+          g.pieces.push_back(Piece{&e, at.element, PieceKind::Cells, Material{colour(index), true}, index});
+        }
+      } else
         static_assert(alwaysFalse<T>, "every output primitive is exported or counted as skipped");
     });
   }
@@ -420,6 +455,7 @@ class Unfolder final : public TraversalObserver {
     for (const Piece& p : g.pieces) {
       append(&p.elementNumber, sizeof p.elementNumber);
       append(&p.kind, sizeof p.kind);
+      append(&p.cellColour, sizeof p.cellColour);
     }
     auto found = geometries_.find(key);
     if (found == geometries_.end()) {

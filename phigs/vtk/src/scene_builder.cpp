@@ -781,6 +781,46 @@ void SceneBuilder::addPattern(std::int32_t record, const Element& e, const Matri
   for (const auto& [index, p] : byColour) addClippedTriangles(key, record, p.points, p.triangles, colourOf(index));
 }
 
+void SceneBuilder::addCells(std::int32_t record, const Matrix4& m, const CellParallelogram& paral,
+                            const ColourIndexArray& colours, const TraversalState& s, bool highlight) {
+  const Workstation& ws = *setup_.workstation;
+  if (colours.dx < 1 || colours.dy < 1) return;  // an empty array draws nothing
+  // The grid's corners once; each colour index gets the triangles of its cells.
+  const auto columns = static_cast<std::size_t>(colours.dx) + 1;
+  std::vector<Homogeneous> grid;
+  grid.reserve(columns * (static_cast<std::size_t>(colours.dy) + 1));
+  for (int row = 0; row <= colours.dy; ++row)
+    for (int column = 0; column <= colours.dx; ++column) {
+      grid.push_back(m * Homogeneous(paral.corner(colours, column, row), 1.0));
+      if (!finite(grid.back())) return markFixed();
+    }
+  std::map<int, std::vector<std::int32_t>> byColour;
+  for (int row = 0; row < colours.dy; ++row)
+    for (int column = 0; column < colours.dx; ++column) {
+      const auto at = [&](int c, int r) {
+        return static_cast<std::int32_t>(static_cast<std::size_t>(r) * columns + static_cast<std::size_t>(c));
+      };
+      auto& t = byColour[colours.at(column, row)];
+      t.insert(t.end(), {at(column, row), at(column + 1, row), at(column + 1, row + 1),
+                         at(column, row), at(column + 1, row + 1), at(column, row + 1)});
+    }
+  const BatchKey key{BatchKind::Triangles, 1.0f, s.viewIndex};
+  std::vector<Homogeneous> pts;
+  std::vector<std::int32_t> triangles;
+  for (const auto& [index, gridTriangles] : byColour) {
+    // Only the corners this colour's cells use: the batch copies every point it is given.
+    pts.clear();
+    triangles.clear();
+    std::map<std::int32_t, std::int32_t> renumbered;
+    for (const std::int32_t g : gridTriangles) {
+      const auto [it, added] = renumbered.emplace(g, static_cast<std::int32_t>(pts.size()));
+      if (added) pts.push_back(grid[static_cast<std::size_t>(g)]);
+      triangles.push_back(it->second);
+    }
+    addClippedTriangles(key, record, pts, triangles, highlight ? setup_.highlight : ws.realizedColour(index));
+  }
+}
+
 void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& position,
                            const Vector3& d1, const Vector3& d2, const std::string& text,
                            const TraversalState& s, const Colour& colour) {
@@ -1057,6 +1097,8 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
         } else if constexpr (std::is_same_v<T, AnnotationText>) {
           addAnnotation(record, Point3(p.referencePoint, 0.0), Vector3(p.offset, 0.0), p.text, s,
                         colourOf(s.textColourIndex));
+        } else if constexpr (std::is_same_v<T, CellArray3> || std::is_same_v<T, CellArray>) {
+          addCells(record, m, cellParallelogram(p), p.colours, s, highlight);
         } else {
           static_assert(alwaysFalse<T>, "the VTK workstation draws every output primitive");
         }

@@ -241,6 +241,10 @@ class SceneBuilder : public TraversalObserver {
   /// Interior style PATTERN: the area's triangles cut into the cells of the pattern box.
   void addPattern(std::int32_t record, const Element& e, const Matrix4& m, const std::vector<std::vector<Point3>>& sets,
                   const TraversalState& s, bool highlight);
+  /// CELL ARRAY (3): each cell two triangles in its colour index's colour, as the colour table
+  /// has it when the scene is built (nearest cell, no interpolation).
+  void addCells(std::int32_t record, const Matrix4& m, const CellParallelogram& paral,
+                const ColourIndexArray& colours, const TraversalState& s, bool highlight);
   void addText(std::int32_t record, const Matrix4& m, const Point3& position, const Vector3& d1,
                const Vector3& d2, const std::string& text, const TraversalState& s,
                const Colour& colour);

@@ -166,6 +166,10 @@ typedef struct { Pfloat hue, lightness, satur; } Phls;
 /** A colour; this library's workstations use the RGB model (rgb). */
 typedef union { Prgb rgb; Pcieluv cieluv; Phls hls; Phsv hsv; Pdata unsupp; } Pcolr_rep;
 typedef struct { Pint_size dims; Pint *colr_array; } Ppat_rep;
+/** A cell array's parallelogram: the corners P, Q, R (the fourth is Q + R - P). */
+typedef struct { Ppoint3 p, q, r; } Pparal;
+/** A cell array's rectangle: the diagonal corners P and Q. */
+typedef struct { Ppoint p, q; } Prect;
 typedef struct { Pint struct_id; Pint elem_pos; } Pelem_ref;
 typedef struct { Pint num_elem_refs; Pelem_ref *elem_refs; } Pelem_ref_list;
 typedef struct { Pint num_elem_ref_lists; Pelem_ref_list *elem_ref_lists; } Pelem_ref_list_list;
@@ -212,6 +216,8 @@ typedef union {
   struct { Ppoint pos; char *char_string; } text;
   struct { Ppoint3 ref_point; Pvec3 offset; char *char_string; } anno_text_rel3;
   struct { Ppoint ref_point; Pvec offset; char *char_string; } anno_text_rel;
+  struct { Pparal paral; Ppat_rep colr_array; } cell_array3;
+  struct { Prect rect; Ppat_rep colr_array; } cell_array;
   Ptext_prec text_prec;
   Pvec char_up_vec;    /* also the annotation text up vector */
   Ptext_path text_path;
@@ -249,6 +255,8 @@ typedef union {
 #define Pfn_fill_area             (17)
 #define Pfn_fill_area_set3        (18)
 #define Pfn_fill_area_set         (19)
+#define Pfn_cell_array3           (20)
+#define Pfn_cell_array            (21)
 #define Pfn_set_linetype          (29)
 #define Pfn_set_linewidth         (30)
 #define Pfn_set_line_colr_ind     (31)
@@ -471,6 +479,11 @@ PHIGS_C_API void pfill_area3(const Ppoint_list3 *point_list);
 PHIGS_C_API void pfill_area(const Ppoint_list *point_list);
 PHIGS_C_API void pfill_area_set3(const Ppoint_list_list3 *point_list_list);
 PHIGS_C_API void pfill_area_set(const Ppoint_list_list *point_list_list);
+/** colr_array->dims.size_x columns from P towards Q by size_y rows from P towards R, row by
+ *  row; 117 if a dimension is below 0 (a zero dimension draws nothing), 113 for an index below 0. */
+PHIGS_C_API void pcell_array3(const Pparal *paral, const Ppat_rep *colr_array);
+/** The rectangle at z = 0, columns along x and rows along y from P. */
+PHIGS_C_API void pcell_array(const Prect *rect, const Ppat_rep *colr_array);
 PHIGS_C_API void ptext3(const Ppoint3 *text_pos, const Pvec3 text_dir[2], const char *char_string);
 PHIGS_C_API void ptext(const Ppoint *text_pos, const char *char_string);
 PHIGS_C_API void panno_text_rel3(const Ppoint3 *ref_point, const Pvec3 *offset, const char *char_string);

@@ -602,6 +602,52 @@ struct SetPatternReferencePointAndVectors {
   bool operator==(const SetPatternReferencePointAndVectors&) const = default;
 };
 
+// ---- Cell arrays (appended after the first release)
+/// CELL ARRAY 3: the parallelogram P, Q, R, (Q + R − P) in modelling coordinates, divided into
+/// dx columns from P towards Q and dy rows from P towards R, each cell drawn in its colour index
+/// (ISO 9592 §4.5.1). Traces show the dimensions.
+struct CellArray3 {
+  Point3 p{0.0}, q{0.0}, r{0.0};
+  ColourIndexArray colours;
+  static constexpr std::string_view function = "CELL ARRAY 3";
+  static constexpr ElementKind kind = ElementKind::Primitive;
+  static constexpr auto arguments() {
+    return std::tuple{untraced(arg(&CellArray3::p, as::coordinates, "(px, py, pz)")),
+                      untraced(arg(&CellArray3::q, as::coordinates, "(qx, qy, qz)")),
+                      untraced(arg(&CellArray3::r, as::coordinates, "(rx, ry, rz)")),
+                      arg(&CellArray3::colours, as::colourArray, "dx, dy, (colour index, ...)")};
+  }
+  bool operator==(const CellArray3&) const = default;
+};
+
+/// CELL ARRAY: the rectangle with the diagonal corners P and Q at z = 0; columns run along x
+/// from P, rows along y from P.
+struct CellArray {
+  Point2 p{0.0}, q{0.0};
+  ColourIndexArray colours;
+  static constexpr std::string_view function = "CELL ARRAY";
+  static constexpr ElementKind kind = ElementKind::Primitive;
+  static constexpr auto arguments() {
+    return std::tuple{untraced(arg(&CellArray::p, as::coordinates, "(px, py)")),
+                      untraced(arg(&CellArray::q, as::coordinates, "(qx, qy)")),
+                      arg(&CellArray::colours, as::colourArray, "dx, dy, (colour index, ...)")};
+  }
+  bool operator==(const CellArray&) const = default;
+};
+
+/// A cell array's parallelogram as P, Q, R (a CELL ARRAY's rectangle: P, (Qx, Py), (Px, Qy) at z = 0).
+struct CellParallelogram {
+  Point3 p, q, r;
+  /// The corner of the cell grid at (column, row) = P + column·(Q − P)/dx + row·(R − P)/dy.
+  Point3 corner(const ColourIndexArray& a, int column, int row) const {
+    return p + (q - p) * (static_cast<double>(column) / a.dx) + (r - p) * (static_cast<double>(row) / a.dy);
+  }
+};
+inline CellParallelogram cellParallelogram(const CellArray3& e) { return {e.p, e.q, e.r}; }
+inline CellParallelogram cellParallelogram(const CellArray& e) {
+  return {Point3(e.p, 0.0), Point3(e.q.x, e.p.y, 0.0), Point3(e.p.x, e.q.y, 0.0)};
+}
+
 /// Every element a structure can hold. The order defines ElementType (index + 2).
 using Element = std::variant<
     SetLocalTransformation3, SetLocalTransformation, SetGlobalTransformation3,
@@ -619,7 +665,8 @@ using Element = std::variant<
     SetAnnotationTextCharacterUpVector, SetAnnotationTextPath, SetAnnotationTextAlignment,
     SetAnnotationStyle,
     SetInteriorStyleIndex, SetPatternSize, SetPatternReferencePoint,
-    SetPatternReferencePointAndVectors>;
+    SetPatternReferencePointAndVectors,
+    CellArray3, CellArray>;
 
 /// Element types as INQUIRE ELEMENT TYPE AND SIZE reports them: `All` and `Nil` are the
 /// pseudo-types of ELEMENT SEARCH (PELEM_ALL 0, PELEM_NIL 1: the empty slot at position 0);
@@ -706,10 +753,11 @@ std::string_view functionName(ElementType type) noexcept;
 std::string traceName(ElementType type);
 /// What elements of this type do in traversal (All and Nil: Passive).
 ElementKind kindOf(ElementType type) noexcept;
-/// True for output primitives (POLYLINE 3 ... TEXT, ANNOTATION TEXT RELATIVE 3 and 2D).
+/// True for output primitives (POLYLINE 3 ... TEXT, ANNOTATION TEXT RELATIVE 3 and 2D, CELL ARRAY 3 and 2D).
 inline bool isOutputPrimitive(ElementType type) noexcept { return kindOf(type) == ElementKind::Primitive; }
 /// Checks an element's arguments as element creation does (113 colour index < 0, 114 view
-/// index < 0, 2202 enumeration out of range, -102 non-finite numbers).
+/// index < 0, 117 colour index array dimensions, 2202 enumeration out of range, -102
+/// non-finite numbers).
 ErrorCode validate(const Element& e) noexcept;
 /// The structure an EXECUTE STRUCTURE element refers to, or nullptr for other elements.
 inline const StructureId* executedStructure(const Element& e) noexcept {

@@ -30,6 +30,15 @@ enum class ElementKind : std::uint8_t {
   Passive,               ///< LABEL, APPLICATION DATA: no effect on the state list
 };
 
+/// The colour index array of a CELL ARRAY (the C binding's Ppat_rep): dx columns (from P towards
+/// Q) by dy rows (from P towards R), `colours[row * dx + column]`, row 0 and column 0 at P.
+struct ColourIndexArray {
+  int dx = 0, dy = 0;
+  std::vector<int> colours;
+  int at(int column, int row) const { return colours[static_cast<std::size_t>(row) * static_cast<std::size_t>(dx) + static_cast<std::size_t>(column)]; }
+  bool operator==(const ColourIndexArray&) const = default;
+};
+
 /// The kinds of element arguments. The kind decides validation, parsing, archive and trace
 /// text; the field it describes decides the C++ type (a Coordinates argument may be a Point2 or
 /// a Vector3).
@@ -51,6 +60,9 @@ struct Text {};           ///< a string, shown in traces
 struct Data {};           ///< a string of bytes, shown in traces by its size
 struct Structure {};      ///< a structure identifier
 struct Names {};          ///< a list of names (integers)
+/// A ColourIndexArray: dimensions ≥ 0 holding dx · dy indices (error 117), each ≥ 0 (113).
+/// Its statement arguments are dx, dy and the list of indices row by row.
+struct ColourArray {};
 /// A keyworded enumeration (error 2202 outside it); `what` names it in messages.
 template <Keyworded E>
 struct Enumeration {
@@ -101,6 +113,16 @@ inline ErrorCode check(Text, const std::string&) noexcept { return ErrorCode::No
 inline ErrorCode check(Data, const std::string&) noexcept { return ErrorCode::None; }
 inline ErrorCode check(Structure, StructureId) noexcept { return ErrorCode::None; }  // the store checks cycles
 inline ErrorCode check(Names, const std::vector<int>&) noexcept { return ErrorCode::None; }
+inline ErrorCode check(ColourArray, const ColourIndexArray& a) noexcept {
+  // ISO 117 is a dimension below zero; an array that does not hold dx · dy indices has no
+  // dimensions either (the C binding cannot build one; a C++ caller can).
+  if (a.dx < 0 || a.dy < 0 ||
+      a.colours.size() != static_cast<std::size_t>(a.dx) * static_cast<std::size_t>(a.dy))
+    return ErrorCode::ColourArrayDimensionsInvalid;
+  for (int c : a.colours)
+    if (c < 0) return ErrorCode::ColourIndexInvalid;
+  return ErrorCode::None;
+}
 template <class E>
 ErrorCode check(Enumeration<E>, E value) noexcept {
   return isValid(value) ? ErrorCode::None : ErrorCode::EnumerationOutOfRange;
@@ -116,7 +138,7 @@ template <class Kind>
 inline constexpr bool isVariadic = std::is_same_v<Kind, PointList> || std::is_same_v<Kind, PointListList>;
 /// How many statement arguments a kind takes when it is not variadic.
 template <class Kind>
-inline constexpr std::size_t statementArguments = std::is_same_v<Kind, Alignment> ? 2 : 1;
+inline constexpr std::size_t statementArguments = std::is_same_v<Kind, Alignment> ? 2 : std::is_same_v<Kind, ColourArray> ? 3 : 1;
 } // namespace argument
 
 /// One argument of an element type: the field, its kind, how usage texts show it ("colour
@@ -153,6 +175,7 @@ inline constexpr argument::Data data{};
 inline constexpr argument::Structure structure{};
 inline constexpr argument::Names names{};
 inline constexpr argument::Alignment alignment{};
+inline constexpr argument::ColourArray colourArray{};
 template <Keyworded E>
 constexpr argument::Enumeration<E> enumeration(std::string_view what) { return {what}; }
 constexpr argument::VectorPair vectorPair(std::string_view what, std::string_view usage) { return {what, usage}; }

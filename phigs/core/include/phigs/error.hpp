@@ -39,6 +39,7 @@ enum class ErrorCode : int {
   ViewIndexInvalid = 114,
   ViewIndexNotSettable = 115,
   PatternDimensionsInvalid = 116,
+  ColourArrayDimensionsInvalid = 117,
   ColourOutOfRange = 118,
   // Transformations and viewing
   ViewTableFull = 150,

@@ -118,6 +118,10 @@ class Phigs {
   ErrorCode fillArea(std::vector<Point2> p) { return addElement(FillArea{std::move(p)}); }
   ErrorCode fillAreaSet3(std::vector<std::vector<Point3>> s) { return addElement(FillAreaSet3{std::move(s)}); }
   ErrorCode fillAreaSet(std::vector<std::vector<Point2>> s) { return addElement(FillAreaSet{std::move(s)}); }
+  /// CELL ARRAY 3 / CELL ARRAY: 117 if a dimension is below 0 or the array does not hold dx · dy
+  /// indices, 113 if an index is below 0.
+  ErrorCode cellArray3(const Point3& p, const Point3& q, const Point3& r, ColourIndexArray c) { return addElement(CellArray3{p, q, r, std::move(c)}); }
+  ErrorCode cellArray(const Point2& p, const Point2& q, ColourIndexArray c) { return addElement(CellArray{p, q, std::move(c)}); }
   ErrorCode text3(const Point3& p, const std::array<Vector3, 2>& d, std::string t) { return addElement(Text3{p, d, std::move(t)}); }
   ErrorCode text(const Point2& p, std::string t) { return addElement(Text{p, std::move(t)}); }
   ErrorCode setPolylineColourIndex(int i) { return addElement(SetPolylineColourIndex{i}); }

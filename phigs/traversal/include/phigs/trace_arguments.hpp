@@ -40,6 +40,9 @@ inline std::string traceText(Names, const std::vector<int>& names) {
   for (int n : names) out += (out.empty() ? "" : ",") + std::to_string(n);
   return out;
 }
+inline std::string traceText(ColourArray, const ColourIndexArray& a) {
+  return std::to_string(a.dx) + "x" + std::to_string(a.dy) + " cells";
+}
 template <class E>
 std::string traceText(Enumeration<E>, E value) { return std::string(toString(value)); }
 inline std::string traceText(Alignment, const TextAlignment& a) {

@@ -26,6 +26,7 @@ using phigs::argument::Text;
 using phigs::argument::Data;
 using phigs::argument::Structure;
 using phigs::argument::Names;
+using phigs::argument::ColourArray;
 using phigs::argument::Enumeration;
 using phigs::argument::Alignment;
 using phigs::argument::Matrix;
@@ -69,6 +70,10 @@ inline void read(Text, const Interpreter& in, Args a, std::string& out) { out = 
 inline void read(Data, const Interpreter& in, Args a, std::string& out) { out = in.string(a[0]); }
 inline void read(Structure, const Interpreter& in, Args a, StructureId& out) { out = StructureId{in.integer(a[0])}; }
 inline void read(Names, const Interpreter& in, Args a, std::vector<int>& out) { out = in.integers(a[0]); }
+/// dx, dy, then the indices row by row (as SET PATTERN REPRESENTATION takes them).
+inline void read(ColourArray, const Interpreter& in, Args a, ColourIndexArray& out) {
+  out = {in.integer(a[0]), in.integer(a[1]), in.integers(a[2])};
+}
 /// The keyword table of E as Interpreter::keyword takes it.
 template <class E>
 const std::vector<std::vector<std::string>>& spellings() {
@@ -141,6 +146,9 @@ inline std::string archiveText(Names, const std::vector<int>& names, const Conte
   std::string out = "(";
   for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + std::to_string(names[i]);
   return out + ")";
+}
+inline std::string archiveText(ColourArray, const ColourIndexArray& a, const Context& c) {
+  return std::to_string(a.dx) + ", " + std::to_string(a.dy) + ", " + archiveText(Names{}, a.colours, c);
 }
 template <class E>
 std::string archiveText(Enumeration<E>, E value, const Context&) { return std::string(toString(value)); }
