@@ -63,7 +63,7 @@ std::pair<Point3, Point3> bounds(const std::vector<Drawn>& drawn) {
 
 TEST(ExportObj, CountsAndBoundsAgreeWithTheTraversal) {
   for (const char* program : {"structures/robot_arm.phs", "structures/human_body.phs", "structures/example_19_1_numeric.phs",
-                              "structures/interiors.phs"}) {
+                              "structures/interiors.phs", "structures/cell_arrays.phs"}) {
     SCOPED_TRACE(program);
     const auto s = Session::ofFile(program);
     const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());

@@ -70,7 +70,7 @@ TEST(ExportScene, ShippedNetworksUnfoldIntoTreesWhoseNodeMatricesGiveTheTraversa
   for (const char* program : {"structures/example_19_1_numeric.phs", "structures/robot_arm.phs",
                               "structures/human_body.phs", "structures/car.phs", "structures/luxo.phs",
                               "structures/tour.phs", "structures/kb_spline.phs", "structures/bouncing_ball.phs",
-                              "structures/euler_vs_slerp.phs"}) {
+                              "structures/euler_vs_slerp.phs", "structures/cell_arrays.phs"}) {
     SCOPED_TRACE(program);
     const auto s = Session::ofFile(program);
     expectSameAsTraversal(s->phigs, s->ws());

@@ -239,7 +239,7 @@ TEST(ExportX3d, TransformsGiveTheTraversalsCompositeForEveryPrimitive) {
                               "structures/human_body.phs", "structures/car.phs", "structures/luxo.phs",
                               "structures/tour.phs", "structures/kb_spline.phs", "structures/bouncing_ball.phs",
                               "structures/euler_vs_slerp.phs", "structures/interiors.phs",
-                              "tests/export/unfolding_cases.phs"}) {
+                              "structures/cell_arrays.phs", "tests/export/unfolding_cases.phs"}) {
     SCOPED_TRACE(program);
     const auto s = Session::ofFile(program);
     const ReferenceObserver ref = reference(s->phigs, s->ws());
