@@ -285,3 +285,20 @@ TEST(SceneBuilder, AVectorRecorderChangesNothingOfWhatVtkDraws) {
   using K = detail::VectorItem::Kind;
   EXPECT_EQ(kinds, (std::vector<K>{K::Area, K::Stroke, K::Stroke, K::Triangles, K::Text}));
 }
+
+TEST(SceneBuilder, ACellArrayIsTwoTrianglesACellWithTheCellsCornersOnTheDevice) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) { ph.cellArray({0.1, 0.1}, {0.7, 0.5}, {3, 2, {2, 3, 2, 4, 2, 300}}); });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const RootScene scene = build(s);
+  int triangles = 0;
+  const std::vector<Point3> points = pointsOf(scene, BatchKind::Triangles, 1, &triangles);
+  EXPECT_EQ(triangles, 12);  // 3 × 2 cells, two triangles each
+  // Every corner is on the grid x = 0.1 + 0.2 i, y = 0.1 + 0.2 j (NPC = device / 600).
+  for (const Point3& p : points) {
+    const double i = (p.x / 600 - 0.1) / 0.2, j = (p.y / 600 - 0.1) / 0.2;
+    EXPECT_NEAR(i, std::round(i), 1e-4) << p.x;
+    EXPECT_NEAR(j, std::round(j), 1e-4) << p.y;
+  }
+}
