@@ -3,6 +3,7 @@
 add_library(phigs_core
   src/error.cpp
   src/matrix.cpp
+  src/half_space.cpp
   src/element.cpp
   src/number_text.cpp
   src/workstation.cpp

@@ -1464,3 +1464,102 @@ TEST(CBindingMatrix, TheUtilitiesAreTheCppOnes) {
 }
 
 } // namespace
+
+// ---- Modelling clipping
+
+TEST_F(CBinding, ModellingClippingElementsKeepTheirContent) {
+  Phalf_space3 spaces3[2] = {{p3(0.5f, 0, 0), {-1, 0, 0}}, {p3(0, 0, 2), {0, 0.5f, 1}}};
+  const Phalf_space_list3 list3{2, spaces3};
+  Phalf_space spaces[1] = {{{0.25f, 1}, {0, -1}}};
+  const Phalf_space_list list{1, spaces};
+  popen_struct(1);
+  pset_model_clip_vol3(PMC_INTERSECT, &list3);
+  pset_model_clip_vol(PMC_REPLACE, &list);
+  pset_model_clip_ind(PIND_CLIP);
+  prestore_model_clip_vol();
+  pclose_struct();
+  ASSERT_TRUE(reported.empty());
+  using namespace phigs;
+  const auto& e = structure(1).elements();
+  ASSERT_EQ(e.size(), 4u);
+  EXPECT_EQ(e[0], Element(SetModellingClippingVolume3{ModellingClippingOperator::Intersect,
+                                                      {{{0.5, 0, 0}, {-1, 0, 0}}, {{0, 0, 2}, {0, 0.5, 1}}}}));
+  EXPECT_EQ(e[1], Element(SetModellingClippingVolume{ModellingClippingOperator::Replace, {{{0.25, 1}, {0, -1}}}}));
+  EXPECT_EQ(e[2], Element(SetModellingClippingIndicator{ClippingIndicator::Clip}));
+  EXPECT_EQ(e[3], Element(RestoreModellingClippingVolume{}));
+  const Pelem_type expected[] = {PELEM_MODEL_CLIP_VOL3, PELEM_MODEL_CLIP_VOL, PELEM_MODEL_CLIP_IND,
+                                 PELEM_RESTORE_MODEL_CLIP_VOL};
+  Pstore store;
+  Pint error;
+  pcreate_store(&error, &store);
+  for (int i = 0; i < 4; ++i) {
+    Pelem_type type;
+    size_t size;
+    pinq_elem_type_size(1, i + 1, &error, &type, &size);
+    EXPECT_EQ(type, expected[i]) << "element " << i + 1;
+  }
+  Pelem_data* d = nullptr;
+  pinq_elem_content(1, 1, store, &error, &d);
+  ASSERT_EQ(error, 0);
+  EXPECT_EQ(d->model_clip3.op, PMC_INTERSECT);
+  ASSERT_EQ(d->model_clip3.half_spaces.num_half_spaces, 2);
+  EXPECT_EQ(d->model_clip3.half_spaces.half_spaces[0].point.x, 0.5f);
+  EXPECT_EQ(d->model_clip3.half_spaces.half_spaces[1].norm.delta_y, 0.5f);
+  pinq_elem_content(1, 2, store, &error, &d);
+  EXPECT_EQ(d->model_clip.op, PMC_REPLACE);
+  ASSERT_EQ(d->model_clip.half_spaces.num_half_spaces, 1);
+  EXPECT_EQ(d->model_clip.half_spaces.half_spaces[0].point.x, 0.25f);
+  EXPECT_EQ(d->model_clip.half_spaces.half_spaces[0].norm.delta_y, -1.0f);
+  pinq_elem_content(1, 3, store, &error, &d);
+  EXPECT_EQ(d->clip_ind, PIND_CLIP);
+  pinq_elem_content(1, 4, store, &error, &d);
+  EXPECT_EQ(error, 0);
+  pdel_store(store);
+}
+
+TEST_F(CBinding, ModellingClippingErrorsAreReportedAndAddNothing) {
+  Phalf_space3 space{p3(0, 0, 0), {1, 0, 0}};
+  const Phalf_space_list3 list3{1, &space};
+  pset_model_clip_vol3(PMC_REPLACE, &list3);  // no structure open
+  prestore_model_clip_vol();
+  popen_struct(1);
+  pset_model_clip_vol3(3, &list3);  // neither PMC_REPLACE nor PMC_INTERSECT
+  pset_model_clip_vol3(0, &list3);
+  pset_model_clip_ind(static_cast<Pclip_ind>(2));
+  pset_model_clip_vol3(PMC_REPLACE, nullptr);
+  const Phalf_space_list bad{2, nullptr};
+  pset_model_clip_vol(PMC_REPLACE, &bad);
+  ASSERT_EQ(reported.size(), 7u);
+  EXPECT_EQ(reported[0].error, 5);
+  EXPECT_EQ(reported[0].function, Pfn_set_model_clip_vol3);
+  EXPECT_EQ(reported[1].error, 5);
+  EXPECT_EQ(reported[1].function, Pfn_restore_model_clip_vol);
+  EXPECT_EQ(reported[2].error, 2202);
+  EXPECT_EQ(reported[3].error, 2202);
+  EXPECT_EQ(reported[4].error, 2202);
+  EXPECT_EQ(reported[4].function, Pfn_set_model_clip_ind);
+  EXPECT_EQ(reported[5].error, PHIGS_ERR_BAD_LIST);
+  EXPECT_EQ(reported[6].error, PHIGS_ERR_BAD_LIST);
+  EXPECT_EQ(reported[6].function, Pfn_set_model_clip_vol);
+  EXPECT_EQ(structure(1).size(), 0u);
+}
+
+TEST_F(CBinding, ModellingClippingFacilitiesFollowTheListConvention) {
+  Pint ops[2] = {0, 0};
+  Pint_list list{0, ops};
+  Pint error = -1, planes = 0, total = 0;
+  pinq_model_clip_facs(2, 0, &error, &planes, &list, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(planes, 64);
+  EXPECT_EQ(total, 2);
+  ASSERT_EQ(list.num_ints, 2);
+  EXPECT_EQ(ops[0], PMC_REPLACE);
+  EXPECT_EQ(ops[1], PMC_INTERSECT);
+  pinq_model_clip_facs(1, 1, &error, &planes, &list, &total);
+  ASSERT_EQ(list.num_ints, 1);
+  EXPECT_EQ(ops[0], PMC_INTERSECT);
+  pinq_model_clip_facs(1, 2, &error, &planes, &list, &total);
+  EXPECT_EQ(error, 2201);
+  EXPECT_TRUE(reported.empty());  // an inquiry never calls the handler
+}
+

@@ -36,6 +36,9 @@ inline std::string stepsMismatch(const Structure& s) {
       if (step.child() != x3->structure) return at + "EXECUTE target differs";
     } else if (std::holds_alternative<Label>(e) || std::holds_alternative<ApplicationData>(e)) {
       kind = Kind::Passive;
+    } else if (std::holds_alternative<SetModellingClippingVolume3>(e) || std::holds_alternative<SetModellingClippingVolume>(e) ||
+               std::holds_alternative<RestoreModellingClippingVolume>(e)) {
+      kind = Kind::ModellingClipping;
     }
     if (step.kind != kind) return at + "kind differs";
     if (kind == Kind::LocalTransformation && step.compose() != compose) return at + "compose type differs";

@@ -137,7 +137,7 @@ TEST(Element, InteriorStyleIndexAndPatternElementsAreAppendedAfterTheTextOnes) {
   EXPECT_EQ(static_cast<int>(elementType<SetPatternSize>), 52);
   EXPECT_EQ(static_cast<int>(elementType<SetPatternReferencePoint>), 53);
   EXPECT_EQ(static_cast<int>(elementType<SetPatternReferencePointAndVectors>), 54);
-  EXPECT_EQ(elementTypeCount, 55);
+  EXPECT_GE(elementTypeCount, 55);  // later types are appended after these
   EXPECT_EQ(typeOf(Element{SetPatternReferencePointAndVectors{}}), elementType<SetPatternReferencePointAndVectors>);
   EXPECT_EQ(functionName(elementType<SetInteriorStyleIndex>), "SET INTERIOR STYLE INDEX");
   EXPECT_EQ(functionName(elementType<SetPatternReferencePointAndVectors>), "SET PATTERN REFERENCE POINT AND VECTORS");
@@ -146,4 +146,36 @@ TEST(Element, InteriorStyleIndexAndPatternElementsAreAppendedAfterTheTextOnes) {
     EXPECT_FALSE(isOutputPrimitive(t));
   EXPECT_EQ(validate(SetInteriorStyleIndex{-7}), ErrorCode::None);  // hatch styles < 1: workstation-dependent
   EXPECT_EQ(validate(SetPatternSize{{INFINITY, 1}}), ErrorCode::ValueNotFinite);
+}
+
+TEST(Element, ModellingClippingElementsAreAppendedAfterThePatternOnes) {
+  EXPECT_EQ(static_cast<int>(elementType<SetModellingClippingVolume3>), 55);
+  EXPECT_EQ(static_cast<int>(elementType<SetModellingClippingVolume>), 56);
+  EXPECT_EQ(static_cast<int>(elementType<SetModellingClippingIndicator>), 57);
+  EXPECT_EQ(static_cast<int>(elementType<RestoreModellingClippingVolume>), 58);
+  EXPECT_EQ(functionName(elementType<SetModellingClippingVolume3>), "SET MODELLING CLIPPING VOLUME 3");
+  EXPECT_EQ(traceName(elementType<SetModellingClippingVolume3>), "modelling_clipping_volume3");
+  EXPECT_EQ(traceName(elementType<RestoreModellingClippingVolume>), "restore_modelling_clipping_volume");
+  EXPECT_EQ(kindOf(elementType<SetModellingClippingVolume3>), ElementKind::ModellingClipping);
+  EXPECT_EQ(kindOf(elementType<SetModellingClippingVolume>), ElementKind::ModellingClipping);
+  EXPECT_EQ(kindOf(elementType<RestoreModellingClippingVolume>), ElementKind::ModellingClipping);
+  EXPECT_EQ(kindOf(elementType<SetModellingClippingIndicator>), ElementKind::Attribute);
+}
+
+TEST(Element, ModellingClippingOperatorAndIndicatorHaveTheIsoCBindingValuesAndAreValidated) {
+  EXPECT_EQ(static_cast<int>(ModellingClippingOperator::Replace), 1);    // PMC_REPLACE
+  EXPECT_EQ(static_cast<int>(ModellingClippingOperator::Intersect), 2);  // PMC_INTERSECT
+  EXPECT_EQ(static_cast<int>(ClippingIndicator::NoClip), 0);             // PIND_NO_CLIP
+  EXPECT_EQ(static_cast<int>(ClippingIndicator::Clip), 1);               // PIND_CLIP
+  for (int op : {0, 3, -1})
+    EXPECT_EQ(validate(SetModellingClippingVolume3{static_cast<ModellingClippingOperator>(op), {}}),
+              ErrorCode::EnumerationOutOfRange) << op;
+  EXPECT_EQ(validate(SetModellingClippingVolume{static_cast<ModellingClippingOperator>(0), {}}), ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetModellingClippingIndicator{static_cast<ClippingIndicator>(2)}), ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetModellingClippingVolume3{ModellingClippingOperator::Intersect, {{{0, 0, NAN}, {1, 0, 0}}}}),
+            ErrorCode::ValueNotFinite);
+  EXPECT_EQ(validate(SetModellingClippingVolume{ModellingClippingOperator::Replace, {{{0, 0}, {INFINITY, 0}}}}),
+            ErrorCode::ValueNotFinite);
+  EXPECT_EQ(validate(SetModellingClippingVolume3{ModellingClippingOperator::Replace, {}}), ErrorCode::None);
+  EXPECT_EQ(validate(RestoreModellingClippingVolume{}), ErrorCode::None);
 }

@@ -1416,3 +1416,38 @@ TEST(PatternTable, InvalidIndexDimensionsOrColourIndexIsIgnoredWithItsIsoNumber)
   EXPECT_EQ(static_cast<int>(ErrorCode::PatternIndexInvalid), 112);
   EXPECT_EQ(static_cast<int>(ErrorCode::PatternDimensionsInvalid), 116);
 }
+
+TEST(ElementCreation, InvalidModellingClippingElementsAreIgnoredWithTheirIsoNumbers) {
+  // The operator is an enumeration (PMC_REPLACE 1, PMC_INTERSECT 2): anything else is 2202.
+  Session s;
+  s.ph.openStructure(S(1));
+  s.ph.label(1);
+  const std::vector<HalfSpace3> one{{{0, 0, 0}, {1, 0, 0}}};
+  s.expectIgnored([&] { return s.ph.setModellingClippingVolume3(static_cast<ModellingClippingOperator>(0), one); },
+                  ErrorCode::EnumerationOutOfRange, "SET MODELLING CLIPPING VOLUME 3");
+  s.expectIgnored([&] { return s.ph.setModellingClippingVolume(static_cast<ModellingClippingOperator>(3), {{{0, 0}, {1, 0}}}); },
+                  ErrorCode::EnumerationOutOfRange, "SET MODELLING CLIPPING VOLUME");
+  s.expectIgnored([&] { return s.ph.setModellingClippingIndicator(static_cast<ClippingIndicator>(2)); },
+                  ErrorCode::EnumerationOutOfRange, "SET MODELLING CLIPPING INDICATOR");
+  s.expectIgnored([&] { return s.ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {{{0, 0, 0}, {NAN, 0, 0}}}); },
+                  ErrorCode::ValueNotFinite, "SET MODELLING CLIPPING VOLUME 3");
+  s.ph.closeStructure();
+  s.expectIgnored([&] { return s.ph.restoreModellingClippingVolume(); }, ErrorCode::RequiresStructureOpen,
+                  "RESTORE MODELLING CLIPPING VOLUME");
+  s.expectIgnored([&] { return s.ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, one); },
+                  ErrorCode::RequiresStructureOpen, "SET MODELLING CLIPPING VOLUME 3");
+  s.ph.openStructure(S(1));
+  EXPECT_EQ(s.ph.setModellingClippingVolume3(ModellingClippingOperator::Intersect, one), ErrorCode::None);
+  EXPECT_EQ(s.ph.setModellingClippingVolume(ModellingClippingOperator::Replace, {}), ErrorCode::None);
+  EXPECT_EQ(s.ph.setModellingClippingIndicator(ClippingIndicator::Clip), ErrorCode::None);
+  EXPECT_EQ(s.ph.restoreModellingClippingVolume(), ErrorCode::None);
+  EXPECT_EQ(s.ph.store().find(S(1))->elements().size(), 5u);
+  EXPECT_EQ(s.ph.store().find(S(1))->elements()[1], Element(SetModellingClippingVolume3{ModellingClippingOperator::Intersect, one}));
+}
+
+TEST(Inquiry, ModellingClippingFacilitiesAre64PlanesAndBothOperators) {
+  const ModellingClippingFacilities f = Phigs::inquireModellingClippingFacilities();
+  EXPECT_EQ(f.distinctPlanes, 64);
+  EXPECT_EQ(f.operators, (std::vector<ModellingClippingOperator>{ModellingClippingOperator::Replace,
+                                                                   ModellingClippingOperator::Intersect}));
+}

@@ -384,3 +384,15 @@ TEST(ExportScene, ABakedVertexBehindWZeroLeavesItsPrimitiveOutAndOneStructureUse
   ASSERT_EQ(scene.materials.size(), 1u);
   EXPECT_EQ(scene.materials[0].colour, predefinedColour(1));
 }
+
+TEST(ExportScene, PrimitivesUnderModellingClippingAreExportedWholeAndCounted) {
+  const auto s = Session::ofFile("structures/clipped_house.phs");
+  const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());
+  // The right house: 7 faces of its own and 6 of its box, traversed with CLIP and a volume.
+  EXPECT_EQ(scene.unclippedPrimitives, 13u);
+  ASSERT_EQ(scene.warnings.size(), 1u);
+  EXPECT_EQ(scene.warnings[0], "13 primitive(s) exported whole: modelling clipping is not applied by the exporter (phigs "
+                               "render draws it)");
+  const auto t = Session::ofFile("structures/robot_arm.phs");  // no clipping: nothing counted
+  EXPECT_EQ(unfoldPostedNetworks(t->phigs, t->ws()).unclippedPrimitives, 0u);
+}

@@ -284,6 +284,29 @@ TEST(Interpreter, AnnotationTextAndItsAttributesBecomeElements) {
   EXPECT_EQ(std::get<SetAnnotationStyle>(elementAt(run.phigs, 1, 6)).style, 2);
 }
 
+TEST(Interpreter, ModellingClippingStatementsBecomeElements) {
+  ScriptRun run;
+  run("OPEN STRUCTURE (1)\nSET MODELLING CLIPPING VOLUME 3 (INTERSECT, ((0.5, 0, 0), (-1, 0, 0)), ((0, 0, 1), (0, 0, 1)))\n"
+      "SET MODELLING CLIPPING VOLUME (REPLACE, ((1, 2), (0, -1)))\nSET MODELLING CLIPPING VOLUME 3 (REPLACE)\n"
+      "SET MODELLING CLIPPING INDICATOR (CLIP)\nRESTORE MODELLING CLIPPING VOLUME\nRESTORE MODELLING CLIPPING VOLUME ()\n"
+      "CLOSE STRUCTURE\n");
+  EXPECT_EQ(run.err.str(), "");
+  EXPECT_EQ(elementAt(run.phigs, 1, 0), Element(SetModellingClippingVolume3{ModellingClippingOperator::Intersect,
+                                                                            {{{0.5, 0, 0}, {-1, 0, 0}}, {{0, 0, 1}, {0, 0, 1}}}}));
+  EXPECT_EQ(elementAt(run.phigs, 1, 1), Element(SetModellingClippingVolume{ModellingClippingOperator::Replace, {{{1, 2}, {0, -1}}}}));
+  EXPECT_EQ(elementAt(run.phigs, 1, 2), Element(SetModellingClippingVolume3{ModellingClippingOperator::Replace, {}}));
+  EXPECT_EQ(elementAt(run.phigs, 1, 3), Element(SetModellingClippingIndicator{ClippingIndicator::Clip}));
+  EXPECT_EQ(elementAt(run.phigs, 1, 4), Element(RestoreModellingClippingVolume{}));
+  EXPECT_EQ(elementAt(run.phigs, 1, 5), Element(RestoreModellingClippingVolume{}));
+}
+
+TEST(InterpreterError, AHalfSpaceIsAPointAndANormal) {
+  EXPECT_EQ(failure("OPEN STRUCTURE (1)\nSET MODELLING CLIPPING VOLUME 3 (REPLACE, (0, 0, 1))\n"),
+            "test.phs:2:43: error: expected a half-space (point, normal)\n"
+            "SET MODELLING CLIPPING VOLUME 3 (REPLACE, (0, 0, 1))\n"
+            "                                          ^\n");
+}
+
 TEST(InterpreterError, TextAttributeKeywordsAreCheckedWithTheirNames) {
   EXPECT_EQ(failure("OPEN STRUCTURE (1)\nSET TEXT PRECISION (EXACT)\n"),
             "test.phs:2:21: error: unknown text precision 'EXACT' (expected STRING, CHAR, STROKE)\n"

@@ -347,3 +347,22 @@ TEST(TraceRecorder, InteriorStyleIndexAndPatternRowsPrintTheirArguments) {
                                               "pattern_reference_point(1,-2)",
                                               "pattern_reference_point_and_vectors(1,2,3;0,1,0;0,0,1)"}));
 }
+
+TEST(Trace, ModellingClippingRowsShowTheElementAndTheCurrentWorldVolume) {
+  Phigs ph;
+  ph.openStructure(S4);
+  ph.setLocalTransformation3(translate3({1, 0, 0}), ComposeType::Replace, "T");
+  ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {{{0.5, 0, 0}, {-1, 0, 0}}});
+  ph.setModellingClippingVolume(ModellingClippingOperator::Intersect, {{{0, 2}, {0, 1}}});
+  ph.setModellingClippingIndicator(ClippingIndicator::Clip);
+  ph.restoreModellingClippingVolume();
+  ph.closeStructure();
+  const std::vector<TraceRow> rows = traceStructure(ph.store(), S4);
+  ASSERT_EQ(rows.size(), 6u);
+  EXPECT_EQ(rows[2].op, "modelling_clipping_volume3");
+  EXPECT_EQ(rows[2].label, "modelling_clipping_volume3(REPLACE;1 half-spaces;wc (1.5,0,0)/(-1,0,0))");
+  EXPECT_EQ(rows[3].label,
+            "modelling_clipping_volume(INTERSECT;1 half-spaces;wc (1.5,0,0)/(-1,0,0) (1,2,0)/(0,1,0))");
+  EXPECT_EQ(rows[4].label, "modelling_clipping_indicator(CLIP)");
+  EXPECT_EQ(rows[5].label, "restore_modelling_clipping_volume(wc all)");
+}

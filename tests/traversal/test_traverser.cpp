@@ -495,3 +495,164 @@ TEST(Traverser, PatternReferencePointResetsTheVectorsAndIsRestoredOnReturn) {
   EXPECT_EQ(initial.patternReferenceVectors[0], Vector3(1, 0, 0));
   EXPECT_EQ(initial.patternReferenceVectors[1], Vector3(0, 1, 0));
 }
+
+// ---- Modelling clipping (ISO 9592 §4.5.3)
+
+namespace {
+std::vector<HalfSpace3> volumeOf(const Recorder::Bound& b) {
+  const auto v = b.state.modellingClippingVolume();
+  return {v.begin(), v.end()};
+}
+void expectHalfSpaceNear(const HalfSpace3& actual, const HalfSpace3& expected) {
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_NEAR(actual.point[i], expected.point[i], 1e-12) << i;
+    EXPECT_NEAR(actual.normal[i], expected.normal[i], 1e-12) << i;
+  }
+}
+} // namespace
+
+TEST(ModellingClipping, TheInitialVolumeIsAllOfWorldCoordinatesAndTheIndicatorNoclip) {
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  ASSERT_EQ(r.primitives.size(), 1u);
+  EXPECT_TRUE(r.primitives[0].state.modellingClippingVolume().empty());
+  EXPECT_EQ(r.primitives[0].state.modellingClippingIndicator, ClippingIndicator::NoClip);
+}
+
+TEST(ModellingClipping, HalfSpacesGoToWorldCoordinatesByTheCompositeCurrentWhenTraversed) {
+  // C = T(1,0,0)·Rz(90°): the point (1,0,0) → (1,1,0); the normal (1,0,0) → (0,1,0). A later
+  // transformation does not move a volume already set.
+  const Matrix4 c = translate3({1, 0, 0}) * rotateZ(std::acos(0.0));
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setLocalTransformation3(c, ComposeType::Replace);
+  ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {{{1, 0, 0}, {1, 0, 0}}});
+  ph.setLocalTransformation3(scale3({5, 5, 5}), ComposeType::Replace);
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  ASSERT_EQ(r.primitives.size(), 1u);
+  const auto v = volumeOf(r.primitives[0]);
+  ASSERT_EQ(v.size(), 1u);
+  expectHalfSpaceNear(v[0], {{1, 1, 0}, {0, 1, 0}});
+}
+
+TEST(ModellingClipping, NormalsTransformByTheInverseTransposeSoTheyStayPerpendicular) {
+  // A shear x' = x + y: the plane y = x (normal (-1,1,0)) maps to the plane y' = x'/2, whose
+  // normal is (-1,2,0) up to a positive factor. The same direction (−1,1,0)·M would be wrong.
+  Matrix4 shear(1.0);
+  entry(shear, 0, 1) = 1.0;
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setLocalTransformation3(shear, ComposeType::Replace);
+  ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {{{0, 0, 0}, {-1, 1, 0}}});
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  const auto v = volumeOf(traverse(ph, S(1)).primitives.at(0));
+  ASSERT_EQ(v.size(), 1u);
+  const double k = v[0].normal.y / 2.0;
+  EXPECT_GT(k, 0.0);
+  expectHalfSpaceNear(v[0], {{0, 0, 0}, {-k, 2 * k, 0}});
+  // A mirror keeps the inside on the same points: x > 0 mirrored by x' = −x is x' < 0.
+  EXPECT_LT(transformHalfSpace({{0, 0, 0}, {1, 0, 0}}, scale3({-1, 1, 1})).normal.x, 0.0);
+}
+
+TEST(ModellingClipping, IntersectAddsHalfSpacesReplaceStartsOverAnd2DIsTheZ0Plane) {
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {{{0, 0, 0}, {1, 0, 0}}});
+  ph.setModellingClippingVolume(ModellingClippingOperator::Intersect, {{{0, 2}, {0, -1}}});
+  ph.polymarker3(kPoint);
+  ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {{{0, 0, 3}, {0, 0, 1}}});
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  ASSERT_EQ(r.primitives.size(), 2u);
+  const auto both = volumeOf(r.primitives[0]);
+  ASSERT_EQ(both.size(), 2u);
+  expectHalfSpaceNear(both[0], {{0, 0, 0}, {1, 0, 0}});
+  expectHalfSpaceNear(both[1], {{0, 2, 0}, {0, -1, 0}});
+  const auto replaced = volumeOf(r.primitives[1]);
+  ASSERT_EQ(replaced.size(), 1u);
+  expectHalfSpaceNear(replaced[0], {{0, 0, 3}, {0, 0, 1}});
+}
+
+TEST(ModellingClipping, VolumeAndIndicatorAreInheritedRestoredOnReturnAndRestoreGoesBackToTheInherited) {
+  // 1 sets A and CLIP, executes 2 (which executes the leaf 3) and then draws: A, CLIP again.
+  // 2 intersects B, draws (A,B), executes 3, draws (A,B), RESTOREs (A), draws.
+  // 3 (a leaf) replaces by C, draws (C), RESTOREs to what it inherited (A,B), draws, NOCLIP.
+  const HalfSpace3 a{{0, 0, 0}, {1, 0, 0}}, b{{0, 0, 0}, {0, 1, 0}}, c{{0, 0, 0}, {0, 0, 1}};
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {a});
+  ph.setModellingClippingIndicator(ClippingIndicator::Clip);
+  ph.executeStructure(S(2));
+  ph.polymarker3(kPoint);
+  ph.restoreModellingClippingVolume();  // the root inherited all of WC
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  ph.openStructure(S(2));
+  ph.setModellingClippingVolume3(ModellingClippingOperator::Intersect, {b});
+  ph.polymarker3(kPoint);
+  ph.executeStructure(S(3));
+  ph.polymarker3(kPoint);
+  ph.restoreModellingClippingVolume();
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  ph.openStructure(S(3));
+  ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {c});
+  ph.polymarker3(kPoint);
+  ph.restoreModellingClippingVolume();
+  ph.setModellingClippingIndicator(ClippingIndicator::NoClip);
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  ASSERT_EQ(r.primitives.size(), 7u);
+  using V = std::vector<HalfSpace3>;
+  EXPECT_EQ(volumeOf(r.primitives[0]), (V{a, b}));  // 2
+  EXPECT_EQ(volumeOf(r.primitives[1]), (V{c}));     // 3
+  EXPECT_EQ(volumeOf(r.primitives[2]), (V{a, b}));  // 3 after RESTORE
+  EXPECT_EQ(r.primitives[2].state.modellingClippingIndicator, ClippingIndicator::NoClip);
+  EXPECT_EQ(volumeOf(r.primitives[3]), (V{a, b}));  // 2 after 3 returned
+  EXPECT_EQ(r.primitives[3].state.modellingClippingIndicator, ClippingIndicator::Clip);
+  EXPECT_EQ(volumeOf(r.primitives[4]), (V{a}));     // 2 after RESTORE
+  EXPECT_EQ(volumeOf(r.primitives[5]), (V{a}));     // 1 after 2 returned
+  EXPECT_EQ(r.primitives[5].state.modellingClippingIndicator, ClippingIndicator::Clip);
+  EXPECT_EQ(volumeOf(r.primitives[6]), V{});        // 1 after RESTORE: all of WC
+}
+
+TEST(ModellingClipping, AVolumeSetManyTimesInAChildCostsNoMemoryAfterItReturns) {
+  // Each instance of the child sets its volume; the traverser's arena is a stack, so the
+  // root's volume is still the one it set and later instances see it.
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {{{1, 0, 0}, {1, 0, 0}}});
+  for (int i = 0; i < 100; ++i) ph.executeStructure(S(2));
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  ph.openStructure(S(2));
+  ph.setModellingClippingVolume3(ModellingClippingOperator::Intersect, {{{2, 0, 0}, {0, 1, 0}}});
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  ASSERT_EQ(r.primitives.size(), 101u);
+  EXPECT_EQ(volumeOf(r.primitives[99]).size(), 2u);
+  EXPECT_EQ(volumeOf(r.primitives[100]), (std::vector<HalfSpace3>{{{1, 0, 0}, {1, 0, 0}}}));
+}
+
+TEST(ModellingClipping, ACopiedStateOwnsItsVolume) {
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {{{1, 2, 3}, {0, 0, 1}}});
+  ph.polymarker3(kPoint);
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  const TraversalState copy = r.primitives.at(0).state;
+  Recorder other = traverse(ph, S(1));  // a second traversal reuses nothing of the copy
+  EXPECT_EQ(copy.modellingClippingVolume().size(), 1u);
+  EXPECT_EQ(copy.modellingClippingVolume()[0].point, Point3(1, 2, 3));
+  EXPECT_EQ(copy, other.primitives.at(0).state);
+}

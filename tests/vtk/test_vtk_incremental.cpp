@@ -15,9 +15,9 @@ using namespace phigs::vtk::testing;
 namespace {
 
 constexpr StructureId Grid{1}, Cell{2}, Other{3};
-constexpr int side = 100;  // 10 000 instances: chunks of 8192 and 1808 instances
+constexpr int gridSide = 100;  // 10 000 instances: chunks of 8192 and 1808 instances
 
-/// A grid of side² instances of a small red square; element 2k−1 is instance k's transform.
+/// A grid of gridSide² instances of a small red square; element 2k−1 is instance k's transform.
 void buildGrid(Session& s) {
   s.structure(2, [](Phigs& ph) {
     ph.setInteriorStyle(InteriorStyle::Solid);
@@ -25,8 +25,8 @@ void buildGrid(Session& s) {
     ph.fillArea(square(0, 0, 0.006, 0.006));
   });
   s.structure(1, [](Phigs& ph) {
-    for (int i = 0; i < side; ++i)
-      for (int j = 0; j < side; ++j) {
+    for (int i = 0; i < gridSide; ++i)
+      for (int j = 0; j < gridSide; ++j) {
         ph.setLocalTransformation3(translate3({0.1 + 0.008 * j, 0.1 + 0.008 * i, 0}), ComposeType::Replace);
         ph.executeStructure(Cell);
       }
@@ -53,12 +53,12 @@ TEST(VtkRetained, OneReplacedTransformReuploadsOnlyTheChunkHoldingThatInstance) 
   s.phigs.postStructure(W1, Other, 0.6);
   Image image = s.show();
   EXPECT_EQ(ws.lastUpdate().retraversedRoots, 2);
-  EXPECT_EQ(ws.lastUpdate().primitives, static_cast<std::size_t>(side * side + 1));
+  EXPECT_EQ(ws.lastUpdate().primitives, static_cast<std::size_t>(gridSide * gridSide + 1));
   EXPECT_EQ(ws.lastUpdate().uploadedChunks, 3);  // 2 grid chunks + the polyline
   EXPECT_EQ(at(image, 0.9, 0.9), black);
 
   // Move the last instance to the top right corner.
-  replaceTransform(s, side * side, translate3({0.9, 0.9, 0}));
+  replaceTransform(s, gridSide * gridSide, translate3({0.9, 0.9, 0}));
   image = s.show();
   EXPECT_EQ(ws.lastUpdate().retraversedRoots, 1);  // "Other" does not contain structure 1
   EXPECT_EQ(ws.lastUpdate().uploadedChunks, 1);
@@ -75,9 +75,9 @@ TEST(VtkRetained, KeptChunksDrawFromTheArraysTheyShareWithTheSceneAsAFreshPictur
   buildGrid(s);
   s.phigs.postStructure(W1, Grid, 0.5);
   s.show();
-  replaceTransform(s, side * side, translate3({0.9, 0.9, 0}));
+  replaceTransform(s, gridSide * gridSide, translate3({0.9, 0.9, 0}));
   s.show();
-  replaceTransform(s, side * side - 1, translate3({0.05, 0.9, 0}));
+  replaceTransform(s, gridSide * gridSide - 1, translate3({0.05, 0.9, 0}));
   const Image edited = s.show();
   EXPECT_EQ(s.ws().lastUpdate().keptChunks, 1);
   s.phigs.redrawAllStructures(W1);
@@ -86,8 +86,8 @@ TEST(VtkRetained, KeptChunksDrawFromTheArraysTheyShareWithTheSceneAsAFreshPictur
   Session fresh;
   fresh.open();
   buildGrid(fresh);
-  replaceTransform(fresh, side * side, translate3({0.9, 0.9, 0}));
-  replaceTransform(fresh, side * side - 1, translate3({0.05, 0.9, 0}));
+  replaceTransform(fresh, gridSide * gridSide, translate3({0.9, 0.9, 0}));
+  replaceTransform(fresh, gridSide * gridSide - 1, translate3({0.05, 0.9, 0}));
   fresh.phigs.postStructure(W1, Grid, 0.5);
   const Image expected = fresh.show();
   EXPECT_EQ(edited.rgb, expected.rgb);
@@ -212,7 +212,7 @@ Matrix4 turnAboutZ(double degrees, const Vector3& shift = {0, 0, 0}) {
 }
 
 /// Pixels that may differ from a fresh picture after moving: the GPU transforms the float
-/// points the CPU rounded, so a pixel centre on an edge can fall on the other side (one such
+/// points the CPU rounded, so a pixel centre on an edge can fall on the other gridSide (one such
 /// pixel in 360 000 was seen after turning the 10 000 squares).
 constexpr int edgeRounding = 20;
 
@@ -317,7 +317,7 @@ TEST(VtkMotion, AChunkWhoseInstancesMoveDifferentlyIsDrawnAgain) {
   showMovingGrid(s);
   VtkWorkstation& ws = s.ws();
   startMoving(s);
-  replaceTransform(s, side * side, translate3({0.9, 0.9, 0}));  // one instance of the second chunk
+  replaceTransform(s, gridSide * gridSide, translate3({0.9, 0.9, 0}));  // one instance of the second chunk
   s.show();
   EXPECT_EQ(ws.lastUpdate().movedChunks, 0);
   EXPECT_EQ(ws.lastUpdate().uploadedChunks, 1);

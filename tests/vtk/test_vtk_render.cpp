@@ -1100,3 +1100,86 @@ TEST(VtkOffscreen, DownsampleAveragesInLinearLight) {
   EXPECT_EQ(small.at(0, 0), (Rgb{188, 188, 188}));  // half the light is sRGB 188, not 128
   EXPECT_EQ(downsample(big, 1).rgb, big.rgb);
 }
+
+// ---- Modelling clipping: primitives traversed with CLIP are cut by the WC half-spaces, which
+// the composite transformation current at SET MODELLING CLIPPING VOLUME placed.
+
+namespace {
+/// Saves the frame for a person to look at (PHIGS_TEST_PICTURES=dir), as the docs pictures are.
+void keepPicture(VtkWorkstation& ws, const std::string& name) {
+  if (const char* dir = std::getenv("PHIGS_TEST_PICTURES")) {
+    EXPECT_EQ(ws.writePng(std::string(dir) + "/" + name), "");
+  }
+}
+/// Rotation by 90° about the NPC centre: MC (x, y) → WC (1 − y, x).
+Matrix4 quarterTurnAboutTheCentre() {
+  return translate3({0.5, 0.5, 0}) * rotateZ(std::numbers::pi / 2) * translate3({-0.5, -0.5, 0});
+}
+} // namespace
+
+TEST(VtkModellingClipping, AHalfSpaceSetUnderARotationCutsWhereTheRotationPutsIt) {
+  Session s;
+  s.open();
+  s.structure(2, [](Phigs& ph) {
+    // Keep MC x ≤ 0.5: under the quarter turn that is WC y ≤ 0.5 (the lower half), not x ≤ 0.5.
+    ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {{{0.5, 0, 0}, {-1, 0, 0}}});
+    ph.setModellingClippingIndicator(ClippingIndicator::Clip);
+    solidSquare(ph, 2, 0.1, 0.1, 0.9, 0.9);
+    ph.setPolylineColourIndex(3);
+    ph.polyline({{0.1, 1 - px(570)}, {0.9, 1 - px(570)}});  // WC x = pixel column 570, y 0.1 … 0.9
+  });
+  s.structure(1, [](Phigs& ph) {
+    ph.setLocalTransformation3(quarterTurnAboutTheCentre(), ComposeType::Replace);
+    ph.executeStructure(StructureId{2});
+    // After the return: NOCLIP and all of WC again. Still under the quarter turn, this is WC
+    // y 0.9 … 0.98, where the child's volume (WC y ≤ 0.5) would cut it all away.
+    solidSquare(ph, 4, 0.9, 0.02, 0.98, 0.98);
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  keepPicture(s.ws(), "modelling_clipping_rotated.png");
+  EXPECT_EQ(at(image, 0.5, 0.3), red);
+  EXPECT_EQ(at(image, 0.7, 0.3), red);
+  EXPECT_EQ(at(image, 0.3, 0.3), red);
+  EXPECT_EQ(at(image, 0.5, 0.7), black);
+  EXPECT_EQ(at(image, 0.3, 0.7), black);  // kept if the plane were not rotated
+  EXPECT_EQ(at(image, 0.7, 0.7), black);
+  EXPECT_EQ(at(image, 0.5, 0.49), red);  // the cut is at y = 0.5 within a pixel
+  EXPECT_EQ(at(image, 0.5, 0.51), black);
+  // The line x = 0.95 (the rotated MC y) is drawn below the cut only.
+  EXPECT_GT(count(image, green, 565, 80, 575, 290), 150);
+  EXPECT_EQ(count(image, green, 565, 310, 575, 599), 0);
+  EXPECT_EQ(at(image, 0.1, 0.94), blue);  // the parent's square after the return is whole
+  EXPECT_EQ(at(image, 0.9, 0.94), blue);
+}
+
+TEST(VtkModellingClipping, IntersectedHalfSpacesCutTogetherAndNoclipOrRestoreDrawsWhole) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.setModellingClippingVolume(ModellingClippingOperator::Replace, {{{0.3, 0}, {1, 0}}});      // x ≥ 0.3
+    ph.setModellingClippingVolume(ModellingClippingOperator::Intersect, {{{0, 0.6}, {0, -1}}});   // y ≤ 0.6
+    ph.setModellingClippingIndicator(ClippingIndicator::Clip);
+    solidSquare(ph, 2, 0.1, 0.1, 0.45, 0.9);
+    ph.setModellingClippingIndicator(ClippingIndicator::NoClip);
+    solidSquare(ph, 3, 0.55, 0.1, 0.65, 0.9);  // NOCLIP: whole
+    ph.setModellingClippingIndicator(ClippingIndicator::Clip);
+    ph.restoreModellingClippingVolume();       // back to all of WC: whole
+    solidSquare(ph, 4, 0.75, 0.1, 0.85, 0.9);
+    // Markers are clipped by their position.
+    ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {{{0, 0.95, 0}, {0, 1, 0}}});
+    ph.setPolymarkerColourIndex(5);
+    ph.setMarkerType(2);
+    ph.polymarker({{0.2, 0.97}, {0.4, 0.93}});
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  keepPicture(s.ws(), "modelling_clipping_intersect.png");
+  EXPECT_EQ(at(image, 0.4, 0.5), red);
+  EXPECT_EQ(at(image, 0.2, 0.5), black);  // x < 0.3
+  EXPECT_EQ(at(image, 0.4, 0.7), black);  // y > 0.6
+  EXPECT_EQ(at(image, 0.6, 0.8), green);
+  EXPECT_EQ(at(image, 0.8, 0.8), blue);
+  EXPECT_GT(count(image, yellow, 105, 575, 135, 590), 5);  // the marker above y = 0.95
+  EXPECT_EQ(count(image, yellow, 220, 540, 260, 575), 0);  // the one below: dropped
+}

@@ -251,6 +251,16 @@ std::vector<std::vector<Point>> toSets(const List* lists) {
   for (int i = 0; i < lists->num_point_lists; ++i) out.push_back(toPoints(&lists->point_lists[i]));
   return out;
 }
+/// A Phalf_space_list3 / Phalf_space_list as the library's half-spaces.
+template <class H, class List>
+std::vector<H> toHalfSpaces(const List* list) {
+  if (!list) throw BadList{};
+  checkList(list->num_half_spaces, list->half_spaces);
+  std::vector<H> out;
+  for (int i = 0; i < list->num_half_spaces; ++i)
+    out.push_back({toPoint(list->half_spaces[i].point), toVector(list->half_spaces[i].norm)});
+  return out;
+}
 std::vector<int> toInts(const Pint_list* list) {
   if (!list) throw BadList{};
   checkList(list->num_ints, list->ints);
@@ -349,6 +359,10 @@ constexpr TypePair typePairs[] = {
     {elementType<SetPatternSize>, PELEM_PAT_SIZE},
     {elementType<SetPatternReferencePoint>, PELEM_PAT_REF_POINT},
     {elementType<SetPatternReferencePointAndVectors>, PELEM_PAT_REF_POINT_VECS},
+    {elementType<SetModellingClippingVolume3>, PELEM_MODEL_CLIP_VOL3},
+    {elementType<SetModellingClippingVolume>, PELEM_MODEL_CLIP_VOL},
+    {elementType<SetModellingClippingIndicator>, PELEM_MODEL_CLIP_IND},
+    {elementType<RestoreModellingClippingVolume>, PELEM_RESTORE_MODEL_CLIP_VOL},
 };
 static_assert(std::size(typePairs) == static_cast<std::size_t>(elementTypeCount),
               "every element type has its binding value");
@@ -507,6 +521,20 @@ Pelem_data* writeContent(Store& store, const Element& element) {
           d.pat_ref_point_vecs.ref_point = toC(e.point);
           d.pat_ref_point_vecs.ref_vec[0] = toCVector(e.vectors[0]);
           d.pat_ref_point_vecs.ref_vec[1] = toCVector(e.vectors[1]);
+        } else if constexpr (std::is_same_v<T, SetModellingClippingVolume3>) {
+          d.model_clip3.op = static_cast<Pint>(e.op);
+          d.model_clip3.half_spaces = {static_cast<Pint>(e.halfSpaces.size()), store.array<Phalf_space3>(e.halfSpaces.size())};
+          for (std::size_t i = 0; i < e.halfSpaces.size(); ++i)
+            d.model_clip3.half_spaces.half_spaces[i] = {toC(e.halfSpaces[i].point), toCVector(e.halfSpaces[i].normal)};
+        } else if constexpr (std::is_same_v<T, SetModellingClippingVolume>) {
+          d.model_clip.op = static_cast<Pint>(e.op);
+          d.model_clip.half_spaces = {static_cast<Pint>(e.halfSpaces.size()), store.array<Phalf_space>(e.halfSpaces.size())};
+          for (std::size_t i = 0; i < e.halfSpaces.size(); ++i)
+            d.model_clip.half_spaces.half_spaces[i] = {toC(e.halfSpaces[i].point), toCVector(e.halfSpaces[i].normal)};
+        } else if constexpr (std::is_same_v<T, SetModellingClippingIndicator>) {
+          d.clip_ind = static_cast<Pclip_ind>(e.indicator);
+        } else if constexpr (std::is_same_v<T, RestoreModellingClippingVolume>) {
+          // no content
         } else {
           static_assert(sizeof(T) == 0, "every element type has its content");
         }
@@ -651,6 +679,10 @@ const char* functionName(Pint fn) {
     case Pfn_set_global_tran3: return "SET GLOBAL TRANSFORMATION 3";
     case Pfn_set_global_tran: return "SET GLOBAL TRANSFORMATION";
     case Pfn_set_view_ind: return "SET VIEW INDEX";
+    case Pfn_set_model_clip_vol3: return "SET MODELLING CLIPPING VOLUME 3";
+    case Pfn_set_model_clip_vol: return "SET MODELLING CLIPPING VOLUME";
+    case Pfn_set_model_clip_ind: return "SET MODELLING CLIPPING INDICATOR";
+    case Pfn_restore_model_clip_vol: return "RESTORE MODELLING CLIPPING VOLUME";
     case Pfn_set_view_rep3: return "SET VIEW REPRESENTATION 3";
     case Pfn_set_view_rep: return "SET VIEW REPRESENTATION";
     case Pfn_set_ws_win3: return "SET WORKSTATION WINDOW 3";
@@ -1203,6 +1235,22 @@ void premove_names_set(const Pint_list* set) {
 }
 void pset_pick_id(Pint v) { call(Pfn_set_pick_id, [&](Phigs& ph) { ph.setPickIdentifier(v); }); }
 void pset_view_ind(Pint v) { call(Pfn_set_view_ind, [&](Phigs& ph) { ph.setViewIndex(v); }); }
+void pset_model_clip_vol3(Pint op, const Phalf_space_list3* list) {
+  element(Pfn_set_model_clip_vol3, [&](Phigs& ph) {
+    ph.setModellingClippingVolume3(static_cast<ModellingClippingOperator>(op), toHalfSpaces<HalfSpace3>(list));
+  });
+}
+void pset_model_clip_vol(Pint op, const Phalf_space_list* list) {
+  element(Pfn_set_model_clip_vol, [&](Phigs& ph) {
+    ph.setModellingClippingVolume(static_cast<ModellingClippingOperator>(op), toHalfSpaces<HalfSpace>(list));
+  });
+}
+void pset_model_clip_ind(Pclip_ind v) {
+  call(Pfn_set_model_clip_ind, [&](Phigs& ph) { ph.setModellingClippingIndicator(static_cast<ClippingIndicator>(v)); });
+}
+void prestore_model_clip_vol(void) {
+  call(Pfn_restore_model_clip_vol, [&](Phigs& ph) { ph.restoreModellingClippingVolume(); });
+}
 
 // ---- Utilities
 
@@ -1428,6 +1476,17 @@ void pinq_struct_ids(Pint num_elems_appl_list, Pint start_ind, Pint* error_ind, 
   inquire(error_ind, [&](const Phigs& ph) {
     return copyIntList(ph.inquireStructureIdentifiers(), num_elems_appl_list, start_ind, struct_ids,
                        num_elems_impl_list);
+  });
+}
+
+void pinq_model_clip_facs(Pint num_elems_appl_list, Pint start_ind, Pint* error_ind, Pint* num_planes, Pint_list* ops,
+                          Pint* num_elems_impl_list) {
+  inquire(error_ind, [&](const Phigs&) {
+    const ModellingClippingFacilities f = Phigs::inquireModellingClippingFacilities();
+    if (num_planes) *num_planes = f.distinctPlanes;
+    std::vector<int> operators;
+    for (ModellingClippingOperator op : f.operators) operators.push_back(static_cast<int>(op));
+    return copyIntList(operators, num_elems_appl_list, start_ind, ops, num_elems_impl_list);
   });
 }
 

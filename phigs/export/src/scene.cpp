@@ -202,6 +202,8 @@ class Unfolder final : public TraversalObserver {
   void primitive(const TraversalContext& at, const Element& e, const TraversalState& s) override {
     scene_.primitives.push_back(DrawnPrimitive{at.structure, at.element, std::nullopt});
     if (ws_ && ws_->invisibilityFilter().eligible(s.nameSet)) return;
+    if (s.modellingClippingIndicator == ClippingIndicator::Clip && !s.modellingClippingVolume().empty())
+      ++scene_.unclippedPrimitives;
     // The group of every primitive that is not text, which also names the node that draws it.
     const auto drawn = [&]() -> Group& {
       Group& g = group(frames_.back(), s);
@@ -527,6 +529,10 @@ void finishScene(Scene& scene) {
   if (scene.skippedPrimitives)
     scene.warnings.push_back(std::to_string(scene.skippedPrimitives) +
                              " primitive(s) not exported: a vertex at infinity or behind a projective transformation");
+  if (scene.unclippedPrimitives)
+    scene.warnings.push_back(std::to_string(scene.unclippedPrimitives) +
+                             " primitive(s) exported whole: modelling clipping is not applied by the exporter (phigs "
+                             "render draws it)");
 }
 
 /// A 3×3 rotation (orthonormal, det +1) as a unit quaternion x, y, z, w.

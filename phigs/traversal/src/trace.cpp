@@ -30,6 +30,17 @@ std::string arguments(const Element& element) {
       element);
 }
 
+/// The current WC modelling clipping volume, as rows of the clipping elements show it:
+/// "wc all" or "wc (x,y,z)/(nx,ny,nz) ..." (point/normal per half-space).
+std::string worldVolume(const TraversalState& state) {
+  const auto volume = state.modellingClippingVolume();
+  if (volume.empty()) return "wc all";
+  std::string out = "wc";
+  for (const HalfSpace3& h : volume)
+    out += " (" + argument::traceCoordinates(h.point) + ")/(" + argument::traceCoordinates(h.normal) + ")";
+  return out;
+}
+
 } // namespace
 
 void TraceRecorder::add(std::string op, std::string label, const TraversalContext& at,
@@ -73,6 +84,10 @@ void TraceRecorder::element(const TraversalContext& at, const Element& element,
           c.global = SymbolicMatrix(matrixName(e.name, at));
           c.composite = c.global * c.local;
           add("global", "global(" + c.global.toString() + ")", at, state);
+        } else if constexpr (T::kind == ElementKind::ModellingClipping) {
+          const std::string op = traceName(typeOf(element));
+          const std::string args = arguments(element);
+          add(op, op + "(" + args + (args.empty() ? "" : ";") + worldVolume(state) + ")", at, state);
         } else {
           const std::string op = traceName(typeOf(element));
           add(op, op + "(" + arguments(element) + ")", at, state);

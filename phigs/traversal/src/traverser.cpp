@@ -52,6 +52,40 @@ void Traverser::applyAttribute(const Element& element) {
       element);
 }
 
+void Traverser::restoreVolume(void* traverser, const std::byte* old) noexcept {
+  SavedVolume saved;
+  std::memcpy(&saved, old, sizeof saved);
+  auto* t = static_cast<Traverser*>(traverser);
+  t->state_.volume_ = saved.range;
+  t->volumes_.resize(saved.arenaSize);  // shrinks: never allocates
+}
+
+void Traverser::applyModellingClipping(const Element& element, const Matrix4& composite,
+                                       TraversalState::VolumeRange inherited, bool record) {
+  TraversalState::VolumeRange& current = state_.volume_;
+  if (record) undo_.saveWith(&restoreVolume, this, SavedVolume{current, volumes_.size()});
+  auto set = [&](ModellingClippingOperator op, const auto& halfSpaces, auto toSpace) {
+    const auto first = static_cast<std::uint32_t>(volumes_.size());
+    const std::uint32_t kept = op == ModellingClippingOperator::Intersect ? current.count : 0;
+    volumes_.reserve(volumes_.size() + kept + halfSpaces.size());  // the copies below stay valid
+    for (std::uint32_t i = 0; i < kept; ++i) volumes_.push_back(volumes_[current.first + i]);
+    for (const auto& h : halfSpaces) volumes_.push_back(transformHalfSpace(toSpace(h), composite));
+    current = {first, static_cast<std::uint32_t>(volumes_.size()) - first};
+  };
+  std::visit(
+      [&](const auto& e) {
+        using T = std::decay_t<decltype(e)>;
+        if constexpr (std::is_same_v<T, SetModellingClippingVolume3>)
+          set(e.op, e.halfSpaces, [](const HalfSpace3& h) { return h; });
+        else if constexpr (std::is_same_v<T, SetModellingClippingVolume>)
+          set(e.op, e.halfSpaces, [](const HalfSpace& h) { return expand2D(h); });
+        else if constexpr (std::is_same_v<T, RestoreModellingClippingVolume>)
+          current = inherited;
+        // Only modelling clipping steps get here.
+      },
+      element);
+}
+
 Traverser::Entry Traverser::entryOf(StructureId id, const Structure& s) noexcept {
   const TraversalStep* begin = s.steps().data();
   return {id, &s, begin, begin + s.steps().size(), s.elements().data(), s.stepMatrices().data(),
@@ -82,6 +116,8 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
   const bool wantReturn = has(wanted, TraversalEvents::Returns);
 
   state_ = TraversalState{};
+  volumes_.clear();
+  state_.volumeArena_ = &volumes_;
   TraversalState& state = state_;
   // L, G and C live in registers; the state list points at them only when an observer looks
   // (`publish`). Kept in memory they would be stored and reloaded around every observer call.
@@ -146,6 +182,7 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
   auto path = [&levels](std::size_t d) { return std::span<const PathLevel>(levels, d + 1); };
   Frame* frame = frames[0];
   enter(*frame, entryOf(root, *rootStructure));
+  frame->inheritedVolume = {};
   levels[0] = PathLevel{root, 0, 0};
   const TraversalStep* begin = frame->begin;
   const TraversalStep* next = frame->next;
@@ -218,6 +255,7 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
         const Matrix4* const savedComposite = C;
         // The child inherits everything; G ← C, L ← I (so C is unchanged).
         enterStructure(L, G, C, &identity);
+        childFrame.inheritedVolume = state.volume_;
         if (wantExecute) {
           const TraversalContext context{frame->id, at, static_cast<int>(depth), path(depth)};
           publish();
@@ -271,6 +309,10 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
               depth_ = childDepth;
               applyAttribute(leafElements[k - 1]);
               break;
+            case TraversalStep::Kind::ModellingClipping:
+              if (undoMark == noMark) undoMark = undo_.mark();
+              applyModellingClipping(leafElements[k - 1], *C, childFrame.inheritedVolume, true);
+              break;
             case TraversalStep::Kind::Execute:  // a leaf holds none
             case TraversalStep::Kind::Passive:
               break;
@@ -308,6 +350,9 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
       case TraversalStep::Kind::Attribute:
         depth_ = depth;  // for the undo log and the path level; kept out of EXECUTE and return
         applyAttribute(element());
+        break;
+      case TraversalStep::Kind::ModellingClipping:
+        applyModellingClipping(element(), *C, frame->inheritedVolume, depth > 0);
         break;
       case TraversalStep::Kind::Passive:
         break;

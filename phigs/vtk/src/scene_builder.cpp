@@ -72,18 +72,6 @@ bool finite(const glm::dvec4& r) {
 /// Signed distances of a homogeneous point from the two clipping planes (kept where ≥ 0).
 std::array<double, 2> clipDistances(const glm::dvec4& r, double front) { return {r.w - nearW, front * r.w - r.z}; }
 
-/// The parameter interval [t0, t1] of the segment a→b kept by both planes; false if none.
-bool clipSegment(const glm::dvec4& a, const glm::dvec4& b, double front, double& t0, double& t1) {
-  const auto da = clipDistances(a, front), db = clipDistances(b, front);
-  t0 = 0;
-  t1 = 1;
-  for (std::size_t k = 0; k < 2; ++k) {
-    if (da[k] < 0 && db[k] < 0) return false;
-    if (da[k] < 0) t0 = std::max(t0, da[k] / (da[k] - db[k]));
-    else if (db[k] < 0) t1 = std::min(t1, da[k] / (da[k] - db[k]));
-  }
-  return t0 <= t1;
-}
 
 /// Frees a vector's growth slack (up to half of it) when there is more than an eighth.
 template <class T>
@@ -262,7 +250,11 @@ const SceneBuilder::ViewDevice& SceneBuilder::viewDevice(int view) {
   auto it = viewDevice_.find(view);
   if (it == viewDevice_.end()) {
     const ClipBox box = clipBox(*setup_.workstation, view, setup_.width, setup_.height);
-    it = viewDevice_.emplace(view, ViewDevice{viewDeviceMatrix(*setup_.workstation, view, device_), box, box.max[2]}).first;
+    ViewDevice v{viewDeviceMatrix(*setup_.workstation, view, device_), box, box.max[2]};
+    const double det = glm::determinant(v.matrix);
+    v.invertible = std::isfinite(det) && det != 0.0;
+    if (v.invertible) v.inverse = glm::inverse(v.matrix);
+    it = viewDevice_.emplace(view, v).first;
   }
   return it->second;
 }
@@ -284,18 +276,48 @@ bool SceneBuilder::transform(const Matrix4& m, const std::vector<Point3>& points
   return ok;
 }
 
-bool SceneBuilder::kept(const Homogeneous& r) const noexcept { return r.w >= nearW && r.z <= front_ * r.w; }
+bool SceneBuilder::kept(const Homogeneous& r) const noexcept {
+  if (!(r.w >= nearW && r.z <= front_ * r.w)) return false;
+  for (const glm::dvec4& plane : modelPlanes_)
+    if (glm::dot(plane, r) < 0) return false;
+  return true;
+}
+
+double SceneBuilder::distance(std::size_t plane, const Homogeneous& r) const noexcept {
+  return plane < 2 ? clipDistances(r, front_)[plane] : glm::dot(modelPlanes_[plane - 2], r);
+}
+
+bool SceneBuilder::clipSegment(const Homogeneous& a, const Homogeneous& b, double& t0, double& t1) const noexcept {
+  t0 = 0;
+  t1 = 1;
+  for (std::size_t k = 0; k < planeCount(); ++k) {
+    const double da = distance(k, a), db = distance(k, b);
+    if (da < 0 && db < 0) return false;
+    if (da < 0) t0 = std::max(t0, da / (da - db));
+    else if (db < 0) t1 = std::min(t1, da / (da - db));
+  }
+  return t0 <= t1;
+}
+
+void SceneBuilder::setModelPlanes(const TraversalState& s, const ViewDevice& v) {
+  modelPlanes_.clear();
+  if (s.modellingClippingIndicator != ClippingIndicator::Clip || !v.invertible) return;
+  for (const HalfSpace3& h : s.modellingClippingVolume()) {
+    const glm::dvec4 plane(h.normal, -glm::dot(h.normal, h.point));
+    modelPlanes_.push_back(plane * v.inverse);  // the row vector πᵀ·V⁻¹
+  }
+}
 
 void SceneBuilder::clipContour(std::vector<Homogeneous>& polygon, std::vector<Homogeneous>& scratch) const {
   // Sutherland-Hodgman against each clipping plane: for every point on the kept side the
   // clipped contour winds as the whole one did, so the even-odd region of all the clipped
   // contours of an area is the clipped area.
-  for (std::size_t plane = 0; plane < 2 && !polygon.empty(); ++plane) {
+  for (std::size_t plane = 0; plane < planeCount() && !polygon.empty(); ++plane) {
     scratch.clear();
     for (std::size_t i = 0; i < polygon.size(); ++i) {
       const Homogeneous& a = polygon[i];
       const Homogeneous& b = polygon[(i + 1) % polygon.size()];
-      const double da = clipDistances(a, front_)[plane], db = clipDistances(b, front_)[plane];
+      const double da = distance(plane, a), db = distance(plane, b);
       if (da >= 0) scratch.push_back(a);
       if ((da >= 0) != (db >= 0)) scratch.push_back(a + (da / (da - db)) * (b - a));
     }
@@ -446,7 +468,7 @@ void SceneBuilder::addClippedPolyline(const BatchKey& key, std::int32_t record, 
     const Homogeneous& a = pts[(start + k) % n];
     const Homogeneous& b = pts[(start + k + 1) % n];
     double t0 = 0, t1 = 1;
-    if (!clipSegment(a, b, front_, t0, t1)) {
+    if (!clipSegment(a, b, t0, t1)) {
       flush();
       continue;
     }
@@ -473,21 +495,25 @@ void SceneBuilder::addClippedTriangles(const BatchKey& key, std::int32_t record,
   // the odd-even region included, and the element's cached tessellation stays valid.
   clipped_.clear();
   std::vector<std::int32_t> out;
-  std::array<Homogeneous, 5> polygon{}, next{};
+  // A triangle cut by one plane has at most 4 vertices, by k planes at most 3 + k.
+  std::vector<Homogeneous>& polygon = trianglePolygon_;
+  std::vector<Homogeneous>& next = triangleNext_;
+  polygon.resize(3 + planeCount());
+  next.resize(3 + planeCount());
   for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
     std::size_t size = 3;
     for (std::size_t k = 0; k < 3; ++k) polygon[k] = pts[static_cast<std::size_t>(triangles[t + k])];
-    for (std::size_t plane = 0; plane < 2 && size > 0; ++plane) {
+    for (std::size_t plane = 0; plane < planeCount() && size > 0; ++plane) {
       std::size_t inside = 0;
       for (std::size_t i = 0; i < size; ++i) {
         const Homogeneous& a = polygon[i];
         const Homogeneous& b = polygon[(i + 1) % size];
-        const double da = clipDistances(a, front_)[plane], db = clipDistances(b, front_)[plane];
+        const double da = distance(plane, a), db = distance(plane, b);
         if (da >= 0) next[inside++] = a;
         if ((da >= 0) != (db >= 0)) next[inside++] = a + (da / (da - db)) * (b - a);
       }
-      size = inside;  // a triangle cut by one plane has at most 4 vertices, by two at most 5
-      polygon = next;
+      size = inside;
+      polygon.swap(next);
     }
     if (size < 3) continue;
     const auto base = static_cast<std::int32_t>(clipped_.size());
@@ -965,6 +991,14 @@ void SceneBuilder::recordGlyph(std::int32_t record, int view, const Colour& colo
 void SceneBuilder::addAnnotation(std::int32_t record, const Point3& referencePoint, const Vector3& offset,
                                  const std::string& text, const TraversalState& s, const Colour& colour) {
   markFixed();  // drawn flat in NPC: faces the viewer whatever the transformation
+  // Modelling clipping takes or leaves the annotation whole, by its reference point; the text
+  // drawn flat in NPC is not cut by the volume.
+  if (!modelPlanes_.empty()) {
+    const Homogeneous at = viewDevice(s.viewIndex).matrix * s.composite() * Homogeneous(referencePoint, 1.0);
+    for (const glm::dvec4& plane : modelPlanes_)
+      if (!(glm::dot(plane, at) >= 0)) return;
+    modelPlanes_.clear();
+  }
   // The reference point goes through the modelling and viewing transformations to NPC; the
   // annotation is drawn flat in NPC from there plus the offset, so it faces the viewer and keeps
   // its NPC size however the structure is transformed. Its reference point clipped: not drawn.
@@ -1008,7 +1042,10 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
   const ViewDevice& view = viewDevice(s.viewIndex);
   const Matrix4 m = view.matrix * s.composite();
   front_ = view.front;
+  setModelPlanes(s, view);
   const std::int32_t record = addRecord(at, s);
+  // A moved transformation can move the primitive and its volume apart: drawn again, not moved.
+  if (!modelPlanes_.empty()) markFixed();
   if (setup_.recordMatrices) scene_.matrices.push_back(m);
   const auto colourOf = [&](int index) { return highlight ? setup_.highlight : ws.realizedColour(index); };
   const auto polyline = [&](const std::vector<Point3>& points) {

@@ -201,6 +201,8 @@ class SceneBuilder : public TraversalObserver {
     Matrix4 matrix;
     ClipBox box;       ///< the view's clip box in device pixels
     double front = 0;  ///< box.max[2]: the front of the clip box
+    Matrix4 inverse{1.0};     ///< matrix⁻¹: takes WC half-spaces to device space
+    bool invertible = false;  ///< false for a projection viewport without depth
   };
   using Homogeneous = glm::dvec4;
   const ViewDevice& viewDevice(int view);
@@ -208,8 +210,17 @@ class SceneBuilder : public TraversalObserver {
   /// m·p for each point into `out`; false if one of them is not finite.
   static bool transform(const Matrix4& m, const std::vector<Point3>& points, std::vector<Homogeneous>& out);
   /// Kept by the clipping before the perspective divide: in front of the projection reference
-  /// point and behind the front of the clip box.
+  /// point, behind the front of the clip box and inside the modelling clipping half-spaces.
   bool kept(const Homogeneous& r) const noexcept;
+  /// The clipping planes of the current primitive: the two view planes, then its modelling
+  /// clipping half-spaces (modelPlanes_).
+  std::size_t planeCount() const noexcept { return 2 + modelPlanes_.size(); }
+  /// Signed distance of r from clipping plane `plane` (kept where ≥ 0).
+  double distance(std::size_t plane, const Homogeneous& r) const noexcept;
+  /// The parameter interval [t0, t1] of the segment a→b kept by every plane; false if none.
+  bool clipSegment(const Homogeneous& a, const Homogeneous& b, double& t0, double& t1) const noexcept;
+  /// Sets modelPlanes_ for a primitive drawn with state s in view v.
+  void setModelPlanes(const TraversalState& s, const ViewDevice& v);
   Projected divide(const Homogeneous& r) const noexcept;  // adds the lift
   /// A closed contour before the divide, cut at the two clipping planes (in place; `scratch` is
   /// working space). Empty, or fewer than 3 points, when nothing of it is kept.
@@ -264,6 +275,11 @@ class SceneBuilder : public TraversalObserver {
   Matrix4 device_{1.0};
   std::map<int, ViewDevice> viewDevice_;
   double front_ = 0;  // the front clip of the current primitive's view (device z)
+  // The current primitive's modelling clipping half-spaces as linear forms on device-space
+  // homogeneous points (ρ·r ≥ 0 inside): the WC plane π = (n, −n·p) times the view's inverse,
+  // so ρ·(V·X) = π·X. Clipped on the CPU with the view planes: any number of them.
+  std::vector<glm::dvec4> modelPlanes_;
+  std::vector<Homogeneous> trianglePolygon_, triangleNext_;
   // Scratch buffers reused from primitive to primitive.
   std::vector<Homogeneous> homogeneous_, clipped_;
   std::vector<Projected> projected_, run_;

@@ -108,7 +108,7 @@ typedef enum PHIGS_ENUM_BASE { PSTYLE_HOLLOW, PSTYLE_SOLID, PSTYLE_PAT, PSTYLE_H
 typedef enum PHIGS_ENUM_BASE { PEDGE_OFF, PEDGE_ON } Pedge_flag;
 
 /** Element types, in the binding's order. The library creates the ones its functions make;
- *  the others (cell arrays, GDPs, bundles, model clipping, ...) never occur in its structures. */
+ *  the others (cell arrays, GDPs, bundles, ...) never occur in its structures. */
 typedef enum PHIGS_ENUM_BASE {
   PELEM_ALL, PELEM_NIL,
   PELEM_POLYLINE3, PELEM_POLYLINE, PELEM_POLYMARKER3, PELEM_POLYMARKER, PELEM_TEXT3, PELEM_TEXT,
@@ -128,6 +128,10 @@ typedef enum PHIGS_ENUM_BASE {
   PELEM_EXEC_STRUCT, PELEM_LABEL, PELEM_APPL_DATA, PELEM_GSE, PELEM_PICK_ID,
   PELEM_NUM_EL_TYPES
 } Pelem_type;
+
+/* ---- Modelling clipping operators (pset_model_clip_vol3's op) */
+#define PMC_REPLACE   (1)
+#define PMC_INTERSECT (2)
 
 /* ---- Line and marker types, annotation styles */
 #define PLINE_SOLID     (1)
@@ -157,6 +161,11 @@ typedef struct { Pint num_points; Ppoint3 *points; } Ppoint_list3;
 typedef struct { Pint num_point_lists; Ppoint_list *point_lists; } Ppoint_list_list;
 typedef struct { Pint num_point_lists; Ppoint_list3 *point_lists; } Ppoint_list_list3;
 typedef struct { Pint num_ints; Pint *ints; } Pint_list;
+/** A modelling clipping half-space: the points x with (x - point) . norm >= 0. */
+typedef struct { Ppoint3 point; Pvec3 norm; } Phalf_space3;
+typedef struct { Ppoint point; Pvec norm; } Phalf_space;
+typedef struct { Pint num_half_spaces; Phalf_space3 *half_spaces; } Phalf_space_list3;
+typedef struct { Pint num_half_spaces; Phalf_space *half_spaces; } Phalf_space_list;
 typedef struct { size_t size; void *data; } Pdata;
 typedef struct { Phor_text_align hor; Pvert_text_align vert; } Ptext_align;
 typedef struct { Pfloat red, green, blue; } Prgb;
@@ -227,6 +236,9 @@ typedef union {
   Pmatrix3 global_tran3;
   Pmatrix global_tran;
   Pdata appl_data;
+  struct { Pint op; Phalf_space_list3 half_spaces; } model_clip3;
+  struct { Pint op; Phalf_space_list half_spaces; } model_clip;
+  Pclip_ind clip_ind;
 } Pelem_data;
 
 /* ---- Function identifiers (the error handler's second argument) */
@@ -289,6 +301,10 @@ typedef union {
 #define Pfn_set_local_tran        (75)
 #define Pfn_set_global_tran3      (76)
 #define Pfn_set_global_tran       (77)
+#define Pfn_set_model_clip_vol3   (78)
+#define Pfn_set_model_clip_vol    (79)
+#define Pfn_set_model_clip_ind    (80)
+#define Pfn_restore_model_clip_vol (81)
 #define Pfn_set_view_ind          (82)
 #define Pfn_set_view_rep3         (83)
 #define Pfn_set_view_rep          (84)
@@ -511,6 +527,11 @@ PHIGS_C_API void padd_names_set(const Pint_list *set);
 PHIGS_C_API void premove_names_set(const Pint_list *set);
 PHIGS_C_API void pset_pick_id(Pint pick_id);
 PHIGS_C_API void pset_view_ind(Pint view_ind);
+/** op: PMC_REPLACE or PMC_INTERSECT (else error 2202). */
+PHIGS_C_API void pset_model_clip_vol3(Pint op, const Phalf_space_list3 *half_spaces);
+PHIGS_C_API void pset_model_clip_vol(Pint op, const Phalf_space_list *half_spaces);
+PHIGS_C_API void pset_model_clip_ind(Pclip_ind ind);
+PHIGS_C_API void prestore_model_clip_vol(void);
 
 /* ---- Transformation utilities (angles in radians; errors in *error_ind, no handler call) */
 PHIGS_C_API void ptranslate3(const Pvec3 *trans_vector, Pint *error_ind, Pmatrix3 tran_matrix);
@@ -563,6 +584,11 @@ PHIGS_C_API void pinq_struct_status(Pint struct_id, Pint *error_ind, Pstruct_sta
  *  entries; from start_ind on as many as fit are copied; *num_elems_impl_list is the total. */
 PHIGS_C_API void pinq_struct_ids(Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
                                  Pint_list *struct_ids, Pint *num_elems_impl_list);
+/** INQUIRE MODELLING CLIPPING FACILITIES: *num_planes distinct half-spaces promised (64; every
+ *  half-space is applied), the operators (PMC_REPLACE, PMC_INTERSECT) copied into ops->ints as
+ *  pinq_struct_ids copies its list; *num_elems_impl_list is their number (2). */
+PHIGS_C_API void pinq_model_clip_facs(Pint num_elems_appl_list, Pint start_ind, Pint *error_ind, Pint *num_planes,
+                                      Pint_list *ops, Pint *num_elems_impl_list);
 /** elem_size: the bytes pinq_elem_content needs in a store for this element. */
 PHIGS_C_API void pinq_elem_type_size(Pint struct_id, Pint elem_num, Pint *error_ind,
                                      Pelem_type *elem_type, size_t *elem_size);

@@ -602,6 +602,55 @@ struct SetPatternReferencePointAndVectors {
   bool operator==(const SetPatternReferencePointAndVectors&) const = default;
 };
 
+// ---- Modelling clipping (ISO 9592 §4.5.3)
+/// SET MODELLING CLIPPING VOLUME 3: half-spaces in modelling coordinates, taken to WC by the
+/// composite transformation current when the element is traversed; REPLACE makes them the
+/// volume, INTERSECT adds them to the current volume's.
+struct SetModellingClippingVolume3 {
+  ModellingClippingOperator op = ModellingClippingOperator::Replace;
+  std::vector<HalfSpace3> halfSpaces;
+  static constexpr std::string_view function = "SET MODELLING CLIPPING VOLUME 3";
+  static constexpr ElementKind kind = ElementKind::ModellingClipping;
+  static constexpr auto arguments() {
+    return std::tuple{arg(&SetModellingClippingVolume3::op, as::enumeration<ModellingClippingOperator>("modelling clipping operator")),
+                      arg(&SetModellingClippingVolume3::halfSpaces, as::halfSpaces, "((x, y, z), (nx, ny, nz)), ...")};
+  }
+  bool operator==(const SetModellingClippingVolume3&) const = default;
+};
+
+/// SET MODELLING CLIPPING VOLUME (2D): half-planes, the half-spaces through (x, y, 0) with
+/// normals (nx, ny, 0).
+struct SetModellingClippingVolume {
+  ModellingClippingOperator op = ModellingClippingOperator::Replace;
+  std::vector<HalfSpace> halfSpaces;
+  static constexpr std::string_view function = "SET MODELLING CLIPPING VOLUME";
+  static constexpr ElementKind kind = ElementKind::ModellingClipping;
+  static constexpr auto arguments() {
+    return std::tuple{arg(&SetModellingClippingVolume::op, as::enumeration<ModellingClippingOperator>("modelling clipping operator")),
+                      arg(&SetModellingClippingVolume::halfSpaces, as::halfSpaces, "((x, y), (nx, ny)), ...")};
+  }
+  bool operator==(const SetModellingClippingVolume&) const = default;
+};
+
+struct SetModellingClippingIndicator {
+  ClippingIndicator indicator = ClippingIndicator::NoClip;
+  static constexpr std::string_view function = "SET MODELLING CLIPPING INDICATOR";
+  static constexpr ElementKind kind = ElementKind::Attribute;
+  static constexpr auto entries = &TraversalAttributes::modellingClippingIndicator;
+  static constexpr auto arguments() {
+    return std::tuple{arg(&SetModellingClippingIndicator::indicator, as::enumeration<ClippingIndicator>("modelling clipping indicator"))};
+  }
+  bool operator==(const SetModellingClippingIndicator&) const = default;
+};
+
+/// RESTORE MODELLING CLIPPING VOLUME: back to the volume the structure inherited at its EXECUTE.
+struct RestoreModellingClippingVolume {
+  static constexpr std::string_view function = "RESTORE MODELLING CLIPPING VOLUME";
+  static constexpr ElementKind kind = ElementKind::ModellingClipping;
+  static constexpr auto arguments() { return std::tuple{}; }
+  bool operator==(const RestoreModellingClippingVolume&) const = default;
+};
+
 /// Every element a structure can hold. The order defines ElementType (index + 2).
 using Element = std::variant<
     SetLocalTransformation3, SetLocalTransformation, SetGlobalTransformation3,
@@ -619,7 +668,9 @@ using Element = std::variant<
     SetAnnotationTextCharacterUpVector, SetAnnotationTextPath, SetAnnotationTextAlignment,
     SetAnnotationStyle,
     SetInteriorStyleIndex, SetPatternSize, SetPatternReferencePoint,
-    SetPatternReferencePointAndVectors>;
+    SetPatternReferencePointAndVectors,
+    SetModellingClippingVolume3, SetModellingClippingVolume, SetModellingClippingIndicator,
+    RestoreModellingClippingVolume>;
 
 /// Element types as INQUIRE ELEMENT TYPE AND SIZE reports them: `All` and `Nil` are the
 /// pseudo-types of ELEMENT SEARCH (PELEM_ALL 0, PELEM_NIL 1: the empty slot at position 0);

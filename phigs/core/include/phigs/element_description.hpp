@@ -6,6 +6,7 @@
 /// one of them does not know is a compile error.
 #include <phigs/enumerations.hpp>
 #include <phigs/error.hpp>
+#include <phigs/half_space.hpp>
 #include <phigs/matrix.hpp>
 #include <phigs/types.hpp>
 
@@ -28,6 +29,9 @@ enum class ElementKind : std::uint8_t {
   Primitive,             ///< an output primitive
   Attribute,             ///< sets entries of the traversal state list (its description's `entries`)
   Passive,               ///< LABEL, APPLICATION DATA: no effect on the state list
+  /// SET / RESTORE MODELLING CLIPPING VOLUME: the volume depends on C and on the inherited
+  /// volume, which only the traverser knows.
+  ModellingClipping,
 };
 
 /// The kinds of element arguments. The kind decides validation, parsing, archive and trace
@@ -47,6 +51,7 @@ struct VectorPair {
 };
 struct PointList {};      ///< finite points; the statement takes one argument per point
 struct PointListList {};  ///< lists of finite points; one argument per list
+struct HalfSpaces {};     ///< half-spaces (finite point, finite normal); one argument per half-space
 struct Text {};           ///< a string, shown in traces
 struct Data {};           ///< a string of bytes, shown in traces by its size
 struct Structure {};      ///< a structure identifier
@@ -97,6 +102,12 @@ ErrorCode check(PointListList, const std::vector<std::vector<P>>& sets) noexcept
     if (!finite(s)) return ErrorCode::ValueNotFinite;
   return ErrorCode::None;
 }
+template <class H>
+ErrorCode check(HalfSpaces, const std::vector<H>& halfSpaces) noexcept {
+  for (const H& h : halfSpaces)
+    if (!finite(h.point) || !finite(h.normal)) return ErrorCode::ValueNotFinite;
+  return ErrorCode::None;
+}
 inline ErrorCode check(Text, const std::string&) noexcept { return ErrorCode::None; }
 inline ErrorCode check(Data, const std::string&) noexcept { return ErrorCode::None; }
 inline ErrorCode check(Structure, StructureId) noexcept { return ErrorCode::None; }  // the store checks cycles
@@ -113,7 +124,8 @@ ErrorCode check(Matrix<NameField>, const M& m) noexcept { return finiteOr(isFini
 
 /// True for the kinds that take all of a statement's arguments (one per point or list).
 template <class Kind>
-inline constexpr bool isVariadic = std::is_same_v<Kind, PointList> || std::is_same_v<Kind, PointListList>;
+inline constexpr bool isVariadic =
+    std::is_same_v<Kind, PointList> || std::is_same_v<Kind, PointListList> || std::is_same_v<Kind, HalfSpaces>;
 /// How many statement arguments a kind takes when it is not variadic.
 template <class Kind>
 inline constexpr std::size_t statementArguments = std::is_same_v<Kind, Alignment> ? 2 : 1;
@@ -148,6 +160,7 @@ inline constexpr argument::Number number{};
 inline constexpr argument::Coordinates coordinates{};
 inline constexpr argument::PointList pointList{};
 inline constexpr argument::PointListList pointListList{};
+inline constexpr argument::HalfSpaces halfSpaces{};
 inline constexpr argument::Text text{};
 inline constexpr argument::Data data{};
 inline constexpr argument::Structure structure{};

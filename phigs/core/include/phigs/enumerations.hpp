@@ -23,6 +23,12 @@ enum class HorizontalAlignment : int { Normal = 0, Left = 1, Centre = 2, Right =
 /// PVERT_BOTTOM 5).
 enum class VerticalAlignment : int { Normal = 0, Top = 1, Cap = 2, Half = 3, Base = 4, Bottom = 5 };
 
+/// How SET MODELLING CLIPPING VOLUME (3) combines its half-spaces with the current volume
+/// (ISO C binding PMC_REPLACE 1, PMC_INTERSECT 2).
+enum class ModellingClippingOperator : int { Replace = 1, Intersect = 2 };
+/// The modelling clipping indicator (ISO C binding PIND_NO_CLIP 0, PIND_CLIP 1).
+enum class ClippingIndicator : int { NoClip = 0, Clip = 1 };
+
 /// Where the text position lies on the text extent rectangle.
 struct TextAlignment {
   HorizontalAlignment horizontal = HorizontalAlignment::Normal;
@@ -69,6 +75,13 @@ constexpr std::array<Keyword<VerticalAlignment>, 6> keywords(VerticalAlignment) 
   return {{{VerticalAlignment::Normal, {"NORMAL"}}, {VerticalAlignment::Top, {"TOP"}},
            {VerticalAlignment::Cap, {"CAP"}}, {VerticalAlignment::Half, {"HALF"}},
            {VerticalAlignment::Base, {"BASE"}}, {VerticalAlignment::Bottom, {"BOTTOM"}}}};
+}
+constexpr std::array<Keyword<ModellingClippingOperator>, 2> keywords(ModellingClippingOperator) {
+  return {{{ModellingClippingOperator::Replace, {"REPLACE", "REP"}},
+           {ModellingClippingOperator::Intersect, {"INTERSECT"}}}};
+}
+constexpr std::array<Keyword<ClippingIndicator>, 2> keywords(ClippingIndicator) {
+  return {{{ClippingIndicator::Clip, {"CLIP"}}, {ClippingIndicator::NoClip, {"NOCLIP"}}}};
 }
 
 /// An enumeration that has a keyword table.

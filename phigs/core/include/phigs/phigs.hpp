@@ -42,6 +42,16 @@ struct Inquiry {
   explicit operator bool() const noexcept { return error == ErrorCode::None; }
 };
 
+/// INQUIRE MODELLING CLIPPING FACILITIES (the PHIGS description table).
+struct ModellingClippingFacilities {
+  /// The number of distinct half-spaces a volume is guaranteed to clip by. The traversal keeps
+  /// any number and the VTK workstation, the exporter and the spatial search apply them all
+  /// (they clip on the CPU, not with the OpenGL mapper's 6 planes): this is what is promised.
+  int distinctPlanes = 0;
+  std::vector<ModellingClippingOperator> operators;
+  bool operator==(const ModellingClippingFacilities&) const = default;
+};
+
 /// ELEMENT SEARCH result: found element number, or nullopt for status FAILURE.
 using SearchResult = std::optional<int>;
 
@@ -156,6 +166,10 @@ class Phigs {
   ErrorCode setPatternSize(const Vector2& size) { return addElement(SetPatternSize{size}); }
   ErrorCode setPatternReferencePoint(const Point2& p) { return addElement(SetPatternReferencePoint{p}); }
   ErrorCode setPatternReferencePointAndVectors(const Point3& p, const std::array<Vector3, 2>& v) { return addElement(SetPatternReferencePointAndVectors{p, v}); }
+  ErrorCode setModellingClippingVolume3(ModellingClippingOperator op, std::vector<HalfSpace3> h) { return addElement(SetModellingClippingVolume3{op, std::move(h)}); }
+  ErrorCode setModellingClippingVolume(ModellingClippingOperator op, std::vector<HalfSpace> h) { return addElement(SetModellingClippingVolume{op, std::move(h)}); }
+  ErrorCode setModellingClippingIndicator(ClippingIndicator i) { return addElement(SetModellingClippingIndicator{i}); }
+  ErrorCode restoreModellingClippingVolume() { return addElement(RestoreModellingClippingVolume{}); }
 
   // ---- Archives: the file format lives in phigs::script; the CSS side lives here.
   /// SET CONFLICT RESOLUTION. ISO defaults: archival UPDATE, retrieval ABANDON.
@@ -204,6 +218,12 @@ class Phigs {
   Inquiry<SearchResult> elementSearch(StructureId id, int start, SearchDirection direction,
                                       const std::vector<ElementType>& include,
                                       const std::vector<ElementType>& exclude) const;
+
+  /// INQUIRE MODELLING CLIPPING FACILITIES: 64 distinct planes (the PEX-SI's number), REPLACE
+  /// and INTERSECT. Nothing fails: a Phigs object is an open PHIGS.
+  static ModellingClippingFacilities inquireModellingClippingFacilities() {
+    return {64, {ModellingClippingOperator::Replace, ModellingClippingOperator::Intersect}};
+  }
 
   // ---- Workstations
   /// Makes a workstation type available to OPEN WORKSTATION.

@@ -43,6 +43,9 @@ struct TraversalAttributes {
   Point3 patternReferencePoint{0.0};
   std::array<Vector3, 2> patternReferenceVectors{Vector3(1, 0, 0), Vector3(0, 1, 0)};
 
+  /// The modelling clipping volume itself depends on C when it was set: TraversalState holds it.
+  ClippingIndicator modellingClippingIndicator = ClippingIndicator::NoClip;
+
   NameSet nameSet;
   int pickIdentifier = 0;
   int viewIndex = 0;

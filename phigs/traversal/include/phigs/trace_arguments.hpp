@@ -32,6 +32,10 @@ template <class P>
 std::string traceText(PointListList, const std::vector<std::vector<P>>& sets) {
   return std::to_string(sets.size()) + " sets";
 }
+template <class H>
+std::string traceText(HalfSpaces, const std::vector<H>& halfSpaces) {
+  return std::to_string(halfSpaces.size()) + " half-spaces";
+}
 inline std::string traceText(Text, const std::string& s) { return "\"" + s + "\""; }
 inline std::string traceText(Data, const std::string& s) { return std::to_string(s.size()) + " bytes"; }
 inline std::string traceText(Structure, StructureId id) { return std::to_string(toInt(id)); }

@@ -4,6 +4,11 @@
 #include <phigs/matrix.hpp>
 #include <phigs/traversal_attributes.hpp>
 
+#include <algorithm>
+#include <cstdint>
+#include <span>
+#include <vector>
+
 namespace phigs {
 
 /// The whole traversal state list: the attributes plus L, G and C = G·L. The child of an
@@ -12,12 +17,12 @@ namespace phigs {
 /// During a traversal the matrices are references into the traverser's matrix stack (so that
 /// EXECUTE and return move three pointers instead of copying 768 bytes); a state handed to an
 /// observer is valid for the duration of the call. Copying a state makes a self-contained
-/// snapshot that owns its matrices.
+/// snapshot that owns its matrices and its modelling clipping volume.
 class TraversalState : public TraversalAttributes {
  public:
   TraversalState() noexcept { pointAtOwn(); }
-  TraversalState(const TraversalState& other) noexcept : TraversalAttributes(other) { snapshot(other); }
-  TraversalState& operator=(const TraversalState& other) noexcept {
+  TraversalState(const TraversalState& other) : TraversalAttributes(other) { snapshot(other); }
+  TraversalState& operator=(const TraversalState& other) {
     if (this != &other) {
       TraversalAttributes::operator=(other);
       snapshot(other);
@@ -28,6 +33,18 @@ class TraversalState : public TraversalAttributes {
   const Matrix4& local() const noexcept { return *local_; }      ///< L
   const Matrix4& global() const noexcept { return *global_; }    ///< G
   const Matrix4& composite() const noexcept { return *composite_; }  ///< C = G·L
+  /// The modelling clipping volume in world coordinates: the half-spaces it is the intersection
+  /// of, each taken to WC by the C current when its element was traversed (empty: all of WC).
+  /// Whether primitives are clipped by it is the modelling clipping indicator's business.
+  std::span<const HalfSpace3> modellingClippingVolume() const noexcept {
+    return {volumeArena_->data() + volume_.first, volume_.count};
+  }
+  /// Sets the volume (kept in this state), as setTransformations does the matrices.
+  void setModellingClippingVolume(std::span<const HalfSpace3> volume) {
+    ownVolume_.assign(volume.begin(), volume.end());
+    volumeArena_ = &ownVolume_;
+    volume_ = {0, static_cast<std::uint32_t>(ownVolume_.size())};
+  }
 
   /// Sets the three matrices (kept in this state): for states built outside a traversal, such
   /// as a reference model in a test.
@@ -40,8 +57,10 @@ class TraversalState : public TraversalAttributes {
 
   /// Compares values (attributes and matrices), never where the matrices are kept.
   bool operator==(const TraversalState& other) const noexcept {
+    const auto volume = modellingClippingVolume(), otherVolume = other.modellingClippingVolume();
     return static_cast<const TraversalAttributes&>(*this) == other && local() == other.local() &&
-           global() == other.global() && composite() == other.composite();
+           global() == other.global() && composite() == other.composite() &&
+           std::equal(volume.begin(), volume.end(), otherVolume.begin(), otherVolume.end());
   }
 
  private:
@@ -51,17 +70,26 @@ class TraversalState : public TraversalAttributes {
     global_ = &own_[1];
     composite_ = &own_[2];
   }
-  void snapshot(const TraversalState& other) noexcept {
+  void snapshot(const TraversalState& other) {
     own_[0] = other.local();
     own_[1] = other.global();
     own_[2] = other.composite();
     pointAtOwn();
+    setModellingClippingVolume(other.modellingClippingVolume());
   }
+  /// Where the volume's half-spaces are in the arena (the traverser's, or ownVolume_).
+  struct VolumeRange {
+    std::uint32_t first = 0;
+    std::uint32_t count = 0;
+  };
 
   const Matrix4* local_;
   const Matrix4* global_;
   const Matrix4* composite_;
   Matrix4 own_[3] = {Matrix4(1.0), Matrix4(1.0), Matrix4(1.0)};
+  const std::vector<HalfSpace3>* volumeArena_ = &ownVolume_;
+  VolumeRange volume_;
+  std::vector<HalfSpace3> ownVolume_;
 };
 
 } // namespace phigs

@@ -115,13 +115,19 @@ class Traverser {
     void nameChanged(NameSet& set, NameSetChange change, int name) {
       push(change == NameSetChange::Add ? &eraseName : &insertName, &set, &name, sizeof name);
     }
+    using Restore = void (*)(void* entry, const std::byte* old);
+    /// Records `old` (trivially copyable), given back to `restore` with `entry` on undo.
+    template <class V>
+    void saveWith(Restore restore, void* entry, const V& old) {
+      static_assert(std::is_trivially_copyable_v<V>);
+      push(restore, entry, &old, sizeof(V));
+    }
     std::size_t mark() const noexcept { return bytes_.size(); }
     /// Restores every entry recorded after `mark`, newest first.
     void undoTo(std::size_t mark) noexcept;
     void clear() noexcept { bytes_.clear(); }
 
    private:
-    using Restore = void (*)(void* entry, const std::byte* old);
     struct Header {
       Restore restore;
       void* entry;
@@ -157,6 +163,7 @@ class Traverser {
     StructureId id;
     std::size_t undoMark;
     const Matrix4 *savedLocal, *savedGlobal, *savedComposite;  ///< the parent's, for return
+    TraversalState::VolumeRange inheritedVolume;  ///< for RESTORE MODELLING CLIPPING VOLUME
     // Cache-line aligned: a 32-byte column that straddles two lines defeats store-to-load
     // forwarding, and the next level reads C right after it is written.
     alignas(64) Matrix4 local;      ///< storage for L when it is a product
@@ -165,6 +172,17 @@ class Traverser {
   /// Applies an attribute element to the state (as its description says).
   void applyAttribute(const Element& e);
   void undoTo(std::size_t mark) noexcept { undo_.undoTo(mark); }
+  /// Applies SET / RESTORE MODELLING CLIPPING VOLUME (3) with the composite C and the volume
+  /// the executing structure inherited; `record`: log the old volume for the return.
+  void applyModellingClipping(const Element& e, const Matrix4& composite, TraversalState::VolumeRange inherited,
+                              bool record);
+  /// The undo of a volume change: the old range and the arena's size before the change (what
+  /// the child added to the arena is dropped with it).
+  struct SavedVolume {
+    TraversalState::VolumeRange range;
+    std::size_t arenaSize;
+  };
+  static void restoreVolume(void* traverser, const std::byte* old) noexcept;
 
   const StructureStore& store_;
   TraversalState state_;
@@ -189,6 +207,9 @@ class Traverser {
   std::vector<Frame*> framePointers_;  ///< frames_ by depth, without deque indexing
   std::vector<PathLevel> levels_;
   UndoLog undo_;
+  /// The WC half-spaces of the volumes set in this traversal (TraversalState::volume_ ranges),
+  /// used as a stack: a child's volumes are dropped when it returns.
+  std::vector<HalfSpace3> volumes_;
   std::size_t depth_ = 0;  ///< the executing frame's depth, set before an attribute is applied
 };
 

@@ -151,6 +151,9 @@ struct Scene {
   std::vector<TextPrimitive> texts;    ///< with Texts::Kept: one per text drawn, on its node
   std::size_t skippedTexts = 0;        ///< with Texts::Counted: the text primitives left out
   std::size_t skippedPrimitives = 0;   ///< baked primitives with a vertex at or behind w = 0
+  /// Primitives traversed with modelling clipping CLIP and a volume other than all of WC: the
+  /// exported geometry is shared by every instance of an element, so they are exported whole.
+  std::size_t unclippedPrimitives = 0;
   std::vector<std::string> warnings;   ///< what the exporter could not keep, for the user
   std::vector<SceneAnimation> animations;
   std::vector<DrawnPrimitive> primitives;  ///< every primitive event of the traversal, in order

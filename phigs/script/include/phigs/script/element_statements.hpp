@@ -22,6 +22,7 @@ using phigs::argument::Coordinates;
 using phigs::argument::VectorPair;
 using phigs::argument::PointList;
 using phigs::argument::PointListList;
+using phigs::argument::HalfSpaces;
 using phigs::argument::Text;
 using phigs::argument::Data;
 using phigs::argument::Structure;
@@ -63,6 +64,16 @@ void read(PointListList, const Interpreter& in, Args a, std::vector<std::vector<
   for (const Expr& e : a) {
     if constexpr (std::is_same_v<P, Point3>) out.push_back(in.points3(e));
     else out.push_back(in.points2(e));
+  }
+}
+/// One half-space per argument: (point, normal).
+template <class H>
+void read(HalfSpaces, const Interpreter& in, Args a, std::vector<H>& out) {
+  for (const Expr& e : a) {
+    if (e.kind != Expr::Kind::Tuple || e.items.size() != 2)
+      throw ScriptError(e.where, "expected a half-space (point, normal)");
+    if constexpr (std::is_same_v<H, HalfSpace3>) out.push_back({in.point3(e.items[0]), in.point3(e.items[1])});
+    else out.push_back({in.point2(e.items[0]), in.point2(e.items[1])});
   }
 }
 inline void read(Text, const Interpreter& in, Args a, std::string& out) { out = in.string(a[0]); }
@@ -132,6 +143,13 @@ std::string archiveText(PointListList, const std::vector<std::vector<P>>& sets, 
   for (std::size_t i = 0; i < sets.size(); ++i) out += (i ? ", (" : "(") + archivePoints(sets[i]) + ")";
   return out;
 }
+template <class H>
+std::string archiveText(HalfSpaces, const std::vector<H>& halfSpaces, const Context&) {
+  std::string out;
+  for (std::size_t i = 0; i < halfSpaces.size(); ++i)
+    out += (i ? ", (" : "(") + archivePoint(halfSpaces[i].point) + ", " + archivePoint(halfSpaces[i].normal) + ")";
+  return out;
+}
 inline std::string archiveText(Text, const std::string& s, const Context&) { return quoted(s); }
 inline std::string archiveText(Data, const std::string& s, const Context&) { return quoted(s); }
 inline std::string archiveText(Structure, StructureId id, const Context&) { return std::to_string(toInt(id)); }
@@ -159,13 +177,18 @@ std::string keywordUsage() {
 }
 } // namespace argument
 
-/// The statement that creates e: "SET LINETYPE (2)".
+/// The statement that creates e: "SET LINETYPE (2)"; without arguments, just the name
+/// ("RESTORE MODELLING CLIPPING VOLUME", as DELETE ALL STRUCTURES is written).
 template <ElementDescription T>
 std::string elementStatementText(const T& e, const argument::ArchiveContext& context) {
+  if constexpr (std::tuple_size_v<decltype(T::arguments())> == 0) return std::string(T::function);
   std::string out = std::string(T::function) + " (";
   bool first = true;
   forEachArgument<T>([&](const auto& a) {
-    out += (first ? "" : ", ") + argument::archiveText(a.kind, e.*(a.field), context);
+    const std::string text = argument::archiveText(a.kind, e.*(a.field), context);
+    // An empty list after other arguments is no argument at all ("(REPLACE)", not "(REPLACE, )").
+    if (text.empty() && !first && phigs::argument::isVariadic<std::decay_t<decltype(a.kind)>>) return;
+    out += (first ? "" : ", ") + text;
     first = false;
   });
   return out + ")";
