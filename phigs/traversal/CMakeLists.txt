@@ -6,6 +6,7 @@ add_library(phigs_traversal
   src/symbolic_matrix.cpp
   src/trace.cpp
   src/trace_format.cpp
+  src/spatial_search.cpp
 )
 add_library(phigs::traversal ALIAS phigs_traversal)
 set_target_properties(phigs_traversal PROPERTIES EXPORT_NAME traversal OUTPUT_NAME phigs_traversal)

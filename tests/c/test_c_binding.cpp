@@ -1563,3 +1563,63 @@ TEST_F(CBinding, ModellingClippingFacilitiesFollowTheListConvention) {
   EXPECT_TRUE(reported.empty());  // an inquiry never calls the handler
 }
 
+TEST_F(CBinding, IncrementalSpatialSearchReturnsTheFoundPathInTheApplicationsList) {
+  // Structure 1: a marker at (0,0,0), T(10,0,0), EXECUTE 2; structure 2: a marker at (1,1,0)
+  // (WC (11,1,0)) with names {1}.
+  Ppoint3 origin = p3(0, 0, 0), near = p3(1, 1, 0);
+  const Ppoint_list3 m1{1, &origin}, m2{1, &near};
+  Pmatrix3 t = {{1, 0, 0, 10}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  Pint one = 1;
+  const Pint_list names{1, &one};
+  popen_struct(1);
+  ppolymarker3(&m1);
+  pset_local_tran3(t, PTYPE_REPLACE);
+  pexec_struct(2);
+  pclose_struct();
+  popen_struct(2);
+  padd_names_set(&names);
+  ppolymarker3(&m2);
+  pclose_struct();
+  Pelem_ref startRefs[1] = {{1, 0}};
+  const Pelem_ref_list startPath{1, startRefs};
+  Pelem_ref refs[4] = {};
+  Pelem_ref_list found{0, refs};
+  Pint error = -1, total = -1;
+  const Ppoint3 ref = p3(11, 1, 0.5f);
+  pincr_spa_search3(&ref, 1, &startPath, PIND_NO_CLIP, 1, nullptr, nullptr, 4, 0, &error, &found, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 2);
+  ASSERT_EQ(found.num_elem_refs, 2);
+  EXPECT_EQ(refs[0].struct_id, 1);
+  EXPECT_EQ(refs[0].elem_pos, 3);
+  EXPECT_EQ(refs[1].struct_id, 2);
+  EXPECT_EQ(refs[1].elem_pos, 2);
+  pincr_spa_search3(&ref, 1, &startPath, PIND_NO_CLIP, 1, nullptr, nullptr, 1, 1, &error, &found, &total);
+  ASSERT_EQ(found.num_elem_refs, 1);  // from index 1 on, one entry
+  EXPECT_EQ(refs[0].struct_id, 2);
+  // The inverted filter {1} rejects the marker: nothing found.
+  Pfilter filter{names, {0, nullptr}};
+  const Pfilter_list inverted{1, &filter};
+  pincr_spa_search3(&ref, 1, &startPath, PIND_NO_CLIP, 1, nullptr, &inverted, 4, 0, &error, &found, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 0);
+  EXPECT_EQ(found.num_elem_refs, 0);
+  const Ppoint ref2{0, 0.5f};  // the 2D search looks from z = 0: the first marker
+  pincr_spa_search(&ref2, 1, &startPath, PIND_CLIP, 1, nullptr, nullptr, 4, 0, &error, &found, &total);
+  EXPECT_EQ(total, 1);
+  EXPECT_EQ(refs[0].elem_pos, 1);
+  // Errors go to error_ind only.
+  Pelem_ref missing[1] = {{9, 0}};
+  const Pelem_ref_list bad{1, missing};
+  pincr_spa_search3(&ref, 1, &bad, PIND_NO_CLIP, 1, nullptr, nullptr, 4, 0, &error, &found, &total);
+  EXPECT_EQ(error, 203);
+  pincr_spa_search3(&ref, 1, &startPath, PIND_NO_CLIP, 2, nullptr, nullptr, 4, 0, &error, &found, &total);
+  EXPECT_EQ(error, 204);
+  pincr_spa_search3(&ref, 1, &startPath, static_cast<Pclip_ind>(5), 1, nullptr, nullptr, 4, 0, &error, &found, &total);
+  EXPECT_EQ(error, 2202);
+  pincr_spa_search3(&ref, 1, nullptr, PIND_NO_CLIP, 1, nullptr, nullptr, 4, 0, &error, &found, &total);
+  EXPECT_EQ(error, PHIGS_ERR_BAD_LIST);
+  pincr_spa_search3(&ref, 1, &startPath, PIND_NO_CLIP, 1, nullptr, nullptr, 4, 5, &error, &found, &total);
+  EXPECT_EQ(error, 2201);
+  EXPECT_TRUE(reported.empty());
+}

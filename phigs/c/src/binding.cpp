@@ -10,6 +10,7 @@
 #include <phigs/phigs.hpp>
 #include <phigs/files/file_lock.hpp>
 #include <phigs/script/archive_file.hpp>
+#include <phigs/spatial_search.hpp>
 #include <phigs/trace.hpp>
 #ifdef PHIGS_C_WITH_VTK
 #include <phigs/vtk/workstation.hpp>
@@ -1567,6 +1568,67 @@ void pinq_paths_descs(Pint struct_id, Ppath_order order, Pint depth, Pstore stor
                       Pelem_ref_list_list** p) {
   paths(store, error_ind, p, [&](const Phigs& ph) {
     return ph.inquirePathsToDescendants(sid(struct_id), static_cast<PathOrder>(order), depth);
+  });
+}
+
+}  // extern "C"
+
+namespace {
+/// The two searches' common part: the arguments checked and converted, the path copied out.
+ErrorCode spatialSearch(const Phigs& ph, const Point3& ref, Pfloat dist, const Pelem_ref_list* startPath, Pclip_ind mclip,
+                        Pint ceiling, const Pfilter_list* norm, const Pfilter_list* inv, Pint len, Pint start,
+                        Pelem_ref_list* found, Pint* total) {
+  if (mclip != PIND_CLIP && mclip != PIND_NO_CLIP) return ErrorCode::EnumerationOutOfRange;
+  if (!startPath || startPath->num_elem_refs < 0 || (startPath->num_elem_refs > 0 && !startPath->elem_refs))
+    return static_cast<ErrorCode>(PHIGS_ERR_BAD_LIST);
+  SpatialSearch s;
+  s.reference = ref;
+  s.distance = dist;
+  s.modellingClipping = static_cast<ClippingIndicator>(mclip);
+  s.ceiling = ceiling;
+  for (int i = 0; i < startPath->num_elem_refs; ++i)
+    s.startPath.push_back({sid(startPath->elem_refs[i].struct_id), startPath->elem_refs[i].elem_pos});
+  const auto filters = [](const Pfilter_list* list, std::vector<Filter>& out) {
+    if (!list) return true;
+    if (list->num_filters < 0 || (list->num_filters > 0 && !list->filters)) return false;
+    try {
+      for (int i = 0; i < list->num_filters; ++i) out.push_back(toFilter(&list->filters[i]));
+    } catch (const BadList&) {
+      return false;
+    }
+    return true;
+  };
+  if (!filters(norm, s.normal) || !filters(inv, s.inverted)) return static_cast<ErrorCode>(PHIGS_ERR_BAD_LIST);
+  const Inquiry<Path> r = incrementalSpatialSearch3(ph.store(), s);
+  if (!r) return r.error;
+  Pelem_ref* out = found ? found->elem_refs : nullptr;
+  const ErrorCode e = copyRange(r.value, len, start, out, total,
+                                [](const ElementReference& x) { return Pelem_ref{toInt(x.structure), x.element}; });
+  if (found) {
+    const long long left = static_cast<long long>(r.value.size()) - start;
+    found->num_elem_refs = e == ErrorCode::None && out && len > 0 && left > 0 ? static_cast<Pint>(std::min<long long>(len, left)) : 0;
+  }
+  return e;
+}
+} // namespace
+
+extern "C" {
+
+void pincr_spa_search3(const Ppoint3* ref, Pfloat dist, const Pelem_ref_list* start_path, Pclip_ind mclip, Pint ceiling,
+                       const Pfilter_list* norm, const Pfilter_list* inv, Pint len, Pint start, Pint* error_ind,
+                       Pelem_ref_list* found, Pint* total) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    if (!ref) return static_cast<ErrorCode>(PHIGS_ERR_BAD_LIST);
+    return spatialSearch(ph, toPoint(*ref), dist, start_path, mclip, ceiling, norm, inv, len, start, found, total);
+  });
+}
+void pincr_spa_search(const Ppoint* ref, Pfloat dist, const Pelem_ref_list* start_path, Pclip_ind mclip, Pint ceiling,
+                      const Pfilter_list* norm, const Pfilter_list* inv, Pint len, Pint start, Pint* error_ind,
+                      Pelem_ref_list* found, Pint* total) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    if (!ref) return static_cast<ErrorCode>(PHIGS_ERR_BAD_LIST);
+    return spatialSearch(ph, Point3(toPoint(*ref), 0.0), dist, start_path, mclip, ceiling, norm, inv, len, start, found,
+                         total);
   });
 }
 

@@ -182,6 +182,7 @@ typedef struct { Pint num_elem_types; Pelem_type *elem_types; } Pelem_type_list;
 typedef struct { Pint id; char *name; } Par_file;
 typedef struct { Pint num_ar_files; Par_file *ar_files; } Par_file_list;
 typedef struct { Pint_list incl_set; Pint_list excl_set; } Pfilter;
+typedef struct { Pint num_filters; Pfilter *filters; } Pfilter_list;
 typedef struct { Pint id; Pfloat disp_pri; } Pposted_struct;
 typedef struct { Pint num_postings; Pposted_struct *postings; } Pposted_struct_list;
 typedef struct {
@@ -604,6 +605,19 @@ PHIGS_C_API void pinq_paths_descs(Pint struct_id, Ppath_order order, Pint depth,
 PHIGS_C_API void pelem_search(Pint struct_id, Pint start_elem, Psearch_dir dir,
                               const Pelem_type_list *incl, const Pelem_type_list *excl,
                               Pint *error_ind, Psearch_status *status, Pint *found_elem);
+/** INCREMENTAL SPATIAL SEARCH 3: the next primitive after start_path within dist of ref (WC).
+ *  The found path (root first) is copied into found->elem_refs, which holds len entries, from
+ *  index start on; found->num_elem_refs is how many were copied and *total the path's length
+ *  (0: nothing found). norm / inv may be NULL (no filters). Errors in *error_ind: 203 start
+ *  path not in the store, 204 ceiling outside [1, path length], 2201 start outside the found
+ *  path, 2202 mclip out of range, -200 a malformed list. */
+PHIGS_C_API void pincr_spa_search3(const Ppoint3 *ref, Pfloat dist, const Pelem_ref_list *start_path, Pclip_ind mclip,
+                                   Pint ceiling, const Pfilter_list *norm, const Pfilter_list *inv, Pint len,
+                                   Pint start, Pint *error_ind, Pelem_ref_list *found, Pint *total);
+/** INCREMENTAL SPATIAL SEARCH (2D): the reference point (x, y, 0). */
+PHIGS_C_API void pincr_spa_search(const Ppoint *ref, Pfloat dist, const Pelem_ref_list *start_path, Pclip_ind mclip,
+                                  Pint ceiling, const Pfilter_list *norm, const Pfilter_list *inv, Pint len,
+                                  Pint start, Pint *error_ind, Pelem_ref_list *found, Pint *total);
 /** Postings in traversal order; list->postings holds num_elems_appl_list entries. */
 PHIGS_C_API void pinq_posted_structs(Pint ws_id, Pint num_elems_appl_list, Pint start_ind,
                                      Pint *error_ind, Pposted_struct_list *list,
