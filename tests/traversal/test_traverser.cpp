@@ -656,3 +656,22 @@ TEST(ModellingClipping, ACopiedStateOwnsItsVolume) {
   EXPECT_EQ(copy.modellingClippingVolume()[0].point, Point3(1, 2, 3));
   EXPECT_EQ(copy, other.primitives.at(0).state);
 }
+
+TEST(ModellingClipping, ManyVolumesSetInOneStructureEachSeeTheirOwn) {
+  // 2000 INTERSECTs in the posted structure: the n-th primitive's volume has n half-spaces
+  // (the arena grows by doubling, not by one copy of itself per element).
+  Phigs ph;
+  ph.openStructure(S(1));
+  for (int i = 0; i < 2000; ++i) {
+    ph.setModellingClippingVolume3(ModellingClippingOperator::Intersect, {{{double(i), 0, 0}, {1, 0, 0}}});
+    ph.polymarker3(kPoint);
+  }
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  ASSERT_EQ(r.primitives.size(), 2000u);
+  EXPECT_EQ(volumeOf(r.primitives[0]).size(), 1u);
+  const auto last = volumeOf(r.primitives[1999]);
+  ASSERT_EQ(last.size(), 2000u);
+  EXPECT_EQ(last[1999].point.x, 1999.0);
+  EXPECT_EQ(last[0].point.x, 0.0);
+}

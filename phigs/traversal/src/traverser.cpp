@@ -2,6 +2,7 @@
 
 #include <phigs/compose.hpp>
 
+#include <algorithm>
 #include <type_traits>
 
 namespace phigs {
@@ -67,7 +68,10 @@ void Traverser::applyModellingClipping(const Element& element, const Matrix4& co
   auto set = [&](ModellingClippingOperator op, const auto& halfSpaces, auto toSpace) {
     const auto first = static_cast<std::uint32_t>(volumes_.size());
     const std::uint32_t kept = op == ModellingClippingOperator::Intersect ? current.count : 0;
-    volumes_.reserve(volumes_.size() + kept + halfSpaces.size());  // the copies below stay valid
+    // The copies below must stay valid; the capacity doubles, so a structure that sets many
+    // volumes does not copy the arena each time.
+    const std::size_t needed = volumes_.size() + kept + halfSpaces.size();
+    if (needed > volumes_.capacity()) volumes_.reserve(std::max(needed, 2 * volumes_.capacity()));
     for (std::uint32_t i = 0; i < kept; ++i) volumes_.push_back(volumes_[current.first + i]);
     for (const auto& h : halfSpaces) volumes_.push_back(transformHalfSpace(toSpace(h), composite));
     current = {first, static_cast<std::uint32_t>(volumes_.size()) - first};
