@@ -1744,3 +1744,162 @@ TEST_F(CBinding, TheOffscreenTypesDescriptionIsItsSurfaceAndDevices) {
 #endif
 
 } // namespace
+
+// ---- Modelling clipping
+
+TEST_F(CBinding, ModellingClippingElementsKeepTheirContent) {
+  Phalf_space3 spaces3[2] = {{p3(0.5f, 0, 0), {-1, 0, 0}}, {p3(0, 0, 2), {0, 0.5f, 1}}};
+  const Phalf_space_list3 list3{2, spaces3};
+  Phalf_space spaces[1] = {{{0.25f, 1}, {0, -1}}};
+  const Phalf_space_list list{1, spaces};
+  popen_struct(1);
+  pset_model_clip_vol3(PMC_INTERSECT, &list3);
+  pset_model_clip_vol(PMC_REPLACE, &list);
+  pset_model_clip_ind(PIND_CLIP);
+  prestore_model_clip_vol();
+  pclose_struct();
+  ASSERT_TRUE(reported.empty());
+  using namespace phigs;
+  const auto& e = structure(1).elements();
+  ASSERT_EQ(e.size(), 4u);
+  EXPECT_EQ(e[0], Element(SetModellingClippingVolume3{ModellingClippingOperator::Intersect,
+                                                      {{{0.5, 0, 0}, {-1, 0, 0}}, {{0, 0, 2}, {0, 0.5, 1}}}}));
+  EXPECT_EQ(e[1], Element(SetModellingClippingVolume{ModellingClippingOperator::Replace, {{{0.25, 1}, {0, -1}}}}));
+  EXPECT_EQ(e[2], Element(SetModellingClippingIndicator{ClippingIndicator::Clip}));
+  EXPECT_EQ(e[3], Element(RestoreModellingClippingVolume{}));
+  const Pelem_type expected[] = {PELEM_MODEL_CLIP_VOL3, PELEM_MODEL_CLIP_VOL, PELEM_MODEL_CLIP_IND,
+                                 PELEM_RESTORE_MODEL_CLIP_VOL};
+  Pstore store;
+  Pint error;
+  pcreate_store(&error, &store);
+  for (int i = 0; i < 4; ++i) {
+    Pelem_type type;
+    size_t size;
+    pinq_elem_type_size(1, i + 1, &error, &type, &size);
+    EXPECT_EQ(type, expected[i]) << "element " << i + 1;
+  }
+  Pelem_data* d = nullptr;
+  pinq_elem_content(1, 1, store, &error, &d);
+  ASSERT_EQ(error, 0);
+  EXPECT_EQ(d->model_clip3.op, PMC_INTERSECT);
+  ASSERT_EQ(d->model_clip3.half_spaces.num_half_spaces, 2);
+  EXPECT_EQ(d->model_clip3.half_spaces.half_spaces[0].point.x, 0.5f);
+  EXPECT_EQ(d->model_clip3.half_spaces.half_spaces[1].norm.delta_y, 0.5f);
+  pinq_elem_content(1, 2, store, &error, &d);
+  EXPECT_EQ(d->model_clip.op, PMC_REPLACE);
+  ASSERT_EQ(d->model_clip.half_spaces.num_half_spaces, 1);
+  EXPECT_EQ(d->model_clip.half_spaces.half_spaces[0].point.x, 0.25f);
+  EXPECT_EQ(d->model_clip.half_spaces.half_spaces[0].norm.delta_y, -1.0f);
+  pinq_elem_content(1, 3, store, &error, &d);
+  EXPECT_EQ(d->clip_ind, PIND_CLIP);
+  pinq_elem_content(1, 4, store, &error, &d);
+  EXPECT_EQ(error, 0);
+  pdel_store(store);
+}
+
+TEST_F(CBinding, ModellingClippingErrorsAreReportedAndAddNothing) {
+  Phalf_space3 space{p3(0, 0, 0), {1, 0, 0}};
+  const Phalf_space_list3 list3{1, &space};
+  pset_model_clip_vol3(PMC_REPLACE, &list3);  // no structure open
+  prestore_model_clip_vol();
+  popen_struct(1);
+  pset_model_clip_vol3(3, &list3);  // neither PMC_REPLACE nor PMC_INTERSECT
+  pset_model_clip_vol3(0, &list3);
+  pset_model_clip_ind(static_cast<Pclip_ind>(2));
+  pset_model_clip_vol3(PMC_REPLACE, nullptr);
+  const Phalf_space_list bad{2, nullptr};
+  pset_model_clip_vol(PMC_REPLACE, &bad);
+  ASSERT_EQ(reported.size(), 7u);
+  EXPECT_EQ(reported[0].error, 5);
+  EXPECT_EQ(reported[0].function, Pfn_set_model_clip_vol3);
+  EXPECT_EQ(reported[1].error, 5);
+  EXPECT_EQ(reported[1].function, Pfn_restore_model_clip_vol);
+  EXPECT_EQ(reported[2].error, 2202);
+  EXPECT_EQ(reported[3].error, 2202);
+  EXPECT_EQ(reported[4].error, 2202);
+  EXPECT_EQ(reported[4].function, Pfn_set_model_clip_ind);
+  EXPECT_EQ(reported[5].error, PHIGS_ERR_BAD_LIST);
+  EXPECT_EQ(reported[6].error, PHIGS_ERR_BAD_LIST);
+  EXPECT_EQ(reported[6].function, Pfn_set_model_clip_vol);
+  EXPECT_EQ(structure(1).size(), 0u);
+}
+
+TEST_F(CBinding, ModellingClippingFacilitiesFollowTheListConvention) {
+  Pint ops[2] = {0, 0};
+  Pint_list list{0, ops};
+  Pint error = -1, planes = 0, total = 0;
+  pinq_model_clip_facs(2, 0, &error, &planes, &list, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(planes, 64);
+  EXPECT_EQ(total, 2);
+  ASSERT_EQ(list.num_ints, 2);
+  EXPECT_EQ(ops[0], PMC_REPLACE);
+  EXPECT_EQ(ops[1], PMC_INTERSECT);
+  pinq_model_clip_facs(1, 1, &error, &planes, &list, &total);
+  ASSERT_EQ(list.num_ints, 1);
+  EXPECT_EQ(ops[0], PMC_INTERSECT);
+  pinq_model_clip_facs(1, 2, &error, &planes, &list, &total);
+  EXPECT_EQ(error, 2201);
+  EXPECT_TRUE(reported.empty());  // an inquiry never calls the handler
+}
+
+TEST_F(CBinding, IncrementalSpatialSearchReturnsTheFoundPathInTheApplicationsList) {
+  // Structure 1: a marker at (0,0,0), T(10,0,0), EXECUTE 2; structure 2: a marker at (1,1,0)
+  // (WC (11,1,0)) with names {1}.
+  Ppoint3 origin = p3(0, 0, 0), near = p3(1, 1, 0);
+  const Ppoint_list3 m1{1, &origin}, m2{1, &near};
+  Pmatrix3 t = {{1, 0, 0, 10}, {0, 1, 0, 0}, {0, 0, 1, 0}, {0, 0, 0, 1}};
+  Pint one = 1;
+  const Pint_list names{1, &one};
+  popen_struct(1);
+  ppolymarker3(&m1);
+  pset_local_tran3(t, PTYPE_REPLACE);
+  pexec_struct(2);
+  pclose_struct();
+  popen_struct(2);
+  padd_names_set(&names);
+  ppolymarker3(&m2);
+  pclose_struct();
+  Pelem_ref startRefs[1] = {{1, 0}};
+  const Pelem_ref_list startPath{1, startRefs};
+  Pelem_ref refs[4] = {};
+  Pelem_ref_list found{0, refs};
+  Pint error = -1, total = -1;
+  const Ppoint3 ref = p3(11, 1, 0.5f);
+  pincr_spa_search3(&ref, 1, &startPath, PIND_NO_CLIP, 1, nullptr, nullptr, 4, 0, &error, &found, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 2);
+  ASSERT_EQ(found.num_elem_refs, 2);
+  EXPECT_EQ(refs[0].struct_id, 1);
+  EXPECT_EQ(refs[0].elem_pos, 3);
+  EXPECT_EQ(refs[1].struct_id, 2);
+  EXPECT_EQ(refs[1].elem_pos, 2);
+  pincr_spa_search3(&ref, 1, &startPath, PIND_NO_CLIP, 1, nullptr, nullptr, 1, 1, &error, &found, &total);
+  ASSERT_EQ(found.num_elem_refs, 1);  // from index 1 on, one entry
+  EXPECT_EQ(refs[0].struct_id, 2);
+  // The inverted filter {1} rejects the marker: nothing found.
+  Pfilter filter{names, {0, nullptr}};
+  const Pfilter_list inverted{1, &filter};
+  pincr_spa_search3(&ref, 1, &startPath, PIND_NO_CLIP, 1, nullptr, &inverted, 4, 0, &error, &found, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 0);
+  EXPECT_EQ(found.num_elem_refs, 0);
+  const Ppoint ref2{0, 0.5f};  // the 2D search looks from z = 0: the first marker
+  pincr_spa_search(&ref2, 1, &startPath, PIND_CLIP, 1, nullptr, nullptr, 4, 0, &error, &found, &total);
+  EXPECT_EQ(total, 1);
+  EXPECT_EQ(refs[0].elem_pos, 1);
+  // Errors go to error_ind only.
+  Pelem_ref missing[1] = {{9, 0}};
+  const Pelem_ref_list bad{1, missing};
+  pincr_spa_search3(&ref, 1, &bad, PIND_NO_CLIP, 1, nullptr, nullptr, 4, 0, &error, &found, &total);
+  EXPECT_EQ(error, 203);
+  pincr_spa_search3(&ref, 1, &startPath, PIND_NO_CLIP, 2, nullptr, nullptr, 4, 0, &error, &found, &total);
+  EXPECT_EQ(error, 204);
+  pincr_spa_search3(&ref, 1, &startPath, static_cast<Pclip_ind>(5), 1, nullptr, nullptr, 4, 0, &error, &found, &total);
+  EXPECT_EQ(error, 2202);
+  pincr_spa_search3(&ref, 1, nullptr, PIND_NO_CLIP, 1, nullptr, nullptr, 4, 0, &error, &found, &total);
+  EXPECT_EQ(error, PHIGS_ERR_BAD_LIST);
+  pincr_spa_search3(&ref, 1, &startPath, PIND_NO_CLIP, 1, nullptr, nullptr, 4, 5, &error, &found, &total);
+  EXPECT_EQ(error, 2201);
+  EXPECT_TRUE(reported.empty());
+}

@@ -3,6 +3,8 @@
 #include <phigs/phigs.hpp>
 #include <phigs/workstation_description.hpp>
 
+#include <limits>
+
 namespace phigs {
 
 namespace {
@@ -42,9 +44,10 @@ PhigsFacilities Phigs::inquirePhigsFacilities() const {
   f.maxOpenArchiveFiles = maxOpenArchiveFiles;
   f.availableNames = NameSet::capacity;
   f.characterSets = {0};  // text is ASCII: the fonts draw its printable characters
-  // No incremental spatial search here: its filter lists hold nothing.
-  f.maxNormalFilterListLength = 0;
-  f.maxInvertedFilterListLength = 0;
+  // INCREMENTAL SPATIAL SEARCH takes filter lists of any length (they are vectors): the largest
+  // length an int can say.
+  f.maxNormalFilterListLength = std::numeric_limits<int>::max();
+  f.maxInvertedFilterListLength = std::numeric_limits<int>::max();
   return f;
 }
 
