@@ -6,6 +6,7 @@ add_library(phigs_core
   src/element.cpp
   src/number_text.cpp
   src/workstation.cpp
+  src/bundles.cpp
   src/structure_store.cpp
   src/phigs.cpp
   src/input.cpp

@@ -209,6 +209,23 @@ TEST_F(CBinding, ComposeTypeOutOfRangeReports2202AndAddsNothing) {
   EXPECT_EQ(structure(1).size(), 0u);
 }
 
+TEST_F(CBinding, BundleIndexBelowOneReports100AndAnAspectOutOfRange2202) {
+  popen_struct(1);
+  pset_line_ind(0);
+  pset_edge_ind(-4);
+  pset_indiv_asf(static_cast<Paspect>(18), PASF_BUNDLED);
+  pset_indiv_asf(PASPECT_LINETYPE, static_cast<Pasf>(2));
+  ASSERT_EQ(reported.size(), 4u);
+  EXPECT_EQ(reported[0].error, 100);
+  EXPECT_EQ(reported[0].function, Pfn_set_line_ind);
+  EXPECT_EQ(reported[1].error, 100);
+  EXPECT_EQ(reported[1].function, Pfn_set_edge_ind);
+  EXPECT_EQ(reported[2].error, 2202);
+  EXPECT_EQ(reported[2].function, Pfn_set_indiv_asf);
+  EXPECT_EQ(reported[3].error, 2202);
+  EXPECT_EQ(structure(1).size(), 0u);
+}
+
 TEST_F(CBinding, MalformedListsReportMinus200AndAddNothing) {
   popen_struct(1);
   const Ppoint_list3 negative{-1, nullptr};
@@ -1171,6 +1188,12 @@ TEST_F(CBinding, EveryElementFunctionCreatesItsElementWithItsContent) {
   premove_names_set(&set);                 // 51
   pset_pick_id(52);                        // 52
   pset_view_ind(53);                       // 53
+  pset_line_ind(54);                       // 54
+  pset_marker_ind(55);                     // 55
+  pset_text_ind(56);                       // 56
+  pset_int_ind(57);                        // 57
+  pset_edge_ind(58);                       // 58
+  pset_indiv_asf(PASPECT_EDGE_COLR_IND, PASF_BUNDLED);  // 59
   pclose_struct();
   ASSERT_TRUE(reported.empty());
   const Pelem_type types[] = {
@@ -1183,7 +1206,8 @@ TEST_F(CBinding, EveryElementFunctionCreatesItsElementWithItsContent) {
       PELEM_EDGE_FLAG, PELEM_EDGETYPE, PELEM_EDGEWIDTH, PELEM_TEXT_COLR_IND, PELEM_CHAR_HT, PELEM_CHAR_UP_VEC,
       PELEM_TEXT_PATH, PELEM_TEXT_FONT, PELEM_TEXT_PREC, PELEM_CHAR_EXPAN, PELEM_CHAR_SPACE, PELEM_TEXT_ALIGN,
       PELEM_ANNO_CHAR_HT, PELEM_ANNO_CHAR_UP_VEC, PELEM_ANNO_PATH, PELEM_ANNO_ALIGN, PELEM_ANNO_STYLE,
-      PELEM_ADD_NAMES_SET, PELEM_REMOVE_NAMES_SET, PELEM_PICK_ID, PELEM_VIEW_IND};
+      PELEM_ADD_NAMES_SET, PELEM_REMOVE_NAMES_SET, PELEM_PICK_ID, PELEM_VIEW_IND, PELEM_LINE_IND,
+      PELEM_MARKER_IND, PELEM_TEXT_IND, PELEM_INT_IND, PELEM_EDGE_IND, PELEM_INDIV_ASF};
   ASSERT_EQ(structure(1).size(), std::size(types));
   Pint error;
   Pstore store;
@@ -1237,6 +1261,7 @@ TEST_F(CBinding, EveryElementFunctionCreatesItsElementWithItsContent) {
       case 47: EXPECT_EQ(d->text_path, PPATH_LEFT); break;
       case 49: EXPECT_EQ(d->int_data, PANNO_STYLE_LEAD_LINE); break;
       case 50: case 51: ASSERT_EQ(d->names.num_ints, 1); EXPECT_EQ(d->names.ints[0], 7); break;
+      case 59: EXPECT_EQ(d->asf.id, PASPECT_EDGE_COLR_IND); EXPECT_EQ(d->asf.source, PASF_BUNDLED); break;
       default: EXPECT_EQ(d->int_data, n) << "element " << n; break;  // the colour indices, styles, ids
     }
   }
@@ -1464,3 +1489,100 @@ TEST(CBindingMatrix, TheUtilitiesAreTheCppOnes) {
 }
 
 } // namespace
+
+TEST_F(CBinding, BundleRepresentationsAreSetListedAndInquiredSetOrRealized) {
+  popen_ws(1, nullptr, PHIGS_WS_TYPE_TRACE);
+  const Pline_bundle line{PLINE_DOT, 2.5f, 6};
+  pset_line_rep(1, 8, &line);
+  const Pmarker_bundle marker{PMARKER_CIRCLE, 3, 2};
+  pset_marker_rep(1, 1, &marker);
+  const Ptext_bundle text{3, PPREC_STROKE, 1.5f, 0.25f, 4};
+  pset_text_rep(1, 2, &text);
+  const Pint_bundle interior{PSTYLE_HATCH, 2, 5};
+  pset_int_rep(1, 7, &interior);
+  const Pedge_bundle edge{PEDGE_ON, 4, 2, 3};
+  pset_edge_rep(1, 3, &edge);
+  ASSERT_TRUE(reported.empty());
+  Pint error = -1;
+  Pline_bundle l{};
+  pinq_line_rep(1, 8, PINQ_SET, &error, &l);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(l.type, PLINE_DOT);
+  EXPECT_EQ(l.width, 2.5f);
+  EXPECT_EQ(l.colr_ind, 6);
+  pinq_line_rep(1, 9, PINQ_SET, &error, &l);
+  EXPECT_EQ(error, 101);
+  pinq_line_rep(1, 9, PINQ_REALIZED, &error, &l);  // undefined: bundle 1
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(l.type, PLINE_SOLID);
+  EXPECT_EQ(l.colr_ind, 1);
+  pinq_line_rep(1, 1, static_cast<Pinq_type>(2), &error, &l);
+  EXPECT_EQ(error, 2202);
+  pinq_line_rep(1, 0, PINQ_SET, &error, &l);
+  EXPECT_EQ(error, 100);
+  pinq_line_rep(5, 1, PINQ_SET, &error, &l);
+  EXPECT_EQ(error, 54);
+  Pmarker_bundle m{};
+  pinq_marker_rep(1, 1, PINQ_REALIZED, &error, &m);
+  EXPECT_EQ(m.type, PMARKER_CIRCLE);
+  EXPECT_EQ(m.size, 3.0f);
+  Ptext_bundle t{};
+  pinq_text_rep(1, 2, PINQ_SET, &error, &t);
+  EXPECT_EQ(t.font, 3);
+  EXPECT_EQ(t.prec, PPREC_STROKE);
+  EXPECT_EQ(t.char_space, 0.25f);
+  Pint_bundle i{};
+  pinq_int_rep(1, 7, PINQ_SET, &error, &i);
+  EXPECT_EQ(i.style, PSTYLE_HATCH);
+  EXPECT_EQ(i.style_ind, 2);
+  Pedge_bundle e{};
+  pinq_edge_rep(1, 3, PINQ_SET, &error, &e);
+  EXPECT_EQ(e.flag, PEDGE_ON);
+  EXPECT_EQ(e.type, 4);
+  EXPECT_EQ(e.colr_ind, 3);
+  // The lists, with the binding's (length, start) convention.
+  Pint inds[2];
+  Pint_list list{0, inds};
+  Pint total = 0;
+  pinq_list_line_inds(1, 2, 4, &error, &list, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 6);  // predefined 1-5 and 8
+  ASSERT_EQ(list.num_ints, 2);
+  EXPECT_EQ(inds[0], 5);
+  EXPECT_EQ(inds[1], 8);
+  pinq_list_marker_inds(1, 2, 0, &error, &list, &total);
+  EXPECT_EQ(total, 5);
+  pinq_list_text_inds(1, 2, 0, &error, &list, &total);
+  EXPECT_EQ(total, 3);
+  pinq_list_int_inds(1, 2, 0, &error, &list, &total);
+  EXPECT_EQ(total, 6);
+  pinq_list_edge_inds(1, 2, 0, &error, &list, &total);
+  EXPECT_EQ(total, 3);
+  pinq_list_edge_inds(1, 2, 9, &error, &list, &total);
+  EXPECT_EQ(error, 2201);
+}
+
+TEST_F(CBinding, InvalidBundleRepresentationsReportTheirErrorsAndChangeNothing) {
+  const Pline_bundle line{PLINE_SOLID, 1, 1};
+  pset_line_rep(1, 1, &line);
+  popen_ws(1, nullptr, PHIGS_WS_TYPE_TRACE);
+  pset_line_rep(2, 1, &line);
+  pset_line_rep(1, 0, &line);
+  const Pline_bundle badType{7, 1, 1};
+  pset_line_rep(1, 2, &badType);
+  const Pmarker_bundle badMarker{0, 1, 1};
+  pset_marker_rep(1, 2, &badMarker);
+  const Ptext_bundle badFont{9, PPREC_STRING, 1, 0, 1};
+  pset_text_rep(1, 2, &badFont);
+  const Pint_bundle badStyle{static_cast<Pint_style>(9), 1, 1};
+  pset_int_rep(1, 2, &badStyle);
+  const Pedge_bundle badEdge{PEDGE_ON, 1, 1, -1};
+  pset_edge_rep(1, 2, &badEdge);
+  pset_edge_rep(1, 2, nullptr);
+  ASSERT_EQ(reported.size(), 9u);
+  const int expected[] = {3, 54, 100, 104, 105, 106, 2202, 113, PHIGS_ERR_BAD_LIST};
+  for (std::size_t k = 0; k < 9; ++k) EXPECT_EQ(reported[k].error, expected[k]) << k;
+  EXPECT_EQ(reported[0].function, Pfn_set_line_rep);
+  EXPECT_EQ(reported[6].function, Pfn_set_int_rep);
+  EXPECT_EQ(ph().workstation(phigs::WorkstationId{1})->bundleTables(), phigs::predefinedBundles());
+}

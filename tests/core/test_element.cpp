@@ -137,7 +137,6 @@ TEST(Element, InteriorStyleIndexAndPatternElementsAreAppendedAfterTheTextOnes) {
   EXPECT_EQ(static_cast<int>(elementType<SetPatternSize>), 52);
   EXPECT_EQ(static_cast<int>(elementType<SetPatternReferencePoint>), 53);
   EXPECT_EQ(static_cast<int>(elementType<SetPatternReferencePointAndVectors>), 54);
-  EXPECT_EQ(elementTypeCount, 55);
   EXPECT_EQ(typeOf(Element{SetPatternReferencePointAndVectors{}}), elementType<SetPatternReferencePointAndVectors>);
   EXPECT_EQ(functionName(elementType<SetInteriorStyleIndex>), "SET INTERIOR STYLE INDEX");
   EXPECT_EQ(functionName(elementType<SetPatternReferencePointAndVectors>), "SET PATTERN REFERENCE POINT AND VECTORS");
@@ -146,4 +145,24 @@ TEST(Element, InteriorStyleIndexAndPatternElementsAreAppendedAfterTheTextOnes) {
     EXPECT_FALSE(isOutputPrimitive(t));
   EXPECT_EQ(validate(SetInteriorStyleIndex{-7}), ErrorCode::None);  // hatch styles < 1: workstation-dependent
   EXPECT_EQ(validate(SetPatternSize{{INFINITY, 1}}), ErrorCode::ValueNotFinite);
+}
+
+TEST(Element, BundleElementsAreAppendedAndRejectBundleIndicesBelowOne) {
+  EXPECT_EQ(static_cast<int>(elementType<SetPolylineIndex>), 55);
+  EXPECT_EQ(static_cast<int>(elementType<SetIndividualAsf>), 60);
+  EXPECT_EQ(functionName(elementType<SetIndividualAsf>), "SET INDIVIDUAL ASF");
+  EXPECT_EQ(traceName(elementType<SetPolymarkerIndex>), "polymarker_index");
+  EXPECT_EQ(validate(SetPolylineIndex{0}), ErrorCode::BundleIndexInvalid);
+  EXPECT_EQ(validate(SetPolymarkerIndex{-1}), ErrorCode::BundleIndexInvalid);
+  EXPECT_EQ(validate(SetTextIndex{0}), ErrorCode::BundleIndexInvalid);
+  EXPECT_EQ(validate(SetInteriorIndex{0}), ErrorCode::BundleIndexInvalid);
+  EXPECT_EQ(validate(SetEdgeIndex{0}), ErrorCode::BundleIndexInvalid);
+  EXPECT_EQ(validate(SetEdgeIndex{1}), ErrorCode::None);
+  EXPECT_EQ(validate(SetIndividualAsf{static_cast<Aspect>(18), AspectSourceFlag::Bundled}), ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetIndividualAsf{Aspect::EdgeColourIndex, static_cast<AspectSourceFlag>(2)}), ErrorCode::EnumerationOutOfRange);
+  // The ISO C binding's values: PASPECT_LINETYPE 0 ... PASPECT_EDGE_COLR_IND 17, PASF_BUNDLED 0, PASF_INDIV 1.
+  EXPECT_EQ(static_cast<int>(Aspect::TextPrecision), 7);
+  EXPECT_EQ(static_cast<int>(Aspect::EdgeColourIndex), 17);
+  EXPECT_EQ(static_cast<int>(AspectSourceFlag::Individual), 1);
+  for (ElementType t : {elementType<SetPolylineIndex>, elementType<SetIndividualAsf>}) EXPECT_FALSE(isOutputPrimitive(t));
 }

@@ -22,6 +22,7 @@ struct Snapshot {
   int elementPointer = -1;
   EditMode editMode{};
   std::map<WorkstationId, std::vector<PostedStructure>> posted;
+  std::map<WorkstationId, BundleTables> bundles;
   bool operator==(const Snapshot&) const = default;
 };
 
@@ -32,7 +33,10 @@ Snapshot snapshot(const Phigs& ph) {
   s.open = ph.inquireOpenStructure();
   s.elementPointer = ph.inquireElementPointer().value;
   s.editMode = ph.inquireEditMode();
-  for (WorkstationId ws : ph.inquireOpenWorkstations()) s.posted[ws] = ph.inquirePostedStructures(ws).value;
+  for (WorkstationId ws : ph.inquireOpenWorkstations()) {
+    s.posted[ws] = ph.inquirePostedStructures(ws).value;
+    s.bundles[ws] = ph.workstation(ws)->bundleTables();
+  }
   return s;
 }
 
@@ -825,6 +829,13 @@ TEST(ElementCreation, InvalidArgumentsAreIgnoredWithTheirIsoNumbers) {
   s.expectIgnored([&] { return s.ph.setPolylineColourIndex(-1); }, ErrorCode::ColourIndexInvalid,
                   "SET POLYLINE COLOUR INDEX");
   s.expectIgnored([&] { return s.ph.setViewIndex(-2); }, ErrorCode::ViewIndexInvalid, "SET VIEW INDEX");
+  s.expectIgnored([&] { return s.ph.setPolylineIndex(0); }, ErrorCode::BundleIndexInvalid, "SET POLYLINE INDEX");
+  s.expectIgnored([&] { return s.ph.setPolymarkerIndex(-3); }, ErrorCode::BundleIndexInvalid, "SET POLYMARKER INDEX");
+  s.expectIgnored([&] { return s.ph.setTextIndex(0); }, ErrorCode::BundleIndexInvalid, "SET TEXT INDEX");
+  s.expectIgnored([&] { return s.ph.setInteriorIndex(0); }, ErrorCode::BundleIndexInvalid, "SET INTERIOR INDEX");
+  s.expectIgnored([&] { return s.ph.setEdgeIndex(0); }, ErrorCode::BundleIndexInvalid, "SET EDGE INDEX");
+  s.expectIgnored([&] { return s.ph.setIndividualAsf(static_cast<Aspect>(-1), AspectSourceFlag::Bundled); },
+                  ErrorCode::EnumerationOutOfRange, "SET INDIVIDUAL ASF");
   s.expectIgnored([&] { return s.ph.setLocalTransformation3(Matrix4(1.0), static_cast<ComposeType>(9)); },
                   ErrorCode::EnumerationOutOfRange, "SET LOCAL TRANSFORMATION 3");
   s.expectIgnored([&] { return s.ph.polyline3({{0, 0, std::nan("")}}); }, ErrorCode::ValueNotFinite, "POLYLINE 3");
@@ -1415,4 +1426,84 @@ TEST(PatternTable, InvalidIndexDimensionsOrColourIndexIsIgnoredWithItsIsoNumber)
   EXPECT_EQ(table(), before) << "an ignored SET PATTERN REPRESENTATION changed the pattern table";
   EXPECT_EQ(static_cast<int>(ErrorCode::PatternIndexInvalid), 112);
   EXPECT_EQ(static_cast<int>(ErrorCode::PatternDimensionsInvalid), 116);
+}
+
+// ---------------------------------------------------------------- bundle tables
+
+TEST(BundleTables, AWorkstationOpensWithThePredefinedBundles) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  const BundleTables& t = s.ph.workstation(WS)->bundleTables();
+  EXPECT_EQ(t, predefinedBundles());
+  EXPECT_EQ(t.polyline.size(), 5u);
+  EXPECT_EQ(t.polyline.at(2), (PolylineBundle{2, 1.0, 2}));
+  EXPECT_EQ(t.polymarker.at(1), (PolymarkerBundle{3, 1.0, 1}));
+  EXPECT_EQ(t.interior.at(2).style, InteriorStyle::Solid);
+  EXPECT_EQ(t.edge.at(3), (EdgeBundle{EdgeFlag::On, 2, 2.0, 2}));
+  // Bundle 1 of each type is the ISO initial individual state: BUNDLED index 1 draws as the default.
+  const TraversalAttributes initial;
+  TraversalAttributes bundled = initial;
+  bundled.aspectSourceFlags.fill(AspectSourceFlag::Bundled);
+  TraversalAttributes resolved = effectiveAttributes(bundled, t);
+  resolved.aspectSourceFlags = initial.aspectSourceFlags;
+  EXPECT_EQ(resolved, initial);
+}
+
+TEST(BundleTables, RepresentationsAreSetAndInquiredSetOrRealized) {
+  Session s;
+  s.ph.openWorkstation(WS, "test");
+  EXPECT_EQ(s.ph.setPolylineRepresentation(WS, 7, {3, 2.5, 9}), ErrorCode::None);
+  EXPECT_EQ(s.ph.inquirePolylineRepresentation(WS, 7, ReturnedValues::Set).value, (PolylineBundle{3, 2.5, 9}));
+  EXPECT_EQ(s.ph.setPolymarkerRepresentation(WS, 2, {5, 3, 4}), ErrorCode::None);  // a predefined one is replaced
+  EXPECT_EQ(s.ph.inquirePolymarkerRepresentation(WS, 2, ReturnedValues::Realized).value, (PolymarkerBundle{5, 3, 4}));
+  EXPECT_EQ(s.ph.setTextRepresentation(WS, 4, {3, TextPrecision::Stroke, 1.5, 0.25, 6}), ErrorCode::None);
+  EXPECT_EQ(s.ph.inquireTextRepresentation(WS, 4, ReturnedValues::Set).value, (TextBundle{3, TextPrecision::Stroke, 1.5, 0.25, 6}));
+  EXPECT_EQ(s.ph.setInteriorRepresentation(WS, 6, {InteriorStyle::Pattern, 2, 0}), ErrorCode::None);
+  EXPECT_EQ(s.ph.inquireInteriorRepresentation(WS, 6, ReturnedValues::Set).value, (InteriorBundle{InteriorStyle::Pattern, 2, 0}));
+  EXPECT_EQ(s.ph.setEdgeRepresentation(WS, 4, {EdgeFlag::On, 4, 3, 7}), ErrorCode::None);
+  EXPECT_EQ(s.ph.inquireEdgeRepresentation(WS, 4, ReturnedValues::Set).value, (EdgeBundle{EdgeFlag::On, 4, 3, 7}));
+  EXPECT_TRUE(s.errors.empty());
+  // An undefined index: SET gives 101, REALIZED gives bundle 1.
+  EXPECT_EQ(s.ph.inquirePolylineRepresentation(WS, 8, ReturnedValues::Set).error, ErrorCode::RepresentationNotDefined);
+  EXPECT_EQ(s.ph.inquirePolylineRepresentation(WS, 8, ReturnedValues::Realized).value, predefinedBundles().polyline.at(1));
+  EXPECT_EQ(s.ph.inquireEdgeRepresentation(WS, 9, ReturnedValues::Realized).value, predefinedBundles().edge.at(1));
+  EXPECT_EQ(s.ph.inquireTextRepresentation(WS, 0, ReturnedValues::Realized).error, ErrorCode::BundleIndexInvalid);
+  EXPECT_EQ(s.ph.inquireInteriorRepresentation(WorkstationId{9}, 1, ReturnedValues::Set).error, ErrorCode::WorkstationNotOpen);
+  EXPECT_TRUE(s.errors.empty());  // inquiries never call the handler
+}
+
+TEST(BundleTables, InvalidRepresentationsAreIgnoredWithTheirIsoNumbers) {
+  Session s;
+  s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WS, 1, {}); }, ErrorCode::RequiresWorkstationOpen,
+                  "SET POLYLINE REPRESENTATION");
+  s.ph.openWorkstation(WS, "test");
+  s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WorkstationId{9}, 1, {}); }, ErrorCode::WorkstationNotOpen,
+                  "SET POLYLINE REPRESENTATION");
+  s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WS, 0, {}); }, ErrorCode::BundleIndexInvalid,
+                  "SET POLYLINE REPRESENTATION");
+  s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WS, 2, {5, 1, 1}); }, ErrorCode::LinetypeNotAvailable,
+                  "SET POLYLINE REPRESENTATION");
+  s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WS, 2, {1, 1, -1}); }, ErrorCode::ColourIndexInvalid,
+                  "SET POLYLINE REPRESENTATION");
+  s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WS, 2, {1, std::nan(""), 1}); }, ErrorCode::ValueNotFinite,
+                  "SET POLYLINE REPRESENTATION");
+  s.expectIgnored([&] { return s.ph.setPolymarkerRepresentation(WS, 2, {0, 1, 1}); }, ErrorCode::MarkerTypeNotAvailable,
+                  "SET POLYMARKER REPRESENTATION");
+  s.expectIgnored([&] { return s.ph.setTextRepresentation(WS, 2, {4, TextPrecision::String, 1, 0, 1}); },
+                  ErrorCode::FontNotAvailable, "SET TEXT REPRESENTATION");
+  s.expectIgnored([&] { return s.ph.setTextRepresentation(WS, 2, {1, static_cast<TextPrecision>(3), 1, 0, 1}); },
+                  ErrorCode::EnumerationOutOfRange, "SET TEXT REPRESENTATION");
+  s.expectIgnored([&] { return s.ph.setInteriorRepresentation(WS, 2, {InteriorStyle::Pattern, 0, 1}); },
+                  ErrorCode::PatternIndexInvalid, "SET INTERIOR REPRESENTATION");
+  s.expectIgnored([&] { return s.ph.setInteriorRepresentation(WS, 2, {static_cast<InteriorStyle>(7), 1, 1}); },
+                  ErrorCode::EnumerationOutOfRange, "SET INTERIOR REPRESENTATION");
+  s.expectIgnored([&] { return s.ph.setEdgeRepresentation(WS, 2, {EdgeFlag::On, 5, 1, 1}); }, ErrorCode::EdgetypeNotAvailable,
+                  "SET EDGE REPRESENTATION");
+  s.expectIgnored([&] { return s.ph.setEdgeRepresentation(WS, 2, {EdgeFlag::On, 1, 1, -2}); }, ErrorCode::ColourIndexInvalid,
+                  "SET EDGE REPRESENTATION");
+  // The table holds maxBundleEntries: a new index is refused (103), an existing one may change.
+  for (int i = 6; static_cast<std::size_t>(i) <= maxBundleEntries; ++i) ASSERT_EQ(s.ph.setPolylineRepresentation(WS, i, {}), ErrorCode::None);
+  s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WS, 99, {}); }, ErrorCode::BundleTableFull,
+                  "SET POLYLINE REPRESENTATION");
+  EXPECT_EQ(s.ph.setPolylineRepresentation(WS, 3, {2, 1, 1}), ErrorCode::None);
 }

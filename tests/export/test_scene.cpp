@@ -384,3 +384,16 @@ TEST(ExportScene, ABakedVertexBehindWZeroLeavesItsPrimitiveOutAndOneStructureUse
   ASSERT_EQ(scene.materials.size(), 1u);
   EXPECT_EQ(scene.materials[0].colour, predefinedColour(1));
 }
+
+TEST(ExportScene, BundledColoursComeFromTheWorkstationOrWithoutOneFromThePredefinedBundles) {
+  const Session s("OPEN WORKSTATION (1)\nSET POLYLINE REPRESENTATION (1, 2, 1, 1, 4)\n"
+                  "OPEN STRUCTURE (1)\nSET POLYLINE INDEX (2)\nSET INDIVIDUAL ASF (POLYLINE_COLOUR, BUNDLED)\n"
+                  "POLYLINE 3 ((0, 0, 0), (1, 0, 0))\nCLOSE STRUCTURE\nPOST STRUCTURE (1, 1, 0.5)\n");
+  ASSERT_EQ(s.err.str(), "");
+  const Scene onWorkstation = unfoldPostedNetworks(s.phigs, s.ws());
+  ASSERT_EQ(onWorkstation.materials.size(), 1u);
+  EXPECT_EQ(onWorkstation.materials[0].colour, s.ws().realizedColour(4));  // its redefined bundle 2
+  const Scene alone = unfoldNetwork(s.phigs, StructureId{1});
+  ASSERT_EQ(alone.materials.size(), 1u);
+  EXPECT_EQ(alone.materials[0].colour, predefinedColour(predefinedBundles().polyline.at(2).colourIndex));
+}

@@ -131,6 +131,10 @@ struct ReferenceTraverser {
               state.pickIdentifier = v.pickIdentifier;
             } else if constexpr (std::is_same_v<T, SetViewIndex>) {
               state.viewIndex = v.viewIndex;
+            } else if constexpr (std::is_same_v<T, SetIndividualAsf>) {
+              state.aspectSourceFlags[static_cast<std::size_t>(v.aspect)] = v.flag;
+            } else if constexpr (std::is_same_v<T, SetPolylineIndex>) {
+              state.polylineIndex = v.index;
             }
           },
           e);
@@ -162,7 +166,7 @@ void buildRandomNetwork(Phigs& phigs, std::mt19937& random) {
     const int elements = pick(0, 9);
     for (int k = 0; k < elements; ++k) {
       const auto compose = static_cast<ComposeType>(pick(0, 2));
-      switch (pick(0, 14)) {
+      switch (pick(0, 16)) {
         case 0: phigs.setLocalTransformation3(matrix(), compose); break;
         case 1: phigs.setLocalTransformation(rotate(number()), compose); break;
         case 2: phigs.setGlobalTransformation3(matrix()); break;
@@ -178,6 +182,8 @@ void buildRandomNetwork(Phigs& phigs, std::mt19937& random) {
         case 11: phigs.removeNamesFromSet({pick(0, 5)}); break;
         case 12: phigs.setPickIdentifier(pick(0, 9)); break;
         case 13: phigs.label(pick(1, 3)); break;
+        case 14: phigs.setIndividualAsf(static_cast<Aspect>(pick(0, 17)), static_cast<AspectSourceFlag>(pick(0, 1))); break;
+        case 15: phigs.setPolylineIndex(pick(1, 4)); break;
         default: phigs.polyline3({Point3(number(), 0, 0), Point3(0, number(), 0)}); break;
       }
     }

@@ -100,6 +100,8 @@ TEST(Archive, EveryElementTypeRoundTrips) {
         "SET PATTERN REFERENCE POINT AND VECTORS ((1, 2, 3), ((0, 1, 0), (0.5, 0, 1)))\n"
         "ADD NAMES TO SET ((1, 2))\nADD NAMES TO SET (3)\nADD NAMES TO SET (())\n"
         "REMOVE NAMES FROM SET ((2))\nSET PICK IDENTIFIER (9)\nSET VIEW INDEX (1)\nEXECUTE STRUCTURE (2)\n"
+        "SET POLYLINE INDEX (2)\nSET POLYMARKER INDEX (3)\nSET TEXT INDEX (4)\nSET INTERIOR INDEX (5)\nSET EDGE INDEX (6)\n"
+        "SET INDIVIDUAL ASF (INTERIOR_STYLE_INDEX, BUNDLED)\n"
         "SET LOCAL TRANSFORMATION ([1 2 3; 4 5 6; 0 0 1], REPLACE)\n"
         "SET LOCAL TRANSFORMATION 3 ([1 0 0 2; 0 1 0 0; 0 0 1 0; 0 0 0 1], PRECONCATENATE)\n"
         "SET GLOBAL TRANSFORMATION 3 ([1 0 0 0; 0 2 0 0; 0 0 1 0; 0 0 0 1])\n"
@@ -140,6 +142,9 @@ TEST(Archive, WorkstationTablesAndPostingsRoundTrip) {
   first("OPEN WORKSTATION (2)\nSET COLOUR REPRESENTATION (2, 3, (0.25, 0.5, 1))\n"
         "SET PATTERN REPRESENTATION (2, 4, 3, 2, (1, 2, 3, 4, 5, 6))\nSET PATTERN REPRESENTATION (2, 1, 1, 1, (7))\n"
         "SET WORKSTATION VIEWPORT 3 (2, (0, 0.5, 0, 0.5, 0, 1))\nSET HIGHLIGHTING FILTER (2, 4, (5, 6))\n"
+        "SET POLYLINE REPRESENTATION (2, 7, 3, 0.5, 9)\nSET POLYMARKER REPRESENTATION (2, 1, 5, 2, 3)\n"
+        "SET TEXT REPRESENTATION (2, 2, 3, STROKE, 1.25, 0.5, 4)\nSET INTERIOR REPRESENTATION (2, 3, PATTERN, 2, 0)\n"
+        "SET EDGE REPRESENTATION (2, 4, ON, 3, 2.5, 6)\n"
         "SET VIEW REPRESENTATION 3 (2, 1, ROTATE X (5), SCALE 3 (1, 2, 1), (0, 1, 0, 1, 0, 1), CLIP, NOCLIP, CLIP)\n"
         "POST STRUCTURE (2, 7, 0.25)\nPOST STRUCTURE (2, 8, 0.25)\nPOST STRUCTURE (2, 6, 0.75)\n");
   ScriptRun second;
@@ -149,6 +154,9 @@ TEST(Archive, WorkstationTablesAndPostingsRoundTrip) {
   EXPECT_EQ(a.colourTable(), b.colourTable());
   EXPECT_EQ(a.viewTable(), b.viewTable());
   EXPECT_EQ(a.patternTable(), b.patternTable());
+  EXPECT_EQ(a.bundleTables(), b.bundleTables());
+  EXPECT_NE(b.bundleTables(), predefinedBundles());
+  EXPECT_EQ(b.bundleTables().text.at(2), (TextBundle{3, TextPrecision::Stroke, 1.25, 0.5, 4}));
   EXPECT_EQ(b.realizedPattern(4), (PatternRepresentation{3, 2, {1, 2, 3, 4, 5, 6}}));
   EXPECT_EQ(b.realizedPattern(1), (PatternRepresentation{1, 1, {7}}));
   EXPECT_EQ(a.viewport(), b.viewport());

@@ -163,3 +163,25 @@ TEST(Docs, TheTableOfEveryIsoFunctionAgreesWithTheHeaderAndTheLanguage) {
   }
   std::cout << rows << " ISO functions, " << rows - missing << " in the library, " << missing << " missing\n";
 }
+
+TEST(Docs, ThePredefinedBundlesAreTheOnesAWorkstationOpensWith) {
+  const std::string docs = test::sourceFile("docs/vtk.md");
+  const std::size_t section = docs.find("\n## Bundles\n");
+  ASSERT_NE(section, std::string::npos);
+  // Each row, as INQUIRE ... REPRESENTATION prints it, against a fresh workstation's answer.
+  std::string script = "OPEN WORKSTATION (1)\n", expected;
+  std::size_t rows = 0;
+  for (const std::string& line : lines(docs.substr(section, docs.find("\n## ", section + 1) - section))) {
+    const std::vector<std::string> c = cells(line);
+    if (c.size() != 3 || c[0] == "Bundle" || c[0].starts_with("---")) continue;
+    ++rows;
+    script += "INQUIRE " + c[0] + " REPRESENTATION (1, " + c[1] + ", SET)\n";
+    expected += c[0] + " REPRESENTATION 1 " + c[1] + ": " + c[2] + "\n";
+  }
+  test::ScriptRun run;
+  run(script);
+  EXPECT_EQ(run.err.str(), "");
+  EXPECT_EQ(run.out.str(), expected);
+  const phigs::BundleTables& t = phigs::predefinedBundles();
+  EXPECT_EQ(rows, t.polyline.size() + t.polymarker.size() + t.text.size() + t.interior.size() + t.edge.size());
+}

@@ -641,3 +641,26 @@ TEST(Interpreter, PatternRepresentationWithTooFewColourIndicesIsError116) {
                                std::string(errorText(ErrorCode::PatternDimensionsInvalid)) + "\n");
   EXPECT_EQ(run.phigs.workstation(WorkstationId{1})->patternTable().size(), 1u);
 }
+
+TEST(Interpreter, BundleRepresentationsAreSetAndInquired) {
+  ScriptRun run;
+  run("OPEN WORKSTATION (1)\nSET POLYLINE REPRESENTATION (1, 6, 2, 1.5, 7)\n"
+      "SET POLYMARKER REPRESENTATION (1, 6, 4, 2, 3)\nSET TEXT REPRESENTATION (1, 6, 2, CHAR, 1.25, 0.5, 2)\n"
+      "SET INTERIOR REPRESENTATION (1, 6, HATCH, 2, 5)\nSET EDGE REPRESENTATION (1, 6, ON, 3, 2, 4)\n"
+      "INQUIRE POLYLINE REPRESENTATION (1, 6, SET)\nINQUIRE POLYMARKER REPRESENTATION (1, 6, SET)\n"
+      "INQUIRE TEXT REPRESENTATION (1, 6, SET)\nINQUIRE INTERIOR REPRESENTATION (1, 6, SET)\n"
+      "INQUIRE EDGE REPRESENTATION (1, 6, SET)\nINQUIRE POLYLINE REPRESENTATION (1, 9, REALIZED)\n"
+      "INQUIRE EDGE REPRESENTATION (1, 9, SET)\nSET POLYLINE REPRESENTATION (1, 2, 9, 1, 1)\n");
+  EXPECT_EQ(run.out.str(),
+            "POLYLINE REPRESENTATION 1 6: linetype 2, linewidth 1.5, colour 7\n"
+            "POLYMARKER REPRESENTATION 1 6: marker type 4, marker size 2, colour 3\n"
+            "TEXT REPRESENTATION 1 6: font 2, CHAR, expansion 1.25, spacing 0.5, colour 2\n"
+            "INTERIOR REPRESENTATION 1 6: HATCH, style index 2, colour 5\n"
+            "EDGE REPRESENTATION 1 6: edge flag ON, edgetype 3, edgewidth 2, colour 4\n"
+            "POLYLINE REPRESENTATION 1 9: linetype 1, linewidth 1, colour 1\n");
+  EXPECT_EQ(run.err.str(), "test.phs:13:1: error 101 in INQUIRE EDGE REPRESENTATION: " +
+                               std::string(errorText(ErrorCode::RepresentationNotDefined)) + "\n" +
+                               "test.phs:14:1: error 104 in SET POLYLINE REPRESENTATION: " +
+                               std::string(errorText(ErrorCode::LinetypeNotAvailable)) + "\n");
+  EXPECT_EQ(run.phigs.workstation(WorkstationId{1})->bundleTables().polyline.at(2), predefinedBundles().polyline.at(2));
+}

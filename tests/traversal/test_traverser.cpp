@@ -495,3 +495,50 @@ TEST(Traverser, PatternReferencePointResetsTheVectorsAndIsRestoredOnReturn) {
   EXPECT_EQ(initial.patternReferenceVectors[0], Vector3(1, 0, 0));
   EXPECT_EQ(initial.patternReferenceVectors[1], Vector3(0, 1, 0));
 }
+
+TEST(Traverser, BundleIndicesAndAspectSourceFlagsAreInheritedAndRestoredOnReturn) {
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setPolylineIndex(2);
+  ph.setIndividualAsf(Aspect::PolylineColourIndex, AspectSourceFlag::Bundled);
+  ph.executeStructure(S(2));
+  ph.polyline3({{0, 0, 0}, {1, 0, 0}});
+  ph.closeStructure();
+  ph.openStructure(S(2));
+  ph.polyline3({{0, 0, 0}, {1, 0, 0}});  // inherits
+  ph.setPolylineIndex(3);
+  ph.setPolymarkerIndex(4);
+  ph.setTextIndex(5);
+  ph.setInteriorIndex(6);
+  ph.setEdgeIndex(7);
+  ph.setIndividualAsf(Aspect::PolylineColourIndex, AspectSourceFlag::Individual);
+  ph.setIndividualAsf(Aspect::EdgeColourIndex, AspectSourceFlag::Bundled);
+  ph.polyline3({{0, 0, 0}, {1, 0, 0}});
+  ph.closeStructure();
+  const Recorder r = traverse(ph, S(1));
+  ASSERT_EQ(r.primitives.size(), 3u);
+  const TraversalState& inherited = r.primitives[0].state;
+  EXPECT_EQ(inherited.polylineIndex, 2);
+  EXPECT_EQ(inherited.flag(Aspect::PolylineColourIndex), AspectSourceFlag::Bundled);
+  const TraversalState& child = r.primitives[1].state;
+  EXPECT_EQ(child.polylineIndex, 3);
+  EXPECT_EQ(child.polymarkerIndex, 4);
+  EXPECT_EQ(child.textIndex, 5);
+  EXPECT_EQ(child.interiorIndex, 6);
+  EXPECT_EQ(child.edgeIndex, 7);
+  EXPECT_EQ(child.flag(Aspect::PolylineColourIndex), AspectSourceFlag::Individual);
+  EXPECT_EQ(child.flag(Aspect::EdgeColourIndex), AspectSourceFlag::Bundled);
+  EXPECT_EQ(child.flag(Aspect::Linetype), AspectSourceFlag::Individual);  // only the named flag changes
+  const TraversalState& parent = r.primitives[2].state;
+  EXPECT_EQ(parent.polylineIndex, 2);
+  EXPECT_EQ(parent.polymarkerIndex, 1);
+  EXPECT_EQ(parent.edgeIndex, 1);
+  EXPECT_EQ(parent.flag(Aspect::PolylineColourIndex), AspectSourceFlag::Bundled);
+  EXPECT_EQ(parent.flag(Aspect::EdgeColourIndex), AspectSourceFlag::Individual);
+  // The ISO initial values: every index 1, every flag INDIVIDUAL.
+  const TraversalState initial;
+  EXPECT_EQ(initial.textIndex, 1);
+  EXPECT_EQ(initial.interiorIndex, 1);
+  for (std::size_t a = 0; a < aspectCount; ++a)
+    EXPECT_EQ(initial.flag(static_cast<Aspect>(a)), AspectSourceFlag::Individual);
+}

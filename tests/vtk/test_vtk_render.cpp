@@ -1100,3 +1100,49 @@ TEST(VtkOffscreen, DownsampleAveragesInLinearLight) {
   EXPECT_EQ(small.at(0, 0), (Rgb{188, 188, 188}));  // half the light is sRGB 188, not 128
   EXPECT_EQ(downsample(big, 1).rgb, big.rgb);
 }
+
+TEST(VtkOffscreen, BundledAspectsComeFromTheWorkstationsBundlesAndARedefinitionRedraws) {
+  Session s;
+  s.open();
+  ASSERT_EQ(s.phigs.setPolylineRepresentation(W1, 7, {1, 1.0, 2}), ErrorCode::None);  // red
+  s.structure(1, [](Phigs& ph) {
+    ph.setPolylineIndex(7);
+    ph.setPolylineColourIndex(4);  // the individual colour: blue
+    ph.polyline({{0.1, px(150)}, {0.9, px(150)}});
+    ph.setIndividualAsf(Aspect::PolylineColourIndex, AspectSourceFlag::Bundled);
+    ph.polyline({{0.1, px(300)}, {0.9, px(300)}});  // bundle 7's colour
+    ph.setPolylineIndex(99);                         // undefined: bundle 1 (colour 1, white)
+    ph.polyline({{0.1, px(450)}, {0.9, px(450)}});
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  Image image = s.show();
+  if (const char* dir = std::getenv("PHIGS_BUNDLES_PNG")) writePng(image, std::string(dir) + "/bundles_red.png");
+  EXPECT_EQ(image.at(300, 150), blue);
+  EXPECT_EQ(image.at(300, 300), red);
+  EXPECT_EQ(image.at(300, 450), white);
+  EXPECT_EQ(count(image, red), count(image, blue));  // the same line, only its colour differs
+  // A new representation after posting: representationChanged redraws with it.
+  ASSERT_EQ(s.phigs.setPolylineRepresentation(W1, 7, {1, 1.0, 3}), ErrorCode::None);  // green
+  image = s.show();
+  if (const char* dir = std::getenv("PHIGS_BUNDLES_PNG")) writePng(image, std::string(dir) + "/bundles_green.png");
+  EXPECT_EQ(image.at(300, 300), green);
+  EXPECT_EQ(count(image, red), 0);
+  EXPECT_EQ(image.at(300, 150), blue);
+  EXPECT_EQ(image.at(300, 450), white);
+}
+
+TEST(VtkOffscreen, BundledInteriorAndEdgeComeFromTheirBundles) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.setInteriorIndex(2);  // predefined: SOLID, colour 2 (red)
+    ph.setEdgeIndex(2);      // predefined: edges ON, colour 1
+    for (Aspect a : {Aspect::InteriorStyle, Aspect::InteriorColourIndex, Aspect::EdgeFlag, Aspect::EdgeColourIndex})
+      ph.setIndividualAsf(a, AspectSourceFlag::Bundled);
+    ph.fillArea(square(0.2, 0.2, 0.8, 0.8));
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  EXPECT_EQ(at(image, 0.5, 0.5), red);    // individually the area is HOLLOW: nothing inside
+  EXPECT_GT(count(image, white), 4 * 300);  // the edges, in colour 1
+}

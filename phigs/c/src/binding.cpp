@@ -349,6 +349,12 @@ constexpr TypePair typePairs[] = {
     {elementType<SetPatternSize>, PELEM_PAT_SIZE},
     {elementType<SetPatternReferencePoint>, PELEM_PAT_REF_POINT},
     {elementType<SetPatternReferencePointAndVectors>, PELEM_PAT_REF_POINT_VECS},
+    {elementType<SetPolylineIndex>, PELEM_LINE_IND},
+    {elementType<SetPolymarkerIndex>, PELEM_MARKER_IND},
+    {elementType<SetTextIndex>, PELEM_TEXT_IND},
+    {elementType<SetInteriorIndex>, PELEM_INT_IND},
+    {elementType<SetEdgeIndex>, PELEM_EDGE_IND},
+    {elementType<SetIndividualAsf>, PELEM_INDIV_ASF},
 };
 static_assert(std::size(typePairs) == static_cast<std::size_t>(elementTypeCount),
               "every element type has its binding value");
@@ -462,8 +468,14 @@ Pelem_data* writeContent(Store& store, const Element& element) {
           d.anno_text_rel.char_string = copyText(store, e.text);
         } else if constexpr (std::is_same_v<T, SetPolylineColourIndex> || std::is_same_v<T, SetPolymarkerColourIndex> ||
                              std::is_same_v<T, SetInteriorColourIndex> || std::is_same_v<T, SetEdgeColourIndex> ||
-                             std::is_same_v<T, SetTextColourIndex> || std::is_same_v<T, SetInteriorStyleIndex>) {
+                             std::is_same_v<T, SetTextColourIndex> || std::is_same_v<T, SetInteriorStyleIndex> ||
+                             std::is_same_v<T, SetPolylineIndex> || std::is_same_v<T, SetPolymarkerIndex> ||
+                             std::is_same_v<T, SetTextIndex> || std::is_same_v<T, SetInteriorIndex> ||
+                             std::is_same_v<T, SetEdgeIndex>) {
           d.int_data = e.index;
+        } else if constexpr (std::is_same_v<T, SetIndividualAsf>) {
+          d.asf.id = static_cast<Paspect>(e.aspect);
+          d.asf.source = static_cast<Pasf>(e.flag);
         } else if constexpr (std::is_same_v<T, SetLinetype>) {
           d.int_data = e.linetype;
         } else if constexpr (std::is_same_v<T, SetMarkerType>) {
@@ -1203,6 +1215,16 @@ void premove_names_set(const Pint_list* set) {
 }
 void pset_pick_id(Pint v) { call(Pfn_set_pick_id, [&](Phigs& ph) { ph.setPickIdentifier(v); }); }
 void pset_view_ind(Pint v) { call(Pfn_set_view_ind, [&](Phigs& ph) { ph.setViewIndex(v); }); }
+void pset_line_ind(Pint v) { call(Pfn_set_line_ind, [&](Phigs& ph) { ph.setPolylineIndex(v); }); }
+void pset_marker_ind(Pint v) { call(Pfn_set_marker_ind, [&](Phigs& ph) { ph.setPolymarkerIndex(v); }); }
+void pset_text_ind(Pint v) { call(Pfn_set_text_ind, [&](Phigs& ph) { ph.setTextIndex(v); }); }
+void pset_int_ind(Pint v) { call(Pfn_set_int_ind, [&](Phigs& ph) { ph.setInteriorIndex(v); }); }
+void pset_edge_ind(Pint v) { call(Pfn_set_edge_ind, [&](Phigs& ph) { ph.setEdgeIndex(v); }); }
+void pset_indiv_asf(Paspect id, Pasf source) {
+  call(Pfn_set_indiv_asf, [&](Phigs& ph) {
+    ph.setIndividualAsf(static_cast<Aspect>(id), static_cast<AspectSourceFlag>(source));
+  });
+}
 
 // ---- Utilities
 
@@ -1715,6 +1737,98 @@ void pinq_list_pat_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_li
 
 void pinq_list_view_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
   tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.viewTable(); });
+}
+
+}  // extern "C"
+
+namespace {
+template <class Bundle, class CBundle, class Convert>
+void inquireRepresentation(Pint ws_id, Pint index, Pinq_type type, Pint* error_ind, CBundle* rep,
+                           Inquiry<Bundle> (Phigs::*inquiry)(WorkstationId, int, ReturnedValues) const, Convert convert) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    if (type != PINQ_SET && type != PINQ_REALIZED) return ErrorCode::EnumerationOutOfRange;
+    const Inquiry<Bundle> r = (ph.*inquiry)(wid(ws_id), index, static_cast<ReturnedValues>(type));
+    if (!r) return r.error;
+    if (rep) *rep = convert(r.value);
+    return ErrorCode::None;
+  });
+}
+Pfloat cf(double v) { return static_cast<Pfloat>(v); }
+}  // namespace
+
+extern "C" {
+
+void pset_line_rep(Pint ws_id, Pint line_ind, const Pline_bundle* b) {
+  edit(Pfn_set_line_rep, [&](Phigs& ph) {
+    if (!b) throw BadList{};
+    ph.setPolylineRepresentation(wid(ws_id), line_ind, PolylineBundle{b->type, b->width, b->colr_ind});
+  });
+}
+void pset_marker_rep(Pint ws_id, Pint marker_ind, const Pmarker_bundle* b) {
+  edit(Pfn_set_marker_rep, [&](Phigs& ph) {
+    if (!b) throw BadList{};
+    ph.setPolymarkerRepresentation(wid(ws_id), marker_ind, PolymarkerBundle{b->type, b->size, b->colr_ind});
+  });
+}
+void pset_text_rep(Pint ws_id, Pint text_ind, const Ptext_bundle* b) {
+  edit(Pfn_set_text_rep, [&](Phigs& ph) {
+    if (!b) throw BadList{};
+    ph.setTextRepresentation(wid(ws_id), text_ind,
+                             TextBundle{b->font, static_cast<TextPrecision>(b->prec), b->char_expan, b->char_space, b->colr_ind});
+  });
+}
+void pset_int_rep(Pint ws_id, Pint int_ind, const Pint_bundle* b) {
+  edit(Pfn_set_int_rep, [&](Phigs& ph) {
+    if (!b) throw BadList{};
+    ph.setInteriorRepresentation(wid(ws_id), int_ind, InteriorBundle{static_cast<InteriorStyle>(b->style), b->style_ind, b->colr_ind});
+  });
+}
+void pset_edge_rep(Pint ws_id, Pint edge_ind, const Pedge_bundle* b) {
+  edit(Pfn_set_edge_rep, [&](Phigs& ph) {
+    if (!b) throw BadList{};
+    ph.setEdgeRepresentation(wid(ws_id), edge_ind, EdgeBundle{static_cast<EdgeFlag>(b->flag), b->type, b->width, b->colr_ind});
+  });
+}
+
+void pinq_line_rep(Pint ws_id, Pint line_ind, Pinq_type type, Pint* error_ind, Pline_bundle* rep) {
+  inquireRepresentation(ws_id, line_ind, type, error_ind, rep, &Phigs::inquirePolylineRepresentation,
+                        [](const PolylineBundle& b) { return Pline_bundle{b.linetype, cf(b.linewidthScaleFactor), b.colourIndex}; });
+}
+void pinq_marker_rep(Pint ws_id, Pint marker_ind, Pinq_type type, Pint* error_ind, Pmarker_bundle* rep) {
+  inquireRepresentation(ws_id, marker_ind, type, error_ind, rep, &Phigs::inquirePolymarkerRepresentation,
+                        [](const PolymarkerBundle& b) { return Pmarker_bundle{b.markerType, cf(b.markerSizeScaleFactor), b.colourIndex}; });
+}
+void pinq_text_rep(Pint ws_id, Pint text_ind, Pinq_type type, Pint* error_ind, Ptext_bundle* rep) {
+  inquireRepresentation(ws_id, text_ind, type, error_ind, rep, &Phigs::inquireTextRepresentation, [](const TextBundle& b) {
+    return Ptext_bundle{b.font, static_cast<Ptext_prec>(b.precision), cf(b.characterExpansionFactor), cf(b.characterSpacing),
+                        b.colourIndex};
+  });
+}
+void pinq_int_rep(Pint ws_id, Pint int_ind, Pinq_type type, Pint* error_ind, Pint_bundle* rep) {
+  inquireRepresentation(ws_id, int_ind, type, error_ind, rep, &Phigs::inquireInteriorRepresentation, [](const InteriorBundle& b) {
+    return Pint_bundle{static_cast<Pint_style>(b.style), b.styleIndex, b.colourIndex};
+  });
+}
+void pinq_edge_rep(Pint ws_id, Pint edge_ind, Pinq_type type, Pint* error_ind, Pedge_bundle* rep) {
+  inquireRepresentation(ws_id, edge_ind, type, error_ind, rep, &Phigs::inquireEdgeRepresentation, [](const EdgeBundle& b) {
+    return Pedge_bundle{static_cast<Pedge_flag>(b.flag), b.edgetype, cf(b.edgewidthScaleFactor), b.colourIndex};
+  });
+}
+
+void pinq_list_line_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
+  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.bundleTables().polyline; });
+}
+void pinq_list_marker_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
+  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.bundleTables().polymarker; });
+}
+void pinq_list_text_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
+  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.bundleTables().text; });
+}
+void pinq_list_int_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
+  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.bundleTables().interior; });
+}
+void pinq_list_edge_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
+  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.bundleTables().edge; });
 }
 
 }  // extern "C"

@@ -26,6 +26,10 @@ std::string_view errorText(ErrorCode code) noexcept {
     case ErrorCode::WorkstationIdentifierInvalid: return "Ignoring function, the specified workstation identifier is invalid";
     case ErrorCode::BundleIndexInvalid: return "Ignoring function, the bundle index value is less than one";
     case ErrorCode::RepresentationNotDefined: return "Ignoring function, the specified representation has not been defined";
+    case ErrorCode::RepresentationNotPredefined: return "Ignoring function, the specified representation has not been predefined on this workstation";
+    case ErrorCode::BundleTableFull: return "Ignoring function, setting this bundle table entry would exceed the maximum number of entries allowed in the workstation bundle table";
+    case ErrorCode::FontNotAvailable: return "Ignoring function, the specified font is not available for the requested text precision on the specified workstation";
+    case ErrorCode::EdgetypeNotAvailable: return "Ignoring function, the specified edgetype is not available on the specified workstation";
     case ErrorCode::LinetypeNotAvailable: return "Ignoring function, the specified linetype is not available on the specified workstation";
     case ErrorCode::MarkerTypeNotAvailable: return "Ignoring function, the specified marker type is not available on the specified workstation";
     case ErrorCode::PatternIndexInvalid: return "Ignoring function, the pattern index value is less than one";

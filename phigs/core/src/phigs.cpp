@@ -701,6 +701,100 @@ ErrorCode Phigs::setColourRepresentation(WorkstationId wsId, int index, const Co
   return ErrorCode::None;
 }
 
+namespace {
+/// The first error of a bundle's values (after the index checks), or None.
+ErrorCode valuesError(const PolylineBundle& b) {
+  if (b.linetype < 1 || b.linetype > linetypeCount) return ErrorCode::LinetypeNotAvailable;
+  if (b.colourIndex < 0) return ErrorCode::ColourIndexInvalid;
+  return argument::finiteOr(argument::finite(b.linewidthScaleFactor));
+}
+ErrorCode valuesError(const PolymarkerBundle& b) {
+  if (b.markerType < 1 || b.markerType > markerTypeCount) return ErrorCode::MarkerTypeNotAvailable;
+  if (b.colourIndex < 0) return ErrorCode::ColourIndexInvalid;
+  return argument::finiteOr(argument::finite(b.markerSizeScaleFactor));
+}
+ErrorCode valuesError(const TextBundle& b) {
+  if (!isValid(b.precision)) return ErrorCode::EnumerationOutOfRange;
+  if (b.font < 1 || b.font > textFontCount) return ErrorCode::FontNotAvailable;
+  if (b.colourIndex < 0) return ErrorCode::ColourIndexInvalid;
+  return argument::finiteOr(argument::finite(b.characterExpansionFactor) && argument::finite(b.characterSpacing));
+}
+ErrorCode valuesError(const InteriorBundle& b) {
+  if (!isValid(b.style)) return ErrorCode::EnumerationOutOfRange;
+  if (b.style == InteriorStyle::Pattern && b.styleIndex < 1) return ErrorCode::PatternIndexInvalid;
+  if (b.colourIndex < 0) return ErrorCode::ColourIndexInvalid;
+  return ErrorCode::None;
+}
+ErrorCode valuesError(const EdgeBundle& b) {
+  if (!isValid(b.flag)) return ErrorCode::EnumerationOutOfRange;
+  if (b.edgetype < 1 || b.edgetype > edgetypeCount) return ErrorCode::EdgetypeNotAvailable;
+  if (b.colourIndex < 0) return ErrorCode::ColourIndexInvalid;
+  return argument::finiteOr(argument::finite(b.edgewidthScaleFactor));
+}
+} // namespace
+
+template <class Bundle>
+ErrorCode Phigs::setBundle(WorkstationId wsId, int index, const Bundle& bundle,
+                           std::map<int, Bundle> BundleTables::*table, std::string_view fn) {
+  Workstation* ws = nullptr;
+  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, fn);
+  if (index < 1) return report(ErrorCode::BundleIndexInvalid, fn);
+  std::map<int, Bundle>& entries = ws->bundles_.*table;
+  if (!entries.contains(index) && entries.size() >= maxBundleEntries) return report(ErrorCode::BundleTableFull, fn);
+  if (const ErrorCode e = valuesError(bundle); e != ErrorCode::None) return report(e, fn);
+  entries[index] = bundle;
+  ws->representationChanged();
+  return ErrorCode::None;
+}
+
+ErrorCode Phigs::setPolylineRepresentation(WorkstationId ws, int index, const PolylineBundle& b) {
+  return setBundle(ws, index, b, &BundleTables::polyline, "SET POLYLINE REPRESENTATION");
+}
+ErrorCode Phigs::setPolymarkerRepresentation(WorkstationId ws, int index, const PolymarkerBundle& b) {
+  return setBundle(ws, index, b, &BundleTables::polymarker, "SET POLYMARKER REPRESENTATION");
+}
+ErrorCode Phigs::setTextRepresentation(WorkstationId ws, int index, const TextBundle& b) {
+  return setBundle(ws, index, b, &BundleTables::text, "SET TEXT REPRESENTATION");
+}
+ErrorCode Phigs::setInteriorRepresentation(WorkstationId ws, int index, const InteriorBundle& b) {
+  return setBundle(ws, index, b, &BundleTables::interior, "SET INTERIOR REPRESENTATION");
+}
+ErrorCode Phigs::setEdgeRepresentation(WorkstationId ws, int index, const EdgeBundle& b) {
+  return setBundle(ws, index, b, &BundleTables::edge, "SET EDGE REPRESENTATION");
+}
+
+template <class Bundle>
+Inquiry<Bundle> Phigs::inquireBundle(WorkstationId wsId, int index, ReturnedValues type,
+                                     std::map<int, Bundle> BundleTables::*table) const {
+  Workstation* ws = nullptr;
+  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return {e, {}};
+  if (index < 1) return {ErrorCode::BundleIndexInvalid, {}};
+  if (type != ReturnedValues::Set && type != ReturnedValues::Realized) return {ErrorCode::EnumerationOutOfRange, {}};
+  const std::map<int, Bundle>& entries = ws->bundles_.*table;
+  auto it = entries.find(index);
+  if (it == entries.end()) {
+    if (type == ReturnedValues::Set) return {ErrorCode::RepresentationNotDefined, {}};
+    it = entries.find(1);  // every table holds bundle 1: it is predefined and cannot be removed
+  }
+  return {ErrorCode::None, it->second};
+}
+
+Inquiry<PolylineBundle> Phigs::inquirePolylineRepresentation(WorkstationId ws, int index, ReturnedValues t) const {
+  return inquireBundle(ws, index, t, &BundleTables::polyline);
+}
+Inquiry<PolymarkerBundle> Phigs::inquirePolymarkerRepresentation(WorkstationId ws, int index, ReturnedValues t) const {
+  return inquireBundle(ws, index, t, &BundleTables::polymarker);
+}
+Inquiry<TextBundle> Phigs::inquireTextRepresentation(WorkstationId ws, int index, ReturnedValues t) const {
+  return inquireBundle(ws, index, t, &BundleTables::text);
+}
+Inquiry<InteriorBundle> Phigs::inquireInteriorRepresentation(WorkstationId ws, int index, ReturnedValues t) const {
+  return inquireBundle(ws, index, t, &BundleTables::interior);
+}
+Inquiry<EdgeBundle> Phigs::inquireEdgeRepresentation(WorkstationId ws, int index, ReturnedValues t) const {
+  return inquireBundle(ws, index, t, &BundleTables::edge);
+}
+
 ErrorCode Phigs::setPatternRepresentation(WorkstationId wsId, int index, const PatternRepresentation& p) {
   constexpr std::string_view fn = "SET PATTERN REPRESENTATION";
   Workstation* ws = nullptr;

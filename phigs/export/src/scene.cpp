@@ -199,8 +199,11 @@ class Unfolder final : public TraversalObserver {
 
   void returned(const TraversalContext&, StructureId, const TraversalState&) override { finish(); }
 
-  void primitive(const TraversalContext& at, const Element& e, const TraversalState& s) override {
+  void primitive(const TraversalContext& at, const Element& e, const TraversalState& state) override {
     scene_.primitives.push_back(DrawnPrimitive{at.structure, at.element, std::nullopt});
+    // BUNDLED aspects: the workstation's bundles, or the predefined ones without a workstation.
+    std::optional<TraversalState> bundled;
+    const TraversalState& s = drawnState(state, ws_ ? ws_->bundleTables() : predefinedBundles(), bundled);
     if (ws_ && ws_->invisibilityFilter().eligible(s.nameSet)) return;
     // The group of every primitive that is not text, which also names the node that draws it.
     const auto drawn = [&]() -> Group& {

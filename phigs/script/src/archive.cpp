@@ -226,6 +226,33 @@ std::size_t writeArchiveBody(std::ostream& out, const Phigs& phigs, const Archiv
       for (std::size_t k = 0; k < p.colours.size(); ++k) out << (k ? ", " : "") << p.colours[k];
       out << "))\n";
     }
+    const BundleTables& bundles = ws.bundleTables();
+    const BundleTables& predefined = defaults.bundleTables();
+    auto changed = [](const auto& table, const auto& predefinedTable, auto write) {
+      for (const auto& [index, b] : table)
+        if (const auto d = predefinedTable.find(index); d == predefinedTable.end() || !(d->second == b)) write(index, b);
+    };
+    changed(bundles.polyline, predefined.polyline, [&](int index, const PolylineBundle& b) {
+      out << "SET POLYLINE REPRESENTATION (" << n << ", " << index << ", " << b.linetype << ", "
+          << exactNumber(b.linewidthScaleFactor) << ", " << b.colourIndex << ")\n";
+    });
+    changed(bundles.polymarker, predefined.polymarker, [&](int index, const PolymarkerBundle& b) {
+      out << "SET POLYMARKER REPRESENTATION (" << n << ", " << index << ", " << b.markerType << ", "
+          << exactNumber(b.markerSizeScaleFactor) << ", " << b.colourIndex << ")\n";
+    });
+    changed(bundles.text, predefined.text, [&](int index, const TextBundle& b) {
+      out << "SET TEXT REPRESENTATION (" << n << ", " << index << ", " << b.font << ", " << toString(b.precision) << ", "
+          << exactNumber(b.characterExpansionFactor) << ", " << exactNumber(b.characterSpacing) << ", " << b.colourIndex
+          << ")\n";
+    });
+    changed(bundles.interior, predefined.interior, [&](int index, const InteriorBundle& b) {
+      out << "SET INTERIOR REPRESENTATION (" << n << ", " << index << ", " << toString(b.style) << ", " << b.styleIndex
+          << ", " << b.colourIndex << ")\n";
+    });
+    changed(bundles.edge, predefined.edge, [&](int index, const EdgeBundle& b) {
+      out << "SET EDGE REPRESENTATION (" << n << ", " << index << ", " << toString(b.flag) << ", " << b.edgetype << ", "
+          << exactNumber(b.edgewidthScaleFactor) << ", " << b.colourIndex << ")\n";
+    });
     auto box = [](const Limit3& l) {
       return "(" + exactNumber(l.xmin) + ", " + exactNumber(l.xmax) + ", " + exactNumber(l.ymin) + ", " +
              exactNumber(l.ymax) + ", " + exactNumber(l.zmin) + ", " + exactNumber(l.zmax) + ")";
@@ -283,7 +310,8 @@ namespace {
 /// the round-trip tests write every element type and every workstation table).
 constexpr std::string_view archiveSessionStatements[] = {
     "OPEN STRUCTURE", "CLOSE STRUCTURE", "OPEN WORKSTATION", "SET COLOUR REPRESENTATION",
-    "SET VIEW REPRESENTATION 3", "SET PATTERN REPRESENTATION", "SET WORKSTATION WINDOW 3", "SET WORKSTATION VIEWPORT 3",
+    "SET VIEW REPRESENTATION 3", "SET PATTERN REPRESENTATION", "SET POLYLINE REPRESENTATION", "SET POLYMARKER REPRESENTATION",
+    "SET TEXT REPRESENTATION", "SET INTERIOR REPRESENTATION", "SET EDGE REPRESENTATION", "SET WORKSTATION WINDOW 3", "SET WORKSTATION VIEWPORT 3",
     "SET INVISIBILITY FILTER", "SET HIGHLIGHTING FILTER", "SET PICK FILTER",
     "SET DISPLAY UPDATE STATE", "POST STRUCTURE"};
 

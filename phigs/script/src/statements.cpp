@@ -193,6 +193,67 @@ void printIds(Interpreter& in, const std::string& title, const std::vector<Struc
   in.out() << '\n';
 }
 
+/// What INQUIRE ... REPRESENTATION prints of each bundle type: its words and values.
+template <class Bundle>
+struct BundleText;
+template <>
+struct BundleText<PolylineBundle> {
+  static constexpr const char* kind = "POLYLINE";
+  static constexpr auto inquire = &Phigs::inquirePolylineRepresentation;
+  static void print(std::ostream& out, const PolylineBundle& b) {
+    out << "linetype " << b.linetype << ", linewidth " << exactNumber(b.linewidthScaleFactor) << ", colour " << b.colourIndex;
+  }
+};
+template <>
+struct BundleText<PolymarkerBundle> {
+  static constexpr const char* kind = "POLYMARKER";
+  static constexpr auto inquire = &Phigs::inquirePolymarkerRepresentation;
+  static void print(std::ostream& out, const PolymarkerBundle& b) {
+    out << "marker type " << b.markerType << ", marker size " << exactNumber(b.markerSizeScaleFactor) << ", colour "
+        << b.colourIndex;
+  }
+};
+template <>
+struct BundleText<TextBundle> {
+  static constexpr const char* kind = "TEXT";
+  static constexpr auto inquire = &Phigs::inquireTextRepresentation;
+  static void print(std::ostream& out, const TextBundle& b) {
+    out << "font " << b.font << ", " << toString(b.precision) << ", expansion " << exactNumber(b.characterExpansionFactor)
+        << ", spacing " << exactNumber(b.characterSpacing) << ", colour " << b.colourIndex;
+  }
+};
+template <>
+struct BundleText<InteriorBundle> {
+  static constexpr const char* kind = "INTERIOR";
+  static constexpr auto inquire = &Phigs::inquireInteriorRepresentation;
+  static void print(std::ostream& out, const InteriorBundle& b) {
+    out << toString(b.style) << ", style index " << b.styleIndex << ", colour " << b.colourIndex;
+  }
+};
+template <>
+struct BundleText<EdgeBundle> {
+  static constexpr const char* kind = "EDGE";
+  static constexpr auto inquire = &Phigs::inquireEdgeRepresentation;
+  static void print(std::ostream& out, const EdgeBundle& b) {
+    out << "edge flag " << toString(b.flag) << ", edgetype " << b.edgetype << ", edgewidth "
+        << exactNumber(b.edgewidthScaleFactor) << ", colour " << b.colourIndex;
+  }
+};
+
+/// INQUIRE <kind> REPRESENTATION (workstation, index, SET | REALIZED): "<kind> REPRESENTATION 1 2: values".
+template <class Bundle>
+void inquireRepresentation(Interpreter& in, const Args& a) {
+  using T = BundleText<Bundle>;
+  const ReturnedValues type =
+      in.keyword(a[2], {{"SET"}, {"REALIZED"}}, "returned values") == 0 ? ReturnedValues::Set : ReturnedValues::Realized;
+  const auto r = (in.phigs().*T::inquire)(workstationId(in, a[0]), in.integer(a[1]), type);
+  const std::string function = std::string("INQUIRE ") + T::kind + " REPRESENTATION";
+  if (!r) return inquiryFailed(in, r.error, function.c_str());
+  in.out() << T::kind << " REPRESENTATION " << in.integer(a[0]) << " " << in.integer(a[1]) << ": ";
+  T::print(in.out(), r.value);
+  in.out() << '\n';
+}
+
 Table makeTable() {
   Table t;
   auto add = [&t](std::string name, std::size_t min, std::size_t max, std::string parameters,
@@ -363,6 +424,38 @@ Table makeTable() {
     in.phigs().setPatternRepresentation(workstationId(in, a[0]), in.integer(a[1]),
                                         PatternRepresentation{in.integer(a[2]), in.integer(a[3]), in.integers(a[4])});
   });
+  // The bundle representations: the bundle's values in the order of its C binding structure.
+  add("SET POLYLINE REPRESENTATION", 5, 5, "workstation, polyline index, linetype, linewidth scale factor, colour index",
+      [](Interpreter& in, const Args& a) {
+        in.phigs().setPolylineRepresentation(workstationId(in, a[0]), in.integer(a[1]),
+                                             PolylineBundle{in.integer(a[2]), in.number(a[3]), in.integer(a[4])});
+      });
+  add("SET POLYMARKER REPRESENTATION", 5, 5, "workstation, polymarker index, marker type, marker size scale factor, colour index",
+      [](Interpreter& in, const Args& a) {
+        in.phigs().setPolymarkerRepresentation(workstationId(in, a[0]), in.integer(a[1]),
+                                               PolymarkerBundle{in.integer(a[2]), in.number(a[3]), in.integer(a[4])});
+      });
+  add("SET TEXT REPRESENTATION", 7, 7,
+      "workstation, text index, font, STRING | CHAR | STROKE, character expansion factor, character spacing, colour index",
+      [](Interpreter& in, const Args& a) {
+        in.phigs().setTextRepresentation(
+            workstationId(in, a[0]), in.integer(a[1]),
+            TextBundle{in.integer(a[2]), argument::keywordValue<TextPrecision>(in, a[3], "text precision"), in.number(a[4]),
+                       in.number(a[5]), in.integer(a[6])});
+      });
+  add("SET INTERIOR REPRESENTATION", 5, 5,
+      "workstation, interior index, HOLLOW | SOLID | PATTERN | HATCH | EMPTY, interior style index, colour index",
+      [](Interpreter& in, const Args& a) {
+        in.phigs().setInteriorRepresentation(
+            workstationId(in, a[0]), in.integer(a[1]),
+            InteriorBundle{argument::keywordValue<InteriorStyle>(in, a[2], "interior style"), in.integer(a[3]), in.integer(a[4])});
+      });
+  add("SET EDGE REPRESENTATION", 6, 6, "workstation, edge index, ON | OFF, edgetype, edgewidth scale factor, colour index",
+      [](Interpreter& in, const Args& a) {
+        in.phigs().setEdgeRepresentation(workstationId(in, a[0]), in.integer(a[1]),
+                                         EdgeBundle{argument::keywordValue<EdgeFlag>(in, a[2], "edge flag"), in.integer(a[3]),
+                                                    in.number(a[4]), in.integer(a[5])});
+      });
   add("SET VIEW REPRESENTATION 3", 3, 8,
       "workstation, view index, orientation matrix [, mapping matrix, (clip limits), xy clip, back clip, front clip]",
       [](Interpreter& in, const Args& a) {
@@ -458,6 +551,11 @@ Table makeTable() {
     }
     in.out() << '\n';
   });
+  add("INQUIRE POLYLINE REPRESENTATION", 3, 3, "workstation, polyline index, SET | REALIZED", &inquireRepresentation<PolylineBundle>);
+  add("INQUIRE POLYMARKER REPRESENTATION", 3, 3, "workstation, polymarker index, SET | REALIZED", &inquireRepresentation<PolymarkerBundle>);
+  add("INQUIRE TEXT REPRESENTATION", 3, 3, "workstation, text index, SET | REALIZED", &inquireRepresentation<TextBundle>);
+  add("INQUIRE INTERIOR REPRESENTATION", 3, 3, "workstation, interior index, SET | REALIZED", &inquireRepresentation<InteriorBundle>);
+  add("INQUIRE EDGE REPRESENTATION", 3, 3, "workstation, edge index, SET | REALIZED", &inquireRepresentation<EdgeBundle>);
   add("PICK", 3, 3, "workstation, x, y", [](Interpreter& in, const Args& a) {
     const auto r = in.phigs().pick(workstationId(in, a[0]), in.number(a[1]), in.number(a[2]));
     if (!r) return inquiryFailed(in, r.error, "PICK");

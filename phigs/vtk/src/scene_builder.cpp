@@ -991,9 +991,11 @@ void SceneBuilder::addAnnotation(std::int32_t record, const Point3& referencePoi
     addPolyline({BatchKind::Lines, 1.0f, s.viewIndex}, record, {from, to}, 1, false, colour, lineLift);
 }
 
-void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const TraversalState& s) {
+void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const TraversalState& state) {
   if (++work_ > maxWork) return stopTraversal();
   const Workstation& ws = *setup_.workstation;
+  std::optional<TraversalState> bundled;
+  const TraversalState& s = drawnState(state, ws.bundleTables(), bundled);  // BUNDLED aspects from its bundles
   if (ws.invisibilityFilter().eligible(s.nameSet)) return;  // invisible: not drawn, not pickable
   const auto echoed = [&] {  // the picked instance: the same structure, pick id and element at every level
     const PickPath& p = *setup_.echo;

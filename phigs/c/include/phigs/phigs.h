@@ -106,6 +106,13 @@ typedef enum PHIGS_ENUM_BASE { PHOR_NORM, PHOR_LEFT, PHOR_CTR, PHOR_RIGHT } Phor
 typedef enum PHIGS_ENUM_BASE { PVERT_NORM, PVERT_TOP, PVERT_CAP, PVERT_HALF, PVERT_BASE, PVERT_BOTTOM } Pvert_text_align;
 typedef enum PHIGS_ENUM_BASE { PSTYLE_HOLLOW, PSTYLE_SOLID, PSTYLE_PAT, PSTYLE_HATCH, PSTYLE_EMPTY } Pint_style;
 typedef enum PHIGS_ENUM_BASE { PEDGE_OFF, PEDGE_ON } Pedge_flag;
+typedef enum PHIGS_ENUM_BASE { PASF_BUNDLED, PASF_INDIV } Pasf;
+typedef enum PHIGS_ENUM_BASE {
+  PASPECT_LINETYPE, PASPECT_LINEWIDTH, PASPECT_LINE_COLR_IND, PASPECT_MARKER_TYPE, PASPECT_MARKER_SIZE,
+  PASPECT_MARKER_COLR_IND, PASPECT_TEXT_FONT, PASPECT_TEXT_PREC, PASPECT_CHAR_EXPAN, PASPECT_CHAR_SPACE,
+  PASPECT_TEXT_COLR_IND, PASPECT_INT_STYLE, PASPECT_INT_STYLE_IND, PASPECT_INT_COLR_IND, PASPECT_EDGE_FLAG,
+  PASPECT_EDGETYPE, PASPECT_EDGEWIDTH, PASPECT_EDGE_COLR_IND
+} Paspect;
 
 /** Element types, in the binding's order. The library creates the ones its functions make;
  *  the others (cell arrays, GDPs, bundles, model clipping, ...) never occur in its structures. */
@@ -200,6 +207,13 @@ typedef struct {
   Plimit proj_vp;
 } Pview_map;
 
+/** Bundle representations (SET / INQUIRE ... REPRESENTATION); the library's predefined bundles are in docs/vtk.md. */
+typedef struct { Pint type; Pfloat width; Pint colr_ind; } Pline_bundle;
+typedef struct { Pint type; Pfloat size; Pint colr_ind; } Pmarker_bundle;
+typedef struct { Pint font; Ptext_prec prec; Pfloat char_expan; Pfloat char_space; Pint colr_ind; } Ptext_bundle;
+typedef struct { Pint_style style; Pint style_ind; Pint colr_ind; } Pint_bundle;
+typedef struct { Pedge_flag flag; Pint type; Pfloat width; Pint colr_ind; } Pedge_bundle;
+
 /** Element content (pinq_elem_content): the member named after the element type is valid. */
 typedef union {
   Pint int_data;       /* colour indices, types, label, EXECUTE target, pick id, view index, ... */
@@ -227,6 +241,7 @@ typedef union {
   Pmatrix3 global_tran3;
   Pmatrix global_tran;
   Pdata appl_data;
+  struct { Paspect id; Pasf source; } asf;  /* PELEM_INDIV_ASF; the bundle indices are int_data */
 } Pelem_data;
 
 /* ---- Function identifiers (the error handler's second argument) */
@@ -249,6 +264,11 @@ typedef union {
 #define Pfn_fill_area             (17)
 #define Pfn_fill_area_set3        (18)
 #define Pfn_fill_area_set         (19)
+#define Pfn_set_line_ind          (24)
+#define Pfn_set_marker_ind        (25)
+#define Pfn_set_text_ind          (26)
+#define Pfn_set_int_ind           (27)
+#define Pfn_set_edge_ind          (28)
 #define Pfn_set_linetype          (29)
 #define Pfn_set_linewidth         (30)
 #define Pfn_set_line_colr_ind     (31)
@@ -281,6 +301,12 @@ typedef union {
 #define Pfn_set_pat_ref_point     (58)
 #define Pfn_add_names_set         (59)
 #define Pfn_remove_names_set      (60)
+#define Pfn_set_indiv_asf         (61)
+#define Pfn_set_line_rep          (62)
+#define Pfn_set_marker_rep        (63)
+#define Pfn_set_text_rep          (64)
+#define Pfn_set_int_rep           (65)
+#define Pfn_set_edge_rep          (66)
 #define Pfn_set_pat_rep           (67)
 #define Pfn_set_colr_rep          (68)
 #define Pfn_set_highl_filter      (69)
@@ -372,6 +398,26 @@ PHIGS_C_API void ppost_struct(Pint ws_id, Pint struct_id, Pfloat priority);
 PHIGS_C_API void punpost_struct(Pint ws_id, Pint struct_id);
 PHIGS_C_API void punpost_all_structs(Pint ws_id);
 PHIGS_C_API void pset_colr_rep(Pint ws_id, Pint colr_ind, const Pcolr_rep *colr_rep);
+PHIGS_C_API void pset_line_rep(Pint ws_id, Pint line_ind, const Pline_bundle *line_bundle);
+PHIGS_C_API void pset_marker_rep(Pint ws_id, Pint marker_ind, const Pmarker_bundle *marker_bundle);
+PHIGS_C_API void pset_text_rep(Pint ws_id, Pint text_ind, const Ptext_bundle *text_bundle);
+PHIGS_C_API void pset_int_rep(Pint ws_id, Pint int_ind, const Pint_bundle *int_bundle);
+PHIGS_C_API void pset_edge_rep(Pint ws_id, Pint edge_ind, const Pedge_bundle *edge_bundle);
+PHIGS_C_API void pinq_line_rep(Pint ws_id, Pint line_ind, Pinq_type type, Pint *error_ind, Pline_bundle *line_rep);
+PHIGS_C_API void pinq_marker_rep(Pint ws_id, Pint marker_ind, Pinq_type type, Pint *error_ind, Pmarker_bundle *marker_rep);
+PHIGS_C_API void pinq_text_rep(Pint ws_id, Pint text_ind, Pinq_type type, Pint *error_ind, Ptext_bundle *text_rep);
+PHIGS_C_API void pinq_int_rep(Pint ws_id, Pint int_ind, Pinq_type type, Pint *error_ind, Pint_bundle *int_rep);
+PHIGS_C_API void pinq_edge_rep(Pint ws_id, Pint edge_ind, Pinq_type type, Pint *error_ind, Pedge_bundle *edge_rep);
+PHIGS_C_API void pinq_list_line_inds(Pint ws_id, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                     Pint_list *def_line_ind, Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_list_marker_inds(Pint ws_id, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                       Pint_list *def_marker_ind, Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_list_text_inds(Pint ws_id, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                     Pint_list *def_text_ind, Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_list_int_inds(Pint ws_id, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                    Pint_list *def_int_ind, Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_list_edge_inds(Pint ws_id, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                     Pint_list *def_edge_ind, Pint *num_elems_impl_list);
 PHIGS_C_API void pset_pat_rep(Pint ws_id, Pint pat_ind, const Ppat_rep *pat_rep);
 PHIGS_C_API void pset_view_rep3(Pint ws_id, Pint view_ind, const Pview_rep3 *view_rep);
 PHIGS_C_API void pset_view_rep(Pint ws_id, Pint view_ind, const Pview_rep *view_rep);
@@ -511,6 +557,12 @@ PHIGS_C_API void padd_names_set(const Pint_list *set);
 PHIGS_C_API void premove_names_set(const Pint_list *set);
 PHIGS_C_API void pset_pick_id(Pint pick_id);
 PHIGS_C_API void pset_view_ind(Pint view_ind);
+PHIGS_C_API void pset_line_ind(Pint line_ind);
+PHIGS_C_API void pset_marker_ind(Pint marker_ind);
+PHIGS_C_API void pset_text_ind(Pint text_ind);
+PHIGS_C_API void pset_int_ind(Pint int_ind);
+PHIGS_C_API void pset_edge_ind(Pint edge_ind);
+PHIGS_C_API void pset_indiv_asf(Paspect asf_id, Pasf asf_source);
 
 /* ---- Transformation utilities (angles in radians; errors in *error_ind, no handler call) */
 PHIGS_C_API void ptranslate3(const Pvec3 *trans_vector, Pint *error_ind, Pmatrix3 tran_matrix);

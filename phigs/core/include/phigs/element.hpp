@@ -602,6 +602,70 @@ struct SetPatternReferencePointAndVectors {
   bool operator==(const SetPatternReferencePointAndVectors&) const = default;
 };
 
+// ---- Bundles: which workstation bundle each primitive class uses, and which aspects come from it
+/// SET POLYLINE INDEX: the polyline bundle the BUNDLED polyline aspects come from (≥ 1, else
+/// error 100; an index the workstation has not defined uses bundle 1).
+struct SetPolylineIndex {
+  int index = 1;
+  static constexpr std::string_view function = "SET POLYLINE INDEX";
+  static constexpr ElementKind kind = ElementKind::Attribute;
+  static constexpr auto entries = &TraversalAttributes::polylineIndex;
+  static constexpr auto arguments() { return std::tuple{arg(&SetPolylineIndex::index, as::bundleIndex, "polyline index")}; }
+  bool operator==(const SetPolylineIndex&) const = default;
+};
+
+struct SetPolymarkerIndex {
+  int index = 1;
+  static constexpr std::string_view function = "SET POLYMARKER INDEX";
+  static constexpr ElementKind kind = ElementKind::Attribute;
+  static constexpr auto entries = &TraversalAttributes::polymarkerIndex;
+  static constexpr auto arguments() { return std::tuple{arg(&SetPolymarkerIndex::index, as::bundleIndex, "polymarker index")}; }
+  bool operator==(const SetPolymarkerIndex&) const = default;
+};
+
+struct SetTextIndex {
+  int index = 1;
+  static constexpr std::string_view function = "SET TEXT INDEX";
+  static constexpr ElementKind kind = ElementKind::Attribute;
+  static constexpr auto entries = &TraversalAttributes::textIndex;
+  static constexpr auto arguments() { return std::tuple{arg(&SetTextIndex::index, as::bundleIndex, "text index")}; }
+  bool operator==(const SetTextIndex&) const = default;
+};
+
+struct SetInteriorIndex {
+  int index = 1;
+  static constexpr std::string_view function = "SET INTERIOR INDEX";
+  static constexpr ElementKind kind = ElementKind::Attribute;
+  static constexpr auto entries = &TraversalAttributes::interiorIndex;
+  static constexpr auto arguments() { return std::tuple{arg(&SetInteriorIndex::index, as::bundleIndex, "interior index")}; }
+  bool operator==(const SetInteriorIndex&) const = default;
+};
+
+struct SetEdgeIndex {
+  int index = 1;
+  static constexpr std::string_view function = "SET EDGE INDEX";
+  static constexpr ElementKind kind = ElementKind::Attribute;
+  static constexpr auto entries = &TraversalAttributes::edgeIndex;
+  static constexpr auto arguments() { return std::tuple{arg(&SetEdgeIndex::index, as::bundleIndex, "edge index")}; }
+  bool operator==(const SetEdgeIndex&) const = default;
+};
+
+/// SET INDIVIDUAL ASF: one aspect's source flag. It sets one entry of the flag array, the one
+/// its aspect names (`flagOf`), not the whole array.
+struct SetIndividualAsf {
+  Aspect aspect = Aspect::Linetype;
+  AspectSourceFlag flag = AspectSourceFlag::Individual;
+  static constexpr std::string_view function = "SET INDIVIDUAL ASF";
+  static constexpr ElementKind kind = ElementKind::Attribute;
+  static constexpr auto entries = &TraversalAttributes::aspectSourceFlags;
+  static constexpr std::size_t flagOf(const SetIndividualAsf& e) { return static_cast<std::size_t>(e.aspect); }
+  static constexpr auto arguments() {
+    return std::tuple{arg(&SetIndividualAsf::aspect, as::enumeration<Aspect>("aspect")),
+                      arg(&SetIndividualAsf::flag, as::enumeration<AspectSourceFlag>("aspect source flag"))};
+  }
+  bool operator==(const SetIndividualAsf&) const = default;
+};
+
 /// Every element a structure can hold. The order defines ElementType (index + 2).
 using Element = std::variant<
     SetLocalTransformation3, SetLocalTransformation, SetGlobalTransformation3,
@@ -619,7 +683,8 @@ using Element = std::variant<
     SetAnnotationTextCharacterUpVector, SetAnnotationTextPath, SetAnnotationTextAlignment,
     SetAnnotationStyle,
     SetInteriorStyleIndex, SetPatternSize, SetPatternReferencePoint,
-    SetPatternReferencePointAndVectors>;
+    SetPatternReferencePointAndVectors,
+    SetPolylineIndex, SetPolymarkerIndex, SetTextIndex, SetInteriorIndex, SetEdgeIndex, SetIndividualAsf>;
 
 /// Element types as INQUIRE ELEMENT TYPE AND SIZE reports them: `All` and `Nil` are the
 /// pseudo-types of ELEMENT SEARCH (PELEM_ALL 0, PELEM_NIL 1: the empty slot at position 0);
@@ -685,6 +750,12 @@ void applyAttribute(TraversalAttributes& s, const T& e, Undo& undo) {
       const bool changed = T::nameSetChange == NameSetChange::Add ? (s.*T::entries).insert(name) : (s.*T::entries).erase(name);
       if (changed) undo.nameChanged(T::nameSetChange, name);
     }
+  } else if constexpr (requires { T::flagOf(e); }) {
+    auto& flags = s.*T::entries;
+    const std::size_t i = T::flagOf(e);
+    if (i >= flags.size()) return;  // validation refuses such an element (2202)
+    undo.save(flags[i]);
+    flags[i] = e.flag;
   } else {
     constexpr auto entries = attributeEntries<T>();
     const auto values = attributeValues(e);

@@ -37,6 +37,7 @@ namespace argument {
 struct Integer {};      ///< any int
 struct ColourIndex {};  ///< an int ≥ 0 (error 113)
 struct ViewIndex {};    ///< an int ≥ 0 (error 114)
+struct BundleIndex {};  ///< an int ≥ 1 (error 100)
 struct Number {};       ///< a finite double (error -102)
 struct Coordinates {};  ///< a finite point or vector, 2D or 3D
 /// Two finite 3D vectors written as one argument ((dx, dy, dz), (dx, dy, dz)); `what` names
@@ -83,6 +84,7 @@ inline ErrorCode finiteOr(bool isFinite) noexcept { return isFinite ? ErrorCode:
 inline ErrorCode check(Integer, int) noexcept { return ErrorCode::None; }
 inline ErrorCode check(ColourIndex, int i) noexcept { return i < 0 ? ErrorCode::ColourIndexInvalid : ErrorCode::None; }
 inline ErrorCode check(ViewIndex, int i) noexcept { return i < 0 ? ErrorCode::ViewIndexInvalid : ErrorCode::None; }
+inline ErrorCode check(BundleIndex, int i) noexcept { return i < 1 ? ErrorCode::BundleIndexInvalid : ErrorCode::None; }
 inline ErrorCode check(Number, double v) noexcept { return finiteOr(finite(v)); }
 template <int N>
 ErrorCode check(Coordinates, const glm::vec<N, double>& v) noexcept { return finiteOr(finite(v)); }
@@ -144,6 +146,7 @@ namespace as {
 inline constexpr argument::Integer integer{};
 inline constexpr argument::ColourIndex colourIndex{};
 inline constexpr argument::ViewIndex viewIndex{};
+inline constexpr argument::BundleIndex bundleIndex{};
 inline constexpr argument::Number number{};
 inline constexpr argument::Coordinates coordinates{};
 inline constexpr argument::PointList pointList{};
@@ -180,7 +183,7 @@ constexpr void forEachArgument(F&& f) {
   std::apply([&](const auto&... a) { (f(a), ...); }, T::arguments());
 }
 
-/// Element creation's check of T's arguments: the first range error (113, 114, 2202) of any
+/// Element creation's check of T's arguments: the first range error (100, 113, 114, 2202) of any
 /// argument, else -102 if any value is not finite.
 template <ElementDescription T>
 ErrorCode validateArguments(const T& e) noexcept {

@@ -23,6 +23,21 @@ enum class HorizontalAlignment : int { Normal = 0, Left = 1, Centre = 2, Right =
 /// PVERT_BOTTOM 5).
 enum class VerticalAlignment : int { Normal = 0, Top = 1, Cap = 2, Half = 3, Base = 4, Bottom = 5 };
 
+/// The aspects of the output primitives a bundle can supply (ISO C binding Paspect values,
+/// PASPECT_LINETYPE 0 ... PASPECT_EDGE_COLR_IND 17): SET INDIVIDUAL ASF names one.
+enum class Aspect : int {
+  Linetype = 0, LinewidthScaleFactor = 1, PolylineColourIndex = 2,
+  MarkerType = 3, MarkerSizeScaleFactor = 4, PolymarkerColourIndex = 5,
+  TextFont = 6, TextPrecision = 7, CharacterExpansionFactor = 8, CharacterSpacing = 9, TextColourIndex = 10,
+  InteriorStyle = 11, InteriorStyleIndex = 12, InteriorColourIndex = 13,
+  EdgeFlag = 14, Edgetype = 15, EdgewidthScaleFactor = 16, EdgeColourIndex = 17,
+};
+/// How many aspects there are (the traversal state list holds one flag for each).
+inline constexpr std::size_t aspectCount = 18;
+/// Where an aspect's value comes from (Pasf: PASF_BUNDLED 0, PASF_INDIV 1): the individual
+/// attribute of the traversal state list, or the workstation's bundle selected by the index.
+enum class AspectSourceFlag : int { Bundled = 0, Individual = 1 };
+
 /// Where the text position lies on the text extent rectangle.
 struct TextAlignment {
   HorizontalAlignment horizontal = HorizontalAlignment::Normal;
@@ -69,6 +84,25 @@ constexpr std::array<Keyword<VerticalAlignment>, 6> keywords(VerticalAlignment) 
   return {{{VerticalAlignment::Normal, {"NORMAL"}}, {VerticalAlignment::Top, {"TOP"}},
            {VerticalAlignment::Cap, {"CAP"}}, {VerticalAlignment::Half, {"HALF"}},
            {VerticalAlignment::Base, {"BASE"}}, {VerticalAlignment::Bottom, {"BOTTOM"}}}};
+}
+
+constexpr std::array<Keyword<Aspect>, aspectCount> keywords(Aspect) {
+  return {{{Aspect::Linetype, {"LINETYPE"}}, {Aspect::LinewidthScaleFactor, {"LINEWIDTH"}},
+           {Aspect::PolylineColourIndex, {"POLYLINE_COLOUR", "LINE_COLR_IND"}},
+           {Aspect::MarkerType, {"MARKER_TYPE"}}, {Aspect::MarkerSizeScaleFactor, {"MARKER_SIZE"}},
+           {Aspect::PolymarkerColourIndex, {"POLYMARKER_COLOUR", "MARKER_COLR_IND"}},
+           {Aspect::TextFont, {"TEXT_FONT"}}, {Aspect::TextPrecision, {"TEXT_PRECISION", "TEXT_PREC"}},
+           {Aspect::CharacterExpansionFactor, {"CHARACTER_EXPANSION", "CHAR_EXPAN"}},
+           {Aspect::CharacterSpacing, {"CHARACTER_SPACING", "CHAR_SPACE"}},
+           {Aspect::TextColourIndex, {"TEXT_COLOUR", "TEXT_COLR_IND"}},
+           {Aspect::InteriorStyle, {"INTERIOR_STYLE", "INT_STYLE"}},
+           {Aspect::InteriorStyleIndex, {"INTERIOR_STYLE_INDEX", "INT_STYLE_IND"}},
+           {Aspect::InteriorColourIndex, {"INTERIOR_COLOUR", "INT_COLR_IND"}},
+           {Aspect::EdgeFlag, {"EDGE_FLAG"}}, {Aspect::Edgetype, {"EDGETYPE"}},
+           {Aspect::EdgewidthScaleFactor, {"EDGEWIDTH"}}, {Aspect::EdgeColourIndex, {"EDGE_COLOUR", "EDGE_COLR_IND"}}}};
+}
+constexpr std::array<Keyword<AspectSourceFlag>, 2> keywords(AspectSourceFlag) {
+  return {{{AspectSourceFlag::Bundled, {"BUNDLED"}}, {AspectSourceFlag::Individual, {"INDIVIDUAL", "INDIV"}}}};
 }
 
 /// An enumeration that has a keyword table.

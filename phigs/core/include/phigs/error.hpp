@@ -32,8 +32,12 @@ enum class ErrorCode : int {
   // Output attributes
   BundleIndexInvalid = 100,
   RepresentationNotDefined = 101,
+  RepresentationNotPredefined = 102,
+  BundleTableFull = 103,
   LinetypeNotAvailable = 104,
   MarkerTypeNotAvailable = 105,
+  FontNotAvailable = 106,
+  EdgetypeNotAvailable = 107,
   PatternIndexInvalid = 112,
   ColourIndexInvalid = 113,
   ViewIndexInvalid = 114,

@@ -33,6 +33,9 @@ enum class ErrorHandlingMode : int { Off = 0, On = 1 };
 enum class ConflictResolution : int { Maintain = 0, Abandon = 1, Update = 2 };
 /// Structures as an archive holds them: identifier → elements.
 using ArchivedStructures = std::map<StructureId, std::vector<Element>>;
+/// What INQUIRE ... REPRESENTATION returns (Pinq_type: PINQ_SET 0, PINQ_REALIZED 1): the entry
+/// as set (an undefined index is error 101), or as drawn (an undefined index gives bundle 1).
+enum class ReturnedValues : int { Set = 0, Realized = 1 };
 
 /// INQUIRE ... results: the error indicator and the value (meaningful only without error).
 template <class T>
@@ -156,6 +159,12 @@ class Phigs {
   ErrorCode setPatternSize(const Vector2& size) { return addElement(SetPatternSize{size}); }
   ErrorCode setPatternReferencePoint(const Point2& p) { return addElement(SetPatternReferencePoint{p}); }
   ErrorCode setPatternReferencePointAndVectors(const Point3& p, const std::array<Vector3, 2>& v) { return addElement(SetPatternReferencePointAndVectors{p, v}); }
+  ErrorCode setPolylineIndex(int index) { return addElement(SetPolylineIndex{index}); }
+  ErrorCode setPolymarkerIndex(int index) { return addElement(SetPolymarkerIndex{index}); }
+  ErrorCode setTextIndex(int index) { return addElement(SetTextIndex{index}); }
+  ErrorCode setInteriorIndex(int index) { return addElement(SetInteriorIndex{index}); }
+  ErrorCode setEdgeIndex(int index) { return addElement(SetEdgeIndex{index}); }
+  ErrorCode setIndividualAsf(Aspect aspect, AspectSourceFlag flag) { return addElement(SetIndividualAsf{aspect, flag}); }
 
   // ---- Archives: the file format lives in phigs::script; the CSS side lives here.
   /// SET CONFLICT RESOLUTION. ISO defaults: archival UPDATE, retrieval ABANDON.
@@ -231,6 +240,23 @@ class Phigs {
   /// SET PATTERN REPRESENTATION: 112 if index < 1, 116 if dx or dy < 1 or the array does not
   /// hold dx · dy entries, 113 if a colour index < 0.
   ErrorCode setPatternRepresentation(WorkstationId ws, int index, const PatternRepresentation& pattern);
+  /// SET POLYLINE / POLYMARKER / TEXT / INTERIOR / EDGE REPRESENTATION: after 3 and 54, error
+  /// 100 if index < 1, 103 for a new index when the table holds maxBundleEntries, then the
+  /// values: 104 linetype, 105 marker type, 106 font, 107 edgetype not available (bundles.hpp),
+  /// 112 interior style PATTERN with a style index < 1, 2202 an enumeration out of range, 113 a
+  /// colour index < 0, -102 a scale factor that is not finite.
+  ErrorCode setPolylineRepresentation(WorkstationId ws, int index, const PolylineBundle& bundle);
+  ErrorCode setPolymarkerRepresentation(WorkstationId ws, int index, const PolymarkerBundle& bundle);
+  ErrorCode setTextRepresentation(WorkstationId ws, int index, const TextBundle& bundle);
+  ErrorCode setInteriorRepresentation(WorkstationId ws, int index, const InteriorBundle& bundle);
+  ErrorCode setEdgeRepresentation(WorkstationId ws, int index, const EdgeBundle& bundle);
+  /// INQUIRE ... REPRESENTATION: 54, 100 if index < 1, 101 for an undefined index with SET
+  /// (REALIZED gives bundle 1).
+  Inquiry<PolylineBundle> inquirePolylineRepresentation(WorkstationId ws, int index, ReturnedValues type) const;
+  Inquiry<PolymarkerBundle> inquirePolymarkerRepresentation(WorkstationId ws, int index, ReturnedValues type) const;
+  Inquiry<TextBundle> inquireTextRepresentation(WorkstationId ws, int index, ReturnedValues type) const;
+  Inquiry<InteriorBundle> inquireInteriorRepresentation(WorkstationId ws, int index, ReturnedValues type) const;
+  Inquiry<EdgeBundle> inquireEdgeRepresentation(WorkstationId ws, int index, ReturnedValues type) const;
   ErrorCode setWorkstationWindow3(WorkstationId ws, const Limit3& window);
   ErrorCode setWorkstationViewport3(WorkstationId ws, const Limit3& viewport);
   /// SET WORKSTATION WINDOW / VIEWPORT (2D): x and y; z keeps its current range.
@@ -337,6 +363,13 @@ class Phigs {
   ErrorCode retrieve(const ArchivedStructures& archive, const std::vector<StructureId>& requested,
                      std::string_view function);
   ErrorCode setView(WorkstationId ws, int index, const ViewRepresentation3& view, std::string_view function);
+  /// SET ... REPRESENTATION for every bundle type: `table` of the workstation's BundleTables.
+  template <class Bundle>
+  ErrorCode setBundle(WorkstationId ws, int index, const Bundle& bundle, std::map<int, Bundle> BundleTables::*table,
+                      std::string_view function);
+  template <class Bundle>
+  Inquiry<Bundle> inquireBundle(WorkstationId ws, int index, ReturnedValues type,
+                                std::map<int, Bundle> BundleTables::*table) const;
   ErrorCode setWindow(WorkstationId ws, const Limit3& window, std::string_view function);
   ErrorCode setViewport(WorkstationId ws, const Limit3& viewport, std::string_view function);
   /// The workstation window or viewport (`member`): `invalid` for min ≥ max, `outside` beyond [0, 1].

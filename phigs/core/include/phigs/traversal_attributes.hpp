@@ -43,11 +43,29 @@ struct TraversalAttributes {
   Point3 patternReferencePoint{0.0};
   std::array<Vector3, 2> patternReferenceVectors{Vector3(1, 0, 0), Vector3(0, 1, 0)};
 
+  // Bundles (appended with SET ... INDEX and SET INDIVIDUAL ASF): which workstation bundle each
+  // primitive class uses, and for each Aspect whether it comes from there (BUNDLED) or from
+  // the individual entry above (INDIVIDUAL, the ISO initial value).
+  int polylineIndex = 1;
+  int polymarkerIndex = 1;
+  int textIndex = 1;
+  int interiorIndex = 1;
+  int edgeIndex = 1;
+  std::array<AspectSourceFlag, aspectCount> aspectSourceFlags = allIndividual();
+
   NameSet nameSet;
   int pickIdentifier = 0;
   int viewIndex = 0;
 
   bool operator==(const TraversalAttributes&) const = default;
+
+  /// The flag of one aspect.
+  AspectSourceFlag flag(Aspect a) const noexcept { return aspectSourceFlags[static_cast<std::size_t>(a)]; }
+  static constexpr std::array<AspectSourceFlag, aspectCount> allIndividual() {
+    std::array<AspectSourceFlag, aspectCount> flags{};
+    flags.fill(AspectSourceFlag::Individual);
+    return flags;
+  }
 };
 
 } // namespace phigs

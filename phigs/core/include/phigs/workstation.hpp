@@ -2,6 +2,7 @@
 /// \file The workstation state list (postings, colour and view tables, filters) and the hooks
 /// a workstation *device* (trace, VTK, ...) implements. The core owns the state; devices live
 /// in other targets and are created through factories registered with `Phigs`.
+#include <phigs/bundles.hpp>
 #include <phigs/matrix.hpp>
 #include <phigs/name_set.hpp>
 #include <phigs/types.hpp>
@@ -171,6 +172,9 @@ class Workstation {
   /// The pattern used for an index: undefined indices use pattern 1 (ISO).
   const PatternRepresentation& realizedPattern(int index) const;
   const std::map<int, PatternRepresentation>& patternTable() const noexcept { return patterns_; }
+  /// The five bundle tables (SET POLYLINE REPRESENTATION ...); a workstation opens with
+  /// predefinedBundles().
+  const BundleTables& bundleTables() const noexcept { return bundles_; }
   /// The view used for an index: undefined indices use view 0 (ISO).
   const ViewRepresentation3& view(int index) const;
   const std::map<int, ViewRepresentation3>& viewTable() const noexcept { return views_; }
@@ -191,7 +195,7 @@ class Workstation {
   virtual void transformationReplaced(StructureId id) { structureChanged(id); }
   /// The posted list changed.
   virtual void postingsChanged() {}
-  /// A colour/view table entry, window, viewport or filter changed.
+  /// A colour/view/bundle table entry, window, viewport or filter changed.
   virtual void representationChanged() {}
   /// UPDATE WORKSTATION: bring the display up to date.
   virtual void update(const Phigs&) {}
@@ -239,6 +243,7 @@ class Workstation {
   std::map<int, Colour> colours_;
   std::map<int, ViewRepresentation3> views_;
   std::map<int, PatternRepresentation> patterns_;
+  BundleTables bundles_ = predefinedBundles();
   Limit3 window_{};
   Limit3 viewport_{};
   Filter invisibility_, highlighting_, pick_;

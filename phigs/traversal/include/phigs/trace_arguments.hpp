@@ -20,6 +20,7 @@ std::string traceCoordinates(const glm::vec<N, double>& v) {
 inline std::string traceText(Integer, int v) { return std::to_string(v); }
 inline std::string traceText(ColourIndex, int v) { return std::to_string(v); }
 inline std::string traceText(ViewIndex, int v) { return std::to_string(v); }
+inline std::string traceText(BundleIndex, int v) { return std::to_string(v); }
 inline std::string traceText(Number, double v) { return traceNumber(v); }
 template <int N>
 std::string traceText(Coordinates, const glm::vec<N, double>& v) { return traceCoordinates(v); }

@@ -1,8 +1,11 @@
 #pragma once
 /// \file The traversal state list (ISO 9592 §4): what a primitive binds when it is traversed.
+#include <phigs/bundles.hpp>
 #include <phigs/element.hpp>
 #include <phigs/matrix.hpp>
 #include <phigs/traversal_attributes.hpp>
+
+#include <optional>
 
 namespace phigs {
 
@@ -63,5 +66,16 @@ class TraversalState : public TraversalAttributes {
   const Matrix4* composite_;
   Matrix4 own_[3] = {Matrix4(1.0), Matrix4(1.0), Matrix4(1.0)};
 };
+
+/// The state a primitive is drawn with: `s` itself when every aspect is INDIVIDUAL (no copy),
+/// otherwise a copy in `storage` with the BUNDLED aspects taken from `tables`
+/// (effectiveAttributes). How every drawing resolves bundles.
+inline const TraversalState& drawnState(const TraversalState& s, const BundleTables& tables,
+                                        std::optional<TraversalState>& storage) {
+  if (!anyBundled(s)) return s;
+  storage.emplace(s);
+  static_cast<TraversalAttributes&>(*storage) = effectiveAttributes(s, tables);
+  return *storage;
+}
 
 } // namespace phigs

@@ -17,6 +17,7 @@ namespace argument {
 using phigs::argument::Integer;
 using phigs::argument::ColourIndex;
 using phigs::argument::ViewIndex;
+using phigs::argument::BundleIndex;
 using phigs::argument::Number;
 using phigs::argument::Coordinates;
 using phigs::argument::VectorPair;
@@ -35,6 +36,7 @@ using Args = std::span<const Expr>;
 inline void read(Integer, const Interpreter& in, Args a, int& out) { out = in.integer(a[0]); }
 inline void read(ColourIndex, const Interpreter& in, Args a, int& out) { out = in.integer(a[0]); }
 inline void read(ViewIndex, const Interpreter& in, Args a, int& out) { out = in.integer(a[0]); }
+inline void read(BundleIndex, const Interpreter& in, Args a, int& out) { out = in.integer(a[0]); }
 inline void read(Number, const Interpreter& in, Args a, double& out) { out = in.number(a[0]); }
 inline void read(Coordinates, const Interpreter& in, Args a, Point3& out) { out = in.point3(a[0]); }
 inline void read(Coordinates, const Interpreter& in, Args a, Point2& out) { out = in.point2(a[0]); }
@@ -118,6 +120,7 @@ using Context = ArchiveContext;
 inline std::string archiveText(Integer, int v, const Context&) { return std::to_string(v); }
 inline std::string archiveText(ColourIndex, int v, const Context&) { return std::to_string(v); }
 inline std::string archiveText(ViewIndex, int v, const Context&) { return std::to_string(v); }
+inline std::string archiveText(BundleIndex, int v, const Context&) { return std::to_string(v); }
 inline std::string archiveText(Number, double v, const Context&) { return exactNumber(v); }
 template <int N>
 std::string archiveText(Coordinates, const glm::vec<N, double>& v, const Context&) { return archivePoint(v); }
