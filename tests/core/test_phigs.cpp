@@ -1502,6 +1502,7 @@ TEST(BundleTables, InvalidRepresentationsAreIgnoredWithTheirIsoNumbers) {
   s.expectIgnored([&] { return s.ph.setEdgeRepresentation(WS, 2, {EdgeFlag::On, 1, 1, -2}); }, ErrorCode::ColourIndexInvalid,
                   "SET EDGE REPRESENTATION");
   // The table holds maxBundleEntries: a new index is refused (103), an existing one may change.
+  EXPECT_EQ(maxBundleEntries, 20u);  // docs/script.md and docs/vtk.md say 20
   for (int i = 6; static_cast<std::size_t>(i) <= maxBundleEntries; ++i) ASSERT_EQ(s.ph.setPolylineRepresentation(WS, i, {}), ErrorCode::None);
   s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WS, 99, {}); }, ErrorCode::BundleTableFull,
                   "SET POLYLINE REPRESENTATION");
