@@ -37,6 +37,8 @@ enum class ErrorCode : int {
   TableFull = 103,  ///< a bundle, pattern or colour table
   LinetypeNotAvailable = 104,
   MarkerTypeNotAvailable = 105,
+  FontNotAvailable = 106,
+  EdgetypeNotAvailable = 107,
   PatternIndexInvalid = 112,
   ColourIndexInvalid = 113,
   ViewIndexInvalid = 114,

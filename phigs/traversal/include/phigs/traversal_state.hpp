@@ -1,5 +1,6 @@
 #pragma once
 /// \file The traversal state list (ISO 9592 §4): what a primitive binds when it is traversed.
+#include <phigs/bundles.hpp>
 #include <phigs/element.hpp>
 #include <phigs/matrix.hpp>
 #include <phigs/traversal_attributes.hpp>
@@ -8,6 +9,7 @@
 #include <cstdint>
 #include <span>
 #include <vector>
+#include <optional>
 
 namespace phigs {
 
@@ -91,5 +93,16 @@ class TraversalState : public TraversalAttributes {
   VolumeRange volume_;
   std::vector<HalfSpace3> ownVolume_;
 };
+
+/// The state a primitive is drawn with: `s` itself when every aspect is INDIVIDUAL (no copy),
+/// otherwise a copy in `storage` with the BUNDLED aspects taken from `tables`
+/// (effectiveAttributes). How every drawing resolves bundles.
+inline const TraversalState& drawnState(const TraversalState& s, const BundleTables& tables,
+                                        std::optional<TraversalState>& storage) {
+  if (!anyBundled(s)) return s;
+  storage.emplace(s);
+  static_cast<TraversalAttributes&>(*storage) = effectiveAttributes(s, tables);
+  return *storage;
+}
 
 } // namespace phigs
