@@ -12,6 +12,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include <cmath>
 #include <cstddef>
 #include <iterator>
@@ -1608,6 +1610,11 @@ TEST_F(CBinding, TheDescriptionTableInquiriesAnswerForTheBindingsTypes) {
   EXPECT_EQ(lengths.colr_reps, cxx.colours);
   EXPECT_EQ(lengths.view_reps, cxx.views);
   EXPECT_EQ(lengths.pat_reps, cxx.patterns);
+  EXPECT_EQ(lengths.line_bundles, 20);  // what SET POLYLINE REPRESENTATION takes before 103
+  EXPECT_EQ(lengths.mark_bundles, cxx.polymarkerBundles);
+  EXPECT_EQ(lengths.text_bundles, cxx.textBundles);
+  EXPECT_EQ(lengths.int_bundles, cxx.interiorBundles);
+  EXPECT_EQ(lengths.edge_bundles, cxx.edgeBundles);
   Pcolr_facs facs{};
   pinq_colr_facs(PHIGS_WS_TYPE_TRACE, &error, &facs);
   EXPECT_EQ(facs.num_pred_inds, 256);
@@ -1676,8 +1683,8 @@ TEST_F(CBinding, PhigsFacilitiesAreTheLimitsTheFunctionsKeep) {
   ASSERT_EQ(error, 0);
   EXPECT_EQ(total, 1);
   EXPECT_EQ(sets[0], PCS_ASCII);
-  EXPECT_EQ(norm, 0);
-  EXPECT_EQ(inv, 0);
+  EXPECT_EQ(norm, std::numeric_limits<Pint>::max());  // INCREMENTAL SPATIAL SEARCH takes lists of any length
+  EXPECT_EQ(inv, std::numeric_limits<Pint>::max());
   EXPECT_EQ(names, phigs::NameSet::capacity);
   // ar archive files open; one more is error 401.
   std::vector<std::string> paths;
@@ -1927,6 +1934,8 @@ TEST_F(CBinding, IncrementalSpatialSearchReturnsTheFoundPathInTheApplicationsLis
   pincr_spa_search3(&ref, 1, &startPath, PIND_NO_CLIP, 1, nullptr, nullptr, 4, 5, &error, &found, &total);
   EXPECT_EQ(error, 2201);
   EXPECT_TRUE(reported.empty());
+}
+
 TEST_F(CBinding, BundleRepresentationsAreSetListedAndInquiredSetOrRealized) {
   popen_ws(1, nullptr, PHIGS_WS_TYPE_TRACE);
   const Pline_bundle line{PLINE_DOT, 2.5f, 6};

@@ -1553,6 +1553,8 @@ TEST(Inquiry, ModellingClippingFacilitiesAre64PlanesAndBothOperators) {
   EXPECT_EQ(f.distinctPlanes, 64);
   EXPECT_EQ(f.operators, (std::vector<ModellingClippingOperator>{ModellingClippingOperator::Replace,
                                                                    ModellingClippingOperator::Intersect}));
+}
+
 // ---------------------------------------------------------------- bundle tables
 
 TEST(BundleTables, AWorkstationOpensWithThePredefinedBundles) {

@@ -206,8 +206,16 @@ TEST(WorkstationDescription, TheDefaultTableLengthsAreReachedExactly) {
   for (int i = 1; i < l.views; ++i) ASSERT_EQ(s.ph.setViewRepresentation3(WS, i, ViewRepresentation3{}), ErrorCode::None);
   EXPECT_EQ(s.ph.setViewRepresentation3(WS, l.views, ViewRepresentation3{}), ErrorCode::ViewTableFull);
   EXPECT_EQ(static_cast<int>(s.ws().viewTable().size()), l.views);
-  // No bundle tables in the state list yet.
-  EXPECT_EQ(l.polylineBundles + l.polymarkerBundles + l.textBundles + l.interiorBundles + l.edgeBundles, 0);
+  // Bundle tables: filled to their lengths, one more new index is 103.
+  EXPECT_EQ(l.polylineBundles, 20);
+  for (int i = 1; i <= l.polylineBundles; ++i)
+    ASSERT_EQ(s.ph.setPolylineRepresentation(WS, i, PolylineBundle{}), ErrorCode::None) << i;
+  EXPECT_EQ(s.ph.setPolylineRepresentation(WS, l.polylineBundles + 1, PolylineBundle{}), ErrorCode::TableFull);
+  for (int i = 1; i <= l.edgeBundles; ++i) ASSERT_EQ(s.ph.setEdgeRepresentation(WS, i, EdgeBundle{}), ErrorCode::None);
+  EXPECT_EQ(s.ph.setEdgeRepresentation(WS, 100, EdgeBundle{}), ErrorCode::TableFull);
+  EXPECT_EQ(l.polymarkerBundles, 20);
+  EXPECT_EQ(l.textBundles, 20);
+  EXPECT_EQ(l.interiorBundles, 20);
 }
 
 TEST(WorkstationDescription, DisplayPrioritiesAreAContinuousRange) {

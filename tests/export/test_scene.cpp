@@ -421,6 +421,8 @@ TEST(ExportScene, PrimitivesUnderModellingClippingAreExportedWholeAndCounted) {
                                "render draws it)");
   const auto t = Session::ofFile("structures/robot_arm.phs");  // no clipping: nothing counted
   EXPECT_EQ(unfoldPostedNetworks(t->phigs, t->ws()).unclippedPrimitives, 0u);
+}
+
 TEST(ExportScene, BundledColoursComeFromTheWorkstationOrWithoutOneFromThePredefinedBundles) {
   const Session s("OPEN WORKSTATION (1)\nSET POLYLINE REPRESENTATION (1, 2, 1, 1, 4)\n"
                   "OPEN STRUCTURE (1)\nSET POLYLINE INDEX (2)\nSET INDIVIDUAL ASF (POLYLINE_COLOUR, BUNDLED)\n"

@@ -92,6 +92,28 @@ TEST(SpatialSearch, NormalAndInvertedFiltersSelectByTheNameSet) {
   EXPECT_EQ(n.search({11, 1, 3}, 3, {{S(1), 0}}, 1, {}, {one}).value, (Path{{S(1), 4}, {S(2), 3}}));
 }
 
+TEST(SpatialSearch, ACellArrayIsFoundByTheParallelogramItsCellsCover) {
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setLocalTransformation3(translate3({0, 0, 10}), ComposeType::Replace);
+  // P (0,0,0), Q (4,0,0), R (0,2,0): the cells cover [0,4]×[0,2] at z 10 in WC.
+  ph.cellArray3({0, 0, 0}, {4, 0, 0}, {0, 2, 0}, {2, 1, {1, 2}});
+  ph.cellArray({0, 0}, {1, 1}, {0, 0, {}});  // empty: covers nothing
+  ph.closeStructure();
+  SpatialSearch s;
+  s.startPath = {{S(1), 0}};
+  s.reference = {3, 1, 11};  // 1 above the interior
+  s.distance = 1;
+  EXPECT_EQ(incrementalSpatialSearch3(ph.store(), s).value, (Path{{S(1), 2}}));
+  s.reference = {6, 1, 10};  // 2 beside its edge x = 4
+  EXPECT_EQ(incrementalSpatialSearch3(ph.store(), s).value, nothing);
+  s.distance = 2;
+  EXPECT_EQ(incrementalSpatialSearch3(ph.store(), s).value, (Path{{S(1), 2}}));
+  s.reference = {0.5, 0.5, 10};  // on the empty one's square, after the first
+  s.startPath = {{S(1), 2}};
+  EXPECT_EQ(incrementalSpatialSearch3(ph.store(), s).value, nothing);
+}
+
 TEST(SpatialSearch, FilterListsOfAnyLengthAreSearchedAsInquirePhigsFacilitiesSays) {
   const Network n;
   const PhigsFacilities f = n.ph.inquirePhigsFacilities();

@@ -674,6 +674,8 @@ TEST(ModellingClipping, ManyVolumesSetInOneStructureEachSeeTheirOwn) {
   ASSERT_EQ(last.size(), 2000u);
   EXPECT_EQ(last[1999].point.x, 1999.0);
   EXPECT_EQ(last[0].point.x, 0.0);
+}
+
 TEST(Traverser, BundleIndicesAndAspectSourceFlagsAreInheritedAndRestoredOnReturn) {
   Phigs ph;
   ph.openStructure(S(1));

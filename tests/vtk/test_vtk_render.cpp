@@ -1262,6 +1262,8 @@ TEST(VtkModellingClipping, IntersectedHalfSpacesCutTogetherAndNoclipOrRestoreDra
   EXPECT_EQ(at(image, 0.8, 0.8), blue);
   EXPECT_GT(count(image, yellow, 105, 575, 135, 590), 5);  // the marker above y = 0.95
   EXPECT_EQ(count(image, yellow, 220, 540, 260, 575), 0);  // the one below: dropped
+}
+
 TEST(VtkOffscreen, BundledAspectsComeFromTheWorkstationsBundlesAndARedefinitionRedraws) {
   Session s;
   s.open();

@@ -788,7 +788,14 @@ ErrorCode Phigs::setBundle(WorkstationId wsId, int index, const Bundle& bundle,
   if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, fn);
   if (index < 1) return report(ErrorCode::BundleIndexInvalid, fn);
   std::map<int, Bundle>& entries = ws->bundles_.*table;
-  if (!entries.contains(index) && entries.size() >= maxBundleEntries) return report(ErrorCode::TableFull, fn);
+  const StateTableLengths& lengths = ws->description().tableLengths;
+  int length = 0;
+  if constexpr (std::is_same_v<Bundle, PolylineBundle>) length = lengths.polylineBundles;
+  else if constexpr (std::is_same_v<Bundle, PolymarkerBundle>) length = lengths.polymarkerBundles;
+  else if constexpr (std::is_same_v<Bundle, TextBundle>) length = lengths.textBundles;
+  else if constexpr (std::is_same_v<Bundle, InteriorBundle>) length = lengths.interiorBundles;
+  else length = lengths.edgeBundles;
+  if (!entries.contains(index) && static_cast<int>(entries.size()) >= length) return report(ErrorCode::TableFull, fn);
   if (const ErrorCode e = valuesError(bundle); e != ErrorCode::None) return report(e, fn);
   entries[index] = bundle;
   ws->representationChanged();

@@ -164,6 +164,12 @@ class Searcher final : public TraversalObserver {
           if (!world(lifted(set), out)) return;
         }
         d = area(s_.reference, std::move(sets), volume);
+      } else if constexpr (std::is_same_v<T, CellArray3> || std::is_same_v<T, CellArray>) {
+        // The parallelogram P, Q, Q + R − P, R the cells cover, as an area; an empty array
+        // covers nothing.
+        if (p.colours.dx <= 0 || p.colours.dy <= 0) return;
+        const CellParallelogram g = cellParallelogram(p);
+        if (world({g.p, g.q, g.q + g.r - g.p, g.r}, w)) d = area(s_.reference, {w}, volume);
       } else if constexpr (std::is_same_v<T, Text3> || std::is_same_v<T, Text>) {
         if (world(lifted(std::vector{p.position}), w)) d = markers(s_.reference, w, volume);
       } else if constexpr (std::is_same_v<T, AnnotationText3> || std::is_same_v<T, AnnotationText>) {

@@ -694,6 +694,8 @@ struct RestoreModellingClippingVolume {
   static constexpr ElementKind kind = ElementKind::ModellingClipping;
   static constexpr auto arguments() { return std::tuple{}; }
   bool operator==(const RestoreModellingClippingVolume&) const = default;
+};
+
 // ---- Bundles: which workstation bundle each primitive class uses, and which aspects come from it
 /// SET POLYLINE INDEX: the polyline bundle the BUNDLED polyline aspects come from (≥ 1, else
 /// error 100; an index the workstation has not defined uses bundle 1).

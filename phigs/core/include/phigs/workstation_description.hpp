@@ -32,9 +32,11 @@ struct DisplaySpaceSize {
 };
 
 /// Pws_st_tables: the most entries each workstation table takes (SET ... REPRESENTATION of one
-/// more reports 103, views 150). Bundle tables have no entries until bundles exist.
+/// more reports 103, views 150).
 struct StateTableLengths {
-  int polylineBundles = 0, polymarkerBundles = 0, textBundles = 0, interiorBundles = 0, edgeBundles = 0;
+  static constexpr int bundles = static_cast<int>(maxBundleEntries);
+  int polylineBundles = bundles, polymarkerBundles = bundles, textBundles = bundles, interiorBundles = bundles,
+      edgeBundles = bundles;
   int patterns = 64;
   int colours = 1024;
   int views = 64;
