@@ -1187,6 +1187,8 @@ void pfill_area_set3(const Ppoint_list_list3* l) {
 void pfill_area_set(const Ppoint_list_list* l) {
   element(Pfn_fill_area_set, [&](Phigs& ph) { ph.fillAreaSet(toSets<Ppoint_list_list, Point2>(l)); });
 }
+}  // extern "C": the helper below returns a C++ type
+
 namespace {
 /// A Ppat_rep as a colour index array: a negative dimension passes through (the library
 /// reports 117), else dx · dy indices are read.
@@ -1201,6 +1203,9 @@ ColourIndexArray toColourArray(const Ppat_rep* rep) {
   return a;
 }
 } // namespace
+
+extern "C" {
+
 void pcell_array3(const Pparal* paral, const Ppat_rep* colr_array) {
   element(Pfn_cell_array3, [&](Phigs& ph) {
     if (!paral) throw BadList{};
