@@ -23,12 +23,12 @@ struct HandTracker : TraversalObserver {
   }
 };
 
-} // namespace
+}  // namespace
 
 int main() {
   Phigs ph;
   ph.openStructure(kArm);
-  ph.polyline3({{0, 0, 0}, {1, 0, 0}});                      // upper arm
+  ph.polyline3({{0, 0, 0}, {1, 0, 0}});  // upper arm
   ph.setLocalTransformation3(translate3({1, 0, 0}), ComposeType::Replace);
   ph.label(kElbowJoint);
   ph.setLocalTransformation3(rotateZ(0), ComposeType::Preconcatenate, "elbow");

@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
   // NPC (0.25, 0.25) is inside the first instance: 200 px × 0.25 = pixel (50, 50).
   const vtk::Image image = vtk::readPng(png);
   const auto rgb = image.at(50, 50);
-  std::cout << "wrote " << png << " (" << image.width << "x" << image.height << "), pixel (50,50) = "
-            << int(rgb[0]) << "," << int(rgb[1]) << "," << int(rgb[2]) << '\n';
+  std::cout << "wrote " << png << " (" << image.width << "x" << image.height << "), pixel (50,50) = " << int(rgb[0])
+            << "," << int(rgb[1]) << "," << int(rgb[2]) << '\n';
   return 0;
 }

@@ -34,7 +34,7 @@ void buildArm(Phigs& ph, StructureId arm) {
   ph.closeStructure();
 }
 
-} // namespace
+}  // namespace
 
 int main() {
   Phigs ph;

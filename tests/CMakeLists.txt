@@ -35,4 +35,15 @@ if(PHIGS_STYLE_CHECKS)
   add_test(NAME Style.ClangTidy
     COMMAND ${PHIGS_RUN_CLANG_TIDY} -quiet -j 2 -p ${PROJECT_BINARY_DIR} "^${PROJECT_SOURCE_DIR}/phigs/.*\\.cpp$")
   set_tests_properties(Style.ClangTidy PROPERTIES TIMEOUT 1200 RUN_SERIAL TRUE)
+  # The layout of every C++ source and header (.clang-format); the legacy C programs and the C
+  # binding's headers keep the layout of the binding's own documents and are left out.
+  find_program(PHIGS_CLANG_FORMAT NAMES clang-format clang-format-14 REQUIRED)
+  file(GLOB_RECURSE phigs_formatted_sources CONFIGURE_DEPENDS
+    ${PROJECT_SOURCE_DIR}/phigs/*.cpp ${PROJECT_SOURCE_DIR}/phigs/*.hpp
+    ${PROJECT_SOURCE_DIR}/tests/*.cpp ${PROJECT_SOURCE_DIR}/tests/*.hpp
+    ${PROJECT_SOURCE_DIR}/examples/*.cpp ${PROJECT_SOURCE_DIR}/examples/*.hpp)
+  list(FILTER phigs_formatted_sources EXCLUDE REGEX "/node_modules/")
+  add_test(NAME Style.ClangFormat
+    COMMAND ${PHIGS_CLANG_FORMAT} --dry-run -Werror --style=file ${phigs_formatted_sources}
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endif()

@@ -17,8 +17,8 @@ int main(int argc, char** argv) {
     const phigs::vtk::Image a = phigs::vtk::readPng(argv[1]), b = phigs::vtk::readPng(argv[2]);
     const int threshold = argc > 3 ? std::atoi(argv[3]) : 0;
     const phigs::vtk::ImageDifference d = phigs::vtk::compare(a, b, threshold);
-    std::printf("%dx%d and %dx%d: %zu pixels differ by more than %d (mean channel difference %g)\n", a.width,
-                a.height, b.width, b.height, d.differingPixels, threshold, d.meanAbsoluteDifference);
+    std::printf("%dx%d and %dx%d: %zu pixels differ by more than %d (mean channel difference %g)\n", a.width, a.height,
+                b.width, b.height, d.differingPixels, threshold, d.meanAbsoluteDifference);
     return d.sameSize && d.differingPixels == 0 ? 0 : 1;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "compare_png: %s\n", e.what());

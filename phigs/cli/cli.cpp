@@ -15,8 +15,7 @@ namespace phigs::cli {
 
 std::string version() { return PHIGS_VERSION; }
 
-CLI::App& CommandRegistry::add(const std::string& name, const std::string& description,
-                               std::function<int()> action) {
+CLI::App& CommandRegistry::add(const std::string& name, const std::string& description, std::function<int()> action) {
   CLI::App* sub = app_.add_subcommand(name, description);
   sub->callback([this, action = std::move(action)] { selected_ = action; });
   return *sub;
@@ -27,8 +26,9 @@ int runCommand(const std::vector<std::string>& args, Streams io) {
   CLI::App app("phigs — structure programs: run, trace, check and archive PHIGS structure networks", "phigs");
   app.set_version_flag("--version", "phigs " + version());
   app.require_subcommand(1);
-  app.footer("Exit codes: 0 success, 1 check mismatch, 2 usage, 3 program error, 4 PHIGS error "
-             "with --strict, 5 file error. See docs/script.md.");
+  app.footer(
+      "Exit codes: 0 success, 1 check mismatch, 2 usage, 3 program error, 4 PHIGS error "
+      "with --strict, 5 file error. See docs/script.md.");
   CommandRegistry registry(app, io);
   registerCommands(registry);
   if (!args.empty() && !args.front().empty() && args.front().front() != '-') {
@@ -81,4 +81,4 @@ int runCli(const std::vector<std::string>& args, Streams io) {
   return code;
 }
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

@@ -47,7 +47,7 @@ double threadMilliseconds() {
 /// with 4 (timings are not more precise than that).
 std::string number(double v, int digits = 17) { return significantText(v, digits); }
 
-} // namespace
+}  // namespace
 
 void registerBenchCommand(CommandRegistry& registry) {
   struct Options {
@@ -82,8 +82,8 @@ void registerBenchCommand(CommandRegistry& registry) {
     if (visits > o->maxElements)
       throw CommandError(exitScriptError, "a traversal of what is posted on workstation " +
                                               std::to_string(o->workstation) + " visits " + number(visits, 4) +
-                                              " elements, more than --max-elements " +
-                                              number(o->maxElements, 4) + ": nothing is timed");
+                                              " elements, more than --max-elements " + number(o->maxElements, 4) +
+                                              ": nothing is timed");
     std::vector<double> times;
     Checksums timed;
     for (int i = 0; i < o->repeat; ++i) {
@@ -100,15 +100,15 @@ void registerBenchCommand(CommandRegistry& registry) {
       nlohmann::ordered_json report;
       report["instances"] = sums.instances;
       report["median_ms"] = std::stod(number(median, 4));  // 4 digits, as the text says it
-      report["checksum_composite"] = sums.composite;        // exact: written to round-trip
+      report["checksum_composite"] = sums.composite;       // exact: written to round-trip
       report["checksum_points"] = sums.points;
       report["workload"] = o->points ? "T2" : "T1";
       report["repeat"] = o->repeat;
       io.out << report.dump() << '\n';
     } else {
       io.out << "instances           " << sums.instances << '\n'
-             << "median_ms           " << number(median, 4) << "  (" << (o->points ? "T2" : "T1") << ", "
-             << o->repeat << " runs)\n"
+             << "median_ms           " << number(median, 4) << "  (" << (o->points ? "T2" : "T1") << ", " << o->repeat
+             << " runs)\n"
              << "checksum_composite  " << number(sums.composite) << '\n'
              << "checksum_points     " << number(sums.points) << '\n';
     }
@@ -131,4 +131,4 @@ void registerBenchCommand(CommandRegistry& registry) {
   addNoFilesFlag(sub, o->noFiles);
 }
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

@@ -33,7 +33,7 @@ namespace {
 struct ExportContext {
   const exporting::Scene& scene;
   const Phigs& phigs;
-  const Workstation* workstation;  ///< --workstation, if it is open
+  const Workstation* workstation;        ///< --workstation, if it is open
   std::optional<StructureId> structure;  ///< --structure: its network instead of the posted ones
   std::string title;                     ///< the programs' file names
   bool numeric = false;                  ///< --numeric: the page shows numeric matrices first
@@ -50,16 +50,16 @@ std::string writePage(const ExportContext& c, const std::string& path, std::ostr
                            : traceWorkstation(c.phigs.store(), *c.workstation, maxPageRows);
   if (isTruncated(page.trace))
     err << "phigs: warning: the page's trace stops after " << maxPageRows << " rows (the network has more)\n";
-  page.mode = !c.numeric && exporting::namesMatrices(c.phigs.store(), page.trace) ? MatrixMode::Symbolic
-                                                                                  : MatrixMode::Numeric;
+  page.mode =
+      !c.numeric && exporting::namesMatrices(c.phigs.store(), page.trace) ? MatrixMode::Symbolic : MatrixMode::Numeric;
   return exporting::writeHtml(c.scene, page, path);
 }
 
 /// One output format of `phigs export`: chosen by the output's extension (any case). A new
 /// format is one more row.
 struct ExportFormat {
-  const char* extension;  ///< with the dot
-  bool animated;          ///< can hold the program's animation (the scene then has it)
+  const char* extension;   ///< with the dot
+  bool animated;           ///< can hold the program's animation (the scene then has it)
   exporting::Texts texts;  ///< whether it holds text (others count the texts they leave out)
   /// Writes to `path`; returns "" or the reason it could not (warnings to `err`).
   std::function<std::string(const ExportContext&, const std::string& path, std::ostream& err)> write;
@@ -67,10 +67,18 @@ struct ExportFormat {
 
 const std::vector<ExportFormat>& exportFormats() {
   static const std::vector<ExportFormat> formats = {
-      {".gltf", true, exporting::Texts::Counted, [](const ExportContext& c, const std::string& p, std::ostream&) { return exporting::writeGltf(c.scene, p, false); }},
-      {".glb", true, exporting::Texts::Counted, [](const ExportContext& c, const std::string& p, std::ostream&) { return exporting::writeGltf(c.scene, p, true); }},
-      {".x3d", true, exporting::Texts::Kept, [](const ExportContext& c, const std::string& p, std::ostream&) { return exporting::writeX3d(c.scene, p); }},
-      {".obj", false, exporting::Texts::Counted, [](const ExportContext& c, const std::string& p, std::ostream&) { return exporting::writeObj(c.scene, p); }},
+      {".gltf", true, exporting::Texts::Counted,
+       [](const ExportContext& c, const std::string& p, std::ostream&) {
+         return exporting::writeGltf(c.scene, p, false);
+       }},
+      {".glb", true, exporting::Texts::Counted,
+       [](const ExportContext& c, const std::string& p, std::ostream&) {
+         return exporting::writeGltf(c.scene, p, true);
+       }},
+      {".x3d", true, exporting::Texts::Kept,
+       [](const ExportContext& c, const std::string& p, std::ostream&) { return exporting::writeX3d(c.scene, p); }},
+      {".obj", false, exporting::Texts::Counted,
+       [](const ExportContext& c, const std::string& p, std::ostream&) { return exporting::writeObj(c.scene, p); }},
       {".html", false, exporting::Texts::Counted, writePage},
   };
   return formats;
@@ -91,7 +99,7 @@ std::string extensionList() {
   return list;
 }
 
-} // namespace
+}  // namespace
 
 void registerExportCommand(CommandRegistry& registry) {
   struct Options : ProgramOptions {
@@ -110,13 +118,14 @@ void registerExportCommand(CommandRegistry& registry) {
       "Run structure programs and write the posted networks as a scene: glTF 2.0 (.gltf, .glb: one node per "
       "structure execution, shared meshes, the animation as channels), X3D (.x3d: Transforms, shared structures "
       "DEF'd once and USE'd, texts as Text nodes, the animation as interpolators and ROUTEs), flattened OBJ + MTL "
-      "(.obj) or a self-contained web page (.html: the scene in three.js, the trace's rows stepped through, the current row's "
+      "(.obj) or a self-contained web page (.html: the scene in three.js, the trace's rows stepped through, the "
+      "current row's "
       "primitive highlighted)",
       [o, &io] {
         const ExportFormat* format = formatOf(o->output);
         if (!format)
-          throw CommandError(exitUsage, "-o must end in " + extensionList() + " (the scene's format), not '" +
-                                            o->output + "'");
+          throw CommandError(exitUsage,
+                             "-o must end in " + extensionList() + " (the scene's format), not '" + o->output + "'");
         ScriptSession session(io, scriptOptionsOf(*o));
         runPrograms(session, *o);
         if (o->time) session.applyAnimation(*o->time);
@@ -141,8 +150,9 @@ void registerExportCommand(CommandRegistry& registry) {
             if (duration > 0)
               exporting::addAnimation(scene, phigs, animation, {0.0, duration, o->fps}, unfold, o->time);
             else
-              scene.warnings.push_back("the animation is not exported: its time sensors loop (give --duration S to "
-                                       "export its first S seconds)");
+              scene.warnings.push_back(
+                  "the animation is not exported: its time sensors loop (give --duration S to "
+                  "export its first S seconds)");
           } else if (!animation.empty()) {
             scene.warnings.push_back(std::string("the animation is not exported: ") + format->extension +
                                      " files hold one moment (--time T chooses it)");
@@ -155,8 +165,11 @@ void registerExportCommand(CommandRegistry& registry) {
         std::string title;
         for (const std::string& file : o->files)
           title += (title.empty() ? "" : " ") + std::filesystem::path(file).filename().string();
-        const ExportContext context{scene, phigs, phigs.workstation(WorkstationId{o->workstation}),
-                                    o->structure ? std::optional(StructureId{*o->structure}) : std::nullopt, title,
+        const ExportContext context{scene,
+                                    phigs,
+                                    phigs.workstation(WorkstationId{o->workstation}),
+                                    o->structure ? std::optional(StructureId{*o->structure}) : std::nullopt,
+                                    title,
                                     o->numeric};
         std::string error;
         try {
@@ -172,15 +185,18 @@ void registerExportCommand(CommandRegistry& registry) {
                  "The scene: .gltf (glTF JSON, buffer embedded), .glb (binary glTF), .x3d (X3D, XML encoding) or .obj "
                  "(with NAME.mtl beside it) or .html (one page, everything inline: opens from file://)")
       ->required();
-  sub.add_option("--time", o->time, "The network at this animation time in seconds (the program's TIME SENSORs, "
-                                    "INTERPOLATORs and ROUTEs applied)")
+  sub.add_option("--time", o->time,
+                 "The network at this animation time in seconds (the program's TIME SENSORs, "
+                 "INTERPOLATORs and ROUTEs applied)")
       ->check(numberIn(-1e9, 1e9, false));
   sub.add_option("--duration", o->duration,
-                 "Seconds of the program's animation exported as glTF animation channels or X3D interpolators (default: until its "
+                 "Seconds of the program's animation exported as glTF animation channels or X3D interpolators "
+                 "(default: until its "
                  "sensors stop; looping sensors need it)")
       ->check(numberIn(1e-6, 1e6, false));
-  sub.add_option("--fps", o->fps, "Animation samples per second (default 30): keys exact at these times, "
-                                  "interpolated linearly between them")
+  sub.add_option("--fps", o->fps,
+                 "Animation samples per second (default 30): keys exact at these times, "
+                 "interpolated linearly between them")
       ->check(numberIn(0.01, 1000, false));
   sub.add_option("--workstation", o->workstation,
                  "The workstation whose posted structures (and colour table) are exported (default 1)")
@@ -194,4 +210,4 @@ void registerExportCommand(CommandRegistry& registry) {
                "matrices; the page's button switches)");
 }
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

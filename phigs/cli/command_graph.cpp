@@ -18,15 +18,19 @@ void registerGraphCommand(CommandRegistry& registry) {
   auto o = std::make_shared<Options>();
   Streams& io = registry.io();
   CLI::App& sub = registry.add(
-      "graph", "Run structure programs and draw the structure network (structures, EXECUTE references, postings) "
-               "as a Graphviz diagram: .dot, .svg or .png",
+      "graph",
+      "Run structure programs and draw the structure network (structures, EXECUTE references, postings) "
+      "as a Graphviz diagram: .dot, .svg or .png",
       [o, &io] {
         const std::string format = exporting::graphFormatOf(o->output);
         if (format.empty())
-          throw CommandError(exitUsage, "-o must end in .dot, .svg or .png (the diagram's format), not '" + o->output + "'");
+          throw CommandError(exitUsage,
+                             "-o must end in .dot, .svg or .png (the diagram's format), not '" + o->output + "'");
         if (format != "dot" && !exporting::canDrawGraphs())
-          throw CommandError(exitUsage, "this phigs was built without Graphviz (libgraphviz-dev): write .dot and draw it "
-                                        "with `dot -T" + format + "`");
+          throw CommandError(exitUsage,
+                             "this phigs was built without Graphviz (libgraphviz-dev): write .dot and draw it "
+                             "with `dot -T" +
+                                 format + "`");
         ScriptSession session(io, scriptOptionsOf(*o));
         runPrograms(session, *o);
         if (const std::string error = exporting::writeGraph(exporting::networkDot(session.phigs()), format, o->output);
@@ -35,7 +39,8 @@ void registerGraphCommand(CommandRegistry& registry) {
         return static_cast<int>(exitSuccess);
       });
   addProgramOptions(sub, *o);
-  sub.add_option("-o,--output", o->output, "The diagram: .dot (Graphviz text), .svg or .png (laid out by Graphviz)")->required();
+  sub.add_option("-o,--output", o->output, "The diagram: .dot (Graphviz text), .svg or .png (laid out by Graphviz)")
+      ->required();
 }
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

@@ -13,10 +13,11 @@ namespace {
 
 std::string shortest(double v) { return significantText(v, 15); }
 
-} // namespace
+}  // namespace
 
 CLI::Validator numberIn(double min, double max, bool whole) {
-  const std::string range = (whole ? "a whole number from " : "a number from ") + shortest(min) + " to " + shortest(max);
+  const std::string range =
+      (whole ? "a whole number from " : "a number from ") + shortest(min) + " to " + shortest(max);
   return CLI::Validator(
       [=](std::string& text) -> std::string {
         std::string refusal = "must be " + range + ", not '" + text + "'";
@@ -26,7 +27,8 @@ CLI::Validator numberIn(double min, double max, bool whole) {
         errno = 0;
         const double v = std::strtod(text.c_str(), &end);
         // strtod reads "nan", "inf" and "1e999" (ERANGE) too: all refused here.
-        if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v) || v < min || v > max) return refusal;
+        if (end != text.c_str() + text.size() || errno == ERANGE || !std::isfinite(v) || v < min || v > max)
+          return refusal;
         return {};
       },
       range);
@@ -56,4 +58,4 @@ void addNoFilesFlag(CLI::App& sub, bool& noFiles) {
                "Refuse OPEN ARCHIVE FILE (error 400): the programs read and write no files (for untrusted programs)");
 }
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

@@ -38,4 +38,4 @@ void runPrograms(ScriptSession& session, const ProgramOptions& o);
 /// The script options the flags ask for.
 script::ScriptOptions scriptOptionsOf(const ProgramOptions& o);
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

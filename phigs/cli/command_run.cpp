@@ -12,12 +12,13 @@ namespace phigs::cli {
 void registerRunCommand(CommandRegistry& registry) {
   auto o = std::make_shared<ProgramOptions>();
   Streams& io = registry.io();
-  CLI::App& sub = registry.add("run", "Execute structure programs in one PHIGS session ('-' reads standard input)", [o, &io] {
-    ScriptSession session(io, scriptOptionsOf(*o));
-    runPrograms(session, *o);
-    return static_cast<int>(exitSuccess);
-  });
+  CLI::App& sub =
+      registry.add("run", "Execute structure programs in one PHIGS session ('-' reads standard input)", [o, &io] {
+        ScriptSession session(io, scriptOptionsOf(*o));
+        runPrograms(session, *o);
+        return static_cast<int>(exitSuccess);
+      });
   addProgramOptions(sub, *o, "Allow undefined matrix names (symbols, identity value)");
 }
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

@@ -165,14 +165,15 @@ struct Viewer {
   }
 };
 
-} // namespace
+}  // namespace
 
 void registerViewCommand(CommandRegistry& registry) {
   auto o = std::make_shared<DrawOptions>();
   Streams& io = registry.io();
   CLI::App& sub = registry.add(
-      "view", "Run structure programs in an interactive window (a: fit all, h: home, p: pick, space: pause, "
-              "r: restart, s: screenshot, q: quit)",
+      "view",
+      "Run structure programs in an interactive window (a: fit all, h: home, p: pick, space: pause, "
+      "r: restart, s: screenshot, q: quit)",
       [o, &io] {
         const vtk::Options device = o->deviceOptions();
         // A write to an X connection the server dropped would kill the viewer silently with
@@ -222,4 +223,4 @@ void registerViewCommand(CommandRegistry& registry) {
   sub.footer(viewKeys);
 }
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

@@ -29,8 +29,8 @@ struct DrawOptions {
 
 /// Adds files, --size, --background, --workstation, --strict, --symbolic, --no-files and --time; `surface` names what is sized
 /// ("Picture", "Window") and `workstationUse` what the workstation is for ("draw", "show").
-void addDrawOptions(CLI::App& sub, DrawOptions& options, const std::string& surface,
-                    const std::string& workstationUse, bool withTime = true);
+void addDrawOptions(CLI::App& sub, DrawOptions& options, const std::string& surface, const std::string& workstationUse,
+                    bool withTime = true);
 
 /// Parses "WxH" (1..8192 each); throws CommandError(exitUsage) otherwise.
 vtk::Options parseSize(const std::string& text);
@@ -42,4 +42,4 @@ Colour parseBackground(const std::string& text);
 /// The VTK workstation `id` of the session, or a CommandError saying why there is none.
 vtk::VtkWorkstation& vtkWorkstation(Phigs& phigs, int id);
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

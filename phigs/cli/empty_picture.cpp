@@ -37,21 +37,29 @@ class NpcBounds : public TraversalObserver {
         [&](const auto& el) {
           if constexpr (requires { el.points; }) {
             for (const auto& p : el.points) {
-              if constexpr (requires { p.z; }) add(p.x, p.y, p.z);
-              else add(p.x, p.y, 0.0);
+              if constexpr (requires { p.z; })
+                add(p.x, p.y, p.z);
+              else
+                add(p.x, p.y, 0.0);
             }
           } else if constexpr (requires { el.sets; }) {
             for (const auto& set : el.sets)
               for (const auto& p : set) {
-                if constexpr (requires { p.z; }) add(p.x, p.y, p.z);
-                else add(p.x, p.y, 0.0);
+                if constexpr (requires { p.z; })
+                  add(p.x, p.y, p.z);
+                else
+                  add(p.x, p.y, 0.0);
               }
           } else if constexpr (requires { el.referencePoint; }) {
-            if constexpr (requires { el.referencePoint.z; }) add(el.referencePoint.x, el.referencePoint.y, el.referencePoint.z);
-            else add(el.referencePoint.x, el.referencePoint.y, 0.0);
+            if constexpr (requires { el.referencePoint.z; })
+              add(el.referencePoint.x, el.referencePoint.y, el.referencePoint.z);
+            else
+              add(el.referencePoint.x, el.referencePoint.y, 0.0);
           } else if constexpr (requires { el.position; }) {
-            if constexpr (requires { el.position.z; }) add(el.position.x, el.position.y, el.position.z);
-            else add(el.position.x, el.position.y, 0.0);
+            if constexpr (requires { el.position.z; })
+              add(el.position.x, el.position.y, el.position.z);
+            else
+              add(el.position.x, el.position.y, 0.0);
           }
         },
         e);
@@ -88,10 +96,11 @@ class NpcBounds : public TraversalObserver {
 
 std::string limits(const Limit3& l) {
   const auto n = [](double v) { return significantText(v); };
-  return "x " + n(l.xmin) + ".." + n(l.xmax) + ", y " + n(l.ymin) + ".." + n(l.ymax) + ", z " + n(l.zmin) + ".." + n(l.zmax);
+  return "x " + n(l.xmin) + ".." + n(l.xmax) + ", y " + n(l.ymin) + ".." + n(l.ymax) + ", z " + n(l.zmin) + ".." +
+         n(l.zmax);
 }
 
-} // namespace
+}  // namespace
 
 std::string emptyPictureReason(const Phigs& phigs, const Workstation& ws, const vtk::Image& picture) {
   const Colour bg = ws.realizedColour(0);
@@ -106,7 +115,8 @@ std::string emptyPictureReason(const Phigs& phigs, const Workstation& ws, const 
            ", id, priority) draws a structure there)";
   // Only networks small enough to be drawn were drawn (the VTK builder sizes them the same way).
   double visits = 0;
-  for (const PostedStructure& p : ws.postedStructures()) visits += traversalSize(phigs.store(), p.structure).elementVisits;
+  for (const PostedStructure& p : ws.postedStructures())
+    visits += traversalSize(phigs.store(), p.structure).elementVisits;
   if (visits > static_cast<double>(vtk::maxDrawnElementVisits))
     return "what is posted is too large to be drawn (see the warnings above)";
   NpcBounds bounds(ws);
@@ -116,9 +126,9 @@ std::string emptyPictureReason(const Phigs& phigs, const Workstation& ws, const 
     return "everything lies outside the view volumes (clip limits) of its views: the geometry spans NPC " +
            bounds.all.text();
   if (!bounds.clipped.meets(ws.window()))
-    return "everything lies outside the workstation window (NPC " + limits(ws.window()) +
-           "): the geometry spans NPC " + bounds.clipped.text();
+    return "everything lies outside the workstation window (NPC " + limits(ws.window()) + "): the geometry spans NPC " +
+           bounds.clipped.text();
   return "what is drawn has the background colour, is invisible, or is refused (see the warnings above)";
 }
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

@@ -14,4 +14,4 @@ namespace phigs::cli {
 /// the geometry), or else drawn in the background colour.
 std::string emptyPictureReason(const Phigs& phigs, const Workstation& ws, const vtk::Image& picture);
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

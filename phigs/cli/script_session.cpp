@@ -38,13 +38,12 @@ ScriptSession::ScriptSession(Streams& io, script::ScriptOptions options, script:
 namespace {
 
 [[noreturn]] void tooLarge(const std::string& name) {
-  const std::string message = "program is larger than the limit of " +
-                              std::to_string(script::maxSourceBytes >> 20) + " MiB";
-  throw script::ScriptError(script::ErrorKind::Syntax, name, 1, 1, message,
-                            name + ":1:1: error: " + message + "\n");
+  const std::string message =
+      "program is larger than the limit of " + std::to_string(script::maxSourceBytes >> 20) + " MiB";
+  throw script::ScriptError(script::ErrorKind::Syntax, name, 1, 1, message, name + ":1:1: error: " + message + "\n");
 }
 
-} // namespace
+}  // namespace
 
 std::string readSource(const std::string& path, std::istream& standardInput) {
   const bool stdinput = path == "-";
@@ -89,10 +88,16 @@ std::vector<TraceRow> ScriptSession::trace(WorkstationId ws, std::size_t rowLimi
 void writeTrace(std::ostream& out, const std::vector<TraceRow>& rows, MatrixMode mode, TraceFormat format,
                 std::optional<double> time) {
   switch (format) {
-    case TraceFormat::Table: writeTable(out, rows, mode); break;
-    case TraceFormat::Json: writeJson(out, rows, mode, time); break;
-    case TraceFormat::Csv: writeCsv(out, rows, mode); break;
+    case TraceFormat::Table:
+      writeTable(out, rows, mode);
+      break;
+    case TraceFormat::Json:
+      writeJson(out, rows, mode, time);
+      break;
+    case TraceFormat::Csv:
+      writeCsv(out, rows, mode);
+      break;
   }
 }
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

@@ -23,7 +23,7 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
-} // namespace
+}  // namespace
 
 std::string unifiedDiff(const std::string& expected, const std::string& actual) {
   if (expected == actual) return {};
@@ -88,4 +88,4 @@ std::string unifiedDiff(const std::string& expected, const std::string& actual) 
   return out;
 }
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

@@ -34,8 +34,9 @@ struct TraceOptions {
     sub.add_option("--max-rows", maxRows, "Stop the trace after this many rows (the last row then says 'truncated')")
         ->capture_default_str()
         ->check(numberIn(1, 1e7));
-    sub.add_option("--time", time, "Show the network at this animation time in seconds (the program's TIME SENSORs, "
-                                   "INTERPOLATORs and ROUTEs applied)")
+    sub.add_option("--time", time,
+                   "Show the network at this animation time in seconds (the program's TIME SENSORs, "
+                   "INTERPOLATORs and ROUTEs applied)")
         ->check(numberIn(-1e9, 1e9, false));
     addNoFilesFlag(sub, noFiles);
   }
@@ -61,4 +62,4 @@ struct TraceOptions {
   }
 };
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

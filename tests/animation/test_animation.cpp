@@ -24,9 +24,8 @@ struct Fixture {
   std::vector<ErrorCode> errors;
   Fixture() {
     phigs.setErrorHandler([this](ErrorCode code, std::string_view) { errors.push_back(code); });
-    phigs.registerWorkstationType("null", [](WorkstationId id, const std::string&) {
-      return std::make_unique<NullWorkstation>(id, "null");
-    });
+    phigs.registerWorkstationType(
+        "null", [](WorkstationId id, const std::string&) { return std::make_unique<NullWorkstation>(id, "null"); });
     phigs.openStructure(Hand);
     phigs.polyline3({Point3(0, 0, 0), Point3(1, 0, 0)});
     phigs.closeStructure();
@@ -66,7 +65,7 @@ std::string messageOf(const std::function<void()>& f) {
   }
   return "";
 }
-} // namespace
+}  // namespace
 
 TEST(Animation, ARouteChainReplacesTheElementAfterTheLabelKeepingItsComposeType) {
   Fixture f;
@@ -122,9 +121,8 @@ TEST(Animation, AnElementAlreadyHoldingItsValueIsNotEdited) {
     Counting(WorkstationId id, int* e) : Workstation(id, "counting"), edits(e) {}
     void structureChanged(StructureId) override { ++*edits; }
   };
-  f.phigs.registerWorkstationType("counting", [&edits](WorkstationId id, const std::string&) {
-    return std::make_unique<Counting>(id, &edits);
-  });
+  f.phigs.registerWorkstationType(
+      "counting", [&edits](WorkstationId id, const std::string&) { return std::make_unique<Counting>(id, &edits); });
   f.phigs.openWorkstation(W, "counting");
   f.phigs.postStructure(W, Arm, 0.5);
   const Animation a = swing(f.phigs);
@@ -192,7 +190,9 @@ TEST(Animation, RoutesBetweenTheWrongTypesOrClosingACycleAreRefused) {
   EXPECT_EQ(messageOf([&] { a.route("s2", "s1"); }), "route s2 -> s1: it would close a cycle of routes");
   EXPECT_EQ(messageOf([&] { a.route("s1", "s1"); }), "route s1 -> s1: it would close a cycle of routes");
   EXPECT_EQ(messageOf([&] { a.addTimeSensor("s1", TimeSensor{}); }), "'s1' is already the name of an animation node");
-  EXPECT_EQ(messageOf([&] { a.addTimeSensor("t", TimeSensor{0.0, 0, 0, false, true}); }),
+  EXPECT_EQ(messageOf([&] {
+              a.addTimeSensor("t", TimeSensor{0.0, 0, 0, false, true});
+            }),
             "t: the cycle interval must be a positive number of seconds");
   EXPECT_EQ(a.routes().size(), 3u);  // the refused ones were not added
 }
@@ -200,15 +200,21 @@ TEST(Animation, RoutesBetweenTheWrongTypesOrClosingACycleAreRefused) {
 TEST(Animation, ATargetMustExistWhenMadeAndAGoneTargetChangesNothing) {
   Fixture f;
   Animation a;
-  EXPECT_EQ(messageOf([&] { a.addTransformationTarget(f.phigs, "x", TransformationTarget{StructureId{9}, 10, {}, {0, 0, 1}}); }),
+  EXPECT_EQ(messageOf([&] {
+              a.addTransformationTarget(f.phigs, "x", TransformationTarget{StructureId{9}, 10, {}, {0, 0, 1}});
+            }),
             "x: structure 9 does not exist");
-  EXPECT_EQ(messageOf([&] { a.addTransformationTarget(f.phigs, "x", TransformationTarget{Arm, 11, {}, {0, 0, 1}}); }),
+  EXPECT_EQ(messageOf([&] {
+              a.addTransformationTarget(f.phigs, "x", TransformationTarget{Arm, 11, {}, {0, 0, 1}});
+            }),
             "x: structure 1 has no LABEL 11 followed by an element");
   f.phigs.openStructure(Hand);
   f.phigs.label(5);
   f.phigs.polyline3({Point3(0, 0, 0), Point3(0, 1, 0)});
   f.phigs.closeStructure();
-  EXPECT_EQ(messageOf([&] { a.addTransformationTarget(f.phigs, "x", TransformationTarget{Hand, 5, {}, {0, 0, 1}}); }),
+  EXPECT_EQ(messageOf([&] {
+              a.addTransformationTarget(f.phigs, "x", TransformationTarget{Hand, 5, {}, {0, 0, 1}});
+            }),
             "x: element 3 of structure 2, after LABEL 5, is not a SET LOCAL or GLOBAL TRANSFORMATION");
   EXPECT_EQ(messageOf([&] { a.addColourTarget(f.phigs, "c", ColourTarget{W, 2}); }), "c: workstation 1 is not open");
 

@@ -36,7 +36,7 @@ std::string messageOf(const Interpolator& p) {
   }
   return "";
 }
-} // namespace
+}  // namespace
 
 TEST(Interpolators, ValuesAreClampedOutsideTheKeysAndLinearBetween) {
   const Interpolator p = makeInterpolator(ScalarInterpolator{{0.2, 0.6}, {10, 20}});
@@ -49,7 +49,8 @@ TEST(Interpolators, ValuesAreClampedOutsideTheKeysAndLinearBetween) {
 }
 
 TEST(Interpolators, ARepeatedKeyIsAStepWhoseValueAtTheKeyIsTheRightHandOne) {
-  const Interpolator p = makeInterpolator(PositionInterpolator{{0, 0.5, 0.5, 1}, {{0, 0, 0}, {1, 0, 0}, {5, 0, 0}, {6, 0, 0}}});
+  const Interpolator p =
+      makeInterpolator(PositionInterpolator{{0, 0.5, 0.5, 1}, {{0, 0, 0}, {1, 0, 0}, {5, 0, 0}, {6, 0, 0}}});
   EXPECT_DOUBLE_EQ(vectorAt(p, 0.25).x, 0.5);
   EXPECT_DOUBLE_EQ(vectorAt(p, 0.5).x, 5);
   EXPECT_DOUBLE_EQ(vectorAt(p, 0.75).x, 5.5);
@@ -63,7 +64,7 @@ TEST(Interpolators, KochanekBartelsAdjustsTangentsForNonUniformKeySpacing) {
   EXPECT_NEAR(vectorAt(kb({0.5, 0, 0}, {0.5, 0, 0}), 2.0).x, 2.083333, 1e-6);  // tension
   EXPECT_NEAR(vectorAt(kb({0, 0, 1}, {0, 0, 1}), 2.0).x, 1.833333, 1e-6);      // bias
   EXPECT_NEAR(vectorAt(kb({0, -1, 0}, {0, -1, 0}), 2.0).x, 2.0, 1e-12);        // continuity
-  EXPECT_EQ(vectorAt(kb(), 3.0).x, 3.0);  // through the keys
+  EXPECT_EQ(vectorAt(kb(), 3.0).x, 3.0);                                       // through the keys
 }
 
 TEST(Interpolators, KochanekBartelsWithZeroParametersAndUniformKeysIsCatmullRom) {
@@ -85,15 +86,18 @@ TEST(Interpolators, ColoursAreInterpolatedInHsvTheShorterWayRound) {
   EXPECT_NEAR(mid.red, 1, 1e-12);
   EXPECT_NEAR(mid.green, 0, 1e-12);
   EXPECT_NEAR(mid.blue, 1, 1e-12);
-  const Colour toGrey = std::get<Colour>(evaluate(makeInterpolator(ColourInterpolator{{0, 1}, {{1, 0, 0}, {0.5, 0.5, 0.5}}}), 0.5));
+  const Colour toGrey =
+      std::get<Colour>(evaluate(makeInterpolator(ColourInterpolator{{0, 1}, {{1, 0, 0}, {0.5, 0.5, 0.5}}}), 0.5));
   EXPECT_NEAR(toGrey.green, toGrey.blue, 1e-12);  // a grey keeps red's hue
   EXPECT_GT(toGrey.red, toGrey.green);
 }
 
 TEST(Interpolators, SlerpStaysOnTheGreatCircleWhereEulerAnglesLeaveIt) {
   // Oracle A of the notes: 0° → 120° about (1,1,1). Roll–pitch–yaw (90°, 0, 90°) is that rotation.
-  const Interpolator slerp = makeInterpolator(OrientationInterpolator{{0, 1}, {{{0, 0, 1}, 0}, {{1, 1, 1}, 2 * pi / 3}}});
-  const Interpolator euler = makeInterpolator(EulerOrientationInterpolator{{0, 1}, {{0, 0, 0}, {90 * degree, 0, 90 * degree}}});
+  const Interpolator slerp =
+      makeInterpolator(OrientationInterpolator{{0, 1}, {{{0, 0, 1}, 0}, {{1, 1, 1}, 2 * pi / 3}}});
+  const Interpolator euler =
+      makeInterpolator(EulerOrientationInterpolator{{0, 1}, {{0, 0, 0}, {90 * degree, 0, 90 * degree}}});
   const Vector3 n = glm::normalize(Vector3(1, 1, 1));
   const Quaternion end = rotationAt(euler, 1);
   EXPECT_NEAR(toAxisAngle(end).angle, 2 * pi / 3, 1e-12);
@@ -112,8 +116,8 @@ TEST(Interpolators, SlerpStaysOnTheGreatCircleWhereEulerAnglesLeaveIt) {
 TEST(Interpolators, SquadThroughManyKeysPassesThroughThemAndIsUnit) {
   const Interpolator p = makeInterpolator(SquadOrientationInterpolator{
       {0, 0.3, 0.7, 1}, {{{0, 0, 1}, 0}, {{1, 0, 0}, 1}, {{0, 1, 0}, 2}, {{1, 1, 0}, 0.5}}});
-  const Interpolator keys = makeInterpolator(OrientationInterpolator{
-      {0, 0.3, 0.7, 1}, {{{0, 0, 1}, 0}, {{1, 0, 0}, 1}, {{0, 1, 0}, 2}, {{1, 1, 0}, 0.5}}});
+  const Interpolator keys = makeInterpolator(
+      OrientationInterpolator{{0, 0.3, 0.7, 1}, {{{0, 0, 1}, 0}, {{1, 0, 0}, 1}, {{0, 1, 0}, 2}, {{1, 1, 0}, 0.5}}});
   for (double t : {0.0, 0.3, 0.7, 1.0}) EXPECT_LT(angleBetween(rotationAt(p, t), rotationAt(keys, t)), 1e-12);
   for (double t = 0; t <= 1; t += 0.05) EXPECT_NEAR(glm::length(rotationAt(p, t)), 1.0, 1e-12);
 }

@@ -18,7 +18,7 @@ void expectNear(const Quaternion& a, const Quaternion& b, double eps = 1e-12) {
   EXPECT_LT(angleBetween(a, b), eps) << "(" << a.w << "; " << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.w
                                      << "; " << b.x << ", " << b.y << ", " << b.z << ")";
 }
-} // namespace
+}  // namespace
 
 TEST(Quaternion, NinetyAboutZThenNinetyAboutYIsOneHundredTwentyAboutOneOneOne) {
   // Ry(90°)·Rz(90°) maps x → y → z → x.
@@ -68,5 +68,6 @@ TEST(Quaternion, SquadThroughKeysEquallySpacedAboutOneAxisIsSlerp) {
   const Quaternion s1 = squadInner(q0, q1, q2);
   EXPECT_NEAR(glm::length(s1), 1.0, 1e-14);
   expectNear(s1, q1);
-  for (double h : {0.25, 0.5, 0.75}) expectNear(squad(q1, q2, s1, squadInner(q1, q2, fromAxisAngle({n111, 3.0})), h), slerp(q1, q2, h));
+  for (double h : {0.25, 0.5, 0.75})
+    expectNear(squad(q1, q2, s1, squadInner(q1, q2, fromAxisAngle({n111, 3.0})), h), slerp(q1, q2, h));
 }

@@ -48,9 +48,8 @@ void sized(benchmark::internal::Benchmark* b) {
 /// A session with workstation 1 open (a plain `Workstation`: postings cost only the core).
 std::unique_ptr<Phigs> sessionWithWorkstation() {
   auto phigs = session();
-  phigs->registerWorkstationType("bench", [](WorkstationId id, const std::string&) {
-    return std::make_unique<Workstation>(id, "bench");
-  });
+  phigs->registerWorkstationType(
+      "bench", [](WorkstationId id, const std::string&) { return std::make_unique<Workstation>(id, "bench"); });
   phigs->openWorkstation(WorkstationId{1}, "bench");
   return phigs;
 }
@@ -69,7 +68,7 @@ std::size_t heapBytes() {
   return info.uordblks + info.hblkhd;
 }
 
-} // namespace
+}  // namespace
 
 /// Building the standard network with N/2 leaf instances in one level: N elements.
 static void BM_BuildFlatNetwork(benchmark::State& state) {
@@ -221,7 +220,7 @@ void timePostings(benchmark::State& state, bool posted, Timed timed) {
 /// and divides no N here, so every structure comes once.
 StructureId scattered(int k, int n) { return S(static_cast<int>((static_cast<std::int64_t>(k) * 7919) % n) + 1); }
 
-} // namespace
+}  // namespace
 
 /// POST STRUCTURE of N structures (16 priorities, so ties are decided by posting order).
 static void BM_PostStructures(benchmark::State& state) {
@@ -289,7 +288,11 @@ static void BM_ArchiveRead(benchmark::State& state) {
   state.SetComplexityN(n);
   state.SetItemsProcessed(state.iterations() * n);
 }
-BENCHMARK(BM_ArchiveRead)->RangeMultiplier(10)->Range(10'000, 100'000)->Unit(benchmark::kMillisecond)->Complexity(benchmark::oN);
+BENCHMARK(BM_ArchiveRead)
+    ->RangeMultiplier(10)
+    ->Range(10'000, 100'000)
+    ->Unit(benchmark::kMillisecond)
+    ->Complexity(benchmark::oN);
 
 /// Heap bytes per element (a colour index element, in one long structure) and per empty
 /// structure, measured with mallinfo2 around building N of them.

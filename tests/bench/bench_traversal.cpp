@@ -32,9 +32,7 @@ struct Fixture {
   std::unique_ptr<Phigs> phigs = std::make_unique<Phigs>();
 };
 
-std::string shapeName(const NetworkShape& s) {
-  return std::to_string(s.branching) + "x" + std::to_string(s.depth);
-}
+std::string shapeName(const NetworkShape& s) { return std::to_string(s.branching) + "x" + std::to_string(s.depth); }
 
 /// Collects CPU time per benchmark name: the median aggregate when repetitions ran, else the
 /// fastest iteration run (the least disturbed one on a shared machine).
@@ -101,8 +99,7 @@ void timeRound(const Fixture& f, bool points, double& baseMs, double& phigsMs) {
 /// relative to the heap decides which loads falsely wait for unrelated stores (addresses equal
 /// modulo 4 KiB), and that alone moves either side by up to 2x from one process to the next;
 /// 64 offsets cover the 4 KiB, so the median is over placements, not one placement's luck.
-[[gnu::noinline]] void timeRoundAtOffset(const Fixture& f, bool points, int round, double& baseMs,
-                                         double& phigsMs) {
+[[gnu::noinline]] void timeRoundAtOffset(const Fixture& f, bool points, int round, double& baseMs, double& phigsMs) {
   volatile char* shift = static_cast<volatile char*>(alloca(64 * static_cast<std::size_t>(round % 64) + 64));
   shift[0] = 0;
   timeRound(f, points, baseMs, phigsMs);
@@ -121,7 +118,7 @@ Paired pairedRatio(const Fixture& f, bool points, int rounds) {
   return {median(base), median(real), median(ratio)};
 }
 
-} // namespace
+}  // namespace
 
 int main(int argc, char** argv) {
   const NetworkShape shapes[] = {{10, 5, 8}, {4, 8, 8}, {100000, 1, 8}};
@@ -135,18 +132,14 @@ int main(int argc, char** argv) {
     const std::string shapeText = shapeName(shape);
     for (const bool points : {false, true}) {
       const std::string workload = points ? "T2" : "T1";
-      benchmark::RegisterBenchmark((workload + "/baseline/" + shapeText).c_str(),
-                                   [fx, points](benchmark::State& state) {
-                                     for (auto _ : state)
-                                       benchmark::DoNotOptimize(baselineTraversal(fx->data, points));
-                                   })->Unit(benchmark::kMillisecond);
-      benchmark::RegisterBenchmark((workload + "/phigs/" + shapeText).c_str(),
-                                   [fx, points](benchmark::State& state) {
-                                     const StructureStore& store = fx->phigs->store();
-                                     for (auto _ : state)
-                                       benchmark::DoNotOptimize(
-                                           phigsTraversal(store, rootStructure, points));
-                                   })->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark((workload + "/baseline/" + shapeText).c_str(), [fx,
+                                                                                   points](benchmark::State& state) {
+        for (auto _ : state) benchmark::DoNotOptimize(baselineTraversal(fx->data, points));
+      })->Unit(benchmark::kMillisecond);
+      benchmark::RegisterBenchmark((workload + "/phigs/" + shapeText).c_str(), [fx, points](benchmark::State& state) {
+        const StructureStore& store = fx->phigs->store();
+        for (auto _ : state) benchmark::DoNotOptimize(phigsTraversal(store, rootStructure, points));
+      })->Unit(benchmark::kMillisecond);
     }
     fixtures.push_back(std::move(f));
   }
@@ -157,10 +150,12 @@ int main(int argc, char** argv) {
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
 
-  std::printf("\n%-8s %-4s %10s %12s %12s %8s %26s %26s %s\n", "shape", "load", "instances",
-              "baseline_ms", "phigs_ms", "ratio", "checksum_composite", "checksum_points", "match");
-  std::printf("(%d paired rounds at 64 stack offsets, thread CPU time: ms are medians of each side, "
-              "ratio is the median of the per-round ratios)\n", pairedRounds);
+  std::printf("\n%-8s %-4s %10s %12s %12s %8s %26s %26s %s\n", "shape", "load", "instances", "baseline_ms", "phigs_ms",
+              "ratio", "checksum_composite", "checksum_points", "match");
+  std::printf(
+      "(%d paired rounds at 64 stack offsets, thread CPU time: ms are medians of each side, "
+      "ratio is the median of the per-round ratios)\n",
+      pairedRounds);
   for (const auto& f : fixtures) {
     const std::string shapeText = shapeName(f->data.shape);
     for (const bool points : {false, true}) {
@@ -171,11 +166,10 @@ int main(int argc, char** argv) {
       const auto [base, real, ratio] = pairedRatio(*f, points, pairedRounds);
       const Checksums expected = baselineTraversal(f->data, points);
       const Checksums actual = phigsTraversal(f->phigs->store(), rootStructure, points);
-      const bool match = expected.instances == actual.instances &&
-                         expected.composite == actual.composite && expected.points == actual.points;
-      std::printf("%-8s %-4s %10lld %12.3f %12.3f %8.3f %26.17g %26.17g %s\n", shapeText.c_str(),
-                  workload.c_str(), actual.instances, base, real, ratio, actual.composite,
-                  actual.points, match ? "yes" : "NO");
+      const bool match = expected.instances == actual.instances && expected.composite == actual.composite &&
+                         expected.points == actual.points;
+      std::printf("%-8s %-4s %10lld %12.3f %12.3f %8.3f %26.17g %26.17g %s\n", shapeText.c_str(), workload.c_str(),
+                  actual.instances, base, real, ratio, actual.composite, actual.points, match ? "yes" : "NO");
     }
   }
   return 0;

@@ -40,7 +40,7 @@ void appendNumber(std::string& out, double v) {
   std::snprintf(buffer, sizeof buffer, "%.17g", v);
   out += buffer;
 }
-} // namespace
+}  // namespace
 
 Matrix4 standardMatrix(int d, int i) {
   const double di = d, ii = i;
@@ -49,8 +49,7 @@ Matrix4 standardMatrix(int d, int i) {
                0.2 + frac(0.2360679774997897 * ii + 0.1732050807568877 * di),
                0.2 + frac(0.1458980337503155 * ii + 0.2645751311064591 * di));
   axis /= std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
-  const Vector3 shift(0.5 + frac(0.7548776662466927 * ii + 0.31 * di),
-                      0.5 + frac(0.5698402909980532 * ii + 0.53 * di),
+  const Vector3 shift(0.5 + frac(0.7548776662466927 * ii + 0.31 * di), 0.5 + frac(0.5698402909980532 * ii + 0.53 * di),
                       0.5 + frac(0.4142135623730950 * ii + 0.97 * di));
   // Rotation first, then translation: M = T · R.
   Matrix4 m = rotationAbout(axis, angle);
@@ -116,8 +115,7 @@ std::string networkProgram(const NetworkData& data) {
     out += "OPEN STRUCTURE (" + std::to_string(d + 1) + ")\n";
     const auto& level = data.matrices[static_cast<std::size_t>(d)];
     for (std::size_t i = 0; i < level.size(); ++i) {
-      out += "SET LOCAL TRANSFORMATION 3 (M" + std::to_string(d) + "_" + std::to_string(i) +
-             ", REPLACE)\n";
+      out += "SET LOCAL TRANSFORMATION 3 (M" + std::to_string(d) + "_" + std::to_string(i) + ", REPLACE)\n";
       out += "EXECUTE STRUCTURE (" + std::to_string(d + 2) + ")\n";
     }
     out += "CLOSE STRUCTURE\n";
@@ -157,7 +155,7 @@ struct Baseline {
     for (const Matrix4& m : data.matrices[level]) visit(level + 1, composite * m);
   }
 };
-} // namespace
+}  // namespace
 
 Checksums baselineTraversal(const NetworkData& data, bool transformPoints) {
   Baseline b{data, transformPoints, {}};
@@ -171,4 +169,4 @@ Checksums phigsTraversal(const StructureStore& store, StructureId root, bool tra
   return observer.checksums();
 }
 
-} // namespace phigs::bench
+}  // namespace phigs::bench

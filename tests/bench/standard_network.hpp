@@ -54,4 +54,4 @@ Checksums baselineTraversal(const NetworkData& data, bool transformPoints);
 /// T1 (transformPoints false) or T2 with the real traverser from `root`.
 Checksums phigsTraversal(const StructureStore& store, StructureId root, bool transformPoints);
 
-} // namespace phigs::bench
+}  // namespace phigs::bench

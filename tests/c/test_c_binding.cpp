@@ -499,8 +499,8 @@ TEST_F(CBinding, ArchivedStructuresComeBackWithTheirElements) {
   popen_ar_file(2, path.c_str());  // 400: the same file is open
   Pint ids[] = {1, 9};
   const Pint_list list{2, ids};
-  par_structs(1, &list);            // 200: 9 does not exist; 1 is archived
-  par_structs(3, &list);            // 404
+  par_structs(1, &list);  // 200: 9 does not exist; 1 is archived
+  par_structs(3, &list);  // 404
   ASSERT_EQ(reported.size(), 4u);
   EXPECT_EQ(reported[0].error, 402);
   EXPECT_EQ(reported[0].function, Pfn_open_ar_file);
@@ -572,7 +572,7 @@ TEST_F(CBinding, ArchivedStructuresComeBackWithTheirElements) {
   popen_ar_file(1, path.c_str());
   pret_all_structs(1);
   EXPECT_TRUE(ph().inquireStructureIdentifiers().empty());  // the archive is empty now
-  pemergency_close_phigs();  // closes the archive file too
+  pemergency_close_phigs();                                 // closes the archive file too
   popen_phigs(nullptr, PDEF_MEM_SIZE);
   EXPECT_TRUE(reported.empty());
 }
@@ -583,7 +583,8 @@ std::vector<std::vector<std::pair<int, int>>> refs(const Pelem_ref_list_list* pa
   for (int i = 0; i < paths->num_elem_ref_lists; ++i) {
     out.emplace_back();
     for (int j = 0; j < paths->elem_ref_lists[i].num_elem_refs; ++j)
-      out.back().emplace_back(paths->elem_ref_lists[i].elem_refs[j].struct_id, paths->elem_ref_lists[i].elem_refs[j].elem_pos);
+      out.back().emplace_back(paths->elem_ref_lists[i].elem_refs[j].struct_id,
+                              paths->elem_ref_lists[i].elem_refs[j].elem_pos);
   }
   return out;
 }
@@ -694,10 +695,10 @@ TEST_F(CBinding, ArchiveNetworksGivePathsConflictsAndDeletions) {
   EXPECT_EQ(paths->num_elem_ref_lists, 0);
   pret_paths_ances(1, 3, PORDER_BOTTOM_FIRST, 0, store, &paths);
   Pelem_ref_list_list* kept = paths;
-  pret_paths_ances(1, 3, PORDER_TOP_FIRST, -1, store, &paths);                 // 207
-  pret_paths_descs(5, 1, PORDER_TOP_FIRST, 0, store, &paths);                  // 404
-  pret_paths_descs(1, 1, static_cast<Ppath_order>(7), 0, store, &paths);       // 2202
-  pret_paths_ances(1, 3, PORDER_TOP_FIRST, 0, deleted, &paths);                // 2203
+  pret_paths_ances(1, 3, PORDER_TOP_FIRST, -1, store, &paths);            // 207
+  pret_paths_descs(5, 1, PORDER_TOP_FIRST, 0, store, &paths);             // 404
+  pret_paths_descs(1, 1, static_cast<Ppath_order>(7), 0, store, &paths);  // 2202
+  pret_paths_ances(1, 3, PORDER_TOP_FIRST, 0, deleted, &paths);           // 2203
   ASSERT_EQ(reported.size(), 4u);
   EXPECT_EQ(reported[0].error, 207);
   EXPECT_EQ(reported[0].function, Pfn_ret_paths_ances);
@@ -862,9 +863,9 @@ TEST_F(CBinding, EveryElementTypeInquiresAsItsBindingType) {
   pset_pick_id(9);
   pclose_struct();
   ASSERT_TRUE(reported.empty());
-  const Pelem_type expected[] = {PELEM_LOCAL_MODEL_TRAN3, PELEM_GLOBAL_MODEL_TRAN, PELEM_EXEC_STRUCT,
-                                 PELEM_LABEL, PELEM_LINE_COLR_IND, PELEM_LINEWIDTH, PELEM_INT_STYLE,
-                                 PELEM_ADD_NAMES_SET, PELEM_CHAR_UP_VEC, PELEM_PICK_ID};
+  const Pelem_type expected[] = {
+      PELEM_LOCAL_MODEL_TRAN3, PELEM_GLOBAL_MODEL_TRAN, PELEM_EXEC_STRUCT,   PELEM_LABEL,       PELEM_LINE_COLR_IND,
+      PELEM_LINEWIDTH,         PELEM_INT_STYLE,         PELEM_ADD_NAMES_SET, PELEM_CHAR_UP_VEC, PELEM_PICK_ID};
   Pstore store;
   Pint error;
   pcreate_store(&error, &store);
@@ -1137,79 +1138,126 @@ TEST_F(CBinding, EveryElementFunctionCreatesItsElementWithItsContent) {
   char bytes[3] = {'a', 'b', 'c'};
   const Pdata data{3, bytes};
   popen_struct(1);
-  pset_local_tran3(m4, PTYPE_PRECONCAT);   // 1
-  pset_local_tran(m3, PTYPE_REPLACE);      // 2
-  pset_global_tran3(m4);                   // 3
-  pset_global_tran(m3);                    // 4
-  pexec_struct(2);                         // 5
-  plabel(11);                              // 6
-  pappl_data(&data);                       // 7
-  ppolyline3(&l3);                         // 8
-  ppolyline(&l2);                          // 9
-  ppolymarker3(&l3);                       // 10
-  ppolymarker(&l2);                        // 11
-  pfill_area3(&l3);                        // 12
-  pfill_area(&l2);                         // 13
-  pfill_area_set3(&ll3);                   // 14
-  pfill_area_set(&ll2);                    // 15
-  ptext3(&pos3, dirs, "t3");               // 16
-  ptext(&pos2, "t2");                      // 17
-  panno_text_rel3(&pos3, &off3, "a3");     // 18
-  panno_text_rel(&pos2, &off2, "a2");      // 19
-  pset_line_colr_ind(20);                  // 20
-  pset_linetype(PLINE_DASH);               // 21
-  pset_linewidth(2.5f);                    // 22
-  pset_marker_colr_ind(23);                // 23
-  pset_marker_type(PMARKER_CROSS);         // 24
-  pset_marker_size(3.5f);                  // 25
-  pset_int_colr_ind(26);                   // 26
-  pset_int_style(PSTYLE_PAT);              // 27
-  pset_int_style_ind(28);                  // 28
-  pset_pat_size(&pat);                     // 29
-  pset_pat_ref_point(&pos2);               // 30
-  pset_pat_ref_point_vecs(&pos3, dirs);    // 31
-  pset_edge_colr_ind(32);                  // 32
-  pset_edge_flag(PEDGE_ON);                // 33
-  pset_edgetype(3);                        // 34
-  pset_edgewidth(4.5f);                    // 35
-  pset_text_colr_ind(36);                  // 36
-  pset_char_ht(0.25f);                     // 37
-  pset_char_up_vec(&up);                   // 38
-  pset_text_path(PPATH_UP);                // 39
-  pset_text_font(2);                       // 40
-  pset_text_prec(PPREC_STROKE);            // 41
-  pset_char_expan(1.5f);                   // 42
-  pset_char_space(0.125f);                 // 43
-  pset_text_align(&align);                 // 44
-  pset_anno_char_ht(0.0625f);              // 45
-  pset_anno_char_up_vec(&up);              // 46
-  pset_anno_path(PPATH_LEFT);              // 47
-  pset_anno_align(&align);                 // 48
-  pset_anno_style(PANNO_STYLE_LEAD_LINE);  // 49
-  padd_names_set(&set);                    // 50
-  premove_names_set(&set);                 // 51
-  pset_pick_id(52);                        // 52
-  pset_view_ind(53);                       // 53
-  pset_line_ind(54);                       // 54
-  pset_marker_ind(55);                     // 55
-  pset_text_ind(56);                       // 56
-  pset_int_ind(57);                        // 57
-  pset_edge_ind(58);                       // 58
+  pset_local_tran3(m4, PTYPE_PRECONCAT);                // 1
+  pset_local_tran(m3, PTYPE_REPLACE);                   // 2
+  pset_global_tran3(m4);                                // 3
+  pset_global_tran(m3);                                 // 4
+  pexec_struct(2);                                      // 5
+  plabel(11);                                           // 6
+  pappl_data(&data);                                    // 7
+  ppolyline3(&l3);                                      // 8
+  ppolyline(&l2);                                       // 9
+  ppolymarker3(&l3);                                    // 10
+  ppolymarker(&l2);                                     // 11
+  pfill_area3(&l3);                                     // 12
+  pfill_area(&l2);                                      // 13
+  pfill_area_set3(&ll3);                                // 14
+  pfill_area_set(&ll2);                                 // 15
+  ptext3(&pos3, dirs, "t3");                            // 16
+  ptext(&pos2, "t2");                                   // 17
+  panno_text_rel3(&pos3, &off3, "a3");                  // 18
+  panno_text_rel(&pos2, &off2, "a2");                   // 19
+  pset_line_colr_ind(20);                               // 20
+  pset_linetype(PLINE_DASH);                            // 21
+  pset_linewidth(2.5f);                                 // 22
+  pset_marker_colr_ind(23);                             // 23
+  pset_marker_type(PMARKER_CROSS);                      // 24
+  pset_marker_size(3.5f);                               // 25
+  pset_int_colr_ind(26);                                // 26
+  pset_int_style(PSTYLE_PAT);                           // 27
+  pset_int_style_ind(28);                               // 28
+  pset_pat_size(&pat);                                  // 29
+  pset_pat_ref_point(&pos2);                            // 30
+  pset_pat_ref_point_vecs(&pos3, dirs);                 // 31
+  pset_edge_colr_ind(32);                               // 32
+  pset_edge_flag(PEDGE_ON);                             // 33
+  pset_edgetype(3);                                     // 34
+  pset_edgewidth(4.5f);                                 // 35
+  pset_text_colr_ind(36);                               // 36
+  pset_char_ht(0.25f);                                  // 37
+  pset_char_up_vec(&up);                                // 38
+  pset_text_path(PPATH_UP);                             // 39
+  pset_text_font(2);                                    // 40
+  pset_text_prec(PPREC_STROKE);                         // 41
+  pset_char_expan(1.5f);                                // 42
+  pset_char_space(0.125f);                              // 43
+  pset_text_align(&align);                              // 44
+  pset_anno_char_ht(0.0625f);                           // 45
+  pset_anno_char_up_vec(&up);                           // 46
+  pset_anno_path(PPATH_LEFT);                           // 47
+  pset_anno_align(&align);                              // 48
+  pset_anno_style(PANNO_STYLE_LEAD_LINE);               // 49
+  padd_names_set(&set);                                 // 50
+  premove_names_set(&set);                              // 51
+  pset_pick_id(52);                                     // 52
+  pset_view_ind(53);                                    // 53
+  pset_line_ind(54);                                    // 54
+  pset_marker_ind(55);                                  // 55
+  pset_text_ind(56);                                    // 56
+  pset_int_ind(57);                                     // 57
+  pset_edge_ind(58);                                    // 58
   pset_indiv_asf(PASPECT_EDGE_COLR_IND, PASF_BUNDLED);  // 59
   pclose_struct();
   ASSERT_TRUE(reported.empty());
-  const Pelem_type types[] = {
-      PELEM_LOCAL_MODEL_TRAN3, PELEM_LOCAL_MODEL_TRAN, PELEM_GLOBAL_MODEL_TRAN3, PELEM_GLOBAL_MODEL_TRAN,
-      PELEM_EXEC_STRUCT, PELEM_LABEL, PELEM_APPL_DATA, PELEM_POLYLINE3, PELEM_POLYLINE, PELEM_POLYMARKER3,
-      PELEM_POLYMARKER, PELEM_FILL_AREA3, PELEM_FILL_AREA, PELEM_FILL_AREA_SET3, PELEM_FILL_AREA_SET, PELEM_TEXT3,
-      PELEM_TEXT, PELEM_ANNO_TEXT_REL3, PELEM_ANNO_TEXT_REL, PELEM_LINE_COLR_IND, PELEM_LINETYPE, PELEM_LINEWIDTH,
-      PELEM_MARKER_COLR_IND, PELEM_MARKER_TYPE, PELEM_MARKER_SIZE, PELEM_INT_COLR_IND, PELEM_INT_STYLE,
-      PELEM_INT_STYLE_IND, PELEM_PAT_SIZE, PELEM_PAT_REF_POINT, PELEM_PAT_REF_POINT_VECS, PELEM_EDGE_COLR_IND,
-      PELEM_EDGE_FLAG, PELEM_EDGETYPE, PELEM_EDGEWIDTH, PELEM_TEXT_COLR_IND, PELEM_CHAR_HT, PELEM_CHAR_UP_VEC,
-      PELEM_TEXT_PATH, PELEM_TEXT_FONT, PELEM_TEXT_PREC, PELEM_CHAR_EXPAN, PELEM_CHAR_SPACE, PELEM_TEXT_ALIGN,
-      PELEM_ANNO_CHAR_HT, PELEM_ANNO_CHAR_UP_VEC, PELEM_ANNO_PATH, PELEM_ANNO_ALIGN, PELEM_ANNO_STYLE,
-      PELEM_ADD_NAMES_SET, PELEM_REMOVE_NAMES_SET, PELEM_PICK_ID, PELEM_VIEW_IND, PELEM_LINE_IND,
-      PELEM_MARKER_IND, PELEM_TEXT_IND, PELEM_INT_IND, PELEM_EDGE_IND, PELEM_INDIV_ASF};
+  const Pelem_type types[] = {PELEM_LOCAL_MODEL_TRAN3,
+                              PELEM_LOCAL_MODEL_TRAN,
+                              PELEM_GLOBAL_MODEL_TRAN3,
+                              PELEM_GLOBAL_MODEL_TRAN,
+                              PELEM_EXEC_STRUCT,
+                              PELEM_LABEL,
+                              PELEM_APPL_DATA,
+                              PELEM_POLYLINE3,
+                              PELEM_POLYLINE,
+                              PELEM_POLYMARKER3,
+                              PELEM_POLYMARKER,
+                              PELEM_FILL_AREA3,
+                              PELEM_FILL_AREA,
+                              PELEM_FILL_AREA_SET3,
+                              PELEM_FILL_AREA_SET,
+                              PELEM_TEXT3,
+                              PELEM_TEXT,
+                              PELEM_ANNO_TEXT_REL3,
+                              PELEM_ANNO_TEXT_REL,
+                              PELEM_LINE_COLR_IND,
+                              PELEM_LINETYPE,
+                              PELEM_LINEWIDTH,
+                              PELEM_MARKER_COLR_IND,
+                              PELEM_MARKER_TYPE,
+                              PELEM_MARKER_SIZE,
+                              PELEM_INT_COLR_IND,
+                              PELEM_INT_STYLE,
+                              PELEM_INT_STYLE_IND,
+                              PELEM_PAT_SIZE,
+                              PELEM_PAT_REF_POINT,
+                              PELEM_PAT_REF_POINT_VECS,
+                              PELEM_EDGE_COLR_IND,
+                              PELEM_EDGE_FLAG,
+                              PELEM_EDGETYPE,
+                              PELEM_EDGEWIDTH,
+                              PELEM_TEXT_COLR_IND,
+                              PELEM_CHAR_HT,
+                              PELEM_CHAR_UP_VEC,
+                              PELEM_TEXT_PATH,
+                              PELEM_TEXT_FONT,
+                              PELEM_TEXT_PREC,
+                              PELEM_CHAR_EXPAN,
+                              PELEM_CHAR_SPACE,
+                              PELEM_TEXT_ALIGN,
+                              PELEM_ANNO_CHAR_HT,
+                              PELEM_ANNO_CHAR_UP_VEC,
+                              PELEM_ANNO_PATH,
+                              PELEM_ANNO_ALIGN,
+                              PELEM_ANNO_STYLE,
+                              PELEM_ADD_NAMES_SET,
+                              PELEM_REMOVE_NAMES_SET,
+                              PELEM_PICK_ID,
+                              PELEM_VIEW_IND,
+                              PELEM_LINE_IND,
+                              PELEM_MARKER_IND,
+                              PELEM_TEXT_IND,
+                              PELEM_INT_IND,
+                              PELEM_EDGE_IND,
+                              PELEM_INDIV_ASF};
   ASSERT_EQ(structure(1).size(), std::size(types));
   Pint error;
   Pstore store;
@@ -1225,46 +1273,143 @@ TEST_F(CBinding, EveryElementFunctionCreatesItsElementWithItsContent) {
     pinq_elem_content(1, n, store, &error, &d);
     ASSERT_EQ(error, 0);
     switch (n) {  // one value of each content, read while the store holds it
-      case 1: EXPECT_EQ(d->local_tran3.matrix[0][3], 8.0f); EXPECT_EQ(d->local_tran3.compose_type, PTYPE_PRECONCAT); break;
-      case 2: EXPECT_EQ(d->local_tran.matrix[0][2], 7.0f); break;
-      case 3: EXPECT_EQ(d->global_tran3[0][3], 8.0f); break;
-      case 4: EXPECT_EQ(d->global_tran[0][2], 7.0f); break;
-      case 5: EXPECT_EQ(d->int_data, 2); break;
-      case 6: EXPECT_EQ(d->int_data, 11); break;
-      case 7: ASSERT_EQ(d->appl_data.size, 3u); EXPECT_EQ(static_cast<const char*>(d->appl_data.data)[2], 'c'); break;
-      case 8: case 10: case 12: EXPECT_EQ(d->point_list3.points[1].z, 3.0f); break;
-      case 9: case 11: case 13: EXPECT_EQ(d->point_list.points[1].y, 5.0f); break;
-      case 14: EXPECT_EQ(d->point_list_list3.point_lists[0].points[1].y, 2.0f); break;
-      case 15: EXPECT_EQ(d->point_list_list.point_lists[0].points[1].x, 4.0f); break;
-      case 16: EXPECT_STREQ(d->text3.char_string, "t3"); EXPECT_EQ(d->text3.dir[1].delta_y, 1.0f); break;
-      case 17: EXPECT_STREQ(d->text.char_string, "t2"); EXPECT_EQ(d->text.pos.y, 2.0f); break;
-      case 18: EXPECT_STREQ(d->anno_text_rel3.char_string, "a3"); EXPECT_EQ(d->anno_text_rel3.offset.delta_z, 0.3f); break;
-      case 19: EXPECT_STREQ(d->anno_text_rel.char_string, "a2"); EXPECT_EQ(d->anno_text_rel.offset.delta_y, 0.2f); break;
-      case 21: EXPECT_EQ(d->int_data, PLINE_DASH); break;
-      case 22: EXPECT_EQ(d->float_data, 2.5f); break;
-      case 24: EXPECT_EQ(d->int_data, PMARKER_CROSS); break;
-      case 25: EXPECT_EQ(d->float_data, 3.5f); break;
-      case 27: EXPECT_EQ(d->int_style, PSTYLE_PAT); break;
-      case 29: EXPECT_EQ(d->pat_size.size_y, 3.0f); break;
-      case 30: EXPECT_EQ(d->pat_ref_point.y, 2.0f); break;
-      case 31: EXPECT_EQ(d->pat_ref_point_vecs.ref_point.z, 3.0f); EXPECT_EQ(d->pat_ref_point_vecs.ref_vec[0].delta_x, 1.0f); break;
-      case 33: EXPECT_EQ(d->edge_flag, PEDGE_ON); break;
-      case 34: EXPECT_EQ(d->int_data, 3); break;
-      case 35: EXPECT_EQ(d->float_data, 4.5f); break;
-      case 37: EXPECT_EQ(d->float_data, 0.25f); break;
-      case 38: case 46: EXPECT_EQ(d->char_up_vec.delta_x, 0.5f); break;
-      case 39: EXPECT_EQ(d->text_path, PPATH_UP); break;
-      case 40: EXPECT_EQ(d->int_data, 2); break;
-      case 41: EXPECT_EQ(d->text_prec, PPREC_STROKE); break;
-      case 42: EXPECT_EQ(d->float_data, 1.5f); break;
-      case 43: EXPECT_EQ(d->float_data, 0.125f); break;
-      case 44: case 48: EXPECT_EQ(d->text_align.hor, PHOR_CTR); EXPECT_EQ(d->text_align.vert, PVERT_HALF); break;
-      case 45: EXPECT_EQ(d->float_data, 0.0625f); break;
-      case 47: EXPECT_EQ(d->text_path, PPATH_LEFT); break;
-      case 49: EXPECT_EQ(d->int_data, PANNO_STYLE_LEAD_LINE); break;
-      case 50: case 51: ASSERT_EQ(d->names.num_ints, 1); EXPECT_EQ(d->names.ints[0], 7); break;
-      case 59: EXPECT_EQ(d->asf.id, PASPECT_EDGE_COLR_IND); EXPECT_EQ(d->asf.source, PASF_BUNDLED); break;
-      default: EXPECT_EQ(d->int_data, n) << "element " << n; break;  // the colour indices, styles, ids
+      case 1:
+        EXPECT_EQ(d->local_tran3.matrix[0][3], 8.0f);
+        EXPECT_EQ(d->local_tran3.compose_type, PTYPE_PRECONCAT);
+        break;
+      case 2:
+        EXPECT_EQ(d->local_tran.matrix[0][2], 7.0f);
+        break;
+      case 3:
+        EXPECT_EQ(d->global_tran3[0][3], 8.0f);
+        break;
+      case 4:
+        EXPECT_EQ(d->global_tran[0][2], 7.0f);
+        break;
+      case 5:
+        EXPECT_EQ(d->int_data, 2);
+        break;
+      case 6:
+        EXPECT_EQ(d->int_data, 11);
+        break;
+      case 7:
+        ASSERT_EQ(d->appl_data.size, 3u);
+        EXPECT_EQ(static_cast<const char*>(d->appl_data.data)[2], 'c');
+        break;
+      case 8:
+      case 10:
+      case 12:
+        EXPECT_EQ(d->point_list3.points[1].z, 3.0f);
+        break;
+      case 9:
+      case 11:
+      case 13:
+        EXPECT_EQ(d->point_list.points[1].y, 5.0f);
+        break;
+      case 14:
+        EXPECT_EQ(d->point_list_list3.point_lists[0].points[1].y, 2.0f);
+        break;
+      case 15:
+        EXPECT_EQ(d->point_list_list.point_lists[0].points[1].x, 4.0f);
+        break;
+      case 16:
+        EXPECT_STREQ(d->text3.char_string, "t3");
+        EXPECT_EQ(d->text3.dir[1].delta_y, 1.0f);
+        break;
+      case 17:
+        EXPECT_STREQ(d->text.char_string, "t2");
+        EXPECT_EQ(d->text.pos.y, 2.0f);
+        break;
+      case 18:
+        EXPECT_STREQ(d->anno_text_rel3.char_string, "a3");
+        EXPECT_EQ(d->anno_text_rel3.offset.delta_z, 0.3f);
+        break;
+      case 19:
+        EXPECT_STREQ(d->anno_text_rel.char_string, "a2");
+        EXPECT_EQ(d->anno_text_rel.offset.delta_y, 0.2f);
+        break;
+      case 21:
+        EXPECT_EQ(d->int_data, PLINE_DASH);
+        break;
+      case 22:
+        EXPECT_EQ(d->float_data, 2.5f);
+        break;
+      case 24:
+        EXPECT_EQ(d->int_data, PMARKER_CROSS);
+        break;
+      case 25:
+        EXPECT_EQ(d->float_data, 3.5f);
+        break;
+      case 27:
+        EXPECT_EQ(d->int_style, PSTYLE_PAT);
+        break;
+      case 29:
+        EXPECT_EQ(d->pat_size.size_y, 3.0f);
+        break;
+      case 30:
+        EXPECT_EQ(d->pat_ref_point.y, 2.0f);
+        break;
+      case 31:
+        EXPECT_EQ(d->pat_ref_point_vecs.ref_point.z, 3.0f);
+        EXPECT_EQ(d->pat_ref_point_vecs.ref_vec[0].delta_x, 1.0f);
+        break;
+      case 33:
+        EXPECT_EQ(d->edge_flag, PEDGE_ON);
+        break;
+      case 34:
+        EXPECT_EQ(d->int_data, 3);
+        break;
+      case 35:
+        EXPECT_EQ(d->float_data, 4.5f);
+        break;
+      case 37:
+        EXPECT_EQ(d->float_data, 0.25f);
+        break;
+      case 38:
+      case 46:
+        EXPECT_EQ(d->char_up_vec.delta_x, 0.5f);
+        break;
+      case 39:
+        EXPECT_EQ(d->text_path, PPATH_UP);
+        break;
+      case 40:
+        EXPECT_EQ(d->int_data, 2);
+        break;
+      case 41:
+        EXPECT_EQ(d->text_prec, PPREC_STROKE);
+        break;
+      case 42:
+        EXPECT_EQ(d->float_data, 1.5f);
+        break;
+      case 43:
+        EXPECT_EQ(d->float_data, 0.125f);
+        break;
+      case 44:
+      case 48:
+        EXPECT_EQ(d->text_align.hor, PHOR_CTR);
+        EXPECT_EQ(d->text_align.vert, PVERT_HALF);
+        break;
+      case 45:
+        EXPECT_EQ(d->float_data, 0.0625f);
+        break;
+      case 47:
+        EXPECT_EQ(d->text_path, PPATH_LEFT);
+        break;
+      case 49:
+        EXPECT_EQ(d->int_data, PANNO_STYLE_LEAD_LINE);
+        break;
+      case 50:
+      case 51:
+        ASSERT_EQ(d->names.num_ints, 1);
+        EXPECT_EQ(d->names.ints[0], 7);
+        break;
+      case 59:
+        EXPECT_EQ(d->asf.id, PASPECT_EDGE_COLR_IND);
+        EXPECT_EQ(d->asf.source, PASF_BUNDLED);
+        break;
+      default:
+        EXPECT_EQ(d->int_data, n) << "element " << n;
+        break;  // the colour indices, styles, ids
     }
   }
   pdel_store(store);
@@ -1352,7 +1497,8 @@ TEST_F(CBinding, StructureFunctionsEditTheStoreAsTheCppApiDoes) {
   pexec_struct(2);          // inserted after it
   pclose_struct();
   ASSERT_TRUE(reported.empty());
-  std::vector<phigs::Element> expected = {phigs::Label{2}, phigs::ExecuteStructure{phigs::StructureId{2}}, phigs::Label{5}};
+  std::vector<phigs::Element> expected = {phigs::Label{2}, phigs::ExecuteStructure{phigs::StructureId{2}},
+                                          phigs::Label{5}};
   EXPECT_EQ(structure(1).elements(), expected);
 
   popen_struct(3);
@@ -1775,7 +1921,7 @@ TEST_F(CBinding, TheOffscreenTypesDescriptionIsItsSurfaceAndDevices) {
 }
 #endif
 
-} // namespace
+}  // namespace
 
 // ---- Modelling clipping
 

@@ -71,7 +71,7 @@ class CInput : public ::testing::Test {
   }
 };
 
-} // namespace
+}  // namespace
 
 TEST(CInputTypes, TheEnumerationsHaveTheBindingsValues) {
   static_assert(std::is_same_v<decltype(Ppick_path{}.path_list), Ppick_path_elem*>);
@@ -232,11 +232,11 @@ TEST_F(CInput, ErrorsHaveTheirNumbersAndFunctionsAndChangeNothing) {
   pinit_val3(1, 2, 1, 1, &volume, &range);                      // 250
   pset_val_mode(1, 1, static_cast<Pop_mode>(9), PSWITCH_ECHO);  // 2202
   Pfloat value = 0;
-  psample_val(1, 1, &value);                                    // 252: REQUEST mode
+  psample_val(1, 1, &value);                                                                    // 252: REQUEST mode
   pinit_pick3(1, 1, PIN_STATUS_OK, nullptr, 1, &volume, nullptr, static_cast<Ppath_order>(4));  // 2202
-  pset_view_tran_in_pri(1, -1, 0, PPRI_HIGHER);                 // 114
+  pset_view_tran_in_pri(1, -1, 0, PPRI_HIGHER);                                                 // 114
   const std::vector<std::pair<Pint, Pint>> expected{
-      {260, Pfn_init_val3}, {54, Pfn_init_val3}, {250, Pfn_init_val3}, {2202, Pfn_set_val_mode},
+      {260, Pfn_init_val3},  {54, Pfn_init_val3},    {250, Pfn_init_val3},           {2202, Pfn_set_val_mode},
       {252, Pfn_sample_val}, {2202, Pfn_init_pick3}, {114, Pfn_set_view_tran_in_pri}};
   ASSERT_EQ(reported.size(), expected.size());
   for (std::size_t i = 0; i < expected.size(); ++i) {
@@ -451,8 +451,8 @@ TEST_F(CInput, DeviceStateInquiryErrorsHaveTheirNumbersAndChangeNothing) {
   EXPECT_EQ(error, 61);
   Pfilter* filter = nullptr;
   Ppick_path* path = nullptr;
-  pinq_pick_st(1, 1, static_cast<Pinq_type>(-1), store, &error, &mode, &echo, &filter, nullptr, &path, &pet,
-               nullptr, nullptr, nullptr);
+  pinq_pick_st(1, 1, static_cast<Pinq_type>(-1), store, &error, &mode, &echo, &filter, nullptr, &path, &pet, nullptr,
+               nullptr, nullptr);
   EXPECT_EQ(error, 2202);
   EXPECT_EQ(value, -7.0f);
   EXPECT_EQ(valData, nullptr);
@@ -564,4 +564,4 @@ TEST_F(CInput, DefaultDeviceDataIsTheStateADeviceStartsIn) {
   pdel_store(states);
 }
 
-#endif // PHIGS_C_WITH_VTK
+#endif  // PHIGS_C_WITH_VTK

@@ -44,7 +44,7 @@ inline std::string source(const std::string& relative) {
 /// A scratch directory removed at the end of the test.
 struct Scratch {
   fs::path dir = fs::temp_directory_path() / ("phigs_cli_test_" + std::to_string(::getpid()) + "_" +
-                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
   Scratch() { fs::create_directories(dir); }
   ~Scratch() { fs::remove_all(dir); }
   std::string write(const std::string& name, const std::string& text) const {
@@ -58,4 +58,4 @@ struct Scratch {
   }
 };
 
-} // namespace phigs::cli::test
+}  // namespace phigs::cli::test

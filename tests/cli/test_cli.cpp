@@ -32,7 +32,7 @@ const char* seedTable =
     "return(10->7)              | L71*L72 | G41*L42*L41         | G41*L42*L41*L71*L72\n"
     "return(7->4)               | L42*L41 | G41                 | G41*L42*L41\n";
 
-} // namespace
+}  // namespace
 
 TEST(PhigsCommand, SymbolicTraceOfExample191PrintsTheSeedTableExactly) {
   const Result r = phigsCommand({"trace", source("structures/example_19_1.phs"), "--symbolic"});
@@ -45,7 +45,8 @@ TEST(PhigsCommand, VersionAndHelp) {
   EXPECT_EQ(phigsCommand({"--version"}).out, "phigs " + version() + "\n");
   const Result help = phigsCommand({"--help"});
   EXPECT_EQ(help.code, exitSuccess);
-  for (const char* command : {"run", "trace", "check", "archive"}) EXPECT_NE(help.out.find(command), std::string::npos) << command;
+  for (const char* command : {"run", "trace", "check", "archive"})
+    EXPECT_NE(help.out.find(command), std::string::npos) << command;
   const Result traceHelp = phigsCommand({"trace", "--help"});
   EXPECT_EQ(traceHelp.code, exitSuccess);
   EXPECT_NE(traceHelp.out.find("--symbolic"), std::string::npos) << traceHelp.out;
@@ -68,11 +69,14 @@ TEST(PhigsCommand, TraceFormatsJsonAndCsv) {
   EXPECT_EQ(json.code, exitSuccess);
   EXPECT_EQ(json.out.substr(0, 12), "{\n  \"rows\": ");
   EXPECT_NE(json.out.find("\"label\": \"local(L41,REPLACE)\""), std::string::npos);
-  const Result csv = phigsCommand({"trace", "-", "--format", "csv"}, "OPEN STRUCTURE (1)\nLABEL (5)\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Result csv = phigsCommand({"trace", "-", "--format", "csv"},
+                                  "OPEN STRUCTURE (1)\nLABEL (5)\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
   EXPECT_EQ(csv.out,
             "op,label,structure,element,depth,local,global,composite\n"
-            "post,post(1),1,0,0,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n"
-            "label,label(5),1,1,0,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1\n");
+            "post,post(1),1,0,0,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1,1 0 0 0 0 1 0 0 0 0 1 "
+            "0 0 0 0 1\n"
+            "label,label(5),1,1,0,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1,1 0 0 0 0 1 0 0 0 0 1 0 0 0 0 1,1 0 0 0 0 1 0 0 0 0 "
+            "1 0 0 0 0 1\n");
 }
 
 TEST(PhigsCommand, TraceOfAnotherWorkstation) {
@@ -109,7 +113,9 @@ TEST(PhigsCommand, RunExecutesSeveralFilesInOneSession) {
 TEST(PhigsCommand, SyntaxErrorPrintsLocationLineAndCaretAndExits3) {
   const Result r = phigsCommand({"run", "-"}, "OPEN STRUCTURE (1)\nLABEL (1 2)\n");
   EXPECT_EQ(r.code, exitScriptError);
-  EXPECT_EQ(r.err, "<stdin>:2:10: error: expected ',' or ')' in the argument list, found number '2'\nLABEL (1 2)\n         ^\n");
+  EXPECT_EQ(
+      r.err,
+      "<stdin>:2:10: error: expected ',' or ')' in the argument list, found number '2'\nLABEL (1 2)\n         ^\n");
 }
 
 TEST(PhigsCommand, PhigsErrorsContinueUnlessStrict) {
@@ -130,9 +136,12 @@ TEST(PhigsCommand, PhigsErrorsContinueUnlessStrict) {
   EXPECT_EQ(off.err, "<stdin>:3:1: error 205 in SET ELEMENT POINTER AT LABEL: " +
                          std::string(phigs::errorText(phigs::ErrorCode::LabelNotFound)) + "\n");
   EXPECT_EQ(off.out, "");
-  const Result offInquiry = phigsCommand({"run", "--strict", "-"}, "SET ERROR HANDLING MODE (OFF)\nINQUIRE ELEMENT CONTENT (9, 1)\nINQUIRE ELEMENT POINTER\n");
+  const Result offInquiry =
+      phigsCommand({"run", "--strict", "-"},
+                   "SET ERROR HANDLING MODE (OFF)\nINQUIRE ELEMENT CONTENT (9, 1)\nINQUIRE ELEMENT POINTER\n");
   EXPECT_EQ(offInquiry.code, exitPhigsError);
-  EXPECT_NE(offInquiry.err.find("<stdin>:2:1: error 201 in INQUIRE ELEMENT CONTENT"), std::string::npos) << offInquiry.err;
+  EXPECT_NE(offInquiry.err.find("<stdin>:2:1: error 201 in INQUIRE ELEMENT CONTENT"), std::string::npos)
+      << offInquiry.err;
   const Result offLenient = phigsCommand({"run", "-"}, "SET ERROR HANDLING MODE (OFF)\n" + program);
   EXPECT_EQ(offLenient.code, exitSuccess);
   EXPECT_EQ(offLenient.err, "");
@@ -162,12 +171,14 @@ TEST(PhigsCommand, OversizedStandardInputIsRefused) {
 TEST(PhigsCommand, CheckPassesOnAMatchingGoldenAndPrintsADiffOtherwise) {
   Scratch scratch;
   const std::string golden = scratch.write("19_1.trace", seedTable);
-  const Result pass = phigsCommand({"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", golden});
+  const Result pass =
+      phigsCommand({"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", golden});
   EXPECT_EQ(pass.code, exitSuccess) << pass.out << pass.err;
   std::string wrong = seedTable;
   wrong.replace(wrong.find("G61*L61"), 7, "L61*G61");
   scratch.write("19_1.trace", wrong);
-  const Result fail = phigsCommand({"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", golden});
+  const Result fail =
+      phigsCommand({"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", golden});
   EXPECT_EQ(fail.code, exitCheckMismatch);
   EXPECT_NE(fail.out.find("(- expected, + actual):\n@@ line 6 @@\n"), std::string::npos) << fail.out;
   EXPECT_NE(fail.out.find("\n-global(G61)                | L61     | G61                 | L61*G61\n"
@@ -179,7 +190,8 @@ TEST(PhigsCommand, CheckPassesOnAMatchingGoldenAndPrintsADiffOtherwise) {
 TEST(PhigsCommand, CheckUpdateRegeneratesTheGolden) {
   Scratch scratch;
   const std::string golden = scratch.write("19_1.json", "stale");
-  const Result r = phigsCommand({"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", golden, "--update"});
+  const Result r = phigsCommand(
+      {"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", golden, "--update"});
   EXPECT_EQ(r.code, exitSuccess);
   const std::string text = Scratch::read(golden);
   EXPECT_EQ(text.substr(0, 12), "{\n  \"rows\": ");  // format from the golden's extension
@@ -188,7 +200,8 @@ TEST(PhigsCommand, CheckUpdateRegeneratesTheGolden) {
 }
 
 TEST(PhigsCommand, CheckWithAMissingGoldenExits5) {
-  const Result r = phigsCommand({"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", "/nonexistent/x.trace"});
+  const Result r = phigsCommand(
+      {"check", source("structures/example_19_1.phs"), "--symbolic", "--expect-trace", "/nonexistent/x.trace"});
   EXPECT_EQ(r.code, exitIoError);
   EXPECT_EQ(r.err, "phigs: error: cannot read '/nonexistent/x.trace': No such file or directory\n");
 }
@@ -226,13 +239,15 @@ TEST(PhigsCommand, ArchiveAtATimeHoldsTheAnimatedNetworkButNotTheAnimation) {
 TEST(PhigsCommand, ArchiveFailureLeavesNoFileAndExits5) {
   const Result r = phigsCommand({"archive", source("structures/car.phs"), "-o", "/nonexistent/dir/out.phs"});
   EXPECT_EQ(r.code, exitIoError);
-  EXPECT_EQ(r.err, "phigs: error: cannot write '/nonexistent/dir/out.phs': cannot create a temporary file in "
-                   "'/nonexistent/dir': No such file or directory\n");
+  EXPECT_EQ(r.err,
+            "phigs: error: cannot write '/nonexistent/dir/out.phs': cannot create a temporary file in "
+            "'/nonexistent/dir': No such file or directory\n");
   EXPECT_FALSE(fs::exists("/nonexistent/dir/out.phs"));
 }
 
 TEST(PhigsCommand, TraceSendsProgramOutputToStandardError) {
-  const Result r = phigsCommand({"trace", "-", "--format", "csv", "--symbolic"}, "INQUIRE STRUCTURE IDENTIFIERS\nPOST STRUCTURE (3)\n");
+  const Result r = phigsCommand({"trace", "-", "--format", "csv", "--symbolic"},
+                                "INQUIRE STRUCTURE IDENTIFIERS\nPOST STRUCTURE (3)\n");
   EXPECT_EQ(r.err, "STRUCTURE IDENTIFIERS:\n");
   EXPECT_EQ(r.out, "op,label,structure,element,depth,local,global,composite\npost,post(3),3,0,0,I,I,I\n");
 }
@@ -296,7 +311,8 @@ TEST(PhigsCommand, TimeShowsTheNetworkAtThatTimeAndJsonRowsCarryIt) {
   EXPECT_NE(half.out.find("\"time\": 1.0"), std::string::npos);
   // Half way: translated by 2 in x (row-major: the translation is the 4th number of row 1).
   const Result csv = phigsCommand({"trace", "-", "--time", "1", "--format", "csv"}, swingingArm);
-  EXPECT_NE(csv.out.find("local,\"local(arm,REPLACE)\",1,2,0,1 0 0 2 0 1 0 0 0 0 1 0 0 0 0 1,"), std::string::npos) << csv.out;
+  EXPECT_NE(csv.out.find("local,\"local(arm,REPLACE)\",1,2,0,1 0 0 2 0 1 0 0 0 0 1 0 0 0 0 1,"), std::string::npos)
+      << csv.out;
   const Result table = phigsCommand({"trace", "-", "--time", "1"}, swingingArm);
   EXPECT_NE(table.out.find("local(arm,REPLACE)"), std::string::npos) << table.out;
   const Result before = phigsCommand({"trace", "-", "--time", "-1", "--format", "json"}, swingingArm);
@@ -319,10 +335,12 @@ TEST(PhigsCommand, TimeWithoutAnAnimationWarnsAndABadTimeIsAUsageError) {
 }
 
 TEST(PhigsCommand, AnAnimationTargetDeletedByTheProgramIsReportedAtTime) {
-  const Result r = phigsCommand({"trace", "-", "--time", "1"},
-                                swingingArm + "OPEN STRUCTURE (1)\nSET ELEMENT POINTER (1)\nDELETE ELEMENT\nCLOSE STRUCTURE\n");
+  const Result r =
+      phigsCommand({"trace", "-", "--time", "1"},
+                   swingingArm + "OPEN STRUCTURE (1)\nSET ELEMENT POINTER (1)\nDELETE ELEMENT\nCLOSE STRUCTURE\n");
   EXPECT_EQ(r.code, 3);
-  EXPECT_NE(r.err.find("the animation cannot be applied at --time: arm: structure 1 no longer has LABEL 1"), std::string::npos)
+  EXPECT_NE(r.err.find("the animation cannot be applied at --time: arm: structure 1 no longer has LABEL 1"),
+            std::string::npos)
       << r.err;
 }
 
@@ -335,7 +353,8 @@ TEST(PhigsCommand, GraphWritesTheNetworkAsDotSvgOrPng) {
   ASSERT_EQ(r.code, 0) << r.err;
   const std::string text = Scratch::read(dot);
   // Figure 19.3: 4 executes 6 and 7, 7 executes 10; 4 is posted.
-  EXPECT_NE(text.find("s4 [label=\"structure 4\\n5 elements\\nposted: ws 1 (0.5)\", peripheries=2"), std::string::npos) << text;
+  EXPECT_NE(text.find("s4 [label=\"structure 4\\n5 elements\\nposted: ws 1 (0.5)\", peripheries=2"), std::string::npos)
+      << text;
   EXPECT_NE(text.find("s4 -> s6 [label=\"element 3\"]"), std::string::npos);
   EXPECT_NE(text.find("s4 -> s7 [label=\"element 5\"]"), std::string::npos);
   EXPECT_NE(text.find("s7 -> s10 [label=\"element 3\"]"), std::string::npos);
@@ -354,10 +373,11 @@ TEST(PhigsCommand, ExportWritesGltfGlbX3dAndObjWithItsMtl) {
   const std::string arm = source("structures/robot_arm.phs");
   const Result gltf = phigsCommand({"export", arm, "-o", (scratch.dir / "arm.gltf").string()});
   ASSERT_EQ(gltf.code, 0) << gltf.err;
-  EXPECT_EQ(gltf.err, "phigs: warning: 1 text primitive(s) (TEXT, ANNOTATION TEXT) not exported: glTF, OBJ and the web page have "
-                      "no text (.x3d keeps it)\n"
-                      "phigs: warning: the animation is not exported: its time sensors loop (give --duration S to export "
-                      "its first S seconds)\n");
+  EXPECT_EQ(gltf.err,
+            "phigs: warning: 1 text primitive(s) (TEXT, ANNOTATION TEXT) not exported: glTF, OBJ and the web page have "
+            "no text (.x3d keeps it)\n"
+            "phigs: warning: the animation is not exported: its time sensors loop (give --duration S to export "
+            "its first S seconds)\n");
   const std::string text = Scratch::read((scratch.dir / "arm.gltf").string());
   EXPECT_EQ(text.rfind("{\n \"accessors\"", 0), 0u) << text.substr(0, 40);
   EXPECT_NE(text.find("\"uri\": \"data:application/octet-stream;base64,"), std::string::npos);
@@ -386,8 +406,9 @@ TEST(PhigsCommand, ExportWritesTheWebPageWithTheTraceOfTheSameNetwork) {
       !(required && std::string(required) == "1"))
     GTEST_SKIP() << r.err;
   ASSERT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(r.err, "phigs: warning: 1 text primitive(s) (TEXT, ANNOTATION TEXT) not exported: glTF, OBJ and the web page have "
-                      "no text (.x3d keeps it)\n");
+  EXPECT_EQ(r.err,
+            "phigs: warning: 1 text primitive(s) (TEXT, ANNOTATION TEXT) not exported: glTF, OBJ and the web page have "
+            "no text (.x3d keeps it)\n");
   const std::string html = Scratch::read(page);
   EXPECT_EQ(html.rfind("<!DOCTYPE html>\n", 0), 0u);
   EXPECT_NE(html.find("<title>example_19_1_numeric.phs</title>"), std::string::npos);
@@ -399,7 +420,8 @@ TEST(PhigsCommand, ExportWritesTheWebPageWithTheTraceOfTheSameNetwork) {
   const Result at = phigsCommand({"export", arm, "--time", "1", "-o", page});
   ASSERT_EQ(at.code, 0) << at.err;
   EXPECT_NE(at.err.find("the animation is not exported: .html files hold one moment (--time T chooses it)"),
-            std::string::npos) << at.err;
+            std::string::npos)
+      << at.err;
   const Result one = phigsCommand({"export", arm, "--structure", "5", "--workstation", "9", "-o", page});
   ASSERT_EQ(one.code, 0) << one.err;
   EXPECT_NE(Scratch::read(page).find("\"label\":\"post(5)\""), std::string::npos);
@@ -412,7 +434,8 @@ TEST(PhigsCommand, ExportWritesTheWebPageWithTheTraceOfTheSameNetwork) {
   const Result cut = phigsCommand({"export", scratch.write("wide.phs", wide), "-o", page});
   ASSERT_EQ(cut.code, 0) << cut.err;
   EXPECT_NE(cut.err.find("phigs: warning: the page's trace stops after 10000 rows (the network has more)\n"),
-            std::string::npos) << cut.err;
+            std::string::npos)
+      << cut.err;
   const std::string text = Scratch::read(page);
   EXPECT_NE(text.find("\"label\":\"truncated(after 10000 rows)\""), std::string::npos);
   EXPECT_NE(text.find("{\"mode\":\"numeric\",\"rows\":"), std::string::npos);
@@ -436,7 +459,9 @@ TEST(PhigsCommand, ExportErrorsSayWhatIsWrongAndWriteNothing) {
   const std::string arm = source("structures/robot_arm.phs");
   const Result bad = phigsCommand({"export", arm, "-o", (scratch.dir / "arm.fbx").string()});
   EXPECT_EQ(bad.code, 2);
-  EXPECT_NE(bad.err.find("-o must end in .gltf, .glb, .x3d, .obj or .html (the scene's format), not '"), std::string::npos) << bad.err;
+  EXPECT_NE(bad.err.find("-o must end in .gltf, .glb, .x3d, .obj or .html (the scene's format), not '"),
+            std::string::npos)
+      << bad.err;
   const Result unknown = phigsCommand({"export", arm, "--structure", "77", "-o", (scratch.dir / "arm.gltf").string()});
   EXPECT_EQ(unknown.code, 3);
   EXPECT_NE(unknown.err.find("cannot export: structure 77 does not exist"), std::string::npos) << unknown.err;
@@ -449,7 +474,8 @@ TEST(PhigsCommand, ExportErrorsSayWhatIsWrongAndWriteNothing) {
   EXPECT_NE(unwritable.err.find("cannot write '" + nowhere + "': "), std::string::npos) << unwritable.err;
   EXPECT_TRUE(fs::is_empty(scratch.dir)) << "a file was left behind";
   // One structure's network, coloured by the predefined table when no workstation is open.
-  const Result one = phigsCommand({"export", arm, "--structure", "5", "--workstation", "9", "-o", (scratch.dir / "finger.gltf").string()});
+  const Result one = phigsCommand(
+      {"export", arm, "--structure", "5", "--workstation", "9", "-o", (scratch.dir / "finger.gltf").string()});
   EXPECT_EQ(one.code, 0) << one.err;
   EXPECT_NE(Scratch::read((scratch.dir / "finger.gltf").string()).find("\"structure 5 (posted)\""), std::string::npos);
 }
@@ -471,6 +497,7 @@ TEST(PhigsCommand, ExportWritesTheAnimationAsChannelsForItsDuration) {
   EXPECT_EQ(nlohmann::json::parse(Scratch::read(out))["animations"][0]["samplers"].size() > 0, true);
   const Result obj = phigsCommand({"export", ball, "-o", (scratch.dir / "ball.obj").string()});
   EXPECT_EQ(obj.code, 0);
-  EXPECT_NE(obj.err.find("the animation is not exported: .obj files hold one moment (--time T chooses it)"), std::string::npos)
+  EXPECT_NE(obj.err.find("the animation is not exported: .obj files hold one moment (--time T chooses it)"),
+            std::string::npos)
       << obj.err;
 }

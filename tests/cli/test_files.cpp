@@ -82,7 +82,8 @@ unsigned mode(const std::string& path) { return static_cast<unsigned>(fs::status
 
 /// A program that opens an archive file and posts a structure (so trace and bench have work).
 std::string opensArchive(const std::string& archive) {
-  return "OPEN ARCHIVE FILE (1, \"" + archive + "\")\nOPEN STRUCTURE (1)\nLABEL (1)\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n";
+  return "OPEN ARCHIVE FILE (1, \"" + archive +
+         "\")\nOPEN STRUCTURE (1)\nLABEL (1)\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n";
 }
 
 std::vector<std::string> operator+(std::vector<std::string> a, const std::vector<std::string>& b) {
@@ -90,7 +91,7 @@ std::vector<std::string> operator+(std::vector<std::string> a, const std::vector
   return a;
 }
 
-} // namespace
+}  // namespace
 
 // ---- 3. Numbers on the command line
 
@@ -125,12 +126,14 @@ TEST(NumericOptions, RefuseNanInfinitiesNegativeAndAbsurdValuesWithTheUsageCode)
       EXPECT_NE(r.err.find(c.option + ": must be "), std::string::npos) << r.err;
       EXPECT_NE(r.err.find("not '" + value + "'"), std::string::npos) << r.err;
     }
-  EXPECT_EQ(phigsCommand({"bench", program, "--max-elements", "nan"}).err,
-            "--max-elements: must be a number from 1 to 1000000000000, not 'nan'\nRun with --help for more information.\n");
+  EXPECT_EQ(
+      phigsCommand({"bench", program, "--max-elements", "nan"}).err,
+      "--max-elements: must be a number from 1 to 1000000000000, not 'nan'\nRun with --help for more information.\n");
   EXPECT_EQ(phigsCommand({"trace", program, "--max-rows", "-1"}).err,
             "--max-rows: must be a whole number from 1 to 10000000, not '-1'\nRun with --help for more information.\n");
   // In range, the options still work.
-  EXPECT_EQ(phigsCommand({"bench", program, "--max-elements", "1e4", "--repeat", "1", "--workstation", "1"}).code, exitSuccess);
+  EXPECT_EQ(phigsCommand({"bench", program, "--max-elements", "1e4", "--repeat", "1", "--workstation", "1"}).code,
+            exitSuccess);
   EXPECT_EQ(phigsCommand({"trace", program, "--max-rows", "3", "--workstation", "1"}).code, exitSuccess);
 }
 
@@ -139,7 +142,8 @@ TEST(NumericOptions, SizeRefusesNanInfinitiesNegativeAndAbsurdValues) {
   const std::vector<std::vector<std::string>> commands{{"render", source("structures/car.phs"), "-o", "unused.png"},
                                                        {"view", source("structures/car.phs")}};
   for (const auto& command : commands)
-    for (const std::string size : {"nanxnan", "infx100", "-1x100", "100x-1", "0x100", "8193x100", "1e3x1e3", "99999999999x1"}) {
+    for (const std::string size :
+         {"nanxnan", "infx100", "-1x100", "100x-1", "0x100", "8193x100", "1e3x1e3", "99999999999x1"}) {
       const Result r = phigsCommand(command + std::vector<std::string>{"--size", size});
       EXPECT_EQ(r.code, exitUsage) << command[0] << ' ' << size;
       EXPECT_EQ(r.err, "phigs: error: --size must be WIDTHxHEIGHT with 1 to 8192 pixels each, not '" + size + "'\n");
@@ -173,7 +177,8 @@ TEST(OutputFiles, AReplacedFileKeepsItsMode) {
   EXPECT_EQ(Scratch::read(archive), phigsCommand({"archive", source("structures/car.phs"), "-o", "-"}).out);
   const std::string golden = scratch.write("car.trace", "stale");
   fs::permissions(golden, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
-  ASSERT_EQ(phigsCommand({"check", source("structures/car.phs"), "--expect-trace", golden, "--update"}).code, exitSuccess);
+  ASSERT_EQ(phigsCommand({"check", source("structures/car.phs"), "--expect-trace", golden, "--update"}).code,
+            exitSuccess);
   EXPECT_EQ(mode(golden), 0640u);
   EXPECT_EQ(names(scratch.dir), (std::vector<std::string>{"car.trace", "out.phs"}));
 }
@@ -197,8 +202,10 @@ TEST(OutputFiles, ALinkIsFollowedItsTargetReplacedAndTheLinkKept) {
   fs::create_symlink("real.phs", scratch.dir / "link.phs");  // relative, as ln -s makes them
   fs::create_symlink("new.phs", scratch.dir / "dangling.phs");
   const std::string expected = phigsCommand({"archive", source("structures/car.phs"), "-o", "-"}).out;
-  ASSERT_EQ(phigsCommand({"archive", source("structures/car.phs"), "-o", (scratch.dir / "link.phs").string()}).code, exitSuccess);
-  ASSERT_EQ(phigsCommand({"archive", source("structures/car.phs"), "-o", (scratch.dir / "dangling.phs").string()}).code, exitSuccess);
+  ASSERT_EQ(phigsCommand({"archive", source("structures/car.phs"), "-o", (scratch.dir / "link.phs").string()}).code,
+            exitSuccess);
+  ASSERT_EQ(phigsCommand({"archive", source("structures/car.phs"), "-o", (scratch.dir / "dangling.phs").string()}).code,
+            exitSuccess);
   EXPECT_TRUE(fs::is_symlink(scratch.dir / "link.phs"));
   EXPECT_TRUE(fs::is_symlink(scratch.dir / "dangling.phs"));
   EXPECT_EQ(Scratch::read(real), expected);
@@ -304,11 +311,13 @@ TEST(ArchiveLocks, AnArchiveOpenInAnotherProcessIsRefusedUntilItIsClosed) {
   EXPECT_EQ(opened, 'y');
   const std::string opener = scratch.write("opener.phs", "OPEN ARCHIVE FILE (1, \"" + archive + "\")\n");
   const Result r = phigsCommand({"run", opener});
-  EXPECT_EQ(r.err, opener + ":1:1: error 400 in OPEN ARCHIVE FILE: Ignoring function, the archive file cannot be opened\n  '" +
-                       archive + "': locked by another process/session (it holds '" + archive + ".lock')\n");
+  EXPECT_EQ(r.err,
+            opener + ":1:1: error 400 in OPEN ARCHIVE FILE: Ignoring function, the archive file cannot be opened\n  '" +
+                archive + "': locked by another process/session (it holds '" + archive + ".lock')\n");
   const Result a = phigsCommand({"archive", source("structures/car.phs"), "-o", archive});
   EXPECT_EQ(a.code, exitIoError);
-  EXPECT_EQ(a.err, "phigs: error: cannot write '" + archive + "': locked by another process/session (it holds '" + archive + ".lock')\n");
+  EXPECT_EQ(a.err, "phigs: error: cannot write '" + archive + "': locked by another process/session (it holds '" +
+                       archive + ".lock')\n");
   ::kill(pid, SIGKILL);
   EXPECT_EQ(finish(pid), 128 + SIGKILL);
   // The killed holder's lock died with it; its empty lock file is removed by the next session.
@@ -345,7 +354,8 @@ TEST(StandardOutput, AWriteErrorExits5WithTheReason) {
   EXPECT_EQ(runPhigs(s), exitIoError);
   EXPECT_EQ(Scratch::read(s.err), message);
   // Larger than the output buffer: the failing write happens long before the end.
-  const std::string many = scratch.write("many.phs", "OPEN STRUCTURE (1)\nFOR i = 1 TO 5000\nLABEL (i)\nEND FOR\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const std::string many = scratch.write(
+      "many.phs", "OPEN STRUCTURE (1)\nFOR i = 1 TO 5000\nLABEL (i)\nEND FOR\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
   s.args = {"trace", many, "--format", "csv"};
   EXPECT_EQ(runPhigs(s), exitIoError);
   EXPECT_EQ(Scratch::read(s.err), message);
@@ -374,20 +384,23 @@ TEST(StandardOutput, AWriteErrorExits5WithTheReason) {
 TEST(InputLimits, AnArchiveOrGoldenTheReaderWouldRefuseIsNotWritten) {
   Scratch scratch;
   // 1100 TEXT elements of 64 KiB: an archive of some 70 MiB from a 64 KiB program.
-  const std::string program = scratch.write(
-      "big.phs", "OPEN STRUCTURE (1)\nFOR i = 1 TO 1100\nTEXT ((0, 0), \"" + std::string(65536, 'x') + "\")\nEND FOR\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const std::string program =
+      scratch.write("big.phs", "OPEN STRUCTURE (1)\nFOR i = 1 TO 1100\nTEXT ((0, 0), \"" + std::string(65536, 'x') +
+                                   "\")\nEND FOR\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
   const std::string archive = scratch.write("out.phs", "old");
   const Result r = phigsCommand({"archive", program, "-o", archive});
   EXPECT_EQ(r.code, exitIoError);
-  EXPECT_EQ(r.err, "phigs: error: cannot write '" + archive +
-                       "': it would be larger than the limit of 64 MiB of files phigs reads back; nothing was written\n");
+  EXPECT_EQ(r.err,
+            "phigs: error: cannot write '" + archive +
+                "': it would be larger than the limit of 64 MiB of files phigs reads back; nothing was written\n");
   EXPECT_EQ(Scratch::read(archive), "old");
   // Its trace has 1100 rows that quote the text: a golden check could not read back either.
   const std::string golden = scratch.write("big.csv", "stale");
   const Result c = phigsCommand({"check", program, "--expect-trace", golden, "--update"});
   EXPECT_EQ(c.code, exitIoError);
-  EXPECT_EQ(c.err, "phigs: error: cannot write '" + golden +
-                       "': it would be larger than the limit of 64 MiB of files phigs reads back; nothing was written\n");
+  EXPECT_EQ(c.err,
+            "phigs: error: cannot write '" + golden +
+                "': it would be larger than the limit of 64 MiB of files phigs reads back; nothing was written\n");
   EXPECT_EQ(Scratch::read(golden), "stale");
   EXPECT_EQ(names(scratch.dir), (std::vector<std::string>{"big.csv", "big.phs", "out.phs"}));
 }
@@ -418,8 +431,9 @@ TEST(NoFiles, EveryCommandThatRunsProgramsRefusesOpenArchiveFileAndCreatesNoFile
   const std::string archive = (scratch.dir / "a.phs").string();
   const std::string program = scratch.write("opens.phs", opensArchive(archive));
   const std::string golden = scratch.write("golden.trace", "");
-  const std::string refusal = program + ":1:1: error 400 in OPEN ARCHIVE FILE: Ignoring function, the archive file cannot be "
-                                        "opened\n  archive files are turned off (--no-files)\n";
+  const std::string refusal = program +
+                              ":1:1: error 400 in OPEN ARCHIVE FILE: Ignoring function, the archive file cannot be "
+                              "opened\n  archive files are turned off (--no-files)\n";
   const std::vector<std::vector<std::string>> commands{
       {"run", program},
       {"trace", program},
@@ -440,12 +454,14 @@ TEST(NoFiles, EveryCommandThatRunsProgramsRefusesOpenArchiveFileAndCreatesNoFile
   EXPECT_TRUE(fs::exists(archive));
   // A workstation connection may name a file to write too; a size alone names none.
   const std::string png = (scratch.dir / "out.png").string();
-  const std::string workstations = scratch.write("workstations.phs", "OPEN WORKSTATION (2, \"trace\", \"" + png +
-                                                                         "@10x10\")\nOPEN WORKSTATION (3, \"trace\", \"@10x10\")\n"
-                                                                         "INQUIRE OPEN WORKSTATIONS\n");
+  const std::string workstations =
+      scratch.write("workstations.phs", "OPEN WORKSTATION (2, \"trace\", \"" + png +
+                                            "@10x10\")\nOPEN WORKSTATION (3, \"trace\", \"@10x10\")\n"
+                                            "INQUIRE OPEN WORKSTATIONS\n");
   const Result r = phigsCommand({"run", workstations, "--no-files"});
-  EXPECT_EQ(r.err, workstations + ":1:1: error 55 in OPEN WORKSTATION: Ignoring function, the specified workstation cannot "
-                                  "be opened\n  a connection that names a file is turned off (--no-files)\n");
+  EXPECT_EQ(r.err, workstations +
+                       ":1:1: error 55 in OPEN WORKSTATION: Ignoring function, the specified workstation cannot "
+                       "be opened\n  a connection that names a file is turned off (--no-files)\n");
   EXPECT_EQ(r.out, "OPEN WORKSTATIONS: 3\n");
 }
 
@@ -523,9 +539,10 @@ TEST(ArchiveFiles, AWriterKilledAtRandomPointsLeavesTheOldOrTheNewArchiveNeverAT
   EXPECT_EQ(names(archiveDir), std::vector<std::string>{"a.phs"});
   EXPECT_EQ(lost, 0);
   EXPECT_GT(reads, 0);
-  std::printf("kill test: %d kills, %d with a temporary file left (killed mid-write), %d archives read back, "
-              "%zu structures at the end, %d lost\n",
-              kills, midWrite, reads, before.size(), lost);
+  std::printf(
+      "kill test: %d kills, %d with a temporary file left (killed mid-write), %d archives read back, "
+      "%zu structures at the end, %d lost\n",
+      kills, midWrite, reads, before.size(), lost);
   RecordProperty("kills", kills);
   RecordProperty("mid_write", midWrite);
   RecordProperty("reads", reads);

@@ -8,8 +8,7 @@ using phigs::cli::unifiedDiff;
 TEST(TextDiff, EqualTextsHaveNoDiff) { EXPECT_EQ(unifiedDiff("a\nb\n", "a\nb\n"), ""); }
 
 TEST(TextDiff, ChangedLineShowsBothVersionsWithContext) {
-  EXPECT_EQ(unifiedDiff("1\n2\n3\n4\n5\n6\n", "1\n2\n3\nfour\n5\n6\n"),
-            "@@ line 2 @@\n 2\n 3\n-4\n+four\n 5\n 6\n");
+  EXPECT_EQ(unifiedDiff("1\n2\n3\n4\n5\n6\n", "1\n2\n3\nfour\n5\n6\n"), "@@ line 2 @@\n 2\n 3\n-4\n+four\n 5\n 6\n");
 }
 
 TEST(TextDiff, InsertionsAndDeletions) {

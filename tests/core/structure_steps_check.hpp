@@ -36,14 +36,16 @@ inline std::string stepsMismatch(const Structure& s) {
       if (step.child() != x3->structure) return at + "EXECUTE target differs";
     } else if (std::holds_alternative<Label>(e) || std::holds_alternative<ApplicationData>(e)) {
       kind = Kind::Passive;
-    } else if (std::holds_alternative<SetModellingClippingVolume3>(e) || std::holds_alternative<SetModellingClippingVolume>(e) ||
+    } else if (std::holds_alternative<SetModellingClippingVolume3>(e) ||
+               std::holds_alternative<SetModellingClippingVolume>(e) ||
                std::holds_alternative<RestoreModellingClippingVolume>(e)) {
       kind = Kind::ModellingClipping;
     }
     if (step.kind != kind) return at + "kind differs";
     if (kind == Kind::LocalTransformation && step.compose() != compose) return at + "compose type differs";
     if (matrix) {
-      if (step.value != slot) return at + "matrix slot " + std::to_string(step.value) + ", expected " + std::to_string(slot);
+      if (step.value != slot)
+        return at + "matrix slot " + std::to_string(step.value) + ", expected " + std::to_string(slot);
       if (slot >= s.stepMatrices().size() || s.stepMatrices()[slot] != *matrix) return at + "matrix differs";
       ++slot;
     }
@@ -52,4 +54,4 @@ inline std::string stepsMismatch(const Structure& s) {
   return {};
 }
 
-} // namespace phigs::test_support
+}  // namespace phigs::test_support

@@ -17,8 +17,7 @@ TEST(Element, FunctionNamesAreThePhigsNames) {
   EXPECT_EQ(functionName(elementType<SetLocalTransformation3>), "SET LOCAL TRANSFORMATION 3");
   EXPECT_EQ(functionName(elementType<FillAreaSet3>), "FILL AREA SET 3");
   EXPECT_EQ(functionName(ElementType::Nil), "NIL");
-  for (int t = 0; t < elementTypeCount; ++t)
-    EXPECT_NE(functionName(static_cast<ElementType>(t)), "UNKNOWN") << t;
+  for (int t = 0; t < elementTypeCount; ++t) EXPECT_NE(functionName(static_cast<ElementType>(t)), "UNKNOWN") << t;
 }
 
 TEST(Element, OnlyOutputPrimitivesArePrimitives) {
@@ -141,8 +140,8 @@ TEST(Element, InteriorStyleIndexAndPatternElementsAreAppendedAfterTheTextOnes) {
   EXPECT_EQ(typeOf(Element{SetPatternReferencePointAndVectors{}}), elementType<SetPatternReferencePointAndVectors>);
   EXPECT_EQ(functionName(elementType<SetInteriorStyleIndex>), "SET INTERIOR STYLE INDEX");
   EXPECT_EQ(functionName(elementType<SetPatternReferencePointAndVectors>), "SET PATTERN REFERENCE POINT AND VECTORS");
-  for (ElementType t : {elementType<SetInteriorStyleIndex>, elementType<SetPatternSize>, elementType<SetPatternReferencePoint>,
-                        elementType<SetPatternReferencePointAndVectors>})
+  for (ElementType t : {elementType<SetInteriorStyleIndex>, elementType<SetPatternSize>,
+                        elementType<SetPatternReferencePoint>, elementType<SetPatternReferencePointAndVectors>})
     EXPECT_FALSE(isOutputPrimitive(t));
   EXPECT_EQ(validate(SetInteriorStyleIndex{-7}), ErrorCode::None);  // hatch styles < 1: workstation-dependent
   EXPECT_EQ(validate(SetPatternSize{{INFINITY, 1}}), ErrorCode::ValueNotFinite);
@@ -207,9 +206,12 @@ TEST(Element, ModellingClippingOperatorAndIndicatorHaveTheIsoCBindingValuesAndAr
   EXPECT_EQ(static_cast<int>(ClippingIndicator::Clip), 1);               // PIND_CLIP
   for (int op : {0, 3, -1})
     EXPECT_EQ(validate(SetModellingClippingVolume3{static_cast<ModellingClippingOperator>(op), {}}),
-              ErrorCode::EnumerationOutOfRange) << op;
-  EXPECT_EQ(validate(SetModellingClippingVolume{static_cast<ModellingClippingOperator>(0), {}}), ErrorCode::EnumerationOutOfRange);
-  EXPECT_EQ(validate(SetModellingClippingIndicator{static_cast<ClippingIndicator>(2)}), ErrorCode::EnumerationOutOfRange);
+              ErrorCode::EnumerationOutOfRange)
+        << op;
+  EXPECT_EQ(validate(SetModellingClippingVolume{static_cast<ModellingClippingOperator>(0), {}}),
+            ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetModellingClippingIndicator{static_cast<ClippingIndicator>(2)}),
+            ErrorCode::EnumerationOutOfRange);
   EXPECT_EQ(validate(SetModellingClippingVolume3{ModellingClippingOperator::Intersect, {{{0, 0, NAN}, {1, 0, 0}}}}),
             ErrorCode::ValueNotFinite);
   EXPECT_EQ(validate(SetModellingClippingVolume{ModellingClippingOperator::Replace, {{{0, 0}, {INFINITY, 0}}}}),
@@ -229,11 +231,14 @@ TEST(Element, BundleElementsAreAppendedAndRejectBundleIndicesBelowOne) {
   EXPECT_EQ(validate(SetInteriorIndex{0}), ErrorCode::BundleIndexInvalid);
   EXPECT_EQ(validate(SetEdgeIndex{0}), ErrorCode::BundleIndexInvalid);
   EXPECT_EQ(validate(SetEdgeIndex{1}), ErrorCode::None);
-  EXPECT_EQ(validate(SetIndividualAsf{static_cast<Aspect>(18), AspectSourceFlag::Bundled}), ErrorCode::EnumerationOutOfRange);
-  EXPECT_EQ(validate(SetIndividualAsf{Aspect::EdgeColourIndex, static_cast<AspectSourceFlag>(2)}), ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetIndividualAsf{static_cast<Aspect>(18), AspectSourceFlag::Bundled}),
+            ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(validate(SetIndividualAsf{Aspect::EdgeColourIndex, static_cast<AspectSourceFlag>(2)}),
+            ErrorCode::EnumerationOutOfRange);
   // The ISO C binding's values: PASPECT_LINETYPE 0 ... PASPECT_EDGE_COLR_IND 17, PASF_BUNDLED 0, PASF_INDIV 1.
   EXPECT_EQ(static_cast<int>(Aspect::TextPrecision), 7);
   EXPECT_EQ(static_cast<int>(Aspect::EdgeColourIndex), 17);
   EXPECT_EQ(static_cast<int>(AspectSourceFlag::Individual), 1);
-  for (ElementType t : {elementType<SetPolylineIndex>, elementType<SetIndividualAsf>}) EXPECT_FALSE(isOutputPrimitive(t));
+  for (ElementType t : {elementType<SetPolylineIndex>, elementType<SetIndividualAsf>})
+    EXPECT_FALSE(isOutputPrimitive(t));
 }

@@ -16,7 +16,7 @@ std::vector<ErrorCode> allCodes() {
     if (n != 0 && errorText(static_cast<ErrorCode>(n)) != "unknown error") codes.push_back(static_cast<ErrorCode>(n));
   return codes;
 }
-} // namespace
+}  // namespace
 
 TEST(ErrorCode, IgnoringFunctionTextsMarkErrorsAndWarningsAreMarkedAsSuch) {
   const auto codes = allCodes();

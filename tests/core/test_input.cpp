@@ -49,14 +49,16 @@ struct Session {
     WorkstationDescription input;
     input.category = WorkstationCategory::Outin;
     input.inputDevices = {2, 1, 1, 1, 1, 1};
-    ph.registerWorkstationType("input", [this](WorkstationId id, const std::string&) {
-      auto w = std::make_unique<InputWorkstation>(id);
-      if (id == WS) ws = w.get();
-      return w;
-    }, input);
-    ph.registerWorkstationType("output", [](WorkstationId id, const std::string&) {
-      return std::make_unique<Workstation>(id, "output");
-    });
+    ph.registerWorkstationType(
+        "input",
+        [this](WorkstationId id, const std::string&) {
+          auto w = std::make_unique<InputWorkstation>(id);
+          if (id == WS) ws = w.get();
+          return w;
+        },
+        input);
+    ph.registerWorkstationType(
+        "output", [](WorkstationId id, const std::string&) { return std::make_unique<Workstation>(id, "output"); });
     EXPECT_EQ(ph.openWorkstation(WS, "input"), ErrorCode::None);
     EXPECT_EQ(ph.openWorkstation(OUTPUT_ONLY, "output"), ErrorCode::None);
   }
@@ -71,11 +73,11 @@ struct Session {
 };
 
 bool sameState(const InputDeviceState& a, const InputDeviceState& b) {
-  return a.mode == b.mode && a.echo == b.echo && a.promptEchoType == b.promptEchoType &&
-         a.echoVolume == b.echoVolume && a.initial == b.initial && a.data == b.data;
+  return a.mode == b.mode && a.echo == b.echo && a.promptEchoType == b.promptEchoType && a.echoVolume == b.echoVolume &&
+         a.initial == b.initial && a.data == b.data;
 }
 
-} // namespace
+}  // namespace
 
 TEST(InputRequest, LocatorReturnsTheTriggeredPositionThroughTheWorkstationTransformation) {
   Session s;
@@ -169,8 +171,8 @@ TEST(InputRequest, PickChoiceStrokeValuatorAndStringReturnTheirMeasures) {
   s.ph.scheduleOperatorActions(WS, {A::choose(12), A::trigger(InputClass::Choice)});
   EXPECT_EQ(s.ph.requestChoice(WS, 1).status, InputStatus::None);
 
-  s.ph.scheduleOperatorActions(WS, {A::at(InputClass::Stroke, 0.1, 0.2), A::at(InputClass::Stroke, 0.2, 0.4),
-                                    A::trigger(InputClass::Stroke)});
+  s.ph.scheduleOperatorActions(
+      WS, {A::at(InputClass::Stroke, 0.1, 0.2), A::at(InputClass::Stroke, 0.2, 0.4), A::trigger(InputClass::Stroke)});
   const auto stroke = s.ph.requestStroke3(WS, 1);
   EXPECT_EQ(stroke.status, InputStatus::Ok);
   ASSERT_EQ(stroke.measure.points.size(), 2u);
@@ -205,9 +207,9 @@ TEST(InputRequest, StrokeKeepsAtMostTheBufferSizeAndPickHonoursTheBottomFirstOrd
 TEST(InputRequest, ActionsOnDevicesNotBeingRequestedAreIgnored) {
   Session s;
   // Locator 2 and the pick device are in REQUEST mode but not requested: their triggers do nothing.
-  s.ph.scheduleOperatorActions(WS, {A::at(InputClass::Locator, 0.9, 0.9, 2), A::trigger(InputClass::Locator, 2),
-                                    A::trigger(InputClass::Pick), A::at(InputClass::Locator, 0.25, 0.5),
-                                    A::trigger(InputClass::Locator)});
+  s.ph.scheduleOperatorActions(
+      WS, {A::at(InputClass::Locator, 0.9, 0.9, 2), A::trigger(InputClass::Locator, 2), A::trigger(InputClass::Pick),
+           A::at(InputClass::Locator, 0.25, 0.5), A::trigger(InputClass::Locator)});
   const auto r = s.ph.requestLocator3(WS, 1);
   EXPECT_DOUBLE_EQ(r.measure.position.x, 0.5);
   EXPECT_FALSE(s.ph.awaitEvent(0).value.inputClass != InputClass::None);
@@ -257,8 +259,8 @@ TEST(InputEvent, AClickQueuesPickAndLocatorReportsThatGetReads) {
 TEST(InputEvent, AwaitEventTakesScheduledActionsUntilOneQueuesAReport) {
   Session s;
   ASSERT_EQ(s.ph.setChoiceMode(WS, 1, OperatingMode::Event, EchoSwitch::Echo), ErrorCode::None);
-  s.ph.scheduleOperatorActions(WS, {A::choose(2), A::trigger(InputClass::Choice), A::choose(5),
-                                    A::trigger(InputClass::Choice)});
+  s.ph.scheduleOperatorActions(
+      WS, {A::choose(2), A::trigger(InputClass::Choice), A::choose(5), A::trigger(InputClass::Choice)});
   EXPECT_EQ(s.ph.awaitEvent(1).value.inputClass, InputClass::Choice);
   EXPECT_EQ(s.ph.getChoice().measure.choice, 2);
   EXPECT_EQ(s.ph.awaitEvent(1).value.inputClass, InputClass::Choice);
@@ -307,7 +309,8 @@ TEST(InputEvent, OverflowWarns256KeepsTheQueueAndIsInquiredOnce) {
 TEST(InputEvent, ClosingTheWorkstationRemovesItsReportsAndMarksItsOverflow258) {
   Session s;
   ASSERT_EQ(s.ph.setChoiceMode(WS, 1, OperatingMode::Event, EchoSwitch::Echo), ErrorCode::None);
-  for (std::size_t i = 0; i <= InputQueue::capacity; ++i) s.ph.performOperatorAction(WS, A::trigger(InputClass::Choice));
+  for (std::size_t i = 0; i <= InputQueue::capacity; ++i)
+    s.ph.performOperatorAction(WS, A::trigger(InputClass::Choice));
   ASSERT_EQ(s.ph.closeWorkstation(WS), ErrorCode::None);
   EXPECT_EQ(s.ph.awaitEvent(0).value.inputClass, InputClass::None);
   EXPECT_EQ(s.ph.inquireInputQueueOverflow().error, ErrorCode::InputQueueOverflowWorkstationClosed);
@@ -316,10 +319,13 @@ TEST(InputEvent, ClosingTheWorkstationRemovesItsReportsAndMarksItsOverflow258) {
 TEST(InputErrors, EveryWorkstationErrorHasItsNumberAndChangesNothing) {
   Session s;
   const InputDeviceState before = s.state(InputClass::Locator);
-  EXPECT_EQ(s.ph.setLocatorMode(WorkstationId{9}, 1, OperatingMode::Sample, EchoSwitch::Echo), ErrorCode::WorkstationNotOpen);
-  EXPECT_EQ(s.ph.setLocatorMode(OUTPUT_ONLY, 1, OperatingMode::Sample, EchoSwitch::Echo), ErrorCode::WorkstationNotInput);
+  EXPECT_EQ(s.ph.setLocatorMode(WorkstationId{9}, 1, OperatingMode::Sample, EchoSwitch::Echo),
+            ErrorCode::WorkstationNotOpen);
+  EXPECT_EQ(s.ph.setLocatorMode(OUTPUT_ONLY, 1, OperatingMode::Sample, EchoSwitch::Echo),
+            ErrorCode::WorkstationNotInput);
   EXPECT_EQ(s.ph.setLocatorMode(WS, 3, OperatingMode::Sample, EchoSwitch::Echo), ErrorCode::InputDeviceNotAvailable);
-  EXPECT_EQ(s.ph.setLocatorMode(WS, 1, static_cast<OperatingMode>(7), EchoSwitch::Echo), ErrorCode::EnumerationOutOfRange);
+  EXPECT_EQ(s.ph.setLocatorMode(WS, 1, static_cast<OperatingMode>(7), EchoSwitch::Echo),
+            ErrorCode::EnumerationOutOfRange);
   EXPECT_EQ(s.ph.setInputMode(WS, static_cast<InputClass>(9), 1, OperatingMode::Sample, EchoSwitch::Echo),
             ErrorCode::EnumerationOutOfRange);
   EXPECT_EQ(s.ph.requestPick(OUTPUT_ONLY, 1).error, ErrorCode::WorkstationNotInput);
@@ -354,7 +360,8 @@ TEST(InputErrors, InitializeErrorsHaveTheirNumbersAndChangeNothing) {
   EXPECT_EQ(s.ph.initializeLocator3(WS, 1, {}, 1, Limit3{0.5, 0.5, 0, 1, 0, 1}), ErrorCode::EchoVolumeInvalid);
   EXPECT_EQ(s.ph.initializeLocator3(WS, 1, {}, 1, Limit3{0, 1, 0, 1.5, 0, 1}), ErrorCode::EchoVolumeOutsideDevice);
   EXPECT_EQ(s.ph.initializeStroke3(WS, 1, {}, 1, {}, 0), ErrorCode::InputDataRecordInvalid);
-  EXPECT_EQ(s.ph.initializeStroke3(WS, 1, StrokeMeasure{0, {{0, 0, 0}, {1, 1, 0}}}, 1, {}, 1), ErrorCode::StrokeBufferTooSmall);
+  EXPECT_EQ(s.ph.initializeStroke3(WS, 1, StrokeMeasure{0, {{0, 0, 0}, {1, 1, 0}}}, 1, {}, 1),
+            ErrorCode::StrokeBufferTooSmall);
   EXPECT_EQ(s.ph.initializeValuator3(WS, 1, 0.5, 1, {}, 1, 1), ErrorCode::InputDataRecordInvalid);
   EXPECT_EQ(s.ph.initializeValuator3(WS, 1, 2, 1, {}, 0, 1), ErrorCode::InitialValueInvalid);
   EXPECT_EQ(s.ph.initializeChoice3(WS, 1, ChoiceMeasure{InputStatus::Ok, 10}), ErrorCode::InitialValueInvalid);

@@ -20,7 +20,7 @@ void expectMatrixNear(const Matrix4& a, const Matrix4& b, double tolerance = 1e-
 
 Point3 apply(const Matrix4& m, const Point3& p) { return transformPoint3(p, m).value; }
 
-} // namespace
+}  // namespace
 
 TEST(Matrix, RowMajorConversionPutsTranslationInTheLastColumn) {
   const RowMajor4 values{1, 0, 0, 5, 0, 1, 0, 6, 0, 0, 1, 7, 0, 0, 0, 1};
@@ -62,8 +62,8 @@ TEST(Matrix, BuildTransformationMatrixMatchesTheProductFormulaWithPvtParameters)
   const Point3 fp(-1.12, 2.23, 3.34);
   const Vector3 shift(6.7, 8.9, 10.11), s(0.0023, -636.34, 2.2);
   const double ax = 7.6, ay = -5.4, az = 3.2;
-  const Matrix4 expected = translate3(shift) * translate3(fp) * rotateZ(az) * rotateY(ay) *
-                           rotateX(ax) * scale3(s) * translate3(-fp);
+  const Matrix4 expected =
+      translate3(shift) * translate3(fp) * rotateZ(az) * rotateY(ay) * rotateX(ax) * scale3(s) * translate3(-fp);
   expectMatrixNear(buildTransformationMatrix3(fp, shift, ax, ay, az, s), expected, 1e-9);
   const Matrix4 m = rotateX(0.4) * translate3({1, 2, 3});
   expectMatrixNear(composeTransformationMatrix3(m, fp, shift, ax, ay, az, s), expected * m, 1e-9);
@@ -146,21 +146,32 @@ TEST(ViewOrientation, ReportsZeroAndParallelVectors) {
 
 TEST(ViewMapping, ParallelMapsTheWindowOntoTheViewportAndBackFrontOntoZ) {
   ViewMapping3 map;
-  map.umin = -2; map.umax = 2; map.vmin = -1; map.vmax = 1;
+  map.umin = -2;
+  map.umax = 2;
+  map.vmin = -1;
+  map.vmax = 1;
   map.projectionViewport = {0, 1, 0, 0.5, 0, 1};
   map.projectionReferencePoint = {0, 0, 10};
-  map.viewPlaneDistance = 0; map.backPlaneDistance = -5; map.frontPlaneDistance = 5;
+  map.viewPlaneDistance = 0;
+  map.backPlaneDistance = -5;
+  map.frontPlaneDistance = 5;
   const auto r = evaluateViewMappingMatrix3(map);
   ASSERT_TRUE(r);
   const Point3 low = apply(r.value, {-2, -1, -5}), high = apply(r.value, {2, 1, 5});
-  EXPECT_NEAR(low.x, 0, 1e-12); EXPECT_NEAR(low.y, 0, 1e-12); EXPECT_NEAR(low.z, 0, 1e-12);
-  EXPECT_NEAR(high.x, 1, 1e-12); EXPECT_NEAR(high.y, 0.5, 1e-12); EXPECT_NEAR(high.z, 1, 1e-12);
+  EXPECT_NEAR(low.x, 0, 1e-12);
+  EXPECT_NEAR(low.y, 0, 1e-12);
+  EXPECT_NEAR(low.z, 0, 1e-12);
+  EXPECT_NEAR(high.x, 1, 1e-12);
+  EXPECT_NEAR(high.y, 0.5, 1e-12);
+  EXPECT_NEAR(high.z, 1, 1e-12);
 }
 
 TEST(ViewMapping, ObliqueParallelShearsAlongPrpToWindowCentre) {
   ViewMapping3 map;  // window [0,1]², PRP straight above (0,0): direction of projection oblique
   map.projectionReferencePoint = {0, 0, 1};
-  map.viewPlaneDistance = 0; map.backPlaneDistance = -1; map.frontPlaneDistance = 0;
+  map.viewPlaneDistance = 0;
+  map.backPlaneDistance = -1;
+  map.frontPlaneDistance = 0;
   const auto r = evaluateViewMappingMatrix3(map);
   ASSERT_TRUE(r);
   // A point one unit behind the view plane on the line from PRP through the window centre
@@ -172,10 +183,15 @@ TEST(ViewMapping, ObliqueParallelShearsAlongPrpToWindowCentre) {
 
 TEST(ViewMapping, PerspectiveProjectsTowardsThePrp) {
   ViewMapping3 map;
-  map.umin = -1; map.umax = 1; map.vmin = -1; map.vmax = 1;
+  map.umin = -1;
+  map.umax = 1;
+  map.vmin = -1;
+  map.vmax = 1;
   map.projection = ProjectionType::Perspective;
   map.projectionReferencePoint = {0, 0, 2};
-  map.viewPlaneDistance = 0; map.backPlaneDistance = -2; map.frontPlaneDistance = 1;
+  map.viewPlaneDistance = 0;
+  map.backPlaneDistance = -2;
+  map.frontPlaneDistance = 1;
   const auto r = evaluateViewMappingMatrix3(map);
   ASSERT_TRUE(r);
   // On the view plane, window corners go to viewport corners.
@@ -185,7 +201,7 @@ TEST(ViewMapping, PerspectiveProjectsTowardsThePrp) {
   // Twice as far from the PRP (n = −2) appears half as large.
   const Point3 far = apply(r.value, {1, 1, -2});
   EXPECT_NEAR(far.x, 0.75, 1e-12);
-  EXPECT_NEAR(far.z, 0, 1e-12);  // back plane → zmin
+  EXPECT_NEAR(far.z, 0, 1e-12);                        // back plane → zmin
   EXPECT_NEAR(apply(r.value, {0, 0, 1}).z, 1, 1e-12);  // front plane → zmax
 }
 
@@ -202,7 +218,8 @@ TEST(ViewMapping, ReportsEveryInvalidParameterWithItsIsoNumber) {
   EXPECT_EQ(with([](ViewMapping3& m) { m.projectionViewport.xmax = 2; }), ErrorCode::ProjectionViewportOutsideNpc);
   EXPECT_EQ(with([](ViewMapping3& m) { m.frontPlaneDistance = -1; }), ErrorCode::BackPlaneInFrontOfFrontPlane);
   EXPECT_EQ(with([](ViewMapping3& m) { m.frontPlaneDistance = 0; }), ErrorCode::FrontEqualsBackPlane);
-  EXPECT_EQ(with([](ViewMapping3& m) { m.projectionReferencePoint.z = 0; }), ErrorCode::ProjectionReferencePointOnViewPlane);
+  EXPECT_EQ(with([](ViewMapping3& m) { m.projectionReferencePoint.z = 0; }),
+            ErrorCode::ProjectionReferencePointOnViewPlane);
   EXPECT_EQ(with([](ViewMapping3& m) {
               m.projection = ProjectionType::Perspective;
               m.projectionReferencePoint.z = 0.5;
@@ -223,7 +240,7 @@ void expectNear(const Matrix3& a, const Matrix3& b) {
   for (int r = 0; r < 3; ++r)
     for (int c = 0; c < 3; ++c) EXPECT_NEAR(entry(a, r, c), entry(b, r, c), 1e-12) << r << "," << c;
 }
-} // namespace
+}  // namespace
 
 TEST(ViewOrientation2D, IsTheThreeDMatrixForAViewPlaneNormalAlongZ) {
   for (const Vector2 up : {Vector2(0, 1), Vector2(1, 1), Vector2(-3, 0.5), Vector2(0, -2)}) {
@@ -252,10 +269,15 @@ TEST(ViewMapping2D, MapsTheWindowOntoTheViewportLikeTheParallelThreeDMapping) {
   EXPECT_NEAR(transformPoint({-2, -1}, r.value).value.x, 0.1, 1e-12);
   EXPECT_NEAR(transformPoint({2, 1}, r.value).value.y, 0.6, 1e-12);
   ViewMapping3 full;
-  full.umin = -2; full.umax = 2; full.vmin = -1; full.vmax = 1;
+  full.umin = -2;
+  full.umax = 2;
+  full.vmin = -1;
+  full.vmax = 1;
   full.projectionViewport = {0.1, 0.9, 0.2, 0.6, 0, 1};
   full.projectionReferencePoint = {0, 0, 1};  // above the window centre: no shear
-  full.viewPlaneDistance = 0; full.backPlaneDistance = -1; full.frontPlaneDistance = 0;
+  full.viewPlaneDistance = 0;
+  full.backPlaneDistance = -1;
+  full.frontPlaneDistance = 0;
   const auto three = evaluateViewMappingMatrix3(full);
   ASSERT_TRUE(three);
   expectNear(r.value, planePart(three.value));

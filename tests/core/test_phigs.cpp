@@ -28,8 +28,7 @@ struct Snapshot {
 
 Snapshot snapshot(const Phigs& ph) {
   Snapshot s;
-  for (StructureId id : ph.inquireStructureIdentifiers())
-    s.structures[id] = ph.store().find(id)->elements();
+  for (StructureId id : ph.inquireStructureIdentifiers()) s.structures[id] = ph.store().find(id)->elements();
   s.open = ph.inquireOpenStructure();
   s.elementPointer = ph.inquireElementPointer().value;
   s.editMode = ph.inquireEditMode();
@@ -46,9 +45,8 @@ struct Session {
   std::vector<std::pair<ErrorCode, std::string>> errors;
   Session() {
     ph.setErrorHandler([this](ErrorCode c, std::string_view f) { errors.emplace_back(c, std::string(f)); });
-    ph.registerWorkstationType("test", [](WorkstationId id, const std::string&) {
-      return std::make_unique<Workstation>(id, "test");
-    });
+    ph.registerWorkstationType(
+        "test", [](WorkstationId id, const std::string&) { return std::make_unique<Workstation>(id, "test"); });
   }
   /// Asserts that `call` fails with `code`, reports it once for `function`, and changes nothing.
   template <class F>
@@ -77,7 +75,7 @@ struct Session {
   }
 };
 
-} // namespace
+}  // namespace
 
 // ---------------------------------------------------------------- open / close (PVT 02.02.01)
 
@@ -130,11 +128,13 @@ TEST(ElementCreation, WithNoStructureOpenIsIgnoredWithError5NamingTheFunction) {
 TEST(ElementPointerFunctions, WithNoStructureOpenAreIgnoredWithError5) {
   Session s;
   s.expectIgnored([&] { return s.ph.setElementPointer(1); }, ErrorCode::RequiresStructureOpen, "SET ELEMENT POINTER");
-  s.expectIgnored([&] { return s.ph.offsetElementPointer(1); }, ErrorCode::RequiresStructureOpen, "OFFSET ELEMENT POINTER");
+  s.expectIgnored([&] { return s.ph.offsetElementPointer(1); }, ErrorCode::RequiresStructureOpen,
+                  "OFFSET ELEMENT POINTER");
   s.expectIgnored([&] { return s.ph.setElementPointerAtLabel(1); }, ErrorCode::RequiresStructureOpen,
                   "SET ELEMENT POINTER AT LABEL");
   s.expectIgnored([&] { return s.ph.deleteElement(); }, ErrorCode::RequiresStructureOpen, "DELETE ELEMENT");
-  s.expectIgnored([&] { return s.ph.deleteElementRange(1, 2); }, ErrorCode::RequiresStructureOpen, "DELETE ELEMENT RANGE");
+  s.expectIgnored([&] { return s.ph.deleteElementRange(1, 2); }, ErrorCode::RequiresStructureOpen,
+                  "DELETE ELEMENT RANGE");
   s.expectIgnored([&] { return s.ph.deleteElementsBetweenLabels(1, 2); }, ErrorCode::RequiresStructureOpen,
                   "DELETE ELEMENTS BETWEEN LABELS");
   s.expectIgnored([&] { return s.ph.copyAllElementsFromStructure(S(1)); }, ErrorCode::RequiresStructureOpen,
@@ -818,7 +818,8 @@ TEST(Inquiry, ElementSearchFollowsPvtChecks) {
   EXPECT_EQ(search(0, SearchDirection::Forward, {}), std::nullopt);
   EXPECT_EQ(search(0, SearchDirection::Forward, {T::All}, {T::Nil, elementType<Label>}), 2);
   EXPECT_EQ(s.ep(), ep);
-  EXPECT_EQ(s.ph.elementSearch(S(9), 0, SearchDirection::Forward, {T::All}, {}).error, ErrorCode::StructureDoesNotExist);
+  EXPECT_EQ(s.ph.elementSearch(S(9), 0, SearchDirection::Forward, {T::All}, {}).error,
+            ErrorCode::StructureDoesNotExist);
 }
 
 // ---------------------------------------------------------------- element validation at creation
@@ -844,12 +845,21 @@ TEST(ElementCreation, InvalidArgumentsAreIgnoredWithTheirIsoNumbers) {
 TEST(ElementCreation, CellArraysWithBadDimensionsOrIndicesAreIgnored) {
   Session s;
   s.ph.openStructure(S(1));
-  s.expectIgnored([&] { return s.ph.cellArray3({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 2, {}}); },
-                  ErrorCode::ColourArrayDimensionsInvalid, "CELL ARRAY 3");
-  s.expectIgnored([&] { return s.ph.cellArray({0, 0}, {1, 1}, {2, 2, {1, 2, 3}}); },
-                  ErrorCode::ColourArrayDimensionsInvalid, "CELL ARRAY");
-  s.expectIgnored([&] { return s.ph.cellArray({0, 0}, {1, 1}, {2, 1, {4, -3}}); }, ErrorCode::ColourIndexInvalid,
-                  "CELL ARRAY");
+  s.expectIgnored(
+      [&] {
+        return s.ph.cellArray3({0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 2, {}});
+      },
+      ErrorCode::ColourArrayDimensionsInvalid, "CELL ARRAY 3");
+  s.expectIgnored(
+      [&] {
+        return s.ph.cellArray({0, 0}, {1, 1}, {2, 2, {1, 2, 3}});
+      },
+      ErrorCode::ColourArrayDimensionsInvalid, "CELL ARRAY");
+  s.expectIgnored(
+      [&] {
+        return s.ph.cellArray({0, 0}, {1, 1}, {2, 1, {4, -3}});
+      },
+      ErrorCode::ColourIndexInvalid, "CELL ARRAY");
   EXPECT_EQ(s.ph.cellArray({0, 0}, {1, 1}, {2, 1, {4, 3}}), ErrorCode::None);
   EXPECT_EQ(std::get<CellArray>(s.ph.store().find(S(1))->elements().back()).colours.colours, (std::vector<int>{4, 3}));
 }
@@ -859,10 +869,16 @@ TEST(ElementCreation, InvalidTextAttributesAreIgnoredWithTheirIsoNumbers) {
   s.ph.openStructure(S(1));
   s.expectIgnored([&] { return s.ph.setTextPrecision(static_cast<TextPrecision>(3)); },
                   ErrorCode::EnumerationOutOfRange, "SET TEXT PRECISION");
-  s.expectIgnored([&] { return s.ph.setTextAlignment({static_cast<HorizontalAlignment>(4), VerticalAlignment::Top}); },
-                  ErrorCode::EnumerationOutOfRange, "SET TEXT ALIGNMENT");
-  s.expectIgnored([&] { return s.ph.setTextAlignment({HorizontalAlignment::Left, static_cast<VerticalAlignment>(-1)}); },
-                  ErrorCode::EnumerationOutOfRange, "SET TEXT ALIGNMENT");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setTextAlignment({static_cast<HorizontalAlignment>(4), VerticalAlignment::Top});
+      },
+      ErrorCode::EnumerationOutOfRange, "SET TEXT ALIGNMENT");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setTextAlignment({HorizontalAlignment::Left, static_cast<VerticalAlignment>(-1)});
+      },
+      ErrorCode::EnumerationOutOfRange, "SET TEXT ALIGNMENT");
   s.expectIgnored([&] { return s.ph.setCharacterExpansionFactor(INFINITY); }, ErrorCode::ValueNotFinite,
                   "SET CHARACTER EXPANSION FACTOR");
   s.expectIgnored([&] { return s.ph.setCharacterSpacing(std::nan("")); }, ErrorCode::ValueNotFinite,
@@ -881,18 +897,30 @@ TEST(ElementCreation, InvalidTextAttributesAreIgnoredWithTheirIsoNumbers) {
 TEST(ElementCreation, InvalidAnnotationTextAndItsAttributesAreIgnoredWithTheirIsoNumbers) {
   Session s;
   s.ph.openStructure(S(1));
-  s.expectIgnored([&] { return s.ph.annotationTextRelative3({0, 0, 0}, {std::nan(""), 0, 0}, "a"); },
-                  ErrorCode::ValueNotFinite, "ANNOTATION TEXT RELATIVE 3");
-  s.expectIgnored([&] { return s.ph.annotationTextRelative({INFINITY, 0}, {0, 0}, "a"); }, ErrorCode::ValueNotFinite,
-                  "ANNOTATION TEXT RELATIVE");
+  s.expectIgnored(
+      [&] {
+        return s.ph.annotationTextRelative3({0, 0, 0}, {std::nan(""), 0, 0}, "a");
+      },
+      ErrorCode::ValueNotFinite, "ANNOTATION TEXT RELATIVE 3");
+  s.expectIgnored(
+      [&] {
+        return s.ph.annotationTextRelative({INFINITY, 0}, {0, 0}, "a");
+      },
+      ErrorCode::ValueNotFinite, "ANNOTATION TEXT RELATIVE");
   s.expectIgnored([&] { return s.ph.setAnnotationTextPath(static_cast<TextPath>(-1)); },
                   ErrorCode::EnumerationOutOfRange, "SET ANNOTATION TEXT PATH");
-  s.expectIgnored([&] { return s.ph.setAnnotationTextAlignment({static_cast<HorizontalAlignment>(9), VerticalAlignment::Top}); },
-                  ErrorCode::EnumerationOutOfRange, "SET ANNOTATION TEXT ALIGNMENT");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setAnnotationTextAlignment({static_cast<HorizontalAlignment>(9), VerticalAlignment::Top});
+      },
+      ErrorCode::EnumerationOutOfRange, "SET ANNOTATION TEXT ALIGNMENT");
   s.expectIgnored([&] { return s.ph.setAnnotationTextCharacterHeight(INFINITY); }, ErrorCode::ValueNotFinite,
                   "SET ANNOTATION TEXT CHARACTER HEIGHT");
-  s.expectIgnored([&] { return s.ph.setAnnotationTextCharacterUpVector({0, std::nan("")}); },
-                  ErrorCode::ValueNotFinite, "SET ANNOTATION TEXT CHARACTER UP VECTOR");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setAnnotationTextCharacterUpVector({0, std::nan("")});
+      },
+      ErrorCode::ValueNotFinite, "SET ANNOTATION TEXT CHARACTER UP VECTOR");
   s.ph.closeStructure();
   s.expectIgnored([&] { return s.ph.setAnnotationStyle(2); }, ErrorCode::RequiresStructureOpen, "SET ANNOTATION STYLE");
 }
@@ -917,7 +945,8 @@ TEST(ErrorLogging, TheDefaultHandlerWritesOneLinePerErrorToTheErrorFileOfOpenPhi
   EXPECT_EQ(ph.postStructure(WS, S(1), 0.5), ErrorCode::RequiresWorkstationOpen);
   EXPECT_EQ(errorFile.str(),
             "PHIGS error 5 in CLOSE STRUCTURE: " + std::string(errorText(ErrorCode::RequiresStructureOpen)) + "\n" +
-                "PHIGS error 3 in POST STRUCTURE: " + std::string(errorText(ErrorCode::RequiresWorkstationOpen)) + "\n");
+                "PHIGS error 3 in POST STRUCTURE: " + std::string(errorText(ErrorCode::RequiresWorkstationOpen)) +
+                "\n");
 }
 
 TEST(ErrorLogging, AProgramsOwnHandlerMayCallErrorLoggingAndTheDefaultCanBeRestored) {
@@ -942,8 +971,10 @@ TEST(ErrorLogging, AProgramsOwnHandlerMayCallErrorLoggingAndTheDefaultCanBeResto
 
 TEST(ErrorText, EveryIsoNumberHasItsText) {
   EXPECT_EQ(errorText(ErrorCode::LabelNotFound),
-            "Ignoring function, the label does not exist in the open structure between the element pointer and the end of the structure");
-  EXPECT_EQ(describe(ErrorCode::RequiresStructureOpen), "5: Ignoring function, function requires state (PHOP, *, STOP, *)");
+            "Ignoring function, the label does not exist in the open structure between the element pointer and the end "
+            "of the structure");
+  EXPECT_EQ(describe(ErrorCode::RequiresStructureOpen),
+            "5: Ignoring function, function requires state (PHOP, *, STOP, *)");
   EXPECT_TRUE(isWarning(ErrorCode::ArchiveMissingCreatedEmpty));
   EXPECT_FALSE(isWarning(ErrorCode::LabelNotFound));
 }
@@ -993,7 +1024,11 @@ void expectEveryWorkstationFunctionIgnored(Session& s, WorkstationId ws, ErrorCo
   s.expectIgnored([&] { return s.ph.closeWorkstation(ws); }, code, "CLOSE WORKSTATION");
   s.expectIgnored([&] { return s.ph.setDisplayUpdateState(ws, DeferralMode::Asap); }, code, "SET DISPLAY UPDATE STATE");
   s.expectIgnored([&] { return s.ph.setColourRepresentation(ws, 2, {}); }, code, "SET COLOUR REPRESENTATION");
-  s.expectIgnored([&] { return s.ph.setPatternRepresentation(ws, 2, {1, 1, {1}}); }, code, "SET PATTERN REPRESENTATION");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPatternRepresentation(ws, 2, {1, 1, {1}});
+      },
+      code, "SET PATTERN REPRESENTATION");
   s.expectIgnored([&] { return s.ph.setViewRepresentation3(ws, 1, {}); }, code, "SET VIEW REPRESENTATION 3");
   s.expectIgnored([&] { return s.ph.setWorkstationWindow3(ws, unit); }, code, "SET WORKSTATION WINDOW 3");
   s.expectIgnored([&] { return s.ph.setWorkstationViewport3(ws, unit); }, code, "SET WORKSTATION VIEWPORT 3");
@@ -1008,7 +1043,7 @@ void expectEveryWorkstationFunctionIgnored(Session& s, WorkstationId ws, ErrorCo
   EXPECT_EQ(s.ph.inquirePatternRepresentation(ws, 1).error, code);
   EXPECT_TRUE(s.errors.empty());
 }
-} // namespace
+}  // namespace
 
 TEST(Workstation, WithNoWorkstationOpenEveryWorkstationFunctionIsIgnoredWithError3) {
   // ISO: these functions require the operating state (PHOP, WSOP, *, *).
@@ -1053,7 +1088,8 @@ TEST(ViewTable, A2DViewRepresentationIsIgnoredWithTheErrorsOfTheThreeDOne) {
   ASSERT_EQ(s.ph.openWorkstation(WS, "test"), ErrorCode::None);
   const auto table = [&] { return s.ph.workstation(WS)->viewTable(); };
   const auto before = table();
-  s.expectIgnored([&] { return s.ph.setViewRepresentation(WorkstationId{9}, 1, {}); }, ErrorCode::WorkstationNotOpen, fn);
+  s.expectIgnored([&] { return s.ph.setViewRepresentation(WorkstationId{9}, 1, {}); }, ErrorCode::WorkstationNotOpen,
+                  fn);
   s.expectIgnored([&] { return s.ph.setViewRepresentation(WS, 0, {}); }, ErrorCode::ViewIndexNotSettable, fn);
   ViewRepresentation bad;
   bad.clipLimits = {0.5, 0.5, 0, 1};
@@ -1072,14 +1108,26 @@ TEST(WorkstationTransformation, The2DWindowAndViewportSetXAndYAndKeepZ) {
   ASSERT_EQ(s.ph.setWorkstationViewport(WS, {0, 0.5, 0, 0.25}), ErrorCode::None);
   EXPECT_EQ(s.ph.workstation(WS)->viewport(), (Limit3{0, 0.5, 0, 0.25, 0, 1}));
   const auto window = s.ph.workstation(WS)->window();
-  s.expectIgnored([&] { return s.ph.setWorkstationWindow(WS, {0.5, 0.5, 0, 1}); }, ErrorCode::WindowInvalid,
-                  "SET WORKSTATION WINDOW");
-  s.expectIgnored([&] { return s.ph.setWorkstationWindow(WS, {0, 2, 0, 1}); }, ErrorCode::WorkstationWindowOutsideNpc,
-                  "SET WORKSTATION WINDOW");
-  s.expectIgnored([&] { return s.ph.setWorkstationViewport(WS, {0, 1, 1, 0}); }, ErrorCode::ViewportInvalid,
-                  "SET WORKSTATION VIEWPORT");
-  s.expectIgnored([&] { return s.ph.setWorkstationViewport(WorkstationId{4}, {0, 1, 0, 1}); },
-                  ErrorCode::WorkstationNotOpen, "SET WORKSTATION VIEWPORT");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setWorkstationWindow(WS, {0.5, 0.5, 0, 1});
+      },
+      ErrorCode::WindowInvalid, "SET WORKSTATION WINDOW");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setWorkstationWindow(WS, {0, 2, 0, 1});
+      },
+      ErrorCode::WorkstationWindowOutsideNpc, "SET WORKSTATION WINDOW");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setWorkstationViewport(WS, {0, 1, 1, 0});
+      },
+      ErrorCode::ViewportInvalid, "SET WORKSTATION VIEWPORT");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setWorkstationViewport(WorkstationId{4}, {0, 1, 0, 1});
+      },
+      ErrorCode::WorkstationNotOpen, "SET WORKSTATION VIEWPORT");
   EXPECT_EQ(s.ph.workstation(WS)->window(), window);
 }
 
@@ -1132,7 +1180,7 @@ TEST(ColourTable, PredefinesTheTraditionalEightThenDarkHalvesACubeAndAGreyRamp) 
   const Colour eight[8] = {{0, 0, 0}, {1, 1, 1}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}, {0, 1, 1}, {1, 0, 1}};
   for (int i = 0; i < 8; ++i) EXPECT_EQ(at(i), eight[i]) << "index " << i;
   EXPECT_EQ(at(8), (Colour{0.5, 0.5, 0.5}));
-  EXPECT_EQ(at(10), (Colour{0.5, 0, 0}));   // maroon: the dark half of 2
+  EXPECT_EQ(at(10), (Colour{0.5, 0, 0}));    // maroon: the dark half of 2
   EXPECT_EQ(at(15), (Colour{0.5, 0, 0.5}));  // purple: the dark half of 7
   EXPECT_EQ(at(16 + 36 * 5), (Colour{1, 0, 0}));
   EXPECT_EQ(at(16 + 36 * 1 + 6 * 2 + 3), (Colour{0.2, 0.4, 0.6}));
@@ -1156,10 +1204,16 @@ TEST(ColourTable, ContrastRatioIsTheWcagOne) {
 TEST(ColourTable, InvalidIndexOrComponentIsIgnored) {
   Session s;
   s.ph.openWorkstation(WS, "test");
-  s.expectIgnored([&] { return s.ph.setColourRepresentation(WS, -1, {1, 0, 0}); }, ErrorCode::ColourIndexInvalid,
-                  "SET COLOUR REPRESENTATION");
-  s.expectIgnored([&] { return s.ph.setColourRepresentation(WS, 2, {1.5, 0, 0}); }, ErrorCode::ColourOutOfRange,
-                  "SET COLOUR REPRESENTATION");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setColourRepresentation(WS, -1, {1, 0, 0});
+      },
+      ErrorCode::ColourIndexInvalid, "SET COLOUR REPRESENTATION");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setColourRepresentation(WS, 2, {1.5, 0, 0});
+      },
+      ErrorCode::ColourOutOfRange, "SET COLOUR REPRESENTATION");
   EXPECT_EQ(s.ph.inquireColourRepresentation(WS, 2).value, predefinedColour(2));
 }
 
@@ -1186,14 +1240,26 @@ TEST(ViewTable, IndexZeroIsFixedAndClipLimitsAreChecked) {
 TEST(WorkstationTransformation, WindowAndViewportAreCheckedAgainstNpcAndDisplay) {
   Session s;
   s.ph.openWorkstation(WS, "test");
-  s.expectIgnored([&] { return s.ph.setWorkstationWindow3(WS, {0.5, 0.5, 0, 1, 0, 1}); }, ErrorCode::WindowInvalid,
-                  "SET WORKSTATION WINDOW 3");
-  s.expectIgnored([&] { return s.ph.setWorkstationWindow3(WS, {0, 1.5, 0, 1, 0, 1}); },
-                  ErrorCode::WorkstationWindowOutsideNpc, "SET WORKSTATION WINDOW 3");
-  s.expectIgnored([&] { return s.ph.setWorkstationViewport3(WS, {0, 1, 1, 0, 0, 1}); }, ErrorCode::ViewportInvalid,
-                  "SET WORKSTATION VIEWPORT 3");
-  s.expectIgnored([&] { return s.ph.setWorkstationViewport3(WS, {-1, 1, 0, 1, 0, 1}); },
-                  ErrorCode::WorkstationViewportOutsideDisplay, "SET WORKSTATION VIEWPORT 3");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setWorkstationWindow3(WS, {0.5, 0.5, 0, 1, 0, 1});
+      },
+      ErrorCode::WindowInvalid, "SET WORKSTATION WINDOW 3");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setWorkstationWindow3(WS, {0, 1.5, 0, 1, 0, 1});
+      },
+      ErrorCode::WorkstationWindowOutsideNpc, "SET WORKSTATION WINDOW 3");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setWorkstationViewport3(WS, {0, 1, 1, 0, 0, 1});
+      },
+      ErrorCode::ViewportInvalid, "SET WORKSTATION VIEWPORT 3");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setWorkstationViewport3(WS, {-1, 1, 0, 1, 0, 1});
+      },
+      ErrorCode::WorkstationViewportOutsideDisplay, "SET WORKSTATION VIEWPORT 3");
   EXPECT_EQ(s.ph.setWorkstationWindow3(WS, {0, 0.5, 0, 0.5, 0, 1}), ErrorCode::None);
   EXPECT_EQ(s.ph.workstation(WS)->window().xmax, 0.5);
 }
@@ -1228,7 +1294,7 @@ D* openDevice(Phigs& ph) {
   ph.openWorkstation(WS, "rec");
   return device;
 }
-} // namespace
+}  // namespace
 
 TEST(Workstation, DevicesHearAboutEditsOfStructures) {
   struct Recording : Workstation {
@@ -1263,9 +1329,9 @@ TEST(Workstation, ATransformationReplacedByATransformationIsReportedAsSuch) {
   ph.setLocalTransformation3(Matrix4(1.0), ComposeType::Replace);  // inserted: a change
   ph.setEditMode(EditMode::Replace);
   ph.setLocalTransformation3(Matrix4(2.0), ComposeType::Preconcatenate);  // moved
-  ph.setGlobalTransformation(Matrix3(2.0));                              // still a transformation: moved
-  ph.label(5);                                                           // a label replaces it: a change
-  ph.setLocalTransformation(Matrix3(1.0), ComposeType::Replace);         // a transformation replaces the label
+  ph.setGlobalTransformation(Matrix3(2.0));                               // still a transformation: moved
+  ph.label(5);                                                            // a label replaces it: a change
+  ph.setLocalTransformation(Matrix3(1.0), ComposeType::Replace);          // a transformation replaces the label
   EXPECT_EQ(ph.setLocalTransformation3(Matrix4(0.0), static_cast<ComposeType>(9)), ErrorCode::EnumerationOutOfRange);
   ph.closeStructure();
   ASSERT_NE(device, nullptr);
@@ -1293,17 +1359,15 @@ TEST(Workstation, ByDefaultAReplacedTransformationIsAChange) {
 // ---------------------------------------------------------------- retrieval and conflict resolution (PVT 03.05)
 
 namespace {
-ArchivedStructures sampleArchive() {
-  return {{S(1), {Label{11}, ExecuteStructure{S(2)}}}, {S(2), {Label{22}}}};
-}
-} // namespace
+ArchivedStructures sampleArchive() { return {{S(1), {Label{11}, ExecuteStructure{S(2)}}}, {S(2), {Label{22}}}}; }
+}  // namespace
 
 TEST(ConflictResolution, DefaultsAreArchivalUpdateAndRetrievalAbandon) {
   Session s;
-  EXPECT_EQ(s.ph.inquireConflictResolution(),
-            std::make_pair(ConflictResolution::Update, ConflictResolution::Abandon));
-  s.expectIgnored([&] { return s.ph.setConflictResolution(ConflictResolution::Maintain, static_cast<ConflictResolution>(3)); },
-                  ErrorCode::EnumerationOutOfRange, "SET CONFLICT RESOLUTION");
+  EXPECT_EQ(s.ph.inquireConflictResolution(), std::make_pair(ConflictResolution::Update, ConflictResolution::Abandon));
+  s.expectIgnored(
+      [&] { return s.ph.setConflictResolution(ConflictResolution::Maintain, static_cast<ConflictResolution>(3)); },
+      ErrorCode::EnumerationOutOfRange, "SET CONFLICT RESOLUTION");
 }
 
 TEST(RetrieveStructures, IntoAnEmptyStoreCopiesStructuresAndReferences) {
@@ -1394,11 +1458,21 @@ TEST(ElementCreation, InteriorStyleIndexAndPatternAttributesAreElements) {
   EXPECT_EQ(std::get<SetPatternSize>(elements[2]).size, Vector2(0.5, 2));
   EXPECT_EQ(std::get<SetPatternReferencePoint>(elements[3]).point, Point2(1, 2));
   EXPECT_EQ(std::get<SetPatternReferencePointAndVectors>(elements[4]).vectors[1], Vector3(0, 0, 1));
-  s.expectIgnored([&] { return s.ph.setPatternSize({std::nan(""), 1}); }, ErrorCode::ValueNotFinite, "SET PATTERN SIZE");
-  s.expectIgnored([&] { return s.ph.setPatternReferencePoint({0, INFINITY}); }, ErrorCode::ValueNotFinite,
-                  "SET PATTERN REFERENCE POINT");
-  s.expectIgnored([&] { return s.ph.setPatternReferencePointAndVectors({0, 0, 0}, {Vector3(1, 0, 0), Vector3(0, NAN, 0)}); },
-                  ErrorCode::ValueNotFinite, "SET PATTERN REFERENCE POINT AND VECTORS");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPatternSize({std::nan(""), 1});
+      },
+      ErrorCode::ValueNotFinite, "SET PATTERN SIZE");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPatternReferencePoint({0, INFINITY});
+      },
+      ErrorCode::ValueNotFinite, "SET PATTERN REFERENCE POINT");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPatternReferencePointAndVectors({0, 0, 0}, {Vector3(1, 0, 0), Vector3(0, NAN, 0)});
+      },
+      ErrorCode::ValueNotFinite, "SET PATTERN REFERENCE POINT AND VECTORS");
   s.ph.closeStructure();
   s.expectIgnored([&] { return s.ph.setInteriorStyleIndex(2); }, ErrorCode::RequiresStructureOpen,
                   "SET INTERIOR STYLE INDEX");
@@ -1427,15 +1501,41 @@ TEST(PatternTable, InvalidIndexDimensionsOrColourIndexIsIgnoredWithItsIsoNumber)
   const auto table = [&] { return s.ph.workstation(WS)->patternTable(); };
   const auto before = table();
   const std::string fn = "SET PATTERN REPRESENTATION";
-  s.expectIgnored([&] { return s.ph.setPatternRepresentation(WorkstationId{9}, 2, {1, 1, {1}}); },
-                  ErrorCode::WorkstationNotOpen, fn);
-  s.expectIgnored([&] { return s.ph.setPatternRepresentation(WS, 0, {1, 1, {1}}); }, ErrorCode::PatternIndexInvalid, fn);
-  s.expectIgnored([&] { return s.ph.setPatternRepresentation(WS, -2, {1, 1, {1}}); }, ErrorCode::PatternIndexInvalid, fn);
-  s.expectIgnored([&] { return s.ph.setPatternRepresentation(WS, 2, {0, 1, {}}); }, ErrorCode::PatternDimensionsInvalid, fn);
-  s.expectIgnored([&] { return s.ph.setPatternRepresentation(WS, 2, {2, -1, {}}); }, ErrorCode::PatternDimensionsInvalid, fn);
-  s.expectIgnored([&] { return s.ph.setPatternRepresentation(WS, 2, {2, 2, {1, 2, 3}}); },
-                  ErrorCode::PatternDimensionsInvalid, fn);
-  s.expectIgnored([&] { return s.ph.setPatternRepresentation(WS, 2, {2, 1, {1, -1}}); }, ErrorCode::ColourIndexInvalid, fn);
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPatternRepresentation(WorkstationId{9}, 2, {1, 1, {1}});
+      },
+      ErrorCode::WorkstationNotOpen, fn);
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPatternRepresentation(WS, 0, {1, 1, {1}});
+      },
+      ErrorCode::PatternIndexInvalid, fn);
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPatternRepresentation(WS, -2, {1, 1, {1}});
+      },
+      ErrorCode::PatternIndexInvalid, fn);
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPatternRepresentation(WS, 2, {0, 1, {}});
+      },
+      ErrorCode::PatternDimensionsInvalid, fn);
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPatternRepresentation(WS, 2, {2, -1, {}});
+      },
+      ErrorCode::PatternDimensionsInvalid, fn);
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPatternRepresentation(WS, 2, {2, 2, {1, 2, 3}});
+      },
+      ErrorCode::PatternDimensionsInvalid, fn);
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPatternRepresentation(WS, 2, {2, 1, {1, -1}});
+      },
+      ErrorCode::ColourIndexInvalid, fn);
   EXPECT_EQ(table(), before) << "an ignored SET PATTERN REPRESENTATION changed the pattern table";
   EXPECT_EQ(static_cast<int>(ErrorCode::PatternIndexInvalid), 112);
   EXPECT_EQ(static_cast<int>(ErrorCode::PatternDimensionsInvalid), 116);
@@ -1445,7 +1545,7 @@ TEST(PatternTable, InvalidIndexDimensionsOrColourIndexIsIgnoredWithItsIsoNumber)
 
 namespace {
 VisualState visualState(const Phigs& ph) { return ph.inquireDisplayUpdateState(WS).value.visualState; }
-} // namespace
+}  // namespace
 
 TEST(DisplayUpdateState, SetDisplayUpdateStateKeepsBothModes) {
   Session s;
@@ -1528,12 +1628,18 @@ TEST(ElementCreation, InvalidModellingClippingElementsAreIgnoredWithTheirIsoNumb
   const std::vector<HalfSpace3> one{{{0, 0, 0}, {1, 0, 0}}};
   s.expectIgnored([&] { return s.ph.setModellingClippingVolume3(static_cast<ModellingClippingOperator>(0), one); },
                   ErrorCode::EnumerationOutOfRange, "SET MODELLING CLIPPING VOLUME 3");
-  s.expectIgnored([&] { return s.ph.setModellingClippingVolume(static_cast<ModellingClippingOperator>(3), {{{0, 0}, {1, 0}}}); },
-                  ErrorCode::EnumerationOutOfRange, "SET MODELLING CLIPPING VOLUME");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setModellingClippingVolume(static_cast<ModellingClippingOperator>(3), {{{0, 0}, {1, 0}}});
+      },
+      ErrorCode::EnumerationOutOfRange, "SET MODELLING CLIPPING VOLUME");
   s.expectIgnored([&] { return s.ph.setModellingClippingIndicator(static_cast<ClippingIndicator>(2)); },
                   ErrorCode::EnumerationOutOfRange, "SET MODELLING CLIPPING INDICATOR");
-  s.expectIgnored([&] { return s.ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {{{0, 0, 0}, {NAN, 0, 0}}}); },
-                  ErrorCode::ValueNotFinite, "SET MODELLING CLIPPING VOLUME 3");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {{{0, 0, 0}, {NAN, 0, 0}}});
+      },
+      ErrorCode::ValueNotFinite, "SET MODELLING CLIPPING VOLUME 3");
   s.ph.closeStructure();
   s.expectIgnored([&] { return s.ph.restoreModellingClippingVolume(); }, ErrorCode::RequiresStructureOpen,
                   "RESTORE MODELLING CLIPPING VOLUME");
@@ -1545,14 +1651,15 @@ TEST(ElementCreation, InvalidModellingClippingElementsAreIgnoredWithTheirIsoNumb
   EXPECT_EQ(s.ph.setModellingClippingIndicator(ClippingIndicator::Clip), ErrorCode::None);
   EXPECT_EQ(s.ph.restoreModellingClippingVolume(), ErrorCode::None);
   EXPECT_EQ(s.ph.store().find(S(1))->elements().size(), 5u);
-  EXPECT_EQ(s.ph.store().find(S(1))->elements()[1], Element(SetModellingClippingVolume3{ModellingClippingOperator::Intersect, one}));
+  EXPECT_EQ(s.ph.store().find(S(1))->elements()[1],
+            Element(SetModellingClippingVolume3{ModellingClippingOperator::Intersect, one}));
 }
 
 TEST(Inquiry, ModellingClippingFacilitiesAre64PlanesAndBothOperators) {
   const ModellingClippingFacilities f = Phigs::inquireModellingClippingFacilities();
   EXPECT_EQ(f.distinctPlanes, 64);
   EXPECT_EQ(f.operators, (std::vector<ModellingClippingOperator>{ModellingClippingOperator::Replace,
-                                                                   ModellingClippingOperator::Intersect}));
+                                                                 ModellingClippingOperator::Intersect}));
 }
 
 // ---------------------------------------------------------------- bundle tables
@@ -1584,18 +1691,22 @@ TEST(BundleTables, RepresentationsAreSetAndInquiredSetOrRealized) {
   EXPECT_EQ(s.ph.setPolymarkerRepresentation(WS, 2, {5, 3, 4}), ErrorCode::None);  // a predefined one is replaced
   EXPECT_EQ(s.ph.inquirePolymarkerRepresentation(WS, 2, ReturnedValues::Realized).value, (PolymarkerBundle{5, 3, 4}));
   EXPECT_EQ(s.ph.setTextRepresentation(WS, 4, {3, TextPrecision::Stroke, 1.5, 0.25, 6}), ErrorCode::None);
-  EXPECT_EQ(s.ph.inquireTextRepresentation(WS, 4, ReturnedValues::Set).value, (TextBundle{3, TextPrecision::Stroke, 1.5, 0.25, 6}));
+  EXPECT_EQ(s.ph.inquireTextRepresentation(WS, 4, ReturnedValues::Set).value,
+            (TextBundle{3, TextPrecision::Stroke, 1.5, 0.25, 6}));
   EXPECT_EQ(s.ph.setInteriorRepresentation(WS, 6, {InteriorStyle::Pattern, 2, 0}), ErrorCode::None);
-  EXPECT_EQ(s.ph.inquireInteriorRepresentation(WS, 6, ReturnedValues::Set).value, (InteriorBundle{InteriorStyle::Pattern, 2, 0}));
+  EXPECT_EQ(s.ph.inquireInteriorRepresentation(WS, 6, ReturnedValues::Set).value,
+            (InteriorBundle{InteriorStyle::Pattern, 2, 0}));
   EXPECT_EQ(s.ph.setEdgeRepresentation(WS, 4, {EdgeFlag::On, 4, 3, 7}), ErrorCode::None);
   EXPECT_EQ(s.ph.inquireEdgeRepresentation(WS, 4, ReturnedValues::Set).value, (EdgeBundle{EdgeFlag::On, 4, 3, 7}));
   EXPECT_TRUE(s.errors.empty());
   // An undefined index: SET gives 101, REALIZED gives bundle 1.
   EXPECT_EQ(s.ph.inquirePolylineRepresentation(WS, 8, ReturnedValues::Set).error, ErrorCode::RepresentationNotDefined);
-  EXPECT_EQ(s.ph.inquirePolylineRepresentation(WS, 8, ReturnedValues::Realized).value, predefinedBundles().polyline.at(1));
+  EXPECT_EQ(s.ph.inquirePolylineRepresentation(WS, 8, ReturnedValues::Realized).value,
+            predefinedBundles().polyline.at(1));
   EXPECT_EQ(s.ph.inquireEdgeRepresentation(WS, 9, ReturnedValues::Realized).value, predefinedBundles().edge.at(1));
   EXPECT_EQ(s.ph.inquireTextRepresentation(WS, 0, ReturnedValues::Realized).error, ErrorCode::BundleIndexInvalid);
-  EXPECT_EQ(s.ph.inquireInteriorRepresentation(WorkstationId{9}, 1, ReturnedValues::Set).error, ErrorCode::WorkstationNotOpen);
+  EXPECT_EQ(s.ph.inquireInteriorRepresentation(WorkstationId{9}, 1, ReturnedValues::Set).error,
+            ErrorCode::WorkstationNotOpen);
   EXPECT_TRUE(s.errors.empty());  // inquiries never call the handler
 }
 
@@ -1604,33 +1715,64 @@ TEST(BundleTables, InvalidRepresentationsAreIgnoredWithTheirIsoNumbers) {
   s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WS, 1, {}); }, ErrorCode::RequiresWorkstationOpen,
                   "SET POLYLINE REPRESENTATION");
   s.ph.openWorkstation(WS, "test");
-  s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WorkstationId{9}, 1, {}); }, ErrorCode::WorkstationNotOpen,
-                  "SET POLYLINE REPRESENTATION");
+  s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WorkstationId{9}, 1, {}); },
+                  ErrorCode::WorkstationNotOpen, "SET POLYLINE REPRESENTATION");
   s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WS, 0, {}); }, ErrorCode::BundleIndexInvalid,
                   "SET POLYLINE REPRESENTATION");
-  s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WS, 2, {5, 1, 1}); }, ErrorCode::LinetypeNotAvailable,
-                  "SET POLYLINE REPRESENTATION");
-  s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WS, 2, {1, 1, -1}); }, ErrorCode::ColourIndexInvalid,
-                  "SET POLYLINE REPRESENTATION");
-  s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WS, 2, {1, std::nan(""), 1}); }, ErrorCode::ValueNotFinite,
-                  "SET POLYLINE REPRESENTATION");
-  s.expectIgnored([&] { return s.ph.setPolymarkerRepresentation(WS, 2, {0, 1, 1}); }, ErrorCode::MarkerTypeNotAvailable,
-                  "SET POLYMARKER REPRESENTATION");
-  s.expectIgnored([&] { return s.ph.setTextRepresentation(WS, 2, {4, TextPrecision::String, 1, 0, 1}); },
-                  ErrorCode::FontNotAvailable, "SET TEXT REPRESENTATION");
-  s.expectIgnored([&] { return s.ph.setTextRepresentation(WS, 2, {1, static_cast<TextPrecision>(3), 1, 0, 1}); },
-                  ErrorCode::EnumerationOutOfRange, "SET TEXT REPRESENTATION");
-  s.expectIgnored([&] { return s.ph.setInteriorRepresentation(WS, 2, {InteriorStyle::Pattern, 0, 1}); },
-                  ErrorCode::PatternIndexInvalid, "SET INTERIOR REPRESENTATION");
-  s.expectIgnored([&] { return s.ph.setInteriorRepresentation(WS, 2, {static_cast<InteriorStyle>(7), 1, 1}); },
-                  ErrorCode::EnumerationOutOfRange, "SET INTERIOR REPRESENTATION");
-  s.expectIgnored([&] { return s.ph.setEdgeRepresentation(WS, 2, {EdgeFlag::On, 5, 1, 1}); }, ErrorCode::EdgetypeNotAvailable,
-                  "SET EDGE REPRESENTATION");
-  s.expectIgnored([&] { return s.ph.setEdgeRepresentation(WS, 2, {EdgeFlag::On, 1, 1, -2}); }, ErrorCode::ColourIndexInvalid,
-                  "SET EDGE REPRESENTATION");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPolylineRepresentation(WS, 2, {5, 1, 1});
+      },
+      ErrorCode::LinetypeNotAvailable, "SET POLYLINE REPRESENTATION");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPolylineRepresentation(WS, 2, {1, 1, -1});
+      },
+      ErrorCode::ColourIndexInvalid, "SET POLYLINE REPRESENTATION");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPolylineRepresentation(WS, 2, {1, std::nan(""), 1});
+      },
+      ErrorCode::ValueNotFinite, "SET POLYLINE REPRESENTATION");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setPolymarkerRepresentation(WS, 2, {0, 1, 1});
+      },
+      ErrorCode::MarkerTypeNotAvailable, "SET POLYMARKER REPRESENTATION");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setTextRepresentation(WS, 2, {4, TextPrecision::String, 1, 0, 1});
+      },
+      ErrorCode::FontNotAvailable, "SET TEXT REPRESENTATION");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setTextRepresentation(WS, 2, {1, static_cast<TextPrecision>(3), 1, 0, 1});
+      },
+      ErrorCode::EnumerationOutOfRange, "SET TEXT REPRESENTATION");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setInteriorRepresentation(WS, 2, {InteriorStyle::Pattern, 0, 1});
+      },
+      ErrorCode::PatternIndexInvalid, "SET INTERIOR REPRESENTATION");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setInteriorRepresentation(WS, 2, {static_cast<InteriorStyle>(7), 1, 1});
+      },
+      ErrorCode::EnumerationOutOfRange, "SET INTERIOR REPRESENTATION");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setEdgeRepresentation(WS, 2, {EdgeFlag::On, 5, 1, 1});
+      },
+      ErrorCode::EdgetypeNotAvailable, "SET EDGE REPRESENTATION");
+  s.expectIgnored(
+      [&] {
+        return s.ph.setEdgeRepresentation(WS, 2, {EdgeFlag::On, 1, 1, -2});
+      },
+      ErrorCode::ColourIndexInvalid, "SET EDGE REPRESENTATION");
   // The table holds maxBundleEntries: a new index is refused (103), an existing one may change.
   EXPECT_EQ(maxBundleEntries, 20u);  // docs/script.md and docs/vtk.md say 20
-  for (int i = 6; static_cast<std::size_t>(i) <= maxBundleEntries; ++i) ASSERT_EQ(s.ph.setPolylineRepresentation(WS, i, {}), ErrorCode::None);
+  for (int i = 6; static_cast<std::size_t>(i) <= maxBundleEntries; ++i)
+    ASSERT_EQ(s.ph.setPolylineRepresentation(WS, i, {}), ErrorCode::None);
   s.expectIgnored([&] { return s.ph.setPolylineRepresentation(WS, 99, {}); }, ErrorCode::TableFull,
                   "SET POLYLINE REPRESENTATION");
   EXPECT_EQ(s.ph.setPolylineRepresentation(WS, 3, {2, 1, 1}), ErrorCode::None);

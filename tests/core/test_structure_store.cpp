@@ -13,7 +13,7 @@ using namespace phigs;
 namespace {
 constexpr StructureId A{1}, B{2}, C{3}, D{4};
 Element exec(StructureId id) { return ExecuteStructure{id}; }
-} // namespace
+}  // namespace
 
 TEST(StructureStore, ExecuteElementsCreateTheirTargetsAndCountReferences) {
   StructureStore store;
@@ -114,14 +114,22 @@ TEST(StructureStore, TraversalStepsMirrorTheElementsThroughEveryKindOfEdit) {
   auto randomElement = [&]() -> Element {
     const double v = pick(1, 9);
     switch (pick(0, 7)) {
-      case 0: return SetLocalTransformation3{translate3({v, 0, 0}), static_cast<ComposeType>(pick(0, 2)), ""};
-      case 1: return SetLocalTransformation{translate({v, 1}), static_cast<ComposeType>(pick(0, 2)), ""};
-      case 2: return SetGlobalTransformation3{scale3({v, v, v}), ""};
-      case 3: return SetGlobalTransformation{scale({v, v}), ""};
-      case 4: return exec(pick(0, 1) ? C : D);
-      case 5: return Label{pick(1, 3)};
-      case 6: return Polymarker3{{Point3(v)}};
-      default: return SetPolylineColourIndex{pick(1, 4)};
+      case 0:
+        return SetLocalTransformation3{translate3({v, 0, 0}), static_cast<ComposeType>(pick(0, 2)), ""};
+      case 1:
+        return SetLocalTransformation{translate({v, 1}), static_cast<ComposeType>(pick(0, 2)), ""};
+      case 2:
+        return SetGlobalTransformation3{scale3({v, v, v}), ""};
+      case 3:
+        return SetGlobalTransformation{scale({v, v}), ""};
+      case 4:
+        return exec(pick(0, 1) ? C : D);
+      case 5:
+        return Label{pick(1, 3)};
+      case 6:
+        return Polymarker3{{Point3(v)}};
+      default:
+        return SetPolylineColourIndex{pick(1, 4)};
     }
   };
   StructureStore store;
@@ -130,14 +138,19 @@ TEST(StructureStore, TraversalStepsMirrorTheElementsThroughEveryKindOfEdit) {
     const std::size_t size = store.find(A)->size();
     const auto at = [&] { return static_cast<std::size_t>(pick(0, static_cast<int>(size))); };
     switch (pick(0, 9)) {
-      case 0: case 1: case 2: store.insert(A, at(), randomElement()); break;
+      case 0:
+      case 1:
+      case 2:
+        store.insert(A, at(), randomElement());
+        break;
       case 3: {
         std::vector<Element> block;
         for (int k = pick(0, 4); k > 0; --k) block.push_back(randomElement());
         store.insert(A, at(), std::move(block));
         break;
       }
-      case 4: case 5:
+      case 4:
+      case 5:
         if (size > 0) store.replace(A, static_cast<std::size_t>(pick(0, static_cast<int>(size) - 1)), randomElement());
         break;
       case 6: {
@@ -145,8 +158,12 @@ TEST(StructureStore, TraversalStepsMirrorTheElementsThroughEveryKindOfEdit) {
         store.erase(A, first, std::min(size, first + static_cast<std::size_t>(pick(0, 5))));
         break;
       }
-      case 7: store.removeReferencesTo(pick(0, 1) ? C : D); break;
-      case 8: store.redirectReferences(pick(0, 1) ? C : D, pick(0, 1) ? C : D); break;
+      case 7:
+        store.removeReferencesTo(pick(0, 1) ? C : D);
+        break;
+      case 8:
+        store.redirectReferences(pick(0, 1) ? C : D, pick(0, 1) ? C : D);
+        break;
       default:
         if (pick(0, 9) == 0) {
           std::vector<Element> content = store.take(A);
@@ -205,15 +222,17 @@ std::vector<Path> referencePaths(const StructureStore& store, StructureId id, Pa
   std::vector<Path> out;
   for (Path p : whole) {
     if (depth > 0 && p.size() > static_cast<std::size_t>(depth)) {
-      if (order == PathOrder::TopFirst) p.resize(static_cast<std::size_t>(depth));
-      else p.erase(p.begin(), p.end() - depth);
+      if (order == PathOrder::TopFirst)
+        p.resize(static_cast<std::size_t>(depth));
+      else
+        p.erase(p.begin(), p.end() - depth);
     }
     if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
   }
   return out;
 }
 
-} // namespace
+}  // namespace
 
 TEST(StructureStore, BoundedPathInquiriesGiveTheDefinitionsPathsInItsOrder) {
   // Random acyclic networks (children have higher identifiers), every order and depth.

@@ -25,9 +25,8 @@ struct Session {
     ph.setErrorHandler([this](ErrorCode c, std::string_view) { errors.push_back(c); });
   }
   void add(const std::string& type, const WorkstationDescription& d = {}) {
-    ph.registerWorkstationType(type, [type](WorkstationId id, const std::string&) {
-      return std::make_unique<Workstation>(id, type);
-    }, d);
+    ph.registerWorkstationType(
+        type, [type](WorkstationId id, const std::string&) { return std::make_unique<Workstation>(id, type); }, d);
   }
   Workstation& ws(WorkstationId id = WS) { return *ph.workstation(id); }
 };
@@ -66,7 +65,8 @@ TEST(WorkstationDescription, AnUnregisteredTypeIsError52ForEveryInquiryAndReport
   Session s;
   s.add("plain");
   ASSERT_EQ(s.ph.openWorkstation(WS, "plain"), ErrorCode::None);
-  for (const auto& [inquiry, error] : errorsOf(s.ph, "no such type")) EXPECT_EQ(error, ErrorCode::WorkstationTypeInvalid) << inquiry;
+  for (const auto& [inquiry, error] : errorsOf(s.ph, "no such type"))
+    EXPECT_EQ(error, ErrorCode::WorkstationTypeInvalid) << inquiry;
   EXPECT_EQ(s.ph.inquireWorkstationDescription("no such type").error, ErrorCode::WorkstationTypeInvalid);
   EXPECT_TRUE(s.errors.empty());  // inquiries never call the handler
   EXPECT_EQ(s.ph.inquireOpenWorkstations(), std::vector<WorkstationId>{WS});
@@ -89,18 +89,39 @@ TEST(WorkstationDescription, TheCategoryDecidesWhichEntriesATypeHas) {
              mi = ErrorCode::WorkstationCategoryMI, mo = ErrorCode::WorkstationCategoryMO;
   expect("out", {{"input devices", noInput}, {"default locator data", noInput}});
   expect("outin", {});
-  expect("in", {{"classification", noOutput}, {"priorities", noOutput}, {"table lengths", noOutput},
-                {"attribute dynamics", noOutput}, {"structure dynamics", noOutput},
-                {"default update state", noOutput}, {"colour facilities", noOutput}, {"predefined colour", noOutput},
-                {"pattern facilities", noOutput}, {"predefined pattern", noOutput},
+  expect("in", {{"classification", noOutput},
+                {"priorities", noOutput},
+                {"table lengths", noOutput},
+                {"attribute dynamics", noOutput},
+                {"structure dynamics", noOutput},
+                {"default update state", noOutput},
+                {"colour facilities", noOutput},
+                {"predefined colour", noOutput},
+                {"pattern facilities", noOutput},
+                {"predefined pattern", noOutput},
                 {"annotation facilities", noOutput}});
-  expect("mo", {{"priorities", mo}, {"view facilities", mo}, {"predefined view", mo}, {"pattern facilities", mo},
-                {"annotation facilities", mo}, {"input devices", noInput}, {"default locator data", noInput}});
-  expect("mi", {{"classification", noOutput}, {"display space", mi}, {"priorities", noOutput},
-                {"table lengths", noOutput}, {"attribute dynamics", noOutput}, {"structure dynamics", noOutput},
-                {"default update state", noOutput}, {"view facilities", mi}, {"predefined view", mi},
-                {"colour facilities", noOutput}, {"predefined colour", noOutput}, {"pattern facilities", noOutput},
-                {"predefined pattern", noOutput}, {"annotation facilities", noOutput}, {"input devices", noInput},
+  expect("mo", {{"priorities", mo},
+                {"view facilities", mo},
+                {"predefined view", mo},
+                {"pattern facilities", mo},
+                {"annotation facilities", mo},
+                {"input devices", noInput},
+                {"default locator data", noInput}});
+  expect("mi", {{"classification", noOutput},
+                {"display space", mi},
+                {"priorities", noOutput},
+                {"table lengths", noOutput},
+                {"attribute dynamics", noOutput},
+                {"structure dynamics", noOutput},
+                {"default update state", noOutput},
+                {"view facilities", mi},
+                {"predefined view", mi},
+                {"colour facilities", noOutput},
+                {"predefined colour", noOutput},
+                {"pattern facilities", noOutput},
+                {"predefined pattern", noOutput},
+                {"annotation facilities", noOutput},
+                {"input devices", noInput},
                 {"default locator data", noInput}});
   EXPECT_EQ(s.ph.inquireWorkstationCategory("mo").value, WorkstationCategory::Mo);
   EXPECT_EQ(s.ph.workstationTypes(), (std::vector<std::string>{"in", "mi", "mo", "out", "outin"}));
@@ -120,14 +141,16 @@ TEST(WorkstationDescription, OpenCopiesThePredefinedTablesAndTheDefaultUpdateSta
   const Workstation& ws = s.ws();
   EXPECT_EQ(ws.colourTable().size(), 3u);
   for (int i = 0; i < 3; ++i) {
-    EXPECT_EQ(s.ph.inquireColourRepresentation(WS, i).value, s.ph.inquirePredefinedColourRepresentation("custom", i).value);
+    EXPECT_EQ(s.ph.inquireColourRepresentation(WS, i).value,
+              s.ph.inquirePredefinedColourRepresentation("custom", i).value);
   }
   EXPECT_EQ(s.ph.inquireColourRepresentation(WS, 2).value, (Colour{0.25, 0.5, 0.75}));
   EXPECT_EQ(ws.viewTable().size(), 2u);
   EXPECT_EQ(ws.view(1), s.ph.inquirePredefinedViewRepresentation("custom", 1).value);
   EXPECT_EQ(s.ph.inquireViewFacilities("custom").value, 2);
   EXPECT_EQ(ws.patternTable().size(), 2u);
-  EXPECT_EQ(s.ph.inquirePatternRepresentation(WS, 2).value, s.ph.inquirePredefinedPatternRepresentation("custom", 2).value);
+  EXPECT_EQ(s.ph.inquirePatternRepresentation(WS, 2).value,
+            s.ph.inquirePredefinedPatternRepresentation("custom", 2).value);
   EXPECT_EQ(s.ph.inquirePatternFacilities("custom").value, 2);
   EXPECT_EQ(s.ph.inquireColourFacilities("custom").value.predefinedIndices, 3);
   EXPECT_EQ(ws.deferralMode(), DeferralMode::Wait);
@@ -143,7 +166,8 @@ TEST(WorkstationDescription, TheCoreDefaultIsThePredefinedTableEveryWorkstationH
   const int n = s.ph.inquireColourFacilities("plain").value.predefinedIndices;
   EXPECT_EQ(n, predefinedColourCount);
   EXPECT_EQ(static_cast<int>(s.ws().colourTable().size()), n);
-  for (int i = 0; i < n; ++i) EXPECT_EQ(s.ph.inquirePredefinedColourRepresentation("plain", i).value, predefinedColour(i));
+  for (int i = 0; i < n; ++i)
+    EXPECT_EQ(s.ph.inquirePredefinedColourRepresentation("plain", i).value, predefinedColour(i));
   EXPECT_EQ(s.ph.inquirePredefinedPatternRepresentation("plain", 1).value, predefinedPattern());
   EXPECT_EQ(s.ph.inquirePredefinedViewRepresentation("plain", 0).value, ViewRepresentation3{});
   EXPECT_EQ(s.ph.inquireColourFacilities("plain").value.primaries, srgbPrimaries);
@@ -201,9 +225,11 @@ TEST(WorkstationDescription, TheDefaultTableLengthsAreReachedExactly) {
   while (static_cast<int>(s.ws().colourTable().size()) < l.colours)
     ASSERT_EQ(s.ph.setColourRepresentation(WS, index++, {0.5, 0.5, 0.5}), ErrorCode::None);
   EXPECT_EQ(s.ph.setColourRepresentation(WS, index, {0.5, 0.5, 0.5}), ErrorCode::TableFull);
-  for (int i = 2; i <= l.patterns; ++i) ASSERT_EQ(s.ph.setPatternRepresentation(WS, i, predefinedPattern()), ErrorCode::None);
+  for (int i = 2; i <= l.patterns; ++i)
+    ASSERT_EQ(s.ph.setPatternRepresentation(WS, i, predefinedPattern()), ErrorCode::None);
   EXPECT_EQ(s.ph.setPatternRepresentation(WS, l.patterns + 1, predefinedPattern()), ErrorCode::TableFull);
-  for (int i = 1; i < l.views; ++i) ASSERT_EQ(s.ph.setViewRepresentation3(WS, i, ViewRepresentation3{}), ErrorCode::None);
+  for (int i = 1; i < l.views; ++i)
+    ASSERT_EQ(s.ph.setViewRepresentation3(WS, i, ViewRepresentation3{}), ErrorCode::None);
   EXPECT_EQ(s.ph.setViewRepresentation3(WS, l.views, ViewRepresentation3{}), ErrorCode::ViewTableFull);
   EXPECT_EQ(static_cast<int>(s.ws().viewTable().size()), l.views);
   // Bundle tables: filled to their lengths, one more new index is 103.
@@ -287,4 +313,4 @@ TEST(WorkstationDescription, ADescriptionWithoutTheRequiredEntriesIsRefused) {
   EXPECT_TRUE(s.ph.workstationTypes().empty());
 }
 
-} // namespace
+}  // namespace

@@ -46,7 +46,8 @@ struct Session {
   std::unique_ptr<script::Interpreter> interpreter;
   explicit Session(const std::string& text, const std::string& name = "test.phs") {
     registerTraceWorkstation(phigs);
-    interpreter = std::make_unique<script::Interpreter>(phigs, script::ScriptOptions{}, script::ScriptHooks{}, out, err);
+    interpreter =
+        std::make_unique<script::Interpreter>(phigs, script::ScriptOptions{}, script::ScriptHooks{}, out, err);
     file = script::SourceFile{name, text};
     interpreter->run(script::parse(file));
   }
@@ -78,9 +79,11 @@ class ReferenceObserver : public TraversalObserver {
     std::visit(
         [&](const auto& x) {
           using T = std::decay_t<decltype(x)>;
-          if constexpr (std::is_same_v<T, Polyline3> || std::is_same_v<T, Polymarker3> || std::is_same_v<T, FillArea3>) {
+          if constexpr (std::is_same_v<T, Polyline3> || std::is_same_v<T, Polymarker3> ||
+                        std::is_same_v<T, FillArea3>) {
             for (const Point3& p : x.points) add(p);
-          } else if constexpr (std::is_same_v<T, Polyline> || std::is_same_v<T, Polymarker> || std::is_same_v<T, FillArea>) {
+          } else if constexpr (std::is_same_v<T, Polyline> || std::is_same_v<T, Polymarker> ||
+                               std::is_same_v<T, FillArea>) {
             for (const Point2& p : x.points) add(Point3(p, 0.0));
           } else if constexpr (std::is_same_v<T, FillAreaSet3>) {
             for (const auto& set : x.sets)
@@ -91,11 +94,11 @@ class ReferenceObserver : public TraversalObserver {
           }
           if constexpr (std::is_same_v<T, Polyline3> || std::is_same_v<T, Polyline>) d.mode = 1;
           if constexpr (std::is_same_v<T, Polymarker3> || std::is_same_v<T, Polymarker>) d.mode = 0;
-          if constexpr (std::is_same_v<T, FillArea3> || std::is_same_v<T, FillArea> || std::is_same_v<T, FillAreaSet3> ||
-                        std::is_same_v<T, FillAreaSet>)
+          if constexpr (std::is_same_v<T, FillArea3> || std::is_same_v<T, FillArea> ||
+                        std::is_same_v<T, FillAreaSet3> || std::is_same_v<T, FillAreaSet>)
             d.fillArea = true;
-          if constexpr (std::is_same_v<T, FillArea3> || std::is_same_v<T, FillArea> || std::is_same_v<T, FillAreaSet3> ||
-                        std::is_same_v<T, FillAreaSet>)
+          if constexpr (std::is_same_v<T, FillArea3> || std::is_same_v<T, FillArea> ||
+                        std::is_same_v<T, FillAreaSet3> || std::is_same_v<T, FillAreaSet>)
             d.mode = s.interiorStyle == InteriorStyle::Hollow ? 1 : s.interiorStyle == InteriorStyle::Empty ? -1 : 4;
         },
         e);
@@ -141,8 +144,8 @@ class ReferenceObserver : public TraversalObserver {
       for (int row = 0; row < a->dy; ++row)
         for (int column = 0; column < a->dx; ++column)
           if (a->colours[static_cast<std::size_t>(row * a->dx + column)] == index)
-            for (const Point3& k : {corner(column, row), corner(column + 1, row), corner(column + 1, row + 1), corner(column, row + 1)})
-            {
+            for (const Point3& k :
+                 {corner(column, row), corner(column + 1, row), corner(column + 1, row + 1), corner(column, row + 1)}) {
               const glm::dvec4 w = composite * glm::dvec4(k, 1.0);
               d.points.emplace_back(w.x / w.w, w.y / w.w, w.z / w.w);
             }
@@ -152,9 +155,9 @@ class ReferenceObserver : public TraversalObserver {
   }
   const StructureStore* store = nullptr;
   std::vector<Drawn> drawn;
-  std::size_t edges = 0;                    ///< fill area instances drawn with edges
-  std::set<int> structures;                 ///< structures with output primitives drawn
-  std::set<std::pair<int, int>> groups;     ///< (structure, last transformation element)
+  std::size_t edges = 0;                 ///< fill area instances drawn with edges
+  std::set<int> structures;              ///< structures with output primitives drawn
+  std::set<std::pair<int, int>> groups;  ///< (structure, last transformation element)
 };
 
 inline ReferenceObserver reference(const Phigs& phigs, const Workstation& ws) {
@@ -213,10 +216,12 @@ struct Gltf {
     const auto& node = json["nodes"][n];
     EXPECT_FALSE(node.contains("matrix")) << "node " << n;
     Matrix4 t(1.0), r(1.0), s(1.0);
-    if (node.contains("translation")) t[3] = glm::dvec4(node["translation"][0], node["translation"][1], node["translation"][2], 1.0);
+    if (node.contains("translation"))
+      t[3] = glm::dvec4(node["translation"][0], node["translation"][1], node["translation"][2], 1.0);
     if (node.contains("rotation")) {
       const auto& q = node["rotation"];
-      r = Matrix4(glm::mat3_cast(glm::dquat(q[3].get<double>(), q[0].get<double>(), q[1].get<double>(), q[2].get<double>())));
+      r = Matrix4(
+          glm::mat3_cast(glm::dquat(q[3].get<double>(), q[0].get<double>(), q[1].get<double>(), q[2].get<double>())));
     }
     if (node.contains("scale")) {
       s[0][0] = node["scale"][0];
@@ -238,7 +243,8 @@ struct Gltf {
   Matrix4 world(std::size_t n) const {
     const std::vector<long> parent = parents();
     Matrix4 m = nodeMatrix(n);
-    for (long p = parent[n]; p >= 0; p = parent[static_cast<std::size_t>(p)]) m = nodeMatrix(static_cast<std::size_t>(p)) * m;
+    for (long p = parent[n]; p >= 0; p = parent[static_cast<std::size_t>(p)])
+      m = nodeMatrix(static_cast<std::size_t>(p)) * m;
     return m;
   }
   template <class T>
@@ -247,7 +253,8 @@ struct Gltf {
     const auto& view = json["bufferViews"][a["bufferView"].get<std::size_t>()];
     const std::size_t components = a["type"] == "VEC4" ? 4 : a["type"] == "VEC3" ? 3 : 1;
     std::vector<T> out(a["count"].get<std::size_t>() * components);
-    std::memcpy(out.data(), buffer.data() + view.value("byteOffset", std::size_t{0}) + a.value("byteOffset", std::size_t{0}),
+    std::memcpy(out.data(),
+                buffer.data() + view.value("byteOffset", std::size_t{0}) + a.value("byteOffset", std::size_t{0}),
                 out.size() * sizeof(T));
     return out;
   }
@@ -276,7 +283,8 @@ struct Gltf {
       const Matrix4 w = world(n);
       for (const auto& p : json["meshes"][node["mesh"].get<std::size_t>()]["primitives"]) {
         Drawn d{p["extras"]["structure"], p["extras"]["element"], p["mode"], false, {}};
-        for (const Point3& v : positions(p["attributes"]["POSITION"])) d.points.push_back(Point3(w * glm::dvec4(v, 1.0)));
+        for (const Point3& v : positions(p["attributes"]["POSITION"]))
+          d.points.push_back(Point3(w * glm::dvec4(v, 1.0)));
         out.push_back(std::move(d));
       }
     }
@@ -305,9 +313,9 @@ inline ::testing::AssertionResult sameDrawing(std::vector<Drawn> reference, std:
       if (same) used[i] = found = true;
     }
     if (!found)
-      return ::testing::AssertionFailure() << "structure " << r.structure << " element " << r.element << " mode "
-                                           << r.mode << " (first point " << r.points[0].x << " " << r.points[0].y
-                                           << " " << r.points[0].z << ") is not in the export";
+      return ::testing::AssertionFailure()
+             << "structure " << r.structure << " element " << r.element << " mode " << r.mode << " (first point "
+             << r.points[0].x << " " << r.points[0].y << " " << r.points[0].z << ") is not in the export";
     ++matched;
   }
   if (exported.size() != matched + extraEdges)
@@ -316,4 +324,4 @@ inline ::testing::AssertionResult sameDrawing(std::vector<Drawn> reference, std:
   return ::testing::AssertionSuccess() << matched << " instances";
 }
 
-} // namespace phigs::exporting::test
+}  // namespace phigs::exporting::test

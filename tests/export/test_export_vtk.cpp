@@ -79,13 +79,14 @@ Counts exported(const Scene& scene) {
   return c;
 }
 
-} // namespace
+}  // namespace
 
 TEST(ExportRoundTrip, VtksGltfImporterDrawsWhatTheTraversalDraws) {
   const auto dir = std::filesystem::temp_directory_path() / ("phigs_export_vtk_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  for (const char* program : {"structures/robot_arm.phs", "structures/human_body.phs", "structures/example_19_1_numeric.phs",
-                              "structures/interiors.phs", "structures/car.phs", "tests/export/unfolding_cases.phs"}) {
+  for (const char* program :
+       {"structures/robot_arm.phs", "structures/human_body.phs", "structures/example_19_1_numeric.phs",
+        "structures/interiors.phs", "structures/car.phs", "tests/export/unfolding_cases.phs"}) {
     SCOPED_TRACE(program);
     const auto s = Session::ofFile(program);
     const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());

@@ -74,7 +74,7 @@ void checkPrimitiveRows(const char* program) {
   EXPECT_EQ(instances.size(), drawn);  // every drawn instance has a place of its own
 }
 
-} // namespace
+}  // namespace
 
 TEST(ExportHtml, ThisBuildCarriesTheViewerWithThreeJsLicence) {
   // CI builds after `npm ci` in phigs/export/web (.ci/setup) and says so (.ci/test):
@@ -128,15 +128,15 @@ TEST(ExportHtml, ATraceOfAnotherTraversalIsAnErrorAndWritesNothing) {
   const auto s = Session::ofFile("structures/robot_arm.phs");
   const auto other = Session::ofFile("structures/example_19_1_numeric.phs");
   const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("phigs_html_" + std::to_string(::getpid()) + ".html")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("phigs_html_" + std::to_string(::getpid()) + ".html")).string();
   std::filesystem::remove(path);
   try {
     writeHtml(scene, pageOf(*other), path);
     FAIL() << "no ExportError";
   } catch (const ExportError& e) {
-    EXPECT_EQ(std::string(e.what()).rfind("the trace is not of this scene: its primitive row 1 (structure 4, element", 0),
-              0u)
+    EXPECT_EQ(
+        std::string(e.what()).rfind("the trace is not of this scene: its primitive row 1 (structure 4, element", 0), 0u)
         << e.what();
   }
   EXPECT_FALSE(std::filesystem::exists(path));

@@ -19,7 +19,8 @@ struct NullWorkstation : Workstation {
 /// 1 executes 2 twice (elements 2 and 4) and 3 once; 2 has labels 7 and 8; 1 is posted on
 /// workstations 1 (0.5) and 2 (0.25), 3 on workstation 2 (1).
 void network(Phigs& ph) {
-  ph.registerWorkstationType("null", [](WorkstationId id, const std::string&) { return std::make_unique<NullWorkstation>(id, "null"); });
+  ph.registerWorkstationType(
+      "null", [](WorkstationId id, const std::string&) { return std::make_unique<NullWorkstation>(id, "null"); });
   ph.openStructure(StructureId{2});
   ph.label(7);
   ph.polyline3({Point3(0, 0, 0), Point3(1, 0, 0)});
@@ -48,7 +49,7 @@ std::string scratch(const std::string& name) {
   return (std::filesystem::temp_directory_path() / ("phigs_graph_" + std::to_string(::getpid()) + "_" + name)).string();
 }
 
-} // namespace
+}  // namespace
 
 TEST(NetworkGraph, StructuresReferencesAndPostingsAreTheDiagramsNodesEdgesAndMarks) {
   Phigs ph;
@@ -66,12 +67,13 @@ TEST(NetworkGraph, StructuresReferencesAndPostingsAreTheDiagramsNodesEdgesAndMar
             "  s1 -> s3 [label=\"element 5\"];\n"
             "}\n");
   const Phigs empty;
-  EXPECT_EQ(networkDot(empty), "digraph network {\n"
-                                 "  // phigs graph: structures, EXECUTE STRUCTURE references, postings\n"
-                                 "  rankdir=TB;\n"
-                                 "  node [shape=box, style=rounded, fontname=\"DejaVu Sans\", fontsize=11];\n"
-                                 "  edge [fontname=\"DejaVu Sans\", fontsize=9];\n"
-                                 "}\n");
+  EXPECT_EQ(networkDot(empty),
+            "digraph network {\n"
+            "  // phigs graph: structures, EXECUTE STRUCTURE references, postings\n"
+            "  rankdir=TB;\n"
+            "  node [shape=box, style=rounded, fontname=\"DejaVu Sans\", fontsize=11];\n"
+            "  edge [fontname=\"DejaVu Sans\", fontsize=9];\n"
+            "}\n");
 }
 
 TEST(NetworkGraph, TheFormatIsTheExtensionInAnyCase) {

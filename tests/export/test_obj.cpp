@@ -59,11 +59,12 @@ std::pair<Point3, Point3> bounds(const std::vector<Drawn>& drawn) {
   return {lo, hi};
 }
 
-} // namespace
+}  // namespace
 
 TEST(ExportObj, CountsAndBoundsAgreeWithTheTraversal) {
-  for (const char* program : {"structures/robot_arm.phs", "structures/human_body.phs", "structures/example_19_1_numeric.phs",
-                              "structures/interiors.phs", "structures/cell_arrays.phs"}) {
+  for (const char* program :
+       {"structures/robot_arm.phs", "structures/human_body.phs", "structures/example_19_1_numeric.phs",
+        "structures/interiors.phs", "structures/cell_arrays.phs"}) {
     SCOPED_TRACE(program);
     const auto s = Session::ofFile(program);
     const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());
@@ -75,7 +76,9 @@ TEST(ExportObj, CountsAndBoundsAgreeWithTheTraversal) {
       for (const std::size_t part : scene.geometries[scene.meshes[*n.mesh].geometry].parts) {
         const Part& p = scene.parts[part];
         vertices += p.positions.size();
-        (p.mode == PartMode::Triangles ? triangles : p.mode == PartMode::Lines ? lines : points) +=
+        (p.mode == PartMode::Triangles ? triangles
+         : p.mode == PartMode::Lines   ? lines
+                                       : points) +=
             p.mode == PartMode::Points ? p.positions.size() : p.indices.size() / (p.mode == PartMode::Lines ? 2 : 3);
       }
     }

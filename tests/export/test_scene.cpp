@@ -31,7 +31,8 @@ void expectSameAsTraversal(const Phigs& phigs, const Workstation& ws) {
     }
     EXPECT_EQ(reachable, g.json["nodes"].size());
     for (std::size_t n = 0; n < parent.size(); ++n)  // no empty nodes but posted roots
-      EXPECT_TRUE(parent[n] == -1 || g.json["nodes"][n].contains("mesh") || g.json["nodes"][n].contains("children")) << n;
+      EXPECT_TRUE(parent[n] == -1 || g.json["nodes"][n].contains("mesh") || g.json["nodes"][n].contains("children"))
+          << n;
     EXPECT_TRUE(sameDrawing(ref.drawn, g.drawn(), ref.edges));  // edges: a second primitive
   }
 }
@@ -64,13 +65,13 @@ const char* const twoColours =
     "CLOSE STRUCTURE\n"
     "POST STRUCTURE (1)\n";
 
-} // namespace
+}  // namespace
 
 TEST(ExportScene, ShippedNetworksUnfoldIntoTreesWhoseNodeMatricesGiveTheTraversalsComposite) {
-  for (const char* program : {"structures/example_19_1_numeric.phs", "structures/robot_arm.phs",
-                              "structures/human_body.phs", "structures/car.phs", "structures/luxo.phs",
-                              "structures/tour.phs", "structures/kb_spline.phs", "structures/bouncing_ball.phs",
-                              "structures/euler_vs_slerp.phs", "structures/cell_arrays.phs"}) {
+  for (const char* program :
+       {"structures/example_19_1_numeric.phs", "structures/robot_arm.phs", "structures/human_body.phs",
+        "structures/car.phs", "structures/luxo.phs", "structures/tour.phs", "structures/kb_spline.phs",
+        "structures/bouncing_ball.phs", "structures/euler_vs_slerp.phs", "structures/cell_arrays.phs"}) {
     SCOPED_TRACE(program);
     const auto s = Session::ofFile(program);
     expectSameAsTraversal(s->phigs, s->ws());
@@ -87,7 +88,8 @@ TEST(ExportScene, FillAreaEdgesAreASecondPrimitiveOfTheSameElement) {
 }
 
 TEST(ExportScene, OneGeometryPerStructureGroupSharedByEveryExecution) {
-  for (const char* program : {"structures/robot_arm.phs", "structures/human_body.phs", "structures/example_19_1_numeric.phs"}) {
+  for (const char* program :
+       {"structures/robot_arm.phs", "structures/human_body.phs", "structures/example_19_1_numeric.phs"}) {
     SCOPED_TRACE(program);
     const auto s = Session::ofFile(program);
     const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());
@@ -152,9 +154,10 @@ TEST(ExportScene, ColoursAreWrittenInLinearLight) {
   EXPECT_NEAR(c[0], 0.214041, 1e-6);  // sRGB's transfer function
   EXPECT_EQ(c[1], 1.0);
   EXPECT_EQ(c[2], 0.0);
-  const Session s("OPEN WORKSTATION (1)\nSET COLOUR REPRESENTATION (1, 2, (0.5, 1, 0))\n"
-                  "OPEN STRUCTURE (1)\nSET POLYLINE COLOUR INDEX (2)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 0))\nCLOSE STRUCTURE\n"
-                  "POST STRUCTURE (1)\n");
+  const Session s(
+      "OPEN WORKSTATION (1)\nSET COLOUR REPRESENTATION (1, 2, (0.5, 1, 0))\n"
+      "OPEN STRUCTURE (1)\nSET POLYLINE COLOUR INDEX (2)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 0))\nCLOSE STRUCTURE\n"
+      "POST STRUCTURE (1)\n");
   const Gltf g = Gltf::fromText(gltfText(unfoldPostedNetworks(s.phigs, s.ws())));
   ASSERT_EQ(g.json["materials"].size(), 1u);
   const auto& factor = g.json["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"];
@@ -173,22 +176,25 @@ TEST(ExportScene, AShearIsSplitIntoTwoTrsNodes) {
   // outer is T·R·S and inner a rotation: their TRS fields give them back.
   for (const Matrix4& m : {outer, inner}) {
     const TrsFields f = trsFields(m);
-    const Matrix4 trs = translate3(f.translation) *
-                        Matrix4(glm::mat3_cast(glm::dquat(f.rotation[3], f.rotation[0], f.rotation[1], f.rotation[2]))) *
-                        scale3(f.scale);
+    const Matrix4 trs =
+        translate3(f.translation) *
+        Matrix4(glm::mat3_cast(glm::dquat(f.rotation[3], f.rotation[0], f.rotation[1], f.rotation[2]))) *
+        scale3(f.scale);
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) EXPECT_NEAR(entry(trs, r, c), entry(m, r, c), 1e-12);
   }
   // A rotation times a scale, a mirror included, needs no split.
   EXPECT_EQ(splitAffine(rotateZ(0.3) * scale3(Vector3(2, -1, 3))).second, Matrix4(1.0));
-  const Session s("OPEN STRUCTURE (2)\nFILL AREA 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\nPOLYLINE 3 ((0, 0, 1), (1, 1, 1))\nCLOSE STRUCTURE\n"
-                  "OPEN STRUCTURE (1)\n"
-                  "SET INTERIOR STYLE (SOLID)\n"
-                  "SET LOCAL TRANSFORMATION 3 ([1 0.5 0 0.2; 0 1 0.3 0; 0 0 1 0; 0 0 0 1], REPLACE)\n"
-                  "EXECUTE STRUCTURE (2)\n"
-                  "SET LOCAL TRANSFORMATION 3 (SCALE 3 (1, -2, 1), POSTCONCATENATE)\n"
-                  "POLYLINE 3 ((0, 0, 0), (1, 1, 1))\n"
-                  "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Session s(
+      "OPEN STRUCTURE (2)\nFILL AREA 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\nPOLYLINE 3 ((0, 0, 1), (1, 1, 1))\nCLOSE "
+      "STRUCTURE\n"
+      "OPEN STRUCTURE (1)\n"
+      "SET INTERIOR STYLE (SOLID)\n"
+      "SET LOCAL TRANSFORMATION 3 ([1 0.5 0 0.2; 0 1 0.3 0; 0 0 1 0; 0 0 0 1], REPLACE)\n"
+      "EXECUTE STRUCTURE (2)\n"
+      "SET LOCAL TRANSFORMATION 3 (SCALE 3 (1, -2, 1), POSTCONCATENATE)\n"
+      "POLYLINE 3 ((0, 0, 0), (1, 1, 1))\n"
+      "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
   const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
   std::size_t splits = 0;
   for (const Node& n : scene.nodes) splits += n.name.find("(shear: rotation of the split)") != std::string::npos;
@@ -198,15 +204,16 @@ TEST(ExportScene, AShearIsSplitIntoTwoTrsNodes) {
 
 TEST(ExportScene, AProjectiveMatrixIsBakedIntoTheCoordinatesBelowIt) {
   EXPECT_FALSE(isAffine(fromRowMajor({1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, -0.5, 1})));
-  const Session s("OPEN STRUCTURE (3)\nPOLYMARKER 3 ((0, 0, 0), (0.5, 0.5, 0.5))\nCLOSE STRUCTURE\n"
-                  "OPEN STRUCTURE (2)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 1), (1, 1, 1))\n"
-                  "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (0, 1, 0), REPLACE)\nEXECUTE STRUCTURE (3)\nCLOSE STRUCTURE\n"
-                  "OPEN STRUCTURE (1)\n"
-                  "SET LOCAL TRANSFORMATION 3 ([1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 -0.5 1], REPLACE)\n"
-                  "EXECUTE STRUCTURE (2)\n"
-                  "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (4, 0, 0), REPLACE)\n"
-                  "EXECUTE STRUCTURE (2)\n"
-                  "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Session s(
+      "OPEN STRUCTURE (3)\nPOLYMARKER 3 ((0, 0, 0), (0.5, 0.5, 0.5))\nCLOSE STRUCTURE\n"
+      "OPEN STRUCTURE (2)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 1), (1, 1, 1))\n"
+      "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (0, 1, 0), REPLACE)\nEXECUTE STRUCTURE (3)\nCLOSE STRUCTURE\n"
+      "OPEN STRUCTURE (1)\n"
+      "SET LOCAL TRANSFORMATION 3 ([1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 -0.5 1], REPLACE)\n"
+      "EXECUTE STRUCTURE (2)\n"
+      "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (4, 0, 0), REPLACE)\n"
+      "EXECUTE STRUCTURE (2)\n"
+      "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
   const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
   for (const Node& n : scene.nodes)
     if (n.name.find("(projective: baked)") != std::string::npos) {
@@ -218,10 +225,11 @@ TEST(ExportScene, AProjectiveMatrixIsBakedIntoTheCoordinatesBelowIt) {
 }
 
 TEST(ExportScene, AfterSetGlobalTransformationTheGroupHangsFromThePostedRoot) {
-  const Session s("OPEN STRUCTURE (2)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 0))\n"
-                  "SET GLOBAL TRANSFORMATION 3 (TRANSLATE 3 (0, 5, 0))\nPOLYLINE 3 ((0, 0, 0), (0, 1, 0))\nCLOSE STRUCTURE\n"
-                  "OPEN STRUCTURE (1)\nSET LOCAL TRANSFORMATION 3 (SCALE 3 (2, 2, 2), REPLACE)\nEXECUTE STRUCTURE (2)\n"
-                  "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Session s(
+      "OPEN STRUCTURE (2)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 0))\n"
+      "SET GLOBAL TRANSFORMATION 3 (TRANSLATE 3 (0, 5, 0))\nPOLYLINE 3 ((0, 0, 0), (0, 1, 0))\nCLOSE STRUCTURE\n"
+      "OPEN STRUCTURE (1)\nSET LOCAL TRANSFORMATION 3 (SCALE 3 (2, 2, 2), REPLACE)\nEXECUTE STRUCTURE (2)\n"
+      "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
   const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
   const Node& root = scene.nodes[scene.roots[0]];
   ASSERT_EQ(root.children.size(), 2u);
@@ -247,8 +255,9 @@ TEST(ExportScene, TextIsCountedAndLeftOutUnlessKept) {
   EXPECT_EQ(counted.skippedTexts, 1u);
   EXPECT_TRUE(counted.texts.empty());
   ASSERT_EQ(counted.warnings.size(), 1u);
-  EXPECT_EQ(counted.warnings[0], "1 text primitive(s) (TEXT, ANNOTATION TEXT) not exported: glTF, OBJ and the web "
-                                 "page have no text (.x3d keeps it)");
+  EXPECT_EQ(counted.warnings[0],
+            "1 text primitive(s) (TEXT, ANNOTATION TEXT) not exported: glTF, OBJ and the web "
+            "page have no text (.x3d keeps it)");
   for (const Node& n : counted.nodes) EXPECT_TRUE(n.texts.empty());
   const Scene kept = unfoldPostedNetworks(s->phigs, s->ws(), Texts::Kept);  // X3D
   EXPECT_EQ(kept.skippedTexts, 0u);
@@ -283,14 +292,15 @@ TEST(ExportScene, TextIsCountedAndLeftOutUnlessKept) {
 }
 
 TEST(ExportScene, KeptTextsCarryTheirAttributesAndANodeOfTheirOwnWhenNothingElseHasOne) {
-  const Session s("OPEN STRUCTURE (2)\nSET TEXT COLOUR INDEX (3)\nSET CHARACTER HEIGHT (0.2)\n"
-                  "SET CHARACTER UP VECTOR ((-1, 1))\nSET TEXT PATH (LEFT)\nSET TEXT ALIGNMENT (CENTRE, HALF)\n"
-                  "SET CHARACTER EXPANSION FACTOR (1.5)\nSET CHARACTER SPACING (0.25)\n"
-                  "TEXT 3 ((1, 2, 3), ((0, 1, 0), (0, 0, 1)), \"plane\")\n"
-                  "SET ANNOTATION TEXT CHARACTER HEIGHT (0.05)\nSET ANNOTATION TEXT PATH (DOWN)\n"
-                  "ANNOTATION TEXT RELATIVE 3 ((4, 5, 6), (0.1, 0, 0), \"note\")\nCLOSE STRUCTURE\n"
-                  "OPEN STRUCTURE (1)\nSET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (7, 0, 0), REPLACE)\n"
-                  "EXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Session s(
+      "OPEN STRUCTURE (2)\nSET TEXT COLOUR INDEX (3)\nSET CHARACTER HEIGHT (0.2)\n"
+      "SET CHARACTER UP VECTOR ((-1, 1))\nSET TEXT PATH (LEFT)\nSET TEXT ALIGNMENT (CENTRE, HALF)\n"
+      "SET CHARACTER EXPANSION FACTOR (1.5)\nSET CHARACTER SPACING (0.25)\n"
+      "TEXT 3 ((1, 2, 3), ((0, 1, 0), (0, 0, 1)), \"plane\")\n"
+      "SET ANNOTATION TEXT CHARACTER HEIGHT (0.05)\nSET ANNOTATION TEXT PATH (DOWN)\n"
+      "ANNOTATION TEXT RELATIVE 3 ((4, 5, 6), (0.1, 0, 0), \"note\")\nCLOSE STRUCTURE\n"
+      "OPEN STRUCTURE (1)\nSET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (7, 0, 0), REPLACE)\n"
+      "EXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
   const Scene scene = unfoldPostedNetworks(s.phigs, s.ws(), Texts::Kept);
   ASSERT_EQ(scene.texts.size(), 2u);
   const TextPrimitive& t = scene.texts[0];
@@ -332,24 +342,25 @@ TEST(ExportScene, Base64IsRfc4648) {
 }
 
 TEST(ExportScene, HatchIsFilledInItsColourPatternInItsAverageAndInvisiblePrimitivesAreLeftOut) {
-  const Session s("OPEN WORKSTATION (1)\n"
-                  "SET PATTERN REPRESENTATION (1, 2, 2, 1, (2, 4))\n"
-                  "SET INVISIBILITY FILTER (1, (7), ())\n"
-                  "OPEN STRUCTURE (1)\n"
-                  "SET INTERIOR STYLE (HATCH)\nSET INTERIOR COLOUR INDEX (3)\n"
-                  "FILL AREA 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\n"
-                  "SET INTERIOR STYLE (PATTERN)\nSET INTERIOR STYLE INDEX (2)\n"
-                  "FILL AREA 3 ((0, 0, 1), (1, 0, 1), (1, 1, 1))\n"
-                  "ADD NAMES TO SET (7)\n"
-                  "POLYLINE 3 ((0, 0, 0), (5, 5, 5))\n"
-                  "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Session s(
+      "OPEN WORKSTATION (1)\n"
+      "SET PATTERN REPRESENTATION (1, 2, 2, 1, (2, 4))\n"
+      "SET INVISIBILITY FILTER (1, (7), ())\n"
+      "OPEN STRUCTURE (1)\n"
+      "SET INTERIOR STYLE (HATCH)\nSET INTERIOR COLOUR INDEX (3)\n"
+      "FILL AREA 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\n"
+      "SET INTERIOR STYLE (PATTERN)\nSET INTERIOR STYLE INDEX (2)\n"
+      "FILL AREA 3 ((0, 0, 1), (1, 0, 1), (1, 1, 1))\n"
+      "ADD NAMES TO SET (7)\n"
+      "POLYLINE 3 ((0, 0, 0), (5, 5, 5))\n"
+      "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
   const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
   ASSERT_EQ(scene.parts.size(), 2u);  // the polyline's name 7 is invisible
   for (const Part& p : scene.parts) EXPECT_EQ(p.mode, PartMode::Triangles);
   ASSERT_EQ(scene.meshes.size(), 1u);
   const auto& materials = scene.meshes[0].materials;
   ASSERT_EQ(materials.size(), 2u);
-  EXPECT_EQ(scene.materials[materials[0]].colour, predefinedColour(3));  // green
+  EXPECT_EQ(scene.materials[materials[0]].colour, predefinedColour(3));    // green
   EXPECT_EQ(scene.materials[materials[1]].colour, (Colour{0.5, 0, 0.5}));  // red and blue
   EXPECT_TRUE(scene.materials[materials[0]].area);
 }
@@ -370,34 +381,38 @@ TEST(ExportScene, NodesAreNamedAfterStructuresLabelsAndMatrices) {
 }
 
 TEST(ExportScene, ABakedVertexBehindWZeroLeavesItsPrimitiveOutAndOneStructureUsesThePredefinedColours) {
-  const Session s("OPEN STRUCTURE (2)\nPOLYLINE 3 ((0, 0, 0), (0, 0, 4))\nPOLYLINE 3 ((0, 0, 0), (1, 0, 0))\nCLOSE STRUCTURE\n"
-                  "OPEN STRUCTURE (1)\n"
-                  "SET LOCAL TRANSFORMATION 3 ([1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 -0.5 1], REPLACE)\n"
-                  "EXECUTE STRUCTURE (2)\n"
-                  "CLOSE STRUCTURE\n");
+  const Session s(
+      "OPEN STRUCTURE (2)\nPOLYLINE 3 ((0, 0, 0), (0, 0, 4))\nPOLYLINE 3 ((0, 0, 0), (1, 0, 0))\nCLOSE STRUCTURE\n"
+      "OPEN STRUCTURE (1)\n"
+      "SET LOCAL TRANSFORMATION 3 ([1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 -0.5 1], REPLACE)\n"
+      "EXECUTE STRUCTURE (2)\n"
+      "CLOSE STRUCTURE\n");
   const Scene scene = unfoldNetwork(s.phigs, StructureId{1});  // no workstation: the predefined table
-  EXPECT_EQ(scene.skippedPrimitives, 1u);  // w = 1 - 0.5 · 4 < 0 at (0, 0, 4)
+  EXPECT_EQ(scene.skippedPrimitives, 1u);                      // w = 1 - 0.5 · 4 < 0 at (0, 0, 4)
   ASSERT_EQ(scene.parts.size(), 1u);
   EXPECT_EQ(scene.parts[0].element, 2);
   ASSERT_EQ(scene.warnings.size(), 1u);
-  EXPECT_EQ(scene.warnings[0], "1 primitive(s) not exported: a vertex at infinity or behind a projective transformation");
+  EXPECT_EQ(scene.warnings[0],
+            "1 primitive(s) not exported: a vertex at infinity or behind a projective transformation");
   ASSERT_EQ(scene.materials.size(), 1u);
   EXPECT_EQ(scene.materials[0].colour, predefinedColour(1));
 }
 
 TEST(ExportScene, ACellArrayIsOneTrianglePartPerColourIndexWithTheCellsExactCorners) {
-  const Session s("OPEN WORKSTATION (1)\nSET COLOUR REPRESENTATION (1, 2, (1, 0, 0))\n"
-                  "OPEN STRUCTURE (1)\n"
-                  "CELL ARRAY ((0, 0), (2, 1), 2, 2, (2, 3, 3, 2))\n"
-                  "CELL ARRAY 3 ((0, 0, 1), (1, 0, 1), (0, 0, 2), 1, 1, (5))\n"
-                  "CELL ARRAY ((0, 0), (1, 1), 0, 0, ())\n"
-                  "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Session s(
+      "OPEN WORKSTATION (1)\nSET COLOUR REPRESENTATION (1, 2, (1, 0, 0))\n"
+      "OPEN STRUCTURE (1)\n"
+      "CELL ARRAY ((0, 0), (2, 1), 2, 2, (2, 3, 3, 2))\n"
+      "CELL ARRAY 3 ((0, 0, 1), (1, 0, 1), (0, 0, 2), 1, 1, (5))\n"
+      "CELL ARRAY ((0, 0), (1, 1), 0, 0, ())\n"
+      "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
   const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
   ASSERT_EQ(scene.parts.size(), 3u);  // colours 2 and 3 of the first, 5 of the second; the empty one draws nothing
   for (const Part& p : scene.parts) EXPECT_EQ(p.mode, PartMode::Triangles);
   // Colour 2: cell (0, 0) and cell (1, 1), four corners and two triangles each.
-  EXPECT_EQ(scene.parts[0].positions, (std::vector<Point3>{{0, 0, 0}, {1, 0, 0}, {1, 0.5, 0}, {0, 0.5, 0},
-                                                           {1, 0.5, 0}, {2, 0.5, 0}, {2, 1, 0}, {1, 1, 0}}));
+  EXPECT_EQ(scene.parts[0].positions,
+            (std::vector<Point3>{
+                {0, 0, 0}, {1, 0, 0}, {1, 0.5, 0}, {0, 0.5, 0}, {1, 0.5, 0}, {2, 0.5, 0}, {2, 1, 0}, {1, 1, 0}}));
   EXPECT_EQ(scene.parts[0].indices, (std::vector<std::uint32_t>{0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7}));
   EXPECT_EQ(scene.parts[1].positions.size(), 8u);
   EXPECT_EQ(scene.parts[2].positions, (std::vector<Point3>{{0, 0, 1}, {1, 0, 1}, {1, 0, 2}, {0, 0, 2}}));
@@ -417,16 +432,18 @@ TEST(ExportScene, PrimitivesUnderModellingClippingAreExportedWholeAndCounted) {
   // The right house: 7 faces of its own and 6 of its box, traversed with CLIP and a volume.
   EXPECT_EQ(scene.unclippedPrimitives, 13u);
   ASSERT_EQ(scene.warnings.size(), 1u);
-  EXPECT_EQ(scene.warnings[0], "13 primitive(s) exported whole: modelling clipping is not applied by the exporter (phigs "
-                               "render draws it)");
+  EXPECT_EQ(scene.warnings[0],
+            "13 primitive(s) exported whole: modelling clipping is not applied by the exporter (phigs "
+            "render draws it)");
   const auto t = Session::ofFile("structures/robot_arm.phs");  // no clipping: nothing counted
   EXPECT_EQ(unfoldPostedNetworks(t->phigs, t->ws()).unclippedPrimitives, 0u);
 }
 
 TEST(ExportScene, BundledColoursComeFromTheWorkstationOrWithoutOneFromThePredefinedBundles) {
-  const Session s("OPEN WORKSTATION (1)\nSET POLYLINE REPRESENTATION (1, 2, 1, 1, 4)\n"
-                  "OPEN STRUCTURE (1)\nSET POLYLINE INDEX (2)\nSET INDIVIDUAL ASF (POLYLINE_COLOUR, BUNDLED)\n"
-                  "POLYLINE 3 ((0, 0, 0), (1, 0, 0))\nCLOSE STRUCTURE\nPOST STRUCTURE (1, 1, 0.5)\n");
+  const Session s(
+      "OPEN WORKSTATION (1)\nSET POLYLINE REPRESENTATION (1, 2, 1, 1, 4)\n"
+      "OPEN STRUCTURE (1)\nSET POLYLINE INDEX (2)\nSET INDIVIDUAL ASF (POLYLINE_COLOUR, BUNDLED)\n"
+      "POLYLINE 3 ((0, 0, 0), (1, 0, 0))\nCLOSE STRUCTURE\nPOST STRUCTURE (1, 1, 0.5)\n");
   ASSERT_EQ(s.err.str(), "");
   const Scene onWorkstation = unfoldPostedNetworks(s.phigs, s.ws());
   ASSERT_EQ(onWorkstation.materials.size(), 1u);

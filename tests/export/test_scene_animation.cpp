@@ -35,7 +35,8 @@ struct Keys {
       if (it == output.end()) continue;
       const std::vector<float> v = g.read<float>(it->second);
       const std::size_t width = std::string(path) == "rotation" ? 4 : 3;
-      n[path] = std::vector<double>(v.begin() + static_cast<long>(k * width), v.begin() + static_cast<long>((k + 1) * width));
+      n[path] =
+          std::vector<double>(v.begin() + static_cast<long>(k * width), v.begin() + static_cast<long>((k + 1) * width));
     }
     Gltf one;
     one.json["nodes"] = nlohmann::json::array({n});
@@ -43,12 +44,14 @@ struct Keys {
   }
 };
 
-} // namespace
+}  // namespace
 
 TEST(ExportAnimation, TheKeysAtEachSampleTimeAreTheNetworkTheAnimationMakesThen) {
-  for (const auto& [program, duration] : std::vector<std::pair<std::string, double>>{
-           {"structures/robot_arm.phs", 4.0}, {"structures/bouncing_ball.phs", 2.0}, {"structures/human_body.phs", 1.2},
-           {"structures/luxo.phs", 2.0}}) {
+  for (const auto& [program, duration] :
+       std::vector<std::pair<std::string, double>>{{"structures/robot_arm.phs", 4.0},
+                                                   {"structures/bouncing_ball.phs", 2.0},
+                                                   {"structures/human_body.phs", 1.2},
+                                                   {"structures/luxo.phs", 2.0}}) {
     SCOPED_TRACE(program);
     const auto s = Session::ofFile(program);
     Scene scene = unfoldWorkstation1(s->phigs);
@@ -90,21 +93,23 @@ TEST(ExportAnimation, ColourTargetsAndTreesThatChangeShapeAreSaidNotExported) {
               scene.warnings.end());
   }
   // A non-uniform scale applied after a rotation is a shear, two nodes; at t = 0 the scale is 1.
-  Session s("OPEN STRUCTURE (1)\n"
-                  "SET LOCAL TRANSFORMATION 3 (ROTATE Z (30), REPLACE)\n"
-                  "LABEL (1)\n"
-                  "SET LOCAL TRANSFORMATION 3 (IDENTITY 3 (), POSTCONCATENATE)\n"
-                  "POLYLINE 3 ((0, 0, 0), (1, 1, 0))\n"
-                  "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n"
-                  "TIME SENSOR (clock, 1)\n"
-                  "SCALAR INTERPOLATOR (grow, (0, 1), (1, 2))\n"
-                  "TRANSFORMATION TARGET (stretch, 1, 1)\n"
-                  "ROUTE (clock, grow)\nROUTE (grow, stretch, SCALE_X)\n");
+  Session s(
+      "OPEN STRUCTURE (1)\n"
+      "SET LOCAL TRANSFORMATION 3 (ROTATE Z (30), REPLACE)\n"
+      "LABEL (1)\n"
+      "SET LOCAL TRANSFORMATION 3 (IDENTITY 3 (), POSTCONCATENATE)\n"
+      "POLYLINE 3 ((0, 0, 0), (1, 1, 0))\n"
+      "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n"
+      "TIME SENSOR (clock, 1)\n"
+      "SCALAR INTERPOLATOR (grow, (0, 1), (1, 2))\n"
+      "TRANSFORMATION TARGET (stretch, 1, 1)\n"
+      "ROUTE (clock, grow)\nROUTE (grow, stretch, SCALE_X)\n");
   Scene scene = unfoldWorkstation1(s.phigs);
   addAnimation(scene, s.phigs, s.interpreter->animation(), {0.0, 1.0, 4.0}, unfoldWorkstation1, 0.5);
   EXPECT_TRUE(scene.animations.empty());
   ASSERT_EQ(scene.warnings.size(), 1u);
-  EXPECT_EQ(scene.warnings[0].rfind("the animation is not exported: the scene's tree changes shape at time 0.25", 0), 0u)
+  EXPECT_EQ(scene.warnings[0].rfind("the animation is not exported: the scene's tree changes shape at time 0.25", 0),
+            0u)
       << scene.warnings[0];
   // restoreTime: the network is left as the animation makes it at 0.5 (a split node).
   std::size_t splits = 0;

@@ -39,7 +39,8 @@ struct Xml {
   static std::string decode(std::string v) {
     for (const auto& [entity, c] : std::vector<std::pair<std::string, std::string>>{
              {"&lt;", "<"}, {"&gt;", ">"}, {"&quot;", "\""}, {"&apos;", "'"}, {"&amp;", "&"}})
-      for (std::size_t at = v.find(entity); at != std::string::npos; at = v.find(entity, at + 1)) v.replace(at, entity.size(), c);
+      for (std::size_t at = v.find(entity); at != std::string::npos; at = v.find(entity, at + 1))
+        v.replace(at, entity.size(), c);
     return v;
   }
 
@@ -57,20 +58,32 @@ struct Xml {
         at = end + 3;
       } else if (text.compare(at, 2, "</") == 0) {
         const std::size_t end = text.find('>', at);
-        if (open.size() < 2 || elements[open.back()].name != text.substr(at + 2, end - at - 2)) fail("unmatched end tag");
+        if (open.size() < 2 || elements[open.back()].name != text.substr(at + 2, end - at - 2))
+          fail("unmatched end tag");
         if (open.size() > 1) open.pop_back();
         at = end + 1;
       } else {
         std::size_t i = at + 1;
         Element e;
-        while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '>' && text[i] != '/')
+        while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])) && text[i] != '>' &&
+               text[i] != '/')
           e.name += text[i++];
         bool empty = false;
         for (;;) {
           while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i]))) ++i;
-          if (i >= text.size()) { fail("unterminated tag"); return; }
-          if (text[i] == '>') { ++i; break; }
-          if (text.compare(i, 2, "/>") == 0) { i += 2; empty = true; break; }
+          if (i >= text.size()) {
+            fail("unterminated tag");
+            return;
+          }
+          if (text[i] == '>') {
+            ++i;
+            break;
+          }
+          if (text.compare(i, 2, "/>") == 0) {
+            i += 2;
+            empty = true;
+            break;
+          }
           const std::size_t eq = text.find('=', i);
           const std::string key = text.substr(i, eq - i);
           const char quote = text[eq + 1];
@@ -169,13 +182,20 @@ void collect(const Xml& x, const Xml::Element& e, const Matrix4& above, std::vec
         if (name == "Appearance") continue;
         const Xml::Element& geometry = x.resolved(g);
         const auto [structure, element] = structureAndElement(geometry.attribute("DEF"));
-        Drawn d{structure, element, name == "PointSet" ? 0 : name == "IndexedLineSet" ? 1 : name == "IndexedFaceSet" ? 4 : -1,
-                false, {}};
+        Drawn d{structure,
+                element,
+                name == "PointSet"         ? 0
+                : name == "IndexedLineSet" ? 1
+                : name == "IndexedFaceSet" ? 4
+                                           : -1,
+                false,
+                {}};
         EXPECT_NE(d.mode, -1) << name;
         const auto coordinates = x.childrenNamed(geometry, "Coordinate");
         EXPECT_EQ(coordinates.size(), 1u);
         const auto p = numbers(x.elements[coordinates.at(0)].attribute("point"));
-        for (std::size_t i = 0; i + 2 < p.size(); i += 3) d.points.push_back(Point3(above * glm::dvec4(p[i], p[i + 1], p[i + 2], 1.0)));
+        for (std::size_t i = 0; i + 2 < p.size(); i += 3)
+          d.points.push_back(Point3(above * glm::dvec4(p[i], p[i + 1], p[i + 2], 1.0)));
         // Indices in range, one segment or triangle each.
         const auto index = numbers(geometry.attribute("coordIndex"));
         const std::size_t width = d.mode == 1 ? 3 : 4;
@@ -183,7 +203,8 @@ void collect(const Xml& x, const Xml::Element& e, const Matrix4& above, std::vec
           EXPECT_EQ(index.size() % width, 0u);
         }
         for (std::size_t i = 0; i < index.size(); ++i)
-          EXPECT_TRUE((i + 1) % width == 0 ? index[i] == -1 : index[i] >= 0 && index[i] < static_cast<double>(d.points.size()));
+          EXPECT_TRUE((i + 1) % width == 0 ? index[i] == -1
+                                           : index[i] >= 0 && index[i] < static_cast<double>(d.points.size()));
         out.push_back(std::move(d));
       }
     }
@@ -232,14 +253,14 @@ std::set<int> structuresUsed(const Xml& x) {
   return out;
 }
 
-} // namespace
+}  // namespace
 
 TEST(ExportX3d, TransformsGiveTheTraversalsCompositeForEveryPrimitive) {
-  for (const char* program : {"structures/example_19_1_numeric.phs", "structures/robot_arm.phs",
-                              "structures/human_body.phs", "structures/car.phs", "structures/luxo.phs",
-                              "structures/tour.phs", "structures/kb_spline.phs", "structures/bouncing_ball.phs",
-                              "structures/euler_vs_slerp.phs", "structures/interiors.phs",
-                              "structures/cell_arrays.phs", "tests/export/unfolding_cases.phs"}) {
+  for (const char* program :
+       {"structures/example_19_1_numeric.phs", "structures/robot_arm.phs", "structures/human_body.phs",
+        "structures/car.phs", "structures/luxo.phs", "structures/tour.phs", "structures/kb_spline.phs",
+        "structures/bouncing_ball.phs", "structures/euler_vs_slerp.phs", "structures/interiors.phs",
+        "structures/cell_arrays.phs", "tests/export/unfolding_cases.phs"}) {
     SCOPED_TRACE(program);
     const auto s = Session::ofFile(program);
     const ReferenceObserver ref = reference(s->phigs, s->ws());
@@ -251,9 +272,9 @@ TEST(ExportX3d, TransformsGiveTheTraversalsCompositeForEveryPrimitive) {
 TEST(ExportX3d, WhatTheTraversalDrawsMoreThanOnceIsDefinedOnceAndUsed) {
   // The claim: the structures whose DEF'd nodes are USE'd are exactly the structures the
   // traversal draws more than once; every part's coordinates are written once.
-  for (const char* program : {"structures/robot_arm.phs", "structures/human_body.phs", "structures/car.phs",
-                              "structures/example_19_1_numeric.phs", "structures/interiors.phs",
-                              "tests/export/unfolding_cases.phs"}) {
+  for (const char* program :
+       {"structures/robot_arm.phs", "structures/human_body.phs", "structures/car.phs",
+        "structures/example_19_1_numeric.phs", "structures/interiors.phs", "tests/export/unfolding_cases.phs"}) {
     SCOPED_TRACE(program);
     const auto s = Session::ofFile(program);
     const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());
@@ -265,13 +286,14 @@ TEST(ExportX3d, WhatTheTraversalDrawsMoreThanOnceIsDefinedOnceAndUsed) {
     EXPECT_EQ(coordinates, scene.parts.size());
   }
   {  // The exception: executions under different projective bakes have different coordinates.
-    const Session s("OPEN STRUCTURE (2)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 1))\nCLOSE STRUCTURE\n"
-                    "OPEN STRUCTURE (1)\n"
-                    "SET LOCAL TRANSFORMATION 3 ([1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 -0.5 1], REPLACE)\n"
-                    "EXECUTE STRUCTURE (2)\n"
-                    "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (4, 0, 0), REPLACE)\n"
-                    "EXECUTE STRUCTURE (2)\n"
-                    "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+    const Session s(
+        "OPEN STRUCTURE (2)\nPOLYLINE 3 ((0, 0, 0), (1, 0, 1))\nCLOSE STRUCTURE\n"
+        "OPEN STRUCTURE (1)\n"
+        "SET LOCAL TRANSFORMATION 3 ([1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 -0.5 1], REPLACE)\n"
+        "EXECUTE STRUCTURE (2)\n"
+        "SET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (4, 0, 0), REPLACE)\n"
+        "EXECUTE STRUCTURE (2)\n"
+        "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
     const Xml x = readBack(unfoldPostedNetworks(s.phigs, s.ws()));
     EXPECT_EQ(drawnMoreThanOnce(reference(s.phigs, s.ws())), (std::set<int>{2}));
     EXPECT_TRUE(structuresUsed(x).empty());
@@ -304,8 +326,8 @@ TEST(ExportX3d, WhatTheTraversalDrawsMoreThanOnceIsDefinedOnceAndUsed) {
     groupUses += e.name == "Group" && !e.attribute("USE").empty();
     lineSetUses += e.name == "IndexedLineSet" && !e.attribute("USE").empty();
   }
-  EXPECT_EQ(groupDefs, 2u);   // colour 2 and colour 3
-  EXPECT_EQ(groupUses, 1u);   // the second execution in colour 2
+  EXPECT_EQ(groupDefs, 2u);    // colour 2 and colour 3
+  EXPECT_EQ(groupUses, 1u);    // the second execution in colour 2
   EXPECT_EQ(lineSetUses, 1u);  // colour 3 draws the same IndexedLineSet
   EXPECT_EQ(x.uses.size(), 2u);
   EXPECT_EQ(x.uses.at(x3dMeshName(scene, 0)), 1u);
@@ -316,10 +338,11 @@ TEST(ExportX3d, WhatTheTraversalDrawsMoreThanOnceIsDefinedOnceAndUsed) {
 }
 
 TEST(ExportX3d, AreasAreDiffuseAndTwoSidedLinesAndPointsEmissive) {
-  const Session s("OPEN WORKSTATION (1)\nSET COLOUR REPRESENTATION (1, 2, (0.5, 1, 0))\n"
-                  "OPEN STRUCTURE (1)\nSET INTERIOR STYLE (SOLID)\nSET INTERIOR COLOUR INDEX (2)\n"
-                  "FILL AREA 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\nSET POLYMARKER COLOUR INDEX (3)\n"
-                  "POLYMARKER 3 ((0, 0, 0), (1, 1, 1))\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Session s(
+      "OPEN WORKSTATION (1)\nSET COLOUR REPRESENTATION (1, 2, (0.5, 1, 0))\n"
+      "OPEN STRUCTURE (1)\nSET INTERIOR STYLE (SOLID)\nSET INTERIOR COLOUR INDEX (2)\n"
+      "FILL AREA 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\nSET POLYMARKER COLOUR INDEX (3)\n"
+      "POLYMARKER 3 ((0, 0, 0), (1, 1, 1))\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
   const Xml x = readBack(unfoldPostedNetworks(s.phigs, s.ws()));
   std::size_t faces = 0, points = 0;
   for (std::size_t i = 0; i < x.elements.size(); ++i) {
@@ -342,8 +365,10 @@ TEST(ExportX3d, AreasAreDiffuseAndTwoSidedLinesAndPointsEmissive) {
 }
 
 TEST(ExportX3d, InterpolatorKeysAreTheScenesChannelsAndRoutesReachDefinedNodes) {
-  for (const auto& [program, duration, loops] : std::vector<std::tuple<std::string, double, bool>>{
-           {"structures/robot_arm.phs", 4.0, true}, {"structures/bouncing_ball.phs", 2.0, false}, {"structures/luxo.phs", 2.0, true}}) {
+  for (const auto& [program, duration, loops] :
+       std::vector<std::tuple<std::string, double, bool>>{{"structures/robot_arm.phs", 4.0, true},
+                                                          {"structures/bouncing_ball.phs", 2.0, false},
+                                                          {"structures/luxo.phs", 2.0, true}}) {
     SCOPED_TRACE(program);
     const auto s = Session::ofFile(program);
     const auto unfold = [](const Phigs& p) { return unfoldPostedNetworks(p, *p.workstation(WorkstationId{1})); };
@@ -403,12 +428,15 @@ TEST(ExportX3d, InterpolatorKeysAreTheScenesChannelsAndRoutesReachDefinedNodes) 
           if (field == "rotation") {
             const auto& q = c.rotations[k];
             const Matrix4 expected(glm::mat3_cast(glm::dquat(q[3], q[0], q[1], q[2])));
-            const Matrix4 written = rotationMatrix({value.begin() + static_cast<long>(4 * k), value.begin() + static_cast<long>(4 * k + 4)});
+            const Matrix4 written = rotationMatrix(
+                {value.begin() + static_cast<long>(4 * k), value.begin() + static_cast<long>(4 * k + 4)});
             for (int i = 0; i < 3; ++i)
               for (int j = 0; j < 3; ++j) EXPECT_NEAR(entry(written, i, j), entry(expected, i, j), 1e-6) << k;
           } else {
             const Vector3 expected = field == "translation" ? c.translations[k] : c.scales[k];
-            for (int i = 0; i < 3; ++i) EXPECT_NEAR(value[3 * k + static_cast<std::size_t>(i)], expected[i], 1e-6 * std::max(1.0, std::abs(expected[i])));
+            for (int i = 0; i < 3; ++i)
+              EXPECT_NEAR(value[3 * k + static_cast<std::size_t>(i)], expected[i],
+                          1e-6 * std::max(1.0, std::abs(expected[i])));
           }
         }
       }
@@ -427,7 +455,8 @@ TEST(ExportX3d, DefNamesAreUniqueX3dNamesAndCommentsNameTheNodes) {
   const Scene scene = unfoldPostedNetworks(s->phigs, s->ws());
   const Xml x = readBack(scene);  // a DEF twice would be a problem
   EXPECT_FALSE(x.defs.empty());
-  for (const auto& [name, at] : x.defs) EXPECT_TRUE(std::regex_match(name, std::regex("[A-Za-z][A-Za-z0-9_]*"))) << name;
+  for (const auto& [name, at] : x.defs)
+    EXPECT_TRUE(std::regex_match(name, std::regex("[A-Za-z][A-Za-z0-9_]*"))) << name;
   const std::set<std::string> comments(x.comments.begin(), x.comments.end());
   EXPECT_TRUE(comments.contains(" structure 1 [label 10] (posted) "));
   EXPECT_TRUE(comments.contains(" structure 5 from 4/8 · FINGER_R "));
@@ -500,7 +529,8 @@ TEST(ExportX3d, ASceneNodeThatIsNotTrsIsSplitAndAProjectionRefused) {
     x3dText(scene);
     FAIL() << "no error";
   } catch (const ExportError& e) {
-    EXPECT_STREQ(e.what(), "node 0 (sheared) has a projective matrix: X3D Transforms cannot hold one (the unfolding bakes them)");
+    EXPECT_STREQ(e.what(),
+                 "node 0 (sheared) has a projective matrix: X3D Transforms cannot hold one (the unfolding bakes them)");
   }
 }
 
@@ -517,8 +547,10 @@ TEST(ExportX3d, AChainOf100000ExecutionsIsWrittenWithoutRecursion) {
   phigs.closeStructure();
   const std::string text = x3dText(unfoldNetwork(phigs, StructureId{1}));
   std::size_t opened = 0, closed = 0;
-  for (std::size_t at = text.find("<Transform"); at != std::string::npos; at = text.find("<Transform", at + 1)) ++opened;
-  for (std::size_t at = text.find("</Transform>"); at != std::string::npos; at = text.find("</Transform>", at + 1)) ++closed;
+  for (std::size_t at = text.find("<Transform"); at != std::string::npos; at = text.find("<Transform", at + 1))
+    ++opened;
+  for (std::size_t at = text.find("</Transform>"); at != std::string::npos; at = text.find("</Transform>", at + 1))
+    ++closed;
   EXPECT_EQ(opened, static_cast<std::size_t>(depth));
   EXPECT_EQ(closed, opened);
   EXPECT_LT(text.size(), 400u * depth);  // linear: the indentation stops growing
@@ -574,17 +606,18 @@ bool declaresText(const Xml& x) {
   return false;
 }
 
-} // namespace
+}  // namespace
 
 TEST(ExportX3d, TextIsATextInATransformThatPutsItOnItsPlaneWhereTheTraversalDrawsIt) {
   // A tilted text plane (first direction along y, second along z), the up vector turned 90° in
   // it, below a translated and rotated execution.
-  const Session s("OPEN STRUCTURE (2)\nSET TEXT COLOUR INDEX (3)\nSET CHARACTER HEIGHT (0.2)\n"
-                  "SET CHARACTER UP VECTOR ((-1, 0))\nSET CHARACTER EXPANSION FACTOR (2)\n"
-                  "TEXT 3 ((1, 2, 3), ((0, 2, 0), (0, 1, 1)), \"tilted\")\nCLOSE STRUCTURE\n"
-                  "OPEN STRUCTURE (1)\nSET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (7, 0, 0), REPLACE)\n"
-                  "SET LOCAL TRANSFORMATION 3 (ROTATE Z (30), PRECONCATENATE)\n"
-                  "EXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Session s(
+      "OPEN STRUCTURE (2)\nSET TEXT COLOUR INDEX (3)\nSET CHARACTER HEIGHT (0.2)\n"
+      "SET CHARACTER UP VECTOR ((-1, 0))\nSET CHARACTER EXPANSION FACTOR (2)\n"
+      "TEXT 3 ((1, 2, 3), ((0, 2, 0), (0, 1, 1)), \"tilted\")\nCLOSE STRUCTURE\n"
+      "OPEN STRUCTURE (1)\nSET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (7, 0, 0), REPLACE)\n"
+      "SET LOCAL TRANSFORMATION 3 (ROTATE Z (30), PRECONCATENATE)\n"
+      "EXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
   const Xml x = readBack(unfoldPostedNetworks(s.phigs, s.ws(), Texts::Kept));
   EXPECT_TRUE(declaresText(x));
   EXPECT_EQ(x.elements[x.elements[0].children.at(0)].attribute("profile"), "Interchange");
@@ -614,9 +647,11 @@ TEST(ExportX3d, TextStringsAreEscapedAndAlignmentBecomesJustify) {
   EXPECT_EQ(x3dStringValue("<&>'"), "\"&lt;&amp;&gt;&apos;\"");
   EXPECT_EQ(x3dStringValue("tab\there"), "\"tab here\"");  // XML 1.0 has no C0 controls in names or values we keep
   EXPECT_EQ(x3dStringValue("caf\xc3\xa9 \xe2\x82\xac"), "\"caf\xc3\xa9 \xe2\x82\xac\"");  // UTF-8 kept
-  EXPECT_EQ(x3dStringValue("bad \xff \xc3 \xed\xa0\x80"), "\"bad \xef\xbf\xbd \xef\xbf\xbd \xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd\"");
+  EXPECT_EQ(x3dStringValue("bad \xff \xc3 \xed\xa0\x80"),
+            "\"bad \xef\xbf\xbd \xef\xbf\xbd \xef\xbf\xbd\xef\xbf\xbd\xef\xbf\xbd\"");
   // Read back through XML: the attribute is the MFString.
-  const Session s("OPEN STRUCTURE (1)\nTEXT ((0, 0), \"say \\\"<hi>\\\" & 'bye'\")\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Session s(
+      "OPEN STRUCTURE (1)\nTEXT ((0, 0), \"say \\\"<hi>\\\" & 'bye'\")\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
   const Scene scene = unfoldPostedNetworks(s.phigs, s.ws(), Texts::Kept);
   ASSERT_EQ(scene.texts.size(), 1u);
   const std::vector<ReadText> texts = textsOf(readBack(scene));
@@ -651,8 +686,9 @@ TEST(ExportX3d, WithoutTextTheHeadDeclaresNoComponentAndADegenerateTextPlaneIsNo
   ASSERT_EQ(textsOf(kept).size(), 1u);
   EXPECT_EQ(textsOf(kept)[0].string, "\"gripper\"");
   EXPECT_NE(std::find(kept.comments.begin(), kept.comments.end(), " text S4/12 "), kept.comments.end());
-  const Session s("OPEN STRUCTURE (1)\nTEXT 3 ((0, 0, 0), ((1, 0, 0), (2, 0, 0)), \"flat\")\nCLOSE STRUCTURE\n"
-                  "POST STRUCTURE (1)\n");
+  const Session s(
+      "OPEN STRUCTURE (1)\nTEXT 3 ((0, 0, 0), ((1, 0, 0), (2, 0, 0)), \"flat\")\nCLOSE STRUCTURE\n"
+      "POST STRUCTURE (1)\n");
   const Scene scene = unfoldPostedNetworks(s.phigs, s.ws(), Texts::Kept);
   ASSERT_EQ(scene.texts.size(), 1u);
   EXPECT_FALSE(x3dTextFrame(scene.texts[0]));

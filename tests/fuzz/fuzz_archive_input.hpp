@@ -31,7 +31,8 @@ inline std::string sealedArchive(const std::string& body) {
 
 /// Reads the sealed input; aborts on a finding. Returns true if the archive was accepted.
 inline bool readArchiveInput(const std::uint8_t* data, std::size_t size) {
-  const script::SourceFile file{"fuzz-archive.phs", sealedArchive(std::string(reinterpret_cast<const char*>(data), size))};
+  const script::SourceFile file{"fuzz-archive.phs",
+                                sealedArchive(std::string(reinterpret_cast<const char*>(data), size))};
   bool accepted = true;
   try {
     (void)script::readArchive(file);
@@ -48,4 +49,4 @@ inline bool readArchiveInput(const std::uint8_t* data, std::size_t size) {
   return accepted;
 }
 
-} // namespace phigs::fuzz
+}  // namespace phigs::fuzz

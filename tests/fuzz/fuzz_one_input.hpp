@@ -49,9 +49,10 @@ inline void fuzzOneInput(const std::uint8_t* data, std::size_t size) {
   bool archiveRejected = false;
   const std::string again = runProgram("archive.phs", archive, archiveRejected);
   if (archiveRejected || again != archive) {
-    std::fprintf(stderr, "archive round trip failed\n--- archive ---\n%s\n--- again ---\n%s\n", archive.c_str(), again.c_str());
+    std::fprintf(stderr, "archive round trip failed\n--- archive ---\n%s\n--- again ---\n%s\n", archive.c_str(),
+                 again.c_str());
     std::abort();
   }
 }
 
-} // namespace phigs::fuzz
+}  // namespace phigs::fuzz

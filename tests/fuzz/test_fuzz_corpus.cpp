@@ -34,11 +34,13 @@ TEST(FuzzCorpus, MalformedInputsAreRejectedAndShippedProgramsAreNot) {
   for (const auto& entry : fs::directory_iterator(base / "tests" / "fuzz" / "corpus")) {
     if (entry.path().filename().string().rfind("bad_", 0) != 0) continue;
     std::ifstream in(entry.path(), std::ios::binary);
-    phigs::fuzz::runProgram("x", std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), rejected);
+    phigs::fuzz::runProgram("x", std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()),
+                            rejected);
     EXPECT_TRUE(rejected) << entry.path().filename();
   }
   std::ifstream in(base / "structures" / "human_body.phs", std::ios::binary);
-  phigs::fuzz::runProgram("x", std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()), rejected);
+  phigs::fuzz::runProgram("x", std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>()),
+                          rejected);
   EXPECT_FALSE(rejected);
 }
 

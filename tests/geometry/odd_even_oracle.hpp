@@ -12,8 +12,7 @@ inline bool insideOddEven(const std::vector<std::vector<Point2>>& contours, Poin
   bool in = false;
   for (const auto& c : contours)
     for (std::size_t i = 0, j = c.size() - 1; i < c.size(); j = i++)
-      if ((c[i].y > p.y) != (c[j].y > p.y) &&
-          p.x < (c[j].x - c[i].x) * (p.y - c[i].y) / (c[j].y - c[i].y) + c[i].x)
+      if ((c[i].y > p.y) != (c[j].y > p.y) && p.x < (c[j].x - c[i].x) * (p.y - c[i].y) / (c[j].y - c[i].y) + c[i].x)
         in = !in;
   return in;
 }
@@ -30,4 +29,4 @@ inline std::vector<Point2> pentagram(double cx, double cy, double radius) {
   return out;
 }
 
-} // namespace phigs::testing
+}  // namespace phigs::testing

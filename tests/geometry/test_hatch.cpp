@@ -15,12 +15,12 @@ namespace {
 
 using phigs::Point2;
 using phigs::geometry::Box2;
-using phigs::geometry::GridPiece;
-using phigs::geometry::HatchLines;
-using phigs::geometry::Segment2;
 using phigs::geometry::clipTriangleToGrid;
 using phigs::geometry::gridCellsCovered;
+using phigs::geometry::GridPiece;
+using phigs::geometry::HatchLines;
 using phigs::geometry::hatchSegments;
+using phigs::geometry::Segment2;
 using phigs::testing::insideOddEven;
 using phigs::testing::pentagram;
 using Contours = std::vector<std::vector<Point2>>;
@@ -187,9 +187,10 @@ TEST(ClipTriangleToGrid, CellsOfAPolygonsTrianglesSumToThePolygonArea) {
   const auto t = phigs::geometry::tessellate(star);
   std::vector<GridPiece> pieces;
   for (std::size_t i = 0; i + 2 < t.triangles.size(); i += 3)
-    clipTriangleToGrid({t.points[static_cast<std::size_t>(t.triangles[i])], t.points[static_cast<std::size_t>(t.triangles[i + 1])],
-                        t.points[static_cast<std::size_t>(t.triangles[i + 2])]},
-                       pieces);
+    clipTriangleToGrid(
+        {t.points[static_cast<std::size_t>(t.triangles[i])], t.points[static_cast<std::size_t>(t.triangles[i + 1])],
+         t.points[static_cast<std::size_t>(t.triangles[i + 2])]},
+        pieces);
   double sum = 0;
   for (const GridPiece& piece : pieces) sum += area(piece.polygon);
   int in = 0;
@@ -208,7 +209,7 @@ TEST(ClipTriangleToGrid, DegenerateAndNonFiniteTrianglesGiveNothing) {
   EXPECT_TRUE(std::isinf(gridCellsCovered({Point2(0, 0), Point2(INFINITY, 1), Point2(2, 0)})));
 }
 
-} // namespace
+}  // namespace
 
 TEST(HatchSegments, AFamilyOfMoreThanTheMaximumLinesGivesNothingInsteadOfLoopingOn) {
   const Contours square{{{0, 0}, {100, 0}, {100, 100}, {0, 100}}};

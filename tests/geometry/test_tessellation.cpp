@@ -12,9 +12,9 @@ namespace {
 
 using phigs::Point2;
 using phigs::Point3;
+using phigs::geometry::tessellate;
 using phigs::geometry::Tessellation;
 using phigs::geometry::WindingRule;
-using phigs::geometry::tessellate;
 using phigs::testing::insideOddEven;
 using phigs::testing::pentagram;
 using Contours = std::vector<std::vector<Point2>>;
@@ -162,7 +162,7 @@ TEST(Tessellation, AddedVerticesWeighTheFirstInputVertexToo) {
 
 TEST(Tessellation, DegenerateInputGivesNoTrianglesAndNoError) {
   EXPECT_TRUE(tessellate({}).triangles.empty());
-  EXPECT_TRUE(tessellate({{{0, 0}, {1, 1}}}).triangles.empty());                 // two points
+  EXPECT_TRUE(tessellate({{{0, 0}, {1, 1}}}).triangles.empty());                  // two points
   EXPECT_TRUE(tessellate({{{0, 0}, {1, 1}, {2, 2}, {3, 3}}}).triangles.empty());  // collinear
   EXPECT_TRUE(tessellate({{{0, 0}, {0, 0}, {0, 0}}}).triangles.empty());          // one point
   const double nan = std::nan("");
@@ -174,4 +174,4 @@ TEST(Tessellation, DegenerateInputGivesNoTrianglesAndNoError) {
   EXPECT_TRUE(tessellate({{{0, 0}, {1e200, 0}, {0, 1}}}).triangles.empty());
 }
 
-} // namespace
+}  // namespace

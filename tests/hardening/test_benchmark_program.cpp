@@ -35,8 +35,7 @@ void runProgram(Phigs& phigs, const std::string& text) {
 struct TempProgram {
   std::filesystem::path path;
   explicit TempProgram(const std::string& text, const std::string& name) {
-    path = std::filesystem::temp_directory_path() /
-           ("phigs_bench_" + std::to_string(::getpid()) + "_" + name + ".phs");
+    path = std::filesystem::temp_directory_path() / ("phigs_bench_" + std::to_string(::getpid()) + "_" + name + ".phs");
     std::ofstream(path) << text;
   }
   ~TempProgram() { std::filesystem::remove(path); }
@@ -54,7 +53,7 @@ CliResult phigsCli(const std::vector<std::string>& args) {
   return {code, out.str(), err.str()};
 }
 
-} // namespace
+}  // namespace
 
 TEST(BenchmarkProgram, TheStandardNetworkAsAProgramGivesTheChecksumsOfTheCppBuildAndTheBaseline) {
   for (const NetworkShape shape : {NetworkShape{10, 3, 8}, NetworkShape{4, 4, 5}, NetworkShape{1000, 1, 8}}) {
@@ -83,8 +82,7 @@ TEST(BenchmarkProgram, TheStandardNetworkAsAProgramGivesTheChecksumsOfTheCppBuil
 TEST(BenchmarkProgram, MatricesAreRoundedToFloatAndTheLeafHoldsPPoints) {
   const Matrix4 m = standardMatrix(2, 3);
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c)
-      EXPECT_EQ(entry(m, r, c), static_cast<double>(static_cast<float>(entry(m, r, c))));
+    for (int c = 0; c < 4; ++c) EXPECT_EQ(entry(m, r, c), static_cast<double>(static_cast<float>(entry(m, r, c))));
   EXPECT_EQ(entry(m, 3, 3), 1.0);
   // Rotation part orthonormal (to float precision), translation in [0.5, 1.5).
   const glm::dvec3 x(entry(m, 0, 0), entry(m, 1, 0), entry(m, 2, 0));

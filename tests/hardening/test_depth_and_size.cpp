@@ -84,7 +84,7 @@ void archiveAndRetrieve(const Phigs& phigs, Phigs& into) {
   EXPECT_EQ(diagnostics.str(), "");
 }
 
-} // namespace
+}  // namespace
 
 /// The 100,000-deep chain, built once for the tests that only read it.
 class DeepChain : public ::testing::Test {
@@ -149,8 +149,7 @@ TEST(DepthAndSize, AStructureOfOneMillionElementsTraversesEveryElement) {
       phigs.setPolylineColourIndex(i % 7);
   }
   // Doubling by copying the structure into itself, then cut to `count` elements.
-  while (phigs.store().find(S(1))->size() < static_cast<std::size_t>(count))
-    phigs.copyAllElementsFromStructure(S(1));
+  while (phigs.store().find(S(1))->size() < static_cast<std::size_t>(count)) phigs.copyAllElementsFromStructure(S(1));
   phigs.deleteElementRange(count + 1, 2 * count);
   phigs.closeStructure();
   ASSERT_EQ(phigs.store().find(S(1))->size(), static_cast<std::size_t>(count));
@@ -174,16 +173,19 @@ TEST(DepthAndSize, AStructureOfOneMillionElementsSurvivesAnArchiveFileAndRetriev
       phigs.setPolylineColourIndex(i % 7);
   }
   phigs.closeStructure();
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("phigs_million_" + std::to_string(::getpid()) + ".phs")).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("phigs_million_" + std::to_string(::getpid()) + ".phs")).string();
   ASSERT_EQ(script::writeArchiveFile(path, phigs), "");
   Phigs retrieved;
   std::ostringstream out, diagnostics;
   {
     script::Interpreter interpreter(retrieved, {}, {}, out, diagnostics);
-    const script::SourceFile program{"retrieve.phs", "OPEN STRUCTURE (2)\nLABEL (2)\nCLOSE STRUCTURE\n"
-                                                     "OPEN ARCHIVE FILE (1, " + script::quoted(path) + ")\n"
-                                                     "RETRIEVE ALL STRUCTURES (1)\nCLOSE ARCHIVE FILE (1)\n"};
+    const script::SourceFile program{"retrieve.phs",
+                                     "OPEN STRUCTURE (2)\nLABEL (2)\nCLOSE STRUCTURE\n"
+                                     "OPEN ARCHIVE FILE (1, " +
+                                         script::quoted(path) +
+                                         ")\n"
+                                         "RETRIEVE ALL STRUCTURES (1)\nCLOSE ARCHIVE FILE (1)\n"};
     interpreter.run(script::parse(program));
   }
   std::filesystem::remove(path);
@@ -230,7 +232,7 @@ struct CycleFixture {
   }
 };
 
-} // namespace
+}  // namespace
 
 TEST(Cycles, ExecuteStructureOfAnAncestorIsRefused) {
   CycleFixture f;
@@ -257,20 +259,17 @@ TEST(Cycles, ExecuteStructureInReplaceModeIsRefusedAndKeepsTheReplacedElement) {
 TEST(Cycles, CopyAllElementsThatWouldExecuteAnAncestorIsRefused) {
   CycleFixture f;
   f.phigs.openStructure(S(3));  // copying 2's EXECUTE 3 into 3 would make 3 execute itself
-  f.expectRefused([&] { return f.phigs.copyAllElementsFromStructure(S(2)); },
-                  "COPY ALL ELEMENTS FROM STRUCTURE");
+  f.expectRefused([&] { return f.phigs.copyAllElementsFromStructure(S(2)); }, "COPY ALL ELEMENTS FROM STRUCTURE");
 }
 
 TEST(Cycles, ChangeStructureReferencesOntoAnAncestorIsRefused) {
   CycleFixture f;  // redirecting 2's reference to 3 onto 1 would make 2 → 1 → 2
-  f.expectRefused([&] { return f.phigs.changeStructureReferences(S(3), S(1)); },
-                  "CHANGE STRUCTURE REFERENCES");
+  f.expectRefused([&] { return f.phigs.changeStructureReferences(S(3), S(1)); }, "CHANGE STRUCTURE REFERENCES");
 }
 
 TEST(Cycles, ChangeStructureIdentifierGivingADescendantItsParentsContentsIsRefused) {
   CycleFixture f;  // 3 receiving 2's contents (EXECUTE 3) would execute itself
-  f.expectRefused([&] { return f.phigs.changeStructureIdentifier(S(2), S(3)); },
-                  "CHANGE STRUCTURE IDENTIFIER");
+  f.expectRefused([&] { return f.phigs.changeStructureIdentifier(S(2), S(3)); }, "CHANGE STRUCTURE IDENTIFIER");
 }
 
 TEST(Cycles, ChangeStructureIdentifierAndReferencesClosingACycleIsRefused) {

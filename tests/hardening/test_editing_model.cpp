@@ -320,7 +320,8 @@ class Step {
       expected = y;
     };
     switch (pick(0, 22)) {
-      case 0: case 1:
+      case 0:
+      case 1:
         what << "OPEN STRUCTURE (" << id << ")";
         both(phigs.openStructure(StructureId{id}), model.openStructure(id));
         break;
@@ -358,8 +359,7 @@ class Step {
         break;
       case 9:
         what << "DELETE ELEMENTS BETWEEN LABELS (" << label << ", " << label2 << ")";
-        both(phigs.deleteElementsBetweenLabels(label, label2),
-             model.deleteElementsBetweenLabels(label, label2));
+        both(phigs.deleteElementsBetweenLabels(label, label2), model.deleteElementsBetweenLabels(label, label2));
         break;
       case 10:
         what << "EMPTY STRUCTURE (" << id << ")";
@@ -394,11 +394,13 @@ class Step {
         both(phigs.changeStructureIdentifierAndReferences(StructureId{id}, StructureId{other}),
              model.changeStructureIdentifierAndReferences(id, other));
         break;
-      case 17: case 18:
+      case 17:
+      case 18:
         what << "EXECUTE STRUCTURE (" << id << ")";
         both(phigs.executeStructure(StructureId{id}), model.addElement(ExecuteStructure{StructureId{id}}));
         break;
-      case 19: case 20:
+      case 19:
+      case 20:
         what << "LABEL (" << label << ")";
         both(phigs.label(label), model.addElement(Label{label}));
         break;
@@ -448,8 +450,7 @@ std::string difference(const Phigs& phigs, const Model& model) {
   const auto open = phigs.inquireOpenStructure();
   if ((open ? std::optional<int>(toInt(*open)) : std::nullopt) != model.open) out << "open structure differs\n";
   const auto ep = phigs.inquireElementPointer();
-  if (model.open && ep.value != model.ep)
-    out << "element pointer " << ep.value << ", model " << model.ep << '\n';
+  if (model.open && ep.value != model.ep) out << "element pointer " << ep.value << ", model " << model.ep << '\n';
   if (!model.open && ep.error != ErrorCode::RequiresStructureOpen) out << "EP inquiry without open structure\n";
   if (phigs.inquireEditMode() != model.mode) out << "edit mode differs\n";
   return out.str();
@@ -478,8 +479,7 @@ std::string runSequence(unsigned seed, int steps) {
     problem += difference(phigs, model);
     if (!problem.empty()) {
       std::ostringstream report;
-      report << "seed " << seed << " (replay: PHIGS_MODEL_SEED=" << seed << "), step " << i + 1
-             << ":\n";
+      report << "seed " << seed << " (replay: PHIGS_MODEL_SEED=" << seed << "), step " << i + 1 << ":\n";
       for (const std::string& line : log) report << "  " << line << '\n';
       report << problem;
       return report.str();
@@ -488,15 +488,15 @@ std::string runSequence(unsigned seed, int steps) {
   return {};
 }
 
-} // namespace
+}  // namespace
 
 TEST(EditingModel, RandomEditingSequencesMatchTheReferenceModelStepByStep) {
   const int steps = 100;
   const int replay = environmentNumber("PHIGS_MODEL_SEED", 0);
   const int sequences = replay ? 1 : environmentNumber("PHIGS_MODEL_SEQUENCES", 2000);
   const unsigned first = replay ? static_cast<unsigned>(replay) : 1u;
-  std::cout << "editing model: seeds " << first << ".." << first + static_cast<unsigned>(sequences) - 1
-            << ", " << steps << " steps each\n";
+  std::cout << "editing model: seeds " << first << ".." << first + static_cast<unsigned>(sequences) - 1 << ", " << steps
+            << " steps each\n";
   for (unsigned seed = first; seed < first + static_cast<unsigned>(sequences); ++seed) {
     const std::string failure = runSequence(seed, steps);
     ASSERT_EQ(failure, "");

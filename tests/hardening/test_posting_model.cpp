@@ -68,7 +68,8 @@ struct Model {
 
 std::vector<Posting> actualPostings(const Phigs& ph, WorkstationId ws) {
   std::vector<Posting> out;
-  for (const PostedStructure& p : ph.workstation(ws)->postedStructures()) out.push_back({toInt(p.structure), p.priority});
+  for (const PostedStructure& p : ph.workstation(ws)->postedStructures())
+    out.push_back({toInt(p.structure), p.priority});
   return out;
 }
 
@@ -84,9 +85,8 @@ std::string runSequence(unsigned seed, int steps, int ids) {
 
   Phigs ph;
   ph.setErrorHandler([](ErrorCode, std::string_view) {});
-  ph.registerWorkstationType("test", [](WorkstationId id, const std::string&) {
-    return std::make_unique<Workstation>(id, "test");
-  });
+  ph.registerWorkstationType(
+      "test", [](WorkstationId id, const std::string&) { return std::make_unique<Workstation>(id, "test"); });
   const int workstations[] = {1, 2};
   for (int ws : workstations) ph.openWorkstation(WorkstationId{ws}, "test");
   Model model;
@@ -146,8 +146,7 @@ std::string runSequence(unsigned seed, int steps, int ids) {
     for (int k : workstations) {
       const WorkstationId kw{k};
       const std::vector<Posting>& expected = model.posted[k];
-      if (actualPostings(ph, kw) != expected ||
-          ph.inquirePostedStructures(kw).value.size() != expected.size())
+      if (actualPostings(ph, kw) != expected || ph.inquirePostedStructures(kw).value.size() != expected.size())
         return "posted list of workstation " + std::to_string(k) + " differs after step " + std::to_string(step) +
                " of sequence " + std::to_string(seed) + ":\n" + log.str();
       for (const Posting& p : expected)
@@ -162,14 +161,14 @@ std::string runSequence(unsigned seed, int steps, int ids) {
         if (Model::contains(model.posted[k], s)) expected.push_back(WorkstationId{k});
       const auto inquired = ph.inquireSetOfWorkstationsToWhichPosted(StructureId{s});
       if (inquired.error == ErrorCode::None ? inquired.value != expected : !expected.empty())
-        return "set of workstations of structure " + std::to_string(s) + " differs after step " +
-               std::to_string(step) + " of sequence " + std::to_string(seed) + ":\n" + log.str();
+        return "set of workstations of structure " + std::to_string(s) + " differs after step " + std::to_string(step) +
+               " of sequence " + std::to_string(seed) + ":\n" + log.str();
     }
   }
   return "";
 }
 
-} // namespace
+}  // namespace
 
 TEST(PostingModel, RandomPostUnpostAndRenameSequencesKeepTheReferenceOrder) {
   if (const char* seed = std::getenv("PHIGS_POSTING_SEED")) {

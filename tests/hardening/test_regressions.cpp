@@ -7,7 +7,7 @@ using namespace phigs;
 
 namespace {
 constexpr StructureId S(int id) { return StructureId{id}; }
-} // namespace
+}  // namespace
 
 // Found by EditingModel seed 1304: the cycle check used the result's *current* children, which
 // the call discards.

@@ -71,8 +71,7 @@ struct ReferenceTraverser {
     walk(root, state, 0, m);
   }
 
-  void emit(const std::string& kind, StructureId s, int n, int depth, StructureId child,
-            const TraversalState& state) {
+  void emit(const std::string& kind, StructureId s, int n, int depth, StructureId child, const TraversalState& state) {
     out.events.push_back({kind, s, n, depth, path, child, state});
   }
 
@@ -80,8 +79,8 @@ struct ReferenceTraverser {
   struct Matrices {
     Matrix4 local{1.0}, global{1.0}, composite{1.0};
   };
-  void emit(const std::string& kind, StructureId s, int n, int depth, StructureId child,
-            TraversalState state, const Matrices& m) {
+  void emit(const std::string& kind, StructureId s, int n, int depth, StructureId child, TraversalState state,
+            const Matrices& m) {
     state.setTransformations(m.local, m.global, m.composite);
     emit(kind, s, n, depth, child, state);
   }
@@ -167,31 +166,62 @@ void buildRandomNetwork(Phigs& phigs, std::mt19937& random) {
     for (int k = 0; k < elements; ++k) {
       const auto compose = static_cast<ComposeType>(pick(0, 2));
       switch (pick(0, 16)) {
-        case 0: phigs.setLocalTransformation3(matrix(), compose); break;
-        case 1: phigs.setLocalTransformation(rotate(number()), compose); break;
-        case 2: phigs.setGlobalTransformation3(matrix()); break;
-        case 3: phigs.setGlobalTransformation(translate(Vector2(number(), number()))); break;
-        case 4: case 5:
+        case 0:
+          phigs.setLocalTransformation3(matrix(), compose);
+          break;
+        case 1:
+          phigs.setLocalTransformation(rotate(number()), compose);
+          break;
+        case 2:
+          phigs.setGlobalTransformation3(matrix());
+          break;
+        case 3:
+          phigs.setGlobalTransformation(translate(Vector2(number(), number())));
+          break;
+        case 4:
+        case 5:
           if (id < structures) phigs.executeStructure(StructureId{pick(id + 1, structures)});
           break;
-        case 6: phigs.setPolylineColourIndex(pick(0, 5)); break;
-        case 7: phigs.setLinewidthScaleFactor(number()); break;
-        case 8: phigs.setInteriorStyle(static_cast<InteriorStyle>(pick(0, 4))); break;
-        case 9: phigs.setCharacterUpVector(Vector2(number(), 1.0)); break;
-        case 10: phigs.addNamesToSet({pick(0, 5), pick(0, 5)}); break;
-        case 11: phigs.removeNamesFromSet({pick(0, 5)}); break;
-        case 12: phigs.setPickIdentifier(pick(0, 9)); break;
-        case 13: phigs.label(pick(1, 3)); break;
-        case 14: phigs.setIndividualAsf(static_cast<Aspect>(pick(0, 17)), static_cast<AspectSourceFlag>(pick(0, 1))); break;
-        case 15: phigs.setPolylineIndex(pick(1, 4)); break;
-        default: phigs.polyline3({Point3(number(), 0, 0), Point3(0, number(), 0)}); break;
+        case 6:
+          phigs.setPolylineColourIndex(pick(0, 5));
+          break;
+        case 7:
+          phigs.setLinewidthScaleFactor(number());
+          break;
+        case 8:
+          phigs.setInteriorStyle(static_cast<InteriorStyle>(pick(0, 4)));
+          break;
+        case 9:
+          phigs.setCharacterUpVector(Vector2(number(), 1.0));
+          break;
+        case 10:
+          phigs.addNamesToSet({pick(0, 5), pick(0, 5)});
+          break;
+        case 11:
+          phigs.removeNamesFromSet({pick(0, 5)});
+          break;
+        case 12:
+          phigs.setPickIdentifier(pick(0, 9));
+          break;
+        case 13:
+          phigs.label(pick(1, 3));
+          break;
+        case 14:
+          phigs.setIndividualAsf(static_cast<Aspect>(pick(0, 17)), static_cast<AspectSourceFlag>(pick(0, 1)));
+          break;
+        case 15:
+          phigs.setPolylineIndex(pick(1, 4));
+          break;
+        default:
+          phigs.polyline3({Point3(number(), 0, 0), Point3(0, number(), 0)});
+          break;
       }
     }
     phigs.closeStructure();
   }
 }
 
-} // namespace
+}  // namespace
 
 namespace {
 /// The first difference between two event lists, or an empty string.
@@ -203,15 +233,15 @@ std::string firstDifference(const std::vector<Event>& actual, const std::vector<
       const Event& a = actual[i];
       const Event& e = expected[i];
       std::ostringstream out;
-      out << "event " << i << ": traverser " << a.kind << " at " << toInt(a.structure) << ":"
-          << a.element << ", reference " << e.kind << " at " << toInt(e.structure) << ":" << e.element
+      out << "event " << i << ": traverser " << a.kind << " at " << toInt(a.structure) << ":" << a.element
+          << ", reference " << e.kind << " at " << toInt(e.structure) << ":" << e.element
           << (a.path == e.path ? "" : " (paths differ)") << (a.state == e.state ? "" : " (states differ)");
       return out.str();
     }
   }
   return {};
 }
-} // namespace
+}  // namespace
 
 TEST(TraversalModel, RandomNetworksTraverseExactlyLikeTheRecursiveCopyingReference) {
   const char* replay = std::getenv("PHIGS_MODEL_SEED");

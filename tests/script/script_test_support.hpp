@@ -55,14 +55,15 @@ inline std::string sourceFile(const std::string& relative) {
 
 /// A scratch directory for archive files, removed at the end of the test.
 struct ArchiveDir {
-  std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                              ("phigs_archive_file_" + std::to_string(::getpid()) + "_" +
-                               ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("phigs_archive_file_" + std::to_string(::getpid()) + "_" +
+                                                ::testing::UnitTest::GetInstance()->current_test_info()->name());
   ArchiveDir() { std::filesystem::create_directories(dir); }
   ~ArchiveDir() { std::filesystem::remove_all(dir); }
   std::string path(const std::string& name = "a.phs") const { return (dir / name).string(); }
 };
 
-inline const char* shippedPrograms[] = {"example_19_1", "example_19_1_numeric", "human_body", "car", "robot_arm", "tour"};
+inline const char* shippedPrograms[] = {"example_19_1", "example_19_1_numeric", "human_body", "car", "robot_arm",
+                                        "tour"};
 
-} // namespace phigs::script::test
+}  // namespace phigs::script::test

@@ -41,11 +41,12 @@ void expectSameStore(const Phigs& a, const Phigs& b) {
     const auto& ea = a.store().find(id)->elements();
     const auto& eb = b.store().find(id)->elements();
     ASSERT_EQ(ea.size(), eb.size()) << "structure " << toInt(id);
-    for (std::size_t i = 0; i < ea.size(); ++i) EXPECT_TRUE(ea[i] == eb[i]) << "structure " << toInt(id) << " element " << i + 1;
+    for (std::size_t i = 0; i < ea.size(); ++i)
+      EXPECT_TRUE(ea[i] == eb[i]) << "structure " << toInt(id) << " element " << i + 1;
   }
 }
 
-} // namespace
+}  // namespace
 
 TEST(ExactNumber, IsTheShortestTextThatReadsBackExactly) {
   EXPECT_EQ(exactNumber(0.1), "0.1");
@@ -53,16 +54,21 @@ TEST(ExactNumber, IsTheShortestTextThatReadsBackExactly) {
   EXPECT_EQ(exactNumber(-0.0), "-0");
   EXPECT_EQ(exactNumber(1e-300), "1e-300");
   EXPECT_EQ(exactNumber(std::numeric_limits<double>::max()), "1.7976931348623157e+308");
-  for (double v : {0.1 + 0.2, std::numbers::pi, -1e-17, 123456789.125}) EXPECT_EQ(std::strtod(exactNumber(v).c_str(), nullptr), v);
+  for (double v : {0.1 + 0.2, std::numbers::pi, -1e-17, 123456789.125})
+    EXPECT_EQ(std::strtod(exactNumber(v).c_str(), nullptr), v);
 }
 
 TEST(Quoted, EscapesQuotesBackslashesAndControlCharacters) {
-  EXPECT_EQ(quoted("a\"b\\c\nd\x01" "é"), "\"a\\\"b\\\\c\\nd\\x01é\"");
+  EXPECT_EQ(quoted("a\"b\\c\nd\x01"
+                   "é"),
+            "\"a\\\"b\\\\c\\nd\\x01é\"");
 }
 
 TEST(Archive, StringsAndApplicationDataRoundTripByteForByte) {
   ScriptRun first;
-  first("OPEN STRUCTURE (1)\nAPPLICATION DATA (\"\\x00\\x7f\\\"\\\\ \\n\\t\")\nTEXT ((0, 0), \"Príklad 19.1\")\nCLOSE STRUCTURE\n");
+  first(
+      "OPEN STRUCTURE (1)\nAPPLICATION DATA (\"\\x00\\x7f\\\"\\\\ \\n\\t\")\nTEXT ((0, 0), \"Príklad 19.1\")\nCLOSE "
+      "STRUCTURE\n");
   ScriptRun second;
   second(archiveOf(first.phigs));
   expectSameStore(first.phigs, second.phigs);
@@ -72,8 +78,9 @@ TEST(Archive, StringsAndApplicationDataRoundTripByteForByte) {
 
 TEST(Archive, MatricesRoundTripBitExactlyWithTheirNames) {
   ScriptRun first;
-  first("MATRIX R = ROTATE Z (33) * SCALE 3 (0.1, 1e-7, 3)\nOPEN STRUCTURE (1)\nSET LOCAL TRANSFORMATION 3 (R, POST)\n"
-        "SET LOCAL TRANSFORMATION 3 (ROTATE Y (1), PRE)\nSET GLOBAL TRANSFORMATION (ROTATE (7))\nCLOSE STRUCTURE\n");
+  first(
+      "MATRIX R = ROTATE Z (33) * SCALE 3 (0.1, 1e-7, 3)\nOPEN STRUCTURE (1)\nSET LOCAL TRANSFORMATION 3 (R, POST)\n"
+      "SET LOCAL TRANSFORMATION 3 (ROTATE Y (1), PRE)\nSET GLOBAL TRANSFORMATION (ROTATE (7))\nCLOSE STRUCTURE\n");
   const std::string text = archiveOf(first.phigs);
   EXPECT_NE(text.find("MATRIX R = ["), std::string::npos) << text;
   EXPECT_NE(text.find("SET LOCAL TRANSFORMATION 3 (R, POSTCONCATENATE)"), std::string::npos) << text;
@@ -84,34 +91,37 @@ TEST(Archive, MatricesRoundTripBitExactlyWithTheirNames) {
 
 TEST(Archive, EveryElementTypeRoundTrips) {
   ScriptRun first;
-  first("OPEN STRUCTURE (1)\nLABEL (3)\nPOLYLINE ((0, 0), (1, 1))\nPOLYMARKER 3 ((1, 2, 3))\nPOLYMARKER ()\n"
-        "FILL AREA ((0, 0), (1, 0), (1, 1))\nFILL AREA SET (((0, 0), (1, 0), (1, 1)))\nFILL AREA SET 3 ()\n"
-        "TEXT 3 ((1, 2, 3), ((1, 0, 0), (0, 1, 0)), \"t\")\nSET POLYLINE COLOUR INDEX (2)\nSET LINETYPE (2)\n"
-        "SET LINEWIDTH SCALE FACTOR (0.3)\nSET POLYMARKER COLOUR INDEX (3)\nSET MARKER TYPE (5)\n"
-        "SET MARKER SIZE SCALE FACTOR (2)\nSET INTERIOR COLOUR INDEX (4)\nSET INTERIOR STYLE (HATCH)\n"
-        "SET EDGE COLOUR INDEX (5)\nSET EDGE FLAG (ON)\nSET EDGETYPE (2)\nSET EDGEWIDTH SCALE FACTOR (1.5)\n"
-        "SET TEXT COLOUR INDEX (6)\nSET CHARACTER HEIGHT (0.07)\nSET CHARACTER UP VECTOR ((-1, 0))\n"
-        "SET TEXT PATH (LEFT)\nSET TEXT FONT (3)\nSET TEXT PRECISION (CHAR)\nSET CHARACTER EXPANSION FACTOR (0.1)\n"
-        "SET CHARACTER SPACING (-0.25)\nSET TEXT ALIGNMENT (RIGHT, BOTTOM)\n"
-        "ANNOTATION TEXT RELATIVE 3 ((1, 2, 3), (0.25, 0, -0.5), \"a\")\nANNOTATION TEXT RELATIVE ((1, 2), (0, 0.1), \"b\")\n"
-        "SET ANNOTATION TEXT CHARACTER HEIGHT (0.03)\nSET ANNOTATION TEXT CHARACTER UP VECTOR ((1, 1))\n"
-        "SET ANNOTATION TEXT PATH (UP)\nSET ANNOTATION TEXT ALIGNMENT (CENTRE, HALF)\nSET ANNOTATION STYLE (2)\n"
-        "SET INTERIOR STYLE INDEX (5)\nSET PATTERN SIZE ((0.125, 3))\nSET PATTERN REFERENCE POINT ((-1, 2.5))\n"
-        "SET PATTERN REFERENCE POINT AND VECTORS ((1, 2, 3), ((0, 1, 0), (0.5, 0, 1)))\n"
-        "SET MODELLING CLIPPING VOLUME 3 (INTERSECT, ((0.1, 0, 0), (-1, 0.5, 0)), ((0, 0, 2), (0, 0, 1)))\n"
-        "SET MODELLING CLIPPING VOLUME (REPLACE, ((0.25, 1), (0, -1)))\nSET MODELLING CLIPPING VOLUME 3 (REPLACE)\n"
-        "SET MODELLING CLIPPING INDICATOR (CLIP)\nRESTORE MODELLING CLIPPING VOLUME\n"
-        "ADD NAMES TO SET ((1, 2))\nADD NAMES TO SET (3)\nADD NAMES TO SET (())\n"
-        "REMOVE NAMES FROM SET ((2))\nSET PICK IDENTIFIER (9)\nSET VIEW INDEX (1)\nEXECUTE STRUCTURE (2)\n"
-        "SET POLYLINE INDEX (2)\nSET POLYMARKER INDEX (3)\nSET TEXT INDEX (4)\nSET INTERIOR INDEX (5)\nSET EDGE INDEX (6)\n"
-        "SET INDIVIDUAL ASF (INTERIOR_STYLE_INDEX, BUNDLED)\n"
-        "SET LOCAL TRANSFORMATION ([1 2 3; 4 5 6; 0 0 1], REPLACE)\n"
-        "SET LOCAL TRANSFORMATION 3 ([1 0 0 2; 0 1 0 0; 0 0 1 0; 0 0 0 1], PRECONCATENATE)\n"
-        "SET GLOBAL TRANSFORMATION 3 ([1 0 0 0; 0 2 0 0; 0 0 1 0; 0 0 0 1])\n"
-        "SET GLOBAL TRANSFORMATION ([1 0 3; 0 1 0; 0 0 1])\nAPPLICATION DATA (\"x\")\nPOLYLINE 3 ((0, 0, 0), (1, 1, 1))\n"
-        "POLYMARKER ((1, 2))\nFILL AREA 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\nTEXT ((0, 0), \"u\")\n"
-        "CELL ARRAY 3 ((0, 0, 0), (1, 0, 0.5), (0, 1, 0), 2, 2, (1, 2, 3, 4))\nCELL ARRAY ((0, 0), (1, 1), 1, 1, (7))\n"
-        "CELL ARRAY ((0, 0), (1, 1), 0, 3, ())\nCLOSE STRUCTURE\n");
+  first(
+      "OPEN STRUCTURE (1)\nLABEL (3)\nPOLYLINE ((0, 0), (1, 1))\nPOLYMARKER 3 ((1, 2, 3))\nPOLYMARKER ()\n"
+      "FILL AREA ((0, 0), (1, 0), (1, 1))\nFILL AREA SET (((0, 0), (1, 0), (1, 1)))\nFILL AREA SET 3 ()\n"
+      "TEXT 3 ((1, 2, 3), ((1, 0, 0), (0, 1, 0)), \"t\")\nSET POLYLINE COLOUR INDEX (2)\nSET LINETYPE (2)\n"
+      "SET LINEWIDTH SCALE FACTOR (0.3)\nSET POLYMARKER COLOUR INDEX (3)\nSET MARKER TYPE (5)\n"
+      "SET MARKER SIZE SCALE FACTOR (2)\nSET INTERIOR COLOUR INDEX (4)\nSET INTERIOR STYLE (HATCH)\n"
+      "SET EDGE COLOUR INDEX (5)\nSET EDGE FLAG (ON)\nSET EDGETYPE (2)\nSET EDGEWIDTH SCALE FACTOR (1.5)\n"
+      "SET TEXT COLOUR INDEX (6)\nSET CHARACTER HEIGHT (0.07)\nSET CHARACTER UP VECTOR ((-1, 0))\n"
+      "SET TEXT PATH (LEFT)\nSET TEXT FONT (3)\nSET TEXT PRECISION (CHAR)\nSET CHARACTER EXPANSION FACTOR (0.1)\n"
+      "SET CHARACTER SPACING (-0.25)\nSET TEXT ALIGNMENT (RIGHT, BOTTOM)\n"
+      "ANNOTATION TEXT RELATIVE 3 ((1, 2, 3), (0.25, 0, -0.5), \"a\")\nANNOTATION TEXT RELATIVE ((1, 2), (0, 0.1), "
+      "\"b\")\n"
+      "SET ANNOTATION TEXT CHARACTER HEIGHT (0.03)\nSET ANNOTATION TEXT CHARACTER UP VECTOR ((1, 1))\n"
+      "SET ANNOTATION TEXT PATH (UP)\nSET ANNOTATION TEXT ALIGNMENT (CENTRE, HALF)\nSET ANNOTATION STYLE (2)\n"
+      "SET INTERIOR STYLE INDEX (5)\nSET PATTERN SIZE ((0.125, 3))\nSET PATTERN REFERENCE POINT ((-1, 2.5))\n"
+      "SET PATTERN REFERENCE POINT AND VECTORS ((1, 2, 3), ((0, 1, 0), (0.5, 0, 1)))\n"
+      "SET MODELLING CLIPPING VOLUME 3 (INTERSECT, ((0.1, 0, 0), (-1, 0.5, 0)), ((0, 0, 2), (0, 0, 1)))\n"
+      "SET MODELLING CLIPPING VOLUME (REPLACE, ((0.25, 1), (0, -1)))\nSET MODELLING CLIPPING VOLUME 3 (REPLACE)\n"
+      "SET MODELLING CLIPPING INDICATOR (CLIP)\nRESTORE MODELLING CLIPPING VOLUME\n"
+      "ADD NAMES TO SET ((1, 2))\nADD NAMES TO SET (3)\nADD NAMES TO SET (())\n"
+      "REMOVE NAMES FROM SET ((2))\nSET PICK IDENTIFIER (9)\nSET VIEW INDEX (1)\nEXECUTE STRUCTURE (2)\n"
+      "SET POLYLINE INDEX (2)\nSET POLYMARKER INDEX (3)\nSET TEXT INDEX (4)\nSET INTERIOR INDEX (5)\nSET EDGE INDEX "
+      "(6)\n"
+      "SET INDIVIDUAL ASF (INTERIOR_STYLE_INDEX, BUNDLED)\n"
+      "SET LOCAL TRANSFORMATION ([1 2 3; 4 5 6; 0 0 1], REPLACE)\n"
+      "SET LOCAL TRANSFORMATION 3 ([1 0 0 2; 0 1 0 0; 0 0 1 0; 0 0 0 1], PRECONCATENATE)\n"
+      "SET GLOBAL TRANSFORMATION 3 ([1 0 0 0; 0 2 0 0; 0 0 1 0; 0 0 0 1])\n"
+      "SET GLOBAL TRANSFORMATION ([1 0 3; 0 1 0; 0 0 1])\nAPPLICATION DATA (\"x\")\nPOLYLINE 3 ((0, 0, 0), (1, 1, 1))\n"
+      "POLYMARKER ((1, 2))\nFILL AREA 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\nTEXT ((0, 0), \"u\")\n"
+      "CELL ARRAY 3 ((0, 0, 0), (1, 0, 0.5), (0, 1, 0), 2, 2, (1, 2, 3, 4))\nCELL ARRAY ((0, 0), (1, 1), 1, 1, (7))\n"
+      "CELL ARRAY ((0, 0), (1, 1), 0, 3, ())\nCLOSE STRUCTURE\n");
   // The program uses every element type: a new type without a writer case fails here.
   std::set<ElementType> used;
   for (const Element& e : first.phigs.store().find(StructureId{1})->elements()) used.insert(typeOf(e));
@@ -126,12 +136,13 @@ TEST(Archive, EveryElementTypeRoundTrips) {
 TEST(Archive, TextAttributesRoundTripThroughTheArchiveReader) {
   // readArchive accepts only the statements the writer writes: the new elements must be among them.
   ScriptRun first;
-  first("OPEN STRUCTURE (4)\nSET TEXT FONT (2)\nSET TEXT PRECISION (STROKE)\nSET CHARACTER EXPANSION FACTOR (1.25)\n"
-        "SET CHARACTER SPACING (0.1)\nSET TEXT ALIGNMENT (CENTRE, CAP)\nTEXT ((0, 0), \"P\xc3\xadklad\")\n"
-        "ANNOTATION TEXT RELATIVE 3 ((1, 2, 3), (0.25, 0, 0), \"a\")\nSET ANNOTATION TEXT CHARACTER HEIGHT (0.03)\n"
-        "SET ANNOTATION TEXT CHARACTER UP VECTOR ((1, 1))\nSET ANNOTATION TEXT PATH (UP)\n"
-        "SET ANNOTATION TEXT ALIGNMENT (CENTRE, HALF)\nSET ANNOTATION STYLE (2)\n"
-        "ANNOTATION TEXT RELATIVE ((1, 2), (0, 0.1), \"b\")\nCLOSE STRUCTURE\n");
+  first(
+      "OPEN STRUCTURE (4)\nSET TEXT FONT (2)\nSET TEXT PRECISION (STROKE)\nSET CHARACTER EXPANSION FACTOR (1.25)\n"
+      "SET CHARACTER SPACING (0.1)\nSET TEXT ALIGNMENT (CENTRE, CAP)\nTEXT ((0, 0), \"P\xc3\xadklad\")\n"
+      "ANNOTATION TEXT RELATIVE 3 ((1, 2, 3), (0.25, 0, 0), \"a\")\nSET ANNOTATION TEXT CHARACTER HEIGHT (0.03)\n"
+      "SET ANNOTATION TEXT CHARACTER UP VECTOR ((1, 1))\nSET ANNOTATION TEXT PATH (UP)\n"
+      "SET ANNOTATION TEXT ALIGNMENT (CENTRE, HALF)\nSET ANNOTATION STYLE (2)\n"
+      "ANNOTATION TEXT RELATIVE ((1, 2), (0, 0.1), \"b\")\nCLOSE STRUCTURE\n");
   const ArchivedStructures read = readArchive(SourceFile{"a.phar", archiveOf(first.phigs)});
   ASSERT_EQ(read.size(), 1u);
   const auto& elements = read.begin()->second;
@@ -144,14 +155,15 @@ TEST(Archive, TextAttributesRoundTripThroughTheArchiveReader) {
 
 TEST(Archive, WorkstationTablesAndPostingsRoundTrip) {
   ScriptRun first;
-  first("OPEN WORKSTATION (2)\nSET COLOUR REPRESENTATION (2, 3, (0.25, 0.5, 1))\n"
-        "SET PATTERN REPRESENTATION (2, 4, 3, 2, (1, 2, 3, 4, 5, 6))\nSET PATTERN REPRESENTATION (2, 1, 1, 1, (7))\n"
-        "SET WORKSTATION VIEWPORT 3 (2, (0, 0.5, 0, 0.5, 0, 1))\nSET HIGHLIGHTING FILTER (2, 4, (5, 6))\n"
-        "SET POLYLINE REPRESENTATION (2, 7, 3, 0.5, 9)\nSET POLYMARKER REPRESENTATION (2, 1, 5, 2, 3)\n"
-        "SET TEXT REPRESENTATION (2, 2, 3, STROKE, 1.25, 0.5, 4)\nSET INTERIOR REPRESENTATION (2, 3, PATTERN, 2, 0)\n"
-        "SET EDGE REPRESENTATION (2, 4, ON, 3, 2.5, 6)\n"
-        "SET VIEW REPRESENTATION 3 (2, 1, ROTATE X (5), SCALE 3 (1, 2, 1), (0, 1, 0, 1, 0, 1), CLIP, NOCLIP, CLIP)\n"
-        "POST STRUCTURE (2, 7, 0.25)\nPOST STRUCTURE (2, 8, 0.25)\nPOST STRUCTURE (2, 6, 0.75)\n");
+  first(
+      "OPEN WORKSTATION (2)\nSET COLOUR REPRESENTATION (2, 3, (0.25, 0.5, 1))\n"
+      "SET PATTERN REPRESENTATION (2, 4, 3, 2, (1, 2, 3, 4, 5, 6))\nSET PATTERN REPRESENTATION (2, 1, 1, 1, (7))\n"
+      "SET WORKSTATION VIEWPORT 3 (2, (0, 0.5, 0, 0.5, 0, 1))\nSET HIGHLIGHTING FILTER (2, 4, (5, 6))\n"
+      "SET POLYLINE REPRESENTATION (2, 7, 3, 0.5, 9)\nSET POLYMARKER REPRESENTATION (2, 1, 5, 2, 3)\n"
+      "SET TEXT REPRESENTATION (2, 2, 3, STROKE, 1.25, 0.5, 4)\nSET INTERIOR REPRESENTATION (2, 3, PATTERN, 2, 0)\n"
+      "SET EDGE REPRESENTATION (2, 4, ON, 3, 2.5, 6)\n"
+      "SET VIEW REPRESENTATION 3 (2, 1, ROTATE X (5), SCALE 3 (1, 2, 1), (0, 1, 0, 1, 0, 1), CLIP, NOCLIP, CLIP)\n"
+      "POST STRUCTURE (2, 7, 0.25)\nPOST STRUCTURE (2, 8, 0.25)\nPOST STRUCTURE (2, 6, 0.75)\n");
   ScriptRun second;
   second(archiveOf(first.phigs));
   const Workstation& a = *first.phigs.workstation(WorkstationId{2});
@@ -177,7 +189,8 @@ TEST(Archive, WorkstationTablesAndPostingsRoundTrip) {
 
 TEST(Archive, DescribeElementWritesTheMatrixInlineAndTheNameAsAComment) {
   SetLocalTransformation3 e{translate3({1, 2, 3}), ComposeType::Preconcatenate, "T"};
-  EXPECT_EQ(describeElement(e), "SET LOCAL TRANSFORMATION 3 ([1 0 0 1; 0 1 0 2; 0 0 1 3; 0 0 0 1], PRECONCATENATE) // T");
+  EXPECT_EQ(describeElement(e),
+            "SET LOCAL TRANSFORMATION 3 ([1 0 0 1; 0 1 0 2; 0 0 1 3; 0 0 0 1], PRECONCATENATE) // T");
 }
 
 TEST(Archive, NamesThatAreNotIdentifiersAreWrittenInline) {
@@ -230,7 +243,8 @@ TEST(ArchiveFile, WritesAtomicallyAndReportsFailures) {
   for ([[maybe_unused]] const auto& entry : std::filesystem::directory_iterator(dir)) ++files;
   EXPECT_EQ(files, 1u);  // no temporary left behind
   const std::string missing = (dir / "no such dir" / "out.phs").string();
-  EXPECT_EQ(writeArchiveFile(missing, run.phigs), "cannot write '" + missing + "': cannot create a temporary file in '" +
+  EXPECT_EQ(writeArchiveFile(missing, run.phigs), "cannot write '" + missing +
+                                                      "': cannot create a temporary file in '" +
                                                       (dir / "no such dir").string() + "': No such file or directory");
   EXPECT_FALSE(std::filesystem::exists(missing));
   std::filesystem::remove_all(dir);
@@ -261,8 +275,10 @@ std::vector<int> labels(const Phigs& ph, int id) {
 /// Writes an archive holding structure 1 (LABEL 1, EXECUTE 2) and 2 (LABEL 2) to `path`.
 void writeTwoStructureArchive(const std::string& path) {
   ScriptRun run;
-  run("OPEN STRUCTURE (1)\nLABEL (1)\nEXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\nOPEN STRUCTURE (2)\nLABEL (2)\nCLOSE STRUCTURE\n"
-      "OPEN ARCHIVE FILE (1, \"" + path + "\")\nARCHIVE ALL STRUCTURES (1)\nCLOSE ARCHIVE FILE (1)\n");
+  run("OPEN STRUCTURE (1)\nLABEL (1)\nEXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\nOPEN STRUCTURE (2)\nLABEL (2)\nCLOSE "
+      "STRUCTURE\n"
+      "OPEN ARCHIVE FILE (1, \"" +
+      path + "\")\nARCHIVE ALL STRUCTURES (1)\nCLOSE ARCHIVE FILE (1)\n");
   ASSERT_EQ(run.err.str(), "");
 }
 
@@ -278,7 +294,7 @@ std::string sealed(const std::string& body, int structures) {
   return body + seal;
 }
 
-} // namespace
+}  // namespace
 
 TEST(ArchiveStatements, RetrievalConflictsFollowAbandonMaintainAndUpdate) {
   ArchiveDir d;
@@ -287,8 +303,9 @@ TEST(ArchiveStatements, RetrievalConflictsFollowAbandonMaintainAndUpdate) {
   {
     ScriptRun run;  // the ISO default retrieval flag is ABANDON: nothing is retrieved
     run(session + "RETRIEVE ALL STRUCTURES (1)\n");
-    EXPECT_EQ(run.err.str(), "test.phs:5:1: error 405 in RETRIEVE ALL STRUCTURES: Ignoring function, name conflict "
-                             "occurred while conflict resolution flag has value ABANDON\n");
+    EXPECT_EQ(run.err.str(),
+              "test.phs:5:1: error 405 in RETRIEVE ALL STRUCTURES: Ignoring function, name conflict "
+              "occurred while conflict resolution flag has value ABANDON\n");
     EXPECT_EQ(labels(run.phigs, 1), std::vector<int>{9});
     EXPECT_EQ(labels(run.phigs, 2), std::vector<int>{-1});
   }
@@ -312,7 +329,8 @@ TEST(ArchiveStatements, RetrievalConflictsFollowAbandonMaintainAndUpdate) {
     run(open(d.path()) + "RETRIEVE STRUCTURE NETWORKS (1, (1))\nRETRIEVE STRUCTURES (1, (7))\n");
     EXPECT_EQ(labels(run.phigs, 2), std::vector<int>{2});
     EXPECT_EQ(labels(run.phigs, 7), std::vector<int>{});
-    EXPECT_NE(run.err.str().find("test.phs:3:1: warning 408 in RETRIEVE STRUCTURES"), std::string::npos) << run.err.str();
+    EXPECT_NE(run.err.str().find("test.phs:3:1: warning 408 in RETRIEVE STRUCTURES"), std::string::npos)
+        << run.err.str();
   }
 }
 
@@ -320,8 +338,9 @@ TEST(ArchiveStatements, ArchivalConflictsFollowAbandonMaintainAndUpdate) {
   ArchiveDir d;
   writeTwoStructureArchive(d.path());
   const std::string before = readFile(d.path());
-  const std::string session = "OPEN STRUCTURE (1)\nLABEL (5)\nCLOSE STRUCTURE\nOPEN STRUCTURE (3)\nLABEL (3)\nCLOSE STRUCTURE\n" +
-                              open(d.path());
+  const std::string session =
+      "OPEN STRUCTURE (1)\nLABEL (5)\nCLOSE STRUCTURE\nOPEN STRUCTURE (3)\nLABEL (3)\nCLOSE STRUCTURE\n" +
+      open(d.path());
   auto archived = [&](int id) {
     ScriptRun reader;
     reader(open(d.path()) + "SET CONFLICT RESOLUTION (UPDATE, UPDATE)\nRETRIEVE ALL STRUCTURES (1)\n");
@@ -344,16 +363,19 @@ TEST(ArchiveStatements, ArchivalConflictsFollowAbandonMaintainAndUpdate) {
   {
     ScriptRun run;  // the ISO default archival flag is UPDATE
     run(session + "ARCHIVE STRUCTURES (1, (1, 42))\nRETRIEVE STRUCTURE IDENTIFIERS (1)\nCLOSE ARCHIVE FILE (1)\n");
-    EXPECT_EQ(run.err.str(), "test.phs:8:1: warning 200 in ARCHIVE STRUCTURES: Warning, ignoring structures that do not exist\n");
+    EXPECT_EQ(run.err.str(),
+              "test.phs:8:1: warning 200 in ARCHIVE STRUCTURES: Warning, ignoring structures that do not exist\n");
     EXPECT_EQ(archived(1), std::vector<int>{5});
     EXPECT_EQ(run.out.str(), "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1 2 3\n");  // 42 is not in the store: skipped
   }
   {
     ScriptRun run;
-    run(open(d.path()) + "DELETE STRUCTURES FROM ARCHIVE (1, (3, 99))\nINQUIRE ALL CONFLICTING STRUCTURES (1)\n"
-                         "DELETE ALL STRUCTURES FROM ARCHIVE (1)\nRETRIEVE STRUCTURE IDENTIFIERS (1)\n");
-    EXPECT_EQ(run.err.str(), "test.phs:2:1: warning 407 in DELETE STRUCTURES FROM ARCHIVE: Warning, some of the "
-                             "specified structures do not exist on the archive file\n");
+    run(open(d.path()) +
+        "DELETE STRUCTURES FROM ARCHIVE (1, (3, 99))\nINQUIRE ALL CONFLICTING STRUCTURES (1)\n"
+        "DELETE ALL STRUCTURES FROM ARCHIVE (1)\nRETRIEVE STRUCTURE IDENTIFIERS (1)\n");
+    EXPECT_EQ(run.err.str(),
+              "test.phs:2:1: warning 407 in DELETE STRUCTURES FROM ARCHIVE: Warning, some of the "
+              "specified structures do not exist on the archive file\n");
     EXPECT_EQ(run.out.str(), "CONFLICTING STRUCTURES 1:\nARCHIVE 1 STRUCTURE IDENTIFIERS:\n");
   }
 }
@@ -361,8 +383,9 @@ TEST(ArchiveStatements, ArchivalConflictsFollowAbandonMaintainAndUpdate) {
 TEST(ArchiveStatements, ADamagedArchiveIsRefusedWithALocatedNoteAndChangesNothing) {
   ArchiveDir d;
   ScriptRun writer;
-  writer("FOR i = 1 TO 3\nOPEN STRUCTURE (i)\nLABEL (i)\nPOLYLINE 3 ((0, 0, 0), (1, 1, i))\nCLOSE STRUCTURE\nEND FOR\n" +
-         open(d.path("good.phs")) + "ARCHIVE ALL STRUCTURES (1)\n");
+  writer(
+      "FOR i = 1 TO 3\nOPEN STRUCTURE (i)\nLABEL (i)\nPOLYLINE 3 ((0, 0, 0), (1, 1, i))\nCLOSE STRUCTURE\nEND FOR\n" +
+      open(d.path("good.phs")) + "ARCHIVE ALL STRUCTURES (1)\n");
   const std::string good = readFile(d.path("good.phs"));
   ASSERT_GT(good.size(), 200u);
   const std::size_t half = good.size() / 2;
@@ -386,7 +409,12 @@ TEST(ArchiveStatements, ADamagedArchiveIsRefusedWithALocatedNoteAndChangesNothin
     run("OPEN STRUCTURE (50)\nLABEL (5)\nCLOSE STRUCTURE\n" + open(d.path(c.name)) + "RETRIEVE ALL STRUCTURES (1)\n");
     const std::string err = run.err.str();
     EXPECT_EQ(err.rfind("test.phs:4:1: error 403 in OPEN ARCHIVE FILE: Ignoring function, the archive file is not a "
-                        "PHIGS archive file\n" + d.path(c.name) + ":", 0), 0u) << c.name << "\n" << err;
+                        "PHIGS archive file\n" +
+                            d.path(c.name) + ":",
+                        0),
+              0u)
+        << c.name << "\n"
+        << err;
     EXPECT_NE(err.find(c.note), std::string::npos) << c.name << "\n" << err;
     EXPECT_NE(err.find("test.phs:5:1: error 7 in RETRIEVE ALL STRUCTURES"), std::string::npos) << c.name;
     EXPECT_EQ(run.phigs.inquireStructureIdentifiers(), std::vector<StructureId>{StructureId{50}}) << c.name;
@@ -396,7 +424,8 @@ TEST(ArchiveStatements, ADamagedArchiveIsRefusedWithALocatedNoteAndChangesNothin
   writeFile(d.path("lines.phs"), good.substr(0, lineCut));
   ScriptRun run;
   run(open(d.path("lines.phs")));
-  const int lastLine = static_cast<int>(std::count(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(lineCut), '\n'));  // its last line
+  const int lastLine = static_cast<int>(
+      std::count(good.begin(), good.begin() + static_cast<std::ptrdiff_t>(lineCut), '\n'));  // its last line
   EXPECT_NE(run.err.str().find(d.path("lines.phs") + ":" + std::to_string(lastLine) + ":1: error: truncated archive"),
             std::string::npos)
       << run.err.str();
@@ -407,8 +436,8 @@ TEST(ArchiveStatements, AnErrorInsideASealedArchiveIsLocatedInTheArchive) {
   // diagnostic, with line, column and caret, is the note.
   ArchiveDir d;
   writeFile(d.path(), sealed("// ARCHIVE STRUCTURES: the structure store as a structure program.\nOPEN STRUCTURE (1)\n"
-                              "LABEL (x)\n",
-                              1));
+                             "LABEL (x)\n",
+                             1));
   ScriptRun run;
   run(open(d.path()));
   EXPECT_NE(run.err.str().find(d.path() + ":3:8: error: "), std::string::npos) << run.err.str();
@@ -420,12 +449,13 @@ TEST(ArchiveStatements, ASealWhoseCountDiffersFromTheStructuresTheFileOpensIsRef
   // second one was cut out together with its EXECUTE, and the checksum was redone.
   ArchiveDir d;
   writeFile(d.path(), sealed("// ARCHIVE STRUCTURES: the structure store as a structure program.\nOPEN STRUCTURE (1)\n"
-                              "EXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\n",
-                              2));
+                             "EXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\n",
+                             2));
   ScriptRun run;
   run(open(d.path()));
-  EXPECT_NE(run.err.str().find(d.path() + ":5:1: error: damaged archive: the seal counts 2 structures, the file opens 1"),
-            std::string::npos)
+  EXPECT_NE(
+      run.err.str().find(d.path() + ":5:1: error: damaged archive: the seal counts 2 structures, the file opens 1"),
+      std::string::npos)
       << run.err.str();
   EXPECT_TRUE(run.interpreter.archives().empty());
 }
@@ -494,7 +524,8 @@ TEST(ArchiveStatements, AStructureThatIsOnlyExecutedIsNotArchivedAndItsStoreCopy
   {
     ScriptRun run;  // 1 executes 2; only 1 is archived
     run("OPEN STRUCTURE (1)\nLABEL (1)\nEXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\nOPEN STRUCTURE (2)\nLABEL (2)\n"
-        "CLOSE STRUCTURE\n" + open(d.path()) + "ARCHIVE STRUCTURES (1, (1))\nRETRIEVE STRUCTURE IDENTIFIERS (1)\n");
+        "CLOSE STRUCTURE\n" +
+        open(d.path()) + "ARCHIVE STRUCTURES (1, (1))\nRETRIEVE STRUCTURE IDENTIFIERS (1)\n");
     EXPECT_EQ(run.err.str(), "");
     EXPECT_EQ(run.out.str(), "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1\n");
   }
@@ -519,11 +550,12 @@ TEST(ArchiveStatements, AStructureThatIsOnlyExecutedIsNotArchivedAndItsStoreCopy
     ScriptRun run;  // an empty structure that is archived is the archive's; deleted, it stays deleted
     run("OPEN STRUCTURE (1)\nEXECUTE STRUCTURE (2)\nCLOSE STRUCTURE\n" + open(d.path("b.phs")) +
         "ARCHIVE STRUCTURES (1, (1, 2))\nRETRIEVE STRUCTURE IDENTIFIERS (1)\nDELETE STRUCTURES FROM ARCHIVE (1, (2))\n"
-        "RETRIEVE STRUCTURE IDENTIFIERS (1)\nCLOSE ARCHIVE FILE (1)\n" + open(d.path("b.phs")) +
-        "RETRIEVE STRUCTURE IDENTIFIERS (1)\n");
+        "RETRIEVE STRUCTURE IDENTIFIERS (1)\nCLOSE ARCHIVE FILE (1)\n" +
+        open(d.path("b.phs")) + "RETRIEVE STRUCTURE IDENTIFIERS (1)\n");
     EXPECT_EQ(run.err.str(), "");
-    EXPECT_EQ(run.out.str(), "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1 2\nARCHIVE 1 STRUCTURE IDENTIFIERS: 1\n"
-                             "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1\n");
+    EXPECT_EQ(run.out.str(),
+              "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1 2\nARCHIVE 1 STRUCTURE IDENTIFIERS: 1\n"
+              "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1\n");
   }
 }
 
@@ -533,7 +565,8 @@ TEST(ArchiveStatements, PathsAreRetrievedFromTheArchiveNotFromTheStore) {
   ScriptRun run;
   run("OPEN STRUCTURE (101)\nEXECUTE STRUCTURE (102)\nEXECUTE STRUCTURE (103)\nCLOSE STRUCTURE\n"
       "OPEN STRUCTURE (102)\nEXECUTE STRUCTURE (104)\nCLOSE STRUCTURE\nOPEN STRUCTURE (103)\nLABEL (3)\n"
-      "EXECUTE STRUCTURE (104)\nCLOSE STRUCTURE\n" + open(d.path()) +
+      "EXECUTE STRUCTURE (104)\nCLOSE STRUCTURE\n" +
+      open(d.path()) +
       "ARCHIVE STRUCTURES (1, (101, 102, 103))\nDELETE ALL STRUCTURES\nOPEN STRUCTURE (7)\nEXECUTE STRUCTURE (104)\n"
       "CLOSE STRUCTURE\n"
       "RETRIEVE PATHS TO ANCESTORS (1, 104, TOP_FIRST, 0)\nRETRIEVE PATHS TO ANCESTORS (1, 104, BOTTOM_FIRST, 2)\n"
@@ -554,7 +587,7 @@ TEST(ArchiveStatements, PathsAreRetrievedFromTheArchiveNotFromTheStore) {
             "  (101, 2) (103, 2)\n"
             "ARCHIVE 1 PATHS TO DESCENDANTS 104: 1 path\n"
             "  (104, 0)\n"
-            "ARCHIVE 1 PATHS TO ANCESTORS 7: 0 paths\n");  // 7 is the store's, not the archive's
+            "ARCHIVE 1 PATHS TO ANCESTORS 7: 0 paths\n");   // 7 is the store's, not the archive's
   EXPECT_EQ(labels(run.phigs, 103), std::vector<int>{-1});  // nothing was retrieved
 }
 
@@ -586,11 +619,13 @@ TEST(ArchiveStatements, ErrorsOfTheArchiveFunctions) {
   EXPECT_NE(err.find("cannot create a temporary file in"), std::string::npos) << err;
   EXPECT_TRUE(std::filesystem::exists(d.path()));  // a missing archive file is created, empty
   std::string many;
-  for (int i = 10; i < 18; ++i) many += "OPEN ARCHIVE FILE (" + std::to_string(i) + ", \"" + d.path(std::to_string(i)) + "\")\n";
+  for (int i = 10; i < 18; ++i)
+    many += "OPEN ARCHIVE FILE (" + std::to_string(i) + ", \"" + d.path(std::to_string(i)) + "\")\n";
   ScriptRun full;
   full(many + "OPEN ARCHIVE FILE (99, \"" + d.path("99") + "\")\nINQUIRE ARCHIVE FILES\n");
-  EXPECT_EQ(full.err.str(), "test.phs:9:1: error 401 in OPEN ARCHIVE FILE: Ignoring function, opening this archive "
-                            "file would exceed the maximum number of simultaneously open archive files\n");
+  EXPECT_EQ(full.err.str(),
+            "test.phs:9:1: error 401 in OPEN ARCHIVE FILE: Ignoring function, opening this archive "
+            "file would exceed the maximum number of simultaneously open archive files\n");
   EXPECT_EQ(full.interpreter.archives().size(), 8u);
 }
 
@@ -600,8 +635,9 @@ TEST(ArchiveStatements, AHostCanTurnArchiveFilesOff) {
   options.allowArchiveFiles = false;
   ScriptRun run(options);
   run(open(d.path()));
-  EXPECT_EQ(run.err.str(), "test.phs:1:1: error 400 in OPEN ARCHIVE FILE: Ignoring function, the archive file cannot be "
-                           "opened\n  archive files are turned off (--no-files)\n");
+  EXPECT_EQ(run.err.str(),
+            "test.phs:1:1: error 400 in OPEN ARCHIVE FILE: Ignoring function, the archive file cannot be "
+            "opened\n  archive files are turned off (--no-files)\n");
   EXPECT_FALSE(std::filesystem::exists(d.path()));
 }
 
@@ -610,9 +646,10 @@ TEST(ArchiveStatements, ArchivingAStructureThatDoesNotExistWarns200AndArchivesTh
   ScriptRun run;
   run("OPEN STRUCTURE (1)\nLABEL (1)\nCLOSE STRUCTURE\n" + open(d.path()) +
       "ARCHIVE STRUCTURES (1, (1, 9))\nARCHIVE STRUCTURE NETWORKS (1, 8)\nRETRIEVE STRUCTURE IDENTIFIERS (1)\n");
-  EXPECT_EQ(run.err.str(),
-            "test.phs:5:1: warning 200 in ARCHIVE STRUCTURES: Warning, ignoring structures that do not exist\n"
-            "test.phs:6:1: warning 200 in ARCHIVE STRUCTURE NETWORKS: Warning, ignoring structures that do not exist\n");
+  EXPECT_EQ(
+      run.err.str(),
+      "test.phs:5:1: warning 200 in ARCHIVE STRUCTURES: Warning, ignoring structures that do not exist\n"
+      "test.phs:6:1: warning 200 in ARCHIVE STRUCTURE NETWORKS: Warning, ignoring structures that do not exist\n");
   EXPECT_EQ(run.out.str(), "ARCHIVE 1 STRUCTURE IDENTIFIERS: 1\n");
   EXPECT_EQ(run.interpreter.phigsErrorCount(), 0);
 }
@@ -630,7 +667,8 @@ TEST(ArchiveStatements, RetrieveStructureNetworksReportsItsOwnName) {
 
 TEST(ArchiveStatements, ASealWithANegativeCountIsMalformedAndCrlfLineEndsAreNamed) {
   ArchiveDir d;
-  const std::string body = "// ARCHIVE STRUCTURES: the structure store as a structure program.\nOPEN STRUCTURE (1)\nCLOSE STRUCTURE\n";
+  const std::string body =
+      "// ARCHIVE STRUCTURES: the structure store as a structure program.\nOPEN STRUCTURE (1)\nCLOSE STRUCTURE\n";
   std::string forged = sealed(body, 1);
   const std::size_t count = forged.find("1 structures");
   forged.replace(count, 1, "-3");

@@ -26,7 +26,7 @@ std::string contents(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-} // namespace
+}  // namespace
 
 TEST(ArchiveLocks, ASecondSessionInTheSameProcessIsRefusedUntilTheFirstCloses) {
   ArchiveDir d;
@@ -59,10 +59,11 @@ TEST(ArchiveLocks, TheSameFileUnderTwoIdentifiersIsRefused) {
   ArchiveDir d;
   fs::create_symlink("a.phs", d.dir / "link.phs");
   ScriptRun run;
-  run(open(1, d.path()) + open(2, (d.dir / "." / "a.phs").string()) + open(3, d.path("link.phs")) + open(4, d.path("b.phs")) +
-      "INQUIRE ARCHIVE FILES\n");
-  EXPECT_EQ(run.err.str(), cannotOpen(2, "'" + (d.dir / "." / "a.phs").string() + "' is already open as archive 1 (the same file)") +
-                               cannotOpen(3, "'" + d.path("link.phs") + "' is already open as archive 1 (the same file)"));
+  run(open(1, d.path()) + open(2, (d.dir / "." / "a.phs").string()) + open(3, d.path("link.phs")) +
+      open(4, d.path("b.phs")) + "INQUIRE ARCHIVE FILES\n");
+  EXPECT_EQ(run.err.str(),
+            cannotOpen(2, "'" + (d.dir / "." / "a.phs").string() + "' is already open as archive 1 (the same file)") +
+                cannotOpen(3, "'" + d.path("link.phs") + "' is already open as archive 1 (the same file)"));
   EXPECT_EQ(run.out.str(), "ARCHIVE FILES: (1, \"" + d.path() + "\") (4, \"" + d.path("b.phs") + "\")\n");
 }
 
@@ -74,9 +75,12 @@ TEST(ArchiveLimits, AnArchiveLargerThanTheReaderLimitIsNotWrittenAndNothingChang
   // 1100 TEXT elements of 64 KiB: some 70 MiB of archive, over the 64 MiB OPEN ARCHIVE FILE reads.
   run("OPEN STRUCTURE (1)\nFOR i = 1 TO 1100\nTEXT ((0, 0), \"" + std::string(65536, 'x') +
       "\")\nEND FOR\nCLOSE STRUCTURE\nARCHIVE ALL STRUCTURES (1)\nRETRIEVE STRUCTURE IDENTIFIERS (1)\n");
-  EXPECT_EQ(run.err.str(), "test.phs:6:1: error 400 in ARCHIVE ALL STRUCTURES: Ignoring function, the archive file cannot be "
-                           "opened\n  cannot write '" + d.path() + "': it would be larger than the limit of 64 MiB of "
-                           "files phigs reads back; nothing was written\n");
+  EXPECT_EQ(run.err.str(),
+            "test.phs:6:1: error 400 in ARCHIVE ALL STRUCTURES: Ignoring function, the archive file cannot be "
+            "opened\n  cannot write '" +
+                d.path() +
+                "': it would be larger than the limit of 64 MiB of "
+                "files phigs reads back; nothing was written\n");
   EXPECT_EQ(run.out.str(), "ARCHIVE 1 STRUCTURE IDENTIFIERS:\n");
   EXPECT_EQ(contents(d.path()), empty);
   EXPECT_EQ(std::distance(fs::directory_iterator(d.dir), fs::directory_iterator()), 2);  // a.phs and its lock

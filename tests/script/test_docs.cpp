@@ -32,13 +32,15 @@ std::vector<std::string> lines(const std::string& text) {
   return out;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Docs, EveryStatementAndMatrixFunctionHasASection) {
   const std::string docs = test::sourceFile("docs/script.md");
   ASSERT_FALSE(docs.empty());
-  for (const auto& [name, info] : statementTable()) EXPECT_NE(docs.find("\n#### " + name + "\n"), std::string::npos) << name;
-  for (const auto& [name, info] : matrixFunctionTable()) EXPECT_NE(docs.find("\n#### " + name + "\n"), std::string::npos) << name;
+  for (const auto& [name, info] : statementTable())
+    EXPECT_NE(docs.find("\n#### " + name + "\n"), std::string::npos) << name;
+  for (const auto& [name, info] : matrixFunctionTable())
+    EXPECT_NE(docs.find("\n#### " + name + "\n"), std::string::npos) << name;
 }
 
 TEST(Docs, EveryExampleLineIsALineOfAShippedProgram) {
@@ -50,8 +52,14 @@ TEST(Docs, EveryExampleLineIsALineOfAShippedProgram) {
   bool inExample = false;
   int checked = 0;
   for (const std::string& line : lines(test::sourceFile("docs/script.md"))) {
-    if (line == "```phs") { inExample = true; continue; }
-    if (line == "```") { inExample = false; continue; }
+    if (line == "```phs") {
+      inExample = true;
+      continue;
+    }
+    if (line == "```") {
+      inExample = false;
+      continue;
+    }
     if (!inExample || trimmed(line).empty()) continue;
     EXPECT_TRUE(shipped.contains(trimmed(line))) << line;
     ++checked;
@@ -66,10 +74,11 @@ TEST(Docs, NoFileReferencesAPathOutsideTheRepository) {
   const char* root = std::getenv("PHIGS_SOURCE_DIR");
   const std::filesystem::path top(root ? root : ".");
   // Spelled in pieces so that this file does not match itself.
-  const std::vector<std::string> outside = {std::string("../sha") + "red", std::string("shared/refe") + "rence",
-                                            std::string("vtk-") + "notes", std::string("vtk-wave2-") + "notes",
-                                            std::string("phigs-seman") + "tics.md", std::string("animation-and-") + "users",
-                                            std::string("web-export-") + "notes"};
+  const std::vector<std::string> outside = {
+      std::string("../sha") + "red",          std::string("shared/refe") + "rence",
+      std::string("vtk-") + "notes",          std::string("vtk-wave2-") + "notes",
+      std::string("phigs-seman") + "tics.md", std::string("animation-and-") + "users",
+      std::string("web-export-") + "notes"};
   int files = 0;
   for (const char* folder : {"docs", "phigs", "tests", "examples", "structures", ".ci"}) {
     for (const auto& entry : std::filesystem::recursive_directory_iterator(top / folder)) {
@@ -112,13 +121,14 @@ std::set<std::string> declaredCFunctions() {
   for (std::size_t at = header.find(api); at != std::string::npos; at = header.find(api, at + 1)) {
     const std::size_t paren = header.find('(', at);
     std::size_t begin = paren;
-    while (begin > at && (std::isalnum(static_cast<unsigned char>(header[begin - 1])) || header[begin - 1] == '_')) --begin;
+    while (begin > at && (std::isalnum(static_cast<unsigned char>(header[begin - 1])) || header[begin - 1] == '_'))
+      --begin;
     const std::string name = header.substr(begin, paren - begin);
     if (name.starts_with("p")) out.insert(name);  // not the macro's own definition
   }
   return out;
 }
-} // namespace
+}  // namespace
 
 // docs/phigs-mapping.md lists every ISO 9592-1 function with its status. A row says "yes" exactly
 // when <phigs/phigs.h> declares its binding function, its script column says "yes" exactly when

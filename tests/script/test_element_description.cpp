@@ -39,7 +39,9 @@ struct RecordingUndo {
   std::vector<double> saved;
   void save(double& entry) { saved.push_back(entry); }
   template <class V>
-  void save(V&) { ADD_FAILURE() << "an entry the sample does not set was saved"; }
+  void save(V&) {
+    ADD_FAILURE() << "an entry the sample does not set was saved";
+  }
   void nameChanged(NameSetChange, int) { ADD_FAILURE() << "the sample changes no names"; }
 };
 
@@ -63,16 +65,20 @@ TEST(ElementDescription, TheSampleSetsItsStateEntryAndSavesTheOldValue) {
 
 TEST(ElementDescription, TheSampleHasTraceAndArchiveText) {
   EXPECT_EQ(traceArguments(SetSampleMarkerSize{1.0 / 3.0}), "0.333333");
-  EXPECT_EQ(script::elementStatementText(SetSampleMarkerSize{1.0 / 3.0}, {}), "SET SAMPLE MARKER SIZE (0.3333333333333333)");
+  EXPECT_EQ(script::elementStatementText(SetSampleMarkerSize{1.0 / 3.0}, {}),
+            "SET SAMPLE MARKER SIZE (0.3333333333333333)");
 }
 
 TEST(ElementDescription, TheSampleStatementReadsItsArgumentsAndShowsItsUsage) {
   // The parser only knows shipped statement names: read the arguments of one with the same shape.
-  const script::SourceFile source{"test.phs", "SET MARKER SIZE SCALE FACTOR (1.5 + 1)\nSET MARKER SIZE SCALE FACTOR (ON)\n"};
+  const script::SourceFile source{"test.phs",
+                                  "SET MARKER SIZE SCALE FACTOR (1.5 + 1)\nSET MARKER SIZE SCALE FACTOR (ON)\n"};
   const script::Program program = script::parse(source);
   script::test::ScriptRun run;
-  EXPECT_EQ(script::readElement<SetSampleMarkerSize>(run.interpreter, program.statements[0].args), SetSampleMarkerSize{2.5});
-  EXPECT_THROW(script::readElement<SetSampleMarkerSize>(run.interpreter, program.statements[1].args), script::ScriptError);
+  EXPECT_EQ(script::readElement<SetSampleMarkerSize>(run.interpreter, program.statements[0].args),
+            SetSampleMarkerSize{2.5});
+  EXPECT_THROW(script::readElement<SetSampleMarkerSize>(run.interpreter, program.statements[1].args),
+               script::ScriptError);
   const script::StatementInfo info = script::elementStatementUsage<SetSampleMarkerSize>();
   EXPECT_EQ(info.minArgs, 1u);
   EXPECT_EQ(info.maxArgs, 1u);
@@ -111,5 +117,5 @@ TEST(ElementDescription, TheArchitectureDocShowsTheSampleOfThisTest) {
   EXPECT_NE(doc.find("```cpp\n" + sample + "```"), std::string::npos) << "docs/architecture.md must show:\n" << sample;
 }
 
-} // namespace
-} // namespace phigs
+}  // namespace
+}  // namespace phigs

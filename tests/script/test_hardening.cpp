@@ -40,7 +40,7 @@ std::string junk(std::uint32_t seed, std::size_t size, bool printable) {
   return out;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Hardening, BinaryJunkIsRejectedWithADiagnostic) {
   for (std::uint32_t seed = 1; seed <= 200; ++seed) EXPECT_FALSE(runs(junk(seed, 512, false))) << seed;
@@ -95,11 +95,14 @@ TEST(Hardening, AMillionNestedStructuresBuildAndTraverseWithoutRecursion) {
   ScriptOptions options;
   options.maxLoopIterations = depth;
   ScriptRun run(options);
-  run("FOR i = 1 TO " + std::to_string(depth) + "\nOPEN STRUCTURE (i)\nEXECUTE STRUCTURE (i + 1)\nCLOSE STRUCTURE\nEND FOR\n");
+  run("FOR i = 1 TO " + std::to_string(depth) +
+      "\nOPEN STRUCTURE (i)\nEXECUTE STRUCTURE (i + 1)\nCLOSE STRUCTURE\nEND FOR\n");
   EXPECT_EQ(run.phigs.store().structureCount(), static_cast<std::size_t>(depth) + 1);
   struct Deepest : TraversalObserver {
     int deepest = 0;
-    void execute(const TraversalContext& at, StructureId, const TraversalState&) override { deepest = std::max(deepest, at.depth); }
+    void execute(const TraversalContext& at, StructureId, const TraversalState&) override {
+      deepest = std::max(deepest, at.depth);
+    }
   } observer;
   Traverser(run.phigs.store()).traverse(StructureId{1}, observer);
   EXPECT_EQ(observer.deepest, depth - 1);

@@ -29,7 +29,7 @@ void expectMatrixNear(const Matrix4& actual, const Matrix4& expected) {
     for (int c = 0; c < 4; ++c) EXPECT_NEAR(entry(actual, r, c), entry(expected, r, c), 1e-12) << r << "," << c;
 }
 
-} // namespace
+}  // namespace
 
 // ---- coverage of the core
 
@@ -41,22 +41,59 @@ TEST(StatementTable, EveryElementTypeHasAStatementNamedAfterItsPhigsFunction) {
 }
 
 TEST(StatementTable, EditingWorkstationAndInquiryFunctionsAreReachable) {
-  for (const char* name :
-       {"OPEN STRUCTURE", "CLOSE STRUCTURE", "SET EDIT MODE", "SET ELEMENT POINTER", "OFFSET ELEMENT POINTER",
-        "SET ELEMENT POINTER AT LABEL", "DELETE ELEMENT", "DELETE ELEMENT RANGE", "DELETE ELEMENTS BETWEEN LABELS",
-        "EMPTY STRUCTURE", "DELETE STRUCTURE", "DELETE STRUCTURE NETWORK", "DELETE ALL STRUCTURES",
-        "COPY ALL ELEMENTS FROM STRUCTURE", "CHANGE STRUCTURE IDENTIFIER", "CHANGE STRUCTURE REFERENCES",
-        "CHANGE STRUCTURE IDENTIFIER AND REFERENCES", "OPEN WORKSTATION", "CLOSE WORKSTATION", "POST STRUCTURE",
-        "UNPOST STRUCTURE", "UNPOST ALL STRUCTURES", "UPDATE WORKSTATION", "REDRAW ALL STRUCTURES",
-        "SET DISPLAY UPDATE STATE", "SET COLOUR REPRESENTATION", "SET VIEW REPRESENTATION 3",
-        "SET WORKSTATION WINDOW 3", "SET WORKSTATION VIEWPORT 3", "SET INVISIBILITY FILTER",
-        "SET HIGHLIGHTING FILTER", "SET PICK FILTER", "PICK", "INQUIRE ELEMENT POINTER", "INQUIRE OPEN STRUCTURE",
-        "INQUIRE EDIT MODE", "INQUIRE CURRENT ELEMENT TYPE", "INQUIRE CURRENT ELEMENT CONTENT",
-        "INQUIRE ELEMENT TYPE", "INQUIRE ELEMENT CONTENT", "INQUIRE STRUCTURE STATUS",
-        "INQUIRE STRUCTURE IDENTIFIERS", "INQUIRE PATHS TO ANCESTORS", "INQUIRE PATHS TO DESCENDANTS",
-        "ELEMENT SEARCH", "INQUIRE POSTED STRUCTURES", "INQUIRE SET OF WORKSTATIONS TO WHICH POSTED",
-        "INQUIRE COLOUR REPRESENTATION", "INQUIRE OPEN WORKSTATIONS", "TRANSFORM POINT 3", "TRANSFORM POINT",
-        "SET ERROR HANDLING MODE", "SLEEP"})
+  for (const char* name : {"OPEN STRUCTURE",
+                           "CLOSE STRUCTURE",
+                           "SET EDIT MODE",
+                           "SET ELEMENT POINTER",
+                           "OFFSET ELEMENT POINTER",
+                           "SET ELEMENT POINTER AT LABEL",
+                           "DELETE ELEMENT",
+                           "DELETE ELEMENT RANGE",
+                           "DELETE ELEMENTS BETWEEN LABELS",
+                           "EMPTY STRUCTURE",
+                           "DELETE STRUCTURE",
+                           "DELETE STRUCTURE NETWORK",
+                           "DELETE ALL STRUCTURES",
+                           "COPY ALL ELEMENTS FROM STRUCTURE",
+                           "CHANGE STRUCTURE IDENTIFIER",
+                           "CHANGE STRUCTURE REFERENCES",
+                           "CHANGE STRUCTURE IDENTIFIER AND REFERENCES",
+                           "OPEN WORKSTATION",
+                           "CLOSE WORKSTATION",
+                           "POST STRUCTURE",
+                           "UNPOST STRUCTURE",
+                           "UNPOST ALL STRUCTURES",
+                           "UPDATE WORKSTATION",
+                           "REDRAW ALL STRUCTURES",
+                           "SET DISPLAY UPDATE STATE",
+                           "SET COLOUR REPRESENTATION",
+                           "SET VIEW REPRESENTATION 3",
+                           "SET WORKSTATION WINDOW 3",
+                           "SET WORKSTATION VIEWPORT 3",
+                           "SET INVISIBILITY FILTER",
+                           "SET HIGHLIGHTING FILTER",
+                           "SET PICK FILTER",
+                           "PICK",
+                           "INQUIRE ELEMENT POINTER",
+                           "INQUIRE OPEN STRUCTURE",
+                           "INQUIRE EDIT MODE",
+                           "INQUIRE CURRENT ELEMENT TYPE",
+                           "INQUIRE CURRENT ELEMENT CONTENT",
+                           "INQUIRE ELEMENT TYPE",
+                           "INQUIRE ELEMENT CONTENT",
+                           "INQUIRE STRUCTURE STATUS",
+                           "INQUIRE STRUCTURE IDENTIFIERS",
+                           "INQUIRE PATHS TO ANCESTORS",
+                           "INQUIRE PATHS TO DESCENDANTS",
+                           "ELEMENT SEARCH",
+                           "INQUIRE POSTED STRUCTURES",
+                           "INQUIRE SET OF WORKSTATIONS TO WHICH POSTED",
+                           "INQUIRE COLOUR REPRESENTATION",
+                           "INQUIRE OPEN WORKSTATIONS",
+                           "TRANSFORM POINT 3",
+                           "TRANSFORM POINT",
+                           "SET ERROR HANDLING MODE",
+                           "SLEEP"})
     EXPECT_TRUE(statementTable().contains(name)) << name;
 }
 
@@ -64,18 +101,19 @@ TEST(StatementTable, TheTourProgramUsesEveryStatementAndMatrixFunction) {
   const std::string tour = test::sourceFile("structures/tour.phs");
   ASSERT_FALSE(tour.empty());
   for (const auto& [name, info] : statementTable())
-    EXPECT_TRUE(tour.find("\n" + name + " (") != std::string::npos || tour.find("\n" + name + "\n") != std::string::npos ||
+    EXPECT_TRUE(tour.find("\n" + name + " (") != std::string::npos ||
+                tour.find("\n" + name + "\n") != std::string::npos ||
                 tour.find("  " + name + " (") != std::string::npos)
         << name;
-  for (const auto& [name, info] : matrixFunctionTable()) EXPECT_NE(tour.find(" " + name + " ("), std::string::npos) << name;
+  for (const auto& [name, info] : matrixFunctionTable())
+    EXPECT_NE(tour.find(" " + name + " ("), std::string::npos) << name;
 }
 
 TEST(MatrixFunctionTable, EveryMatrixUtilityIsAFunction) {
-  for (const char* name :
-       {"TRANSLATE 3", "SCALE 3", "ROTATE X", "ROTATE Y", "ROTATE Z", "COMPOSE MATRIX 3",
-        "BUILD TRANSFORMATION MATRIX 3", "COMPOSE TRANSFORMATION MATRIX 3", "TRANSLATE", "SCALE", "ROTATE",
-        "COMPOSE MATRIX", "BUILD TRANSFORMATION MATRIX", "COMPOSE TRANSFORMATION MATRIX",
-        "EVALUATE VIEW ORIENTATION MATRIX 3", "EVALUATE VIEW MAPPING MATRIX 3"})
+  for (const char* name : {"TRANSLATE 3", "SCALE 3", "ROTATE X", "ROTATE Y", "ROTATE Z", "COMPOSE MATRIX 3",
+                           "BUILD TRANSFORMATION MATRIX 3", "COMPOSE TRANSFORMATION MATRIX 3", "TRANSLATE", "SCALE",
+                           "ROTATE", "COMPOSE MATRIX", "BUILD TRANSFORMATION MATRIX", "COMPOSE TRANSFORMATION MATRIX",
+                           "EVALUATE VIEW ORIENTATION MATRIX 3", "EVALUATE VIEW MAPPING MATRIX 3"})
     EXPECT_TRUE(matrixFunctionTable().contains(name)) << name;
 }
 
@@ -196,8 +234,8 @@ TEST(InterpreterError, MatrixFunctionArgumentCountIsChecked) {
 TEST(InterpreterError, ViewUtilityErrorsAreReportedAsPhigsErrorsAndTheStatementIsIgnored) {
   ScriptRun run;
   run("MATRIX V = EVALUATE VIEW ORIENTATION MATRIX 3 ((0, 0, 0), (0, 0, 0), (0, 1, 0))\n");
-  EXPECT_EQ(run.err.str(),
-            "test.phs:1:1: error 159 in EVALUATE VIEW ORIENTATION MATRIX 3: " + std::string(errorText(ErrorCode::ViewPlaneNormalZero)) + "\n");
+  EXPECT_EQ(run.err.str(), "test.phs:1:1: error 159 in EVALUATE VIEW ORIENTATION MATRIX 3: " +
+                               std::string(errorText(ErrorCode::ViewPlaneNormalZero)) + "\n");
   EXPECT_FALSE(run.interpreter.matrices().contains("V"));
 }
 
@@ -207,10 +245,13 @@ TEST(Interpreter, ComposeTypesHaveLongAndShortSpellings) {
   ScriptRun run;
   run("OPEN STRUCTURE (1)\n"
       "SET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), REPLACE)\nSET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), rep)\n"
-      "SET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), PRECONCATENATE)\nSET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), Pre)\n"
-      "SET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), POSTCONCATENATE)\nSET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), POST)\n");
-  const ComposeType expected[] = {ComposeType::Replace, ComposeType::Replace, ComposeType::Preconcatenate,
-                                  ComposeType::Preconcatenate, ComposeType::Postconcatenate, ComposeType::Postconcatenate};
+      "SET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), PRECONCATENATE)\nSET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), "
+      "Pre)\n"
+      "SET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), POSTCONCATENATE)\nSET LOCAL TRANSFORMATION 3 (SCALE 3 (1, 1, 1), "
+      "POST)\n");
+  const ComposeType expected[] = {ComposeType::Replace,         ComposeType::Replace,
+                                  ComposeType::Preconcatenate,  ComposeType::Preconcatenate,
+                                  ComposeType::Postconcatenate, ComposeType::Postconcatenate};
   for (std::size_t i = 0; i < 6; ++i)
     EXPECT_EQ(std::get<SetLocalTransformation3>(elementAt(run.phigs, 1, i)).compose, expected[i]) << i;
 }
@@ -286,14 +327,18 @@ TEST(Interpreter, AnnotationTextAndItsAttributesBecomeElements) {
 
 TEST(Interpreter, ModellingClippingStatementsBecomeElements) {
   ScriptRun run;
-  run("OPEN STRUCTURE (1)\nSET MODELLING CLIPPING VOLUME 3 (INTERSECT, ((0.5, 0, 0), (-1, 0, 0)), ((0, 0, 1), (0, 0, 1)))\n"
+  run("OPEN STRUCTURE (1)\nSET MODELLING CLIPPING VOLUME 3 (INTERSECT, ((0.5, 0, 0), (-1, 0, 0)), ((0, 0, 1), (0, 0, "
+      "1)))\n"
       "SET MODELLING CLIPPING VOLUME (REPLACE, ((1, 2), (0, -1)))\nSET MODELLING CLIPPING VOLUME 3 (REPLACE)\n"
-      "SET MODELLING CLIPPING INDICATOR (CLIP)\nRESTORE MODELLING CLIPPING VOLUME\nRESTORE MODELLING CLIPPING VOLUME ()\n"
+      "SET MODELLING CLIPPING INDICATOR (CLIP)\nRESTORE MODELLING CLIPPING VOLUME\nRESTORE MODELLING CLIPPING VOLUME "
+      "()\n"
       "CLOSE STRUCTURE\n");
   EXPECT_EQ(run.err.str(), "");
-  EXPECT_EQ(elementAt(run.phigs, 1, 0), Element(SetModellingClippingVolume3{ModellingClippingOperator::Intersect,
-                                                                            {{{0.5, 0, 0}, {-1, 0, 0}}, {{0, 0, 1}, {0, 0, 1}}}}));
-  EXPECT_EQ(elementAt(run.phigs, 1, 1), Element(SetModellingClippingVolume{ModellingClippingOperator::Replace, {{{1, 2}, {0, -1}}}}));
+  EXPECT_EQ(elementAt(run.phigs, 1, 0),
+            Element(SetModellingClippingVolume3{ModellingClippingOperator::Intersect,
+                                                {{{0.5, 0, 0}, {-1, 0, 0}}, {{0, 0, 1}, {0, 0, 1}}}}));
+  EXPECT_EQ(elementAt(run.phigs, 1, 1),
+            Element(SetModellingClippingVolume{ModellingClippingOperator::Replace, {{{1, 2}, {0, -1}}}}));
   EXPECT_EQ(elementAt(run.phigs, 1, 2), Element(SetModellingClippingVolume3{ModellingClippingOperator::Replace, {}}));
   EXPECT_EQ(elementAt(run.phigs, 1, 3), Element(SetModellingClippingIndicator{ClippingIndicator::Clip}));
   EXPECT_EQ(elementAt(run.phigs, 1, 4), Element(RestoreModellingClippingVolume{}));
@@ -312,10 +357,11 @@ TEST(InterpreterError, TextAttributeKeywordsAreCheckedWithTheirNames) {
             "test.phs:2:21: error: unknown text precision 'EXACT' (expected STRING, CHAR, STROKE)\n"
             "SET TEXT PRECISION (EXACT)\n"
             "                    ^\n");
-  EXPECT_EQ(failure("OPEN STRUCTURE (1)\nSET TEXT ALIGNMENT (LEFT, MIDDLE)\n"),
-            "test.phs:2:27: error: unknown vertical text alignment 'MIDDLE' (expected NORMAL, TOP, CAP, HALF, BASE, BOTTOM)\n"
-            "SET TEXT ALIGNMENT (LEFT, MIDDLE)\n"
-            "                          ^\n");
+  EXPECT_EQ(
+      failure("OPEN STRUCTURE (1)\nSET TEXT ALIGNMENT (LEFT, MIDDLE)\n"),
+      "test.phs:2:27: error: unknown vertical text alignment 'MIDDLE' (expected NORMAL, TOP, CAP, HALF, BASE, BOTTOM)\n"
+      "SET TEXT ALIGNMENT (LEFT, MIDDLE)\n"
+      "                          ^\n");
 }
 
 TEST(InterpreterError, UnknownStatementSuggestsTheClosestName) {
@@ -338,7 +384,8 @@ TEST(InterpreterError, SemanticErrorsAreFoundBeforeAnythingRuns) {
 
 TEST(InterpreterError, IntegersMustBeWholeNumbersInRange) {
   EXPECT_EQ(failure("OPEN STRUCTURE (1.5)\n"),
-            "test.phs:1:17: error: expected an integer in [-2147483648, 2147483647]\nOPEN STRUCTURE (1.5)\n                ^\n");
+            "test.phs:1:17: error: expected an integer in [-2147483648, 2147483647]\nOPEN STRUCTURE (1.5)\n            "
+            "    ^\n");
   EXPECT_EQ(failure("OPEN STRUCTURE (3e10)\n").substr(0, 64),
             "test.phs:1:17: error: expected an integer in [-2147483648, 21474");
 }
@@ -422,9 +469,8 @@ TEST(Interpreter, HostChoosesTheDefaultWorkstationType) {
   ScriptOptions options;
   options.defaultWorkstationType = "recorder";
   ScriptRun run(options);
-  run.phigs.registerWorkstationType("recorder", [](WorkstationId id, const std::string&) {
-    return std::make_unique<TraceWorkstation>(id);
-  });
+  run.phigs.registerWorkstationType(
+      "recorder", [](WorkstationId id, const std::string&) { return std::make_unique<TraceWorkstation>(id); });
   run("POST STRUCTURE (4)\n");
   EXPECT_NE(run.phigs.workstation(WorkstationId{1}), nullptr);
 }
@@ -479,7 +525,8 @@ TEST(Interpreter, WorkstationTablesAndFilters) {
 TEST(Interpreter, PickPrintsNoneOrThePath) {
   ScriptRun run;
   run("OPEN WORKSTATION (1)\nPICK (1, 0.5, 0.5)\n");
-  EXPECT_EQ(run.err.str(), "test.phs:2:1: error 60 in PICK: " + std::string(errorText(ErrorCode::WorkstationNotOutin)) + "\n");
+  EXPECT_EQ(run.err.str(),
+            "test.phs:2:1: error 60 in PICK: " + std::string(errorText(ErrorCode::WorkstationNotOutin)) + "\n");
 }
 
 // ---- inquiries print
@@ -525,7 +572,8 @@ TEST(Interpreter, ForLoopRunsInclusiveRangesWithSteps) {
   run("OPEN STRUCTURE (1)\nFOR i = 1 TO 3\nLABEL (i)\nEND FOR\nFOR k = 10 TO 0 STEP -5\nLABEL (k + 100)\nEND FOR\n"
       "CLOSE STRUCTURE\n");
   std::vector<int> labels;
-  for (const Element& e : run.phigs.store().find(StructureId{1})->elements()) labels.push_back(std::get<Label>(e).label);
+  for (const Element& e : run.phigs.store().find(StructureId{1})->elements())
+    labels.push_back(std::get<Label>(e).label);
   EXPECT_EQ(labels, (std::vector<int>{1, 2, 3, 110, 105, 100}));
 }
 
@@ -604,10 +652,12 @@ TEST(Interpreter, AMalformedAnimationStopsTheProgramWithALocatedReason) {
   EXPECT_EQ(failure(base + "ROUTE (move, clock)\n"),
             "test.phs:3:1: error: route move -> clock: a time sensor takes no routes\n"
             "ROUTE (move, clock)\n^\n");
-  EXPECT_NE(failure(base + "SCALAR INTERPOLATOR (s, (1, 0), (0, 1))\n").find("test.phs:3:1: error: s: keys must not decrease"),
+  EXPECT_NE(failure(base + "SCALAR INTERPOLATOR (s, (1, 0), (0, 1))\n")
+                .find("test.phs:3:1: error: s: keys must not decrease"),
             std::string::npos);
-  EXPECT_NE(failure(base + "TRANSFORMATION TARGET (t, 9, 1)\n").find("test.phs:3:1: error: t: structure 9 does not exist"),
-            std::string::npos);
+  EXPECT_NE(
+      failure(base + "TRANSFORMATION TARGET (t, 9, 1)\n").find("test.phs:3:1: error: t: structure 9 does not exist"),
+      std::string::npos);
   EXPECT_NE(failure("TIME SENSOR (clock, 0)\n").find("the cycle interval must be a positive number of seconds"),
             std::string::npos);
   EXPECT_NE(failure(base + "ROUTE (clock, move, SIDEWAYS)\n").find("transformation field"), std::string::npos);
@@ -657,9 +707,11 @@ TEST(Interpreter, PatternRepresentationIsSetRowByRowAndInquired) {
   run("OPEN WORKSTATION (1)\nSET PATTERN REPRESENTATION (1, 2, 3, 2, (2, 3, 4, 5, 6, 7))\n"
       "INQUIRE PATTERN REPRESENTATION (1, 2)\nINQUIRE PATTERN REPRESENTATION (1, 9)\n");
   EXPECT_EQ(run.err.str(), "");
-  EXPECT_EQ(run.phigs.workstation(WorkstationId{1})->realizedPattern(2), (PatternRepresentation{3, 2, {2, 3, 4, 5, 6, 7}}));
-  EXPECT_EQ(run.out.str(), "PATTERN REPRESENTATION 1 2: 3 x 2: 2 3 4 / 5 6 7\n"
-                           "PATTERN REPRESENTATION 1 9: 2 x 2: 1 0 / 0 1\n");
+  EXPECT_EQ(run.phigs.workstation(WorkstationId{1})->realizedPattern(2),
+            (PatternRepresentation{3, 2, {2, 3, 4, 5, 6, 7}}));
+  EXPECT_EQ(run.out.str(),
+            "PATTERN REPRESENTATION 1 2: 3 x 2: 2 3 4 / 5 6 7\n"
+            "PATTERN REPRESENTATION 1 9: 2 x 2: 1 0 / 0 1\n");
 }
 
 TEST(Interpreter, PatternRepresentationErrorsAreReportedWithTheirIsoNumbersAndChangeNothing) {
@@ -668,10 +720,11 @@ TEST(Interpreter, PatternRepresentationErrorsAreReportedWithTheirIsoNumbersAndCh
       "SET PATTERN REPRESENTATION (1, 2, 0, 1, ())\nSET PATTERN REPRESENTATION (1, 2, 2, 1, (1, -4))\n"
       "INQUIRE PATTERN REPRESENTATION (1, 0)\n");
   const std::string fn = " in SET PATTERN REPRESENTATION: ";
-  EXPECT_EQ(run.err.str(), "test.phs:2:1: error 112" + fn + std::string(errorText(ErrorCode::PatternIndexInvalid)) + "\n" +
-                               "test.phs:3:1: error 116" + fn + std::string(errorText(ErrorCode::PatternDimensionsInvalid)) + "\n" +
-                               "test.phs:4:1: error 113" + fn + std::string(errorText(ErrorCode::ColourIndexInvalid)) + "\n" +
-                               "test.phs:5:1: error 112 in INQUIRE PATTERN REPRESENTATION: " +
+  EXPECT_EQ(run.err.str(), "test.phs:2:1: error 112" + fn + std::string(errorText(ErrorCode::PatternIndexInvalid)) +
+                               "\n" + "test.phs:3:1: error 116" + fn +
+                               std::string(errorText(ErrorCode::PatternDimensionsInvalid)) + "\n" +
+                               "test.phs:4:1: error 113" + fn + std::string(errorText(ErrorCode::ColourIndexInvalid)) +
+                               "\n" + "test.phs:5:1: error 112 in INQUIRE PATTERN REPRESENTATION: " +
                                std::string(errorText(ErrorCode::PatternIndexInvalid)) + "\n");
   const auto& table = run.phigs.workstation(WorkstationId{1})->patternTable();
   EXPECT_EQ(table.size(), 1u);

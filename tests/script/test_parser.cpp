@@ -21,7 +21,7 @@ std::string syntaxError(const std::string& text) {
   return {};
 }
 
-} // namespace
+}  // namespace
 
 TEST(Parser, StatementNamesAreCaseInsensitiveAndArgumentsKeepTheirSpelling) {
   const SourceFile file{"t.phs", "set Local transformation 3 (L41, rep)\n"};
@@ -144,7 +144,8 @@ TEST(Parser, ForLoopHasRangeStepAndBody) {
 }
 
 TEST(Parser, StringsDecodeEscapes) {
-  const SourceFile file{"t.phs", R"(APPLICATION DATA ("a\"b\\c\n\x41"))" "\n"};
+  const SourceFile file{"t.phs", R"(APPLICATION DATA ("a\"b\\c\n\x41"))"
+                                 "\n"};
   EXPECT_EQ(parsed(file).statements[0].args[0].text, "a\"b\\c\nA");
 }
 
@@ -166,7 +167,8 @@ TEST(ParserError, UnterminatedCommentPointsAtItsStart) {
 }
 
 TEST(ParserError, BinaryJunkIsAnUnexpectedByte) {
-  EXPECT_EQ(syntaxError(std::string("LABEL (1)\nLA\x01" "BEL\n")),
+  EXPECT_EQ(syntaxError(std::string("LABEL (1)\nLA\x01"
+                                    "BEL\n")),
             "t.phs:2:3: error: unexpected character byte 0x01\n"
             "LA?BEL\n"
             "  ^\n");
@@ -203,8 +205,7 @@ TEST(ParserError, EndForWithoutFor) {
 }
 
 TEST(ParserError, ForWithoutEndFor) {
-  EXPECT_EQ(syntaxError("FOR i = 1 TO 2\nLABEL (i)\n"),
-            "t.phs:3:1: error: expected END FOR before end of file\n\n^\n");
+  EXPECT_EQ(syntaxError("FOR i = 1 TO 2\nLABEL (i)\n"), "t.phs:3:1: error: expected END FOR before end of file\n\n^\n");
 }
 
 TEST(ParserError, ForNeedsTo) {
@@ -267,8 +268,9 @@ TEST(Parser, AByteOrderMarkAndCrlfLineEndsAreAccepted) {
   EXPECT_EQ(p.statements[0].where.column, 1);
   EXPECT_EQ(p.statements[1].where.line, 2);
   // Diagnostics quote the line without the mark and without the carriage return.
-  EXPECT_EQ(syntaxError("\xEF\xBB\xBFLABEL (1 2)\r\n"), "t.phs:1:10: error: expected ',' or ')' in the argument list, found number '2'\n"
-                                                  "LABEL (1 2)\n         ^\n");
+  EXPECT_EQ(syntaxError("\xEF\xBB\xBFLABEL (1 2)\r\n"),
+            "t.phs:1:10: error: expected ',' or ')' in the argument list, found number '2'\n"
+            "LABEL (1 2)\n         ^\n");
 }
 
 TEST(Parser, AHugeTokenIsQuotedShortInTheMessageAndTheLine) {

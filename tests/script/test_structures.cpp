@@ -18,8 +18,10 @@ namespace {
 /// 2D primitives are embedded at z = 0.
 template <class T>
 Point3 lift(const T& point) {
-  if constexpr (requires { point.z; }) return Point3(point.x, point.y, point.z);
-  else return Point3(point.x, point.y, 0);
+  if constexpr (requires { point.z; })
+    return Point3(point.x, point.y, point.z);
+  else
+    return Point3(point.x, point.y, 0);
 }
 
 /// Records the primitive types drawn and every point that lands outside [0,1]^3.
@@ -31,7 +33,8 @@ struct Extent : TraversalObserver {
     const auto r = transformPoint3(p, s.composite());
     for (double v : {r.value.x, r.value.y, r.value.z})
       if (!r || v < 0.0 || v > 1.0)
-        outside.push_back("structure " + std::to_string(toInt(at.structure)) + " element " + std::to_string(at.element));
+        outside.push_back("structure " + std::to_string(toInt(at.structure)) + " element " +
+                          std::to_string(at.element));
   }
   void primitive(const TraversalContext& at, const Element& e, const TraversalState& s) override {
     primitiveTypes.insert(typeOf(e));
@@ -50,7 +53,7 @@ struct Extent : TraversalObserver {
   }
 };
 
-} // namespace
+}  // namespace
 
 class NumericProgram : public ::testing::TestWithParam<const char*> {};
 
@@ -61,7 +64,8 @@ TEST_P(NumericProgram, EveryPrimitiveLiesInsideTheUnitNpcCube) {
   ASSERT_NE(run.phigs.workstation(WorkstationId{1}), nullptr);
   Extent extent;
   Traverser(run.phigs.store()).traversePosted(*run.phigs.workstation(WorkstationId{1}), extent);
-  EXPECT_TRUE(extent.outside.empty()) << extent.outside.size() << " points outside, first in " << extent.outside.front();
+  EXPECT_TRUE(extent.outside.empty()) << extent.outside.size() << " points outside, first in "
+                                      << extent.outside.front();
   EXPECT_TRUE(extent.primitiveTypes.contains(elementType<Polyline3>));
   EXPECT_TRUE(extent.primitiveTypes.contains(elementType<Polymarker3>));
   EXPECT_TRUE(extent.primitiveTypes.contains(elementType<FillArea3>));
@@ -96,8 +100,10 @@ TEST(AnimatedPrograms, TheEulerAndSlerpTrailsAreWhereTheAnimationPutsTheTips) {
       EXPECT_LT(glm::length(tip - marker), 1e-4) << "structure " << arm << " at " << k << "/24";
       offCircle = std::max(offCircle, std::abs(tip.x + tip.y + tip.z - 1) / std::sqrt(3.0));
     }
-    if (arm == 10) EXPECT_LT(offCircle, 1e-12);  // SLERP: on the circle x + y + z = 1
-    else EXPECT_GT(offCircle, 0.4);              // Euler angles: up to 0.42 off it
+    if (arm == 10)
+      EXPECT_LT(offCircle, 1e-12);  // SLERP: on the circle x + y + z = 1
+    else
+      EXPECT_GT(offCircle, 0.4);  // Euler angles: up to 0.42 off it
   }
 }
 
@@ -142,7 +148,8 @@ TEST(AnimatedPrograms, TheKochanekBartelsCurvesAreThePathsTheirInterpolatorsGive
     for (int k = 0; k <= 40; ++k) {
       const auto values = run.interpreter.animation().valuesAt(3.0 * k / 40);
       const Vector3 at = std::get<Vector3>(values.at(std::string(names[panel]) + "_ball.translation"));
-      EXPECT_LT(glm::length(at - curve->points[static_cast<std::size_t>(k)]), 1e-4) << names[panel] << " at " << k << "/40";
+      EXPECT_LT(glm::length(at - curve->points[static_cast<std::size_t>(k)]), 1e-4)
+          << names[panel] << " at " << k << "/40";
     }
   }
   // The settings differ where they should: every curve but the linear one leaves the chords.

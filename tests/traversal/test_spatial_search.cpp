@@ -48,7 +48,7 @@ struct Network {
 
 const Path nothing{};
 
-} // namespace
+}  // namespace
 
 TEST(SpatialSearch, FindsTheNextPrimitiveWithinTheDistanceInTraversalOrder) {
   const Network n;
@@ -57,14 +57,14 @@ TEST(SpatialSearch, FindsTheNextPrimitiveWithinTheDistanceInTraversalOrder) {
   auto r = n.search(ref, 3, {{S(1), 0}});
   ASSERT_EQ(r.error, ErrorCode::None);
   EXPECT_EQ(r.value, (Path{{S(1), 4}, {S(2), 1}}));
-  r = n.search(ref, 3, r.value);  // incremental: from the found path on
+  r = n.search(ref, 3, r.value);                     // incremental: from the found path on
   EXPECT_EQ(r.value, (Path{{S(1), 4}, {S(2), 3}}));  // the marker (11,1,5), 2 away
-  r = n.search(ref, 3, r.value);  // the text (10,0,7) is √17 away, the polyline 5: nothing
+  r = n.search(ref, 3, r.value);                     // the text (10,0,7) is √17 away, the polyline 5: nothing
   EXPECT_EQ(r.error, ErrorCode::None);
   EXPECT_EQ(r.value, nothing);
   EXPECT_EQ(n.search(ref, 5, {{S(1), 4}, {S(2), 3}}).value, (Path{{S(1), 4}, {S(2), 4}}));  // the text, √17
-  EXPECT_EQ(n.search(ref, 5, {{S(1), 4}, {S(2), 4}}).value, (Path{{S(1), 5}}));  // the polyline's (11,5,0)
-  EXPECT_EQ(n.search({0, 0.5, 0}, 1, {{S(1), 0}}).value, (Path{{S(1), 2}}));  // the origin's marker
+  EXPECT_EQ(n.search(ref, 5, {{S(1), 4}, {S(2), 4}}).value, (Path{{S(1), 5}}));             // the polyline's (11,5,0)
+  EXPECT_EQ(n.search({0, 0.5, 0}, 1, {{S(1), 0}}).value, (Path{{S(1), 2}}));                // the origin's marker
 }
 
 TEST(SpatialSearch, TheStartElementAndWhatItExecutesAreNotSearched) {

@@ -63,7 +63,7 @@ void expectNear(const Matrix4& actual, const Matrix4& expected, const std::strin
       EXPECT_NEAR(entry(actual, r, c), entry(expected, r, c), 1e-12) << where << " [" << r << "][" << c << "]";
 }
 
-} // namespace
+}  // namespace
 
 TEST(Example191, SymbolicTraceEqualsTheTextbookTableRowForRow) {
   Phigs ph;
@@ -246,7 +246,8 @@ TEST(SymbolicMatrix, LongProductsKeepBothEndsAndTheirCount) {
   for (auto it = factors.rbegin(); it != factors.rend(); ++it) right = *it * right;
   for (std::size_t i = 0; i < 5000; ++i) firstHalf = firstHalf * factors[i];
   for (std::size_t i = 5000; i < 10000; ++i) secondHalf = secondHalf * factors[i];
-  const std::string expected = "F1*F2*F3*F4*F5*F6*F7*F8*...(10000 factors)...*F9993*F9994*F9995*F9996*F9997*F9998*F9999*F10000";
+  const std::string expected =
+      "F1*F2*F3*F4*F5*F6*F7*F8*...(10000 factors)...*F9993*F9994*F9995*F9996*F9997*F9998*F9999*F10000";
   EXPECT_EQ(left.toString(), expected);
   EXPECT_EQ(right.toString(), expected);
   EXPECT_EQ((firstHalf * secondHalf).toString(), expected);
@@ -280,7 +281,8 @@ TEST(TraceRecorder, SymbolicTracesOfManyConcatenationsStayLinearInSize) {
   const std::vector<TraceRow> rows = traceStructure(ph.store(), StructureId{1});
   ASSERT_EQ(rows.size(), 20001u);
   std::size_t factorsKept = 0;
-  for (const TraceRow& row : rows) factorsKept += row.symbolicLocal.factors().size() + row.symbolicComposite.factors().size();
+  for (const TraceRow& row : rows)
+    factorsKept += row.symbolicLocal.factors().size() + row.symbolicComposite.factors().size();
   EXPECT_LE(factorsKept, 2 * 16 * rows.size());
   EXPECT_EQ(rows.back().symbolicLocal.factorCount(), 20000u);
   EXPECT_EQ(rows.back().symbolicLocal.toString().substr(0, 12), "L0*L1*L2*L3*");
@@ -323,13 +325,13 @@ TEST(TraceRecorder, TextAttributeRowsPrintTheirArguments) {
   const std::vector<TraceRow> rows = traceStructure(ph.store(), StructureId{1});
   std::vector<std::string> labels;
   for (const TraceRow& r : rows) labels.push_back(r.label);
-  EXPECT_EQ(labels, (std::vector<std::string>{"post(1)", "text_font(2)", "text_precision(CHAR)",
-                                              "character_expansion_factor(1.5)", "character_spacing(-0.25)",
-                                              "text_alignment(CENTRE,HALF)", "text_path(DOWN)",
-                                              "text(\"Príklad\")", "annotation_text_character_height(0.02)",
-                                              "annotation_text_character_up_vector(1,0)",
-                                              "annotation_text_path(UP)", "annotation_text_alignment(RIGHT,TOP)",
-                                              "annotation_style(2)", "annotation_text_relative3(\"a\")"}));
+  EXPECT_EQ(labels,
+            (std::vector<std::string>{
+                "post(1)", "text_font(2)", "text_precision(CHAR)", "character_expansion_factor(1.5)",
+                "character_spacing(-0.25)", "text_alignment(CENTRE,HALF)", "text_path(DOWN)", "text(\"Príklad\")",
+                "annotation_text_character_height(0.02)", "annotation_text_character_up_vector(1,0)",
+                "annotation_text_path(UP)", "annotation_text_alignment(RIGHT,TOP)", "annotation_style(2)",
+                "annotation_text_relative3(\"a\")"}));
 }
 
 TEST(TraceRecorder, InteriorStyleIndexAndPatternRowsPrintTheirArguments) {
@@ -361,8 +363,7 @@ TEST(Trace, ModellingClippingRowsShowTheElementAndTheCurrentWorldVolume) {
   ASSERT_EQ(rows.size(), 6u);
   EXPECT_EQ(rows[2].op, "modelling_clipping_volume3");
   EXPECT_EQ(rows[2].label, "modelling_clipping_volume3(REPLACE;1 half-spaces;wc (1.5,0,0)/(-1,0,0))");
-  EXPECT_EQ(rows[3].label,
-            "modelling_clipping_volume(INTERSECT;1 half-spaces;wc (1.5,0,0)/(-1,0,0) (1,2,0)/(0,1,0))");
+  EXPECT_EQ(rows[3].label, "modelling_clipping_volume(INTERSECT;1 half-spaces;wc (1.5,0,0)/(-1,0,0) (1,2,0)/(0,1,0))");
   EXPECT_EQ(rows[4].label, "modelling_clipping_indicator(CLIP)");
   EXPECT_EQ(rows[5].label, "restore_modelling_clipping_volume(wc all)");
 }

@@ -51,7 +51,7 @@ Recorder traverse(const Phigs& ph, StructureId root) {
 
 const std::vector<Point3> kPoint{{0, 0, 0}};
 
-} // namespace
+}  // namespace
 
 TEST(Traverser, ChildInheritsParentCompositeAsGlobalAndStartsWithIdentityLocal) {
   // PVT 06.01.02 P10: parent L = T1, child REPLACE L = T2 → child composite T1·T2.
@@ -212,9 +212,8 @@ TEST(Traverser, PostedRootsStartFromTheInitialStateList) {
   ph.openStructure(S(2));
   ph.polyline3({{0, 0, 0}, {1, 0, 0}});
   ph.closeStructure();
-  ph.registerWorkstationType("test", [](WorkstationId id, const std::string&) {
-    return std::make_unique<Workstation>(id, "test");
-  });
+  ph.registerWorkstationType(
+      "test", [](WorkstationId id, const std::string&) { return std::make_unique<Workstation>(id, "test"); });
   ph.openWorkstation(WorkstationId{1}, "test");
   ph.postStructure(WorkstationId{1}, S(1), 0.1);
   ph.postStructure(WorkstationId{1}, S(2), 0.2);
@@ -318,14 +317,13 @@ void buildDoublingChain(Phigs& ph, int n) {
   ph.polymarker3(kPoint);
   ph.closeStructure();
 }
-} // namespace
+}  // namespace
 
 TEST(Traverser, AnObserverCanStopATraversalOfAnExponentialNetwork) {
   Phigs ph;
   buildDoublingChain(ph, 60);  // 2^60 instances: only stopping makes this test finish
-  ph.registerWorkstationType("test", [](WorkstationId id, const std::string&) {
-    return std::make_unique<Workstation>(id, "test");
-  });
+  ph.registerWorkstationType(
+      "test", [](WorkstationId id, const std::string&) { return std::make_unique<Workstation>(id, "test"); });
   ASSERT_EQ(ph.openWorkstation(WorkstationId{1}, "test"), ErrorCode::None);
   ph.postStructure(WorkstationId{1}, S(1), 0.5);
   ph.postStructure(WorkstationId{1}, S(2), 0.1);
@@ -361,7 +359,7 @@ struct VisitCounter : TraversalObserver {
     ++instances;
   }
 };
-} // namespace
+}  // namespace
 
 TEST(TraversalSize, AgreesWithWhatATraversalVisits) {
   Phigs ph;
@@ -509,7 +507,7 @@ void expectHalfSpaceNear(const HalfSpace3& actual, const HalfSpace3& expected) {
     EXPECT_NEAR(actual.normal[i], expected.normal[i], 1e-12) << i;
   }
 }
-} // namespace
+}  // namespace
 
 TEST(ModellingClipping, TheInitialVolumeIsAllOfWorldCoordinatesAndTheIndicatorNoclip) {
   Phigs ph;
@@ -618,10 +616,10 @@ TEST(ModellingClipping, VolumeAndIndicatorAreInheritedRestoredOnReturnAndRestore
   EXPECT_EQ(r.primitives[2].state.modellingClippingIndicator, ClippingIndicator::NoClip);
   EXPECT_EQ(volumeOf(r.primitives[3]), (V{a, b}));  // 2 after 3 returned
   EXPECT_EQ(r.primitives[3].state.modellingClippingIndicator, ClippingIndicator::Clip);
-  EXPECT_EQ(volumeOf(r.primitives[4]), (V{a}));     // 2 after RESTORE
-  EXPECT_EQ(volumeOf(r.primitives[5]), (V{a}));     // 1 after 2 returned
+  EXPECT_EQ(volumeOf(r.primitives[4]), (V{a}));  // 2 after RESTORE
+  EXPECT_EQ(volumeOf(r.primitives[5]), (V{a}));  // 1 after 2 returned
   EXPECT_EQ(r.primitives[5].state.modellingClippingIndicator, ClippingIndicator::Clip);
-  EXPECT_EQ(volumeOf(r.primitives[6]), V{});        // 1 after RESTORE: all of WC
+  EXPECT_EQ(volumeOf(r.primitives[6]), V{});  // 1 after RESTORE: all of WC
 }
 
 TEST(ModellingClipping, AVolumeSetManyTimesInAChildCostsNoMemoryAfterItReturns) {

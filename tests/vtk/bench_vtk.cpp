@@ -38,14 +38,16 @@ Matrix4 instanceMatrix(int i, int side, std::mt19937& random) {
   std::uniform_real_distribution<double> angle(0, 6.283), size(0.3, 1.0);
   const double cell = 1.0 / side;
   const double x = (i % side + 0.5) * cell, y = (i / side + 0.5) * cell;
-  return translate3({x, y, 0.5}) * rotateZ(angle(random)) * scale3({size(random) * cell * 0.45, size(random) * cell * 0.45, 1});
+  return translate3({x, y, 0.5}) * rotateZ(angle(random)) *
+         scale3({size(random) * cell * 0.45, size(random) * cell * 0.45, 1});
 }
 
 /// The instanced leaf: an 8-point star polyline.
 void buildLeaf(Phigs& phigs) {
   phigs.openStructure(Leaf);
   std::vector<Point3> star;
-  for (int k = 0; k < 8; ++k) star.emplace_back(std::cos(k * 0.785) * (k % 2 ? 0.5 : 1.0), std::sin(k * 0.785) * (k % 2 ? 0.5 : 1.0), 0);
+  for (int k = 0; k < 8; ++k)
+    star.emplace_back(std::cos(k * 0.785) * (k % 2 ? 0.5 : 1.0), std::sin(k * 0.785) * (k % 2 ? 0.5 : 1.0), 0);
   phigs.polyline3(star);
   phigs.closeStructure();
 }
@@ -163,7 +165,8 @@ vtk::VtkWorkstation::BareLines bareInstances(int n, int side) {
   std::mt19937 random(42);
   vtk::VtkWorkstation::BareLines lines;
   std::vector<glm::dvec4> star;
-  for (int k = 0; k < 8; ++k) star.emplace_back(std::cos(k * 0.785) * (k % 2 ? 0.5 : 1.0), std::sin(k * 0.785) * (k % 2 ? 0.5 : 1.0), 0, 1);
+  for (int k = 0; k < 8; ++k)
+    star.emplace_back(std::cos(k * 0.785) * (k % 2 ? 0.5 : 1.0), std::sin(k * 0.785) * (k % 2 ? 0.5 : 1.0), 0, 1);
   lines.points.reserve(static_cast<std::size_t>(n) * 24);
   lines.connectivity.reserve(static_cast<std::size_t>(n) * 8);
   lines.offsets.reserve(static_cast<std::size_t>(n) + 1);
@@ -368,10 +371,23 @@ void BM_SupersampledPicture(benchmark::State& state) {
   state.counters["k1_ratio"] = median(times) / aliased;
 }
 
-} // namespace
+}  // namespace
 
-BENCHMARK(BM_SupersampledPicture)->Arg(1)->Arg(2)->Arg(3)->Arg(4)->Iterations(3)->UseManualTime()->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_VtkWorkstation)->Arg(1000)->Arg(10000)->Arg(100000)->Iterations(7)->UseManualTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SupersampledPicture)
+    ->Arg(1)
+    ->Arg(2)
+    ->Arg(3)
+    ->Arg(4)
+    ->Iterations(3)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_VtkWorkstation)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Iterations(7)
+    ->UseManualTime()
+    ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AtScale)->Arg(100000)->Arg(1000000)->Iterations(5)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_AnimationFrame)->Arg(0)->Arg(1)->Iterations(9)->UseManualTime()->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -31,7 +31,7 @@ void expectColours(const Image& image, std::initializer_list<std::tuple<double, 
   for (const auto& [x, y, colour] : expected) EXPECT_EQ(at(image, x, y), colour) << x << " " << y;
 }
 
-} // namespace
+}  // namespace
 
 TEST(VtkCellArray, A2x2ArrayLandsEachColourInItsQuadrant) {
   Session s;
@@ -39,8 +39,12 @@ TEST(VtkCellArray, A2x2ArrayLandsEachColourInItsQuadrant) {
   quadrants(s);
   const Image image = s.show();
   // Column 0, row 0 at P; column 1 towards Q along x; row 1 along y.
-  expectColours(image, {{0.35, 0.35, red}, {0.65, 0.35, green}, {0.35, 0.65, blue}, {0.65, 0.65, yellow},
-                        {0.1, 0.5, black}, {0.9, 0.5, black}});
+  expectColours(image, {{0.35, 0.35, red},
+                        {0.65, 0.35, green},
+                        {0.35, 0.65, blue},
+                        {0.65, 0.65, yellow},
+                        {0.1, 0.5, black},
+                        {0.9, 0.5, black}});
   // The cells tile the rectangle without gaps or overlap: 180 × 180 pixels each.
   for (const Rgb& c : {red, green, blue, yellow}) EXPECT_EQ(count(image, c), 180 * 180);
 }
@@ -63,7 +67,8 @@ TEST(VtkCellArray, CellArray3DividesItsParallelogramFromPTowardsQAndR) {
   s.phigs.postStructure(W1, StructureId{1}, 0.5);
   // Row 0 only: three columns of width 0.2 along x, shifted by y / 3 of the shear; blue near the
   // far corner Q + R − P = (0.9, 0.8), nothing left of the sheared side.
-  expectColours(s.show(), {{0.25, 0.3, red}, {0.45, 0.3, green}, {0.65, 0.3, blue}, {0.85, 0.75, blue}, {0.15, 0.75, black}});
+  expectColours(s.show(),
+                {{0.25, 0.3, red}, {0.45, 0.3, green}, {0.65, 0.3, blue}, {0.85, 0.75, blue}, {0.15, 0.75, black}});
 }
 
 TEST(VtkCellArray, TheColourTableDecidesTheColoursWhenTheWorkstationDraws) {

@@ -54,7 +54,7 @@ struct NoDisplay {
   }
 };
 
-} // namespace
+}  // namespace
 
 TEST(RenderCommand, WritesThePngOfWorkstationOneAtTheRequestedSizeWithoutADisplay) {
   NoDisplay noDisplay;
@@ -74,7 +74,9 @@ TEST(RenderCommand, WritesThePngOfWorkstationOneAtTheRequestedSizeWithoutADispla
 TEST(RenderCommand, ReportsAWorkstationThatIsNotOpen) {
   const CliRun r = phigsCli({"render", structures("car.phs"), "-o", "unused.png", "--workstation", "3"});
   EXPECT_EQ(r.code, cli::exitScriptError);
-  EXPECT_EQ(r.err, "phigs: error: workstation 3 is not open: the program must open or post to it (--workstation chooses another)\n");
+  EXPECT_EQ(
+      r.err,
+      "phigs: error: workstation 3 is not open: the program must open or post to it (--workstation chooses another)\n");
 }
 
 TEST(RenderCommand, RejectsAMalformedSize) {
@@ -86,17 +88,18 @@ TEST(RenderCommand, RejectsAMalformedSize) {
 TEST(RenderCommand, ReportsAnUnwritablePng) {
   const CliRun r = phigsCli({"render", structures("car.phs"), "-o", "/nonexistent-dir/car.png"});
   EXPECT_EQ(r.code, cli::exitIoError);
-  EXPECT_EQ(r.err, "phigs: error: cannot write '/nonexistent-dir/car.png': cannot create a temporary file in "
-                   "'/nonexistent-dir': No such file or directory\n");
+  EXPECT_EQ(r.err,
+            "phigs: error: cannot write '/nonexistent-dir/car.png': cannot create a temporary file in "
+            "'/nonexistent-dir': No such file or directory\n");
 }
 
 TEST(RenderCommand, WritesSvgPdfOrEpsChosenByTheExtension) {
   NoDisplay noDisplay;
   const fs::path dir = fs::temp_directory_path() / ("phigs_render_vector_" + std::to_string(getpid()));
   fs::create_directories(dir);
-  const std::pair<std::string, std::string> cases[] = {
-      {"car.svg", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg "}, {"car.PDF", "%PDF-1.5"},
-      {"car.eps", "%!PS-Adobe-3.0 EPSF-3.0"}};
+  const std::pair<std::string, std::string> cases[] = {{"car.svg", "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg "},
+                                                       {"car.PDF", "%PDF-1.5"},
+                                                       {"car.eps", "%!PS-Adobe-3.0 EPSF-3.0"}};
   for (const auto& [name, start] : cases) {
     const std::string path = (dir / name).string();
     const CliRun r = phigsCli({"render", structures("car.phs"), "-o", path, "--size", "300x200"});
@@ -142,21 +145,24 @@ TEST(ViewCommand, WithoutADisplayExplainsAndSuggestsRender) {
   const std::string file = structures("human_body.phs");
   const CliRun r = phigsCli({"view", file});
   EXPECT_EQ(r.code, cli::exitIoError);
-  EXPECT_EQ(r.err, "phigs view: no display to open a window on (DISPLAY is not set).\n"
-                   "Render a picture instead: phigs render " + file + " -o picture.png\n");
+  EXPECT_EQ(r.err,
+            "phigs view: no display to open a window on (DISPLAY is not set).\n"
+            "Render a picture instead: phigs render " +
+                file + " -o picture.png\n");
 }
 
 TEST(ViewCommand, HelpListsTheKeysOfTheWindow) {
   const CliRun r = phigsCli({"view", "--help"});
   EXPECT_EQ(r.code, cli::exitSuccess);
-  for (const char* line : {"  mouse   drag with the left button rotates, the wheel zooms (also while a program animates)\n",
-                           "  a       fit all\n", "  h       home (the default view)\n",
-                           "  p       pick under the mouse (printed as PICK: ...)\n",
-                           "  space   pause / resume the program (at its SLEEP and UPDATE WORKSTATION), or its animation\n",
-                           "  left, right  step the animation a frame (1/25 s) back or on (it pauses)\n",
-                           "  r       restart the program from the beginning (a fresh session, the files read again)\n",
-                           "  s       screenshot: writes phigs-view-N.png in the current directory, prints its path\n",
-                           "  q, e    quit (as closing the window); exit code 0\n"})
+  for (const char* line :
+       {"  mouse   drag with the left button rotates, the wheel zooms (also while a program animates)\n",
+        "  a       fit all\n", "  h       home (the default view)\n",
+        "  p       pick under the mouse (printed as PICK: ...)\n",
+        "  space   pause / resume the program (at its SLEEP and UPDATE WORKSTATION), or its animation\n",
+        "  left, right  step the animation a frame (1/25 s) back or on (it pauses)\n",
+        "  r       restart the program from the beginning (a fresh session, the files read again)\n",
+        "  s       screenshot: writes phigs-view-N.png in the current directory, prints its path\n",
+        "  q, e    quit (as closing the window); exit code 0\n"})
     EXPECT_NE(r.out.find(line), std::string::npos) << line << r.out;
 }
 
@@ -173,7 +179,8 @@ TEST(RunCommand, OffersTheVtkWorkstationTypesSoAProgramCanWriteAPicture) {
                "FILL AREA 3 ((0.25, 0.25, 0), (0.75, 0.25, 0), (0.75, 0.75, 0), (0.25, 0.75, 0))\n"
                "CLOSE STRUCTURE\n"
                "OPEN WORKSTATION (2, \"vtk-offscreen\", \""
-            << png << "@100x100\")\n"
+            << png
+            << "@100x100\")\n"
                "POST STRUCTURE (2, 1, 0.5)\n"
                "UPDATE WORKSTATION (2)\n";
   }
@@ -199,7 +206,8 @@ TEST(RenderCommand, APictureOfOnlyTheBackgroundIsExplained) {
       {"OPEN STRUCTURE (1)\nLABEL (1)\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n",
        "the structures posted on workstation 1 contain no output primitives"},
       {"OPEN STRUCTURE (1)\nPOLYLINE 3 ((5, 5, 0), (6, 7, 0))\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n",
-       "everything lies outside the view volumes (clip limits) of its views: the geometry spans NPC x 5..6, y 5..7, z 0..0"},
+       "everything lies outside the view volumes (clip limits) of its views: the geometry spans NPC x 5..6, y 5..7, z "
+       "0..0"},
       {"OPEN STRUCTURE (1)\nPOLYLINE 3 ((0.2, 0.2, 0), (0.4, 0.4, 0))\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n"
        "SET WORKSTATION WINDOW 3 (1, (0.5, 1, 0.5, 1, 0, 1))\n",
        "everything lies outside the workstation window (NPC x 0.5..1, y 0.5..1, z 0..1): the geometry spans NPC x "
@@ -233,8 +241,9 @@ TEST(RenderCommand, AnExponentialNetworkIsRefusedBeforeItIsDrawn) {
   const CliRun r = phigsCli({"render", program, "-o", png});
   const std::string deviceWarnings = ::testing::internal::GetCapturedStderr();
   EXPECT_EQ(r.code, 0) << r.err;
-  EXPECT_EQ(deviceWarnings, "phigs: warning: structure 1 is not drawn: its traversal visits 1.72938e+18 elements "
-                            "(1.15292e+18 structure instances), more than the 20000000 a picture can hold\n");
+  EXPECT_EQ(deviceWarnings,
+            "phigs: warning: structure 1 is not drawn: its traversal visits 1.72938e+18 elements "
+            "(1.15292e+18 structure instances), more than the 20000000 a picture can hold\n");
   EXPECT_NE(r.err.find("the picture shows only the background"), std::string::npos) << r.err;
   fs::remove_all(dir);
 }
@@ -244,7 +253,7 @@ namespace {
 /// A scratch directory with a program that opens an archive file there and posts a square.
 struct NoFilesCase {
   fs::path dir = fs::temp_directory_path() / ("phigs_no_files_" + std::to_string(::getpid()) + "_" +
-                                             ::testing::UnitTest::GetInstance()->current_test_info()->name());
+                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
   std::string archive = (dir / "a.phs").string();
   std::string program = (dir / "opens.phs").string();
   NoFilesCase() {
@@ -255,12 +264,13 @@ struct NoFilesCase {
   }
   ~NoFilesCase() { fs::remove_all(dir); }
   std::string refusal() const {
-    return program + ":1:1: error 400 in OPEN ARCHIVE FILE: Ignoring function, the archive file cannot be opened\n"
-                     "  archive files are turned off (--no-files)\n";
+    return program +
+           ":1:1: error 400 in OPEN ARCHIVE FILE: Ignoring function, the archive file cannot be opened\n"
+           "  archive files are turned off (--no-files)\n";
   }
 };
 
-} // namespace
+}  // namespace
 
 TEST(RenderCommand, NoFilesRefusesOpenArchiveFileAndCreatesNoFile) {
   NoDisplay noDisplay;
@@ -278,10 +288,11 @@ TEST(RenderCommand, NoFilesRefusesOpenArchiveFileAndCreatesNoFile) {
                            << "OPEN STRUCTURE (1)\nCLOSE STRUCTURE\nPOST STRUCTURE (1)\n";
   const CliRun w = phigsCli({"render", c.program, "-o", png, "--no-files"});
   EXPECT_EQ(w.code, 0);
-  EXPECT_EQ(w.err, c.program + ":1:1: error 55 in OPEN WORKSTATION: Ignoring function, the specified workstation cannot "
-                               "be opened\n  a connection that names a file is turned off (--no-files)\n"
-                               "phigs: warning: the picture shows only the background: the structures posted on "
-                               "workstation 1 contain no output primitives\n");
+  EXPECT_EQ(w.err, c.program +
+                       ":1:1: error 55 in OPEN WORKSTATION: Ignoring function, the specified workstation cannot "
+                       "be opened\n  a connection that names a file is turned off (--no-files)\n"
+                       "phigs: warning: the picture shows only the background: the structures posted on "
+                       "workstation 1 contain no output primitives\n");
   EXPECT_FALSE(fs::exists(other));
 }
 
@@ -298,7 +309,6 @@ TEST(ViewCommand, NoFilesRefusesOpenArchiveFileAndCreatesNoFile) {
 
 namespace {
 
-
 /// Renders with `options` to a temporary PNG and reads it back.
 vtk::Image render(const std::string& program, std::vector<std::string> options) {
   const std::string png = (fs::temp_directory_path() / ("phigs_render_" + std::to_string(getpid()) + ".png")).string();
@@ -311,7 +321,7 @@ vtk::Image render(const std::string& program, std::vector<std::string> options) 
   return image;
 }
 
-} // namespace
+}  // namespace
 
 TEST(RenderCommand, BackgroundSetsColourZeroAsWordsComponentsOrHex) {
   using Rgb = std::array<std::uint8_t, 3>;
@@ -407,7 +417,7 @@ bool updatingGoldens() {
   return update && std::string(update) == "1";
 }
 
-} // namespace
+}  // namespace
 
 /// The pictures of docs/vtk.md and the diagrams of docs/export.md.
 std::vector<DocPicture> documentedPictures() {
@@ -425,7 +435,8 @@ TEST(DocsPictures, EveryShippedProgramHasAPictureOnEachBackgroundMadeByItsDocume
     if (p.args.front() != "render") continue;  // a diagram is not a picture of what it draws
     const bool white = std::find(p.args.begin(), p.args.end(), "white") != p.args.end();
     for (const std::string& a : p.args)
-      if (a.rfind("structures/", 0) == 0) programs.insert(fs::path(a).filename().string() + (white ? " white" : " black"));
+      if (a.rfind("structures/", 0) == 0)
+        programs.insert(fs::path(a).filename().string() + (white ? " white" : " black"));
   }
   for (const auto& entry : fs::directory_iterator(sourceDir() / "structures"))
     if (entry.path().extension() == ".phs") {
@@ -441,7 +452,8 @@ TEST(DocsPictures, EveryShippedProgramHasAPictureOnEachBackgroundMadeByItsDocume
       EXPECT_TRUE(programs.contains(name + " white")) << entry.path();
     }
   for (const auto& entry : fs::directory_iterator(sourceDir() / "docs/images"))
-    EXPECT_TRUE(images.contains(entry.path().filename().string())) << entry.path() << " is made by no documented command";
+    EXPECT_TRUE(images.contains(entry.path().filename().string()))
+        << entry.path() << " is made by no documented command";
   // The README's picture is one of them.
   std::ifstream readme(sourceDir() / "README.md");
   const std::string text((std::istreambuf_iterator<char>(readme)), std::istreambuf_iterator<char>());
@@ -453,7 +465,8 @@ TEST(DocsPictures, EveryShippedProgramHasAPictureOnEachBackgroundMadeByItsDocume
 TEST(DocsPictures, EachPictureInTheDocsIsWhatItsCommandMakes) {
   const std::vector<DocPicture> pictures = documentedPictures();
   ASSERT_GE(pictures.size(), 10u);
-  const std::string scratch = (fs::temp_directory_path() / ("phigs_doc_" + std::to_string(getpid()) + ".png")).string();  // absolute
+  const std::string scratch =
+      (fs::temp_directory_path() / ("phigs_doc_" + std::to_string(getpid()) + ".png")).string();  // absolute
   for (const DocPicture& p : pictures) {
     SCOPED_TRACE(p.image);
     if (updatingGoldens()) {
@@ -504,7 +517,8 @@ TEST(DocsPictures, ShippedProgramsStandOutFromABlackAndAWhiteBackground) {
       SCOPED_TRACE(entry.path().filename().string() + " on " + background);
       const fs::path cwd = fs::current_path();
       fs::current_path(fs::temp_directory_path());  // tour.phs writes an archive file
-      const vtk::Image image = render(entry.path().filename().string(), {"--no-antialias", "--symbolic", "--background", background});
+      const vtk::Image image =
+          render(entry.path().filename().string(), {"--no-antialias", "--symbolic", "--background", background});
       fs::current_path(cwd);
       const double b = background == "white" ? 1.0 : 0.0;
       const Colour bg{b, b, b};
@@ -546,7 +560,7 @@ std::vector<std::vector<std::string>> readmeCommands() {
   return out;
 }
 
-} // namespace
+}  // namespace
 
 TEST(Readme, EveryPhigsCommandItPrintsRunsAsPrintedFromTheRepositoryRoot) {
   const auto commands = readmeCommands();
@@ -570,7 +584,8 @@ TEST(Readme, EveryPhigsCommandItPrintsRunsAsPrintedFromTheRepositoryRoot) {
 TEST(AnimateCommand, WritesOneFramePerStepEachTheRenderAtItsTime) {
   const fs::path dir = fs::temp_directory_path() / ("phigs_animate_" + std::to_string(getpid()));
   fs::remove_all(dir);
-  const CliRun r = phigsCli({"animate", structures("bouncing_ball.phs"), "--fps", "5", "--no-antialias", "-o", dir.string() + "/"});
+  const CliRun r =
+      phigsCli({"animate", structures("bouncing_ball.phs"), "--fps", "5", "--no-antialias", "-o", dir.string() + "/"});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("phigs animate: 11 frames, 0 to 2 s at 5 frames a second"), std::string::npos) << r.out;
   std::size_t count = 0;
@@ -586,7 +601,8 @@ TEST(AnimateCommand, WritesOneFramePerStepEachTheRenderAtItsTime) {
 
 TEST(AnimateCommand, WritesAnOggTheoraMovie) {
   const std::string movie = (fs::temp_directory_path() / ("phigs_movie_" + std::to_string(getpid()) + ".ogv")).string();
-  const CliRun r = phigsCli({"animate", structures("euler_vs_slerp.phs"), "--duration", "1", "--fps", "10", "--size", "320x240", "-o", movie});
+  const CliRun r = phigsCli({"animate", structures("euler_vs_slerp.phs"), "--duration", "1", "--fps", "10", "--size",
+                             "320x240", "-o", movie});
   ASSERT_EQ(r.code, 0) << r.err;
   EXPECT_NE(r.out.find("11 frames, 0 to 1 s at 10 frames a second, in " + movie), std::string::npos) << r.out;
   std::ifstream in(movie, std::ios::binary);
@@ -606,8 +622,8 @@ TEST(AnimateCommand, AMovieReplacesItsFileAsEveryOutputDoesAndAFailureLeavesItAs
   const std::string movie = (dir / "walk.ogv").string();
   { std::ofstream(movie) << "old"; }
   fs::permissions(movie, fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
-  const std::vector<std::string> args = {"animate", structures("bouncing_ball.phs"), "--duration", "0.2", "--fps", "10",
-                                         "--size", "160x120", "-o"};
+  const std::vector<std::string> args = {
+      "animate", structures("bouncing_ball.phs"), "--duration", "0.2", "--fps", "10", "--size", "160x120", "-o"};
   auto run = [&](const std::string& out) {
     std::vector<std::string> a = args;
     a.push_back(out);
@@ -626,7 +642,8 @@ TEST(AnimateCommand, AMovieReplacesItsFileAsEveryOutputDoesAndAFailureLeavesItAs
   const auto size = fs::file_size(movie);
   const CliRun readOnly = run(movie);
   EXPECT_EQ(readOnly.code, cli::exitIoError);
-  EXPECT_NE(readOnly.err.find("cannot write '" + movie + "': Permission denied (the file is read-only)"), std::string::npos)
+  EXPECT_NE(readOnly.err.find("cannot write '" + movie + "': Permission denied (the file is read-only)"),
+            std::string::npos)
       << readOnly.err;
   EXPECT_EQ(fs::file_size(movie), size);
 
@@ -641,7 +658,8 @@ TEST(AnimateCommand, AMovieReplacesItsFileAsEveryOutputDoesAndAFailureLeavesItAs
 }
 
 TEST(AnimateCommand, RefusesWhatItCannotAnimateWithTheReason) {
-  const std::string dir = (fs::temp_directory_path() / ("phigs_animate_refused_" + std::to_string(getpid()))).string() + "/";
+  const std::string dir =
+      (fs::temp_directory_path() / ("phigs_animate_refused_" + std::to_string(getpid()))).string() + "/";
   const CliRun still = phigsCli({"animate", structures("car.phs"), "-o", dir});
   EXPECT_EQ(still.code, 3);
   EXPECT_NE(still.err.find("the program defines no animation"), std::string::npos) << still.err;

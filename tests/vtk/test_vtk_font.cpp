@@ -44,7 +44,7 @@ struct CaptureCerr {
   ~CaptureCerr() { std::cerr.rdbuf(old); }
 };
 
-} // namespace
+}  // namespace
 
 TEST(DecodeUtf8, DecodesOneToFourByteSequences) {
   EXPECT_EQ(decodeUtf8("A"), U"A");
@@ -56,15 +56,19 @@ TEST(DecodeUtf8, DecodesOneToFourByteSequences) {
 
 TEST(DecodeUtf8, EveryMaximalInvalidSubsequenceBecomesOneReplacementCharacter) {
   EXPECT_EQ(decodeUtf8("\xff"), U"\uFFFD");
-  EXPECT_EQ(decodeUtf8("A\x80" "B"), U"A\uFFFDB");                 // stray continuation byte
-  EXPECT_EQ(decodeUtf8("A\xc3"), U"A\uFFFD");                     // truncated at the end
-  EXPECT_EQ(decodeUtf8("\xe2\x82" "A"), U"\uFFFDA");              // truncated 3-byte prefix: one U+FFFD
-  EXPECT_EQ(decodeUtf8("\xc0\xaf"), U"\uFFFD\uFFFD");             // overlong '/': C0 never starts one
-  EXPECT_EQ(decodeUtf8("\xe0\x80\xaf"), U"\uFFFD\uFFFD\uFFFD");   // overlong 3-byte form
-  EXPECT_EQ(decodeUtf8("\xed\xa0\x80"), U"\uFFFD\uFFFD\uFFFD");   // a UTF-16 surrogate
+  EXPECT_EQ(decodeUtf8("A\x80"
+                       "B"),
+            U"A\uFFFDB");                      // stray continuation byte
+  EXPECT_EQ(decodeUtf8("A\xc3"), U"A\uFFFD");  // truncated at the end
+  EXPECT_EQ(decodeUtf8("\xe2\x82"
+                       "A"),
+            U"\uFFFDA");                                                   // truncated 3-byte prefix: one U+FFFD
+  EXPECT_EQ(decodeUtf8("\xc0\xaf"), U"\uFFFD\uFFFD");                      // overlong '/': C0 never starts one
+  EXPECT_EQ(decodeUtf8("\xe0\x80\xaf"), U"\uFFFD\uFFFD\uFFFD");            // overlong 3-byte form
+  EXPECT_EQ(decodeUtf8("\xed\xa0\x80"), U"\uFFFD\uFFFD\uFFFD");            // a UTF-16 surrogate
   EXPECT_EQ(decodeUtf8("\xf4\x90\x80\x80"), U"\uFFFD\uFFFD\uFFFD\uFFFD");  // above U+10FFFF
   EXPECT_EQ(decodeUtf8("\xf0\x9f\x98"), U"\uFFFD");
-  EXPECT_EQ(decodeUtf8("\xc3\xc3\xad"), U"\uFFFDí");              // the second byte starts afresh
+  EXPECT_EQ(decodeUtf8("\xc3\xc3\xad"), U"\uFFFDí");  // the second byte starts afresh
 }
 
 TEST(FontLibrary, TheThreeFontsAreDejaVuSansSerifAndMono) {
@@ -157,7 +161,8 @@ TEST(FontLibrary, AMissingFontFileIsReportedOnceAndFallsBack) {
   const std::string text = cerr.text.str();
   const std::string serif = (dir / "DejaVuSerif.ttf").string();
   EXPECT_NE(text.find("phigs: warning: font file " + serif + " cannot be opened; text drawn in font 1 instead\n"),
-            std::string::npos) << text;
+            std::string::npos)
+      << text;
   EXPECT_EQ(text.find(serif), text.rfind(serif)) << "reported more than once:\n" << text;
   EXPECT_NE(text.find("DejaVuSansMono.ttf"), std::string::npos);
   std::filesystem::remove_all(dir);
@@ -171,6 +176,8 @@ TEST(FontLibrary, WithoutAnyFontTextIsDrawnInTheStrokeFont) {
   EXPECT_FALSE(fonts.glyph(1, 'A').triangles.empty());
   EXPECT_EQ(fonts.glyph(1, U'š').points, fonts.glyph(1, '?').points);  // ASCII only
   EXPECT_EQ(fonts.kerning(1, 'A', 'V'), 0.0);
-  EXPECT_NE(cerr.text.str().find("/nonexistent/phigs-fonts/DejaVuSans.ttf cannot be opened; text drawn in VTK's stroke font"),
-            std::string::npos) << cerr.text.str();
+  EXPECT_NE(
+      cerr.text.str().find("/nonexistent/phigs-fonts/DejaVuSans.ttf cannot be opened; text drawn in VTK's stroke font"),
+      std::string::npos)
+      << cerr.text.str();
 }

@@ -74,7 +74,7 @@ Image renderProgram(const fs::path& file, Options options = {}) {
   return {};
 }
 
-} // namespace
+}  // namespace
 
 TEST(VtkGolden, ShowcaseOfEveryPrimitiveAndAttributeMatchesItsGoldenImage) {
   Session s;

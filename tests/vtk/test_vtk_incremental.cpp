@@ -42,7 +42,7 @@ void replaceTransform(Session& s, int instance, const Matrix4& m) {
   s.phigs.closeStructure();
 }
 
-} // namespace
+}  // namespace
 
 TEST(VtkRetained, OneReplacedTransformReuploadsOnlyTheChunkHoldingThatInstance) {
   Session s;
@@ -255,7 +255,7 @@ int moveThrough(Session& s, const std::vector<Matrix4>& steps, const Calls& cell
   return s.ws().lastUpdate().movedChunks;
 }
 
-} // namespace
+}  // namespace
 
 TEST(VtkMotion, TurningTheRootAboutTheViewingDirectionMovesEveryChunkWithoutUploadingOne) {
   Session s;
@@ -371,7 +371,7 @@ TEST(VtkMotion, PickingFindsAMovedPrimitiveWhereItIsDrawn) {
   ASSERT_EQ(picked.value->size(), 3u);
   EXPECT_EQ((*picked.value)[0].structure, Root);
   EXPECT_EQ((*picked.value)[1].structure, Grid);
-  EXPECT_EQ((*picked.value)[0].element, 4);  // ADD NAMES, LABEL, transform, EXECUTE
-  EXPECT_EQ((*picked.value)[1].element, 2);  // EXECUTE of instance 1
+  EXPECT_EQ((*picked.value)[0].element, 4);                        // ADD NAMES, LABEL, transform, EXECUTE
+  EXPECT_EQ((*picked.value)[1].element, 2);                        // EXECUTE of instance 1
   EXPECT_FALSE(s.phigs.pick(W1, 0.103, 0.103).value.has_value());  // where it was
 }

@@ -11,7 +11,7 @@ namespace {
 
 using A = OperatorAction;
 
-} // namespace
+}  // namespace
 
 TEST(VtkInput, OffscreenWorkstationsHaveOneDeviceOfEachClass) {
   Session s;

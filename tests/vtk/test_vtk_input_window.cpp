@@ -41,7 +41,7 @@ void operatorDoes(const std::string& window, const std::string& commands) {
   ASSERT_EQ(std::system(("(sleep 0.2; xdotool " + line + ") >/dev/null 2>&1 &").c_str()), 0);
 }
 
-} // namespace
+}  // namespace
 
 TEST(VtkInputWindow, RequestPickWaitsForARealClickOnThePrimitive) {
   Session s;

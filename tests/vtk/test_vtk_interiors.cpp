@@ -18,7 +18,6 @@ using namespace phigs::vtk::testing;
 
 namespace {
 
-
 /// Structure 1: a red-hatched square from pixel 60 to 540 (NPC 0.1 to 0.9), hatch style `style`.
 Image hatchedSquare(int style) {
   Session s;
@@ -58,7 +57,7 @@ double distanceToBoundary(const std::vector<std::vector<Point2>>& contours, Poin
   return best;
 }
 
-} // namespace
+}  // namespace
 
 TEST(VtkHatch, HorizontalAndVerticalStylesDrawALineEveryEightPixels) {
   // 480 px across: 60 lines 8 px apart, each one pixel wide, so 60 runs of length 1.
@@ -240,7 +239,7 @@ void patternedSquare(Session& s, const Matrix4& placement = Matrix4(1.0), int in
   s.phigs.postStructure(W1, StructureId{1}, 0.5);
 }
 
-} // namespace
+}  // namespace
 
 TEST(VtkPattern, EachCellHasItsColourIndexColour) {
   Session s;
@@ -439,8 +438,8 @@ TEST(VtkPattern, AnUndefinedColourIndexInAPatternIsDrawnWithColourOne) {
 }
 
 TEST(VtkPattern, ADegeneratePatternBoxFillsInTheAverageColour) {
-  for (const auto& vectors : {std::array<Vector3, 2>{Vector3(1, 0, 0), Vector3(2, 0, 0)},   // parallel
-                              std::array<Vector3, 2>{Vector3(0, 0, 0), Vector3(0, 1, 0)},   // zero
+  for (const auto& vectors : {std::array<Vector3, 2>{Vector3(1, 0, 0), Vector3(2, 0, 0)},     // parallel
+                              std::array<Vector3, 2>{Vector3(0, 0, 0), Vector3(0, 1, 0)},     // zero
                               std::array<Vector3, 2>{Vector3(0, 0, 1), Vector3(0, 1, 0)}}) {  // x along the normal
     Session s;
     s.open();
@@ -510,7 +509,8 @@ TEST(VtkPerspective, HatchOfAnAreaReachingBehindTheEyeIsCutAtTheNearClip) {
   s.phigs.postStructure(W1, StructureId{1}, 0.5);
   const Image image = s.show();
   EXPECT_EQ(count(image, red, 0, 236, 599, 599), 0);  // nothing above the floor's far edge, mirrored or not
-  EXPECT_GT(static_cast<double>(runs(image, 100, red).size()), 600.0 / detail::hatchSpacing - 2);  // the near part spans the width
+  EXPECT_GT(static_cast<double>(runs(image, 100, red).size()),
+            600.0 / detail::hatchSpacing - 2);  // the near part spans the width
   detail::GeometryCache cache;
   detail::DeviceSetup setup;
   setup.workstation = &s.ws();

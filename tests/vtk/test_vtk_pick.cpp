@@ -15,25 +15,25 @@ constexpr StructureId S1{1}, S2{2}, S3{3};
 /// S1 executes the shared leaf S2 twice (elements 4 and 7) with different pick identifiers.
 void sharedNetwork(Session& s) {
   s.structure(2, [](Phigs& ph) {
-    ph.setPickIdentifier(9);                                   // 1
-    ph.setInteriorStyle(InteriorStyle::Solid);                 // 2
-    ph.fillArea(square(0.1, 0.1, 0.4, 0.4));                  // 3
+    ph.setPickIdentifier(9);                    // 1
+    ph.setInteriorStyle(InteriorStyle::Solid);  // 2
+    ph.fillArea(square(0.1, 0.1, 0.4, 0.4));    // 3
   });
   s.structure(1, [](Phigs& ph) {
-    ph.addNamesToSet({1});                                    // 1
-    ph.setPickIdentifier(5);                                   // 2
-    ph.setLocalTransformation3(Matrix4(1.0), ComposeType::Replace);  // 3
-    ph.executeStructure(S2);                                   // 4
-    ph.setPickIdentifier(6);                                   // 5
+    ph.addNamesToSet({1});                                                      // 1
+    ph.setPickIdentifier(5);                                                    // 2
+    ph.setLocalTransformation3(Matrix4(1.0), ComposeType::Replace);             // 3
+    ph.executeStructure(S2);                                                    // 4
+    ph.setPickIdentifier(6);                                                    // 5
     ph.setLocalTransformation3(translate3({0.5, 0, 0}), ComposeType::Replace);  // 6
-    ph.executeStructure(S2);                                   // 7
+    ph.executeStructure(S2);                                                    // 7
   });
   s.phigs.postStructure(W1, S1, 0.5);
 }
 
 Filter include(std::vector<int> names) { return Filter{NameSet::of(names), {}}; }
 
-} // namespace
+}  // namespace
 
 TEST(VtkPick, ReturnsThePathThroughTheInstanceOfASharedStructureUnderThePoint) {
   Session s;
@@ -109,7 +109,7 @@ TEST(VtkPick, PolylinesAndMarkersArePickedWithinAFewPixels) {
     ph.setPickIdentifier(1);
     ph.polyline({{0.1, 0.5}, {0.9, 0.5}});  // 3
     ph.setPickIdentifier(2);
-    ph.polymarker({{0.5, 0.8}});            // 5
+    ph.polymarker({{0.5, 0.8}});  // 5
   });
   s.phigs.postStructure(W1, S1, 0.5);
   s.phigs.setPickFilter(W1, include({4}));

@@ -27,7 +27,7 @@ void solidSquare(Phigs& ph, int colour, double x0, double y0, double x1, double 
   ph.fillArea(square(x0, y0, x1, y1));
 }
 
-} // namespace
+}  // namespace
 
 TEST(VtkOffscreen, DefaultViewMapsTheUnitNpcSquareOntoTheWholeSurface) {
   Session s;
@@ -270,12 +270,12 @@ TEST(VtkOffscreen, EachMarkerTypeHasItsOwnShape) {
     const int cx = static_cast<int>((0.1 + 0.18 * (type - 1)) * 600);
     pixels.push_back(count(image, white, cx - 20, 280, cx + 20, 320));
   }
-  EXPECT_EQ(pixels[0], 9);  // dot: 3×3, whatever the scale factor
-  EXPECT_GT(pixels[1], 40);  // plus: two 27 px strokes
-  EXPECT_GT(pixels[2], pixels[1]);  // asterisk = plus + cross
-  EXPECT_GT(pixels[3], 60);  // circle
-  EXPECT_EQ(image.at(static_cast<int>(0.64 * 600), 300), black);  // circle centre is empty
-  EXPECT_EQ(image.at(static_cast<int>(0.82 * 600), 300), white);  // cross centre is lit
+  EXPECT_EQ(pixels[0], 9);                                            // dot: 3×3, whatever the scale factor
+  EXPECT_GT(pixels[1], 40);                                           // plus: two 27 px strokes
+  EXPECT_GT(pixels[2], pixels[1]);                                    // asterisk = plus + cross
+  EXPECT_GT(pixels[3], 60);                                           // circle
+  EXPECT_EQ(image.at(static_cast<int>(0.64 * 600), 300), black);      // circle centre is empty
+  EXPECT_EQ(image.at(static_cast<int>(0.82 * 600), 300), white);      // cross centre is lit
   EXPECT_EQ(image.at(static_cast<int>(0.82 * 600) + 8, 300), black);  // ... but not its arms' axis
 }
 
@@ -324,14 +324,16 @@ Image fillAreaSetImage(const Contours& contours) {
   s.structure(1, [&](Phigs& ph) {
     ph.setInteriorStyle(InteriorStyle::Solid);
     ph.setInteriorColourIndex(2);
-    if (contours.size() == 1) ph.fillArea(contours[0]);
-    else ph.fillAreaSet(contours);
+    if (contours.size() == 1)
+      ph.fillArea(contours[0]);
+    else
+      ph.fillAreaSet(contours);
   });
   s.phigs.postStructure(W1, StructureId{1}, 0.5);
   return s.show();
 }
 
-} // namespace
+}  // namespace
 
 TEST(VtkOddEvenFill, PentagramFillsItsPointsAndLeavesItsCentreEmpty) {
   const Contours star{pentagram(0.5, 0.5, 0.4)};
@@ -506,8 +508,8 @@ TEST(VtkOffscreen, Text3LiesInThePlaneOfItsDirectionVectors) {
 namespace {
 
 /// A picture of one TEXT at (x, y) in white, after the attribute calls in `attributes`.
-Image textPicture(const std::string& text, const std::function<void(Phigs&)>& attributes = {},
-                  double x = 0.5, double y = 0.5) {
+Image textPicture(const std::string& text, const std::function<void(Phigs&)>& attributes = {}, double x = 0.5,
+                  double y = 0.5) {
   Session s;
   s.open();
   s.structure(1, [&](Phigs& ph) {
@@ -519,14 +521,14 @@ Image textPicture(const std::string& text, const std::function<void(Phigs&)>& at
   return s.show();
 }
 
-} // namespace
+}  // namespace
 
 TEST(VtkText, CharacterHeightIsTheCapHeightOfTheFont) {
   const InkBox h = inkBox(textPicture("H"), white);
-  EXPECT_NEAR(h.y0, 300, 1);  // on the baseline
+  EXPECT_NEAR(h.y0, 300, 1);            // on the baseline
   EXPECT_NEAR(h.y1 + 1 - h.y0, 60, 1);  // cap height = character height 0.1
-  EXPECT_GE(h.x0, 300);  // NORMAL = LEFT for path RIGHT: the body starts at the position
-  EXPECT_LE(h.x0, 312);  // the left side bearing only
+  EXPECT_GE(h.x0, 300);                 // NORMAL = LEFT for path RIGHT: the body starts at the position
+  EXPECT_LE(h.x0, 312);                 // the left side bearing only
 }
 
 TEST(VtkText, DiacriticsAreDrawnAndEveryCharacterAddsInk) {
@@ -572,7 +574,7 @@ TEST(VtkText, HorizontalAlignmentPutsTheExtentsLeftCentreOrRightAtThePosition) {
   EXPECT_LE(right.x1, 300);
   EXPECT_GE(right.x1, 288);
   EXPECT_NEAR(centre.centreX(), 300, 1.5);  // H's bearings are symmetric
-  EXPECT_EQ(normal.x0, left.x0);  // NORMAL on path RIGHT is LEFT
+  EXPECT_EQ(normal.x0, left.x0);            // NORMAL on path RIGHT is LEFT
   const int width = left.x1 - left.x0;
   EXPECT_NEAR(right.x1 - right.x0, width, 1);
   EXPECT_NEAR(centre.x1 - centre.x0, width, 1);
@@ -615,7 +617,9 @@ TEST(VtkText, OnPathDownNormalAlignmentIsCentreTop) {
 
 TEST(VtkText, ExpansionFactorTwoDoublesTheInkWidthAndKeepsItsHeight) {
   const InkBox normal = inkBox(textPicture("HHHH", {}, 0.1), white);
-  const InkBox wide = inkBox(textPicture("HHHH", [](Phigs& ph) { ph.setCharacterExpansionFactor(2); }, 0.1), white);
+  const InkBox wide = inkBox(textPicture(
+                                 "HHHH", [](Phigs& ph) { ph.setCharacterExpansionFactor(2); }, 0.1),
+                             white);
   const double ratio = double(wide.x1 + 1 - wide.x0) / (normal.x1 + 1 - normal.x0);
   EXPECT_NEAR(ratio, 2.0, 0.03);
   EXPECT_EQ(wide.y1 - wide.y0, normal.y1 - normal.y0);
@@ -624,11 +628,15 @@ TEST(VtkText, ExpansionFactorTwoDoublesTheInkWidthAndKeepsItsHeight) {
 
 TEST(VtkText, CharacterSpacingWidensTheTextBySpacingTimesHeightPerGap) {
   const InkBox normal = inkBox(textPicture("HHHH", {}, 0.1), white);
-  const InkBox spaced = inkBox(textPicture("HHHH", [](Phigs& ph) { ph.setCharacterSpacing(0.5); }, 0.1), white);
+  const InkBox spaced = inkBox(textPicture(
+                                   "HHHH", [](Phigs& ph) { ph.setCharacterSpacing(0.5); }, 0.1),
+                               white);
   // Three gaps of 0.5 × 60 px.
   EXPECT_NEAR((spaced.x1 - spaced.x0) - (normal.x1 - normal.x0), 90, 1);
   EXPECT_EQ(spaced.pixels, normal.pixels);
-  const InkBox tight = inkBox(textPicture("HHHH", [](Phigs& ph) { ph.setCharacterSpacing(-0.1); }, 0.1), white);
+  const InkBox tight = inkBox(textPicture(
+                                  "HHHH", [](Phigs& ph) { ph.setCharacterSpacing(-0.1); }, 0.1),
+                              white);
   EXPECT_NEAR((normal.x1 - normal.x0) - (tight.x1 - tight.x0), 18, 1);
 }
 
@@ -646,8 +654,14 @@ TEST(VtkText, TheThreeFontsDifferAndAnUnavailableFontDrawsFontOne) {
 }
 
 TEST(VtkText, InvalidUtf8DrawsTheReplacementCharacter) {
-  const Image invalid = textPicture("A\xff" "B\xc3", {}, 0.2);
-  const Image replaced = textPicture("A\xef\xbf\xbd" "B\xef\xbf\xbd", {}, 0.2);
+  const Image invalid = textPicture(
+      "A\xff"
+      "B\xc3",
+      {}, 0.2);
+  const Image replaced = textPicture(
+      "A\xef\xbf\xbd"
+      "B\xef\xbf\xbd",
+      {}, 0.2);
   EXPECT_EQ(differingPixels(invalid, replaced), 0);
   EXPECT_GT(differingPixels(invalid, textPicture("AB", {}, 0.2)), 100);
   // A character the font lacks draws its .notdef box, not nothing.
@@ -660,7 +674,7 @@ TEST(VtkText, PrecisionDecidesHowTextIsClippedAtTheWorkstationWindow) {
   const InkBox stroke = inkBox(textPicture("HHHH", precision(TextPrecision::Stroke), 0.85), white);
   const InkBox character = inkBox(textPicture("HHHH", precision(TextPrecision::Char), 0.85), white);
   const InkBox string = inkBox(textPicture("HHHH", precision(TextPrecision::String), 0.85), white);
-  EXPECT_EQ(stroke.x1, 599);  // cut exactly at the window
+  EXPECT_EQ(stroke.x1, 599);          // cut exactly at the window
   EXPECT_LT(character.x1, 600 - 10);  // only whole characters
   EXPECT_GT(character.pixels, 0);
   EXPECT_LT(character.pixels, stroke.pixels);
@@ -804,7 +818,7 @@ TEST(VtkOffscreen, WorkstationWindowSelectsAndClipsPartOfNpc) {
   s.phigs.postStructure(W1, StructureId{1}, 0.5);
   ASSERT_EQ(s.phigs.setWorkstationWindow3(W1, {0, 0.5, 0, 0.5, 0, 1}), ErrorCode::None);
   const Image image = s.show();
-  EXPECT_EQ(count(image, red), 240 * 240);  // magnified 2×
+  EXPECT_EQ(count(image, red), 240 * 240);    // magnified 2×
   EXPECT_EQ(count(image, green), 120 * 120);  // only [0.4, 0.5]² of it remains
 }
 
@@ -846,16 +860,18 @@ TEST(VtkPerspective, LineAndAreaReachingBehindTheEyeAreDrawnUpToTheNearClip) {
   });
   s.phigs.postStructure(W1, StructureId{1}, 0.5);
   const Image image = s.show();
-  const auto near = [&](int x, int y, const Rgb& colour) { return count(image, colour, x - 2, y - 2, x + 2, y + 2) > 0; };
-  EXPECT_TRUE(near(400, 360, green));  // z = −1
-  EXPECT_TRUE(near(450, 390, green));  // z = 0
-  EXPECT_TRUE(near(525, 435, green));  // z = 2/3
+  const auto near = [&](int x, int y, const Rgb& colour) {
+    return count(image, colour, x - 2, y - 2, x + 2, y + 2) > 0;
+  };
+  EXPECT_TRUE(near(400, 360, green));        // z = −1
+  EXPECT_TRUE(near(450, 390, green));        // z = 0
+  EXPECT_TRUE(near(525, 435, green));        // z = 2/3
   EXPECT_NEAR(count(image, green), 200, 6);  // one pixel per column from x = 400 to the edge
   // The part behind the eye would project mirrored, from (2/3, 0.6) back towards (1/4, 0.35).
   EXPECT_EQ(count(image, green, 0, 0, 396, 599), 0);
   EXPECT_EQ(at(image, 0.5, 0.2), red);
-  EXPECT_EQ(at(image, 0.02, 0.04), red);  // z ≈ 1.2: the floor has spread past the sides
-  EXPECT_EQ(at(image, 0.1, 0.3), black);  // beside the floor (its sides are at x = 0.2, 0.8 there)
+  EXPECT_EQ(at(image, 0.02, 0.04), red);              // z ≈ 1.2: the floor has spread past the sides
+  EXPECT_EQ(at(image, 0.1, 0.3), black);              // beside the floor (its sides are at x = 0.2, 0.8 there)
   EXPECT_EQ(count(image, red, 0, 236, 599, 599), 0);  // nothing above its far edge (y = 231.4)
   EXPECT_GT(count(image, red, 0, 0, 599, 228), 100000);
 }
@@ -934,8 +950,9 @@ TEST(VtkOffscreen, UnwritablePngIsReportedAsTheDeviceError) {
   Session s;
   s.open(W1, "/nonexistent-dir/out.png");
   s.phigs.updateWorkstation(W1);
-  EXPECT_EQ(s.ws().lastError(), "cannot write '/nonexistent-dir/out.png': cannot create a temporary file in "
-                                "'/nonexistent-dir': No such file or directory");
+  EXPECT_EQ(s.ws().lastError(),
+            "cannot write '/nonexistent-dir/out.png': cannot create a temporary file in "
+            "'/nonexistent-dir': No such file or directory");
 }
 
 TEST(VtkOffscreen, OutOfRangeSizeInTheConnectionCannotOpen) {
@@ -990,8 +1007,9 @@ TEST(VtkOffscreen, AnExponentialNetworkIsSizedFirstAndNotDrawnWithAWarning) {
   ::testing::internal::CaptureStderr();
   const Image image = s.show();
   const std::string err = ::testing::internal::GetCapturedStderr();
-  EXPECT_EQ(err, "phigs: warning: structure 10 is not drawn: its traversal visits 2.30584e+18 elements "
-                 "(2.30584e+18 structure instances), more than the 20000000 a picture can hold\n");
+  EXPECT_EQ(err,
+            "phigs: warning: structure 10 is not drawn: its traversal visits 2.30584e+18 elements "
+            "(2.30584e+18 structure instances), more than the 20000000 a picture can hold\n");
   EXPECT_EQ(at(image, 0.5, 0.5), red);
   EXPECT_EQ(s.ws().lastUpdate().primitives, 1u);
 }
@@ -1121,7 +1139,6 @@ TEST(VtkOffscreen, TheDisplayUpdateStateSaysWhatTheNextUpdateWillShow) {
 
 namespace {
 
-
 /// The light a row (or column) of a grey image emits, in linear units of one full pixel.
 double linearInk(const Image& image, int x0, int y0, int x1, int y1) {
   double sum = 0;
@@ -1138,24 +1155,24 @@ Image lines(int supersampling) {
   Session s(options);
   s.open();
   s.structure(1, [](Phigs& ph) {
-    ph.polyline({{0.1, 0.1}, {0.9, 0.6}});            // a shallow diagonal: a staircase when aliased
-    ph.polyline({{0.1, px(500)}, {0.9, px(500)}});    // horizontal, 1 px
+    ph.polyline({{0.1, 0.1}, {0.9, 0.6}});          // a shallow diagonal: a staircase when aliased
+    ph.polyline({{0.1, px(500)}, {0.9, px(500)}});  // horizontal, 1 px
     ph.setLinewidthScaleFactor(7);
-    ph.polyline({{px(100), 0.7}, {px(100), 0.95}});   // vertical, 7 px
+    ph.polyline({{px(100), 0.7}, {px(100), 0.95}});  // vertical, 7 px
     solidSquare(ph, 2, 0.6, 0.7, 0.9, 0.95);
   });
   s.phigs.postStructure(W1, StructureId{1}, 0.5);
   return s.show();
 }
 
-} // namespace
+}  // namespace
 
 TEST(VtkOffscreen, SupersamplingSmoothsLinesAndKeepsTheirWidthsLightAndFills) {
   const Image exact = lines(1);
   const Image smooth = lines(3);
   ASSERT_EQ(smooth.width, 600);
   ASSERT_EQ(smooth.height, 600);
-  EXPECT_LE(distinctColours(exact), 3u);  // black, white, red
+  EXPECT_LE(distinctColours(exact), 3u);    // black, white, red
   EXPECT_GE(distinctColours(smooth), 10u);  // 3 x 3 samples: up to 9 grey levels along the diagonal
   // A 1-px line emits about one pixel of light per column either way (linear-light average).
   const double exactInk = linearInk(exact, 300, 490, 300, 510), smoothInk = linearInk(smooth, 300, 490, 300, 510);
@@ -1195,7 +1212,7 @@ void keepPicture(VtkWorkstation& ws, const std::string& name) {
 Matrix4 quarterTurnAboutTheCentre() {
   return translate3({0.5, 0.5, 0}) * rotateZ(std::numbers::pi / 2) * translate3({-0.5, -0.5, 0});
 }
-} // namespace
+}  // namespace
 
 TEST(VtkModellingClipping, AHalfSpaceSetUnderARotationCutsWhereTheRotationPutsIt) {
   Session s;
@@ -1237,14 +1254,14 @@ TEST(VtkModellingClipping, IntersectedHalfSpacesCutTogetherAndNoclipOrRestoreDra
   Session s;
   s.open();
   s.structure(1, [](Phigs& ph) {
-    ph.setModellingClippingVolume(ModellingClippingOperator::Replace, {{{0.3, 0}, {1, 0}}});      // x ≥ 0.3
-    ph.setModellingClippingVolume(ModellingClippingOperator::Intersect, {{{0, 0.6}, {0, -1}}});   // y ≤ 0.6
+    ph.setModellingClippingVolume(ModellingClippingOperator::Replace, {{{0.3, 0}, {1, 0}}});     // x ≥ 0.3
+    ph.setModellingClippingVolume(ModellingClippingOperator::Intersect, {{{0, 0.6}, {0, -1}}});  // y ≤ 0.6
     ph.setModellingClippingIndicator(ClippingIndicator::Clip);
     solidSquare(ph, 2, 0.1, 0.1, 0.45, 0.9);
     ph.setModellingClippingIndicator(ClippingIndicator::NoClip);
     solidSquare(ph, 3, 0.55, 0.1, 0.65, 0.9);  // NOCLIP: whole
     ph.setModellingClippingIndicator(ClippingIndicator::Clip);
-    ph.restoreModellingClippingVolume();       // back to all of WC: whole
+    ph.restoreModellingClippingVolume();  // back to all of WC: whole
     solidSquare(ph, 4, 0.75, 0.1, 0.85, 0.9);
     // Markers are clipped by their position.
     ph.setModellingClippingVolume3(ModellingClippingOperator::Replace, {{{0, 0.95, 0}, {0, 1, 0}}});
@@ -1274,7 +1291,7 @@ TEST(VtkOffscreen, BundledAspectsComeFromTheWorkstationsBundlesAndARedefinitionR
     ph.polyline({{0.1, px(150)}, {0.9, px(150)}});
     ph.setIndividualAsf(Aspect::PolylineColourIndex, AspectSourceFlag::Bundled);
     ph.polyline({{0.1, px(300)}, {0.9, px(300)}});  // bundle 7's colour
-    ph.setPolylineIndex(99);                         // undefined: bundle 1 (colour 1, white)
+    ph.setPolylineIndex(99);                        // undefined: bundle 1 (colour 1, white)
     ph.polyline({{0.1, px(450)}, {0.9, px(450)}});
   });
   s.phigs.postStructure(W1, StructureId{1}, 0.5);
@@ -1306,6 +1323,6 @@ TEST(VtkOffscreen, BundledInteriorAndEdgeComeFromTheirBundles) {
   });
   s.phigs.postStructure(W1, StructureId{1}, 0.5);
   const Image image = s.show();
-  EXPECT_EQ(at(image, 0.5, 0.5), red);    // individually the area is HOLLOW: nothing inside
+  EXPECT_EQ(at(image, 0.5, 0.5), red);      // individually the area is HOLLOW: nothing inside
   EXPECT_GT(count(image, white), 4 * 300);  // the edges, in colour 1
 }

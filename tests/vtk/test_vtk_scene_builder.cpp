@@ -64,7 +64,7 @@ Point3 device(const ViewRepresentation3& view, const Point3& p) {
   return Point3(r.x / r.w, r.y / r.w, r.z / r.w) * 600.0;
 }
 
-} // namespace
+}  // namespace
 
 TEST(SceneBuilder, PrimitivesReachingBehindTheEyeAreClippedBeforeTheDivide) {
   Session s;
@@ -72,12 +72,12 @@ TEST(SceneBuilder, PrimitivesReachingBehindTheEyeAreClippedBeforeTheDivide) {
   const ViewRepresentation3 view = perspectiveView();
   ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 1, view), ErrorCode::None);
   s.structure(1, [](Phigs& ph) {
-    ph.setViewIndex(1);                                  // 1
-    ph.polyline3({{0.5, 0.3, -1}, {0.5, 0.3, 4}});       // 2: solid, from in front to behind
-    ph.setLinetype(2);                                   // 3
-    ph.polyline3({{0.5, 0.3, 4}, {0.5, 0.3, -1}});       // 4: dashed, from behind to in front
-    ph.setInteriorStyle(InteriorStyle::Solid);           // 5
-    ph.setEdgeFlag(EdgeFlag::On);                        // 6
+    ph.setViewIndex(1);                             // 1
+    ph.polyline3({{0.5, 0.3, -1}, {0.5, 0.3, 4}});  // 2: solid, from in front to behind
+    ph.setLinetype(2);                              // 3
+    ph.polyline3({{0.5, 0.3, 4}, {0.5, 0.3, -1}});  // 4: dashed, from behind to in front
+    ph.setInteriorStyle(InteriorStyle::Solid);      // 5
+    ph.setEdgeFlag(EdgeFlag::On);                   // 6
     ph.fillArea3({{-0.6, -0.4, -1.5}, {0.6, -0.4, -1.5}, {0.6, -0.4, 4}, {-0.6, -0.4, 4}});  // 7
     ph.polymarker3({{0.2, 0.2, 0}, {0.2, 0.2, 3}, {0.2, 0.2, 2}});  // 8: in front, behind, at the eye
   });
@@ -129,10 +129,10 @@ TEST(SceneBuilder, FrontClippingPlaneCutsLinesBeforeTheDivide) {
   view.frontClip = false;
   ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 2, view), ErrorCode::None);
   s.structure(1, [](Phigs& ph) {
-    ph.setViewIndex(1);                                // 1
-    ph.polyline3({{0.1, 0.1, -1}, {0.1, 0.1, 4}});     // 2
-    ph.setViewIndex(2);                                // 3
-    ph.polyline3({{0.1, 0.1, -1}, {0.1, 0.1, 4}});     // 4
+    ph.setViewIndex(1);                             // 1
+    ph.polyline3({{0.1, 0.1, -1}, {0.1, 0.1, 4}});  // 2
+    ph.setViewIndex(2);                             // 3
+    ph.polyline3({{0.1, 0.1, -1}, {0.1, 0.1, 4}});  // 4
   });
   const RootScene scene = build(s);
   EXPECT_TRUE(allFinite(scene));
@@ -153,10 +153,10 @@ TEST(SceneBuilder, DashPointsLieOnTheLineInDeviceSpace) {
   const ViewRepresentation3 view = perspectiveView();
   ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 1, view), ErrorCode::None);
   s.structure(1, [](Phigs& ph) {
-    ph.setLinetype(4);                                          // 1
-    ph.polyline3({{0.1, 0.2, 0.1}, {0.9, 0.7, 0.9}});           // 2: default (parallel) view
-    ph.setViewIndex(1);                                         // 3
-    ph.polyline3({{-0.8, -0.5, -1.5}, {0.7, 0.6, 1.5}});        // 4: perspective
+    ph.setLinetype(4);                                    // 1
+    ph.polyline3({{0.1, 0.2, 0.1}, {0.9, 0.7, 0.9}});     // 2: default (parallel) view
+    ph.setViewIndex(1);                                   // 3
+    ph.polyline3({{-0.8, -0.5, -1.5}, {0.7, 0.6, 1.5}});  // 4: perspective
   });
   const RootScene scene = build(s);
   const struct {
@@ -178,9 +178,9 @@ TEST(SceneBuilder, MarkersAreBuiltFlatInTheDisplaySurfacePlane) {
   Session s;
   s.open();
   s.structure(1, [](Phigs& ph) {
-    ph.setMarkerType(4);                     // 1: circle
-    ph.setMarkerSizeScaleFactor(2);          // 2: 18 px across
-    ph.polymarker3({{0.5, 0.5, 0.7}});       // 3
+    ph.setMarkerType(4);                // 1: circle
+    ph.setMarkerSizeScaleFactor(2);     // 2: 18 px across
+    ph.polymarker3({{0.5, 0.5, 0.7}});  // 3
   });
   const RootScene scene = build(s);
   const auto circle = pointsOf(scene, BatchKind::Lines, 3);
@@ -198,12 +198,12 @@ TEST(SceneBuilder, TextCharactersWithAVertexBehindTheEyeAreDropped) {
   ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 1, perspectiveView()), ErrorCode::None);
   const std::array<Vector3, 2> alongZ{Vector3(0, 0, 1), Vector3(0, 1, 0)};
   s.structure(1, [&](Phigs& ph) {
-    ph.setViewIndex(1);                                      // 1
-    ph.setCharacterHeight(0.1);                              // 2
-    ph.text3({0.1, -0.3, -1.5}, alongZ, "HHHHHHHH");         // 3: in front of the eye
-    ph.text3({0.1, -0.3, 2.5}, alongZ, "HHHHHHHH");          // 4: behind it
-    ph.setTextPrecision(TextPrecision::Stroke);              // 5: STRING would drop all of 6
-    ph.text3({0.1, -0.3, 1.5}, alongZ, "HHHHHHHH");          // 6: from in front to behind
+    ph.setViewIndex(1);                               // 1
+    ph.setCharacterHeight(0.1);                       // 2
+    ph.text3({0.1, -0.3, -1.5}, alongZ, "HHHHHHHH");  // 3: in front of the eye
+    ph.text3({0.1, -0.3, 2.5}, alongZ, "HHHHHHHH");   // 4: behind it
+    ph.setTextPrecision(TextPrecision::Stroke);       // 5: STRING would drop all of 6
+    ph.text3({0.1, -0.3, 1.5}, alongZ, "HHHHHHHH");   // 6: from in front to behind
   });
   const RootScene scene = build(s);
   EXPECT_TRUE(allFinite(scene));
@@ -224,10 +224,10 @@ TEST(SceneBuilder, ChunksGrowByPowersOfTwoSoThatALargeNetworkHasAtMostMaxChunks)
   setup.chunkRecords = 8192;
   setup.maxChunks = 16;
   EXPECT_EQ(detail::chunkRecordsFor(setup, 0), 8192u);
-  EXPECT_EQ(detail::chunkRecordsFor(setup, 16 * 8192), 8192u);      // 16 chunks: as they are
+  EXPECT_EQ(detail::chunkRecordsFor(setup, 16 * 8192), 8192u);  // 16 chunks: as they are
   EXPECT_EQ(detail::chunkRecordsFor(setup, 16 * 8192 + 1), 16384u);
-  EXPECT_EQ(detail::chunkRecordsFor(setup, 1e6), 65536u);             // 16 chunks at 10^6
-  EXPECT_EQ(detail::chunkRecordsFor(setup, 1e6 + 1000), 65536u);      // stable boundaries
+  EXPECT_EQ(detail::chunkRecordsFor(setup, 1e6), 65536u);         // 16 chunks at 10^6
+  EXPECT_EQ(detail::chunkRecordsFor(setup, 1e6 + 1000), 65536u);  // stable boundaries
   EXPECT_EQ(detail::chunkRecordsFor(setup, 1e300), std::size_t{1} << 30);
 
   // Built: 100 primitive instances, 4 records a chunk, at most 4 chunks → 32 records a chunk.

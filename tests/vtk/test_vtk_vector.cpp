@@ -67,11 +67,16 @@ std::string run(const std::string& command) {
 Image rasterise(const std::string& path) {
   const std::string png = path + ".png";
   switch (*vectorFormatOf(path)) {
-    case VectorFormat::Svg: run("rsvg-convert -o '" + png + "' '" + path + "'"); break;
-    case VectorFormat::Pdf: run("pdftoppm -r 72 -png -singlefile '" + path + "' '" + path + "'"); break;
+    case VectorFormat::Svg:
+      run("rsvg-convert -o '" + png + "' '" + path + "'");
+      break;
+    case VectorFormat::Pdf:
+      run("pdftoppm -r 72 -png -singlefile '" + path + "' '" + path + "'");
+      break;
     case VectorFormat::Eps:
       run("gs -q -dSAFER -dBATCH -dNOPAUSE -dEPSCrop -r72 -dGraphicsAlphaBits=4 -dTextAlphaBits=4 -sDEVICE=png16m "
-          "-sOutputFile='" + png + "' '" + path + "'");
+          "-sOutputFile='" +
+          png + "' '" + path + "'");
       break;
   }
   return readPng(png);
@@ -153,7 +158,7 @@ int occurrences(const std::string& text, const std::string& what) {
   return n;
 }
 
-} // namespace
+}  // namespace
 
 TEST(VectorOutput, FormatIsChosenByTheExtensionInAnyCase) {
   EXPECT_EQ(vectorFormatOf("a.svg"), VectorFormat::Svg);
@@ -213,11 +218,11 @@ TEST(VectorOutput, RasterisedSvgPdfAndEpsAgreeWithTheAliasedPng) {
   ASSERT_FALSE(insideOddEven({star}, hole));
   ASSERT_TRUE(insideOddEven({star}, arm));
   ASSERT_TRUE(insideOddEven({star}, covered));
-  EXPECT_EQ(at(png, hole.x, hole.y), black);        // the odd-even rule leaves the centre empty
+  EXPECT_EQ(at(png, hole.x, hole.y), black);  // the odd-even rule leaves the centre empty
   EXPECT_EQ(at(png, arm.x, arm.y), red);
   EXPECT_EQ(at(png, covered.x, covered.y), blue);  // the higher priority covers
-  EXPECT_EQ(sampleAt(png, 30, 20), yellow);         // in a dash
-  EXPECT_EQ(sampleAt(png, 36, 20), black);          // the gap after it (dashes 12 on, 6 off)
+  EXPECT_EQ(sampleAt(png, 30, 20), yellow);        // in a dash
+  EXPECT_EQ(sampleAt(png, 36, 20), black);         // the gap after it (dashes 12 on, 6 off)
   EXPECT_EQ(sampleAt(png, 100, 60), green);
   EXPECT_EQ(sampleAt(png, 300, 60), black);  // clipped by view 1 at x = 0.7
   EXPECT_EQ(sampleAt(png, 46, 120), blue);   // a plus marker's arm
@@ -247,14 +252,14 @@ TEST(VectorOutput, OnePathPerPrimitiveAndTheAreaAsOneEvenOddContour) {
   s.structure(1, [](Phigs& ph) {
     ph.setInteriorStyle(InteriorStyle::Solid);
     ph.setInteriorColourIndex(2);
-    ph.fillArea(star);                                      // 1
+    ph.fillArea(star);                                                             // 1
     ph.fillAreaSet({square(0.1, 0.1, 0.3, 0.3), square(0.15, 0.15, 0.25, 0.25)});  // 2: a holed square
     ph.setLinetype(2);
-    ph.polyline({{0.1, 0.05}, {0.9, 0.05}, {0.9, 0.4}});    // 3: dashed, many dashes
+    ph.polyline({{0.1, 0.05}, {0.9, 0.05}, {0.9, 0.4}});  // 3: dashed, many dashes
     ph.setLinetype(1);
-    ph.polyline({{0.1, 0.45}, {0.9, 0.45}});                // 4
+    ph.polyline({{0.1, 0.45}, {0.9, 0.45}});  // 4
     ph.setMarkerType(3);
-    ph.polymarker({{0.2, 0.6}, {0.4, 0.6}, {0.6, 0.6}});    // 5: three asterisks
+    ph.polymarker({{0.2, 0.6}, {0.4, 0.6}, {0.6, 0.6}});  // 5: three asterisks
   });
   s.phigs.postStructure(W1, StructureId{1}, 0.5);
   const std::string svg = dir / "p.svg";
@@ -416,7 +421,7 @@ TEST(VectorOutput, TheClipBoxDepthLimitsClipAsInThePng) {
     ph.setPolylineColourIndex(4);
     ph.setLinewidthScaleFactor(3);
     ph.polyline3({{pixel(200), pixel(240), 0.0}, {pixel(200), pixel(360), 0.0}});  // z 0: clipped away
-    ph.polyline3({{pixel(40), pixel(300), 0.0}, {pixel(360), pixel(300), 1.0}});  // z 0 to 1: its middle
+    ph.polyline3({{pixel(40), pixel(300), 0.0}, {pixel(360), pixel(300), 1.0}});   // z 0 to 1: its middle
     ph.setTextColourIndex(1);
     ph.setTextPrecision(TextPrecision::Stroke);
     ph.text({0.1, 0.95}, "behind");  // z 0: clipped away
@@ -493,10 +498,12 @@ TEST(VectorOutput, RefusesAnotherExtensionAndReportsAnUnwritablePath) {
   Session s(small());
   s.open();
   testScene(s);
-  EXPECT_EQ(s.ws().writeVector("picture.png"), "cannot write 'picture.png': a vector file must end in .svg, .pdf or .eps");
-  EXPECT_EQ(writeVector(s.ws(), "/nonexistent-dir/p.pdf"),
-            "cannot write '/nonexistent-dir/p.pdf': cannot create a temporary file in '/nonexistent-dir': No such file or "
-            "directory");
+  EXPECT_EQ(s.ws().writeVector("picture.png"),
+            "cannot write 'picture.png': a vector file must end in .svg, .pdf or .eps");
+  EXPECT_EQ(
+      writeVector(s.ws(), "/nonexistent-dir/p.pdf"),
+      "cannot write '/nonexistent-dir/p.pdf': cannot create a temporary file in '/nonexistent-dir': No such file or "
+      "directory");
 }
 
 TEST(VectorOutput, TheBackgroundIsColourIndexZeroAsAFilledRectangle) {

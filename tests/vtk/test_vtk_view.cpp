@@ -242,7 +242,7 @@ std::string writeAnimation(const fs::path& directory, int frames, int sleepMilli
 const std::string frameLine = "ELEMENT POINTER: 5\n";
 const std::string endLine = "POSTED STRUCTURES 1: 1 (0.5)";
 
-} // namespace
+}  // namespace
 
 TEST(PhigsView, QuitsWithQOrEAndExitsZero) {
   for (const char* quitKey : {"q", "e"}) {
@@ -380,7 +380,7 @@ TEST(PhigsView, SWritesScreenshotsThatShowTheMouseRotationAndZoom) {
   EXPECT_EQ(home.height, 600);
   EXPECT_GT(redPixels(home), 200u * 200u);  // the square, 240 px wide, turned by 3 degrees, on black
   EXPECT_GT(phigs::vtk::compare(home, rotated).differingPixels, 1000u);  // the drag turned the camera
-  EXPECT_GT(redPixels(zoomed), redPixels(rotated));                     // the wheel zoomed in
+  EXPECT_GT(redPixels(zoomed), redPixels(rotated));                      // the wheel zoomed in
 }
 
 TEST(PhigsView, RRestartsTheProgramFromTheBeginningInAFreshSession) {
@@ -450,12 +450,13 @@ TEST(PhigsView, PEchoesThePickedPrimitiveInTheHighlightColourUntilTheNextPick) {
 TEST(PhigsView, PlaysTheAnimationInRealTimeAndSpaceAndTheArrowKeysPauseAndStepIt) {
   Viewer viewer;
   const fs::path program = viewer.directory() / "slide.phs";
-  std::ofstream(program) << "OPEN STRUCTURE (1)\nLABEL (1)\nSET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (0, 0, 0), REPLACE)\n"
-                            "SET INTERIOR STYLE (SOLID)\nSET INTERIOR COLOUR INDEX (2)\n"
-                            "FILL AREA 3 ((0.1, 0.4, 0.5), (0.3, 0.4, 0.5), (0.3, 0.6, 0.5), (0.1, 0.6, 0.5))\n"
-                            "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n"
-                            "TIME SENSOR (clock, 3)\nPOSITION INTERPOLATOR (slide, (0, 1), ((0, 0, 0), (0.6, 0, 0)))\n"
-                            "TRANSFORMATION TARGET (square, 1, 1)\nROUTE (clock, slide)\nROUTE (slide, square, TRANSLATION)\n";
+  std::ofstream(program)
+      << "OPEN STRUCTURE (1)\nLABEL (1)\nSET LOCAL TRANSFORMATION 3 (TRANSLATE 3 (0, 0, 0), REPLACE)\n"
+         "SET INTERIOR STYLE (SOLID)\nSET INTERIOR COLOUR INDEX (2)\n"
+         "FILL AREA 3 ((0.1, 0.4, 0.5), (0.3, 0.4, 0.5), (0.3, 0.6, 0.5), (0.1, 0.6, 0.5))\n"
+         "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n"
+         "TIME SENSOR (clock, 3)\nPOSITION INTERPOLATOR (slide, (0, 1), ((0, 0, 0), (0.6, 0, 0)))\n"
+         "TRANSFORMATION TARGET (square, 1, 1)\nROUTE (clock, slide)\nROUTE (slide, square, TRANSLATION)\n";
   viewer.start({program.string()});
   const std::string window = viewer.window();
   ASSERT_FALSE(window.empty()) << viewer.describe();
@@ -498,14 +499,16 @@ TEST(PhigsAnimate, ShowsAProgressBarOnATerminal) {
   // util-linux `script` runs the real binary on a pseudo-terminal, as a user's shell does.
   const fs::path dir = fs::temp_directory_path() / ("phigs-animate-tty-" + std::to_string(getpid()));
   fs::remove_all(dir);
-  const std::string command = std::string("script -qec '") + PHIGS_EXECUTABLE + " animate " + shipped("bouncing_ball.phs") +
-                              " --fps 5 --size 100x100 -o " + dir.string() + "/' /dev/null";
+  const std::string command = std::string("script -qec '") + PHIGS_EXECUTABLE + " animate " +
+                              shipped("bouncing_ball.phs") + " --fps 5 --size 100x100 -o " + dir.string() +
+                              "/' /dev/null";
   const std::string out = shell(command);
   EXPECT_NE(out.find("[=============================="), std::string::npos) << out;  // the full bar
   EXPECT_NE(out.find("] 11/11"), std::string::npos) << out;
   // Not on a terminal: no bar (standard error is a pipe here).
-  const std::string piped = shell("sh -c '" + std::string(PHIGS_EXECUTABLE) + " animate " + shipped("bouncing_ball.phs") +
-                                  " --fps 5 --size 100x100 -o " + dir.string() + "/ 2>&1'");
+  const std::string piped =
+      shell("sh -c '" + std::string(PHIGS_EXECUTABLE) + " animate " + shipped("bouncing_ball.phs") +
+            " --fps 5 --size 100x100 -o " + dir.string() + "/ 2>&1'");
   EXPECT_NE(piped.find("phigs animate: 11 frames"), std::string::npos) << piped;  // it ran
   EXPECT_EQ(piped.find("] 11/11"), std::string::npos) << piped;
   fs::remove_all(dir);

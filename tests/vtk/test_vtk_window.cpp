@@ -27,7 +27,7 @@ VtkWorkstation& openWindow(Session& s) {
   return s.ws();
 }
 
-} // namespace
+}  // namespace
 
 TEST(VtkWindow, ShowsThePostedNetworkInAnXWindow) {
   Session s;

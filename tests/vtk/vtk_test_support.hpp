@@ -23,8 +23,8 @@ using phigs::testing::insideOddEven;
 using phigs::testing::pentagram;
 
 using Rgb = std::array<std::uint8_t, 3>;
-inline constexpr Rgb black{0, 0, 0}, white{255, 255, 255}, red{255, 0, 0}, green{0, 255, 0},
-    blue{0, 0, 255}, yellow{255, 255, 0}, orange{255, 140, 0};
+inline constexpr Rgb black{0, 0, 0}, white{255, 255, 255}, red{255, 0, 0}, green{0, 255, 0}, blue{0, 0, 255},
+    yellow{255, 255, 0}, orange{255, 140, 0};
 
 inline constexpr WorkstationId W1{1}, W2{2};
 
@@ -100,9 +100,13 @@ inline std::vector<int> runsAlong(const Image& image, int line, bool column, con
 }
 
 /// Runs of `colour` along row y.
-inline std::vector<int> runs(const Image& image, int y, const Rgb& colour) { return runsAlong(image, y, false, colour); }
+inline std::vector<int> runs(const Image& image, int y, const Rgb& colour) {
+  return runsAlong(image, y, false, colour);
+}
 /// Runs of `colour` along column x.
-inline std::vector<int> columnRuns(const Image& image, int x, const Rgb& colour) { return runsAlong(image, x, true, colour); }
+inline std::vector<int> columnRuns(const Image& image, int x, const Rgb& colour) {
+  return runsAlong(image, x, true, colour);
+}
 
 /// The bounding box of the pixels of `colour` (x0 > x1 when there are none).
 struct InkBox {
@@ -210,4 +214,4 @@ inline std::string shell(const std::string& command) {
   return out;
 }
 
-} // namespace phigs::vtk::testing
+}  // namespace phigs::vtk::testing

@@ -9,19 +9,32 @@ namespace phigs::animation {
 
 const char* toString(TransformField field) noexcept {
   switch (field) {
-    case TransformField::Translation: return "translation";
-    case TransformField::Rotation: return "rotation";
-    case TransformField::Scale: return "scale";
-    case TransformField::ScaleOrientation: return "scale orientation";
-    case TransformField::Centre: return "centre";
-    case TransformField::TranslationX: return "translation.x";
-    case TransformField::TranslationY: return "translation.y";
-    case TransformField::TranslationZ: return "translation.z";
-    case TransformField::ScaleX: return "scale.x";
-    case TransformField::ScaleY: return "scale.y";
-    case TransformField::ScaleZ: return "scale.z";
-    case TransformField::UniformScale: return "uniform scale";
-    case TransformField::RotationAngle: return "rotation angle";
+    case TransformField::Translation:
+      return "translation";
+    case TransformField::Rotation:
+      return "rotation";
+    case TransformField::Scale:
+      return "scale";
+    case TransformField::ScaleOrientation:
+      return "scale orientation";
+    case TransformField::Centre:
+      return "centre";
+    case TransformField::TranslationX:
+      return "translation.x";
+    case TransformField::TranslationY:
+      return "translation.y";
+    case TransformField::TranslationZ:
+      return "translation.z";
+    case TransformField::ScaleX:
+      return "scale.x";
+    case TransformField::ScaleY:
+      return "scale.y";
+    case TransformField::ScaleZ:
+      return "scale.z";
+    case TransformField::UniformScale:
+      return "uniform scale";
+    case TransformField::RotationAngle:
+      return "rotation angle";
   }
   return "?";
 }
@@ -30,10 +43,13 @@ ValueType fieldType(TransformField field) noexcept {
   switch (field) {
     case TransformField::Translation:
     case TransformField::Scale:
-    case TransformField::Centre: return ValueType::Vector;
+    case TransformField::Centre:
+      return ValueType::Vector;
     case TransformField::Rotation:
-    case TransformField::ScaleOrientation: return ValueType::Rotation;
-    default: return ValueType::Scalar;
+    case TransformField::ScaleOrientation:
+      return ValueType::Rotation;
+    default:
+      return ValueType::Scalar;
   }
 }
 
@@ -66,34 +82,65 @@ Element withMatrix(const Element& original, const Matrix4& m, const std::string&
   return std::visit(
       [&](const auto& e) -> Element {
         using T = std::decay_t<decltype(e)>;
-        if constexpr (std::is_same_v<T, SetLocalTransformation3>) return SetLocalTransformation3{m, e.compose, name};
-        else if constexpr (std::is_same_v<T, SetLocalTransformation>) return SetLocalTransformation{planar(m), e.compose, name};
-        else if constexpr (std::is_same_v<T, SetGlobalTransformation3>) return SetGlobalTransformation3{m, name};
-        else if constexpr (std::is_same_v<T, SetGlobalTransformation>) return SetGlobalTransformation{planar(m), name};
-        else return e;
+        if constexpr (std::is_same_v<T, SetLocalTransformation3>)
+          return SetLocalTransformation3{m, e.compose, name};
+        else if constexpr (std::is_same_v<T, SetLocalTransformation>)
+          return SetLocalTransformation{planar(m), e.compose, name};
+        else if constexpr (std::is_same_v<T, SetGlobalTransformation3>)
+          return SetGlobalTransformation3{m, name};
+        else if constexpr (std::is_same_v<T, SetGlobalTransformation>)
+          return SetGlobalTransformation{planar(m), name};
+        else
+          return e;
       },
       original);
 }
 
 void setField(TransformFields& f, Vector3& axis, TransformField field, const Value& v) {
   switch (field) {
-    case TransformField::Translation: f.translation = std::get<Vector3>(v); break;
-    case TransformField::Rotation: f.rotation = std::get<Quaternion>(v); break;
-    case TransformField::Scale: f.scale = std::get<Vector3>(v); break;
-    case TransformField::ScaleOrientation: f.scaleOrientation = std::get<Quaternion>(v); break;
-    case TransformField::Centre: f.centre = std::get<Vector3>(v); break;
-    case TransformField::TranslationX: f.translation.x = std::get<double>(v); break;
-    case TransformField::TranslationY: f.translation.y = std::get<double>(v); break;
-    case TransformField::TranslationZ: f.translation.z = std::get<double>(v); break;
-    case TransformField::ScaleX: f.scale.x = std::get<double>(v); break;
-    case TransformField::ScaleY: f.scale.y = std::get<double>(v); break;
-    case TransformField::ScaleZ: f.scale.z = std::get<double>(v); break;
-    case TransformField::UniformScale: f.scale = Vector3(std::get<double>(v)); break;
-    case TransformField::RotationAngle: f.rotation = fromAxisAngle({axis, std::get<double>(v)}); break;
+    case TransformField::Translation:
+      f.translation = std::get<Vector3>(v);
+      break;
+    case TransformField::Rotation:
+      f.rotation = std::get<Quaternion>(v);
+      break;
+    case TransformField::Scale:
+      f.scale = std::get<Vector3>(v);
+      break;
+    case TransformField::ScaleOrientation:
+      f.scaleOrientation = std::get<Quaternion>(v);
+      break;
+    case TransformField::Centre:
+      f.centre = std::get<Vector3>(v);
+      break;
+    case TransformField::TranslationX:
+      f.translation.x = std::get<double>(v);
+      break;
+    case TransformField::TranslationY:
+      f.translation.y = std::get<double>(v);
+      break;
+    case TransformField::TranslationZ:
+      f.translation.z = std::get<double>(v);
+      break;
+    case TransformField::ScaleX:
+      f.scale.x = std::get<double>(v);
+      break;
+    case TransformField::ScaleY:
+      f.scale.y = std::get<double>(v);
+      break;
+    case TransformField::ScaleZ:
+      f.scale.z = std::get<double>(v);
+      break;
+    case TransformField::UniformScale:
+      f.scale = Vector3(std::get<double>(v));
+      break;
+    case TransformField::RotationAngle:
+      f.rotation = fromAxisAngle({axis, std::get<double>(v)});
+      break;
   }
 }
 
-} // namespace
+}  // namespace
 
 void Animation::addNode(const std::string& name, Kind kind, std::size_t index) {
   if (name.empty()) throw AnimationError("an animation node needs a name");
@@ -122,13 +169,15 @@ void Animation::addInterpolator(const std::string& name, Interpolator interpolat
   interpolators_.emplace_back(name, std::move(checked));
 }
 
-void Animation::addTransformationTarget(const Phigs& phigs, const std::string& name, const TransformationTarget& target) {
+void Animation::addTransformationTarget(const Phigs& phigs, const std::string& name,
+                                        const TransformationTarget& target) {
   const Structure* s = phigs.store().find(target.structure);
   const std::string where = "structure " + std::to_string(toInt(target.structure));
   if (!s) throw AnimationError(name + ": " + where + " does not exist");
   const int at = elementAfterLabel(*s, target.label);
   if (at == 0)
-    throw AnimationError(name + ": " + where + " has no LABEL " + std::to_string(target.label) + " followed by an element");
+    throw AnimationError(name + ": " + where + " has no LABEL " + std::to_string(target.label) +
+                         " followed by an element");
   const Element& e = s->elements()[static_cast<std::size_t>(at - 1)];
   if (!isTransformation(e))
     throw AnimationError(name + ": element " + std::to_string(at) + " of " + where + ", after LABEL " +
@@ -191,9 +240,14 @@ void Animation::route(const std::string& from, const std::string& to) {
   const ValueType sent = outputOf(source);
   ValueType wanted = ValueType::Scalar;
   switch (target.kind) {
-    case Kind::SensorNode: throw AnimationError("route " + from + " -> " + to + ": a time sensor takes no routes");
-    case Kind::InterpolatorNode: wanted = ValueType::Scalar; break;  // set_fraction
-    case Kind::ColourNode: wanted = ValueType::Colour; break;
+    case Kind::SensorNode:
+      throw AnimationError("route " + from + " -> " + to + ": a time sensor takes no routes");
+    case Kind::InterpolatorNode:
+      wanted = ValueType::Scalar;
+      break;  // set_fraction
+    case Kind::ColourNode:
+      wanted = ValueType::Colour;
+      break;
     case Kind::TransformationNode:
       throw AnimationError("route " + from + " -> " + to + ": say which field of the transformation it sets");
   }
@@ -349,4 +403,4 @@ std::vector<std::string> Animation::names() const {
   return out;
 }
 
-} // namespace phigs::animation
+}  // namespace phigs::animation

@@ -9,10 +9,14 @@ namespace phigs::animation {
 
 const char* toString(ValueType type) noexcept {
   switch (type) {
-    case ValueType::Scalar: return "scalar";
-    case ValueType::Vector: return "vector";
-    case ValueType::Colour: return "colour";
-    case ValueType::Rotation: return "rotation";
+    case ValueType::Scalar:
+      return "scalar";
+    case ValueType::Vector:
+      return "vector";
+    case ValueType::Colour:
+      return "colour";
+    case ValueType::Rotation:
+      return "rotation";
   }
   return "?";
 }
@@ -24,8 +28,8 @@ namespace {
 /// Where a fraction falls: before the first key, after the last, or in segment [i, i+1] at s.
 struct Segment {
   std::size_t index = 0;
-  double s = 0;          // in [0, 1)
-  bool atKey = false;    // clamped to key `index` (before the first or from the last key on)
+  double s = 0;        // in [0, 1)
+  bool atKey = false;  // clamped to key `index` (before the first or from the last key on)
 };
 
 Segment locate(const std::vector<double>& keys, double t) {
@@ -44,7 +48,8 @@ template <class Values>
 void checkKeys(const std::string& name, const std::vector<double>& keys, const Values& values) {
   if (keys.empty()) fail(name, "an interpolator needs at least one key");
   if (values.size() != keys.size())
-    fail(name, std::to_string(keys.size()) + " keys but " + std::to_string(values.size()) + " key values (one per key)");
+    fail(name,
+         std::to_string(keys.size()) + " keys but " + std::to_string(values.size()) + " key values (one per key)");
   for (std::size_t i = 0; i < keys.size(); ++i) {
     if (!std::isfinite(keys[i])) fail(name, "key " + std::to_string(i + 1) + " is not a finite number");
     if (i > 0 && keys[i] < keys[i - 1])
@@ -104,16 +109,19 @@ Colour hsvLerp(const Colour& a, const Colour& b, double s) {
   return rgbFromHsv({h, lerp(ha.y, hb.y, s), lerp(ha.z, hb.z, s)});
 }
 
-} // namespace
+}  // namespace
 
 Vector3 hsvFromRgb(const Colour& c) noexcept {
   const double mx = std::max({c.red, c.green, c.blue}), mn = std::min({c.red, c.green, c.blue});
   const double d = mx - mn;
   double h = 0;
   if (d > 0) {
-    if (mx == c.red) h = (c.green - c.blue) / d;
-    else if (mx == c.green) h = 2 + (c.blue - c.red) / d;
-    else h = 4 + (c.red - c.green) / d;
+    if (mx == c.red)
+      h = (c.green - c.blue) / d;
+    else if (mx == c.green)
+      h = 2 + (c.blue - c.red) / d;
+    else
+      h = 4 + (c.red - c.green) / d;
     h /= 6;
     if (h < 0) h += 1;
   }
@@ -126,12 +134,18 @@ Colour rgbFromHsv(const Vector3& hsv) noexcept {
   const double f = h - std::floor(h);
   const double p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
   switch (sector) {
-    case 0: return {v, t, p};
-    case 1: return {q, v, p};
-    case 2: return {p, v, t};
-    case 3: return {p, q, v};
-    case 4: return {t, p, v};
-    default: return {v, p, q};
+    case 0:
+      return {v, t, p};
+    case 1:
+      return {q, v, p};
+    case 2:
+      return {p, v, t};
+    case 3:
+      return {p, q, v};
+    case 4:
+      return {t, p, v};
+    default:
+      return {v, p, q};
   }
 }
 
@@ -180,11 +194,14 @@ ValueType outputType(const Interpolator& interpolator) noexcept {
   return std::visit(
       [](const auto& p) {
         using T = std::decay_t<decltype(p)>;
-        if constexpr (std::is_same_v<T, ScalarInterpolator>) return ValueType::Scalar;
+        if constexpr (std::is_same_v<T, ScalarInterpolator>)
+          return ValueType::Scalar;
         else if constexpr (std::is_same_v<T, PositionInterpolator> || std::is_same_v<T, SplinePositionInterpolator>)
           return ValueType::Vector;
-        else if constexpr (std::is_same_v<T, ColourInterpolator>) return ValueType::Colour;
-        else return ValueType::Rotation;
+        else if constexpr (std::is_same_v<T, ColourInterpolator>)
+          return ValueType::Colour;
+        else
+          return ValueType::Rotation;
       },
       interpolator);
 }
@@ -228,4 +245,4 @@ Value evaluate(const Interpolator& interpolator, double fraction) {
       interpolator);
 }
 
-} // namespace phigs::animation
+}  // namespace phigs::animation

@@ -30,7 +30,7 @@ Quaternion expPure(const Vector3& v) noexcept {
   return Quaternion(std::cos(theta), v.x * s, v.y * s, v.z * s);
 }
 
-} // namespace
+}  // namespace
 
 Quaternion fromAxisAngle(const AxisAngle& r) noexcept {
   const double n = glm::length(r.axis);
@@ -89,7 +89,8 @@ Matrix4 rotationMatrix(const Quaternion& input) noexcept {
 Quaternion slerpArc(const Quaternion& a, const Quaternion& b, double u) noexcept {
   const double c = std::clamp(dot(a, b), -1.0, 1.0);
   if (c > 1 - 1e-9) {  // nearly equal: sin θ → 0
-    return normalised(Quaternion(a.w + u * (b.w - a.w), a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), a.z + u * (b.z - a.z)));
+    return normalised(
+        Quaternion(a.w + u * (b.w - a.w), a.x + u * (b.x - a.x), a.y + u * (b.y - a.y), a.z + u * (b.z - a.z)));
   }
   const double theta = std::acos(c);
   const double s = std::sin(theta);
@@ -117,4 +118,4 @@ double angleBetween(const Quaternion& a, const Quaternion& b) noexcept {
   return 2 * std::acos(std::clamp(std::abs(dot(normalised(a), normalised(b))), 0.0, 1.0));
 }
 
-} // namespace phigs::animation
+}  // namespace phigs::animation

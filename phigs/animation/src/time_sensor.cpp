@@ -15,7 +15,7 @@ double fractionAt(const TimeSensor& s, double t) noexcept {
   return f == 0 && t > s.startTime ? 1.0 : f;
 }
 
-} // namespace
+}  // namespace
 
 TimeSensorState evaluate(const TimeSensor& s, double now) noexcept {
   TimeSensorState out;
@@ -35,4 +35,4 @@ TimeSensorState evaluate(const TimeSensor& s, double now) noexcept {
   return out;
 }
 
-} // namespace phigs::animation
+}  // namespace phigs::animation

@@ -8,4 +8,4 @@ Matrix4 transformMatrix(const TransformFields& f) noexcept {
          rotationMatrix(glm::conjugate(f.scaleOrientation)) * translate3(-f.centre);
 }
 
-} // namespace phigs::animation
+}  // namespace phigs::animation

@@ -76,8 +76,8 @@ struct State {
   /// What popen_ws was given, by workstation (for INQUIRE WORKSTATION CONNECTION AND TYPE).
   struct Connection {
     Pint type = 0;
-    std::string path;          ///< the connection identifier of the path types
-    const void* raw = nullptr; ///< the window's, as given
+    std::string path;           ///< the connection identifier of the path types
+    const void* raw = nullptr;  ///< the window's, as given
   };
   std::map<int, Connection> connections;
 };
@@ -174,7 +174,6 @@ void utility(Pint* errorInd, F&& body) {
   }
 }
 
-
 void report(ErrorCode code) {
   if (code != ErrorCode::None) state().pending.push_back(static_cast<int>(code));
 }
@@ -210,7 +209,9 @@ Vector3 toVector(const Pvec3& v) { return {v.delta_x, v.delta_y, v.delta_z}; }
 Vector2 toVector(const Pvec& v) { return {v.delta_x, v.delta_y}; }
 Ppoint3 toC(const Point3& p) { return {static_cast<Pfloat>(p.x), static_cast<Pfloat>(p.y), static_cast<Pfloat>(p.z)}; }
 Ppoint toC(const Point2& p) { return {static_cast<Pfloat>(p.x), static_cast<Pfloat>(p.y)}; }
-Pvec3 toCVector(const Vector3& v) { return {static_cast<Pfloat>(v.x), static_cast<Pfloat>(v.y), static_cast<Pfloat>(v.z)}; }
+Pvec3 toCVector(const Vector3& v) {
+  return {static_cast<Pfloat>(v.x), static_cast<Pfloat>(v.y), static_cast<Pfloat>(v.z)};
+}
 Pvec toCVector(const Vector2& v) { return {static_cast<Pfloat>(v.x), static_cast<Pfloat>(v.y)}; }
 Limit3 toLimit(const Plimit3& l) { return {l.x_min, l.x_max, l.y_min, l.y_max, l.z_min, l.z_max}; }
 Limit2 toLimit(const Plimit& l) { return {l.x_min, l.x_max, l.y_min, l.y_max}; }
@@ -375,14 +376,16 @@ constexpr TypePair typePairs[] = {
 };
 static_assert(std::size(typePairs) == static_cast<std::size_t>(elementTypeCount),
               "every element type has its binding value");
-static_assert([] {
-  for (int t = 0; t < elementTypeCount; ++t) {
-    int found = 0;
-    for (const TypePair& p : typePairs) found += static_cast<int>(p.cpp) == t;
-    if (found != 1) return false;
-  }
-  return true;
-}(), "each element type has exactly one binding value");
+static_assert(
+    [] {
+      for (int t = 0; t < elementTypeCount; ++t) {
+        int found = 0;
+        for (const TypePair& p : typePairs) found += static_cast<int>(p.cpp) == t;
+        if (found != 1) return false;
+      }
+      return true;
+    }(),
+    "each element type has exactly one binding value");
 
 Pelem_type toC(ElementType type) {
   for (const TypePair& p : typePairs)
@@ -510,10 +513,13 @@ Pelem_data* writeContent(Store& store, const Element& element) {
           d.int_data = e.markerType;
         } else if constexpr (std::is_same_v<T, SetEdgetype>) {
           d.int_data = e.edgetype;
-        } else if constexpr (std::is_same_v<T, SetLinewidthScaleFactor> || std::is_same_v<T, SetMarkerSizeScaleFactor> ||
-                             std::is_same_v<T, SetEdgewidthScaleFactor> || std::is_same_v<T, SetCharacterExpansionFactor>) {
+        } else if constexpr (std::is_same_v<T, SetLinewidthScaleFactor> ||
+                             std::is_same_v<T, SetMarkerSizeScaleFactor> ||
+                             std::is_same_v<T, SetEdgewidthScaleFactor> ||
+                             std::is_same_v<T, SetCharacterExpansionFactor>) {
           d.float_data = f(e.factor);
-        } else if constexpr (std::is_same_v<T, SetCharacterHeight> || std::is_same_v<T, SetAnnotationTextCharacterHeight>) {
+        } else if constexpr (std::is_same_v<T, SetCharacterHeight> ||
+                             std::is_same_v<T, SetAnnotationTextCharacterHeight>) {
           d.float_data = f(e.height);
         } else if constexpr (std::is_same_v<T, SetCharacterSpacing>) {
           d.float_data = f(e.spacing);
@@ -521,7 +527,8 @@ Pelem_data* writeContent(Store& store, const Element& element) {
           d.int_style = static_cast<Pint_style>(e.style);
         } else if constexpr (std::is_same_v<T, SetEdgeFlag>) {
           d.edge_flag = static_cast<Pedge_flag>(e.flag);
-        } else if constexpr (std::is_same_v<T, SetCharacterUpVector> || std::is_same_v<T, SetAnnotationTextCharacterUpVector>) {
+        } else if constexpr (std::is_same_v<T, SetCharacterUpVector> ||
+                             std::is_same_v<T, SetAnnotationTextCharacterUpVector>) {
           d.char_up_vec = toCVector(e.up);
         } else if constexpr (std::is_same_v<T, SetTextPath> || std::is_same_v<T, SetAnnotationTextPath>) {
           d.text_path = static_cast<Ptext_path>(e.path);
@@ -549,12 +556,14 @@ Pelem_data* writeContent(Store& store, const Element& element) {
           d.pat_ref_point_vecs.ref_vec[1] = toCVector(e.vectors[1]);
         } else if constexpr (std::is_same_v<T, SetModellingClippingVolume3>) {
           d.model_clip3.op = static_cast<Pint>(e.op);
-          d.model_clip3.half_spaces = {static_cast<Pint>(e.halfSpaces.size()), store.array<Phalf_space3>(e.halfSpaces.size())};
+          d.model_clip3.half_spaces = {static_cast<Pint>(e.halfSpaces.size()),
+                                       store.array<Phalf_space3>(e.halfSpaces.size())};
           for (std::size_t i = 0; i < e.halfSpaces.size(); ++i)
             d.model_clip3.half_spaces.half_spaces[i] = {toC(e.halfSpaces[i].point), toCVector(e.halfSpaces[i].normal)};
         } else if constexpr (std::is_same_v<T, SetModellingClippingVolume>) {
           d.model_clip.op = static_cast<Pint>(e.op);
-          d.model_clip.half_spaces = {static_cast<Pint>(e.halfSpaces.size()), store.array<Phalf_space>(e.halfSpaces.size())};
+          d.model_clip.half_spaces = {static_cast<Pint>(e.halfSpaces.size()),
+                                      store.array<Phalf_space>(e.halfSpaces.size())};
           for (std::size_t i = 0; i < e.halfSpaces.size(); ++i)
             d.model_clip.half_spaces.half_spaces[i] = {toC(e.halfSpaces[i].point), toCVector(e.halfSpaces[i].normal)};
         } else if constexpr (std::is_same_v<T, SetModellingClippingIndicator>) {
@@ -611,8 +620,7 @@ Pelem_ref_list_list* writePaths(Store& store, const std::vector<Path>& paths) {
 /// The binding's list convention: copy from `start` as many of `all` as the application's
 /// `capacity` holds; 2201 when start is outside a non-empty list.
 template <class T, class Out, class Convert>
-ErrorCode copyRange(const std::vector<T>& all, int capacity, int start, Out* out, Pint* total,
-                    Convert convert) {
+ErrorCode copyRange(const std::vector<T>& all, int capacity, int start, Out* out, Pint* total, Convert convert) {
   if (total) *total = static_cast<Pint>(all.size());
   if (all.empty()) return ErrorCode::None;
   if (start < 0 || static_cast<std::size_t>(start) >= all.size()) return ErrorCode::StartIndexOutOfRange;
@@ -645,126 +653,241 @@ ErrorCode copyIntList(const std::vector<StructureId>& all, Pint capacity, Pint s
 
 const char* functionName(Pint fn) {
   switch (fn) {
-    case Pfn_open_phigs: return "OPEN PHIGS";
-    case Pfn_close_phigs: return "CLOSE PHIGS";
-    case Pfn_open_ws: return "OPEN WORKSTATION";
-    case Pfn_close_ws: return "CLOSE WORKSTATION";
-    case Pfn_redraw_all_structs: return "REDRAW ALL STRUCTURES";
-    case Pfn_upd_ws: return "UPDATE WORKSTATION";
-    case Pfn_set_disp_upd_st: return "SET DISPLAY UPDATE STATE";
-    case Pfn_polyline3: return "POLYLINE 3";
-    case Pfn_polyline: return "POLYLINE";
-    case Pfn_polymarker3: return "POLYMARKER 3";
-    case Pfn_polymarker: return "POLYMARKER";
-    case Pfn_text3: return "TEXT 3";
-    case Pfn_text: return "TEXT";
-    case Pfn_anno_text_rel3: return "ANNOTATION TEXT RELATIVE 3";
-    case Pfn_anno_text_rel: return "ANNOTATION TEXT RELATIVE";
-    case Pfn_fill_area3: return "FILL AREA 3";
-    case Pfn_fill_area: return "FILL AREA";
-    case Pfn_fill_area_set3: return "FILL AREA SET 3";
-    case Pfn_fill_area_set: return "FILL AREA SET";
-    case Pfn_set_linetype: return "SET LINETYPE";
-    case Pfn_set_linewidth: return "SET LINEWIDTH SCALE FACTOR";
-    case Pfn_set_line_colr_ind: return "SET POLYLINE COLOUR INDEX";
-    case Pfn_set_marker_type: return "SET MARKER TYPE";
-    case Pfn_set_marker_size: return "SET MARKER SIZE SCALE FACTOR";
-    case Pfn_set_marker_colr_ind: return "SET POLYMARKER COLOUR INDEX";
-    case Pfn_set_text_font: return "SET TEXT FONT";
-    case Pfn_set_text_prec: return "SET TEXT PRECISION";
-    case Pfn_set_char_expan: return "SET CHARACTER EXPANSION FACTOR";
-    case Pfn_set_char_space: return "SET CHARACTER SPACING";
-    case Pfn_set_text_colr_ind: return "SET TEXT COLOUR INDEX";
-    case Pfn_set_char_ht: return "SET CHARACTER HEIGHT";
-    case Pfn_set_char_up_vec: return "SET CHARACTER UP VECTOR";
-    case Pfn_set_text_path: return "SET TEXT PATH";
-    case Pfn_set_text_align: return "SET TEXT ALIGNMENT";
-    case Pfn_set_anno_char_ht: return "SET ANNOTATION TEXT CHARACTER HEIGHT";
-    case Pfn_set_anno_char_up_vec: return "SET ANNOTATION TEXT CHARACTER UP VECTOR";
-    case Pfn_set_anno_path: return "SET ANNOTATION TEXT PATH";
-    case Pfn_set_anno_align: return "SET ANNOTATION TEXT ALIGNMENT";
-    case Pfn_set_anno_style: return "SET ANNOTATION STYLE";
-    case Pfn_set_int_style: return "SET INTERIOR STYLE";
-    case Pfn_set_int_style_ind: return "SET INTERIOR STYLE INDEX";
-    case Pfn_set_int_colr_ind: return "SET INTERIOR COLOUR INDEX";
-    case Pfn_set_edge_flag: return "SET EDGE FLAG";
-    case Pfn_set_edgetype: return "SET EDGETYPE";
-    case Pfn_set_edgewidth: return "SET EDGEWIDTH SCALE FACTOR";
-    case Pfn_set_edge_colr_ind: return "SET EDGE COLOUR INDEX";
-    case Pfn_set_pat_size: return "SET PATTERN SIZE";
-    case Pfn_set_pat_ref_point_vecs: return "SET PATTERN REFERENCE POINT AND VECTORS";
-    case Pfn_set_pat_ref_point: return "SET PATTERN REFERENCE POINT";
-    case Pfn_add_names_set: return "ADD NAMES TO SET";
-    case Pfn_remove_names_set: return "REMOVE NAMES FROM SET";
-    case Pfn_set_pat_rep: return "SET PATTERN REPRESENTATION";
-    case Pfn_set_colr_rep: return "SET COLOUR REPRESENTATION";
-    case Pfn_set_highl_filter: return "SET HIGHLIGHTING FILTER";
-    case Pfn_set_invis_filter: return "SET INVISIBILITY FILTER";
-    case Pfn_set_local_tran3: return "SET LOCAL TRANSFORMATION 3";
-    case Pfn_set_local_tran: return "SET LOCAL TRANSFORMATION";
-    case Pfn_set_global_tran3: return "SET GLOBAL TRANSFORMATION 3";
-    case Pfn_set_global_tran: return "SET GLOBAL TRANSFORMATION";
-    case Pfn_set_view_ind: return "SET VIEW INDEX";
-    case Pfn_set_model_clip_vol3: return "SET MODELLING CLIPPING VOLUME 3";
-    case Pfn_set_model_clip_vol: return "SET MODELLING CLIPPING VOLUME";
-    case Pfn_set_model_clip_ind: return "SET MODELLING CLIPPING INDICATOR";
-    case Pfn_restore_model_clip_vol: return "RESTORE MODELLING CLIPPING VOLUME";
-    case Pfn_set_view_rep3: return "SET VIEW REPRESENTATION 3";
-    case Pfn_set_view_rep: return "SET VIEW REPRESENTATION";
-    case Pfn_set_ws_win3: return "SET WORKSTATION WINDOW 3";
-    case Pfn_set_ws_vp3: return "SET WORKSTATION VIEWPORT 3";
-    case Pfn_set_ws_win: return "SET WORKSTATION WINDOW";
-    case Pfn_set_ws_vp: return "SET WORKSTATION VIEWPORT";
-    case Pfn_open_struct: return "OPEN STRUCTURE";
-    case Pfn_close_struct: return "CLOSE STRUCTURE";
-    case Pfn_exec_struct: return "EXECUTE STRUCTURE";
-    case Pfn_label: return "LABEL";
-    case Pfn_appl_data: return "APPLICATION DATA";
-    case Pfn_set_edit_mode: return "SET EDIT MODE";
-    case Pfn_copy_all_elems_struct: return "COPY ALL ELEMENTS FROM STRUCTURE";
-    case Pfn_set_elem_ptr: return "SET ELEMENT POINTER";
-    case Pfn_offset_elem_ptr: return "OFFSET ELEMENT POINTER";
-    case Pfn_set_elem_ptr_label: return "SET ELEMENT POINTER AT LABEL";
-    case Pfn_del_elem: return "DELETE ELEMENT";
-    case Pfn_del_elem_range: return "DELETE ELEMENT RANGE";
-    case Pfn_del_elems_labels: return "DELETE ELEMENTS BETWEEN LABELS";
-    case Pfn_empty_struct: return "EMPTY STRUCTURE";
-    case Pfn_del_struct: return "DELETE STRUCTURE";
-    case Pfn_del_struct_net: return "DELETE STRUCTURE NETWORK";
-    case Pfn_del_all_structs: return "DELETE ALL STRUCTURES";
-    case Pfn_change_struct_id: return "CHANGE STRUCTURE IDENTIFIER";
-    case Pfn_change_struct_refs: return "CHANGE STRUCTURE REFERENCES";
-    case Pfn_change_struct_id_refs: return "CHANGE STRUCTURE IDENTIFIER AND REFERENCES";
-    case Pfn_post_struct: return "POST STRUCTURE";
-    case Pfn_unpost_struct: return "UNPOST STRUCTURE";
-    case Pfn_unpost_all_structs: return "UNPOST ALL STRUCTURES";
-    case Pfn_set_pick_id: return "SET PICK IDENTIFIER";
-    case Pfn_open_ar_file: return "OPEN ARCHIVE FILE";
-    case Pfn_close_ar_file: return "CLOSE ARCHIVE FILE";
-    case Pfn_ar_structs: return "ARCHIVE STRUCTURES";
-    case Pfn_ar_struct_nets: return "ARCHIVE STRUCTURE NETWORKS";
-    case Pfn_ar_all_structs: return "ARCHIVE ALL STRUCTURES";
-    case Pfn_set_conf_res: return "SET CONFLICT RESOLUTION";
-    case Pfn_ret_struct_ids: return "RETRIEVE STRUCTURE IDENTIFIERS";
-    case Pfn_ret_structs: return "RETRIEVE STRUCTURES";
-    case Pfn_ret_struct_nets: return "RETRIEVE STRUCTURE NETWORKS";
-    case Pfn_ret_all_structs: return "RETRIEVE ALL STRUCTURES";
-    case Pfn_ret_paths_ances: return "RETRIEVE PATHS TO ANCESTORS";
-    case Pfn_ret_paths_descs: return "RETRIEVE PATHS TO DESCENDANTS";
-    case Pfn_del_structs_ar: return "DELETE STRUCTURES FROM ARCHIVE";
-    case Pfn_del_struct_nets_ar: return "DELETE STRUCTURE NETWORKS FROM ARCHIVE";
-    case Pfn_del_all_structs_ar: return "DELETE ALL STRUCTURES FROM ARCHIVE";
-    case Pfn_set_pick_filter: return "SET PICK FILTER";
-    case Pfn_set_err_hand_mode: return "SET ERROR HANDLING MODE";
-    default: return "UNKNOWN FUNCTION";
+    case Pfn_open_phigs:
+      return "OPEN PHIGS";
+    case Pfn_close_phigs:
+      return "CLOSE PHIGS";
+    case Pfn_open_ws:
+      return "OPEN WORKSTATION";
+    case Pfn_close_ws:
+      return "CLOSE WORKSTATION";
+    case Pfn_redraw_all_structs:
+      return "REDRAW ALL STRUCTURES";
+    case Pfn_upd_ws:
+      return "UPDATE WORKSTATION";
+    case Pfn_set_disp_upd_st:
+      return "SET DISPLAY UPDATE STATE";
+    case Pfn_polyline3:
+      return "POLYLINE 3";
+    case Pfn_polyline:
+      return "POLYLINE";
+    case Pfn_polymarker3:
+      return "POLYMARKER 3";
+    case Pfn_polymarker:
+      return "POLYMARKER";
+    case Pfn_text3:
+      return "TEXT 3";
+    case Pfn_text:
+      return "TEXT";
+    case Pfn_anno_text_rel3:
+      return "ANNOTATION TEXT RELATIVE 3";
+    case Pfn_anno_text_rel:
+      return "ANNOTATION TEXT RELATIVE";
+    case Pfn_fill_area3:
+      return "FILL AREA 3";
+    case Pfn_fill_area:
+      return "FILL AREA";
+    case Pfn_fill_area_set3:
+      return "FILL AREA SET 3";
+    case Pfn_fill_area_set:
+      return "FILL AREA SET";
+    case Pfn_set_linetype:
+      return "SET LINETYPE";
+    case Pfn_set_linewidth:
+      return "SET LINEWIDTH SCALE FACTOR";
+    case Pfn_set_line_colr_ind:
+      return "SET POLYLINE COLOUR INDEX";
+    case Pfn_set_marker_type:
+      return "SET MARKER TYPE";
+    case Pfn_set_marker_size:
+      return "SET MARKER SIZE SCALE FACTOR";
+    case Pfn_set_marker_colr_ind:
+      return "SET POLYMARKER COLOUR INDEX";
+    case Pfn_set_text_font:
+      return "SET TEXT FONT";
+    case Pfn_set_text_prec:
+      return "SET TEXT PRECISION";
+    case Pfn_set_char_expan:
+      return "SET CHARACTER EXPANSION FACTOR";
+    case Pfn_set_char_space:
+      return "SET CHARACTER SPACING";
+    case Pfn_set_text_colr_ind:
+      return "SET TEXT COLOUR INDEX";
+    case Pfn_set_char_ht:
+      return "SET CHARACTER HEIGHT";
+    case Pfn_set_char_up_vec:
+      return "SET CHARACTER UP VECTOR";
+    case Pfn_set_text_path:
+      return "SET TEXT PATH";
+    case Pfn_set_text_align:
+      return "SET TEXT ALIGNMENT";
+    case Pfn_set_anno_char_ht:
+      return "SET ANNOTATION TEXT CHARACTER HEIGHT";
+    case Pfn_set_anno_char_up_vec:
+      return "SET ANNOTATION TEXT CHARACTER UP VECTOR";
+    case Pfn_set_anno_path:
+      return "SET ANNOTATION TEXT PATH";
+    case Pfn_set_anno_align:
+      return "SET ANNOTATION TEXT ALIGNMENT";
+    case Pfn_set_anno_style:
+      return "SET ANNOTATION STYLE";
+    case Pfn_set_int_style:
+      return "SET INTERIOR STYLE";
+    case Pfn_set_int_style_ind:
+      return "SET INTERIOR STYLE INDEX";
+    case Pfn_set_int_colr_ind:
+      return "SET INTERIOR COLOUR INDEX";
+    case Pfn_set_edge_flag:
+      return "SET EDGE FLAG";
+    case Pfn_set_edgetype:
+      return "SET EDGETYPE";
+    case Pfn_set_edgewidth:
+      return "SET EDGEWIDTH SCALE FACTOR";
+    case Pfn_set_edge_colr_ind:
+      return "SET EDGE COLOUR INDEX";
+    case Pfn_set_pat_size:
+      return "SET PATTERN SIZE";
+    case Pfn_set_pat_ref_point_vecs:
+      return "SET PATTERN REFERENCE POINT AND VECTORS";
+    case Pfn_set_pat_ref_point:
+      return "SET PATTERN REFERENCE POINT";
+    case Pfn_add_names_set:
+      return "ADD NAMES TO SET";
+    case Pfn_remove_names_set:
+      return "REMOVE NAMES FROM SET";
+    case Pfn_set_pat_rep:
+      return "SET PATTERN REPRESENTATION";
+    case Pfn_set_colr_rep:
+      return "SET COLOUR REPRESENTATION";
+    case Pfn_set_highl_filter:
+      return "SET HIGHLIGHTING FILTER";
+    case Pfn_set_invis_filter:
+      return "SET INVISIBILITY FILTER";
+    case Pfn_set_local_tran3:
+      return "SET LOCAL TRANSFORMATION 3";
+    case Pfn_set_local_tran:
+      return "SET LOCAL TRANSFORMATION";
+    case Pfn_set_global_tran3:
+      return "SET GLOBAL TRANSFORMATION 3";
+    case Pfn_set_global_tran:
+      return "SET GLOBAL TRANSFORMATION";
+    case Pfn_set_view_ind:
+      return "SET VIEW INDEX";
+    case Pfn_set_model_clip_vol3:
+      return "SET MODELLING CLIPPING VOLUME 3";
+    case Pfn_set_model_clip_vol:
+      return "SET MODELLING CLIPPING VOLUME";
+    case Pfn_set_model_clip_ind:
+      return "SET MODELLING CLIPPING INDICATOR";
+    case Pfn_restore_model_clip_vol:
+      return "RESTORE MODELLING CLIPPING VOLUME";
+    case Pfn_set_view_rep3:
+      return "SET VIEW REPRESENTATION 3";
+    case Pfn_set_view_rep:
+      return "SET VIEW REPRESENTATION";
+    case Pfn_set_ws_win3:
+      return "SET WORKSTATION WINDOW 3";
+    case Pfn_set_ws_vp3:
+      return "SET WORKSTATION VIEWPORT 3";
+    case Pfn_set_ws_win:
+      return "SET WORKSTATION WINDOW";
+    case Pfn_set_ws_vp:
+      return "SET WORKSTATION VIEWPORT";
+    case Pfn_open_struct:
+      return "OPEN STRUCTURE";
+    case Pfn_close_struct:
+      return "CLOSE STRUCTURE";
+    case Pfn_exec_struct:
+      return "EXECUTE STRUCTURE";
+    case Pfn_label:
+      return "LABEL";
+    case Pfn_appl_data:
+      return "APPLICATION DATA";
+    case Pfn_set_edit_mode:
+      return "SET EDIT MODE";
+    case Pfn_copy_all_elems_struct:
+      return "COPY ALL ELEMENTS FROM STRUCTURE";
+    case Pfn_set_elem_ptr:
+      return "SET ELEMENT POINTER";
+    case Pfn_offset_elem_ptr:
+      return "OFFSET ELEMENT POINTER";
+    case Pfn_set_elem_ptr_label:
+      return "SET ELEMENT POINTER AT LABEL";
+    case Pfn_del_elem:
+      return "DELETE ELEMENT";
+    case Pfn_del_elem_range:
+      return "DELETE ELEMENT RANGE";
+    case Pfn_del_elems_labels:
+      return "DELETE ELEMENTS BETWEEN LABELS";
+    case Pfn_empty_struct:
+      return "EMPTY STRUCTURE";
+    case Pfn_del_struct:
+      return "DELETE STRUCTURE";
+    case Pfn_del_struct_net:
+      return "DELETE STRUCTURE NETWORK";
+    case Pfn_del_all_structs:
+      return "DELETE ALL STRUCTURES";
+    case Pfn_change_struct_id:
+      return "CHANGE STRUCTURE IDENTIFIER";
+    case Pfn_change_struct_refs:
+      return "CHANGE STRUCTURE REFERENCES";
+    case Pfn_change_struct_id_refs:
+      return "CHANGE STRUCTURE IDENTIFIER AND REFERENCES";
+    case Pfn_post_struct:
+      return "POST STRUCTURE";
+    case Pfn_unpost_struct:
+      return "UNPOST STRUCTURE";
+    case Pfn_unpost_all_structs:
+      return "UNPOST ALL STRUCTURES";
+    case Pfn_set_pick_id:
+      return "SET PICK IDENTIFIER";
+    case Pfn_open_ar_file:
+      return "OPEN ARCHIVE FILE";
+    case Pfn_close_ar_file:
+      return "CLOSE ARCHIVE FILE";
+    case Pfn_ar_structs:
+      return "ARCHIVE STRUCTURES";
+    case Pfn_ar_struct_nets:
+      return "ARCHIVE STRUCTURE NETWORKS";
+    case Pfn_ar_all_structs:
+      return "ARCHIVE ALL STRUCTURES";
+    case Pfn_set_conf_res:
+      return "SET CONFLICT RESOLUTION";
+    case Pfn_ret_struct_ids:
+      return "RETRIEVE STRUCTURE IDENTIFIERS";
+    case Pfn_ret_structs:
+      return "RETRIEVE STRUCTURES";
+    case Pfn_ret_struct_nets:
+      return "RETRIEVE STRUCTURE NETWORKS";
+    case Pfn_ret_all_structs:
+      return "RETRIEVE ALL STRUCTURES";
+    case Pfn_ret_paths_ances:
+      return "RETRIEVE PATHS TO ANCESTORS";
+    case Pfn_ret_paths_descs:
+      return "RETRIEVE PATHS TO DESCENDANTS";
+    case Pfn_del_structs_ar:
+      return "DELETE STRUCTURES FROM ARCHIVE";
+    case Pfn_del_struct_nets_ar:
+      return "DELETE STRUCTURE NETWORKS FROM ARCHIVE";
+    case Pfn_del_all_structs_ar:
+      return "DELETE ALL STRUCTURES FROM ARCHIVE";
+    case Pfn_set_pick_filter:
+      return "SET PICK FILTER";
+    case Pfn_set_err_hand_mode:
+      return "SET ERROR HANDLING MODE";
+    default:
+      return "UNKNOWN FUNCTION";
   }
 }
 
 std::string errorMessage(Pint error) {
   switch (error) {
-    case PHIGS_ERR_BAD_LIST: return "Ignoring function, a list has a negative count or no array";
-    case PHIGS_ERR_INTERNAL: return "Ignoring function, the library failed unexpectedly";
-    case 2203: return "Error while allocating a Store";
+    case PHIGS_ERR_BAD_LIST:
+      return "Ignoring function, a list has a negative count or no array";
+    case PHIGS_ERR_INTERNAL:
+      return "Ignoring function, the library failed unexpectedly";
+    case 2203:
+      return "Error while allocating a Store";
     default: {
       const std::string_view text = errorText(static_cast<ErrorCode>(error));
       return text.empty() ? std::string("Unknown error") : std::string(text);
@@ -772,18 +895,22 @@ std::string errorMessage(Pint error) {
   }
 }
 
-} // namespace
+}  // namespace
 
 Phigs* session() noexcept { return state().phigs.get(); }
 
 const char* workstationTypeName(int wsType) noexcept {
   switch (wsType) {
 #ifdef PHIGS_C_WITH_VTK
-    case PHIGS_WS_TYPE_WINDOW: return vtk::windowType;
-    case PHIGS_WS_TYPE_OFFSCREEN: return vtk::offscreenType;
+    case PHIGS_WS_TYPE_WINDOW:
+      return vtk::windowType;
+    case PHIGS_WS_TYPE_OFFSCREEN:
+      return vtk::offscreenType;
 #endif
-    case PHIGS_WS_TYPE_TRACE: return traceTypeName;
-    default: return "";
+    case PHIGS_WS_TYPE_TRACE:
+      return traceTypeName;
+    default:
+      return "";
   }
 }
 
@@ -829,7 +956,7 @@ void reportError(ErrorCode code) { report(code); }
 
 void throwBadList() { throw BadList{}; }
 
-} // namespace phigs::c
+}  // namespace phigs::c
 
 using namespace phigs;
 using namespace phigs::c;
@@ -920,9 +1047,7 @@ void perr_log(Pint error_num, Pint funct_num, const char* error_file) {
   if (out) std::fclose(out);
 }
 
-void perr_hand(Pint error_num, Pint funct_num, const char* error_file) {
-  perr_log(error_num, funct_num, error_file);
-}
+void perr_hand(Pint error_num, Pint funct_num, const char* error_file) { perr_log(error_num, funct_num, error_file); }
 
 void pset_err_hand(Perr_hand_func new_err_hand, Perr_hand_func* old_err_hand) {
   State& s = state();
@@ -954,7 +1079,8 @@ void pinq_ws_st(Pws_st* ws_st) {
 }
 
 void pinq_struct_st(Pstruct_st* struct_st) {
-  if (struct_st) *struct_st = state().phigs && state().phigs->inquireOpenStructure() ? PSTRUCT_ST_STOP : PSTRUCT_ST_STCL;
+  if (struct_st)
+    *struct_st = state().phigs && state().phigs->inquireOpenStructure() ? PSTRUCT_ST_STOP : PSTRUCT_ST_STCL;
 }
 
 // ---- Workstations
@@ -1019,7 +1145,8 @@ void punpost_all_structs(Pint ws_id) {
 void pset_colr_rep(Pint ws_id, Pint colr_ind, const Pcolr_rep* colr_rep) {
   edit(Pfn_set_colr_rep, [&](Phigs& ph) {
     if (!colr_rep) throw BadList{};
-    ph.setColourRepresentation(wid(ws_id), colr_ind, Colour{colr_rep->rgb.red, colr_rep->rgb.green, colr_rep->rgb.blue});
+    ph.setColourRepresentation(wid(ws_id), colr_ind,
+                               Colour{colr_rep->rgb.red, colr_rep->rgb.green, colr_rep->rgb.blue});
   });
 }
 
@@ -1107,25 +1234,46 @@ void pset_pick_filter(Pint ws_id, Pint /*pick_num*/, const Pfilter* filter) {
 
 // ---- Structures
 
-void popen_struct(Pint struct_id) { call(Pfn_open_struct, [&](Phigs& ph) { ph.openStructure(sid(struct_id)); }); }
-void pclose_struct(void) { call(Pfn_close_struct, [&](Phigs& ph) { ph.closeStructure(); }); }
+void popen_struct(Pint struct_id) {
+  call(Pfn_open_struct, [&](Phigs& ph) { ph.openStructure(sid(struct_id)); });
+}
+void pclose_struct(void) {
+  call(Pfn_close_struct, [&](Phigs& ph) { ph.closeStructure(); });
+}
 void pset_edit_mode(Pedit_mode edit_mode) {
   call(Pfn_set_edit_mode, [&](Phigs& ph) { ph.setEditMode(static_cast<EditMode>(edit_mode)); });
 }
-void pset_elem_ptr(Pint v) { call(Pfn_set_elem_ptr, [&](Phigs& ph) { ph.setElementPointer(v); }); }
-void poffset_elem_ptr(Pint v) { call(Pfn_offset_elem_ptr, [&](Phigs& ph) { ph.offsetElementPointer(v); }); }
-void pset_elem_ptr_label(Pint v) { call(Pfn_set_elem_ptr_label, [&](Phigs& ph) { ph.setElementPointerAtLabel(v); }); }
-void pdel_elem(void) { call(Pfn_del_elem, [&](Phigs& ph) { ph.deleteElement(); }); }
-void pdel_elem_range(Pint a, Pint b) { call(Pfn_del_elem_range, [&](Phigs& ph) { ph.deleteElementRange(a, b); }); }
+void pset_elem_ptr(Pint v) {
+  call(Pfn_set_elem_ptr, [&](Phigs& ph) { ph.setElementPointer(v); });
+}
+void poffset_elem_ptr(Pint v) {
+  call(Pfn_offset_elem_ptr, [&](Phigs& ph) { ph.offsetElementPointer(v); });
+}
+void pset_elem_ptr_label(Pint v) {
+  call(Pfn_set_elem_ptr_label, [&](Phigs& ph) { ph.setElementPointerAtLabel(v); });
+}
+void pdel_elem(void) {
+  call(Pfn_del_elem, [&](Phigs& ph) { ph.deleteElement(); });
+}
+void pdel_elem_range(Pint a, Pint b) {
+  call(Pfn_del_elem_range, [&](Phigs& ph) { ph.deleteElementRange(a, b); });
+}
 void pdel_elems_labels(Pint a, Pint b) {
   call(Pfn_del_elems_labels, [&](Phigs& ph) { ph.deleteElementsBetweenLabels(a, b); });
 }
-void pempty_struct(Pint id) { call(Pfn_empty_struct, [&](Phigs& ph) { ph.emptyStructure(sid(id)); }); }
-void pdel_struct(Pint id) { call(Pfn_del_struct, [&](Phigs& ph) { ph.deleteStructure(sid(id)); }); }
-void pdel_struct_net(Pint id, Pref_flag ref_flag) {
-  call(Pfn_del_struct_net, [&](Phigs& ph) { ph.deleteStructureNetwork(sid(id), static_cast<ReferenceFlag>(ref_flag)); });
+void pempty_struct(Pint id) {
+  call(Pfn_empty_struct, [&](Phigs& ph) { ph.emptyStructure(sid(id)); });
 }
-void pdel_all_structs(void) { call(Pfn_del_all_structs, [&](Phigs& ph) { ph.deleteAllStructures(); }); }
+void pdel_struct(Pint id) {
+  call(Pfn_del_struct, [&](Phigs& ph) { ph.deleteStructure(sid(id)); });
+}
+void pdel_struct_net(Pint id, Pref_flag ref_flag) {
+  call(Pfn_del_struct_net,
+       [&](Phigs& ph) { ph.deleteStructureNetwork(sid(id), static_cast<ReferenceFlag>(ref_flag)); });
+}
+void pdel_all_structs(void) {
+  call(Pfn_del_all_structs, [&](Phigs& ph) { ph.deleteAllStructures(); });
+}
 void pcopy_all_elems_struct(Pint id) {
   call(Pfn_copy_all_elems_struct, [&](Phigs& ph) { ph.copyAllElementsFromStructure(sid(id)); });
 }
@@ -1165,8 +1313,12 @@ void pset_global_tran(Pmatrix m) {
     ph.setGlobalTransformation(toMatrix3(m));
   });
 }
-void pexec_struct(Pint id) { call(Pfn_exec_struct, [&](Phigs& ph) { ph.executeStructure(sid(id)); }); }
-void plabel(Pint label) { call(Pfn_label, [&](Phigs& ph) { ph.label(label); }); }
+void pexec_struct(Pint id) {
+  call(Pfn_exec_struct, [&](Phigs& ph) { ph.executeStructure(sid(id)); });
+}
+void plabel(Pint label) {
+  call(Pfn_label, [&](Phigs& ph) { ph.label(label); });
+}
 void pappl_data(const Pdata* data) {
   element(Pfn_appl_data, [&](Phigs& ph) {
     if (!data || (data->size > 0 && !data->data)) throw BadList{};
@@ -1175,12 +1327,24 @@ void pappl_data(const Pdata* data) {
   });
 }
 
-void ppolyline3(const Ppoint_list3* l) { element(Pfn_polyline3, [&](Phigs& ph) { ph.polyline3(toPoints(l)); }); }
-void ppolyline(const Ppoint_list* l) { element(Pfn_polyline, [&](Phigs& ph) { ph.polyline(toPoints(l)); }); }
-void ppolymarker3(const Ppoint_list3* l) { element(Pfn_polymarker3, [&](Phigs& ph) { ph.polymarker3(toPoints(l)); }); }
-void ppolymarker(const Ppoint_list* l) { element(Pfn_polymarker, [&](Phigs& ph) { ph.polymarker(toPoints(l)); }); }
-void pfill_area3(const Ppoint_list3* l) { element(Pfn_fill_area3, [&](Phigs& ph) { ph.fillArea3(toPoints(l)); }); }
-void pfill_area(const Ppoint_list* l) { element(Pfn_fill_area, [&](Phigs& ph) { ph.fillArea(toPoints(l)); }); }
+void ppolyline3(const Ppoint_list3* l) {
+  element(Pfn_polyline3, [&](Phigs& ph) { ph.polyline3(toPoints(l)); });
+}
+void ppolyline(const Ppoint_list* l) {
+  element(Pfn_polyline, [&](Phigs& ph) { ph.polyline(toPoints(l)); });
+}
+void ppolymarker3(const Ppoint_list3* l) {
+  element(Pfn_polymarker3, [&](Phigs& ph) { ph.polymarker3(toPoints(l)); });
+}
+void ppolymarker(const Ppoint_list* l) {
+  element(Pfn_polymarker, [&](Phigs& ph) { ph.polymarker(toPoints(l)); });
+}
+void pfill_area3(const Ppoint_list3* l) {
+  element(Pfn_fill_area3, [&](Phigs& ph) { ph.fillArea3(toPoints(l)); });
+}
+void pfill_area(const Ppoint_list* l) {
+  element(Pfn_fill_area, [&](Phigs& ph) { ph.fillArea(toPoints(l)); });
+}
 void pfill_area_set3(const Ppoint_list_list3* l) {
   element(Pfn_fill_area_set3, [&](Phigs& ph) { ph.fillAreaSet3(toSets<Ppoint_list_list3, Point3>(l)); });
 }
@@ -1202,7 +1366,7 @@ ColourIndexArray toColourArray(const Ppat_rep* rep) {
   }
   return a;
 }
-} // namespace
+}  // namespace
 
 extern "C" {
 
@@ -1243,17 +1407,33 @@ void panno_text_rel(const Ppoint* ref, const Pvec* offset, const char* s) {
   });
 }
 
-void pset_line_colr_ind(Pint v) { call(Pfn_set_line_colr_ind, [&](Phigs& ph) { ph.setPolylineColourIndex(v); }); }
-void pset_linetype(Pint v) { call(Pfn_set_linetype, [&](Phigs& ph) { ph.setLinetype(v); }); }
-void pset_linewidth(Pfloat v) { call(Pfn_set_linewidth, [&](Phigs& ph) { ph.setLinewidthScaleFactor(v); }); }
-void pset_marker_colr_ind(Pint v) { call(Pfn_set_marker_colr_ind, [&](Phigs& ph) { ph.setPolymarkerColourIndex(v); }); }
-void pset_marker_type(Pint v) { call(Pfn_set_marker_type, [&](Phigs& ph) { ph.setMarkerType(v); }); }
-void pset_marker_size(Pfloat v) { call(Pfn_set_marker_size, [&](Phigs& ph) { ph.setMarkerSizeScaleFactor(v); }); }
-void pset_int_colr_ind(Pint v) { call(Pfn_set_int_colr_ind, [&](Phigs& ph) { ph.setInteriorColourIndex(v); }); }
+void pset_line_colr_ind(Pint v) {
+  call(Pfn_set_line_colr_ind, [&](Phigs& ph) { ph.setPolylineColourIndex(v); });
+}
+void pset_linetype(Pint v) {
+  call(Pfn_set_linetype, [&](Phigs& ph) { ph.setLinetype(v); });
+}
+void pset_linewidth(Pfloat v) {
+  call(Pfn_set_linewidth, [&](Phigs& ph) { ph.setLinewidthScaleFactor(v); });
+}
+void pset_marker_colr_ind(Pint v) {
+  call(Pfn_set_marker_colr_ind, [&](Phigs& ph) { ph.setPolymarkerColourIndex(v); });
+}
+void pset_marker_type(Pint v) {
+  call(Pfn_set_marker_type, [&](Phigs& ph) { ph.setMarkerType(v); });
+}
+void pset_marker_size(Pfloat v) {
+  call(Pfn_set_marker_size, [&](Phigs& ph) { ph.setMarkerSizeScaleFactor(v); });
+}
+void pset_int_colr_ind(Pint v) {
+  call(Pfn_set_int_colr_ind, [&](Phigs& ph) { ph.setInteriorColourIndex(v); });
+}
 void pset_int_style(Pint_style v) {
   call(Pfn_set_int_style, [&](Phigs& ph) { ph.setInteriorStyle(static_cast<InteriorStyle>(v)); });
 }
-void pset_int_style_ind(Pint v) { call(Pfn_set_int_style_ind, [&](Phigs& ph) { ph.setInteriorStyleIndex(v); }); }
+void pset_int_style_ind(Pint v) {
+  call(Pfn_set_int_style_ind, [&](Phigs& ph) { ph.setInteriorStyleIndex(v); });
+}
 void pset_pat_size(const Pfloat_size* size) {
   element(Pfn_set_pat_size, [&](Phigs& ph) {
     if (!size) throw BadList{};
@@ -1272,25 +1452,45 @@ void pset_pat_ref_point_vecs(const Ppoint3* p, const Pvec3 v[2]) {
     ph.setPatternReferencePointAndVectors(toPoint(*p), {toVector(v[0]), toVector(v[1])});
   });
 }
-void pset_edge_colr_ind(Pint v) { call(Pfn_set_edge_colr_ind, [&](Phigs& ph) { ph.setEdgeColourIndex(v); }); }
-void pset_edge_flag(Pedge_flag v) { call(Pfn_set_edge_flag, [&](Phigs& ph) { ph.setEdgeFlag(static_cast<EdgeFlag>(v)); }); }
-void pset_edgetype(Pint v) { call(Pfn_set_edgetype, [&](Phigs& ph) { ph.setEdgetype(v); }); }
-void pset_edgewidth(Pfloat v) { call(Pfn_set_edgewidth, [&](Phigs& ph) { ph.setEdgewidthScaleFactor(v); }); }
-void pset_text_colr_ind(Pint v) { call(Pfn_set_text_colr_ind, [&](Phigs& ph) { ph.setTextColourIndex(v); }); }
-void pset_char_ht(Pfloat v) { call(Pfn_set_char_ht, [&](Phigs& ph) { ph.setCharacterHeight(v); }); }
+void pset_edge_colr_ind(Pint v) {
+  call(Pfn_set_edge_colr_ind, [&](Phigs& ph) { ph.setEdgeColourIndex(v); });
+}
+void pset_edge_flag(Pedge_flag v) {
+  call(Pfn_set_edge_flag, [&](Phigs& ph) { ph.setEdgeFlag(static_cast<EdgeFlag>(v)); });
+}
+void pset_edgetype(Pint v) {
+  call(Pfn_set_edgetype, [&](Phigs& ph) { ph.setEdgetype(v); });
+}
+void pset_edgewidth(Pfloat v) {
+  call(Pfn_set_edgewidth, [&](Phigs& ph) { ph.setEdgewidthScaleFactor(v); });
+}
+void pset_text_colr_ind(Pint v) {
+  call(Pfn_set_text_colr_ind, [&](Phigs& ph) { ph.setTextColourIndex(v); });
+}
+void pset_char_ht(Pfloat v) {
+  call(Pfn_set_char_ht, [&](Phigs& ph) { ph.setCharacterHeight(v); });
+}
 void pset_char_up_vec(const Pvec* v) {
   element(Pfn_set_char_up_vec, [&](Phigs& ph) {
     if (!v) throw BadList{};
     ph.setCharacterUpVector(toVector(*v));
   });
 }
-void pset_text_path(Ptext_path v) { call(Pfn_set_text_path, [&](Phigs& ph) { ph.setTextPath(static_cast<TextPath>(v)); }); }
-void pset_text_font(Pint v) { call(Pfn_set_text_font, [&](Phigs& ph) { ph.setTextFont(v); }); }
+void pset_text_path(Ptext_path v) {
+  call(Pfn_set_text_path, [&](Phigs& ph) { ph.setTextPath(static_cast<TextPath>(v)); });
+}
+void pset_text_font(Pint v) {
+  call(Pfn_set_text_font, [&](Phigs& ph) { ph.setTextFont(v); });
+}
 void pset_text_prec(Ptext_prec v) {
   call(Pfn_set_text_prec, [&](Phigs& ph) { ph.setTextPrecision(static_cast<TextPrecision>(v)); });
 }
-void pset_char_expan(Pfloat v) { call(Pfn_set_char_expan, [&](Phigs& ph) { ph.setCharacterExpansionFactor(v); }); }
-void pset_char_space(Pfloat v) { call(Pfn_set_char_space, [&](Phigs& ph) { ph.setCharacterSpacing(v); }); }
+void pset_char_expan(Pfloat v) {
+  call(Pfn_set_char_expan, [&](Phigs& ph) { ph.setCharacterExpansionFactor(v); });
+}
+void pset_char_space(Pfloat v) {
+  call(Pfn_set_char_space, [&](Phigs& ph) { ph.setCharacterSpacing(v); });
+}
 void pset_text_align(const Ptext_align* a) {
   element(Pfn_set_text_align, [&](Phigs& ph) {
     if (!a) throw BadList{};
@@ -1315,13 +1515,21 @@ void pset_anno_align(const Ptext_align* a) {
     ph.setAnnotationTextAlignment({static_cast<HorizontalAlignment>(a->hor), static_cast<VerticalAlignment>(a->vert)});
   });
 }
-void pset_anno_style(Pint v) { call(Pfn_set_anno_style, [&](Phigs& ph) { ph.setAnnotationStyle(v); }); }
-void padd_names_set(const Pint_list* set) { element(Pfn_add_names_set, [&](Phigs& ph) { ph.addNamesToSet(toInts(set)); }); }
+void pset_anno_style(Pint v) {
+  call(Pfn_set_anno_style, [&](Phigs& ph) { ph.setAnnotationStyle(v); });
+}
+void padd_names_set(const Pint_list* set) {
+  element(Pfn_add_names_set, [&](Phigs& ph) { ph.addNamesToSet(toInts(set)); });
+}
 void premove_names_set(const Pint_list* set) {
   element(Pfn_remove_names_set, [&](Phigs& ph) { ph.removeNamesFromSet(toInts(set)); });
 }
-void pset_pick_id(Pint v) { call(Pfn_set_pick_id, [&](Phigs& ph) { ph.setPickIdentifier(v); }); }
-void pset_view_ind(Pint v) { call(Pfn_set_view_ind, [&](Phigs& ph) { ph.setViewIndex(v); }); }
+void pset_pick_id(Pint v) {
+  call(Pfn_set_pick_id, [&](Phigs& ph) { ph.setPickIdentifier(v); });
+}
+void pset_view_ind(Pint v) {
+  call(Pfn_set_view_ind, [&](Phigs& ph) { ph.setViewIndex(v); });
+}
 void pset_model_clip_vol3(Pint op, const Phalf_space_list3* list) {
   element(Pfn_set_model_clip_vol3, [&](Phigs& ph) {
     ph.setModellingClippingVolume3(static_cast<ModellingClippingOperator>(op), toHalfSpaces<HalfSpace3>(list));
@@ -1338,15 +1546,24 @@ void pset_model_clip_ind(Pclip_ind v) {
 void prestore_model_clip_vol(void) {
   call(Pfn_restore_model_clip_vol, [&](Phigs& ph) { ph.restoreModellingClippingVolume(); });
 }
-void pset_line_ind(Pint v) { call(Pfn_set_line_ind, [&](Phigs& ph) { ph.setPolylineIndex(v); }); }
-void pset_marker_ind(Pint v) { call(Pfn_set_marker_ind, [&](Phigs& ph) { ph.setPolymarkerIndex(v); }); }
-void pset_text_ind(Pint v) { call(Pfn_set_text_ind, [&](Phigs& ph) { ph.setTextIndex(v); }); }
-void pset_int_ind(Pint v) { call(Pfn_set_int_ind, [&](Phigs& ph) { ph.setInteriorIndex(v); }); }
-void pset_edge_ind(Pint v) { call(Pfn_set_edge_ind, [&](Phigs& ph) { ph.setEdgeIndex(v); }); }
+void pset_line_ind(Pint v) {
+  call(Pfn_set_line_ind, [&](Phigs& ph) { ph.setPolylineIndex(v); });
+}
+void pset_marker_ind(Pint v) {
+  call(Pfn_set_marker_ind, [&](Phigs& ph) { ph.setPolymarkerIndex(v); });
+}
+void pset_text_ind(Pint v) {
+  call(Pfn_set_text_ind, [&](Phigs& ph) { ph.setTextIndex(v); });
+}
+void pset_int_ind(Pint v) {
+  call(Pfn_set_int_ind, [&](Phigs& ph) { ph.setInteriorIndex(v); });
+}
+void pset_edge_ind(Pint v) {
+  call(Pfn_set_edge_ind, [&](Phigs& ph) { ph.setEdgeIndex(v); });
+}
 void pset_indiv_asf(Paspect id, Pasf source) {
-  call(Pfn_set_indiv_asf, [&](Phigs& ph) {
-    ph.setIndividualAsf(static_cast<Aspect>(id), static_cast<AspectSourceFlag>(source));
-  });
+  call(Pfn_set_indiv_asf,
+       [&](Phigs& ph) { ph.setIndividualAsf(static_cast<Aspect>(id), static_cast<AspectSourceFlag>(source)); });
 }
 
 // ---- Utilities
@@ -1421,24 +1638,24 @@ void pcompose_matrix(Pmatrix a, Pmatrix b, Pint* error_ind, Pmatrix result) {
     return ErrorCode::None;
   });
 }
-void pbuild_tran_matrix3(const Ppoint3* pt, const Pvec3* shift, Pfloat x, Pfloat y, Pfloat z,
-                         const Pvec3* scale, Pint* error_ind, Pmatrix3 out) {
+void pbuild_tran_matrix3(const Ppoint3* pt, const Pvec3* shift, Pfloat x, Pfloat y, Pfloat z, const Pvec3* scale,
+                         Pint* error_ind, Pmatrix3 out) {
   utility(error_ind, [&] {
     need(pt, shift, scale, out);
     fromMatrix4(buildTransformationMatrix3(toPoint(*pt), toVector(*shift), x, y, z, toVector(*scale)), out);
     return ErrorCode::None;
   });
 }
-void pbuild_tran_matrix(const Ppoint* pt, const Pvec* shift, Pfloat angle, const Pvec* scale,
-                        Pint* error_ind, Pmatrix out) {
+void pbuild_tran_matrix(const Ppoint* pt, const Pvec* shift, Pfloat angle, const Pvec* scale, Pint* error_ind,
+                        Pmatrix out) {
   utility(error_ind, [&] {
     need(pt, shift, scale, out);
     fromMatrix3(buildTransformationMatrix(toPoint(*pt), toVector(*shift), angle, toVector(*scale)), out);
     return ErrorCode::None;
   });
 }
-void pcompose_tran_matrix3(Pmatrix3 m, const Ppoint3* pt, const Pvec3* shift, Pfloat x, Pfloat y,
-                           Pfloat z, const Pvec3* scale, Pint* error_ind, Pmatrix3 result) {
+void pcompose_tran_matrix3(Pmatrix3 m, const Ppoint3* pt, const Pvec3* shift, Pfloat x, Pfloat y, Pfloat z,
+                           const Pvec3* scale, Pint* error_ind, Pmatrix3 result) {
   utility(error_ind, [&] {
     need(m, pt, shift, scale, result);
     fromMatrix4(composeTransformationMatrix3(toMatrix4(m), toPoint(*pt), toVector(*shift), x, y, z, toVector(*scale)),
@@ -1446,8 +1663,8 @@ void pcompose_tran_matrix3(Pmatrix3 m, const Ppoint3* pt, const Pvec3* shift, Pf
     return ErrorCode::None;
   });
 }
-void pcompose_tran_matrix(Pmatrix m, const Ppoint* pt, const Pvec* shift, Pfloat angle,
-                          const Pvec* scale, Pint* error_ind, Pmatrix result) {
+void pcompose_tran_matrix(Pmatrix m, const Ppoint* pt, const Pvec* shift, Pfloat angle, const Pvec* scale,
+                          Pint* error_ind, Pmatrix result) {
   utility(error_ind, [&] {
     need(m, pt, shift, scale, result);
     fromMatrix3(composeTransformationMatrix(toMatrix3(m), toPoint(*pt), toVector(*shift), angle, toVector(*scale)),
@@ -1471,8 +1688,7 @@ void ptran_point(const Ppoint* p, Pmatrix m, Pint* error_ind, Ppoint* result) {
     return r.error;
   });
 }
-void peval_view_ori_matrix3(const Ppoint3* vrp, const Pvec3* vpn, const Pvec3* vup, Pint* error_ind,
-                            Pmatrix3 out) {
+void peval_view_ori_matrix3(const Ppoint3* vrp, const Pvec3* vpn, const Pvec3* vup, Pint* error_ind, Pmatrix3 out) {
   utility(error_ind, [&] {
     need(vrp, vpn, vup, out);
     const Result<Matrix4> r = evaluateViewOrientationMatrix3(toPoint(*vrp), toVector(*vpn), toVector(*vup));
@@ -1621,7 +1837,8 @@ void pinq_elem_type_size(Pint struct_id, Pint elem_num, Pint* error_ind, Pelem_t
 }
 
 void pinq_cur_elem_type_size(Pint* error_ind, Pelem_type* elem_type, size_t* elem_size) {
-  inquire(error_ind, [&](const Phigs& ph) { return typeAndSize(ph.inquireCurrentElementContent(), elem_type, elem_size); });
+  inquire(error_ind,
+          [&](const Phigs& ph) { return typeAndSize(ph.inquireCurrentElementContent(), elem_type, elem_size); });
 }
 
 void pinq_elem_content(Pint struct_id, Pint elem_num, Pstore store, Pint* error_ind, Pelem_data** elem_data) {
@@ -1671,9 +1888,9 @@ void pinq_paths_descs(Pint struct_id, Ppath_order order, Pint depth, Pstore stor
 
 namespace {
 /// The two searches' common part: the arguments checked and converted, the path copied out.
-ErrorCode spatialSearch(const Phigs& ph, const Point3& ref, Pfloat dist, const Pelem_ref_list* startPath, Pclip_ind mclip,
-                        Pint ceiling, const Pfilter_list* norm, const Pfilter_list* inv, Pint len, Pint start,
-                        Pelem_ref_list* found, Pint* total) {
+ErrorCode spatialSearch(const Phigs& ph, const Point3& ref, Pfloat dist, const Pelem_ref_list* startPath,
+                        Pclip_ind mclip, Pint ceiling, const Pfilter_list* norm, const Pfilter_list* inv, Pint len,
+                        Pint start, Pelem_ref_list* found, Pint* total) {
   if (mclip != PIND_CLIP && mclip != PIND_NO_CLIP) return ErrorCode::EnumerationOutOfRange;
   if (!startPath || startPath->num_elem_refs < 0 || (startPath->num_elem_refs > 0 && !startPath->elem_refs))
     return static_cast<ErrorCode>(PHIGS_ERR_BAD_LIST);
@@ -1698,15 +1915,17 @@ ErrorCode spatialSearch(const Phigs& ph, const Point3& ref, Pfloat dist, const P
   const Inquiry<Path> r = incrementalSpatialSearch3(ph.store(), s);
   if (!r) return r.error;
   Pelem_ref* out = found ? found->elem_refs : nullptr;
-  const ErrorCode e = copyRange(r.value, len, start, out, total,
-                                [](const ElementReference& x) { return Pelem_ref{toInt(x.structure), x.element}; });
+  const ErrorCode e = copyRange(r.value, len, start, out, total, [](const ElementReference& x) {
+    return Pelem_ref{toInt(x.structure), x.element};
+  });
   if (found) {
     const long long left = static_cast<long long>(r.value.size()) - start;
-    found->num_elem_refs = e == ErrorCode::None && out && len > 0 && left > 0 ? static_cast<Pint>(std::min<long long>(len, left)) : 0;
+    found->num_elem_refs =
+        e == ErrorCode::None && out && len > 0 && left > 0 ? static_cast<Pint>(std::min<long long>(len, left)) : 0;
   }
   return e;
 }
-} // namespace
+}  // namespace
 
 extern "C" {
 
@@ -1760,10 +1979,10 @@ void pinq_posted_structs(Pint ws_id, Pint num_elems_appl_list, Pint start_ind, P
     const Inquiry<std::vector<PostedStructure>> r = ph.inquirePostedStructures(wid(ws_id));
     if (!r) return r.error;
     Pposted_struct* out = list ? list->postings : nullptr;
-    const ErrorCode e = copyRange(r.value, num_elems_appl_list, start_ind, out, num_elems_impl_list,
-                                  [](const PostedStructure& p) {
-                                    return Pposted_struct{toInt(p.structure), static_cast<Pfloat>(p.priority)};
-                                  });
+    const ErrorCode e =
+        copyRange(r.value, num_elems_appl_list, start_ind, out, num_elems_impl_list, [](const PostedStructure& p) {
+          return Pposted_struct{toInt(p.structure), static_cast<Pfloat>(p.priority)};
+        });
     if (list) {
       const long long left = static_cast<long long>(r.value.size()) - start_ind;
       list->num_postings = e == ErrorCode::None && out && num_elems_appl_list > 0 && left > 0
@@ -1910,8 +2129,7 @@ void pinq_ws_conn_type(Pint ws_id, Pstore store, Pint* error_ind, void** conn_id
 
 namespace {
 template <class Table>
-void tableIndices(Pint ws_id, Pint capacity, Pint start, Pint* error_ind, Pint_list* list, Pint* total,
-                  Table&& table) {
+void tableIndices(Pint ws_id, Pint capacity, Pint start, Pint* error_ind, Pint_list* list, Pint* total, Table&& table) {
   inquire(error_ind, [&](const Phigs& ph) {
     if (const ErrorCode e = ph.workstationStateError(wid(ws_id)); e != ErrorCode::None) return e;
     const Workstation* ws = ph.workstation(wid(ws_id));
@@ -1925,15 +2143,20 @@ void tableIndices(Pint ws_id, Pint capacity, Pint start, Pint* error_ind, Pint_l
 extern "C" {
 
 void pinq_list_colr_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
-  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.colourTable(); });
+  tableIndices(
+      ws_id, n, start, error_ind, indices, total,
+      [](const Workstation& ws) -> const auto& { return ws.colourTable(); });
 }
 
 void pinq_list_pat_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
-  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.patternTable(); });
+  tableIndices(
+      ws_id, n, start, error_ind, indices, total,
+      [](const Workstation& ws) -> const auto& { return ws.patternTable(); });
 }
 
 void pinq_list_view_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
-  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.viewTable(); });
+  tableIndices(
+      ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.viewTable(); });
 }
 
 }  // extern "C"
@@ -1941,7 +2164,8 @@ void pinq_list_view_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_l
 namespace {
 template <class Bundle, class CBundle, class Convert>
 void inquireRepresentation(Pint ws_id, Pint index, Pinq_type type, Pint* error_ind, CBundle* rep,
-                           Inquiry<Bundle> (Phigs::*inquiry)(WorkstationId, int, ReturnedValues) const, Convert convert) {
+                           Inquiry<Bundle> (Phigs::*inquiry)(WorkstationId, int, ReturnedValues) const,
+                           Convert convert) {
   inquire(error_ind, [&](const Phigs& ph) {
     if (type != PINQ_SET && type != PINQ_REALIZED) return ErrorCode::EnumerationOutOfRange;
     const Inquiry<Bundle> r = (ph.*inquiry)(wid(ws_id), index, static_cast<ReturnedValues>(type));
@@ -1970,62 +2194,82 @@ void pset_marker_rep(Pint ws_id, Pint marker_ind, const Pmarker_bundle* b) {
 void pset_text_rep(Pint ws_id, Pint text_ind, const Ptext_bundle* b) {
   edit(Pfn_set_text_rep, [&](Phigs& ph) {
     if (!b) throw BadList{};
-    ph.setTextRepresentation(wid(ws_id), text_ind,
-                             TextBundle{b->font, static_cast<TextPrecision>(b->prec), b->char_expan, b->char_space, b->colr_ind});
+    ph.setTextRepresentation(
+        wid(ws_id), text_ind,
+        TextBundle{b->font, static_cast<TextPrecision>(b->prec), b->char_expan, b->char_space, b->colr_ind});
   });
 }
 void pset_int_rep(Pint ws_id, Pint int_ind, const Pint_bundle* b) {
   edit(Pfn_set_int_rep, [&](Phigs& ph) {
     if (!b) throw BadList{};
-    ph.setInteriorRepresentation(wid(ws_id), int_ind, InteriorBundle{static_cast<InteriorStyle>(b->style), b->style_ind, b->colr_ind});
+    ph.setInteriorRepresentation(wid(ws_id), int_ind,
+                                 InteriorBundle{static_cast<InteriorStyle>(b->style), b->style_ind, b->colr_ind});
   });
 }
 void pset_edge_rep(Pint ws_id, Pint edge_ind, const Pedge_bundle* b) {
   edit(Pfn_set_edge_rep, [&](Phigs& ph) {
     if (!b) throw BadList{};
-    ph.setEdgeRepresentation(wid(ws_id), edge_ind, EdgeBundle{static_cast<EdgeFlag>(b->flag), b->type, b->width, b->colr_ind});
+    ph.setEdgeRepresentation(wid(ws_id), edge_ind,
+                             EdgeBundle{static_cast<EdgeFlag>(b->flag), b->type, b->width, b->colr_ind});
   });
 }
 
 void pinq_line_rep(Pint ws_id, Pint line_ind, Pinq_type type, Pint* error_ind, Pline_bundle* rep) {
   inquireRepresentation(ws_id, line_ind, type, error_ind, rep, &Phigs::inquirePolylineRepresentation,
-                        [](const PolylineBundle& b) { return Pline_bundle{b.linetype, cf(b.linewidthScaleFactor), b.colourIndex}; });
+                        [](const PolylineBundle& b) {
+                          return Pline_bundle{b.linetype, cf(b.linewidthScaleFactor), b.colourIndex};
+                        });
 }
 void pinq_marker_rep(Pint ws_id, Pint marker_ind, Pinq_type type, Pint* error_ind, Pmarker_bundle* rep) {
   inquireRepresentation(ws_id, marker_ind, type, error_ind, rep, &Phigs::inquirePolymarkerRepresentation,
-                        [](const PolymarkerBundle& b) { return Pmarker_bundle{b.markerType, cf(b.markerSizeScaleFactor), b.colourIndex}; });
+                        [](const PolymarkerBundle& b) {
+                          return Pmarker_bundle{b.markerType, cf(b.markerSizeScaleFactor), b.colourIndex};
+                        });
 }
 void pinq_text_rep(Pint ws_id, Pint text_ind, Pinq_type type, Pint* error_ind, Ptext_bundle* rep) {
-  inquireRepresentation(ws_id, text_ind, type, error_ind, rep, &Phigs::inquireTextRepresentation, [](const TextBundle& b) {
-    return Ptext_bundle{b.font, static_cast<Ptext_prec>(b.precision), cf(b.characterExpansionFactor), cf(b.characterSpacing),
-                        b.colourIndex};
-  });
+  inquireRepresentation(ws_id, text_ind, type, error_ind, rep, &Phigs::inquireTextRepresentation,
+                        [](const TextBundle& b) {
+                          return Ptext_bundle{b.font, static_cast<Ptext_prec>(b.precision),
+                                              cf(b.characterExpansionFactor), cf(b.characterSpacing), b.colourIndex};
+                        });
 }
 void pinq_int_rep(Pint ws_id, Pint int_ind, Pinq_type type, Pint* error_ind, Pint_bundle* rep) {
-  inquireRepresentation(ws_id, int_ind, type, error_ind, rep, &Phigs::inquireInteriorRepresentation, [](const InteriorBundle& b) {
-    return Pint_bundle{static_cast<Pint_style>(b.style), b.styleIndex, b.colourIndex};
-  });
+  inquireRepresentation(ws_id, int_ind, type, error_ind, rep, &Phigs::inquireInteriorRepresentation,
+                        [](const InteriorBundle& b) {
+                          return Pint_bundle{static_cast<Pint_style>(b.style), b.styleIndex, b.colourIndex};
+                        });
 }
 void pinq_edge_rep(Pint ws_id, Pint edge_ind, Pinq_type type, Pint* error_ind, Pedge_bundle* rep) {
-  inquireRepresentation(ws_id, edge_ind, type, error_ind, rep, &Phigs::inquireEdgeRepresentation, [](const EdgeBundle& b) {
-    return Pedge_bundle{static_cast<Pedge_flag>(b.flag), b.edgetype, cf(b.edgewidthScaleFactor), b.colourIndex};
-  });
+  inquireRepresentation(
+      ws_id, edge_ind, type, error_ind, rep, &Phigs::inquireEdgeRepresentation, [](const EdgeBundle& b) {
+        return Pedge_bundle{static_cast<Pedge_flag>(b.flag), b.edgetype, cf(b.edgewidthScaleFactor), b.colourIndex};
+      });
 }
 
 void pinq_list_line_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
-  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.bundleTables().polyline; });
+  tableIndices(
+      ws_id, n, start, error_ind, indices, total,
+      [](const Workstation& ws) -> const auto& { return ws.bundleTables().polyline; });
 }
 void pinq_list_marker_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
-  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.bundleTables().polymarker; });
+  tableIndices(
+      ws_id, n, start, error_ind, indices, total,
+      [](const Workstation& ws) -> const auto& { return ws.bundleTables().polymarker; });
 }
 void pinq_list_text_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
-  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.bundleTables().text; });
+  tableIndices(
+      ws_id, n, start, error_ind, indices, total,
+      [](const Workstation& ws) -> const auto& { return ws.bundleTables().text; });
 }
 void pinq_list_int_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
-  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.bundleTables().interior; });
+  tableIndices(
+      ws_id, n, start, error_ind, indices, total,
+      [](const Workstation& ws) -> const auto& { return ws.bundleTables().interior; });
 }
 void pinq_list_edge_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {
-  tableIndices(ws_id, n, start, error_ind, indices, total, [](const Workstation& ws) -> const auto& { return ws.bundleTables().edge; });
+  tableIndices(
+      ws_id, n, start, error_ind, indices, total,
+      [](const Workstation& ws) -> const auto& { return ws.bundleTables().edge; });
 }
 
 }  // extern "C"
@@ -2035,7 +2279,7 @@ namespace {
 script::ArchiveFile* findArchive(Pint id, ErrorCode& error) {
   auto& archives = state().archives;
   const auto it = archives.find(id);
-  error = archives.empty() ? ErrorCode::RequiresArchiveOpen
+  error = archives.empty()       ? ErrorCode::RequiresArchiveOpen
           : it == archives.end() ? ErrorCode::ArchiveNotOpen
                                  : ErrorCode::None;
   return error == ErrorCode::None ? &it->second : nullptr;
@@ -2076,9 +2320,12 @@ void retrieve(Pint function, Pint archiveId, const Pint_list* list, bool network
     const std::vector<StructureId> ids = all ? std::vector<StructureId>{} : toIds(list);
     script::ArchiveFile* file = openArchive(archiveId);
     if (!file) return;
-    if (all) ph.retrieveAllStructures(file->structures);
-    else if (networks) ph.retrieveStructureNetworks(file->structures, ids);
-    else ph.retrieveStructures(file->structures, ids);
+    if (all)
+      ph.retrieveAllStructures(file->structures);
+    else if (networks)
+      ph.retrieveStructureNetworks(file->structures, ids);
+    else
+      ph.retrieveStructures(file->structures, ids);
   });
 }
 
@@ -2123,7 +2370,9 @@ void pclose_ar_file(Pint archive_id) {
   });
 }
 
-void par_structs(Pint archive_id, const Pint_list* struct_ids) { archive(Pfn_ar_structs, archive_id, struct_ids, false); }
+void par_structs(Pint archive_id, const Pint_list* struct_ids) {
+  archive(Pfn_ar_structs, archive_id, struct_ids, false);
+}
 void par_struct_nets(Pint archive_id, const Pint_list* struct_ids) {
   archive(Pfn_ar_struct_nets, archive_id, struct_ids, true);
 }
@@ -2131,7 +2380,8 @@ void par_all_structs(Pint archive_id) { archive(Pfn_ar_all_structs, archive_id, 
 
 void pset_conf_res(Pconf_res archive_res, Pconf_res retrieve_res) {
   call(Pfn_set_conf_res, [&](Phigs& ph) {
-    ph.setConflictResolution(static_cast<ConflictResolution>(archive_res), static_cast<ConflictResolution>(retrieve_res));
+    ph.setConflictResolution(static_cast<ConflictResolution>(archive_res),
+                             static_cast<ConflictResolution>(retrieve_res));
   });
 }
 

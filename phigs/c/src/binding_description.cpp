@@ -31,7 +31,7 @@ void set(T* out, const V& value) {
   if (out) *out = value;
 }
 
-} // namespace
+}  // namespace
 
 extern "C" {
 
@@ -46,9 +46,8 @@ void pinq_list_avail_ws_types(Pint n, Pint start, Pint* error_ind, Pint_list* ws
   });
 }
 
-void pinq_phigs_facs(Pint n, Pint start, Pint* error_ind, Pint* max_open_ws, Pint* max_open_ar,
-                     Pint* num_avail_names, Pint_list* char_sets, Pint* total, Pint* max_norm_filt,
-                     Pint* max_inv_filt) {
+void pinq_phigs_facs(Pint n, Pint start, Pint* error_ind, Pint* max_open_ws, Pint* max_open_ar, Pint* num_avail_names,
+                     Pint_list* char_sets, Pint* total, Pint* max_norm_filt, Pint* max_inv_filt) {
   runInquiry(error_ind, [&](Phigs& ph) {
     const PhigsFacilities facilities = ph.inquirePhigsFacilities();
     const ErrorCode e = copyIntegerList(facilities.characterSets, n, start, char_sets, total);
@@ -63,113 +62,123 @@ void pinq_phigs_facs(Pint n, Pint start, Pint* error_ind, Pint* max_open_ws, Pin
 }
 
 void pinq_ws_cat(Pint ws_type, Pint* error_ind, Pws_cat* ws_cat) {
-  inquireType(ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireWorkstationCategory(t); },
-              [&](WorkstationCategory c) { set(ws_cat, static_cast<Pws_cat>(c)); });
+  inquireType(
+      ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireWorkstationCategory(t); },
+      [&](WorkstationCategory c) { set(ws_cat, static_cast<Pws_cat>(c)); });
 }
 
 void pinq_ws_class(Pint ws_type, Pint* error_ind, Pws_class* ws_class) {
-  inquireType(ws_type, error_ind,
-              [](Phigs& ph, const std::string& t) { return ph.inquireWorkstationClassification(t); },
-              [&](WorkstationClassification c) { set(ws_class, static_cast<Pws_class>(c)); });
+  inquireType(
+      ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireWorkstationClassification(t); },
+      [&](WorkstationClassification c) { set(ws_class, static_cast<Pws_class>(c)); });
 }
 
 void pinq_disp_space_size3(Pint ws_type, Pint* error_ind, Pdisp_space_size3* size) {
-  inquireType(ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireDisplaySpaceSize3(t); },
-              [&](const DisplaySpaceSize& d) {
-                const auto& dc = d.deviceCoordinates;
-                const auto& raster = d.rasterUnits;
-                set(size, Pdisp_space_size3{static_cast<Pdc_units>(d.units), {f(dc[0]), f(dc[1]), f(dc[2])},
-                                            {raster[0], raster[1], raster[2]}});
-              });
+  inquireType(
+      ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireDisplaySpaceSize3(t); },
+      [&](const DisplaySpaceSize& d) {
+        const auto& dc = d.deviceCoordinates;
+        const auto& raster = d.rasterUnits;
+        set(size,
+            Pdisp_space_size3{
+                static_cast<Pdc_units>(d.units), {f(dc[0]), f(dc[1]), f(dc[2])}, {raster[0], raster[1], raster[2]}});
+      });
 }
 
 void pinq_disp_space_size(Pint ws_type, Pint* error_ind, Pdisp_space_size* size) {
-  inquireType(ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireDisplaySpaceSize3(t); },
-              [&](const DisplaySpaceSize& d) {
-                const auto& dc = d.deviceCoordinates;
-                set(size, Pdisp_space_size{static_cast<Pdc_units>(d.units), {f(dc[0]), f(dc[1])},
-                                           {d.rasterUnits[0], d.rasterUnits[1]}});
-              });
+  inquireType(
+      ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireDisplaySpaceSize3(t); },
+      [&](const DisplaySpaceSize& d) {
+        const auto& dc = d.deviceCoordinates;
+        set(size, Pdisp_space_size{
+                      static_cast<Pdc_units>(d.units), {f(dc[0]), f(dc[1])}, {d.rasterUnits[0], d.rasterUnits[1]}});
+      });
 }
 
 void pinq_num_disp_pris(Pint ws_type, Pint* error_ind, Pint* num_pris) {
-  inquireType(ws_type, error_ind,
-              [](Phigs& ph, const std::string& t) { return ph.inquireNumberOfDisplayPrioritiesSupported(t); },
-              [&](int n) { set(num_pris, n); });
+  inquireType(
+      ws_type, error_ind,
+      [](Phigs& ph, const std::string& t) { return ph.inquireNumberOfDisplayPrioritiesSupported(t); },
+      [&](int n) { set(num_pris, n); });
 }
 
 void pinq_ws_st_table(Pint ws_type, Pint* error_ind, Pws_st_tables* lengths) {
-  inquireType(ws_type, error_ind,
-              [](Phigs& ph, const std::string& t) { return ph.inquireWorkstationStateTableLengths(t); },
-              [&](const StateTableLengths& l) {
-                set(lengths, Pws_st_tables{l.polylineBundles, l.polymarkerBundles, l.textBundles, l.interiorBundles,
-                                           l.edgeBundles, l.patterns, l.colours, l.views});
-              });
+  inquireType(
+      ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireWorkstationStateTableLengths(t); },
+      [&](const StateTableLengths& l) {
+        set(lengths, Pws_st_tables{l.polylineBundles, l.polymarkerBundles, l.textBundles, l.interiorBundles,
+                                   l.edgeBundles, l.patterns, l.colours, l.views});
+      });
 }
 
 void pinq_dyns_ws_attrs(Pint ws_type, Pint* error_ind, Pdyns_ws_attrs* dyns) {
-  inquireType(ws_type, error_ind,
-              [](Phigs& ph, const std::string& t) { return ph.inquireDynamicsOfWorkstationAttributes(t); },
-              [&](const WorkstationAttributeDynamics& d) {
-                auto m = [](Dynamics x) { return static_cast<Pdyn_mod>(x); };
-                set(dyns, Pdyns_ws_attrs{m(d.polylineBundle), m(d.polymarkerBundle), m(d.textBundle),
-                                         m(d.interiorBundle), m(d.edgeBundle), m(d.pattern), m(d.colour), m(d.view),
-                                         m(d.workstationTransformation), m(d.highlightingFilter),
-                                         m(d.invisibilityFilter), m(d.hlhsrMode)});
-              });
+  inquireType(
+      ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireDynamicsOfWorkstationAttributes(t); },
+      [&](const WorkstationAttributeDynamics& d) {
+        auto m = [](Dynamics x) { return static_cast<Pdyn_mod>(x); };
+        set(dyns, Pdyns_ws_attrs{m(d.polylineBundle), m(d.polymarkerBundle), m(d.textBundle), m(d.interiorBundle),
+                                 m(d.edgeBundle), m(d.pattern), m(d.colour), m(d.view), m(d.workstationTransformation),
+                                 m(d.highlightingFilter), m(d.invisibilityFilter), m(d.hlhsrMode)});
+      });
 }
 
 void pinq_dyns_structs(Pint ws_type, Pint* error_ind, Pdyns_structs* dyns) {
-  inquireType(ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireDynamicsOfStructures(t); },
-              [&](const StructureDynamics& d) {
-                auto m = [](Dynamics x) { return static_cast<Pdyn_mod>(x); };
-                set(dyns, Pdyns_structs{m(d.content), m(d.post), m(d.unpost), m(d.deletion), m(d.reference)});
-              });
+  inquireType(
+      ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireDynamicsOfStructures(t); },
+      [&](const StructureDynamics& d) {
+        auto m = [](Dynamics x) { return static_cast<Pdyn_mod>(x); };
+        set(dyns, Pdyns_structs{m(d.content), m(d.post), m(d.unpost), m(d.deletion), m(d.reference)});
+      });
 }
 
 void pinq_def_disp_upd_st(Pint ws_type, Pint* error_ind, Pdefer_mode* def_mode, Pmod_mode* mod_mode) {
-  inquireType(ws_type, error_ind,
-              [](Phigs& ph, const std::string& t) { return ph.inquireDefaultDisplayUpdateState(t); },
-              [&](const std::pair<DeferralMode, ModificationMode>& s) {
-                set(def_mode, static_cast<Pdefer_mode>(s.first));
-                set(mod_mode, static_cast<Pmod_mode>(s.second));
-              });
+  inquireType(
+      ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireDefaultDisplayUpdateState(t); },
+      [&](const std::pair<DeferralMode, ModificationMode>& s) {
+        set(def_mode, static_cast<Pdefer_mode>(s.first));
+        set(mod_mode, static_cast<Pmod_mode>(s.second));
+      });
 }
 
 void pinq_view_facs(Pint ws_type, Pint* error_ind, Pint* num_pred_views) {
-  inquireType(ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireViewFacilities(t); },
-              [&](int n) { set(num_pred_views, n); });
+  inquireType(
+      ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireViewFacilities(t); },
+      [&](int n) { set(num_pred_views, n); });
 }
 
 void pinq_pred_view_rep(Pint ws_type, Pint view_ind, Pint* error_ind, Pview_rep3* view_rep) {
-  inquireType(ws_type, error_ind,
-              [view_ind](Phigs& ph, const std::string& t) { return ph.inquirePredefinedViewRepresentation(t, view_ind); },
-              [&](const ViewRepresentation3& v) { set(view_rep, toCView(v)); });
+  inquireType(
+      ws_type, error_ind,
+      [view_ind](Phigs& ph, const std::string& t) { return ph.inquirePredefinedViewRepresentation(t, view_ind); },
+      [&](const ViewRepresentation3& v) { set(view_rep, toCView(v)); });
 }
 
 void pinq_colr_facs(Pint ws_type, Pint* error_ind, Pcolr_facs* colr_facs) {
-  inquireType(ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireColourFacilities(t); },
-              [&](const ColourFacilities& c) {
-                if (!colr_facs) return;
-                colr_facs->num_colrs = c.colours;
-                colr_facs->colr_avail = static_cast<Pcolr_avail>(c.availability);
-                colr_facs->num_pred_inds = c.predefinedIndices;
-                for (std::size_t i = 0; i < 3; ++i)
-                  colr_facs->prim_colrs[i] = {f(c.primaries[i][0]), f(c.primaries[i][1]), f(c.primaries[i][2])};
-              });
+  inquireType(
+      ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquireColourFacilities(t); },
+      [&](const ColourFacilities& c) {
+        if (!colr_facs) return;
+        colr_facs->num_colrs = c.colours;
+        colr_facs->colr_avail = static_cast<Pcolr_avail>(c.availability);
+        colr_facs->num_pred_inds = c.predefinedIndices;
+        for (std::size_t i = 0; i < 3; ++i)
+          colr_facs->prim_colrs[i] = {f(c.primaries[i][0]), f(c.primaries[i][1]), f(c.primaries[i][2])};
+      });
 }
 
 void pinq_pred_colr_rep(Pint ws_type, Pint colr_ind, Pint* error_ind, Pcolr_rep* colr_rep) {
-  inquireType(ws_type, error_ind,
-              [colr_ind](Phigs& ph, const std::string& t) { return ph.inquirePredefinedColourRepresentation(t, colr_ind); },
-              [&](const Colour& c) {
-                if (colr_rep) colr_rep->rgb = {f(c.red), f(c.green), f(c.blue)};
-              });
+  inquireType(
+      ws_type, error_ind,
+      [colr_ind](Phigs& ph, const std::string& t) { return ph.inquirePredefinedColourRepresentation(t, colr_ind); },
+      [&](const Colour& c) {
+        if (colr_rep) colr_rep->rgb = {f(c.red), f(c.green), f(c.blue)};
+      });
 }
 
 void pinq_pat_facs(Pint ws_type, Pint* error_ind, Pint* num_pred_inds) {
-  inquireType(ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquirePatternFacilities(t); },
-              [&](int n) { set(num_pred_inds, n); });
+  inquireType(
+      ws_type, error_ind, [](Phigs& ph, const std::string& t) { return ph.inquirePatternFacilities(t); },
+      [&](int n) { set(num_pred_inds, n); });
 }
 
 void pinq_pred_pat_rep(Pint ws_type, Pint pat_ind, Pstore store, Pint* error_ind, Ppat_rep** pat_rep) {
@@ -199,9 +208,12 @@ void pinq_anno_facs(Pint ws_type, Pint n, Pint start, Pint* error_ind, Pint_list
 }
 
 void pinq_num_avail_in(Pint ws_type, Pint* error_ind, Pnum_in* num_in) {
-  inquireType(ws_type, error_ind,
-              [](Phigs& ph, const std::string& t) { return ph.inquireNumberOfAvailableLogicalInputDevices(t); },
-              [&](const std::array<int, 6>& n) { set(num_in, Pnum_in{n[0], n[1], n[2], n[3], n[4], n[5]}); });
+  inquireType(
+      ws_type, error_ind,
+      [](Phigs& ph, const std::string& t) { return ph.inquireNumberOfAvailableLogicalInputDevices(t); },
+      [&](const std::array<int, 6>& n) {
+        set(num_in, Pnum_in{n[0], n[1], n[2], n[3], n[4], n[5]});
+      });
 }
 
 }  // extern "C"

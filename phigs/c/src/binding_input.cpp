@@ -113,9 +113,6 @@ void requestStroke(Pint function, Pint ws_id, Pint stroke_num, Pin_status* in_st
   });
 }
 
-
-
-
 template <class Point>
 void requestLocator(Pint function, Pint ws_id, Pint loc_num, Pin_status* in_status, Pint* view_ind, Point* loc_pos) {
   runFunction(function, [&](Phigs& ph) {
@@ -392,7 +389,7 @@ void defaultString(Pint ws_type, Pint device, Pstore store, Pint* error_ind, Pin
                        putStringRecord(s, d.data, data);
                      });
 }
-} // namespace
+}  // namespace
 
 extern "C" {
 
@@ -506,12 +503,24 @@ void pinit_string(Pint ws_id, Pint string_num, const char* init_string, Pint pet
 
 // ---- SET MODE
 
-void pset_loc_mode(Pint ws, Pint dev, Pop_mode mode, Pecho_switch echo) { setMode(Pfn_set_loc_mode, ws, InputClass::Locator, dev, mode, echo); }
-void pset_stroke_mode(Pint ws, Pint dev, Pop_mode mode, Pecho_switch echo) { setMode(Pfn_set_stroke_mode, ws, InputClass::Stroke, dev, mode, echo); }
-void pset_val_mode(Pint ws, Pint dev, Pop_mode mode, Pecho_switch echo) { setMode(Pfn_set_val_mode, ws, InputClass::Valuator, dev, mode, echo); }
-void pset_choice_mode(Pint ws, Pint dev, Pop_mode mode, Pecho_switch echo) { setMode(Pfn_set_choice_mode, ws, InputClass::Choice, dev, mode, echo); }
-void pset_pick_mode(Pint ws, Pint dev, Pop_mode mode, Pecho_switch echo) { setMode(Pfn_set_pick_mode, ws, InputClass::Pick, dev, mode, echo); }
-void pset_string_mode(Pint ws, Pint dev, Pop_mode mode, Pecho_switch echo) { setMode(Pfn_set_string_mode, ws, InputClass::String, dev, mode, echo); }
+void pset_loc_mode(Pint ws, Pint dev, Pop_mode mode, Pecho_switch echo) {
+  setMode(Pfn_set_loc_mode, ws, InputClass::Locator, dev, mode, echo);
+}
+void pset_stroke_mode(Pint ws, Pint dev, Pop_mode mode, Pecho_switch echo) {
+  setMode(Pfn_set_stroke_mode, ws, InputClass::Stroke, dev, mode, echo);
+}
+void pset_val_mode(Pint ws, Pint dev, Pop_mode mode, Pecho_switch echo) {
+  setMode(Pfn_set_val_mode, ws, InputClass::Valuator, dev, mode, echo);
+}
+void pset_choice_mode(Pint ws, Pint dev, Pop_mode mode, Pecho_switch echo) {
+  setMode(Pfn_set_choice_mode, ws, InputClass::Choice, dev, mode, echo);
+}
+void pset_pick_mode(Pint ws, Pint dev, Pop_mode mode, Pecho_switch echo) {
+  setMode(Pfn_set_pick_mode, ws, InputClass::Pick, dev, mode, echo);
+}
+void pset_string_mode(Pint ws, Pint dev, Pop_mode mode, Pecho_switch echo) {
+  setMode(Pfn_set_string_mode, ws, InputClass::String, dev, mode, echo);
+}
 
 // ---- REQUEST
 
@@ -521,9 +530,6 @@ void preq_loc3(Pint ws_id, Pint loc_num, Pin_status* in_status, Pint* view_ind, 
 void preq_loc(Pint ws_id, Pint loc_num, Pin_status* in_status, Pint* view_ind, Ppoint* loc_pos) {
   requestLocator(Pfn_req_loc, ws_id, loc_num, in_status, view_ind, loc_pos);
 }
-
-
-
 
 void preq_stroke3(Pint ws_id, Pint stroke_num, Pin_status* in_status, Pint* view_ind, Ppoint_list3* stroke) {
   requestStroke(Pfn_req_stroke3, ws_id, stroke_num, in_status, view_ind, stroke);
@@ -578,20 +584,21 @@ void preq_string(Pint ws_id, Pint string_num, Pin_status* in_status, char* strin
 // ---- SAMPLE
 
 void psample_loc3(Pint ws_id, Pint loc_num, Pint* view_ind, Ppoint3* loc_pos) {
-  takeLocator(Pfn_sample_loc3, [&](Phigs& ph) { return ph.sampleLocator3(wid(ws_id), loc_num); }, view_ind, loc_pos);
+  takeLocator(
+      Pfn_sample_loc3, [&](Phigs& ph) { return ph.sampleLocator3(wid(ws_id), loc_num); }, view_ind, loc_pos);
 }
 void psample_loc(Pint ws_id, Pint loc_num, Pint* view_ind, Ppoint* loc_pos) {
-  takeLocator(Pfn_sample_loc, [&](Phigs& ph) { return ph.sampleLocator3(wid(ws_id), loc_num); }, view_ind, loc_pos);
+  takeLocator(
+      Pfn_sample_loc, [&](Phigs& ph) { return ph.sampleLocator3(wid(ws_id), loc_num); }, view_ind, loc_pos);
 }
-
-
-
 
 void psample_stroke3(Pint ws_id, Pint stroke_num, Pint* view_ind, Ppoint_list3* stroke) {
-  takeStroke(Pfn_sample_stroke3, [&](Phigs& ph) { return ph.sampleStroke3(wid(ws_id), stroke_num); }, view_ind, stroke);
+  takeStroke(
+      Pfn_sample_stroke3, [&](Phigs& ph) { return ph.sampleStroke3(wid(ws_id), stroke_num); }, view_ind, stroke);
 }
 void psample_stroke(Pint ws_id, Pint stroke_num, Pint* view_ind, Ppoint_list* stroke) {
-  takeStroke(Pfn_sample_stroke, [&](Phigs& ph) { return ph.sampleStroke3(wid(ws_id), stroke_num); }, view_ind, stroke);
+  takeStroke(
+      Pfn_sample_stroke, [&](Phigs& ph) { return ph.sampleStroke3(wid(ws_id), stroke_num); }, view_ind, stroke);
 }
 
 void psample_val(Pint ws_id, Pint val_num, Pfloat* value) {
@@ -647,26 +654,26 @@ void pawait_event(Pfloat timeout, Pint* ws_id, Pin_class* in_class, Pint* in_num
 }
 
 void pflush_events(Pint ws_id, Pin_class in_class, Pint in_num) {
-  runFunction(Pfn_flush_events, [&](Phigs& ph) {
-    ph.flushDeviceEvents(wid(ws_id), static_cast<InputClass>(in_class), in_num);
-  });
+  runFunction(Pfn_flush_events,
+              [&](Phigs& ph) { ph.flushDeviceEvents(wid(ws_id), static_cast<InputClass>(in_class), in_num); });
 }
-
-
-
 
 void pget_loc3(Pint* view_ind, Ppoint3* loc_pos) {
-  takeLocator(Pfn_get_loc3, [](Phigs& ph) { return ph.getLocator3(); }, view_ind, loc_pos);
+  takeLocator(
+      Pfn_get_loc3, [](Phigs& ph) { return ph.getLocator3(); }, view_ind, loc_pos);
 }
 void pget_loc(Pint* view_ind, Ppoint* loc_pos) {
-  takeLocator(Pfn_get_loc, [](Phigs& ph) { return ph.getLocator3(); }, view_ind, loc_pos);
+  takeLocator(
+      Pfn_get_loc, [](Phigs& ph) { return ph.getLocator3(); }, view_ind, loc_pos);
 }
 
 void pget_stroke3(Pint* view_ind, Ppoint_list3* stroke) {
-  takeStroke(Pfn_get_stroke3, [](Phigs& ph) { return ph.getStroke3(); }, view_ind, stroke);
+  takeStroke(
+      Pfn_get_stroke3, [](Phigs& ph) { return ph.getStroke3(); }, view_ind, stroke);
 }
 void pget_stroke(Pint* view_ind, Ppoint_list* stroke) {
-  takeStroke(Pfn_get_stroke, [](Phigs& ph) { return ph.getStroke3(); }, view_ind, stroke);
+  takeStroke(
+      Pfn_get_stroke, [](Phigs& ph) { return ph.getStroke3(); }, view_ind, stroke);
 }
 
 void pget_val(Pfloat* value) {
@@ -748,15 +755,13 @@ void pinq_stroke_st(Pint ws_id, Pint stroke_num, Pinq_type type, Pstore store, P
                                    StateOut<Plimit>{op_mode, echo_switch, prompt_echo, echo_area}, init_view_ind,
                                    init_stroke, stroke_data);
 }
-void pinq_val_st3(Pint ws_id, Pint val_num, Pstore store, Pint* error_ind, Pop_mode* op_mode,
-                  Pecho_switch* echo_switch, Pfloat* init_value, Pint* prompt_echo, Plimit3* echo_vol,
-                  Pval_data3** val_data) {
+void pinq_val_st3(Pint ws_id, Pint val_num, Pstore store, Pint* error_ind, Pop_mode* op_mode, Pecho_switch* echo_switch,
+                  Pfloat* init_value, Pint* prompt_echo, Plimit3* echo_vol, Pval_data3** val_data) {
   valuatorState(ws_id, val_num, store, error_ind, StateOut<Plimit3>{op_mode, echo_switch, prompt_echo, echo_vol},
                 init_value, val_data);
 }
-void pinq_val_st(Pint ws_id, Pint val_num, Pstore store, Pint* error_ind, Pop_mode* op_mode,
-                 Pecho_switch* echo_switch, Pfloat* init_value, Pint* prompt_echo, Plimit* echo_area,
-                 Pval_data** val_data) {
+void pinq_val_st(Pint ws_id, Pint val_num, Pstore store, Pint* error_ind, Pop_mode* op_mode, Pecho_switch* echo_switch,
+                 Pfloat* init_value, Pint* prompt_echo, Plimit* echo_area, Pval_data** val_data) {
   valuatorState(ws_id, val_num, store, error_ind, StateOut<Plimit>{op_mode, echo_switch, prompt_echo, echo_area},
                 init_value, val_data);
 }
@@ -835,8 +840,8 @@ void pinq_def_pick_data3(Pint ws_type, Pint pick_num, Pstore store, Pint* error_
                          Plimit3* echo_vol, Ppick_data3** pick_data) {
   defaultPick(ws_type, pick_num, store, error_ind, pets, echo_vol, pick_data);
 }
-void pinq_def_pick_data(Pint ws_type, Pint pick_num, Pstore store, Pint* error_ind, Pint_list** pets,
-                        Plimit* echo_area, Ppick_data** pick_data) {
+void pinq_def_pick_data(Pint ws_type, Pint pick_num, Pstore store, Pint* error_ind, Pint_list** pets, Plimit* echo_area,
+                        Ppick_data** pick_data) {
   defaultPick(ws_type, pick_num, store, error_ind, pets, echo_area, pick_data);
 }
 void pinq_def_string_data3(Pint ws_type, Pint string_num, Pstore store, Pint* error_ind, Pint* max_buf_size,

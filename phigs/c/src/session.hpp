@@ -69,4 +69,4 @@ Store* liveStore(Pstore store);
 /// Copies a filter into `store` (not reset) as a Pfilter.
 Pfilter* copyFilter(Store& store, const Filter& filter);
 
-} // namespace phigs::c
+}  // namespace phigs::c

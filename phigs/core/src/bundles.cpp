@@ -32,7 +32,7 @@ const Bundle* selected(const std::map<int, Bundle>& table, int index) {
   return it != table.end() ? &it->second : nullptr;
 }
 
-} // namespace
+}  // namespace
 
 const BundleTables& predefinedBundles() {
   static const BundleTables tables = makePredefined();
@@ -78,4 +78,4 @@ TraversalAttributes effectiveAttributes(const TraversalAttributes& a, const Bund
   return out;
 }
 
-} // namespace phigs
+}  // namespace phigs

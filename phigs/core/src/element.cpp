@@ -23,7 +23,7 @@ bool known(ElementType type) noexcept {
   return static_cast<int>(type) >= 0 && static_cast<int>(type) < elementTypeCount;
 }
 
-} // namespace
+}  // namespace
 
 std::string_view functionName(ElementType type) noexcept {
   return known(type) ? names[static_cast<std::size_t>(type)] : "UNKNOWN";
@@ -46,4 +46,4 @@ ErrorCode validate(const Element& e) noexcept {
   return std::visit([](const auto& element) { return validateArguments(element); }, e);
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -23,4 +23,4 @@ HalfSpace3 transformHalfSpace(const HalfSpace3& h, const Matrix4& m) noexcept {
   return {point, normal};
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -19,16 +19,22 @@ bool validClass(InputClass c) noexcept { return c >= InputClass::Locator && c <=
 /// The initial measure a device starts with before any INITIALIZE.
 Measure defaultMeasure(InputClass c) {
   switch (c) {
-    case InputClass::Locator: return LocatorMeasure{};
-    case InputClass::Stroke: return StrokeMeasure{};
-    case InputClass::Valuator: return 0.0;
-    case InputClass::Choice: return ChoiceMeasure{};
-    case InputClass::Pick: return PickMeasure{};
-    default: return std::string{};
+    case InputClass::Locator:
+      return LocatorMeasure{};
+    case InputClass::Stroke:
+      return StrokeMeasure{};
+    case InputClass::Valuator:
+      return 0.0;
+    case InputClass::Choice:
+      return ChoiceMeasure{};
+    case InputClass::Pick:
+      return PickMeasure{};
+    default:
+      return std::string{};
   }
 }
 
-} // namespace
+}  // namespace
 
 InputDeviceState initialDeviceState(InputClass c) {
   InputDeviceState state;
@@ -52,7 +58,7 @@ InputResult<T> typed(const InputResult<Measure>& r) {
   return out;
 }
 
-} // namespace
+}  // namespace
 
 InputClass classOf(const Measure& m) noexcept { return static_cast<InputClass>(m.index() + 1); }
 
@@ -289,7 +295,7 @@ bool Workstation::performOperatorAction(const Phigs& phigs, const OperatorAction
     case Kind::Choose:
       if (a.inputClass != InputClass::Choice) return false;
       m = a.choice >= 1 && a.choice <= Phigs::choiceAlternatives ? ChoiceMeasure{InputStatus::Ok, a.choice}
-                                                               : ChoiceMeasure{};
+                                                                 : ChoiceMeasure{};
       return true;
     case Kind::Type:
       if (a.inputClass != InputClass::String) return false;
@@ -307,7 +313,8 @@ bool Workstation::performOperatorAction(const Phigs& phigs, const OperatorAction
       if (a.inputClass == InputClass::Stroke || a.inputClass == InputClass::String) m = d.state.initial;
       return true;
     }
-    case Kind::Break: break;
+    case Kind::Break:
+      break;
   }
   return false;
 }
@@ -382,7 +389,8 @@ ErrorCode Phigs::initialize(WorkstationId wsId, InputClass c, int device, Measur
       if (static_cast<int>(std::get<std::string>(initial).size()) > data.bufferSize)
         return report(ErrorCode::StringBufferTooSmall, fn);
       break;
-    default: break;
+    default:
+      break;
   }
   // Executed from here on; a prompt/echo type other than 1 is only a warning.
   const bool petAvailable = promptEchoType == availablePromptEchoType;
@@ -431,16 +439,23 @@ ErrorCode Phigs::initializeString3(WorkstationId ws, int device, const std::stri
 namespace {
 std::string_view modeFunction(InputClass c) {
   switch (c) {
-    case InputClass::Locator: return "SET LOCATOR MODE";
-    case InputClass::Stroke: return "SET STROKE MODE";
-    case InputClass::Valuator: return "SET VALUATOR MODE";
-    case InputClass::Choice: return "SET CHOICE MODE";
-    case InputClass::Pick: return "SET PICK MODE";
-    case InputClass::String: return "SET STRING MODE";
-    default: return "SET INPUT MODE";
+    case InputClass::Locator:
+      return "SET LOCATOR MODE";
+    case InputClass::Stroke:
+      return "SET STROKE MODE";
+    case InputClass::Valuator:
+      return "SET VALUATOR MODE";
+    case InputClass::Choice:
+      return "SET CHOICE MODE";
+    case InputClass::Pick:
+      return "SET PICK MODE";
+    case InputClass::String:
+      return "SET STRING MODE";
+    default:
+      return "SET INPUT MODE";
   }
 }
-} // namespace
+}  // namespace
 
 ErrorCode Phigs::setInputMode(WorkstationId wsId, InputClass c, int device, OperatingMode mode, EchoSwitch echo) {
   const std::string_view fn = modeFunction(c);
@@ -621,7 +636,9 @@ InputResult<Measure> Phigs::get(InputClass c, std::string_view fn) {
   return result;
 }
 
-InputResult<LocatorMeasure> Phigs::getLocator3() { return typed<LocatorMeasure>(get(InputClass::Locator, "GET LOCATOR 3")); }
+InputResult<LocatorMeasure> Phigs::getLocator3() {
+  return typed<LocatorMeasure>(get(InputClass::Locator, "GET LOCATOR 3"));
+}
 InputResult<StrokeMeasure> Phigs::getStroke3() { return typed<StrokeMeasure>(get(InputClass::Stroke, "GET STROKE 3")); }
 InputResult<double> Phigs::getValuator() { return typed<double>(get(InputClass::Valuator, "GET VALUATOR")); }
 InputResult<ChoiceMeasure> Phigs::getChoice() { return typed<ChoiceMeasure>(get(InputClass::Choice, "GET CHOICE")); }
@@ -653,7 +670,7 @@ Inquiry<InputDeviceState> Phigs::inquireInputDeviceState(WorkstationId wsId, Inp
 }
 
 ErrorCode Phigs::setViewTransformationInputPriority(WorkstationId wsId, int view, int reference,
-                                                     RelativePriority priority) {
+                                                    RelativePriority priority) {
   constexpr std::string_view fn = "SET VIEW TRANSFORMATION INPUT PRIORITY";
   Workstation* ws = openWorkstationOrNull(wsId);
   if (!ws) return report(ErrorCode::WorkstationNotOpen, fn);
@@ -694,4 +711,4 @@ ErrorCode Phigs::scheduleOperatorActions(WorkstationId wsId, std::vector<Operato
   return ErrorCode::None;
 }
 
-} // namespace phigs
+}  // namespace phigs

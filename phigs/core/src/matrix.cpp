@@ -58,15 +58,14 @@ void multiplyPortable(Matrix4& out, const Matrix4& a, const Matrix4& b) noexcept
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 /// Column i of a·b is Σ_k a[k]·b[i][k], summed k = 0..3 left to right as GLM does; mul and add
 /// stay separate instructions (the "avx" target has no FMA), so the rounding is GLM's.
-__attribute__((target("avx"))) void multiplyAvx(Matrix4& out, const Matrix4& a,
-                                                const Matrix4& b) noexcept {
+__attribute__((target("avx"))) void multiplyAvx(Matrix4& out, const Matrix4& a, const Matrix4& b) noexcept {
   const double* pa = &a[0][0];
   const double* pb = &b[0][0];
   double* po = &out[0][0];
   // All of a is in registers before anything is stored, and column i of the product needs only
   // column i of b: so each column is stored as soon as it is made, even when out is a or b.
-  const __m256d a0 = _mm256_loadu_pd(pa), a1 = _mm256_loadu_pd(pa + 4),
-                a2 = _mm256_loadu_pd(pa + 8), a3 = _mm256_loadu_pd(pa + 12);
+  const __m256d a0 = _mm256_loadu_pd(pa), a1 = _mm256_loadu_pd(pa + 4), a2 = _mm256_loadu_pd(pa + 8),
+                a3 = _mm256_loadu_pd(pa + 12);
   for (int i = 0; i < 4; ++i) {
     const double* column = pb + 4 * i;
     __m256d sum = _mm256_mul_pd(a0, _mm256_broadcast_sd(column));
@@ -84,7 +83,7 @@ MultiplyFunction selectMultiply() noexcept {
   return multiplyPortable;
 }
 
-} // namespace
+}  // namespace
 
 MultiplyFunction multiplyFunction() noexcept {
   static const MultiplyFunction implementation = selectMultiply();
@@ -150,15 +149,13 @@ Matrix4 rotateZ(double a) noexcept {
 
 Matrix4 composeMatrix3(const Matrix4& a, const Matrix4& b) noexcept { return a * b; }
 
-Matrix4 buildTransformationMatrix3(const Point3& fp, const Vector3& shift, double ax, double ay,
-                                   double az, const Vector3& s) noexcept {
-  return translate3(shift) * translate3(fp) * rotateZ(az) * rotateY(ay) * rotateX(ax) *
-         scale3(s) * translate3(-fp);
+Matrix4 buildTransformationMatrix3(const Point3& fp, const Vector3& shift, double ax, double ay, double az,
+                                   const Vector3& s) noexcept {
+  return translate3(shift) * translate3(fp) * rotateZ(az) * rotateY(ay) * rotateX(ax) * scale3(s) * translate3(-fp);
 }
 
-Matrix4 composeTransformationMatrix3(const Matrix4& m, const Point3& fp, const Vector3& shift,
-                                     double ax, double ay, double az,
-                                     const Vector3& s) noexcept {
+Matrix4 composeTransformationMatrix3(const Matrix4& m, const Point3& fp, const Vector3& shift, double ax, double ay,
+                                     double az, const Vector3& s) noexcept {
   return buildTransformationMatrix3(fp, shift, ax, ay, az, s) * m;
 }
 
@@ -188,13 +185,12 @@ Matrix3 rotate(double a) noexcept {
 
 Matrix3 composeMatrix(const Matrix3& a, const Matrix3& b) noexcept { return a * b; }
 
-Matrix3 buildTransformationMatrix(const Point2& fp, const Vector2& shift, double angle,
-                                  const Vector2& s) noexcept {
+Matrix3 buildTransformationMatrix(const Point2& fp, const Vector2& shift, double angle, const Vector2& s) noexcept {
   return translate(shift) * translate(fp) * rotate(angle) * scale(s) * translate(-fp);
 }
 
-Matrix3 composeTransformationMatrix(const Matrix3& m, const Point2& fp, const Vector2& shift,
-                                    double angle, const Vector2& s) noexcept {
+Matrix3 composeTransformationMatrix(const Matrix3& m, const Point2& fp, const Vector2& shift, double angle,
+                                    const Vector2& s) noexcept {
   return buildTransformationMatrix(fp, shift, angle, s) * m;
 }
 
@@ -210,16 +206,14 @@ Result<Point2> transformPoint(const Point2& p, const Matrix3& m) noexcept {
   return {ErrorCode::None, Point2(h.x / h.z, h.y / h.z)};
 }
 
-Result<Matrix4> evaluateViewOrientationMatrix3(const Point3& vrp, const Vector3& vpn,
-                                               const Vector3& vup) noexcept {
+Result<Matrix4> evaluateViewOrientationMatrix3(const Point3& vrp, const Vector3& vpn, const Vector3& vup) noexcept {
   const double vpnLength = glm::length(vpn);
   if (!(vpnLength > 0.0)) return {ErrorCode::ViewPlaneNormalZero, Matrix4(1.0)};
   if (!(glm::length(vup) > 0.0)) return {ErrorCode::ViewUpVectorZero, Matrix4(1.0)};
   const Vector3 cross = glm::cross(vup, vpn);
   const double crossLength = glm::length(cross);
   // Parallel within rounding: the cross product is negligible relative to the inputs.
-  if (!(crossLength > 1e-12 * glm::length(vup) * vpnLength))
-    return {ErrorCode::ViewUpParallelToNormal, Matrix4(1.0)};
+  if (!(crossLength > 1e-12 * glm::length(vup) * vpnLength)) return {ErrorCode::ViewUpParallelToNormal, Matrix4(1.0)};
   const Vector3 n = vpn / vpnLength;
   const Vector3 u = cross / crossLength;
   const Vector3 v = glm::cross(n, u);
@@ -321,4 +315,4 @@ Result<Matrix4> evaluateViewMappingMatrix3(const ViewMapping3& map) noexcept {
   return {ErrorCode::None, m};
 }
 
-} // namespace phigs
+}  // namespace phigs

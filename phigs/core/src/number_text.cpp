@@ -28,4 +28,4 @@ std::string decimalText(double v, int decimals) {
   return s;
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -12,10 +12,8 @@
 namespace phigs {
 
 namespace {
-int clampInt(long long value, long long low, long long high) {
-  return static_cast<int>(std::clamp(value, low, high));
-}
-} // namespace
+int clampInt(long long value, long long low, long long high) { return static_cast<int>(std::clamp(value, low, high)); }
+}  // namespace
 
 Phigs::Phigs(std::ostream& errorFile) : errorFile_(&errorFile), handler_(errorLoggingHandler()) {}
 
@@ -53,7 +51,7 @@ bool isTransformation(const Element& e) {
   return std::holds_alternative<SetLocalTransformation3>(e) || std::holds_alternative<SetLocalTransformation>(e) ||
          std::holds_alternative<SetGlobalTransformation3>(e) || std::holds_alternative<SetGlobalTransformation>(e);
 }
-} // namespace
+}  // namespace
 
 void Phigs::changed(StructureId id) {
   for (auto& [wsId, ws] : workstations_) {
@@ -187,8 +185,7 @@ void Phigs::removeStructure(StructureId id) {
     if (open_ == parent) {
       // Deletions at or before EP shift it so it keeps designating the same element (or the
       // one preceding a deleted element at EP).
-      const auto atOrBefore = std::upper_bound(numbers.begin(), numbers.end(), elementPointer_) -
-                              numbers.begin();
+      const auto atOrBefore = std::upper_bound(numbers.begin(), numbers.end(), elementPointer_) - numbers.begin();
       elementPointer_ -= static_cast<int>(atOrBefore);
     }
     changed(parent);
@@ -261,8 +258,7 @@ ErrorCode Phigs::copyAllElementsFromStructure(StructureId id) {
   std::vector<StructureId> targets;
   for (const Element& e : copies)
     if (const StructureId* t = executedStructure(e)) targets.push_back(*t);
-  if (!targets.empty() && store_.wouldCreateCycle(*open_, targets))
-    return report(ErrorCode::NetworkWouldBeCyclic, fn);
+  if (!targets.empty() && store_.wouldCreateCycle(*open_, targets)) return report(ErrorCode::NetworkWouldBeCyclic, fn);
   const int count = static_cast<int>(copies.size());
   store_.insert(*open_, static_cast<std::size_t>(elementPointer_), std::move(copies));
   elementPointer_ += count;  // regardless of edit mode: inserted after EP, EP on the last copy
@@ -362,11 +358,9 @@ ErrorCode Phigs::changeStructureIdentifierAndReferences(StructureId original, St
 ErrorCode Phigs::addElement(Element element) {
   const std::string_view fn = functionName(typeOf(element));
   if (!open_) return report(ErrorCode::RequiresStructureOpen, fn);
-  if (const ErrorCode invalid = validate(element); invalid != ErrorCode::None)
-    return report(invalid, fn);
+  if (const ErrorCode invalid = validate(element); invalid != ErrorCode::None) return report(invalid, fn);
   if (const StructureId* target = executedStructure(element))
-    if (store_.wouldCreateCycle(*open_, {*target}))
-      return report(ErrorCode::NetworkWouldBeCyclic, fn);
+    if (store_.wouldCreateCycle(*open_, {*target})) return report(ErrorCode::NetworkWouldBeCyclic, fn);
   if (editMode_ == EditMode::Insert || elementPointer_ == 0) {
     store_.insert(*open_, static_cast<std::size_t>(elementPointer_), std::move(element));
     ++elementPointer_;
@@ -389,11 +383,9 @@ ErrorCode Phigs::addElement(Element element) {
 
 ErrorCode Phigs::setConflictResolution(ConflictResolution archival, ConflictResolution retrieval) {
   auto valid = [](ConflictResolution r) {
-    return r == ConflictResolution::Maintain || r == ConflictResolution::Abandon ||
-           r == ConflictResolution::Update;
+    return r == ConflictResolution::Maintain || r == ConflictResolution::Abandon || r == ConflictResolution::Update;
   };
-  if (!valid(archival) || !valid(retrieval))
-    return report(ErrorCode::EnumerationOutOfRange, "SET CONFLICT RESOLUTION");
+  if (!valid(archival) || !valid(retrieval)) return report(ErrorCode::EnumerationOutOfRange, "SET CONFLICT RESOLUTION");
   archivalResolution_ = archival;
   retrievalResolution_ = retrieval;
   return ErrorCode::None;
@@ -406,13 +398,11 @@ ErrorCode Phigs::retrieveAllStructures(const ArchivedStructures& archive) {
   return retrieve(archive, all, "RETRIEVE ALL STRUCTURES");
 }
 
-ErrorCode Phigs::retrieveStructures(const ArchivedStructures& archive,
-                                    const std::vector<StructureId>& requested) {
+ErrorCode Phigs::retrieveStructures(const ArchivedStructures& archive, const std::vector<StructureId>& requested) {
   return retrieve(archive, requested, "RETRIEVE STRUCTURES");
 }
 
-ErrorCode Phigs::retrieveStructureNetworks(const ArchivedStructures& archive,
-                                           const std::vector<StructureId>& roots) {
+ErrorCode Phigs::retrieveStructureNetworks(const ArchivedStructures& archive, const std::vector<StructureId>& roots) {
   // Depth-first from the roots, in the order given, through the archive's own references.
   std::vector<StructureId> order, stack(roots.rbegin(), roots.rend());
   std::unordered_set<StructureId> seen;
@@ -423,8 +413,7 @@ ErrorCode Phigs::retrieveStructureNetworks(const ArchivedStructures& archive,
     order.push_back(id);
     if (const auto it = archive.find(id); it != archive.end())
       for (const Element& e : it->second)
-        if (const StructureId* child = executedStructure(e); child && archive.contains(*child))
-          stack.push_back(*child);
+        if (const StructureId* child = executedStructure(e); child && archive.contains(*child)) stack.push_back(*child);
   }
   return retrieve(archive, order, "RETRIEVE STRUCTURE NETWORKS");
 }
@@ -542,15 +531,13 @@ StructureStatus Phigs::inquireStructureStatus(StructureId id) const {
   return s->empty() ? StructureStatus::Empty : StructureStatus::NotEmpty;
 }
 
-Inquiry<std::vector<Path>> Phigs::inquirePathsToAncestors(StructureId id, PathOrder order,
-                                                          int depth) const {
+Inquiry<std::vector<Path>> Phigs::inquirePathsToAncestors(StructureId id, PathOrder order, int depth) const {
   if (!store_.exists(id)) return {ErrorCode::StructureDoesNotExist, {}};
   if (depth < 0) return {ErrorCode::PathDepthInvalid, {}};
   return {ErrorCode::None, store_.pathsToAncestors(id, order, depth)};
 }
 
-Inquiry<std::vector<Path>> Phigs::inquirePathsToDescendants(StructureId id, PathOrder order,
-                                                            int depth) const {
+Inquiry<std::vector<Path>> Phigs::inquirePathsToDescendants(StructureId id, PathOrder order, int depth) const {
   if (!store_.exists(id)) return {ErrorCode::StructureDoesNotExist, {}};
   if (depth < 0) return {ErrorCode::PathDepthInvalid, {}};
   return {ErrorCode::None, store_.pathsToDescendants(id, order, depth)};
@@ -577,13 +564,11 @@ Inquiry<SearchResult> Phigs::elementSearch(StructureId id, int start, SearchDire
   if (!s) return {ErrorCode::StructureDoesNotExist, std::nullopt};
   const int n = static_cast<int>(s->size());
   auto listed = [](const std::vector<ElementType>& list, ElementType type) {
-    return std::any_of(list.begin(), list.end(),
-                       [type](ElementType t) { return t == ElementType::All || t == type; });
+    return std::any_of(list.begin(), list.end(), [type](ElementType t) { return t == ElementType::All || t == type; });
   };
   const int step = direction == SearchDirection::Forward ? 1 : -1;
   for (int i = std::clamp(start, 0, n); i >= 0 && i <= n; i += step) {
-    const ElementType type =
-        i == 0 ? ElementType::Nil : typeOf(s->elements()[static_cast<std::size_t>(i - 1)]);
+    const ElementType type = i == 0 ? ElementType::Nil : typeOf(s->elements()[static_cast<std::size_t>(i - 1)]);
     if (listed(include, type) && !listed(exclude, type)) return {ErrorCode::None, i};
   }
   return {ErrorCode::None, std::nullopt};
@@ -595,7 +580,8 @@ void Phigs::registerWorkstationType(std::string type, WorkstationFactory factory
   // The state list's realized colours, views and patterns fall back on these entries.
   if (description.predefinedColours.size() < 2 || description.predefinedViews.empty() ||
       description.predefinedPatterns.empty())
-    throw std::invalid_argument("workstation type " + type + ": the description must predefine colours 0 and 1, view 0 and pattern 1");
+    throw std::invalid_argument("workstation type " + type +
+                                ": the description must predefine colours 0 and 1, view 0 and pattern 1");
   factories_[std::move(type)] =
       WorkstationType{std::move(factory), std::make_shared<const WorkstationDescription>(std::move(description))};
 }
@@ -632,15 +618,13 @@ std::vector<WorkstationId> Phigs::inquireOpenWorkstations() const {
   return ids;
 }
 
-ErrorCode Phigs::openWorkstation(WorkstationId id, const std::string& type,
-                                 const std::string& connection) {
+ErrorCode Phigs::openWorkstation(WorkstationId id, const std::string& type, const std::string& connection) {
   constexpr std::string_view fn = "OPEN WORKSTATION";
   if (toInt(id) < 0) return report(ErrorCode::WorkstationIdentifierInvalid, fn);
   if (workstations_.contains(id)) return report(ErrorCode::WorkstationIdentifierInUse, fn);
   const auto factory = factories_.find(type);
   if (factory == factories_.end()) return report(ErrorCode::WorkstationTypeInvalid, fn);
-  if (static_cast<int>(workstations_.size()) >= maxOpenWorkstations)
-    return report(ErrorCode::TooManyWorkstations, fn);
+  if (static_cast<int>(workstations_.size()) >= maxOpenWorkstations) return report(ErrorCode::TooManyWorkstations, fn);
   std::unique_ptr<Workstation> ws;
   try {
     ws = factory->second.factory(id, connection);
@@ -682,14 +666,16 @@ ErrorCode Phigs::unpostStructure(WorkstationId wsId, StructureId id) {
 
 ErrorCode Phigs::unpostAllStructures(WorkstationId wsId) {
   Workstation* ws = nullptr;
-  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, "UNPOST ALL STRUCTURES");
+  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None)
+    return report(e, "UNPOST ALL STRUCTURES");
   if (ws->posted_.clear()) postingsChanged(*ws);
   return ErrorCode::None;
 }
 
 ErrorCode Phigs::updateWorkstation(WorkstationId wsId) {
   Workstation* ws = nullptr;
-  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, "UPDATE WORKSTATION");
+  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None)
+    return report(e, "UPDATE WORKSTATION");
   ws->update(*this);
   ws->pictureUpToDate();
   return ErrorCode::None;
@@ -697,7 +683,8 @@ ErrorCode Phigs::updateWorkstation(WorkstationId wsId) {
 
 ErrorCode Phigs::redrawAllStructures(WorkstationId wsId) {
   Workstation* ws = nullptr;
-  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, "REDRAW ALL STRUCTURES");
+  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None)
+    return report(e, "REDRAW ALL STRUCTURES");
   ws->redraw(*this);
   ws->pictureUpToDate();
   return ErrorCode::None;
@@ -741,8 +728,7 @@ ErrorCode Phigs::setColourRepresentation(WorkstationId wsId, int index, const Co
   if (index < 0) return report(ErrorCode::ColourIndexInvalid, fn);
   auto inUnit = [](double v) { return v >= 0.0 && v <= 1.0; };
   if (!inUnit(c.red) || !inUnit(c.green) || !inUnit(c.blue)) return report(ErrorCode::ColourOutOfRange, fn);
-  if (!ws->colours_.contains(index) &&
-      static_cast<int>(ws->colours_.size()) >= ws->description().tableLengths.colours)
+  if (!ws->colours_.contains(index) && static_cast<int>(ws->colours_.size()) >= ws->description().tableLengths.colours)
     return report(ErrorCode::TableFull, fn);
   ws->colours_[index] = c;
   representationChanged(*ws);
@@ -779,7 +765,7 @@ ErrorCode valuesError(const EdgeBundle& b) {
   if (b.colourIndex < 0) return ErrorCode::ColourIndexInvalid;
   return argument::finiteOr(argument::finite(b.edgewidthScaleFactor));
 }
-} // namespace
+}  // namespace
 
 template <class Bundle>
 ErrorCode Phigs::setBundle(WorkstationId wsId, int index, const Bundle& bundle,
@@ -790,11 +776,16 @@ ErrorCode Phigs::setBundle(WorkstationId wsId, int index, const Bundle& bundle,
   std::map<int, Bundle>& entries = ws->bundles_.*table;
   const StateTableLengths& lengths = ws->description().tableLengths;
   int length = 0;
-  if constexpr (std::is_same_v<Bundle, PolylineBundle>) length = lengths.polylineBundles;
-  else if constexpr (std::is_same_v<Bundle, PolymarkerBundle>) length = lengths.polymarkerBundles;
-  else if constexpr (std::is_same_v<Bundle, TextBundle>) length = lengths.textBundles;
-  else if constexpr (std::is_same_v<Bundle, InteriorBundle>) length = lengths.interiorBundles;
-  else length = lengths.edgeBundles;
+  if constexpr (std::is_same_v<Bundle, PolylineBundle>)
+    length = lengths.polylineBundles;
+  else if constexpr (std::is_same_v<Bundle, PolymarkerBundle>)
+    length = lengths.polymarkerBundles;
+  else if constexpr (std::is_same_v<Bundle, TextBundle>)
+    length = lengths.textBundles;
+  else if constexpr (std::is_same_v<Bundle, InteriorBundle>)
+    length = lengths.interiorBundles;
+  else
+    length = lengths.edgeBundles;
   if (!entries.contains(index) && static_cast<int>(entries.size()) >= length) return report(ErrorCode::TableFull, fn);
   if (const ErrorCode e = valuesError(bundle); e != ErrorCode::None) return report(e, fn);
   entries[index] = bundle;
@@ -855,8 +846,7 @@ ErrorCode Phigs::setPatternRepresentation(WorkstationId wsId, int index, const P
   Workstation* ws = nullptr;
   if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, fn);
   if (index < 1) return report(ErrorCode::PatternIndexInvalid, fn);
-  if (p.dx < 1 || p.dy < 1 ||
-      p.colours.size() != static_cast<std::size_t>(p.dx) * static_cast<std::size_t>(p.dy))
+  if (p.dx < 1 || p.dy < 1 || p.colours.size() != static_cast<std::size_t>(p.dx) * static_cast<std::size_t>(p.dy))
     return report(ErrorCode::PatternDimensionsInvalid, fn);
   for (int c : p.colours)
     if (c < 0) return report(ErrorCode::ColourIndexInvalid, fn);
@@ -869,13 +859,11 @@ ErrorCode Phigs::setPatternRepresentation(WorkstationId wsId, int index, const P
 }
 
 namespace {
-bool validLimits(const Limit3& l) {
-  return l.xmin < l.xmax && l.ymin < l.ymax && l.zmin <= l.zmax;
-}
+bool validLimits(const Limit3& l) { return l.xmin < l.xmax && l.ymin < l.ymax && l.zmin <= l.zmax; }
 bool withinUnitCube(const Limit3& l) {
   return l.xmin >= 0 && l.xmax <= 1 && l.ymin >= 0 && l.ymax <= 1 && l.zmin >= 0 && l.zmax <= 1;
 }
-} // namespace
+}  // namespace
 
 ErrorCode Phigs::setViewRepresentation3(WorkstationId wsId, int index, const ViewRepresentation3& v) {
   return setView(wsId, index, v, "SET VIEW REPRESENTATION 3");
@@ -908,7 +896,7 @@ namespace {
 Limit3 withZ(const Limit2& l, const Limit3& current) {
   return {l.xmin, l.xmax, l.ymin, l.ymax, current.zmin, current.zmax};
 }
-} // namespace
+}  // namespace
 
 ErrorCode Phigs::setWorkstationWindow(WorkstationId wsId, const Limit2& w) {
   const Workstation* ws = openWorkstationOrNull(wsId);
@@ -948,7 +936,8 @@ ErrorCode Phigs::setLimits(WorkstationId wsId, const Limit3& limits, Limit3 Work
 
 ErrorCode Phigs::setInvisibilityFilter(WorkstationId wsId, const Filter& f) {
   Workstation* ws = nullptr;
-  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, "SET INVISIBILITY FILTER");
+  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None)
+    return report(e, "SET INVISIBILITY FILTER");
   ws->invisibility_ = f;
   representationChanged(*ws);
   return ErrorCode::None;
@@ -956,7 +945,8 @@ ErrorCode Phigs::setInvisibilityFilter(WorkstationId wsId, const Filter& f) {
 
 ErrorCode Phigs::setHighlightingFilter(WorkstationId wsId, const Filter& f) {
   Workstation* ws = nullptr;
-  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, "SET HIGHLIGHTING FILTER");
+  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None)
+    return report(e, "SET HIGHLIGHTING FILTER");
   ws->highlighting_ = f;
   representationChanged(*ws);
   return ErrorCode::None;
@@ -1004,4 +994,4 @@ Inquiry<PatternRepresentation> Phigs::inquirePatternRepresentation(WorkstationId
   return {ErrorCode::None, ws->realizedPattern(index)};
 }
 
-} // namespace phigs
+}  // namespace phigs

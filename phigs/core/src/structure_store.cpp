@@ -16,8 +16,10 @@ TraversalStep stepOf(const Element& element, Matrix4& matrix) {
       [&](const auto& e) -> TraversalStep {
         using T = std::decay_t<decltype(e)>;
         if constexpr (T::kind == ElementKind::LocalTransformation || T::kind == ElementKind::GlobalTransformation) {
-          if constexpr (std::is_same_v<std::remove_cvref_t<decltype(e.matrix)>, Matrix3>) matrix = expand2D(e.matrix);
-          else matrix = e.matrix;
+          if constexpr (std::is_same_v<std::remove_cvref_t<decltype(e.matrix)>, Matrix3>)
+            matrix = expand2D(e.matrix);
+          else
+            matrix = e.matrix;
           std::uint8_t compose = 0;
           if constexpr (T::kind == ElementKind::LocalTransformation) compose = static_cast<std::uint8_t>(e.compose);
           return {T::kind, compose, 0};
@@ -30,7 +32,7 @@ TraversalStep stepOf(const Element& element, Matrix4& matrix) {
       element);
 }
 
-} // namespace
+}  // namespace
 
 void Structure::spliceSteps(std::size_t first, std::size_t last, std::size_t added) {
   // The first matrix slot at or after `first` (the slots before it are untouched).
@@ -64,8 +66,7 @@ void Structure::spliceSteps(std::size_t first, std::size_t last, std::size_t add
   }
   const auto slotBegin = matrices_.begin() + static_cast<std::ptrdiff_t>(slot);
   matrices_.erase(slotBegin, slotBegin + static_cast<std::ptrdiff_t>(removedMatrices));
-  matrices_.insert(matrices_.begin() + static_cast<std::ptrdiff_t>(slot), matrices.begin(),
-                   matrices.end());
+  matrices_.insert(matrices_.begin() + static_cast<std::ptrdiff_t>(slot), matrices.begin(), matrices.end());
   steps_.erase(steps_.begin() + begin, steps_.begin() + static_cast<std::ptrdiff_t>(last));
   steps_.insert(steps_.begin() + begin, steps.begin(), steps.end());
   const std::uint32_t shift = static_cast<std::uint32_t>(matrices.size() - removedMatrices);
@@ -181,8 +182,7 @@ void StructureStore::remove(StructureId id) {
   nodes_.erase(it);
 }
 
-std::vector<std::pair<StructureId, std::vector<int>>> StructureStore::removeReferencesTo(
-    StructureId child) {
+std::vector<std::pair<StructureId, std::vector<int>>> StructureStore::removeReferencesTo(StructureId child) {
   std::vector<std::pair<StructureId, std::vector<int>>> removed;
   const auto it = nodes_.find(child);
   if (it == nodes_.end()) return removed;
@@ -243,7 +243,7 @@ std::vector<StructureId> sortedKeys(const std::unordered_map<StructureId, std::u
   std::sort(keys.begin(), keys.end());
   return keys;
 }
-} // namespace
+}  // namespace
 
 std::vector<StructureId> StructureStore::parents(StructureId id) const {
   const Structure* s = find(id);
@@ -271,8 +271,7 @@ std::vector<StructureId> StructureStore::network(StructureId id) const {
   return order;
 }
 
-bool StructureStore::wouldCreateCycle(StructureId parent,
-                                      const std::vector<StructureId>& newChildren) const {
+bool StructureStore::wouldCreateCycle(StructureId parent, const std::vector<StructureId>& newChildren) const {
   for (StructureId child : newChildren)
     if (child == parent) return true;
   // Cheap exits that make both build orders (top-down and bottom-up) O(1) per EXECUTE.
@@ -313,7 +312,8 @@ namespace {
 class PathCollector {
  public:
   PathCollector(PathOrder keep, PathOrder walkStart, int depth, std::size_t maxPaths)
-      : keepWalkStart_(keep == walkStart), depth_(depth > 0 ? static_cast<std::size_t>(depth) : 0),
+      : keepWalkStart_(keep == walkStart),
+        depth_(depth > 0 ? static_cast<std::size_t>(depth) : 0),
         maxPaths_(maxPaths) {}
 
   /// True when the kept pairs are the walk's first `depth` ones: the walk never goes deeper.
@@ -358,7 +358,7 @@ class PathCollector {
   StructureStore::PathList result_;
 };
 
-} // namespace
+}  // namespace
 
 std::vector<Path> StructureStore::pathsToDescendants(StructureId id, PathOrder order, int depth) const {
   return pathsToDescendants(id, order, depth, SIZE_MAX).paths;
@@ -375,7 +375,12 @@ StructureStore::PathList StructureStore::pathsToDescendants(StructureId id, Path
   constexpr std::size_t unlimited = PathCollector::unlimited;
   // Iterative depth-first walk. Each frame: structure, next element index, whether it executes
   // anything, and how many pairs the path may still take from it down, its own included.
-  struct Frame { StructureId structure; std::size_t next; bool hadChild; std::size_t budget; };
+  struct Frame {
+    StructureId structure;
+    std::size_t next;
+    bool hadChild;
+    std::size_t budget;
+  };
   std::vector<Frame> stack{{id, 0, false, collect.startBudget()}};
   std::unordered_set<StructureId> walked{id};  // structures walked in full once (cutsAtWalkEnd)
   Path prefix;
@@ -429,7 +434,11 @@ StructureStore::PathList StructureStore::pathsToAncestors(StructureId id, PathOr
   // Each frame lists the (parent, element number) references to its structure, whose pair is
   // the last one of `suffix` (bottom first); `budget` counts the pairs the path may still take
   // upwards, that one included.
-  struct Frame { std::vector<ElementReference> references; std::size_t next; std::size_t budget; };
+  struct Frame {
+    std::vector<ElementReference> references;
+    std::size_t next;
+    std::size_t budget;
+  };
   auto referencesTo = [this](StructureId s) {
     std::vector<ElementReference> refs;
     for (StructureId parent : parents(s)) {
@@ -479,4 +488,4 @@ StructureStore::PathList StructureStore::pathsToAncestors(StructureId id, PathOr
   return collect.take();
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -35,10 +35,10 @@ const PatternRepresentation& Workstation::realizedPattern(int index) const {
 Workstation::~Workstation() = default;
 
 Colour predefinedColour(int index) noexcept {
-  static constexpr Colour first[16] = {
-      {0, 0, 0},   {1, 1, 1},     {1, 0, 0},    {0, 1, 0},   {0, 0, 1},     {1, 1, 0},
-      {0, 1, 1},   {1, 0, 1},     {0.5, 0.5, 0.5}, {0.75, 0.75, 0.75}, {0.5, 0, 0}, {0, 0.5, 0},
-      {0, 0, 0.5}, {0.5, 0.5, 0}, {0, 0.5, 0.5}, {0.5, 0, 0.5}};
+  static constexpr Colour first[16] = {{0, 0, 0},       {1, 1, 1},          {1, 0, 0},     {0, 1, 0},
+                                       {0, 0, 1},       {1, 1, 0},          {0, 1, 1},     {1, 0, 1},
+                                       {0.5, 0.5, 0.5}, {0.75, 0.75, 0.75}, {0.5, 0, 0},   {0, 0.5, 0},
+                                       {0, 0, 0.5},     {0.5, 0.5, 0},      {0, 0.5, 0.5}, {0.5, 0, 0.5}};
   if (index < 0 || index >= predefinedColourCount) return first[1];
   if (index < 16) return first[index];
   if (index < 232) {
@@ -65,7 +65,7 @@ const std::shared_ptr<const WorkstationDescription>& coreDescription() {
   static const auto description = std::make_shared<const WorkstationDescription>();
   return description;
 }
-} // namespace
+}  // namespace
 
 const WorkstationDescription& Workstation::description() const noexcept {
   return description_ ? *description_ : *coreDescription();
@@ -157,4 +157,4 @@ const ViewRepresentation3& Workstation::view(int index) const {
   return it != views_.end() ? it->second : views_.at(0);
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -14,16 +14,16 @@ bool hasOutput(WorkstationCategory c) noexcept {
 bool hasInput(WorkstationCategory c) noexcept {
   return c == WorkstationCategory::Input || c == WorkstationCategory::Outin;
 }
-} // namespace
+}  // namespace
 
 Inquiry<const WorkstationDescription*> Phigs::describedType(const std::string& type, ErrorCode noOutput,
-                                                           bool needsDisplay) const {
+                                                            bool needsDisplay) const {
   const auto it = factories_.find(type);
   if (it == factories_.end()) return {ErrorCode::WorkstationTypeInvalid, nullptr};
   const WorkstationDescription& d = *it->second.description;
   // 57 is the MI check alone; 59 asks for any output capability.
-  const bool refused = noOutput == ErrorCode::WorkstationCategoryMI ? d.category == WorkstationCategory::Mi
-                                                                     : !hasOutput(d.category);
+  const bool refused =
+      noOutput == ErrorCode::WorkstationCategoryMI ? d.category == WorkstationCategory::Mi : !hasOutput(d.category);
   if (noOutput != ErrorCode::None && refused) return {noOutput, nullptr};
   if (needsDisplay && d.category == WorkstationCategory::Mo) return {ErrorCode::WorkstationCategoryMO, nullptr};
   return {ErrorCode::None, &d};
@@ -36,7 +36,7 @@ Inquiry<T> answer(const Inquiry<const WorkstationDescription*>& d, Read read) {
   if (!d) return {d.error, {}};
   return {ErrorCode::None, read(*d.value)};
 }
-} // namespace
+}  // namespace
 
 PhigsFacilities Phigs::inquirePhigsFacilities() const {
   PhigsFacilities f;
@@ -56,39 +56,51 @@ Inquiry<const WorkstationDescription*> Phigs::inquireWorkstationDescription(cons
 }
 
 Inquiry<WorkstationCategory> Phigs::inquireWorkstationCategory(const std::string& type) const {
-  return answer<WorkstationCategory>(describedType(type, ErrorCode::None, false), [](const auto& x) { return x.category; });
+  return answer<WorkstationCategory>(describedType(type, ErrorCode::None, false),
+                                     [](const auto& x) { return x.category; });
 }
 
 Inquiry<WorkstationClassification> Phigs::inquireWorkstationClassification(const std::string& type) const {
-  return answer<WorkstationClassification>(describedType(type, ErrorCode::WorkstationNoOutput, false), [](const auto& x) { return x.classification; });
+  return answer<WorkstationClassification>(describedType(type, ErrorCode::WorkstationNoOutput, false),
+                                           [](const auto& x) { return x.classification; });
 }
 
 Inquiry<DisplaySpaceSize> Phigs::inquireDisplaySpaceSize3(const std::string& type) const {
-  return answer<DisplaySpaceSize>(describedType(type, ErrorCode::WorkstationCategoryMI, false), [](const auto& x) { return x.displaySpace; });
+  return answer<DisplaySpaceSize>(describedType(type, ErrorCode::WorkstationCategoryMI, false),
+                                  [](const auto& x) { return x.displaySpace; });
 }
 
 Inquiry<int> Phigs::inquireNumberOfDisplayPrioritiesSupported(const std::string& type) const {
-  return answer<int>(describedType(type, ErrorCode::WorkstationNoOutput, true), [](const auto& x) { return x.displayPriorities; });
+  return answer<int>(describedType(type, ErrorCode::WorkstationNoOutput, true),
+                     [](const auto& x) { return x.displayPriorities; });
 }
 
 Inquiry<StateTableLengths> Phigs::inquireWorkstationStateTableLengths(const std::string& type) const {
-  return answer<StateTableLengths>(describedType(type, ErrorCode::WorkstationNoOutput, false), [](const auto& x) { return x.tableLengths; });
+  return answer<StateTableLengths>(describedType(type, ErrorCode::WorkstationNoOutput, false),
+                                   [](const auto& x) { return x.tableLengths; });
 }
 
 Inquiry<WorkstationAttributeDynamics> Phigs::inquireDynamicsOfWorkstationAttributes(const std::string& type) const {
-  return answer<WorkstationAttributeDynamics>(describedType(type, ErrorCode::WorkstationNoOutput, false), [](const auto& x) { return x.attributeDynamics; });
+  return answer<WorkstationAttributeDynamics>(describedType(type, ErrorCode::WorkstationNoOutput, false),
+                                              [](const auto& x) { return x.attributeDynamics; });
 }
 
 Inquiry<StructureDynamics> Phigs::inquireDynamicsOfStructures(const std::string& type) const {
-  return answer<StructureDynamics>(describedType(type, ErrorCode::WorkstationNoOutput, false), [](const auto& x) { return x.structureDynamics; });
+  return answer<StructureDynamics>(describedType(type, ErrorCode::WorkstationNoOutput, false),
+                                   [](const auto& x) { return x.structureDynamics; });
 }
 
-Inquiry<std::pair<DeferralMode, ModificationMode>> Phigs::inquireDefaultDisplayUpdateState(const std::string& type) const {
-  return answer<std::pair<DeferralMode, ModificationMode>>(describedType(type, ErrorCode::WorkstationNoOutput, false), [](const auto& x) { return std::pair{x.defaultDeferral, x.defaultModification}; });
+Inquiry<std::pair<DeferralMode, ModificationMode>> Phigs::inquireDefaultDisplayUpdateState(
+    const std::string& type) const {
+  return answer<std::pair<DeferralMode, ModificationMode>>(describedType(type, ErrorCode::WorkstationNoOutput, false),
+                                                           [](const auto& x) {
+                                                             return std::pair{x.defaultDeferral, x.defaultModification};
+                                                           });
 }
 
 Inquiry<int> Phigs::inquireViewFacilities(const std::string& type) const {
-  return answer<int>(describedType(type, ErrorCode::WorkstationCategoryMI, true), [](const auto& x) { return static_cast<int>(x.predefinedViews.size()); });
+  return answer<int>(describedType(type, ErrorCode::WorkstationCategoryMI, true),
+                     [](const auto& x) { return static_cast<int>(x.predefinedViews.size()); });
 }
 
 Inquiry<ViewRepresentation3> Phigs::inquirePredefinedViewRepresentation(const std::string& type, int index) const {
@@ -118,7 +130,8 @@ Inquiry<Colour> Phigs::inquirePredefinedColourRepresentation(const std::string& 
 }
 
 Inquiry<int> Phigs::inquirePatternFacilities(const std::string& type) const {
-  return answer<int>(describedType(type, ErrorCode::WorkstationNoOutput, true), [](const auto& x) { return static_cast<int>(x.predefinedPatterns.size()); });
+  return answer<int>(describedType(type, ErrorCode::WorkstationNoOutput, true),
+                     [](const auto& x) { return static_cast<int>(x.predefinedPatterns.size()); });
 }
 
 Inquiry<PatternRepresentation> Phigs::inquirePredefinedPatternRepresentation(const std::string& type, int index) const {
@@ -131,7 +144,8 @@ Inquiry<PatternRepresentation> Phigs::inquirePredefinedPatternRepresentation(con
 }
 
 Inquiry<AnnotationFacilities> Phigs::inquireAnnotationFacilities(const std::string& type) const {
-  return answer<AnnotationFacilities>(describedType(type, ErrorCode::WorkstationNoOutput, true), [](const auto& x) { return x.annotation; });
+  return answer<AnnotationFacilities>(describedType(type, ErrorCode::WorkstationNoOutput, true),
+                                      [](const auto& x) { return x.annotation; });
 }
 
 Inquiry<std::array<int, 6>> Phigs::inquireNumberOfAvailableLogicalInputDevices(const std::string& type) const {
@@ -152,4 +166,4 @@ Inquiry<DefaultDeviceData> Phigs::inquireDefaultDeviceData(const std::string& ty
   return {ErrorCode::None, DefaultDeviceData{state.initial, {availablePromptEchoType}, state.echoVolume, state.data}};
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -52,7 +52,8 @@ std::size_t addAccessor(Document& d, const std::string& data, int target, json a
 /// POSITION (float32 VEC3, with its exact min and max) and indices (uint16 or uint32) of a part.
 std::pair<std::size_t, std::optional<std::size_t>> addPart(Document& d, const Part& part, std::size_t index) {
   std::string data;
-  float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(), std::numeric_limits<float>::max()};
+  float lo[3] = {std::numeric_limits<float>::max(), std::numeric_limits<float>::max(),
+                 std::numeric_limits<float>::max()};
   float hi[3] = {-lo[0], -lo[1], -lo[2]};
   for (const Point3& p : part.positions)
     for (int k = 0; k < 3; ++k) {
@@ -63,14 +64,13 @@ std::pair<std::size_t, std::optional<std::size_t>> addPart(Document& d, const Pa
     }
   const std::string name = "part " + std::to_string(index) + " (structure " + std::to_string(toInt(part.structure)) +
                            ", element " + std::to_string(part.element) + ")";
-  const std::size_t position =
-      addAccessor(d, data, arrayBuffer,
-                  {{"name", name + " positions"},
-                   {"componentType", componentFloat},
-                   {"count", part.positions.size()},
-                   {"type", "VEC3"},
-                   {"min", {lo[0], lo[1], lo[2]}},
-                   {"max", {hi[0], hi[1], hi[2]}}});
+  const std::size_t position = addAccessor(d, data, arrayBuffer,
+                                           {{"name", name + " positions"},
+                                            {"componentType", componentFloat},
+                                            {"count", part.positions.size()},
+                                            {"type", "VEC3"},
+                                            {"min", {lo[0], lo[1], lo[2]}},
+                                            {"max", {hi[0], hi[1], hi[2]}}});
   if (part.indices.empty()) return {position, std::nullopt};
   data.clear();
   const bool small = part.positions.size() <= 65535;
@@ -120,7 +120,8 @@ void addAnimations(Document& d, const Scene& scene) {
     const std::size_t input = addSamplerAccessor(d, a.times, "SCALAR", true);
     json samplers = json::array(), channels = json::array();
     const auto add = [&](std::size_t node, const char* path, const std::vector<double>& values, const char* type) {
-      samplers.push_back({{"input", input}, {"output", addSamplerAccessor(d, values, type, false)}, {"interpolation", "LINEAR"}});
+      samplers.push_back(
+          {{"input", input}, {"output", addSamplerAccessor(d, values, type, false)}, {"interpolation", "LINEAR"}});
       channels.push_back({{"sampler", samplers.size() - 1}, {"target", {{"node", node}, {"path", path}}}});
     };
     for (const NodeChannel& c : a.channels) {
@@ -178,10 +179,11 @@ Document document(const Scene& scene) {
     const Geometry& geometry = scene.geometries.at(m.geometry);
     for (std::size_t k = 0; k < geometry.parts.size(); ++k) {
       const std::size_t part = geometry.parts[k];
-      json p = {{"attributes", {{"POSITION", accessors[part].first}}},
-                {"mode", static_cast<int>(scene.parts[part].mode)},
-                {"material", m.materials.at(k)},
-                {"extras", {{"structure", toInt(scene.parts[part].structure)}, {"element", scene.parts[part].element}}}};
+      json p = {
+          {"attributes", {{"POSITION", accessors[part].first}}},
+          {"mode", static_cast<int>(scene.parts[part].mode)},
+          {"material", m.materials.at(k)},
+          {"extras", {{"structure", toInt(scene.parts[part].structure)}, {"element", scene.parts[part].element}}}};
       if (accessors[part].second) p["indices"] = *accessors[part].second;
       primitives.push_back(std::move(p));
     }
@@ -207,7 +209,7 @@ Document document(const Scene& scene) {
   return d;
 }
 
-} // namespace
+}  // namespace
 
 std::string base64(std::string_view bytes) {
   static constexpr char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
@@ -264,4 +266,4 @@ std::string writeGltf(const Scene& scene, const std::string& path, bool binary) 
   return files::writeFile(path, binary ? glbBytes(scene) : gltfText(scene));
 }
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

@@ -59,15 +59,15 @@ json traceJson(const Scene& scene, const HtmlPage& page) {
   json rows = json::array();
   std::size_t primitive = 0;
   for (const TraceRow& row : page.trace) {
-    json r = {{"op", row.op},
-              {"label", row.label},
-              {"structure", toInt(row.structure)},
-              {"element", row.element},
-              {"depth", row.depth},
-              {"numeric", {matrixText(row.local), matrixText(row.global), matrixText(row.composite)}},
-              {"symbolic",
-               {row.symbolicLocal.toString(), row.symbolicGlobal.toString(), row.symbolicComposite.toString()}},
-              {"node", nullptr}};
+    json r = {
+        {"op", row.op},
+        {"label", row.label},
+        {"structure", toInt(row.structure)},
+        {"element", row.element},
+        {"depth", row.depth},
+        {"numeric", {matrixText(row.local), matrixText(row.global), matrixText(row.composite)}},
+        {"symbolic", {row.symbolicLocal.toString(), row.symbolicGlobal.toString(), row.symbolicComposite.toString()}},
+        {"node", nullptr}};
     if (row.primitive) {
       if (primitive >= scene.primitives.size() || scene.primitives[primitive].structure != row.structure ||
           scene.primitives[primitive].element != row.element)
@@ -104,7 +104,7 @@ body[data-mode=numeric] #trace td.matrix { white-space: pre; overflow-wrap: norm
 #trace tr.current td { background: #ffd6ff; }
 )css";
 
-} // namespace
+}  // namespace
 
 HtmlViewer builtInViewer() noexcept { return {detail::viewerScript(), detail::viewerLicence()}; }
 
@@ -112,8 +112,9 @@ bool htmlViewerBuiltIn() noexcept { return !builtInViewer().script.empty(); }
 
 std::string htmlText(const Scene& scene, const HtmlPage& page, const HtmlViewer& viewer) {
   if (viewer.script.empty())
-    throw ExportError("this phigs was built without the web page viewer (three.js, bundled when phigs is built: "
-                      "run 'npm ci' in phigs/export/web, then build phigs again)");
+    throw ExportError(
+        "this phigs was built without the web page viewer (three.js, bundled when phigs is built: "
+        "run 'npm ci' in phigs/export/web, then build phigs again)");
   const std::string trace = scriptSafe(traceJson(scene, page).dump());
   const std::string title = files::xmlText(page.title.empty() ? std::string("phigs") : page.title);
   std::string out;
@@ -152,4 +153,4 @@ bool namesMatrices(const StructureStore& store, const std::vector<TraceRow>& tra
   return false;
 }
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

@@ -32,7 +32,7 @@ int keepGraphvizMessage(char* message) {
 
 std::string number(double v) { return significantText(v); }
 
-} // namespace
+}  // namespace
 
 std::string networkDot(const Phigs& phigs) {
   const StructureStore& store = phigs.store();
@@ -53,8 +53,8 @@ std::string networkDot(const Phigs& phigs) {
     std::vector<int> labels;
     for (const Element& e : s.elements())
       if (const auto* l = std::get_if<Label>(&e)) labels.push_back(l->label);
-    dot << "  s" << toInt(id) << " [label=\"structure " << toInt(id) << "\\n" << s.size()
-        << (s.size() == 1 ? " element" : " elements");
+    dot << "  s" << toInt(id) << " [label=\"structure " << toInt(id) << "\\n"
+        << s.size() << (s.size() == 1 ? " element" : " elements");
     if (!labels.empty()) {
       dot << "\\nlabel" << (labels.size() == 1 ? " " : "s ");
       for (std::size_t i = 0; i < labels.size(); ++i) dot << (i ? ", " : "") << labels[i];
@@ -73,7 +73,8 @@ std::string networkDot(const Phigs& phigs) {
     std::map<StructureId, std::vector<int>> executes;
     const auto& elements = store.find(id)->elements();
     for (std::size_t i = 0; i < elements.size(); ++i)
-      if (const StructureId* child = executedStructure(elements[i])) executes[*child].push_back(static_cast<int>(i + 1));
+      if (const StructureId* child = executedStructure(elements[i]))
+        executes[*child].push_back(static_cast<int>(i + 1));
     for (const auto& [child, positions] : executes) {
       dot << "  s" << toInt(id) << " -> s" << toInt(child) << " [label=\"";
       if (positions.size() > 1) dot << "\u00d7" << positions.size() << " ";
@@ -139,4 +140,4 @@ std::string writeGraph(const std::string& dot, const std::string& format, const 
 #endif
 }
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

@@ -13,7 +13,7 @@ namespace {
 
 std::string number(double v) { return significantText(v, 9); }
 
-} // namespace
+}  // namespace
 
 std::string mtlPathOf(const std::string& objPath) {
   return std::filesystem::path(objPath).replace_extension(".mtl").string();
@@ -83,4 +83,4 @@ std::string writeObj(const Scene& scene, const std::string& path) {
   return {};
 }
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

@@ -52,8 +52,9 @@ void addCellTriangles(const CellParallelogram& paral, const ColourIndexArray& a,
     for (int column = 0; column < a.dx; ++column) {
       if (a.at(column, row) != colour) continue;
       const auto base = static_cast<std::uint32_t>(part.positions.size());
-      part.positions.insert(part.positions.end(), {paral.corner(a, column, row), paral.corner(a, column + 1, row),
-                                                    paral.corner(a, column + 1, row + 1), paral.corner(a, column, row + 1)});
+      part.positions.insert(part.positions.end(),
+                            {paral.corner(a, column, row), paral.corner(a, column + 1, row),
+                             paral.corner(a, column + 1, row + 1), paral.corner(a, column, row + 1)});
       part.indices.insert(part.indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
     }
 }
@@ -212,7 +213,8 @@ class Unfolder final : public TraversalObserver {
 
   void execute(const TraversalContext& at, StructureId child, const TraversalState&) override {
     Frame& f = frames_.back();
-    std::string name = nameOf(child) + " from " + std::to_string(toInt(at.structure)) + "/" + std::to_string(at.element);
+    std::string name =
+        nameOf(child) + " from " + std::to_string(toInt(at.structure)) + "/" + std::to_string(at.element);
     if (!f.transformationName.empty()) name += " · " + f.transformationName;
     Frame next{child, 0};
     if (f.globalReplaced) {
@@ -246,12 +248,18 @@ class Unfolder final : public TraversalObserver {
     const auto fill = [&] {
       Group& g = drawn();
       switch (s.interiorStyle) {
-        case InteriorStyle::Empty: break;
-        case InteriorStyle::Hollow: add(g, PieceKind::Boundary, s.interiorColourIndex, false); break;
-        case InteriorStyle::Pattern:
-          g.pieces.push_back(Piece{&e, at.element, PieceKind::Interior, Material{patternColour(s.interiorStyleIndex), true}});
+        case InteriorStyle::Empty:
           break;
-        default: add(g, PieceKind::Interior, s.interiorColourIndex, true); break;  // SOLID, HATCH
+        case InteriorStyle::Hollow:
+          add(g, PieceKind::Boundary, s.interiorColourIndex, false);
+          break;
+        case InteriorStyle::Pattern:
+          g.pieces.push_back(
+              Piece{&e, at.element, PieceKind::Interior, Material{patternColour(s.interiorStyleIndex), true}});
+          break;
+        default:
+          add(g, PieceKind::Interior, s.interiorColourIndex, true);
+          break;  // SOLID, HATCH
       }
       if (s.edgeFlag == EdgeFlag::On) add(g, PieceKind::Edges, s.edgeColourIndex, false);
     };
@@ -414,7 +422,8 @@ class Unfolder final : public TraversalObserver {
     }
     const auto [outer, inner] = splitAffine(m);
     frame.node = addNode(parent, name, outer, frame.structure);
-    if (!isIdentity(inner)) frame.node = addNode(frame.node, name + " (shear: rotation of the split)", inner, frame.structure);
+    if (!isIdentity(inner))
+      frame.node = addNode(frame.node, name + " (shear: rotation of the split)", inner, frame.structure);
   }
 
   Group& group(Frame& f, const TraversalState& s) {
@@ -534,7 +543,7 @@ class Unfolder final : public TraversalObserver {
 void pruneEmptyNodes(Scene& scene) {
   std::vector<bool> keep(scene.nodes.size(), true);
   std::vector<std::size_t> kept(scene.nodes.size(), 0);  // kept children per node
-  for (std::size_t n = scene.nodes.size(); n-- > 0;) {  // children come after their parents
+  for (std::size_t n = scene.nodes.size(); n-- > 0;) {   // children come after their parents
     const Node& node = scene.nodes[n];
     keep[n] = node.mesh || !node.texts.empty() || kept[n] > 0 || !node.parent;
     if (keep[n] && node.parent) ++kept[*node.parent];
@@ -562,9 +571,10 @@ void pruneEmptyNodes(Scene& scene) {
 void finishScene(Scene& scene) {
   pruneEmptyNodes(scene);
   if (scene.skippedTexts)
-    scene.warnings.push_back(std::to_string(scene.skippedTexts) +
-                             " text primitive(s) (TEXT, ANNOTATION TEXT) not exported: glTF, OBJ and the web page have no "
-                             "text (.x3d keeps it)");
+    scene.warnings.push_back(
+        std::to_string(scene.skippedTexts) +
+        " text primitive(s) (TEXT, ANNOTATION TEXT) not exported: glTF, OBJ and the web page have no "
+        "text (.x3d keeps it)");
   if (scene.skippedPrimitives)
     scene.warnings.push_back(std::to_string(scene.skippedPrimitives) +
                              " primitive(s) not exported: a vertex at infinity or behind a projective transformation");
@@ -593,7 +603,7 @@ Vector3 completeBasis(const std::vector<Vector3>& basis) {
   return glm::normalize(best);
 }
 
-} // namespace
+}  // namespace
 
 bool isAffine(const Matrix4& m) noexcept {
   return entry(m, 3, 0) == 0.0 && entry(m, 3, 1) == 0.0 && entry(m, 3, 2) == 0.0 && entry(m, 3, 3) == 1.0;
@@ -694,7 +704,8 @@ std::string transformationMatrixName(const Element& e) {
 
 Matrix4 worldMatrix(const Scene& scene, std::size_t node) {
   Matrix4 m = scene.nodes.at(node).matrix;
-  for (std::optional<std::size_t> p = scene.nodes[node].parent; p; p = scene.nodes[*p].parent) m = scene.nodes[*p].matrix * m;
+  for (std::optional<std::size_t> p = scene.nodes[node].parent; p; p = scene.nodes[*p].parent)
+    m = scene.nodes[*p].matrix * m;
   return m;
 }
 
@@ -719,4 +730,4 @@ Scene unfoldNetwork(const Phigs& phigs, StructureId root, const Workstation* ws,
   return scene;
 }
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

@@ -25,7 +25,7 @@ bool sameTree(const Scene& a, const Scene& b) {
   return true;
 }
 
-} // namespace
+}  // namespace
 
 void addAnimation(Scene& scene, Phigs& phigs, const animation::Animation& animation, const AnimationSampling& sampling,
                   const std::function<Scene(const Phigs&)>& unfold, std::optional<double> restoreTime) {
@@ -116,4 +116,4 @@ void addAnimation(Scene& scene, Phigs& phigs, const animation::Animation& animat
   if (!result.channels.empty()) scene.animations.push_back(std::move(result));
 }
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

@@ -8,4 +8,4 @@ namespace phigs::exporting::detail {
 std::string_view viewerScript() noexcept;
 std::string_view viewerLicence() noexcept;
 
-} // namespace phigs::exporting::detail
+}  // namespace phigs::exporting::detail

@@ -47,7 +47,10 @@ std::string commentText(std::string text) {
 class Writer {
  public:
   explicit Writer(const Scene& scene)
-      : scene_(scene), meshWritten_(scene.meshes.size()), partWritten_(scene.parts.size()), moving_(scene.nodes.size()) {
+      : scene_(scene),
+        meshWritten_(scene.meshes.size()),
+        partWritten_(scene.parts.size()),
+        moving_(scene.nodes.size()) {
     for (const SceneAnimation& a : scene.animations)
       for (const NodeChannel& c : a.channels) moving_.at(c.node) = true;
   }
@@ -132,9 +135,10 @@ class Writer {
   /// Whether `m` is translation · rotation · scale: its TRS fields give it back.
   static bool isTrs(const Matrix4& m) {
     const TrsFields f = trsFields(m);
-    const Matrix4 trs = translate3(f.translation) *
-                        Matrix4(glm::mat3_cast(glm::dquat(f.rotation[3], f.rotation[0], f.rotation[1], f.rotation[2]))) *
-                        scale3(f.scale);
+    const Matrix4 trs =
+        translate3(f.translation) *
+        Matrix4(glm::mat3_cast(glm::dquat(f.rotation[3], f.rotation[0], f.rotation[1], f.rotation[2]))) *
+        scale3(f.scale);
     double largest = 0, error = 0;
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) {
@@ -184,7 +188,7 @@ class Writer {
 
   void part(std::size_t p, int depth) {
     const Part& part = scene_.parts[p];
-    const char* type = part.mode == PartMode::Points ? "PointSet"
+    const char* type = part.mode == PartMode::Points  ? "PointSet"
                        : part.mode == PartMode::Lines ? "IndexedLineSet"
                                                       : "IndexedFaceSet";
     indent(depth);
@@ -235,7 +239,8 @@ class Writer {
     indent(depth + 2);
     out_ << "<Text string='" << x3dStringValue(t.text) << "'>";
     const auto [major, minor] = x3dJustify(t);
-    out_ << "<FontStyle size=\"" << number(std::abs(t.height)) << "\" justify='\"" << major << "\" \"" << minor << "\"'";
+    out_ << "<FontStyle size=\"" << number(std::abs(t.height)) << "\" justify='\"" << major << "\" \"" << minor
+         << "\"'";
     if (t.path == TextPath::Left) out_ << " leftToRight=\"false\"";
     if (t.path == TextPath::Up || t.path == TextPath::Down) out_ << " horizontal=\"false\"";
     if (t.path == TextPath::Up) out_ << " topToBottom=\"false\"";
@@ -291,7 +296,7 @@ class Writer {
   std::vector<bool> meshWritten_, partWritten_, moving_;  ///< moving_: a channel moves the node
 };
 
-} // namespace
+}  // namespace
 
 std::optional<Matrix4> x3dTextFrame(const TextPrimitive& t) {
   // As the VTK workstation lays text out: e1 along the first direction vector, e2 the part of the
@@ -317,7 +322,7 @@ std::pair<std::string, std::string> x3dJustify(const TextPrimitive& t) {
   HorizontalAlignment h = t.alignment.horizontal;
   VerticalAlignment v = t.alignment.vertical;
   if (h == HorizontalAlignment::Normal)  // ISO's NORMAL per path
-    h = t.path == TextPath::Right ? HorizontalAlignment::Left
+    h = t.path == TextPath::Right  ? HorizontalAlignment::Left
         : t.path == TextPath::Left ? HorizontalAlignment::Right
                                    : HorizontalAlignment::Centre;
   if (v == VerticalAlignment::Normal) v = t.path == TextPath::Down ? VerticalAlignment::Top : VerticalAlignment::Base;
@@ -329,8 +334,8 @@ std::pair<std::string, std::string> x3dJustify(const TextPrimitive& t) {
                                                     : h == HorizontalAlignment::Centre ? "MIDDLE"
                                                                                        : "END")
                                                  : across;
-    const char* minor = v == VerticalAlignment::Base  ? "FIRST"
-                        : v == VerticalAlignment::Half ? "MIDDLE"
+    const char* minor = v == VerticalAlignment::Base     ? "FIRST"
+                        : v == VerticalAlignment::Half   ? "MIDDLE"
                         : v == VerticalAlignment::Bottom ? "END"
                                                          : "BEGIN";  // TOP, CAP
     return {major, minor};
@@ -372,4 +377,4 @@ std::string x3dText(const Scene& scene) { return Writer(scene).text(); }
 
 std::string writeX3d(const Scene& scene, const std::string& path) { return files::writeFile(path, x3dText(scene)); }
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

@@ -15,7 +15,7 @@ FileLock FileLock::acquire(const std::string& path, std::string& error) {
   FileLock lock;
   std::string target = resolveLinks(path, error);
   if (target.empty()) return lock;
-  if (struct stat st {}; ::stat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+  if (struct stat st{}; ::stat(target.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
     lock.held_ = true;  // /dev/null and the like are never replaced: no lock file next to them
     return lock;
   }
@@ -43,7 +43,8 @@ FileLock FileLock::acquire(const std::string& path, std::string& error) {
                                : "cannot lock '" + lock.lockPath_ + "': " + reason(e);
       return lock;
     }
-    struct stat held {}, named {};
+    struct stat held {
+    }, named{};
     if (::fstat(fd, &held) != 0 || ::stat(lock.lockPath_.c_str(), &named) != 0 || held.st_dev != named.st_dev ||
         held.st_ino != named.st_ino) {
       ::close(fd);
@@ -59,8 +60,10 @@ FileLock FileLock::acquire(const std::string& path, std::string& error) {
 }
 
 FileLock::FileLock(FileLock&& other) noexcept
-    : fd_(std::exchange(other.fd_, -1)), held_(std::exchange(other.held_, false)),
-      remove_(std::exchange(other.remove_, false)), lockPath_(std::move(other.lockPath_)) {}
+    : fd_(std::exchange(other.fd_, -1)),
+      held_(std::exchange(other.held_, false)),
+      remove_(std::exchange(other.remove_, false)),
+      lockPath_(std::move(other.lockPath_)) {}
 
 FileLock& FileLock::operator=(FileLock&& other) noexcept {
   if (this != &other) {
@@ -86,8 +89,9 @@ void FileLock::release() noexcept {
 }
 
 bool sameFile(const std::string& a, const std::string& b) {
-  struct stat sa {}, sb {};
+  struct stat sa {
+  }, sb{};
   return ::stat(a.c_str(), &sa) == 0 && ::stat(b.c_str(), &sb) == 0 && sa.st_dev == sb.st_dev && sa.st_ino == sb.st_ino;
 }
 
-} // namespace phigs::files
+}  // namespace phigs::files

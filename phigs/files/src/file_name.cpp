@@ -11,4 +11,4 @@ std::string extensionOf(std::string_view path) {
   return extension;
 }
 
-} // namespace phigs::files
+}  // namespace phigs::files

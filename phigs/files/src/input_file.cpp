@@ -45,7 +45,7 @@ ReadResult readBounded(const std::string& name, std::size_t maxBytes, std::size_
   }
 }
 
-} // namespace
+}  // namespace
 
 ReadResult readFile(const std::string& path, std::size_t maxBytes) {
   const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NOCTTY);
@@ -81,4 +81,4 @@ ReadResult readStream(std::istream& in, const std::string& name, std::size_t max
   });
 }
 
-} // namespace phigs::files
+}  // namespace phigs::files

@@ -18,7 +18,7 @@ std::size_t utf8SequenceLength(std::string_view text, std::size_t i) {
   return n;
 }
 
-} // namespace
+}  // namespace
 
 std::string xmlText(std::string_view text) {
   std::string out;
@@ -36,15 +36,26 @@ std::string xmlText(std::string_view text) {
       continue;
     }
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += static_cast<unsigned char>(c) < 0x20 ? ' ' : c;
     }
   }
   return out;
 }
 
-} // namespace phigs::files
+}  // namespace phigs::files

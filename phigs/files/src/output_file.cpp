@@ -17,7 +17,8 @@ namespace phigs::files {
 
 std::string reason(int error) { return std::strerror(error); }
 
-OutputBuffer::OutputBuffer(int fd, std::uint64_t maxBytes) : fd_(fd), maxBytes_(maxBytes), buffer_(std::size_t{1} << 16) {
+OutputBuffer::OutputBuffer(int fd, std::uint64_t maxBytes)
+    : fd_(fd), maxBytes_(maxBytes), buffer_(std::size_t{1} << 16) {
   setp(buffer_.data(), buffer_.data() + buffer_.size());
 }
 
@@ -100,8 +101,10 @@ std::string resolveLinks(const std::string& path, std::string& error) {
     }
     target.resize(static_cast<std::size_t>(n));
     const std::size_t slash = current.rfind('/');
-    if (target.front() == '/' || slash == std::string::npos) current = target;
-    else current.replace(slash + 1, std::string::npos, target);
+    if (target.front() == '/' || slash == std::string::npos)
+      current = target;
+    else
+      current.replace(slash + 1, std::string::npos, target);
   }
   error = reason(ELOOP);
   return {};
@@ -183,7 +186,7 @@ std::string writeDirectly(const std::string& path, const std::string& target,
   return failure.empty() ? failure : "cannot write '" + path + "': " + failure;
 }
 
-} // namespace
+}  // namespace
 
 namespace {
 /// Why `target` (links followed) cannot be replaced through a temporary, or "".
@@ -194,7 +197,7 @@ std::string checkReplaceable(const std::string& target, const struct stat& st, b
   if (exists && ::access(target.c_str(), W_OK) != 0) return reason(errno);
   return {};
 }
-} // namespace
+}  // namespace
 
 Replacement Replacement::begin(const std::string& path, std::string& error) {
   Replacement r;
@@ -234,7 +237,9 @@ Replacement Replacement::begin(const std::string& path, std::string& error) {
 }
 
 Replacement::Replacement(Replacement&& other) noexcept
-    : path_(std::move(other.path_)), target_(std::move(other.target_)), temporary_(std::move(other.temporary_)),
+    : path_(std::move(other.path_)),
+      target_(std::move(other.target_)),
+      temporary_(std::move(other.temporary_)),
       fd_(other.fd_) {
   other.fd_ = -1;
 }
@@ -299,7 +304,10 @@ std::string writeFile(const std::string& path, const std::function<void(std::ost
 }
 
 std::string writeFile(const std::string& path, std::string_view contents, std::uint64_t maxBytes) {
-  return writeFile(path, [contents](std::ostream& out) { out.write(contents.data(), static_cast<std::streamsize>(contents.size())); }, maxBytes);
+  return writeFile(
+      path,
+      [contents](std::ostream& out) { out.write(contents.data(), static_cast<std::streamsize>(contents.size())); },
+      maxBytes);
 }
 
-} // namespace phigs::files
+}  // namespace phigs::files

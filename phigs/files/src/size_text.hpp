@@ -11,4 +11,4 @@ inline std::string sizeText(std::uint64_t bytes) {
   return bytes % mebibyte == 0 ? std::to_string(bytes / mebibyte) + " MiB" : std::to_string(bytes) + " bytes";
 }
 
-} // namespace phigs::files
+}  // namespace phigs::files

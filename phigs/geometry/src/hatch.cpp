@@ -31,7 +31,8 @@ std::vector<Segment2> hatchSegments(const std::vector<std::vector<Point2>>& cont
   if (framed.empty()) return out;
   // Only lines that meet the window: its corners' extent across the family.
   double wmin = INFINITY, wmax = -INFINITY;
-  for (const Point2& corner : {window.min, Point2(window.max.x, window.min.y), window.max, Point2(window.min.x, window.max.y)}) {
+  for (const Point2& corner :
+       {window.min, Point2(window.max.x, window.min.y), window.max, Point2(window.min.x, window.max.y)}) {
     const double v = toFrame(corner).y;
     wmin = std::min(wmin, v);
     wmax = std::max(wmax, v);
@@ -96,7 +97,7 @@ double twiceArea(const std::vector<Point2>& p) {
   return a;
 }
 
-} // namespace
+}  // namespace
 
 void clipTriangleToGrid(const std::array<Point2, 3>& t, std::vector<GridPiece>& out) {
   if (!std::isfinite(gridCellsCovered(t))) return;
@@ -120,4 +121,4 @@ void clipTriangleToGrid(const std::array<Point2, 3>& t, std::vector<GridPiece>& 
   }
 }
 
-} // namespace phigs::geometry
+}  // namespace phigs::geometry

@@ -30,4 +30,4 @@ Vector3 areaNormal(const std::vector<std::vector<Point3>>& sets) {
   return glm::length(newell) > 1e-9 * glm::length(best) ? newell : best;
 }
 
-} // namespace phigs::geometry
+}  // namespace phigs::geometry

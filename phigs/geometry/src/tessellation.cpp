@@ -55,12 +55,11 @@ constexpr double sweepTurn = 0.3;
 bool usable(const std::vector<Point2>& contour) {
   if (contour.size() < 3) return false;
   for (const Point2& p : contour)  // GLU refuses coordinates beyond GLU_TESS_MAX_COORD
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::abs(p.x) > 1e150 || std::abs(p.y) > 1e150)
-      return false;
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || std::abs(p.x) > 1e150 || std::abs(p.y) > 1e150) return false;
   return true;
 }
 
-} // namespace
+}  // namespace
 
 Tessellation tessellate(const std::vector<std::vector<Point2>>& contours, WindingRule rule) {
   Tessellation t;
@@ -126,4 +125,4 @@ Tessellation tessellate(const std::vector<std::vector<Point2>>& contours, Windin
   return t;
 }
 
-} // namespace phigs::geometry
+}  // namespace phigs::geometry

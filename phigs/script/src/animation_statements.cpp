@@ -86,15 +86,25 @@ void addInterpolator(Interpreter& in, const Expr& name, Interpolator p) {
 
 TransformField routedField(const Interpreter& in, const Expr& e) {
   static constexpr TransformField fields[] = {
-      TransformField::Translation,  TransformField::Rotation,     TransformField::Scale,
-      TransformField::ScaleOrientation, TransformField::Centre,   TransformField::TranslationX,
-      TransformField::TranslationY, TransformField::TranslationZ, TransformField::ScaleX,
-      TransformField::ScaleY,       TransformField::ScaleZ,       TransformField::UniformScale,
+      TransformField::Translation,      TransformField::Rotation,     TransformField::Scale,
+      TransformField::ScaleOrientation, TransformField::Centre,       TransformField::TranslationX,
+      TransformField::TranslationY,     TransformField::TranslationZ, TransformField::ScaleX,
+      TransformField::ScaleY,           TransformField::ScaleZ,       TransformField::UniformScale,
       TransformField::RotationAngle};
   return fields[in.keyword(e,
-                           {{"TRANSLATION"}, {"ROTATION"}, {"SCALE"}, {"SCALE_ORIENTATION"}, {"CENTRE", "CENTER"},
-                            {"TRANSLATION_X"}, {"TRANSLATION_Y"}, {"TRANSLATION_Z"}, {"SCALE_X"}, {"SCALE_Y"},
-                            {"SCALE_Z"}, {"UNIFORM_SCALE"}, {"ROTATION_ANGLE"}},
+                           {{"TRANSLATION"},
+                            {"ROTATION"},
+                            {"SCALE"},
+                            {"SCALE_ORIENTATION"},
+                            {"CENTRE", "CENTER"},
+                            {"TRANSLATION_X"},
+                            {"TRANSLATION_Y"},
+                            {"TRANSLATION_Z"},
+                            {"SCALE_X"},
+                            {"SCALE_Y"},
+                            {"SCALE_Z"},
+                            {"UNIFORM_SCALE"},
+                            {"ROTATION_ANGLE"}},
                            "transformation field")];
 }
 
@@ -103,21 +113,26 @@ std::string text(const Value& v) {
   return std::visit(
       [&](const auto& x) -> std::string {
         using T = std::decay_t<decltype(x)>;
-        if constexpr (std::is_same_v<T, double>) return n(x);
-        else if constexpr (std::is_same_v<T, Vector3>) return "(" + n(x.x) + ", " + n(x.y) + ", " + n(x.z) + ")";
-        else if constexpr (std::is_same_v<T, Colour>) return "(" + n(x.red) + ", " + n(x.green) + ", " + n(x.blue) + ")";
+        if constexpr (std::is_same_v<T, double>)
+          return n(x);
+        else if constexpr (std::is_same_v<T, Vector3>)
+          return "(" + n(x.x) + ", " + n(x.y) + ", " + n(x.z) + ")";
+        else if constexpr (std::is_same_v<T, Colour>)
+          return "(" + n(x.red) + ", " + n(x.green) + ", " + n(x.blue) + ")";
         else {
           const AxisAngle r = toAxisAngle(x);
-          return "(" + n(r.axis.x) + ", " + n(r.axis.y) + ", " + n(r.axis.z) + ", " + n(r.angle * 180 / std::numbers::pi) + " deg)";
+          return "(" + n(r.axis.x) + ", " + n(r.axis.y) + ", " + n(r.axis.z) + ", " +
+                 n(r.angle * 180 / std::numbers::pi) + " deg)";
         }
       },
       v);
 }
 
-} // namespace
+}  // namespace
 
 void addAnimationStatements(std::map<std::string, StatementInfo>& t) {
-  auto add = [&t](std::string name, std::size_t min, std::size_t max, std::string parameters, StatementInfo::Handler run) {
+  auto add = [&t](std::string name, std::size_t min, std::size_t max, std::string parameters,
+                  StatementInfo::Handler run) {
     t.emplace(std::move(name), StatementInfo{min, max, std::move(parameters), run});
   };
   add("TIME SENSOR", 2, 6, "name, cycle interval [, start time [, stop time [, LOOP | NOLOOP [, ENABLED | DISABLED]]]]",
@@ -154,15 +169,17 @@ void addAnimationStatements(std::map<std::string, StatementInfo>& t) {
       [](Interpreter& in, const Args& a) {
         SplinePositionInterpolator p{numbers(in, a[1]), vectors(in, a[2], "a position (x, y, z)"), {}};
         if (a.size() > 3)
-          for (const Vector3& v : vectors(in, a[3], "(tension, continuity, bias)")) p.parameters.push_back({v.x, v.y, v.z});
+          for (const Vector3& v : vectors(in, a[3], "(tension, continuity, bias)"))
+            p.parameters.push_back({v.x, v.y, v.z});
         addInterpolator(in, a[0], std::move(p));
       });
-  add("EULER ORIENTATION INTERPOLATOR", 3, 3, "name, keys, (roll, pitch, yaw) angles", [](Interpreter& in, const Args& a) {
-    std::vector<Vector3> rpy;
-    for (const Expr& e : tuples(a[2], 3, "(roll, pitch, yaw)"))
-      rpy.emplace_back(in.angle(e.items[0]), in.angle(e.items[1]), in.angle(e.items[2]));
-    addInterpolator(in, a[0], EulerOrientationInterpolator{numbers(in, a[1]), rpy});
-  });
+  add("EULER ORIENTATION INTERPOLATOR", 3, 3, "name, keys, (roll, pitch, yaw) angles",
+      [](Interpreter& in, const Args& a) {
+        std::vector<Vector3> rpy;
+        for (const Expr& e : tuples(a[2], 3, "(roll, pitch, yaw)"))
+          rpy.emplace_back(in.angle(e.items[0]), in.angle(e.items[1]), in.angle(e.items[2]));
+        addInterpolator(in, a[0], EulerOrientationInterpolator{numbers(in, a[1]), rpy});
+      });
   add("TRANSFORMATION TARGET", 3, 3, "name, structure, label", [](Interpreter& in, const Args& a) {
     const TransformationTarget target{StructureId{in.integer(a[1])}, in.integer(a[2]), {}, {0, 0, 1}};
     located(in, [&] { in.animation().addTransformationTarget(in.phigs(), nodeName(a[0]), target); });
@@ -173,7 +190,13 @@ void addAnimationStatements(std::map<std::string, StatementInfo>& t) {
         located(in, [&] {
           const std::string name = nodeName(a[0]);
           TransformationTarget target = in.animation().transformationTarget(name);
-          const int field = in.keyword(a[1], {{"TRANSLATION"}, {"SCALE"}, {"CENTRE", "CENTER"}, {"ROTATION_AXIS"}, {"ROTATION"}, {"SCALE_ORIENTATION"}},
+          const int field = in.keyword(a[1],
+                                       {{"TRANSLATION"},
+                                        {"SCALE"},
+                                        {"CENTRE", "CENTER"},
+                                        {"ROTATION_AXIS"},
+                                        {"ROTATION"},
+                                        {"SCALE_ORIENTATION"}},
                                        "transformation field");
           if (field < 4) {
             const Vector3 v = vector3(in, tuples(a[2], 3, "(x, y, z)")[0]);
@@ -194,8 +217,10 @@ void addAnimationStatements(std::map<std::string, StatementInfo>& t) {
   });
   add("ROUTE", 2, 3, "from, to [, field]", [](Interpreter& in, const Args& a) {
     located(in, [&] {
-      if (a.size() == 3) in.animation().route(nodeName(a[0]), nodeName(a[1]), routedField(in, a[2]));
-      else in.animation().route(nodeName(a[0]), nodeName(a[1]));
+      if (a.size() == 3)
+        in.animation().route(nodeName(a[0]), nodeName(a[1]), routedField(in, a[2]));
+      else
+        in.animation().route(nodeName(a[0]), nodeName(a[1]));
     });
   });
   add("APPLY ANIMATION", 1, 1, "time", [](Interpreter& in, const Args& a) {
@@ -212,4 +237,4 @@ void addAnimationStatements(std::map<std::string, StatementInfo>& t) {
   });
 }
 
-} // namespace phigs::script
+}  // namespace phigs::script

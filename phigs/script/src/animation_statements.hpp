@@ -10,4 +10,4 @@ namespace phigs::script {
 
 void addAnimationStatements(std::map<std::string, StatementInfo>& table);
 
-} // namespace phigs::script
+}  // namespace phigs::script

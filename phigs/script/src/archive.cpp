@@ -76,7 +76,10 @@ std::string literal(const Matrix3& m) {
 bool transformation(const Element& element, std::string& name, std::string& literalText) {
   return std::visit(
       [&](const auto& e) {
-        if constexpr (requires { e.matrix; e.name; }) {
+        if constexpr (requires {
+                        e.matrix;
+                        e.name;
+                      }) {
           name = e.name;
           literalText = literal(e.matrix);
           return true;
@@ -94,7 +97,7 @@ std::string statement(const Element& element, const std::string& matrixText) {
   return std::visit([&](const auto& e) { return elementStatementText(e, context); }, element);
 }
 
-} // namespace
+}  // namespace
 
 std::string describeElement(const Element& element) {
   std::string name, literalText;
@@ -167,7 +170,7 @@ void writeSealedArchive(std::ostream& out, const Phigs& phigs, const ArchivedStr
   out << trailerStart << count << " structures, fnv1a64 " << hex16(hashing.hash()) << '\n';
 }
 
-} // namespace
+}  // namespace
 
 void writeArchive(std::ostream& out, const Phigs& phigs) { writeSealedArchive(out, phigs, nullptr); }
 
@@ -192,7 +195,8 @@ std::size_t writeArchiveBody(std::ostream& out, const Phigs& phigs, const Archiv
           out << "MATRIX " << name << " = " << literalText << '\n';
           out << statement(element, name) << '\n';
         } else {
-          if (!name.empty()) out << "// the matrix name " << quoted(name) << " is not an identifier and is not archived\n";
+          if (!name.empty())
+            out << "// the matrix name " << quoted(name) << " is not an identifier and is not archived\n";
           out << statement(element, literalText) << '\n';
         }
       } else {
@@ -209,19 +213,20 @@ std::size_t writeArchiveBody(std::ostream& out, const Phigs& phigs, const Archiv
     // Only entries that differ from a fresh workstation's (view 0 is predefined, not settable).
     for (const auto& [index, c] : ws.colourTable())
       if (const auto d = defaults.colourTable().find(index); d == defaults.colourTable().end() || !(d->second == c))
-      out << "SET COLOUR REPRESENTATION (" << n << ", " << index << ", (" << exactNumber(c.red) << ", "
-          << exactNumber(c.green) << ", " << exactNumber(c.blue) << "))\n";
+        out << "SET COLOUR REPRESENTATION (" << n << ", " << index << ", (" << exactNumber(c.red) << ", "
+            << exactNumber(c.green) << ", " << exactNumber(c.blue) << "))\n";
     for (const auto& [index, v] : ws.viewTable()) {
       if (const auto d = defaults.viewTable().find(index); d != defaults.viewTable().end() && d->second == v) continue;
       const Limit3& l = v.clipLimits;
       out << "SET VIEW REPRESENTATION 3 (" << n << ", " << index << ", " << literal(v.orientation) << ", "
           << literal(v.mapping) << ", (" << exactNumber(l.xmin) << ", " << exactNumber(l.xmax) << ", "
           << exactNumber(l.ymin) << ", " << exactNumber(l.ymax) << ", " << exactNumber(l.zmin) << ", "
-          << exactNumber(l.zmax) << "), " << (v.xyClip ? "CLIP" : "NOCLIP") << ", "
-          << (v.backClip ? "CLIP" : "NOCLIP") << ", " << (v.frontClip ? "CLIP" : "NOCLIP") << ")\n";
+          << exactNumber(l.zmax) << "), " << (v.xyClip ? "CLIP" : "NOCLIP") << ", " << (v.backClip ? "CLIP" : "NOCLIP")
+          << ", " << (v.frontClip ? "CLIP" : "NOCLIP") << ")\n";
     }
     for (const auto& [index, p] : ws.patternTable()) {
-      if (const auto d = defaults.patternTable().find(index); d != defaults.patternTable().end() && d->second == p) continue;
+      if (const auto d = defaults.patternTable().find(index); d != defaults.patternTable().end() && d->second == p)
+        continue;
       out << "SET PATTERN REPRESENTATION (" << n << ", " << index << ", " << p.dx << ", " << p.dy << ", (";
       for (std::size_t k = 0; k < p.colours.size(); ++k) out << (k ? ", " : "") << p.colours[k];
       out << "))\n";
@@ -230,7 +235,8 @@ std::size_t writeArchiveBody(std::ostream& out, const Phigs& phigs, const Archiv
     const BundleTables& predefined = defaults.bundleTables();
     auto changed = [](const auto& table, const auto& predefinedTable, auto write) {
       for (const auto& [index, b] : table)
-        if (const auto d = predefinedTable.find(index); d == predefinedTable.end() || !(d->second == b)) write(index, b);
+        if (const auto d = predefinedTable.find(index); d == predefinedTable.end() || !(d->second == b))
+          write(index, b);
     };
     changed(bundles.polyline, predefined.polyline, [&](int index, const PolylineBundle& b) {
       out << "SET POLYLINE REPRESENTATION (" << n << ", " << index << ", " << b.linetype << ", "
@@ -241,9 +247,9 @@ std::size_t writeArchiveBody(std::ostream& out, const Phigs& phigs, const Archiv
           << exactNumber(b.markerSizeScaleFactor) << ", " << b.colourIndex << ")\n";
     });
     changed(bundles.text, predefined.text, [&](int index, const TextBundle& b) {
-      out << "SET TEXT REPRESENTATION (" << n << ", " << index << ", " << b.font << ", " << toString(b.precision) << ", "
-          << exactNumber(b.characterExpansionFactor) << ", " << exactNumber(b.characterSpacing) << ", " << b.colourIndex
-          << ")\n";
+      out << "SET TEXT REPRESENTATION (" << n << ", " << index << ", " << b.font << ", " << toString(b.precision)
+          << ", " << exactNumber(b.characterExpansionFactor) << ", " << exactNumber(b.characterSpacing) << ", "
+          << b.colourIndex << ")\n";
     });
     changed(bundles.interior, predefined.interior, [&](int index, const InteriorBundle& b) {
       out << "SET INTERIOR REPRESENTATION (" << n << ", " << index << ", " << toString(b.style) << ", " << b.styleIndex
@@ -257,8 +263,10 @@ std::size_t writeArchiveBody(std::ostream& out, const Phigs& phigs, const Archiv
       return "(" + exactNumber(l.xmin) + ", " + exactNumber(l.xmax) + ", " + exactNumber(l.ymin) + ", " +
              exactNumber(l.ymax) + ", " + exactNumber(l.zmin) + ", " + exactNumber(l.zmax) + ")";
     };
-    if (!(ws.window() == defaults.window())) out << "SET WORKSTATION WINDOW 3 (" << n << ", " << box(ws.window()) << ")\n";
-    if (!(ws.viewport() == defaults.viewport())) out << "SET WORKSTATION VIEWPORT 3 (" << n << ", " << box(ws.viewport()) << ")\n";
+    if (!(ws.window() == defaults.window()))
+      out << "SET WORKSTATION WINDOW 3 (" << n << ", " << box(ws.window()) << ")\n";
+    if (!(ws.viewport() == defaults.viewport()))
+      out << "SET WORKSTATION VIEWPORT 3 (" << n << ", " << box(ws.viewport()) << ")\n";
     auto names = [](const NameSet& s) {
       const std::vector<int> v = s.names();
       std::string text = "(";
@@ -266,7 +274,8 @@ std::size_t writeArchiveBody(std::ostream& out, const Phigs& phigs, const Archiv
       return v.size() == 1 ? std::to_string(v[0]) : text + ")";
     };
     auto filterLine = [&](const char* statementName, const Filter& f) {
-      if (!(f == Filter{})) out << statementName << " (" << n << ", " << names(f.inclusion) << ", " << names(f.exclusion) << ")\n";
+      if (!(f == Filter{}))
+        out << statementName << " (" << n << ", " << names(f.inclusion) << ", " << names(f.exclusion) << ")\n";
     };
     filterLine("SET INVISIBILITY FILTER", ws.invisibilityFilter());
     filterLine("SET HIGHLIGHTING FILTER", ws.highlightingFilter());
@@ -281,17 +290,18 @@ std::size_t writeArchiveBody(std::ostream& out, const Phigs& phigs, const Archiv
   return count;
 }
 
-} // namespace
+}  // namespace
 
 namespace {
 
 /// Atomic (phigs::files::writeFile), and refused past maxSourceBytes: OPEN ARCHIVE FILE and
 /// `phigs run` could not read a larger archive back.
 std::string writeArchiveFileOf(const std::string& path, const Phigs& phigs, const ArchivedStructures* only) {
-  return files::writeFile(path, [&](std::ostream& out) { writeSealedArchive(out, phigs, only); }, maxSourceBytes);
+  return files::writeFile(
+      path, [&](std::ostream& out) { writeSealedArchive(out, phigs, only); }, maxSourceBytes);
 }
 
-} // namespace
+}  // namespace
 
 std::string writeArchiveFile(const std::string& path, const Phigs& phigs) {
   return writeArchiveFileOf(path, phigs, nullptr);
@@ -308,12 +318,24 @@ namespace {
 
 /// The statements writeArchiveBody writes besides element statements (keep the two in step:
 /// the round-trip tests write every element type and every workstation table).
-constexpr std::string_view archiveSessionStatements[] = {
-    "OPEN STRUCTURE", "CLOSE STRUCTURE", "OPEN WORKSTATION", "SET COLOUR REPRESENTATION",
-    "SET VIEW REPRESENTATION 3", "SET PATTERN REPRESENTATION", "SET POLYLINE REPRESENTATION", "SET POLYMARKER REPRESENTATION",
-    "SET TEXT REPRESENTATION", "SET INTERIOR REPRESENTATION", "SET EDGE REPRESENTATION", "SET WORKSTATION WINDOW 3", "SET WORKSTATION VIEWPORT 3",
-    "SET INVISIBILITY FILTER", "SET HIGHLIGHTING FILTER", "SET PICK FILTER",
-    "SET DISPLAY UPDATE STATE", "POST STRUCTURE"};
+constexpr std::string_view archiveSessionStatements[] = {"OPEN STRUCTURE",
+                                                         "CLOSE STRUCTURE",
+                                                         "OPEN WORKSTATION",
+                                                         "SET COLOUR REPRESENTATION",
+                                                         "SET VIEW REPRESENTATION 3",
+                                                         "SET PATTERN REPRESENTATION",
+                                                         "SET POLYLINE REPRESENTATION",
+                                                         "SET POLYMARKER REPRESENTATION",
+                                                         "SET TEXT REPRESENTATION",
+                                                         "SET INTERIOR REPRESENTATION",
+                                                         "SET EDGE REPRESENTATION",
+                                                         "SET WORKSTATION WINDOW 3",
+                                                         "SET WORKSTATION VIEWPORT 3",
+                                                         "SET INVISIBILITY FILTER",
+                                                         "SET HIGHLIGHTING FILTER",
+                                                         "SET PICK FILTER",
+                                                         "SET DISPLAY UPDATE STATE",
+                                                         "POST STRUCTURE"};
 
 bool isElementStatement(std::string_view name) {
   for (int t = static_cast<int>(ElementType::Nil) + 1; t < elementTypeCount; ++t)
@@ -323,9 +345,12 @@ bool isElementStatement(std::string_view name) {
 
 bool isArchiveStatement(const Statement& st) {
   switch (st.kind) {
-    case Statement::Kind::MatrixDefinition: return true;
-    case Statement::Kind::For: return false;
-    case Statement::Kind::Call: break;
+    case Statement::Kind::MatrixDefinition:
+      return true;
+    case Statement::Kind::For:
+      return false;
+    case Statement::Kind::Call:
+      break;
   }
   for (std::string_view allowed : archiveSessionStatements)
     if (st.name == allowed) return true;
@@ -338,7 +363,7 @@ std::string describeKind(const Statement& st) {
   return "the statement " + name;
 }
 
-} // namespace
+}  // namespace
 
 ArchivedStructures readArchive(const SourceFile& file) {
   const std::string& text = file.text;
@@ -393,9 +418,8 @@ ArchivedStructures readArchive(const SourceFile& file) {
                                       " (an archive holds only structures, matrices and workstation tables)");
   Phigs scratch;
   // OPEN WORKSTATION lines of the archive open plain workstations: only the structures matter.
-  scratch.registerWorkstationType("archive", [](WorkstationId id, const std::string&) {
-    return std::make_unique<Workstation>(id, "archive");
-  });
+  scratch.registerWorkstationType(
+      "archive", [](WorkstationId id, const std::string&) { return std::make_unique<Workstation>(id, "archive"); });
   ScriptOptions options;
   options.strict = true;
   options.defaultWorkstationType = "archive";
@@ -421,4 +445,4 @@ ArchivedStructures readArchive(const SourceFile& file) {
   return out;
 }
 
-} // namespace phigs::script
+}  // namespace phigs::script

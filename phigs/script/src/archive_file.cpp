@@ -27,8 +27,8 @@ ArchiveResult openArchiveFile(const std::string& path, ArchiveFile& archive) {
   }
   files::ReadResult read = files::readFile(path, maxSourceBytes);
   if (read.tooLarge)
-    return {ErrorCode::NotAnArchive,
-            "  " + path + ": larger than the " + std::to_string(maxSourceBytes >> 20) + " MiB limit of structure programs"};
+    return {ErrorCode::NotAnArchive, "  " + path + ": larger than the " + std::to_string(maxSourceBytes >> 20) +
+                                         " MiB limit of structure programs"};
   if (!read) return {ErrorCode::ArchiveCannotOpen, "  " + read.error};
   const SourceFile source{path, std::move(read.text)};
   try {
@@ -82,4 +82,4 @@ std::unique_ptr<Phigs> archivedNetwork(const ArchivedStructures& structures) {
   return network;
 }
 
-} // namespace phigs::script
+}  // namespace phigs::script

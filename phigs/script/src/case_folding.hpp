@@ -19,4 +19,4 @@ inline std::string lower(std::string_view s) {
   return out;
 }
 
-} // namespace phigs::script::detail
+}  // namespace phigs::script::detail

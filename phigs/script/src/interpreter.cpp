@@ -18,22 +18,29 @@ using detail::upper;
 
 std::string kindName(const Expr& e) {
   switch (e.kind) {
-    case Expr::Kind::Number: return "a number";
-    case Expr::Kind::Name: return "the name '" + e.text + "'";
-    case Expr::Kind::String: return "a string";
-    case Expr::Kind::Tuple: return "a list of " + std::to_string(e.items.size());
-    case Expr::Kind::MatrixLiteral: return "a matrix";
-    case Expr::Kind::Call: return "'" + e.text + " (...)'";
-    case Expr::Kind::Binary: return "an expression";
-    case Expr::Kind::Negate: return "an expression";
-    case Expr::Kind::Unit: return "an angle";
+    case Expr::Kind::Number:
+      return "a number";
+    case Expr::Kind::Name:
+      return "the name '" + e.text + "'";
+    case Expr::Kind::String:
+      return "a string";
+    case Expr::Kind::Tuple:
+      return "a list of " + std::to_string(e.items.size());
+    case Expr::Kind::MatrixLiteral:
+      return "a matrix";
+    case Expr::Kind::Call:
+      return "'" + e.text + " (...)'";
+    case Expr::Kind::Binary:
+      return "an expression";
+    case Expr::Kind::Negate:
+      return "an expression";
+    case Expr::Kind::Unit:
+      return "an angle";
   }
   return "a value";
 }
 
-std::string plural(std::size_t n, const char* word) {
-  return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
-}
+std::string plural(std::size_t n, const char* word) { return std::to_string(n) + " " + word + (n == 1 ? "" : "s"); }
 
 /// Levenshtein distance, for "did you mean" suggestions.
 std::size_t distance(const std::string& a, const std::string& b) {
@@ -66,28 +73,29 @@ std::string suggestion(const Table& table, const std::string& name) {
   return best.empty() ? std::string() : " (did you mean '" + best + "'?)";
 }
 
-std::string shown(const std::string& name) {
-  return name.size() > 60 ? name.substr(0, 60) + "..." : name;
-}
+std::string shown(const std::string& name) { return name.size() > 60 ? name.substr(0, 60) + "..." : name; }
 
-std::string arityMessage(const std::string& name, std::size_t min, std::size_t max,
-                         const std::string& parameters, std::size_t given) {
+std::string arityMessage(const std::string& name, std::size_t min, std::size_t max, const std::string& parameters,
+                         std::size_t given) {
   std::string expects;
-  if (max == min) expects = plural(min, "argument");
-  else if (max == SIZE_MAX) expects = "at least " + plural(min, "argument");
-  else expects = std::to_string(min) + " to " + plural(max, "argument");
+  if (max == min)
+    expects = plural(min, "argument");
+  else if (max == SIZE_MAX)
+    expects = "at least " + plural(min, "argument");
+  else
+    expects = std::to_string(min) + " to " + plural(max, "argument");
   return name + " takes " + expects + (parameters.empty() ? "" : " (" + parameters + ")") + ", " +
          std::to_string(given) + " given";
 }
 
-} // namespace
+}  // namespace
 
 Interpreter::Interpreter(Phigs& phigs, ScriptOptions options, ScriptHooks hooks, std::ostream& out,
                          std::ostream& diagnostics)
-    : phigs_(phigs), options_(std::move(options)), hooks_(std::move(hooks)), out_(out),
-      diagnostics_(diagnostics) {
+    : phigs_(phigs), options_(std::move(options)), hooks_(std::move(hooks)), out_(out), diagnostics_(diagnostics) {
   phigs_.setErrorHandler([this](ErrorCode code, std::string_view function) { reportPhigsError(code, function); });
-  phigs_.setSilencedErrorHandler([this](ErrorCode code, std::string_view function) { silencedPhigsError(code, function); });
+  phigs_.setSilencedErrorHandler(
+      [this](ErrorCode code, std::string_view function) { silencedPhigsError(code, function); });
 }
 
 Interpreter::~Interpreter() {
@@ -118,7 +126,7 @@ void checkExpression(const Expr& e) {
   for (const Expr& item : e.items) checkExpression(item);
 }
 
-} // namespace
+}  // namespace
 
 void Interpreter::check(const std::vector<Statement>& statements) const {
   const auto& table = statementTable();
@@ -149,17 +157,24 @@ void Interpreter::executeOne(const Statement& s) {
   current_ = &s;
   try {
     switch (s.kind) {
-      case Statement::Kind::Call: call(s); break;
-      case Statement::Kind::MatrixDefinition: matrices_[s.name] = matrix(s.args[0]); break;
-      case Statement::Kind::For: loop(s); break;
+      case Statement::Kind::Call:
+        call(s);
+        break;
+      case Statement::Kind::MatrixDefinition:
+        matrices_[s.name] = matrix(s.args[0]);
+        break;
+      case Statement::Kind::For:
+        loop(s);
+        break;
     }
   } catch (const Abandon&) {
     // A utility failed: its PHIGS error was reported; the statement is ignored.
   } catch (const std::bad_alloc&) {
     // What failed was one large allocation; unwinding freed it, so reporting needs little.
     current_ = outer;
-    throw ScriptError(s.where, "out of memory while running this statement (the program builds more "
-                               "than this machine can hold)");
+    throw ScriptError(s.where,
+                      "out of memory while running this statement (the program builds more "
+                      "than this machine can hold)");
   }
   current_ = outer;
   if (strictFailure_) {
@@ -192,16 +207,17 @@ void Interpreter::loop(const Statement& s) {
     execute(s.body);
     current_ = &s;
   }
-  if (previous) variables_[s.name] = *previous;
-  else variables_.erase(s.name);
+  if (previous)
+    variables_[s.name] = *previous;
+  else
+    variables_.erase(s.name);
 }
 
 void Interpreter::reportPhigsError(ErrorCode code, std::string_view function, std::string_view detail) {
   const bool warning = isWarning(code);
   const std::string where = current_ ? formatLocation(current_->where) : std::string("<session>");
-  std::string line = where + ": " + (warning ? "warning " : "error ") +
-                     std::to_string(static_cast<int>(code)) + " in " + std::string(function) + ": " +
-                     std::string(errorText(code)) + "\n";
+  std::string line = where + ": " + (warning ? "warning " : "error ") + std::to_string(static_cast<int>(code)) +
+                     " in " + std::string(function) + ": " + std::string(errorText(code)) + "\n";
   if (!detail.empty()) line += std::string(detail) + (detail.back() == '\n' ? "" : "\n");
   if (warning) {
     diagnostics_ << line;
@@ -212,10 +228,10 @@ void Interpreter::reportPhigsError(ErrorCode code, std::string_view function, st
     // Thrown after the failing function returned (the handler runs inside Phigs, which must be
     // left consistent), so strict errors surface from the statement, not from the core. The
     // host prints the failure's diagnostic: printing the line here too would show it twice.
-    strictFailure_ = ScriptError(ErrorKind::Phigs, current_->where.file ? current_->where.file->name : "<input>",
-                                 current_->where.line, current_->where.column,
-                                 "error " + std::to_string(static_cast<int>(code)) + " in " + std::string(function),
-                                 line);
+    strictFailure_ =
+        ScriptError(ErrorKind::Phigs, current_->where.file ? current_->where.file->name : "<input>",
+                    current_->where.line, current_->where.column,
+                    "error " + std::to_string(static_cast<int>(code)) + " in " + std::string(function), line);
     return;
   }
   diagnostics_ << line;
@@ -238,24 +254,36 @@ double Interpreter::variable(const Expr& e) const {
   const auto it = variables_.find(e.text);
   if (it != variables_.end()) return it->second;
   if (upper(e.text) == "PI") return std::numbers::pi;
-  if (matrices_.contains(e.text))
-    throw ScriptError(e.where, "'" + e.text + "' is a matrix; a number is expected here");
-  throw ScriptError(e.where, "unknown variable '" + shown(e.text) + "' (numbers are literals, PI, or FOR loop variables)");
+  if (matrices_.contains(e.text)) throw ScriptError(e.where, "'" + e.text + "' is a matrix; a number is expected here");
+  throw ScriptError(e.where,
+                    "unknown variable '" + shown(e.text) + "' (numbers are literals, PI, or FOR loop variables)");
 }
 
 double Interpreter::number(const Expr& e) const {
   double v = 0;
   switch (e.kind) {
-    case Expr::Kind::Number: v = e.number; break;
-    case Expr::Kind::Name: v = variable(e); break;
-    case Expr::Kind::Negate: v = -number(e.items[0]); break;
+    case Expr::Kind::Number:
+      v = e.number;
+      break;
+    case Expr::Kind::Name:
+      v = variable(e);
+      break;
+    case Expr::Kind::Negate:
+      v = -number(e.items[0]);
+      break;
     case Expr::Kind::Binary: {
       const double a = number(e.items[0]);
       const double b = number(e.items[1]);
       switch (e.op) {
-        case '+': v = a + b; break;
-        case '-': v = a - b; break;
-        case '*': v = a * b; break;
+        case '+':
+          v = a + b;
+          break;
+        case '-':
+          v = a - b;
+          break;
+        case '*':
+          v = a * b;
+          break;
         default:
           if (b == 0.0) throw ScriptError(e.where, "division by zero");
           v = a / b;
@@ -313,7 +341,7 @@ namespace {
 bool isListOfLists(const Expr& e) {
   return e.kind == Expr::Kind::Tuple && !e.items.empty() && e.items[0].kind == Expr::Kind::Tuple;
 }
-} // namespace
+}  // namespace
 
 std::vector<Point3> Interpreter::points3(const Expr& e) const {
   std::vector<Point3> out;
@@ -350,7 +378,8 @@ std::vector<int> Interpreter::integers(const Expr& e) const {
 }
 
 const std::string& Interpreter::string(const Expr& e) const {
-  if (e.kind != Expr::Kind::String) throw ScriptError(e.where, "expected a string in double quotes, found " + kindName(e));
+  if (e.kind != Expr::Kind::String)
+    throw ScriptError(e.where, "expected a string in double quotes, found " + kindName(e));
   return e.text;
 }
 
@@ -358,7 +387,8 @@ int Interpreter::keyword(const Expr& e, const std::vector<std::vector<std::strin
                          const std::string& what) const {
   std::string list;
   for (const auto& spellings : allowed) list += (list.empty() ? "" : ", ") + spellings.front();
-  if (e.kind != Expr::Kind::Name) throw ScriptError(e.where, "expected " + what + " (" + list + "), found " + kindName(e));
+  if (e.kind != Expr::Kind::Name)
+    throw ScriptError(e.where, "expected " + what + " (" + list + "), found " + kindName(e));
   const std::string word = upper(e.text);
   for (std::size_t i = 0; i < allowed.size(); ++i)
     for (const std::string& spelling : allowed[i])
@@ -376,8 +406,8 @@ MatrixValue Interpreter::matrix(const Expr& e) const {
         symbol.symbol = true;
         return symbol;
       }
-      throw ScriptError(e.where, "matrix '" + shown(e.text) + "' is not defined (define it with MATRIX " + shown(e.text) +
-                                     " = ..., or trace with --symbolic to use it as a symbol)");
+      throw ScriptError(e.where, "matrix '" + shown(e.text) + "' is not defined (define it with MATRIX " +
+                                     shown(e.text) + " = ..., or trace with --symbolic to use it as a symbol)");
     }
     case Expr::Kind::MatrixLiteral: {
       MatrixValue m;
@@ -391,14 +421,16 @@ MatrixValue Interpreter::matrix(const Expr& e) const {
         m.twoD = true;
         m.matrix2D = fromRowMajor(v);
       } else {
-        throw ScriptError(e.where, "a matrix needs 16 numbers (4x4, row-major) or 9 (3x3), found " +
-                                       std::to_string(e.items.size()));
+        throw ScriptError(
+            e.where, "a matrix needs 16 numbers (4x4, row-major) or 9 (3x3), found " + std::to_string(e.items.size()));
       }
       return m;
     }
-    case Expr::Kind::Call: return matrixFunctionTable().at(e.text).evaluate(*this, e.items);
+    case Expr::Kind::Call:
+      return matrixFunctionTable().at(e.text).evaluate(*this, e.items);
     case Expr::Kind::Binary: {
-      if (e.op != '*') throw ScriptError(e.where, std::string("matrices can only be multiplied, not combined with '") + e.op + "'");
+      if (e.op != '*')
+        throw ScriptError(e.where, std::string("matrices can only be multiplied, not combined with '") + e.op + "'");
       const MatrixValue a = matrix(e.items[0]);
       const MatrixValue b = matrix(e.items[1]);
       if (a.symbol) return b;
@@ -413,7 +445,8 @@ MatrixValue Interpreter::matrix(const Expr& e) const {
       return m;
     }
     default:
-      throw ScriptError(e.where, "expected a matrix (a name, [16 numbers], or TRANSLATE 3 (...) etc.), found " + kindName(e));
+      throw ScriptError(e.where,
+                        "expected a matrix (a name, [16 numbers], or TRANSLATE 3 (...) etc.), found " + kindName(e));
   }
 }
 
@@ -429,8 +462,6 @@ Matrix3 Interpreter::matrix2D(const Expr& e) const {
   return m.symbol ? Matrix3(1.0) : m.matrix2D;
 }
 
-std::string Interpreter::matrixName(const Expr& e) const {
-  return e.kind == Expr::Kind::Name ? e.text : std::string();
-}
+std::string Interpreter::matrixName(const Expr& e) const { return e.kind == Expr::Kind::Name ? e.text : std::string(); }
 
-} // namespace phigs::script
+}  // namespace phigs::script

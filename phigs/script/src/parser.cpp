@@ -16,13 +16,29 @@ namespace {
 
 // ---------------------------------------------------------------------------------- lexer
 
-enum class Tok { Word, Number, String, LParen, RParen, LBracket, RBracket, Comma, Semicolon,
-                 Star, Slash, Plus, Minus, Equals, Newline, End };
+enum class Tok {
+  Word,
+  Number,
+  String,
+  LParen,
+  RParen,
+  LBracket,
+  RBracket,
+  Comma,
+  Semicolon,
+  Star,
+  Slash,
+  Plus,
+  Minus,
+  Equals,
+  Newline,
+  End
+};
 
 struct Token {
   Tok kind = Tok::End;
   SourceLocation where;
-  std::string text;     ///< Word: as written; String: decoded
+  std::string text;  ///< Word: as written; String: decoded
   double number = 0;
   bool integral = false;  ///< Number written without '.' or exponent
 };
@@ -33,12 +49,18 @@ std::string describe(const Token& t) {
   constexpr std::size_t shown = 40;
   const std::string text = t.text.size() > shown ? t.text.substr(0, shown) + "..." : t.text;
   switch (t.kind) {
-    case Tok::Word: return "'" + text + "'";
-    case Tok::Number: return "number '" + text + "'";
-    case Tok::String: return "a string";
-    case Tok::Newline: return "end of line";
-    case Tok::End: return "end of file";
-    default: return "'" + text + "'";
+    case Tok::Word:
+      return "'" + text + "'";
+    case Tok::Number:
+      return "number '" + text + "'";
+    case Tok::String:
+      return "a string";
+    case Tok::Newline:
+      return "end of line";
+    case Tok::End:
+      return "end of file";
+    default:
+      return "'" + text + "'";
   }
 }
 
@@ -76,7 +98,8 @@ class Lexer {
       lastWasNewline_ = false;
       if (std::isalpha(static_cast<unsigned char>(c)) || c == '_') {
         const std::size_t start = pos_;
-        while (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_')) advance();
+        while (pos_ < text_.size() && (std::isalnum(static_cast<unsigned char>(text_[pos_])) || text_[pos_] == '_'))
+          advance();
         t.kind = Tok::Word;
         t.text = text_.substr(start, pos_ - start);
       } else if (std::isdigit(static_cast<unsigned char>(c)) ||
@@ -86,16 +109,17 @@ class Lexer {
         string(t);
       } else {
         static constexpr std::string_view punct = "()[],;*/+-=";
-        static constexpr Tok kinds[] = {Tok::LParen, Tok::RParen, Tok::LBracket, Tok::RBracket,
-                                        Tok::Comma, Tok::Semicolon, Tok::Star, Tok::Slash,
-                                        Tok::Plus, Tok::Minus, Tok::Equals};
+        static constexpr Tok kinds[] = {Tok::LParen, Tok::RParen,    Tok::LBracket, Tok::RBracket,
+                                        Tok::Comma,  Tok::Semicolon, Tok::Star,     Tok::Slash,
+                                        Tok::Plus,   Tok::Minus,     Tok::Equals};
         const std::size_t k = punct.find(c);
         if (k == std::string_view::npos) throw ScriptError(t.where, "unexpected character " + show(c));
         t.kind = kinds[k];
         t.text = std::string(1, c);
         advance();
         if (t.kind == Tok::LParen || t.kind == Tok::LBracket) {
-          if (++depth_ > maxNesting) throw ScriptError(t.where, "nesting deeper than " + std::to_string(maxNesting) + " levels");
+          if (++depth_ > maxNesting)
+            throw ScriptError(t.where, "nesting deeper than " + std::to_string(maxNesting) + " levels");
         } else if ((t.kind == Tok::RParen || t.kind == Tok::RBracket) && depth_ > 0) {
           --depth_;
         }
@@ -145,7 +169,9 @@ class Lexer {
   void number(Token& t) {
     const std::size_t start = pos_;
     bool integral = true;
-    auto digits = [&] { while (pos_ < text_.size() && std::isdigit(static_cast<unsigned char>(text_[pos_]))) advance(); };
+    auto digits = [&] {
+      while (pos_ < text_.size() && std::isdigit(static_cast<unsigned char>(text_[pos_]))) advance();
+    };
     digits();
     if (pos_ < text_.size() && text_[pos_] == '.') {
       integral = false;
@@ -193,10 +219,18 @@ class Lexer {
         const char e = text_[pos_];
         advance();
         switch (e) {
-          case '\\': value += '\\'; break;
-          case '"': value += '"'; break;
-          case 'n': value += '\n'; break;
-          case 't': value += '\t'; break;
+          case '\\':
+            value += '\\';
+            break;
+          case '"':
+            value += '"';
+            break;
+          case 'n':
+            value += '\n';
+            break;
+          case 't':
+            value += '\t';
+            break;
           case 'x': {
             auto hexValue = [](char h) -> int {
               if (h >= '0' && h <= '9') return h - '0';
@@ -211,7 +245,10 @@ class Lexer {
             value += static_cast<char>(hi * 16 + lo);
             break;
           }
-          default: throw ScriptError(at, std::string("unknown string escape '\\") + (std::isprint(static_cast<unsigned char>(e)) ? std::string(1, e) : std::string("?")) + "'");
+          default:
+            throw ScriptError(
+                at, std::string("unknown string escape '\\") +
+                        (std::isprint(static_cast<unsigned char>(e)) ? std::string(1, e) : std::string("?")) + "'");
         }
         continue;
       }
@@ -263,7 +300,10 @@ class Parser {
     return next();
   }
   void endOfStatement(const std::string& after) {
-    if (at(Tok::Newline)) { next(); return; }
+    if (at(Tok::Newline)) {
+      next();
+      return;
+    }
     if (at(Tok::End)) return;
     throw ScriptError(peek().where, "expected end of line after " + after + ", found " + describe(peek()));
   }
@@ -317,7 +357,8 @@ class Parser {
         s.args.push_back(expression(0));
       }
       endOfStatement("the FOR loop header");
-      if (depth + 1 > maxNesting) throw ScriptError(s.where, "FOR loops nested deeper than " + std::to_string(maxNesting) + " levels");
+      if (depth + 1 > maxNesting)
+        throw ScriptError(s.where, "FOR loops nested deeper than " + std::to_string(maxNesting) + " levels");
       s.body = block(true, depth + 1);
       return s;
     }
@@ -338,10 +379,16 @@ class Parser {
   std::vector<Expr> argumentList(int depth) {
     expect(Tok::LParen, "'('");
     std::vector<Expr> args;
-    if (at(Tok::RParen)) { next(); return args; }
+    if (at(Tok::RParen)) {
+      next();
+      return args;
+    }
     for (;;) {
       args.push_back(expression(depth + 1));
-      if (at(Tok::Comma)) { next(); continue; }
+      if (at(Tok::Comma)) {
+        next();
+        continue;
+      }
       expect(Tok::RParen, "',' or ')' in the argument list");
       return args;
     }
@@ -357,7 +404,8 @@ class Parser {
   }
 
   void guard(int depth) {
-    if (depth > maxNesting) throw ScriptError(peek().where, "expression nested deeper than " + std::to_string(maxNesting) + " levels");
+    if (depth > maxNesting)
+      throw ScriptError(peek().where, "expression nested deeper than " + std::to_string(maxNesting) + " levels");
   }
 
   Expr expression(int depth) {
@@ -448,9 +496,15 @@ class Parser {
       case Tok::LParen: {
         next();
         e.kind = Expr::Kind::Tuple;
-        if (at(Tok::RParen)) { next(); return e; }
+        if (at(Tok::RParen)) {
+          next();
+          return e;
+        }
         Expr first = expression(depth + 1);
-        if (at(Tok::RParen)) { next(); return first; }  // grouping
+        if (at(Tok::RParen)) {
+          next();
+          return first;
+        }  // grouping
         e.items.push_back(std::move(first));
         while (at(Tok::Comma)) {
           next();
@@ -463,7 +517,10 @@ class Parser {
         next();
         e.kind = Expr::Kind::MatrixLiteral;
         while (!at(Tok::RBracket)) {
-          if (at(Tok::Comma) || at(Tok::Semicolon)) { next(); continue; }
+          if (at(Tok::Comma) || at(Tok::Semicolon)) {
+            next();
+            continue;
+          }
           if (at(Tok::End)) break;
           e.items.push_back(entry(depth + 1));
         }
@@ -488,15 +545,13 @@ class Parser {
   }
 
   /// True if the word sequence starting at the cursor is a single unit word (`rad (`): never.
-  bool isUnit(std::size_t k) {
-    return k == 1 && (atWord("RAD") || atWord("DEG"));
-  }
+  bool isUnit(std::size_t k) { return k == 1 && (atWord("RAD") || atWord("DEG")); }
 
   Lexer lexer_;
   std::deque<Token> buffer_;
 };
 
-} // namespace
+}  // namespace
 
 Program parse(const SourceFile& source) {
   if (source.text.size() > maxSourceBytes)
@@ -505,4 +560,4 @@ Program parse(const SourceFile& source) {
   return Parser(source).program();
 }
 
-} // namespace phigs::script
+}  // namespace phigs::script

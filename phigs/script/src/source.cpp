@@ -10,8 +10,8 @@ ScriptError::ScriptError(const SourceLocation& where, std::string message)
       message_(std::move(message)),
       rendered_(formatDiagnostic(where, "error", message_)) {}
 
-ScriptError::ScriptError(ErrorKind kind, std::string fileName, int line, int column,
-                         std::string message, std::string rendered)
+ScriptError::ScriptError(ErrorKind kind, std::string fileName, int line, int column, std::string message,
+                         std::string rendered)
     : std::runtime_error(message),
       kind_(kind),
       fileName_(std::move(fileName)),
@@ -36,7 +36,7 @@ std::pair<std::string, std::size_t> quotedLine(const std::string& text, std::siz
   std::size_t end = text.find('\n', offset);
   if (end == std::string::npos) end = text.size();
   if (end > offset && text[end - 1] == '\r') --end;  // CRLF line ends
-  constexpr std::size_t window = 120;  // bytes kept on each side of the column
+  constexpr std::size_t window = 120;                // bytes kept on each side of the column
   const bool cutLeft = offset - begin > window;
   const bool cutRight = end - offset > window;
   std::size_t from = cutLeft ? offset - window : begin;
@@ -55,17 +55,15 @@ std::pair<std::string, std::size_t> quotedLine(const std::string& text, std::siz
   return {line, caret};
 }
 
-} // namespace
+}  // namespace
 
 std::string formatLocation(const SourceLocation& where) {
   const std::string name = where.file ? where.file->name : std::string("<input>");
   return name + ":" + std::to_string(where.line) + ":" + std::to_string(where.column);
 }
 
-std::string formatDiagnostic(const SourceLocation& where, std::string_view severity,
-                             std::string_view message) {
-  std::string out = formatLocation(where) + ": " + std::string(severity) + ": " +
-                    std::string(message) + "\n";
+std::string formatDiagnostic(const SourceLocation& where, std::string_view severity, std::string_view message) {
+  std::string out = formatLocation(where) + ": " + std::string(severity) + ": " + std::string(message) + "\n";
   if (where.file) {
     auto [line, caret] = quotedLine(where.file->text, where.offset);
     out += line + "\n" + std::string(caret, ' ') + "^\n";
@@ -73,4 +71,4 @@ std::string formatDiagnostic(const SourceLocation& where, std::string_view sever
   return out;
 }
 
-} // namespace phigs::script
+}  // namespace phigs::script

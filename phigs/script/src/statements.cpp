@@ -64,7 +64,11 @@ std::vector<ElementType> elementTypes(const Expr& e) {
         found = true;
       }
     }
-    if (!found) throw ScriptError(item.where, "unknown element type '" + item.text + "' (use trace names: polyline3, execute_structure, local_transformation3, label, all, nil, ...)");
+    if (!found)
+      throw ScriptError(
+          item.where,
+          "unknown element type '" + item.text +
+              "' (use trace names: polyline3, execute_structure, local_transformation3, label, all, nil, ...)");
   }
   return out;
 }
@@ -72,8 +76,10 @@ std::vector<ElementType> elementTypes(const Expr& e) {
 /// Inquiries return their error indicator instead of calling the handler; the interpreter
 /// reports it the same way (and, like the handler, not while error handling is OFF).
 void inquiryFailed(Interpreter& in, ErrorCode code, const char* function) {
-  if (in.phigs().errorHandlingMode() == ErrorHandlingMode::On) in.reportPhigsError(code, function);
-  else in.silencedPhigsError(code, function);
+  if (in.phigs().errorHandlingMode() == ErrorHandlingMode::On)
+    in.reportPhigsError(code, function);
+  else
+    in.silencedPhigsError(code, function);
 }
 
 std::string pathText(const Path& path) {
@@ -85,8 +91,7 @@ std::string pathText(const Path& path) {
 }
 
 PathOrder pathOrder(const Interpreter& in, const Expr& e) {
-  return in.keyword(e, {{"TOP_FIRST", "TOPFIRST", "TOP"}, {"BOTTOM_FIRST", "BOTTOMFIRST", "BOTTOM"}},
-                    "path order") == 0
+  return in.keyword(e, {{"TOP_FIRST", "TOPFIRST", "TOP"}, {"BOTTOM_FIRST", "BOTTOMFIRST", "BOTTOM"}}, "path order") == 0
              ? PathOrder::TopFirst
              : PathOrder::BottomFirst;
 }
@@ -140,15 +145,16 @@ std::vector<StructureId> structureIds(const Interpreter& in, const Expr& e) {
 }
 
 /// Replaces the archive's structures by `updated` (script::commitArchive), reporting its error.
-void commitArchive(Interpreter& in, Interpreter::OpenArchive& archive, ArchivedStructures updated, const char* function) {
+void commitArchive(Interpreter& in, Interpreter::OpenArchive& archive, ArchivedStructures updated,
+                   const char* function) {
   const ArchiveResult result = script::commitArchive(archive, std::move(updated));
   if (result.error != ErrorCode::None) in.reportPhigsError(result.error, function, result.note);
 }
 
 /// ARCHIVE STRUCTURES and its variants (script::archiveStructures), reporting ISO warning 200
 /// for requested structures that do not exist, then any error.
-void archiveStructures(Interpreter& in, const Expr& archiveArg, const std::vector<StructureId>& ids, const char* function,
-                       const std::vector<StructureId>& requested) {
+void archiveStructures(Interpreter& in, const Expr& archiveArg, const std::vector<StructureId>& ids,
+                       const char* function, const std::vector<StructureId>& requested) {
   Interpreter::OpenArchive* archive = openArchive(in, archiveArg, function);
   if (!archive) return;
   bool missing = false;
@@ -171,19 +177,23 @@ void retrievePaths(Interpreter& in, const std::vector<Expr>& a, bool ancestors) 
   if (network.exists(id))
     paths = ancestors ? network.pathsToAncestors(id, order, depth, maxInquiredPaths)
                       : network.pathsToDescendants(id, order, depth, maxInquiredPaths);
-  printPaths(in, "ARCHIVE " + std::to_string(in.integer(a[0])) + (ancestors ? " PATHS TO ANCESTORS" : " PATHS TO DESCENDANTS"),
-             id, paths);
+  printPaths(
+      in, "ARCHIVE " + std::to_string(in.integer(a[0])) + (ancestors ? " PATHS TO ANCESTORS" : " PATHS TO DESCENDANTS"),
+      id, paths);
 }
 
-void retrieve(Interpreter& in, const Expr& archiveArg, const std::vector<StructureId>* ids, bool networks, const char* function) {
+void retrieve(Interpreter& in, const Expr& archiveArg, const std::vector<StructureId>* ids, bool networks,
+              const char* function) {
   Interpreter::OpenArchive* archive = openArchive(in, archiveArg, function);
   if (!archive) return;
   if (!ids) {
     in.phigs().retrieveAllStructures(archive->structures);
     return;
   }
-  if (networks) in.phigs().retrieveStructureNetworks(archive->structures, *ids);
-  else in.phigs().retrieveStructures(archive->structures, *ids);
+  if (networks)
+    in.phigs().retrieveStructureNetworks(archive->structures, *ids);
+  else
+    in.phigs().retrieveStructures(archive->structures, *ids);
 }
 
 void printIds(Interpreter& in, const std::string& title, const std::vector<StructureId>& ids) {
@@ -200,7 +210,8 @@ struct BundleText<PolylineBundle> {
   static constexpr const char* kind = "POLYLINE";
   static constexpr auto inquire = &Phigs::inquirePolylineRepresentation;
   static void print(std::ostream& out, const PolylineBundle& b) {
-    out << "linetype " << b.linetype << ", linewidth " << exactNumber(b.linewidthScaleFactor) << ", colour " << b.colourIndex;
+    out << "linetype " << b.linetype << ", linewidth " << exactNumber(b.linewidthScaleFactor) << ", colour "
+        << b.colourIndex;
   }
 };
 template <>
@@ -217,8 +228,9 @@ struct BundleText<TextBundle> {
   static constexpr const char* kind = "TEXT";
   static constexpr auto inquire = &Phigs::inquireTextRepresentation;
   static void print(std::ostream& out, const TextBundle& b) {
-    out << "font " << b.font << ", " << toString(b.precision) << ", expansion " << exactNumber(b.characterExpansionFactor)
-        << ", spacing " << exactNumber(b.characterSpacing) << ", colour " << b.colourIndex;
+    out << "font " << b.font << ", " << toString(b.precision) << ", expansion "
+        << exactNumber(b.characterExpansionFactor) << ", spacing " << exactNumber(b.characterSpacing) << ", colour "
+        << b.colourIndex;
   }
 };
 template <>
@@ -243,8 +255,9 @@ struct BundleText<EdgeBundle> {
 template <class Bundle>
 void inquireRepresentation(Interpreter& in, const Args& a) {
   using T = BundleText<Bundle>;
-  const ReturnedValues type =
-      in.keyword(a[2], {{"SET"}, {"REALIZED"}}, "returned values") == 0 ? ReturnedValues::Set : ReturnedValues::Realized;
+  const ReturnedValues type = in.keyword(a[2], {{"SET"}, {"REALIZED"}}, "returned values") == 0
+                                  ? ReturnedValues::Set
+                                  : ReturnedValues::Realized;
   const auto r = (in.phigs().*T::inquire)(workstationId(in, a[0]), in.integer(a[1]), type);
   const std::string function = std::string("INQUIRE ") + T::kind + " REPRESENTATION";
   if (!r) return inquiryFailed(in, r.error, function.c_str());
@@ -263,44 +276,53 @@ Table makeTable() {
   // ---- Error handling
   add("SET ERROR HANDLING MODE", 1, 1, "ON | OFF", [](Interpreter& in, const Args& a) {
     in.phigs().setErrorHandlingMode(in.keyword(a[0], {{"OFF"}, {"ON"}}, "error handling mode") == 0
-                                        ? ErrorHandlingMode::Off : ErrorHandlingMode::On);
+                                        ? ErrorHandlingMode::Off
+                                        : ErrorHandlingMode::On);
   });
 
   // ---- Structure editing
-  add("OPEN STRUCTURE", 1, 1, "structure", [](Interpreter& in, const Args& a) { in.phigs().openStructure(structureId(in, a[0])); });
+  add("OPEN STRUCTURE", 1, 1, "structure",
+      [](Interpreter& in, const Args& a) { in.phigs().openStructure(structureId(in, a[0])); });
   add("CLOSE STRUCTURE", 0, 0, "", [](Interpreter& in, const Args&) { in.phigs().closeStructure(); });
   add("SET EDIT MODE", 1, 1, "INSERT | REPLACE", [](Interpreter& in, const Args& a) {
-    in.phigs().setEditMode(in.keyword(a[0], {{"INSERT"}, {"REPLACE"}}, "edit mode") == 0 ? EditMode::Insert : EditMode::Replace);
+    in.phigs().setEditMode(in.keyword(a[0], {{"INSERT"}, {"REPLACE"}}, "edit mode") == 0 ? EditMode::Insert
+                                                                                         : EditMode::Replace);
   });
-  add("SET ELEMENT POINTER", 1, 1, "element number", [](Interpreter& in, const Args& a) { in.phigs().setElementPointer(in.integer(a[0])); });
-  add("OFFSET ELEMENT POINTER", 1, 1, "offset", [](Interpreter& in, const Args& a) { in.phigs().offsetElementPointer(in.integer(a[0])); });
-  add("SET ELEMENT POINTER AT LABEL", 1, 1, "label", [](Interpreter& in, const Args& a) { in.phigs().setElementPointerAtLabel(in.integer(a[0])); });
+  add("SET ELEMENT POINTER", 1, 1, "element number",
+      [](Interpreter& in, const Args& a) { in.phigs().setElementPointer(in.integer(a[0])); });
+  add("OFFSET ELEMENT POINTER", 1, 1, "offset",
+      [](Interpreter& in, const Args& a) { in.phigs().offsetElementPointer(in.integer(a[0])); });
+  add("SET ELEMENT POINTER AT LABEL", 1, 1, "label",
+      [](Interpreter& in, const Args& a) { in.phigs().setElementPointerAtLabel(in.integer(a[0])); });
   add("DELETE ELEMENT", 0, 0, "", [](Interpreter& in, const Args&) { in.phigs().deleteElement(); });
-  add("DELETE ELEMENT RANGE", 2, 2, "element number, element number", [](Interpreter& in, const Args& a) {
-    in.phigs().deleteElementRange(in.integer(a[0]), in.integer(a[1]));
-  });
+  add("DELETE ELEMENT RANGE", 2, 2, "element number, element number",
+      [](Interpreter& in, const Args& a) { in.phigs().deleteElementRange(in.integer(a[0]), in.integer(a[1])); });
   add("DELETE ELEMENTS BETWEEN LABELS", 2, 2, "label, label", [](Interpreter& in, const Args& a) {
     in.phigs().deleteElementsBetweenLabels(in.integer(a[0]), in.integer(a[1]));
   });
-  add("EMPTY STRUCTURE", 1, 1, "structure", [](Interpreter& in, const Args& a) { in.phigs().emptyStructure(structureId(in, a[0])); });
-  add("DELETE STRUCTURE", 1, 1, "structure", [](Interpreter& in, const Args& a) { in.phigs().deleteStructure(structureId(in, a[0])); });
+  add("EMPTY STRUCTURE", 1, 1, "structure",
+      [](Interpreter& in, const Args& a) { in.phigs().emptyStructure(structureId(in, a[0])); });
+  add("DELETE STRUCTURE", 1, 1, "structure",
+      [](Interpreter& in, const Args& a) { in.phigs().deleteStructure(structureId(in, a[0])); });
   add("DELETE STRUCTURE NETWORK", 2, 2, "structure, DELETE | KEEP", [](Interpreter& in, const Args& a) {
     const int flag = in.keyword(a[1], {{"DELETE"}, {"KEEP"}}, "reference flag");
     in.phigs().deleteStructureNetwork(structureId(in, a[0]), flag == 0 ? ReferenceFlag::Delete : ReferenceFlag::Keep);
   });
   add("DELETE ALL STRUCTURES", 0, 0, "", [](Interpreter& in, const Args&) { in.phigs().deleteAllStructures(); });
-  add("COPY ALL ELEMENTS FROM STRUCTURE", 1, 1, "structure", [](Interpreter& in, const Args& a) {
-    in.phigs().copyAllElementsFromStructure(structureId(in, a[0]));
-  });
-  add("CHANGE STRUCTURE IDENTIFIER", 2, 2, "original structure, resulting structure", [](Interpreter& in, const Args& a) {
-    in.phigs().changeStructureIdentifier(structureId(in, a[0]), structureId(in, a[1]));
-  });
-  add("CHANGE STRUCTURE REFERENCES", 2, 2, "original structure, resulting structure", [](Interpreter& in, const Args& a) {
-    in.phigs().changeStructureReferences(structureId(in, a[0]), structureId(in, a[1]));
-  });
-  add("CHANGE STRUCTURE IDENTIFIER AND REFERENCES", 2, 2, "original structure, resulting structure", [](Interpreter& in, const Args& a) {
-    in.phigs().changeStructureIdentifierAndReferences(structureId(in, a[0]), structureId(in, a[1]));
-  });
+  add("COPY ALL ELEMENTS FROM STRUCTURE", 1, 1, "structure",
+      [](Interpreter& in, const Args& a) { in.phigs().copyAllElementsFromStructure(structureId(in, a[0])); });
+  add("CHANGE STRUCTURE IDENTIFIER", 2, 2, "original structure, resulting structure",
+      [](Interpreter& in, const Args& a) {
+        in.phigs().changeStructureIdentifier(structureId(in, a[0]), structureId(in, a[1]));
+      });
+  add("CHANGE STRUCTURE REFERENCES", 2, 2, "original structure, resulting structure",
+      [](Interpreter& in, const Args& a) {
+        in.phigs().changeStructureReferences(structureId(in, a[0]), structureId(in, a[1]));
+      });
+  add("CHANGE STRUCTURE IDENTIFIER AND REFERENCES", 2, 2, "original structure, resulting structure",
+      [](Interpreter& in, const Args& a) {
+        in.phigs().changeStructureIdentifierAndReferences(structureId(in, a[0]), structureId(in, a[1]));
+      });
 
   // ---- Element-creating functions: one statement per element type, from its description
   // (element.hpp; script/element_statements.hpp reads and writes its arguments).
@@ -308,7 +330,8 @@ Table makeTable() {
     (t.emplace(std::string(std::variant_alternative_t<I, Element>::function),
                elementStatement<std::variant_alternative_t<I, Element>>()),
      ...);
-  }(std::make_index_sequence<std::variant_size_v<Element>>{});
+  }
+  (std::make_index_sequence<std::variant_size_v<Element>>{});
 
   // ---- Structure inquiries: results go to the output stream
   add("INQUIRE OPEN STRUCTURE", 0, 0, "", [](Interpreter& in, const Args&) {
@@ -354,26 +377,30 @@ Table makeTable() {
     for (StructureId id : in.phigs().inquireStructureIdentifiers()) in.out() << ' ' << toInt(id);
     in.out() << '\n';
   });
-  add("INQUIRE PATHS TO ANCESTORS", 3, 3, "structure, TOP_FIRST | BOTTOM_FIRST, depth", [](Interpreter& in, const Args& a) {
-    const auto r = in.phigs().inquirePathsToAncestors(structureId(in, a[0]), pathOrder(in, a[1]), in.integer(a[2]),
-                                                   maxInquiredPaths);
-    if (!r) return inquiryFailed(in, r.error, "INQUIRE PATHS TO ANCESTORS");
-    printPaths(in, "PATHS TO ANCESTORS", structureId(in, a[0]), r.value);
-  });
-  add("INQUIRE PATHS TO DESCENDANTS", 3, 3, "structure, TOP_FIRST | BOTTOM_FIRST, depth", [](Interpreter& in, const Args& a) {
-    const auto r = in.phigs().inquirePathsToDescendants(structureId(in, a[0]), pathOrder(in, a[1]), in.integer(a[2]),
-                                                   maxInquiredPaths);
-    if (!r) return inquiryFailed(in, r.error, "INQUIRE PATHS TO DESCENDANTS");
-    printPaths(in, "PATHS TO DESCENDANTS", structureId(in, a[0]), r.value);
-  });
+  add("INQUIRE PATHS TO ANCESTORS", 3, 3, "structure, TOP_FIRST | BOTTOM_FIRST, depth",
+      [](Interpreter& in, const Args& a) {
+        const auto r = in.phigs().inquirePathsToAncestors(structureId(in, a[0]), pathOrder(in, a[1]), in.integer(a[2]),
+                                                          maxInquiredPaths);
+        if (!r) return inquiryFailed(in, r.error, "INQUIRE PATHS TO ANCESTORS");
+        printPaths(in, "PATHS TO ANCESTORS", structureId(in, a[0]), r.value);
+      });
+  add("INQUIRE PATHS TO DESCENDANTS", 3, 3, "structure, TOP_FIRST | BOTTOM_FIRST, depth",
+      [](Interpreter& in, const Args& a) {
+        const auto r = in.phigs().inquirePathsToDescendants(structureId(in, a[0]), pathOrder(in, a[1]),
+                                                            in.integer(a[2]), maxInquiredPaths);
+        if (!r) return inquiryFailed(in, r.error, "INQUIRE PATHS TO DESCENDANTS");
+        printPaths(in, "PATHS TO DESCENDANTS", structureId(in, a[0]), r.value);
+      });
   add("ELEMENT SEARCH", 5, 5, "structure, start element, FORWARD | BACKWARD, (included types), (excluded types)",
       [](Interpreter& in, const Args& a) {
         const auto direction = in.keyword(a[2], {{"BACKWARD"}, {"FORWARD"}}, "search direction") == 0
-                                   ? SearchDirection::Backward : SearchDirection::Forward;
-        const auto r = in.phigs().elementSearch(structureId(in, a[0]), in.integer(a[1]), direction,
-                                                elementTypes(a[3]), elementTypes(a[4]));
+                                   ? SearchDirection::Backward
+                                   : SearchDirection::Forward;
+        const auto r = in.phigs().elementSearch(structureId(in, a[0]), in.integer(a[1]), direction, elementTypes(a[3]),
+                                                elementTypes(a[4]));
         if (!r) return inquiryFailed(in, r.error, "ELEMENT SEARCH");
-        in.out() << "ELEMENT SEARCH: " << (r.value ? "SUCCESS " + std::to_string(*r.value) : std::string("FAILURE")) << '\n';
+        in.out() << "ELEMENT SEARCH: " << (r.value ? "SUCCESS " + std::to_string(*r.value) : std::string("FAILURE"))
+                 << '\n';
       });
 
   // ---- Workstations
@@ -386,13 +413,17 @@ Table makeTable() {
                                  "  a connection that names a file is turned off (--no-files)");
     in.phigs().openWorkstation(workstationId(in, a[0]), type, connection);
   });
-  add("CLOSE WORKSTATION", 1, 1, "workstation", [](Interpreter& in, const Args& a) { in.phigs().closeWorkstation(workstationId(in, a[0])); });
+  add("CLOSE WORKSTATION", 1, 1, "workstation",
+      [](Interpreter& in, const Args& a) { in.phigs().closeWorkstation(workstationId(in, a[0])); });
   add("POST STRUCTURE", 1, 3, "[workstation,] structure [, priority]", [](Interpreter& in, const Args& a) {
-    if (a.size() == 2) throw ScriptError(a[1].where, "POST STRUCTURE takes (structure) or (workstation, structure, priority)");
+    if (a.size() == 2)
+      throw ScriptError(a[1].where, "POST STRUCTURE takes (structure) or (workstation, structure, priority)");
     if (a.size() == 1) {
       // The textbook's one-argument form: workstation 1 (opened if needed), priority 0.5.
       const WorkstationId ws{1};
-      if (!in.phigs().workstation(ws) && in.phigs().openWorkstation(ws, in.options().defaultWorkstationType) != ErrorCode::None) return;
+      if (!in.phigs().workstation(ws) &&
+          in.phigs().openWorkstation(ws, in.options().defaultWorkstationType) != ErrorCode::None)
+        return;
       in.phigs().postStructure(ws, structureId(in, a[0]), 0.5);
       return;
     }
@@ -401,59 +432,71 @@ Table makeTable() {
   add("UNPOST STRUCTURE", 2, 2, "workstation, structure", [](Interpreter& in, const Args& a) {
     in.phigs().unpostStructure(workstationId(in, a[0]), structureId(in, a[1]));
   });
-  add("UNPOST ALL STRUCTURES", 1, 1, "workstation", [](Interpreter& in, const Args& a) { in.phigs().unpostAllStructures(workstationId(in, a[0])); });
+  add("UNPOST ALL STRUCTURES", 1, 1, "workstation",
+      [](Interpreter& in, const Args& a) { in.phigs().unpostAllStructures(workstationId(in, a[0])); });
   add("UPDATE WORKSTATION", 1, 1, "workstation", [](Interpreter& in, const Args& a) {
     const WorkstationId ws = workstationId(in, a[0]);
-    if (in.phigs().updateWorkstation(ws) == ErrorCode::None && in.hooks().workstationUpdated) in.hooks().workstationUpdated(ws);
+    if (in.phigs().updateWorkstation(ws) == ErrorCode::None && in.hooks().workstationUpdated)
+      in.hooks().workstationUpdated(ws);
   });
   add("REDRAW ALL STRUCTURES", 1, 1, "workstation", [](Interpreter& in, const Args& a) {
     const WorkstationId ws = workstationId(in, a[0]);
-    if (in.phigs().redrawAllStructures(ws) == ErrorCode::None && in.hooks().workstationUpdated) in.hooks().workstationUpdated(ws);
+    if (in.phigs().redrawAllStructures(ws) == ErrorCode::None && in.hooks().workstationUpdated)
+      in.hooks().workstationUpdated(ws);
   });
-  add("SET DISPLAY UPDATE STATE", 2, 2, "workstation, ASAP | BNIG | BNIL | ASTI | WAIT", [](Interpreter& in, const Args& a) {
-    const int mode = in.keyword(a[1], {{"ASAP"}, {"BNIG"}, {"BNIL"}, {"ASTI"}, {"WAIT"}}, "deferral mode");
-    in.phigs().setDisplayUpdateState(workstationId(in, a[0]), static_cast<DeferralMode>(mode));
-  });
-  add("SET COLOUR REPRESENTATION", 3, 3, "workstation, colour index, (red, green, blue)", [](Interpreter& in, const Args& a) {
-    const auto c = in.tuple(a[2], 3);
-    in.phigs().setColourRepresentation(workstationId(in, a[0]), in.integer(a[1]), Colour{c[0], c[1], c[2]});
-  });
-  add("SET PATTERN REPRESENTATION", 5, 5, "workstation, pattern index, dx, dy, (colour index, ...)", [](Interpreter& in, const Args& a) {
-    // As the C binding's Ppat_rep: dimensions, then the dx · dy colour indices row by row.
-    in.phigs().setPatternRepresentation(workstationId(in, a[0]), in.integer(a[1]),
-                                        PatternRepresentation{in.integer(a[2]), in.integer(a[3]), in.integers(a[4])});
-  });
+  add("SET DISPLAY UPDATE STATE", 2, 2, "workstation, ASAP | BNIG | BNIL | ASTI | WAIT",
+      [](Interpreter& in, const Args& a) {
+        const int mode = in.keyword(a[1], {{"ASAP"}, {"BNIG"}, {"BNIL"}, {"ASTI"}, {"WAIT"}}, "deferral mode");
+        in.phigs().setDisplayUpdateState(workstationId(in, a[0]), static_cast<DeferralMode>(mode));
+      });
+  add("SET COLOUR REPRESENTATION", 3, 3, "workstation, colour index, (red, green, blue)",
+      [](Interpreter& in, const Args& a) {
+        const auto c = in.tuple(a[2], 3);
+        in.phigs().setColourRepresentation(workstationId(in, a[0]), in.integer(a[1]), Colour{c[0], c[1], c[2]});
+      });
+  add("SET PATTERN REPRESENTATION", 5, 5, "workstation, pattern index, dx, dy, (colour index, ...)",
+      [](Interpreter& in, const Args& a) {
+        // As the C binding's Ppat_rep: dimensions, then the dx · dy colour indices row by row.
+        in.phigs().setPatternRepresentation(
+            workstationId(in, a[0]), in.integer(a[1]),
+            PatternRepresentation{in.integer(a[2]), in.integer(a[3]), in.integers(a[4])});
+      });
   // The bundle representations: the bundle's values in the order of its C binding structure.
-  add("SET POLYLINE REPRESENTATION", 5, 5, "workstation, polyline index, linetype, linewidth scale factor, colour index",
+  add("SET POLYLINE REPRESENTATION", 5, 5,
+      "workstation, polyline index, linetype, linewidth scale factor, colour index",
       [](Interpreter& in, const Args& a) {
         in.phigs().setPolylineRepresentation(workstationId(in, a[0]), in.integer(a[1]),
                                              PolylineBundle{in.integer(a[2]), in.number(a[3]), in.integer(a[4])});
       });
-  add("SET POLYMARKER REPRESENTATION", 5, 5, "workstation, polymarker index, marker type, marker size scale factor, colour index",
+  add("SET POLYMARKER REPRESENTATION", 5, 5,
+      "workstation, polymarker index, marker type, marker size scale factor, colour index",
       [](Interpreter& in, const Args& a) {
         in.phigs().setPolymarkerRepresentation(workstationId(in, a[0]), in.integer(a[1]),
                                                PolymarkerBundle{in.integer(a[2]), in.number(a[3]), in.integer(a[4])});
       });
   add("SET TEXT REPRESENTATION", 7, 7,
-      "workstation, text index, font, STRING | CHAR | STROKE, character expansion factor, character spacing, colour index",
+      "workstation, text index, font, STRING | CHAR | STROKE, character expansion factor, character spacing, colour "
+      "index",
       [](Interpreter& in, const Args& a) {
         in.phigs().setTextRepresentation(
             workstationId(in, a[0]), in.integer(a[1]),
-            TextBundle{in.integer(a[2]), argument::keywordValue<TextPrecision>(in, a[3], "text precision"), in.number(a[4]),
-                       in.number(a[5]), in.integer(a[6])});
+            TextBundle{in.integer(a[2]), argument::keywordValue<TextPrecision>(in, a[3], "text precision"),
+                       in.number(a[4]), in.number(a[5]), in.integer(a[6])});
       });
   add("SET INTERIOR REPRESENTATION", 5, 5,
       "workstation, interior index, HOLLOW | SOLID | PATTERN | HATCH | EMPTY, interior style index, colour index",
       [](Interpreter& in, const Args& a) {
         in.phigs().setInteriorRepresentation(
             workstationId(in, a[0]), in.integer(a[1]),
-            InteriorBundle{argument::keywordValue<InteriorStyle>(in, a[2], "interior style"), in.integer(a[3]), in.integer(a[4])});
+            InteriorBundle{argument::keywordValue<InteriorStyle>(in, a[2], "interior style"), in.integer(a[3]),
+                           in.integer(a[4])});
       });
-  add("SET EDGE REPRESENTATION", 6, 6, "workstation, edge index, ON | OFF, edgetype, edgewidth scale factor, colour index",
+  add("SET EDGE REPRESENTATION", 6, 6,
+      "workstation, edge index, ON | OFF, edgetype, edgewidth scale factor, colour index",
       [](Interpreter& in, const Args& a) {
         in.phigs().setEdgeRepresentation(workstationId(in, a[0]), in.integer(a[1]),
-                                         EdgeBundle{argument::keywordValue<EdgeFlag>(in, a[2], "edge flag"), in.integer(a[3]),
-                                                    in.number(a[4]), in.integer(a[5])});
+                                         EdgeBundle{argument::keywordValue<EdgeFlag>(in, a[2], "edge flag"),
+                                                    in.integer(a[3]), in.number(a[4]), in.integer(a[5])});
       });
   add("SET VIEW REPRESENTATION 3", 3, 8,
       "workstation, view index, orientation matrix [, mapping matrix, (clip limits), xy clip, back clip, front clip]",
@@ -493,18 +536,22 @@ Table makeTable() {
   add("SET WORKSTATION VIEWPORT", 2, 2, "workstation, (xmin, xmax, ymin, ymax)", [](Interpreter& in, const Args& a) {
     in.phigs().setWorkstationViewport(workstationId(in, a[0]), limit2D(in, a[1]));
   });
-  add("SET WORKSTATION WINDOW 3", 2, 2, "workstation, (xmin, xmax, ymin, ymax, zmin, zmax)", [](Interpreter& in, const Args& a) {
-    in.phigs().setWorkstationWindow3(workstationId(in, a[0]), limit(in, a[1]));
-  });
-  add("SET WORKSTATION VIEWPORT 3", 2, 2, "workstation, (xmin, xmax, ymin, ymax, zmin, zmax)", [](Interpreter& in, const Args& a) {
-    in.phigs().setWorkstationViewport3(workstationId(in, a[0]), limit(in, a[1]));
-  });
-  add("SET INVISIBILITY FILTER", 3, 3, "workstation, (inclusion names), (exclusion names)", [](Interpreter& in, const Args& a) {
-    in.phigs().setInvisibilityFilter(workstationId(in, a[0]), filter(in, a[1], a[2]));
-  });
-  add("SET HIGHLIGHTING FILTER", 3, 3, "workstation, (inclusion names), (exclusion names)", [](Interpreter& in, const Args& a) {
-    in.phigs().setHighlightingFilter(workstationId(in, a[0]), filter(in, a[1], a[2]));
-  });
+  add("SET WORKSTATION WINDOW 3", 2, 2, "workstation, (xmin, xmax, ymin, ymax, zmin, zmax)",
+      [](Interpreter& in, const Args& a) {
+        in.phigs().setWorkstationWindow3(workstationId(in, a[0]), limit(in, a[1]));
+      });
+  add("SET WORKSTATION VIEWPORT 3", 2, 2, "workstation, (xmin, xmax, ymin, ymax, zmin, zmax)",
+      [](Interpreter& in, const Args& a) {
+        in.phigs().setWorkstationViewport3(workstationId(in, a[0]), limit(in, a[1]));
+      });
+  add("SET INVISIBILITY FILTER", 3, 3, "workstation, (inclusion names), (exclusion names)",
+      [](Interpreter& in, const Args& a) {
+        in.phigs().setInvisibilityFilter(workstationId(in, a[0]), filter(in, a[1], a[2]));
+      });
+  add("SET HIGHLIGHTING FILTER", 3, 3, "workstation, (inclusion names), (exclusion names)",
+      [](Interpreter& in, const Args& a) {
+        in.phigs().setHighlightingFilter(workstationId(in, a[0]), filter(in, a[1], a[2]));
+      });
   add("SET PICK FILTER", 3, 3, "workstation, (inclusion names), (exclusion names)", [](Interpreter& in, const Args& a) {
     in.phigs().setPickFilter(workstationId(in, a[0]), filter(in, a[1], a[2]));
   });
@@ -522,7 +569,8 @@ Table makeTable() {
     const auto r = in.phigs().inquirePostedStructures(workstationId(in, a[0]));
     if (!r) return inquiryFailed(in, r.error, "INQUIRE POSTED STRUCTURES");
     in.out() << "POSTED STRUCTURES " << in.integer(a[0]) << ":";
-    for (const PostedStructure& p : r.value) in.out() << ' ' << toInt(p.structure) << " (" << exactNumber(p.priority) << ")";
+    for (const PostedStructure& p : r.value)
+      in.out() << ' ' << toInt(p.structure) << " (" << exactNumber(p.priority) << ")";
     in.out() << '\n';
   });
   add("INQUIRE SET OF WORKSTATIONS TO WHICH POSTED", 1, 1, "structure", [](Interpreter& in, const Args& a) {
@@ -536,7 +584,8 @@ Table makeTable() {
     const auto r = in.phigs().inquireColourRepresentation(workstationId(in, a[0]), in.integer(a[1]));
     if (!r) return inquiryFailed(in, r.error, "INQUIRE COLOUR REPRESENTATION");
     in.out() << "COLOUR REPRESENTATION " << in.integer(a[0]) << " " << in.integer(a[1]) << ": "
-             << exactNumber(r.value.red) << ' ' << exactNumber(r.value.green) << ' ' << exactNumber(r.value.blue) << '\n';
+             << exactNumber(r.value.red) << ' ' << exactNumber(r.value.green) << ' ' << exactNumber(r.value.blue)
+             << '\n';
   });
   add("INQUIRE PATTERN REPRESENTATION", 2, 2, "workstation, pattern index", [](Interpreter& in, const Args& a) {
     const auto r = in.phigs().inquirePatternRepresentation(workstationId(in, a[0]), in.integer(a[1]));
@@ -550,16 +599,22 @@ Table makeTable() {
     }
     in.out() << '\n';
   });
-  add("INQUIRE POLYLINE REPRESENTATION", 3, 3, "workstation, polyline index, SET | REALIZED", &inquireRepresentation<PolylineBundle>);
-  add("INQUIRE POLYMARKER REPRESENTATION", 3, 3, "workstation, polymarker index, SET | REALIZED", &inquireRepresentation<PolymarkerBundle>);
-  add("INQUIRE TEXT REPRESENTATION", 3, 3, "workstation, text index, SET | REALIZED", &inquireRepresentation<TextBundle>);
-  add("INQUIRE INTERIOR REPRESENTATION", 3, 3, "workstation, interior index, SET | REALIZED", &inquireRepresentation<InteriorBundle>);
-  add("INQUIRE EDGE REPRESENTATION", 3, 3, "workstation, edge index, SET | REALIZED", &inquireRepresentation<EdgeBundle>);
+  add("INQUIRE POLYLINE REPRESENTATION", 3, 3, "workstation, polyline index, SET | REALIZED",
+      &inquireRepresentation<PolylineBundle>);
+  add("INQUIRE POLYMARKER REPRESENTATION", 3, 3, "workstation, polymarker index, SET | REALIZED",
+      &inquireRepresentation<PolymarkerBundle>);
+  add("INQUIRE TEXT REPRESENTATION", 3, 3, "workstation, text index, SET | REALIZED",
+      &inquireRepresentation<TextBundle>);
+  add("INQUIRE INTERIOR REPRESENTATION", 3, 3, "workstation, interior index, SET | REALIZED",
+      &inquireRepresentation<InteriorBundle>);
+  add("INQUIRE EDGE REPRESENTATION", 3, 3, "workstation, edge index, SET | REALIZED",
+      &inquireRepresentation<EdgeBundle>);
   add("PICK", 3, 3, "workstation, x, y", [](Interpreter& in, const Args& a) {
     const auto r = in.phigs().pick(workstationId(in, a[0]), in.number(a[1]), in.number(a[2]));
     if (!r) return inquiryFailed(in, r.error, "PICK");
     in.out() << "PICK:";
-    if (!r.value) in.out() << " NONE";
+    if (!r.value)
+      in.out() << " NONE";
     else
       for (const PickPathItem& item : *r.value)
         in.out() << " (" << toInt(item.structure) << ", " << item.pickIdentifier << ", " << item.element << ")";
@@ -567,9 +622,10 @@ Table makeTable() {
   });
 
   // ---- Archive files (ARCHIVE / RETRIEVE with SET CONFLICT RESOLUTION)
-  add("SET CONFLICT RESOLUTION", 2, 2, "archival, retrieval: MAINTAIN | ABANDON | UPDATE", [](Interpreter& in, const Args& a) {
-    in.phigs().setConflictResolution(conflictResolution(in, a[0]), conflictResolution(in, a[1]));
-  });
+  add("SET CONFLICT RESOLUTION", 2, 2, "archival, retrieval: MAINTAIN | ABANDON | UPDATE",
+      [](Interpreter& in, const Args& a) {
+        in.phigs().setConflictResolution(conflictResolution(in, a[0]), conflictResolution(in, a[1]));
+      });
   add("OPEN ARCHIVE FILE", 2, 2, "archive, \"file\"", [](Interpreter& in, const Args& a) {
     static constexpr const char* function = "OPEN ARCHIVE FILE";
     const int id = in.integer(a[0]);
@@ -611,9 +667,8 @@ Table makeTable() {
     const std::vector<StructureId> ids = structureIds(in, a[1]);
     retrieve(in, a[0], &ids, true, "RETRIEVE STRUCTURE NETWORKS");
   });
-  add("RETRIEVE ALL STRUCTURES", 1, 1, "archive", [](Interpreter& in, const Args& a) {
-    retrieve(in, a[0], nullptr, false, "RETRIEVE ALL STRUCTURES");
-  });
+  add("RETRIEVE ALL STRUCTURES", 1, 1, "archive",
+      [](Interpreter& in, const Args& a) { retrieve(in, a[0], nullptr, false, "RETRIEVE ALL STRUCTURES"); });
   add("RETRIEVE STRUCTURE IDENTIFIERS", 1, 1, "archive", [](Interpreter& in, const Args& a) {
     const Interpreter::OpenArchive* archive = openArchive(in, a[0], "RETRIEVE STRUCTURE IDENTIFIERS");
     if (!archive) return;
@@ -652,7 +707,8 @@ Table makeTable() {
   // RETRIEVE PATHS TO ANCESTORS / DESCENDANTS: INQUIRE PATHS over the network the archive's
   // structures form (with the structures they execute); an identifier outside it has no paths.
   for (const bool ancestors : {true, false}) {
-    add(ancestors ? "RETRIEVE PATHS TO ANCESTORS" : "RETRIEVE PATHS TO DESCENDANTS", 4, 4,
+    add(
+        ancestors ? "RETRIEVE PATHS TO ANCESTORS" : "RETRIEVE PATHS TO DESCENDANTS", 4, 4,
         "archive, structure, TOP_FIRST | BOTTOM_FIRST, depth",
         ancestors ? +[](Interpreter& in, const Args& a) { retrievePaths(in, a, true); }
                   : +[](Interpreter& in, const Args& a) { retrievePaths(in, a, false); });
@@ -662,7 +718,8 @@ Table makeTable() {
   add("TRANSFORM POINT 3", 2, 2, "(x, y, z), matrix", [](Interpreter& in, const Args& a) {
     const auto r = transformPoint3(in.point3(a[0]), in.matrix3D(a[1]));
     if (!r) return inquiryFailed(in, r.error, "TRANSFORM POINT 3");
-    in.out() << "TRANSFORM POINT 3: " << exactNumber(r.value.x) << ' ' << exactNumber(r.value.y) << ' ' << exactNumber(r.value.z) << '\n';
+    in.out() << "TRANSFORM POINT 3: " << exactNumber(r.value.x) << ' ' << exactNumber(r.value.y) << ' '
+             << exactNumber(r.value.z) << '\n';
   });
   add("TRANSFORM POINT", 2, 2, "(x, y), 3x3 matrix", [](Interpreter& in, const Args& a) {
     const auto r = transformPoint(in.point2(a[0]), in.matrix2D(a[1]));
@@ -717,14 +774,14 @@ FunctionTable makeFunctions() {
   };
   add("IDENTITY 3", 0, "", [](const Interpreter&, const Args&) { return of(Matrix4(1.0)); });
   add("IDENTITY", 0, "", [](const Interpreter&, const Args&) { return of(Matrix3(1.0)); });
-  add("TRANSLATE 3", 3, "dx, dy, dz", [](const Interpreter& in, const Args& a) { return of(translate3(vector3(in, a, 0))); });
+  add("TRANSLATE 3", 3, "dx, dy, dz",
+      [](const Interpreter& in, const Args& a) { return of(translate3(vector3(in, a, 0))); });
   add("SCALE 3", 3, "sx, sy, sz", [](const Interpreter& in, const Args& a) { return of(scale3(vector3(in, a, 0))); });
   add("ROTATE X", 1, "angle", [](const Interpreter& in, const Args& a) { return of(rotateX(in.angle(a[0]))); });
   add("ROTATE Y", 1, "angle", [](const Interpreter& in, const Args& a) { return of(rotateY(in.angle(a[0]))); });
   add("ROTATE Z", 1, "angle", [](const Interpreter& in, const Args& a) { return of(rotateZ(in.angle(a[0]))); });
-  add("COMPOSE MATRIX 3", 2, "matrix a, matrix b", [](const Interpreter& in, const Args& a) {
-    return of(composeMatrix3(in.matrix3D(a[0]), in.matrix3D(a[1])));
-  });
+  add("COMPOSE MATRIX 3", 2, "matrix a, matrix b",
+      [](const Interpreter& in, const Args& a) { return of(composeMatrix3(in.matrix3D(a[0]), in.matrix3D(a[1]))); });
   add("BUILD TRANSFORMATION MATRIX 3", 6, "(fixed point), (shift), x angle, y angle, z angle, (scale)",
       [](const Interpreter& in, const Args& a) {
         return of(buildTransformationMatrix3(in.point3(a[0]), in.point3(a[1]), in.angle(a[2]), in.angle(a[3]),
@@ -735,18 +792,24 @@ FunctionTable makeFunctions() {
         return of(composeTransformationMatrix3(in.matrix3D(a[0]), in.point3(a[1]), in.point3(a[2]), in.angle(a[3]),
                                                in.angle(a[4]), in.angle(a[5]), in.point3(a[6])));
       });
-  add("TRANSLATE", 2, "dx, dy", [](const Interpreter& in, const Args& a) { return of(translate({in.number(a[0]), in.number(a[1])})); });
-  add("SCALE", 2, "sx, sy", [](const Interpreter& in, const Args& a) { return of(scale({in.number(a[0]), in.number(a[1])})); });
+  add("TRANSLATE", 2, "dx, dy", [](const Interpreter& in, const Args& a) {
+    return of(translate({in.number(a[0]), in.number(a[1])}));
+  });
+  add("SCALE", 2, "sx, sy", [](const Interpreter& in, const Args& a) {
+    return of(scale({in.number(a[0]), in.number(a[1])}));
+  });
   add("ROTATE", 1, "angle", [](const Interpreter& in, const Args& a) { return of(rotate(in.angle(a[0]))); });
-  add("COMPOSE MATRIX", 2, "3x3 matrix a, 3x3 matrix b", [](const Interpreter& in, const Args& a) {
-    return of(composeMatrix(in.matrix2D(a[0]), in.matrix2D(a[1])));
-  });
-  add("BUILD TRANSFORMATION MATRIX", 4, "(fixed point), (shift), angle, (scale)", [](const Interpreter& in, const Args& a) {
-    return of(buildTransformationMatrix(in.point2(a[0]), in.point2(a[1]), in.angle(a[2]), in.point2(a[3])));
-  });
-  add("COMPOSE TRANSFORMATION MATRIX", 5, "3x3 matrix, (fixed point), (shift), angle, (scale)", [](const Interpreter& in, const Args& a) {
-    return of(composeTransformationMatrix(in.matrix2D(a[0]), in.point2(a[1]), in.point2(a[2]), in.angle(a[3]), in.point2(a[4])));
-  });
+  add("COMPOSE MATRIX", 2, "3x3 matrix a, 3x3 matrix b",
+      [](const Interpreter& in, const Args& a) { return of(composeMatrix(in.matrix2D(a[0]), in.matrix2D(a[1]))); });
+  add("BUILD TRANSFORMATION MATRIX", 4, "(fixed point), (shift), angle, (scale)",
+      [](const Interpreter& in, const Args& a) {
+        return of(buildTransformationMatrix(in.point2(a[0]), in.point2(a[1]), in.angle(a[2]), in.point2(a[3])));
+      });
+  add("COMPOSE TRANSFORMATION MATRIX", 5, "3x3 matrix, (fixed point), (shift), angle, (scale)",
+      [](const Interpreter& in, const Args& a) {
+        return of(composeTransformationMatrix(in.matrix2D(a[0]), in.point2(a[1]), in.point2(a[2]), in.angle(a[3]),
+                                              in.point2(a[4])));
+      });
   add("EVALUATE VIEW ORIENTATION MATRIX 3", 3, "(view reference point), (view plane normal), (view up vector)",
       [](const Interpreter& in, const Args& a) {
         const auto r = evaluateViewOrientationMatrix3(in.point3(a[0]), in.point3(a[1]), in.point3(a[2]));
@@ -762,7 +825,8 @@ FunctionTable makeFunctions() {
   add("EVALUATE VIEW MAPPING MATRIX", 2, "(umin, umax, vmin, vmax), (projection viewport xmin, xmax, ymin, ymax)",
       [](const Interpreter& in, const Args& a) {
         const Limit2 window = limit2D(in, a[0]);
-        const auto r = evaluateViewMappingMatrix({window.xmin, window.xmax, window.ymin, window.ymax, limit2D(in, a[1])});
+        const auto r =
+            evaluateViewMappingMatrix({window.xmin, window.xmax, window.ymin, window.ymax, limit2D(in, a[1])});
         if (!r) in.utilityFailed(r.error, "EVALUATE VIEW MAPPING MATRIX");
         return of(r.value);
       });
@@ -778,7 +842,8 @@ FunctionTable makeFunctions() {
         m.vmax = window[3];
         m.projectionViewport = limit(in, a[1]);
         m.projection = in.keyword(a[2], {{"PARALLEL"}, {"PERSPECTIVE"}}, "projection type") == 0
-                           ? ProjectionType::Parallel : ProjectionType::Perspective;
+                           ? ProjectionType::Parallel
+                           : ProjectionType::Perspective;
         m.projectionReferencePoint = in.point3(a[3]);
         m.viewPlaneDistance = in.number(a[4]);
         m.backPlaneDistance = in.number(a[5]);
@@ -790,7 +855,7 @@ FunctionTable makeFunctions() {
   return t;
 }
 
-} // namespace
+}  // namespace
 
 const std::map<std::string, StatementInfo>& statementTable() {
   static const Table table = makeTable();
@@ -802,4 +867,4 @@ const std::map<std::string, MatrixFunctionInfo>& matrixFunctionTable() {
   return table;
 }
 
-} // namespace phigs::script
+}  // namespace phigs::script

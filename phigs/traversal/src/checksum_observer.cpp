@@ -23,8 +23,7 @@ void ChecksumObserver::addWorldPoints(const Matrix4& c, const Element& e) {
   std::visit(
       [&](const auto& p) {
         using T = std::decay_t<decltype(p)>;
-        if constexpr (std::is_same_v<T, Polyline3> || std::is_same_v<T, Polymarker3> ||
-                      std::is_same_v<T, FillArea3>) {
+        if constexpr (std::is_same_v<T, Polyline3> || std::is_same_v<T, Polymarker3> || std::is_same_v<T, FillArea3>) {
           for (const Point3& q : p.points) add(glm::dvec4(q, 1.0));
         } else if constexpr (std::is_same_v<T, Polyline> || std::is_same_v<T, Polymarker> ||
                              std::is_same_v<T, FillArea>) {
@@ -40,4 +39,4 @@ void ChecksumObserver::addWorldPoints(const Matrix4& c, const Element& e) {
       e);
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -37,8 +37,10 @@ bool clipSegment(std::span<const HalfSpace3> volume, const Point3& a, const Poin
   for (const HalfSpace3& h : volume) {
     const double da = side(h, a), db = side(h, b);
     if (da < 0 && db < 0) return false;
-    if (da < 0) t0 = std::max(t0, da / (da - db));
-    else if (db < 0) t1 = std::min(t1, da / (da - db));
+    if (da < 0)
+      t0 = std::max(t0, da / (da - db));
+    else if (db < 0)
+      t1 = std::min(t1, da / (da - db));
   }
   return t0 <= t1;
 }
@@ -102,8 +104,8 @@ double area(const Point3& ref, std::vector<std::vector<Point3>> contours, std::s
   const Point3 foot = ref - height * normal;
   // Odd-even in the plane, projected along the normal's major axis.
   const int drop = std::abs(normal.x) >= std::abs(normal.y) && std::abs(normal.x) >= std::abs(normal.z) ? 0
-                   : std::abs(normal.y) >= std::abs(normal.z)                                        ? 1
-                                                                                                     : 2;
+                   : std::abs(normal.y) >= std::abs(normal.z)                                           ? 1
+                                                                                                        : 2;
   const int u = drop == 0 ? 1 : 0, v = drop == 2 ? 1 : 2;
   bool in = false;
   for (const auto& c : contours)
@@ -119,8 +121,10 @@ template <class P>
 std::vector<Point3> lifted(const std::vector<P>& points) {
   std::vector<Point3> out;
   for (const P& p : points) {
-    if constexpr (std::is_same_v<P, Point3>) out.push_back(p);
-    else out.emplace_back(p.x, p.y, 0.0);
+    if constexpr (std::is_same_v<P, Point3>)
+      out.push_back(p);
+    else
+      out.emplace_back(p.x, p.y, 0.0);
   }
   return out;
 }
@@ -135,8 +139,8 @@ class Searcher final : public TraversalObserver {
       if (!f.eligible(state.nameSet)) return;
     for (const Filter& f : s_.inverted)
       if (f.eligible(state.nameSet)) return;
-    const bool clip = s_.modellingClipping == ClippingIndicator::Clip &&
-                      state.modellingClippingIndicator == ClippingIndicator::Clip;
+    const bool clip =
+        s_.modellingClipping == ClippingIndicator::Clip && state.modellingClippingIndicator == ClippingIndicator::Clip;
     const std::span<const HalfSpace3> volume = clip ? state.modellingClippingVolume() : std::span<const HalfSpace3>{};
     const Matrix4& c = state.composite();
     const auto world = [&](const std::vector<Point3>& points, std::vector<Point3>& out) {
@@ -208,15 +212,17 @@ ErrorCode checkStartPath(const StructureStore& store, const SpatialSearch& s) {
     const int e = s.startPath[i].element;
     if (!structure || e < 0 || static_cast<std::size_t>(e) > structure->size()) return ErrorCode::StartPathNotFound;
     if (i + 1 < s.startPath.size()) {
-      const StructureId* child = e > 0 ? executedStructure(structure->elements()[static_cast<std::size_t>(e) - 1]) : nullptr;
+      const StructureId* child =
+          e > 0 ? executedStructure(structure->elements()[static_cast<std::size_t>(e) - 1]) : nullptr;
       if (!child || *child != s.startPath[i + 1].structure) return ErrorCode::StartPathNotFound;
     }
   }
-  if (s.ceiling < 1 || static_cast<std::size_t>(s.ceiling) > s.startPath.size()) return ErrorCode::SearchCeilingOutOfRange;
+  if (s.ceiling < 1 || static_cast<std::size_t>(s.ceiling) > s.startPath.size())
+    return ErrorCode::SearchCeilingOutOfRange;
   return ErrorCode::None;
 }
 
-} // namespace
+}  // namespace
 
 Inquiry<Path> incrementalSpatialSearch3(const StructureStore& store, const SpatialSearch& search) {
   if (const ErrorCode e = checkStartPath(store, search); e != ErrorCode::None) return {e, {}};
@@ -230,4 +236,4 @@ Inquiry<Path> incrementalSpatialSearch(const StructureStore& store, const Point2
   return incrementalSpatialSearch3(store, search);
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -15,7 +15,7 @@ std::string shortened(std::string name) {
   return name.substr(0, head) + "..." + name.substr(tail);
 }
 
-} // namespace
+}  // namespace
 
 SymbolicMatrix::SymbolicMatrix(std::string name) {
   if (!name.empty() && name != "I") {
@@ -53,8 +53,7 @@ SymbolicMatrix operator*(const SymbolicMatrix& a, const SymbolicMatrix& b) {
     return m.factors_[m.factors_.size() - 1 - i];  // i-th from the end
   };
   product.factors_.reserve(2 * k);
-  for (std::size_t i = 0; i < k; ++i)
-    product.factors_.push_back(i < a.count_ ? front(a, i) : front(b, i - a.count_));
+  for (std::size_t i = 0; i < k; ++i) product.factors_.push_back(i < a.count_ ? front(a, i) : front(b, i - a.count_));
   std::vector<std::string> tail;
   tail.reserve(k);
   for (std::size_t i = 0; i < k; ++i) tail.push_back(i < b.count_ ? back(b, i) : back(a, i - b.count_));
@@ -62,4 +61,4 @@ SymbolicMatrix operator*(const SymbolicMatrix& a, const SymbolicMatrix& b) {
   return product;
 }
 
-} // namespace phigs
+}  // namespace phigs

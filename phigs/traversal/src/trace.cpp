@@ -41,10 +41,9 @@ std::string worldVolume(const TraversalState& state) {
   return out;
 }
 
-} // namespace
+}  // namespace
 
-void TraceRecorder::add(std::string op, std::string label, const TraversalContext& at,
-                        const TraversalState& s) {
+void TraceRecorder::add(std::string op, std::string label, const TraversalContext& at, const TraversalState& s) {
   if (truncated_) return;
   if (rows_.size() == rowLimit_) {
     truncated_ = true;
@@ -55,9 +54,8 @@ void TraceRecorder::add(std::string op, std::string label, const TraversalContex
     stopTraversal();
     return;
   }
-  rows_.push_back(TraceRow{std::move(op), std::move(label), at.structure, at.element, at.depth,
-                           s.local(), s.global(), s.composite(), current_.local, current_.global,
-                           current_.composite, false});
+  rows_.push_back(TraceRow{std::move(op), std::move(label), at.structure, at.element, at.depth, s.local(), s.global(),
+                           s.composite(), current_.local, current_.global, current_.composite, false});
 }
 
 void TraceRecorder::beginPosted(StructureId root, const TraversalState& state) {
@@ -67,14 +65,12 @@ void TraceRecorder::beginPosted(StructureId root, const TraversalState& state) {
   add("post", "post(" + std::to_string(toInt(root)) + ")", at, state);
 }
 
-void TraceRecorder::element(const TraversalContext& at, const Element& element,
-                            const TraversalState& state) {
+void TraceRecorder::element(const TraversalContext& at, const Element& element, const TraversalState& state) {
   Symbolic& c = current_;
   std::visit(
       [&](const auto& e) {
         using T = std::decay_t<decltype(e)>;
-        if constexpr (std::is_same_v<T, SetLocalTransformation3> ||
-                      std::is_same_v<T, SetLocalTransformation>) {
+        if constexpr (std::is_same_v<T, SetLocalTransformation3> || std::is_same_v<T, SetLocalTransformation>) {
           const SymbolicMatrix factor(matrixName(e.name, at));  // a long name is shortened
           c.local = composeLocalTransformation(c.local, factor, e.compose);
           c.composite = c.global * c.local;
@@ -96,47 +92,38 @@ void TraceRecorder::element(const TraversalContext& at, const Element& element,
       element);
 }
 
-void TraceRecorder::primitive(const TraversalContext& at, const Element& element,
-                              const TraversalState& state) {
+void TraceRecorder::primitive(const TraversalContext& at, const Element& element, const TraversalState& state) {
   const std::string op = traceName(typeOf(element));
   const std::size_t before = rows_.size();
   add(op, op + "(" + arguments(element) + ")", at, state);
   if (rows_.size() > before && !truncated_) rows_.back().primitive = true;
 }
 
-void TraceRecorder::execute(const TraversalContext& at, StructureId child,
-                            const TraversalState& state) {
+void TraceRecorder::execute(const TraversalContext& at, StructureId child, const TraversalState& state) {
   saved_.push_back(current_);
   enterStructure(current_.local, current_.global, current_.composite, SymbolicMatrix{});
   add("execute", "execute(" + std::to_string(toInt(child)) + ")", at, state);
 }
 
-void TraceRecorder::returned(const TraversalContext& at, StructureId child,
-                             const TraversalState& state) {
+void TraceRecorder::returned(const TraversalContext& at, StructureId child, const TraversalState& state) {
   current_ = saved_.back();
   saved_.pop_back();
-  add("return",
-      "return(" + std::to_string(toInt(child)) + "->" + std::to_string(toInt(at.structure)) + ")",
-      at, state);
+  add("return", "return(" + std::to_string(toInt(child)) + "->" + std::to_string(toInt(at.structure)) + ")", at, state);
 }
 
-std::vector<TraceRow> traceStructure(const StructureStore& store, StructureId root,
-                                     std::size_t rowLimit) {
+std::vector<TraceRow> traceStructure(const StructureStore& store, StructureId root, std::size_t rowLimit) {
   TraceRecorder recorder(rowLimit);
   Traverser(store).traverse(root, recorder);
   return recorder.take();
 }
 
-std::vector<TraceRow> traceWorkstation(const StructureStore& store, const Workstation& ws,
-                                       std::size_t rowLimit) {
+std::vector<TraceRow> traceWorkstation(const StructureStore& store, const Workstation& ws, std::size_t rowLimit) {
   TraceRecorder recorder(rowLimit);
   Traverser(store).traversePosted(ws, recorder);
   return recorder.take();
 }
 
-bool isTruncated(const std::vector<TraceRow>& rows) noexcept {
-  return !rows.empty() && rows.back().op == "truncated";
-}
+bool isTruncated(const std::vector<TraceRow>& rows) noexcept { return !rows.empty() && rows.back().op == "truncated"; }
 
 void TraceWorkstation::update(const Phigs& phigs) {
   trace_ = traceWorkstation(phigs.store(), *this, rowLimit_);
@@ -149,4 +136,4 @@ void registerTraceWorkstation(Phigs& phigs, std::size_t rowLimit) {
   });
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -28,7 +28,7 @@ std::string csvQuote(const std::string& s) {
   return out + "\"";
 }
 
-} // namespace
+}  // namespace
 
 std::string formatMatrix(const Matrix4& m) {
   std::string out = "[";
@@ -49,8 +49,7 @@ void writeTable(std::ostream& out, const std::vector<TraceRow>& rows, MatrixMode
   std::array<std::size_t, 4> width{};
   for (int i = 0; i < 4; ++i) width[static_cast<std::size_t>(i)] = std::string(headers[i]).size();
   for (const TraceRow& r : rows) {
-    cells.push_back({r.label, cell(r.local, r.symbolicLocal, mode),
-                     cell(r.global, r.symbolicGlobal, mode),
+    cells.push_back({r.label, cell(r.local, r.symbolicLocal, mode), cell(r.global, r.symbolicGlobal, mode),
                      cell(r.composite, r.symbolicComposite, mode)});
     for (std::size_t i = 0; i < 4; ++i) width[i] = std::max(width[i], cells.back()[i].size());
   }
@@ -102,11 +101,10 @@ void writeCsv(std::ostream& out, const std::vector<TraceRow>& rows, MatrixMode m
     return text;
   };
   for (const TraceRow& r : rows) {
-    out << csvQuote(r.op) << ',' << csvQuote(r.label) << ',' << toInt(r.structure) << ','
-        << r.element << ',' << r.depth << ',' << csvQuote(matrix(r.local, r.symbolicLocal)) << ','
-        << csvQuote(matrix(r.global, r.symbolicGlobal)) << ','
-        << csvQuote(matrix(r.composite, r.symbolicComposite)) << '\n';
+    out << csvQuote(r.op) << ',' << csvQuote(r.label) << ',' << toInt(r.structure) << ',' << r.element << ',' << r.depth
+        << ',' << csvQuote(matrix(r.local, r.symbolicLocal)) << ',' << csvQuote(matrix(r.global, r.symbolicGlobal))
+        << ',' << csvQuote(matrix(r.composite, r.symbolicComposite)) << '\n';
   }
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -48,4 +48,4 @@ TraversalSize traversalSize(const StructureStore& store, StructureId root) {
   return sizes.at(root);
 }
 
-} // namespace phigs
+}  // namespace phigs

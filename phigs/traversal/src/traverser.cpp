@@ -92,8 +92,8 @@ void Traverser::applyModellingClipping(const Element& element, const Matrix4& co
 
 Traverser::Entry Traverser::entryOf(StructureId id, const Structure& s) noexcept {
   const TraversalStep* begin = s.steps().data();
-  return {id, &s, begin, begin + s.steps().size(), s.elements().data(), s.stepMatrices().data(),
-          s.executesStructures()};
+  return {
+      id, &s, begin, begin + s.steps().size(), s.elements().data(), s.stepMatrices().data(), s.executesStructures()};
 }
 
 const Traverser::Entry* Traverser::findStructure(StructureId id) {
@@ -108,7 +108,7 @@ const Traverser::Entry* Traverser::findStructure(StructureId id) {
 
 namespace {
 const Matrix4 identity(1.0);
-} // namespace
+}  // namespace
 
 void Traverser::traverse(StructureId root, TraversalObserver& observer) {
   const Structure* rootStructure = store_.find(root);
@@ -192,7 +192,7 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
   const TraversalStep* next = frame->next;
   const TraversalStep* end = frame->end;
   const Matrix4* matrices = frame->matrices;
-  Entry lastChild;  // the structure executed last (see the EXECUTE case)
+  Entry lastChild;                                 // the structure executed last (see the EXECUTE case)
   constexpr std::size_t noMark = ~std::size_t{0};  // a leaf's undo mark before it sets anything
   // The 1-based number of the element whose step was just taken, and that element; computed
   // only where an observer, a child's path or an attribute needs them.
@@ -383,4 +383,4 @@ void Traverser::traversePosted(const Workstation& ws, TraversalObserver& observe
   }
 }
 
-} // namespace phigs
+}  // namespace phigs

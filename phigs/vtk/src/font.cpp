@@ -95,8 +95,7 @@ void reportMissing(const std::string& path, std::string_view fallback) {
   static std::set<std::string> reported;
   const std::lock_guard lock(mutex);
   if (!reported.insert(path).second) return;
-  std::cerr << "phigs: warning: font file " << path << " cannot be opened; text drawn in " << fallback
-            << " instead\n";
+  std::cerr << "phigs: warning: font file " << path << " cannot be opened; text drawn in " << fallback << " instead\n";
 }
 
 /// Flattens an outline into polygons (font units). Curves are cut into chords that stray at
@@ -162,9 +161,10 @@ FontGlyph fill(std::vector<std::vector<Point2>> contours, double scale, double a
   return g;
 }
 
-} // namespace
+}  // namespace
 
-FontLibrary::FontLibrary(std::string directory) : directory_(std::move(directory)), library_(std::make_unique<Library>()) {}
+FontLibrary::FontLibrary(std::string directory)
+    : directory_(std::move(directory)), library_(std::make_unique<Library>()) {}
 
 FontLibrary::~FontLibrary() = default;
 
@@ -175,10 +175,14 @@ std::string FontLibrary::defaultDirectory() {
 
 std::string_view FontLibrary::fileName(int font) noexcept {
   switch (font) {
-    case 1: return "DejaVuSans.ttf";
-    case 2: return "DejaVuSerif.ttf";
-    case 3: return "DejaVuSansMono.ttf";
-    default: return {};
+    case 1:
+      return "DejaVuSans.ttf";
+    case 2:
+      return "DejaVuSerif.ttf";
+    case 3:
+      return "DejaVuSansMono.ttf";
+    default:
+      return {};
   }
 }
 
@@ -228,8 +232,8 @@ double FontLibrary::kerning(int font, char32_t left, char32_t right) {
   const Face& f = *faces_[static_cast<std::size_t>(r)];
   if (!FT_HAS_KERNING(f.face)) return 0.0;
   FT_Vector k{0, 0};
-  if (FT_Get_Kerning(f.face, FT_Get_Char_Index(f.face, left), FT_Get_Char_Index(f.face, right),
-                     FT_KERNING_UNSCALED, &k) != 0)
+  if (FT_Get_Kerning(f.face, FT_Get_Char_Index(f.face, left), FT_Get_Char_Index(f.face, right), FT_KERNING_UNSCALED,
+                     &k) != 0)
     return 0.0;
   return static_cast<double>(k.x) / f.unitsPerCap;
 }
@@ -247,8 +251,8 @@ const FontGlyph& FontLibrary::glyph(int font, char32_t codePoint) {
       f.face->glyph->format == FT_GLYPH_FORMAT_OUTLINE) {
     Flattener flat;
     flat.tolerance = f.face->units_per_EM / 2000.0;  // 0.05 px on a 100 px em
-    static const FT_Outline_Funcs funcs{&Flattener::moveTo, &Flattener::lineTo, &Flattener::conicTo,
-                                        &Flattener::cubicTo, 0, 0};
+    static const FT_Outline_Funcs funcs{
+        &Flattener::moveTo, &Flattener::lineTo, &Flattener::conicTo, &Flattener::cubicTo, 0, 0};
     FT_Outline_Decompose(&f.face->glyph->outline, &funcs, &flat);
     g = fill(std::move(flat.contours), 1.0 / f.unitsPerCap, static_cast<double>(f.face->glyph->advance.x));
   }
@@ -286,4 +290,4 @@ const FontGlyph& FontLibrary::strokeGlyph(char32_t codePoint) {
   return glyphs_.emplace(key, std::move(g)).first->second;
 }
 
-} // namespace phigs::vtk::detail
+}  // namespace phigs::vtk::detail

@@ -79,4 +79,4 @@ class FontLibrary {
   std::unordered_map<std::uint64_t, FontGlyph> glyphs_;
 };
 
-} // namespace phigs::vtk::detail
+}  // namespace phigs::vtk::detail

@@ -63,13 +63,14 @@ namespace {
 
 double encode(double v) { return v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1 / 2.4) - 0.055; }
 
-} // namespace
+}  // namespace
 
 Image downsample(const Image& image, int factor) {
   if (factor <= 1) return image;
   static const auto linear = [] {
     std::array<float, 256> t{};
-    for (std::size_t i = 0; i < t.size(); ++i) t[i] = static_cast<float>(linearFromSrgb(static_cast<double>(i) / 255.0));
+    for (std::size_t i = 0; i < t.size(); ++i)
+      t[i] = static_cast<float>(linearFromSrgb(static_cast<double>(i) / 255.0));
     return t;
   }();
   // Linear light back to bytes through a table fine enough for the darkest steps (1/4095 of
@@ -118,4 +119,4 @@ ImageDifference compare(const Image& a, const Image& b, int threshold) {
   return d;
 }
 
-} // namespace phigs::vtk
+}  // namespace phigs::vtk

@@ -22,11 +22,15 @@ class Observer : public vtkCommand {
   }
 };
 
-} // namespace
+}  // namespace
 
 InputMapping::InputMapping(Workstation& ws, const Phigs& phigs, vtkRenderWindowInteractor* interactor, int width,
                            int height, std::function<void(const std::optional<PickPath>&)> onPickMeasure)
-    : ws_(ws), phigs_(phigs), interactor_(interactor), width_(width), height_(height),
+    : ws_(ws),
+      phigs_(phigs),
+      interactor_(interactor),
+      width_(width),
+      height_(height),
       onPickMeasure_(std::move(onPickMeasure)) {
   vtkNew<Observer> observer;
   observer->mapping = this;
@@ -83,7 +87,8 @@ bool InputMapping::handle(unsigned long event) {
     case vtkCommand::MouseMoveEvent: {
       const Point2 p = position();
       each(InputClass::Locator, [&](int d) { return OperatorAction::at(InputClass::Locator, p.x, p.y, d); });
-      if (pressed_) each(InputClass::Stroke, [&](int d) { return OperatorAction::at(InputClass::Stroke, p.x, p.y, d); });
+      if (pressed_)
+        each(InputClass::Stroke, [&](int d) { return OperatorAction::at(InputClass::Stroke, p.x, p.y, d); });
       return pressed_;
     }
     case vtkCommand::LeftButtonReleaseEvent: {
@@ -137,8 +142,9 @@ bool InputMapping::handle(unsigned long event) {
       }
       return false;
     }
-    default: return false;
+    default:
+      return false;
   }
 }
 
-} // namespace phigs::vtk::detail
+}  // namespace phigs::vtk::detail

@@ -45,4 +45,4 @@ class InputMapping {
   bool pressed_ = false;  ///< a press that the devices took: its drag and release are theirs
 };
 
-} // namespace phigs::vtk::detail
+}  // namespace phigs::vtk::detail

@@ -23,7 +23,8 @@ struct MovieWriter::Impl {
   bool started = false, finished = false;
 };
 
-MovieWriter::MovieWriter(std::string path, int width, int height, int framesPerSecond) : impl_(std::make_unique<Impl>()) {
+MovieWriter::MovieWriter(std::string path, int width, int height, int framesPerSecond)
+    : impl_(std::make_unique<Impl>()) {
   impl_->path = std::move(path);
   // Written as every phigs output is (files::writeFile's rules): into a temporary beside it,
   // renamed over it at the end, so a failed or interrupted movie leaves the old file.
@@ -73,4 +74,4 @@ std::string MovieWriter::finish() {
   return impl_->file->commit();
 }
 
-} // namespace phigs::vtk
+}  // namespace phigs::vtk

@@ -26,8 +26,8 @@ namespace {
 /// destroy the contexts of every other workstation sharing it.
 EGLDisplay surfacelessDisplay() {
   static EGLDisplay display = [] {
-    auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(
-        eglGetProcAddress("eglGetPlatformDisplayEXT"));
+    auto getPlatformDisplay =
+        reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
     if (!getPlatformDisplay) return EGL_NO_DISPLAY;
     EGLDisplay d = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
     EGLint major = 0, minor = 0;
@@ -45,13 +45,24 @@ class EglRenderWindow : public vtkGenericOpenGLRenderWindow {
   static EglRenderWindow* New();
   vtkTypeMacro(EglRenderWindow, vtkGenericOpenGLRenderWindow)
 
-  /// Creates the context and makes it current; false if EGL is not usable here.
-  bool createContext(int width, int height) {
+      /// Creates the context and makes it current; false if EGL is not usable here.
+      bool createContext(int width, int height) {
     display_ = surfacelessDisplay();
     if (display_ == EGL_NO_DISPLAY) return false;
-    const EGLint configAttributes[] = {EGL_SURFACE_TYPE, EGL_PBUFFER_BIT, EGL_RED_SIZE, 8,
-                                       EGL_GREEN_SIZE, 8, EGL_BLUE_SIZE, 8, EGL_ALPHA_SIZE, 8,
-                                       EGL_DEPTH_SIZE, 24, EGL_RENDERABLE_TYPE, EGL_OPENGL_BIT,
+    const EGLint configAttributes[] = {EGL_SURFACE_TYPE,
+                                       EGL_PBUFFER_BIT,
+                                       EGL_RED_SIZE,
+                                       8,
+                                       EGL_GREEN_SIZE,
+                                       8,
+                                       EGL_BLUE_SIZE,
+                                       8,
+                                       EGL_ALPHA_SIZE,
+                                       8,
+                                       EGL_DEPTH_SIZE,
+                                       24,
+                                       EGL_RENDERABLE_TYPE,
+                                       EGL_OPENGL_BIT,
                                        EGL_NONE};
     EGLConfig config = nullptr;
     EGLint count = 0;
@@ -60,9 +71,9 @@ class EglRenderWindow : public vtkGenericOpenGLRenderWindow {
     surface_ = eglCreatePbufferSurface(display_, config, surfaceAttributes);
     if (surface_ == EGL_NO_SURFACE) return false;
     if (!eglBindAPI(EGL_OPENGL_API)) return false;
-    const EGLint contextAttributes[] = {EGL_CONTEXT_MAJOR_VERSION, 3, EGL_CONTEXT_MINOR_VERSION, 2,
-                                        EGL_CONTEXT_OPENGL_PROFILE_MASK,
-                                        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+    const EGLint contextAttributes[] = {
+        EGL_CONTEXT_MAJOR_VERSION,           3,       EGL_CONTEXT_MINOR_VERSION, 2, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+        EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
     context_ = eglCreateContext(display_, config, EGL_NO_CONTEXT, contextAttributes);
     if (context_ == EGL_NO_CONTEXT) return false;
     if (!eglMakeCurrent(display_, surface_, surface_, context_)) return false;
@@ -133,7 +144,7 @@ vtkSmartPointer<vtkRenderWindow> createGlx(int width, int height, bool offscreen
   return window;
 }
 
-} // namespace
+}  // namespace
 
 namespace {
 
@@ -147,7 +158,7 @@ Display* openDisplay(const char* name, int attempts) {
   return display;
 }
 
-} // namespace
+}  // namespace
 
 std::string displayProblem() {
   const char* name = std::getenv("DISPLAY");
@@ -210,4 +221,4 @@ void waitForWindowEvents(vtkRenderWindow* window, double milliseconds) {
   poll(&connection, 1, timeout);
 }
 
-} // namespace phigs::vtk::detail
+}  // namespace phigs::vtk::detail

@@ -38,4 +38,4 @@ class OnscreenWindow {
 /// window just sleeps).
 void waitForWindowEvents(vtkRenderWindow* window, double milliseconds);
 
-} // namespace phigs::vtk::detail
+}  // namespace phigs::vtk::detail

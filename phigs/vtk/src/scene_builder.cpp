@@ -53,10 +53,14 @@ std::span<const double> dashPattern(int linetype) {
   static constexpr std::array<double, 2> dotted{2.0, 4.0};
   static constexpr std::array<double, 4> dashDot{12.0, 4.0, 2.0, 4.0};
   switch (linetype) {
-    case 2: return dashed;
-    case 3: return dotted;
-    case 4: return dashDot;
-    default: return {};
+    case 2:
+      return dashed;
+    case 3:
+      return dotted;
+    case 4:
+      return dashDot;
+    default:
+      return {};
   }
 }
 
@@ -71,7 +75,6 @@ bool finite(const glm::dvec4& r) {
 
 /// Signed distances of a homogeneous point from the two clipping planes (kept where ≥ 0).
 std::array<double, 2> clipDistances(const glm::dvec4& r, double front) { return {r.w - nearW, front * r.w - r.z}; }
-
 
 /// Frees a vector's growth slack (up to half of it) when there is more than an eighth.
 template <class T>
@@ -106,11 +109,9 @@ std::vector<std::size_t> contourSizes(const std::vector<std::vector<Point3>>& se
   return sizes;
 }
 
-std::uint8_t toByte(double c) {
-  return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0, 1.0) * 255.0));
-}
+std::uint8_t toByte(double c) { return static_cast<std::uint8_t>(std::lround(std::clamp(c, 0.0, 1.0) * 255.0)); }
 
-} // namespace
+}  // namespace
 
 std::size_t chunkRecordsFor(const DeviceSetup& setup, double primitives) {
   std::size_t records = std::max<std::size_t>(setup.chunkRecords, 1);
@@ -162,8 +163,8 @@ ClipBox clipBox(const Workstation& ws, int view, int width, int height) {
 
 // ---- GeometryCache
 
-const GeometryCache::Triangulation& GeometryCache::triangulate(
-    const void* element, const std::vector<std::vector<Point3>>& sets) {
+const GeometryCache::Triangulation& GeometryCache::triangulate(const void* element,
+                                                               const std::vector<std::vector<Point3>>& sets) {
   std::vector<Point3> flat;
   for (const auto& s : sets) flat.insert(flat.end(), s.begin(), s.end());
   if (const auto it = triangulations_.find(element); it != triangulations_.end() && it->second.points == flat)
@@ -197,8 +198,7 @@ const GeometryCache::Triangulation& GeometryCache::triangulate(
 // ---- SceneBuilder
 
 SceneBuilder::SceneBuilder(const DeviceSetup& setup, GeometryCache& cache)
-    : setup_(setup), cache_(cache),
-      device_(deviceTransform(*setup.workstation, setup.width, setup.height)) {}
+    : setup_(setup), cache_(cache), device_(deviceTransform(*setup.workstation, setup.width, setup.height)) {}
 
 RootScene SceneBuilder::build(const StructureStore& store, StructureId root) {
   scene_ = RootScene{};
@@ -293,8 +293,10 @@ bool SceneBuilder::clipSegment(const Homogeneous& a, const Homogeneous& b, doubl
   for (std::size_t k = 0; k < planeCount(); ++k) {
     const double da = distance(k, a), db = distance(k, b);
     if (da < 0 && db < 0) return false;
-    if (da < 0) t0 = std::max(t0, da / (da - db));
-    else if (db < 0) t1 = std::min(t1, da / (da - db));
+    if (da < 0)
+      t0 = std::max(t0, da / (da - db));
+    else if (db < 0)
+      t1 = std::min(t1, da / (da - db));
   }
   return t0 <= t1;
 }
@@ -355,8 +357,7 @@ std::int32_t SceneBuilder::addRecord(const TraversalContext& at, const Traversal
 Chunk& SceneBuilder::chunkFor(const BatchKey& key, std::int32_t record) {
   auto& chunks = scene_.batches[key];
   if (chunks.empty() ||
-      (chunks.back().distinctRecords >= static_cast<int>(chunkRecords_) &&
-       chunks.back().records.back() != record)) {
+      (chunks.back().distinctRecords >= static_cast<int>(chunkRecords_) && chunks.back().records.back() != record)) {
     // A full chunk is kept as long as it is drawn: without its growth slack. The next one is
     // reserved as large (networks repeat themselves), so it seldom grows or needs fitting.
     if (!chunks.empty()) fit(chunks.back());
@@ -377,8 +378,10 @@ Chunk& SceneBuilder::chunkFor(const BatchKey& key, std::int32_t record) {
 void SceneBuilder::addCell(const BatchKey& key, Chunk& c, const Projected* pts, std::size_t n, bool closed,
                            const Colour& colour, std::int32_t record) {
   if (setup_.recorder) {
-    if (key.kind == BatchKind::Lines) setup_.recorder->stroke(record, key.view, key.width, colour, pts, n, closed);
-    else setup_.recorder->polygon(record, key.view, colour, pts, n);
+    if (key.kind == BatchKind::Lines)
+      setup_.recorder->stroke(record, key.view, key.width, colour, pts, n, closed);
+    else
+      setup_.recorder->polygon(record, key.view, colour, pts, n);
   }
   const auto base = static_cast<std::int64_t>(c.points.size() / 3);
   for (std::size_t i = 0; i < n; ++i) {
@@ -396,9 +399,8 @@ void SceneBuilder::addCell(const BatchKey& key, Chunk& c, const Projected* pts, 
   c.records.push_back(record);
 }
 
-void SceneBuilder::addPolyline(const BatchKey& key, std::int32_t record,
-                               const std::vector<Projected>& input, int linetype, bool closed,
-                               const Colour& colour, float lift) {
+void SceneBuilder::addPolyline(const BatchKey& key, std::int32_t record, const std::vector<Projected>& input,
+                               int linetype, bool closed, const Colour& colour, float lift) {
   if (input.size() < 2) return;
   std::vector<Projected> pts = input;
   for (auto& p : pts) p.z += lift;
@@ -442,9 +444,8 @@ void SceneBuilder::addPolyline(const BatchKey& key, std::int32_t record,
   if (on && run.size() >= 2) addCell(key, c, run.data(), run.size(), false, colour, record);
 }
 
-void SceneBuilder::addClippedPolyline(const BatchKey& key, std::int32_t record, const Homogeneous* pts,
-                                      std::size_t n, int linetype, bool closed, const Colour& colour,
-                                      float lift) {
+void SceneBuilder::addClippedPolyline(const BatchKey& key, std::int32_t record, const Homogeneous* pts, std::size_t n,
+                                      int linetype, bool closed, const Colour& colour, float lift) {
   if (n < 2) return;
   closed = closed && n > 2;
   std::size_t first = n;  // a vertex the clipping removes, if any
@@ -482,8 +483,7 @@ void SceneBuilder::addClippedPolyline(const BatchKey& key, std::int32_t record, 
   flush();
 }
 
-void SceneBuilder::addClippedTriangles(const BatchKey& key, std::int32_t record,
-                                       const std::vector<Homogeneous>& pts,
+void SceneBuilder::addClippedTriangles(const BatchKey& key, std::int32_t record, const std::vector<Homogeneous>& pts,
                                        const std::vector<std::int32_t>& triangles, const Colour& colour) {
   if (std::all_of(pts.begin(), pts.end(), [this](const Homogeneous& r) { return kept(r); })) {
     projected_.resize(pts.size());
@@ -529,13 +529,13 @@ void SceneBuilder::addClippedTriangles(const BatchKey& key, std::int32_t record,
   addTriangles(key, record, projected_, out, colour);
 }
 
-void SceneBuilder::addTriangles(const BatchKey& key, std::int32_t record,
-                                const std::vector<Projected>& pts,
+void SceneBuilder::addTriangles(const BatchKey& key, std::int32_t record, const std::vector<Projected>& pts,
                                 const std::vector<std::int32_t>& triangles, const Colour& colour) {
   if (triangles.empty()) return;
   if (setup_.recorder && recordTriangles_)
     for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) {
-      const Projected corners[3] = {pts[static_cast<std::size_t>(triangles[t])], pts[static_cast<std::size_t>(triangles[t + 1])],
+      const Projected corners[3] = {pts[static_cast<std::size_t>(triangles[t])],
+                                    pts[static_cast<std::size_t>(triangles[t + 1])],
                                     pts[static_cast<std::size_t>(triangles[t + 2])]};
       setup_.recorder->polygon(record, key.view, colour, corners, 3);
     }
@@ -578,11 +578,15 @@ void SceneBuilder::addMarkers(std::int32_t record, const Matrix4& m, const std::
     switch (type) {
       case 1: {  // the smallest displayable dot: a fixed square, whatever the scale factor
         const double d = dotHalfSize * setup_.screenScale;
-        const std::vector<Projected> quad{{fx(-d), fy(-d), z}, {fx(d), fy(-d), z}, {fx(d), fy(d), z}, {fx(-d), fy(d), z}};
+        const std::vector<Projected> quad{
+            {fx(-d), fy(-d), z}, {fx(d), fy(-d), z}, {fx(d), fy(d), z}, {fx(-d), fy(d), z}};
         addTriangles(fills, record, quad, {0, 1, 2, 0, 2, 3}, colour);
         break;
       }
-      case 2: segment(-h, 0, h, 0); segment(0, -h, 0, h); break;
+      case 2:
+        segment(-h, 0, h, 0);
+        segment(0, -h, 0, h);
+        break;
       case 3: {
         segment(-h, 0, h, 0);
         segment(0, -h, 0, h);
@@ -600,14 +604,16 @@ void SceneBuilder::addMarkers(std::int32_t record, const Matrix4& m, const std::
         addCell(lines, chunkFor(lines, record), circle.data(), circle.size(), true, colour, record);
         break;
       }
-      default: segment(-h, -h, h, h); segment(-h, h, h, -h); break;
+      default:
+        segment(-h, -h, h, h);
+        segment(-h, h, h, -h);
+        break;
     }
   }
 }
 
 void SceneBuilder::addFill(std::int32_t record, const Element& e, const Matrix4& m,
-                           const std::vector<std::vector<Point3>>& sets, const TraversalState& s,
-                           bool highlight) {
+                           const std::vector<std::vector<Point3>>& sets, const TraversalState& s, bool highlight) {
   const Workstation& ws = *setup_.workstation;
   const bool edges = s.edgeFlag == EdgeFlag::On;
   if (s.interiorStyle == InteriorStyle::Empty && !edges) return;
@@ -627,14 +633,19 @@ void SceneBuilder::addFill(std::int32_t record, const Element& e, const Matrix4&
   };
   const Colour interior = highlight ? setup_.highlight : ws.realizedColour(s.interiorColourIndex);
   switch (s.interiorStyle) {
-    case InteriorStyle::Empty: break;
+    case InteriorStyle::Empty:
+      break;
     case InteriorStyle::Hollow:  // the boundary, in the interior colour, under any edge
       eachContour([&](const Homogeneous* pts, std::size_t n) {
         addClippedPolyline({BatchKind::Lines, 1.0f, s.viewIndex}, record, pts, n, 1, true, interior, boundaryLift);
       });
       break;
-    case InteriorStyle::Hatch: addHatch(record, sets, s, interior); break;
-    case InteriorStyle::Pattern: addPattern(record, e, m, sets, s, highlight); break;
+    case InteriorStyle::Hatch:
+      addHatch(record, sets, s, interior);
+      break;
+    case InteriorStyle::Pattern:
+      addPattern(record, e, m, sets, s, highlight);
+      break;
     default: {  // SOLID
       const auto& tri = cache_.triangulate(&e, sets);
       for (std::size_t i = homogeneous_.size(); i < tri.vertices.size(); ++i) {
@@ -659,17 +670,23 @@ void SceneBuilder::addFill(std::int32_t record, const Element& e, const Matrix4&
 std::vector<double> hatchAngles(int index) {
   constexpr double quarter = std::numbers::pi / 4;
   switch (index) {
-    case 2: return {2 * quarter};
-    case 3: return {quarter};
-    case 4: return {-quarter};
-    case 5: return {0.0, 2 * quarter};
-    case 6: return {quarter, -quarter};
-    default: return {0.0};  // 1, and any style this workstation lacks
+    case 2:
+      return {2 * quarter};
+    case 3:
+      return {quarter};
+    case 4:
+      return {-quarter};
+    case 5:
+      return {0.0, 2 * quarter};
+    case 6:
+      return {quarter, -quarter};
+    default:
+      return {0.0};  // 1, and any style this workstation lacks
   }
 }
 
-void SceneBuilder::addHatch(std::int32_t record, const std::vector<std::vector<Point3>>& sets,
-                            const TraversalState& s, const Colour& colour) {
+void SceneBuilder::addHatch(std::int32_t record, const std::vector<std::vector<Point3>>& sets, const TraversalState& s,
+                            const Colour& colour) {
   // Each contour clipped at the planes before the divide (clipping every contour of an area by
   // one half-space keeps its odd-even region there), then in device pixels.
   std::vector<std::vector<Point2>> contours;
@@ -718,8 +735,7 @@ void SceneBuilder::addHatch(std::int32_t record, const std::vector<std::vector<P
 }
 
 void SceneBuilder::addPattern(std::int32_t record, const Element& e, const Matrix4& m,
-                              const std::vector<std::vector<Point3>>& sets, const TraversalState& s,
-                              bool highlight) {
+                              const std::vector<std::vector<Point3>>& sets, const TraversalState& s, bool highlight) {
   const Workstation& ws = *setup_.workstation;
   const PatternRepresentation& pattern = ws.realizedPattern(s.interiorStyleIndex);
   const BatchKey key{BatchKind::Triangles, 1.0f, s.viewIndex};
@@ -784,10 +800,10 @@ void SceneBuilder::addPattern(std::int32_t record, const Element& e, const Matri
   std::vector<geometry::GridPiece> pieces;
   for (std::size_t t = 0; t + 2 < tri.triangles.size(); t += 3) {
     pieces.clear();
-    geometry::clipTriangleToGrid({gridded[static_cast<std::size_t>(tri.triangles[t])],
-                                  gridded[static_cast<std::size_t>(tri.triangles[t + 1])],
-                                  gridded[static_cast<std::size_t>(tri.triangles[t + 2])]},
-                                 pieces);
+    geometry::clipTriangleToGrid(
+        {gridded[static_cast<std::size_t>(tri.triangles[t])], gridded[static_cast<std::size_t>(tri.triangles[t + 1])],
+         gridded[static_cast<std::size_t>(tri.triangles[t + 2])]},
+        pieces);
     for (const geometry::GridPiece& piece : pieces) {
       const auto column = static_cast<int>(((piece.column % pattern.dx) + pattern.dx) % pattern.dx);
       const auto row = static_cast<int>(((piece.row % pattern.dy) + pattern.dy) % pattern.dy);
@@ -827,8 +843,8 @@ void SceneBuilder::addCells(std::int32_t record, const Matrix4& m, const CellPar
         return static_cast<std::int32_t>(static_cast<std::size_t>(r) * columns + static_cast<std::size_t>(c));
       };
       auto& t = byColour[colours.at(column, row)];
-      t.insert(t.end(), {at(column, row), at(column + 1, row), at(column + 1, row + 1),
-                         at(column, row), at(column + 1, row + 1), at(column, row + 1)});
+      t.insert(t.end(), {at(column, row), at(column + 1, row), at(column + 1, row + 1), at(column, row),
+                         at(column + 1, row + 1), at(column, row + 1)});
     }
   const BatchKey key{BatchKind::Triangles, 1.0f, s.viewIndex};
   std::vector<Homogeneous> pts;
@@ -847,9 +863,8 @@ void SceneBuilder::addCells(std::int32_t record, const Matrix4& m, const CellPar
   }
 }
 
-void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& position,
-                           const Vector3& d1, const Vector3& d2, const std::string& text,
-                           const TraversalState& s, const Colour& colour) {
+void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& position, const Vector3& d1,
+                           const Vector3& d2, const std::string& text, const TraversalState& s, const Colour& colour) {
   markFixed();  // precision decides against the clip box in device pixels what is drawn
   // The text plane: e1 along the first direction vector, e2 its orthogonal part of the second.
   const double l1 = glm::length(d1);
@@ -930,11 +945,20 @@ void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& 
   if (horizontal == HorizontalAlignment::Right) ax = xmax;
   double ay = bottomBaseline;
   switch (vertical) {
-    case VerticalAlignment::Top: ay = topBaseline + lines.top; break;
-    case VerticalAlignment::Cap: ay = topBaseline + lines.cap; break;
-    case VerticalAlignment::Half: ay = (topBaseline + bottomBaseline) / 2 + lines.half; break;
-    case VerticalAlignment::Bottom: ay = bottomBaseline + lines.bottom; break;
-    default: break;  // BASE
+    case VerticalAlignment::Top:
+      ay = topBaseline + lines.top;
+      break;
+    case VerticalAlignment::Cap:
+      ay = topBaseline + lines.cap;
+      break;
+    case VerticalAlignment::Half:
+      ay = (topBaseline + bottomBaseline) / 2 + lines.half;
+      break;
+    case VerticalAlignment::Bottom:
+      ay = bottomBaseline + lines.bottom;
+      break;
+    default:
+      break;  // BASE
   }
 
   // Precision decides how text is clipped (see docs/vtk.md): STRING draws a string only when its
@@ -942,8 +966,8 @@ void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& 
   // inside; every precision is then clipped exactly, as other primitives are.
   const ClipBox& box = viewDevice(s.viewIndex).box;
   const auto inside = [&box](const Projected& p) {
-    return p.x >= box.min[0] && p.x <= box.max[0] && p.y >= box.min[1] && p.y <= box.max[1] &&
-           p.z >= box.min[2] && p.z <= box.max[2];
+    return p.x >= box.min[0] && p.x <= box.max[0] && p.y >= box.min[1] && p.y <= box.max[1] && p.z >= box.min[2] &&
+           p.z <= box.max[2];
   };
   const auto toWorld = [&](double x, double y) {
     const Vector2 q = ((x - ax) * base + (y - ay) * up) * height;
@@ -962,7 +986,8 @@ void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& 
     if (s.textPrecision == TextPrecision::Char) {
       const double w = g.advance * expansion;
       bool whole = true;
-      const std::pair<double, double> corners[4] = {{0.0, lines.bottom}, {w, lines.bottom}, {w, lines.top}, {0.0, lines.top}};
+      const std::pair<double, double> corners[4] = {
+          {0.0, lines.bottom}, {w, lines.bottom}, {w, lines.top}, {0.0, lines.top}};
       for (const auto& [x, y] : corners) {
         Projected corner{};
         whole = whole && project(m, toWorld(c.x + x, c.y + y), corner) && inside(corner);
@@ -998,8 +1023,7 @@ void SceneBuilder::recordArea(std::int32_t record, int view, const Homogeneous* 
     if (polygon.size() < 3) continue;
     std::vector<DevicePoint> contour;
     contour.reserve(polygon.size());
-    for (const Homogeneous& r : polygon)
-      contour.push_back({r.x / r.w, r.y / r.w, r.z / r.w + currentLift_});
+    for (const Homogeneous& r : polygon) contour.push_back({r.x / r.w, r.y / r.w, r.z / r.w + currentLift_});
     setup_.recorder->areaContour(std::move(contour));
   }
 }
@@ -1070,7 +1094,7 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
   const Workstation& ws = *setup_.workstation;
   std::optional<TraversalState> bundled;
   const TraversalState& s = drawnState(state, ws.bundleTables(), bundled);  // BUNDLED aspects from its bundles
-  if (ws.invisibilityFilter().eligible(s.nameSet)) return;  // invisible: not drawn, not pickable
+  if (ws.invisibilityFilter().eligible(s.nameSet)) return;                  // invisible: not drawn, not pickable
   const auto echoed = [&] {  // the picked instance: the same structure, pick id and element at every level
     const PickPath& p = *setup_.echo;
     if (p.size() != at.path.size()) return false;
@@ -1102,46 +1126,44 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
     for (const Point2& p : points2) out.emplace_back(p.x, p.y, 0.0);
     return out;
   };
-  visitPrimitive(
-      e, [&](const auto& p) {
-        using T = std::decay_t<decltype(p)>;
-        if constexpr (std::is_same_v<T, Polyline3>) {
-          polyline(p.points);
-        } else if constexpr (std::is_same_v<T, Polyline>) {
-          polyline(lift(p.points));
-        } else if constexpr (std::is_same_v<T, Polymarker3>) {
-          markFixed();
-          addMarkers(record, m, p.points, s, colourOf(s.polymarkerColourIndex));
-        } else if constexpr (std::is_same_v<T, Polymarker>) {
-          markFixed();
-          addMarkers(record, m, lift(p.points), s, colourOf(s.polymarkerColourIndex));
-        } else if constexpr (std::is_same_v<T, FillArea3>) {
-          addFill(record, e, m, {p.points}, s, highlight);
-        } else if constexpr (std::is_same_v<T, FillArea>) {
-          addFill(record, e, m, {lift(p.points)}, s, highlight);
-        } else if constexpr (std::is_same_v<T, FillAreaSet3>) {
-          addFill(record, e, m, p.sets, s, highlight);
-        } else if constexpr (std::is_same_v<T, FillAreaSet>) {
-          std::vector<std::vector<Point3>> sets;
-          for (const auto& set : p.sets) sets.push_back(lift(set));
-          addFill(record, e, m, sets, s, highlight);
-        } else if constexpr (std::is_same_v<T, Text3>) {
-          addText(record, m, p.position, p.directions[0], p.directions[1], p.text, s,
-                  colourOf(s.textColourIndex));
-        } else if constexpr (std::is_same_v<T, Text>) {
-          addText(record, m, Point3(p.position, 0.0), Vector3(1, 0, 0), Vector3(0, 1, 0), p.text, s,
-                  colourOf(s.textColourIndex));
-        } else if constexpr (std::is_same_v<T, AnnotationText3>) {
-          addAnnotation(record, p.referencePoint, p.offset, p.text, s, colourOf(s.textColourIndex));
-        } else if constexpr (std::is_same_v<T, AnnotationText>) {
-          addAnnotation(record, Point3(p.referencePoint, 0.0), Vector3(p.offset, 0.0), p.text, s,
-                        colourOf(s.textColourIndex));
-        } else if constexpr (std::is_same_v<T, CellArray3> || std::is_same_v<T, CellArray>) {
-          addCells(record, m, cellParallelogram(p), p.colours, s, highlight);
-        } else {
-          static_assert(alwaysFalse<T>, "the VTK workstation draws every output primitive");
-        }
-      });
+  visitPrimitive(e, [&](const auto& p) {
+    using T = std::decay_t<decltype(p)>;
+    if constexpr (std::is_same_v<T, Polyline3>) {
+      polyline(p.points);
+    } else if constexpr (std::is_same_v<T, Polyline>) {
+      polyline(lift(p.points));
+    } else if constexpr (std::is_same_v<T, Polymarker3>) {
+      markFixed();
+      addMarkers(record, m, p.points, s, colourOf(s.polymarkerColourIndex));
+    } else if constexpr (std::is_same_v<T, Polymarker>) {
+      markFixed();
+      addMarkers(record, m, lift(p.points), s, colourOf(s.polymarkerColourIndex));
+    } else if constexpr (std::is_same_v<T, FillArea3>) {
+      addFill(record, e, m, {p.points}, s, highlight);
+    } else if constexpr (std::is_same_v<T, FillArea>) {
+      addFill(record, e, m, {lift(p.points)}, s, highlight);
+    } else if constexpr (std::is_same_v<T, FillAreaSet3>) {
+      addFill(record, e, m, p.sets, s, highlight);
+    } else if constexpr (std::is_same_v<T, FillAreaSet>) {
+      std::vector<std::vector<Point3>> sets;
+      for (const auto& set : p.sets) sets.push_back(lift(set));
+      addFill(record, e, m, sets, s, highlight);
+    } else if constexpr (std::is_same_v<T, Text3>) {
+      addText(record, m, p.position, p.directions[0], p.directions[1], p.text, s, colourOf(s.textColourIndex));
+    } else if constexpr (std::is_same_v<T, Text>) {
+      addText(record, m, Point3(p.position, 0.0), Vector3(1, 0, 0), Vector3(0, 1, 0), p.text, s,
+              colourOf(s.textColourIndex));
+    } else if constexpr (std::is_same_v<T, AnnotationText3>) {
+      addAnnotation(record, p.referencePoint, p.offset, p.text, s, colourOf(s.textColourIndex));
+    } else if constexpr (std::is_same_v<T, AnnotationText>) {
+      addAnnotation(record, Point3(p.referencePoint, 0.0), Vector3(p.offset, 0.0), p.text, s,
+                    colourOf(s.textColourIndex));
+    } else if constexpr (std::is_same_v<T, CellArray3> || std::is_same_v<T, CellArray>) {
+      addCells(record, m, cellParallelogram(p), p.colours, s, highlight);
+    } else {
+      static_assert(alwaysFalse<T>, "the VTK workstation draws every output primitive");
+    }
+  });
 }
 
 namespace {
@@ -1215,7 +1237,7 @@ std::optional<Matrix4> movement(const Matrix4& before, const Matrix4& now) {
   return d;
 }
 
-} // namespace
+}  // namespace
 
 bool moveScene(RootScene& scene, const StructureStore& store, StructureId root, const DeviceSetup& setup,
                std::vector<MovedChunk>& moved) {
@@ -1258,4 +1280,4 @@ bool moveScene(RootScene& scene, const StructureStore& store, StructureId root, 
   return true;
 }
 
-} // namespace phigs::vtk::detail
+}  // namespace phigs::vtk::detail

@@ -157,8 +157,8 @@ ClipBox clipBox(const Workstation& ws, int view, int width, int height);
 class GeometryCache {
  public:
   struct Triangulation {
-    std::vector<Point3> points;    // the element's points, flattened (validates the entry)
-    std::vector<Point3> vertices;  // points, then the crossings the tessellator added (MC)
+    std::vector<Point3> points;           // the element's points, flattened (validates the entry)
+    std::vector<Point3> vertices;         // points, then the crossings the tessellator added (MC)
     std::vector<std::int32_t> triangles;  // indices into vertices
   };
   /// The triangles that fill a planar area by the odd-even rule (concave, self-intersecting,
@@ -199,8 +199,8 @@ class SceneBuilder : public TraversalObserver {
   /// the device z of the front of its clip box (front clipping plane or workstation window).
   struct ViewDevice {
     Matrix4 matrix;
-    ClipBox box;       ///< the view's clip box in device pixels
-    double front = 0;  ///< box.max[2]: the front of the clip box
+    ClipBox box;              ///< the view's clip box in device pixels
+    double front = 0;         ///< box.max[2]: the front of the clip box
     Matrix4 inverse{1.0};     ///< matrix⁻¹: takes WC half-spaces to device space
     bool invertible = false;  ///< false for a projection viewport without depth
   };
@@ -226,8 +226,8 @@ class SceneBuilder : public TraversalObserver {
   /// working space). Empty, or fewer than 3 points, when nothing of it is kept.
   void clipContour(std::vector<Homogeneous>& polygon, std::vector<Homogeneous>& scratch) const;
   /// A polyline given before the divide, cut at the clipping planes into its visible runs.
-  void addClippedPolyline(const BatchKey& key, std::int32_t record, const Homogeneous* pts, std::size_t n,
-                          int linetype, bool closed, const Colour& colour, float lift);
+  void addClippedPolyline(const BatchKey& key, std::int32_t record, const Homogeneous* pts, std::size_t n, int linetype,
+                          bool closed, const Colour& colour, float lift);
   /// Triangles given before the divide, each clipped at the clipping planes.
   void addClippedTriangles(const BatchKey& key, std::int32_t record, const std::vector<Homogeneous>& pts,
                            const std::vector<std::int32_t>& triangles, const Colour& colour);
@@ -235,16 +235,16 @@ class SceneBuilder : public TraversalObserver {
   /// The current record cannot be moved by a matrix (RootScene::fixed).
   void markFixed() noexcept { scene_.fixed.back() = 1; }
   Chunk& chunkFor(const BatchKey& key, std::int32_t record);
-  void addPolyline(const BatchKey& key, std::int32_t record, const std::vector<Projected>& pts,
-                   int linetype, bool closed, const Colour& colour, float lift);
-  void addCell(const BatchKey& key, Chunk& c, const Projected* pts, std::size_t n, bool closed,
-               const Colour& colour, std::int32_t record);
+  void addPolyline(const BatchKey& key, std::int32_t record, const std::vector<Projected>& pts, int linetype,
+                   bool closed, const Colour& colour, float lift);
+  void addCell(const BatchKey& key, Chunk& c, const Projected* pts, std::size_t n, bool closed, const Colour& colour,
+               std::int32_t record);
   void addTriangles(const BatchKey& key, std::int32_t record, const std::vector<Projected>& pts,
                     const std::vector<std::int32_t>& triangles, const Colour& colour);
-  void addMarkers(std::int32_t record, const Matrix4& m, const std::vector<Point3>& points,
-                  const TraversalState& s, const Colour& colour);
-  void addFill(std::int32_t record, const Element& e, const Matrix4& m,
-               const std::vector<std::vector<Point3>>& sets, const TraversalState& s, bool highlight);
+  void addMarkers(std::int32_t record, const Matrix4& m, const std::vector<Point3>& points, const TraversalState& s,
+                  const Colour& colour);
+  void addFill(std::int32_t record, const Element& e, const Matrix4& m, const std::vector<std::vector<Point3>>& sets,
+               const TraversalState& s, bool highlight);
   /// Interior style HATCH: the hatch lines of style `s.interiorStyleIndex`, cut in device
   /// pixels by the odd-even rule from the area's contours in homogeneous_.
   void addHatch(std::int32_t record, const std::vector<std::vector<Point3>>& sets, const TraversalState& s,
@@ -254,22 +254,20 @@ class SceneBuilder : public TraversalObserver {
                   const TraversalState& s, bool highlight);
   /// CELL ARRAY (3): each cell two triangles in its colour index's colour, as the colour table
   /// has it when the scene is built (nearest cell, no interpolation).
-  void addCells(std::int32_t record, const Matrix4& m, const CellParallelogram& paral,
-                const ColourIndexArray& colours, const TraversalState& s, bool highlight);
-  void addText(std::int32_t record, const Matrix4& m, const Point3& position, const Vector3& d1,
-               const Vector3& d2, const std::string& text, const TraversalState& s,
-               const Colour& colour);
-  void addAnnotation(std::int32_t record, const Point3& referencePoint, const Vector3& offset,
-                     const std::string& text, const TraversalState& s, const Colour& colour);
+  void addCells(std::int32_t record, const Matrix4& m, const CellParallelogram& paral, const ColourIndexArray& colours,
+                const TraversalState& s, bool highlight);
+  void addText(std::int32_t record, const Matrix4& m, const Point3& position, const Vector3& d1, const Vector3& d2,
+               const std::string& text, const TraversalState& s, const Colour& colour);
+  void addAnnotation(std::int32_t record, const Point3& referencePoint, const Vector3& offset, const std::string& text,
+                     const TraversalState& s, const Colour& colour);
 
   // Vector output (only with setup_.recorder): a fill area as its contours clipped at the two
   // clipping planes (Sutherland-Hodgman per contour keeps the odd-even region), and a glyph as
   // text; while they are recorded, the triangles drawing the same thing are not.
   void recordArea(std::int32_t record, int view, const Homogeneous* pts, const std::vector<std::size_t>& sizes,
                   const Colour& colour);
-  void recordGlyph(std::int32_t record, int view, const Colour& colour, int font, char32_t codePoint,
-                   const Matrix4& m, const Point3& origin, const Vector3& base, const Vector3& up,
-                   const Vector2& centre);
+  void recordGlyph(std::int32_t record, int view, const Colour& colour, int font, char32_t codePoint, const Matrix4& m,
+                   const Point3& origin, const Vector3& base, const Vector3& up, const Vector2& centre);
 
   DeviceSetup setup_;
   bool recordTriangles_ = true;
@@ -293,4 +291,4 @@ class SceneBuilder : public TraversalObserver {
   double currentLift_ = 0;  // painter's-order depth lift of the current primitive
 };
 
-} // namespace phigs::vtk::detail
+}  // namespace phigs::vtk::detail

@@ -163,7 +163,7 @@ struct TextRun {
   /// scaled up 80 times came out misshapen).
   double capsPerUnit = 1.0;
   std::vector<char32_t> codePoints;
-  std::vector<std::string> characters;  // UTF-8 of each glyph (its cluster)
+  std::vector<std::string> characters;               // UTF-8 of each glyph (its cluster)
   std::vector<std::pair<double, double>> positions;  // glyph origins in the frame
 };
 
@@ -232,8 +232,10 @@ class Faces {
  public:
   ~Faces() {
     for (auto& [font, f] : faces_) {
-      if (f.cairo) cairo_font_face_destroy(f.cairo);  // its destroy callback closes the FT face
-      else if (f.face) FT_Done_Face(f.face);
+      if (f.cairo)
+        cairo_font_face_destroy(f.cairo);  // its destroy callback closes the FT face
+      else if (f.face)
+        FT_Done_Face(f.face);
     }
   }
   const Face* get(int font) {
@@ -261,7 +263,8 @@ class Faces {
     Face& f = faces_.at(font);
     if (!f.cairo) {
       f.cairo = cairo_ft_font_face_create_for_ft_face(f.face, 0);
-      cairo_font_face_set_user_data(f.cairo, &faceKey, f.face, [](void* face) { FT_Done_Face(static_cast<FT_Face>(face)); });
+      cairo_font_face_set_user_data(f.cairo, &faceKey, f.face,
+                                    [](void* face) { FT_Done_Face(static_cast<FT_Face>(face)); });
     }
     return f.cairo;
   }
@@ -287,14 +290,14 @@ VectorItem clipDepth(const VectorItem& item, double zmin, double zmax) {
     return DevicePoint{a.x + t * (b.x - a.x), a.y + t * (b.y - a.y), a.z + t * (b.z - a.z)};
   };
   if (item.kind == VectorItem::Kind::Text) {
-    std::erase_if(out.glyphs, [&](const VectorGlyph& g) { return distance(g.origin, 0) < 0 || distance(g.origin, 1) < 0; });
+    std::erase_if(out.glyphs,
+                  [&](const VectorGlyph& g) { return distance(g.origin, 0) < 0 || distance(g.origin, 1) < 0; });
     return out;
   }
   for (std::size_t i = 0; i < item.paths.size(); ++i) {
     const auto& path = item.paths[i];
-    const bool inside = std::all_of(path.begin(), path.end(), [&](const DevicePoint& p) {
-      return distance(p, 0) >= 0 && distance(p, 1) >= 0;
-    });
+    const bool inside = std::all_of(path.begin(), path.end(),
+                                    [&](const DevicePoint& p) { return distance(p, 0) >= 0 && distance(p, 1) >= 0; });
     if (inside) {
       out.paths.push_back(path);
       out.closed.push_back(item.closed[i]);
@@ -316,9 +319,12 @@ VectorItem clipDepth(const VectorItem& item, double zmin, double zmax) {
         double t0 = 0, t1 = 1;
         for (int plane = 0; plane < 2; ++plane) {
           const double da = distance(a, plane), db = distance(b, plane);
-          if (da < 0 && db < 0) t0 = 2;
-          else if (da < 0) t0 = std::max(t0, da / (da - db));
-          else if (db < 0) t1 = std::min(t1, da / (da - db));
+          if (da < 0 && db < 0)
+            t0 = 2;
+          else if (da < 0)
+            t0 = std::max(t0, da / (da - db));
+          else if (db < 0)
+            t1 = std::min(t1, da / (da - db));
         }
         if (t0 > t1) {
           flush();
@@ -364,7 +370,8 @@ std::vector<VectorItem> drawnItems(const VectorRecorder& recorder, const Worksta
   for (const VectorItem* it : recorder.ordered()) {
     auto box = boxes.find(it->view);
     if (box == boxes.end())
-      box = boxes.emplace(it->view, clipBox(ws, it->view, static_cast<int>(page.width), static_cast<int>(page.height))).first;
+      box = boxes.emplace(it->view, clipBox(ws, it->view, static_cast<int>(page.width), static_cast<int>(page.height)))
+                .first;
     VectorItem clipped = clipDepth(*it, box->second.min[2], box->second.max[2]);
     if (!clipped.paths.empty() || !clipped.glyphs.empty()) out.push_back(std::move(clipped));
   }
@@ -407,7 +414,8 @@ std::string pathData(const VectorItem& item, const Page& page) {
   return d;
 }
 
-std::string svgDocument(const std::vector<VectorItem>& items, const Workstation& ws, const Page& page, VectorStats& stats) {
+std::string svgDocument(const std::vector<VectorItem>& items, const Workstation& ws, const Page& page,
+                        VectorStats& stats) {
   std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << number(page.width) << "\" height=\""
@@ -415,8 +423,8 @@ std::string svgDocument(const std::vector<VectorItem>& items, const Workstation&
   out << "<defs>\n";
   for (int view : viewsOf(items)) {
     const ClipRect r = clipRect(ws, view, page);
-    out << "<clipPath id=\"view" << view << "\"><rect x=\"" << number(r.x) << "\" y=\"" << number(r.y)
-        << "\" width=\"" << number(r.w) << "\" height=\"" << number(r.h) << "\"/></clipPath>\n";
+    out << "<clipPath id=\"view" << view << "\"><rect x=\"" << number(r.x) << "\" y=\"" << number(r.y) << "\" width=\""
+        << number(r.w) << "\" height=\"" << number(r.h) << "\"/></clipPath>\n";
   }
   out << "</defs>\n";
   out << "<rect width=\"" << number(page.width) << "\" height=\"" << number(page.height) << "\" fill=\""
@@ -481,13 +489,13 @@ void cairoPath(cairo_t* cr, const VectorItem& item, const Page& page) {
   }
 }
 
-std::string cairoDocument(const std::vector<VectorItem>& items, const Workstation& ws, const Page& page, VectorFormat format,
-                          VectorStats& stats, std::string& error) {
+std::string cairoDocument(const std::vector<VectorItem>& items, const Workstation& ws, const Page& page,
+                          VectorFormat format, VectorStats& stats, std::string& error) {
   std::string bytes;
   Faces faces;  // outlives the surface: its fonts are embedded when the surface finishes
-  cairo_surface_t* surface =
-      format == VectorFormat::Pdf ? cairo_pdf_surface_create_for_stream(appendToString, &bytes, page.width, page.height)
-                                  : cairo_ps_surface_create_for_stream(appendToString, &bytes, page.width, page.height);
+  cairo_surface_t* surface = format == VectorFormat::Pdf
+                                 ? cairo_pdf_surface_create_for_stream(appendToString, &bytes, page.width, page.height)
+                                 : cairo_ps_surface_create_for_stream(appendToString, &bytes, page.width, page.height);
   if (format == VectorFormat::Eps) cairo_ps_surface_set_eps(surface, 1);
   cairo_t* cr = cairo_create(surface);
   cairo_font_options_t* options = cairo_font_options_create();
@@ -521,7 +529,8 @@ std::string cairoDocument(const std::vector<VectorItem>& items, const Workstatio
       case VectorItem::Kind::Area:
       case VectorItem::Kind::Triangles:
         cairoPath(cr, *it, page);
-        cairo_set_fill_rule(cr, it->kind == VectorItem::Kind::Area ? CAIRO_FILL_RULE_EVEN_ODD : CAIRO_FILL_RULE_WINDING);
+        cairo_set_fill_rule(cr,
+                            it->kind == VectorItem::Kind::Area ? CAIRO_FILL_RULE_EVEN_ODD : CAIRO_FILL_RULE_WINDING);
         cairo_fill(cr);
         ++stats.areas;
         break;
@@ -531,7 +540,8 @@ std::string cairoDocument(const std::vector<VectorItem>& items, const Workstatio
         cairo_set_font_face(cr, faces.cairo(it->font));
         for (const TextRun& run : textRuns(*it, page)) {
           cairo_save(cr);
-          const cairo_matrix_t m{run.matrix[0], run.matrix[1], run.matrix[2], run.matrix[3], run.matrix[4], run.matrix[5]};
+          const cairo_matrix_t m{run.matrix[0], run.matrix[1], run.matrix[2],
+                                 run.matrix[3], run.matrix[4], run.matrix[5]};
           cairo_transform(cr, &m);
           cairo_set_font_size(cr, face->emPerCap / run.capsPerUnit);
           std::string utf8;
@@ -539,8 +549,8 @@ std::string cairoDocument(const std::vector<VectorItem>& items, const Workstatio
           std::vector<cairo_text_cluster_t> clusters;
           for (std::size_t k = 0; k < run.codePoints.size(); ++k) {
             utf8 += run.characters[k];
-            glyphs.push_back({FT_Get_Char_Index(face->face, run.codePoints[k]), run.positions[k].first,
-                              run.positions[k].second});
+            glyphs.push_back(
+                {FT_Get_Char_Index(face->face, run.codePoints[k]), run.positions[k].first, run.positions[k].second});
             clusters.push_back({static_cast<int>(run.characters[k].size()), 1});
           }
           cairo_show_text_glyphs(cr, utf8.data(), static_cast<int>(utf8.size()), glyphs.data(),
@@ -564,7 +574,7 @@ std::string cairoDocument(const std::vector<VectorItem>& items, const Workstatio
   return bytes;
 }
 
-} // namespace
+}  // namespace
 
 std::string writeVectorFile(const VectorRecorder& recorder, const Workstation& ws, int width, int height,
                             VectorFormat format, const std::string& path, VectorStats* stats) {
@@ -581,6 +591,6 @@ std::string writeVectorFile(const VectorRecorder& recorder, const Workstation& w
   return {};
 }
 
-} // namespace detail
+}  // namespace detail
 
-} // namespace phigs::vtk
+}  // namespace phigs::vtk

@@ -99,4 +99,4 @@ class VectorRecorder {
 std::string writeVectorFile(const VectorRecorder& recorder, const Workstation& ws, int width, int height,
                             VectorFormat format, const std::string& path, VectorStats* stats);
 
-} // namespace phigs::vtk::detail
+}  // namespace phigs::vtk::detail

@@ -60,8 +60,7 @@ std::pair<std::string, Options> parseConnection(const std::string& connection, O
   const auto digits = [](const std::string& s) {
     return !s.empty() && s.size() < 6 && std::all_of(s.begin(), s.end(), [](char c) { return c >= '0' && c <= '9'; });
   };
-  if (x == std::string::npos || !digits(size.substr(0, x)) || !digits(size.substr(x + 1)))
-    return {connection, options};
+  if (x == std::string::npos || !digits(size.substr(0, x)) || !digits(size.substr(x + 1))) return {connection, options};
   options.width = std::stoi(size.substr(0, x));
   options.height = std::stoi(size.substr(x + 1));
   return {connection.substr(0, at), options};
@@ -102,8 +101,10 @@ vtkSmartPointer<vtkPolyData> toPolyData(Chunk& chunk, BatchKind kind, const Root
   vtkNew<vtkCellArray> cells;
   cells->SetData(viewArray<vtkIdTypeArray>(chunk.offsets, 1, nullptr),
                  viewArray<vtkIdTypeArray>(chunk.connectivity, 1, nullptr));
-  if (kind == BatchKind::Lines) poly->SetLines(cells);
-  else poly->SetPolys(cells);
+  if (kind == BatchKind::Lines)
+    poly->SetLines(cells);
+  else
+    poly->SetPolys(cells);
   vtkCellData* data = poly->GetCellData();
   data->SetScalars(viewArray<vtkUnsignedCharArray>(chunk.colours, 3, "colour"));
   data->AddArray(viewArray<vtkIntArray>(chunk.records, 1, "record"));
@@ -125,9 +126,9 @@ double seconds(Clock::duration d) { return std::chrono::duration<double>(d).coun
 
 struct RootView {
   RootScene scene;
-  bool dirty = true;   // to be built again
-  bool moved = false;  // only transformation elements were replaced: moving may do
-  bool moving = false; // has been moved once: its scenes keep their record matrices
+  bool dirty = true;    // to be built again
+  bool moved = false;   // only transformation elements were replaced: moving may do
+  bool moving = false;  // has been moved once: its scenes keep their record matrices
   vtkSmartPointer<vtkRenderer> renderer;
   std::map<BatchKey, std::vector<vtkSmartPointer<vtkActor>>> actors;
   /// Per actor: the sides of its clip box it has a clipping plane on (bits 2·axis for the
@@ -136,7 +137,7 @@ struct RootView {
   std::map<BatchKey, std::vector<int>> clipSides;
 };
 
-} // namespace
+}  // namespace
 
 struct VtkWorkstation::Impl {
   VtkWorkstation& self;
@@ -157,7 +158,7 @@ struct VtkWorkstation::Impl {
   detail::GeometryCache cache;
   UpdateStats stats;
   bool layoutDirty = true;
-  bool replaceAll = true;   // representation changed: rebuild and re-upload everything
+  bool replaceAll = true;  // representation changed: rebuild and re-upload everything
   bool needsRender = true;
   bool released = false;
   bool stopRequested = false;  // interact() / processEvents() asked to return
@@ -318,9 +319,7 @@ struct VtkWorkstation::Impl {
     stopRequested = false;
   }
 
-  double deviceScale() const {
-    return entry(detail::deviceTransform(self, options.width, options.height), 0, 0);
-  }
+  double deviceScale() const { return entry(detail::deviceTransform(self, options.width, options.height), 0, 0); }
   double defaultParallelScale() const { return options.height / 2.0; }
 
   void resetCamera() {
@@ -360,8 +359,9 @@ struct VtkWorkstation::Impl {
     double position[3], direction[3];
     camera->GetPosition(position);
     camera->GetDirectionOfProjection(direction);
-    const double radius = std::max(1.0, std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) +
-                                                  (b[5] - b[4]) * (b[5] - b[4])) / 2);
+    const double radius = std::max(
+        1.0,
+        std::sqrt((b[1] - b[0]) * (b[1] - b[0]) + (b[3] - b[2]) * (b[3] - b[2]) + (b[5] - b[4]) * (b[5] - b[4])) / 2);
     const double distance = 4 * (options.width + options.height) + radius;
     camera->SetFocalPoint(focal);
     camera->SetPosition(focal[0] - direction[0] * distance, focal[1] - direction[1] * distance,
@@ -375,16 +375,19 @@ struct VtkWorkstation::Impl {
   void updateClippingRange() {
     double b[6];
     const Matrix4 d = detail::deviceTransform(self, options.width, options.height);
-    double cube[6] = {entry(d, 0, 3), entry(d, 0, 0) + entry(d, 0, 3), entry(d, 1, 3),
-                      entry(d, 1, 1) + entry(d, 1, 3), entry(d, 2, 3), entry(d, 2, 2) + entry(d, 2, 3)};
+    double cube[6] = {entry(d, 0, 3), entry(d, 0, 0) + entry(d, 0, 3), entry(d, 1, 3), entry(d, 1, 1) + entry(d, 1, 3),
+                      entry(d, 2, 3), entry(d, 2, 2) + entry(d, 2, 3)};
     if (drawnBounds(b))
       for (int i = 0; i < 3; ++i) {
         cube[2 * i] = std::min(cube[2 * i], b[2 * i]);
         cube[2 * i + 1] = std::max(cube[2 * i + 1], b[2 * i + 1]);
       }
     double centre[3] = {(cube[0] + cube[1]) / 2, (cube[2] + cube[3]) / 2, (cube[4] + cube[5]) / 2};
-    const double radius = std::sqrt((cube[1] - cube[0]) * (cube[1] - cube[0]) + (cube[3] - cube[2]) * (cube[3] - cube[2]) +
-                                    (cube[5] - cube[4]) * (cube[5] - cube[4])) / 2 + 1;
+    const double radius =
+        std::sqrt((cube[1] - cube[0]) * (cube[1] - cube[0]) + (cube[3] - cube[2]) * (cube[3] - cube[2]) +
+                  (cube[5] - cube[4]) * (cube[5] - cube[4])) /
+            2 +
+        1;
     double position[3], direction[3];
     camera->GetPosition(position);
     camera->GetDirectionOfProjection(direction);
@@ -456,8 +459,9 @@ struct VtkWorkstation::Impl {
       b[2 * axis + 1] = -std::numeric_limits<double>::infinity();
     }
     for (int corner = 0; corner < 8; ++corner) {
-      const glm::dvec4 p = chunk.placement * glm::dvec4(chunk.bounds[corner & 1 ? 1 : 0], chunk.bounds[corner & 2 ? 3 : 2],
-                                                        chunk.bounds[corner & 4 ? 5 : 4], 1.0);
+      const glm::dvec4 p =
+          chunk.placement * glm::dvec4(chunk.bounds[corner & 1 ? 1 : 0], chunk.bounds[corner & 2 ? 3 : 2],
+                                       chunk.bounds[corner & 4 ? 5 : 4], 1.0);
       for (int axis = 0; axis < 3; ++axis) {
         b[2 * axis] = std::min(b[2 * axis], p[axis]);
         b[2 * axis + 1] = std::max(b[2 * axis + 1], p[axis]);
@@ -469,8 +473,8 @@ struct VtkWorkstation::Impl {
   void applyMotion(RootView& view, const std::vector<detail::MovedChunk>& moved) {
     std::map<int, detail::ClipBox> boxes;
     for (const detail::MovedChunk& c : moved)
-      place(*view.actors.at(c.key).at(c.index), view.clipSides.at(c.key).at(c.index), view.scene.batches.at(c.key)[c.index],
-            c.key.view, boxes);
+      place(*view.actors.at(c.key).at(c.index), view.clipSides.at(c.key).at(c.index),
+            view.scene.batches.at(c.key)[c.index], c.key.view, boxes);
     stats.movedChunks += static_cast<int>(moved.size());
     std::size_t chunks = 0;
     for (const auto& [key, list] : view.scene.batches) chunks += list.size();
@@ -665,7 +669,8 @@ struct VtkWorkstation::Impl {
           auto& offsets = key.kind == BatchKind::Lines ? lineOffsets : polyOffsets;
           auto& connectivity = key.kind == BatchKind::Lines ? lineConnectivity : polyConnectivity;
           auto& rgb = key.kind == BatchKind::Lines ? colours : polyColours;
-          for (std::size_t i = 1; i < c.offsets.size(); ++i) offsets.push_back(c.offsets[i] + offsets.back() - c.offsets[i - 1]);
+          for (std::size_t i = 1; i < c.offsets.size(); ++i)
+            offsets.push_back(c.offsets[i] + offsets.back() - c.offsets[i - 1]);
           for (std::int64_t v : c.connectivity) connectivity.push_back(v + first);
           rgb.insert(rgb.end(), c.colours.begin(), c.colours.end());
         }
@@ -675,8 +680,10 @@ struct VtkWorkstation::Impl {
     pts->SetData(makeArray<vtkFloatArray>(points, 3, nullptr));
     poly->SetPoints(pts);
     vtkNew<vtkCellArray> lines, polys;
-    lines->SetData(makeArray<vtkIdTypeArray>(lineOffsets, 1, nullptr), makeArray<vtkIdTypeArray>(lineConnectivity, 1, nullptr));
-    polys->SetData(makeArray<vtkIdTypeArray>(polyOffsets, 1, nullptr), makeArray<vtkIdTypeArray>(polyConnectivity, 1, nullptr));
+    lines->SetData(makeArray<vtkIdTypeArray>(lineOffsets, 1, nullptr),
+                   makeArray<vtkIdTypeArray>(lineConnectivity, 1, nullptr));
+    polys->SetData(makeArray<vtkIdTypeArray>(polyOffsets, 1, nullptr),
+                   makeArray<vtkIdTypeArray>(polyConnectivity, 1, nullptr));
     poly->SetLines(lines);
     poly->SetPolys(polys);
     poly->GetCellData()->SetScalars(makeArray<vtkUnsignedCharArray>(colours, 3, "colour"));
@@ -779,7 +786,9 @@ struct VtkWorkstation::Impl {
     double m[4][4];
     for (int i = 0; i < 4; ++i)
       for (int j = 0; j < 4; ++j) m[i][j] = p->GetElement(i, j);
-    struct Screen { double x, y, depth; };
+    struct Screen {
+      double x, y, depth;
+    };
     std::vector<Screen> screen;
     const auto& posted = self.postedStructures();
     for (auto root = posted.rbegin(); root != posted.rend(); ++root) {
@@ -910,9 +919,11 @@ std::array<double, 2> VtkWorkstation::displaySurfaceSize() const {
 
 bool VtkWorkstation::waitForOperator(const std::function<bool()>& done, double seconds) {
   if (!impl_->windowOpen()) return false;
-  const auto until = seconds < 1e6 ? Clock::now() + std::chrono::microseconds(static_cast<long long>(std::max(0.0, seconds) * 1e6))
-                                   : Clock::time_point::max();
-  impl_->eventLoop(until, [&done] { return !done(); }, 10);
+  const auto until =
+      seconds < 1e6 ? Clock::now() + std::chrono::microseconds(static_cast<long long>(std::max(0.0, seconds) * 1e6))
+                    : Clock::time_point::max();
+  impl_->eventLoop(
+      until, [&done] { return !done(); }, 10);
   return impl_->windowOpen();
 }
 
@@ -990,25 +1001,29 @@ WorkstationDescription describeWorkstationTypes(const Options& options) {
 void registerWorkstationTypes(Phigs& phigs, Options options) {
   const Phigs* session = &phigs;
   const WorkstationDescription description = describeWorkstationTypes(options);
-  phigs.registerWorkstationType(offscreenType, [session, options](WorkstationId id, const std::string& connection)
-                                                   -> std::unique_ptr<Workstation> {
-    try {
-      return std::make_unique<VtkWorkstation>(id, *session, Mode::Offscreen, connection, options);
-    } catch (const std::exception& e) {  // OPEN WORKSTATION reports 55; say why on stderr
-      std::cerr << "vtk-offscreen: cannot open workstation " << toInt(id) << ": " << e.what() << '\n';
-      return nullptr;
-    }
-  }, description);
-  phigs.registerWorkstationType(windowType, [session, options](WorkstationId id, const std::string& connection)
-                                                -> std::unique_ptr<Workstation> {
-    if (!displayAvailable()) return nullptr;  // OPEN WORKSTATION reports 55; VTK would abort
-    try {
-      return std::make_unique<VtkWorkstation>(id, *session, Mode::Window, connection, options);
-    } catch (const std::exception& e) {
-      std::cerr << "vtk-window: cannot open workstation " << toInt(id) << ": " << e.what() << '\n';
-      return nullptr;
-    }
-  }, description);
+  phigs.registerWorkstationType(
+      offscreenType,
+      [session, options](WorkstationId id, const std::string& connection) -> std::unique_ptr<Workstation> {
+        try {
+          return std::make_unique<VtkWorkstation>(id, *session, Mode::Offscreen, connection, options);
+        } catch (const std::exception& e) {  // OPEN WORKSTATION reports 55; say why on stderr
+          std::cerr << "vtk-offscreen: cannot open workstation " << toInt(id) << ": " << e.what() << '\n';
+          return nullptr;
+        }
+      },
+      description);
+  phigs.registerWorkstationType(
+      windowType,
+      [session, options](WorkstationId id, const std::string& connection) -> std::unique_ptr<Workstation> {
+        if (!displayAvailable()) return nullptr;  // OPEN WORKSTATION reports 55; VTK would abort
+        try {
+          return std::make_unique<VtkWorkstation>(id, *session, Mode::Window, connection, options);
+        } catch (const std::exception& e) {
+          std::cerr << "vtk-window: cannot open workstation " << toInt(id) << ": " << e.what() << '\n';
+          return nullptr;
+        }
+      },
+      description);
 }
 
-} // namespace phigs::vtk
+}  // namespace phigs::vtk

@@ -86,4 +86,4 @@ TraversalAttributes effectiveAttributes(const TraversalAttributes& a, const Bund
 /// True if any aspect is BUNDLED (otherwise effectiveAttributes(a, t) == a, for every t).
 bool anyBundled(const TraversalAttributes& a) noexcept;
 
-} // namespace phigs
+}  // namespace phigs

@@ -17,9 +17,12 @@ namespace phigs {
 template <class M, class Product>
 M composeLocal(const M& local, const M& t, ComposeType type, Product&& product) {
   switch (type) {
-    case ComposeType::Preconcatenate: return product(local, t);
-    case ComposeType::Postconcatenate: return product(t, local);
-    case ComposeType::Replace: break;
+    case ComposeType::Preconcatenate:
+      return product(local, t);
+    case ComposeType::Postconcatenate:
+      return product(t, local);
+    case ComposeType::Replace:
+      break;
   }
   return t;
 }
@@ -38,4 +41,4 @@ void enterStructure(M& local, M& global, const M& composite, const M& identity) 
   local = identity;
 }
 
-} // namespace phigs
+}  // namespace phigs

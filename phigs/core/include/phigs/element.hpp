@@ -37,8 +37,9 @@ struct SetLocalTransformation3 {
   static constexpr std::string_view function = "SET LOCAL TRANSFORMATION 3";
   static constexpr ElementKind kind = ElementKind::LocalTransformation;
   static constexpr auto arguments() {
-    return std::tuple{arg(&SetLocalTransformation3::matrix, as::matrix(&SetLocalTransformation3::name), "matrix"),
-                      arg(&SetLocalTransformation3::compose, as::enumeration<ComposeType>("compose type"), "compose type")};
+    return std::tuple{
+        arg(&SetLocalTransformation3::matrix, as::matrix(&SetLocalTransformation3::name), "matrix"),
+        arg(&SetLocalTransformation3::compose, as::enumeration<ComposeType>("compose type"), "compose type")};
   }
   bool operator==(const SetLocalTransformation3&) const = default;
 };
@@ -51,8 +52,9 @@ struct SetLocalTransformation {
   static constexpr std::string_view function = "SET LOCAL TRANSFORMATION";
   static constexpr ElementKind kind = ElementKind::LocalTransformation;
   static constexpr auto arguments() {
-    return std::tuple{arg(&SetLocalTransformation::matrix, as::matrix(&SetLocalTransformation::name), "3x3 matrix"),
-                      arg(&SetLocalTransformation::compose, as::enumeration<ComposeType>("compose type"), "compose type")};
+    return std::tuple{
+        arg(&SetLocalTransformation::matrix, as::matrix(&SetLocalTransformation::name), "3x3 matrix"),
+        arg(&SetLocalTransformation::compose, as::enumeration<ComposeType>("compose type"), "compose type")};
   }
   bool operator==(const SetLocalTransformation&) const = default;
 };
@@ -183,7 +185,8 @@ struct Text3 {
   static constexpr ElementKind kind = ElementKind::Primitive;
   static constexpr auto arguments() {
     return std::tuple{untraced(arg(&Text3::position, as::coordinates, "(x, y, z)")),
-                      untraced(arg(&Text3::directions, as::vectorPair("text direction vectors", "((dx1, dy1, dz1), (dx2, dy2, dz2))"))),
+                      untraced(arg(&Text3::directions,
+                                   as::vectorPair("text direction vectors", "((dx1, dy1, dz1), (dx2, dy2, dz2))"))),
                       arg(&Text3::text, as::text, "\"text\"")};
   }
   bool operator==(const Text3&) const = default;
@@ -257,9 +260,7 @@ struct SetLinewidthScaleFactor {
   static constexpr std::string_view function = "SET LINEWIDTH SCALE FACTOR";
   static constexpr ElementKind kind = ElementKind::Attribute;
   static constexpr auto entries = &TraversalAttributes::linewidthScaleFactor;
-  static constexpr auto arguments() {
-    return std::tuple{arg(&SetLinewidthScaleFactor::factor, as::number, "factor")};
-  }
+  static constexpr auto arguments() { return std::tuple{arg(&SetLinewidthScaleFactor::factor, as::number, "factor")}; }
   bool operator==(const SetLinewidthScaleFactor&) const = default;
 };
 
@@ -279,9 +280,7 @@ struct SetMarkerType {
   static constexpr std::string_view function = "SET MARKER TYPE";
   static constexpr ElementKind kind = ElementKind::Attribute;
   static constexpr auto entries = &TraversalAttributes::markerType;
-  static constexpr auto arguments() {
-    return std::tuple{arg(&SetMarkerType::markerType, as::integer, "marker type")};
-  }
+  static constexpr auto arguments() { return std::tuple{arg(&SetMarkerType::markerType, as::integer, "marker type")}; }
   bool operator==(const SetMarkerType&) const = default;
 };
 
@@ -290,9 +289,7 @@ struct SetMarkerSizeScaleFactor {
   static constexpr std::string_view function = "SET MARKER SIZE SCALE FACTOR";
   static constexpr ElementKind kind = ElementKind::Attribute;
   static constexpr auto entries = &TraversalAttributes::markerSizeScaleFactor;
-  static constexpr auto arguments() {
-    return std::tuple{arg(&SetMarkerSizeScaleFactor::factor, as::number, "factor")};
-  }
+  static constexpr auto arguments() { return std::tuple{arg(&SetMarkerSizeScaleFactor::factor, as::number, "factor")}; }
   bool operator==(const SetMarkerSizeScaleFactor&) const = default;
 };
 
@@ -354,9 +351,7 @@ struct SetEdgewidthScaleFactor {
   static constexpr std::string_view function = "SET EDGEWIDTH SCALE FACTOR";
   static constexpr ElementKind kind = ElementKind::Attribute;
   static constexpr auto entries = &TraversalAttributes::edgewidthScaleFactor;
-  static constexpr auto arguments() {
-    return std::tuple{arg(&SetEdgewidthScaleFactor::factor, as::number, "factor")};
-  }
+  static constexpr auto arguments() { return std::tuple{arg(&SetEdgewidthScaleFactor::factor, as::number, "factor")}; }
   bool operator==(const SetEdgewidthScaleFactor&) const = default;
 };
 
@@ -577,7 +572,8 @@ struct SetPatternReferencePoint {
   Point2 point{0.0};
   static constexpr std::string_view function = "SET PATTERN REFERENCE POINT";
   static constexpr ElementKind kind = ElementKind::Attribute;
-  static constexpr auto entries = std::tuple{&TraversalAttributes::patternReferencePoint, &TraversalAttributes::patternReferenceVectors};
+  static constexpr auto entries =
+      std::tuple{&TraversalAttributes::patternReferencePoint, &TraversalAttributes::patternReferenceVectors};
   static constexpr auto values(const SetPatternReferencePoint& e) {
     return std::tuple{Point3(e.point, 0.0), std::array<Vector3, 2>{Vector3(1, 0, 0), Vector3(0, 1, 0)}};
   }
@@ -597,7 +593,8 @@ struct SetPatternReferencePointAndVectors {
       std::tuple{&TraversalAttributes::patternReferencePoint, &TraversalAttributes::patternReferenceVectors};
   static constexpr auto arguments() {
     return std::tuple{arg(&SetPatternReferencePointAndVectors::point, as::coordinates, "(x, y, z)"),
-                      arg(&SetPatternReferencePointAndVectors::vectors, as::vectorPair("pattern reference vectors", "((dx, dy, dz), (dx, dy, dz))"))};
+                      arg(&SetPatternReferencePointAndVectors::vectors,
+                          as::vectorPair("pattern reference vectors", "((dx, dy, dz), (dx, dy, dz))"))};
   }
   bool operator==(const SetPatternReferencePointAndVectors&) const = default;
 };
@@ -657,7 +654,8 @@ struct SetModellingClippingVolume3 {
   static constexpr std::string_view function = "SET MODELLING CLIPPING VOLUME 3";
   static constexpr ElementKind kind = ElementKind::ModellingClipping;
   static constexpr auto arguments() {
-    return std::tuple{arg(&SetModellingClippingVolume3::op, as::enumeration<ModellingClippingOperator>("modelling clipping operator")),
+    return std::tuple{arg(&SetModellingClippingVolume3::op,
+                          as::enumeration<ModellingClippingOperator>("modelling clipping operator")),
                       arg(&SetModellingClippingVolume3::halfSpaces, as::halfSpaces, "((x, y, z), (nx, ny, nz)), ...")};
   }
   bool operator==(const SetModellingClippingVolume3&) const = default;
@@ -671,8 +669,9 @@ struct SetModellingClippingVolume {
   static constexpr std::string_view function = "SET MODELLING CLIPPING VOLUME";
   static constexpr ElementKind kind = ElementKind::ModellingClipping;
   static constexpr auto arguments() {
-    return std::tuple{arg(&SetModellingClippingVolume::op, as::enumeration<ModellingClippingOperator>("modelling clipping operator")),
-                      arg(&SetModellingClippingVolume::halfSpaces, as::halfSpaces, "((x, y), (nx, ny)), ...")};
+    return std::tuple{
+        arg(&SetModellingClippingVolume::op, as::enumeration<ModellingClippingOperator>("modelling clipping operator")),
+        arg(&SetModellingClippingVolume::halfSpaces, as::halfSpaces, "((x, y), (nx, ny)), ...")};
   }
   bool operator==(const SetModellingClippingVolume&) const = default;
 };
@@ -683,7 +682,8 @@ struct SetModellingClippingIndicator {
   static constexpr ElementKind kind = ElementKind::Attribute;
   static constexpr auto entries = &TraversalAttributes::modellingClippingIndicator;
   static constexpr auto arguments() {
-    return std::tuple{arg(&SetModellingClippingIndicator::indicator, as::enumeration<ClippingIndicator>("modelling clipping indicator"))};
+    return std::tuple{arg(&SetModellingClippingIndicator::indicator,
+                          as::enumeration<ClippingIndicator>("modelling clipping indicator"))};
   }
   bool operator==(const SetModellingClippingIndicator&) const = default;
 };
@@ -704,7 +704,9 @@ struct SetPolylineIndex {
   static constexpr std::string_view function = "SET POLYLINE INDEX";
   static constexpr ElementKind kind = ElementKind::Attribute;
   static constexpr auto entries = &TraversalAttributes::polylineIndex;
-  static constexpr auto arguments() { return std::tuple{arg(&SetPolylineIndex::index, as::bundleIndex, "polyline index")}; }
+  static constexpr auto arguments() {
+    return std::tuple{arg(&SetPolylineIndex::index, as::bundleIndex, "polyline index")};
+  }
   bool operator==(const SetPolylineIndex&) const = default;
 };
 
@@ -713,7 +715,9 @@ struct SetPolymarkerIndex {
   static constexpr std::string_view function = "SET POLYMARKER INDEX";
   static constexpr ElementKind kind = ElementKind::Attribute;
   static constexpr auto entries = &TraversalAttributes::polymarkerIndex;
-  static constexpr auto arguments() { return std::tuple{arg(&SetPolymarkerIndex::index, as::bundleIndex, "polymarker index")}; }
+  static constexpr auto arguments() {
+    return std::tuple{arg(&SetPolymarkerIndex::index, as::bundleIndex, "polymarker index")};
+  }
   bool operator==(const SetPolymarkerIndex&) const = default;
 };
 
@@ -731,7 +735,9 @@ struct SetInteriorIndex {
   static constexpr std::string_view function = "SET INTERIOR INDEX";
   static constexpr ElementKind kind = ElementKind::Attribute;
   static constexpr auto entries = &TraversalAttributes::interiorIndex;
-  static constexpr auto arguments() { return std::tuple{arg(&SetInteriorIndex::index, as::bundleIndex, "interior index")}; }
+  static constexpr auto arguments() {
+    return std::tuple{arg(&SetInteriorIndex::index, as::bundleIndex, "interior index")};
+  }
   bool operator==(const SetInteriorIndex&) const = default;
 };
 
@@ -762,26 +768,19 @@ struct SetIndividualAsf {
 
 /// Every element a structure can hold. The order defines ElementType (index + 2).
 using Element = std::variant<
-    SetLocalTransformation3, SetLocalTransformation, SetGlobalTransformation3,
-    SetGlobalTransformation, ExecuteStructure, Label, ApplicationData,
-    Polyline3, Polyline, Polymarker3, Polymarker, FillArea3, FillArea, FillAreaSet3, FillAreaSet,
-    Text3, Text,
-    SetPolylineColourIndex, SetLinetype, SetLinewidthScaleFactor, SetPolymarkerColourIndex,
-    SetMarkerType, SetMarkerSizeScaleFactor, SetInteriorColourIndex, SetInteriorStyle,
-    SetEdgeColourIndex, SetEdgeFlag, SetEdgetype, SetEdgewidthScaleFactor, SetTextColourIndex,
-    SetCharacterHeight, SetCharacterUpVector, SetTextPath, AddNamesToSet, RemoveNamesFromSet,
-    SetPickIdentifier, SetViewIndex,
+    SetLocalTransformation3, SetLocalTransformation, SetGlobalTransformation3, SetGlobalTransformation,
+    ExecuteStructure, Label, ApplicationData, Polyline3, Polyline, Polymarker3, Polymarker, FillArea3, FillArea,
+    FillAreaSet3, FillAreaSet, Text3, Text, SetPolylineColourIndex, SetLinetype, SetLinewidthScaleFactor,
+    SetPolymarkerColourIndex, SetMarkerType, SetMarkerSizeScaleFactor, SetInteriorColourIndex, SetInteriorStyle,
+    SetEdgeColourIndex, SetEdgeFlag, SetEdgetype, SetEdgewidthScaleFactor, SetTextColourIndex, SetCharacterHeight,
+    SetCharacterUpVector, SetTextPath, AddNamesToSet, RemoveNamesFromSet, SetPickIdentifier, SetViewIndex,
     // appended after the first release: earlier types keep their numbers
-    SetTextFont, SetTextPrecision, SetCharacterExpansionFactor, SetCharacterSpacing,
-    SetTextAlignment, AnnotationText3, AnnotationText, SetAnnotationTextCharacterHeight,
-    SetAnnotationTextCharacterUpVector, SetAnnotationTextPath, SetAnnotationTextAlignment,
-    SetAnnotationStyle,
-    SetInteriorStyleIndex, SetPatternSize, SetPatternReferencePoint,
-    SetPatternReferencePointAndVectors,
-    CellArray3, CellArray,
-    SetModellingClippingVolume3, SetModellingClippingVolume, SetModellingClippingIndicator,
-    RestoreModellingClippingVolume,
-    SetPolylineIndex, SetPolymarkerIndex, SetTextIndex, SetInteriorIndex, SetEdgeIndex, SetIndividualAsf>;
+    SetTextFont, SetTextPrecision, SetCharacterExpansionFactor, SetCharacterSpacing, SetTextAlignment, AnnotationText3,
+    AnnotationText, SetAnnotationTextCharacterHeight, SetAnnotationTextCharacterUpVector, SetAnnotationTextPath,
+    SetAnnotationTextAlignment, SetAnnotationStyle, SetInteriorStyleIndex, SetPatternSize, SetPatternReferencePoint,
+    SetPatternReferencePointAndVectors, CellArray3, CellArray, SetModellingClippingVolume3, SetModellingClippingVolume,
+    SetModellingClippingIndicator, RestoreModellingClippingVolume, SetPolylineIndex, SetPolymarkerIndex, SetTextIndex,
+    SetInteriorIndex, SetEdgeIndex, SetIndividualAsf>;
 
 /// Element types as INQUIRE ELEMENT TYPE AND SIZE reports them: `All` and `Nil` are the
 /// pseudo-types of ELEMENT SEARCH (PELEM_ALL 0, PELEM_NIL 1: the empty slot at position 0);
@@ -802,11 +801,12 @@ struct VariantIndex<T, std::variant<Ts...>> {
   }();
   static_assert(value < sizeof...(Ts), "not an element type (add it to phigs::Element)");
 };
-} // namespace element_detail
+}  // namespace element_detail
 
 /// The type number of element type T.
 template <class T>
-inline constexpr ElementType elementType = static_cast<ElementType>(element_detail::VariantIndex<T, Element>::value + 2);
+inline constexpr ElementType elementType = static_cast<ElementType>(element_detail::VariantIndex<T, Element>::value +
+                                                                    2);
 /// The number of element types, All and Nil included.
 inline constexpr int elementTypeCount = static_cast<int>(std::variant_size_v<Element>) + 2;
 
@@ -817,34 +817,42 @@ static_assert([]<std::size_t... I>(std::index_sequence<I...>) {
 
 /// Every attribute names the state entries it sets, and their number matches its values.
 template <class T>
-concept AttributeDescription = T::kind != ElementKind::Attribute || requires { T::entries; };
-static_assert([]<std::size_t... I>(std::index_sequence<I...>) {
-  return (AttributeDescription<std::variant_alternative_t<I, Element>> && ...);
-}(std::make_index_sequence<std::variant_size_v<Element>>{}), "an attribute without `entries`");
+concept AttributeDescription = T::kind != ElementKind::Attribute || requires {
+  T::entries;
+};
+static_assert(
+    []<std::size_t... I>(std::index_sequence<I...>) {
+      return (AttributeDescription<std::variant_alternative_t<I, Element>> && ...);
+    }(std::make_index_sequence<std::variant_size_v<Element>>{}),
+    "an attribute without `entries`");
 
 /// The traversal state entries attribute T sets, as a tuple of member pointers.
 template <class T>
 constexpr auto attributeEntries() {
-  if constexpr (requires { std::tuple_size<std::remove_cvref_t<decltype(T::entries)>>::value; }) return T::entries;
-  else return std::tuple{T::entries};
+  if constexpr (requires { std::tuple_size<std::remove_cvref_t<decltype(T::entries)>>::value; })
+    return T::entries;
+  else
+    return std::tuple{T::entries};
 }
 /// The values attribute e sets them to: its description's `values(e)` if it has one (SET
 /// PATTERN REFERENCE POINT also resets the vectors), else its arguments in order.
 template <class T>
 auto attributeValues(const T& e) {
-  if constexpr (requires { T::values(e); }) return T::values(e);
-  else return std::apply([&](const auto&... a) { return std::forward_as_tuple(e.*(a.field)...); }, T::arguments());
+  if constexpr (requires { T::values(e); })
+    return T::values(e);
+  else
+    return std::apply([&](const auto&... a) { return std::forward_as_tuple(e.*(a.field)...); }, T::arguments());
 }
 
 /// Applies attribute e to the state list `s`. `undo.save(entry)` is called with each entry
 /// before it changes, and `undo.nameChanged(change, name)` for each name the name set really
 /// gained or lost (how the traverser restores a parent's attributes).
 template <class T, class Undo>
-  requires(T::kind == ElementKind::Attribute)
-void applyAttribute(TraversalAttributes& s, const T& e, Undo& undo) {
+requires(T::kind == ElementKind::Attribute) void applyAttribute(TraversalAttributes& s, const T& e, Undo& undo) {
   if constexpr (requires { T::nameSetChange; }) {
     for (int name : e.names) {
-      const bool changed = T::nameSetChange == NameSetChange::Add ? (s.*T::entries).insert(name) : (s.*T::entries).erase(name);
+      const bool changed =
+          T::nameSetChange == NameSetChange::Add ? (s.*T::entries).insert(name) : (s.*T::entries).erase(name);
       if (changed) undo.nameChanged(T::nameSetChange, name);
     }
   } else if constexpr (requires { T::flagOf(e); }) {
@@ -860,7 +868,8 @@ void applyAttribute(TraversalAttributes& s, const T& e, Undo& undo) {
                   "an attribute sets one entry per value");
     [&]<std::size_t... I>(std::index_sequence<I...>) {
       ((undo.save(s.*std::get<I>(entries)), s.*std::get<I>(entries) = std::get<I>(values)), ...);
-    }(std::make_index_sequence<std::tuple_size_v<decltype(entries)>>{});
+    }
+    (std::make_index_sequence<std::tuple_size_v<decltype(entries)>>{});
   }
 }
 
@@ -901,4 +910,4 @@ void visitPrimitive(const Element& e, F&& f) {
       e);
 }
 
-} // namespace phigs
+}  // namespace phigs

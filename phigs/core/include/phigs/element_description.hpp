@@ -39,7 +39,9 @@ enum class ElementKind : std::uint8_t {
 struct ColourIndexArray {
   int dx = 0, dy = 0;
   std::vector<int> colours;
-  int at(int column, int row) const { return colours[static_cast<std::size_t>(row) * static_cast<std::size_t>(dx) + static_cast<std::size_t>(column)]; }
+  int at(int column, int row) const {
+    return colours[static_cast<std::size_t>(row) * static_cast<std::size_t>(dx) + static_cast<std::size_t>(column)];
+  }
   bool operator==(const ColourIndexArray&) const = default;
 };
 
@@ -104,12 +106,16 @@ inline ErrorCode check(ViewIndex, int i) noexcept { return i < 0 ? ErrorCode::Vi
 inline ErrorCode check(BundleIndex, int i) noexcept { return i < 1 ? ErrorCode::BundleIndexInvalid : ErrorCode::None; }
 inline ErrorCode check(Number, double v) noexcept { return finiteOr(finite(v)); }
 template <int N>
-ErrorCode check(Coordinates, const glm::vec<N, double>& v) noexcept { return finiteOr(finite(v)); }
+ErrorCode check(Coordinates, const glm::vec<N, double>& v) noexcept {
+  return finiteOr(finite(v));
+}
 inline ErrorCode check(VectorPair, const std::array<Vector3, 2>& v) noexcept {
   return finiteOr(finite(v[0]) && finite(v[1]));
 }
 template <class P>
-ErrorCode check(PointList, const std::vector<P>& points) noexcept { return finiteOr(finite(points)); }
+ErrorCode check(PointList, const std::vector<P>& points) noexcept {
+  return finiteOr(finite(points));
+}
 template <class P>
 ErrorCode check(PointListList, const std::vector<std::vector<P>>& sets) noexcept {
   for (const auto& s : sets)
@@ -129,8 +135,7 @@ inline ErrorCode check(Names, const std::vector<int>&) noexcept { return ErrorCo
 inline ErrorCode check(ColourArray, const ColourIndexArray& a) noexcept {
   // ISO 117 is a dimension below zero; an array that does not hold dx · dy indices has no
   // dimensions either (the C binding cannot build one; a C++ caller can).
-  if (a.dx < 0 || a.dy < 0 ||
-      a.colours.size() != static_cast<std::size_t>(a.dx) * static_cast<std::size_t>(a.dy))
+  if (a.dx < 0 || a.dy < 0 || a.colours.size() != static_cast<std::size_t>(a.dx) * static_cast<std::size_t>(a.dy))
     return ErrorCode::ColourArrayDimensionsInvalid;
   for (int c : a.colours)
     if (c < 0) return ErrorCode::ColourIndexInvalid;
@@ -144,7 +149,9 @@ inline ErrorCode check(Alignment, const TextAlignment& a) noexcept {
   return isValid(a.horizontal) && isValid(a.vertical) ? ErrorCode::None : ErrorCode::EnumerationOutOfRange;
 }
 template <class NameField, class M>
-ErrorCode check(Matrix<NameField>, const M& m) noexcept { return finiteOr(isFinite(m)); }
+ErrorCode check(Matrix<NameField>, const M& m) noexcept {
+  return finiteOr(isFinite(m));
+}
 
 /// True for the kinds that take all of a statement's arguments (one per point or list).
 template <class Kind>
@@ -152,8 +159,10 @@ inline constexpr bool isVariadic =
     std::is_same_v<Kind, PointList> || std::is_same_v<Kind, PointListList> || std::is_same_v<Kind, HalfSpaces>;
 /// How many statement arguments a kind takes when it is not variadic.
 template <class Kind>
-inline constexpr std::size_t statementArguments = std::is_same_v<Kind, Alignment> ? 2 : std::is_same_v<Kind, ColourArray> ? 3 : 1;
-} // namespace argument
+inline constexpr std::size_t statementArguments = std::is_same_v<Kind, Alignment>     ? 2
+                                                  : std::is_same_v<Kind, ColourArray> ? 3
+                                                                                      : 1;
+}  // namespace argument
 
 /// One argument of an element type: the field, its kind, how usage texts show it ("colour
 /// index"; empty for an enumeration: its keywords), and whether trace labels show it.
@@ -193,11 +202,15 @@ inline constexpr argument::Names names{};
 inline constexpr argument::Alignment alignment{};
 inline constexpr argument::ColourArray colourArray{};
 template <Keyworded E>
-constexpr argument::Enumeration<E> enumeration(std::string_view what) { return {what}; }
+constexpr argument::Enumeration<E> enumeration(std::string_view what) {
+  return {what};
+}
 constexpr argument::VectorPair vectorPair(std::string_view what, std::string_view usage) { return {what, usage}; }
 template <class NameField>
-constexpr argument::Matrix<NameField> matrix(NameField name) { return {name}; }
-} // namespace as
+constexpr argument::Matrix<NameField> matrix(NameField name) {
+  return {name};
+}
+}  // namespace as
 
 /// False for every T: `else static_assert(alwaysFalse<T>, ...)` ends an if-constexpr chain that
 /// must handle every type it is given (a forgotten element type is then a compile error).
@@ -227,10 +240,12 @@ ErrorCode validateArguments(const T& e) noexcept {
   bool notFinite = false;
   forEachArgument<T>([&](const auto& a) {
     const ErrorCode c = argument::check(a.kind, e.*(a.field));
-    if (c == ErrorCode::ValueNotFinite) notFinite = true;
-    else if (range == ErrorCode::None) range = c;
+    if (c == ErrorCode::ValueNotFinite)
+      notFinite = true;
+    else if (range == ErrorCode::None)
+      range = c;
   });
   return range != ErrorCode::None ? range : notFinite ? ErrorCode::ValueNotFinite : ErrorCode::None;
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -31,11 +31,24 @@ enum class ClippingIndicator : int { NoClip = 0, Clip = 1 };
 /// The aspects of the output primitives a bundle can supply (ISO C binding Paspect values,
 /// PASPECT_LINETYPE 0 ... PASPECT_EDGE_COLR_IND 17): SET INDIVIDUAL ASF names one.
 enum class Aspect : int {
-  Linetype = 0, LinewidthScaleFactor = 1, PolylineColourIndex = 2,
-  MarkerType = 3, MarkerSizeScaleFactor = 4, PolymarkerColourIndex = 5,
-  TextFont = 6, TextPrecision = 7, CharacterExpansionFactor = 8, CharacterSpacing = 9, TextColourIndex = 10,
-  InteriorStyle = 11, InteriorStyleIndex = 12, InteriorColourIndex = 13,
-  EdgeFlag = 14, Edgetype = 15, EdgewidthScaleFactor = 16, EdgeColourIndex = 17,
+  Linetype = 0,
+  LinewidthScaleFactor = 1,
+  PolylineColourIndex = 2,
+  MarkerType = 3,
+  MarkerSizeScaleFactor = 4,
+  PolymarkerColourIndex = 5,
+  TextFont = 6,
+  TextPrecision = 7,
+  CharacterExpansionFactor = 8,
+  CharacterSpacing = 9,
+  TextColourIndex = 10,
+  InteriorStyle = 11,
+  InteriorStyleIndex = 12,
+  InteriorColourIndex = 13,
+  EdgeFlag = 14,
+  Edgetype = 15,
+  EdgewidthScaleFactor = 16,
+  EdgeColourIndex = 17,
 };
 /// How many aspects there are (the traversal state list holds one flag for each).
 inline constexpr std::size_t aspectCount = 18;
@@ -66,29 +79,35 @@ constexpr std::array<Keyword<ComposeType>, 3> keywords(ComposeType) {
            {ComposeType::Postconcatenate, {"POSTCONCATENATE", "POST"}}}};
 }
 constexpr std::array<Keyword<InteriorStyle>, 5> keywords(InteriorStyle) {
-  return {{{InteriorStyle::Hollow, {"HOLLOW"}}, {InteriorStyle::Solid, {"SOLID"}},
-           {InteriorStyle::Pattern, {"PATTERN"}}, {InteriorStyle::Hatch, {"HATCH"}},
+  return {{{InteriorStyle::Hollow, {"HOLLOW"}},
+           {InteriorStyle::Solid, {"SOLID"}},
+           {InteriorStyle::Pattern, {"PATTERN"}},
+           {InteriorStyle::Hatch, {"HATCH"}},
            {InteriorStyle::Empty, {"EMPTY"}}}};
 }
 constexpr std::array<Keyword<EdgeFlag>, 2> keywords(EdgeFlag) {
   return {{{EdgeFlag::Off, {"OFF"}}, {EdgeFlag::On, {"ON"}}}};
 }
 constexpr std::array<Keyword<TextPath>, 4> keywords(TextPath) {
-  return {{{TextPath::Right, {"RIGHT"}}, {TextPath::Left, {"LEFT"}}, {TextPath::Up, {"UP"}},
-           {TextPath::Down, {"DOWN"}}}};
+  return {
+      {{TextPath::Right, {"RIGHT"}}, {TextPath::Left, {"LEFT"}}, {TextPath::Up, {"UP"}}, {TextPath::Down, {"DOWN"}}}};
 }
 constexpr std::array<Keyword<TextPrecision>, 3> keywords(TextPrecision) {
-  return {{{TextPrecision::String, {"STRING"}}, {TextPrecision::Char, {"CHAR"}},
-           {TextPrecision::Stroke, {"STROKE"}}}};
+  return {{{TextPrecision::String, {"STRING"}}, {TextPrecision::Char, {"CHAR"}}, {TextPrecision::Stroke, {"STROKE"}}}};
 }
 constexpr std::array<Keyword<HorizontalAlignment>, 4> keywords(HorizontalAlignment) {
-  return {{{HorizontalAlignment::Normal, {"NORMAL"}}, {HorizontalAlignment::Left, {"LEFT"}},
-           {HorizontalAlignment::Centre, {"CENTRE", "CENTER"}}, {HorizontalAlignment::Right, {"RIGHT"}}}};
+  return {{{HorizontalAlignment::Normal, {"NORMAL"}},
+           {HorizontalAlignment::Left, {"LEFT"}},
+           {HorizontalAlignment::Centre, {"CENTRE", "CENTER"}},
+           {HorizontalAlignment::Right, {"RIGHT"}}}};
 }
 constexpr std::array<Keyword<VerticalAlignment>, 6> keywords(VerticalAlignment) {
-  return {{{VerticalAlignment::Normal, {"NORMAL"}}, {VerticalAlignment::Top, {"TOP"}},
-           {VerticalAlignment::Cap, {"CAP"}}, {VerticalAlignment::Half, {"HALF"}},
-           {VerticalAlignment::Base, {"BASE"}}, {VerticalAlignment::Bottom, {"BOTTOM"}}}};
+  return {{{VerticalAlignment::Normal, {"NORMAL"}},
+           {VerticalAlignment::Top, {"TOP"}},
+           {VerticalAlignment::Cap, {"CAP"}},
+           {VerticalAlignment::Half, {"HALF"}},
+           {VerticalAlignment::Base, {"BASE"}},
+           {VerticalAlignment::Bottom, {"BOTTOM"}}}};
 }
 constexpr std::array<Keyword<ModellingClippingOperator>, 2> keywords(ModellingClippingOperator) {
   return {{{ModellingClippingOperator::Replace, {"REPLACE", "REP"}},
@@ -99,19 +118,24 @@ constexpr std::array<Keyword<ClippingIndicator>, 2> keywords(ClippingIndicator) 
 }
 
 constexpr std::array<Keyword<Aspect>, aspectCount> keywords(Aspect) {
-  return {{{Aspect::Linetype, {"LINETYPE"}}, {Aspect::LinewidthScaleFactor, {"LINEWIDTH"}},
+  return {{{Aspect::Linetype, {"LINETYPE"}},
+           {Aspect::LinewidthScaleFactor, {"LINEWIDTH"}},
            {Aspect::PolylineColourIndex, {"POLYLINE_COLOUR", "LINE_COLR_IND"}},
-           {Aspect::MarkerType, {"MARKER_TYPE"}}, {Aspect::MarkerSizeScaleFactor, {"MARKER_SIZE"}},
+           {Aspect::MarkerType, {"MARKER_TYPE"}},
+           {Aspect::MarkerSizeScaleFactor, {"MARKER_SIZE"}},
            {Aspect::PolymarkerColourIndex, {"POLYMARKER_COLOUR", "MARKER_COLR_IND"}},
-           {Aspect::TextFont, {"TEXT_FONT"}}, {Aspect::TextPrecision, {"TEXT_PRECISION", "TEXT_PREC"}},
+           {Aspect::TextFont, {"TEXT_FONT"}},
+           {Aspect::TextPrecision, {"TEXT_PRECISION", "TEXT_PREC"}},
            {Aspect::CharacterExpansionFactor, {"CHARACTER_EXPANSION", "CHAR_EXPAN"}},
            {Aspect::CharacterSpacing, {"CHARACTER_SPACING", "CHAR_SPACE"}},
            {Aspect::TextColourIndex, {"TEXT_COLOUR", "TEXT_COLR_IND"}},
            {Aspect::InteriorStyle, {"INTERIOR_STYLE", "INT_STYLE"}},
            {Aspect::InteriorStyleIndex, {"INTERIOR_STYLE_INDEX", "INT_STYLE_IND"}},
            {Aspect::InteriorColourIndex, {"INTERIOR_COLOUR", "INT_COLR_IND"}},
-           {Aspect::EdgeFlag, {"EDGE_FLAG"}}, {Aspect::Edgetype, {"EDGETYPE"}},
-           {Aspect::EdgewidthScaleFactor, {"EDGEWIDTH"}}, {Aspect::EdgeColourIndex, {"EDGE_COLOUR", "EDGE_COLR_IND"}}}};
+           {Aspect::EdgeFlag, {"EDGE_FLAG"}},
+           {Aspect::Edgetype, {"EDGETYPE"}},
+           {Aspect::EdgewidthScaleFactor, {"EDGEWIDTH"}},
+           {Aspect::EdgeColourIndex, {"EDGE_COLOUR", "EDGE_COLR_IND"}}}};
 }
 constexpr std::array<Keyword<AspectSourceFlag>, 2> keywords(AspectSourceFlag) {
   return {{{AspectSourceFlag::Bundled, {"BUNDLED"}}, {AspectSourceFlag::Individual, {"INDIVIDUAL", "INDIV"}}}};
@@ -119,7 +143,9 @@ constexpr std::array<Keyword<AspectSourceFlag>, 2> keywords(AspectSourceFlag) {
 
 /// An enumeration that has a keyword table.
 template <class E>
-concept Keyworded = requires { keywords(E{}); };
+concept Keyworded = requires {
+  keywords(E{});
+};
 
 /// True if `value` is one of the enumeration's values (element validation: error 2202).
 template <Keyworded E>
@@ -137,4 +163,4 @@ constexpr std::string_view toString(E value) noexcept {
   return "?";
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -79,7 +79,7 @@ enum class ErrorCode : int {
   PromptEchoTypeNotAvailable = 253,  ///< warning: prompt/echo type 1 is used
   EchoVolumeInvalid = 254,
   EchoVolumeOutsideDevice = 255,
-  InputQueueOverflow = 256,          ///< warning
+  InputQueueOverflow = 256,  ///< warning
   InputQueueNotOverflowed = 257,
   InputQueueOverflowWorkstationClosed = 258,  ///< warning
   InputClassMismatch = 259,
@@ -94,17 +94,17 @@ enum class ErrorCode : int {
   NotAnArchive = 403,
   ArchiveNotOpen = 404,
   ArchiveConflictAbandon = 405,
-  ArchiveFull = 406,           ///< warning
-  ArchiveMissingStructures = 407,  ///< warning
-  ArchiveMissingCreatedEmpty = 408, ///< warning
+  ArchiveFull = 406,                 ///< warning
+  ArchiveMissingStructures = 407,    ///< warning
+  ArchiveMissingCreatedEmpty = 408,  ///< warning
   // System
   StorageOverflow = 900,
   StartIndexOutOfRange = 2201,
   EnumerationOutOfRange = 2202,
   // Implementation-defined (negative, as ISO 9592 reserves them)
-  NetworkWouldBeCyclic = -100,   ///< an EXECUTE would make the structure network cyclic
-  PointAtInfinity = -101,        ///< TRANSFORM POINT: homogeneous w is 0
-  ValueNotFinite = -102,         ///< a matrix or coordinate is NaN or infinite
+  NetworkWouldBeCyclic = -100,  ///< an EXECUTE would make the structure network cyclic
+  PointAtInfinity = -101,       ///< TRANSFORM POINT: homogeneous w is 0
+  ValueNotFinite = -102,        ///< a matrix or coordinate is NaN or infinite
 };
 
 /// The ISO text for an error number, starting "Ignoring function, ..." where the standard does.
@@ -120,4 +120,4 @@ std::string describe(ErrorCode code);
 /// Ignoring function, ...". The number is an int for the C binding's own (negative) numbers.
 std::string errorLogLine(int number, std::string_view function, std::string_view text);
 
-} // namespace phigs
+}  // namespace phigs

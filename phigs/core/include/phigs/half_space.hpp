@@ -42,4 +42,4 @@ inline bool inside(std::span<const HalfSpace3> volume, const Point3& x) noexcept
   return true;
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -69,8 +69,8 @@ InputClass classOf(const Measure& m) noexcept;
 
 /// The data record of INITIALIZE ...: the fields this implementation uses.
 struct InputDataRecord {
-  double low = 0, high = 1;           ///< valuator range
-  int bufferSize = 64;                ///< stroke: points; string: characters
+  double low = 0, high = 1;               ///< valuator range
+  int bufferSize = 64;                    ///< stroke: points; string: characters
   PathOrder order = PathOrder::TopFirst;  ///< pick path order
   bool operator==(const InputDataRecord&) const = default;
 };
@@ -237,4 +237,4 @@ class InputQueue {
 Point3 npcAt(const Workstation& ws, double x, double y);
 LocatorMeasure locatorAt(const Workstation& ws, double x, double y);
 
-} // namespace phigs
+}  // namespace phigs

@@ -64,12 +64,11 @@ Matrix4 rotateZ(double angle) noexcept;
 /// COMPOSE MATRIX 3: a·b (b applied first).
 Matrix4 composeMatrix3(const Matrix4& a, const Matrix4& b) noexcept;
 /// BUILD TRANSFORMATION MATRIX 3: T(shift)·T(fp)·Rz·Ry·Rx·S·T(−fp).
-Matrix4 buildTransformationMatrix3(const Point3& fixedPoint, const Vector3& shift, double xAngle,
-                                   double yAngle, double zAngle, const Vector3& scale) noexcept;
+Matrix4 buildTransformationMatrix3(const Point3& fixedPoint, const Vector3& shift, double xAngle, double yAngle,
+                                   double zAngle, const Vector3& scale) noexcept;
 /// COMPOSE TRANSFORMATION MATRIX 3: BUILD(params)·m (m applied first).
-Matrix4 composeTransformationMatrix3(const Matrix4& m, const Point3& fixedPoint,
-                                     const Vector3& shift, double xAngle, double yAngle,
-                                     double zAngle, const Vector3& scale) noexcept;
+Matrix4 composeTransformationMatrix3(const Matrix4& m, const Point3& fixedPoint, const Vector3& shift, double xAngle,
+                                     double yAngle, double zAngle, const Vector3& scale) noexcept;
 
 // ---- 2D utilities
 Matrix3 translate(const Vector2& shift) noexcept;
@@ -79,8 +78,7 @@ Matrix3 composeMatrix(const Matrix3& a, const Matrix3& b) noexcept;
 /// BUILD TRANSFORMATION MATRIX: T(shift)·T(fp)·R·S·T(−fp).
 Matrix3 buildTransformationMatrix(const Point2& fixedPoint, const Vector2& shift, double angle,
                                   const Vector2& scale) noexcept;
-Matrix3 composeTransformationMatrix(const Matrix3& m, const Point2& fixedPoint,
-                                    const Vector2& shift, double angle,
+Matrix3 composeTransformationMatrix(const Matrix3& m, const Point2& fixedPoint, const Vector2& shift, double angle,
                                     const Vector2& scale) noexcept;
 
 /// A value or the ISO error that prevented it (the C binding's `error_ind` out-parameter).
@@ -97,8 +95,7 @@ Result<Point3> transformPoint3(const Point3& p, const Matrix4& m) noexcept;
 Result<Point2> transformPoint(const Point2& p, const Matrix3& m) noexcept;
 
 /// EVALUATE VIEW ORIENTATION MATRIX 3: world → view reference coordinates (errors 159-161).
-Result<Matrix4> evaluateViewOrientationMatrix3(const Point3& viewReferencePoint,
-                                               const Vector3& viewPlaneNormal,
+Result<Matrix4> evaluateViewOrientationMatrix3(const Point3& viewReferencePoint, const Vector3& viewPlaneNormal,
                                                const Vector3& viewUpVector) noexcept;
 
 /// An axis-aligned box, used for windows, viewports and clipping limits.
@@ -146,4 +143,4 @@ struct ViewMapping {
 /// (errors 151 window, 152 viewport, 155 viewport outside NPC).
 Result<Matrix3> evaluateViewMappingMatrix(const ViewMapping& mapping) noexcept;
 
-} // namespace phigs
+}  // namespace phigs

@@ -54,4 +54,4 @@ struct Filter {
   bool operator==(const Filter&) const = default;
 };
 
-} // namespace phigs
+}  // namespace phigs

@@ -13,4 +13,4 @@ std::string exactText(double v);
 /// (1.5, 2, 0.125 with 3 decimals).
 std::string decimalText(double v, int decimals);
 
-} // namespace phigs
+}  // namespace phigs

@@ -64,8 +64,7 @@ class Phigs {
   /// Receives every error a non-inquiry function raises: number and PHIGS function name.
   using ErrorHandler = std::function<void(ErrorCode, std::string_view function)>;
   /// Creates the device of a workstation type at OPEN WORKSTATION.
-  using WorkstationFactory =
-      std::function<std::unique_ptr<Workstation>(WorkstationId, const std::string& connection)>;
+  using WorkstationFactory = std::function<std::unique_ptr<Workstation>(WorkstationId, const std::string& connection)>;
   static constexpr int maxOpenWorkstations = 16;
   /// Archive files open at once (the archive functions live in phigs::script and the C binding).
   static constexpr int maxOpenArchiveFiles = 8;
@@ -119,10 +118,18 @@ class Phigs {
   ErrorCode addElement(Element element);
 
   // Element-creating functions by their PHIGS names: each adds its element (addElement).
-  ErrorCode setLocalTransformation3(const Matrix4& m, ComposeType t, std::string name = {}) { return addElement(SetLocalTransformation3{m, t, std::move(name)}); }
-  ErrorCode setLocalTransformation(const Matrix3& m, ComposeType t, std::string name = {}) { return addElement(SetLocalTransformation{m, t, std::move(name)}); }
-  ErrorCode setGlobalTransformation3(const Matrix4& m, std::string name = {}) { return addElement(SetGlobalTransformation3{m, std::move(name)}); }
-  ErrorCode setGlobalTransformation(const Matrix3& m, std::string name = {}) { return addElement(SetGlobalTransformation{m, std::move(name)}); }
+  ErrorCode setLocalTransformation3(const Matrix4& m, ComposeType t, std::string name = {}) {
+    return addElement(SetLocalTransformation3{m, t, std::move(name)});
+  }
+  ErrorCode setLocalTransformation(const Matrix3& m, ComposeType t, std::string name = {}) {
+    return addElement(SetLocalTransformation{m, t, std::move(name)});
+  }
+  ErrorCode setGlobalTransformation3(const Matrix4& m, std::string name = {}) {
+    return addElement(SetGlobalTransformation3{m, std::move(name)});
+  }
+  ErrorCode setGlobalTransformation(const Matrix3& m, std::string name = {}) {
+    return addElement(SetGlobalTransformation{m, std::move(name)});
+  }
   ErrorCode executeStructure(StructureId id) { return addElement(ExecuteStructure{id}); }
   ErrorCode label(int l) { return addElement(Label{l}); }
   ErrorCode applicationData(std::string data) { return addElement(ApplicationData{std::move(data)}); }
@@ -136,9 +143,15 @@ class Phigs {
   ErrorCode fillAreaSet(std::vector<std::vector<Point2>> s) { return addElement(FillAreaSet{std::move(s)}); }
   /// CELL ARRAY 3 / CELL ARRAY: 117 if a dimension is below 0 or the array does not hold dx · dy
   /// indices, 113 if an index is below 0.
-  ErrorCode cellArray3(const Point3& p, const Point3& q, const Point3& r, ColourIndexArray c) { return addElement(CellArray3{p, q, r, std::move(c)}); }
-  ErrorCode cellArray(const Point2& p, const Point2& q, ColourIndexArray c) { return addElement(CellArray{p, q, std::move(c)}); }
-  ErrorCode text3(const Point3& p, const std::array<Vector3, 2>& d, std::string t) { return addElement(Text3{p, d, std::move(t)}); }
+  ErrorCode cellArray3(const Point3& p, const Point3& q, const Point3& r, ColourIndexArray c) {
+    return addElement(CellArray3{p, q, r, std::move(c)});
+  }
+  ErrorCode cellArray(const Point2& p, const Point2& q, ColourIndexArray c) {
+    return addElement(CellArray{p, q, std::move(c)});
+  }
+  ErrorCode text3(const Point3& p, const std::array<Vector3, 2>& d, std::string t) {
+    return addElement(Text3{p, d, std::move(t)});
+  }
   ErrorCode text(const Point2& p, std::string t) { return addElement(Text{p, std::move(t)}); }
   ErrorCode setPolylineColourIndex(int i) { return addElement(SetPolylineColourIndex{i}); }
   ErrorCode setLinetype(int t) { return addElement(SetLinetype{t}); }
@@ -165,19 +178,31 @@ class Phigs {
   ErrorCode setCharacterExpansionFactor(double f) { return addElement(SetCharacterExpansionFactor{f}); }
   ErrorCode setCharacterSpacing(double s) { return addElement(SetCharacterSpacing{s}); }
   ErrorCode setTextAlignment(const TextAlignment& a) { return addElement(SetTextAlignment{a}); }
-  ErrorCode annotationTextRelative3(const Point3& p, const Vector3& o, std::string t) { return addElement(AnnotationText3{p, o, std::move(t)}); }
-  ErrorCode annotationTextRelative(const Point2& p, const Vector2& o, std::string t) { return addElement(AnnotationText{p, o, std::move(t)}); }
+  ErrorCode annotationTextRelative3(const Point3& p, const Vector3& o, std::string t) {
+    return addElement(AnnotationText3{p, o, std::move(t)});
+  }
+  ErrorCode annotationTextRelative(const Point2& p, const Vector2& o, std::string t) {
+    return addElement(AnnotationText{p, o, std::move(t)});
+  }
   ErrorCode setAnnotationTextCharacterHeight(double h) { return addElement(SetAnnotationTextCharacterHeight{h}); }
-  ErrorCode setAnnotationTextCharacterUpVector(const Vector2& up) { return addElement(SetAnnotationTextCharacterUpVector{up}); }
+  ErrorCode setAnnotationTextCharacterUpVector(const Vector2& up) {
+    return addElement(SetAnnotationTextCharacterUpVector{up});
+  }
   ErrorCode setAnnotationTextPath(TextPath p) { return addElement(SetAnnotationTextPath{p}); }
   ErrorCode setAnnotationTextAlignment(const TextAlignment& a) { return addElement(SetAnnotationTextAlignment{a}); }
   ErrorCode setAnnotationStyle(int style) { return addElement(SetAnnotationStyle{style}); }
   ErrorCode setInteriorStyleIndex(int index) { return addElement(SetInteriorStyleIndex{index}); }
   ErrorCode setPatternSize(const Vector2& size) { return addElement(SetPatternSize{size}); }
   ErrorCode setPatternReferencePoint(const Point2& p) { return addElement(SetPatternReferencePoint{p}); }
-  ErrorCode setPatternReferencePointAndVectors(const Point3& p, const std::array<Vector3, 2>& v) { return addElement(SetPatternReferencePointAndVectors{p, v}); }
-  ErrorCode setModellingClippingVolume3(ModellingClippingOperator op, std::vector<HalfSpace3> h) { return addElement(SetModellingClippingVolume3{op, std::move(h)}); }
-  ErrorCode setModellingClippingVolume(ModellingClippingOperator op, std::vector<HalfSpace> h) { return addElement(SetModellingClippingVolume{op, std::move(h)}); }
+  ErrorCode setPatternReferencePointAndVectors(const Point3& p, const std::array<Vector3, 2>& v) {
+    return addElement(SetPatternReferencePointAndVectors{p, v});
+  }
+  ErrorCode setModellingClippingVolume3(ModellingClippingOperator op, std::vector<HalfSpace3> h) {
+    return addElement(SetModellingClippingVolume3{op, std::move(h)});
+  }
+  ErrorCode setModellingClippingVolume(ModellingClippingOperator op, std::vector<HalfSpace> h) {
+    return addElement(SetModellingClippingVolume{op, std::move(h)});
+  }
   ErrorCode setModellingClippingIndicator(ClippingIndicator i) { return addElement(SetModellingClippingIndicator{i}); }
   ErrorCode restoreModellingClippingVolume() { return addElement(RestoreModellingClippingVolume{}); }
   ErrorCode setPolylineIndex(int index) { return addElement(SetPolylineIndex{index}); }
@@ -185,7 +210,9 @@ class Phigs {
   ErrorCode setTextIndex(int index) { return addElement(SetTextIndex{index}); }
   ErrorCode setInteriorIndex(int index) { return addElement(SetInteriorIndex{index}); }
   ErrorCode setEdgeIndex(int index) { return addElement(SetEdgeIndex{index}); }
-  ErrorCode setIndividualAsf(Aspect aspect, AspectSourceFlag flag) { return addElement(SetIndividualAsf{aspect, flag}); }
+  ErrorCode setIndividualAsf(Aspect aspect, AspectSourceFlag flag) {
+    return addElement(SetIndividualAsf{aspect, flag});
+  }
 
   // ---- Archives: the file format lives in phigs::script; the CSS side lives here.
   /// SET CONFLICT RESOLUTION. ISO defaults: archival UPDATE, retrieval ABANDON.
@@ -353,8 +380,8 @@ class Phigs {
   // and GET ... report 3 when no workstation is open.
   /// INITIALIZE LOCATOR 3 (device in REQUEST mode, else 251): 114 view index < 0, 254 echo
   /// volume invalid, 255 outside [0, 1]; prompt/echo types other than 1 warn 253 and use 1.
-  ErrorCode initializeLocator3(WorkstationId ws, int device, const LocatorMeasure& initial,
-                               int promptEchoType = 1, const Limit3& echoVolume = {});
+  ErrorCode initializeLocator3(WorkstationId ws, int device, const LocatorMeasure& initial, int promptEchoType = 1,
+                               const Limit3& echoVolume = {});
   /// INITIALIZE STROKE 3: 260 buffer size < 1, 262 more initial points than the buffer holds.
   ErrorCode initializeStroke3(WorkstationId ws, int device, const StrokeMeasure& initial, int promptEchoType = 1,
                               const Limit3& echoVolume = {}, int bufferSize = 64);
@@ -373,12 +400,24 @@ class Phigs {
   /// SET LOCATOR / STROKE / VALUATOR / CHOICE / PICK / STRING MODE: the measure restarts from
   /// the initial value; REQUEST mode stops the device taking the operator's actions.
   ErrorCode setInputMode(WorkstationId ws, InputClass c, int device, OperatingMode mode, EchoSwitch echo);
-  ErrorCode setLocatorMode(WorkstationId ws, int d, OperatingMode m, EchoSwitch e) { return setInputMode(ws, InputClass::Locator, d, m, e); }
-  ErrorCode setStrokeMode(WorkstationId ws, int d, OperatingMode m, EchoSwitch e) { return setInputMode(ws, InputClass::Stroke, d, m, e); }
-  ErrorCode setValuatorMode(WorkstationId ws, int d, OperatingMode m, EchoSwitch e) { return setInputMode(ws, InputClass::Valuator, d, m, e); }
-  ErrorCode setChoiceMode(WorkstationId ws, int d, OperatingMode m, EchoSwitch e) { return setInputMode(ws, InputClass::Choice, d, m, e); }
-  ErrorCode setPickMode(WorkstationId ws, int d, OperatingMode m, EchoSwitch e) { return setInputMode(ws, InputClass::Pick, d, m, e); }
-  ErrorCode setStringMode(WorkstationId ws, int d, OperatingMode m, EchoSwitch e) { return setInputMode(ws, InputClass::String, d, m, e); }
+  ErrorCode setLocatorMode(WorkstationId ws, int d, OperatingMode m, EchoSwitch e) {
+    return setInputMode(ws, InputClass::Locator, d, m, e);
+  }
+  ErrorCode setStrokeMode(WorkstationId ws, int d, OperatingMode m, EchoSwitch e) {
+    return setInputMode(ws, InputClass::Stroke, d, m, e);
+  }
+  ErrorCode setValuatorMode(WorkstationId ws, int d, OperatingMode m, EchoSwitch e) {
+    return setInputMode(ws, InputClass::Valuator, d, m, e);
+  }
+  ErrorCode setChoiceMode(WorkstationId ws, int d, OperatingMode m, EchoSwitch e) {
+    return setInputMode(ws, InputClass::Choice, d, m, e);
+  }
+  ErrorCode setPickMode(WorkstationId ws, int d, OperatingMode m, EchoSwitch e) {
+    return setInputMode(ws, InputClass::Pick, d, m, e);
+  }
+  ErrorCode setStringMode(WorkstationId ws, int d, OperatingMode m, EchoSwitch e) {
+    return setInputMode(ws, InputClass::String, d, m, e);
+  }
   /// REQUEST ...: 251 unless in REQUEST mode. Waits for the operator's trigger (status OK; for
   /// pick and choice the measure's status) or break (NO_IN). The operator acts through the
   /// scheduled actions first, then the workstation's waitForOperator; a workstation without an
@@ -417,7 +456,8 @@ class Phigs {
   /// SET VIEW TRANSFORMATION INPUT PRIORITY: `view` just above (HIGHER) or below (LOWER)
   /// `referenceView` in the order the locator and stroke choose views by; 114 if either index
   /// is < 0, 2202 for another relation; the same index twice changes nothing.
-  ErrorCode setViewTransformationInputPriority(WorkstationId ws, int view, int referenceView, RelativePriority priority);
+  ErrorCode setViewTransformationInputPriority(WorkstationId ws, int view, int referenceView,
+                                               RelativePriority priority);
   /// The operator's action on `ws`, now (what a window does when the user clicks or types).
   ErrorCode performOperatorAction(WorkstationId ws, const OperatorAction& action);
   /// Actions the operator performs, one by one, when a REQUEST or AWAIT EVENT next waits on `ws`
@@ -502,4 +542,4 @@ class Phigs {
   std::optional<double> requestTimeout_;
 };
 
-} // namespace phigs
+}  // namespace phigs

@@ -41,9 +41,7 @@ struct TraversalStep {
   std::uint32_t value = 0;
 
   ComposeType compose() const noexcept { return static_cast<ComposeType>(composeType); }
-  bool hasMatrix() const noexcept {
-    return kind == Kind::LocalTransformation || kind == Kind::GlobalTransformation;
-  }
+  bool hasMatrix() const noexcept { return kind == Kind::LocalTransformation || kind == Kind::GlobalTransformation; }
   StructureId child() const noexcept { return static_cast<StructureId>(static_cast<std::int32_t>(value)); }
   bool operator==(const TraversalStep&) const = default;
 };
@@ -160,4 +158,4 @@ class StructureStore {
   mutable std::uint64_t cycleChecks_ = 0;  ///< numbers the cycle checks (see Structure's mark)
 };
 
-} // namespace phigs
+}  // namespace phigs

@@ -37,7 +37,7 @@ struct TraversalAttributes {
   Vector2 annotationCharacterUpVector{0.0, 1.0};
   TextPath annotationTextPath = TextPath::Right;
   TextAlignment annotationTextAlignment;
-  int annotationStyle = 1;  ///< 1 unconnected, 2 lead line
+  int annotationStyle = 1;     ///< 1 unconnected, 2 lead line
   int interiorStyleIndex = 1;  ///< hatch style (HATCH) or pattern index (PATTERN)
   Vector2 patternSize{1.0, 1.0};
   Point3 patternReferencePoint{0.0};
@@ -70,4 +70,4 @@ struct TraversalAttributes {
   }
 };
 
-} // namespace phigs
+}  // namespace phigs

@@ -14,4 +14,4 @@ enum class WorkstationId : std::int32_t {};
 constexpr std::int32_t toInt(StructureId id) noexcept { return static_cast<std::int32_t>(id); }
 constexpr std::int32_t toInt(WorkstationId id) noexcept { return static_cast<std::int32_t>(id); }
 
-} // namespace phigs
+}  // namespace phigs

@@ -282,4 +282,4 @@ class Workstation {
   mutable std::unique_ptr<InputDevices> inputs_;
 };
 
-} // namespace phigs
+}  // namespace phigs

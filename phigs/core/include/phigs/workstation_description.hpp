@@ -46,9 +46,9 @@ struct StateTableLengths {
 /// Pdyns_ws_attrs: how a change of each workstation attribute reaches the picture.
 struct WorkstationAttributeDynamics {
   Dynamics polylineBundle = Dynamics::Irg, polymarkerBundle = Dynamics::Irg, textBundle = Dynamics::Irg,
-           interiorBundle = Dynamics::Irg, edgeBundle = Dynamics::Irg, pattern = Dynamics::Irg,
-           colour = Dynamics::Irg, view = Dynamics::Irg, workstationTransformation = Dynamics::Irg,
-           highlightingFilter = Dynamics::Irg, invisibilityFilter = Dynamics::Irg, hlhsrMode = Dynamics::Irg;
+           interiorBundle = Dynamics::Irg, edgeBundle = Dynamics::Irg, pattern = Dynamics::Irg, colour = Dynamics::Irg,
+           view = Dynamics::Irg, workstationTransformation = Dynamics::Irg, highlightingFilter = Dynamics::Irg,
+           invisibilityFilter = Dynamics::Irg, hlhsrMode = Dynamics::Irg;
   bool operator==(const WorkstationAttributeDynamics&) const = default;
 };
 
@@ -83,8 +83,8 @@ struct AnnotationFacilities {
 struct PhigsFacilities {
   int maxOpenWorkstations = 0;
   int maxOpenArchiveFiles = 0;
-  int availableNames = 0;            ///< names a name set (filters, ADD NAMES TO SET) holds
-  std::vector<int> characterSets;    ///< 0: ASCII (PCS_ASCII)
+  int availableNames = 0;             ///< names a name set (filters, ADD NAMES TO SET) holds
+  std::vector<int> characterSets;     ///< 0: ASCII (PCS_ASCII)
   int maxNormalFilterListLength = 0;  ///< incremental spatial search filter lists
   int maxInvertedFilterListLength = 0;
   bool operator==(const PhigsFacilities&) const = default;
@@ -137,4 +137,4 @@ struct WorkstationDescription {
 /// contrasts more with it: a workstation type whose display shows another background.
 void predefineBackground(WorkstationDescription& description, const Colour& background);
 
-} // namespace phigs
+}  // namespace phigs

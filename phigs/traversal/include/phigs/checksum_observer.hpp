@@ -30,4 +30,4 @@ class ChecksumObserver : public TraversalObserver {
   TraversalChecksums sums_;
 };
 
-} // namespace phigs
+}  // namespace phigs

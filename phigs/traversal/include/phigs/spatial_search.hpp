@@ -40,4 +40,4 @@ Inquiry<Path> incrementalSpatialSearch3(const StructureStore& store, const Spati
 /// INCREMENTAL SPATIAL SEARCH (2D): the same with the reference point (x, y, 0).
 Inquiry<Path> incrementalSpatialSearch(const StructureStore& store, const Point2& reference, SpatialSearch search);
 
-} // namespace phigs
+}  // namespace phigs

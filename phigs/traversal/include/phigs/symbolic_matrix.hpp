@@ -45,4 +45,4 @@ class SymbolicMatrix {
   std::size_t count_ = 0;
 };
 
-} // namespace phigs
+}  // namespace phigs

@@ -15,8 +15,8 @@ namespace phigs {
 
 /// One traversal step.
 struct TraceRow {
-  std::string op;     ///< post, local, global, execute, return, or the element's trace name
-  std::string label;  ///< post(4), local(L41,REPLACE), global(G41), execute(6), return(6->4)
+  std::string op;           ///< post, local, global, execute, return, or the element's trace name
+  std::string label;        ///< post(4), local(L41,REPLACE), global(G41), execute(6), return(6->4)
   StructureId structure{};  ///< the structure the step happened in (the parent, for return)
   int element = 0;          ///< element number (of the EXECUTE element, for return; 0 for post)
   int depth = 0;
@@ -48,7 +48,9 @@ class TraceRecorder : public TraversalObserver {
   void returned(const TraversalContext& at, StructureId child, const TraversalState& state) override;
 
  private:
-  struct Symbolic { SymbolicMatrix local, global, composite; };
+  struct Symbolic {
+    SymbolicMatrix local, global, composite;
+  };
   void add(std::string op, std::string label, const TraversalContext& at, const TraversalState& s);
   std::size_t rowLimit_;
   bool truncated_ = false;
@@ -102,4 +104,4 @@ void writeCsv(std::ostream& out, const std::vector<TraceRow>& rows, MatrixMode m
 /// A matrix printed row-major: "[1 0 0 0; 0 1 0 0; 0 0 1 0; 0 0 0 1]" (6 significant digits).
 std::string formatMatrix(const Matrix4& m);
 
-} // namespace phigs
+}  // namespace phigs

@@ -23,12 +23,16 @@ inline std::string traceText(ViewIndex, int v) { return std::to_string(v); }
 inline std::string traceText(BundleIndex, int v) { return std::to_string(v); }
 inline std::string traceText(Number, double v) { return traceNumber(v); }
 template <int N>
-std::string traceText(Coordinates, const glm::vec<N, double>& v) { return traceCoordinates(v); }
+std::string traceText(Coordinates, const glm::vec<N, double>& v) {
+  return traceCoordinates(v);
+}
 inline std::string traceText(VectorPair, const std::array<Vector3, 2>& v) {
   return traceCoordinates(v[0]) + ";" + traceCoordinates(v[1]);
 }
 template <class P>
-std::string traceText(PointList, const std::vector<P>& points) { return std::to_string(points.size()) + " points"; }
+std::string traceText(PointList, const std::vector<P>& points) {
+  return std::to_string(points.size()) + " points";
+}
 template <class P>
 std::string traceText(PointListList, const std::vector<std::vector<P>>& sets) {
   return std::to_string(sets.size()) + " sets";
@@ -49,11 +53,13 @@ inline std::string traceText(ColourArray, const ColourIndexArray& a) {
   return std::to_string(a.dx) + "x" + std::to_string(a.dy) + " cells";
 }
 template <class E>
-std::string traceText(Enumeration<E>, E value) { return std::string(toString(value)); }
+std::string traceText(Enumeration<E>, E value) {
+  return std::string(toString(value));
+}
 inline std::string traceText(Alignment, const TextAlignment& a) {
   return std::string(toString(a.horizontal)) + "," + std::string(toString(a.vertical));
 }
-} // namespace argument
+}  // namespace argument
 
 /// The traced arguments of e, as a trace row label shows them ("3 points", "0.5", "\"A\"").
 /// Transformations have rows of their own (TraceRecorder), which name their matrices.
@@ -69,4 +75,4 @@ std::string traceArguments(const T& e) {
   return out;
 }
 
-} // namespace phigs
+}  // namespace phigs

@@ -18,4 +18,4 @@ struct TraversalSize {
 /// executed); iterative, so a 100,000-deep chain does not touch the call stack.
 TraversalSize traversalSize(const StructureStore& store, StructureId root);
 
-} // namespace phigs
+}  // namespace phigs

@@ -32,8 +32,8 @@ class TraversalState : public TraversalAttributes {
     return *this;
   }
 
-  const Matrix4& local() const noexcept { return *local_; }      ///< L
-  const Matrix4& global() const noexcept { return *global_; }    ///< G
+  const Matrix4& local() const noexcept { return *local_; }          ///< L
+  const Matrix4& global() const noexcept { return *global_; }        ///< G
   const Matrix4& composite() const noexcept { return *composite_; }  ///< C = G·L
   /// The modelling clipping volume in world coordinates: the half-spaces it is the intersection
   /// of, each taken to WC by the C current when its element was traversed (empty: all of WC).
@@ -105,4 +105,4 @@ inline const TraversalState& drawnState(const TraversalState& s, const BundleTab
   return *storage;
 }
 
-} // namespace phigs
+}  // namespace phigs

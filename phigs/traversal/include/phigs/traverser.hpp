@@ -27,8 +27,8 @@ struct PathLevel {
 /// Where the traverser is: the element just traversed, and the path from the posted root.
 struct TraversalContext {
   StructureId structure{};
-  int element = 0;  ///< 1-based element number in `structure`
-  int depth = 0;    ///< 0 for the posted root
+  int element = 0;                  ///< 1-based element number in `structure`
+  int depth = 0;                    ///< 0 for the posted root
   std::span<const PathLevel> path;  ///< root first; the last level is `structure`
 };
 
@@ -163,7 +163,7 @@ class Traverser {
     StructureId id;
     std::size_t undoMark;
     const Matrix4 *savedLocal, *savedGlobal, *savedComposite;  ///< the parent's, for return
-    TraversalState::VolumeRange inheritedVolume;  ///< for RESTORE MODELLING CLIPPING VOLUME
+    TraversalState::VolumeRange inheritedVolume;               ///< for RESTORE MODELLING CLIPPING VOLUME
     // Cache-line aligned: a 32-byte column that straddles two lines defeats store-to-load
     // forwarding, and the next level reads C right after it is written.
     alignas(64) Matrix4 local;      ///< storage for L when it is a product
@@ -203,7 +203,7 @@ class Traverser {
   /// The entry of structure `id`, or nullptr if it does not exist.
   const Entry* findStructure(StructureId id);
   std::vector<Entry> cache_;
-  std::deque<Frame> frames_;      ///< grows to the deepest level reached; [0, depth] in use
+  std::deque<Frame> frames_;           ///< grows to the deepest level reached; [0, depth] in use
   std::vector<Frame*> framePointers_;  ///< frames_ by depth, without deque indexing
   std::vector<PathLevel> levels_;
   UndoLog undo_;
@@ -213,4 +213,4 @@ class Traverser {
   std::size_t depth_ = 0;  ///< the executing frame's depth, set before an attribute is applied
 };
 
-} // namespace phigs
+}  // namespace phigs

@@ -19,9 +19,17 @@ namespace phigs::animation {
 
 /// The field of a transformation target that a route sets.
 enum class TransformField {
-  Translation, Rotation, Scale, ScaleOrientation, Centre,  // X3D Transform's fields
-  TranslationX, TranslationY, TranslationZ,                // one coordinate of them
-  ScaleX, ScaleY, ScaleZ,
+  Translation,
+  Rotation,
+  Scale,
+  ScaleOrientation,
+  Centre,  // X3D Transform's fields
+  TranslationX,
+  TranslationY,
+  TranslationZ,  // one coordinate of them
+  ScaleX,
+  ScaleY,
+  ScaleZ,
   UniformScale,   ///< all three scale factors
   RotationAngle,  ///< the rotation's angle, about the target's rotationAxis
 };
@@ -37,7 +45,7 @@ ValueType fieldType(TransformField field) noexcept;
 struct TransformationTarget {
   StructureId structure{};
   int label = 0;
-  TransformFields fields;             ///< the values of the fields no route sets
+  TransformFields fields;               ///< the values of the fields no route sets
   Vector3 rotationAxis{0.0, 0.0, 1.0};  ///< the axis RotationAngle turns about
 };
 
@@ -126,4 +134,4 @@ class Animation {
   std::vector<Route> routes_;
 };
 
-} // namespace phigs::animation
+}  // namespace phigs::animation

@@ -76,8 +76,9 @@ struct EulerOrientationInterpolator {
   std::vector<Vector3> rollPitchYaw;
 };
 
-using Interpolator = std::variant<ScalarInterpolator, PositionInterpolator, ColourInterpolator, OrientationInterpolator,
-                                  SquadOrientationInterpolator, SplinePositionInterpolator, EulerOrientationInterpolator>;
+using Interpolator =
+    std::variant<ScalarInterpolator, PositionInterpolator, ColourInterpolator, OrientationInterpolator,
+                 SquadOrientationInterpolator, SplinePositionInterpolator, EulerOrientationInterpolator>;
 
 /// The interpolator, validated: at least one key, keys finite and non-decreasing, as many key
 /// values (and spline parameters, if any) as keys, values finite, parameters in [−1, 1],
@@ -95,4 +96,4 @@ Quaternion fromRollPitchYaw(const Vector3& rollPitchYaw) noexcept;
 Vector3 hsvFromRgb(const Colour& c) noexcept;
 Colour rgbFromHsv(const Vector3& hsv) noexcept;
 
-} // namespace phigs::animation
+}  // namespace phigs::animation

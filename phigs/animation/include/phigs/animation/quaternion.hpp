@@ -47,4 +47,4 @@ Quaternion squad(const Quaternion& q0, const Quaternion& q1, const Quaternion& s
 /// The angle in [0, π] of the rotation from a to b.
 double angleBetween(const Quaternion& a, const Quaternion& b) noexcept;
 
-} // namespace phigs::animation
+}  // namespace phigs::animation

@@ -30,4 +30,4 @@ struct TimeSensorState {
 /// Before startTime, or when disabled, it has sent nothing.
 TimeSensorState evaluate(const TimeSensor& sensor, double now) noexcept;
 
-} // namespace phigs::animation
+}  // namespace phigs::animation

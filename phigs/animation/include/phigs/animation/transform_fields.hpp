@@ -17,4 +17,4 @@ struct TransformFields {
 
 Matrix4 transformMatrix(const TransformFields& fields) noexcept;
 
-} // namespace phigs::animation
+}  // namespace phigs::animation

@@ -69,4 +69,4 @@ int runCli(const std::vector<std::string>& args, Streams io);
 /// The version `phigs --version` prints.
 std::string version();
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

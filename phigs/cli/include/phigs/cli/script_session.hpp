@@ -59,4 +59,4 @@ std::string readSource(const std::string& path, std::istream& standardInput);
 void writeTrace(std::ostream& out, const std::vector<TraceRow>& rows, MatrixMode mode, TraceFormat format,
                 std::optional<double> time = std::nullopt);
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

@@ -8,4 +8,4 @@ namespace phigs::cli {
 /// around each change ("@@ line N @@" headers). Empty when the texts are equal.
 std::string unifiedDiff(const std::string& expected, const std::string& actual);
 
-} // namespace phigs::cli
+}  // namespace phigs::cli

@@ -11,4 +11,4 @@ class ExportError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

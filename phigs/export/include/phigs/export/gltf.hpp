@@ -22,4 +22,4 @@ std::string writeGltf(const Scene& scene, const std::string& path, bool binary);
 /// Base64 (RFC 4648, with padding) of `bytes`.
 std::string base64(std::string_view bytes);
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

@@ -15,8 +15,8 @@ namespace phigs::exporting {
 
 /// What the page shows beside the scene.
 struct HtmlPage {
-  std::string title;              ///< the page's title (e.g. the program's file name)
-  std::vector<TraceRow> trace;    ///< the trace of the traversal the scene was unfolded from
+  std::string title;                       ///< the page's title (e.g. the program's file name)
+  std::vector<TraceRow> trace;             ///< the trace of the traversal the scene was unfolded from
   MatrixMode mode = MatrixMode::Symbolic;  ///< the matrices the table shows first (a button switches)
 };
 
@@ -44,4 +44,4 @@ std::string writeHtml(const Scene& scene, const HtmlPage& page, const std::strin
 /// with a matrix name): the page then shows them symbolic first.
 bool namesMatrices(const StructureStore& store, const std::vector<TraceRow>& trace);
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

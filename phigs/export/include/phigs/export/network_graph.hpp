@@ -24,4 +24,4 @@ bool canDrawGraphs() noexcept;
 /// algorithm), atomically; returns an error message, empty on success.
 std::string writeGraph(const std::string& dot, const std::string& format, const std::string& path);
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

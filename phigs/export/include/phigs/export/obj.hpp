@@ -24,4 +24,4 @@ std::string writeObj(const Scene& scene, const std::string& path);
 /// The MTL file written beside `objPath` (its extension replaced by .mtl).
 std::string mtlPathOf(const std::string& objPath);
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

@@ -80,7 +80,7 @@ struct Node {
   std::vector<std::size_t> children;
   std::optional<std::size_t> mesh;
   std::vector<std::size_t> texts;  ///< indices into Scene::texts (only when the unfolding keeps texts)
-  StructureId structure{};  ///< the structure this node (an execution or a group of it) belongs to
+  StructureId structure{};         ///< the structure this node (an execution or a group of it) belongs to
 };
 
 /// A text primitive with the attributes the traversal gives it, in the coordinates of its node.
@@ -148,13 +148,13 @@ struct Scene {
   std::vector<Geometry> geometries;
   std::vector<Mesh> meshes;
   std::vector<Material> materials;
-  std::vector<TextPrimitive> texts;    ///< with Texts::Kept: one per text drawn, on its node
-  std::size_t skippedTexts = 0;        ///< with Texts::Counted: the text primitives left out
-  std::size_t skippedPrimitives = 0;   ///< baked primitives with a vertex at or behind w = 0
+  std::vector<TextPrimitive> texts;   ///< with Texts::Kept: one per text drawn, on its node
+  std::size_t skippedTexts = 0;       ///< with Texts::Counted: the text primitives left out
+  std::size_t skippedPrimitives = 0;  ///< baked primitives with a vertex at or behind w = 0
   /// Primitives traversed with modelling clipping CLIP and a volume other than all of WC: the
   /// exported geometry is shared by every instance of an element, so they are exported whole.
   std::size_t unclippedPrimitives = 0;
-  std::vector<std::string> warnings;   ///< what the exporter could not keep, for the user
+  std::vector<std::string> warnings;  ///< what the exporter could not keep, for the user
   std::vector<SceneAnimation> animations;
   std::vector<DrawnPrimitive> primitives;  ///< every primitive event of the traversal, in order
 };
@@ -191,4 +191,4 @@ bool isAffine(const Matrix4& m) noexcept;
 /// The components of an sRGB colour in linear light (what glTF's baseColorFactor holds).
 std::array<double, 3> linearColour(const Colour& c) noexcept;
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

@@ -34,4 +34,4 @@ inline constexpr std::size_t maxAnimationSamples = 100'000;
 void addAnimation(Scene& scene, Phigs& phigs, const animation::Animation& animation, const AnimationSampling& sampling,
                   const std::function<Scene(const Phigs&)>& unfold, std::optional<double> restoreTime = std::nullopt);
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

@@ -46,4 +46,4 @@ std::string x3dPartName(const Scene& scene, std::size_t part);
 /// The DEF name of node `node`'s Transform, given to the nodes an animation moves ("N4_S12").
 std::string x3dNodeName(const Scene& scene, std::size_t node);
 
-} // namespace phigs::exporting
+}  // namespace phigs::exporting

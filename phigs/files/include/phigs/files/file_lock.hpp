@@ -44,4 +44,4 @@ class FileLock {
 /// "a.phs", "./a.phs" and a link to it are recognised as one.
 bool sameFile(const std::string& a, const std::string& b);
 
-} // namespace phigs::files
+}  // namespace phigs::files

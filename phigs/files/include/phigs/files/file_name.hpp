@@ -10,4 +10,4 @@ namespace phigs::files {
 /// name has none ("out", "dir.d/out", ".hidden" has none either, as std::filesystem says).
 std::string extensionOf(std::string_view path);
 
-} // namespace phigs::files
+}  // namespace phigs::files

@@ -10,9 +10,9 @@ namespace phigs::files {
 
 /// What readFile found.
 struct ReadResult {
-  std::string text;      ///< the contents (empty on failure)
-  std::string error;     ///< "" or "cannot read 'PATH': REASON" (also "... larger than the limit")
-  bool tooLarge = false; ///< the input has more than the limit (error says so too)
+  std::string text;       ///< the contents (empty on failure)
+  std::string error;      ///< "" or "cannot read 'PATH': REASON" (also "... larger than the limit")
+  bool tooLarge = false;  ///< the input has more than the limit (error says so too)
   explicit operator bool() const noexcept { return error.empty(); }
 };
 
@@ -24,4 +24,4 @@ ReadResult readFile(const std::string& path, std::size_t maxBytes);
 /// The same for a stream (standard input); `name` is what messages call it.
 ReadResult readStream(std::istream& in, const std::string& name, std::size_t maxBytes);
 
-} // namespace phigs::files
+}  // namespace phigs::files

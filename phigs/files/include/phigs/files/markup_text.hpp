@@ -11,4 +11,4 @@ namespace phigs::files {
 /// that are not well-formed UTF-8 U+FFFD (a parser rejects the whole file otherwise).
 std::string xmlText(std::string_view text);
 
-} // namespace phigs::files
+}  // namespace phigs::files

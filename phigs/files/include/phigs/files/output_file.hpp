@@ -104,4 +104,4 @@ std::string resolveLinks(const std::string& path, std::string& error);
 /// target named `target` (also without directory); `pid` receives the writer's process id.
 bool isTemporaryOf(std::string_view name, std::string_view target, long& pid);
 
-} // namespace phigs::files
+}  // namespace phigs::files

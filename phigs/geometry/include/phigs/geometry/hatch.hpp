@@ -65,4 +65,4 @@ double gridCellsCovered(const std::array<Point2, 3>& triangle);
 /// `out`. The pieces' areas sum to the triangle's.
 void clipTriangleToGrid(const std::array<Point2, 3>& triangle, std::vector<GridPiece>& out);
 
-} // namespace phigs::geometry
+}  // namespace phigs::geometry

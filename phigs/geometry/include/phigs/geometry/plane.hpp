@@ -13,4 +13,4 @@ namespace phigs::geometry {
 /// (or there are none).
 Vector3 areaNormal(const std::vector<std::vector<Point3>>& contours);
 
-} // namespace phigs::geometry
+}  // namespace phigs::geometry

@@ -33,17 +33,16 @@ struct AddedVertex {
 /// The result: triangles over the vertex numbering "input vertices in order, contour after
 /// contour, then the added vertices".
 struct Tessellation {
-  std::size_t inputVertices = 0;      ///< how many vertices the contours had
-  std::vector<Point2> points;         ///< all vertices: the input ones, then the added ones
-  std::vector<AddedVertex> added;     ///< how each added vertex derives from earlier ones
+  std::size_t inputVertices = 0;        ///< how many vertices the contours had
+  std::vector<Point2> points;           ///< all vertices: the input ones, then the added ones
+  std::vector<AddedVertex> added;       ///< how each added vertex derives from earlier ones
   std::vector<std::int32_t> triangles;  ///< three indices into points per triangle
 };
 
 /// Tessellates `contours` (each implicitly closed; contours with fewer than 3 vertices add
 /// nothing) filled by `rule`. Degenerate input (collinear, repeated or non-finite points)
 /// gives fewer or no triangles, never an error.
-Tessellation tessellate(const std::vector<std::vector<Point2>>& contours,
-                        WindingRule rule = WindingRule::OddEven);
+Tessellation tessellate(const std::vector<std::vector<Point2>>& contours, WindingRule rule = WindingRule::OddEven);
 
 /// Evaluates added vertices for values attached to the input vertices (3D positions of a
 /// projected area, say): `values` holds one value per input vertex and receives one per added
@@ -59,4 +58,4 @@ void extendToAddedVertices(const Tessellation& t, std::vector<T>& values) {
   }
 }
 
-} // namespace phigs::geometry
+}  // namespace phigs::geometry

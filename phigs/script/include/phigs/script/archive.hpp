@@ -45,4 +45,4 @@ std::string writeArchiveFile(const std::string& path, const ArchivedStructures& 
 /// opens (the seal's count must match them); an archive's workstation part is for `phigs run`.
 ArchivedStructures readArchive(const SourceFile& file);
 
-} // namespace phigs::script
+}  // namespace phigs::script

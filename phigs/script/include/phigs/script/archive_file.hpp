@@ -59,4 +59,4 @@ std::vector<StructureId> networksOf(const StructureStore& store, const std::vect
 /// INQUIRE CONFLICTING STRUCTURES IN NETWORK look at.
 std::unique_ptr<Phigs> archivedNetwork(const ArchivedStructures& structures);
 
-} // namespace phigs::script
+}  // namespace phigs::script

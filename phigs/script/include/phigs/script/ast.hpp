@@ -25,8 +25,8 @@ struct Expr {
   Kind kind = Kind::Number;
   SourceLocation where;
   double number = 0;
-  std::string text;  ///< Name, String, Call
-  char op = 0;       ///< Binary, Unit
+  std::string text;         ///< Name, String, Call
+  char op = 0;              ///< Binary, Unit
   std::vector<Expr> items;  ///< Tuple items, matrix entries, call arguments, operands
   int height = 1;           ///< 1 + the tallest item: bounded so evaluation cannot recurse deeply
 };
@@ -50,4 +50,4 @@ struct Program {
   std::vector<Statement> statements;
 };
 
-} // namespace phigs::script
+}  // namespace phigs::script

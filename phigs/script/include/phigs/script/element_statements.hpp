@@ -14,24 +14,24 @@
 namespace phigs::script {
 
 namespace argument {
-using phigs::argument::Integer;
-using phigs::argument::ColourIndex;
-using phigs::argument::ViewIndex;
+using phigs::argument::Alignment;
 using phigs::argument::BundleIndex;
-using phigs::argument::Number;
+using phigs::argument::ColourArray;
+using phigs::argument::ColourIndex;
 using phigs::argument::Coordinates;
-using phigs::argument::VectorPair;
+using phigs::argument::Data;
+using phigs::argument::Enumeration;
+using phigs::argument::HalfSpaces;
+using phigs::argument::Integer;
+using phigs::argument::Matrix;
+using phigs::argument::Names;
+using phigs::argument::Number;
 using phigs::argument::PointList;
 using phigs::argument::PointListList;
-using phigs::argument::HalfSpaces;
-using phigs::argument::Text;
-using phigs::argument::Data;
 using phigs::argument::Structure;
-using phigs::argument::Names;
-using phigs::argument::ColourArray;
-using phigs::argument::Enumeration;
-using phigs::argument::Alignment;
-using phigs::argument::Matrix;
+using phigs::argument::Text;
+using phigs::argument::VectorPair;
+using phigs::argument::ViewIndex;
 using Args = std::span<const Expr>;
 
 // ---- Parsers: each reads its value from the statement arguments it takes.
@@ -51,22 +51,29 @@ inline void read(VectorPair k, const Interpreter& in, Args a, std::array<Vector3
 template <class P>
 void read(PointList, const Interpreter& in, Args a, std::vector<P>& out) {
   constexpr bool threeD = std::is_same_v<P, Point3>;
-  if (a.size() == 1 && a[0].kind == Expr::Kind::Tuple && !a[0].items.empty() && a[0].items[0].kind == Expr::Kind::Tuple) {
-    if constexpr (threeD) out = in.points3(a[0]);
-    else out = in.points2(a[0]);
+  if (a.size() == 1 && a[0].kind == Expr::Kind::Tuple && !a[0].items.empty() &&
+      a[0].items[0].kind == Expr::Kind::Tuple) {
+    if constexpr (threeD)
+      out = in.points3(a[0]);
+    else
+      out = in.points2(a[0]);
     return;
   }
   out.reserve(a.size());
   for (const Expr& e : a) {
-    if constexpr (threeD) out.push_back(in.point3(e));
-    else out.push_back(in.point2(e));
+    if constexpr (threeD)
+      out.push_back(in.point3(e));
+    else
+      out.push_back(in.point2(e));
   }
 }
 template <class P>
 void read(PointListList, const Interpreter& in, Args a, std::vector<std::vector<P>>& out) {
   for (const Expr& e : a) {
-    if constexpr (std::is_same_v<P, Point3>) out.push_back(in.points3(e));
-    else out.push_back(in.points2(e));
+    if constexpr (std::is_same_v<P, Point3>)
+      out.push_back(in.points3(e));
+    else
+      out.push_back(in.points2(e));
   }
 }
 /// One half-space per argument: (point, normal).
@@ -75,8 +82,10 @@ void read(HalfSpaces, const Interpreter& in, Args a, std::vector<H>& out) {
   for (const Expr& e : a) {
     if (e.kind != Expr::Kind::Tuple || e.items.size() != 2)
       throw ScriptError(e.where, "expected a half-space (point, normal)");
-    if constexpr (std::is_same_v<H, HalfSpace3>) out.push_back({in.point3(e.items[0]), in.point3(e.items[1])});
-    else out.push_back({in.point2(e.items[0]), in.point2(e.items[1])});
+    if constexpr (std::is_same_v<H, HalfSpace3>)
+      out.push_back({in.point3(e.items[0]), in.point3(e.items[1])});
+    else
+      out.push_back({in.point2(e.items[0]), in.point2(e.items[1])});
   }
 }
 inline void read(Text, const Interpreter& in, Args a, std::string& out) { out = in.string(a[0]); }
@@ -106,16 +115,22 @@ E keywordValue(const Interpreter& in, const Expr& e, std::string_view what) {
   return keywords(E{})[static_cast<std::size_t>(in.keyword(e, spellings<E>(), std::string(what)))].value;
 }
 template <class E>
-void read(Enumeration<E> k, const Interpreter& in, Args a, E& out) { out = keywordValue<E>(in, a[0], k.what); }
+void read(Enumeration<E> k, const Interpreter& in, Args a, E& out) {
+  out = keywordValue<E>(in, a[0], k.what);
+}
 inline void read(Alignment, const Interpreter& in, Args a, TextAlignment& out) {
   out = {keywordValue<HorizontalAlignment>(in, a[0], "horizontal text alignment"),
          keywordValue<VerticalAlignment>(in, a[1], "vertical text alignment")};
 }
 /// The matrix; its name goes to the kind's name field (see readArguments).
 template <class NameField>
-void read(Matrix<NameField>, const Interpreter& in, Args a, Matrix4& out) { out = in.matrix3D(a[0]); }
+void read(Matrix<NameField>, const Interpreter& in, Args a, Matrix4& out) {
+  out = in.matrix3D(a[0]);
+}
 template <class NameField>
-void read(Matrix<NameField>, const Interpreter& in, Args a, Matrix3& out) { out = in.matrix2D(a[0]); }
+void read(Matrix<NameField>, const Interpreter& in, Args a, Matrix3& out) {
+  out = in.matrix2D(a[0]);
+}
 
 // ---- Writers: each writes its value as archive statements have it.
 /// How a transformation element's matrix is written: its name, or an inline literal.
@@ -139,12 +154,16 @@ inline std::string archiveText(ViewIndex, int v, const Context&) { return std::t
 inline std::string archiveText(BundleIndex, int v, const Context&) { return std::to_string(v); }
 inline std::string archiveText(Number, double v, const Context&) { return exactNumber(v); }
 template <int N>
-std::string archiveText(Coordinates, const glm::vec<N, double>& v, const Context&) { return archivePoint(v); }
+std::string archiveText(Coordinates, const glm::vec<N, double>& v, const Context&) {
+  return archivePoint(v);
+}
 inline std::string archiveText(VectorPair, const std::array<Vector3, 2>& v, const Context&) {
   return "(" + archivePoint(v[0]) + ", " + archivePoint(v[1]) + ")";
 }
 template <class P>
-std::string archiveText(PointList, const std::vector<P>& points, const Context&) { return archivePoints(points); }
+std::string archiveText(PointList, const std::vector<P>& points, const Context&) {
+  return archivePoints(points);
+}
 template <class P>
 std::string archiveText(PointListList, const std::vector<std::vector<P>>& sets, const Context&) {
   std::string out;
@@ -172,12 +191,16 @@ inline std::string archiveText(ColourArray, const ColourIndexArray& a, const Con
   return std::to_string(a.dx) + ", " + std::to_string(a.dy) + ", " + archiveText(Names{}, a.colours, c);
 }
 template <class E>
-std::string archiveText(Enumeration<E>, E value, const Context&) { return std::string(toString(value)); }
+std::string archiveText(Enumeration<E>, E value, const Context&) {
+  return std::string(toString(value));
+}
 inline std::string archiveText(Alignment, const TextAlignment& a, const Context&) {
   return std::string(toString(a.horizontal)) + ", " + std::string(toString(a.vertical));
 }
 template <class NameField, class M>
-std::string archiveText(Matrix<NameField>, const M&, const Context& c) { return c.matrixText; }
+std::string archiveText(Matrix<NameField>, const M&, const Context& c) {
+  return c.matrixText;
+}
 
 // ---- Usage texts
 template <class E>
@@ -186,7 +209,7 @@ std::string keywordUsage() {
   for (const auto& k : keywords(E{})) out += (out.empty() ? "" : " | ") + std::string(k.words[0]);
   return out;
 }
-} // namespace argument
+}  // namespace argument
 
 /// The statement that creates e: "SET LINETYPE (2)"; without arguments, just the name
 /// ("RESTORE MODELLING CLIPPING VOLUME", as DELETE ALL STRUCTURES is written).
@@ -213,7 +236,8 @@ T readElement(const Interpreter& in, const std::vector<Expr>& args) {
   forEachArgument<T>([&](const auto& a) {
     using Kind = std::decay_t<decltype(a.kind)>;
     const std::span<const Expr> all(args);
-    const std::size_t count = phigs::argument::isVariadic<Kind> ? args.size() - next : phigs::argument::statementArguments<Kind>;
+    const std::size_t count =
+        phigs::argument::isVariadic<Kind> ? args.size() - next : phigs::argument::statementArguments<Kind>;
     argument::read(a.kind, in, all.subspan(next, count), e.*(a.field));
     if constexpr (requires { a.kind.name; }) e.*(a.kind.name) = in.matrixName(args[next]);
     next += count;
@@ -228,11 +252,15 @@ StatementInfo elementStatementUsage() {
   bool variadic = false;
   forEachArgument<T>([&](const auto& a) {
     using Kind = std::decay_t<decltype(a.kind)>;
-    if constexpr (phigs::argument::isVariadic<Kind>) variadic = true;
-    else info.minArgs += phigs::argument::statementArguments<Kind>;
+    if constexpr (phigs::argument::isVariadic<Kind>)
+      variadic = true;
+    else
+      info.minArgs += phigs::argument::statementArguments<Kind>;
     std::string text;
-    if (!a.usage.empty()) text = std::string(a.usage);
-    else if constexpr (requires { a.kind.usage; }) text = std::string(a.kind.usage);
+    if (!a.usage.empty())
+      text = std::string(a.usage);
+    else if constexpr (requires { a.kind.usage; })
+      text = std::string(a.kind.usage);
     else if constexpr (std::is_same_v<Kind, phigs::argument::Alignment>)
       text = argument::keywordUsage<HorizontalAlignment>() + ", " + argument::keywordUsage<VerticalAlignment>();
     else if constexpr (requires { keywords(std::declval<std::remove_cvref_t<decltype(T{}.*(a.field))>>()); })
@@ -252,4 +280,4 @@ StatementInfo elementStatement() {
   return info;
 }
 
-} // namespace phigs::script
+}  // namespace phigs::script

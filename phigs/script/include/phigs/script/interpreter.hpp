@@ -61,8 +61,7 @@ struct MatrixValue {
 class Interpreter {
  public:
   /// Installs an error handler on `phigs` for the interpreter's lifetime.
-  Interpreter(Phigs& phigs, ScriptOptions options, ScriptHooks hooks, std::ostream& out,
-              std::ostream& diagnostics);
+  Interpreter(Phigs& phigs, ScriptOptions options, ScriptHooks hooks, std::ostream& out, std::ostream& diagnostics);
   ~Interpreter();
   Interpreter(const Interpreter&) = delete;
   Interpreter& operator=(const Interpreter&) = delete;
@@ -105,8 +104,7 @@ class Interpreter {
   /// A string argument.
   const std::string& string(const Expr& e) const;
   /// A keyword argument: upper-case name, checked against `allowed`; returns its index.
-  int keyword(const Expr& e, const std::vector<std::vector<std::string>>& allowed,
-              const std::string& what) const;
+  int keyword(const Expr& e, const std::vector<std::vector<std::string>>& allowed, const std::string& what) const;
   /// Evaluates a matrix expression.
   MatrixValue matrix(const Expr& e) const;
   /// A 4×4 matrix argument (a symbol gives the identity).
@@ -165,4 +163,4 @@ class Interpreter {
   std::optional<ScriptError> strictFailure_;  ///< raised after the failing statement returns
 };
 
-} // namespace phigs::script
+}  // namespace phigs::script

@@ -2,7 +2,6 @@
 /// \file The structure program parser: text → Program, or a located ScriptError.
 #include <phigs/script/ast.hpp>
 
-
 namespace phigs::script {
 
 /// Deepest nesting of parentheses, brackets and FOR loops accepted (deeper input is an error,
@@ -13,4 +12,4 @@ inline constexpr int maxNesting = 200;
 /// locations point into `source`, which must outlive it.
 Program parse(const SourceFile& source);
 
-} // namespace phigs::script
+}  // namespace phigs::script

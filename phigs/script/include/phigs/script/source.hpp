@@ -42,8 +42,7 @@ class ScriptError : public std::runtime_error {
   /// A syntax/semantic error at `where`: rendered as "file:line:col: error: message" + caret.
   ScriptError(const SourceLocation& where, std::string message);
   /// An error whose diagnostic was already printed or rendered by the caller.
-  ScriptError(ErrorKind kind, std::string fileName, int line, int column, std::string message,
-              std::string rendered);
+  ScriptError(ErrorKind kind, std::string fileName, int line, int column, std::string message, std::string rendered);
   /// Syntax (exit code 3) or strict PHIGS error (exit code 4).
   ErrorKind kind() const noexcept { return kind_; }
   /// The file the error is in.
@@ -67,10 +66,9 @@ class ScriptError : public std::runtime_error {
 
 /// "file:line:col: <severity>: message", then the source line and a caret under the column.
 /// Control characters in the quoted line are shown as '?', long lines are cut around the column.
-std::string formatDiagnostic(const SourceLocation& where, std::string_view severity,
-                             std::string_view message);
+std::string formatDiagnostic(const SourceLocation& where, std::string_view severity, std::string_view message);
 
 /// "file:line:col" for a location.
 std::string formatLocation(const SourceLocation& where);
 
-} // namespace phigs::script
+}  // namespace phigs::script

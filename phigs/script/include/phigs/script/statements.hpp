@@ -30,4 +30,4 @@ const std::map<std::string, StatementInfo>& statementTable();
 /// Every matrix function, by upper-case name ("TRANSLATE 3", "ROTATE X").
 const std::map<std::string, MatrixFunctionInfo>& matrixFunctionTable();
 
-} // namespace phigs::script
+}  // namespace phigs::script

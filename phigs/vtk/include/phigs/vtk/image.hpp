@@ -14,8 +14,7 @@ struct Image {
   std::vector<std::uint8_t> rgb;  ///< width*height*3 bytes
   /// The colour at pixel (x, y), origin lower left.
   std::array<std::uint8_t, 3> at(int x, int y) const {
-    const auto i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
-                    static_cast<std::size_t>(x)) * 3;
+    const auto i = (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) + static_cast<std::size_t>(x)) * 3;
     return {rgb[i], rgb[i + 1], rgb[i + 2]};
   }
 };
@@ -41,4 +40,4 @@ struct ImageDifference {
 /// Compares two images; a pixel differs when a channel differs by more than `threshold`.
 ImageDifference compare(const Image& a, const Image& b, int threshold = 16);
 
-} // namespace phigs::vtk
+}  // namespace phigs::vtk

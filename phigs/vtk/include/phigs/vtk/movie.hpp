@@ -27,4 +27,4 @@ class MovieWriter {
   std::unique_ptr<Impl> impl_;
 };
 
-} // namespace phigs::vtk
+}  // namespace phigs::vtk

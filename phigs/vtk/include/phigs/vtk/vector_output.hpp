@@ -30,4 +30,4 @@ struct VectorStats {
 /// extension. Returns an error message, empty on success; `stats`, if given, receives counts.
 std::string writeVector(VtkWorkstation& workstation, const std::string& path, VectorStats* stats = nullptr);
 
-} // namespace phigs::vtk
+}  // namespace phigs::vtk

@@ -83,8 +83,7 @@ struct UpdateStats {
 class VtkWorkstation : public Workstation {
  public:
   /// Opens the device; throws std::runtime_error if no OpenGL context can be created.
-  VtkWorkstation(WorkstationId id, const Phigs& phigs, Mode mode, const std::string& connection,
-                 Options options);
+  VtkWorkstation(WorkstationId id, const Phigs& phigs, Mode mode, const std::string& connection, Options options);
   ~VtkWorkstation() override;
 
   /// Marks the posted networks that contain `id` for re-traversal at the next update.
@@ -159,10 +158,10 @@ class VtkWorkstation : public Workstation {
     std::vector<std::uint8_t> colours;
   };
   struct BareFloor {
-    double buildSeconds = 0;       ///< polydata over the vectors
-    double firstFrameSeconds = 0;  ///< the first Render (shader compile, upload, draw)
-    double steadyFrameSeconds = 0; ///< median of `frames` further frames
-    std::size_t polydataBytes = 0; ///< vtkPolyData::GetActualMemorySize
+    double buildSeconds = 0;        ///< polydata over the vectors
+    double firstFrameSeconds = 0;   ///< the first Render (shader compile, upload, draw)
+    double steadyFrameSeconds = 0;  ///< median of `frames` further frames
+    std::size_t polydataBytes = 0;  ///< vtkPolyData::GetActualMemorySize
   };
   BareFloor bareFloor(BareLines lines, int frames);
 
@@ -211,4 +210,4 @@ class VtkWorkstation : public Workstation {
   std::unique_ptr<Impl> impl_;
 };
 
-} // namespace phigs::vtk
+}  // namespace phigs::vtk
