@@ -5,6 +5,7 @@ add_library(phigs_core
   src/matrix.cpp
   src/half_space.cpp
   src/element.cpp
+  src/gdp.cpp
   src/number_text.cpp
   src/workstation.cpp
   src/bundles.cpp

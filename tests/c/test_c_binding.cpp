@@ -1480,6 +1480,83 @@ TEST_F(CBinding, CellArrayErrorsAre117And113AndABadListAndAddNothing) {
   EXPECT_EQ(Pfn_cell_array, 21);
 }
 
+TEST_F(CBinding, GdpsAreCreatedAndInquiredWithTheBindingsDataRecords) {
+  Ppoint3 centre3 = p3(1, 2, 3);
+  Ppoint ellipse[3] = {{0, 0}, {2, 0}, {0, 1}};
+  Pfloat reals[2] = {7, 8};
+  const Ppoint_list3 one3{1, &centre3};
+  const Ppoint_list three{3, ellipse};
+  Pgdp_data3 arc;
+  arc.circ_arc_close = {0.5f, 0.0f, 1.5f, PGDP_CLOSE_CHORD};
+  Pgdp_data other;
+  other.unsupp = {2, reals};
+  popen_struct(1);
+  pgdp3(&one3, PGDP_CIRC_ARC_CLOSE, &arc);
+  pgdp(&three, PGDP_ELLIPSE, nullptr);  // an ellipse takes no data
+  pgdp(&three, 77, &other);             // not registered: stored with its reals
+  pclose_struct();
+  ASSERT_TRUE(reported.empty());
+  const auto& g3 = std::get<phigs::GeneralizedDrawingPrimitive3>(structure(1).elements()[0]);
+  EXPECT_EQ(g3.identifier, -4);
+  EXPECT_EQ(g3.data, (std::vector<double>{0.5, 0.0, 1.5, 1.0}));
+  EXPECT_EQ(g3.points, (std::vector<phigs::Point3>{{1, 2, 3}}));
+  EXPECT_TRUE(std::get<phigs::GeneralizedDrawingPrimitive>(structure(1).elements()[1]).data.empty());
+  EXPECT_EQ(std::get<phigs::GeneralizedDrawingPrimitive>(structure(1).elements()[2]).data, (std::vector<double>{7, 8}));
+  Pint error;
+  Pstore store;
+  pcreate_store(&error, &store);
+  Pelem_type type;
+  size_t size;
+  pinq_elem_type_size(1, 1, &error, &type, &size);
+  EXPECT_EQ(type, PELEM_GDP3);
+  pinq_elem_type_size(1, 2, &error, &type, &size);
+  EXPECT_EQ(type, PELEM_GDP);
+  Pelem_data* d = nullptr;
+  pinq_elem_content(1, 1, store, &error, &d);
+  ASSERT_EQ(error, 0);
+  EXPECT_EQ(d->gdp3.id, PGDP_CIRC_ARC_CLOSE);
+  EXPECT_EQ(d->gdp3.point_list.num_points, 1);
+  EXPECT_EQ(d->gdp3.point_list.points[0].z, 3.0f);
+  EXPECT_EQ(d->gdp3.data.circ_arc_close.radius, 0.5f);
+  EXPECT_EQ(d->gdp3.data.circ_arc_close.end_ang, 1.5f);
+  EXPECT_EQ(d->gdp3.data.circ_arc_close.close, PGDP_CLOSE_CHORD);
+  pinq_elem_content(1, 2, store, &error, &d);
+  ASSERT_EQ(error, 0);
+  EXPECT_EQ(d->gdp.id, PGDP_ELLIPSE);
+  EXPECT_EQ(d->gdp.point_list.points[1].x, 2.0f);
+  pinq_elem_content(1, 3, store, &error, &d);
+  ASSERT_EQ(error, 0);
+  ASSERT_EQ(d->gdp.data.unsupp.num_floats, 2);
+  EXPECT_EQ(d->gdp.data.unsupp.floats[1], 8.0f);
+  pdel_store(store);
+}
+
+TEST_F(CBinding, GdpErrorsAreMinus102AndABadListAndAddNothing) {
+  Ppoint3 centre = p3(0, 0, 0);
+  const Ppoint_list3 one{1, &centre};
+  const Ppoint_list3 missingPoints{2, nullptr};
+  Pgdp_data3 circle;
+  circle.circle.radius = std::numeric_limits<Pfloat>::infinity();
+  Pgdp_data3 missingReals;
+  missingReals.unsupp = {3, nullptr};
+  pgdp3(&one, PGDP_CIRCLE, &circle);  // no structure open: 5 comes first
+  popen_struct(1);
+  pgdp3(&one, PGDP_CIRCLE, &circle);
+  pgdp3(&one, PGDP_CIRCLE, nullptr);
+  pgdp3(&missingPoints, PGDP_ELLIPSE, nullptr);
+  pgdp3(&one, 5, &missingReals);
+  ASSERT_EQ(reported.size(), 5u);
+  EXPECT_EQ(reported[0].error, 5);
+  EXPECT_EQ(reported[1].error, -102);
+  EXPECT_EQ(reported[1].function, Pfn_gdp3);
+  EXPECT_EQ(reported[2].error, PHIGS_ERR_BAD_LIST);
+  EXPECT_EQ(reported[3].error, PHIGS_ERR_BAD_LIST);
+  EXPECT_EQ(reported[4].error, PHIGS_ERR_BAD_LIST);
+  EXPECT_EQ(structure(1).size(), 0u);
+  EXPECT_EQ(Pfn_gdp3, 22);
+  EXPECT_EQ(Pfn_gdp, 23);
+}
+
 TEST_F(CBinding, StructureFunctionsEditTheStoreAsTheCppApiDoes) {
   popen_struct(1);
   for (int label : {1, 2, 3, 4, 5}) plabel(label);
@@ -1883,6 +1960,81 @@ TEST_F(CBinding, DisplayUpdateStateKeepsTheModesAndTheVisualState) {
 }
 
 #ifdef PHIGS_C_WITH_VTK
+TEST_F(CBinding, TheGseAndTheGdpAndGseInquiriesFollowTheDescription) {
+  Pint error = -1;
+  Pint ids[8] = {};
+  Pint_list list{0, ids};
+  Pint total = 0;
+  pinq_list_avail_gdp3(PHIGS_WS_TYPE_OFFSCREEN, 8, 0, &error, &list, &total);
+  ASSERT_EQ(error, 0);
+  EXPECT_EQ(total, 6);
+  EXPECT_EQ(std::vector<Pint>(ids, ids + list.num_ints), (std::vector<Pint>{-2, -3, -4, -8, -9, -10}));
+  pinq_list_avail_gdp(PHIGS_WS_TYPE_OFFSCREEN, 2, 4, &error, &list, &total);  // from the fifth, two
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(list.num_ints, 2);
+  EXPECT_EQ(ids[0], PGDP_ELL_ARC);
+  pinq_list_avail_gdp3(PHIGS_WS_TYPE_TRACE, 8, 0, &error, &list, &total);  // the trace type draws none
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 0);
+  Pint count = -1;
+  Pattrs attrs[5] = {};
+  pinq_gdp3(PHIGS_WS_TYPE_OFFSCREEN, PGDP_CIRC_ARC_CLOSE, &error, &count, attrs);
+  ASSERT_EQ(error, 0);
+  ASSERT_EQ(count, 2);
+  EXPECT_EQ(attrs[0], PATTR_INT);
+  EXPECT_EQ(attrs[1], PATTR_EDGE);
+  pinq_gdp(PHIGS_WS_TYPE_OFFSCREEN, PGDP_CIRC_ARC, &error, &count, attrs);
+  EXPECT_EQ(count, 1);
+  EXPECT_EQ(attrs[0], PATTR_LINE);
+  count = -1;
+  pinq_gdp3(PHIGS_WS_TYPE_TRACE, PGDP_CIRCLE, &error, &count, attrs);
+  EXPECT_EQ(error, 64);
+  EXPECT_EQ(count, -1);  // nothing written
+  pinq_gdp3(PHIGS_WS_TYPE_OFFSCREEN, 7, &error, &count, attrs);
+  EXPECT_EQ(error, 64);
+  pinq_list_avail_gse(PHIGS_WS_TYPE_OFFSCREEN, 8, 0, &error, &list, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 0);
+  pinq_list_avail_gse(99, 8, 0, &error, &list, &total);
+  EXPECT_EQ(error, 52);
+  Pgse_id_dep facs[2] = {};
+  Pgse_id_dep_list gses{-1, facs};
+  pinq_gse_facs(2, 0, &error, &gses, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 0);
+  EXPECT_EQ(gses.num_id_facs, 0);
+  // The element: stored with its bytes, given back as unsupp.
+  char bytes[3] = {'a', '\0', 'b'};
+  Pgse_data record;
+  record.unsupp = {3, bytes};
+  popen_struct(1);
+  pgse(-1, &record);
+  Pgse_data broken;
+  broken.unsupp = {2, nullptr};
+  pgse(-1, &broken);
+  pclose_struct();
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, PHIGS_ERR_BAD_LIST);
+  EXPECT_EQ(reported[0].function, Pfn_gse);
+  ASSERT_EQ(structure(1).size(), 1u);
+  EXPECT_EQ(std::get<phigs::GeneralizedStructureElement>(structure(1).elements()[0]),
+            (phigs::GeneralizedStructureElement{-1, std::string("a\0b", 3)}));
+  Pstore store;
+  pcreate_store(&error, &store);
+  Pelem_type type;
+  size_t size;
+  pinq_elem_type_size(1, 1, &error, &type, &size);
+  EXPECT_EQ(type, PELEM_GSE);
+  Pelem_data* d = nullptr;
+  pinq_elem_content(1, 1, store, &error, &d);
+  ASSERT_EQ(error, 0);
+  EXPECT_EQ(d->gse.id, -1);
+  ASSERT_EQ(d->gse.data.unsupp.size, 3u);
+  EXPECT_EQ(static_cast<const char*>(d->gse.data.unsupp.data)[2], 'b');
+  pdel_store(store);
+  EXPECT_EQ(Pfn_gse, 95);
+}
+
 TEST_F(CBinding, TheOffscreenTypesDescriptionIsItsSurfaceAndDevices) {
   Pint error = -1;
   Pdisp_space_size3 size{};

@@ -157,6 +157,24 @@ TEST(Element, CellArraysAreAppendedPrimitivesNamedAfterTheirFunctions) {
   EXPECT_TRUE(isOutputPrimitive(elementType<CellArray>));
 }
 
+TEST(Element, GdpsAndTheGseAreAppendedElementsNamedAfterTheirFunctions) {
+  EXPECT_EQ(static_cast<int>(elementType<GeneralizedDrawingPrimitive3>), 67);
+  EXPECT_EQ(static_cast<int>(elementType<GeneralizedDrawingPrimitive>), 68);
+  EXPECT_EQ(static_cast<int>(elementType<GeneralizedStructureElement>), 69);
+  EXPECT_EQ(functionName(elementType<GeneralizedDrawingPrimitive3>), "GENERALIZED DRAWING PRIMITIVE 3");
+  EXPECT_EQ(traceName(elementType<GeneralizedDrawingPrimitive3>), "generalized_drawing_primitive3");
+  EXPECT_EQ(traceName(elementType<GeneralizedStructureElement>), "generalized_structure_element");
+  EXPECT_TRUE(isOutputPrimitive(elementType<GeneralizedDrawingPrimitive3>));
+  EXPECT_TRUE(isOutputPrimitive(elementType<GeneralizedDrawingPrimitive>));
+  EXPECT_EQ(kindOf(elementType<GeneralizedStructureElement>), ElementKind::Passive);  // traversal passes over it
+  // Any identifier, any points and data are valid (stored; drawing ignores what it cannot
+  // interpret), except values that are not finite.
+  EXPECT_EQ(validate(GeneralizedDrawingPrimitive3{77, {1, 2, 3}, {}}), ErrorCode::None);
+  EXPECT_EQ(validate(GeneralizedDrawingPrimitive3{-2, {NAN}, {{0, 0, 0}}}), ErrorCode::ValueNotFinite);
+  EXPECT_EQ(validate(GeneralizedDrawingPrimitive{-2, {1}, {{INFINITY, 0}}}), ErrorCode::ValueNotFinite);
+  EXPECT_EQ(validate(GeneralizedStructureElement{-5, "any bytes"}), ErrorCode::None);
+}
+
 TEST(Element, CellArrayValidationIs117ForDimensionsAnd113ForIndices) {
   const Point3 p(0, 0, 0), q(1, 0, 0), r(0, 1, 0);
   EXPECT_EQ(validate(CellArray3{p, q, r, {2, 1, {1, 2}}}), ErrorCode::None);

@@ -864,6 +864,30 @@ TEST(ElementCreation, CellArraysWithBadDimensionsOrIndicesAreIgnored) {
   EXPECT_EQ(std::get<CellArray>(s.ph.store().find(S(1))->elements().back()).colours.colours, (std::vector<int>{4, 3}));
 }
 
+TEST(ElementCreation, GdpsAreStoredWhateverTheirIdentifierAndIgnoredOnlyForValuesNotFinite) {
+  Session s;
+  s.ph.openStructure(S(1));
+  s.expectIgnored(
+      [&] {
+        return s.ph.generalizedDrawingPrimitive3({{0, 0, 0}}, -2, {std::nan("")});
+      },
+      ErrorCode::ValueNotFinite, "GENERALIZED DRAWING PRIMITIVE 3");
+  s.expectIgnored(
+      [&] {
+        return s.ph.generalizedDrawingPrimitive({{0, INFINITY}}, -2, {1});
+      },
+      ErrorCode::ValueNotFinite, "GENERALIZED DRAWING PRIMITIVE");
+  // PVT 04.01.08: an identifier no workstation has, and a registered one with a wrong form, are stored.
+  EXPECT_EQ(s.ph.generalizedDrawingPrimitive3({{1, 2, 3}}, 12345, {7}), ErrorCode::None);
+  EXPECT_EQ(s.ph.generalizedDrawingPrimitive({}, -2, {}), ErrorCode::None);
+  EXPECT_EQ(s.ph.generalizedStructureElement(99, "record"), ErrorCode::None);
+  const auto& elements = s.ph.store().find(S(1))->elements();
+  ASSERT_EQ(elements.size(), 3u);
+  EXPECT_EQ(elements[0], Element(GeneralizedDrawingPrimitive3{12345, {7}, {{1, 2, 3}}}));
+  EXPECT_EQ(elements[1], Element(GeneralizedDrawingPrimitive{-2, {}, {}}));
+  EXPECT_EQ(elements[2], Element(GeneralizedStructureElement{99, "record"}));
+}
+
 TEST(ElementCreation, InvalidTextAttributesAreIgnoredWithTheirIsoNumbers) {
   Session s;
   s.ph.openStructure(S(1));

@@ -58,6 +58,8 @@ std::vector<std::pair<std::string, ErrorCode>> errorsOf(const Phigs& ph, const s
       {"annotation facilities", ph.inquireAnnotationFacilities(type).error},
       {"input devices", ph.inquireNumberOfAvailableLogicalInputDevices(type).error},
       {"default locator data", ph.inquireDefaultDeviceData(type, InputClass::Locator, 1).error},
+      {"available gdps", ph.inquireListOfAvailableGeneralizedDrawingPrimitives3(type).error},
+      {"available gses", ph.inquireListOfAvailableGeneralizedStructureElements(type).error},
   };
 }
 
@@ -99,12 +101,14 @@ TEST(WorkstationDescription, TheCategoryDecidesWhichEntriesATypeHas) {
                 {"predefined colour", noOutput},
                 {"pattern facilities", noOutput},
                 {"predefined pattern", noOutput},
-                {"annotation facilities", noOutput}});
+                {"annotation facilities", noOutput},
+                {"available gdps", noOutput}});
   expect("mo", {{"priorities", mo},
                 {"view facilities", mo},
                 {"predefined view", mo},
                 {"pattern facilities", mo},
                 {"annotation facilities", mo},
+                {"available gdps", mo},
                 {"input devices", noInput},
                 {"default locator data", noInput}});
   expect("mi", {{"classification", noOutput},
@@ -121,10 +125,37 @@ TEST(WorkstationDescription, TheCategoryDecidesWhichEntriesATypeHas) {
                 {"pattern facilities", noOutput},
                 {"predefined pattern", noOutput},
                 {"annotation facilities", noOutput},
+                {"available gdps", noOutput},
                 {"input devices", noInput},
                 {"default locator data", noInput}});
   EXPECT_EQ(s.ph.inquireWorkstationCategory("mo").value, WorkstationCategory::Mo);
   EXPECT_EQ(s.ph.workstationTypes(), (std::vector<std::string>{"in", "mi", "mo", "out", "outin"}));
+}
+
+TEST(WorkstationDescription, ATypeListsTheGdpsItDrawsAndInquireGdpGivesTheirAttributeSetsOr64) {
+  Session s;
+  s.add("plain");  // draws no GDP: lists none
+  WorkstationDescription d;
+  d.generalizedDrawingPrimitives = {-2, -9};
+  s.add("conics", d);
+  EXPECT_TRUE(s.ph.inquireListOfAvailableGeneralizedDrawingPrimitives3("plain").value.empty());
+  EXPECT_EQ(s.ph.inquireListOfAvailableGeneralizedDrawingPrimitives3("conics").value, (std::vector<int>{-2, -9}));
+  const auto circle = s.ph.inquireGeneralizedDrawingPrimitive3("conics", -2);
+  ASSERT_EQ(circle.error, ErrorCode::None);
+  EXPECT_EQ(circle.value, (std::vector<GdpAttributeSet>{GdpAttributeSet::Interior, GdpAttributeSet::Edge}));
+  EXPECT_EQ(s.ph.inquireGeneralizedDrawingPrimitive3("conics", -9).value,
+            std::vector<GdpAttributeSet>{GdpAttributeSet::Polyline});
+  // Registered but not drawn by the type, not registered at all, the type without GDPs: 64.
+  EXPECT_EQ(s.ph.inquireGeneralizedDrawingPrimitive3("conics", -8).error, ErrorCode::GdpNotAvailable);
+  EXPECT_EQ(s.ph.inquireGeneralizedDrawingPrimitive3("conics", 5).error, ErrorCode::GdpNotAvailable);
+  EXPECT_EQ(s.ph.inquireGeneralizedDrawingPrimitive3("plain", -2).error, ErrorCode::GdpNotAvailable);
+  EXPECT_TRUE(s.ph.inquireGeneralizedDrawingPrimitive3("plain", -2).value.empty());
+  EXPECT_EQ(s.ph.inquireGeneralizedDrawingPrimitive3("no such type", -2).error, ErrorCode::WorkstationTypeInvalid);
+  EXPECT_EQ(static_cast<int>(ErrorCode::GdpNotAvailable), 64);
+  // No GSE is registered: every type lists none.
+  EXPECT_TRUE(s.ph.inquireListOfAvailableGeneralizedStructureElements("conics").value.empty());
+  EXPECT_TRUE(registeredGses().empty());
+  EXPECT_TRUE(s.errors.empty());
 }
 
 TEST(WorkstationDescription, OpenCopiesThePredefinedTablesAndTheDefaultUpdateState) {

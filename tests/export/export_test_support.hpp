@@ -2,6 +2,7 @@
 // Shared by the export tests: running structure programs, what the traversal draws (the
 // reference), and reading a written glTF back (nodes' world matrices, decoded accessors).
 #include <phigs/export/gltf.hpp>
+#include <phigs/gdp.hpp>
 #include <phigs/script/interpreter.hpp>
 #include <phigs/script/parser.hpp>
 #include <phigs/trace.hpp>
@@ -91,6 +92,17 @@ class ReferenceObserver : public TraversalObserver {
           } else if constexpr (std::is_same_v<T, FillAreaSet>) {
             for (const auto& set : x.sets)
               for (const Point2& p : set) add(Point3(p, 0.0));
+          } else if constexpr (std::is_same_v<T, GeneralizedDrawingPrimitive3> ||
+                               std::is_same_v<T, GeneralizedDrawingPrimitive>) {
+            // A registered GDP is its outline: an arc a polyline, the others fill areas.
+            if (const auto c = gdpConic(x)) {
+              for (const Point3& p : gdpOutline(*c)) add(p);
+              d.fillArea = c->area;
+              d.mode = !c->area                                   ? 1
+                       : s.interiorStyle == InteriorStyle::Hollow ? 1
+                       : s.interiorStyle == InteriorStyle::Empty  ? -1
+                                                                  : 4;
+            }
           }
           if constexpr (std::is_same_v<T, Polyline3> || std::is_same_v<T, Polyline>) d.mode = 1;
           if constexpr (std::is_same_v<T, Polymarker3> || std::is_same_v<T, Polymarker>) d.mode = 0;

@@ -5,6 +5,8 @@
 #include <phigs/export/export_error.hpp>
 #include <phigs/export/scene.hpp>
 
+#include <glm/geometric.hpp>
+
 using namespace phigs;
 using namespace phigs::exporting;
 using namespace phigs::exporting::test;
@@ -68,10 +70,10 @@ const char* const twoColours =
 }  // namespace
 
 TEST(ExportScene, ShippedNetworksUnfoldIntoTreesWhoseNodeMatricesGiveTheTraversalsComposite) {
-  for (const char* program :
-       {"structures/example_19_1_numeric.phs", "structures/robot_arm.phs", "structures/human_body.phs",
-        "structures/car.phs", "structures/luxo.phs", "structures/tour.phs", "structures/kb_spline.phs",
-        "structures/bouncing_ball.phs", "structures/euler_vs_slerp.phs", "structures/cell_arrays.phs"}) {
+  for (const char* program : {"structures/example_19_1_numeric.phs", "structures/robot_arm.phs",
+                              "structures/human_body.phs", "structures/car.phs", "structures/luxo.phs",
+                              "structures/tour.phs", "structures/kb_spline.phs", "structures/bouncing_ball.phs",
+                              "structures/euler_vs_slerp.phs", "structures/cell_arrays.phs", "structures/gdp.phs"}) {
     SCOPED_TRACE(program);
     const auto s = Session::ofFile(program);
     expectSameAsTraversal(s->phigs, s->ws());
@@ -424,6 +426,28 @@ TEST(ExportScene, ACellArrayIsOneTrianglePartPerColourIndexWithTheCellsExactCorn
   EXPECT_EQ(scene.materials[materials[2]].colour, predefinedColour(5));
   for (const std::size_t m : materials) EXPECT_TRUE(scene.materials[m].area);
   EXPECT_EQ(scene.primitives.size(), 3u);
+}
+
+TEST(ExportScene, AGdpIsExportedAsItsOutline) {
+  const Session s(
+      "OPEN WORKSTATION (1)\nOPEN STRUCTURE (1)\nSET INTERIOR STYLE (SOLID)\n"
+      "GENERALIZED DRAWING PRIMITIVE (-2, (2), (1, 1))\n"
+      "GENERALIZED DRAWING PRIMITIVE 3 (-3, (1, 0, PI), (0, 0, 3))\n"
+      "GENERALIZED DRAWING PRIMITIVE (77, (1), (0, 0))\n"
+      "CLOSE STRUCTURE\nPOST STRUCTURE (1)\n");
+  const Scene scene = unfoldPostedNetworks(s.phigs, s.ws());
+  ASSERT_EQ(scene.parts.size(), 2u);  // the unregistered GDP draws nothing
+  // The circle: a filled area on its outline, every vertex on the circle (the tessellation adds none).
+  EXPECT_EQ(scene.parts[0].mode, PartMode::Triangles);
+  ASSERT_GT(scene.parts[0].positions.size(), 60u);
+  for (const Point3& p : scene.parts[0].positions) EXPECT_NEAR(glm::length(p - Point3(1, 1, 0)), 2, 1e-12);
+  // The arc: a polyline from (1, 0, 3) to (-1, 0, 3) over the upper half.
+  const Part& arc = scene.parts[1];
+  EXPECT_EQ(arc.mode, PartMode::Lines);
+  EXPECT_NEAR(glm::length(arc.positions.front() - Point3(1, 0, 3)), 0, 1e-12);
+  EXPECT_NEAR(glm::length(arc.positions.back() - Point3(-1, 0, 3)), 0, 1e-12);
+  for (const Point3& p : arc.positions) EXPECT_GE(p.y, -1e-12);
+  EXPECT_EQ(arc.indices.size(), 2 * (arc.positions.size() - 1));
 }
 
 TEST(ExportScene, PrimitivesUnderModellingClippingAreExportedWholeAndCounted) {

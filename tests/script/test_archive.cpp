@@ -121,7 +121,10 @@ TEST(Archive, EveryElementTypeRoundTrips) {
       "SET GLOBAL TRANSFORMATION ([1 0 3; 0 1 0; 0 0 1])\nAPPLICATION DATA (\"x\")\nPOLYLINE 3 ((0, 0, 0), (1, 1, 1))\n"
       "POLYMARKER ((1, 2))\nFILL AREA 3 ((0, 0, 0), (1, 0, 0), (1, 1, 0))\nTEXT ((0, 0), \"u\")\n"
       "CELL ARRAY 3 ((0, 0, 0), (1, 0, 0.5), (0, 1, 0), 2, 2, (1, 2, 3, 4))\nCELL ARRAY ((0, 0), (1, 1), 1, 1, (7))\n"
-      "CELL ARRAY ((0, 0), (1, 1), 0, 3, ())\nCLOSE STRUCTURE\n");
+      "CELL ARRAY ((0, 0), (1, 1), 0, 3, ())\n"
+      "GENERALIZED DRAWING PRIMITIVE 3 (-2, (0.1), (0.5, 0.25, 1))\nGENERALIZED DRAWING PRIMITIVE (-8, (), (0, 0), "
+      "(1, 0), (0, 0.5))\nGENERALIZED DRAWING PRIMITIVE (77, (1, 0.3, -2))\n"
+      "GENERALIZED STRUCTURE ELEMENT (-7, \"gse\")\nCLOSE STRUCTURE\n");
   // The program uses every element type: a new type without a writer case fails here.
   std::set<ElementType> used;
   for (const Element& e : first.phigs.store().find(StructureId{1})->elements()) used.insert(typeOf(e));

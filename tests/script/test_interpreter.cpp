@@ -702,6 +702,27 @@ TEST(Interpreter, CellArraysTakeTheirCornersThenDxDyAndTheIndicesRowByRow) {
                                std::string(errorText(ErrorCode::ColourIndexInvalid)) + "\n");
 }
 
+TEST(Interpreter, GdpsTakeTheirIdentifierDataRecordAndPointsAndGsesTheirIdentifierAndData) {
+  ScriptRun run;
+  run("OPEN STRUCTURE (1)\nGENERALIZED DRAWING PRIMITIVE 3 (-3, (0.5, 0, PI), (1, 2, 3))\n"
+      "GENERALIZED DRAWING PRIMITIVE (-8, (), (0, 0), (2, 0), (0, 1))\nGENERALIZED DRAWING PRIMITIVE (-2, 0.25, (1, "
+      "1))\n"
+      "GENERALIZED STRUCTURE ELEMENT (5, \"abc\")\n"
+      "CLOSE STRUCTURE\nINQUIRE ELEMENT CONTENT (1, 1)\n");
+  const auto& g3 = std::get<GeneralizedDrawingPrimitive3>(elementAt(run.phigs, 1, 0));
+  EXPECT_EQ(g3.identifier, -3);
+  EXPECT_EQ(g3.data, (std::vector<double>{0.5, 0, std::numbers::pi}));
+  EXPECT_EQ(g3.points, (std::vector<Point3>{{1, 2, 3}}));
+  const auto& e = std::get<GeneralizedDrawingPrimitive>(elementAt(run.phigs, 1, 1));
+  EXPECT_TRUE(e.data.empty());
+  EXPECT_EQ(e.points.size(), 3u);
+  EXPECT_EQ(std::get<GeneralizedDrawingPrimitive>(elementAt(run.phigs, 1, 2)).data, std::vector<double>{0.25});
+  EXPECT_EQ(std::get<GeneralizedStructureElement>(elementAt(run.phigs, 1, 3)), (GeneralizedStructureElement{5, "abc"}));
+  EXPECT_EQ(run.err.str(), "");
+  EXPECT_NE(run.out.str().find("GENERALIZED DRAWING PRIMITIVE 3 (-3, (0.5, 0, 3.14159265358979"), std::string::npos)
+      << run.out.str();
+}
+
 TEST(Interpreter, PatternRepresentationIsSetRowByRowAndInquired) {
   ScriptRun run;
   run("OPEN WORKSTATION (1)\nSET PATTERN REPRESENTATION (1, 2, 3, 2, (2, 3, 4, 5, 6, 7))\n"

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <limits>
+#include <numbers>
 
 using namespace phigs;
 
@@ -111,6 +113,31 @@ TEST(SpatialSearch, ACellArrayIsFoundByTheParallelogramItsCellsCover) {
   EXPECT_EQ(incrementalSpatialSearch3(ph.store(), s).value, (Path{{S(1), 2}}));
   s.reference = {0.5, 0.5, 10};  // on the empty one's square, after the first
   s.startPath = {{S(1), 2}};
+  EXPECT_EQ(incrementalSpatialSearch3(ph.store(), s).value, nothing);
+}
+
+TEST(SpatialSearch, AGdpIsFoundByItsDrawnShape) {
+  Phigs ph;
+  ph.openStructure(S(1));
+  // A circle of radius 2 about (10, 0) stretched to an ellipse 6 × 2 by a local scale along x.
+  ph.setLocalTransformation3(scale3({3, 1, 1}), ComposeType::Replace);
+  ph.generalizedDrawingPrimitive({{10.0 / 3, 0}}, -2, {2});
+  ph.setLocalTransformation3(Matrix4(1.0), ComposeType::Replace);
+  ph.generalizedDrawingPrimitive({{0, 0}}, -3, {1, 0, std::numbers::pi / 2});  // the first-quadrant arc
+  ph.generalizedDrawingPrimitive({{0, 0}}, 77, {1});                           // draws nothing: never found
+  ph.closeStructure();
+  SpatialSearch s;
+  s.startPath = {{S(1), 0}};
+  s.distance = 0.1;
+  s.reference = {15.9, 0, 0};  // inside the ellipse's far end, outside the unscaled circle
+  EXPECT_EQ(incrementalSpatialSearch3(ph.store(), s).value, (Path{{S(1), 2}}));
+  s.reference = {10, 2.2, 0};  // 0.2 above the ellipse's top
+  EXPECT_EQ(incrementalSpatialSearch3(ph.store(), s).value, nothing);
+  s.reference = {std::sqrt(0.5), std::sqrt(0.5), 0.05};  // on the arc
+  EXPECT_EQ(incrementalSpatialSearch3(ph.store(), s).value, (Path{{S(1), 4}}));
+  s.reference = {0, 0, 0};  // the arc's centre is 1 from the arc: an arc is not an area
+  EXPECT_EQ(incrementalSpatialSearch3(ph.store(), s).value, nothing);
+  s.reference = {-0.7, -0.7, 0};  // on the circle the arc leaves out
   EXPECT_EQ(incrementalSpatialSearch3(ph.store(), s).value, nothing);
 }
 

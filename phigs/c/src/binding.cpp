@@ -6,6 +6,7 @@
 
 #include "session.hpp"
 
+#include <phigs/gdp.hpp>
 #include <phigs/matrix.hpp>
 #include <phigs/phigs.hpp>
 #include <phigs/files/file_lock.hpp>
@@ -373,6 +374,9 @@ constexpr TypePair typePairs[] = {
     {elementType<SetInteriorIndex>, PELEM_INT_IND},
     {elementType<SetEdgeIndex>, PELEM_EDGE_IND},
     {elementType<SetIndividualAsf>, PELEM_INDIV_ASF},
+    {elementType<GeneralizedDrawingPrimitive3>, PELEM_GDP3},
+    {elementType<GeneralizedDrawingPrimitive>, PELEM_GDP},
+    {elementType<GeneralizedStructureElement>, PELEM_GSE},
 };
 static_assert(std::size(typePairs) == static_cast<std::size_t>(elementTypeCount),
               "every element type has its binding value");
@@ -428,6 +432,42 @@ Ppat_rep copyColourArray(Store& store, const ColourIndexArray& a) {
 }
 Ptext_align toC(const TextAlignment& a) {
   return {static_cast<Phor_text_align>(a.horizontal), static_cast<Pvert_text_align>(a.vertical)};
+}
+
+/// A GDP's data record in C: the registered GDP's member when the record has its length, else
+/// the reals as unsupp.
+Pgdp_data3 copyGdpData(Store& store, int identifier, const std::vector<double>& v) {
+  Pgdp_data3 d;
+  std::memset(&d, 0, sizeof d);
+  const RegisteredGdp* g = registeredGdp(identifier);
+  const auto f = [&](std::size_t i) { return static_cast<Pfloat>(v[i]); };
+  const auto i = [&](std::size_t k) { return static_cast<Pint>(v[k]); };
+  if (g && v.size() == g->data) {
+    switch (identifier) {
+      case PGDP_CIRCLE:
+        d.circle.radius = f(0);
+        return d;
+      case PGDP_CIRC_ARC:
+        d.circ_arc = {f(0), f(1), f(2)};
+        return d;
+      case PGDP_CIRC_ARC_CLOSE:
+        d.circ_arc_close = {f(0), f(1), f(2), i(3)};
+        return d;
+      case PGDP_ELLIPSE:
+        return d;
+      case PGDP_ELL_ARC:
+        d.ell_arc = {f(0), f(1)};
+        return d;
+      case PGDP_ELL_ARC_CLOSE:
+        d.ell_arc_close = {f(0), f(1), i(2)};
+        return d;
+      default:
+        break;
+    }
+  }
+  d.unsupp = {static_cast<Pint>(v.size()), store.array<Pfloat>(v.size())};
+  for (std::size_t k = 0; k < v.size(); ++k) d.unsupp.floats[k] = f(k);
+  return d;
 }
 
 /// Lays `element` out in `store` (which is reset first); returns the record.
@@ -497,6 +537,20 @@ Pelem_data* writeContent(Store& store, const Element& element) {
         } else if constexpr (std::is_same_v<T, CellArray>) {
           d.cell_array.rect = {toC(e.p), toC(e.q)};
           d.cell_array.colr_array = copyColourArray(store, e.colours);
+        } else if constexpr (std::is_same_v<T, GeneralizedDrawingPrimitive3>) {
+          d.gdp3.id = e.identifier;
+          d.gdp3.point_list = copyPoints(store, e.points);
+          d.gdp3.data = copyGdpData(store, e.identifier, e.data);
+        } else if constexpr (std::is_same_v<T, GeneralizedDrawingPrimitive>) {
+          d.gdp.id = e.identifier;
+          d.gdp.point_list = copyPoints(store, e.points);
+          d.gdp.data = copyGdpData(store, e.identifier, e.data);
+        } else if constexpr (std::is_same_v<T, GeneralizedStructureElement>) {
+          d.gse.id = e.identifier;
+          d.gse.data.unsupp.size = e.data.size();
+          void* bytes = store.allocate(e.data.size());
+          if (!e.data.empty()) std::memcpy(bytes, e.data.data(), e.data.size());
+          d.gse.data.unsupp.data = bytes;
         } else if constexpr (std::is_same_v<T, SetPolylineColourIndex> || std::is_same_v<T, SetPolymarkerColourIndex> ||
                              std::is_same_v<T, SetInteriorColourIndex> || std::is_same_v<T, SetEdgeColourIndex> ||
                              std::is_same_v<T, SetTextColourIndex> || std::is_same_v<T, SetInteriorStyleIndex> ||
@@ -803,6 +857,12 @@ const char* functionName(Pint fn) {
       return "LABEL";
     case Pfn_appl_data:
       return "APPLICATION DATA";
+    case Pfn_gse:
+      return "GENERALIZED STRUCTURE ELEMENT";
+    case Pfn_gdp3:
+      return "GENERALIZED DRAWING PRIMITIVE 3";
+    case Pfn_gdp:
+      return "GENERALIZED DRAWING PRIMITIVE";
     case Pfn_set_edit_mode:
       return "SET EDIT MODE";
     case Pfn_copy_all_elems_struct:
@@ -1327,6 +1387,15 @@ void pappl_data(const Pdata* data) {
   });
 }
 
+void pgse(Pint id, const Pgse_data* gse_data) {
+  element(Pfn_gse, [&](Phigs& ph) {
+    if (!gse_data || (gse_data->unsupp.size > 0 && !gse_data->unsupp.data)) throw BadList{};
+    const char* bytes = static_cast<const char*>(gse_data->unsupp.data);
+    ph.generalizedStructureElement(id,
+                                   gse_data->unsupp.size ? std::string(bytes, gse_data->unsupp.size) : std::string());
+  });
+}
+
 void ppolyline3(const Ppoint_list3* l) {
   element(Pfn_polyline3, [&](Phigs& ph) { ph.polyline3(toPoints(l)); });
 }
@@ -1366,10 +1435,41 @@ ColourIndexArray toColourArray(const Ppat_rep* rep) {
   }
   return a;
 }
+/// A GDP data record from C (see copyGdpData); NULL only for an ellipse, which takes none.
+std::vector<double> toGdpData(Pint identifier, const Pgdp_data3* d) {
+  if (identifier == PGDP_ELLIPSE) return {};
+  if (!d) throw BadList{};
+  switch (identifier) {
+    case PGDP_CIRCLE:
+      return {d->circle.radius};
+    case PGDP_CIRC_ARC:
+      return {d->circ_arc.radius, d->circ_arc.start_ang, d->circ_arc.end_ang};
+    case PGDP_CIRC_ARC_CLOSE:
+      return {d->circ_arc_close.radius, d->circ_arc_close.start_ang, d->circ_arc_close.end_ang,
+              static_cast<double>(d->circ_arc_close.close)};
+    case PGDP_ELL_ARC:
+      return {d->ell_arc.start_ang, d->ell_arc.end_ang};
+    case PGDP_ELL_ARC_CLOSE:
+      return {d->ell_arc_close.start_ang, d->ell_arc_close.end_ang, static_cast<double>(d->ell_arc_close.close)};
+    default:
+      checkList(d->unsupp.num_floats, d->unsupp.floats);
+      return {d->unsupp.floats, d->unsupp.floats + d->unsupp.num_floats};
+  }
+}
 }  // namespace
 
 extern "C" {
 
+void pgdp3(const Ppoint_list3* point_list, Pint gdp3_id, const Pgdp_data3* gdp_data) {
+  element(Pfn_gdp3, [&](Phigs& ph) {
+    ph.generalizedDrawingPrimitive3(toPoints(point_list), gdp3_id, toGdpData(gdp3_id, gdp_data));
+  });
+}
+void pgdp(const Ppoint_list* point_list, Pint gdp_id, const Pgdp_data* gdp_data) {
+  element(Pfn_gdp, [&](Phigs& ph) {
+    ph.generalizedDrawingPrimitive(toPoints(point_list), gdp_id, toGdpData(gdp_id, gdp_data));
+  });
+}
 void pcell_array3(const Pparal* paral, const Ppat_rep* colr_array) {
   element(Pfn_cell_array3, [&](Phigs& ph) {
     if (!paral) throw BadList{};

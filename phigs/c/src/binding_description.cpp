@@ -7,6 +7,8 @@
 #include <phigs/phigs.hpp>
 
 #include <algorithm>
+#include <span>
+#include <vector>
 
 using namespace phigs;
 using namespace phigs::c;
@@ -214,6 +216,64 @@ void pinq_num_avail_in(Pint ws_type, Pint* error_ind, Pnum_in* num_in) {
       [&](const std::array<int, 6>& n) {
         set(num_in, Pnum_in{n[0], n[1], n[2], n[3], n[4], n[5]});
       });
+}
+
+void pinq_list_avail_gdp3(Pint ws_type, Pint n, Pint start, Pint* error_ind, Pint_list* gdps, Pint* total) {
+  runInquiry(error_ind, [&](Phigs& ph) {
+    const Inquiry<std::vector<int>> r =
+        ph.inquireListOfAvailableGeneralizedDrawingPrimitives3(workstationTypeName(ws_type));
+    if (!r) return r.error;
+    return copyIntegerList(r.value, n, start, gdps, total);
+  });
+}
+void pinq_list_avail_gdp(Pint ws_type, Pint n, Pint start, Pint* error_ind, Pint_list* gdps, Pint* total) {
+  pinq_list_avail_gdp3(ws_type, n, start, error_ind, gdps, total);
+}
+
+void pinq_gdp3(Pint ws_type, Pint gdp, Pint* error_ind, Pint* num_attrs, Pattrs attrs[5]) {
+  runInquiry(error_ind, [&](Phigs& ph) {
+    const Inquiry<std::vector<GdpAttributeSet>> r =
+        ph.inquireGeneralizedDrawingPrimitive3(workstationTypeName(ws_type), gdp);
+    if (!r) return r.error;
+    set(num_attrs, static_cast<Pint>(r.value.size()));
+    if (attrs)
+      for (std::size_t i = 0; i < r.value.size() && i < 5; ++i) attrs[i] = static_cast<Pattrs>(r.value[i]);
+    return ErrorCode::None;
+  });
+}
+void pinq_gdp(Pint ws_type, Pint gdp, Pint* error_ind, Pint* num_attrs, Pattrs attrs[5]) {
+  pinq_gdp3(ws_type, gdp, error_ind, num_attrs, attrs);
+}
+
+void pinq_list_avail_gse(Pint ws_type, Pint n, Pint start, Pint* error_ind, Pint_list* gses, Pint* total) {
+  runInquiry(error_ind, [&](Phigs& ph) {
+    const Inquiry<std::vector<int>> r =
+        ph.inquireListOfAvailableGeneralizedStructureElements(workstationTypeName(ws_type));
+    if (!r) return r.error;
+    return copyIntegerList(r.value, n, start, gses, total);
+  });
+}
+
+void pinq_gse_facs(Pint n, Pint start, Pint* error_ind, Pgse_id_dep_list* gses, Pint* total) {
+  runInquiry(error_ind, [&](Phigs&) {
+    const std::span<const RegisteredGse> all = registeredGses();
+    std::vector<int> ids;
+    for (const RegisteredGse& g : all) ids.push_back(g.identifier);
+    Pint_list chosen{0, nullptr};
+    std::vector<Pint> buffer(static_cast<std::size_t>(std::max<Pint>(n, 0)));
+    chosen.ints = buffer.data();
+    // The list convention of copyIntegerList (start index checks, the total), on the identifiers.
+    const ErrorCode e = copyIntegerList(ids, n, start, gses ? &chosen : nullptr, total);
+    if (e != ErrorCode::None) return e;
+    if (gses) {
+      gses->num_id_facs = chosen.num_ints;
+      for (Pint i = 0; i < chosen.num_ints && gses->id_facs; ++i) {
+        const RegisteredGse& g = all[static_cast<std::size_t>(start + i)];
+        gses->id_facs[i] = {g.identifier, g.workstationDependent ? PWS_DEP : PWS_INDEP};
+      }
+    }
+    return ErrorCode::None;
+  });
 }
 
 }  // extern "C"

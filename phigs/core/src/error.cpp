@@ -43,6 +43,9 @@ std::string_view errorText(ErrorCode code) noexcept {
     case ErrorCode::TooManyWorkstations:
       return "Ignoring function, opening this workstation would exceed the maximum number of simultaneously open "
              "workstations";
+    case ErrorCode::GdpNotAvailable:
+      return "Ignoring function, the specified workstation type is not able to generate the specified generalized "
+             "drawing primitive";
     case ErrorCode::WorkstationIdentifierInvalid:
       return "Ignoring function, the specified workstation identifier is invalid";
     case ErrorCode::BundleIndexInvalid:

@@ -3,6 +3,7 @@
 #include <phigs/phigs.hpp>
 #include <phigs/workstation_description.hpp>
 
+#include <algorithm>
 #include <limits>
 
 namespace phigs {
@@ -146,6 +147,31 @@ Inquiry<PatternRepresentation> Phigs::inquirePredefinedPatternRepresentation(con
 Inquiry<AnnotationFacilities> Phigs::inquireAnnotationFacilities(const std::string& type) const {
   return answer<AnnotationFacilities>(describedType(type, ErrorCode::WorkstationNoOutput, true),
                                       [](const auto& x) { return x.annotation; });
+}
+
+Inquiry<std::vector<int>> Phigs::inquireListOfAvailableGeneralizedDrawingPrimitives3(const std::string& type) const {
+  return answer<std::vector<int>>(describedType(type, ErrorCode::WorkstationNoOutput, true),
+                                  [](const auto& x) { return x.generalizedDrawingPrimitives; });
+}
+
+Inquiry<std::vector<GdpAttributeSet>> Phigs::inquireGeneralizedDrawingPrimitive3(const std::string& type,
+                                                                                 int identifier) const {
+  const auto r = describedType(type, ErrorCode::WorkstationNoOutput, true);
+  if (!r) return {r.error, {}};
+  const std::vector<int>& listed = r.value->generalizedDrawingPrimitives;
+  const RegisteredGdp* g = registeredGdp(identifier);
+  if (!g || std::find(listed.begin(), listed.end(), identifier) == listed.end())
+    return {ErrorCode::GdpNotAvailable, {}};
+  const auto sets = g->attributeSets();
+  return {ErrorCode::None, {sets.begin(), sets.end()}};
+}
+
+Inquiry<std::vector<int>> Phigs::inquireListOfAvailableGeneralizedStructureElements(const std::string& type) const {
+  const auto r = describedType(type, ErrorCode::None, false);
+  if (!r) return {r.error, {}};
+  std::vector<int> out;
+  for (const RegisteredGse& g : registeredGses()) out.push_back(g.identifier);
+  return {ErrorCode::None, out};
 }
 
 Inquiry<std::array<int, 6>> Phigs::inquireNumberOfAvailableLogicalInputDevices(const std::string& type) const {

@@ -2,6 +2,7 @@
 // gives every structure execution a node and shares the geometry of a structure's groups.
 #include <phigs/export/export_error.hpp>
 #include <phigs/export/scene.hpp>
+#include <phigs/gdp.hpp>
 #include <phigs/geometry/plane.hpp>
 #include <phigs/geometry/tessellation.hpp>
 #include <phigs/traverser.hpp>
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <optional>
 #include <set>
 #include <string_view>
 #include <type_traits>
@@ -81,6 +83,11 @@ std::vector<std::vector<Point3>> contoursOf(const Element& e) {
           std::vector<std::vector<Point3>> sets;
           for (const auto& s : p.sets) sets.push_back(lift(s));
           return sets;
+        } else if constexpr (std::is_same_v<T, GeneralizedDrawingPrimitive3> ||
+                             std::is_same_v<T, GeneralizedDrawingPrimitive>) {
+          const std::optional<GdpConic> c = gdpConic(p);
+          if (!c) return {};
+          return {gdpOutline(*c)};  // within 1/1000 of its size: a page has no device pixels
         } else
           return {};
       },
@@ -287,6 +294,15 @@ class Unfolder final : public TraversalObserver {
           if (!seen.insert(index).second) continue;
           g.pieces.push_back(Piece{&e, at.element, PieceKind::Cells, Material{colour(index), true}, index});
         }
+      } else if constexpr (std::is_same_v<T, GeneralizedDrawingPrimitive3> ||
+                           std::is_same_v<T, GeneralizedDrawingPrimitive>) {
+        const std::optional<GdpConic> c = gdpConic(p);
+        if (!c)
+          return;  // not drawn by the workstation either
+        else if (c->area)
+          fill();
+        else
+          add(drawn(), PieceKind::Polyline, s.polylineColourIndex, false);
       } else
         static_assert(alwaysFalse<T>, "every output primitive is exported or counted as skipped");
     });

@@ -377,6 +377,16 @@ std::vector<int> Interpreter::integers(const Expr& e) const {
   return out;
 }
 
+std::vector<double> Interpreter::numbers(const Expr& e) const {
+  std::vector<double> out;
+  if (e.kind != Expr::Kind::Tuple) {
+    out.push_back(number(e));
+    return out;
+  }
+  for (const Expr& item : e.items) out.push_back(number(item));
+  return out;
+}
+
 const std::string& Interpreter::string(const Expr& e) const {
   if (e.kind != Expr::Kind::String)
     throw ScriptError(e.where, "expected a string in double quotes, found " + kindName(e));

@@ -1,5 +1,7 @@
 #include <phigs/spatial_search.hpp>
 
+#include <phigs/gdp.hpp>
+
 #include <phigs/traverser.hpp>
 
 #include <glm/geometric.hpp>
@@ -174,6 +176,13 @@ class Searcher final : public TraversalObserver {
         if (p.colours.dx <= 0 || p.colours.dy <= 0) return;
         const CellParallelogram g = cellParallelogram(p);
         if (world({g.p, g.q, g.q + g.r - g.p, g.r}, w)) d = area(s_.reference, {w}, volume);
+      } else if constexpr (std::is_same_v<T, GeneralizedDrawingPrimitive3> ||
+                           std::is_same_v<T, GeneralizedDrawingPrimitive>) {
+        // The drawn shape (within 1/1000 of its size): an area or an arc; nothing for a GDP
+        // no workstation draws.
+        const std::optional<GdpConic> g = gdpConic(p);
+        if (!g || !world(gdpOutline(*g), w)) return;
+        d = g->area ? area(s_.reference, {w}, volume) : polyline(s_.reference, w, volume);
       } else if constexpr (std::is_same_v<T, Text3> || std::is_same_v<T, Text>) {
         if (world(lifted(std::vector{p.position}), w)) d = markers(s_.reference, w, volume);
       } else if constexpr (std::is_same_v<T, AnnotationText3> || std::is_same_v<T, AnnotationText>) {

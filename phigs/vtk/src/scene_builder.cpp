@@ -1,6 +1,7 @@
 #include "scene_builder.hpp"
 #include "vector_recorder.hpp"
 
+#include <phigs/gdp.hpp>
 #include <phigs/traversal_size.hpp>
 
 #include <phigs/geometry/hatch.hpp>
@@ -1089,6 +1090,25 @@ void SceneBuilder::addAnnotation(std::int32_t record, const Point3& referencePoi
     addPolyline({BatchKind::Lines, 1.0f, s.viewIndex}, record, {from, to}, 1, false, colour, lineLift);
 }
 
+namespace {
+/// How far a GDP's chords may stray from its conic, in device pixels.
+constexpr double gdpTolerance = 0.25;
+
+/// The conic's largest semi-axis on the device (pixels), bounded above by the lengths of its two
+/// semi-axes' images at the centre (exact for affine maps; at the centre under a perspective).
+double deviceRadius(const Matrix4& m, const GdpConic& c) {
+  const glm::dvec4 h = m * glm::dvec4(c.centre, 1.0);
+  const glm::dvec4 hu = m * glm::dvec4(c.centre + c.u, 1.0);
+  const glm::dvec4 hv = m * glm::dvec4(c.centre + c.v, 1.0);
+  if (!(h.w > 0) || !(hu.w > 0) || !(hv.w > 0)) return 4096.0;  // behind the eye: the finest allowed
+  const glm::dvec2 o = glm::dvec2(h) / h.w;
+  const double u = glm::length(glm::dvec2(hu) / hu.w - o);
+  const double v = glm::length(glm::dvec2(hv) / hv.w - o);
+  const double r = std::sqrt(u * u + v * v);
+  return std::isfinite(r) ? r : 4096.0;
+}
+}  // namespace
+
 void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const TraversalState& state) {
   if (++work_ > maxWork) return stopTraversal();
   const Workstation& ws = *setup_.workstation;
@@ -1160,6 +1180,17 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
                     colourOf(s.textColourIndex));
     } else if constexpr (std::is_same_v<T, CellArray3> || std::is_same_v<T, CellArray>) {
       addCells(record, m, cellParallelogram(p), p.colours, s, highlight);
+    } else if constexpr (std::is_same_v<T, GeneralizedDrawingPrimitive3> ||
+                         std::is_same_v<T, GeneralizedDrawingPrimitive>) {
+      // The chords follow the size on the device: drawn again, not moved, when a transformation changes.
+      markFixed();
+      const std::optional<GdpConic> c = gdpConic(p);
+      if (!c) return;  // stored, not drawn: not a registered GDP, or not its registered form
+      const std::vector<Point3> outline = gdpOutline(*c, gdpSegments(*c, deviceRadius(m, *c), gdpTolerance));
+      if (c->area)
+        addFill(record, e, m, {outline}, s, highlight);
+      else
+        polyline(outline);
     } else {
       static_assert(alwaysFalse<T>, "the VTK workstation draws every output primitive");
     }

@@ -995,6 +995,7 @@ WorkstationDescription describeWorkstationTypes(const Options& options) {
   if (options.background) predefineBackground(d, *options.background);
   d.annotation = {{1, 2}, 0, 0.0, 1.0};
   d.inputDevices = {1, 1, 1, 1, 1, 1};
+  for (const RegisteredGdp& g : registeredGdps()) d.generalizedDrawingPrimitives.push_back(g.identifier);  // all drawn
   return d;
 }
 

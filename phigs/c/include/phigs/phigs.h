@@ -186,6 +186,32 @@ typedef struct { Pint_size dims; Pint *colr_array; } Ppat_rep;
 typedef struct { Ppoint3 p, q, r; } Pparal;
 /** A cell array's rectangle: the diagonal corners P and Q. */
 typedef struct { Ppoint p, q; } Prect;
+/** The generalized drawing primitives this library registers (SunPHIGS's identifiers; angles in
+ *  radians, counter-clockwise; docs/c-binding.md). A circle or circular arc takes its centre as
+ *  its one point; an ellipse or elliptical arc its centre and the ends of two conjugate semi-axes. */
+#define PGDP_CIRCLE (-2)
+#define PGDP_CIRC_ARC (-3)
+#define PGDP_CIRC_ARC_CLOSE (-4)
+#define PGDP_ELLIPSE (-8)
+#define PGDP_ELL_ARC (-9)
+#define PGDP_ELL_ARC_CLOSE (-10)
+/** How a closed arc is closed: through the centre, or by the chord. */
+#define PGDP_CLOSE_PIE (0)
+#define PGDP_CLOSE_CHORD (1)
+typedef struct { Pint num_floats; Pfloat *floats; } Pfloat_list;
+/** A GDP data record: the member named after a registered GDP (none for PGDP_ELLIPSE); for any
+ *  other identifier the library keeps the record as a list of reals, unsupp. */
+typedef union {
+  struct { Pfloat radius; } circle;
+  struct { Pfloat radius, start_ang, end_ang; } circ_arc;
+  struct { Pfloat radius, start_ang, end_ang; Pint close; } circ_arc_close;
+  struct { Pfloat start_ang, end_ang; } ell_arc;
+  struct { Pfloat start_ang, end_ang; Pint close; } ell_arc_close;
+  Pfloat_list unsupp;
+} Pgdp_data3;
+typedef Pgdp_data3 Pgdp_data;
+/** A GSE data record: the library registers no GSE, so every record is unsupp (its bytes). */
+typedef union { Pdata unsupp; } Pgse_data;
 typedef struct { Pint struct_id; Pint elem_pos; } Pelem_ref;
 typedef struct { Pint num_elem_refs; Pelem_ref *elem_refs; } Pelem_ref_list;
 typedef struct { Pint num_elem_ref_lists; Pelem_ref_list *elem_ref_lists; } Pelem_ref_list_list;
@@ -242,6 +268,9 @@ typedef union {
   struct { Ppoint ref_point; Pvec offset; char *char_string; } anno_text_rel;
   struct { Pparal paral; Ppat_rep colr_array; } cell_array3;
   struct { Prect rect; Ppat_rep colr_array; } cell_array;
+  struct { Pint id; Ppoint_list3 point_list; Pgdp_data3 data; } gdp3;
+  struct { Pint id; Ppoint_list point_list; Pgdp_data data; } gdp;
+  struct { Pint id; Pgse_data data; } gse;
   Ptext_prec text_prec;
   Pvec char_up_vec;    /* also the annotation text up vector */
   Ptext_path text_path;
@@ -285,6 +314,8 @@ typedef union {
 #define Pfn_fill_area_set         (19)
 #define Pfn_cell_array3           (20)
 #define Pfn_cell_array            (21)
+#define Pfn_gdp3                  (22)
+#define Pfn_gdp                   (23)
 #define Pfn_set_line_ind          (24)
 #define Pfn_set_marker_ind        (25)
 #define Pfn_set_text_ind          (26)
@@ -352,6 +383,7 @@ typedef union {
 #define Pfn_exec_struct           (92)
 #define Pfn_label                 (93)
 #define Pfn_appl_data             (94)
+#define Pfn_gse                   (95)
 #define Pfn_set_edit_mode         (96)
 #define Pfn_copy_all_elems_struct (97)
 #define Pfn_set_elem_ptr          (98)
@@ -532,6 +564,9 @@ PHIGS_C_API void pset_global_tran(Pmatrix global_tran);
 PHIGS_C_API void pexec_struct(Pint struct_id);
 PHIGS_C_API void plabel(Pint label_id);
 PHIGS_C_API void pappl_data(const Pdata *data);
+/** GENERALIZED STRUCTURE ELEMENT: stored, archived and traced; no GSE is registered, so traversal
+ *  passes over it. */
+PHIGS_C_API void pgse(Pint id, const Pgse_data *gse_data);
 
 /* ---- Output primitives */
 PHIGS_C_API void ppolyline3(const Ppoint_list3 *point_list);
@@ -547,6 +582,12 @@ PHIGS_C_API void pfill_area_set(const Ppoint_list_list *point_list_list);
 PHIGS_C_API void pcell_array3(const Pparal *paral, const Ppat_rep *colr_array);
 /** The rectangle at z = 0, columns along x and rows along y from P. */
 PHIGS_C_API void pcell_array(const Prect *rect, const Ppat_rep *colr_array);
+/** GENERALIZED DRAWING PRIMITIVE 3: stored whatever its identifier; the workstations draw the
+ *  registered ones (PGDP_...) and nothing for others or for data they cannot interpret. gdp_data
+ *  may be NULL for PGDP_ELLIPSE. */
+PHIGS_C_API void pgdp3(const Ppoint_list3 *point_list, Pint gdp3_id, const Pgdp_data3 *gdp_data);
+/** GENERALIZED DRAWING PRIMITIVE: the points at z = 0. */
+PHIGS_C_API void pgdp(const Ppoint_list *point_list, Pint gdp_id, const Pgdp_data *gdp_data);
 PHIGS_C_API void ptext3(const Ppoint3 *text_pos, const Pvec3 text_dir[2], const char *char_string);
 PHIGS_C_API void ptext(const Ppoint *text_pos, const char *char_string);
 PHIGS_C_API void panno_text_rel3(const Ppoint3 *ref_point, const Pvec3 *offset, const char *char_string);
@@ -987,6 +1028,28 @@ PHIGS_C_API void pinq_anno_facs(Pint ws_type, Pint num_elems_appl_list, Pint sta
                                 Pint_list *styles, Pint *num_elems_impl_list, Pint *num_char_hts,
                                 Pfloat *min_char_ht, Pfloat *max_char_ht);
 PHIGS_C_API void pinq_num_avail_in(Pint ws_type, Pint *error_ind, Pnum_in *num_in);
+/** The attribute sets a GDP uses (pinq_gdp3: num_attrs of them in attrs). */
+typedef enum PHIGS_ENUM_BASE { PATTR_LINE, PATTR_MARKER, PATTR_TEXT, PATTR_INT, PATTR_EDGE } Pattrs;
+typedef enum PHIGS_ENUM_BASE { PWS_INDEP, PWS_DEP } Pws_dep_ind;
+typedef struct { Pint gse_id; Pws_dep_ind ind; } Pgse_id_dep;
+typedef struct { Pint num_id_facs; Pgse_id_dep *id_facs; } Pgse_id_dep_list;
+/** The GDP identifiers the type draws (the VTK types: every PGDP_...; the trace type: none), by the
+ *  list convention; pinq_list_avail_gdp gives the same list (2D points are 3D ones at z = 0). */
+PHIGS_C_API void pinq_list_avail_gdp3(Pint ws_type, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                      Pint_list *gdps, Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_list_avail_gdp(Pint ws_type, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                     Pint_list *gdps, Pint *num_elems_impl_list);
+/** The attribute sets GDP gdp uses: PATTR_LINE for the arcs, PATTR_INT and PATTR_EDGE for the
+ *  areas; 64 if the type does not draw it. */
+PHIGS_C_API void pinq_gdp3(Pint ws_type, Pint gdp, Pint *error_ind, Pint *num_attrs, Pattrs attrs[5]);
+PHIGS_C_API void pinq_gdp(Pint ws_type, Pint gdp, Pint *error_ind, Pint *num_attrs, Pattrs attrs[5]);
+/** The GSEs a type has: none is registered (an empty list; 52 for an unknown type). */
+PHIGS_C_API void pinq_list_avail_gse(Pint ws_type, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                     Pint_list *gses, Pint *num_elems_impl_list);
+/** The registered GSEs and whether each depends on the workstation: none (an empty list); the
+ *  list's total in num_elems_impl_list, the entries from start_ind up to num_elems_appl_list. */
+PHIGS_C_API void pinq_gse_facs(Pint num_elems_appl_list, Pint start_ind, Pint *error_ind, Pgse_id_dep_list *gses,
+                               Pint *num_elems_impl_list);
 
 /** INQUIRE DEFAULT ... DEVICE DATA (3): the state a device of the type starts in (52, 61 for a
  *  type without input, 250 for a device it does not have, 2203 for a bad store). *pets (the

@@ -766,6 +766,54 @@ struct SetIndividualAsf {
   bool operator==(const SetIndividualAsf&) const = default;
 };
 
+// ---- Generalized drawing primitives (ISO 9592 §4.5.1; the registered ones in <phigs/gdp.hpp>)
+/// GENERALIZED DRAWING PRIMITIVE 3: an identifier, a data record (here a list of reals) and
+/// points in modelling coordinates. Stored whatever its identifier (PVT 04.01.08): a workstation
+/// draws the GDPs its description lists and nothing for the others.
+struct GeneralizedDrawingPrimitive3 {
+  int identifier = 0;
+  std::vector<double> data;
+  std::vector<Point3> points;
+  static constexpr std::string_view function = "GENERALIZED DRAWING PRIMITIVE 3";
+  static constexpr ElementKind kind = ElementKind::Primitive;
+  static constexpr auto arguments() {
+    return std::tuple{arg(&GeneralizedDrawingPrimitive3::identifier, as::integer, "GDP identifier"),
+                      arg(&GeneralizedDrawingPrimitive3::data, as::numbers, "(data, ...)"),
+                      arg(&GeneralizedDrawingPrimitive3::points, as::pointList, "(x, y, z), ...")};
+  }
+  bool operator==(const GeneralizedDrawingPrimitive3&) const = default;
+};
+
+/// GENERALIZED DRAWING PRIMITIVE: the 2D form, its points at z = 0.
+struct GeneralizedDrawingPrimitive {
+  int identifier = 0;
+  std::vector<double> data;
+  std::vector<Point2> points;
+  static constexpr std::string_view function = "GENERALIZED DRAWING PRIMITIVE";
+  static constexpr ElementKind kind = ElementKind::Primitive;
+  static constexpr auto arguments() {
+    return std::tuple{arg(&GeneralizedDrawingPrimitive::identifier, as::integer, "GDP identifier"),
+                      arg(&GeneralizedDrawingPrimitive::data, as::numbers, "(data, ...)"),
+                      arg(&GeneralizedDrawingPrimitive::points, as::pointList, "(x, y), ...")};
+  }
+  bool operator==(const GeneralizedDrawingPrimitive&) const = default;
+};
+
+/// GENERALIZED STRUCTURE ELEMENT: an identifier and a data record (bytes, as APPLICATION DATA's).
+/// No GSE is registered (INQUIRE LIST OF AVAILABLE GENERALIZED STRUCTURE ELEMENTS is empty):
+/// stored, archived and traced, and passed over by traversal, as ISO 9592 has unsupported GSEs.
+struct GeneralizedStructureElement {
+  int identifier = 0;
+  std::string data;
+  static constexpr std::string_view function = "GENERALIZED STRUCTURE ELEMENT";
+  static constexpr ElementKind kind = ElementKind::Passive;
+  static constexpr auto arguments() {
+    return std::tuple{arg(&GeneralizedStructureElement::identifier, as::integer, "GSE identifier"),
+                      arg(&GeneralizedStructureElement::data, as::data, "\"data\"")};
+  }
+  bool operator==(const GeneralizedStructureElement&) const = default;
+};
+
 /// Every element a structure can hold. The order defines ElementType (index + 2).
 using Element = std::variant<
     SetLocalTransformation3, SetLocalTransformation, SetGlobalTransformation3, SetGlobalTransformation,
@@ -780,7 +828,8 @@ using Element = std::variant<
     SetAnnotationTextAlignment, SetAnnotationStyle, SetInteriorStyleIndex, SetPatternSize, SetPatternReferencePoint,
     SetPatternReferencePointAndVectors, CellArray3, CellArray, SetModellingClippingVolume3, SetModellingClippingVolume,
     SetModellingClippingIndicator, RestoreModellingClippingVolume, SetPolylineIndex, SetPolymarkerIndex, SetTextIndex,
-    SetInteriorIndex, SetEdgeIndex, SetIndividualAsf>;
+    SetInteriorIndex, SetEdgeIndex, SetIndividualAsf, GeneralizedDrawingPrimitive3, GeneralizedDrawingPrimitive,
+    GeneralizedStructureElement>;
 
 /// Element types as INQUIRE ELEMENT TYPE AND SIZE reports them: `All` and `Nil` are the
 /// pseudo-types of ELEMENT SEARCH (PELEM_ALL 0, PELEM_NIL 1: the empty slot at position 0);
@@ -883,7 +932,8 @@ std::string_view functionName(ElementType type) noexcept;
 std::string traceName(ElementType type);
 /// What elements of this type do in traversal (All and Nil: Passive).
 ElementKind kindOf(ElementType type) noexcept;
-/// True for output primitives (POLYLINE 3 ... TEXT, ANNOTATION TEXT RELATIVE 3 and 2D, CELL ARRAY 3 and 2D).
+/// True for output primitives (POLYLINE 3 ... TEXT, ANNOTATION TEXT RELATIVE 3 and 2D, CELL ARRAY 3 and 2D,
+/// GENERALIZED DRAWING PRIMITIVE 3 and 2D).
 inline bool isOutputPrimitive(ElementType type) noexcept { return kindOf(type) == ElementKind::Primitive; }
 /// Checks an element's arguments as element creation does (113 colour index < 0, 114 view
 /// index < 0, 117 colour index array dimensions, 2202 enumeration out of range, -102

@@ -68,6 +68,7 @@ struct Text {};           ///< a string, shown in traces
 struct Data {};           ///< a string of bytes, shown in traces by its size
 struct Structure {};      ///< a structure identifier
 struct Names {};          ///< a list of names (integers)
+struct Numbers {};        ///< a list of finite reals (a GDP's data record)
 /// A ColourIndexArray: dimensions ≥ 0 holding dx · dy indices (error 117), each ≥ 0 (113).
 /// Its statement arguments are dx, dy and the list of indices row by row.
 struct ColourArray {};
@@ -132,6 +133,11 @@ inline ErrorCode check(Text, const std::string&) noexcept { return ErrorCode::No
 inline ErrorCode check(Data, const std::string&) noexcept { return ErrorCode::None; }
 inline ErrorCode check(Structure, StructureId) noexcept { return ErrorCode::None; }  // the store checks cycles
 inline ErrorCode check(Names, const std::vector<int>&) noexcept { return ErrorCode::None; }
+inline ErrorCode check(Numbers, const std::vector<double>& v) noexcept {
+  for (double x : v)
+    if (!finite(x)) return ErrorCode::ValueNotFinite;
+  return ErrorCode::None;
+}
 inline ErrorCode check(ColourArray, const ColourIndexArray& a) noexcept {
   // ISO 117 is a dimension below zero; an array that does not hold dx · dy indices has no
   // dimensions either (the C binding cannot build one; a C++ caller can).
@@ -199,6 +205,7 @@ inline constexpr argument::Text text{};
 inline constexpr argument::Data data{};
 inline constexpr argument::Structure structure{};
 inline constexpr argument::Names names{};
+inline constexpr argument::Numbers numbers{};
 inline constexpr argument::Alignment alignment{};
 inline constexpr argument::ColourArray colourArray{};
 template <Keyworded E>

@@ -29,6 +29,7 @@ enum class ErrorCode : int {
   WorkstationNotInput = 61,  ///< neither INPUT nor OUTIN: no input devices
   WorkstationCategoryMO = 62,
   TooManyWorkstations = 63,
+  GdpNotAvailable = 64,  ///< the workstation type cannot generate the GDP
   WorkstationIdentifierInvalid = 65,
   // Output attributes
   BundleIndexInvalid = 100,

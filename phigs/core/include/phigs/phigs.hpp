@@ -8,6 +8,7 @@
 /// their error indicator in the result, like the C binding's `error_ind`.
 #include <phigs/element.hpp>
 #include <phigs/error.hpp>
+#include <phigs/gdp.hpp>
 #include <phigs/input.hpp>
 #include <phigs/structure_store.hpp>
 #include <phigs/workstation.hpp>
@@ -133,6 +134,11 @@ class Phigs {
   ErrorCode executeStructure(StructureId id) { return addElement(ExecuteStructure{id}); }
   ErrorCode label(int l) { return addElement(Label{l}); }
   ErrorCode applicationData(std::string data) { return addElement(ApplicationData{std::move(data)}); }
+  /// GENERALIZED STRUCTURE ELEMENT: stored, archived and traced whatever its identifier; no GSE
+  /// is registered, so traversal passes over it.
+  ErrorCode generalizedStructureElement(int identifier, std::string data) {
+    return addElement(GeneralizedStructureElement{identifier, std::move(data)});
+  }
   ErrorCode polyline3(std::vector<Point3> p) { return addElement(Polyline3{std::move(p)}); }
   ErrorCode polyline(std::vector<Point2> p) { return addElement(Polyline{std::move(p)}); }
   ErrorCode polymarker3(std::vector<Point3> p) { return addElement(Polymarker3{std::move(p)}); }
@@ -148,6 +154,12 @@ class Phigs {
   }
   ErrorCode cellArray(const Point2& p, const Point2& q, ColourIndexArray c) {
     return addElement(CellArray{p, q, std::move(c)});
+  }
+  ErrorCode generalizedDrawingPrimitive3(std::vector<Point3> points, int identifier, std::vector<double> data) {
+    return addElement(GeneralizedDrawingPrimitive3{identifier, std::move(data), std::move(points)});
+  }
+  ErrorCode generalizedDrawingPrimitive(std::vector<Point2> points, int identifier, std::vector<double> data) {
+    return addElement(GeneralizedDrawingPrimitive{identifier, std::move(data), std::move(points)});
   }
   ErrorCode text3(const Point3& p, const std::array<Vector3, 2>& d, std::string t) {
     return addElement(Text3{p, d, std::move(t)});
@@ -312,6 +324,16 @@ class Phigs {
   Inquiry<PatternRepresentation> inquirePredefinedPatternRepresentation(const std::string& type, int index) const;
   /// 59, 62.
   Inquiry<AnnotationFacilities> inquireAnnotationFacilities(const std::string& type) const;
+  /// INQUIRE LIST OF AVAILABLE GENERALIZED DRAWING PRIMITIVES 3 (and the 2D inquiry: the same
+  /// list, a GDP takes 2D points as 3D ones at z = 0): the type's description; 59, 62.
+  Inquiry<std::vector<int>> inquireListOfAvailableGeneralizedDrawingPrimitives3(const std::string& type) const;
+  /// INQUIRE GENERALIZED DRAWING PRIMITIVE 3 (and 2D): the attribute sets GDP `identifier` uses;
+  /// 59, 62, 64 if the type does not list it.
+  Inquiry<std::vector<GdpAttributeSet>> inquireGeneralizedDrawingPrimitive3(const std::string& type,
+                                                                            int identifier) const;
+  /// INQUIRE LIST OF AVAILABLE GENERALIZED STRUCTURE ELEMENTS: the registered GSEs
+  /// (registeredGses(), none); 52 for an unknown type.
+  Inquiry<std::vector<int>> inquireListOfAvailableGeneralizedStructureElements(const std::string& type) const;
   /// Devices of each class (index class − 1); 61 unless INPUT or OUTIN.
   Inquiry<std::array<int, 6>> inquireNumberOfAvailableLogicalInputDevices(const std::string& type) const;
   /// INQUIRE DEFAULT LOCATOR / ... DEVICE DATA (3): 61, 250 if the type has no such device.

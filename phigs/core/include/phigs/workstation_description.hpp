@@ -126,6 +126,9 @@ struct WorkstationDescription {
   /// The patterns a workstation starts with, index 1 first.
   std::vector<PatternRepresentation> predefinedPatterns{predefinedPattern()};
   AnnotationFacilities annotation;
+  /// The generalized drawing primitives the type draws (identifiers of <phigs/gdp.hpp>'s
+  /// registered GDPs); none by default: a type that draws nothing for a GDP does not list it.
+  std::vector<int> generalizedDrawingPrimitives;
   /// Logical input devices of each class (index class − 1); the workstation's devices.
   std::array<int, 6> inputDevices{};
 

@@ -49,6 +49,11 @@ inline std::string traceText(Names, const std::vector<int>& names) {
   for (int n : names) out += (out.empty() ? "" : ",") + std::to_string(n);
   return out;
 }
+inline std::string traceText(Numbers, const std::vector<double>& v) {
+  std::string out;
+  for (double x : v) out += (out.empty() ? "" : ",") + traceNumber(x);
+  return "(" + out + ")";
+}
 inline std::string traceText(ColourArray, const ColourIndexArray& a) {
   return std::to_string(a.dx) + "x" + std::to_string(a.dy) + " cells";
 }

@@ -26,6 +26,7 @@ using phigs::argument::Integer;
 using phigs::argument::Matrix;
 using phigs::argument::Names;
 using phigs::argument::Number;
+using phigs::argument::Numbers;
 using phigs::argument::PointList;
 using phigs::argument::PointListList;
 using phigs::argument::Structure;
@@ -92,6 +93,7 @@ inline void read(Text, const Interpreter& in, Args a, std::string& out) { out = 
 inline void read(Data, const Interpreter& in, Args a, std::string& out) { out = in.string(a[0]); }
 inline void read(Structure, const Interpreter& in, Args a, StructureId& out) { out = StructureId{in.integer(a[0])}; }
 inline void read(Names, const Interpreter& in, Args a, std::vector<int>& out) { out = in.integers(a[0]); }
+inline void read(Numbers, const Interpreter& in, Args a, std::vector<double>& out) { out = in.numbers(a[0]); }
 /// dx, dy, then the indices row by row (as SET PATTERN REPRESENTATION takes them).
 inline void read(ColourArray, const Interpreter& in, Args a, ColourIndexArray& out) {
   out = {in.integer(a[0]), in.integer(a[1]), in.integers(a[2])};
@@ -185,6 +187,12 @@ inline std::string archiveText(Names, const std::vector<int>& names, const Conte
   if (names.size() == 1) return std::to_string(names[0]);
   std::string out = "(";
   for (std::size_t i = 0; i < names.size(); ++i) out += (i ? ", " : "") + std::to_string(names[i]);
+  return out + ")";
+}
+/// Always a list, "()" when empty: a GDP's data record stands between other arguments.
+inline std::string archiveText(Numbers, const std::vector<double>& v, const Context&) {
+  std::string out = "(";
+  for (std::size_t i = 0; i < v.size(); ++i) out += (i ? ", " : "") + exactNumber(v[i]);
   return out + ")";
 }
 inline std::string archiveText(ColourArray, const ColourIndexArray& a, const Context& c) {

@@ -101,6 +101,8 @@ class Interpreter {
   std::vector<Point2> points2(const Expr& e) const;
   /// A list of integers: a tuple of integers, the empty tuple, or one integer.
   std::vector<int> integers(const Expr& e) const;
+  /// A list of numbers: a tuple of numbers, the empty tuple, or one number.
+  std::vector<double> numbers(const Expr& e) const;
   /// A string argument.
   const std::string& string(const Expr& e) const;
   /// A keyword argument: upper-case name, checked against `allowed`; returns its index.
