@@ -75,11 +75,13 @@ int main(int argc, char **argv)
 
     popen_phigs(NULL, PDEF_MEM_SIZE);
     popen_ws(1, argv[1], PHIGS_WS_TYPE_OFFSCREEN);
+    pset_hlhsr_mode(1, PHIGS_HLHSR_MODE_ZBUFF);  /* by depth from the first update */
     colour(1, 2, 0.95f, 0.6f, 0.1f);
     colour(1, 3, 0.3f, 0.3f, 0.35f);
     colour(1, 4, 0.2f, 0.7f, 0.9f);
 
     popen_struct(1);
+    pset_hlhsr_id(PHIGS_HLHSR_ID_ON);  /* everything below takes part in the z-buffer */
     pset_local_tran3(base, PTYPE_REPLACE);
     pset_int_style(PSTYLE_SOLID);
     pset_int_colr_ind(3);

@@ -1197,6 +1197,7 @@ TEST_F(CBinding, EveryElementFunctionCreatesItsElementWithItsContent) {
   pset_int_ind(57);                                     // 57
   pset_edge_ind(58);                                    // 58
   pset_indiv_asf(PASPECT_EDGE_COLR_IND, PASF_BUNDLED);  // 59
+  pset_hlhsr_id(60);                                    // 60
   pclose_struct();
   ASSERT_TRUE(reported.empty());
   const Pelem_type types[] = {PELEM_LOCAL_MODEL_TRAN3,
@@ -1257,7 +1258,8 @@ TEST_F(CBinding, EveryElementFunctionCreatesItsElementWithItsContent) {
                               PELEM_TEXT_IND,
                               PELEM_INT_IND,
                               PELEM_EDGE_IND,
-                              PELEM_INDIV_ASF};
+                              PELEM_INDIV_ASF,
+                              PELEM_HLHSR_ID};
   ASSERT_EQ(structure(1).size(), std::size(types));
   Pint error;
   Pstore store;
@@ -1918,6 +1920,52 @@ TEST_F(CBinding, TheOffscreenTypesDescriptionIsItsSurfaceAndDevices) {
   EXPECT_EQ(styles[0], PANNO_STYLE_UNCONNECTED);
   EXPECT_EQ(styles[1], PANNO_STYLE_LEAD_LINE);
   EXPECT_EQ(heights, 0);
+}
+
+TEST_F(CBinding, HlhsrModeIsRequestedThenCurrentAtTheUpdateAndUnavailableModesAreIgnored) {
+  Pint error = -1, ids[2] = {}, modes[2] = {}, totalIds = 0, totalModes = 0;
+  Pint_list idList{0, ids}, modeList{0, modes};
+  pinq_hlhsr_facs(PHIGS_WS_TYPE_OFFSCREEN, 2, 0, &error, &idList, &totalIds, &modeList, &totalModes);
+  EXPECT_EQ(error, 0);
+  ASSERT_EQ(idList.num_ints, 2);
+  EXPECT_EQ(ids[0], PHIGS_HLHSR_ID_OFF);
+  EXPECT_EQ(ids[1], PHIGS_HLHSR_ID_ON);
+  ASSERT_EQ(modeList.num_ints, 2);
+  EXPECT_EQ(modes[0], PHIGS_HLHSR_MODE_NONE);
+  EXPECT_EQ(modes[1], PHIGS_HLHSR_MODE_ZBUFF);
+  pinq_hlhsr_facs(PHIGS_WS_TYPE_TRACE, 1, 1, &error, &idList, &totalIds, &modeList, &totalModes);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(totalModes, 2);  // the trace workstation keeps either mode (it hides nothing)
+  ASSERT_EQ(modeList.num_ints, 1);
+  EXPECT_EQ(modes[0], PHIGS_HLHSR_MODE_ZBUFF);
+  popen_ws(1, "", PHIGS_WS_TYPE_OFFSCREEN);
+  Pupd_st state = PUPD_PEND;
+  Pint current = -1, requested = -1;
+  pinq_hlhsr_mode(1, &error, &state, &current, &requested);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(state, PUPD_NOT_PEND);
+  EXPECT_EQ(current, PHIGS_HLHSR_MODE_NONE);
+  pset_hlhsr_mode(1, PHIGS_HLHSR_MODE_ZBUFF);
+  pinq_hlhsr_mode(1, &error, &state, &current, &requested);
+  EXPECT_EQ(state, PUPD_PEND);
+  EXPECT_EQ(current, PHIGS_HLHSR_MODE_NONE);
+  EXPECT_EQ(requested, PHIGS_HLHSR_MODE_ZBUFF);
+  pupd_ws(1, PFLAG_PERFORM);
+  pinq_hlhsr_mode(1, &error, &state, &current, &requested);
+  EXPECT_EQ(state, PUPD_NOT_PEND);
+  EXPECT_EQ(current, PHIGS_HLHSR_MODE_ZBUFF);
+  ASSERT_TRUE(reported.empty());
+  pset_hlhsr_mode(1, 7);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 111);
+  EXPECT_EQ(reported[0].function, Pfn_set_hlhsr_mode);
+  pinq_hlhsr_mode(1, &error, &state, &current, &requested);
+  EXPECT_EQ(requested, PHIGS_HLHSR_MODE_ZBUFF);  // unchanged
+  EXPECT_EQ(state, PUPD_NOT_PEND);
+  pset_hlhsr_mode(2, PHIGS_HLHSR_MODE_NONE);
+  EXPECT_EQ(reported.back().error, 54);
+  pinq_hlhsr_mode(2, &error, &state, &current, &requested);
+  EXPECT_EQ(error, 54);
 }
 #endif
 

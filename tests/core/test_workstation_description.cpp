@@ -56,6 +56,7 @@ std::vector<std::pair<std::string, ErrorCode>> errorsOf(const Phigs& ph, const s
       {"pattern facilities", ph.inquirePatternFacilities(type).error},
       {"predefined pattern", ph.inquirePredefinedPatternRepresentation(type, 1).error},
       {"annotation facilities", ph.inquireAnnotationFacilities(type).error},
+      {"hlhsr facilities", ph.inquireHlhsrFacilities(type).error},
       {"input devices", ph.inquireNumberOfAvailableLogicalInputDevices(type).error},
       {"default locator data", ph.inquireDefaultDeviceData(type, InputClass::Locator, 1).error},
   };
@@ -99,7 +100,8 @@ TEST(WorkstationDescription, TheCategoryDecidesWhichEntriesATypeHas) {
                 {"predefined colour", noOutput},
                 {"pattern facilities", noOutput},
                 {"predefined pattern", noOutput},
-                {"annotation facilities", noOutput}});
+                {"annotation facilities", noOutput},
+                {"hlhsr facilities", noOutput}});
   expect("mo", {{"priorities", mo},
                 {"view facilities", mo},
                 {"predefined view", mo},
@@ -121,10 +123,61 @@ TEST(WorkstationDescription, TheCategoryDecidesWhichEntriesATypeHas) {
                 {"pattern facilities", noOutput},
                 {"predefined pattern", noOutput},
                 {"annotation facilities", noOutput},
+                {"hlhsr facilities", noOutput},
                 {"input devices", noInput},
                 {"default locator data", noInput}});
   EXPECT_EQ(s.ph.inquireWorkstationCategory("mo").value, WorkstationCategory::Mo);
   EXPECT_EQ(s.ph.workstationTypes(), (std::vector<std::string>{"in", "mi", "mo", "out", "outin"}));
+}
+
+TEST(WorkstationDescription, SetHlhsrModeTakesTheModesOfTheTypeAndTheirDynamics) {
+  Session s;
+  WorkstationDescription d;
+  d.hlhsr = {{hlhsrIdentifierOff, hlhsrIdentifierOn}, {hlhsrModeNone, hlhsrModeZbuffer}};
+  s.add("irg", d);
+  d.attributeDynamics.hlhsrMode = Dynamics::Imm;
+  s.add("imm", d);
+  s.add("core");
+  d = {};
+  d.hlhsr = {{hlhsrIdentifierOff}, {hlhsrModeNone}};
+  s.add("none", d);
+  s.add("in", ofCategory(WorkstationCategory::Input));
+  EXPECT_EQ(s.ph.inquireHlhsrFacilities("core").value,
+            (HlhsrFacilities{{hlhsrIdentifierOff, hlhsrIdentifierOn}, {hlhsrModeNone, hlhsrModeZbuffer}}));
+  EXPECT_EQ(s.ph.setHlhsrMode(WS, hlhsrModeNone), ErrorCode::RequiresWorkstationOpen);  // 3: none is open
+  EXPECT_EQ(s.ph.inquireHlhsrMode(WS).error, ErrorCode::RequiresWorkstationOpen);
+  EXPECT_EQ(s.errors, std::vector<ErrorCode>{ErrorCode::RequiresWorkstationOpen});
+  s.errors.clear();
+  ASSERT_EQ(s.ph.openWorkstation(WS, "irg"), ErrorCode::None);
+  ASSERT_EQ(s.ph.openWorkstation(WorkstationId{2}, "imm"), ErrorCode::None);
+  ASSERT_EQ(s.ph.openWorkstation(WorkstationId{3}, "none"), ErrorCode::None);
+  ASSERT_EQ(s.ph.openWorkstation(WorkstationId{4}, "in"), ErrorCode::None);
+  EXPECT_EQ(s.ph.inquireHlhsrMode(WS).value, HlhsrModeState{});  // NONE at OPEN WORKSTATION
+  // IRG: requested now, current at the next UPDATE (or REDRAW).
+  EXPECT_EQ(s.ph.setHlhsrMode(WS, hlhsrModeZbuffer), ErrorCode::None);
+  EXPECT_EQ(s.ph.inquireHlhsrMode(WS).value, (HlhsrModeState{true, hlhsrModeNone, hlhsrModeZbuffer}));
+  EXPECT_EQ(s.ws().hlhsrMode(), hlhsrModeNone);
+  EXPECT_EQ(s.ph.inquireDisplayUpdateState(WS).value.visualState, VisualState::Deferred);
+  s.ph.updateWorkstation(WS);
+  EXPECT_EQ(s.ph.inquireHlhsrMode(WS).value, (HlhsrModeState{false, hlhsrModeZbuffer, hlhsrModeZbuffer}));
+  s.ph.setHlhsrMode(WS, hlhsrModeNone);
+  s.ph.redrawAllStructures(WS);
+  EXPECT_EQ(s.ws().hlhsrMode(), hlhsrModeNone);
+  // IMM: current at once.
+  EXPECT_EQ(s.ph.setHlhsrMode(WorkstationId{2}, hlhsrModeZbuffer), ErrorCode::None);
+  EXPECT_EQ(s.ph.inquireHlhsrMode(WorkstationId{2}).value, (HlhsrModeState{false, hlhsrModeZbuffer, hlhsrModeZbuffer}));
+  ASSERT_TRUE(s.errors.empty());
+  // Refused, and nothing changed: 111 a mode the type does not have, 59 no output, 54 not open.
+  EXPECT_EQ(s.ph.setHlhsrMode(WorkstationId{3}, hlhsrModeZbuffer), ErrorCode::HlhsrModeNotAvailable);
+  EXPECT_EQ(s.ph.setHlhsrMode(WS, -1), ErrorCode::HlhsrModeNotAvailable);
+  EXPECT_EQ(s.ph.setHlhsrMode(WorkstationId{4}, hlhsrModeNone), ErrorCode::WorkstationNoOutput);
+  EXPECT_EQ(s.ph.setHlhsrMode(WorkstationId{9}, hlhsrModeNone), ErrorCode::WorkstationNotOpen);
+  EXPECT_EQ(s.ph.inquireHlhsrMode(WorkstationId{9}).error, ErrorCode::WorkstationNotOpen);
+  EXPECT_EQ(s.errors, (std::vector<ErrorCode>{ErrorCode::HlhsrModeNotAvailable, ErrorCode::HlhsrModeNotAvailable,
+                                              ErrorCode::WorkstationNoOutput, ErrorCode::WorkstationNotOpen}));
+  EXPECT_EQ(s.ph.inquireHlhsrMode(WorkstationId{3}).value, HlhsrModeState{});
+  EXPECT_EQ(s.ph.inquireHlhsrMode(WS).value, HlhsrModeState{});
+  EXPECT_EQ(s.ph.inquireHlhsrMode(WorkstationId{4}).error, ErrorCode::WorkstationNoOutput);
 }
 
 TEST(WorkstationDescription, OpenCopiesThePredefinedTablesAndTheDefaultUpdateState) {

@@ -372,7 +372,7 @@ TEST(ExportScene, NodesAreNamedAfterStructuresLabelsAndMatrices) {
   for (const auto& n : g.json["nodes"]) names.insert(n["name"].get<std::string>());
   EXPECT_TRUE(names.contains("structure 1 [label 10] (posted)"));
   EXPECT_TRUE(names.contains("structure 5 from 4/8 · FINGER_R"));
-  EXPECT_TRUE(names.contains("structure 1 [label 10] after element 1 · BASE"));
+  EXPECT_TRUE(names.contains("structure 1 [label 10] after element 2 · BASE"));
   for (const auto& m : g.json["meshes"])
     for (const auto& p : m["primitives"]) {
       EXPECT_TRUE(p["extras"].contains("structure"));

@@ -460,7 +460,7 @@ TEST(ExportX3d, DefNamesAreUniqueX3dNamesAndCommentsNameTheNodes) {
   const std::set<std::string> comments(x.comments.begin(), x.comments.end());
   EXPECT_TRUE(comments.contains(" structure 1 [label 10] (posted) "));
   EXPECT_TRUE(comments.contains(" structure 5 from 4/8 · FINGER_R "));
-  EXPECT_TRUE(comments.contains(" structure 1 [label 10] after element 1 · BASE "));
+  EXPECT_TRUE(comments.contains(" structure 1 [label 10] after element 2 · BASE "));
   // The shoulder turns by 40 degrees about z: axis and angle in radians, 9 significant digits.
   EXPECT_NE(x3dText(scene).find("rotation=\"0 0 1 0.698131701\""), std::string::npos);
   // Without an animation no Transform needs a name.

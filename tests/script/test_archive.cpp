@@ -115,6 +115,7 @@ TEST(Archive, EveryElementTypeRoundTrips) {
       "SET POLYLINE INDEX (2)\nSET POLYMARKER INDEX (3)\nSET TEXT INDEX (4)\nSET INTERIOR INDEX (5)\nSET EDGE INDEX "
       "(6)\n"
       "SET INDIVIDUAL ASF (INTERIOR_STYLE_INDEX, BUNDLED)\n"
+      "SET HLHSR IDENTIFIER (1)\n"
       "SET LOCAL TRANSFORMATION ([1 2 3; 4 5 6; 0 0 1], REPLACE)\n"
       "SET LOCAL TRANSFORMATION 3 ([1 0 0 2; 0 1 0 0; 0 0 1 0; 0 0 0 1], PRECONCATENATE)\n"
       "SET GLOBAL TRANSFORMATION 3 ([1 0 0 0; 0 2 0 0; 0 0 1 0; 0 0 0 1])\n"
@@ -163,6 +164,7 @@ TEST(Archive, WorkstationTablesAndPostingsRoundTrip) {
       "SET TEXT REPRESENTATION (2, 2, 3, STROKE, 1.25, 0.5, 4)\nSET INTERIOR REPRESENTATION (2, 3, PATTERN, 2, 0)\n"
       "SET EDGE REPRESENTATION (2, 4, ON, 3, 2.5, 6)\n"
       "SET VIEW REPRESENTATION 3 (2, 1, ROTATE X (5), SCALE 3 (1, 2, 1), (0, 1, 0, 1, 0, 1), CLIP, NOCLIP, CLIP)\n"
+      "SET HLHSR MODE (2, 1)\n"
       "POST STRUCTURE (2, 7, 0.25)\nPOST STRUCTURE (2, 8, 0.25)\nPOST STRUCTURE (2, 6, 0.75)\n");
   ScriptRun second;
   second(archiveOf(first.phigs));
@@ -178,6 +180,8 @@ TEST(Archive, WorkstationTablesAndPostingsRoundTrip) {
   EXPECT_EQ(b.realizedPattern(1), (PatternRepresentation{1, 1, {7}}));
   EXPECT_EQ(a.viewport(), b.viewport());
   EXPECT_EQ(a.highlightingFilter(), b.highlightingFilter());
+  EXPECT_EQ(b.hlhsrModeState().requested, 1);  // requested by SET HLHSR MODE, current at the next update
+  EXPECT_EQ(a.hlhsrModeState().requested, b.hlhsrModeState().requested);
   const std::vector<PostedStructure> postedA = a.postedStructures().toVector();
   const std::vector<PostedStructure> postedB = b.postedStructures().toVector();
   ASSERT_EQ(postedA.size(), postedB.size());

@@ -67,6 +67,7 @@ TEST(StatementTable, EditingWorkstationAndInquiryFunctionsAreReachable) {
                            "REDRAW ALL STRUCTURES",
                            "SET DISPLAY UPDATE STATE",
                            "SET COLOUR REPRESENTATION",
+                           "SET HLHSR MODE",
                            "SET VIEW REPRESENTATION 3",
                            "SET WORKSTATION WINDOW 3",
                            "SET WORKSTATION VIEWPORT 3",

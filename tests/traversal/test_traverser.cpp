@@ -169,6 +169,7 @@ TEST(Traverser, AttributesSetInAChildAreRestoredOnReturn) {
   ph.removeNamesFromSet({1});
   ph.setPickIdentifier(9);
   ph.setViewIndex(2);
+  ph.setHlhsrIdentifier(1);
   ph.polyline3({{0, 0, 0}, {1, 0, 0}});
   ph.closeStructure();
   const Recorder r = traverse(ph, S(1));
@@ -199,6 +200,7 @@ TEST(Traverser, AttributesSetInAChildAreRestoredOnReturn) {
   EXPECT_EQ(changed.patternReferenceVectors[1], Vector3(0, 0, 2));
   EXPECT_EQ(changed.nameSet, NameSet::of({2, 3}));
   EXPECT_EQ(changed.viewIndex, 2);
+  EXPECT_EQ(changed.hlhsrIdentifier, 1);
   // After return every entry is exactly the parent's again.
   EXPECT_EQ(r.primitives[2].state, inherited);
 }
@@ -233,6 +235,7 @@ TEST(Traverser, InitialStateHasTheIsoDefaults) {
   EXPECT_EQ(s.characterUpVector, Vector2(0, 1));
   EXPECT_EQ(s.polylineColourIndex, 1);
   EXPECT_TRUE(s.nameSet.empty());
+  EXPECT_EQ(s.hlhsrIdentifier, 0);  // PHIGS_HLHSR_ID_OFF
   EXPECT_EQ(s.composite(), Matrix4(1.0));
 }
 

@@ -292,7 +292,12 @@ TEST(VtkMotion, MovingPastTheWorkstationWindowClipsTheMovedChunksThere) {
 
 TEST(VtkMotion, ScalingInTheScreenPlaneMoves) {
   Session s;
-  showMovingGrid(s);
+  // By depth (ZBUFF, identifier ON): the last scaling scales device z too, which moves only
+  // primitives at their own depth (in mode NONE all of them lie at one depth, drawn again).
+  showMovingGrid(s, Matrix4(1.0), {}, {}, [](Phigs& ph) {
+    ph.setHlhsrMode(W1, hlhsrModeZbuffer);
+    ph.setHlhsrIdentifier(hlhsrIdentifierOn);
+  });
   EXPECT_EQ(moveThrough(s, {scale3({0.9, 0.9, 1}), scale3({0.5, 1.2, 1}), scale3({1.5, 0.7, 3})}), 2);
 }
 

@@ -471,7 +471,7 @@ TEST(VtkHatch, LinesLieOnTheAreasPlaneInDepth) {
   // device z = 300 + 0.25 x, and the hatch lines' points are there plus small lifts.
   Session s;
   s.open();
-  s.structure(1, [](Phigs& ph) {
+  s.depthSorted(1, [](Phigs& ph) {
     ph.setInteriorStyle(InteriorStyle::Hatch);
     ph.setInteriorStyleIndex(6);
     ph.fillArea3({{0.1, 0.1, 0.525}, {0.9, 0.1, 0.725}, {0.9, 0.9, 0.725}, {0.1, 0.9, 0.525}});

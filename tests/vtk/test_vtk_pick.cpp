@@ -93,12 +93,29 @@ TEST(VtkPick, NearestPrimitiveInDepthWinsWithinANetwork) {
   s.structure(1, [](Phigs& ph) {
     ph.addNamesToSet({1});
     ph.setInteriorStyle(InteriorStyle::Solid);
-    ph.fillArea3({{0.1, 0.1, 0.9}, {0.6, 0.1, 0.9}, {0.6, 0.6, 0.9}, {0.1, 0.6, 0.9}});  // 3
-    ph.fillArea3({{0.1, 0.1, 0.2}, {0.6, 0.1, 0.2}, {0.6, 0.6, 0.2}, {0.1, 0.6, 0.2}});  // 4
+    ph.setHlhsrIdentifier(hlhsrIdentifierOn);
+    ph.fillArea3({{0.1, 0.1, 0.9}, {0.6, 0.1, 0.9}, {0.6, 0.6, 0.9}, {0.1, 0.6, 0.9}});  // 4
+    ph.fillArea3({{0.1, 0.1, 0.2}, {0.6, 0.1, 0.2}, {0.6, 0.6, 0.2}, {0.1, 0.6, 0.2}});  // 5
+  });
+  s.phigs.setHlhsrMode(W1, hlhsrModeZbuffer);
+  s.phigs.postStructure(W1, S1, 0.5);
+  s.phigs.setPickFilter(W1, include({1}));
+  s.phigs.updateWorkstation(W1);
+  EXPECT_EQ(*s.phigs.pick(W1, 0.3, 0.3).value, (PickPath{{S1, 0, 4}}));
+}
+
+TEST(VtkPick, InHlhsrModeNoneTheLastTraversedPrimitiveIsPicked) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) {
+    ph.addNamesToSet({1});
+    ph.setInteriorStyle(InteriorStyle::Solid);
+    ph.fillArea3({{0.1, 0.1, 0.9}, {0.6, 0.1, 0.9}, {0.6, 0.6, 0.9}, {0.1, 0.6, 0.9}});  // 3: nearer
+    ph.fillArea3({{0.1, 0.1, 0.2}, {0.6, 0.1, 0.2}, {0.6, 0.6, 0.2}, {0.1, 0.6, 0.2}});  // 4: drawn over it
   });
   s.phigs.postStructure(W1, S1, 0.5);
   s.phigs.setPickFilter(W1, include({1}));
-  EXPECT_EQ(*s.phigs.pick(W1, 0.3, 0.3).value, (PickPath{{S1, 0, 3}}));
+  EXPECT_EQ(*s.phigs.pick(W1, 0.3, 0.3).value, (PickPath{{S1, 0, 4}}));
 }
 
 TEST(VtkPick, PolylinesAndMarkersArePickedWithinAFewPixels) {

@@ -27,6 +27,21 @@ void solidSquare(Phigs& ph, int colour, double x0, double y0, double x1, double 
   ph.fillArea(square(x0, y0, x1, y1));
 }
 
+/// A near red square (z 0.8) traversed first, then a far blue one (z 0.1) overlapping it, the
+/// far one with HLHSR identifier `farIdentifier`; both ON when `nearIdentifier` is.
+void nearThenFar(Session& s, int nearIdentifier, int farIdentifier) {
+  s.structure(1, [&](Phigs& ph) {
+    ph.setInteriorStyle(InteriorStyle::Solid);
+    ph.setHlhsrIdentifier(nearIdentifier);
+    ph.setInteriorColourIndex(2);
+    ph.fillArea3({{0.2, 0.2, 0.8}, {0.7, 0.2, 0.8}, {0.7, 0.7, 0.8}, {0.2, 0.7, 0.8}});
+    ph.setHlhsrIdentifier(farIdentifier);
+    ph.setInteriorColourIndex(4);
+    ph.fillArea3({{0.4, 0.4, 0.1}, {0.9, 0.4, 0.1}, {0.9, 0.9, 0.1}, {0.4, 0.9, 0.1}});
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+}
+
 }  // namespace
 
 TEST(VtkOffscreen, DefaultViewMapsTheUnitNpcSquareOntoTheWholeSurface) {
@@ -109,20 +124,85 @@ TEST(VtkOffscreen, HigherPriorityNetworkIsDrawnOnTopWhereverItsDepthIs) {
   EXPECT_EQ(at(image, 0.55, 0.55), blue);
 }
 
-TEST(VtkOffscreen, WithinOneNetworkTheNearerAreaHidesTheFartherOne) {
+TEST(VtkOffscreen, InHlhsrModeZbufferTheNearerAreaHidesTheFartherOne) {
   Session s;
   s.open();
+  EXPECT_EQ(s.phigs.setHlhsrMode(W1, hlhsrModeZbuffer), ErrorCode::None);
+  nearThenFar(s, hlhsrIdentifierOn, hlhsrIdentifierOn);
+  const Image image = s.show();
+  if (std::getenv("PHIGS_KEEP_PNG")) writePng(image, "hlhsr_zbuffer.png");
+  EXPECT_EQ(at(image, 0.55, 0.55), red);
+  EXPECT_EQ(at(image, 0.8, 0.8), blue);
+  EXPECT_EQ(at(image, 0.3, 0.3), red);
+}
+
+TEST(VtkOffscreen, InHlhsrModeNoneWhatIsTraversedLaterIsDrawnOverWhatWasTraversedEarlier) {
+  Session s;
+  s.open();  // mode NONE (0) from OPEN WORKSTATION
+  nearThenFar(s, hlhsrIdentifierOn, hlhsrIdentifierOn);
+  const Image image = s.show();
+  if (std::getenv("PHIGS_KEEP_PNG")) writePng(image, "hlhsr_none.png");
+  EXPECT_EQ(at(image, 0.55, 0.55), blue);
+  EXPECT_EQ(at(image, 0.3, 0.3), red);
+  EXPECT_EQ(at(image, 0.8, 0.8), blue);
+  EXPECT_EQ(at(image, 0.1, 0.1), black);
+}
+
+TEST(VtkOffscreen, InHlhsrModeNoneTheBackOfTheClipBoxStillClips) {
+  Session s;
+  s.open();
+  ViewRepresentation3 view;
+  view.clipLimits = {0, 1, 0, 1, 0.5, 1};  // back plane at NPC z 0.5
+  EXPECT_EQ(s.phigs.setViewRepresentation3(W1, 1, view), ErrorCode::None);
   s.structure(1, [](Phigs& ph) {
+    ph.setViewIndex(1);
     ph.setInteriorStyle(InteriorStyle::Solid);
     ph.setInteriorColourIndex(2);
     ph.fillArea3({{0.2, 0.2, 0.8}, {0.7, 0.2, 0.8}, {0.7, 0.7, 0.8}, {0.2, 0.7, 0.8}});
-    ph.setInteriorColourIndex(4);
+    ph.setInteriorColourIndex(4);  // behind the back plane
     ph.fillArea3({{0.4, 0.4, 0.1}, {0.9, 0.4, 0.1}, {0.9, 0.9, 0.1}, {0.4, 0.9, 0.1}});
   });
   s.phigs.postStructure(W1, StructureId{1}, 0.5);
   const Image image = s.show();
   EXPECT_EQ(at(image, 0.55, 0.55), red);
-  EXPECT_EQ(at(image, 0.8, 0.8), blue);
+  EXPECT_EQ(at(image, 0.8, 0.8), black);
+}
+
+TEST(VtkOffscreen, InHlhsrModeZbufferIdentifierOffIsDrawnOverWhatWasDrawnBefore) {
+  Session s;
+  s.open();
+  s.phigs.setHlhsrMode(W1, hlhsrModeZbuffer);
+  nearThenFar(s, hlhsrIdentifierOn, hlhsrIdentifierOff);  // the far blue one does not take part
+  const Image image = s.show();
+  if (std::getenv("PHIGS_KEEP_PNG")) writePng(image, "hlhsr_identifier_off.png");
+  EXPECT_EQ(at(image, 0.55, 0.55), blue);
+  EXPECT_EQ(at(image, 0.3, 0.3), red);
+}
+
+TEST(VtkOffscreen, ANewHlhsrModeIsDrawnFromTheNextUpdate) {
+  Session s;
+  s.open();
+  nearThenFar(s, hlhsrIdentifierOn, hlhsrIdentifierOn);
+  EXPECT_EQ(at(s.show(), 0.55, 0.55), blue);
+  s.phigs.setHlhsrMode(W1, hlhsrModeZbuffer);
+  EXPECT_EQ(s.phigs.inquireHlhsrMode(W1).value, (HlhsrModeState{true, hlhsrModeNone, hlhsrModeZbuffer}));
+  EXPECT_EQ(at(s.show(), 0.55, 0.55), red);  // UPDATE WORKSTATION made it current
+  EXPECT_EQ(s.phigs.inquireHlhsrMode(W1).value, (HlhsrModeState{false, hlhsrModeZbuffer, hlhsrModeZbuffer}));
+  s.phigs.setHlhsrMode(W1, hlhsrModeNone);
+  s.phigs.redrawAllStructures(W1);
+  EXPECT_EQ(at(s.ws(W1).capture(), 0.55, 0.55), blue);
+}
+
+TEST(VtkOffscreen, DescribesTheHlhsrModesAndIdentifiersItDraws) {
+  Session s;
+  const auto f = s.phigs.inquireHlhsrFacilities(offscreenType);
+  ASSERT_EQ(f.error, ErrorCode::None);
+  EXPECT_EQ(f.value.identifiers, (std::vector<int>{hlhsrIdentifierOff, hlhsrIdentifierOn}));
+  EXPECT_EQ(f.value.modes, (std::vector<int>{hlhsrModeNone, hlhsrModeZbuffer}));
+  EXPECT_EQ(s.phigs.inquireDynamicsOfWorkstationAttributes(offscreenType).value.hlhsrMode, Dynamics::Irg);
+  s.open();
+  EXPECT_EQ(s.phigs.setHlhsrMode(W1, 2), ErrorCode::HlhsrModeNotAvailable);
+  EXPECT_EQ(s.phigs.inquireHlhsrMode(W1).value, HlhsrModeState{});
 }
 
 TEST(VtkOffscreen, SolidLinetypeHasNoGapsAndDashedDottedDashDotHaveGaps) {

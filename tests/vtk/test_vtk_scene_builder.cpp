@@ -71,7 +71,7 @@ TEST(SceneBuilder, PrimitivesReachingBehindTheEyeAreClippedBeforeTheDivide) {
   s.open();
   const ViewRepresentation3 view = perspectiveView();
   ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 1, view), ErrorCode::None);
-  s.structure(1, [](Phigs& ph) {
+  s.depthSorted(1, [](Phigs& ph) {
     ph.setViewIndex(1);                             // 1
     ph.polyline3({{0.5, 0.3, -1}, {0.5, 0.3, 4}});  // 2: solid, from in front to behind
     ph.setLinetype(2);                              // 3
@@ -128,7 +128,7 @@ TEST(SceneBuilder, FrontClippingPlaneCutsLinesBeforeTheDivide) {
   ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 1, view), ErrorCode::None);
   view.frontClip = false;
   ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 2, view), ErrorCode::None);
-  s.structure(1, [](Phigs& ph) {
+  s.depthSorted(1, [](Phigs& ph) {
     ph.setViewIndex(1);                             // 1
     ph.polyline3({{0.1, 0.1, -1}, {0.1, 0.1, 4}});  // 2
     ph.setViewIndex(2);                             // 3
@@ -152,7 +152,7 @@ TEST(SceneBuilder, DashPointsLieOnTheLineInDeviceSpace) {
   s.open();
   const ViewRepresentation3 view = perspectiveView();
   ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 1, view), ErrorCode::None);
-  s.structure(1, [](Phigs& ph) {
+  s.depthSorted(1, [](Phigs& ph) {
     ph.setLinetype(4);                                    // 1
     ph.polyline3({{0.1, 0.2, 0.1}, {0.9, 0.7, 0.9}});     // 2: default (parallel) view
     ph.setViewIndex(1);                                   // 3
@@ -177,7 +177,7 @@ TEST(SceneBuilder, MarkersAreBuiltFlatInTheDisplaySurfacePlane) {
   // camera sees them obliquely (and, unlike the dashes, not along any line of the model).
   Session s;
   s.open();
-  s.structure(1, [](Phigs& ph) {
+  s.depthSorted(1, [](Phigs& ph) {
     ph.setMarkerType(4);                // 1: circle
     ph.setMarkerSizeScaleFactor(2);     // 2: 18 px across
     ph.polymarker3({{0.5, 0.5, 0.7}});  // 3

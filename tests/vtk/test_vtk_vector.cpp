@@ -291,7 +291,7 @@ TEST(VectorOutput, FartherPrimitivesAreDrawnFirstAndTiesInTraversalOrder) {
   Scratch dir;
   Session s(small());
   s.open();
-  s.structure(1, [](Phigs& ph) {
+  s.depthSorted(1, [](Phigs& ph) {
     ph.setInteriorStyle(InteriorStyle::Solid);
     ph.setInteriorColourIndex(2);  // red, near (NPC z 0.8), traversed first
     ph.fillArea3({{0.1, 0.1, 0.8}, {0.6, 0.1, 0.8}, {0.6, 0.6, 0.8}, {0.1, 0.6, 0.8}});
@@ -411,7 +411,7 @@ TEST(VectorOutput, TheClipBoxDepthLimitsClipAsInThePng) {
   ViewRepresentation3 view;
   view.clipLimits = {0.0, 1.0, 0.0, 1.0, 0.4, 0.9};  // back at NPC z 0.4, front at 0.9
   ASSERT_EQ(s.phigs.setViewRepresentation3(W1, 1, view), ErrorCode::None);
-  s.structure(1, [](Phigs& ph) {
+  s.depthSorted(1, [](Phigs& ph) {
     ph.setViewIndex(1);
     ph.setInteriorStyle(InteriorStyle::Solid);
     ph.setInteriorColourIndex(2);  // from z 0 on the left to z 1 on the right: its middle stays
@@ -449,7 +449,7 @@ TEST(VectorOutput, PaintersOrderDrawsInterpenetratingAreasWholeOneOverTheOther) 
   Scratch dir;
   Session s(small());
   s.open();
-  s.structure(1, [](Phigs& ph) {
+  s.depthSorted(1, [](Phigs& ph) {
     ph.setInteriorStyle(InteriorStyle::Solid);
     ph.setInteriorColourIndex(2);  // red: far on the left, near on the right
     ph.fillArea3({{0.2, 0.2, 0.2}, {0.8, 0.2, 0.8}, {0.8, 0.8, 0.8}, {0.2, 0.8, 0.2}});

@@ -53,6 +53,18 @@ struct Session {
     body(phigs);
     phigs.closeStructure();
   }
+  /// Builds structure `id` to be drawn by depth (HLHSR mode ZBUFF, identifier ON): `id` sets
+  /// the identifier and executes structure `id + 1000`, which `body` builds, so the element
+  /// numbers of body's primitives are the same as in a structure of their own.
+  void depthSorted(int id, const std::function<void(Phigs&)>& body, WorkstationId ws = W1) {
+    phigs.setHlhsrMode(ws, hlhsrModeZbuffer);
+    phigs.updateWorkstation(ws);
+    structure(id + 1000, body);
+    structure(id, [id](Phigs& ph) {
+      ph.setHlhsrIdentifier(hlhsrIdentifierOn);
+      ph.executeStructure(StructureId{id + 1000});
+    });
+  }
   Image show(WorkstationId id = W1) {
     phigs.updateWorkstation(id);
     return ws(id).capture();

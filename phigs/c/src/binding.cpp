@@ -373,6 +373,7 @@ constexpr TypePair typePairs[] = {
     {elementType<SetInteriorIndex>, PELEM_INT_IND},
     {elementType<SetEdgeIndex>, PELEM_EDGE_IND},
     {elementType<SetIndividualAsf>, PELEM_INDIV_ASF},
+    {elementType<SetHlhsrIdentifier>, PELEM_HLHSR_ID},
 };
 static_assert(std::size(typePairs) == static_cast<std::size_t>(elementTypeCount),
               "every element type has its binding value");
@@ -538,6 +539,8 @@ Pelem_data* writeContent(Store& store, const Element& element) {
           d.int_data = e.pickIdentifier;
         } else if constexpr (std::is_same_v<T, SetViewIndex>) {
           d.int_data = e.viewIndex;
+        } else if constexpr (std::is_same_v<T, SetHlhsrIdentifier>) {
+          d.int_data = e.identifier;
         } else if constexpr (std::is_same_v<T, SetTextFont>) {
           d.int_data = e.font;
         } else if constexpr (std::is_same_v<T, SetTextPrecision>) {
@@ -1150,6 +1153,10 @@ void pset_colr_rep(Pint ws_id, Pint colr_ind, const Pcolr_rep* colr_rep) {
   });
 }
 
+void pset_hlhsr_mode(Pint ws_id, Pint hlhsr_mode) {
+  call(Pfn_set_hlhsr_mode, [&](Phigs& ph) { ph.setHlhsrMode(wid(ws_id), hlhsr_mode); });
+}
+
 void pset_pat_rep(Pint ws_id, Pint pat_ind, const Ppat_rep* pat_rep) {
   edit(Pfn_set_pat_rep, [&](Phigs& ph) {
     if (!pat_rep) throw BadList{};
@@ -1529,6 +1536,9 @@ void pset_pick_id(Pint v) {
 }
 void pset_view_ind(Pint v) {
   call(Pfn_set_view_ind, [&](Phigs& ph) { ph.setViewIndex(v); });
+}
+void pset_hlhsr_id(Pint v) {
+  call(Pfn_set_hlhsr_id, [&](Phigs& ph) { ph.setHlhsrIdentifier(v); });
 }
 void pset_model_clip_vol3(Pint op, const Phalf_space_list3* list) {
   element(Pfn_set_model_clip_vol3, [&](Phigs& ph) {
@@ -2050,6 +2060,17 @@ void pinq_colr_rep(Pint ws_id, Pint colr_ind, Pinq_type type, Pint* error_ind, P
       colr_rep->rgb.green = static_cast<Pfloat>(r.value.green);
       colr_rep->rgb.blue = static_cast<Pfloat>(r.value.blue);
     }
+    return ErrorCode::None;
+  });
+}
+
+void pinq_hlhsr_mode(Pint ws_id, Pint* error_ind, Pupd_st* upd_st, Pint* cur_mode, Pint* req_mode) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    const Inquiry<HlhsrModeState> r = ph.inquireHlhsrMode(wid(ws_id));
+    if (!r) return r.error;
+    if (upd_st) *upd_st = r.value.pending ? PUPD_PEND : PUPD_NOT_PEND;
+    if (cur_mode) *cur_mode = r.value.current;
+    if (req_mode) *req_mode = r.value.requested;
     return ErrorCode::None;
   });
 }

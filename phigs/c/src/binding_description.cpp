@@ -207,6 +207,17 @@ void pinq_anno_facs(Pint ws_type, Pint n, Pint start, Pint* error_ind, Pint_list
   });
 }
 
+void pinq_hlhsr_facs(Pint ws_type, Pint n, Pint start, Pint* error_ind, Pint_list* hlhsr_ids, Pint* total_ids,
+                     Pint_list* hlhsr_modes, Pint* total_modes) {
+  runInquiry(error_ind, [&](Phigs& ph) {
+    const Inquiry<HlhsrFacilities> r = ph.inquireHlhsrFacilities(workstationTypeName(ws_type));
+    if (!r) return r.error;
+    if (const ErrorCode e = copyIntegerList(r.value.identifiers, n, start, hlhsr_ids, total_ids); e != ErrorCode::None)
+      return e;
+    return copyIntegerList(r.value.modes, n, start, hlhsr_modes, total_modes);
+  });
+}
+
 void pinq_num_avail_in(Pint ws_type, Pint* error_ind, Pnum_in* num_in) {
   inquireType(
       ws_type, error_ind,

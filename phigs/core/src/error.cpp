@@ -63,6 +63,8 @@ std::string_view errorText(ErrorCode code) noexcept {
       return "Ignoring function, the specified linetype is not available on the specified workstation";
     case ErrorCode::MarkerTypeNotAvailable:
       return "Ignoring function, the specified marker type is not available on the specified workstation";
+    case ErrorCode::HlhsrModeNotAvailable:
+      return "Ignoring function, the specified HLHSR mode is not available on the specified workstation";
     case ErrorCode::PatternIndexInvalid:
       return "Ignoring function, the pattern index value is less than one";
     case ErrorCode::PatternDimensionsInvalid:

@@ -676,6 +676,7 @@ ErrorCode Phigs::updateWorkstation(WorkstationId wsId) {
   Workstation* ws = nullptr;
   if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None)
     return report(e, "UPDATE WORKSTATION");
+  makeRequestsCurrent(*ws);
   ws->update(*this);
   ws->pictureUpToDate();
   return ErrorCode::None;
@@ -685,6 +686,7 @@ ErrorCode Phigs::redrawAllStructures(WorkstationId wsId) {
   Workstation* ws = nullptr;
   if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None)
     return report(e, "REDRAW ALL STRUCTURES");
+  makeRequestsCurrent(*ws);
   ws->redraw(*this);
   ws->pictureUpToDate();
   return ErrorCode::None;
@@ -733,6 +735,40 @@ ErrorCode Phigs::setColourRepresentation(WorkstationId wsId, int index, const Co
   ws->colours_[index] = c;
   representationChanged(*ws);
   return ErrorCode::None;
+}
+
+namespace {
+bool hasOutput(const Workstation& ws) noexcept {
+  const WorkstationCategory c = ws.description().category;
+  return c == WorkstationCategory::Output || c == WorkstationCategory::Outin || c == WorkstationCategory::Mo;
+}
+}  // namespace
+
+ErrorCode Phigs::setHlhsrMode(WorkstationId wsId, int mode) {
+  constexpr std::string_view fn = "SET HLHSR MODE";
+  Workstation* ws = nullptr;
+  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, fn);
+  if (!hasOutput(*ws)) return report(ErrorCode::WorkstationNoOutput, fn);
+  const WorkstationDescription& d = ws->description();
+  if (std::find(d.hlhsr.modes.begin(), d.hlhsr.modes.end(), mode) == d.hlhsr.modes.end())
+    return report(ErrorCode::HlhsrModeNotAvailable, fn);
+  ws->hlhsr_.requested = mode;
+  ws->hlhsr_.pending = d.attributeDynamics.hlhsrMode != Dynamics::Imm && mode != ws->hlhsr_.current;
+  if (!ws->hlhsr_.pending) ws->hlhsr_.current = mode;
+  representationChanged(*ws);
+  return ErrorCode::None;
+}
+
+Inquiry<HlhsrModeState> Phigs::inquireHlhsrMode(WorkstationId wsId) const {
+  Workstation* ws = nullptr;
+  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return {e, {}};
+  if (!hasOutput(*ws)) return {ErrorCode::WorkstationNoOutput, {}};
+  return {ErrorCode::None, ws->hlhsr_};
+}
+
+void Phigs::makeRequestsCurrent(Workstation& ws) {
+  ws.hlhsr_.current = ws.hlhsr_.requested;
+  ws.hlhsr_.pending = false;
 }
 
 namespace {

@@ -85,6 +85,11 @@ Inquiry<WorkstationAttributeDynamics> Phigs::inquireDynamicsOfWorkstationAttribu
                                               [](const auto& x) { return x.attributeDynamics; });
 }
 
+Inquiry<HlhsrFacilities> Phigs::inquireHlhsrFacilities(const std::string& type) const {
+  return answer<HlhsrFacilities>(describedType(type, ErrorCode::WorkstationNoOutput, false),
+                                 [](const auto& x) { return x.hlhsr; });
+}
+
 Inquiry<StructureDynamics> Phigs::inquireDynamicsOfStructures(const std::string& type) const {
   return answer<StructureDynamics>(describedType(type, ErrorCode::WorkstationNoOutput, false),
                                    [](const auto& x) { return x.structureDynamics; });

@@ -283,6 +283,9 @@ std::size_t writeArchiveBody(std::ostream& out, const Phigs& phigs, const Archiv
     static constexpr const char* deferral[] = {"ASAP", "BNIG", "BNIL", "ASTI", "WAIT"};
     if (ws.deferralMode() != defaults.deferralMode())
       out << "SET DISPLAY UPDATE STATE (" << n << ", " << deferral[static_cast<int>(ws.deferralMode())] << ")\n";
+    // The requested mode: it is current once the session that reads this updates.
+    if (ws.hlhsrModeState().requested != defaults.hlhsrModeState().requested)
+      out << "SET HLHSR MODE (" << n << ", " << ws.hlhsrModeState().requested << ")\n";
     // Posting in traversal order reproduces the order of equal priorities.
     for (const PostedStructure& p : ws.postedStructures())
       out << "POST STRUCTURE (" << n << ", " << toInt(p.structure) << ", " << exactNumber(p.priority) << ")\n";
@@ -335,6 +338,7 @@ constexpr std::string_view archiveSessionStatements[] = {"OPEN STRUCTURE",
                                                          "SET HIGHLIGHTING FILTER",
                                                          "SET PICK FILTER",
                                                          "SET DISPLAY UPDATE STATE",
+                                                         "SET HLHSR MODE",
                                                          "POST STRUCTURE"};
 
 bool isElementStatement(std::string_view name) {

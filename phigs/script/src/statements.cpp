@@ -454,6 +454,8 @@ Table makeTable() {
         const auto c = in.tuple(a[2], 3);
         in.phigs().setColourRepresentation(workstationId(in, a[0]), in.integer(a[1]), Colour{c[0], c[1], c[2]});
       });
+  add("SET HLHSR MODE", 2, 2, "workstation, HLHSR mode",
+      [](Interpreter& in, const Args& a) { in.phigs().setHlhsrMode(workstationId(in, a[0]), in.integer(a[1])); });
   add("SET PATTERN REPRESENTATION", 5, 5, "workstation, pattern index, dx, dy, (colour index, ...)",
       [](Interpreter& in, const Args& a) {
         // As the C binding's Ppat_rep: dimensions, then the dx · dy colour indices row by row.

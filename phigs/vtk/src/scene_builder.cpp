@@ -2,6 +2,7 @@
 #include "vector_recorder.hpp"
 
 #include <phigs/traversal_size.hpp>
+#include <phigs/workstation_description.hpp>
 
 #include <phigs/geometry/hatch.hpp>
 #include <phigs/geometry/plane.hpp>
@@ -46,6 +47,12 @@ constexpr float boundaryLift = lineLift / 2;
 /// Coplanar areas then differ by a few depth-buffer steps (a 24-bit buffer over about a
 /// thousand pixels of depth resolves 6e-5 px); 100 000 primitives lift the last by 40 px.
 constexpr double orderLift = 4e-4;
+/// HLHSR identifier OFF in mode ZBUFF: such primitives lie overlayDepth px behind the front of
+/// their clip box (in front of what the depth buffer sorts, except within that distance of the
+/// front), each overlayLift nearer than the one before, up to overlayDepth: the order of the
+/// first 1000 of a network is kept.
+constexpr double overlayDepth = 0.5;
+constexpr double overlayLift = 4e-4;
 
 /// On/off lengths in pixels of PHIGS linetypes 2 (dashed), 3 (dotted), 4 (dash-dotted).
 std::span<const double> dashPattern(int linetype) {
@@ -204,6 +211,7 @@ RootScene SceneBuilder::build(const StructureStore& store, StructureId root) {
   scene_ = RootScene{};
   lastNameSet_ = 0;
   currentLift_ = 0;
+  overlays_ = 0;
   visited_.assign(1, root);
   resumeTraversal();
   work_ = 0;
@@ -327,8 +335,29 @@ void SceneBuilder::clipContour(std::vector<Homogeneous>& polygon, std::vector<Ho
   }
 }
 
+double SceneBuilder::currentLiftFor(std::size_t records) noexcept { return orderLift * static_cast<double>(records); }
+
+void SceneBuilder::setHlhsr(const TraversalState& s, const ViewDevice& v) {
+  const bool zbuffer = setup_.workstation->hlhsrMode() == hlhsrModeZbuffer;
+  flat_ = !(zbuffer && s.hlhsrIdentifier == hlhsrIdentifierOn);
+  if (!flat_) return;
+  // Its own depth replaces the primitive's, so the back of the clip box is clipped here (the
+  // actors' clipping planes would see only that depth).
+  modelPlanes_.emplace_back(0.0, 0.0, 1.0, -v.box.min[2]);
+  if (zbuffer) {
+    // Identifier OFF: in front of every primitive the depth buffer sorts, just behind the
+    // front of the clip box, in traversal order among themselves (overlayLift per primitive).
+    const double lift = std::min(overlayLift * static_cast<double>(overlays_++), overlayDepth - 2 * lineLift);
+    flatDepth_ = v.front - overlayDepth + lift - currentLiftFor(scene_.records.size() + 1);
+  } else {
+    // Mode NONE: one depth for every primitive, the middle of its clip box; the traversal-order
+    // lift alone decides, so what is traversed later is drawn over what was traversed earlier.
+    flatDepth_ = (v.box.min[2] + v.box.max[2]) / 2;
+  }
+}
+
 SceneBuilder::Projected SceneBuilder::divide(const Homogeneous& r) const noexcept {
-  return {static_cast<float>(r.x / r.w), static_cast<float>(r.y / r.w), static_cast<float>(r.z / r.w + currentLift_)};
+  return {static_cast<float>(r.x / r.w), static_cast<float>(r.y / r.w), static_cast<float>(depthOf(r.z / r.w))};
 }
 
 std::int32_t SceneBuilder::addRecord(const TraversalContext& at, const TraversalState& state) {
@@ -350,7 +379,7 @@ std::int32_t SceneBuilder::addRecord(const TraversalContext& at, const Traversal
   r.pickIdentifier = state.pickIdentifier;
   scene_.records.push_back(r);
   scene_.fixed.push_back(0);
-  currentLift_ = orderLift * static_cast<double>(scene_.records.size());
+  currentLift_ = currentLiftFor(scene_.records.size());
   return static_cast<std::int32_t>(scene_.records.size() - 1);
 }
 
@@ -725,7 +754,7 @@ void SceneBuilder::addHatch(std::int32_t record, const std::vector<std::vector<P
   for (const double angle : hatchAngles(s.interiorStyleIndex))
     for (const geometry::Segment2& seg : geometry::hatchSegments(contours, {angle, spacing}, window)) {
       const auto at = [&](const Point2& p) {
-        return Projected{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(depth(p) + currentLift_)};
+        return Projected{static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(depthOf(depth(p)))};
       };
       line[0] = at(seg.a);
       line[1] = at(seg.b);
@@ -1023,7 +1052,7 @@ void SceneBuilder::recordArea(std::int32_t record, int view, const Homogeneous* 
     if (polygon.size() < 3) continue;
     std::vector<DevicePoint> contour;
     contour.reserve(polygon.size());
-    for (const Homogeneous& r : polygon) contour.push_back({r.x / r.w, r.y / r.w, r.z / r.w + currentLift_});
+    for (const Homogeneous& r : polygon) contour.push_back({r.x / r.w, r.y / r.w, depthOf(r.z / r.w)});
     setup_.recorder->areaContour(std::move(contour));
   }
 }
@@ -1048,7 +1077,7 @@ void SceneBuilder::recordGlyph(std::int32_t record, int view, const Colour& colo
   derivative(base, g.base);
   derivative(up, g.up);
   g.origin = {at.x - centre.x * g.base[0] - centre.y * g.up[0], at.y - centre.x * g.base[1] - centre.y * g.up[1],
-              at.z + currentLift_ + lineLift};
+              depthOf(at.z) + lineLift};
   setup_.recorder->glyph(record, view, colour, font, g);
 }
 
@@ -1109,9 +1138,12 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
   const Matrix4 m = view.matrix * s.composite();
   front_ = view.front;
   setModelPlanes(s, view);
+  setHlhsr(s, view);
   const std::int32_t record = addRecord(at, s);
   // A moved transformation can move the primitive and its volume apart: drawn again, not moved.
-  if (!modelPlanes_.empty()) markFixed();
+  // (The back plane is the one plane of a primitive at a depth of its own: in its view.)
+  if (flat_) scene_.fixed.back() = ownDepth;
+  if (modelPlanes_.size() > (flat_ ? 1u : 0u)) markFixed();
   if (setup_.recordMatrices) scene_.matrices.push_back(m);
   const auto colourOf = [&](int index) { return highlight ? setup_.highlight : ws.realizedColour(index); };
   const auto polyline = [&](const std::vector<Point3>& points) {
@@ -1237,6 +1269,13 @@ std::optional<Matrix4> movement(const Matrix4& before, const Matrix4& now) {
   return d;
 }
 
+/// D leaves device z as it is: what a primitive at a depth of its own (HLHSR) may be moved by.
+bool keepsDepth(const Matrix4& d) {
+  const double tolerance = 1e-12 * (1 + largest(d));
+  return std::abs(d[0][2]) <= tolerance && std::abs(d[1][2]) <= tolerance && std::abs(d[2][2] - 1) <= tolerance &&
+         std::abs(d[3][2]) <= tolerance;
+}
+
 }  // namespace
 
 bool moveScene(RootScene& scene, const StructureStore& store, StructureId root, const DeviceSetup& setup,
@@ -1252,7 +1291,7 @@ bool moveScene(RootScene& scene, const StructureStore& store, StructureId root, 
   std::vector<std::uint8_t> still(n);
   for (std::size_t r = 0; r < n; ++r) {
     still[r] = close(now[r], scene.matrices[r]) ? 1 : 0;
-    if (!still[r] && scene.fixed[r]) return false;
+    if (!still[r] && scene.fixed[r] == 1) return false;
   }
   std::vector<std::pair<MovedChunk, Matrix4>> plan;
   for (const auto& [key, chunks] : scene.batches)
@@ -1269,6 +1308,7 @@ bool moveScene(RootScene& scene, const StructureStore& store, StructureId root, 
       for (std::size_t cell = 0; cell < c.cells(); ++cell) {
         const std::size_t r = recordOf(cell);
         if ((cell == 0 || r != recordOf(cell - 1)) && !close(now[r], *d * scene.matrices[r])) return false;
+        if (scene.fixed[r] == ownDepth && !keepsDepth(*d)) return false;
       }
       plan.push_back({MovedChunk{key, i}, *d * c.placement});
     }

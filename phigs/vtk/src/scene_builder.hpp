@@ -80,6 +80,9 @@ struct PrimitiveRecord {
   int pickIdentifier = 0;
 };
 
+/// RootScene::fixed of a primitive drawn at a depth of its own (HLHSR mode NONE, identifier OFF).
+inline constexpr std::uint8_t ownDepth = 2;
+
 /// Everything one posted network draws.
 struct RootScene {
   std::map<BatchKey, std::vector<Chunk>> batches;
@@ -89,7 +92,9 @@ struct RootScene {
   std::vector<StructureId> visited;  ///< sorted: the structures of the network
   bool screenSized = false;          ///< has markers, dashes or hatches (depend on the camera zoom)
   /// Per record: 1 if a matrix cannot move what it drew (sized or placed in device pixels:
-  /// markers, dashes, hatches, text; or cut by the clipping before the divide, or not finite).
+  /// markers, dashes, hatches, text; or cut by the clipping before the divide, or not finite);
+  /// ownDepth if it lies at a depth the HLHSR mode gave it, which only a matrix keeping device
+  /// z moves it to.
   std::vector<std::uint8_t> fixed;
   /// Per record, only with DeviceSetup::recordMatrices: its MC → device matrix (view · C) as
   /// drawn now; what moveScene compares the new traversal with.
@@ -222,6 +227,11 @@ class SceneBuilder : public TraversalObserver {
   /// Sets modelPlanes_ for a primitive drawn with state s in view v.
   void setModelPlanes(const TraversalState& s, const ViewDevice& v);
   Projected divide(const Homogeneous& r) const noexcept;  // adds the lift
+  /// The HLHSR mode and identifier decide the current primitive's depth: its own (ZBUFF, ON),
+  /// or one for it alone (flat_), with the lift of its place in the traversal.
+  void setHlhsr(const TraversalState& s, const ViewDevice& v);
+  double depthOf(double z) const noexcept { return (flat_ ? flatDepth_ : z) + currentLift_; }
+  static double currentLiftFor(std::size_t records) noexcept;
   /// A closed contour before the divide, cut at the two clipping planes (in place; `scratch` is
   /// working space). Empty, or fewer than 3 points, when nothing of it is kept.
   void clipContour(std::vector<Homogeneous>& polygon, std::vector<Homogeneous>& scratch) const;
@@ -289,6 +299,9 @@ class SceneBuilder : public TraversalObserver {
   std::vector<StructureId> visited_;
   std::size_t lastNameSet_ = 0;
   double currentLift_ = 0;  // painter's-order depth lift of the current primitive
+  bool flat_ = false;       // the current primitive is drawn at flatDepth_, not its own depth
+  double flatDepth_ = 0;
+  std::size_t overlays_ = 0;  // primitives with HLHSR identifier OFF in mode ZBUFF so far
 };
 
 }  // namespace phigs::vtk::detail

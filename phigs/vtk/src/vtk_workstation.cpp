@@ -994,6 +994,9 @@ WorkstationDescription describeWorkstationTypes(const Options& options) {
   d.displaySpace = {DeviceCoordinateUnits::Other, {1.0, 1.0, 1.0}, {options.width, options.height, 0}};
   if (options.background) predefineBackground(d, *options.background);
   d.annotation = {{1, 2}, 0, 0.0, 1.0};
+  // NONE draws in traversal order, ZBUFF sorts the primitives with identifier ON by depth
+  // (docs/vtk.md, "Visibility"); a new mode is drawn at the next UPDATE or REDRAW (IRG).
+  d.hlhsr = {{hlhsrIdentifierOff, hlhsrIdentifierOn}, {hlhsrModeNone, hlhsrModeZbuffer}};
   d.inputDevices = {1, 1, 1, 1, 1, 1};
   return d;
 }

@@ -153,6 +153,13 @@ typedef enum PHIGS_ENUM_BASE {
 #define PANNO_STYLE_UNCONNECTED (1)
 #define PANNO_STYLE_LEAD_LINE   (2)
 #define PMODEL_RGB (1)
+/* ---- HLHSR (pset_hlhsr_id, pset_hlhsr_mode): OFF primitives are drawn over what was drawn
+ * before them, ON ones are hidden by nearer ones in mode ZBUFF; mode NONE draws in traversal
+ * order. */
+#define PHIGS_HLHSR_ID_OFF     (0)
+#define PHIGS_HLHSR_ID_ON      (1)
+#define PHIGS_HLHSR_MODE_NONE  (0)
+#define PHIGS_HLHSR_MODE_ZBUFF (1)
 
 /* ---- Structured types */
 typedef struct { Pfloat x, y; } Ppoint;
@@ -332,6 +339,8 @@ typedef union {
 #define Pfn_set_colr_rep          (68)
 #define Pfn_set_highl_filter      (69)
 #define Pfn_set_invis_filter      (70)
+#define Pfn_set_hlhsr_id          (72)
+#define Pfn_set_hlhsr_mode        (73)
 #define Pfn_set_local_tran3       (74)
 #define Pfn_set_local_tran        (75)
 #define Pfn_set_global_tran3      (76)
@@ -423,6 +432,9 @@ PHIGS_C_API void ppost_struct(Pint ws_id, Pint struct_id, Pfloat priority);
 PHIGS_C_API void punpost_struct(Pint ws_id, Pint struct_id);
 PHIGS_C_API void punpost_all_structs(Pint ws_id);
 PHIGS_C_API void pset_colr_rep(Pint ws_id, Pint colr_ind, const Pcolr_rep *colr_rep);
+/** 59 without output, 111 a mode the type does not list (pinq_hlhsr_facs); the mode becomes
+ *  current at the next pupd_ws or predraw_all_structs. */
+PHIGS_C_API void pset_hlhsr_mode(Pint ws_id, Pint hlhsr_mode);
 PHIGS_C_API void pset_line_rep(Pint ws_id, Pint line_ind, const Pline_bundle *line_bundle);
 PHIGS_C_API void pset_marker_rep(Pint ws_id, Pint marker_ind, const Pmarker_bundle *marker_bundle);
 PHIGS_C_API void pset_text_rep(Pint ws_id, Pint text_ind, const Ptext_bundle *text_bundle);
@@ -598,6 +610,7 @@ PHIGS_C_API void pset_text_ind(Pint text_ind);
 PHIGS_C_API void pset_int_ind(Pint int_ind);
 PHIGS_C_API void pset_edge_ind(Pint edge_ind);
 PHIGS_C_API void pset_indiv_asf(Paspect asf_id, Pasf asf_source);
+PHIGS_C_API void pset_hlhsr_id(Pint hlhsr_id);
 
 /* ---- Transformation utilities (angles in radians; errors in *error_ind, no handler call) */
 PHIGS_C_API void ptranslate3(const Pvec3 *trans_vector, Pint *error_ind, Pmatrix3 tran_matrix);
@@ -721,6 +734,8 @@ PHIGS_C_API void pinq_invis_filter(Pint ws_id, Pstore store, Pint *error_ind, Pf
  *  waits for pupd_ws or predraw_all_structs (every change does, whatever the modes), CORRECT after. */
 PHIGS_C_API void pinq_disp_upd_st(Pint ws_id, Pint *error_ind, Pdefer_mode *def_mode, Pmod_mode *mod_mode,
                                   Pdisp_surf_empty *disp_surf_empty, Pvisual_st *vis_rep);
+/** PUPD_PEND while the requested mode waits for an update. */
+PHIGS_C_API void pinq_hlhsr_mode(Pint ws_id, Pint *error_ind, Pupd_st *upd_st, Pint *cur_mode, Pint *req_mode);
 PHIGS_C_API void pinq_colr_rep(Pint ws_id, Pint colr_ind, Pinq_type type, Pint *error_ind,
                                Pcolr_rep *colr_rep);
 
@@ -987,6 +1002,10 @@ PHIGS_C_API void pinq_anno_facs(Pint ws_type, Pint num_elems_appl_list, Pint sta
                                 Pint_list *styles, Pint *num_elems_impl_list, Pint *num_char_hts,
                                 Pfloat *min_char_ht, Pfloat *max_char_ht);
 PHIGS_C_API void pinq_num_avail_in(Pint ws_type, Pint *error_ind, Pnum_in *num_in);
+/** The HLHSR identifiers and modes, each by the list convention (the same start and length). */
+PHIGS_C_API void pinq_hlhsr_facs(Pint ws_type, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                 Pint_list *hlhsr_ids, Pint *num_elems_impl_ids, Pint_list *hlhsr_modes,
+                                 Pint *num_elems_impl_modes);
 
 /** INQUIRE DEFAULT ... DEVICE DATA (3): the state a device of the type starts in (52, 61 for a
  *  type without input, 250 for a device it does not have, 2203 for a bad store). *pets (the

@@ -766,6 +766,22 @@ struct SetIndividualAsf {
   bool operator==(const SetIndividualAsf&) const = default;
 };
 
+// ---- Hidden line / hidden surface removal
+/// SET HLHSR IDENTIFIER: how the primitives after it take part in the workstation's HLHSR mode.
+/// The values are the C binding's: 0 PHIGS_HLHSR_ID_OFF (drawn over what was drawn before,
+/// whatever its depth), 1 PHIGS_HLHSR_ID_ON (hidden by what is nearer, in mode ZBUFF); ISO
+/// leaves them to the workstation, so any integer is an element (others act as OFF).
+struct SetHlhsrIdentifier {
+  int identifier = 0;
+  static constexpr std::string_view function = "SET HLHSR IDENTIFIER";
+  static constexpr ElementKind kind = ElementKind::Attribute;
+  static constexpr auto entries = &TraversalAttributes::hlhsrIdentifier;
+  static constexpr auto arguments() {
+    return std::tuple{arg(&SetHlhsrIdentifier::identifier, as::integer, "HLHSR identifier")};
+  }
+  bool operator==(const SetHlhsrIdentifier&) const = default;
+};
+
 /// Every element a structure can hold. The order defines ElementType (index + 2).
 using Element = std::variant<
     SetLocalTransformation3, SetLocalTransformation, SetGlobalTransformation3, SetGlobalTransformation,
@@ -780,7 +796,7 @@ using Element = std::variant<
     SetAnnotationTextAlignment, SetAnnotationStyle, SetInteriorStyleIndex, SetPatternSize, SetPatternReferencePoint,
     SetPatternReferencePointAndVectors, CellArray3, CellArray, SetModellingClippingVolume3, SetModellingClippingVolume,
     SetModellingClippingIndicator, RestoreModellingClippingVolume, SetPolylineIndex, SetPolymarkerIndex, SetTextIndex,
-    SetInteriorIndex, SetEdgeIndex, SetIndividualAsf>;
+    SetInteriorIndex, SetEdgeIndex, SetIndividualAsf, SetHlhsrIdentifier>;
 
 /// Element types as INQUIRE ELEMENT TYPE AND SIZE reports them: `All` and `Nil` are the
 /// pseudo-types of ELEMENT SEARCH (PELEM_ALL 0, PELEM_NIL 1: the empty slot at position 0);

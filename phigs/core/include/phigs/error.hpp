@@ -39,6 +39,7 @@ enum class ErrorCode : int {
   MarkerTypeNotAvailable = 105,
   FontNotAvailable = 106,
   EdgetypeNotAvailable = 107,
+  HlhsrModeNotAvailable = 111,
   PatternIndexInvalid = 112,
   ColourIndexInvalid = 113,
   ViewIndexInvalid = 114,

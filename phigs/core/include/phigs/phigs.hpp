@@ -213,6 +213,7 @@ class Phigs {
   ErrorCode setIndividualAsf(Aspect aspect, AspectSourceFlag flag) {
     return addElement(SetIndividualAsf{aspect, flag});
   }
+  ErrorCode setHlhsrIdentifier(int identifier) { return addElement(SetHlhsrIdentifier{identifier}); }
 
   // ---- Archives: the file format lives in phigs::script; the CSS side lives here.
   /// SET CONFLICT RESOLUTION. ISO defaults: archival UPDATE, retrieval ABANDON.
@@ -310,6 +311,8 @@ class Phigs {
   Inquiry<int> inquirePatternFacilities(const std::string& type) const;
   /// 59, 112 if index < 1, 102 if it is not predefined.
   Inquiry<PatternRepresentation> inquirePredefinedPatternRepresentation(const std::string& type, int index) const;
+  /// INQUIRE HLHSR FACILITIES (59).
+  Inquiry<HlhsrFacilities> inquireHlhsrFacilities(const std::string& type) const;
   /// 59, 62.
   Inquiry<AnnotationFacilities> inquireAnnotationFacilities(const std::string& type) const;
   /// Devices of each class (index class − 1); 61 unless INPUT or OUTIN.
@@ -338,6 +341,12 @@ class Phigs {
   /// posted network executes) waits for UPDATE or REDRAW, CORRECT after it.
   Inquiry<DisplayUpdateState> inquireDisplayUpdateState(WorkstationId ws) const;
   ErrorCode setColourRepresentation(WorkstationId ws, int index, const Colour& colour);
+  /// SET HLHSR MODE: 3, 54, 59 (no output), 111 a mode the type's description does not list.
+  /// The mode is requested; it becomes current at once if the type's HLHSR mode dynamics are
+  /// IMM, else at the next UPDATE WORKSTATION or REDRAW ALL STRUCTURES.
+  ErrorCode setHlhsrMode(WorkstationId ws, int mode);
+  /// INQUIRE HLHSR MODE: 3, 54, 59.
+  Inquiry<HlhsrModeState> inquireHlhsrMode(WorkstationId ws) const;
   ErrorCode setViewRepresentation3(WorkstationId ws, int index, const ViewRepresentation3& view);
   /// SET VIEW REPRESENTATION (2D): the entry expand2D(view) makes, with the errors of the 3D
   /// function (115, 150, 153, 154).
@@ -502,6 +511,8 @@ class Phigs {
   void movePostings(StructureId from, StructureId to);
   void changed(StructureId id);
   void postingsChanged(Workstation& ws);
+  /// UPDATE and REDRAW: the requested HLHSR mode becomes current.
+  static void makeRequestsCurrent(Workstation& ws);
   /// A table, the window, viewport or a filter of `ws` changed.
   void representationChanged(Workstation& ws);
   Workstation* openWorkstationOrNull(WorkstationId id) const;

@@ -58,6 +58,8 @@ struct TraversalAttributes {
   NameSet nameSet;
   int pickIdentifier = 0;
   int viewIndex = 0;
+  /// SET HLHSR IDENTIFIER (0: PHIGS_HLHSR_ID_OFF, the ISO initial value).
+  int hlhsrIdentifier = 0;
 
   bool operator==(const TraversalAttributes&) const = default;
 

@@ -166,6 +166,15 @@ struct DisplayUpdateState {
   bool operator==(const DisplayUpdateState&) const = default;
 };
 
+/// INQUIRE HLHSR MODE: the mode the picture is drawn in (current), the one SET HLHSR MODE asked
+/// for (requested), and whether the requested one waits for an update (PENDING).
+struct HlhsrModeState {
+  bool pending = false;
+  int current = 0;
+  int requested = 0;
+  bool operator==(const HlhsrModeState&) const = default;
+};
+
 struct WorkstationDescription;
 
 /// A workstation: its state list and the device hooks. Subclasses draw or record.
@@ -206,6 +215,10 @@ class Workstation {
   const Filter& pickFilter() const noexcept { return pick_; }
   DeferralMode deferralMode() const noexcept { return deferral_; }
   ModificationMode modificationMode() const noexcept { return modification_; }
+  /// The HLHSR mode the picture is drawn in (0 NONE at OPEN WORKSTATION); SET HLHSR MODE's
+  /// request becomes current at the next UPDATE or REDRAW (hlhsrModeState()).
+  int hlhsrMode() const noexcept { return hlhsr_.current; }
+  const HlhsrModeState& hlhsrModeState() const noexcept { return hlhsr_; }
 
   // ---- Device hooks (called by Phigs; defaults do nothing)
   /// A structure's content changed (any structure: the device decides if it is visible).
@@ -275,6 +288,7 @@ class Workstation {
   Filter invisibility_, highlighting_, pick_;
   DeferralMode deferral_ = DeferralMode::Asap;
   ModificationMode modification_ = ModificationMode::Uqum;
+  HlhsrModeState hlhsr_;
   // The changes the next update shows: every device here draws a change at UPDATE or REDRAW.
   std::set<StructureId> heldBackStructures_;  ///< edited since, maybe not part of the picture
   bool heldBackChange_ = false;               ///< postings or representations changed since

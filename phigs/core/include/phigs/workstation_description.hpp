@@ -103,6 +103,20 @@ struct DefaultDeviceData {
 inline constexpr std::array<std::array<double, 3>, 3> srgbPrimaries{
     {{0.64, 0.33, 0.2126}, {0.30, 0.60, 0.7152}, {0.15, 0.06, 0.0722}}};
 
+/// The C binding's HLHSR values: identifiers PHIGS_HLHSR_ID_OFF / _ON, modes
+/// PHIGS_HLHSR_MODE_NONE (what is traversed later is drawn over what was traversed earlier) and
+/// PHIGS_HLHSR_MODE_ZBUFF (a depth buffer hides what lies behind, for primitives with the
+/// identifier ON).
+inline constexpr int hlhsrIdentifierOff = 0, hlhsrIdentifierOn = 1;
+inline constexpr int hlhsrModeNone = 0, hlhsrModeZbuffer = 1;
+
+/// INQUIRE HLHSR FACILITIES: the HLHSR identifiers and modes a workstation type tells apart.
+struct HlhsrFacilities {
+  std::vector<int> identifiers;
+  std::vector<int> modes;
+  bool operator==(const HlhsrFacilities&) const = default;
+};
+
 /// A workstation type's description table. The defaults describe the core's own workstation
 /// state list (category OUTPUT: no input devices); a device target fills in what it adds.
 struct WorkstationDescription {
@@ -126,6 +140,10 @@ struct WorkstationDescription {
   /// The patterns a workstation starts with, index 1 first.
   std::vector<PatternRepresentation> predefinedPatterns{predefinedPattern()};
   AnnotationFacilities annotation;
+  /// The HLHSR identifiers and modes (SET HLHSR MODE of another mode is error 111). The core's
+  /// state list keeps both modes and identifiers: a device that shows no picture (the trace
+  /// workstation) hides nothing in either; one that draws lists what it draws.
+  HlhsrFacilities hlhsr{{hlhsrIdentifierOff, hlhsrIdentifierOn}, {hlhsrModeNone, hlhsrModeZbuffer}};
   /// Logical input devices of each class (index class − 1); the workstation's devices.
   std::array<int, 6> inputDevices{};
 
