@@ -220,6 +220,13 @@ TEST(Element, ModellingClippingOperatorAndIndicatorHaveTheIsoCBindingValuesAndAr
   EXPECT_EQ(validate(RestoreModellingClippingVolume{}), ErrorCode::None);
 }
 
+TEST(Element, SetHlhsrIdentifierIsAppendedAndTakesAnyInteger) {
+  EXPECT_EQ(static_cast<int>(elementType<SetHlhsrIdentifier>), 67);
+  EXPECT_EQ(functionName(elementType<SetHlhsrIdentifier>), "SET HLHSR IDENTIFIER");
+  EXPECT_EQ(traceName(elementType<SetHlhsrIdentifier>), "hlhsr_identifier");
+  EXPECT_EQ(validate(SetHlhsrIdentifier{-5}), ErrorCode::None);  // ISO leaves the values to the workstation
+}
+
 TEST(Element, BundleElementsAreAppendedAndRejectBundleIndicesBelowOne) {
   EXPECT_EQ(static_cast<int>(elementType<SetPolylineIndex>), 61);
   EXPECT_EQ(static_cast<int>(elementType<SetIndividualAsf>), 66);
