@@ -720,3 +720,85 @@ TEST(Traverser, BundleIndicesAndAspectSourceFlagsAreInheritedAndRestoredOnReturn
   for (std::size_t a = 0; a < aspectCount; ++a)
     EXPECT_EQ(initial.flag(static_cast<Aspect>(a)), AspectSourceFlag::Individual);
 }
+
+namespace {
+/// The modelling factors of a state, level by level: "instance g=S.E: S.E S.E | ...".
+std::string factorsText(const TraversalState& s) {
+  const ModellingFactors* f = s.modellingFactors();
+  if (!f) return "none";
+  std::string out;
+  for (std::size_t d = 0; d < f->levels.size(); ++d) {
+    const ModellingLevel& level = f->levels[d];
+    const std::size_t end = d + 1 < f->levels.size() ? f->levels[d + 1].firstLocal : f->local.size();
+    if (d > 0) out += " | ";
+    out += std::to_string(level.instance) + " g=";
+    out += level.global.source
+               ? std::to_string(toInt(level.global.structure)) + "." + std::to_string(level.global.element)
+               : "-";
+    out += ":";
+    for (std::size_t i = level.firstLocal; i < end; ++i)
+      out += " " + std::to_string(toInt(f->local[i].structure)) + "." + std::to_string(f->local[i].element);
+  }
+  return out;
+}
+}  // namespace
+
+TEST(Traverser, TheModellingFactorsNameTheElementsOfLAndGLevelByLevelOnlyForAnObserverThatAsks) {
+  Phigs ph;
+  ph.openStructure(S(1));
+  ph.setLocalTransformation3(translate3({1, 0, 0}), ComposeType::Replace);     // 1.1
+  ph.setLocalTransformation3(scale3({2, 2, 2}), ComposeType::Preconcatenate);  // 1.2
+  ph.executeStructure(S(2));                                                   // 1.3
+  ph.setLocalTransformation3(translate3({0, 1, 0}), ComposeType::Replace);     // 1.4: drops 1.1, 1.2
+  ph.polymarker3(kPoint);                                                      // 1.5
+  ph.closeStructure();
+  ph.openStructure(S(2));                                                       // executes a structure: it has a frame
+  ph.setGlobalTransformation3(translate3({0, 0, 1}));                           // 2.1
+  ph.setLocalTransformation3(scale3({3, 3, 3}), ComposeType::Postconcatenate);  // 2.2
+  ph.executeStructure(S(3));                                                    // 2.3
+  ph.polymarker3(kPoint);                                                       // 2.4
+  ph.closeStructure();
+  ph.openStructure(S(3));  // a leaf: run inside its parent's EXECUTE
+  ph.setLocalTransformation3(translate3({5, 0, 0}), ComposeType::Preconcatenate);  // 3.1
+  ph.polymarker3(kPoint);                                                          // 3.2
+  ph.closeStructure();
+  struct FactorRecorder : TraversalObserver {
+    TraversalEvents wantedEvents() const override { return TraversalEvents::All | TraversalEvents::ModellingFactors; }
+    std::vector<std::string> seen;
+    std::optional<TraversalState> copy;
+    void beginPosted(StructureId, const TraversalState& s) override { seen.push_back("post " + factorsText(s)); }
+    void primitive(const TraversalContext& at, const Element&, const TraversalState& s) override {
+      seen.push_back("prim " + std::to_string(toInt(at.structure)) + " " + factorsText(s));
+      copy = s;
+    }
+    void execute(const TraversalContext&, StructureId child, const TraversalState& s) override {
+      seen.push_back("exec " + std::to_string(toInt(child)) + " " + factorsText(s));
+    }
+    void returned(const TraversalContext&, StructureId child, const TraversalState& s) override {
+      seen.push_back("ret " + std::to_string(toInt(child)) + " " + factorsText(s));
+    }
+  } r;
+  Traverser(ph.store()).traverse(S(1), r);
+  EXPECT_EQ(r.seen, (std::vector<std::string>{
+                        "post 0 g=-:",
+                        "exec 2 0 g=-: 1.1 1.2 | 1 g=-:",
+                        "exec 3 0 g=-: 1.1 1.2 | 1 g=2.1: 2.2 | 2 g=-:",
+                        "prim 3 0 g=-: 1.1 1.2 | 1 g=2.1: 2.2 | 2 g=-: 3.1",
+                        "ret 3 0 g=-: 1.1 1.2 | 1 g=2.1: 2.2",
+                        "prim 2 0 g=-: 1.1 1.2 | 1 g=2.1: 2.2",
+                        "ret 2 0 g=-: 1.1 1.2",
+                        "prim 1 0 g=-: 1.4",
+                    }));
+  EXPECT_EQ(factorsText(*r.copy), "none");  // a copy outlives the traverser's factors
+
+  struct Check : Recorder {  // every event, but not the factors
+    bool sawFactors = false;
+    void primitive(const TraversalContext& at, const Element& e, const TraversalState& s) override {
+      sawFactors = sawFactors || s.modellingFactors() != nullptr;
+      Recorder::primitive(at, e, s);
+    }
+  } check;
+  Traverser(ph.store()).traverse(S(1), check);
+  EXPECT_FALSE(check.sawFactors);
+  EXPECT_EQ(check.primitives.size(), 3u);
+}

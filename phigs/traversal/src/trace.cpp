@@ -41,7 +41,79 @@ std::string worldVolume(const TraversalState& state) {
   return out;
 }
 
+/// The symbolic matrix of a factor: its element's name, or one made of where it is.
+SymbolicMatrix factorMatrix(const ModellingFactor& f) {
+  const std::string& name = std::visit(
+      [](const auto& e) -> const std::string& {
+        using T = std::decay_t<decltype(e)>;
+        if constexpr (T::kind == ElementKind::LocalTransformation || T::kind == ElementKind::GlobalTransformation) {
+          return e.name;
+        } else {
+          static const std::string none;
+          return none;  // factors are transformation elements
+        }
+      },
+      *f.source);
+  return SymbolicMatrix(matrixName(name, TraversalContext{f.structure, f.element, 0, {}}));
+}
+
+ComposeType composeOf(const ModellingFactor& f) {
+  return std::visit(
+      [](const auto& e) {
+        using T = std::decay_t<decltype(e)>;
+        if constexpr (T::kind == ElementKind::LocalTransformation)
+          return e.compose;
+        else
+          return ComposeType::Replace;  // local factors are local transformations
+      },
+      *f.source);
+}
+
 }  // namespace
+
+const TraceRecorder::Symbolic& TraceRecorder::symbolic(const TraversalState& s) {
+  static const Symbolic identities;
+  const ModellingFactors* factors = s.modellingFactors();
+  if (!factors || factors->levels.empty()) return identities;  // a state not from a traversal
+  const std::size_t depth = factors->levels.size();
+  if (levels_.size() < depth) levels_.resize(depth);
+  for (std::size_t d = 0; d < depth; ++d) {
+    const ModellingLevel& level = factors->levels[d];
+    const std::size_t end = d + 1 < depth ? factors->levels[d + 1].firstLocal : factors->local.size();
+    const std::span<const ModellingFactor> local(factors->local.data() + level.firstLocal, end - level.firstLocal);
+    const int firstLocal = local.empty() ? 0 : local.front().element;
+    LevelMatrices& m = levels_[d];
+    Symbolic& c = m.matrices;
+    bool changed = false;
+    if (m.instance != level.instance) {
+      // A level entered since: what EXECUTE gave it (G ← the parent's C, L ← I), or the root's I.
+      const Symbolic& parent = d > 0 ? levels_[d - 1].matrices : identities;
+      enterStructure(c.local, c.global, parent.composite, SymbolicMatrix{});
+      c.composite = parent.composite;
+      m.instance = level.instance;
+      m.globalElement = m.firstLocalElement = 0;
+      m.localFactors = 0;
+    }
+    if (level.global.source && m.globalElement != level.global.element) {
+      c.global = factorMatrix(level.global);
+      m.globalElement = level.global.element;
+      changed = true;
+    }
+    if (m.firstLocalElement != firstLocal || m.localFactors > local.size()) {  // a REPLACE since
+      c.local = SymbolicMatrix{};
+      m.firstLocalElement = firstLocal;
+      m.localFactors = 0;
+      changed = true;
+    }
+    for (; m.localFactors < local.size(); ++m.localFactors) {
+      const ModellingFactor& f = local[m.localFactors];
+      c.local = composeLocalTransformation(c.local, factorMatrix(f), composeOf(f));
+      changed = true;
+    }
+    if (changed) c.composite = c.global * c.local;
+  }
+  return levels_[depth - 1].matrices;
+}
 
 void TraceRecorder::add(std::string op, std::string label, const TraversalContext& at, const TraversalState& s) {
   if (truncated_) return;
@@ -54,32 +126,27 @@ void TraceRecorder::add(std::string op, std::string label, const TraversalContex
     stopTraversal();
     return;
   }
+  const Symbolic& m = symbolic(s);
   rows_.push_back(TraceRow{std::move(op), std::move(label), at.structure, at.element, at.depth, s.local(), s.global(),
-                           s.composite(), current_.local, current_.global, current_.composite, false});
+                           s.composite(), m.local, m.global, m.composite, false});
 }
 
 void TraceRecorder::beginPosted(StructureId root, const TraversalState& state) {
-  current_ = Symbolic{};
-  saved_.clear();
+  levels_.clear();  // a new traversal numbers its levels anew
   const TraversalContext at{root, 0, 0, {}};
   add("post", "post(" + std::to_string(toInt(root)) + ")", at, state);
 }
 
 void TraceRecorder::element(const TraversalContext& at, const Element& element, const TraversalState& state) {
-  Symbolic& c = current_;
   std::visit(
       [&](const auto& e) {
         using T = std::decay_t<decltype(e)>;
         if constexpr (std::is_same_v<T, SetLocalTransformation3> || std::is_same_v<T, SetLocalTransformation>) {
           const SymbolicMatrix factor(matrixName(e.name, at));  // a long name is shortened
-          c.local = composeLocalTransformation(c.local, factor, e.compose);
-          c.composite = c.global * c.local;
           add("local", "local(" + factor.toString() + "," + std::string(toString(e.compose)) + ")", at, state);
         } else if constexpr (std::is_same_v<T, SetGlobalTransformation3> ||
                              std::is_same_v<T, SetGlobalTransformation>) {
-          c.global = SymbolicMatrix(matrixName(e.name, at));
-          c.composite = c.global * c.local;
-          add("global", "global(" + c.global.toString() + ")", at, state);
+          add("global", "global(" + SymbolicMatrix(matrixName(e.name, at)).toString() + ")", at, state);
         } else if constexpr (T::kind == ElementKind::ModellingClipping) {
           const std::string op = traceName(typeOf(element));
           const std::string args = arguments(element);
@@ -100,14 +167,10 @@ void TraceRecorder::primitive(const TraversalContext& at, const Element& element
 }
 
 void TraceRecorder::execute(const TraversalContext& at, StructureId child, const TraversalState& state) {
-  saved_.push_back(current_);
-  enterStructure(current_.local, current_.global, current_.composite, SymbolicMatrix{});
   add("execute", "execute(" + std::to_string(toInt(child)) + ")", at, state);
 }
 
 void TraceRecorder::returned(const TraversalContext& at, StructureId child, const TraversalState& state) {
-  current_ = saved_.back();
-  saved_.pop_back();
   add("return", "return(" + std::to_string(toInt(child)) + "->" + std::to_string(toInt(at.structure)) + ")", at, state);
 }
 

@@ -114,6 +114,16 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
   const Structure* rootStructure = store_.find(root);
   if (!rootStructure) return;
   const TraversalEvents wanted = observer.wantedEvents();
+  if (has(wanted, TraversalEvents::ModellingFactors))
+    walk<true>(root, *rootStructure, observer, wanted);
+  else
+    walk<false>(root, *rootStructure, observer, wanted);
+  observer.endPosted(root);
+}
+
+template <bool Factors>
+void Traverser::walk(StructureId root, const Structure& rootStructure, TraversalObserver& observer,
+                     TraversalEvents wanted) {
   const bool wantElement = has(wanted, TraversalEvents::Elements);
   const bool wantPrimitive = has(wanted, TraversalEvents::Primitives);
   const bool wantExecute = has(wanted, TraversalEvents::Executes);
@@ -174,6 +184,26 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
     G = &matrices[step.value];
     updateComposite(f);
   };
+  // The modelling factors (Factors only): EXECUTE pushes a level and return pops it; a local
+  // transformation is appended to its level's factors, which a REPLACE first drops.
+  std::uint64_t instances = 0;
+  [[maybe_unused]] auto enterFactors = [&] { factors_.levels.push_back({++instances, {}, factors_.local.size()}); };
+  [[maybe_unused]] auto leaveFactors = [&] {
+    factors_.local.resize(factors_.levels.back().firstLocal);
+    factors_.levels.pop_back();
+  };
+  [[maybe_unused]] auto noteLocal = [&](TraversalStep step, StructureId id, int k, const Element& e) {
+    if (step.compose() == ComposeType::Replace) factors_.local.resize(factors_.levels.back().firstLocal);
+    factors_.local.push_back({id, k, &e});
+  };
+  [[maybe_unused]] auto noteGlobal = [&](StructureId id, int k, const Element& e) {
+    factors_.levels.back().global = {id, k, &e};
+  };
+  if constexpr (Factors) {
+    factors_.levels.assign(1, ModellingLevel{});
+    factors_.local.clear();
+    state.factors_ = &factors_;
+  }
   publish();
   observer.beginPosted(root, state);
   // Locals, not members, in the loop: the compiler must assume an observer call can change any
@@ -185,7 +215,7 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
   std::size_t depth = 0;
   auto path = [&levels](std::size_t d) { return std::span<const PathLevel>(levels, d + 1); };
   Frame* frame = frames[0];
-  enter(*frame, entryOf(root, *rootStructure));
+  enter(*frame, entryOf(root, rootStructure));
   frame->inheritedVolume = {};
   levels[0] = PathLevel{root, 0, 0};
   const TraversalStep* begin = frame->begin;
@@ -201,13 +231,14 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
 
   for (;;) {
     if (next == end) {
-      if (depth == 0) break;
+      if (depth == 0) return;
       // Return: the parent's matrices were never touched; point back at them and undo the
       // child's attributes.
       if (undo_.mark() > frame->undoMark) undoTo(frame->undoMark);
       L = frame->savedLocal;
       G = frame->savedGlobal;
       C = frame->savedComposite;
+      if constexpr (Factors) leaveFactors();
       const StructureId child = frame->id;
       --depth;
       frame = frames[depth];
@@ -220,7 +251,8 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
         const TraversalContext at{frame->id, level.element, static_cast<int>(depth), path(depth)};
         publish();
         observer.returned(at, child, state);
-        if (observer.stopped()) break;
+        if (observer.stopped()) [[unlikely]]
+          return;
       }
       continue;
     }
@@ -228,9 +260,11 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
     switch (step.kind) {
       case TraversalStep::Kind::LocalTransformation:
         setLocal(step, matrices, *frame);
+        if constexpr (Factors) noteLocal(step, frame->id, number(), element());
         break;
       case TraversalStep::Kind::GlobalTransformation:
         setGlobal(step, matrices, *frame);
+        if constexpr (Factors) noteGlobal(frame->id, number(), element());
         break;
       case TraversalStep::Kind::Execute: {
         const StructureId childId = step.child();
@@ -259,12 +293,14 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
         const Matrix4* const savedComposite = C;
         // The child inherits everything; G ← C, L ← I (so C is unchanged).
         enterStructure(L, G, C, &identity);
+        if constexpr (Factors) enterFactors();
         childFrame.inheritedVolume = state.volume_;
         if (wantExecute) {
           const TraversalContext context{frame->id, at, static_cast<int>(depth), path(depth)};
           publish();
           observer.execute(context, childId, state);
-          if (observer.stopped()) goto stopped;  // out of the switch and the loop
+          if (observer.stopped()) [[unlikely]]
+            return;  // stopped: traverse() calls endPosted
         }
         levels[childDepth].structure = childId;  // its element is written before anyone reads it
         levels[childDepth].pickIdentifier = state.pickIdentifier;
@@ -295,9 +331,11 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
           switch (leafStep.kind) {
             case TraversalStep::Kind::LocalTransformation:
               setLocal(leafStep, leafMatrices, childFrame);
+              if constexpr (Factors) noteLocal(leafStep, childId, k, leafElements[k - 1]);
               break;
             case TraversalStep::Kind::GlobalTransformation:
               setGlobal(leafStep, leafMatrices, childFrame);
+              if constexpr (Factors) noteGlobal(childId, k, leafElements[k - 1]);
               break;
             case TraversalStep::Kind::Primitive:
               if (wantPrimitive) {
@@ -305,7 +343,8 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
                 const TraversalContext context{childId, k, static_cast<int>(childDepth), path(childDepth)};
                 publish();
                 observer.primitive(context, leafElements[k - 1], state);
-                if (observer.stopped()) goto stopped;
+                if (observer.stopped()) [[unlikely]]
+                  return;
               }
               continue;
             case TraversalStep::Kind::Attribute:
@@ -326,10 +365,12 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
             const TraversalContext context{childId, k, static_cast<int>(childDepth), path(childDepth)};
             publish();
             observer.element(context, leafElements[k - 1], state);
-            if (observer.stopped()) goto stopped;
+            if (observer.stopped()) [[unlikely]]
+              return;
           }
         }
         if (undoMark != noMark) undoTo(undoMark);
+        if constexpr (Factors) leaveFactors();
         L = savedLocal;
         G = savedGlobal;
         C = savedComposite;
@@ -337,7 +378,8 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
           const TraversalContext context{frame->id, at, static_cast<int>(depth), path(depth)};
           publish();
           observer.returned(context, childId, state);
-          if (observer.stopped()) goto stopped;
+          if (observer.stopped()) [[unlikely]]
+            return;
         }
         continue;
       }
@@ -348,7 +390,8 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
           const TraversalContext context{frame->id, at, static_cast<int>(depth), path(depth)};
           publish();
           observer.primitive(context, element(), state);
-          if (observer.stopped()) goto stopped;
+          if (observer.stopped()) [[unlikely]]
+            return;
         }
         continue;
       case TraversalStep::Kind::Attribute:
@@ -367,11 +410,10 @@ void Traverser::traverse(StructureId root, TraversalObserver& observer) {
       const TraversalContext context{frame->id, at, static_cast<int>(depth), path(depth)};
       publish();
       observer.element(context, element(), state);
-      if (observer.stopped()) break;
+      if (observer.stopped()) [[unlikely]]
+        return;
     }
   }
-stopped:
-  observer.endPosted(root);
 }
 
 void Traverser::traversePosted(const Workstation& ws, TraversalObserver& observer) {

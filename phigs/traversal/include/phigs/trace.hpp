@@ -6,6 +6,7 @@
 #include <phigs/traverser.hpp>
 
 #include <cstddef>
+#include <cstdint>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -29,9 +30,10 @@ struct TraceRow {
 /// a trace near 1 GB). A network's instance count can grow exponentially with its size.
 inline constexpr std::size_t defaultTraceRowLimit = 1'000'000;
 
-/// Observer that records a trace. Symbolic matrices follow the same compose rule as the
-/// numeric ones; an anonymous matrix is named after its element, e.g. `M4.2`. After `rowLimit`
-/// rows it stops the traversal and appends one last row, op "truncated".
+/// Observer that records a trace. Symbolic matrices are made of the factors the traverser reports
+/// (TraversalState::modellingFactors) with compose.hpp's rules, the ones the numeric matrices
+/// follow; an anonymous matrix is named after its element, e.g. `M4.2`. After `rowLimit` rows it
+/// stops the traversal and appends one last row, op "truncated".
 class TraceRecorder : public TraversalObserver {
  public:
   explicit TraceRecorder(std::size_t rowLimit = defaultTraceRowLimit) : rowLimit_(rowLimit) {}
@@ -40,6 +42,9 @@ class TraceRecorder : public TraversalObserver {
   bool truncated() const noexcept { return truncated_; }
   std::vector<TraceRow> take() { return std::move(rows_); }
   void clear() { rows_.clear(); }
+
+  /// Every event, and the state's modelling factors.
+  TraversalEvents wantedEvents() const override { return TraversalEvents::All | TraversalEvents::ModellingFactors; }
 
   void beginPosted(StructureId root, const TraversalState& state) override;
   void element(const TraversalContext& at, const Element& e, const TraversalState& state) override;
@@ -51,12 +56,22 @@ class TraceRecorder : public TraversalObserver {
   struct Symbolic {
     SymbolicMatrix local, global, composite;
   };
+  /// The symbolic matrices of one path level, and the factors they were made of: a row extends
+  /// them by the factors added since (a structure of n PRECONCATENATEs costs n products, not n²).
+  struct LevelMatrices {
+    std::uint64_t instance = ~std::uint64_t{0};  ///< ModellingLevel::instance; none yet
+    int globalElement = 0;                       ///< the level's global factor (0: inherited)
+    int firstLocalElement = 0;                   ///< its first local factor (0: none)
+    std::size_t localFactors = 0;                ///< how many local factors L is made of
+    Symbolic matrices;
+  };
+  /// L, G and C of the current level, from the state's modelling factors.
+  const Symbolic& symbolic(const TraversalState& s);
   void add(std::string op, std::string label, const TraversalContext& at, const TraversalState& s);
   std::size_t rowLimit_;
   bool truncated_ = false;
   std::vector<TraceRow> rows_;
-  Symbolic current_;
-  std::vector<Symbolic> saved_;
+  std::vector<LevelMatrices> levels_;  ///< by depth; entries beyond the current depth are stale
 };
 
 /// Traces one posted structure.

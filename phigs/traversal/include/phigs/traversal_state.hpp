@@ -13,6 +13,29 @@
 
 namespace phigs {
 
+/// A transformation element that L or G is made of (TraversalState::modellingFactors).
+struct ModellingFactor {
+  StructureId structure{};
+  int element = 0;                  ///< 1-based; 0: none
+  const Element* source = nullptr;  ///< the SET LOCAL / GLOBAL TRANSFORMATION (3) element
+};
+
+/// What one level of the current path has made of L and G so far. G is `global` if the level
+/// has traversed a SET GLOBAL TRANSFORMATION (the last one), else the composite its parent had
+/// at the EXECUTE (the identity at the root); L is the identity composed, in order and with
+/// their compose types, with the level's local factors (from its last REPLACE on).
+struct ModellingLevel {
+  std::uint64_t instance = 0;  ///< a number no other executed structure of the traversal has
+  ModellingFactor global;      ///< `source` nullptr: G inherited
+  std::size_t firstLocal = 0;  ///< where the level's local factors start in ModellingFactors::local
+};
+
+/// The factors of every level of the path, root first (kept by the traverser on request).
+struct ModellingFactors {
+  std::vector<ModellingLevel> levels;
+  std::vector<ModellingFactor> local;  ///< every level's local factors, root's first
+};
+
 /// The whole traversal state list: the attributes plus L, G and C = G·L. The child of an
 /// EXECUTE starts with G = C (the parent's composite) and L = I.
 ///
@@ -41,6 +64,9 @@ class TraversalState : public TraversalAttributes {
   std::span<const HalfSpace3> modellingClippingVolume() const noexcept {
     return {volumeArena_->data() + volume_.first, volume_.count};
   }
+  /// The transformation elements L and G are made of, level by level; only for an observer
+  /// that asked for them (TraversalEvents::ModellingFactors), else nullptr, and never in a copy.
+  const ModellingFactors* modellingFactors() const noexcept { return factors_; }
   /// Sets the volume (kept in this state), as setTransformations does the matrices.
   void setModellingClippingVolume(std::span<const HalfSpace3> volume) {
     ownVolume_.assign(volume.begin(), volume.end());
@@ -78,6 +104,7 @@ class TraversalState : public TraversalAttributes {
     own_[2] = other.composite();
     pointAtOwn();
     setModellingClippingVolume(other.modellingClippingVolume());
+    factors_ = nullptr;  // they are the traverser's, valid during a call only
   }
   /// Where the volume's half-spaces are in the arena (the traverser's, or ownVolume_).
   struct VolumeRange {
@@ -92,6 +119,7 @@ class TraversalState : public TraversalAttributes {
   const std::vector<HalfSpace3>* volumeArena_ = &ownVolume_;
   VolumeRange volume_;
   std::vector<HalfSpace3> ownVolume_;
+  const ModellingFactors* factors_ = nullptr;
 };
 
 /// The state a primitive is drawn with: `s` itself when every aspect is INDIVIDUAL (no copy),

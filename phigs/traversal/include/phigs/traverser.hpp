@@ -41,6 +41,9 @@ enum class TraversalEvents : unsigned {
   Executes = 4,    ///< TraversalObserver::execute
   Returns = 8,     ///< TraversalObserver::returned
   All = 15,
+  /// Not an event: the state carries its ModellingFactors (TraversalState::modellingFactors),
+  /// kept only for an observer that asks (the symbolic trace), so that no other traversal pays.
+  ModellingFactors = 16,
 };
 constexpr TraversalEvents operator|(TraversalEvents a, TraversalEvents b) noexcept {
   return static_cast<TraversalEvents>(static_cast<unsigned>(a) | static_cast<unsigned>(b));
@@ -169,6 +172,11 @@ class Traverser {
     alignas(64) Matrix4 local;      ///< storage for L when it is a product
     alignas(64) Matrix4 composite;  ///< storage for C when it is a product
   };
+  /// traverse() from beginPosted to the end or the stop (endPosted is the caller's, so that
+  /// stopping anywhere is a return); `Factors`: keep ModellingFactors (a separate
+  /// instantiation, so that the loop without them is the same as if they did not exist).
+  template <bool Factors>
+  void walk(StructureId root, const Structure& rootStructure, TraversalObserver& observer, TraversalEvents wanted);
   /// Applies an attribute element to the state (as its description says).
   void applyAttribute(const Element& e);
   void undoTo(std::size_t mark) noexcept { undo_.undoTo(mark); }
@@ -211,6 +219,10 @@ class Traverser {
   /// used as a stack: a child's volumes are dropped when it returns.
   std::vector<HalfSpace3> volumes_;
   std::size_t depth_ = 0;  ///< the executing frame's depth, set before an attribute is applied
+  /// The state's modelling factors, when the observer asked for them: a level is pushed at each
+  /// EXECUTE and popped at its return, so they are the one copy of EXECUTE's save and restore
+  /// an observer can read.
+  ModellingFactors factors_;
 };
 
 }  // namespace phigs
