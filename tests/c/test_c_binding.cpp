@@ -2178,3 +2178,146 @@ TEST_F(CBinding, InvalidBundleRepresentationsReportTheirErrorsAndChangeNothing) 
   EXPECT_EQ(reported[6].function, Pfn_set_int_rep);
   EXPECT_EQ(ph().workstation(phigs::WorkstationId{1})->bundleTables(), phigs::predefinedBundles());
 }
+
+TEST_F(CBinding, BundleFacilitiesAndPredefinedBundlesFollowTheListConventionAndTheirErrors) {
+  Pint error = -1, total = 0;
+  Pint types[8] = {};
+  Pline_facs line{{0, types}, -1, 0, 0, 0, 0};
+  pinq_line_facs(PHIGS_WS_TYPE_TRACE, 2, 1, &error, &line, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 4);
+  ASSERT_EQ(line.types.num_ints, 2);
+  EXPECT_EQ(types[0], 2);
+  EXPECT_EQ(types[1], 3);
+  EXPECT_EQ(line.num_widths, 0);
+  EXPECT_EQ(line.nom_width, 1.0f);
+  EXPECT_EQ(line.num_pred_inds, 5);
+  pinq_line_facs(PHIGS_WS_TYPE_TRACE, 2, 4, &error, &line, &total);
+  EXPECT_EQ(error, 2201);
+  pinq_line_facs(999, 2, 0, &error, &line, &total);
+  EXPECT_EQ(error, 52);
+  Pmarker_facs marker{{0, types}, -1, 0, 0, 0, 0};
+  pinq_marker_facs(PHIGS_WS_TYPE_TRACE, 8, 0, &error, &marker, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(marker.types.num_ints, 5);
+  EXPECT_EQ(marker.num_pred_inds, 5);
+  Pedge_facs edge{{0, types}, -1, 0, 0, 0, 0};
+  pinq_edge_facs(PHIGS_WS_TYPE_TRACE, 8, 0, &error, &edge, &total);
+  EXPECT_EQ(edge.types.num_ints, 4);
+  EXPECT_EQ(edge.num_pred_inds, 3);
+  Ptext_font_prec pairs[4] = {};
+  Ptext_facs text{};
+  text.font_precs = pairs;
+  pinq_text_facs(PHIGS_WS_TYPE_TRACE, 4, 0, &error, &text, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(total, 9);
+  EXPECT_EQ(text.num_font_precs, 4);
+  EXPECT_EQ(pairs[3].font, 2);
+  EXPECT_EQ(pairs[3].prec, PPREC_STRING);
+  EXPECT_EQ(text.num_pred_inds, 3);
+  Pint_facs interior{};
+  interior.hatch_styles.ints = types;
+  pinq_int_facs(PHIGS_WS_TYPE_TRACE, 8, 0, &error, &interior, &total);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(interior.num_int_styles, 5);
+  EXPECT_EQ(interior.int_styles[4], PSTYLE_EMPTY);
+  EXPECT_EQ(interior.hatch_styles.num_ints, 6);
+  EXPECT_EQ(interior.num_pred_inds, 5);
+
+  Pline_bundle l{};
+  pinq_pred_line_rep(PHIGS_WS_TYPE_TRACE, 5, &error, &l);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(l.type, 1);
+  EXPECT_EQ(l.width, 3.0f);
+  EXPECT_EQ(l.colr_ind, 5);
+  pinq_pred_line_rep(PHIGS_WS_TYPE_TRACE, 0, &error, &l);
+  EXPECT_EQ(error, 100);
+  pinq_pred_line_rep(PHIGS_WS_TYPE_TRACE, 6, &error, &l);
+  EXPECT_EQ(error, 102);
+  Pmarker_bundle m{};
+  pinq_pred_marker_rep(PHIGS_WS_TYPE_TRACE, 2, &error, &m);
+  EXPECT_EQ(m.type, 2);
+  Ptext_bundle t{};
+  pinq_pred_text_rep(PHIGS_WS_TYPE_TRACE, 3, &error, &t);
+  EXPECT_EQ(t.font, 3);
+  Pint_bundle i{};
+  pinq_pred_int_rep(PHIGS_WS_TYPE_TRACE, 4, &error, &i);
+  EXPECT_EQ(i.style, PSTYLE_HATCH);
+  Pedge_bundle e{};
+  pinq_pred_edge_rep(PHIGS_WS_TYPE_TRACE, 3, &error, &e);
+  EXPECT_EQ(e.flag, PEDGE_ON);
+  EXPECT_EQ(e.type, 2);
+  pinq_pred_edge_rep(PHIGS_WS_TYPE_TRACE, 4, &error, &e);
+  EXPECT_EQ(error, 102);
+  EXPECT_TRUE(reported.empty());  // inquiries never call the handler
+}
+
+TEST_F(CBinding, TextExtentIsTheDrawingTypesAndItsErrorsAreTheStandards) {
+  Pint error = -1;
+  Prect rect{{9, 9}, {9, 9}};
+  Ppoint offset{9, 9};
+  pinq_text_extent(PHIGS_WS_TYPE_TRACE, 1, 1, 0, 0.1f, PPATH_RIGHT, PHOR_NORM, PVERT_NORM, "AB", &error, &rect,
+                   &offset);
+  EXPECT_EQ(error, -103);  // the trace type draws no text
+  pinq_text_extent(PHIGS_WS_TYPE_TRACE, 7, 1, 0, 0.1f, PPATH_RIGHT, PHOR_NORM, PVERT_NORM, "AB", &error, &rect,
+                   &offset);
+  EXPECT_EQ(error, 106);
+  pinq_text_extent(PHIGS_WS_TYPE_TRACE, 1, 1, 0, 0.1f, static_cast<Ptext_path>(9), PHOR_NORM, PVERT_NORM, "AB", &error,
+                   &rect, &offset);
+  EXPECT_EQ(error, 2202);
+  pinq_text_extent(PHIGS_WS_TYPE_TRACE, 1, 1, 0, 0.1f, PPATH_RIGHT, PHOR_NORM, PVERT_NORM, "", &error, &rect, &offset);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(rect.q.x, 0.0f);
+  EXPECT_EQ(offset.x, 0.0f);
+  pinq_text_extent(999, 1, 1, 0, 0.1f, PPATH_RIGHT, PHOR_NORM, PVERT_NORM, "AB", &error, &rect, &offset);
+  EXPECT_EQ(error, 52);
+#ifdef PHIGS_C_WITH_VTK
+  pinq_text_extent(PHIGS_WS_TYPE_OFFSCREEN, 3, 1, 0.5f, 0.1f, PPATH_UP, PHOR_CTR, PVERT_BOTTOM, "AB", &error, &rect,
+                   &offset);
+  EXPECT_EQ(error, 0);
+  phigs::TextExtentRequest request;
+  request.font = 3;
+  request.spacing = 0.5f;
+  request.height = 0.1f;
+  request.path = phigs::TextPath::Up;
+  request.alignment = {phigs::HorizontalAlignment::Centre, phigs::VerticalAlignment::Bottom};
+  request.text = "AB";
+  const auto cxx = ph().inquireTextExtent("vtk-offscreen", request).value;
+  EXPECT_FLOAT_EQ(rect.p.x, static_cast<float>(cxx.lower.x));
+  EXPECT_FLOAT_EQ(rect.q.y, static_cast<float>(cxx.upper.y));
+  EXPECT_FLOAT_EQ(offset.y, static_cast<float>(cxx.concatenationOffset.y));
+  EXPECT_FLOAT_EQ(rect.p.y, 0.0f);  // BOTTOM: the extent starts at the text position
+#endif
+  EXPECT_TRUE(reported.empty());
+}
+
+TEST_F(CBinding, MoreSimultaneousEventsNeedsAnOpenWorkstation) {
+  Pint error = -1;
+  Pmore_simult_events more = PSIMULT_MORE;
+  pinq_more_simult_events(&error, &more);
+  EXPECT_EQ(error, 3);
+  EXPECT_EQ(more, PSIMULT_MORE);  // unchanged
+  popen_ws(1, nullptr, PHIGS_WS_TYPE_TRACE);
+  pinq_more_simult_events(&error, &more);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(more, PSIMULT_NO_MORE);
+  EXPECT_TRUE(reported.empty());
+}
+
+TEST_F(CBinding, MessageReachesTheWorkstationWithItsErrors) {
+  pmessage(1, "hello");
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 3);
+  EXPECT_EQ(reported[0].function, Pfn_message);
+  popen_ws(1, nullptr, PHIGS_WS_TYPE_TRACE);
+  reported.clear();
+  pmessage(2, "hello");
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 54);
+  EXPECT_TRUE(ph().workstation(phigs::WorkstationId{1})->messages().empty());
+  reported.clear();
+  pmessage(1, "hello");
+  pmessage(1, nullptr);
+  EXPECT_TRUE(reported.empty());
+  EXPECT_EQ(ph().workstation(phigs::WorkstationId{1})->messages(), (std::vector<std::string>{"hello", ""}));
+}

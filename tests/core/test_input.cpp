@@ -256,6 +256,50 @@ TEST(InputEvent, AClickQueuesPickAndLocatorReportsThatGetReads) {
   EXPECT_EQ(s.ph.getLocator3().error, ErrorCode::InputClassMismatch);
 }
 
+TEST(InputEvent, OneClicksReportsAreSimultaneousUntilTheLastIsTaken) {
+  Session s;
+  ASSERT_EQ(s.ph.setPickMode(WS, 1, OperatingMode::Event, EchoSwitch::Echo), ErrorCode::None);
+  ASSERT_EQ(s.ph.setLocatorMode(WS, 1, OperatingMode::Event, EchoSwitch::Echo), ErrorCode::None);
+  ASSERT_EQ(s.ph.setChoiceMode(WS, 1, OperatingMode::Event, EchoSwitch::Echo), ErrorCode::None);
+  const auto click = [&](double x) {
+    s.ph.performSimultaneousOperatorActions(WS, {A::at(InputClass::Pick, x, 0.5), A::at(InputClass::Locator, x, 0.5),
+                                                 A::trigger(InputClass::Pick), A::trigger(InputClass::Locator)});
+  };
+  const auto more = [&] { return s.ph.inquireMoreSimultaneousEvents().value; };
+  click(0.25);
+  click(0.3);
+  s.ph.performOperatorAction(WS, A::choose(2));
+  s.ph.performOperatorAction(WS, A::trigger(InputClass::Choice));
+  EXPECT_EQ(more(), SimultaneousEvents::NoMore);  // no current event report yet
+  EXPECT_EQ(s.ph.awaitEvent(0).value.inputClass, InputClass::Pick);
+  EXPECT_EQ(more(), SimultaneousEvents::More);  // the first click's locator is next
+  EXPECT_EQ(s.ph.awaitEvent(0).value.inputClass, InputClass::Locator);
+  EXPECT_DOUBLE_EQ(s.ph.getLocator3().measure.position.x, 0.5);
+  EXPECT_EQ(more(), SimultaneousEvents::NoMore);  // the next pick is the second click's
+  EXPECT_EQ(s.ph.awaitEvent(0).value.inputClass, InputClass::Pick);
+  EXPECT_EQ(more(), SimultaneousEvents::More);
+  // FLUSH DEVICE EVENTS of the locator removes the rest of the group.
+  ASSERT_EQ(s.ph.flushDeviceEvents(WS, InputClass::Locator, 1), ErrorCode::None);
+  EXPECT_EQ(more(), SimultaneousEvents::NoMore);
+  EXPECT_EQ(s.ph.awaitEvent(0).value.inputClass, InputClass::Choice);  // a single action is alone
+  EXPECT_EQ(more(), SimultaneousEvents::NoMore);
+  EXPECT_TRUE(s.errors.empty());
+  // No workstation open: 3.
+  s.ph.closeWorkstation(WS);
+  s.ph.closeWorkstation(OUTPUT_ONLY);
+  EXPECT_EQ(s.ph.inquireMoreSimultaneousEvents().error, ErrorCode::RequiresWorkstationOpen);
+}
+
+TEST(InputEvent, ActionsOneByOneAreNotSimultaneous) {
+  Session s;
+  ASSERT_EQ(s.ph.setPickMode(WS, 1, OperatingMode::Event, EchoSwitch::Echo), ErrorCode::None);
+  ASSERT_EQ(s.ph.setLocatorMode(WS, 1, OperatingMode::Event, EchoSwitch::Echo), ErrorCode::None);
+  s.click(0.25, 0.5);
+  EXPECT_EQ(s.ph.awaitEvent(0).value.inputClass, InputClass::Pick);
+  EXPECT_EQ(s.ph.inquireMoreSimultaneousEvents().value, SimultaneousEvents::NoMore);
+  EXPECT_EQ(s.ph.awaitEvent(0).value.inputClass, InputClass::Locator);
+}
+
 TEST(InputEvent, AwaitEventTakesScheduledActionsUntilOneQueuesAReport) {
   Session s;
   ASSERT_EQ(s.ph.setChoiceMode(WS, 1, OperatingMode::Event, EchoSwitch::Echo), ErrorCode::None);

@@ -1777,3 +1777,15 @@ TEST(BundleTables, InvalidRepresentationsAreIgnoredWithTheirIsoNumbers) {
                   "SET POLYLINE REPRESENTATION");
   EXPECT_EQ(s.ph.setPolylineRepresentation(WS, 3, {2, 1, 1}), ErrorCode::None);
 }
+
+TEST(Message, ReachesTheOpenWorkstationAndItsErrorsChangeNothing) {
+  Session s;
+  s.expectIgnored([&] { return s.ph.message(WorkstationId{1}, "hello"); }, ErrorCode::RequiresWorkstationOpen,
+                  "MESSAGE");
+  ASSERT_EQ(s.ph.openWorkstation(WorkstationId{1}, "test"), ErrorCode::None);
+  s.expectIgnored([&] { return s.ph.message(WorkstationId{2}, "hello"); }, ErrorCode::WorkstationNotOpen, "MESSAGE");
+  EXPECT_TRUE(s.ph.workstation(WorkstationId{1})->messages().empty());
+  EXPECT_EQ(s.ph.message(WorkstationId{1}, "hello"), ErrorCode::None);
+  EXPECT_EQ(s.ph.message(WorkstationId{1}, ""), ErrorCode::None);
+  EXPECT_EQ(s.ph.workstation(WorkstationId{1})->messages(), (std::vector<std::string>{"hello", ""}));
+}

@@ -56,6 +56,16 @@ std::vector<std::pair<std::string, ErrorCode>> errorsOf(const Phigs& ph, const s
       {"pattern facilities", ph.inquirePatternFacilities(type).error},
       {"predefined pattern", ph.inquirePredefinedPatternRepresentation(type, 1).error},
       {"annotation facilities", ph.inquireAnnotationFacilities(type).error},
+      {"polyline facilities", ph.inquirePolylineFacilities(type).error},
+      {"polymarker facilities", ph.inquirePolymarkerFacilities(type).error},
+      {"text facilities", ph.inquireTextFacilities(type).error},
+      {"interior facilities", ph.inquireInteriorFacilities(type).error},
+      {"edge facilities", ph.inquireEdgeFacilities(type).error},
+      {"predefined polyline", ph.inquirePredefinedPolylineRepresentation(type, 1).error},
+      {"predefined polymarker", ph.inquirePredefinedPolymarkerRepresentation(type, 1).error},
+      {"predefined text", ph.inquirePredefinedTextRepresentation(type, 1).error},
+      {"predefined interior", ph.inquirePredefinedInteriorRepresentation(type, 1).error},
+      {"predefined edge", ph.inquirePredefinedEdgeRepresentation(type, 1).error},
       {"input devices", ph.inquireNumberOfAvailableLogicalInputDevices(type).error},
       {"default locator data", ph.inquireDefaultDeviceData(type, InputClass::Locator, 1).error},
   };
@@ -89,22 +99,27 @@ TEST(WorkstationDescription, TheCategoryDecidesWhichEntriesATypeHas) {
              mi = ErrorCode::WorkstationCategoryMI, mo = ErrorCode::WorkstationCategoryMO;
   expect("out", {{"input devices", noInput}, {"default locator data", noInput}});
   expect("outin", {});
-  expect("in", {{"classification", noOutput},
-                {"priorities", noOutput},
-                {"table lengths", noOutput},
-                {"attribute dynamics", noOutput},
-                {"structure dynamics", noOutput},
-                {"default update state", noOutput},
-                {"colour facilities", noOutput},
-                {"predefined colour", noOutput},
-                {"pattern facilities", noOutput},
-                {"predefined pattern", noOutput},
-                {"annotation facilities", noOutput}});
+  expect("in", {{"classification", noOutput},        {"priorities", noOutput},
+                {"table lengths", noOutput},         {"attribute dynamics", noOutput},
+                {"structure dynamics", noOutput},    {"default update state", noOutput},
+                {"colour facilities", noOutput},     {"predefined colour", noOutput},
+                {"pattern facilities", noOutput},    {"predefined pattern", noOutput},
+                {"annotation facilities", noOutput}, {"polyline facilities", noOutput},
+                {"polymarker facilities", noOutput}, {"text facilities", noOutput},
+                {"interior facilities", noOutput},   {"edge facilities", noOutput},
+                {"predefined polyline", noOutput},   {"predefined polymarker", noOutput},
+                {"predefined text", noOutput},       {"predefined interior", noOutput},
+                {"predefined edge", noOutput}});
   expect("mo", {{"priorities", mo},
                 {"view facilities", mo},
                 {"predefined view", mo},
                 {"pattern facilities", mo},
                 {"annotation facilities", mo},
+                {"polyline facilities", mo},
+                {"polymarker facilities", mo},
+                {"text facilities", mo},
+                {"interior facilities", mo},
+                {"edge facilities", mo},
                 {"input devices", noInput},
                 {"default locator data", noInput}});
   expect("mi", {{"classification", noOutput},
@@ -121,6 +136,16 @@ TEST(WorkstationDescription, TheCategoryDecidesWhichEntriesATypeHas) {
                 {"pattern facilities", noOutput},
                 {"predefined pattern", noOutput},
                 {"annotation facilities", noOutput},
+                {"polyline facilities", noOutput},
+                {"polymarker facilities", noOutput},
+                {"text facilities", noOutput},
+                {"interior facilities", noOutput},
+                {"edge facilities", noOutput},
+                {"predefined polyline", noOutput},
+                {"predefined polymarker", noOutput},
+                {"predefined text", noOutput},
+                {"predefined interior", noOutput},
+                {"predefined edge", noOutput},
                 {"input devices", noInput},
                 {"default locator data", noInput}});
   EXPECT_EQ(s.ph.inquireWorkstationCategory("mo").value, WorkstationCategory::Mo);
@@ -184,6 +209,83 @@ TEST(WorkstationDescription, IndicesThatAreNotPredefinedAreTheirErrors) {
   EXPECT_EQ(s.ph.inquirePredefinedViewRepresentation("plain", -1).error, ErrorCode::ViewIndexInvalid);
   EXPECT_EQ(s.ph.inquirePredefinedViewRepresentation("plain", 1).error, ErrorCode::RepresentationNotDefined);
   EXPECT_TRUE(s.errors.empty());
+}
+
+TEST(WorkstationDescription, OpenCopiesThePredefinedBundlesAndTheInquiriesCountThem) {
+  Session s;
+  WorkstationDescription d;
+  d.predefinedBundles = BundleTables{};
+  d.predefinedBundles.polyline = {{1, PolylineBundle{3, 2.0, 4}}, {2, PolylineBundle{1, 1.0, 2}}};
+  d.predefinedBundles.polymarker = {{1, PolymarkerBundle{2, 1.5, 3}}};
+  d.predefinedBundles.edge = {{1, EdgeBundle{EdgeFlag::On, 1, 1.0, 1}}};
+  s.add("custom", d);
+  ASSERT_EQ(s.ph.openWorkstation(WS, "custom"), ErrorCode::None);
+  EXPECT_EQ(s.ws().bundleTables(), d.predefinedBundles);
+  EXPECT_EQ(s.ph.inquirePredefinedPolylineRepresentation("custom", 1).value, (PolylineBundle{3, 2.0, 4}));
+  EXPECT_EQ(s.ph.inquirePredefinedPolylineRepresentation("custom", 2).value,
+            s.ph.inquirePolylineRepresentation(WS, 2, ReturnedValues::Set).value);
+  EXPECT_EQ(s.ph.inquirePredefinedPolymarkerRepresentation("custom", 1).value, (PolymarkerBundle{2, 1.5, 3}));
+  EXPECT_EQ(s.ph.inquirePolylineFacilities("custom").value.predefinedIndices, 2);
+  EXPECT_EQ(s.ph.inquirePolymarkerFacilities("custom").value.predefinedIndices, 1);
+  EXPECT_EQ(s.ph.inquireTextFacilities("custom").value.predefinedIndices, 0);
+  EXPECT_EQ(s.ph.inquireInteriorFacilities("custom").value.predefinedIndices, 0);
+  EXPECT_EQ(s.ph.inquireEdgeFacilities("custom").value.predefinedIndices, 1);
+  // 100 below index 1, 102 for an index the type does not predefine (a table without entries too).
+  EXPECT_EQ(s.ph.inquirePredefinedPolylineRepresentation("custom", 0).error, ErrorCode::BundleIndexInvalid);
+  EXPECT_EQ(s.ph.inquirePredefinedPolylineRepresentation("custom", 3).error, ErrorCode::RepresentationNotPredefined);
+  EXPECT_EQ(s.ph.inquirePredefinedPolymarkerRepresentation("custom", -1).error, ErrorCode::BundleIndexInvalid);
+  EXPECT_EQ(s.ph.inquirePredefinedTextRepresentation("custom", 1).error, ErrorCode::RepresentationNotPredefined);
+  EXPECT_EQ(s.ph.inquirePredefinedInteriorRepresentation("custom", 0).error, ErrorCode::BundleIndexInvalid);
+  EXPECT_EQ(s.ph.inquirePredefinedInteriorRepresentation("custom", 1).error, ErrorCode::RepresentationNotPredefined);
+  EXPECT_EQ(s.ph.inquirePredefinedEdgeRepresentation("custom", 2).error, ErrorCode::RepresentationNotPredefined);
+  EXPECT_TRUE(s.errors.empty());
+}
+
+TEST(WorkstationDescription, TheCoreDefaultFacilitiesAreWhatSetRepresentationAccepts) {
+  Session s;
+  s.add("plain");
+  const auto line = s.ph.inquirePolylineFacilities("plain").value;
+  EXPECT_EQ(line.types, (std::vector<int>{1, 2, 3, 4}));
+  EXPECT_EQ(line.widths, 0);
+  EXPECT_EQ(line.nominalWidth, 1.0);
+  EXPECT_EQ(line.predefinedIndices, static_cast<int>(predefinedBundles().polyline.size()));
+  EXPECT_EQ(s.ph.inquirePolymarkerFacilities("plain").value.types, (std::vector<int>{1, 2, 3, 4, 5}));
+  EXPECT_EQ(s.ph.inquireEdgeFacilities("plain").value.types, (std::vector<int>{1, 2, 3, 4}));
+  const auto text = s.ph.inquireTextFacilities("plain").value;
+  EXPECT_EQ(text.fontPrecisions.size(), 9u);  // fonts 1-3, each in STRING, CHAR and STROKE
+  EXPECT_EQ(text.predefinedIndices, static_cast<int>(predefinedBundles().text.size()));
+  const auto interior = s.ph.inquireInteriorFacilities("plain").value;
+  EXPECT_EQ(interior.styles.size(), 5u);
+  EXPECT_EQ(interior.hatchStyles, (std::vector<int>{1, 2, 3, 4, 5, 6}));
+  for (int i = 1; i <= static_cast<int>(predefinedBundles().interior.size()); ++i)
+    EXPECT_EQ(s.ph.inquirePredefinedInteriorRepresentation("plain", i).value, predefinedBundles().interior.at(i));
+}
+
+TEST(WorkstationDescription, SetRepresentationAcceptsOnlyTheTypesTheFacilitiesList) {
+  Session s;
+  WorkstationDescription d;
+  d.polylineFacilities.types = {1, 3};
+  d.polymarkerFacilities.types = {2};
+  d.textFacilities.fontPrecisions = {{1, TextPrecision::Stroke}, {2, TextPrecision::String}};
+  d.edgeFacilities.types = {1};
+  s.add("narrow", d);
+  ASSERT_EQ(s.ph.openWorkstation(WS, "narrow"), ErrorCode::None);
+  const BundleTables before = s.ws().bundleTables();
+  EXPECT_EQ(s.ph.setPolylineRepresentation(WS, 2, {2, 1.0, 1}), ErrorCode::LinetypeNotAvailable);
+  EXPECT_EQ(s.ph.setPolymarkerRepresentation(WS, 2, {3, 1.0, 1}), ErrorCode::MarkerTypeNotAvailable);
+  EXPECT_EQ(s.ph.setTextRepresentation(WS, 2, {1, TextPrecision::String, 1.0, 0.0, 1}), ErrorCode::FontNotAvailable);
+  EXPECT_EQ(s.ph.setTextRepresentation(WS, 2, {3, TextPrecision::Stroke, 1.0, 0.0, 1}), ErrorCode::FontNotAvailable);
+  EXPECT_EQ(s.ph.setEdgeRepresentation(WS, 2, {EdgeFlag::On, 2, 1.0, 1}), ErrorCode::EdgetypeNotAvailable);
+  EXPECT_EQ(s.errors, (std::vector<ErrorCode>{ErrorCode::LinetypeNotAvailable, ErrorCode::MarkerTypeNotAvailable,
+                                              ErrorCode::FontNotAvailable, ErrorCode::FontNotAvailable,
+                                              ErrorCode::EdgetypeNotAvailable}));
+  EXPECT_EQ(s.ws().bundleTables(), before);  // nothing changed
+  EXPECT_EQ(s.ph.setPolylineRepresentation(WS, 2, {3, 1.0, 1}), ErrorCode::None);
+  EXPECT_EQ(s.ph.setPolymarkerRepresentation(WS, 2, {2, 1.0, 1}), ErrorCode::None);
+  EXPECT_EQ(s.ph.setTextRepresentation(WS, 2, {1, TextPrecision::Stroke, 1.0, 0.0, 1}), ErrorCode::None);
+  EXPECT_EQ(s.ph.setTextRepresentation(WS, 3, {2, TextPrecision::String, 1.0, 0.0, 1}), ErrorCode::None);
+  EXPECT_EQ(s.ph.setEdgeRepresentation(WS, 2, {EdgeFlag::On, 1, 1.0, 1}), ErrorCode::None);
+  EXPECT_EQ(s.ws().bundleTables().polyline.at(2).linetype, 3);
 }
 
 TEST(WorkstationDescription, TableLengthsAreWhatSetRepresentationAcceptsThenTheTableIsFull) {

@@ -219,6 +219,27 @@ TEST(TraceWorkstation, UpdateTracesPostedStructuresInPriorityOrder) {
   EXPECT_EQ(ws->lastTrace()[1].label, "post(2)");
 }
 
+TEST(TraceWorkstation, AMessageIsTheFirstRowOfTheNextTraceOnly) {
+  Phigs ph;
+  registerTraceWorkstation(ph);
+  ASSERT_EQ(ph.openWorkstation(WorkstationId{1}, "trace"), ErrorCode::None);
+  ph.postStructure(WorkstationId{1}, StructureId{1}, 0.5);
+  ASSERT_EQ(ph.message(WorkstationId{1}, "rotate the arm"), ErrorCode::None);
+  ph.updateWorkstation(WorkstationId{1});
+  auto* ws = dynamic_cast<TraceWorkstation*>(ph.workstation(WorkstationId{1}));
+  ASSERT_NE(ws, nullptr);
+  ASSERT_EQ(ws->lastTrace().size(), 2u);
+  EXPECT_EQ(ws->lastTrace()[0].op, "message");
+  EXPECT_EQ(ws->lastTrace()[0].label, "rotate the arm");
+  EXPECT_EQ(ws->lastTrace()[1].label, "post(1)");
+  std::ostringstream table;
+  writeTable(table, ws->lastTrace(), MatrixMode::Numeric);
+  EXPECT_NE(table.str().find("rotate the arm"), std::string::npos);
+  ph.updateWorkstation(WorkstationId{1});
+  ASSERT_EQ(ws->lastTrace().size(), 1u);  // shown once
+  EXPECT_EQ(ws->messages(), std::vector<std::string>{"rotate the arm"});
+}
+
 TEST(SymbolicMatrix, DropsIdentitiesAndConcatenatesFactors) {
   const SymbolicMatrix a("A"), b("B"), i;
   EXPECT_EQ((a * i * b).toString(), "A*B");

@@ -12,7 +12,7 @@ if(PHIGS_SANITIZE)
 endif()
 phigs_add_test(test_vtk
   SOURCES test_vtk_render.cpp test_vtk_pick.cpp test_vtk_incremental.cpp test_vtk_scene_builder.cpp test_vtk_font.cpp
-    test_vtk_interiors.cpp test_vtk_input.cpp test_vtk_cells.cpp
+    test_vtk_interiors.cpp test_vtk_input.cpp test_vtk_cells.cpp test_vtk_facilities.cpp
   LIBS phigs::vtk ${vtk_env})
 # test_vtk_scene_builder.cpp checks the builder's arrays through its private header;
 # test_vtk_font tests the private font module (phigs/vtk/src/font.hpp) of the static library.

@@ -100,8 +100,11 @@ TEST(VtkInputWindow, InEventModeAClickQueuesAPickAndALocatorReport) {
   const auto first = s.phigs.awaitEvent(60);
   EXPECT_EQ(first.value, (EventIdentity{W1, InputClass::Pick, 1}));
   EXPECT_EQ(s.phigs.getPick().measure.path, (PickPath{{StructureId{1}, 4, 5}}));
+  // One click: the two reports are simultaneous events.
+  EXPECT_EQ(s.phigs.inquireMoreSimultaneousEvents().value, SimultaneousEvents::More);
   EXPECT_EQ(s.phigs.awaitEvent(0).value, (EventIdentity{W1, InputClass::Locator, 1}));
   EXPECT_NEAR(s.phigs.getLocator3().measure.position.x, 0.5, 0.01);
+  EXPECT_EQ(s.phigs.inquireMoreSimultaneousEvents().value, SimultaneousEvents::NoMore);
   EXPECT_EQ(s.phigs.awaitEvent(0).value.inputClass, InputClass::None);
 }
 

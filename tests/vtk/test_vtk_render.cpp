@@ -1326,3 +1326,55 @@ TEST(VtkOffscreen, BundledInteriorAndEdgeComeFromTheirBundles) {
   EXPECT_EQ(at(image, 0.5, 0.5), red);      // individually the area is HOLLOW: nothing inside
   EXPECT_GT(count(image, white), 4 * 300);  // the edges, in colour 1
 }
+
+namespace {
+/// Pixels that differ between two pictures inside [x0, x1] × [y0, y1].
+int differingIn(const Image& a, const Image& b, int x0, int y0, int x1, int y1) {
+  int n = 0;
+  for (int y = y0; y <= y1; ++y)
+    for (int x = x0; x <= x1; ++x) n += a.at(x, y) != b.at(x, y);
+  return n;
+}
+}  // namespace
+
+TEST(VtkOffscreen, AMessageIsDrawnOverThePictureUntilTheNext) {
+  Session s;
+  s.open();
+  s.structure(1, [](Phigs& ph) { solidSquare(ph, 2, 0.0, 0.0, 0.5, 0.5); });  // red under the corner
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image before = s.show();
+  ASSERT_EQ(s.phigs.message(W1, "Pick the arm"), ErrorCode::None);
+  const Image shown = s.ws().capture();
+  // One line of text in colour 1 (white) over the red square, in the lower left corner only.
+  const int corner = differingIn(before, shown, 0, 0, 150, 30);
+  EXPECT_GT(corner, 150);
+  EXPECT_EQ(differingPixels(before, shown), corner);
+  // Antialiased glyphs: count the pixels the text made light (all channels above half).
+  int light = 0;
+  for (int y = 0; y <= 30; ++y)
+    for (int x = 0; x <= 150; ++x) {
+      const Rgb p = shown.at(x, y);
+      light += p[0] > 128 && p[1] > 128 && p[2] > 128;
+    }
+  EXPECT_GT(light, 40);
+  // The next message replaces it; an empty one leaves the picture as it was.
+  ASSERT_EQ(s.phigs.message(W1, "Go"), ErrorCode::None);
+  const Image next = s.ws().capture();
+  EXPECT_GT(differingPixels(before, next), 20);
+  EXPECT_LT(differingPixels(before, next), corner / 2);
+  ASSERT_EQ(s.phigs.message(W1, ""), ErrorCode::None);
+  EXPECT_EQ(differingPixels(before, s.ws().capture()), 0);
+  EXPECT_EQ(s.ws().messages(), (std::vector<std::string>{"Pick the arm", "Go", ""}));
+  // The picture below still changes as structures do, and the message stays on top.
+  s.phigs.openStructure(StructureId{1});
+  s.phigs.emptyStructure(StructureId{1});
+  solidSquare(s.phigs, 3, 0.0, 0.0, 0.5, 0.5);
+  s.phigs.closeStructure();
+  const Image repainted = s.show();
+  EXPECT_GT(count(repainted, green), 20000);
+  ASSERT_EQ(s.phigs.message(W1, "Pick the arm"), ErrorCode::None);
+  const Image over = s.ws().capture();
+  const int onGreen = differingIn(repainted, over, 0, 0, 150, 30);  // the same glyphs on green
+  EXPECT_NEAR(onGreen, corner, corner / 10);
+  EXPECT_EQ(differingPixels(repainted, over), onGreen);
+}

@@ -39,6 +39,23 @@ TEST(VtkWindow, ShowsThePostedNetworkInAnXWindow) {
   EXPECT_EQ(count(image, red), 120 * 120);
 }
 
+TEST(VtkWindow, AMessageIsShownInTheWindowUntilTheNext) {
+  Session s;
+  VtkWorkstation& ws = openWindow(s);
+  const Image before = s.show();
+  ASSERT_EQ(s.phigs.message(W1, "Pick the square"), ErrorCode::None);
+  const Image shown = ws.capture();  // the window was drawn again at once
+  const int changed = differingPixels(before, shown);
+  EXPECT_GT(changed, 150);
+  EXPECT_EQ(count(shown, red), 120 * 120);  // over the picture, not instead of it
+  int corner = 0;
+  for (int y = 0; y <= 30; ++y)
+    for (int x = 0; x <= 150; ++x) corner += before.at(x, y) != shown.at(x, y);
+  EXPECT_EQ(corner, changed);  // only in the lower left corner
+  ASSERT_EQ(s.phigs.message(W1, ""), ErrorCode::None);
+  EXPECT_EQ(differingPixels(before, ws.capture()), 0);
+}
+
 TEST(VtkWindow, EventLoopRunsTicksThatEditAndTheEditsAreShown) {
   Session s;
   VtkWorkstation& ws = openWindow(s);

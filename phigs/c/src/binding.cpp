@@ -617,19 +617,6 @@ Pelem_ref_list_list* writePaths(Store& store, const std::vector<Path>& paths) {
   return out;
 }
 
-/// The binding's list convention: copy from `start` as many of `all` as the application's
-/// `capacity` holds; 2201 when start is outside a non-empty list.
-template <class T, class Out, class Convert>
-ErrorCode copyRange(const std::vector<T>& all, int capacity, int start, Out* out, Pint* total, Convert convert) {
-  if (total) *total = static_cast<Pint>(all.size());
-  if (all.empty()) return ErrorCode::None;
-  if (start < 0 || static_cast<std::size_t>(start) >= all.size()) return ErrorCode::StartIndexOutOfRange;
-  if (capacity <= 0 || !out) return ErrorCode::None;
-  const std::size_t n = std::min(static_cast<std::size_t>(capacity), all.size() - static_cast<std::size_t>(start));
-  for (std::size_t i = 0; i < n; ++i) out[i] = convert(all[static_cast<std::size_t>(start) + i]);
-  return ErrorCode::None;
-}
-
 /// copyRange into the application's Pint_list, whose num_ints then says how many were copied.
 template <class T, class Convert>
 ErrorCode copyIntList(const std::vector<T>& all, Pint capacity, Pint start, Pint_list* list, Pint* total,
@@ -667,6 +654,8 @@ const char* functionName(Pint fn) {
       return "UPDATE WORKSTATION";
     case Pfn_set_disp_upd_st:
       return "SET DISPLAY UPDATE STATE";
+    case Pfn_message:
+      return "MESSAGE";
     case Pfn_polyline3:
       return "POLYLINE 3";
     case Pfn_polyline:
@@ -945,6 +934,23 @@ ErrorCode copyIntegerList(const std::vector<int>& all, Pint capacity, Pint start
   return copyIntList(all, capacity, start, list, total);
 }
 
+Pline_bundle toCBundle(const PolylineBundle& b) {
+  return {b.linetype, static_cast<Pfloat>(b.linewidthScaleFactor), b.colourIndex};
+}
+Pmarker_bundle toCBundle(const PolymarkerBundle& b) {
+  return {b.markerType, static_cast<Pfloat>(b.markerSizeScaleFactor), b.colourIndex};
+}
+Ptext_bundle toCBundle(const TextBundle& b) {
+  return {b.font, static_cast<Ptext_prec>(b.precision), static_cast<Pfloat>(b.characterExpansionFactor),
+          static_cast<Pfloat>(b.characterSpacing), b.colourIndex};
+}
+Pint_bundle toCBundle(const InteriorBundle& b) {
+  return {static_cast<Pint_style>(b.style), b.styleIndex, b.colourIndex};
+}
+Pedge_bundle toCBundle(const EdgeBundle& b) {
+  return {static_cast<Pedge_flag>(b.flag), b.edgetype, static_cast<Pfloat>(b.edgewidthScaleFactor), b.colourIndex};
+}
+
 void runFunction(int function, const std::function<void(Phigs&)>& body) { edit(function, body); }
 
 void runInquiry(int* errorInd, const std::function<ErrorCode(Phigs&)>& body) {
@@ -1128,6 +1134,10 @@ void pset_disp_upd_st(Pint ws_id, Pdefer_mode def_mode, Pmod_mode mod_mode) {
   call(Pfn_set_disp_upd_st, [&](Phigs& ph) {
     ph.setDisplayUpdateState(wid(ws_id), static_cast<DeferralMode>(def_mode), static_cast<ModificationMode>(mod_mode));
   });
+}
+
+void pmessage(Pint ws_id, const char* msg) {
+  call(Pfn_message, [&](Phigs& ph) { ph.message(wid(ws_id), msg ? msg : ""); });
 }
 
 void ppost_struct(Pint ws_id, Pint struct_id, Pfloat priority) {
@@ -2174,7 +2184,6 @@ void inquireRepresentation(Pint ws_id, Pint index, Pinq_type type, Pint* error_i
     return ErrorCode::None;
   });
 }
-Pfloat cf(double v) { return static_cast<Pfloat>(v); }
 }  // namespace
 
 extern "C" {
@@ -2216,34 +2225,23 @@ void pset_edge_rep(Pint ws_id, Pint edge_ind, const Pedge_bundle* b) {
 
 void pinq_line_rep(Pint ws_id, Pint line_ind, Pinq_type type, Pint* error_ind, Pline_bundle* rep) {
   inquireRepresentation(ws_id, line_ind, type, error_ind, rep, &Phigs::inquirePolylineRepresentation,
-                        [](const PolylineBundle& b) {
-                          return Pline_bundle{b.linetype, cf(b.linewidthScaleFactor), b.colourIndex};
-                        });
+                        [](const PolylineBundle& b) { return toCBundle(b); });
 }
 void pinq_marker_rep(Pint ws_id, Pint marker_ind, Pinq_type type, Pint* error_ind, Pmarker_bundle* rep) {
   inquireRepresentation(ws_id, marker_ind, type, error_ind, rep, &Phigs::inquirePolymarkerRepresentation,
-                        [](const PolymarkerBundle& b) {
-                          return Pmarker_bundle{b.markerType, cf(b.markerSizeScaleFactor), b.colourIndex};
-                        });
+                        [](const PolymarkerBundle& b) { return toCBundle(b); });
 }
 void pinq_text_rep(Pint ws_id, Pint text_ind, Pinq_type type, Pint* error_ind, Ptext_bundle* rep) {
   inquireRepresentation(ws_id, text_ind, type, error_ind, rep, &Phigs::inquireTextRepresentation,
-                        [](const TextBundle& b) {
-                          return Ptext_bundle{b.font, static_cast<Ptext_prec>(b.precision),
-                                              cf(b.characterExpansionFactor), cf(b.characterSpacing), b.colourIndex};
-                        });
+                        [](const TextBundle& b) { return toCBundle(b); });
 }
 void pinq_int_rep(Pint ws_id, Pint int_ind, Pinq_type type, Pint* error_ind, Pint_bundle* rep) {
   inquireRepresentation(ws_id, int_ind, type, error_ind, rep, &Phigs::inquireInteriorRepresentation,
-                        [](const InteriorBundle& b) {
-                          return Pint_bundle{static_cast<Pint_style>(b.style), b.styleIndex, b.colourIndex};
-                        });
+                        [](const InteriorBundle& b) { return toCBundle(b); });
 }
 void pinq_edge_rep(Pint ws_id, Pint edge_ind, Pinq_type type, Pint* error_ind, Pedge_bundle* rep) {
-  inquireRepresentation(
-      ws_id, edge_ind, type, error_ind, rep, &Phigs::inquireEdgeRepresentation, [](const EdgeBundle& b) {
-        return Pedge_bundle{static_cast<Pedge_flag>(b.flag), b.edgetype, cf(b.edgewidthScaleFactor), b.colourIndex};
-      });
+  inquireRepresentation(ws_id, edge_ind, type, error_ind, rep, &Phigs::inquireEdgeRepresentation,
+                        [](const EdgeBundle& b) { return toCBundle(b); });
 }
 
 void pinq_list_line_inds(Pint ws_id, Pint n, Pint start, Pint* error_ind, Pint_list* indices, Pint* total) {

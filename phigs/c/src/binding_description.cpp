@@ -31,6 +31,47 @@ void set(T* out, const V& value) {
   if (out) *out = value;
 }
 
+/// A facilities inquiry whose list (`listOf` the answer) follows the list convention; `put`
+/// writes the rest of the answer after the list was copied.
+template <class Answer, class Ask, class ListOf, class Put>
+void inquireFacilities(Pint wsType, Pint n, Pint start, Pint* errorInd, Pint_list* list, Pint* total, Ask ask,
+                       ListOf listOf, Put put) {
+  runInquiry(errorInd, [&](Phigs& ph) {
+    const Inquiry<Answer> r = ask(ph, std::string(workstationTypeName(wsType)));
+    if (!r) return r.error;
+    const ErrorCode e = copyIntegerList(listOf(r.value), n, start, list, total);
+    if (e == ErrorCode::None) put(r.value);
+    return e;
+  });
+}
+
+/// INQUIRE POLYLINE FACILITIES and INQUIRE EDGE FACILITIES (Pedge_facs is Pline_facs).
+void inquireLineFacilities(Pint wsType, Pint n, Pint start, Pint* errorInd, Pline_facs* facs, Pint* total,
+                           Inquiry<LineFacilities> (Phigs::*inquiry)(const std::string&) const) {
+  inquireFacilities<LineFacilities>(
+      wsType, n, start, errorInd, facs ? &facs->types : nullptr, total,
+      [inquiry](Phigs& ph, const std::string& t) { return (ph.*inquiry)(t); },
+      [](const LineFacilities& l) { return l.types; },
+      [&](const LineFacilities& l) {
+        if (!facs) return;
+        facs->num_widths = l.widths;
+        facs->nom_width = f(l.nominalWidth);
+        facs->min_width = f(l.minWidth);
+        facs->max_width = f(l.maxWidth);
+        facs->num_pred_inds = l.predefinedIndices;
+      });
+}
+
+template <class Bundle, class CBundle>
+void inquirePredefined(Pint wsType, Pint index, Pint* errorInd, CBundle* rep,
+                       Inquiry<Bundle> (Phigs::*inquiry)(const std::string&, int) const) {
+  runInquiry(errorInd, [&](Phigs& ph) {
+    const Inquiry<Bundle> r = (ph.*inquiry)(workstationTypeName(wsType), index);
+    if (r) set(rep, toCBundle(r.value));
+    return r.error;
+  });
+}
+
 }  // namespace
 
 extern "C" {
@@ -214,6 +255,104 @@ void pinq_num_avail_in(Pint ws_type, Pint* error_ind, Pnum_in* num_in) {
       [&](const std::array<int, 6>& n) {
         set(num_in, Pnum_in{n[0], n[1], n[2], n[3], n[4], n[5]});
       });
+}
+
+void pinq_line_facs(Pint ws_type, Pint n, Pint start, Pint* error_ind, Pline_facs* facs, Pint* total) {
+  inquireLineFacilities(ws_type, n, start, error_ind, facs, total, &Phigs::inquirePolylineFacilities);
+}
+
+void pinq_edge_facs(Pint ws_type, Pint n, Pint start, Pint* error_ind, Pedge_facs* facs, Pint* total) {
+  inquireLineFacilities(ws_type, n, start, error_ind, facs, total, &Phigs::inquireEdgeFacilities);
+}
+
+void pinq_marker_facs(Pint ws_type, Pint n, Pint start, Pint* error_ind, Pmarker_facs* facs, Pint* total) {
+  inquireFacilities<PolymarkerFacilities>(
+      ws_type, n, start, error_ind, facs ? &facs->types : nullptr, total,
+      [](Phigs& ph, const std::string& t) { return ph.inquirePolymarkerFacilities(t); },
+      [](const PolymarkerFacilities& m) { return m.types; },
+      [&](const PolymarkerFacilities& m) {
+        if (!facs) return;
+        facs->num_sizes = m.sizes;
+        facs->nom_size = f(m.nominalSize);
+        facs->min_size = f(m.minSize);
+        facs->max_size = f(m.maxSize);
+        facs->num_pred_inds = m.predefinedIndices;
+      });
+}
+
+void pinq_int_facs(Pint ws_type, Pint n, Pint start, Pint* error_ind, Pint_facs* facs, Pint* total) {
+  inquireFacilities<InteriorFacilities>(
+      ws_type, n, start, error_ind, facs ? &facs->hatch_styles : nullptr, total,
+      [](Phigs& ph, const std::string& t) { return ph.inquireInteriorFacilities(t); },
+      [](const InteriorFacilities& i) { return i.hatchStyles; },
+      [&](const InteriorFacilities& i) {
+        if (!facs) return;
+        const std::size_t styles = std::min<std::size_t>(i.styles.size(), 5);
+        facs->num_int_styles = static_cast<Pint>(styles);
+        for (std::size_t k = 0; k < styles; ++k) facs->int_styles[k] = static_cast<Pint_style>(i.styles[k]);
+        facs->num_pred_inds = i.predefinedIndices;
+      });
+}
+
+void pinq_text_facs(Pint ws_type, Pint n, Pint start, Pint* error_ind, Ptext_facs* facs, Pint* total) {
+  runInquiry(error_ind, [&](Phigs& ph) {
+    const Inquiry<TextFacilities> r = ph.inquireTextFacilities(workstationTypeName(ws_type));
+    if (!r) return r.error;
+    const TextFacilities& t = r.value;
+    Ptext_font_prec* out = facs ? facs->font_precs : nullptr;
+    const ErrorCode e = copyRange(t.fontPrecisions, n, start, out, total, [](const TextFontPrecision& p) {
+      return Ptext_font_prec{p.font, static_cast<Ptext_prec>(p.precision)};
+    });
+    if (e != ErrorCode::None || !facs) return e;
+    const long long left = static_cast<long long>(t.fontPrecisions.size()) - start;
+    facs->num_font_precs = out && n > 0 && left > 0 ? static_cast<Pint>(std::min<long long>(n, left)) : 0;
+    facs->num_char_hts = t.characterHeights;
+    facs->min_char_ht = f(t.minCharacterHeight);
+    facs->max_char_ht = f(t.maxCharacterHeight);
+    facs->num_char_expans = t.expansionFactors;
+    facs->min_char_expan = f(t.minExpansionFactor);
+    facs->max_char_expan = f(t.maxExpansionFactor);
+    facs->num_pred_inds = t.predefinedIndices;
+    return ErrorCode::None;
+  });
+}
+
+void pinq_text_extent(Pint ws_type, Pint font, Pfloat char_expan, Pfloat char_space, Pfloat char_ht,
+                      Ptext_path text_path, Phor_text_align hor, Pvert_text_align vert, const char* str,
+                      Pint* error_ind, Prect* rect, Ppoint* offset) {
+  runInquiry(error_ind, [&](Phigs& ph) {
+    TextExtentRequest request;
+    request.font = font;
+    request.expansionFactor = char_expan;
+    request.spacing = char_space;
+    request.height = char_ht;
+    request.path = static_cast<TextPath>(text_path);
+    request.alignment = {static_cast<HorizontalAlignment>(hor), static_cast<VerticalAlignment>(vert)};
+    if (!isValid(request.path) || !isValid(request.alignment.horizontal) || !isValid(request.alignment.vertical))
+      return ErrorCode::EnumerationOutOfRange;
+    request.text = str ? str : "";
+    const Inquiry<TextExtent> r = ph.inquireTextExtent(workstationTypeName(ws_type), request);
+    if (!r) return r.error;
+    set(rect, Prect{{f(r.value.lower.x), f(r.value.lower.y)}, {f(r.value.upper.x), f(r.value.upper.y)}});
+    set(offset, Ppoint{f(r.value.concatenationOffset.x), f(r.value.concatenationOffset.y)});
+    return ErrorCode::None;
+  });
+}
+
+void pinq_pred_line_rep(Pint ws_type, Pint index, Pint* error_ind, Pline_bundle* rep) {
+  inquirePredefined(ws_type, index, error_ind, rep, &Phigs::inquirePredefinedPolylineRepresentation);
+}
+void pinq_pred_marker_rep(Pint ws_type, Pint index, Pint* error_ind, Pmarker_bundle* rep) {
+  inquirePredefined(ws_type, index, error_ind, rep, &Phigs::inquirePredefinedPolymarkerRepresentation);
+}
+void pinq_pred_text_rep(Pint ws_type, Pint index, Pint* error_ind, Ptext_bundle* rep) {
+  inquirePredefined(ws_type, index, error_ind, rep, &Phigs::inquirePredefinedTextRepresentation);
+}
+void pinq_pred_int_rep(Pint ws_type, Pint index, Pint* error_ind, Pint_bundle* rep) {
+  inquirePredefined(ws_type, index, error_ind, rep, &Phigs::inquirePredefinedInteriorRepresentation);
+}
+void pinq_pred_edge_rep(Pint ws_type, Pint index, Pint* error_ind, Pedge_bundle* rep) {
+  inquirePredefined(ws_type, index, error_ind, rep, &Phigs::inquirePredefinedEdgeRepresentation);
 }
 
 }  // extern "C"

@@ -715,6 +715,14 @@ void pget_string(char* string) {
   });
 }
 
+void pinq_more_simult_events(Pint* error_ind, Pmore_simult_events* simult_events) {
+  runInquiry(error_ind, [&](Phigs& ph) {
+    const auto r = ph.inquireMoreSimultaneousEvents();
+    if (r && simult_events) *simult_events = static_cast<Pmore_simult_events>(r.value);
+    return r.error;
+  });
+}
+
 void pinq_in_overf(Pint* error_ind, Pint* ws_id, Pin_class* in_class, Pint* in_num) {
   runInquiry(error_ind, [&](Phigs& ph) {
     const auto r = ph.inquireInputQueueOverflow();

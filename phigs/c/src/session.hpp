@@ -4,6 +4,7 @@
 #include <phigs/phigs.h>
 #include <phigs/phigs.hpp>
 
+#include <algorithm>
 #include <cstddef>
 #include <memory>
 #include <vector>
@@ -25,6 +26,25 @@ Pview_rep3 toCView(const ViewRepresentation3& view);
 /// A pattern in `store` (reset first), as the binding gives it.
 Ppat_rep* copyPattern(Store& store, const PatternRepresentation& pattern);
 
+/// The binding's list convention: copy from `start` as many of `all` as the application's
+/// `capacity` holds; 2201 when start is outside a non-empty list.
+template <class T, class Out, class Convert>
+ErrorCode copyRange(const std::vector<T>& all, int capacity, int start, Out* out, Pint* total, Convert convert) {
+  if (total) *total = static_cast<Pint>(all.size());
+  if (all.empty()) return ErrorCode::None;
+  if (start < 0 || static_cast<std::size_t>(start) >= all.size()) return ErrorCode::StartIndexOutOfRange;
+  if (capacity <= 0 || !out) return ErrorCode::None;
+  const std::size_t n = std::min(static_cast<std::size_t>(capacity), all.size() - static_cast<std::size_t>(start));
+  for (std::size_t i = 0; i < n; ++i) out[i] = convert(all[static_cast<std::size_t>(start) + i]);
+  return ErrorCode::None;
+}
+
+/// A bundle as the binding gives it.
+Pline_bundle toCBundle(const PolylineBundle& b);
+Pmarker_bundle toCBundle(const PolymarkerBundle& b);
+Ptext_bundle toCBundle(const TextBundle& b);
+Pint_bundle toCBundle(const InteriorBundle& b);
+Pedge_bundle toCBundle(const EdgeBundle& b);
 /// The binding's PHIGS_WS_TYPE_* values, ascending (those this build has).
 std::vector<Pint> workstationTypeValues();
 /// The binding's list convention for a Pint_list: from `start` as many of `all` as `capacity`

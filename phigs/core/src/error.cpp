@@ -193,6 +193,8 @@ std::string_view errorText(ErrorCode code) noexcept {
       return "Ignoring function, the transformed point is at infinity (homogeneous coordinate w is zero)";
     case ErrorCode::ValueNotFinite:
       return "Ignoring function, a coordinate or matrix entry is not a finite number";
+    case ErrorCode::NoFontMetrics:
+      return "Ignoring function, this workstation type has no font metrics to measure text with";
   }
   return "unknown error";
 }

@@ -185,7 +185,12 @@ void InputQueue::add(Report report) {
     overflowWarning_ = true;
     return;
   }
+  if (group_ != 0) report.group = group_;
   reports_.push_back(std::move(report));
+}
+
+bool InputQueue::moreSimultaneous() const noexcept {
+  return current_ && current_->group != 0 && !reports_.empty() && reports_.front().group == current_->group;
 }
 
 bool InputQueue::next() {
@@ -317,6 +322,15 @@ bool Workstation::performOperatorAction(const Phigs& phigs, const OperatorAction
       break;
   }
   return false;
+}
+
+bool Workstation::performSimultaneousOperatorActions(const Phigs& phigs, const std::vector<OperatorAction>& actions) {
+  const std::shared_ptr<InputQueue> queue = inputDevices().queue_.lock();
+  if (queue) queue->beginSimultaneous();
+  bool any = false;
+  for (const OperatorAction& a : actions) any = performOperatorAction(phigs, a) || any;
+  if (queue) queue->endSimultaneous();
+  return any;
 }
 
 // ---------------------------------------------------------------- Phigs: the input functions
@@ -701,6 +715,19 @@ ErrorCode Phigs::performOperatorAction(WorkstationId wsId, const OperatorAction&
   ws->inputDevices().queue_ = inputQueue_;
   ws->performOperatorAction(*this, action);
   return ErrorCode::None;
+}
+
+ErrorCode Phigs::performSimultaneousOperatorActions(WorkstationId wsId, const std::vector<OperatorAction>& actions) {
+  Workstation* ws = openWorkstationOrNull(wsId);
+  if (!ws) return ErrorCode::WorkstationNotOpen;
+  ws->inputDevices().queue_ = inputQueue_;
+  ws->performSimultaneousOperatorActions(*this, actions);
+  return ErrorCode::None;
+}
+
+Inquiry<SimultaneousEvents> Phigs::inquireMoreSimultaneousEvents() const {
+  if (workstations_.empty()) return {ErrorCode::RequiresWorkstationOpen, {}};
+  return {ErrorCode::None, inputQueue_->moreSimultaneous() ? SimultaneousEvents::More : SimultaneousEvents::NoMore};
 }
 
 ErrorCode Phigs::scheduleOperatorActions(WorkstationId wsId, std::vector<OperatorAction> actions) {

@@ -612,6 +612,13 @@ ErrorCode Phigs::requireOpenWorkstation(WorkstationId id, Workstation*& ws) cons
   return error;
 }
 
+ErrorCode Phigs::message(WorkstationId wsId, const std::string& text) {
+  Workstation* ws = nullptr;
+  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, "MESSAGE");
+  ws->showMessage(text);
+  return ErrorCode::None;
+}
+
 std::vector<WorkstationId> Phigs::inquireOpenWorkstations() const {
   std::vector<WorkstationId> ids;
   for (const auto& [id, ws] : workstations_) ids.push_back(id);
@@ -737,31 +744,34 @@ ErrorCode Phigs::setColourRepresentation(WorkstationId wsId, int index, const Co
 
 namespace {
 /// The first error of a bundle's values (after the index checks), or None.
-ErrorCode valuesError(const PolylineBundle& b) {
-  if (b.linetype < 1 || b.linetype > linetypeCount) return ErrorCode::LinetypeNotAvailable;
+bool listed(const std::vector<int>& types, int t) { return std::ranges::find(types, t) != types.end(); }
+ErrorCode valuesError(const PolylineBundle& b, const WorkstationDescription& d) {
+  if (!listed(d.polylineFacilities.types, b.linetype)) return ErrorCode::LinetypeNotAvailable;
   if (b.colourIndex < 0) return ErrorCode::ColourIndexInvalid;
   return argument::finiteOr(argument::finite(b.linewidthScaleFactor));
 }
-ErrorCode valuesError(const PolymarkerBundle& b) {
-  if (b.markerType < 1 || b.markerType > markerTypeCount) return ErrorCode::MarkerTypeNotAvailable;
+ErrorCode valuesError(const PolymarkerBundle& b, const WorkstationDescription& d) {
+  if (!listed(d.polymarkerFacilities.types, b.markerType)) return ErrorCode::MarkerTypeNotAvailable;
   if (b.colourIndex < 0) return ErrorCode::ColourIndexInvalid;
   return argument::finiteOr(argument::finite(b.markerSizeScaleFactor));
 }
-ErrorCode valuesError(const TextBundle& b) {
+ErrorCode valuesError(const TextBundle& b, const WorkstationDescription& d) {
   if (!isValid(b.precision)) return ErrorCode::EnumerationOutOfRange;
-  if (b.font < 1 || b.font > textFontCount) return ErrorCode::FontNotAvailable;
+  if (std::ranges::find(d.textFacilities.fontPrecisions, TextFontPrecision{b.font, b.precision}) ==
+      d.textFacilities.fontPrecisions.end())
+    return ErrorCode::FontNotAvailable;
   if (b.colourIndex < 0) return ErrorCode::ColourIndexInvalid;
   return argument::finiteOr(argument::finite(b.characterExpansionFactor) && argument::finite(b.characterSpacing));
 }
-ErrorCode valuesError(const InteriorBundle& b) {
+ErrorCode valuesError(const InteriorBundle& b, const WorkstationDescription&) {
   if (!isValid(b.style)) return ErrorCode::EnumerationOutOfRange;
   if (b.style == InteriorStyle::Pattern && b.styleIndex < 1) return ErrorCode::PatternIndexInvalid;
   if (b.colourIndex < 0) return ErrorCode::ColourIndexInvalid;
   return ErrorCode::None;
 }
-ErrorCode valuesError(const EdgeBundle& b) {
+ErrorCode valuesError(const EdgeBundle& b, const WorkstationDescription& d) {
   if (!isValid(b.flag)) return ErrorCode::EnumerationOutOfRange;
-  if (b.edgetype < 1 || b.edgetype > edgetypeCount) return ErrorCode::EdgetypeNotAvailable;
+  if (!listed(d.edgeFacilities.types, b.edgetype)) return ErrorCode::EdgetypeNotAvailable;
   if (b.colourIndex < 0) return ErrorCode::ColourIndexInvalid;
   return argument::finiteOr(argument::finite(b.edgewidthScaleFactor));
 }
@@ -787,7 +797,7 @@ ErrorCode Phigs::setBundle(WorkstationId wsId, int index, const Bundle& bundle,
   else
     length = lengths.edgeBundles;
   if (!entries.contains(index) && static_cast<int>(entries.size()) >= length) return report(ErrorCode::TableFull, fn);
-  if (const ErrorCode e = valuesError(bundle); e != ErrorCode::None) return report(e, fn);
+  if (const ErrorCode e = valuesError(bundle, ws->description()); e != ErrorCode::None) return report(e, fn);
   entries[index] = bundle;
   ws->representationChanged();
   return ErrorCode::None;

@@ -89,6 +89,7 @@ void Workstation::describe(std::shared_ptr<const WorkstationDescription> descrip
   patterns_.clear();
   for (std::size_t i = 0; i < d.predefinedPatterns.size(); ++i)
     patterns_.emplace(static_cast<int>(i) + 1, d.predefinedPatterns[i]);
+  bundles_ = d.predefinedBundles;
   deferral_ = d.defaultDeferral;
   modification_ = d.defaultModification;
 }

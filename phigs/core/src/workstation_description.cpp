@@ -3,6 +3,7 @@
 #include <phigs/phigs.hpp>
 #include <phigs/workstation_description.hpp>
 
+#include <algorithm>
 #include <limits>
 
 namespace phigs {
@@ -146,6 +147,93 @@ Inquiry<PatternRepresentation> Phigs::inquirePredefinedPatternRepresentation(con
 Inquiry<AnnotationFacilities> Phigs::inquireAnnotationFacilities(const std::string& type) const {
   return answer<AnnotationFacilities>(describedType(type, ErrorCode::WorkstationNoOutput, true),
                                       [](const auto& x) { return x.annotation; });
+}
+
+std::vector<int> typesUpTo(int count) {
+  std::vector<int> types;
+  for (int t = 1; t <= count; ++t) types.push_back(t);
+  return types;
+}
+
+std::vector<TextFontPrecision> everyFontPrecision() {
+  std::vector<TextFontPrecision> pairs;
+  for (int font = 1; font <= textFontCount; ++font)
+    for (TextPrecision p : {TextPrecision::String, TextPrecision::Char, TextPrecision::Stroke})
+      pairs.push_back({font, p});
+  return pairs;
+}
+
+namespace {
+/// A facilities answer: the description's, with the number of predefined bundles of `table`.
+template <class Facilities, class Table>
+Inquiry<Facilities> facilities(const Inquiry<const WorkstationDescription*>& d, Facilities WorkstationDescription::*f,
+                               Table BundleTables::*table) {
+  if (!d) return {d.error, {}};
+  Facilities out = d.value->*f;
+  out.predefinedIndices = static_cast<int>((d.value->predefinedBundles.*table).size());
+  return {ErrorCode::None, std::move(out)};
+}
+
+/// A predefined bundle: 100 below index 1, 102 for an index the type does not predefine.
+template <class Bundle>
+Inquiry<Bundle> predefined(const Inquiry<const WorkstationDescription*>& d, std::map<int, Bundle> BundleTables::*table,
+                           int index) {
+  if (!d) return {d.error, {}};
+  if (index < 1) return {ErrorCode::BundleIndexInvalid, {}};
+  const std::map<int, Bundle>& entries = d.value->predefinedBundles.*table;
+  const auto it = entries.find(index);
+  if (it == entries.end()) return {ErrorCode::RepresentationNotPredefined, {}};
+  return {ErrorCode::None, it->second};
+}
+}  // namespace
+
+Inquiry<LineFacilities> Phigs::inquirePolylineFacilities(const std::string& type) const {
+  return facilities(describedType(type, ErrorCode::WorkstationNoOutput, true),
+                    &WorkstationDescription::polylineFacilities, &BundleTables::polyline);
+}
+Inquiry<PolymarkerFacilities> Phigs::inquirePolymarkerFacilities(const std::string& type) const {
+  return facilities(describedType(type, ErrorCode::WorkstationNoOutput, true),
+                    &WorkstationDescription::polymarkerFacilities, &BundleTables::polymarker);
+}
+Inquiry<TextFacilities> Phigs::inquireTextFacilities(const std::string& type) const {
+  return facilities(describedType(type, ErrorCode::WorkstationNoOutput, true), &WorkstationDescription::textFacilities,
+                    &BundleTables::text);
+}
+Inquiry<InteriorFacilities> Phigs::inquireInteriorFacilities(const std::string& type) const {
+  return facilities(describedType(type, ErrorCode::WorkstationNoOutput, true),
+                    &WorkstationDescription::interiorFacilities, &BundleTables::interior);
+}
+Inquiry<LineFacilities> Phigs::inquireEdgeFacilities(const std::string& type) const {
+  return facilities(describedType(type, ErrorCode::WorkstationNoOutput, true), &WorkstationDescription::edgeFacilities,
+                    &BundleTables::edge);
+}
+
+Inquiry<TextExtent> Phigs::inquireTextExtent(const std::string& type, const TextExtentRequest& request) const {
+  const auto r = describedType(type, ErrorCode::WorkstationNoOutput, true);
+  if (!r) return {r.error, {}};
+  const WorkstationDescription& d = *r.value;
+  const auto& pairs = d.textFacilities.fontPrecisions;
+  if (std::ranges::none_of(pairs, [&](const TextFontPrecision& p) { return p.font == request.font; }))
+    return {ErrorCode::FontNotAvailable, {}};
+  if (request.text.empty()) return {ErrorCode::None, {}};
+  if (!d.textExtent) return {ErrorCode::NoFontMetrics, {}};
+  return {ErrorCode::None, d.textExtent(request)};
+}
+
+Inquiry<PolylineBundle> Phigs::inquirePredefinedPolylineRepresentation(const std::string& type, int index) const {
+  return predefined(describedType(type, ErrorCode::WorkstationNoOutput, false), &BundleTables::polyline, index);
+}
+Inquiry<PolymarkerBundle> Phigs::inquirePredefinedPolymarkerRepresentation(const std::string& type, int index) const {
+  return predefined(describedType(type, ErrorCode::WorkstationNoOutput, false), &BundleTables::polymarker, index);
+}
+Inquiry<TextBundle> Phigs::inquirePredefinedTextRepresentation(const std::string& type, int index) const {
+  return predefined(describedType(type, ErrorCode::WorkstationNoOutput, false), &BundleTables::text, index);
+}
+Inquiry<InteriorBundle> Phigs::inquirePredefinedInteriorRepresentation(const std::string& type, int index) const {
+  return predefined(describedType(type, ErrorCode::WorkstationNoOutput, false), &BundleTables::interior, index);
+}
+Inquiry<EdgeBundle> Phigs::inquirePredefinedEdgeRepresentation(const std::string& type, int index) const {
+  return predefined(describedType(type, ErrorCode::WorkstationNoOutput, false), &BundleTables::edge, index);
 }
 
 Inquiry<std::array<int, 6>> Phigs::inquireNumberOfAvailableLogicalInputDevices(const std::string& type) const {

@@ -126,8 +126,23 @@ std::vector<TraceRow> traceWorkstation(const StructureStore& store, const Workst
 bool isTruncated(const std::vector<TraceRow>& rows) noexcept { return !rows.empty() && rows.back().op == "truncated"; }
 
 void TraceWorkstation::update(const Phigs& phigs) {
-  trace_ = traceWorkstation(phigs.store(), *this, rowLimit_);
+  std::vector<TraceRow> rows;
+  for (std::string& text : unshownMessages_) {
+    TraceRow row;
+    row.op = "message";
+    row.label = std::move(text);
+    rows.push_back(std::move(row));
+  }
+  unshownMessages_.clear();
+  std::vector<TraceRow> traversal = traceWorkstation(phigs.store(), *this, rowLimit_);
+  rows.insert(rows.end(), std::make_move_iterator(traversal.begin()), std::make_move_iterator(traversal.end()));
+  trace_ = std::move(rows);
   ++updates_;
+}
+
+void TraceWorkstation::showMessage(const std::string& text) {
+  Workstation::showMessage(text);
+  unshownMessages_.push_back(text);
 }
 
 void registerTraceWorkstation(Phigs& phigs, std::size_t rowLimit) {

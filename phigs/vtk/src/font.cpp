@@ -290,4 +290,89 @@ const FontGlyph& FontLibrary::strokeGlyph(char32_t codePoint) {
   return glyphs_.emplace(key, std::move(g)).first->second;
 }
 
+TextLayout layoutText(FontLibrary& fonts, int font, const std::u32string& chars, double expansion, double spacing,
+                      TextPath path, TextAlignment alignment) {
+  TextLayout t;
+  t.path = path;
+  t.lines = fonts.lines(font);
+  const FontLines& lines = t.lines;
+  t.placed.reserve(chars.size());
+  const double step = lines.top - lines.bottom + spacing;  // baseline to baseline on UP and DOWN paths
+  const auto n = static_cast<double>(chars.size());
+  double pen = 0;
+  for (std::size_t i = 0; i < chars.size(); ++i) {
+    const FontGlyph& g = fonts.glyph(font, chars[i]);
+    const double width = g.advance * expansion;
+    switch (path) {
+      case TextPath::Right:
+        if (i > 0) pen += spacing + fonts.kerning(font, chars[i - 1], chars[i]) * expansion;
+        t.placed.push_back({&g, pen, 0.0, chars[i]});
+        pen += width;
+        t.xmax = pen;
+        break;
+      case TextPath::Left:  // each character to the left of the one before it
+        if (i > 0) pen -= spacing + fonts.kerning(font, chars[i], chars[i - 1]) * expansion;
+        pen -= width;
+        t.placed.push_back({&g, pen, 0.0, chars[i]});
+        t.xmin = pen;
+        break;
+      case TextPath::Up:
+      case TextPath::Down: {
+        const double y = (path == TextPath::Up ? 1.0 : -1.0) * step * static_cast<double>(i);
+        t.placed.push_back({&g, -width / 2, y, chars[i]});
+        t.xmin = std::min(t.xmin, -width / 2);
+        t.xmax = std::max(t.xmax, width / 2);
+        break;
+      }
+    }
+  }
+  if (path == TextPath::Up) t.topBaseline = step * (n - 1);
+  if (path == TextPath::Down) t.bottomBaseline = -step * (n - 1);
+  t.advance = path == TextPath::Right || path == TextPath::Left ? t.xmax - t.xmin + spacing : step * n;
+
+  HorizontalAlignment horizontal = alignment.horizontal;
+  if (horizontal == HorizontalAlignment::Normal)
+    horizontal = path == TextPath::Right  ? HorizontalAlignment::Left
+                 : path == TextPath::Left ? HorizontalAlignment::Right
+                                          : HorizontalAlignment::Centre;
+  VerticalAlignment vertical = alignment.vertical;
+  if (vertical == VerticalAlignment::Normal)
+    vertical = path == TextPath::Down ? VerticalAlignment::Top : VerticalAlignment::Base;
+  t.alignX = t.xmin;
+  if (horizontal == HorizontalAlignment::Centre) t.alignX = (t.xmin + t.xmax) / 2;
+  if (horizontal == HorizontalAlignment::Right) t.alignX = t.xmax;
+  t.alignY = t.bottomBaseline;
+  switch (vertical) {
+    case VerticalAlignment::Top:
+      t.alignY = t.topBaseline + lines.top;
+      break;
+    case VerticalAlignment::Cap:
+      t.alignY = t.topBaseline + lines.cap;
+      break;
+    case VerticalAlignment::Half:
+      t.alignY = (t.topBaseline + t.bottomBaseline) / 2 + lines.half;
+      break;
+    case VerticalAlignment::Bottom:
+      t.alignY = t.bottomBaseline + lines.bottom;
+      break;
+    default:
+      break;  // BASE
+  }
+  return t;
+}
+
+TextExtent TextLayout::extent(double height) const {
+  TextExtent e;
+  e.lower = Point2(xmin - alignX, bottomBaseline + lines.bottom - alignY) * height;
+  e.upper = Point2(xmax - alignX, topBaseline + lines.top - alignY) * height;
+  // The next string continues the path: its bodies start `spacing` after this one's, so its
+  // text position (with the same alignment) is the path's length further on.
+  const double d = advance * height;
+  e.concatenationOffset = path == TextPath::Right  ? Vector2(d, 0)
+                          : path == TextPath::Left ? Vector2(-d, 0)
+                          : path == TextPath::Up   ? Vector2(0, d)
+                                                   : Vector2(0, -d);
+  return e;
+}
+
 }  // namespace phigs::vtk::detail

@@ -1,7 +1,9 @@
 #pragma once
 // Private to phigs::vtk: UTF-8 decoding and filled glyphs from TrueType fonts (FreeType), in
 // units of the font's cap height, so that a PHIGS character height h scales them by h.
+#include <phigs/enumerations.hpp>
 #include <phigs/matrix.hpp>
+#include <phigs/workstation_description.hpp>
 
 #include <cstdint>
 #include <memory>
@@ -78,5 +80,32 @@ class FontLibrary {
   bool tried_[4] = {};
   std::unordered_map<std::uint64_t, FontGlyph> glyphs_;
 };
+
+/// A string laid out in glyph units (cap height 1) along the base (x) and up (y) vectors: each
+/// character body is advance · expansion wide and top − bottom high; bodies are `spacing` apart
+/// along the path (on UP and DOWN paths centred on the path's centre line).
+struct TextLayout {
+  struct Placed {
+    const FontGlyph* glyph;
+    double x, y;  ///< left of the body, baseline
+    char32_t codePoint;
+  };
+  std::vector<Placed> placed;
+  TextPath path = TextPath::Right;
+  FontLines lines;
+  double xmin = 0, xmax = 0;                   ///< the bodies' left and right
+  double topBaseline = 0, bottomBaseline = 0;  ///< the first / last character's baseline
+  double alignX = 0, alignY = 0;               ///< the point the alignment puts at the text position
+  double advance = 0;                          ///< the path's length: a next string starts this far on
+  /// The text extent rectangle and concatenation offset (INQUIRE TEXT EXTENT) in TLC for
+  /// character height `height`.
+  TextExtent extent(double height) const;
+};
+
+/// Lays `chars` out in font resolve(font) with ISO's NORMAL alignment per path resolved: on UP
+/// and DOWN paths TOP and CAP refer to the topmost character, BASE and BOTTOM to the bottommost,
+/// HALF to midway between their half lines.
+TextLayout layoutText(FontLibrary& fonts, int font, const std::u32string& chars, double expansion, double spacing,
+                      TextPath path, TextAlignment alignment);
 
 }  // namespace phigs::vtk::detail

@@ -96,8 +96,12 @@ bool InputMapping::handle(unsigned long event) {
       pressed_ = false;
       const Point2 p = position();
       each(InputClass::Locator, [&](int d) { return OperatorAction::at(InputClass::Locator, p.x, p.y, d); });
+      // One release triggers every active pick, locator and stroke: simultaneous events.
+      std::vector<OperatorAction> triggers;
       for (InputClass c : {InputClass::Pick, InputClass::Locator, InputClass::Stroke})
-        each(c, [c](int d) { return OperatorAction::trigger(c, d); });
+        for (int d = 1; d <= in.count(c); ++d)
+          if (in.active(c, d)) triggers.push_back(OperatorAction::trigger(c, d));
+      ws_.performSimultaneousOperatorActions(phigs_, triggers);
       return true;
     }
     case vtkCommand::MouseWheelForwardEvent:

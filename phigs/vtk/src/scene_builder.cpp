@@ -30,8 +30,7 @@ namespace phigs::vtk::detail {
 
 namespace {
 
-/// Nominal sizes in device pixels (PHIGS leaves them to the workstation).
-constexpr double nominalMarkerSize = 9.0;
+/// The half size in device pixels of marker type 1, the smallest dot.
 constexpr double dotHalfSize = 1.5;
 /// Lines are lifted this far towards the viewer so that edges and markers drawn on a fill
 /// area at the same depth stay visible (the fill is not "later" in a z-buffer).
@@ -561,7 +560,7 @@ void SceneBuilder::addMarkers(std::int32_t record, const Matrix4& m, const std::
   scene_.screenSized = true;
   int type = s.markerType;
   if (type < 1 || type > 5) type = 3;  // ISO: an unavailable marker type is drawn as type 3
-  const double h = nominalMarkerSize * std::max(s.markerSizeScaleFactor, 0.0) * setup_.screenScale / 2;
+  const double h = markerPixels(s.markerSizeScaleFactor) * setup_.screenScale / 2;
   const BatchKey lines{BatchKind::Lines, 1.0f, s.viewIndex};
   const BatchKey fills{BatchKind::Triangles, 1.0f, s.viewIndex};
   for (const Point3& p : points) {
@@ -660,7 +659,7 @@ void SceneBuilder::addFill(std::int32_t record, const Element& e, const Matrix4&
   }
   if (edges) {
     const Colour edge = highlight ? setup_.highlight : ws.realizedColour(s.edgeColourIndex);
-    const auto width = static_cast<float>(std::max(1.0, s.edgewidthScaleFactor));
+    const auto width = static_cast<float>(linePixels(s.edgewidthScaleFactor));
     eachContour([&](const Homogeneous* pts, std::size_t n) {
       addClippedPolyline({BatchKind::Lines, width, s.viewIndex}, record, pts, n, s.edgetype, true, edge, lineLift);
     });
@@ -882,84 +881,12 @@ void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& 
   const double spacing = s.characterSpacing;  // in character heights, so in glyph units
   FontLibrary& fonts = cache_.fonts();
   const int font = fonts.resolve(s.textFont);
-  const FontLines lines = fonts.lines(font);
   const std::u32string chars = decodeUtf8(text);
   if (chars.empty()) return;
 
-  // Layout in glyph units (cap height 1) along the base and up vectors: each character body is
-  // advance · expansion wide and top − bottom high; bodies are `spacing` apart along the path.
-  struct Placed {
-    const FontGlyph* glyph;
-    double x, y;  // left of the body, baseline
-    char32_t codePoint;
-  };
-  std::vector<Placed> placed;
-  placed.reserve(chars.size());
-  const double bodyHeight = lines.top - lines.bottom;
-  const double step = bodyHeight + spacing;  // from baseline to baseline on UP and DOWN paths
-  const auto n = static_cast<double>(chars.size());
-  double xmin = 0, xmax = 0, topBaseline = 0, bottomBaseline = 0;
-  double pen = 0;
-  for (std::size_t i = 0; i < chars.size(); ++i) {
-    const FontGlyph& g = fonts.glyph(font, chars[i]);
-    const double width = g.advance * expansion;
-    switch (s.textPath) {
-      case TextPath::Right:
-        if (i > 0) pen += spacing + fonts.kerning(font, chars[i - 1], chars[i]) * expansion;
-        placed.push_back({&g, pen, 0.0, chars[i]});
-        pen += width;
-        xmax = pen;
-        break;
-      case TextPath::Left:  // each character to the left of the one before it
-        if (i > 0) pen -= spacing + fonts.kerning(font, chars[i], chars[i - 1]) * expansion;
-        pen -= width;
-        placed.push_back({&g, pen, 0.0, chars[i]});
-        xmin = pen;
-        break;
-      case TextPath::Up:
-      case TextPath::Down: {  // bodies centred on the path's centre line
-        const double y = (s.textPath == TextPath::Up ? 1.0 : -1.0) * step * static_cast<double>(i);
-        placed.push_back({&g, -width / 2, y, chars[i]});
-        xmin = std::min(xmin, -width / 2);
-        xmax = std::max(xmax, width / 2);
-        break;
-      }
-    }
-  }
-  if (s.textPath == TextPath::Up) topBaseline = step * (n - 1);
-  if (s.textPath == TextPath::Down) bottomBaseline = -step * (n - 1);
-
-  // ISO's NORMAL alignment per path, then the point of the text extent rectangle at the text
-  // position. On UP and DOWN paths TOP and CAP refer to the topmost character, BASE and BOTTOM
-  // to the bottommost, HALF to midway between their half lines.
-  HorizontalAlignment horizontal = s.textAlignment.horizontal;
-  if (horizontal == HorizontalAlignment::Normal)
-    horizontal = s.textPath == TextPath::Right  ? HorizontalAlignment::Left
-                 : s.textPath == TextPath::Left ? HorizontalAlignment::Right
-                                                : HorizontalAlignment::Centre;
-  VerticalAlignment vertical = s.textAlignment.vertical;
-  if (vertical == VerticalAlignment::Normal)
-    vertical = s.textPath == TextPath::Down ? VerticalAlignment::Top : VerticalAlignment::Base;
-  double ax = xmin;
-  if (horizontal == HorizontalAlignment::Centre) ax = (xmin + xmax) / 2;
-  if (horizontal == HorizontalAlignment::Right) ax = xmax;
-  double ay = bottomBaseline;
-  switch (vertical) {
-    case VerticalAlignment::Top:
-      ay = topBaseline + lines.top;
-      break;
-    case VerticalAlignment::Cap:
-      ay = topBaseline + lines.cap;
-      break;
-    case VerticalAlignment::Half:
-      ay = (topBaseline + bottomBaseline) / 2 + lines.half;
-      break;
-    case VerticalAlignment::Bottom:
-      ay = bottomBaseline + lines.bottom;
-      break;
-    default:
-      break;  // BASE
-  }
+  const TextLayout layout = layoutText(fonts, font, chars, expansion, spacing, s.textPath, s.textAlignment);
+  const FontLines& lines = layout.lines;
+  const double ax = layout.alignX, ay = layout.alignY;
 
   // Precision decides how text is clipped (see docs/vtk.md): STRING draws a string only when its
   // text position is inside the clip limits, CHAR only the characters whose bodies are wholly
@@ -980,7 +907,7 @@ void SceneBuilder::addText(std::int32_t record, const Matrix4& m, const Point3& 
   const BatchKey key{BatchKind::Triangles, 1.0f, s.viewIndex};
   std::vector<Projected> pts;
   const bool asText = setup_.recorder && font > 0;  // vector output: the characters as text
-  for (const Placed& c : placed) {
+  for (const TextLayout::Placed& c : layout.placed) {
     const FontGlyph& g = *c.glyph;
     if (g.triangles.empty() && !asText) continue;  // a space
     if (s.textPrecision == TextPrecision::Char) {
@@ -1116,7 +1043,7 @@ void SceneBuilder::primitive(const TraversalContext& at, const Element& e, const
   const auto colourOf = [&](int index) { return highlight ? setup_.highlight : ws.realizedColour(index); };
   const auto polyline = [&](const std::vector<Point3>& points) {
     if (!transform(m, points, homogeneous_)) return markFixed();
-    const auto width = static_cast<float>(std::max(1.0, s.linewidthScaleFactor));
+    const auto width = static_cast<float>(linePixels(s.linewidthScaleFactor));
     addClippedPolyline({BatchKind::Lines, width, s.viewIndex}, record, homogeneous_.data(), homogeneous_.size(),
                        s.linetype, false, colourOf(s.polylineColourIndex), lineLift);
   };

@@ -10,6 +10,7 @@
 
 #include <glm/vec4.hpp>
 
+#include <algorithm>
 #include <array>
 #include <compare>
 #include <cstdint>
@@ -18,6 +19,21 @@
 #include <vector>
 
 namespace phigs::vtk::detail {
+
+/// The line and edge widths and marker sizes this workstation draws, in device pixels: a scale
+/// factor s draws clamp(s · nominal, min, max) (its description reports them in DC).
+inline constexpr double nominalLinewidth = 1.0, minLinewidth = 1.0, maxLinewidth = 16.0;
+inline constexpr double nominalMarkerSize = 9.0, minMarkerSize = 1.0, maxMarkerSize = 128.0;
+/// The width in pixels of a line (edge) drawn with scale factor `s`, and the size of a marker
+/// (a NaN draws the smallest).
+inline double linePixels(double s) {
+  const double w = s * nominalLinewidth;
+  return w >= minLinewidth ? std::min(w, maxLinewidth) : minLinewidth;
+}
+inline double markerPixels(double s) {
+  const double w = s * nominalMarkerSize;
+  return w >= minMarkerSize ? std::min(w, maxMarkerSize) : minMarkerSize;
+}
 
 /// Distance in device pixels between neighbouring lines of a hatch style (divided by the zoom,
 /// like marker sizes, so it stays this many pixels on the screen).

@@ -28,6 +28,8 @@
 #include <vtkProperty.h>
 #include <vtkRenderWindowInteractor.h>
 #include <vtkRenderer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
@@ -150,7 +152,9 @@ struct VtkWorkstation::Impl {
   std::string error;
   std::unique_ptr<detail::OnscreenWindow> onscreen;  // vtk-window: the window and its X connection
   vtkSmartPointer<vtkRenderWindow> window;
-  vtkSmartPointer<vtkRenderer> base;  // layer 0: the background; networks draw in layers above
+  vtkSmartPointer<vtkRenderer> base;     // layer 0: the background; networks draw in layers above
+  vtkSmartPointer<vtkRenderer> overlay;  // the top layer, once a MESSAGE came: its text
+  vtkSmartPointer<vtkTextActor> message;
   vtkSmartPointer<vtkCamera> camera;
   vtkSmartPointer<vtkRenderWindowInteractor> interactor;
   std::unique_ptr<detail::InputMapping> inputs;  // mouse and keys → logical input devices
@@ -568,7 +572,9 @@ struct VtkWorkstation::Impl {
         ++layer;
       }
       if (posted.empty()) window->AddRenderer(base);
-      window->SetNumberOfLayers(std::max(1, layer));
+      layer = std::max(1, layer);
+      if (overlay) overlay->SetLayer(layer++);
+      window->SetNumberOfLayers(layer);
       layoutDirty = false;
       needsRender = true;
     }
@@ -622,6 +628,28 @@ struct VtkWorkstation::Impl {
     }
     replaceAll = false;
     self.pictureUpToDate();
+  }
+
+  /// MESSAGE: one line in the foreground colour over everything, 4 pixels from the lower left.
+  void showMessage(const std::string& text) {
+    if (released) return;
+    if (!overlay) {
+      overlay = vtkSmartPointer<vtkRenderer>::New();
+      overlay->InteractiveOff();
+      overlay->SetPreserveColorBuffer(1);
+      overlay->SetPreserveDepthBuffer(0);
+      message = vtkSmartPointer<vtkTextActor>::New();
+      message->SetDisplayPosition(4 * samples, 4 * samples);
+      message->GetTextProperty()->SetFontSize(14 * samples);
+      overlay->AddActor2D(message);
+      window->AddRenderer(overlay);
+      layoutDirty = true;
+    }
+    const Colour c = self.realizedColour(1);
+    message->GetTextProperty()->SetColor(c.red, c.green, c.blue);
+    message->SetInput(text.c_str());
+    needsRender = true;
+    if (mode == Mode::Window) render();
   }
 
   void render() {
@@ -978,6 +1006,11 @@ void VtkWorkstation::processEvents(double milliseconds) {
 
 void VtkWorkstation::pollEvents() { impl_->handleEvents(); }
 
+void VtkWorkstation::showMessage(const std::string& text) {
+  Workstation::showMessage(text);
+  impl_->showMessage(text);
+}
+
 void VtkWorkstation::setPickHandler(std::function<void(const std::optional<PickPath>&)> onPick) {
   impl_->onPick = std::move(onPick);
 }
@@ -994,6 +1027,23 @@ WorkstationDescription describeWorkstationTypes(const Options& options) {
   d.displaySpace = {DeviceCoordinateUnits::Other, {1.0, 1.0, 1.0}, {options.width, options.height, 0}};
   if (options.background) predefineBackground(d, *options.background);
   d.annotation = {{1, 2}, 0, 0.0, 1.0};
+  // Widths and sizes in DC: a pixel is 1 / width of the normalised surface.
+  const double pixel = 1.0 / options.width;
+  for (LineFacilities* f : {&d.polylineFacilities, &d.edgeFacilities}) {
+    f->nominalWidth = detail::nominalLinewidth * pixel;
+    f->minWidth = detail::minLinewidth * pixel;
+    f->maxWidth = detail::maxLinewidth * pixel;
+  }
+  d.polymarkerFacilities.nominalSize = detail::nominalMarkerSize * pixel;
+  d.polymarkerFacilities.minSize = detail::minMarkerSize * pixel;
+  d.polymarkerFacilities.maxSize = detail::maxMarkerSize * pixel;
+  // Text is measured with the fonts it is drawn with, laid out as the scene builder lays it out.
+  auto fonts = std::make_shared<detail::FontLibrary>();
+  d.textExtent = [fonts](const TextExtentRequest& r) {
+    return detail::layoutText(*fonts, fonts->resolve(r.font), detail::decodeUtf8(r.text), std::abs(r.expansionFactor),
+                              r.spacing, r.path, r.alignment)
+        .extent(std::abs(r.height));
+  };
   d.inputDevices = {1, 1, 1, 1, 1, 1};
   return d;
 }

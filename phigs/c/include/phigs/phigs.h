@@ -271,6 +271,7 @@ typedef union {
 #define Pfn_redraw_all_structs    (4)
 #define Pfn_upd_ws                (5)
 #define Pfn_set_disp_upd_st       (6)
+#define Pfn_message               (7)
 #define Pfn_polyline3             (8)
 #define Pfn_polyline              (9)
 #define Pfn_polymarker3           (10)
@@ -419,6 +420,10 @@ PHIGS_C_API void pclose_ws(Pint ws_id);
 PHIGS_C_API void predraw_all_structs(Pint ws_id, Pctrl_flag control_flag);
 PHIGS_C_API void pupd_ws(Pint ws_id, Pregen_flag regen_flag);
 PHIGS_C_API void pset_disp_upd_st(Pint ws_id, Pdefer_mode def_mode, Pmod_mode mod_mode);
+/** MESSAGE: the workstation shows msg to its operator (the VTK types draw it over the picture's
+ *  lower left corner until the next message, the trace type writes it into its next trace);
+ *  3, 54. */
+PHIGS_C_API void pmessage(Pint ws_id, const char *msg);
 PHIGS_C_API void ppost_struct(Pint ws_id, Pint struct_id, Pfloat priority);
 PHIGS_C_API void punpost_struct(Pint ws_id, Pint struct_id);
 PHIGS_C_API void punpost_all_structs(Pint ws_id);
@@ -734,6 +739,7 @@ typedef enum PHIGS_ENUM_BASE { PIN_NONE, PIN_LOC, PIN_STROKE, PIN_VAL, PIN_CHOIC
 typedef enum PHIGS_ENUM_BASE { POP_REQ, POP_SAMPLE, POP_EVENT } Pop_mode;
 typedef enum PHIGS_ENUM_BASE { PSWITCH_NO_ECHO, PSWITCH_ECHO } Pecho_switch;
 typedef enum PHIGS_ENUM_BASE { PIN_STATUS_NONE, PIN_STATUS_OK, PIN_STATUS_NO_IN } Pin_status;
+typedef enum PHIGS_ENUM_BASE { PSIMULT_NO_MORE, PSIMULT_MORE } Pmore_simult_events;
 typedef enum PHIGS_ENUM_BASE { PPRI_HIGHER, PPRI_LOWER } Prel_pri;
 typedef struct { Pint struct_id; Pint pick_id; Pint elem_pos; } Ppick_path_elem;
 typedef struct { Pint depth; Ppick_path_elem *path_list; } Ppick_path;
@@ -875,6 +881,9 @@ PHIGS_C_API void pget_pick(Pint depth, Pin_status *in_status, Ppick_path *pick);
 PHIGS_C_API void pget_string(char *string);
 /** INQUIRE INPUT QUEUE OVERFLOW: 257 none since the last inquiry, 258 its workstation closed. */
 PHIGS_C_API void pinq_in_overf(Pint *error_ind, Pint *ws_id, Pin_class *in_class, Pint *in_num);
+/** PSIMULT_MORE while the queue's next report came from the operator action that queued the
+ *  current event report (a click a pick and a locator in EVENT mode both take); 3. */
+PHIGS_C_API void pinq_more_simult_events(Pint *error_ind, Pmore_simult_events *simult_events);
 
 /** INQUIRE ... DEVICE STATE: 2202 for another inquiry type, 2203 for a store pcreate_store did
  *  not make, 3/54 for the workstation, 61 without input devices, 250 for another device number.
@@ -952,6 +961,40 @@ typedef struct { Pdyn_mod content, post, unpost, del, ref; } Pdyns_structs;
 /** num_colrs 0: a continuous range; prim_colrs: the sRGB primaries (CIE x, y and luminance). */
 typedef struct { Pint num_colrs; Pcolr_avail colr_avail; Pint num_pred_inds; Pcieluv prim_colrs[3]; } Pcolr_facs;
 typedef struct { Pint loc, stroke, val, choice, pick, string; } Pnum_in;
+/** The types drawn (types.ints is the application's, by the list convention), the widths in DC
+ *  (num_widths 0: a continuous range; a scale factor s draws clamp(s * nom_width, min_width,
+ *  max_width)), and the number of predefined bundles. */
+typedef struct {
+  Pint_list types;
+  Pint num_widths;
+  Pfloat nom_width, min_width, max_width;
+  Pint num_pred_inds;
+} Pline_facs;
+typedef Pline_facs Pedge_facs;
+typedef struct {
+  Pint_list types;
+  Pint num_sizes;
+  Pfloat nom_size, min_size, max_size;
+  Pint num_pred_inds;
+} Pmarker_facs;
+typedef struct { Pint font; Ptext_prec prec; } Ptext_font_prec;
+/** font_precs is the application's array, by the list convention (num_font_precs copied). */
+typedef struct {
+  Pint num_font_precs;
+  Ptext_font_prec *font_precs;
+  Pint num_char_hts;
+  Pfloat min_char_ht, max_char_ht;
+  Pint num_char_expans;
+  Pfloat min_char_expan, max_char_expan;
+  Pint num_pred_inds;
+} Ptext_facs;
+/** hatch_styles.ints is the application's, by the list convention. */
+typedef struct {
+  Pint num_int_styles;
+  Pint_style int_styles[5];
+  Pint_list hatch_styles;
+  Pint num_pred_inds;
+} Pint_facs;
 
 /** The PHIGS_WS_TYPE_* values this build has, by the list convention of pinq_struct_ids. */
 PHIGS_C_API void pinq_list_avail_ws_types(Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
@@ -987,6 +1030,31 @@ PHIGS_C_API void pinq_anno_facs(Pint ws_type, Pint num_elems_appl_list, Pint sta
                                 Pint_list *styles, Pint *num_elems_impl_list, Pint *num_char_hts,
                                 Pfloat *min_char_ht, Pfloat *max_char_ht);
 PHIGS_C_API void pinq_num_avail_in(Pint ws_type, Pint *error_ind, Pnum_in *num_in);
+/** INQUIRE TEXT EXTENT: the extent rectangle and concatenation offset of str in text local
+ *  coordinates as the type draws it (52, 59, 62; 106 a font the type lacks; 2202 an enumeration
+ *  out of range; -103 a type without font metrics, the trace type). NULL or "": all zero. */
+PHIGS_C_API void pinq_text_extent(Pint ws_type, Pint font, Pfloat char_expan, Pfloat char_space, Pfloat char_ht,
+                                  Ptext_path text_path, Phor_text_align hor_text_align,
+                                  Pvert_text_align vert_text_align, const char *str, Pint *error_ind, Prect *rect,
+                                  Ppoint *offset);
+/** INQUIRE POLYLINE / POLYMARKER / TEXT / INTERIOR / EDGE FACILITIES (52, 59, 62; 2201 by the
+ *  list convention) and INQUIRE PREDEFINED ... REPRESENTATION (100 for an index < 1, 102 for one
+ *  that is not predefined): what a workstation of the type draws and opens with. */
+PHIGS_C_API void pinq_line_facs(Pint ws_type, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                Pline_facs *line_facs, Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_pred_line_rep(Pint ws_type, Pint line_ind, Pint *error_ind, Pline_bundle *line_rep);
+PHIGS_C_API void pinq_marker_facs(Pint ws_type, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                  Pmarker_facs *marker_facs, Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_pred_marker_rep(Pint ws_type, Pint marker_ind, Pint *error_ind, Pmarker_bundle *marker_rep);
+PHIGS_C_API void pinq_text_facs(Pint ws_type, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                Ptext_facs *text_facs, Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_pred_text_rep(Pint ws_type, Pint text_ind, Pint *error_ind, Ptext_bundle *text_rep);
+PHIGS_C_API void pinq_int_facs(Pint ws_type, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                               Pint_facs *int_facs, Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_pred_int_rep(Pint ws_type, Pint int_ind, Pint *error_ind, Pint_bundle *int_rep);
+PHIGS_C_API void pinq_edge_facs(Pint ws_type, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                Pedge_facs *edge_facs, Pint *num_elems_impl_list);
+PHIGS_C_API void pinq_pred_edge_rep(Pint ws_type, Pint edge_ind, Pint *error_ind, Pedge_bundle *edge_rep);
 
 /** INQUIRE DEFAULT ... DEVICE DATA (3): the state a device of the type starts in (52, 61 for a
  *  type without input, 250 for a device it does not have, 2203 for a bad store). *pets (the

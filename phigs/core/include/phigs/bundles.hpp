@@ -70,12 +70,14 @@ struct BundleTables {
 /// - edge 1: OFF; 2: ON, edgetype 1, colour 1; 3: ON, edgetype 2, edgewidth 2, colour 2.
 const BundleTables& predefinedBundles();
 
-/// The facilities of this implementation's workstations (every type has the same): the values a
-/// SET ... REPRESENTATION accepts, and what INQUIRE ... FACILITIES reports.
+/// The facilities of the core's workstation description (workstation_description.hpp), which a
+/// workstation type may change: the values a SET ... REPRESENTATION accepts.
 inline constexpr int linetypeCount = 4;    ///< 1 solid, 2 dashed, 3 dotted, 4 dash-dotted
 inline constexpr int markerTypeCount = 5;  ///< 1 dot, 2 plus, 3 asterisk, 4 circle, 5 cross
 inline constexpr int edgetypeCount = 4;    ///< as the linetypes
 inline constexpr int textFontCount = 3;    ///< 1 sans, 2 serif, 3 monospace (every precision)
+/// 1 horizontal, 2 vertical, 3 and 4 diagonal, 5 and 6 crossed (the VTK workstation's)
+inline constexpr int hatchStyleCount = 6;
 /// Entries each bundle table can hold (SET ... REPRESENTATION of a new index beyond: error 103).
 inline constexpr std::size_t maxBundleEntries = 20;
 

@@ -105,6 +105,7 @@ enum class ErrorCode : int {
   NetworkWouldBeCyclic = -100,  ///< an EXECUTE would make the structure network cyclic
   PointAtInfinity = -101,       ///< TRANSFORM POINT: homogeneous w is 0
   ValueNotFinite = -102,        ///< a matrix or coordinate is NaN or infinite
+  NoFontMetrics = -103,         ///< INQUIRE TEXT EXTENT: the workstation type measures no text
 };
 
 /// The ISO text for an error number, starting "Ignoring function, ..." where the standard does.

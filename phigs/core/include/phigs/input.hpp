@@ -16,6 +16,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <deque>
 #include <map>
 #include <memory>
@@ -37,6 +38,8 @@ enum class RelativePriority : int { Higher = 0, Lower = 1 };
 enum class EchoSwitch : int { NoEcho = 0, Echo = 1 };
 /// Pin_status: NONE (nothing picked, no choice), OK, NO_IN (the operator broke the REQUEST).
 enum class InputStatus : int { None = 0, Ok = 1, NoInput = 2 };
+/// Pmore_simult_events: PSIMULT_NO_MORE, PSIMULT_MORE.
+enum class SimultaneousEvents : int { NoMore = 0, More = 1 };
 
 /// Ploc3: a position in world coordinates and the view whose inverse gave it.
 struct LocatorMeasure {
@@ -195,12 +198,18 @@ class InputQueue {
   struct Report {
     EventIdentity identity;
     Measure measure;
+    std::uint64_t group = 0;  ///< reports of one operator action share it; 0: alone
   };
   std::size_t size() const noexcept { return reports_.size(); }
   bool empty() const noexcept { return reports_.empty(); }
   /// Adds a report; when the queue is full it is dropped and the overflow recorded. After an
   /// overflow nothing is added until the queue has been emptied (ISO).
   void add(Report report);
+  /// Reports added between these two are simultaneous (one operator action queued them).
+  void beginSimultaneous() noexcept { group_ = ++groups_; }
+  void endSimultaneous() noexcept { group_ = 0; }
+  /// True while the next report is simultaneous with the current event report.
+  bool moreSimultaneous() const noexcept;
   /// Removes the first report into the current event report; false if the queue is empty.
   bool next();
   void clearCurrent() { current_.reset(); }
@@ -228,6 +237,7 @@ class InputQueue {
   bool overflowClosed_ = false;
   bool blocked_ = false;  ///< overflowed and not yet emptied
   bool overflowWarning_ = false;
+  std::uint64_t group_ = 0, groups_ = 0;
 };
 
 /// The NPC point a device position shows on `ws` (the inverse of its workstation

@@ -312,6 +312,24 @@ class Phigs {
   Inquiry<PatternRepresentation> inquirePredefinedPatternRepresentation(const std::string& type, int index) const;
   /// 59, 62.
   Inquiry<AnnotationFacilities> inquireAnnotationFacilities(const std::string& type) const;
+  /// INQUIRE POLYLINE / POLYMARKER / TEXT / INTERIOR / EDGE FACILITIES: what the type draws and
+  /// its number of predefined bundles (52, 59, 62).
+  Inquiry<LineFacilities> inquirePolylineFacilities(const std::string& type) const;
+  Inquiry<PolymarkerFacilities> inquirePolymarkerFacilities(const std::string& type) const;
+  Inquiry<TextFacilities> inquireTextFacilities(const std::string& type) const;
+  Inquiry<InteriorFacilities> inquireInteriorFacilities(const std::string& type) const;
+  Inquiry<LineFacilities> inquireEdgeFacilities(const std::string& type) const;
+  /// INQUIRE TEXT EXTENT: the extent of `request`'s string as the type draws it (52, 59, 62;
+  /// 106 for a font the type lacks; -103 for a type without font metrics). An empty string
+  /// has an empty extent at the origin.
+  Inquiry<TextExtent> inquireTextExtent(const std::string& type, const TextExtentRequest& request) const;
+  /// INQUIRE PREDEFINED POLYLINE / ... / EDGE REPRESENTATION: the bundle a workstation of the
+  /// type opens with (52, 59, 100 if index < 1, 102 if it is not predefined).
+  Inquiry<PolylineBundle> inquirePredefinedPolylineRepresentation(const std::string& type, int index) const;
+  Inquiry<PolymarkerBundle> inquirePredefinedPolymarkerRepresentation(const std::string& type, int index) const;
+  Inquiry<TextBundle> inquirePredefinedTextRepresentation(const std::string& type, int index) const;
+  Inquiry<InteriorBundle> inquirePredefinedInteriorRepresentation(const std::string& type, int index) const;
+  Inquiry<EdgeBundle> inquirePredefinedEdgeRepresentation(const std::string& type, int index) const;
   /// Devices of each class (index class − 1); 61 unless INPUT or OUTIN.
   Inquiry<std::array<int, 6>> inquireNumberOfAvailableLogicalInputDevices(const std::string& type) const;
   /// INQUIRE DEFAULT LOCATOR / ... DEVICE DATA (3): 61, 250 if the type has no such device.
@@ -362,6 +380,8 @@ class Phigs {
   Inquiry<TextBundle> inquireTextRepresentation(WorkstationId ws, int index, ReturnedValues type) const;
   Inquiry<InteriorBundle> inquireInteriorRepresentation(WorkstationId ws, int index, ReturnedValues type) const;
   Inquiry<EdgeBundle> inquireEdgeRepresentation(WorkstationId ws, int index, ReturnedValues type) const;
+  /// MESSAGE: the workstation shows `text` to its operator (54 if it is not open; 3 if none is).
+  ErrorCode message(WorkstationId ws, const std::string& text);
   ErrorCode setWorkstationWindow3(WorkstationId ws, const Limit3& window);
   ErrorCode setWorkstationViewport3(WorkstationId ws, const Limit3& viewport);
   /// SET WORKSTATION WINDOW / VIEWPORT (2D): x and y; z keeps its current range.
@@ -460,6 +480,12 @@ class Phigs {
                                                RelativePriority priority);
   /// The operator's action on `ws`, now (what a window does when the user clicks or types).
   ErrorCode performOperatorAction(WorkstationId ws, const OperatorAction& action);
+  /// One action of the operator that several devices take (a click a pick and a locator see):
+  /// the reports their triggers queue are simultaneous events (INQUIRE MORE SIMULTANEOUS EVENTS).
+  ErrorCode performSimultaneousOperatorActions(WorkstationId ws, const std::vector<OperatorAction>& actions);
+  /// INQUIRE MORE SIMULTANEOUS EVENTS: MORE while the queue's next report was queued by the same
+  /// operator action as the current event report (3 if no workstation is open).
+  Inquiry<SimultaneousEvents> inquireMoreSimultaneousEvents() const;
   /// Actions the operator performs, one by one, when a REQUEST or AWAIT EVENT next waits on `ws`
   /// (headless tests and scripted sessions).
   ErrorCode scheduleOperatorActions(WorkstationId ws, std::vector<OperatorAction> actions);

@@ -247,6 +247,14 @@ class Workstation {
   virtual bool waitForOperator(const std::function<bool()>& /*done*/, double /*seconds*/) { return false; }
   /// Delivers the operator's actions pending now, without waiting (before a SAMPLE).
   virtual void pollOperator() {}
+  /// MESSAGE: shows `text` to the operator (the default: the workstation has no one to show it
+  /// to, and keeps it for messages()).
+  virtual void showMessage(const std::string& text) { messages_.push_back(text); }
+  /// The messages showMessage kept, oldest first.
+  const std::vector<std::string>& messages() const noexcept { return messages_; }
+  /// Several operator actions that are one (a click): the reports their triggers queue in EVENT
+  /// mode are simultaneous. False if every one was ignored.
+  bool performSimultaneousOperatorActions(const Phigs& phigs, const std::vector<OperatorAction>& actions);
   /// The workstation's input devices (created on first use from inputDeviceCounts()).
   InputDevices& inputDevices();
   const InputDevices& inputDevices() const;
@@ -279,6 +287,7 @@ class Workstation {
   std::set<StructureId> heldBackStructures_;  ///< edited since, maybe not part of the picture
   bool heldBackChange_ = false;               ///< postings or representations changed since
   std::shared_ptr<const WorkstationDescription> description_;
+  std::vector<std::string> messages_;
   mutable std::unique_ptr<InputDevices> inputs_;
 };
 

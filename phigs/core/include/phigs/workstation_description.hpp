@@ -3,10 +3,14 @@
 /// gives one with Phigs::registerWorkstationType; OPEN WORKSTATION copies its predefined tables
 /// into the new workstation's state list, and the state list's limits (table lengths) are read
 /// from it, so the INQUIRE ... FACILITIES answers are what the workstation really does.
+#include <phigs/bundles.hpp>
 #include <phigs/input.hpp>
 #include <phigs/workstation.hpp>
 
 #include <array>
+#include <functional>
+#include <limits>
+#include <string>
 #include <vector>
 
 namespace phigs {
@@ -98,6 +102,81 @@ struct DefaultDeviceData {
   InputDataRecord data;
 };
 
+/// The largest size a facility can name (a Pfloat's largest): "no upper limit".
+inline constexpr double unlimitedSize = std::numeric_limits<float>::max();
+
+/// Pline_facs and Pedge_facs: the line (edge) types drawn, and the widths in device coordinates
+/// (`widths` 0: a continuous range). A scale factor s draws clamp(s · nominal, min, max).
+struct LineFacilities {
+  std::vector<int> types;
+  int widths = 0;
+  double nominalWidth = 1.0, minWidth = 0.0, maxWidth = unlimitedSize;
+  int predefinedIndices = 0;  ///< the predefined bundles; the inquiry counts them
+  bool operator==(const LineFacilities&) const = default;
+};
+
+/// Pmarker_facs: the marker types drawn and the sizes in device coordinates, as LineFacilities.
+struct PolymarkerFacilities {
+  std::vector<int> types;
+  int sizes = 0;
+  double nominalSize = 1.0, minSize = 0.0, maxSize = unlimitedSize;
+  int predefinedIndices = 0;
+  bool operator==(const PolymarkerFacilities&) const = default;
+};
+
+/// Ptext_font_prec: a font and a precision it is drawn in.
+struct TextFontPrecision {
+  int font = 1;
+  TextPrecision precision = TextPrecision::String;
+  bool operator==(const TextFontPrecision&) const = default;
+};
+
+/// Ptext_facs: the font-precision pairs, character heights (device coordinates) and expansion
+/// factors (0 of either: a continuous range).
+struct TextFacilities {
+  std::vector<TextFontPrecision> fontPrecisions;
+  int characterHeights = 0;
+  double minCharacterHeight = 0.0, maxCharacterHeight = unlimitedSize;
+  int expansionFactors = 0;
+  double minExpansionFactor = 0.0, maxExpansionFactor = unlimitedSize;
+  int predefinedIndices = 0;
+  bool operator==(const TextFacilities&) const = default;
+};
+
+/// Pint_facs: the interior styles and hatch styles drawn.
+struct InteriorFacilities {
+  std::vector<InteriorStyle> styles;
+  std::vector<int> hatchStyles;
+  int predefinedIndices = 0;
+  bool operator==(const InteriorFacilities&) const = default;
+};
+
+/// INQUIRE TEXT EXTENT's question: a string in a font with the text attributes that place it.
+struct TextExtentRequest {
+  int font = 1;
+  double expansionFactor = 1.0;
+  double spacing = 0.0;
+  double height = 0.01;
+  TextPath path = TextPath::Right;
+  TextAlignment alignment;
+  std::string text;
+};
+
+/// INQUIRE TEXT EXTENT's answer, in text local coordinates (TLC: x along the base vector, y
+/// along the up vector, the text position at the origin, in the units of the height): the
+/// extent rectangle (lower left, upper right) and the concatenation offset, where a string
+/// continuing this one on its path would have its text position.
+struct TextExtent {
+  Point2 lower{0.0}, upper{0.0};
+  Vector2 concatenationOffset{0.0};
+  bool operator==(const TextExtent&) const = default;
+};
+
+/// The types 1 ... count.
+std::vector<int> typesUpTo(int count);
+/// Every font 1 ... textFontCount in every precision.
+std::vector<TextFontPrecision> everyFontPrecision();
+
 /// The colours of the standard's sRGB display primaries (CIE 1931 x, y, and luminance Y), how
 /// every workstation here shows its colours.
 inline constexpr std::array<std::array<double, 3>, 3> srgbPrimaries{
@@ -126,6 +205,20 @@ struct WorkstationDescription {
   /// The patterns a workstation starts with, index 1 first.
   std::vector<PatternRepresentation> predefinedPatterns{predefinedPattern()};
   AnnotationFacilities annotation;
+  /// The bundle tables a workstation starts with (bundles.hpp's by default).
+  BundleTables predefinedBundles = phigs::predefinedBundles();
+  /// What the workstation draws; SET ... REPRESENTATION accepts the types listed (104, 105,
+  /// 106, 107 for others). The defaults are the core's: the values are kept, whatever they are.
+  LineFacilities polylineFacilities{typesUpTo(linetypeCount)};
+  PolymarkerFacilities polymarkerFacilities{typesUpTo(markerTypeCount)};
+  TextFacilities textFacilities{everyFontPrecision()};
+  InteriorFacilities interiorFacilities{
+      {InteriorStyle::Hollow, InteriorStyle::Solid, InteriorStyle::Pattern, InteriorStyle::Hatch, InteriorStyle::Empty},
+      typesUpTo(hatchStyleCount)};
+  LineFacilities edgeFacilities{typesUpTo(edgetypeCount)};
+  /// The font metrics of the type's text (a device target measures with the fonts it draws
+  /// with); empty: INQUIRE TEXT EXTENT has no answer for the type (-103).
+  std::function<TextExtent(const TextExtentRequest&)> textExtent;
   /// Logical input devices of each class (index class − 1); the workstation's devices.
   std::array<int, 6> inputDevices{};
 

@@ -78,12 +78,15 @@ class TraceWorkstation : public Workstation {
   /// CLOSE WORKSTATION's implicit update is skipped: its trace would be destroyed with the
   /// workstation unread, and tracing an exponential network to the row limit takes seconds.
   void close(const Phigs&) override {}
+  /// MESSAGE: the next trace starts with a row "message" whose label is the text.
+  void showMessage(const std::string& text) override;
   const std::vector<TraceRow>& lastTrace() const noexcept { return trace_; }
   int updates() const noexcept { return updates_; }
 
  private:
   std::size_t rowLimit_;
   std::vector<TraceRow> trace_;
+  std::vector<std::string> unshownMessages_;
   int updates_ = 0;
 };
 

@@ -118,6 +118,9 @@ class VtkWorkstation : public Workstation {
   bool waitForOperator(const std::function<bool()>& done, double seconds) override;
   /// A window handles the events pending now.
   void pollOperator() override;
+  /// MESSAGE: the text is drawn over the picture, in its lower left corner, until the next
+  /// message (in the window at once; offscreen in the next capture and PNG).
+  void showMessage(const std::string& text) override;
 
   /// Offscreen (EGL or GLX) or an X window.
   Mode mode() const noexcept;
