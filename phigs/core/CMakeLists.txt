@@ -7,6 +7,7 @@ add_library(phigs_core
   src/element.cpp
   src/gdp.cpp
   src/number_text.cpp
+  src/colour_model.cpp
   src/workstation.cpp
   src/bundles.cpp
   src/structure_store.cpp

@@ -2121,6 +2121,53 @@ TEST_F(CBinding, HlhsrModeIsRequestedThenCurrentAtTheUpdateAndUnavailableModesAr
 }
 #endif
 
+TEST_F(CBinding, TheColourModelSaysHowTheTableIsReadAndUnavailableModelsAreIgnored) {
+  Pint error = -1, models[4] = {}, total = 0, def = 0;
+  Pint_list list{0, models};
+  pinq_colr_model_facs(PHIGS_WS_TYPE_TRACE, 4, 0, &error, &list, &total, &def);
+  EXPECT_EQ(error, 0);
+  ASSERT_EQ(list.num_ints, 4);
+  EXPECT_EQ(total, 4);
+  EXPECT_EQ(models[0], PMODEL_RGB);
+  EXPECT_EQ(models[1], PMODEL_CIELUV);
+  EXPECT_EQ(models[2], PMODEL_HSV);
+  EXPECT_EQ(models[3], PMODEL_HLS);
+  EXPECT_EQ(def, PMODEL_RGB);
+  Pint model = -1;
+  pinq_colr_model(1, &error, &model);
+  EXPECT_EQ(error, 3);  // no workstation open
+  popen_ws(1, "", PHIGS_WS_TYPE_TRACE);
+  pinq_colr_model(1, &error, &model);
+  EXPECT_EQ(error, 0);
+  EXPECT_EQ(model, PMODEL_RGB);
+  pset_colr_model(1, PMODEL_HSV);
+  pinq_colr_model(1, &error, &model);
+  EXPECT_EQ(model, PMODEL_HSV);
+  Pcolr_rep rep{};
+  rep.hsv = {0.5f, 1.0f, 0.8f};
+  pset_colr_rep(1, 20, &rep);
+  Pcolr_rep back{};
+  pinq_colr_rep(1, 20, PINQ_SET, &error, &back);
+  EXPECT_EQ(error, 0);
+  EXPECT_NEAR(back.hsv.hue, 0.5, 1e-6);
+  EXPECT_NEAR(back.hsv.satur, 1.0, 1e-6);
+  EXPECT_NEAR(back.hsv.value, 0.8, 1e-6);
+  pset_colr_model(1, PMODEL_RGB);
+  pinq_colr_rep(1, 20, PINQ_REALIZED, &error, &back);
+  EXPECT_NEAR(back.rgb.red, 0.0, 1e-6);
+  EXPECT_NEAR(back.rgb.green, 0.8, 1e-6);
+  EXPECT_NEAR(back.rgb.blue, 0.8, 1e-6);
+  ASSERT_TRUE(reported.empty());
+  pset_colr_model(1, 9);
+  ASSERT_EQ(reported.size(), 1u);
+  EXPECT_EQ(reported[0].error, 110);
+  EXPECT_EQ(reported[0].function, Pfn_set_colr_model);
+  pinq_colr_model(1, &error, &model);
+  EXPECT_EQ(model, PMODEL_RGB);  // unchanged
+  pset_colr_model(2, PMODEL_HSV);
+  EXPECT_EQ(reported.back().error, 54);
+}
+
 }  // namespace
 
 // ---- Modelling clipping

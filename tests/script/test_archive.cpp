@@ -167,13 +167,17 @@ TEST(Archive, WorkstationTablesAndPostingsRoundTrip) {
       "SET TEXT REPRESENTATION (2, 2, 3, STROKE, 1.25, 0.5, 4)\nSET INTERIOR REPRESENTATION (2, 3, PATTERN, 2, 0)\n"
       "SET EDGE REPRESENTATION (2, 4, ON, 3, 2.5, 6)\n"
       "SET VIEW REPRESENTATION 3 (2, 1, ROTATE X (5), SCALE 3 (1, 2, 1), (0, 1, 0, 1, 0, 1), CLIP, NOCLIP, CLIP)\n"
-      "SET HLHSR MODE (2, 1)\n"
+      "SET HLHSR MODE (2, 1)\nSET COLOUR MODEL (2, HLS)\nSET COLOUR REPRESENTATION (2, 9, (0.5, 0.25, 1))\n"
       "POST STRUCTURE (2, 7, 0.25)\nPOST STRUCTURE (2, 8, 0.25)\nPOST STRUCTURE (2, 6, 0.75)\n");
   ScriptRun second;
   second(archiveOf(first.phigs));
   const Workstation& a = *first.phigs.workstation(WorkstationId{2});
   const Workstation& b = *second.phigs.workstation(WorkstationId{2});
   EXPECT_EQ(a.colourTable(), b.colourTable());
+  // The table holds RGB, written before the model: HLS (0.5, 0.25, 1) comes back as (0, 0.5, 0.5).
+  EXPECT_EQ(b.colourModel(), ColourModel::Hls);
+  EXPECT_EQ(b.realizedColour(9), (Colour{0, 0.5, 0.5}));
+  EXPECT_EQ(b.realizedColour(3), (Colour{0.25, 0.5, 1}));
   EXPECT_EQ(a.viewTable(), b.viewTable());
   EXPECT_EQ(a.patternTable(), b.patternTable());
   EXPECT_EQ(a.bundleTables(), b.bundleTables());

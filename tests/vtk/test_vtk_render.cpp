@@ -79,6 +79,26 @@ TEST(VtkOffscreen, UndefinedColourIndexIsDrawnWithColourOne) {
   EXPECT_EQ(at(s.show(), 0.5, 0.5), yellow);
 }
 
+TEST(VtkOffscreen, AColourGivenInHsvIsDrawnAsItsRgbAndAChangeOfModelRecoloursNothing) {
+  Session s;
+  s.open();
+  ASSERT_EQ(s.phigs.setColourModel(W1, ColourModel::Hsv), ErrorCode::None);
+  // (hue 1/12, saturation 1, value 1) is RGB (1, 0.5, 0); colour 2 (red) was given in RGB.
+  s.phigs.setColourRepresentation(W1, 20, {1.0 / 12, 1, 1});
+  s.structure(1, [](Phigs& ph) {
+    solidSquare(ph, 20, 0.1, 0.1, 0.4, 0.4);
+    solidSquare(ph, 2, 0.6, 0.6, 0.9, 0.9);
+  });
+  s.phigs.postStructure(W1, StructureId{1}, 0.5);
+  const Image image = s.show();
+  const Rgb hsv = at(image, 0.25, 0.25);
+  EXPECT_EQ(hsv[0], 255);
+  EXPECT_NEAR(hsv[1], 127.5, 1.0);  // 0.5 of 255, rounded either way
+  EXPECT_EQ(hsv[2], 0);
+  EXPECT_EQ(at(image, 0.75, 0.75), red);
+  EXPECT_EQ(at(image, 0.5, 0.5), black);
+}
+
 TEST(VtkOffscreen, CompositeMatrixPlacesEachInstanceOfAnExecutedStructure) {
   Session s;
   s.open();

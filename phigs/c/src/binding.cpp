@@ -805,6 +805,8 @@ const char* functionName(Pint fn) {
       return "SET PATTERN REPRESENTATION";
     case Pfn_set_colr_rep:
       return "SET COLOUR REPRESENTATION";
+    case Pfn_set_colr_model:
+      return "SET COLOUR MODEL";
     case Pfn_set_highl_filter:
       return "SET HIGHLIGHTING FILTER";
     case Pfn_set_invis_filter:
@@ -1221,6 +1223,10 @@ void pset_colr_rep(Pint ws_id, Pint colr_ind, const Pcolr_rep* colr_rep) {
     ph.setColourRepresentation(wid(ws_id), colr_ind,
                                Colour{colr_rep->rgb.red, colr_rep->rgb.green, colr_rep->rgb.blue});
   });
+}
+
+void pset_colr_model(Pint ws_id, Pint colr_model) {
+  call(Pfn_set_colr_model, [&](Phigs& ph) { ph.setColourModel(wid(ws_id), static_cast<ColourModel>(colr_model)); });
 }
 
 void pset_hlhsr_mode(Pint ws_id, Pint hlhsr_mode) {
@@ -2170,6 +2176,15 @@ void pinq_colr_rep(Pint ws_id, Pint colr_ind, Pinq_type type, Pint* error_ind, P
       colr_rep->rgb.green = static_cast<Pfloat>(r.value.green);
       colr_rep->rgb.blue = static_cast<Pfloat>(r.value.blue);
     }
+    return ErrorCode::None;
+  });
+}
+
+void pinq_colr_model(Pint ws_id, Pint* error_ind, Pint* colr_model) {
+  inquire(error_ind, [&](const Phigs& ph) {
+    const Inquiry<ColourModel> r = ph.inquireColourModel(wid(ws_id));
+    if (!r) return r.error;
+    if (colr_model) *colr_model = static_cast<Pint>(r.value);
     return ErrorCode::None;
   });
 }

@@ -250,6 +250,19 @@ void pinq_anno_facs(Pint ws_type, Pint n, Pint start, Pint* error_ind, Pint_list
   });
 }
 
+void pinq_colr_model_facs(Pint ws_type, Pint n, Pint start, Pint* error_ind, Pint_list* models, Pint* total,
+                          Pint* def_model) {
+  runInquiry(error_ind, [&](Phigs& ph) {
+    const Inquiry<ColourModelFacilities> r = ph.inquireColourModelFacilities(workstationTypeName(ws_type));
+    if (!r) return r.error;
+    std::vector<int> numbers;
+    for (const ColourModel m : r.value.models) numbers.push_back(static_cast<int>(m));
+    if (const ErrorCode e = copyIntegerList(numbers, n, start, models, total); e != ErrorCode::None) return e;
+    set(def_model, static_cast<Pint>(r.value.defaultModel));
+    return ErrorCode::None;
+  });
+}
+
 void pinq_hlhsr_facs(Pint ws_type, Pint n, Pint start, Pint* error_ind, Pint_list* hlhsr_ids, Pint* total_ids,
                      Pint_list* hlhsr_modes, Pint* total_modes) {
   runInquiry(error_ind, [&](Phigs& ph) {

@@ -66,6 +66,8 @@ std::string_view errorText(ErrorCode code) noexcept {
       return "Ignoring function, the specified linetype is not available on the specified workstation";
     case ErrorCode::MarkerTypeNotAvailable:
       return "Ignoring function, the specified marker type is not available on the specified workstation";
+    case ErrorCode::ColourModelNotAvailable:
+      return "Ignoring function, the specified colour model is not available on the workstation";
     case ErrorCode::HlhsrModeNotAvailable:
       return "Ignoring function, the specified HLHSR mode is not available on the specified workstation";
     case ErrorCode::PatternIndexInvalid:

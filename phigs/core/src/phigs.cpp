@@ -735,11 +735,10 @@ ErrorCode Phigs::setColourRepresentation(WorkstationId wsId, int index, const Co
   Workstation* ws = nullptr;
   if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, fn);
   if (index < 0) return report(ErrorCode::ColourIndexInvalid, fn);
-  auto inUnit = [](double v) { return v >= 0.0 && v <= 1.0; };
-  if (!inUnit(c.red) || !inUnit(c.green) || !inUnit(c.blue)) return report(ErrorCode::ColourOutOfRange, fn);
+  if (!inRange(ws->colourModel_, c)) return report(ErrorCode::ColourOutOfRange, fn);
   if (!ws->colours_.contains(index) && static_cast<int>(ws->colours_.size()) >= ws->description().tableLengths.colours)
     return report(ErrorCode::TableFull, fn);
-  ws->colours_[index] = c;
+  ws->colours_[index] = toRgb(ws->colourModel_, c);
   representationChanged(*ws);
   return ErrorCode::None;
 }
@@ -764,6 +763,25 @@ ErrorCode Phigs::setHlhsrMode(WorkstationId wsId, int mode) {
   if (!ws->hlhsr_.pending) ws->hlhsr_.current = mode;
   representationChanged(*ws);
   return ErrorCode::None;
+}
+
+ErrorCode Phigs::setColourModel(WorkstationId wsId, ColourModel model) {
+  constexpr std::string_view fn = "SET COLOUR MODEL";
+  Workstation* ws = nullptr;
+  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return report(e, fn);
+  if (!hasOutput(*ws)) return report(ErrorCode::WorkstationNoOutput, fn);
+  const auto& models = ws->description().colourModels;
+  if (std::find(models.begin(), models.end(), model) == models.end())
+    return report(ErrorCode::ColourModelNotAvailable, fn);
+  ws->colourModel_ = model;  // the table keeps its colours: nothing to redraw
+  return ErrorCode::None;
+}
+
+Inquiry<ColourModel> Phigs::inquireColourModel(WorkstationId wsId) const {
+  Workstation* ws = nullptr;
+  if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return {e, {}};
+  if (!hasOutput(*ws)) return {ErrorCode::WorkstationNoOutput, {}};
+  return {ErrorCode::None, ws->colourModel_};
 }
 
 Inquiry<HlhsrModeState> Phigs::inquireHlhsrMode(WorkstationId wsId) const {
@@ -1030,7 +1048,7 @@ Inquiry<Colour> Phigs::inquireColourRepresentation(WorkstationId wsId, int index
   Workstation* ws = nullptr;
   if (const ErrorCode e = requireOpenWorkstation(wsId, ws); e != ErrorCode::None) return {e, {}};
   if (index < 0) return {ErrorCode::ColourIndexInvalid, {}};
-  return {ErrorCode::None, ws->realizedColour(index)};
+  return {ErrorCode::None, fromRgb(ws->colourModel_, ws->realizedColour(index))};
 }
 
 Inquiry<PatternRepresentation> Phigs::inquirePatternRepresentation(WorkstationId wsId, int index) const {

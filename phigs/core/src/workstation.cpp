@@ -92,6 +92,7 @@ void Workstation::describe(std::shared_ptr<const WorkstationDescription> descrip
   bundles_ = d.predefinedBundles;
   deferral_ = d.defaultDeferral;
   modification_ = d.defaultModification;
+  colourModel_ = d.defaultColourModel;
 }
 
 std::vector<Colour> WorkstationDescription::predefinedColourTable() {
@@ -148,7 +149,7 @@ bool PostingList::rename(StructureId from, StructureId to) {
   return true;
 }
 
-Colour Workstation::realizedColour(int index) const {
+const Colour& Workstation::realizedColour(int index) const {
   const auto it = colours_.find(index);
   return it != colours_.end() ? it->second : colours_.at(1);
 }

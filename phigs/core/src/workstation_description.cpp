@@ -91,6 +91,12 @@ Inquiry<HlhsrFacilities> Phigs::inquireHlhsrFacilities(const std::string& type) 
                                  [](const auto& x) { return x.hlhsr; });
 }
 
+Inquiry<ColourModelFacilities> Phigs::inquireColourModelFacilities(const std::string& type) const {
+  return answer<ColourModelFacilities>(describedType(type, ErrorCode::WorkstationNoOutput, false), [](const auto& x) {
+    return ColourModelFacilities{x.colourModels, x.defaultColourModel};
+  });
+}
+
 Inquiry<StructureDynamics> Phigs::inquireDynamicsOfStructures(const std::string& type) const {
   return answer<StructureDynamics>(describedType(type, ErrorCode::WorkstationNoOutput, false),
                                    [](const auto& x) { return x.structureDynamics; });

@@ -215,6 +215,9 @@ std::size_t writeArchiveBody(std::ostream& out, const Phigs& phigs, const Archiv
       if (const auto d = defaults.colourTable().find(index); d == defaults.colourTable().end() || !(d->second == c))
         out << "SET COLOUR REPRESENTATION (" << n << ", " << index << ", (" << exactNumber(c.red) << ", "
             << exactNumber(c.green) << ", " << exactNumber(c.blue) << "))\n";
+    // The model last: the entries above are in RGB, what the table holds and a fresh workstation reads.
+    if (ws.colourModel() != defaults.colourModel())
+      out << "SET COLOUR MODEL (" << n << ", " << toString(ws.colourModel()) << ")\n";
     for (const auto& [index, v] : ws.viewTable()) {
       if (const auto d = defaults.viewTable().find(index); d != defaults.viewTable().end() && d->second == v) continue;
       const Limit3& l = v.clipLimits;
@@ -324,6 +327,7 @@ namespace {
 constexpr std::string_view archiveSessionStatements[] = {"OPEN STRUCTURE",
                                                          "CLOSE STRUCTURE",
                                                          "OPEN WORKSTATION",
+                                                         "SET COLOUR MODEL",
                                                          "SET COLOUR REPRESENTATION",
                                                          "SET VIEW REPRESENTATION 3",
                                                          "SET PATTERN REPRESENTATION",

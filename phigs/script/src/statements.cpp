@@ -454,6 +454,11 @@ Table makeTable() {
         const auto c = in.tuple(a[2], 3);
         in.phigs().setColourRepresentation(workstationId(in, a[0]), in.integer(a[1]), Colour{c[0], c[1], c[2]});
       });
+  add("SET COLOUR MODEL", 2, 2, "workstation, RGB | CIELUV | HSV | HLS", [](Interpreter& in, const Args& a) {
+    // The keywords in the order of the C binding's PMODEL_ values (1 to 4).
+    const int model = in.keyword(a[1], {{"RGB"}, {"CIELUV"}, {"HSV"}, {"HLS"}}, "colour model");
+    in.phigs().setColourModel(workstationId(in, a[0]), static_cast<ColourModel>(model + 1));
+  });
   add("SET HLHSR MODE", 2, 2, "workstation, HLHSR mode",
       [](Interpreter& in, const Args& a) { in.phigs().setHlhsrMode(workstationId(in, a[0]), in.integer(a[1])); });
   add("SET PATTERN REPRESENTATION", 5, 5, "workstation, pattern index, dx, dy, (colour index, ...)",

@@ -152,7 +152,12 @@ typedef enum PHIGS_ENUM_BASE {
 #define PMARKER_CROSS    (5)
 #define PANNO_STYLE_UNCONNECTED (1)
 #define PANNO_STYLE_LEAD_LINE   (2)
-#define PMODEL_RGB (1)
+/* ---- Colour models (pset_colr_model): how the colour table's components are read; every
+ * workstation type has all four and opens in RGB. */
+#define PMODEL_RGB    (1)
+#define PMODEL_CIELUV (2)
+#define PMODEL_HSV    (3)
+#define PMODEL_HLS    (4)
 /* ---- HLHSR (pset_hlhsr_id, pset_hlhsr_mode): OFF primitives are drawn over what was drawn
  * before them, ON ones are hidden by nearer ones in mode ZBUFF; mode NONE draws in traversal
  * order. */
@@ -371,6 +376,7 @@ typedef union {
 #define Pfn_set_colr_rep          (68)
 #define Pfn_set_highl_filter      (69)
 #define Pfn_set_invis_filter      (70)
+#define Pfn_set_colr_model        (71)
 #define Pfn_set_hlhsr_id          (72)
 #define Pfn_set_hlhsr_mode        (73)
 #define Pfn_set_local_tran3       (74)
@@ -469,6 +475,9 @@ PHIGS_C_API void ppost_struct(Pint ws_id, Pint struct_id, Pfloat priority);
 PHIGS_C_API void punpost_struct(Pint ws_id, Pint struct_id);
 PHIGS_C_API void punpost_all_structs(Pint ws_id);
 PHIGS_C_API void pset_colr_rep(Pint ws_id, Pint colr_ind, const Pcolr_rep *colr_rep);
+/** 59 without output, 110 a model the type does not list (pinq_colr_model_facs); the table keeps
+ *  its components, which are read in the new model from now on. */
+PHIGS_C_API void pset_colr_model(Pint ws_id, Pint colr_model);
 /** 59 without output, 111 a mode the type does not list (pinq_hlhsr_facs); the mode becomes
  *  current at the next pupd_ws or predraw_all_structs. */
 PHIGS_C_API void pset_hlhsr_mode(Pint ws_id, Pint hlhsr_mode);
@@ -782,6 +791,7 @@ PHIGS_C_API void pinq_disp_upd_st(Pint ws_id, Pint *error_ind, Pdefer_mode *def_
                                   Pdisp_surf_empty *disp_surf_empty, Pvisual_st *vis_rep);
 /** PUPD_PEND while the requested mode waits for an update. */
 PHIGS_C_API void pinq_hlhsr_mode(Pint ws_id, Pint *error_ind, Pupd_st *upd_st, Pint *cur_mode, Pint *req_mode);
+PHIGS_C_API void pinq_colr_model(Pint ws_id, Pint *error_ind, Pint *colr_model);
 PHIGS_C_API void pinq_colr_rep(Pint ws_id, Pint colr_ind, Pinq_type type, Pint *error_ind,
                                Pcolr_rep *colr_rep);
 
@@ -1108,6 +1118,9 @@ PHIGS_C_API void pinq_list_avail_gse(Pint ws_type, Pint num_elems_appl_list, Pin
  *  list's total in num_elems_impl_list, the entries from start_ind up to num_elems_appl_list. */
 PHIGS_C_API void pinq_gse_facs(Pint num_elems_appl_list, Pint start_ind, Pint *error_ind, Pgse_id_dep_list *gses,
                                Pint *num_elems_impl_list);
+/** The colour models (PMODEL_...) by the list convention, and the one a workstation opens with. */
+PHIGS_C_API void pinq_colr_model_facs(Pint ws_type, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
+                                      Pint_list *models, Pint *num_elems_impl_list, Pint *def_model);
 /** The HLHSR identifiers and modes, each by the list convention (the same start and length). */
 PHIGS_C_API void pinq_hlhsr_facs(Pint ws_type, Pint num_elems_appl_list, Pint start_ind, Pint *error_ind,
                                  Pint_list *hlhsr_ids, Pint *num_elems_impl_ids, Pint_list *hlhsr_modes,

@@ -40,6 +40,7 @@ enum class ErrorCode : int {
   MarkerTypeNotAvailable = 105,
   FontNotAvailable = 106,
   EdgetypeNotAvailable = 107,
+  ColourModelNotAvailable = 110,
   HlhsrModeNotAvailable = 111,
   PatternIndexInvalid = 112,
   ColourIndexInvalid = 113,

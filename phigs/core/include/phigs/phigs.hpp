@@ -325,6 +325,8 @@ class Phigs {
   Inquiry<PatternRepresentation> inquirePredefinedPatternRepresentation(const std::string& type, int index) const;
   /// INQUIRE HLHSR FACILITIES (59).
   Inquiry<HlhsrFacilities> inquireHlhsrFacilities(const std::string& type) const;
+  /// INQUIRE COLOUR MODEL FACILITIES: the models and the default (59).
+  Inquiry<ColourModelFacilities> inquireColourModelFacilities(const std::string& type) const;
   /// 59, 62.
   Inquiry<AnnotationFacilities> inquireAnnotationFacilities(const std::string& type) const;
   /// INQUIRE LIST OF AVAILABLE GENERALIZED DRAWING PRIMITIVES 3 (and the 2D inquiry: the same
@@ -380,6 +382,9 @@ class Phigs {
   /// (a posting, a representation, the window or viewport, a filter, an edit of a structure a
   /// posted network executes) waits for UPDATE or REDRAW, CORRECT after it.
   Inquiry<DisplayUpdateState> inquireDisplayUpdateState(WorkstationId ws) const;
+  /// SET COLOUR REPRESENTATION: `colour`'s components in the workstation's colour model (RGB
+  /// unless SET COLOUR MODEL says otherwise); 113 if index < 0, 118 a component outside [0, 1],
+  /// 103 a full table.
   ErrorCode setColourRepresentation(WorkstationId ws, int index, const Colour& colour);
   /// SET HLHSR MODE: 3, 54, 59 (no output), 111 a mode the type's description does not list.
   /// The mode is requested; it becomes current at once if the type's HLHSR mode dynamics are
@@ -387,6 +392,12 @@ class Phigs {
   ErrorCode setHlhsrMode(WorkstationId ws, int mode);
   /// INQUIRE HLHSR MODE: 3, 54, 59.
   Inquiry<HlhsrModeState> inquireHlhsrMode(WorkstationId ws) const;
+  /// SET COLOUR MODEL: 3, 54, 59 (no output), 110 a model the type's description does not list.
+  /// SET and INQUIRE COLOUR REPRESENTATION speak `model` from now on; the table keeps its
+  /// colours (it holds sRGB), so the picture does not change.
+  ErrorCode setColourModel(WorkstationId ws, ColourModel model);
+  /// INQUIRE COLOUR MODEL: 3, 54, 59.
+  Inquiry<ColourModel> inquireColourModel(WorkstationId ws) const;
   ErrorCode setViewRepresentation3(WorkstationId ws, int index, const ViewRepresentation3& view);
   /// SET VIEW REPRESENTATION (2D): the entry expand2D(view) makes, with the errors of the 3D
   /// function (115, 150, 153, 154).
@@ -525,7 +536,8 @@ class Phigs {
   void setRequestTimeout(std::optional<double> seconds) { requestTimeout_ = seconds; }
   /// Alternatives of every choice device (keys 1 to 9 in the window).
   static constexpr int choiceAlternatives = 9;
-  /// INQUIRE COLOUR REPRESENTATION (REALIZED): undefined indices give index 1's colour.
+  /// INQUIRE COLOUR REPRESENTATION: the entry's colour in the current colour model (as set when set
+  /// in that model, up to rounding); undefined indices give index 1's entry.
   Inquiry<Colour> inquireColourRepresentation(WorkstationId ws, int index) const;
   /// INQUIRE PATTERN REPRESENTATION (REALIZED): undefined indices give pattern 1; 112 if < 1.
   Inquiry<PatternRepresentation> inquirePatternRepresentation(WorkstationId ws, int index) const;

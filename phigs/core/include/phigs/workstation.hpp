@@ -3,6 +3,7 @@
 /// a workstation *device* (trace, VTK, ...) implements. The core owns the state; devices live
 /// in other targets and are created through factories registered with `Phigs`.
 #include <phigs/bundles.hpp>
+#include <phigs/colour_model.hpp>
 #include <phigs/matrix.hpp>
 #include <phigs/name_set.hpp>
 #include <phigs/types.hpp>
@@ -195,9 +196,13 @@ class Workstation {
   const PostingList& postedStructures() const noexcept { return posted_; }
   bool isPosted(StructureId id) const noexcept { return posted_.contains(id); }
 
-  /// The colour actually used for an index: undefined indices use index 1 (ISO).
-  Colour realizedColour(int index) const;
+  /// The colour (sRGB) an index is drawn in: undefined indices use index 1 (ISO). The table holds
+  /// sRGB whatever the colour model the entry was given in.
+  const Colour& realizedColour(int index) const;
   const std::map<int, Colour>& colourTable() const noexcept { return colours_; }
+  /// SET COLOUR MODEL: the model SET and INQUIRE COLOUR REPRESENTATION speak (the description's
+  /// default at OPEN WORKSTATION).
+  ColourModel colourModel() const noexcept { return colourModel_; }
   /// The pattern used for an index: undefined indices use pattern 1 (ISO).
   const PatternRepresentation& realizedPattern(int index) const;
   const std::map<int, PatternRepresentation>& patternTable() const noexcept { return patterns_; }
@@ -297,6 +302,7 @@ class Workstation {
   DeferralMode deferral_ = DeferralMode::Asap;
   ModificationMode modification_ = ModificationMode::Uqum;
   HlhsrModeState hlhsr_;
+  ColourModel colourModel_ = ColourModel::Rgb;
   // The changes the next update shows: every device here draws a change at UPDATE or REDRAW.
   std::set<StructureId> heldBackStructures_;  ///< edited since, maybe not part of the picture
   bool heldBackChange_ = false;               ///< postings or representations changed since

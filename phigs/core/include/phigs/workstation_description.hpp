@@ -196,6 +196,14 @@ struct HlhsrFacilities {
   bool operator==(const HlhsrFacilities&) const = default;
 };
 
+/// INQUIRE COLOUR MODEL FACILITIES: the colour models SET COLOUR MODEL takes, and the one a
+/// workstation opens with.
+struct ColourModelFacilities {
+  std::vector<ColourModel> models;
+  ColourModel defaultModel = ColourModel::Rgb;
+  bool operator==(const ColourModelFacilities&) const = default;
+};
+
 /// A workstation type's description table. The defaults describe the core's own workstation
 /// state list (category OUTPUT: no input devices); a device target fills in what it adds.
 struct WorkstationDescription {
@@ -216,6 +224,10 @@ struct WorkstationDescription {
   /// The number of colours the display shows (0: continuous).
   int colours = 1 << 24;
   ColourAvailability colourAvailability = ColourAvailability::Colour;
+  /// The colour models (SET COLOUR MODEL of another is error 110) and the one at OPEN: the
+  /// core converts every model to RGB (realizedColour), so every type can list all four.
+  std::vector<ColourModel> colourModels{ColourModel::Rgb, ColourModel::Cie, ColourModel::Hsv, ColourModel::Hls};
+  ColourModel defaultColourModel = ColourModel::Rgb;
   /// The patterns a workstation starts with, index 1 first.
   std::vector<PatternRepresentation> predefinedPatterns{predefinedPattern()};
   AnnotationFacilities annotation;
